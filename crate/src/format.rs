@@ -1,0 +1,82 @@
+//! The one number formatter: every number the core shows (in a value or in LaTeX) goes through
+//! [`number`].
+//!
+//! Rules, in order:
+//! 1. A value within [`INTEGER_TOLERANCE`] of an integer is shown as that integer, so `−0`,
+//!    `6.1e-17` (cos 90° in f64) and `0.9999999999999999` are shown as `0`, `0` and `1`.
+//! 2. Otherwise the value is rounded to `precision` digits after the decimal point and trailing
+//!    zeros are dropped (`0.866025`, `0.5`).
+//! 3. A value too small to show at that precision (but not noise) is shown in scientific
+//!    notation (`3.2e-9`), so that a small non-zero entry never looks like an exact zero.
+//! 4. Very large values (|x| ≥ 1e15) are shown in scientific notation.
+
+/// Values closer than this to an integer are shown as the integer (floating-point noise).
+pub const INTEGER_TOLERANCE: f64 = 1e-12;
+
+/// The default number of digits after the decimal point.
+pub const DEFAULT_PRECISION: u32 = 6;
+
+/// The largest precision accepted; f64 carries about 17 significant digits.
+pub const MAX_PRECISION: u32 = 15;
+
+/// Formats `x` for display with `precision` digits after the decimal point (clamped to
+/// 1..=[`MAX_PRECISION`]). Non-finite values are shown as `NaN`, `∞` or `−∞` (they should never
+/// reach the formatter: inputs are checked first).
+pub fn number(x: f64, precision: u32) -> String {
+    if x.is_nan() {
+        return "NaN".to_string();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 {
+            "∞".into()
+        } else {
+            "−∞".into()
+        };
+    }
+    let precision = precision.clamp(1, MAX_PRECISION);
+    let nearest = x.round();
+    if (x - nearest).abs() <= INTEGER_TOLERANCE && nearest.abs() < 1e15 {
+        // `+ 0.0` turns −0 into +0.
+        return format!("{}", nearest + 0.0);
+    }
+    if x.abs() >= 1e15 {
+        return scientific(x, precision);
+    }
+    let fixed = format!("{:.*}", precision as usize, x);
+    let trimmed = trim_zeros(&fixed);
+    if trimmed == "0" || trimmed == "-0" {
+        // Not noise (rule 1 did not apply) but below the chosen precision.
+        return scientific(x, precision);
+    }
+    trimmed
+}
+
+fn scientific(x: f64, precision: u32) -> String {
+    let s = format!("{:.*e}", precision.min(6) as usize, x);
+    match s.split_once('e') {
+        Some((mantissa, exponent)) => format!("{}e{}", trim_zeros(mantissa), exponent),
+        None => s,
+    }
+}
+
+fn trim_zeros(s: &str) -> String {
+    if !s.contains('.') {
+        return s.to_string();
+    }
+    let t = s.trim_end_matches('0').trim_end_matches('.');
+    if t == "-0" {
+        "0".to_string()
+    } else {
+        t.to_string()
+    }
+}
+
+/// The LaTeX form of a formatted number: the ASCII minus becomes LaTeX's `-` (already right) and
+/// scientific notation becomes `m \times 10^{e}`.
+pub fn latex_number(x: f64, precision: u32) -> String {
+    let s = number(x, precision);
+    match s.split_once('e') {
+        Some((mantissa, exponent)) => format!("{mantissa} \\times 10^{{{exponent}}}"),
+        None => s.replace('∞', "\\infty").replace('−', "-"),
+    }
+}

@@ -1,0 +1,34 @@
+//! # xform3d: 3D transformations and quaternions, step by step
+//!
+//! The core of a web calculator that serves the lecture *3D Transformations*
+//! (translation, scale, shear, rotations, Euler angles, pivots, rotation about an arbitrary
+//! axis, Rodrigues, quaternions, LERP/SLERP/SQUAD). Every operation returns its result together
+//! with its derivation ([`steps::Derivation`]), built by the same code that computes the result.
+//!
+//! ## Conventions (stated once, here and in the README; every result repeats the ones it uses)
+//!
+//! * **Handedness**: right-handed; a positive angle turns counter-clockwise when looking from the
+//!   tip of the axis toward the origin (the lecture's Rx, Ry, Rz).
+//! * **Vectors**: column vectors, `p' = M·p`; homogeneous 4×4 matrices; points have `w = 1`,
+//!   directions `w = 0`.
+//! * **Composition**: `M = Mₙ ⋯ M₂·M₁` applies `M₁` first (rightmost first).
+//! * **Display vs storage**: matrices are shown and serialised row by row, as on paper; glam stores
+//!   them column-major. The conversion happens in one place only: [`matrix`].
+//! * **Angles**: radians inside the core. The page takes degrees by default; a request says which
+//!   unit each angle field is in.
+//! * **Numbers**: `f64` everywhere; every number shown passes through [`format::number`].
+//!
+//! ## Errors, never panics
+//!
+//! A panic would poison the WebAssembly instance, so every operation returns a
+//! `Result<_, FieldError>` whose message names the field and the cause in a student's words.
+
+pub mod format;
+pub mod input;
+pub mod matrix;
+pub mod rotation;
+pub mod steps;
+
+pub mod bindings;
+
+pub use input::FieldError;

@@ -1,0 +1,45 @@
+//! Display vs storage, in ONE place: glam stores a `DMat4` column-major (`m.x_axis` is the first
+//! column); everything the core shows or serialises is row by row, as on paper (`rows[i][j]` is
+//! row `i`, column `j`). [`rows`] and [`from_rows`] are the only conversions, and they are tested
+//! against the lecture's written-out matrices.
+
+use glam::{DMat4, DVec4};
+
+/// A 4×4 matrix row by row: `rows[i][j]` is row `i`, column `j`.
+pub type Rows4 = [[f64; 4]; 4];
+
+/// The rows of `m`, as written on paper.
+pub fn rows(m: &DMat4) -> Rows4 {
+    [
+        m.row(0).to_array(),
+        m.row(1).to_array(),
+        m.row(2).to_array(),
+        m.row(3).to_array(),
+    ]
+}
+
+/// The matrix whose rows (as written on paper) are `r`.
+pub fn from_rows(r: &Rows4) -> DMat4 {
+    DMat4::from_cols(
+        DVec4::new(r[0][0], r[1][0], r[2][0], r[3][0]),
+        DVec4::new(r[0][1], r[1][1], r[2][1], r[3][1]),
+        DVec4::new(r[0][2], r[1][2], r[2][2], r[3][2]),
+        DVec4::new(r[0][3], r[1][3], r[2][3], r[3][3]),
+    )
+}
+
+/// A LaTeX `bmatrix` from rows of already-formatted LaTeX entries (the core's own strings).
+pub fn latex_bmatrix<R, E>(rows: R) -> String
+where
+    R: IntoIterator<Item = E>,
+    E: IntoIterator<Item = String>,
+{
+    let body: Vec<String> = rows
+        .into_iter()
+        .map(|r| r.into_iter().collect::<Vec<_>>().join(" & "))
+        .collect();
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        body.join(" \\\\ ")
+    )
+}

@@ -1,0 +1,194 @@
+//! The step model: one serialisable shape for every operation's derivation.
+//!
+//! A [`Derivation`] is an ordered list of [`Step`]s plus the final values and the conventions the
+//! result assumes. Each step has a title, one sentence of explanation, its formula in LaTeX (the
+//! symbolic form, then the numbers substituted) and the values it produced.
+//!
+//! LaTeX is built only by the core, from its own numbers (through [`crate::format`]) and its own
+//! labels, never from user text.
+
+use serde::Serialize;
+
+use crate::format;
+use crate::matrix::{self, Rows4};
+
+/// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
+/// and the formatted strings (for display), so the page never formats a number itself.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum Value {
+    Scalar {
+        value: f64,
+        shown: String,
+    },
+    Vector {
+        values: Vec<f64>,
+        shown: Vec<String>,
+    },
+    /// Row by row, as on paper.
+    Matrix {
+        rows: Vec<Vec<f64>>,
+        shown: Vec<Vec<String>>,
+    },
+}
+
+impl Value {
+    pub fn scalar(value: f64, precision: u32) -> Self {
+        Value::Scalar {
+            value,
+            shown: format::number(value, precision),
+        }
+    }
+
+    pub fn vector(values: &[f64], precision: u32) -> Self {
+        Value::Vector {
+            values: values.to_vec(),
+            shown: values
+                .iter()
+                .map(|&v| format::number(v, precision))
+                .collect(),
+        }
+    }
+
+    pub fn matrix(rows: &Rows4, precision: u32) -> Self {
+        Value::Matrix {
+            rows: rows.iter().map(|r| r.to_vec()).collect(),
+            shown: rows
+                .iter()
+                .map(|r| r.iter().map(|&v| format::number(v, precision)).collect())
+                .collect(),
+        }
+    }
+}
+
+/// A value with the label it has in the lecture's notation (for example `R_z(\theta)`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Named {
+    /// A LaTeX label chosen by the core.
+    pub label: String,
+    pub value: Value,
+}
+
+/// One step of a derivation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Step {
+    pub title: String,
+    /// One sentence in plain words.
+    pub explanation: String,
+    /// The formula in its symbolic form (LaTeX).
+    pub symbolic: String,
+    /// The same formula with the numbers substituted (LaTeX); empty when there are none.
+    pub numeric: String,
+    pub values: Vec<Named>,
+}
+
+/// A whole derivation: the steps, the final results and the conventions assumed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Derivation {
+    pub operation: String,
+    pub steps: Vec<Step>,
+    pub results: Vec<Named>,
+    pub conventions: Vec<String>,
+}
+
+impl Derivation {
+    /// The result with this label, if any.
+    pub fn result(&self, label: &str) -> Option<&Value> {
+        self.results
+            .iter()
+            .find(|n| n.label == label)
+            .map(|n| &n.value)
+    }
+}
+
+/// Builds a [`Derivation`] step by step, with the precision that every number uses.
+pub struct Builder {
+    precision: u32,
+    derivation: Derivation,
+}
+
+impl Builder {
+    pub fn new(operation: &str, precision: u32) -> Self {
+        Builder {
+            precision,
+            derivation: Derivation {
+                operation: operation.to_string(),
+                steps: Vec::new(),
+                results: Vec::new(),
+                conventions: Vec::new(),
+            },
+        }
+    }
+
+    pub fn precision(&self) -> u32 {
+        self.precision
+    }
+
+    /// A number in LaTeX at this derivation's precision.
+    pub fn tex(&self, x: f64) -> String {
+        format::latex_number(x, self.precision)
+    }
+
+    /// A 4×4 matrix in LaTeX (`bmatrix`) at this derivation's precision.
+    pub fn tex_matrix(&self, rows: &Rows4) -> String {
+        matrix::latex_bmatrix(
+            rows.iter()
+                .map(|r| r.iter().map(|&v| self.tex(v)).collect::<Vec<_>>()),
+        )
+    }
+
+    /// A column vector in LaTeX at this derivation's precision.
+    pub fn tex_column(&self, values: &[f64]) -> String {
+        matrix::latex_bmatrix(values.iter().map(|&v| vec![self.tex(v)]))
+    }
+
+    pub fn scalar(&self, label: &str, value: f64) -> Named {
+        Named {
+            label: label.into(),
+            value: Value::scalar(value, self.precision),
+        }
+    }
+
+    pub fn vector(&self, label: &str, values: &[f64]) -> Named {
+        Named {
+            label: label.into(),
+            value: Value::vector(values, self.precision),
+        }
+    }
+
+    pub fn matrix(&self, label: &str, rows: &Rows4) -> Named {
+        Named {
+            label: label.into(),
+            value: Value::matrix(rows, self.precision),
+        }
+    }
+
+    pub fn step(
+        &mut self,
+        title: &str,
+        explanation: &str,
+        symbolic: &str,
+        numeric: &str,
+        values: Vec<Named>,
+    ) {
+        self.derivation.steps.push(Step {
+            title: title.into(),
+            explanation: explanation.into(),
+            symbolic: symbolic.into(),
+            numeric: numeric.into(),
+            values,
+        });
+    }
+
+    pub fn result(&mut self, named: Named) {
+        self.derivation.results.push(named);
+    }
+
+    pub fn convention(&mut self, text: &str) {
+        self.derivation.conventions.push(text.into());
+    }
+
+    pub fn finish(self) -> Derivation {
+        self.derivation
+    }
+}

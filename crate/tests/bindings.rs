@@ -1,0 +1,69 @@
+//! The wasm boundary itself (wasm only: `JsValue` exists only there). Counted by the test runner
+//! through the `#[wasm_bindgen_test]` attribute on each test.
+#![cfg(target_arch = "wasm32")]
+
+use serde::{Deserialize, Serialize};
+use wasm_bindgen_test::wasm_bindgen_test;
+use xform3d::bindings::rotate_about_axis;
+
+#[derive(Serialize)]
+struct Request<'a> {
+    axis: &'a str,
+    angle: &'a str,
+    point: [&'a str; 3],
+}
+
+#[derive(Deserialize, Debug)]
+struct Error {
+    field: String,
+    message: String,
+}
+
+#[derive(Deserialize, Debug)]
+struct Named {
+    label: String,
+    value: serde_json::Value,
+}
+
+#[derive(Deserialize, Debug)]
+struct Derivation {
+    steps: Vec<serde_json::Value>,
+    results: Vec<Named>,
+}
+
+fn call(axis: &str, angle: &str, point: [&str; 3]) -> Result<Derivation, Error> {
+    let req = serde_wasm_bindgen::to_value(&Request { axis, angle, point }).unwrap();
+    match rotate_about_axis(req) {
+        Ok(v) => Ok(serde_wasm_bindgen::from_value(v).unwrap()),
+        Err(e) => Err(serde_wasm_bindgen::from_value(e).unwrap()),
+    }
+}
+
+#[wasm_bindgen_test]
+fn boundary_returns_the_derivation_as_plain_objects() {
+    let d = call("z", "90", ["1", "0", "0"]).unwrap();
+    assert_eq!(d.steps.len(), 3);
+    let p = d.results.iter().find(|n| n.label == "p'").unwrap();
+    assert_eq!(p.value["kind"], "vector");
+    assert_eq!(p.value["shown"], serde_json::json!(["0", "1", "0", "1"]));
+}
+
+#[wasm_bindgen_test]
+fn boundary_throws_field_errors_not_panics() {
+    for (angle, field) in [("", "angle"), ("abc", "angle"), ("1e999", "angle")] {
+        let e = call("z", angle, ["1", "0", "0"]).unwrap_err();
+        assert_eq!(e.field, field);
+        assert!(e.message.starts_with("The angle θ"), "{}", e.message);
+    }
+    let e = call("z", "10", ["1", "zz", "0"]).unwrap_err();
+    assert_eq!(e.field, "point.y");
+}
+
+#[wasm_bindgen_test]
+fn boundary_reports_a_malformed_request() {
+    let e = call("w", "10", ["1", "0", "0"]).unwrap_err();
+    assert_eq!(e.field, "request");
+    let e = rotate_about_axis(wasm_bindgen::JsValue::from_f64(3.0)).unwrap_err();
+    let e: Error = serde_wasm_bindgen::from_value(e).unwrap();
+    assert_eq!(e.field, "request");
+}

@@ -1,0 +1,67 @@
+// Rendering of the core's step model. User text never reaches the DOM as HTML: numbers and labels
+// come from the core, text goes through textContent, and LaTeX (built by the core from its own
+// numbers) is typeset by KaTeX with trust: false into MathML (no inline styles, so the strict CSP
+// holds).
+import katex from 'katex';
+
+const KATEX_OPTIONS = { trust: false, throwOnError: false, output: 'mathml', maxExpand: 1000, maxSize: 20 };
+
+export function el(tag, attrs = {}, text) {
+  const node = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);
+  if (text !== undefined) node.textContent = text;
+  return node;
+}
+
+export function math(latex, display = true) {
+  const holder = el('div', { class: display ? 'math display' : 'math' });
+  katex.render(latex, holder, { ...KATEX_OPTIONS, displayMode: display });
+  return holder;
+}
+
+/** A value of the step model as a table of the core's formatted numbers. */
+export function valueTable(value, testid) {
+  const table = el('table', { class: `value ${value.kind}`, 'data-testid': testid });
+  const body = el('tbody');
+  if (value.kind === 'matrix') {
+    value.shown.forEach((row, i) => {
+      const tr = el('tr');
+      row.forEach((cell, j) => tr.append(el('td', { 'data-row': i, 'data-col': j, title: String(value.rows[i][j]) }, cell)));
+      body.append(tr);
+    });
+  } else if (value.kind === 'vector') {
+    value.shown.forEach((cell, i) => {
+      const tr = el('tr');
+      tr.append(el('td', { 'data-row': i, title: String(value.values[i]) }, cell));
+      body.append(tr);
+    });
+  } else {
+    const tr = el('tr');
+    tr.append(el('td', { title: String(value.value) }, value.shown));
+    body.append(tr);
+  }
+  table.append(body);
+  return table;
+}
+
+/** The steps of a derivation as an ordered list. */
+export function steps(derivation) {
+  const list = el('ol', { class: 'steps', 'data-testid': 'steps' });
+  for (const step of derivation.steps) {
+    const li = el('li', { class: 'step' });
+    const details = el('details', { open: '' });
+    details.append(el('summary', {}, step.title));
+    details.append(el('p', { class: 'explanation' }, step.explanation));
+    details.append(math(step.symbolic));
+    if (step.numeric) details.append(math(step.numeric));
+    li.append(details);
+    list.append(li);
+  }
+  return list;
+}
+
+export function conventions(derivation) {
+  const ul = el('ul', { class: 'result-conventions', 'aria-label': 'Conventions used' });
+  for (const c of derivation.conventions) ul.append(el('li', {}, c));
+  return ul;
+}
