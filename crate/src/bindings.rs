@@ -7,7 +7,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::input::FieldError;
-use crate::rotation;
+use crate::operation;
 
 fn request<T: DeserializeOwned>(value: JsValue) -> Result<T, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(|e| {
@@ -28,10 +28,10 @@ fn respond<T: Serialize>(result: Result<T, FieldError>) -> Result<JsValue, JsVal
     result.map(|v| to_js(&v)).map_err(|e| to_js(&e))
 }
 
-/// Rotates a point about a coordinate axis. Request:
-/// `{ axis: "x" | "y" | "z", angle: "30", point: ["1", "0", "0"], precision?: 6 }`
-/// (the angle in degrees). Returns the derivation, or throws `{ field, message }`.
-#[wasm_bindgen(js_name = rotateAboutAxis)]
-pub fn rotate_about_axis(req: JsValue) -> Result<JsValue, JsValue> {
-    respond(rotation::rotate_about_axis(&request(req)?))
+/// Computes one request of the transformation half: `{ operation: { op, ...fields }, options?,
+/// points? }` (see `operation::Request`; angles in `options.angle_unit`, degrees by default).
+/// Returns the whole derivation, or throws `{ field, message }`.
+#[wasm_bindgen]
+pub fn compute(req: JsValue) -> Result<JsValue, JsValue> {
+    respond(operation::compute(&request::<operation::Request>(req)?))
 }

@@ -4,7 +4,8 @@
 //! sign (ASCII `-`, `+` or the typographic minus `−`). Words such as `inf` or `NaN`, which Rust's
 //! own parser would accept, are refused, and so is anything that overflows `f64` (`1e999`).
 
-use serde::Serialize;
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
 
 /// An input error: which field, and what is wrong with it, in a student's words.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -20,6 +21,17 @@ impl FieldError {
         FieldError {
             field: field.to_string(),
             message: message.into(),
+        }
+    }
+}
+
+impl FieldError {
+    /// The same error for a field nested under `prefix` (for example the third item of a chain:
+    /// `items.2.angle`), with `context` put before the message.
+    pub fn within(self, prefix: &str, context: &str) -> Self {
+        FieldError {
+            field: format!("{prefix}.{}", self.field),
+            message: format!("{context}{}", self.message),
         }
     }
 }
@@ -91,4 +103,90 @@ pub fn point(prefix: &str, name: &str, texts: &[String; 3]) -> Result<[f64; 3], 
         )?;
     }
     Ok(p)
+}
+
+/// The unit the page's angle fields are typed in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AngleUnit {
+    #[default]
+    Deg,
+    Rad,
+}
+
+impl AngleUnit {
+    /// The unit's symbol in LaTeX, after a number.
+    pub fn latex(self) -> &'static str {
+        match self {
+            AngleUnit::Deg => "^\\circ",
+            AngleUnit::Rad => "\\ \\text{rad}",
+        }
+    }
+}
+
+/// Reads an angle typed in `unit` and returns it in radians, with the value as typed.
+pub fn angle(
+    field: &str,
+    name: &str,
+    text: &str,
+    unit: AngleUnit,
+) -> Result<(f64, f64), FieldError> {
+    let typed = number(field, name, text)?;
+    let rad = match unit {
+        AngleUnit::Deg => typed.to_radians(),
+        AngleUnit::Rad => typed,
+    };
+    Ok((rad, typed))
+}
+
+/// Reads a 3-vector from fields `{prefix}.x`, `{prefix}.y`, `{prefix}.z` (components named by
+/// `names`, for example `["dx", "dy", "dz"]`).
+pub fn vec3(prefix: &str, names: [&str; 3], texts: &[String; 3]) -> Result<DVec3, FieldError> {
+    let mut p = [0.0; 3];
+    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+        p[i] = number(&format!("{prefix}.{axis}"), names[i], &texts[i])?;
+    }
+    Ok(DVec3::from_array(p))
+}
+
+/// A direction as typed and normalised.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Direction {
+    pub typed: DVec3,
+    pub unit: DVec3,
+    /// |typed| (may overflow to ∞ for huge components; `unit` is still right).
+    pub length: f64,
+}
+
+/// Reads a direction (an axis) and normalises it.
+///
+/// # Errors
+/// The zero vector (or one so small that its length underflows) has no direction; a vector so
+/// large that its length overflows is refused too.
+pub fn direction(prefix: &str, name: &str, texts: &[String; 3]) -> Result<Direction, FieldError> {
+    let a = vec3(
+        prefix,
+        [
+            &format!("{name} x"),
+            &format!("{name} y"),
+            &format!("{name} z"),
+        ],
+        texts,
+    )?;
+    // Scale by the largest component first, so that neither tiny nor huge components lose
+    // the direction to underflow or overflow.
+    let m = a.abs().max_element();
+    if m == 0.0 {
+        return Err(FieldError::new(
+            &format!("{prefix}.x"),
+            format!("{name} is the zero vector, so it points nowhere and defines no axis"),
+        ));
+    }
+    let s = a / m;
+    let n = s.length();
+    Ok(Direction {
+        typed: a,
+        unit: s / n,
+        length: m * n,
+    })
 }

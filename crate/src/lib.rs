@@ -23,11 +23,22 @@
 //! A panic would poison the WebAssembly instance, so every operation returns a
 //! `Result<_, FieldError>` whose message names the field and the cause in a student's words.
 
+pub mod arbitrary_axis;
+pub mod chain;
+pub mod decompose;
+pub mod euler;
 pub mod format;
 pub mod input;
+pub mod inverse;
 pub mod matrix;
+pub mod operation;
+pub mod pivot;
+pub mod rodrigues;
 pub mod rotation;
+pub mod scale;
+pub mod shear;
 pub mod steps;
+pub mod translation;
 
 pub mod bindings;
 

@@ -8,6 +8,29 @@ use glam::{DMat4, DVec4};
 /// A 4×4 matrix row by row: `rows[i][j]` is row `i`, column `j`.
 pub type Rows4 = [[f64; 4]; 4];
 
+/// A 3×3 matrix row by row.
+pub type Rows3 = [[f64; 3]; 3];
+
+/// The rows of the upper-left 3×3 block of `m`.
+pub fn rows3(m: &DMat4) -> Rows3 {
+    let r = rows(m);
+    [
+        [r[0][0], r[0][1], r[0][2]],
+        [r[1][0], r[1][1], r[1][2]],
+        [r[2][0], r[2][1], r[2][2]],
+    ]
+}
+
+/// The 4×4 matrix with `r` as its upper-left block and no translation.
+pub fn from_rows3(r: &Rows3) -> DMat4 {
+    from_rows(&[
+        [r[0][0], r[0][1], r[0][2], 0.0],
+        [r[1][0], r[1][1], r[1][2], 0.0],
+        [r[2][0], r[2][1], r[2][2], 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ])
+}
+
 /// The rows of `m`, as written on paper.
 pub fn rows(m: &DMat4) -> Rows4 {
     [

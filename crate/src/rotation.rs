@@ -1,15 +1,16 @@
-//! Rotations about the coordinate axes: the lecture's Rx(θ), Ry(θ), Rz(θ).
+//! Rotations about the coordinate axes: the lecture's Rx(θ), Ry(θ), Rz(θ), and the check
+//! R⁻¹(θ) = R(−θ) = Rᵀ(θ).
 //!
 //! Right-handed, counter-clockwise for a positive angle when looking from the tip of the axis
 //! toward the origin; column vectors (`p' = R·p`).
 
-use glam::{DMat4, DVec4};
+use glam::DMat4;
 use serde::Deserialize;
 
-use crate::format::DEFAULT_PRECISION;
-use crate::input::{self, FieldError};
-use crate::matrix::{self, Rows4};
-use crate::steps::{Builder, Derivation};
+use crate::input::FieldError;
+use crate::matrix::{self, rows, Rows4};
+use crate::operation::{Built, Settings};
+use crate::steps::Builder;
 
 /// A coordinate axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -21,7 +22,9 @@ pub enum Axis {
 }
 
 impl Axis {
-    /// The lecture's name of the axis, as a LaTeX subscript.
+    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+
+    /// The axis letter (lowercase), as in the lecture's subscripts.
     pub fn letter(self) -> &'static str {
         match self {
             Axis::X => "x",
@@ -29,12 +32,21 @@ impl Axis {
             Axis::Z => "z",
         }
     }
+
+    pub fn index(self) -> usize {
+        self as usize
+    }
 }
 
 /// The lecture's matrix for a rotation by `theta` (radians) about `axis`, written out from
 /// cos θ and sin θ exactly as on the slides (rows as on paper).
 pub fn axis_rows(axis: Axis, theta: f64) -> Rows4 {
     let (s, c) = theta.sin_cos();
+    axis_rows_cs(axis, c, s)
+}
+
+/// The same matrix from a given cosine and sine (the 7-matrix method has them as ratios).
+pub fn axis_rows_cs(axis: Axis, c: f64, s: f64) -> Rows4 {
     match axis {
         Axis::X => [
             [1.0, 0.0, 0.0, 0.0],
@@ -62,13 +74,29 @@ pub fn axis_matrix(axis: Axis, theta: f64) -> DMat4 {
     matrix::from_rows(&axis_rows(axis, theta))
 }
 
-/// The symbolic form of the lecture's matrix, in LaTeX.
-fn axis_symbolic(axis: Axis) -> &'static str {
-    match axis {
-        Axis::X => "\\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\cos\\theta & -\\sin\\theta & 0 \\\\ 0 & \\sin\\theta & \\cos\\theta & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        Axis::Y => "\\begin{bmatrix} \\cos\\theta & 0 & \\sin\\theta & 0 \\\\ 0 & 1 & 0 & 0 \\\\ -\\sin\\theta & 0 & \\cos\\theta & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        Axis::Z => "\\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & 0 \\\\ \\sin\\theta & \\cos\\theta & 0 & 0 \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-    }
+/// The symbolic form of the lecture's matrix for angle `t` (a LaTeX symbol such as `\theta`).
+pub fn axis_symbolic(axis: Axis, t: &str) -> String {
+    let (c, sn, ms) = (
+        format!("\\cos{t}"),
+        format!("\\sin{t}"),
+        format!("-\\sin{t}"),
+    );
+    let m: [[&str; 3]; 3] = match axis {
+        Axis::X => [["1", "0", "0"], ["0", &c, &ms], ["0", &sn, &c]],
+        Axis::Y => [[&c, "0", &sn], ["0", "1", "0"], [&ms, "0", &c]],
+        Axis::Z => [[&c, &ms, "0"], [&sn, &c, "0"], ["0", "0", "1"]],
+    };
+    let mut all: Vec<Vec<String>> = m
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|e| e.to_string())
+                .chain(["0".to_string()])
+                .collect()
+        })
+        .collect();
+    all.push(["0", "0", "0", "1"].map(String::from).to_vec());
+    matrix::latex_bmatrix(all)
 }
 
 /// The lecture's component equations for the rotated point, in LaTeX.
@@ -80,84 +108,86 @@ fn axis_equations(axis: Axis) -> &'static str {
     }
 }
 
-/// What the page sends for "rotate a point about a coordinate axis": the fields as typed.
+/// A rotation about a coordinate axis, as typed.
 #[derive(Clone, Debug, Deserialize)]
-pub struct AxisRotationRequest {
+pub struct RotateRequest {
     pub axis: Axis,
-    /// The angle θ in degrees, as typed.
+    /// θ in the request's angle unit.
     pub angle: String,
-    /// The point's x, y, z, as typed.
-    pub point: [String; 3],
-    #[serde(default)]
-    pub precision: Option<u32>,
 }
 
-/// Rotates a point about a coordinate axis, with the derivation: the angle in radians, the
-/// matrix (symbolic and numeric) and the rotated point.
-///
-/// # Errors
-/// A [`FieldError`] naming `angle`, `point.x`, `point.y` or `point.z` when that field is empty,
-/// not a number or too large.
-pub fn rotate_about_axis(req: &AxisRotationRequest) -> Result<Derivation, FieldError> {
-    let deg = input::number("angle", "The angle θ", &req.angle)?;
-    let theta = deg.to_radians();
-    let p = input::point("point", "The point", &req.point)?;
+pub fn build(req: &RotateRequest, s: &Settings) -> Result<Built, FieldError> {
+    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     let a = req.axis.letter();
-    let mut b = Builder::new(
-        &format!("rotate_{a}"),
-        req.precision.unwrap_or(DEFAULT_PRECISION),
-    );
+    Ok(Built {
+        matrix: axis_matrix(req.axis, theta),
+        symbol: format!("R_{a}(\\theta)"),
+        label: format!("R_{a}({})", s.tex_angle(typed)),
+    })
+}
 
-    let (s, c) = theta.sin_cos();
+/// Rx, Ry or Rz with the angle, the symbolic and numeric matrix and the inverse check.
+pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let built = build(req, s)?;
+    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
+    let a = req.axis.letter();
+    let (sin, cos) = theta.sin_cos();
     b.step(
-        "Angle in radians",
-        "The core works in radians: multiply the angle in degrees by π/180.",
+        "The angle",
+        "The core works in radians; cos θ and sin θ are all the matrix needs.",
         "\\theta_{\\text{rad}} = \\theta^\\circ \\cdot \\frac{\\pi}{180}",
         &format!(
-            "\\theta = {}^\\circ = {}\\ \\text{{rad}},\\quad \\cos\\theta = {},\\quad \\sin\\theta = {}",
-            b.tex(deg),
+            "\\theta = {} = {}\\ \\text{{rad}},\\quad \\cos\\theta = {},\\quad \\sin\\theta = {}",
+            s.tex_angle(typed),
             b.tex(theta),
-            b.tex(c),
-            b.tex(s)
+            b.tex(cos),
+            b.tex(sin)
         ),
-        vec![b.scalar("\\theta", theta), b.scalar("\\cos\\theta", c), b.scalar("\\sin\\theta", s)],
+        vec![
+            b.scalar("\\theta", theta),
+            b.scalar("\\cos\\theta", cos),
+            b.scalar("\\sin\\theta", sin),
+        ],
     );
-
-    let rows = axis_rows(req.axis, theta);
-    let label = format!("R_{a}(\\theta)");
+    let r = rows(&built.matrix);
     b.step(
         &format!("The rotation matrix R{a}(θ)"),
         &format!(
-            "A rotation about the {a} axis leaves {a} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis."
+            "A rotation about the {a} axis leaves {a} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis: {}.",
+            axis_equations_plain(req.axis)
         ),
-        &format!("{label} = {}", axis_symbolic(req.axis)),
-        &format!("{label} = {}", b.tex_matrix(&rows)),
-        vec![b.matrix(&label, &rows)],
+        &format!("{} = {} \\quad\\Longleftrightarrow\\quad {}", built.symbol, axis_symbolic(req.axis, "\\theta"), axis_equations(req.axis)),
+        &format!("{} = {}", built.symbol, b.tex_matrix(&r)),
+        vec![b.matrix(&built.symbol, &r)],
     );
-
-    let m = matrix::from_rows(&rows);
-    let rotated = m * DVec4::new(p[0], p[1], p[2], 1.0);
-    let out = rotated.to_array();
+    let t = rows(&built.matrix.transpose());
+    let neg = axis_rows(req.axis, -theta);
+    let gap = max_abs_difference(&t, &neg);
     b.step(
-        "Rotate the point",
-        "Multiply the matrix by the point written as a column with w = 1.",
-        &format!(
-            "p' = {label}\\,p \\quad\\Longleftrightarrow\\quad {}",
-            axis_equations(req.axis)
-        ),
-        &format!(
-            "p' = {} {} = {}",
-            b.tex_matrix(&rows),
-            b.tex_column(&[p[0], p[1], p[2], 1.0]),
-            b.tex_column(&out)
-        ),
-        vec![b.vector("p'", &out)],
+        "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)",
+        "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
+        &format!("R_{a}^{{-1}}(\\theta) = R_{a}(-\\theta) = R_{a}^{{T}}(\\theta)"),
+        &format!("R_{a}^{{T}}(\\theta) = {},\\quad \\max|R^T - R(-\\theta)| = {}", b.tex_matrix(&t), b.tex(gap)),
+        vec![b.matrix(&format!("R_{a}^{{-1}}(\\theta)"), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap)],
     );
+    Ok(built)
+}
 
-    b.result(b.matrix(&label, &rows));
-    b.result(b.vector("p'", &out));
-    b.convention("Angles typed in degrees; radians inside.");
-    b.convention("Right-handed: a positive angle turns counter-clockwise seen from the axis tip.");
-    b.convention("Column vectors: p' = M·p, points have w = 1.");
-    Ok(b.finish())
+fn axis_equations_plain(axis: Axis) -> &'static str {
+    match axis {
+        Axis::X => "x′ = x, y′ = y cos θ − z sin θ, z′ = y sin θ + z cos θ",
+        Axis::Y => "x′ = x cos θ + z sin θ, y′ = y, z′ = −x sin θ + z cos θ",
+        Axis::Z => "x′ = x cos θ − y sin θ, y′ = x sin θ + y cos θ, z′ = z",
+    }
+}
+
+/// The largest entry-wise difference of two matrices (a check shown in steps).
+pub fn max_abs_difference(a: &Rows4, b: &Rows4) -> f64 {
+    let mut worst = 0.0_f64;
+    for i in 0..4 {
+        for j in 0..4 {
+            worst = worst.max((a[i][j] - b[i][j]).abs());
+        }
+    }
+    worst
 }

@@ -10,7 +10,7 @@
 use serde::Serialize;
 
 use crate::format;
-use crate::matrix::{self, Rows4};
+use crate::matrix::{self, Rows3, Rows4};
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
 /// and the formatted strings (for display), so the page never formats a number itself.
@@ -51,13 +51,20 @@ impl Value {
     }
 
     pub fn matrix(rows: &Rows4, precision: u32) -> Self {
-        Value::Matrix {
-            rows: rows.iter().map(|r| r.to_vec()).collect(),
-            shown: rows
-                .iter()
-                .map(|r| r.iter().map(|&v| format::number(v, precision)).collect())
-                .collect(),
-        }
+        Self::grid(rows.iter().map(|r| &r[..]), precision)
+    }
+
+    pub fn matrix3(rows: &Rows3, precision: u32) -> Self {
+        Self::grid(rows.iter().map(|r| &r[..]), precision)
+    }
+
+    fn grid<'a>(rows: impl Iterator<Item = &'a [f64]>, precision: u32) -> Self {
+        let rows: Vec<Vec<f64>> = rows.map(|r| r.to_vec()).collect();
+        let shown = rows
+            .iter()
+            .map(|r| r.iter().map(|&v| format::number(v, precision)).collect())
+            .collect();
+        Value::Matrix { rows, shown }
     }
 }
 
@@ -137,6 +144,14 @@ impl Builder {
         )
     }
 
+    /// A 3×3 matrix in LaTeX (`bmatrix`) at this derivation's precision.
+    pub fn tex_matrix3(&self, rows: &Rows3) -> String {
+        matrix::latex_bmatrix(
+            rows.iter()
+                .map(|r| r.iter().map(|&v| self.tex(v)).collect::<Vec<_>>()),
+        )
+    }
+
     /// A column vector in LaTeX at this derivation's precision.
     pub fn tex_column(&self, values: &[f64]) -> String {
         matrix::latex_bmatrix(values.iter().map(|&v| vec![self.tex(v)]))
@@ -163,6 +178,13 @@ impl Builder {
         }
     }
 
+    pub fn matrix3(&self, label: &str, rows: &Rows3) -> Named {
+        Named {
+            label: label.into(),
+            value: Value::matrix3(rows, self.precision),
+        }
+    }
+
     pub fn step(
         &mut self,
         title: &str,
@@ -178,6 +200,11 @@ impl Builder {
             numeric: numeric.into(),
             values,
         });
+    }
+
+    /// Appends a step made elsewhere (the operand's derivation, inside an inverse).
+    pub fn push(&mut self, step: Step) {
+        self.derivation.steps.push(step);
     }
 
     pub fn result(&mut self, named: Named) {

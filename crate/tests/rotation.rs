@@ -3,23 +3,21 @@
 mod support;
 
 use glam::{DMat4, DQuat, DVec3};
-use support::{assert_rows_close, assert_slice_close, EPS};
+use serde_json::json;
+use support::{
+    assert_field_error, assert_rows_close, assert_slice_close, compute, result_shown,
+    result_vector, EPS,
+};
 use xform3d::matrix::rows;
-use xform3d::rotation::{axis_rows, rotate_about_axis, Axis, AxisRotationRequest};
-use xform3d::steps::Value;
+use xform3d::rotation::{axis_rows, Axis};
 
 /// Each entry of a rotation matrix is ±sin θ, ±cos θ, 0 or 1, or (quaternion route) a sum of
 /// three products of half-angle sines and cosines, each correctly rounded: the routes can differ
 /// by a few ulps of 1. 8 ε leaves a factor-of-two margin over the worst seen (about 4 ε).
 const ROTATION_TOL: f64 = 8.0 * EPS;
 
-fn request(axis: Axis, angle: &str, point: [&str; 3]) -> AxisRotationRequest {
-    AxisRotationRequest {
-        axis,
-        angle: angle.to_string(),
-        point: point.map(str::to_string),
-        precision: None,
-    }
+fn request(axis: &str, angle: &str, point: [&str; 3]) -> serde_json::Value {
+    json!({ "operation": { "op": "rotate", "axis": axis, "angle": angle }, "points": [point] })
 }
 
 fn glam_matrix(axis: Axis, theta: f64) -> DMat4 {
@@ -65,11 +63,10 @@ test_everywhere! {
 
 test_everywhere! {
     fn rz_90_takes_x_to_y_and_shows_clean_numbers() {
-        let d = rotate_about_axis(&request(Axis::Z, "90", ["1", "0", "0"])).unwrap();
-        let Some(Value::Vector { values, shown }) = d.result("p'") else { panic!("no p'") };
-        assert_slice_close(values, &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(90°)·x");
-        assert_eq!(shown, &["0", "1", "0", "1"]);
-        let Some(Value::Matrix { shown, .. }) = d.result("R_z(\\theta)") else { panic!("no matrix") };
+        let d = compute(request("z", "90", ["1", "0", "0"])).unwrap();
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(90°)·x");
+        assert_eq!(result_shown(&d, "p'_{1}"), [["0", "1", "0", "1"]]);
+        let shown = result_shown(&d, "R_z(\\theta)");
         assert_eq!(shown[0], ["0", "-1", "0", "0"]);
         assert_eq!(shown[1], ["1", "0", "0", "0"]);
     }
@@ -77,22 +74,26 @@ test_everywhere! {
 
 test_everywhere! {
     fn rz_30_matches_the_lecture_equations() {
-        let d = rotate_about_axis(&request(Axis::Z, "30", ["2", "1", "5"])).unwrap();
+        let d = compute(request("z", "30", ["2", "1", "5"])).unwrap();
         let (s, c) = 30f64.to_radians().sin_cos();
-        let Some(Value::Vector { values, shown }) = d.result("p'") else { panic!("no p'") };
         // x' = x cos θ − y sin θ, y' = x sin θ + y cos θ, z' = z
-        assert_slice_close(values, &[2.0 * c - s, 2.0 * s + c, 5.0, 1.0], 2.0 * EPS, "p'");
-        assert_eq!(shown, &["1.232051", "1.866025", "5", "1"]);
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[2.0 * c - s, 2.0 * s + c, 5.0, 1.0], 2.0 * EPS, "p'");
+        assert_eq!(result_shown(&d, "p'_{1}"), [["1.232051", "1.866025", "5", "1"]]);
     }
 }
 
 test_everywhere! {
     fn rotation_steps_have_the_expected_structure() {
-        let d = rotate_about_axis(&request(Axis::Y, "45", ["1", "2", "3"])).unwrap();
+        let d = compute(request("y", "45", ["1", "2", "3"])).unwrap();
         let titles: Vec<&str> = d.steps.iter().map(|s| s.title.as_str()).collect();
-        assert_eq!(titles, ["Angle in radians", "The rotation matrix Ry(θ)", "Rotate the point"]);
+        assert_eq!(
+            titles,
+            ["The angle", "The rotation matrix Ry(θ)", "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)", "Apply the matrix to the points"]
+        );
         assert!(d.steps[1].symbolic.contains("-\\sin\\theta & 0 & \\cos\\theta"));
         assert!(d.steps[1].numeric.contains("0.707107"));
+        // The inverse check: Rᵀ and R(−θ) agree exactly (the same cos and ±sin).
+        assert_eq!(support::scalar(&d.steps[2].values[1].value), 0.0);
         assert!(!d.conventions.is_empty());
     }
 }
@@ -100,36 +101,46 @@ test_everywhere! {
 test_everywhere! {
     fn bad_numbers_name_the_field_and_the_cause() {
         let cases = [
-            (request(Axis::Z, "", ["1", "0", "0"]), "angle", "empty"),
-            (request(Axis::Z, "   ", ["1", "0", "0"]), "angle", "empty"),
-            (request(Axis::Z, "abc", ["1", "0", "0"]), "angle", "not a number"),
-            (request(Axis::Z, "1e999", ["1", "0", "0"]), "angle", "too large"),
-            (request(Axis::Z, "inf", ["1", "0", "0"]), "angle", "not a number"),
-            (request(Axis::Z, "NaN", ["1", "0", "0"]), "angle", "not a number"),
-            (request(Axis::Z, "30", ["1", "", "0"]), "point.y", "empty"),
-            (request(Axis::Z, "30", ["1", "2", "-1e400"]), "point.z", "too large"),
-            (request(Axis::Z, "30", ["1..2", "2", "3"]), "point.x", "not a number"),
+            (request("z", "", ["1", "0", "0"]), "angle", "empty"),
+            (request("z", "   ", ["1", "0", "0"]), "angle", "empty"),
+            (request("z", "abc", ["1", "0", "0"]), "angle", "not a number"),
+            (request("z", "1e999", ["1", "0", "0"]), "angle", "too large"),
+            (request("z", "inf", ["1", "0", "0"]), "angle", "not a number"),
+            (request("z", "NaN", ["1", "0", "0"]), "angle", "not a number"),
+            (request("z", "30", ["1", "", "0"]), "points.0.y", "empty"),
+            (request("z", "30", ["1", "2", "-1e400"]), "points.0.z", "too large"),
+            (request("z", "30", ["1..2", "2", "3"]), "points.0.x", "not a number"),
         ];
         for (req, field, cause) in cases {
-            let err = rotate_about_axis(&req).unwrap_err();
-            assert_eq!(err.field, field, "{req:?}");
-            assert!(err.message.contains(cause), "{req:?}: {}", err.message);
+            assert_field_error(req, field, cause);
         }
     }
 }
 
 test_everywhere! {
     fn typographic_minus_and_exponents_are_accepted() {
-        let d = rotate_about_axis(&request(Axis::Z, "−90", ["1e0", "+0", "0"])).unwrap();
-        let Some(Value::Vector { values, .. }) = d.result("p'") else { panic!("no p'") };
-        assert_slice_close(values, &[0.0, -1.0, 0.0, 1.0], 2.0 * EPS, "Rz(−90°)·x");
+        let d = compute(request("z", "−90", ["1e0", "+0", "0"])).unwrap();
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, -1.0, 0.0, 1.0], 2.0 * EPS, "Rz(−90°)·x");
     }
 }
 
 test_everywhere! {
     fn long_bad_input_is_quoted_briefly() {
         let long = "x".repeat(10_000);
-        let err = rotate_about_axis(&request(Axis::Z, &long, ["1", "0", "0"])).unwrap_err();
+        let err = compute(request("z", &long, ["1", "0", "0"])).unwrap_err();
         assert!(err.message.chars().count() < 200, "{}", err.message);
+    }
+}
+
+test_everywhere! {
+    fn angles_in_radians_when_asked() {
+        let d = compute(json!({
+            "operation": { "op": "rotate", "axis": "z", "angle": "1.5707963267948966" },
+            "options": { "angle_unit": "rad" },
+            "points": [["1", "0", "0"]]
+        }))
+        .unwrap();
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(π/2 rad)·x");
+        assert!(d.conventions.iter().any(|c| c.contains("radians")));
     }
 }

@@ -53,3 +53,91 @@ pub fn assert_slice_close(actual: &[f64], expected: &[f64], tol: f64, what: &str
         );
     }
 }
+
+/// Runs a request written as JSON, exactly as the page sends it.
+pub fn compute(
+    request: serde_json::Value,
+) -> Result<xform3d::steps::Derivation, xform3d::FieldError> {
+    let req: xform3d::operation::Request =
+        serde_json::from_value(request).expect("the request has the page's shape");
+    xform3d::operation::compute(&req)
+}
+
+/// The matrix result labelled `label`, rows as on paper.
+pub fn result_rows(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 4]; 4] {
+    match d.result(label) {
+        Some(xform3d::steps::Value::Matrix { rows, .. }) => {
+            let mut r = [[0.0; 4]; 4];
+            for i in 0..4 {
+                r[i].copy_from_slice(&rows[i]);
+            }
+            r
+        }
+        other => panic!("no 4×4 matrix result {label}: {other:?}"),
+    }
+}
+
+/// The shown (formatted) entries of the matrix result `label`.
+pub fn result_shown(d: &xform3d::steps::Derivation, label: &str) -> Vec<Vec<String>> {
+    match d.result(label) {
+        Some(xform3d::steps::Value::Matrix { shown, .. }) => shown.clone(),
+        Some(xform3d::steps::Value::Vector { shown, .. }) => vec![shown.clone()],
+        other => panic!("no result {label}: {other:?}"),
+    }
+}
+
+/// The vector result labelled `label`.
+pub fn result_vector(d: &xform3d::steps::Derivation, label: &str) -> Vec<f64> {
+    match d.result(label) {
+        Some(xform3d::steps::Value::Vector { values, .. }) => values.clone(),
+        other => panic!("no vector result {label}: {other:?}"),
+    }
+}
+
+/// A step's values by label.
+pub fn step_value<'a>(
+    d: &'a xform3d::steps::Derivation,
+    title_starts: &str,
+    label: &str,
+) -> &'a xform3d::steps::Value {
+    let step = d
+        .steps
+        .iter()
+        .find(|s| s.title.starts_with(title_starts))
+        .unwrap_or_else(|| {
+            panic!(
+                "no step titled {title_starts}…: {:?}",
+                d.steps.iter().map(|s| &s.title).collect::<Vec<_>>()
+            )
+        });
+    &step
+        .values
+        .iter()
+        .find(|n| n.label == label)
+        .unwrap_or_else(|| panic!("step {title_starts}… has no value {label}"))
+        .value
+}
+
+/// The scalar inside a value.
+pub fn scalar(v: &xform3d::steps::Value) -> f64 {
+    match v {
+        xform3d::steps::Value::Scalar { value, .. } => *value,
+        other => panic!("not a scalar: {other:?}"),
+    }
+}
+
+/// Asserts that a request fails on `field` with a message containing `cause`.
+pub fn assert_field_error(request: serde_json::Value, field: &str, cause: &str) {
+    let what = request.to_string();
+    match compute(request) {
+        Ok(_) => panic!("{what}: expected an error on {field}"),
+        Err(e) => {
+            assert_eq!(e.field, field, "{what}: {}", e.message);
+            assert!(
+                e.message.contains(cause),
+                "{what}: “{}” does not say “{cause}”",
+                e.message
+            );
+        }
+    }
+}

@@ -1,0 +1,291 @@
+//! Rotation by θ about the axis through P1 and P2: the lecture's 7-matrix method,
+//! M = T(P0)·Rx(−θx)·Ry(−θy)·Rz(θ)·Ry(θy)·Rx(θx)·T(−P0) with P0 = P1.
+//!
+//! The axis direction v = (P2 − P1)/|P2 − P1| = (αx, αy, αz) is first turned about x into the
+//! xz-plane (cos θx = αz/d, sin θx = αy/d, d = √(αy² + αz²)), then about y onto the z axis. The
+//! slide writes that Ry with cos θy = d and sin θy = −αx, i.e. θy = atan2(−αx, d), a negative
+//! angle when αx > 0. When d = 0 the axis is the x axis itself: no x-turn is needed (Rx = I).
+
+use glam::{DMat4, DVec3};
+use serde::Deserialize;
+
+use crate::input::{self, FieldError};
+use crate::matrix::{from_rows, rows, Rows4};
+use crate::operation::{Built, Settings};
+use crate::rodrigues;
+use crate::rotation::{axis_rows, axis_rows_cs, max_abs_difference, Axis};
+use crate::steps::Builder;
+use crate::translation::translation_rows;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct ArbitraryAxisRequest {
+    pub p1: [String; 3],
+    pub p2: [String; 3],
+    pub angle: String,
+}
+
+/// Everything the method computes, in the lecture's names.
+#[derive(Clone, Debug)]
+pub struct SevenMatrices {
+    pub p0: DVec3,
+    pub u: DVec3,
+    pub length: f64,
+    /// v = (αx, αy, αz).
+    pub v: DVec3,
+    pub d: f64,
+    /// (cos θx, sin θx); (1, 0) when d = 0.
+    pub x_turn: (f64, f64),
+    /// (cos θy, sin θy) = (d, −αx).
+    pub y_turn: (f64, f64),
+    pub theta: f64,
+    /// The seven factors, left to right: T(P0), Rx(−θx), Ry(−θy), Rz(θ), Ry(θy), Rx(θx), T(−P0).
+    pub factors: [Rows4; 7],
+}
+
+impl SevenMatrices {
+    pub fn new(p1: DVec3, p2: DVec3, theta: f64) -> Result<SevenMatrices, FieldError> {
+        let u = p2 - p1;
+        if !u.is_finite() {
+            return Err(FieldError::new(
+                "p2.x",
+                "P2 − P1 is too large for a 64-bit number: move the points closer to the origin",
+            ));
+        }
+        let m = u.abs().max_element();
+        if m == 0.0 {
+            return Err(FieldError::new(
+                "p2.x",
+                "P1 and P2 are the same point, so they define no axis",
+            ));
+        }
+        let scaled = u / m;
+        let v = scaled / scaled.length();
+        let length = m * scaled.length();
+        let d = (v.y * v.y + v.z * v.z).sqrt();
+        let x_turn = if d > 0.0 {
+            (v.z / d, v.y / d)
+        } else {
+            (1.0, 0.0)
+        };
+        let y_turn = (d, -v.x);
+        let (cx, sx) = x_turn;
+        let (cy, sy) = y_turn;
+        let factors = [
+            translation_rows(p1),
+            axis_rows_cs(Axis::X, cx, -sx),
+            axis_rows_cs(Axis::Y, cy, -sy),
+            axis_rows(Axis::Z, theta),
+            axis_rows_cs(Axis::Y, cy, sy),
+            axis_rows_cs(Axis::X, cx, sx),
+            translation_rows(-p1),
+        ];
+        Ok(SevenMatrices {
+            p0: p1,
+            u,
+            length,
+            v,
+            d,
+            x_turn,
+            y_turn,
+            theta,
+            factors,
+        })
+    }
+
+    /// The partial products, right to left: T(−P0), Rx(θx)·T(−P0), …, M.
+    pub fn partial_products(&self) -> Vec<DMat4> {
+        let mut acc = DMat4::IDENTITY;
+        let mut out = Vec::with_capacity(7);
+        for f in self.factors.iter().rev() {
+            acc = from_rows(f) * acc;
+            out.push(acc);
+        }
+        out
+    }
+
+    pub fn matrix(&self) -> DMat4 {
+        self.factors
+            .iter()
+            .fold(DMat4::IDENTITY, |acc, f| acc * from_rows(f))
+    }
+}
+
+fn read(req: &ArbitraryAxisRequest, s: &Settings) -> Result<(SevenMatrices, f64), FieldError> {
+    let p1 = input::vec3("p1", ["P1 x", "P1 y", "P1 z"], &req.p1)?;
+    let p2 = input::vec3("p2", ["P2 x", "P2 y", "P2 z"], &req.p2)?;
+    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
+    Ok((SevenMatrices::new(p1, p2, theta)?, typed))
+}
+
+pub fn build(req: &ArbitraryAxisRequest, s: &Settings) -> Result<Built, FieldError> {
+    let (sm, typed) = read(req, s)?;
+    Ok(Built {
+        matrix: sm.matrix(),
+        symbol: "M".into(),
+        label: format!("R_{{P_1P_2}}({})", s.tex_angle(typed)),
+    })
+}
+
+const FACTOR_LABELS: [&str; 7] = [
+    "T(P_0)",
+    "R_x(-\\theta_x)",
+    "R_y(-\\theta_y)",
+    "R_z(\\theta)",
+    "R_y(\\theta_y)",
+    "R_x(\\theta_x)",
+    "T(-P_0)",
+];
+
+pub fn derive(
+    req: &ArbitraryAxisRequest,
+    s: &Settings,
+    b: &mut Builder,
+) -> Result<Built, FieldError> {
+    let built = build(req, s)?;
+    let (sm, typed) = read(req, s)?;
+    let v = sm.v;
+    b.step(
+        "The axis vector u = P2 − P1",
+        "The axis runs from P1 to P2; P0 = P1 is the point on it that is moved to the origin.",
+        "u = P_2 - P_1 = (x_2 - x_1,\\ y_2 - y_1,\\ z_2 - z_1)",
+        &format!(
+            "u = {},\\quad P_0 = P_1 = {}",
+            b.tex_column(&sm.u.to_array()),
+            b.tex_column(&sm.p0.to_array())
+        ),
+        vec![
+            b.vector("u", &sm.u.to_array()),
+            b.vector("P_0", &sm.p0.to_array()),
+        ],
+    );
+    let phi = [v.x.acos(), v.y.acos(), v.z.acos()].map(f64::to_degrees);
+    b.step(
+        "Normalise: v and its direction cosines",
+        "Dividing by the length gives the unit vector v = (αx, αy, αz); each α is the cosine of the angle between the axis and a coordinate axis, and their squares add to 1.",
+        "v = \\frac{u}{\\lVert u \\rVert} = (\\alpha_x, \\alpha_y, \\alpha_z),\\quad \\cos\\phi_x = \\alpha_x,\\ \\cos\\phi_y = \\alpha_y,\\ \\cos\\phi_z = \\alpha_z,\\quad \\alpha_x^2 + \\alpha_y^2 + \\alpha_z^2 = 1",
+        &format!(
+            "\\lVert u \\rVert = {},\\quad v = {},\\quad \\phi_x = {}^\\circ,\\ \\phi_y = {}^\\circ,\\ \\phi_z = {}^\\circ,\\quad \\textstyle\\sum \\alpha^2 = {}",
+            b.tex(sm.length),
+            b.tex_column(&v.to_array()),
+            b.tex(phi[0]),
+            b.tex(phi[1]),
+            b.tex(phi[2]),
+            b.tex(v.length_squared())
+        ),
+        vec![b.scalar("\\lVert u \\rVert", sm.length), b.vector("v", &v.to_array()), b.vector("\\phi\\ (^\\circ)", &phi)],
+    );
+    b.step(
+        "d, the length of v's projection on the yz-plane",
+        "d is what the x-turn works with: the part of v that the turn about x can move.",
+        "d = \\sqrt{\\alpha_y^2 + \\alpha_z^2}",
+        &format!(
+            "d = \\sqrt{{{}^2 + {}^2}} = {}",
+            b.tex(v.y),
+            b.tex(v.z),
+            b.tex(sm.d)
+        ),
+        vec![b.scalar("d", sm.d)],
+    );
+    let (cx, sx) = sm.x_turn;
+    let theta_x = sx.atan2(cx);
+    let in_xz = from_rows(&sm.factors[5]).transform_vector3(v);
+    if sm.d > 0.0 {
+        b.step(
+            "Rx(θx): turn v about x into the xz-plane",
+            &format!(
+                "cos θx = αz/d and sin θx = αy/d, so θx = {}°; afterwards v has no y component.",
+                crate::format::number(theta_x.to_degrees(), b.precision())
+            ),
+            "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+            &format!(
+                "\\cos\\theta_x = {},\\ \\sin\\theta_x = {},\\ \\theta_x = {}^\\circ,\\quad R_x(\\theta_x) = {},\\quad R_x(\\theta_x)\\,v = {}",
+                b.tex(cx),
+                b.tex(sx),
+                b.tex(theta_x.to_degrees()),
+                b.tex_matrix(&sm.factors[5]),
+                b.tex_column(&in_xz.to_array())
+            ),
+            vec![b.scalar("\\theta_x", theta_x), b.matrix("R_x(\\theta_x)", &sm.factors[5]), b.vector("R_x(\\theta_x)\\,v", &in_xz.to_array())],
+        );
+    } else {
+        b.step(
+            "Rx(θx): not needed, the axis is the x axis",
+            "d = 0 means αy = αz = 0: v already lies in the xz-plane (it is ±x), so αz/d is 0/0 and no x-turn is made: θx = 0 and Rx(θx) is the identity.",
+            "d = 0 \\;\\Rightarrow\\; \\theta_x = 0,\\quad R_x(\\theta_x) = I",
+            &format!("R_x(\\theta_x) = {}", b.tex_matrix(&sm.factors[5])),
+            vec![b.scalar("\\theta_x", 0.0), b.matrix("R_x(\\theta_x)", &sm.factors[5])],
+        );
+    }
+    let (cy, sy) = sm.y_turn;
+    let theta_y = sy.atan2(cy);
+    let on_z = from_rows(&sm.factors[4]).transform_vector3(in_xz);
+    b.step(
+        "Ry(θy): turn v about y onto the z axis",
+        &format!(
+            "The slide's Ry(θy) has d on the diagonal and −αx top right: cos θy = d and sin θy = −αx, so θy = atan2(−αx, d) = {}° (negative when αx > 0). Afterwards v is the z axis.",
+            crate::format::number(theta_y.to_degrees(), b.precision())
+        ),
+        "\\cos\\theta_y = d,\\quad \\sin\\theta_y = -\\alpha_x,\\quad R_y(\\theta_y) = \\begin{bmatrix} d & 0 & -\\alpha_x & 0 \\\\ 0 & 1 & 0 & 0 \\\\ \\alpha_x & 0 & d & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+        &format!(
+            "\\theta_y = {}^\\circ,\\quad R_y(\\theta_y) = {},\\quad R_y(\\theta_y)R_x(\\theta_x)\\,v = {}",
+            b.tex(theta_y.to_degrees()),
+            b.tex_matrix(&sm.factors[4]),
+            b.tex_column(&on_z.to_array())
+        ),
+        vec![b.scalar("\\theta_y", theta_y), b.matrix("R_y(\\theta_y)", &sm.factors[4]), b.vector("R_yR_x\\,v", &on_z.to_array())],
+    );
+    b.step(
+        "Rz(θ): the rotation itself, about the aligned axis",
+        "With the axis on z, the wanted rotation is the lecture's Rz(θ).",
+        "R_z(\\theta) = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & 0 \\\\ \\sin\\theta & \\cos\\theta & 0 & 0 \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+        &format!("\\theta = {},\\quad R_z(\\theta) = {}", s.tex_angle(typed), b.tex_matrix(&sm.factors[3])),
+        vec![b.matrix("R_z(\\theta)", &sm.factors[3])],
+    );
+    b.step(
+        "Undo the alignment and the translation",
+        "Rx(−θx) and Ry(−θy) are the transposes of Rx(θx) and Ry(θy) (the signs of the sines flip); T(P0) moves back.",
+        "R_x(-\\theta_x) = R_x(\\theta_x)^T,\\quad R_y(-\\theta_y) = R_y(\\theta_y)^T,\\quad T(P_0)",
+        &format!(
+            "R_x(-\\theta_x) = {},\\quad R_y(-\\theta_y) = {},\\quad T(P_0) = {}",
+            b.tex_matrix(&sm.factors[1]),
+            b.tex_matrix(&sm.factors[2]),
+            b.tex_matrix(&sm.factors[0])
+        ),
+        vec![
+            b.matrix("R_x(-\\theta_x)", &sm.factors[1]),
+            b.matrix("R_y(-\\theta_y)", &sm.factors[2]),
+            b.matrix("T(P_0)", &sm.factors[0]),
+            b.matrix("T(-P_0)", &sm.factors[6]),
+        ],
+    );
+    let partials = sm.partial_products();
+    let mut numeric = Vec::new();
+    let mut values = Vec::new();
+    for (k, p) in partials.iter().enumerate() {
+        let label: String = FACTOR_LABELS[6 - k..].concat();
+        numeric.push(format!("{label} = {}", b.tex_matrix(&rows(p))));
+        values.push(b.matrix(&label, &rows(p)));
+    }
+    b.step(
+        "Multiply the seven matrices, right to left",
+        "T(−P0) acts first, so the product is built from the right; each line adds one factor on the left.",
+        &format!("M = {}", FACTOR_LABELS.concat()),
+        &numeric.join(" \\\\ "),
+        values,
+    );
+    let rodrigues = rows(
+        &(DMat4::from_translation(sm.p0)
+            * rodrigues::matrix(v, sm.theta)
+            * DMat4::from_translation(-sm.p0)),
+    );
+    let m = rows(&built.matrix);
+    let gap = max_abs_difference(&m, &rodrigues);
+    b.step(
+        "Check against Rodrigues' formula",
+        "The same rotation built directly from the axis v and θ (moved to P0 the same way) agrees with the seven-matrix product.",
+        "M = T(P_0)\\left(I\\cos\\theta + \\operatorname{Sym}(v)(1-\\cos\\theta) + \\operatorname{Skew}(v)\\sin\\theta\\right)T(-P_0)",
+        &format!("M_{{\\text{{Rodrigues}}}} = {},\\quad \\max|M - M_{{\\text{{Rodrigues}}}}| = {}", b.tex_matrix(&rodrigues), b.tex(gap)),
+        vec![b.matrix("M_{\\text{Rodrigues}}", &rodrigues), b.scalar("\\max|M - M_{\\text{Rodrigues}}|", gap)],
+    );
+    Ok(built)
+}

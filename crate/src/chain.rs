@@ -1,0 +1,160 @@
+//! A pasted 4×4 matrix, and a chain: an ordered list of any operations multiplied into one
+//! matrix, with every partial product. Column vectors: the transformation applied first stands
+//! rightmost, M = Mₙ ⋯ M₂·M₁.
+
+use glam::DMat4;
+use serde::Deserialize;
+
+use crate::input::{self, FieldError};
+use crate::matrix::{from_rows, rows, Rows4};
+use crate::operation::{Built, Operation, Settings};
+use crate::steps::Builder;
+
+/// The most items one chain may have.
+pub const MAX_ITEMS: usize = 32;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct MatrixRequest {
+    /// The 16 entries as typed, row by row as on paper.
+    pub rows: [[String; 4]; 4],
+}
+
+fn read_matrix(req: &MatrixRequest) -> Result<Rows4, FieldError> {
+    let mut r = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            r[i][j] = input::number(
+                &format!("rows.{i}.{j}"),
+                &format!("The entry in row {}, column {}", i + 1, j + 1),
+                &req.rows[i][j],
+            )?;
+        }
+    }
+    Ok(r)
+}
+
+pub fn build_matrix(req: &MatrixRequest) -> Result<Built, FieldError> {
+    Ok(Built {
+        matrix: from_rows(&read_matrix(req)?),
+        symbol: "M".into(),
+        label: "M".into(),
+    })
+}
+
+pub fn derive_matrix(req: &MatrixRequest, b: &mut Builder) -> Result<Built, FieldError> {
+    let built = build_matrix(req)?;
+    let r = rows(&built.matrix);
+    b.step(
+        "The matrix as entered",
+        "Read row by row, as on paper.",
+        "M = [m_{ij}]",
+        &format!("M = {}", b.tex_matrix(&r)),
+        vec![b.matrix("M", &r)],
+    );
+    Ok(built)
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct ChainRequest {
+    /// The items in the order they are applied: item 1 acts first.
+    pub items: Vec<Operation>,
+}
+
+/// Each item's matrix, with errors renamed to `items.N.field`.
+fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldError> {
+    if req.items.is_empty() {
+        return Err(FieldError::new(
+            "items",
+            "The chain is empty: add at least one transformation",
+        ));
+    }
+    if req.items.len() > MAX_ITEMS {
+        return Err(FieldError::new(
+            "items",
+            format!(
+                "The chain has {} transformations; at most {MAX_ITEMS} are allowed",
+                req.items.len()
+            ),
+        ));
+    }
+    req.items
+        .iter()
+        .enumerate()
+        .map(|(k, item)| {
+            if matches!(item, Operation::Chain(_)) {
+                return Err(FieldError::new(
+                    &format!("items.{k}"),
+                    format!("Transformation {}: a chain cannot contain another chain; paste its matrix instead", k + 1),
+                ));
+            }
+            item.build(s).map_err(|e| e.within(&format!("items.{k}"), &format!("Transformation {}: ", k + 1)))
+        })
+        .collect()
+}
+
+/// M = Mₙ ⋯ M₁ for items given in the order they are applied.
+pub fn product(items: &[Built]) -> DMat4 {
+    items
+        .iter()
+        .fold(DMat4::IDENTITY, |acc, it| it.matrix * acc)
+}
+
+pub fn build(req: &ChainRequest, s: &Settings) -> Result<Built, FieldError> {
+    let items = build_items(req, s)?;
+    Ok(Built {
+        matrix: product(&items),
+        symbol: "M".into(),
+        label: "M".into(),
+    })
+}
+
+fn item_symbol(k: usize) -> String {
+    format!("M_{{{}}}", k + 1)
+}
+
+pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let items = build_items(req, s)?;
+    let n = items.len();
+    let written: Vec<String> = (0..n).rev().map(item_symbol).collect();
+    let mut defs = Vec::new();
+    let mut values = Vec::new();
+    for (k, it) in items.iter().enumerate() {
+        let r = rows(&it.matrix);
+        defs.push(format!(
+            "{} = {} = {}",
+            item_symbol(k),
+            it.label,
+            b.tex_matrix(&r)
+        ));
+        values.push(b.matrix(&item_symbol(k), &r));
+    }
+    b.step(
+        "The transformations, in the order they act",
+        "With column vectors (p′ = M·p) the first transformation stands rightmost: M₁ acts first, so the product is written Mₙ ⋯ M₂·M₁.",
+        &format!("M = {}", written.join("\\,")),
+        &defs.join(" \\\\ "),
+        values,
+    );
+    let mut acc = DMat4::IDENTITY;
+    let mut numeric = Vec::new();
+    let mut partials = Vec::new();
+    for (k, it) in items.iter().enumerate() {
+        acc = it.matrix * acc;
+        let label: String = (0..=k).rev().map(item_symbol).collect();
+        numeric.push(format!("{label} = {}", b.tex_matrix(&rows(&acc))));
+        partials.push(b.matrix(&label, &rows(&acc)));
+    }
+    b.step(
+        "Multiply, one transformation at a time",
+        "Each partial product puts the next transformation on the left of what has been done so far.",
+        &format!("M = {}", written.join("\\,")),
+        &numeric.join(" \\\\ "),
+        partials,
+    );
+    crate::inverse::determinant_step(b, &acc);
+    Ok(Built {
+        matrix: acc,
+        symbol: "M".into(),
+        label: "M".into(),
+    })
+}

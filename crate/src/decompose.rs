@@ -1,0 +1,151 @@
+//! Decomposition of a 4×4 affine matrix into translation, rotation, shear and scale:
+//! M = T·R·H·S (S acts first, then the shear H, then the rotation R, then the translation T).
+//!
+//! The upper 3×3 block A is factored as A = R·U by Gram–Schmidt on its columns (a QR
+//! factorisation, R orthonormal with det R = +1, U upper triangular); then U = H·S with S the
+//! diagonal of U and H unit upper triangular. A mirror (det A < 0) is carried by a negative sx.
+
+use glam::{DMat3, DMat4, DVec3};
+use serde::Deserialize;
+
+use crate::input::FieldError;
+use crate::inverse::is_singular;
+use crate::matrix::{rows, rows3, Rows3};
+use crate::operation::{Built, Operation, Settings};
+use crate::rotation::max_abs_difference;
+use crate::steps::Builder;
+
+/// The bottom row may differ from 0 0 0 1 by this much and still count as affine.
+pub const AFFINE_TOL: f64 = 1e-12;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct DecomposeRequest {
+    pub of: Box<Operation>,
+}
+
+/// The four factors.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Decomposition {
+    pub translation: DVec3,
+    pub rotation: DMat3,
+    /// Unit upper triangular: x′ = x + h_xy·y + h_xz·z, y′ = y + h_yz·z.
+    pub shear: DMat3,
+    pub scale: DVec3,
+}
+
+impl Decomposition {
+    pub fn recompose(&self) -> DMat4 {
+        DMat4::from_translation(self.translation)
+            * DMat4::from_mat3(self.rotation)
+            * DMat4::from_mat3(self.shear)
+            * DMat4::from_scale(self.scale)
+    }
+}
+
+/// Decomposes `m`; errors name `field`.
+pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
+    let bottom = m.row(3);
+    if (bottom - glam::DVec4::W).abs().max_element() > AFFINE_TOL {
+        return Err(FieldError::new(
+            field,
+            format!(
+                "The bottom row is ({}, {}, {}, {}), not (0, 0, 0, 1): the matrix is projective, not affine, so it has no translation–rotation–scale–shear form",
+                bottom.x, bottom.y, bottom.z, bottom.w
+            ),
+        ));
+    }
+    if is_singular(m) {
+        return Err(FieldError::new(
+            field,
+            "The matrix is singular (det = 0): it flattens space, so one of its scale factors is 0 and no rotation can be recovered",
+        ));
+    }
+    let a = DMat3::from_mat4(*m);
+    let (a1, a2, a3) = (a.x_axis, a.y_axis, a.z_axis);
+    let sx = a1.length();
+    let q1 = a1 / sx;
+    let u12 = q1.dot(a2);
+    let w2 = a2 - u12 * q1;
+    let sy = w2.length();
+    let q2 = w2 / sy;
+    let u13 = q1.dot(a3);
+    let u23 = q2.dot(a3);
+    let w3 = a3 - u13 * q1 - u23 * q2;
+    let sz = w3.length();
+    let q3 = w3 / sz;
+    let (mut q1, mut sx, mut u12, mut u13) = (q1, sx, u12, u13);
+    if DMat3::from_cols(q1, q2, q3).determinant() < 0.0 {
+        q1 = -q1;
+        sx = -sx;
+        u12 = -u12;
+        u13 = -u13;
+    }
+    let rotation = DMat3::from_cols(q1, q2, q3);
+    // U = [[sx, u12, u13], [0, sy, u23], [0, 0, sz]] = H·S with S = diag(sx, sy, sz).
+    let shear = DMat3::from_cols(
+        DVec3::X,
+        DVec3::new(u12 / sy, 1.0, 0.0),
+        DVec3::new(u13 / sz, u23 / sz, 1.0),
+    );
+    Ok(Decomposition {
+        translation: m.w_axis.truncate(),
+        rotation,
+        shear,
+        scale: DVec3::new(sx, sy, sz),
+    })
+}
+
+pub fn build(req: &DecomposeRequest, s: &Settings) -> Result<Built, FieldError> {
+    req.of.build(s).map_err(|e| e.within("of", ""))
+}
+
+fn r3(m: &DMat3) -> Rows3 {
+    rows3(&DMat4::from_mat3(*m))
+}
+
+pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let of = build(req, s)?;
+    let m = of.matrix;
+    b.step(
+        "The matrix to decompose",
+        "An affine matrix has bottom row 0 0 0 1; its upper-left 3×3 block A carries rotation, scale and shear, its last column the translation.",
+        "M = \\begin{bmatrix} A & t \\\\ 0 & 1 \\end{bmatrix}",
+        &format!("M = {}", b.tex_matrix(&rows(&m))),
+        vec![b.matrix("M", &rows(&m))],
+    );
+    let d = decompose(&m, "of")?;
+    b.step(
+        "Translation",
+        "The last column is where the origin goes.",
+        "t = (m_{14}, m_{24}, m_{34})",
+        &format!("t = {}", b.tex_column(&d.translation.to_array())),
+        vec![b.vector("t", &d.translation.to_array())],
+    );
+    let angle = ((d.rotation.x_axis.x + d.rotation.y_axis.y + d.rotation.z_axis.z - 1.0) / 2.0)
+        .clamp(-1.0, 1.0)
+        .acos();
+    b.step(
+        "Rotation: Gram–Schmidt on the columns of A",
+        "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1.",
+        "A = R\\,U,\\quad R^T R = I,\\quad \\det R = 1,\\quad \\text{angle} = \\arccos\\frac{\\operatorname{tr} R - 1}{2}",
+        &format!("R = {},\\quad \\text{{angle}} = {}^\\circ", b.tex_matrix3(&r3(&d.rotation)), b.tex(angle.to_degrees())),
+        vec![b.matrix3("R", &r3(&d.rotation)), b.scalar("\\text{angle}", angle)],
+    );
+    b.step(
+        "Scale and shear: U = H·S",
+        "The diagonal of U holds the scale factors; dividing each column of U by its factor leaves a unit upper-triangular shear H (x′ = x + h_xy·y + h_xz·z, y′ = y + h_yz·z).",
+        "U = H\\,S,\\quad S = \\operatorname{diag}(s_x, s_y, s_z),\\quad H = \\begin{bmatrix} 1 & h_{xy} & h_{xz} \\\\ 0 & 1 & h_{yz} \\\\ 0 & 0 & 1 \\end{bmatrix}",
+        &format!("s = {},\\quad H = {}", b.tex_column(&d.scale.to_array()), b.tex_matrix3(&r3(&d.shear))),
+        vec![b.vector("s", &d.scale.to_array()), b.matrix3("H", &r3(&d.shear))],
+    );
+    let back = d.recompose();
+    let gap = max_abs_difference(&rows(&back), &rows(&m));
+    b.step(
+        "Check: T·R·H·S = M",
+        "Multiplying the factors back (scale first, then shear, rotation, translation) gives the matrix again.",
+        "M = T(t)\\,R\\,H\\,S",
+        &format!("T R H S = {},\\quad \\max|TRHS - M| = {}", b.tex_matrix(&rows(&back)), b.tex(gap)),
+        vec![b.matrix("TRHS", &rows(&back)), b.scalar("\\max|TRHS - M|", gap)],
+    );
+    Ok(of)
+}

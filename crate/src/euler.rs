@@ -1,0 +1,384 @@
+//! Euler angles: the lecture's R = Rz(θz)·Ry(θy)·Rx(θx) and every one of the 12 axis sequences,
+//! intrinsic or extrinsic (24 conventions).
+//!
+//! Names follow scipy: uppercase = intrinsic (each turn about the moving, already-turned axes),
+//! lowercase = extrinsic (about the fixed axes). Angles are given in the order of the letters.
+//!
+//! * intrinsic `ABC` with (θ₁, θ₂, θ₃): R = R_A(θ₁)·R_B(θ₂)·R_C(θ₃);
+//! * extrinsic `abc` with (θ₁, θ₂, θ₃): R = R_c(θ₃)·R_b(θ₂)·R_a(θ₁) (the first turn acts first,
+//!   so it stands rightmost);
+//! * hence intrinsic `ABC` (θ₁, θ₂, θ₃) = extrinsic `cba` (θ₃, θ₂, θ₁): the lecture's
+//!   Rz·Ry·Rx is intrinsic `ZYX` (θz, θy, θx) = extrinsic `xyz` (θx, θy, θz) = glam
+//!   `EulerRot::ZYX` = three.js order `'ZYX'`.
+
+use glam::{DMat4, EulerRot};
+use serde::Deserialize;
+
+use crate::input::FieldError;
+use crate::matrix::rows;
+use crate::operation::{Built, Settings};
+use crate::rotation::{axis_matrix, axis_symbolic, Axis};
+use crate::steps::Builder;
+
+/// One of the 24 Euler conventions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sequence {
+    /// The axes in the order of the angles.
+    pub axes: [Axis; 3],
+    pub intrinsic: bool,
+}
+
+impl Sequence {
+    /// The lecture's default: intrinsic ZYX, R = Rz(θz)·Ry(θy)·Rx(θx).
+    pub const LECTURE: Sequence = Sequence {
+        axes: [Axis::Z, Axis::Y, Axis::X],
+        intrinsic: true,
+    };
+
+    /// All 24 conventions: the 6 Tait–Bryan and 6 proper Euler sequences, intrinsic then extrinsic.
+    pub fn all() -> Vec<Sequence> {
+        let mut v = Vec::new();
+        for intrinsic in [true, false] {
+            for a in Axis::ALL {
+                for b in Axis::ALL {
+                    for c in Axis::ALL {
+                        if a != b && b != c {
+                            v.push(Sequence {
+                                axes: [a, b, c],
+                                intrinsic,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        v
+    }
+
+    /// Reads `ZYX` (intrinsic) or `xyz` (extrinsic) from the field `field`.
+    pub fn parse(field: &str, text: &str) -> Result<Sequence, FieldError> {
+        let t = text.trim();
+        let chars: Vec<char> = t.chars().collect();
+        let bad = |why: &str| {
+            FieldError::new(
+                field,
+                format!(
+                    "The Euler sequence “{}” {why}",
+                    t.chars().take(8).collect::<String>()
+                ),
+            )
+        };
+        if chars.len() != 3 {
+            return Err(bad(
+                "must have exactly three axis letters, such as ZYX (intrinsic) or xyz (extrinsic)",
+            ));
+        }
+        let upper = chars.iter().all(|c| matches!(c, 'X' | 'Y' | 'Z'));
+        let lower = chars.iter().all(|c| matches!(c, 'x' | 'y' | 'z'));
+        if !upper && !lower {
+            return Err(bad("must be all uppercase (intrinsic, moving axes) or all lowercase (extrinsic, fixed axes), using only x, y and z"));
+        }
+        let axis = |c: char| match c.to_ascii_lowercase() {
+            'x' => Axis::X,
+            'y' => Axis::Y,
+            _ => Axis::Z,
+        };
+        let axes = [axis(chars[0]), axis(chars[1]), axis(chars[2])];
+        if axes[0] == axes[1] || axes[1] == axes[2] {
+            return Err(bad("turns twice in a row about the same axis, which is one turn, not two: neighbouring letters must differ"));
+        }
+        Ok(Sequence {
+            axes,
+            intrinsic: upper,
+        })
+    }
+
+    /// scipy's name: `ZYX` or `xyz`.
+    pub fn name(self) -> String {
+        self.axes
+            .iter()
+            .map(|a| {
+                if self.intrinsic {
+                    a.letter().to_ascii_uppercase()
+                } else {
+                    a.letter().to_string()
+                }
+            })
+            .collect()
+    }
+
+    /// The same rotation written the other way: intrinsic ABC = extrinsic cba (angles reversed).
+    pub fn equivalent(self) -> Sequence {
+        let [a, b, c] = self.axes;
+        Sequence {
+            axes: [c, b, a],
+            intrinsic: !self.intrinsic,
+        }
+    }
+
+    /// The order in which the elementary matrices stand in the product, left to right, as
+    /// (axis, index of its angle).
+    pub fn product_order(self) -> [(Axis, usize); 3] {
+        let [a, b, c] = self.axes;
+        if self.intrinsic {
+            [(a, 0), (b, 1), (c, 2)]
+        } else {
+            [(c, 2), (b, 1), (a, 0)]
+        }
+    }
+
+    /// glam's name for this convention.
+    pub fn glam(self) -> EulerRot {
+        use Axis::*;
+        use EulerRot::*;
+        let i = self.intrinsic;
+        match self.axes {
+            [Z, Y, X] => {
+                if i {
+                    ZYX
+                } else {
+                    ZYXEx
+                }
+            }
+            [Z, X, Y] => {
+                if i {
+                    ZXY
+                } else {
+                    ZXYEx
+                }
+            }
+            [Y, X, Z] => {
+                if i {
+                    YXZ
+                } else {
+                    YXZEx
+                }
+            }
+            [Y, Z, X] => {
+                if i {
+                    YZX
+                } else {
+                    YZXEx
+                }
+            }
+            [X, Y, Z] => {
+                if i {
+                    XYZ
+                } else {
+                    XYZEx
+                }
+            }
+            [X, Z, Y] => {
+                if i {
+                    XZY
+                } else {
+                    XZYEx
+                }
+            }
+            [Z, Y, Z] => {
+                if i {
+                    ZYZ
+                } else {
+                    ZYZEx
+                }
+            }
+            [Z, X, Z] => {
+                if i {
+                    ZXZ
+                } else {
+                    ZXZEx
+                }
+            }
+            [Y, X, Y] => {
+                if i {
+                    YXY
+                } else {
+                    YXYEx
+                }
+            }
+            [Y, Z, Y] => {
+                if i {
+                    YZY
+                } else {
+                    YZYEx
+                }
+            }
+            [X, Y, X] => {
+                if i {
+                    XYX
+                } else {
+                    XYXEx
+                }
+            }
+            // The only sequence left: [X, Z, X] (parse and all() admit no other).
+            _ => {
+                if i {
+                    XZX
+                } else {
+                    XZXEx
+                }
+            }
+        }
+    }
+
+    /// three.js's Euler order (intrinsic, Tait–Bryan only), or None for proper Euler sequences.
+    pub fn threejs(self) -> Option<String> {
+        let [a, b, c] = self.axes;
+        if a == c {
+            return None;
+        }
+        let seq = if self.intrinsic { [a, b, c] } else { [c, b, a] };
+        Some(
+            seq.iter()
+                .map(|x| x.letter().to_ascii_uppercase())
+                .collect(),
+        )
+    }
+
+    /// The rotation matrix for angles (θ₁, θ₂, θ₃) in radians, in the order of the letters.
+    pub fn matrix(self, angles: [f64; 3]) -> DMat4 {
+        let [(a, i), (b, j), (c, k)] = self.product_order();
+        axis_matrix(a, angles[i]) * axis_matrix(b, angles[j]) * axis_matrix(c, angles[k])
+    }
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct EulerRequest {
+    /// `ZYX` (intrinsic) or `xyz` (extrinsic); the lecture's default is `ZYX`.
+    #[serde(default = "lecture_sequence")]
+    pub sequence: String,
+    /// θ₁, θ₂, θ₃ in the order of the sequence's letters, in the request's angle unit.
+    pub angles: [String; 3],
+}
+
+fn lecture_sequence() -> String {
+    "ZYX".into()
+}
+
+fn read(req: &EulerRequest, s: &Settings) -> Result<(Sequence, [f64; 3], [f64; 3]), FieldError> {
+    let seq = Sequence::parse("sequence", &req.sequence)?;
+    let mut rad = [0.0; 3];
+    let mut typed = [0.0; 3];
+    for i in 0..3 {
+        let name = format!(
+            "The angle θ{} (about {})",
+            ["₁", "₂", "₃"][i],
+            seq.axes[i].letter()
+        );
+        (rad[i], typed[i]) = s.angle(&format!("angles.{i}"), &name, &req.angles[i])?;
+    }
+    Ok((seq, rad, typed))
+}
+
+fn factor_label(axis: Axis, k: usize, intrinsic: bool) -> String {
+    let a = if intrinsic {
+        axis.letter().to_ascii_uppercase()
+    } else {
+        axis.letter().to_string()
+    };
+    format!("R_{{{a}}}(\\theta_{})", k + 1)
+}
+
+pub fn build(req: &EulerRequest, s: &Settings) -> Result<Built, FieldError> {
+    let (seq, rad, typed) = read(req, s)?;
+    Ok(Built {
+        matrix: seq.matrix(rad),
+        symbol: "R".into(),
+        label: format!(
+            "R_{{\\text{{{}}}}}({})",
+            seq.name(),
+            typed
+                .iter()
+                .map(|&t| s.tex_angle(t))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    })
+}
+
+pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let built = build(req, s)?;
+    let (seq, rad, typed) = read(req, s)?;
+    let eq = seq.equivalent();
+    let kind = if seq.intrinsic {
+        "intrinsic (about the moving axes)"
+    } else {
+        "extrinsic (about the fixed axes)"
+    };
+    let order = seq.product_order();
+    let symbolic_product: String = order
+        .iter()
+        .map(|&(a, k)| factor_label(a, k, seq.intrinsic))
+        .collect();
+    let three = match seq.threejs() {
+        Some(o) => format!("three.js order '{o}' (angles given by axis)"),
+        None => "three.js has no proper-Euler orders".into(),
+    };
+    b.step(
+        &format!("The convention: {} {}", seq.name(), if seq.intrinsic { "intrinsic" } else { "extrinsic" }),
+        &format!(
+            "{} is {kind}: θ₁ about {}, then θ₂ about {}, then θ₃ about {}. It equals {} {} with the angles in reverse order. scipy from_euler('{}', [θ₁, θ₂, θ₃]); glam EulerRot::{:?}; {three}.",
+            seq.name(),
+            seq.axes[0].letter(),
+            seq.axes[1].letter(),
+            seq.axes[2].letter(),
+            if eq.intrinsic { "intrinsic" } else { "extrinsic" },
+            eq.name(),
+            seq.name(),
+            seq.glam(),
+        ),
+        &format!("R = {symbolic_product}"),
+        &format!(
+            "\\theta_1 = {},\\ \\theta_2 = {},\\ \\theta_3 = {}",
+            s.tex_angle(typed[0]),
+            s.tex_angle(typed[1]),
+            s.tex_angle(typed[2])
+        ),
+        vec![b.vector("\\theta\\ (\\text{rad})", &rad)],
+    );
+    let mut values = Vec::new();
+    let mut numeric = Vec::new();
+    let mut symbolic = Vec::new();
+    for &(a, k) in &order {
+        let label = factor_label(a, k, seq.intrinsic);
+        let r = rows(&axis_matrix(a, rad[k]));
+        symbolic.push(format!(
+            "{label} = {}",
+            axis_symbolic(a, &format!("\\theta_{}", k + 1))
+        ));
+        numeric.push(format!("{label} = {}", b.tex_matrix(&r)));
+        values.push(b.matrix(&label, &r));
+    }
+    b.step(
+        "The three elementary rotations",
+        "Each turn is one of the lecture's Rx, Ry, Rz with its own angle.",
+        &symbolic.join(",\\quad "),
+        &numeric.join(",\\quad "),
+        values,
+    );
+    let [(a0, k0), (a1, k1), (a2, k2)] = order;
+    let right = axis_matrix(a1, rad[k1]) * axis_matrix(a2, rad[k2]);
+    let right_label = format!(
+        "{}{}",
+        factor_label(a1, k1, seq.intrinsic),
+        factor_label(a2, k2, seq.intrinsic)
+    );
+    b.step(
+        "Multiply, right to left",
+        "First the two rightmost matrices, then the leftmost one times that product.",
+        &format!(
+            "{right_label},\\quad R = {}\\,({right_label})",
+            factor_label(a0, k0, seq.intrinsic)
+        ),
+        &format!(
+            "{right_label} = {},\\quad R = {}",
+            b.tex_matrix(&rows(&right)),
+            b.tex_matrix(&rows(&built.matrix))
+        ),
+        vec![
+            b.matrix(&right_label, &rows(&right)),
+            b.matrix("R", &rows(&built.matrix)),
+        ],
+    );
+    Ok(built)
+}

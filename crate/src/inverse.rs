@@ -1,0 +1,157 @@
+//! The inverse of any result, and its determinant. A rigid motion (orthonormal rotation part,
+//! bottom row 0 0 0 1) is inverted in closed form, M⁻¹ = [Rᵀ | −Rᵀt]; any other matrix by the
+//! general inverse, refused when it is singular.
+
+use glam::{DMat3, DMat4, DVec3};
+use serde::Deserialize;
+
+use crate::input::FieldError;
+use crate::matrix::{rows, rows3};
+use crate::operation::{Built, Operation, Settings};
+use crate::rotation::max_abs_difference;
+use crate::steps::Builder;
+
+/// A matrix is treated as singular when |det M| is below this fraction of the Hadamard bound
+/// (the product of its row lengths, the largest |det| rows of those lengths can have).
+pub const SINGULAR_RATIO: f64 = 1e-12;
+
+/// The tolerance for "RᵀR = I" that makes a matrix rigid (about 4500 ε).
+pub const ORTHONORMAL_TOL: f64 = 1e-12;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct InverseRequest {
+    pub of: Box<Operation>,
+}
+
+/// Whether `m` is affine: its bottom row is exactly 0 0 0 1.
+pub fn is_affine(m: &DMat4) -> bool {
+    m.row(3).to_array() == [0.0, 0.0, 0.0, 1.0]
+}
+
+/// Whether `m` is a rigid motion (rotation or reflection plus translation).
+pub fn is_rigid(m: &DMat4) -> bool {
+    let r = DMat3::from_mat4(*m);
+    let gap = rows3(&DMat4::from_mat3(r.transpose() * r))
+        .iter()
+        .enumerate()
+        .fold(0.0_f64, |w, (i, row)| {
+            row.iter().enumerate().fold(w, |w, (j, &e)| {
+                w.max((e - if i == j { 1.0 } else { 0.0 }).abs())
+            })
+        });
+    is_affine(m) && gap <= ORTHONORMAL_TOL
+}
+
+/// Whether `m` is singular in the relative sense of [`SINGULAR_RATIO`].
+pub fn is_singular(m: &DMat4) -> bool {
+    let bound: f64 = (0..4).map(|i| m.row(i).length()).product();
+    let det = m.determinant();
+    !(det.is_finite() && bound.is_finite()) || bound == 0.0 || det.abs() <= SINGULAR_RATIO * bound
+}
+
+/// The determinant, explained.
+pub fn determinant_step(b: &mut Builder, m: &DMat4) {
+    let det = m.determinant();
+    let meaning = if is_singular(m) {
+        "det = 0: the matrix flattens space, so it has no inverse."
+    } else if det < 0.0 {
+        "det < 0: the matrix mirrors space (it turns a right-handed frame into a left-handed one)."
+    } else if (det - 1.0).abs() <= 1e-12 {
+        "det = 1: volumes and orientation are kept, as by every rotation and translation."
+    } else {
+        "|det| is the factor by which the matrix scales volumes."
+    };
+    b.step(
+        "The determinant",
+        meaning,
+        "\\det M",
+        &format!("\\det M = {}", b.tex(det)),
+        vec![b.scalar("\\det M", det)],
+    );
+}
+
+/// M⁻¹, or an error naming `field` when M is singular.
+pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
+    if is_singular(m) {
+        return Err(FieldError::new(
+            field,
+            format!(
+                "The matrix is singular (det M = {:e}): it flattens space onto a plane, a line or a point, so no inverse exists",
+                m.determinant()
+            ),
+        ));
+    }
+    if is_rigid(m) {
+        let r = DMat3::from_mat4(*m).transpose();
+        let t = -(r * m.w_axis.truncate());
+        return Ok(DMat4::from_mat3_translation(r, t));
+    }
+    Ok(m.inverse())
+}
+
+pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
+    let of = req.of.build(s).map_err(|e| e.within("of", ""))?;
+    Ok(Built {
+        matrix: invert(&of.matrix, "of")?,
+        symbol: "M^{-1}".into(),
+        label: format!("\\left({}\\right)^{{-1}}", of.label),
+    })
+}
+
+pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let of = {
+        let mut inner = Builder::new("of", b.precision());
+        let built = req
+            .of
+            .derive(s, &mut inner)
+            .map_err(|e| e.within("of", ""))?;
+        for step in inner.finish().steps {
+            b.push(step);
+        }
+        built
+    };
+    let m = of.matrix;
+    determinant_step(b, &m);
+    let inv = invert(&m, "of")?;
+    if is_rigid(&m) {
+        let r = DMat3::from_mat4(m);
+        let t: DVec3 = m.w_axis.truncate();
+        let rt = DMat4::from_mat3(r.transpose());
+        let minus = -(r.transpose() * t);
+        b.step(
+            "A rigid motion: invert in closed form",
+            "The rotation part R is orthonormal (RᵀR = I), so its inverse is its transpose, and the translation t is undone by −Rᵀt.",
+            "M = \\begin{bmatrix} R & t \\\\ 0 & 1 \\end{bmatrix} \\;\\Rightarrow\\; M^{-1} = \\begin{bmatrix} R^T & -R^T t \\\\ 0 & 1 \\end{bmatrix}",
+            &format!("R^T = {},\\quad -R^T t = {}", b.tex_matrix3(&rows3(&rt)), b.tex_column(&minus.to_array())),
+            vec![b.matrix3("R^T", &rows3(&rt)), b.vector("-R^T t", &minus.to_array())],
+        );
+    } else {
+        b.step(
+            "The general inverse",
+            "The matrix is not a rigid motion, so it is inverted by the adjugate over the determinant.",
+            "M^{-1} = \\frac{1}{\\det M}\\operatorname{adj} M",
+            &format!("M^{{-1}} = {}", b.tex_matrix(&rows(&inv))),
+            vec![b.matrix("M^{-1}", &rows(&inv))],
+        );
+    }
+    let gap = max_abs_difference(&rows(&(m * inv)), &rows(&DMat4::IDENTITY));
+    b.step(
+        "Check: M·M⁻¹ = I",
+        "Multiplying back gives the identity, up to rounding.",
+        "M\\,M^{-1} = I",
+        &format!(
+            "M^{{-1}} = {},\\quad \\max|M M^{{-1}} - I| = {}",
+            b.tex_matrix(&rows(&inv)),
+            b.tex(gap)
+        ),
+        vec![
+            b.matrix("M^{-1}", &rows(&inv)),
+            b.scalar("\\max|MM^{-1} - I|", gap),
+        ],
+    );
+    Ok(Built {
+        matrix: inv,
+        symbol: "M^{-1}".into(),
+        label: format!("\\left({}\\right)^{{-1}}", of.label),
+    })
+}

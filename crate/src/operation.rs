@@ -1,0 +1,252 @@
+//! One request, one derivation: the page sends an [`Operation`] with its [`Options`] and the points
+//! to transform, and gets back the whole [`Derivation`] (one wasm call per edit).
+//!
+//! Every operation yields a 4×4 matrix (a [`Built`]), so any of them can stand in a chain, be
+//! inverted or be decomposed.
+
+use glam::{DMat4, DVec4};
+use serde::Deserialize;
+
+use crate::format::{self, DEFAULT_PRECISION};
+use crate::input::{self, AngleUnit, FieldError};
+use crate::matrix::rows;
+use crate::steps::{Builder, Derivation};
+use crate::{
+    arbitrary_axis, chain, decompose, euler, inverse, pivot, rodrigues, rotation, scale, shear,
+    translation,
+};
+
+/// The most points one request may transform.
+pub const MAX_POINTS: usize = 1000;
+
+/// Settings every operation reads: the unit of angle fields and the display precision.
+#[derive(Clone, Copy, Debug)]
+pub struct Settings {
+    pub unit: AngleUnit,
+    pub precision: u32,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            unit: AngleUnit::Deg,
+            precision: DEFAULT_PRECISION,
+        }
+    }
+}
+
+impl Settings {
+    pub fn tex(&self, x: f64) -> String {
+        format::latex_number(x, self.precision)
+    }
+
+    /// `2, 0, 1` in LaTeX.
+    pub fn tex_list(&self, xs: &[f64]) -> String {
+        xs.iter()
+            .map(|&x| self.tex(x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// An angle as typed, with its unit (`30^\circ` or `0.5\ \text{rad}`).
+    pub fn tex_angle(&self, typed: f64) -> String {
+        format!("{}{}", self.tex(typed), self.unit.latex())
+    }
+
+    /// Reads an angle field in this request's unit; returns (radians, as typed).
+    pub fn angle(&self, field: &str, name: &str, text: &str) -> Result<(f64, f64), FieldError> {
+        input::angle(field, name, text, self.unit)
+    }
+}
+
+/// The matrix an operation produced, with its symbol (`T`, `R_z(\theta)`, `M`) and a label with
+/// its values for a chain (`T(2, 0, 1)`), both LaTeX built by the core.
+#[derive(Clone, Debug)]
+pub struct Built {
+    pub matrix: DMat4,
+    pub symbol: String,
+    pub label: String,
+}
+
+/// Every operation of the lecture's transformation half.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "op", rename_all = "snake_case")]
+pub enum Operation {
+    Translate(translation::TranslateRequest),
+    Scale(scale::ScaleRequest),
+    Shear(shear::ShearRequest),
+    Rotate(rotation::RotateRequest),
+    Euler(euler::EulerRequest),
+    Pivot(pivot::PivotRequest),
+    ArbitraryAxis(arbitrary_axis::ArbitraryAxisRequest),
+    Rodrigues(rodrigues::RodriguesRequest),
+    Matrix(chain::MatrixRequest),
+    Chain(chain::ChainRequest),
+    Inverse(inverse::InverseRequest),
+    Decompose(decompose::DecomposeRequest),
+}
+
+impl Operation {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Operation::Translate(_) => "translate",
+            Operation::Scale(_) => "scale",
+            Operation::Shear(_) => "shear",
+            Operation::Rotate(_) => "rotate",
+            Operation::Euler(_) => "euler",
+            Operation::Pivot(_) => "pivot",
+            Operation::ArbitraryAxis(_) => "arbitrary_axis",
+            Operation::Rodrigues(_) => "rodrigues",
+            Operation::Matrix(_) => "matrix",
+            Operation::Chain(_) => "chain",
+            Operation::Inverse(_) => "inverse",
+            Operation::Decompose(_) => "decompose",
+        }
+    }
+
+    /// The matrix only, without steps (for the items of a chain, and the operand of an inverse).
+    pub fn build(&self, s: &Settings) -> Result<Built, FieldError> {
+        match self {
+            Operation::Translate(r) => translation::build(r, s),
+            Operation::Scale(r) => scale::build(r, s),
+            Operation::Shear(r) => shear::build(r, s),
+            Operation::Rotate(r) => rotation::build(r, s),
+            Operation::Euler(r) => euler::build(r, s),
+            Operation::Pivot(r) => pivot::build(r, s),
+            Operation::ArbitraryAxis(r) => arbitrary_axis::build(r, s),
+            Operation::Rodrigues(r) => rodrigues::build(r, s),
+            Operation::Matrix(r) => chain::build_matrix(r),
+            Operation::Chain(r) => chain::build(r, s),
+            Operation::Inverse(r) => inverse::build(r, s),
+            Operation::Decompose(r) => r.of.build(s),
+        }
+    }
+
+    /// The matrix with every step of its derivation written into `b`.
+    pub fn derive(&self, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+        match self {
+            Operation::Translate(r) => translation::derive(r, s, b),
+            Operation::Scale(r) => scale::derive(r, s, b),
+            Operation::Shear(r) => shear::derive(r, s, b),
+            Operation::Rotate(r) => rotation::derive(r, s, b),
+            Operation::Euler(r) => euler::derive(r, s, b),
+            Operation::Pivot(r) => pivot::derive(r, s, b),
+            Operation::ArbitraryAxis(r) => arbitrary_axis::derive(r, s, b),
+            Operation::Rodrigues(r) => rodrigues::derive(r, s, b),
+            Operation::Matrix(r) => chain::derive_matrix(r, b),
+            Operation::Chain(r) => chain::derive(r, s, b),
+            Operation::Inverse(r) => inverse::derive(r, s, b),
+            Operation::Decompose(r) => decompose::derive(r, s, b),
+        }
+    }
+}
+
+/// Display options.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+pub struct Options {
+    #[serde(default)]
+    pub precision: Option<u32>,
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+}
+
+/// What the page sends on every edit.
+#[derive(Clone, Debug, Deserialize)]
+pub struct Request {
+    pub operation: Operation,
+    #[serde(default)]
+    pub options: Options,
+    /// Points to transform with the result, as typed (`points.0.x`, …).
+    #[serde(default)]
+    pub points: Vec<[String; 3]>,
+}
+
+/// Computes a request: the operation's steps, then the points transformed, then the results.
+///
+/// # Errors
+/// The first bad field, named by its id (`d.x`, `angle`, `points.2.y`, `items.1.angle`, …).
+pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
+    let s = Settings {
+        unit: req.options.angle_unit,
+        precision: req.options.precision.unwrap_or(DEFAULT_PRECISION),
+    };
+    let points = read_points(&req.points)?;
+    let mut b = Builder::new(req.operation.name(), s.precision);
+    let built = req.operation.derive(&s, &mut b)?;
+    let m_rows = rows(&built.matrix);
+    b.result(b.matrix(&built.symbol, &m_rows));
+    if !points.is_empty() {
+        apply_to_points(&built, &points, &mut b);
+    }
+    b.convention(match s.unit {
+        AngleUnit::Deg => "Angles typed in degrees; radians inside.",
+        AngleUnit::Rad => "Angles typed in radians.",
+    });
+    b.convention("Right-handed: a positive angle turns counter-clockwise seen from the axis tip.");
+    b.convention("Column vectors: p′ = M·p; points have w = 1. A product applies its rightmost matrix first.");
+    b.convention("Matrices are shown row by row, as on paper.");
+    Ok(b.finish())
+}
+
+fn read_points(texts: &[[String; 3]]) -> Result<Vec<DVec4>, FieldError> {
+    if texts.len() > MAX_POINTS {
+        return Err(FieldError::new(
+            "points",
+            format!(
+                "There are {} points; at most {MAX_POINTS} can be transformed at once",
+                texts.len()
+            ),
+        ));
+    }
+    texts
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let n = i + 1;
+            input::vec3(
+                &format!("points.{i}"),
+                [
+                    &format!("Point {n} x"),
+                    &format!("Point {n} y"),
+                    &format!("Point {n} z"),
+                ],
+                t,
+            )
+            .map(|p| p.extend(1.0))
+        })
+        .collect()
+}
+
+fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
+    let m_rows = rows(&built.matrix);
+    let mut values = Vec::new();
+    let mut lines = Vec::new();
+    let mut projective = false;
+    for (i, p) in points.iter().enumerate() {
+        let q = built.matrix * *p;
+        let label = format!("p'_{{{}}}", i + 1);
+        if q.w != 1.0 {
+            projective = true;
+        }
+        lines.push(format!("{label} = {}", b.tex_column(&q.to_array())));
+        values.push(b.vector(&label, &q.to_array()));
+        b.result(b.vector(&label, &q.to_array()));
+    }
+    let explanation = if projective {
+        "Each point is written as a column with w = 1 and multiplied by the matrix; where w′ ≠ 1 the matrix is projective and the point in space is (x′/w′, y′/w′, z′/w′)."
+    } else {
+        "Each point is written as a column with w = 1 and multiplied by the matrix."
+    };
+    b.step(
+        "Apply the matrix to the points",
+        explanation,
+        &format!("p' = {}\\,p", built.symbol),
+        &format!(
+            "{} = {} \\cdot p,\\quad {}",
+            built.symbol,
+            b.tex_matrix(&m_rows),
+            lines.join(",\\quad ")
+        ),
+        values,
+    );
+}

@@ -1,0 +1,133 @@
+//! Rotation about a pivot other than the origin: M = T(pf)·R·T(−pf) (move the fixed point to the
+//! origin, rotate, move it back), for any axis direction through the pivot, with the lecture's
+//! closed form for the z axis.
+
+use glam::{DMat4, DVec3};
+use serde::Deserialize;
+
+use crate::input::{self, Direction, FieldError};
+use crate::matrix::{rows, Rows4};
+use crate::operation::{Built, Settings};
+use crate::rodrigues;
+use crate::rotation::max_abs_difference;
+use crate::steps::Builder;
+use crate::translation::translation_rows;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct PivotRequest {
+    /// The axis direction through the pivot (the lecture uses z: 0, 0, 1).
+    #[serde(default = "z_axis")]
+    pub axis: [String; 3],
+    /// The pivot (fixed point) pf.
+    pub pivot: [String; 3],
+    pub angle: String,
+}
+
+fn z_axis() -> [String; 3] {
+    ["0".into(), "0".into(), "1".into()]
+}
+
+struct Read {
+    axis: Direction,
+    pf: DVec3,
+    theta: f64,
+    typed: f64,
+}
+
+fn read(req: &PivotRequest, s: &Settings) -> Result<Read, FieldError> {
+    let axis = input::direction("axis", "The axis direction", &req.axis)?;
+    let pf = input::vec3(
+        "pivot",
+        ["The pivot x", "The pivot y", "The pivot z"],
+        &req.pivot,
+    )?;
+    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
+    Ok(Read {
+        axis,
+        pf,
+        theta,
+        typed,
+    })
+}
+
+/// T(pf)·R·T(−pf) as a product.
+pub fn product(axis: DVec3, pf: DVec3, theta: f64) -> DMat4 {
+    DMat4::from_translation(pf) * rodrigues::matrix(axis, theta) * DMat4::from_translation(-pf)
+}
+
+/// The lecture's closed form for the z axis, rows as on paper.
+pub fn closed_form_z(pf: DVec3, theta: f64) -> Rows4 {
+    let (s, c) = theta.sin_cos();
+    let (xf, yf) = (pf.x, pf.y);
+    [
+        [c, -s, 0.0, xf - xf * c + yf * s],
+        [s, c, 0.0, yf - xf * s - yf * c],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+pub fn build(req: &PivotRequest, s: &Settings) -> Result<Built, FieldError> {
+    let r = read(req, s)?;
+    Ok(Built {
+        matrix: product(r.axis.unit, r.pf, r.theta),
+        symbol: "M".into(),
+        label: format!("R_{{p_f}}({})", s.tex_angle(r.typed)),
+    })
+}
+
+pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let built = build(req, s)?;
+    let r = read(req, s)?;
+    let is_z = r.axis.unit == DVec3::Z;
+    rodrigues::normalise_step(b, "a", &r.axis);
+    let rot = rows(&rodrigues::matrix(r.axis.unit, r.theta));
+    b.step(
+        "The rotation about the origin",
+        if is_z {
+            "The axis is z, so R is the lecture's Rz(θ)."
+        } else {
+            "The rotation by θ about the axis a through the origin (Rodrigues' formula)."
+        },
+        if is_z { "R = R_z(\\theta)" } else { "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta" },
+        &format!("\\theta = {},\\quad R = {}", s.tex_angle(r.typed), b.tex_matrix(&rot)),
+        vec![b.matrix("R", &rot)],
+    );
+    let (t_to, t_back) = (translation_rows(-r.pf), translation_rows(r.pf));
+    b.step(
+        "Move the pivot to the origin, rotate, move it back",
+        "T(−pf) takes the pivot to the origin, R turns about the axis there, and T(pf) takes the pivot back; the rightmost matrix acts first.",
+        if is_z { "M = T(p_f)\\,R_z(\\theta)\\,T(-p_f)" } else { "M = T(p_f)\\,R\\,T(-p_f)" },
+        &format!("M = {} {} {}", b.tex_matrix(&t_back), b.tex_matrix(&rot), b.tex_matrix(&t_to)),
+        vec![b.vector("p_f", &r.pf.to_array()), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
+    );
+    let m = rows(&built.matrix);
+    let t = r.pf - rodrigues::matrix(r.axis.unit, r.theta).transform_vector3(r.pf);
+    b.step(
+        "The product",
+        "The rotation part is R itself; the last column is pf − R·pf, the shift that keeps the pivot where it is.",
+        "M = \\begin{bmatrix} R & p_f - R\\,p_f \\\\ 0 & 1 \\end{bmatrix}",
+        &format!("p_f - R\\,p_f = {},\\quad M = {}", b.tex_column(&t.to_array()), b.tex_matrix(&m)),
+        vec![b.vector("p_f - R\\,p_f", &t.to_array()), b.matrix("M", &m)],
+    );
+    if is_z {
+        let closed = closed_form_z(r.pf, r.theta);
+        let gap = max_abs_difference(&closed, &m);
+        b.step(
+            "The lecture's closed form (z axis)",
+            "Multiplying out T(pf)·Rz(θ)·T(−pf) by hand gives these entries; they agree with the product above.",
+            "M = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & x_f - x_f\\cos\\theta + y_f\\sin\\theta \\\\ \\sin\\theta & \\cos\\theta & 0 & y_f - x_f\\sin\\theta - y_f\\cos\\theta \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+            &format!("M = {},\\quad \\max|M_{{\\text{{closed}}}} - M| = {}", b.tex_matrix(&closed), b.tex(gap)),
+            vec![b.matrix("M_{\\text{closed}}", &closed), b.scalar("\\max|M_{\\text{closed}} - M|", gap)],
+        );
+    }
+    let fixed = built.matrix.transform_point3(r.pf);
+    b.step(
+        "Check: the pivot stays fixed",
+        "A rotation about a pivot must leave the pivot where it is.",
+        "M\\,p_f = p_f",
+        &format!("M\\,p_f = {}", b.tex_column(&fixed.to_array())),
+        vec![b.vector("M\\,p_f", &fixed.to_array())],
+    );
+    Ok(built)
+}

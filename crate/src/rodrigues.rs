@@ -1,0 +1,192 @@
+//! Rodrigues' formula: the rotation by θ about a unit axis a,
+//! R = I·cos θ + Sym(a)(1 − cos θ) + Skew(a)·sin θ, and its vector-component form
+//! R(x) = cos θ·x + (1 − cos θ)(a·x)a + sin θ·(a × x).
+
+use glam::{DMat4, DVec3};
+use serde::Deserialize;
+
+use crate::input::{self, Direction, FieldError};
+use crate::matrix::{from_rows3, rows3, Rows3};
+use crate::operation::{Built, Settings};
+use crate::steps::Builder;
+
+/// Sym(a) = a·aᵀ, the outer product: Sym(a)·x = a(a·x).
+pub fn sym(a: DVec3) -> Rows3 {
+    [
+        [a.x * a.x, a.x * a.y, a.x * a.z],
+        [a.x * a.y, a.y * a.y, a.y * a.z],
+        [a.x * a.z, a.y * a.z, a.z * a.z],
+    ]
+}
+
+/// Skew(a): Skew(a)·x = a × x.
+pub fn skew(a: DVec3) -> Rows3 {
+    [[0.0, -a.z, a.y], [a.z, 0.0, -a.x], [-a.y, a.x, 0.0]]
+}
+
+fn scaled(m: &Rows3, k: f64) -> Rows3 {
+    m.map(|r| r.map(|e| e * k))
+}
+
+fn sum(terms: [Rows3; 3]) -> Rows3 {
+    let mut r = [[0.0; 3]; 3];
+    for m in terms {
+        for i in 0..3 {
+            for j in 0..3 {
+                r[i][j] += m[i][j];
+            }
+        }
+    }
+    r
+}
+
+const IDENTITY3: Rows3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// The rotation by `theta` (radians) about the unit axis `a`, by Rodrigues' formula.
+pub fn matrix(a: DVec3, theta: f64) -> DMat4 {
+    let (s, c) = theta.sin_cos();
+    from_rows3(&sum([
+        scaled(&IDENTITY3, c),
+        scaled(&sym(a), 1.0 - c),
+        scaled(&skew(a), s),
+    ]))
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct RodriguesRequest {
+    /// The axis a (any length but zero), as typed.
+    pub axis: [String; 3],
+    pub angle: String,
+    /// A point x to rotate by the vector-component form.
+    #[serde(default)]
+    pub point: Option<[String; 3]>,
+}
+
+struct Read {
+    axis: Direction,
+    theta: f64,
+    typed: f64,
+    x: Option<DVec3>,
+}
+
+fn read(req: &RodriguesRequest, s: &Settings) -> Result<Read, FieldError> {
+    let axis = input::direction("axis", "The axis a", &req.axis)?;
+    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
+    let x = match &req.point {
+        Some(p) => Some(input::vec3(
+            "point",
+            ["The point x", "The point y", "The point z"],
+            p,
+        )?),
+        None => None,
+    };
+    Ok(Read {
+        axis,
+        theta,
+        typed,
+        x,
+    })
+}
+
+pub fn build(req: &RodriguesRequest, s: &Settings) -> Result<Built, FieldError> {
+    let r = read(req, s)?;
+    Ok(Built {
+        matrix: matrix(r.axis.unit, r.theta),
+        symbol: "R".into(),
+        label: format!("R_{{a}}({})", s.tex_angle(r.typed)),
+    })
+}
+
+/// Writes the normalisation step shared by every construction that takes an axis.
+pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
+    let unit = (d.length - 1.0).abs() <= 4.0 * f64::EPSILON;
+    b.step(
+        "Normalise the axis",
+        if unit {
+            "The axis must be a unit vector; this one already is."
+        } else {
+            "The axis must be a unit vector: it is divided by its length (the direction is all that matters)."
+        },
+        &format!("{label} = \\frac{{u}}{{\\lVert u \\rVert}}"),
+        &format!("\\lVert u \\rVert = {},\\quad {label} = {}", b.tex(d.length), b.tex_column(&d.unit.to_array())),
+        vec![
+            b.vector("u", &d.typed.to_array()),
+            b.scalar("\\lVert u \\rVert", d.length),
+            b.vector(label, &d.unit.to_array()),
+        ],
+    );
+}
+
+pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let built = build(req, s)?;
+    let r = read(req, s)?;
+    let a = r.axis.unit;
+    normalise_step(b, "a", &r.axis);
+    let (sin, cos) = r.theta.sin_cos();
+    let (sy, sk) = (sym(a), skew(a));
+    b.step(
+        "Symmetric and skew matrices of a",
+        "Sym(a) = a·aᵀ projects onto the axis (Sym(a)·x = a(a·x)); Skew(a) makes the cross product (Skew(a)·x = a × x).",
+        "\\operatorname{Sym}(a) = \\begin{bmatrix} a_x^2 & a_xa_y & a_xa_z \\\\ a_xa_y & a_y^2 & a_ya_z \\\\ a_xa_z & a_ya_z & a_z^2 \\end{bmatrix},\\quad \\operatorname{Skew}(a) = \\begin{bmatrix} 0 & -a_z & a_y \\\\ a_z & 0 & -a_x \\\\ -a_y & a_x & 0 \\end{bmatrix}",
+        &format!("\\operatorname{{Sym}}(a) = {},\\quad \\operatorname{{Skew}}(a) = {}", b.tex_matrix3(&sy), b.tex_matrix3(&sk)),
+        vec![b.matrix3("\\operatorname{Sym}(a)", &sy), b.matrix3("\\operatorname{Skew}(a)", &sk)],
+    );
+    let (t1, t2, t3) = (
+        scaled(&IDENTITY3, cos),
+        scaled(&sy, 1.0 - cos),
+        scaled(&sk, sin),
+    );
+    b.step(
+        "The three weighted terms",
+        "Each matrix is weighted by its factor: cos θ, 1 − cos θ and sin θ.",
+        "I\\cos\\theta,\\quad \\operatorname{Sym}(a)(1-\\cos\\theta),\\quad \\operatorname{Skew}(a)\\sin\\theta",
+        &format!(
+            "\\theta = {},\\ \\cos\\theta = {},\\ 1-\\cos\\theta = {},\\ \\sin\\theta = {}:\\quad {},\\quad {},\\quad {}",
+            s.tex_angle(r.typed),
+            b.tex(cos),
+            b.tex(1.0 - cos),
+            b.tex(sin),
+            b.tex_matrix3(&t1),
+            b.tex_matrix3(&t2),
+            b.tex_matrix3(&t3)
+        ),
+        vec![b.matrix3("I\\cos\\theta", &t1), b.matrix3("\\operatorname{Sym}(a)(1-\\cos\\theta)", &t2), b.matrix3("\\operatorname{Skew}(a)\\sin\\theta", &t3)],
+    );
+    let rm = rows3(&built.matrix);
+    b.step(
+        "Add them: the rotation matrix",
+        "The sum is the lecture's written-out matrix; its diagonal entries are a² + cos θ(1 − a²).",
+        "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta = \\begin{bmatrix} a_x^2+\\cos\\theta(1-a_x^2) & a_xa_y(1-\\cos\\theta)-a_z\\sin\\theta & a_xa_z(1-\\cos\\theta)+a_y\\sin\\theta \\\\ a_xa_y(1-\\cos\\theta)+a_z\\sin\\theta & a_y^2+\\cos\\theta(1-a_y^2) & a_ya_z(1-\\cos\\theta)-a_x\\sin\\theta \\\\ a_xa_z(1-\\cos\\theta)-a_y\\sin\\theta & a_ya_z(1-\\cos\\theta)+a_x\\sin\\theta & a_z^2+\\cos\\theta(1-a_z^2) \\end{bmatrix}",
+        &format!("R = {}", b.tex_matrix3(&rm)),
+        vec![b.matrix3("R", &rm)],
+    );
+    if let Some(x) = r.x {
+        let par = a * a.dot(x);
+        let perp = x - par;
+        let w = a.cross(x);
+        let rx = cos * x + (1.0 - cos) * a.dot(x) * a + sin * w;
+        let via_matrix = built.matrix.transform_point3(x);
+        b.step(
+            "The vector-component form",
+            "Split x into its part along the axis, which does not move, and the part across it, which turns by θ towards w = a × x.",
+            "x_\\parallel = (a\\cdot x)a,\\quad x_\\perp = x - x_\\parallel,\\quad w = a \\times x_\\perp = a \\times x,\\quad R(x) = x_\\parallel + \\cos\\theta\\,x_\\perp + \\sin\\theta\\,w = \\cos\\theta\\,x + (1-\\cos\\theta)(a\\cdot x)a + \\sin\\theta\\,(a\\times x)",
+            &format!(
+                "a\\cdot x = {},\\quad x_\\parallel = {},\\quad x_\\perp = {},\\quad w = {},\\quad R(x) = {}",
+                b.tex(a.dot(x)),
+                b.tex_column(&par.to_array()),
+                b.tex_column(&perp.to_array()),
+                b.tex_column(&w.to_array()),
+                b.tex_column(&rx.to_array())
+            ),
+            vec![
+                b.vector("x_\\parallel", &par.to_array()),
+                b.vector("x_\\perp", &perp.to_array()),
+                b.vector("w", &w.to_array()),
+                b.vector("R(x)", &rx.to_array()),
+                b.vector("R\\,x", &via_matrix.to_array()),
+            ],
+        );
+        b.result(b.vector("R(x)", &rx.to_array()));
+    }
+    Ok(built)
+}

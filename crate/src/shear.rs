@@ -1,0 +1,199 @@
+//! Shear in the six planes (the lecture's H_xy(θ): x′ = x + y·cot θ).
+//!
+//! `H_ab` changes coordinate `a` in proportion to coordinate `b`: a′ = a + k·b, so the factor k
+//! sits in row a, column b. Given as the lecture's angle θ (measured from the a axis to the
+//! sheared b axis), k = cot θ: 90° is the identity, 0° and 180° are undefined (the b axis would
+//! be laid flat). transformations.py's `shear_matrix` takes tan φ of the angle φ = 90° − θ
+//! measured from the upright axis instead.
+
+use glam::DMat4;
+use serde::Deserialize;
+
+use crate::input::{self, AngleUnit, FieldError};
+use crate::matrix::{self, rows, Rows4};
+use crate::operation::{Built, Settings};
+use crate::steps::Builder;
+
+/// A shear plane: the first letter is the coordinate that changes, the second the one it is
+/// proportional to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShearPlane {
+    Xy,
+    Xz,
+    Yx,
+    Yz,
+    Zx,
+    Zy,
+}
+
+impl ShearPlane {
+    pub const ALL: [ShearPlane; 6] = [
+        ShearPlane::Xy,
+        ShearPlane::Xz,
+        ShearPlane::Yx,
+        ShearPlane::Yz,
+        ShearPlane::Zx,
+        ShearPlane::Zy,
+    ];
+
+    /// (row, column): the coordinate that changes and the one it follows.
+    pub fn indices(self) -> (usize, usize) {
+        match self {
+            ShearPlane::Xy => (0, 1),
+            ShearPlane::Xz => (0, 2),
+            ShearPlane::Yx => (1, 0),
+            ShearPlane::Yz => (1, 2),
+            ShearPlane::Zx => (2, 0),
+            ShearPlane::Zy => (2, 1),
+        }
+    }
+
+    pub fn letters(self) -> (&'static str, &'static str) {
+        let l = ["x", "y", "z"];
+        let (i, j) = self.indices();
+        (l[i], l[j])
+    }
+}
+
+/// How the amount of shear is given.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShearBy {
+    /// The lecture's angle θ; the factor is cot θ.
+    #[default]
+    Angle,
+    /// The factor k directly.
+    Factor,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct ShearRequest {
+    pub plane: ShearPlane,
+    #[serde(default)]
+    pub by: ShearBy,
+    /// θ (in the request's angle unit) or k, as typed.
+    pub value: String,
+}
+
+/// The shear matrix with factor `k` in `plane`, rows as on paper.
+pub fn shear_rows(plane: ShearPlane, k: f64) -> Rows4 {
+    let mut r = matrix::rows(&DMat4::IDENTITY);
+    let (i, j) = plane.indices();
+    r[i][j] = k;
+    r
+}
+
+/// (k, θ in radians, θ as typed or None when k was given).
+fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), FieldError> {
+    match req.by {
+        ShearBy::Factor => {
+            let k = input::number("value", "The shear factor k", &req.value)?;
+            Ok((k, 1.0_f64.atan2(k), None))
+        }
+        ShearBy::Angle => {
+            let (theta, typed) = s.angle("value", "The shear angle θ", &req.value)?;
+            // In degrees, multiples of 90° are decided exactly (sin 180° is 1.2e-16 in f64).
+            let (quarter, rem) = match s.unit {
+                AngleUnit::Deg if typed % 90.0 == 0.0 => (true, (typed / 90.0).rem_euclid(2.0)),
+                _ => (false, 0.0),
+            };
+            let flat = if quarter {
+                rem == 0.0
+            } else {
+                theta.sin().abs() < 1e-15
+            };
+            if flat {
+                return Err(FieldError::new(
+                    "value",
+                    format!(
+                        "The shear angle θ is {}: cot θ is undefined there, because the sheared axis would lie flat on the other one (use 90° for no shear)",
+                        if s.unit == AngleUnit::Deg { format!("{typed}°") } else { format!("{typed} rad") }
+                    ),
+                ));
+            }
+            let k = if quarter {
+                0.0
+            } else {
+                theta.cos() / theta.sin()
+            };
+            Ok((k, theta, Some(typed)))
+        }
+    }
+}
+
+pub fn build(req: &ShearRequest, s: &Settings) -> Result<Built, FieldError> {
+    let (k, _, typed) = read(req, s)?;
+    let (a, c) = req.plane.letters();
+    let arg = match typed {
+        Some(t) => s.tex_angle(t),
+        None => format!("k = {}", s.tex(k)),
+    };
+    Ok(Built {
+        matrix: matrix::from_rows(&shear_rows(req.plane, k)),
+        symbol: format!("H_{{{a}{c}}}"),
+        label: format!("H_{{{a}{c}}}({arg})"),
+    })
+}
+
+fn symbolic(plane: ShearPlane, entry: &str) -> String {
+    let mut r: Vec<Vec<String>> = (0..4)
+        .map(|i| {
+            (0..4)
+                .map(|j| if i == j { "1".into() } else { "0".into() })
+                .collect()
+        })
+        .collect();
+    let (i, j) = plane.indices();
+    r[i][j] = entry.to_string();
+    matrix::latex_bmatrix(r)
+}
+
+pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let built = build(req, s)?;
+    let (k, theta, typed) = read(req, s)?;
+    let (a, c) = req.plane.letters();
+    let deg = theta.to_degrees();
+    match typed {
+        Some(t) => b.step(
+            "The shear factor from the angle",
+            &format!(
+                "θ is the angle between the {a} axis and the sheared {c} axis; a point at height {c} moves by {c}·cot θ along {a}, so 90° is no shear."
+            ),
+            &format!("\\tan\\theta = \\frac{{{c}}}{{{a}' - {a}}} \\;\\Rightarrow\\; \\cot\\theta = \\frac{{{a}' - {a}}}{{{c}}}"),
+            &format!("\\theta = {},\\quad \\cot\\theta = {}", s.tex_angle(t), b.tex(k)),
+            vec![b.scalar("\\theta", theta), b.scalar("\\cot\\theta", k)],
+        ),
+        None => b.step(
+            "The shear factor",
+            &format!(
+                "The factor k is given directly; it is cot θ for the angle θ = {:.6}° between the {a} axis and the sheared {c} axis.",
+                deg
+            ),
+            "k = \\cot\\theta \\;\\Leftrightarrow\\; \\theta = \\operatorname{arccot} k",
+            &format!("k = {},\\quad \\theta = {}^\\circ", b.tex(k), b.tex(deg)),
+            vec![b.scalar("k", k), b.scalar("\\theta", theta)],
+        ),
+    }
+    let r = rows(&built.matrix);
+    let sym = &built.symbol;
+    b.step(
+        &format!("The shear matrix H{a}{c}"),
+        &format!("Only {a} changes: {a}′ = {a} + {c}·cot θ; the other coordinates stay, so cot θ sits in row {a}, column {c}."),
+        &format!("{sym}(\\theta) = {},\\quad {a}' = {a} + {c}\\cot\\theta", symbolic(req.plane, "\\cot\\theta")),
+        &format!("{sym} = {}", b.tex_matrix(&r)),
+        vec![b.matrix(sym, &r)],
+    );
+    let inv = shear_rows(req.plane, -k);
+    b.step(
+        "The inverse",
+        &format!("Shearing back by −cot θ (the angle 180° − θ) undoes it: {a} = {a}′ − {c}·cot θ."),
+        &format!(
+            "{sym}^{{-1}}(\\theta) = {sym}(180^\\circ - \\theta) = {}",
+            symbolic(req.plane, "-\\cot\\theta")
+        ),
+        &format!("{sym}^{{-1}} = {}", b.tex_matrix(&inv)),
+        vec![b.matrix(&format!("{sym}^{{-1}}"), &inv)],
+    );
+    Ok(built)
+}

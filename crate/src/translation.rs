@@ -1,0 +1,64 @@
+//! Translation T(d) and its inverse T⁻¹ = T(−d) (the lecture's "3D Translation").
+
+use glam::{DMat4, DVec3};
+use serde::Deserialize;
+
+use crate::input::{self, FieldError};
+use crate::matrix::{rows, Rows4};
+use crate::operation::{Built, Settings};
+use crate::steps::Builder;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct TranslateRequest {
+    /// dx, dy, dz as typed.
+    pub d: [String; 3],
+}
+
+/// The lecture's T(d), rows as on paper.
+pub fn translation_rows(d: DVec3) -> Rows4 {
+    [
+        [1.0, 0.0, 0.0, d.x],
+        [0.0, 1.0, 0.0, d.y],
+        [0.0, 0.0, 1.0, d.z],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+pub const T_SYMBOLIC: &str = "\\begin{bmatrix} 1 & 0 & 0 & d_x \\\\ 0 & 1 & 0 & d_y \\\\ 0 & 0 & 1 & d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}";
+
+fn read(req: &TranslateRequest) -> Result<DVec3, FieldError> {
+    input::vec3("d", ["dx", "dy", "dz"], &req.d)
+}
+
+/// T(d) with a short label, for a chain.
+pub fn build(req: &TranslateRequest, s: &Settings) -> Result<Built, FieldError> {
+    let d = read(req)?;
+    Ok(Built {
+        matrix: DMat4::from_translation(d),
+        symbol: "T".into(),
+        label: format!("T({})", s.tex_list(&d.to_array())),
+    })
+}
+
+/// T(d) and T⁻¹ with their steps.
+pub fn derive(req: &TranslateRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
+    let d = read(req)?;
+    let t = translation_rows(d);
+    b.step(
+        "The translation matrix T(d)",
+        "A translation adds d to every point: p′ = p + d, written as one matrix product p′ = T·p with the point's w = 1 (a direction, w = 0, is not moved).",
+        &format!("T = {T_SYMBOLIC}"),
+        &format!("T = {}", b.tex_matrix(&t)),
+        vec![b.vector("d", &d.to_array()), b.matrix("T", &t)],
+    );
+    let inv = translation_rows(-d);
+    let product = DMat4::from_translation(d) * DMat4::from_translation(-d);
+    b.step(
+        "The inverse T⁻¹ = T(−d)",
+        "Undoing a translation moves back by −d; the check T·T⁻¹ = I holds exactly.",
+        "T^{-1} = \\begin{bmatrix} 1 & 0 & 0 & -d_x \\\\ 0 & 1 & 0 & -d_y \\\\ 0 & 0 & 1 & -d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+        &format!("T^{{-1}} = {},\\quad T\\,T^{{-1}} = {}", b.tex_matrix(&inv), b.tex_matrix(&rows(&product))),
+        vec![b.matrix("T^{-1}", &inv)],
+    );
+    build(req, s)
+}
