@@ -270,7 +270,7 @@ pub fn derive(
         "Multiply the seven matrices, right to left",
         "T(−P0) acts first, so the product is built from the right; each line adds one factor on the left.",
         &format!("M = {}", FACTOR_LABELS.concat()),
-        &numeric.join(" \\\\ "),
+        &crate::matrix::latex_lines(&numeric),
         values,
     );
     let rodrigues = rows(

@@ -132,7 +132,7 @@ pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "The transformations, in the order they act",
         "With column vectors (p′ = M·p) the first transformation stands rightmost: M₁ acts first, so the product is written Mₙ ⋯ M₂·M₁.",
         &format!("M = {}", written.join("\\,")),
-        &defs.join(" \\\\ "),
+        &crate::matrix::latex_lines(&defs),
         values,
     );
     let mut acc = DMat4::IDENTITY;
@@ -148,7 +148,7 @@ pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "Multiply, one transformation at a time",
         "Each partial product puts the next transformation on the left of what has been done so far.",
         &format!("M = {}", written.join("\\,")),
-        &numeric.join(" \\\\ "),
+        &crate::matrix::latex_lines(&numeric),
         partials,
     );
     crate::inverse::determinant_step(b, &acc);

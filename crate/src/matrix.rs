@@ -66,3 +66,11 @@ where
         body.join(" \\\\ ")
     )
 }
+
+/// Several formulas, one per line (a `gathered` block, so line breaks survive any renderer).
+pub fn latex_lines(lines: &[String]) -> String {
+    format!(
+        "\\begin{{gathered}} {} \\end{{gathered}}",
+        lines.join(" \\\\ ")
+    )
+}

@@ -173,6 +173,18 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let points = read_points(&req.points)?;
     let mut b = Builder::new(req.operation.name(), s.precision);
     let built = req.operation.derive(&s, &mut b)?;
+    let overflow = |what: &str| {
+        FieldError::new(
+            "result",
+            format!("{what} is too large for a 64-bit number (an entry overflowed to infinity): use smaller values"),
+        )
+    };
+    if !built.matrix.is_finite() {
+        return Err(overflow("The resulting matrix"));
+    }
+    if points.iter().any(|p| !(built.matrix * *p).is_finite()) {
+        return Err(overflow("A transformed point"));
+    }
     let m_rows = rows(&built.matrix);
     b.result(b.matrix(&built.symbol, &m_rows));
     if !points.is_empty() {

@@ -3,11 +3,25 @@
 #![cfg(not(target_arch = "wasm32"))]
 mod support;
 
-use glam::{DMat4, DQuat, DVec3, DVec4};
+use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 use proptest::prelude::*;
 use support::{assert_rows_close, EPS};
+use xform3d::arbitrary_axis::SevenMatrices;
+use xform3d::decompose::decompose;
+use xform3d::euler::Sequence;
 use xform3d::matrix::rows;
+use xform3d::pivot::{closed_form_z, product};
+use xform3d::rodrigues;
 use xform3d::rotation::{axis_matrix, axis_rows, Axis};
+
+fn point() -> impl Strategy<Value = DVec3> {
+    (-10.0f64..10.0, -10.0f64..10.0, -10.0f64..10.0).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+}
+
+/// A direction whose length is at least 1e-3 of the box size (shorter ones are refused only at 0).
+fn direction() -> impl Strategy<Value = DVec3> {
+    point().prop_filter("not too short", |v| v.length() > 1e-2)
+}
 
 fn any_axis() -> impl Strategy<Value = Axis> {
     prop_oneof![Just(Axis::X), Just(Axis::Y), Just(Axis::Z)]
@@ -39,5 +53,109 @@ proptest! {
         let k = match axis { Axis::X => 0, Axis::Y => 1, Axis::Z => 2 };
         prop_assert_eq!(q[k], p[k]);
         prop_assert_eq!(q.w, 1.0);
+    }
+
+    /// The 7-matrix method = Rodrigues = the quaternion route = glam's from_axis_angle, all
+    /// moved to P1. Tolerance: see tests/arbitrary_axis.rs (64 ε·10).
+    #[test]
+    fn seven_matrices_rodrigues_quaternion_and_glam_agree(p1 in point(), u in direction(), theta in -6.3f64..6.3) {
+        let p2 = p1 + u;
+        let v = (p2 - p1).normalize();
+        let seven = SevenMatrices::new(p1, p2, theta).unwrap().matrix();
+        let t = DMat4::from_translation(p1);
+        let ti = DMat4::from_translation(-p1);
+        let via_rodrigues = t * rodrigues::matrix(v, theta) * ti;
+        let via_quat = t * DMat4::from_quat(DQuat::from_axis_angle(v, theta)) * ti;
+        let via_glam = t * DMat4::from_axis_angle(v, theta) * ti;
+        let tol = 64.0 * EPS * 10.0;
+        assert_rows_close(&rows(&seven), &rows(&via_rodrigues), tol, "7-matrix vs Rodrigues");
+        assert_rows_close(&rows(&seven), &rows(&via_quat), tol, "7-matrix vs quaternion");
+        assert_rows_close(&rows(&via_rodrigues), &rows(&via_glam), tol, "Rodrigues vs glam");
+    }
+
+    /// The axis parallel to x (d = 0) takes the explained branch and still agrees.
+    #[test]
+    fn seven_matrices_on_the_x_axis(p1 in point(), len in prop_oneof![-10.0f64..-0.01, 0.01f64..10.0], theta in -6.3f64..6.3) {
+        let p2 = p1 + DVec3::new(len, 0.0, 0.0);
+        let sm = SevenMatrices::new(p1, p2, theta).unwrap();
+        prop_assert_eq!(sm.d, 0.0);
+        let axis = DVec3::new(len.signum(), 0.0, 0.0);
+        let want = DMat4::from_translation(p1) * DMat4::from_axis_angle(axis, theta) * DMat4::from_translation(-p1);
+        assert_rows_close(&rows(&sm.matrix()), &rows(&want), 64.0 * EPS * 10.0, "x-axis branch");
+    }
+
+    /// The lecture's pivot closed form = the product T(pf)·Rz·T(−pf) (8 ε·10, tests/pivot.rs).
+    #[test]
+    fn pivot_closed_form_equals_product(pf in point(), theta in -6.3f64..6.3) {
+        assert_rows_close(&closed_form_z(pf, theta), &rows(&product(DVec3::Z, pf, theta)), 8.0 * EPS * 10.0, "pivot");
+    }
+
+    /// Every Euler convention = glam's constructor, for any angles (16 ε, tests/euler.rs).
+    #[test]
+    fn euler_matches_glam(k in 0usize..24, a in -3.2f64..3.2, b in -3.2f64..3.2, c in -3.2f64..3.2) {
+        let seq = Sequence::all()[k];
+        let glam = DMat4::from_quat(DQuat::from_euler(seq.glam(), a, b, c));
+        assert_rows_close(&rows(&seq.matrix([a, b, c])), &rows(&glam), 16.0 * EPS, &seq.name());
+    }
+
+    /// R⁻¹ = Rᵀ = R(−θ) for the lecture's matrices (exact: same cos, negated sin).
+    #[test]
+    fn inverse_transpose_negative_angle(axis in any_axis(), theta in -6.3f64..6.3) {
+        let m = axis_matrix(axis, theta);
+        assert_rows_close(&rows(&m.transpose()), &axis_rows(axis, -theta), 0.0, "Rᵀ = R(−θ)");
+        assert_rows_close(&rows(&(m.inverse())), &axis_rows(axis, -theta), 4.0 * EPS, "glam inverse = R(−θ)");
+    }
+
+    /// Decomposing T·R·H·S gives back a product equal to the matrix, with a proper rotation.
+    /// Scales in [0.1, 10] and shears in [−2, 2] keep the matrix well conditioned; 1e-12
+    /// relative to the largest entry (about 4500 ε) bounds Gram–Schmidt's loss on such inputs.
+    #[test]
+    fn decomposition_recomposes(
+        t in point(), axis in direction(), theta in -3.1f64..3.1,
+        s in (0.1f64..10.0, 0.1f64..10.0, 0.1f64..10.0), mirror in any::<bool>(),
+        h in (-2.0f64..2.0, -2.0f64..2.0, -2.0f64..2.0),
+    ) {
+        let sx = if mirror { -s.0 } else { s.0 };
+        let shear = DMat3::from_cols(DVec3::X, DVec3::new(h.0, 1.0, 0.0), DVec3::new(h.1, h.2, 1.0));
+        let a = DMat3::from_axis_angle(axis.normalize(), theta) * shear * DMat3::from_diagonal(DVec3::new(sx, s.1, s.2));
+        let m = DMat4::from_mat3_translation(a, t);
+        let d = decompose(&m, "of").unwrap();
+        prop_assert!((d.rotation.determinant() - 1.0).abs() < 1e-12);
+        let scale = rows(&m).iter().flatten().fold(1.0f64, |w, e| w.max(e.abs()));
+        assert_rows_close(&rows(&d.recompose()), &rows(&m), 1e-12 * scale, "T·R·H·S");
+        prop_assert!((d.scale.x - sx).abs() <= 1e-9 * scale);
+    }
+
+    /// Any text in any field gives a result or a field error: never a panic.
+    #[test]
+    fn arbitrary_text_never_panics(texts in proptest::collection::vec(".{0,12}", 6), op in 0usize..8) {
+        use serde_json::json;
+        let t = |i: usize| texts[i].clone();
+        let operation = match op {
+            0 => json!({ "op": "translate", "d": [t(0), t(1), t(2)] }),
+            1 => json!({ "op": "scale", "s": [t(0), t(1), t(2)], "fixed": [t(3), t(4), t(5)] }),
+            2 => json!({ "op": "shear", "plane": "xy", "value": t(0) }),
+            3 => json!({ "op": "euler", "sequence": t(3), "angles": [t(0), t(1), t(2)] }),
+            4 => json!({ "op": "pivot", "axis": [t(0), t(1), t(2)], "pivot": [t(3), t(4), t(5)], "angle": t(0) }),
+            5 => json!({ "op": "arbitrary_axis", "p1": [t(0), t(1), t(2)], "p2": [t(3), t(4), t(5)], "angle": t(1) }),
+            6 => json!({ "op": "rodrigues", "axis": [t(0), t(1), t(2)], "angle": t(3), "point": [t(4), t(5), t(0)] }),
+            _ => json!({ "op": "inverse", "of": { "op": "matrix", "rows": [[t(0), t(1), t(2), t(3)], [t(4), t(5), t(0), t(1)], [t(2), t(3), t(4), t(5)], ["0", "0", "0", "1"]] } }),
+        };
+        let _ = support::compute(json!({ "operation": operation, "points": [[t(5), t(4), t(3)]] }));
+    }
+
+    /// The same, with numbers that parse: huge, tiny and zero values stay finite or error.
+    #[test]
+    fn extreme_numbers_never_panic(v in proptest::collection::vec(prop_oneof![Just(0.0), Just(1e308), Just(-1e308), Just(1e-308), -1e3f64..1e3], 6)) {
+        use serde_json::json;
+        let t = |i: usize| v[i].to_string();
+        for operation in [
+            json!({ "op": "arbitrary_axis", "p1": [t(0), t(1), t(2)], "p2": [t(3), t(4), t(5)], "angle": t(1) }),
+            json!({ "op": "pivot", "axis": [t(0), t(1), t(2)], "pivot": [t(3), t(4), t(5)], "angle": t(5) }),
+            json!({ "op": "decompose", "of": { "op": "matrix", "rows": [[t(0), t(1), t(2), t(3)], [t(4), t(5), t(0), t(1)], [t(2), t(3), t(4), t(5)], ["0", "0", "0", "1"]] } }),
+            json!({ "op": "inverse", "of": { "op": "scale", "s": [t(0), t(1), t(2)], "fixed": [t(3), t(4), t(5)] } }),
+        ] {
+            let _ = support::compute(json!({ "operation": operation }));
+        }
     }
 }

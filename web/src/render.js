@@ -60,6 +60,17 @@ export function steps(derivation) {
   return list;
 }
 
+/** A whole derivation: the results (prominent), the conventions, then the steps. */
+export function renderDerivation(d) {
+  const result = el('div', { class: 'result' });
+  d.results.forEach((r, i) => {
+    const fig = el('figure', { class: 'result-item', 'data-label': r.label });
+    fig.append(math(`${r.label} =`, false), valueTable(r.value, i === 0 ? 'result-matrix' : `result-${i}`));
+    result.append(fig);
+  });
+  return [result, conventions(d), steps(d)];
+}
+
 export function conventions(derivation) {
   const ul = el('ul', { class: 'result-conventions', 'aria-label': 'Conventions used' });
   for (const c of derivation.conventions) ul.append(el('li', {}, c));

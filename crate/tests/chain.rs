@@ -1,0 +1,115 @@
+//! Chains (order, partial products), pasted matrices, inverses and the determinant.
+mod support;
+
+use glam::{DMat4, DVec3};
+use serde_json::json;
+use support::*;
+use xform3d::matrix::rows;
+
+fn m(rows: [[&str; 4]; 4]) -> serde_json::Value {
+    json!({ "op": "matrix", "rows": rows })
+}
+
+test_everywhere! {
+    fn the_first_item_acts_first_and_stands_rightmost() {
+        let d = compute(json!({
+            "operation": { "op": "chain", "items": [
+                { "op": "translate", "d": ["1", "0", "0"] },
+                { "op": "rotate", "axis": "z", "angle": "90" },
+                { "op": "scale", "s": ["2", "2", "2"] }
+            ]},
+            "points": [["0", "0", "0"]]
+        }))
+        .unwrap();
+        // Translate (1,0,0), then turn it to (0,1,0), then double: (0,2,0).
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 2.0, 0.0, 1.0], 4.0 * EPS, "S·Rz·T·0");
+        let want = DMat4::from_scale(DVec3::splat(2.0)) * DMat4::from_rotation_z(90f64.to_radians()) * DMat4::from_translation(DVec3::X);
+        assert_rows_close(&result_rows(&d, "M"), &rows(&want), 4.0 * EPS, "M");
+        assert_eq!(d.steps[0].symbolic, "M = M_{3}\\,M_{2}\\,M_{1}");
+        let partial_labels: Vec<&str> = d.steps[1].values.iter().map(|n| n.label.as_str()).collect();
+        assert_eq!(partial_labels, ["M_{1}", "M_{2}M_{1}", "M_{3}M_{2}M_{1}"]);
+        assert_eq!(d.steps[2].title, "The determinant");
+        assert_slice_close(&[scalar(&d.steps[2].values[0].value)], &[8.0], 16.0 * EPS, "det = 2³");
+    }
+}
+
+test_everywhere! {
+    fn a_pasted_matrix_joins_a_chain() {
+        let d = compute(json!({
+            "operation": { "op": "chain", "items": [
+                m([["0", "-1", "0", "0"], ["1", "0", "0", "0"], ["0", "0", "1", "0"], ["0", "0", "0", "1"]]),
+                { "op": "translate", "d": ["0", "0", "5"] }
+            ]},
+            "points": [["1", "0", "0"]]
+        }))
+        .unwrap();
+        assert_eq!(result_vector(&d, "p'_{1}"), [0.0, 1.0, 5.0, 1.0]);
+    }
+}
+
+test_everywhere! {
+    fn errors_inside_a_chain_name_the_item() {
+        assert_field_error(
+            json!({ "operation": { "op": "chain", "items": [ { "op": "translate", "d": ["1", "0", "0"] }, { "op": "rotate", "axis": "x", "angle": "oops" } ] } }),
+            "items.1.angle",
+            "Transformation 2",
+        );
+        assert_field_error(json!({ "operation": { "op": "chain", "items": [] } }), "items", "empty");
+        assert_field_error(
+            json!({ "operation": { "op": "chain", "items": [ { "op": "chain", "items": [] } ] } }),
+            "items.0",
+            "cannot contain another chain",
+        );
+    }
+}
+
+test_everywhere! {
+    fn a_rigid_inverse_uses_the_transpose() {
+        let d = compute(json!({
+            "operation": { "op": "inverse", "of": { "op": "pivot", "pivot": ["1", "2", "3"], "axis": ["1", "1", "0"], "angle": "40" } }
+        }))
+        .unwrap();
+        assert!(d.steps.iter().any(|s| s.title == "A rigid motion: invert in closed form"));
+        let inv = xform3d::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let fwd = xform3d::pivot::product(DVec3::new(1.0, 1.0, 0.0).normalize(), DVec3::new(1.0, 2.0, 3.0), 40f64.to_radians());
+        assert_rows_close(&rows(&(inv * fwd)), &rows(&DMat4::IDENTITY), 16.0 * EPS * 3.0, "M⁻¹·M");
+        assert_rows_close(&rows(&inv), &rows(&fwd.inverse()), 16.0 * EPS * 3.0, "closed form vs glam's general inverse");
+    }
+}
+
+test_everywhere! {
+    fn a_general_inverse_and_a_singular_one() {
+        let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": ["2", "4", "-8"], "fixed": ["1", "1", "1"] } } })).unwrap();
+        assert!(d.steps.iter().any(|s| s.title == "The general inverse"));
+        let inv = result_rows(&d, "M^{-1}");
+        assert_rows_close(&inv, &rows(&xform3d::scale::about_point(DVec3::new(0.5, 0.25, -0.125), DVec3::ONE)), 4.0 * EPS, "S⁻¹ about pf");
+        assert_field_error(
+            json!({ "operation": { "op": "inverse", "of": m([["1", "2", "3", "0"], ["2", "4", "6", "0"], ["0", "0", "1", "0"], ["0", "0", "0", "1"]]) } }),
+            "of",
+            "singular",
+        );
+        assert_field_error(json!({ "operation": { "op": "inverse", "of": { "op": "translate", "d": ["", "0", "0"] } } }), "of.d.x", "empty");
+    }
+}
+
+test_everywhere! {
+    fn the_determinant_tells_a_mirror() {
+        let d = compute(json!({ "operation": { "op": "chain", "items": [ { "op": "scale", "s": ["-1", "1", "1"] } ] } })).unwrap();
+        assert!(d.steps[2].explanation.contains("mirrors"));
+    }
+}
+
+test_everywhere! {
+    fn an_overflowing_result_is_an_error_not_infinity() {
+        assert_field_error(
+            json!({ "operation": { "op": "chain", "items": [ { "op": "scale", "s": ["1e200", "1", "1"] }, { "op": "scale", "s": ["1e200", "1", "1"] } ] } }),
+            "result",
+            "too large",
+        );
+        assert_field_error(
+            json!({ "operation": { "op": "scale", "s": ["1e300", "1", "1"] }, "points": [["1e10", "0", "0"]] }),
+            "result",
+            "transformed point",
+        );
+    }
+}

@@ -1,0 +1,246 @@
+// Form editors. Every input carries `data-field`, the core's id for it (`d.x`, `angle`,
+// `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
+// Nothing typed is ever inserted as HTML.
+import { el } from './render.js';
+import { OPERATIONS, ITEM_OPS } from './operations.js';
+
+const domId = (s) => s.replace(/[^A-Za-z0-9_-]/g, '-');
+
+let unitText = '(degrees)';
+/** The unit shown next to every angle field; the options bar changes it. */
+export function setUnitText(text) {
+  unitText = text;
+  for (const span of document.querySelectorAll('.unit[data-angle-unit]')) span.textContent = text;
+}
+
+function errorSpan(field) {
+  return el('span', { class: 'field-error', 'data-error-for': field, role: 'alert' });
+}
+
+function inputField(field, labelText, value, { angle = false, base, hint } = {}) {
+  const id = domId(`${base}-${field}`);
+  const wrap = el('div', { class: 'field' });
+  const label = el('label', { for: id }, labelText);
+  if (angle) {
+    label.append(' ');
+    label.append(el('span', { class: 'unit', 'data-angle-unit': '' }, unitText));
+  }
+  const input = el('input', { id, 'data-field': field, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false' });
+  input.value = value;
+  wrap.append(label, input, errorSpan(field));
+  if (hint) wrap.append(el('span', { class: 'hint' }, hint));
+  return wrap;
+}
+
+/** One operation's fields. `prefix` is put before every field id (`items.2`, `of`). */
+export class OperationEditor {
+  constructor({ op, prefix = '', base, values = {}, onChange }) {
+    this.op = op;
+    this.def = OPERATIONS[op];
+    this.prefix = prefix;
+    this.base = base;
+    this.onChange = onChange;
+    this.element = el('div', { class: `editor op-${op}` });
+    this.values = { ...Object.fromEntries(this.def.fields.map((f) => [f.id, structuredClone(f.value)])), ...values };
+    this.render();
+  }
+
+  fid(id) {
+    return this.prefix ? `${this.prefix}.${id}` : id;
+  }
+
+  render() {
+    const v = this.values;
+    const parts = [];
+    for (const f of this.def.fields) {
+      if (f.when && !f.when(v)) continue;
+      const field = this.fid(f.id);
+      const base = this.base;
+      if (f.kind === 'number' || f.kind === 'angle' || f.kind === 'text') {
+        const angle = f.kind === 'angle' || (f.angleWhen && f.angleWhen(v));
+        const node = inputField(field, f.label, v[f.id], { angle, base, hint: f.hint });
+        const input = node.querySelector('input');
+        if (f.kind === 'text') input.removeAttribute('inputmode');
+        input.addEventListener('input', () => { v[f.id] = input.value; this.changed(f); });
+        parts.push(node);
+      } else if (f.kind === 'vec3' || f.kind === 'angles3') {
+        const set = el('fieldset', { class: 'vec3' });
+        set.append(el('legend', {}, f.label));
+        const names = f.kind === 'vec3' ? f.names : this.angleNames();
+        ['x', 'y', 'z'].forEach((axis, i) => {
+          const sub = f.kind === 'vec3' ? `${field}.${axis}` : `${field}.${i}`;
+          const node = inputField(sub, names[i], v[f.id][i], { angle: f.kind === 'angles3', base });
+          const input = node.querySelector('input');
+          input.addEventListener('input', () => { v[f.id][i] = input.value; this.changed(f); });
+          set.append(node);
+        });
+        parts.push(set);
+      } else if (f.kind === 'select') {
+        const id = domId(`${base}-${field}`);
+        const wrap = el('div', { class: 'field' });
+        const select = el('select', { id, 'data-field': field });
+        for (const [value, text] of f.options) select.append(el('option', { value }, text));
+        select.value = v[f.id];
+        select.addEventListener('change', () => { v[f.id] = select.value; this.render(); this.changed(f); });
+        wrap.append(el('label', { for: id }, f.label), select, errorSpan(field));
+        parts.push(wrap);
+      } else if (f.kind === 'matrix4') {
+        const set = el('fieldset', { class: 'matrix4' });
+        set.append(el('legend', {}, f.label));
+        const grid = el('div', { class: 'grid4' });
+        for (let i = 0; i < 4; i++) {
+          for (let j = 0; j < 4; j++) {
+            const sub = `${field}.${i}.${j}`;
+            const input = el('input', {
+              id: domId(`${base}-${sub}`), 'data-field': sub, inputmode: 'decimal', autocomplete: 'off',
+              'aria-label': `row ${i + 1}, column ${j + 1}`,
+            });
+            input.value = v[f.id][i][j];
+            input.addEventListener('input', () => { v[f.id][i][j] = input.value; this.changed(f); });
+            grid.append(input);
+          }
+        }
+        set.append(grid);
+        for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) set.append(errorSpan(`${field}.${i}.${j}`));
+        parts.push(set);
+      }
+    }
+    this.element.replaceChildren(...parts);
+  }
+
+  /** Labels of the three Euler angles from the sequence's letters. */
+  angleNames() {
+    const seq = String(this.values.sequence || '');
+    return [0, 1, 2].map((i) => `θ${'₁₂₃'[i]}${seq[i] ? ` (about ${seq[i]})` : ''}`);
+  }
+
+  changed(f) {
+    if (f.id === 'sequence') {
+      const legends = this.element.querySelectorAll('.vec3 label');
+      this.angleNames().forEach((name, i) => {
+        const label = legends[i];
+        if (label && label.firstChild) label.firstChild.textContent = name;
+      });
+    }
+    this.onChange();
+  }
+
+  /** The operation as the core reads it. */
+  operation() {
+    const v = this.values;
+    const body = this.def.request ? this.def.request(v) : Object.fromEntries(this.def.fields.map((f) => [f.id, v[f.id]]));
+    return { op: this.op, ...body };
+  }
+}
+
+/** An operation whose kind can be chosen (an item of a chain, or what to invert). */
+export class ChoosableEditor {
+  constructor({ prefix, base, op = 'matrix', label, onChange, extra }) {
+    this.prefix = prefix;
+    this.base = base;
+    this.onChange = onChange;
+    this.element = el('div', { class: 'choosable', 'data-error-for-box': prefix });
+    const id = domId(`${base}-${prefix}-op`);
+    this.select = el('select', { id, 'data-op-select': prefix });
+    for (const o of ITEM_OPS) this.select.append(el('option', { value: o }, OPERATIONS[o].title));
+    this.select.value = op;
+    this.select.addEventListener('change', () => { this.build(this.select.value); this.onChange(); });
+    const head = el('div', { class: 'choosable-head' });
+    head.append(el('label', { for: id }, label), this.select);
+    if (extra) head.append(...extra);
+    this.body = el('div', { class: 'choosable-body' });
+    this.element.append(head, errorSpan(prefix), this.body);
+    this.build(op);
+  }
+
+  build(op, values) {
+    this.editor = new OperationEditor({ op, prefix: this.prefix, base: this.base, values, onChange: this.onChange });
+    this.body.replaceChildren(this.editor.element);
+  }
+
+  operation() {
+    return this.editor.operation();
+  }
+}
+
+/** A list of operations, applied in order (the first acts first). */
+export class ChainEditor {
+  constructor({ base, onChange, items = [['translate'], ['rotate'], ['scale']] }) {
+    this.base = base;
+    this.onChange = onChange;
+    this.element = el('div', { class: 'chain' });
+    this.list = el('ol', { class: 'chain-items' });
+    const add = el('button', { type: 'button', class: 'add' }, 'Add a transformation');
+    add.addEventListener('click', () => { this.items.push({ op: 'translate', values: undefined }); this.rebuild(); this.onChange(); });
+    this.element.append(
+      el('p', { class: 'hint' }, 'In the order they act: item 1 first. The product is written right to left, M = Mₙ ⋯ M₂·M₁.'),
+      this.list,
+      errorSpan('items'),
+      add,
+    );
+    this.items = items.map(([op, values]) => ({ op, values }));
+    this.rebuild();
+  }
+
+  rebuild() {
+    this.editors = this.items.map((item, k) => {
+      const up = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} up` }, '↑');
+      const down = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} down` }, '↓');
+      const remove = el('button', { type: 'button', 'aria-label': `Remove item ${k + 1}` }, '✕');
+      const ed = new ChoosableEditor({ prefix: `items.${k}`, base: this.base, op: item.op, label: `M${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
+      if (item.values) ed.build(item.op, item.values);
+      const swap = (a, b) => {
+        this.capture();
+        if (b < 0 || b >= this.items.length) return;
+        [this.items[a], this.items[b]] = [this.items[b], this.items[a]];
+        this.rebuild();
+        this.onChange();
+      };
+      up.addEventListener('click', () => swap(k, k - 1));
+      down.addEventListener('click', () => swap(k, k + 1));
+      remove.addEventListener('click', () => { this.capture(); this.items.splice(k, 1); this.rebuild(); this.onChange(); });
+      return ed;
+    });
+    this.list.replaceChildren(...this.editors.map((e) => { const li = el('li'); li.append(e.element); return li; }));
+  }
+
+  capture() {
+    this.items = this.editors.map((e) => ({ op: e.editor.op, values: e.editor.values }));
+  }
+
+  operation() {
+    return { op: 'chain', items: this.editors.map((e) => e.operation()) };
+  }
+}
+
+/** The points to transform with a panel's result. */
+export class PointsEditor {
+  constructor({ base, onChange, points = [['1', '2', '3']] }) {
+    this.base = base;
+    this.onChange = onChange;
+    this.points = points.map((p) => [...p]);
+    this.element = el('fieldset', { class: 'points' });
+    this.render();
+  }
+
+  render() {
+    const legend = el('legend', {}, 'Points p to transform (p′ = M·p)');
+    const rows = this.points.map((p, i) => {
+      const row = el('div', { class: 'point-row' });
+      ['x', 'y', 'z'].forEach((axis, j) => {
+        const field = `points.${i}.${axis}`;
+        const node = inputField(field, `p${i + 1} ${axis}`, p[j], { base: this.base });
+        const input = node.querySelector('input');
+        input.addEventListener('input', () => { this.points[i][j] = input.value; this.onChange(); });
+        row.append(node);
+      });
+      const remove = el('button', { type: 'button', 'aria-label': `Remove point ${i + 1}` }, '✕');
+      remove.addEventListener('click', () => { this.points.splice(i, 1); this.render(); this.onChange(); });
+      row.append(remove);
+      return row;
+    });
+    const add = el('button', { type: 'button', class: 'add' }, 'Add a point');
+    add.addEventListener('click', () => { this.points.push(['0', '0', '0']); this.render(); this.onChange(); });
+    this.element.replaceChildren(legend, ...rows, errorSpan('points'), add);
+  }
+}

@@ -1,0 +1,103 @@
+// The operations of the transformation half, as forms: each has fields (with the core's field ids)
+// and defaults taken from the lecture's examples. `kind` decides how a field is drawn:
+//   number | angle (unit shown next to it) | vec3 (three inputs, ids .x .y .z) | select | text
+//   | matrix4 (sixteen inputs, ids rows.i.j)
+
+const v3 = (x, y, z) => [String(x), String(y), String(z)];
+const IDENTITY = [
+  ['1', '0', '0', '0'],
+  ['0', '1', '0', '0'],
+  ['0', '0', '1', '0'],
+  ['0', '0', '0', '1'],
+];
+
+export const OPERATIONS = {
+  translate: {
+    title: 'Translation T(d)',
+    fields: [{ id: 'd', kind: 'vec3', label: 'd', names: ['dx', 'dy', 'dz'], value: v3(2, -1, 3) }],
+  },
+  scale: {
+    title: 'Scale S(sx, sy, sz)',
+    fields: [
+      { id: 's', kind: 'vec3', label: 's', names: ['sx', 'sy', 'sz'], value: v3(2, 0.5, 1) },
+      { id: 'about', kind: 'select', label: 'About', options: [['origin', 'the origin'], ['fixed', 'a fixed point pf']], value: 'origin' },
+      { id: 'fixed', kind: 'vec3', label: 'Fixed point pf', names: ['xf', 'yf', 'zf'], value: v3(1, 1, 0), when: (v) => v.about === 'fixed' },
+    ],
+    request: (v) => ({ s: v.s, fixed: v.about === 'fixed' ? v.fixed : undefined }),
+  },
+  shear: {
+    title: 'Shear H(θ)',
+    fields: [
+      {
+        id: 'plane', kind: 'select', label: 'Plane',
+        options: [['xy', 'Hxy: x′ = x + y·k'], ['xz', 'Hxz: x′ = x + z·k'], ['yx', 'Hyx: y′ = y + x·k'], ['yz', 'Hyz: y′ = y + z·k'], ['zx', 'Hzx: z′ = z + x·k'], ['zy', 'Hzy: z′ = z + y·k']],
+        value: 'xy',
+      },
+      { id: 'by', kind: 'select', label: 'Given as', options: [['angle', 'the angle θ (k = cot θ)'], ['factor', 'the factor k']], value: 'angle' },
+      { id: 'value', kind: 'number', label: 'θ or k', value: '60', angleWhen: (v) => v.by === 'angle' },
+    ],
+  },
+  rotate: {
+    title: 'Rotation Rx, Ry, Rz',
+    fields: [
+      { id: 'axis', kind: 'select', label: 'Axis', options: [['x', 'x'], ['y', 'y'], ['z', 'z']], value: 'z' },
+      { id: 'angle', kind: 'angle', label: 'Angle θ', value: '30' },
+    ],
+  },
+  euler: {
+    title: 'Euler angles',
+    fields: [
+      {
+        id: 'sequence', kind: 'text', label: 'Sequence (ZYX = intrinsic, xyz = extrinsic)', value: 'ZYX',
+        hint: 'The lecture: R = Rz(θz)·Ry(θy)·Rx(θx) is ZYX with (θz, θy, θx).',
+      },
+      { id: 'angles', kind: 'angles3', label: 'θ₁, θ₂, θ₃ (in the order of the letters)', value: v3(30, 45, 60) },
+    ],
+  },
+  pivot: {
+    title: 'Rotation about a pivot',
+    fields: [
+      { id: 'pivot', kind: 'vec3', label: 'Pivot pf', names: ['xf', 'yf', 'zf'], value: v3(1, 1, 0) },
+      { id: 'axis', kind: 'vec3', label: 'Axis direction', names: ['ax', 'ay', 'az'], value: v3(0, 0, 1) },
+      { id: 'angle', kind: 'angle', label: 'Angle θ', value: '90' },
+    ],
+  },
+  arbitrary_axis: {
+    title: 'Axis through P1 and P2 (7 matrices)',
+    fields: [
+      { id: 'p1', kind: 'vec3', label: 'P1', names: ['x1', 'y1', 'z1'], value: v3(1, 2, 3) },
+      { id: 'p2', kind: 'vec3', label: 'P2', names: ['x2', 'y2', 'z2'], value: v3(2, 4, 5) },
+      { id: 'angle', kind: 'angle', label: 'Angle θ', value: '60' },
+    ],
+  },
+  rodrigues: {
+    title: 'Rodrigues (axis and angle)',
+    fields: [
+      { id: 'axis', kind: 'vec3', label: 'Axis a', names: ['ax', 'ay', 'az'], value: v3(1, 1, 1) },
+      { id: 'angle', kind: 'angle', label: 'Angle θ', value: '120' },
+      { id: 'point', kind: 'vec3', label: 'Point x (vector-component form)', names: ['x', 'y', 'z'], value: v3(1, 2, 3) },
+    ],
+  },
+  matrix: {
+    title: 'A 4×4 matrix',
+    fields: [{ id: 'rows', kind: 'matrix4', label: 'M (row by row)', value: IDENTITY }],
+  },
+};
+
+/** Operations that can stand inside a chain, or be inverted or decomposed. */
+export const ITEM_OPS = ['translate', 'scale', 'shear', 'rotate', 'euler', 'pivot', 'arbitrary_axis', 'rodrigues', 'matrix'];
+
+/** The panels of the page, in order. Composite panels edit other operations. */
+export const PANELS = [
+  { id: 'translate', op: 'translate' },
+  { id: 'scale', op: 'scale' },
+  { id: 'shear', op: 'shear' },
+  { id: 'rotate', op: 'rotate' },
+  { id: 'euler', op: 'euler' },
+  { id: 'pivot', op: 'pivot' },
+  { id: 'arbitrary_axis', op: 'arbitrary_axis' },
+  { id: 'rodrigues', op: 'rodrigues' },
+  { id: 'chain', composite: 'chain', title: 'Chain of transformations' },
+  { id: 'inverse', composite: 'inverse', title: 'Inverse and determinant' },
+  { id: 'decompose', composite: 'decompose', title: 'Decompose T·R·H·S' },
+];
