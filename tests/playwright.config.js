@@ -31,7 +31,8 @@ export default defineConfig({
     trace: 'off',
   },
   webServer: {
-    command: `npm --prefix ../web run preview -- --port ${PORT}`,
+    // --bypass-lock: a `make serve` left running must not stop the suite.
+    command: `npm --prefix ../web run preview -- --port ${PORT} --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 30_000,

@@ -186,7 +186,7 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
         return Err(overflow("A transformed point"));
     }
     let m_rows = rows(&built.matrix);
-    b.result(b.matrix(&built.symbol, &m_rows));
+    b.main_result(b.matrix(&built.symbol, &m_rows));
     if !points.is_empty() {
         apply_to_points(&built, &points, &mut b);
     }

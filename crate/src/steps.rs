@@ -207,6 +207,11 @@ impl Builder {
         self.derivation.steps.push(step);
     }
 
+    /// Puts the main result first (the operation's matrix, ahead of what its steps added).
+    pub fn main_result(&mut self, named: Named) {
+        self.derivation.results.insert(0, named);
+    }
+
     pub fn result(&mut self, named: Named) {
         self.derivation.results.push(named);
     }

@@ -1,0 +1,62 @@
+// Page object for the calculator: one panel at a time, fields found by the core's field ids.
+export class Calculator {
+  constructor(page) {
+    this.page = page;
+  }
+
+  async open(panel = '') {
+    await this.page.goto(panel ? `./#${panel}` : './');
+    await this.page.locator('body[data-ready="true"]').waitFor();
+    this.panel = this.page.locator('section.panel:not([hidden])');
+    await this.panel.getByTestId('result-matrix').waitFor();
+  }
+
+  field(id) {
+    return this.panel.locator(`[data-field="${id}"]`);
+  }
+
+  /** Types like a user: clears the field, then presses the keys one by one. */
+  async type(id, text) {
+    const input = this.field(id);
+    await input.fill('');
+    if (text) await input.pressSequentially(text);
+  }
+
+  /** Replaces a field's text in one edit, as a paste does. */
+  async paste(id, text) {
+    await this.field(id).fill(text);
+  }
+
+  async select(id, value) {
+    await this.field(id).selectOption(value);
+  }
+
+  get output() {
+    return this.panel.getByTestId('output');
+  }
+
+  get matrix() {
+    return this.panel.getByTestId('result-matrix');
+  }
+
+  /** The result matrix as shown: rows of strings. */
+  async matrixShown() {
+    const rows = this.matrix.locator('tr');
+    const out = [];
+    for (let i = 0; i < (await rows.count()); i++) out.push(await rows.nth(i).locator('td').allTextContents());
+    return out;
+  }
+
+  /** The cells of the result labelled `label` (for example p'_{1}). */
+  result(label) {
+    return this.panel.locator(`figure[data-label="${label}"] td`);
+  }
+
+  errorFor(field) {
+    return this.panel.locator(`[data-error-for="${field}"]`);
+  }
+
+  stepTitles() {
+    return this.panel.getByTestId('steps').locator('summary');
+  }
+}
