@@ -18,9 +18,7 @@ test('the lecture\'s Rz·Ry·Rx by default, and another sequence on request', as
 test('rotation about the pivot (1, 1) by 90°', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('pivot');
-  await calc.type('points.0.x', '2');
-  await calc.type('points.0.y', '1');
-  await calc.type('points.0.z', '0');
+  await calc.setPoint(0, '2', '1', '0');
   await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '0', '1']);
   await expect(calc.stepTitles()).toContainText(["The lecture's closed form (z axis)"]);
 });

@@ -15,9 +15,7 @@ test('scale about a fixed point keeps that point', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('scale');
   await calc.select('about', 'fixed');
-  await calc.type('points.0.x', '1');
-  await calc.type('points.0.y', '1');
-  await calc.type('points.0.z', '0');
+  await calc.setPoint(0, '1', '1', '0');
   await expect(calc.result("p'_{1}")).toHaveText(['1', '1', '0', '1']);
   expect((await calc.matrixShown())[0]).toEqual(['2', '0', '0', '-1']);
 });

@@ -18,9 +18,7 @@ test('updates as the user types an angle and a point', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate');
   await calc.type('angle', '90');
-  await calc.type('points.0.x', '1');
-  await calc.type('points.0.y', '0');
-  await calc.type('points.0.z', '0');
+  await calc.setPoint(0, '1', '0', '0');
   await expect(calc.result("p'_{1}")).toHaveText(['0', '1', '0', '1']);
   expect((await calc.matrixShown())[0]).toEqual(['0', '-1', '0', '0']);
   await calc.type('angle', '-45');
@@ -31,9 +29,7 @@ test('rotates about x and y as the lecture writes them', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate');
   await calc.type('angle', '90');
-  await calc.type('points.0.x', '0');
-  await calc.type('points.0.y', '1');
-  await calc.type('points.0.z', '0');
+  await calc.setPoint(0, '0', '1', '0');
   await calc.select('axis', 'x'); // y' = y cos θ − z sin θ, z' = y sin θ + z cos θ
   await expect(calc.result("p'_{1}")).toHaveText(['0', '0', '1', '1']);
   await calc.type('points.0.y', '0');

@@ -27,6 +27,13 @@ export class Calculator {
     await this.field(id).fill(text);
   }
 
+  /** Types the i-th point's coordinates (points are numbered from 0). */
+  async setPoint(i, x, y, z) {
+    await this.type(`points.${i}.x`, x);
+    await this.type(`points.${i}.y`, y);
+    await this.type(`points.${i}.z`, z);
+  }
+
   async select(id, value) {
     await this.field(id).selectOption(value);
   }
