@@ -35,3 +35,13 @@ fn respond<T: Serialize>(result: Result<T, FieldError>) -> Result<JsValue, JsVal
 pub fn compute(req: JsValue) -> Result<JsValue, JsValue> {
     respond(operation::compute(&request::<operation::Request>(req)?))
 }
+
+/// Computes one request of the quaternion half: `{ operation: { op: "convert" | "algebra", … },
+/// options? }` (see `operation::RotationRequest`). Returns the derivation, or throws
+/// `{ field, message }`.
+#[wasm_bindgen(js_name = computeRotation)]
+pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
+    respond(operation::compute_rotation(&request::<
+        operation::RotationRequest,
+    >(req)?))
+}

@@ -11,7 +11,7 @@
 //!   Rz·Ry·Rx is intrinsic `ZYX` (θz, θy, θx) = extrinsic `xyz` (θx, θy, θz) = glam
 //!   `EulerRot::ZYX` = three.js order `'ZYX'`.
 
-use glam::{DMat4, EulerRot};
+use glam::{DMat4, DQuat, DVec3, EulerRot};
 use serde::Deserialize;
 
 use crate::input::FieldError;
@@ -239,6 +239,161 @@ impl Sequence {
     pub fn matrix(self, angles: [f64; 3]) -> DMat4 {
         let [(a, i), (b, j), (c, k)] = self.product_order();
         axis_matrix(a, angles[i]) * axis_matrix(b, angles[j]) * axis_matrix(c, angles[k])
+    }
+}
+
+/// The middle angle at a singularity (in the proper-Euler form of the method: θ₂ = 0 or π; for
+/// Tait–Bryan sequences these are −90° and +90°).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Gimbal {
+    Zero,
+    Pi,
+}
+
+/// Euler angles extracted from a quaternion (radians, in the order of the letters, each in
+/// [−π, π]), and the gimbal lock if there is one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extraction {
+    pub angles: [f64; 3],
+    /// Within [`GIMBAL_TOL`] of a singular middle angle.
+    pub gimbal: Option<Gimbal>,
+    /// At the lock the third angle was set to 0 (only where that changes the rotation by less
+    /// than [`SNAP_TOL`]).
+    pub snapped: bool,
+}
+
+/// Within this distance (radians) of the singular middle angle a gimbal lock is reported
+/// (scipy's threshold).
+pub const GIMBAL_TOL: f64 = 1e-7;
+
+/// At a gimbal lock the third angle is set to 0 only if the rotation changes by at most this
+/// (radians). scipy always sets it to 0 within 1e-7, which moves the rotation by up to about
+/// 2.4·d at distance d from the lock; keeping the exact angles otherwise bounds the round-trip
+/// error by a few ε everywhere.
+pub const SNAP_TOL: f64 = 4.0 * f64::EPSILON;
+
+fn unit_axis(a: Axis) -> DVec3 {
+    match a {
+        Axis::X => DVec3::X,
+        Axis::Y => DVec3::Y,
+        Axis::Z => DVec3::Z,
+    }
+}
+
+fn wrap(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    if a < -PI {
+        a + 2.0 * PI
+    } else if a > PI {
+        a - 2.0 * PI
+    } else {
+        a
+    }
+}
+
+impl Sequence {
+    /// The rotation as a quaternion: the elementary quaternions multiplied in the same order as
+    /// the matrices.
+    pub fn to_quat(self, angles: [f64; 3]) -> DQuat {
+        self.product_order()
+            .iter()
+            .fold(DQuat::IDENTITY, |acc, &(a, k)| {
+                crate::quaternion::hamilton(acc, DQuat::from_axis_angle(unit_axis(a), angles[k]))
+            })
+    }
+
+    /// The quaternion product in LaTeX (`q_Z(\theta_1) q_Y(\theta_2) q_X(\theta_3)`).
+    pub fn quat_product_latex(self) -> String {
+        self.product_order()
+            .iter()
+            .map(|&(a, k)| {
+                let l = if self.intrinsic {
+                    a.letter().to_ascii_uppercase()
+                } else {
+                    a.letter().to_string()
+                };
+                format!("q_{{{l}}}(\\theta_{})", k + 1)
+            })
+            .collect()
+    }
+
+    /// Euler angles of a unit quaternion by Bernardes & Viollet (2022), as in scipy.
+    pub fn from_quat(self, q: DQuat) -> Extraction {
+        use std::f64::consts::PI;
+        // The method is written for extrinsic sequences; an intrinsic one is the reversed
+        // extrinsic sequence with the angles reversed.
+        let seq = if self.intrinsic {
+            [self.axes[2], self.axes[1], self.axes[0]]
+        } else {
+            self.axes
+        };
+        let (i, j) = (seq[0].index(), seq[1].index());
+        let proper = seq[0] == seq[2];
+        let k = if proper { 3 - i - j } else { seq[2].index() };
+        // +1 for an even permutation (i, j, k), −1 for an odd one.
+        let sign =
+            ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
+        let c = q.to_array();
+        let (a, b, cc, d) = if proper {
+            (c[3], c[i], c[j], c[k] * sign)
+        } else {
+            (
+                c[3] - c[j],
+                c[i] + c[k] * sign,
+                c[j] + c[3],
+                c[k] * sign - c[i],
+            )
+        };
+        let mut angles = [0.0; 3];
+        angles[1] = 2.0 * cc.hypot(d).atan2(a.hypot(b));
+        let gimbal = if angles[1].abs() <= GIMBAL_TOL {
+            Some(Gimbal::Zero)
+        } else if (angles[1] - PI).abs() <= GIMBAL_TOL {
+            Some(Gimbal::Pi)
+        } else {
+            None
+        };
+        let half_sum = b.atan2(a);
+        let half_diff = d.atan2(cc);
+        let (first, third) = if self.intrinsic { (2, 0) } else { (0, 2) };
+        let finish = |mut angles: [f64; 3]| {
+            if !proper {
+                angles[third] *= sign;
+                angles[1] -= PI / 2.0;
+            }
+            angles.map(wrap)
+        };
+        let mut exact = angles;
+        exact[first] = half_sum - half_diff;
+        exact[third] = half_sum + half_diff;
+        let exact = finish(exact);
+        let Some(g) = gimbal else {
+            return Extraction {
+                angles: exact,
+                gimbal,
+                snapped: false,
+            };
+        };
+        let mut snapped = angles;
+        snapped[2] = 0.0;
+        snapped[0] = match g {
+            Gimbal::Zero => 2.0 * half_sum,
+            Gimbal::Pi => 2.0 * half_diff * if self.intrinsic { 1.0 } else { -1.0 },
+        };
+        let snapped = finish(snapped);
+        if crate::quaternion::angle_between(q, self.to_quat(snapped)) <= SNAP_TOL {
+            Extraction {
+                angles: snapped,
+                gimbal,
+                snapped: true,
+            }
+        } else {
+            Extraction {
+                angles: exact,
+                gimbal,
+                snapped: false,
+            }
+        }
     }
 }
 

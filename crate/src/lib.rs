@@ -25,6 +25,7 @@
 
 pub mod arbitrary_axis;
 pub mod chain;
+pub mod conversions;
 pub mod decompose;
 pub mod euler;
 pub mod format;
@@ -33,6 +34,7 @@ pub mod inverse;
 pub mod matrix;
 pub mod operation;
 pub mod pivot;
+pub mod quaternion;
 pub mod rodrigues;
 pub mod rotation;
 pub mod scale;

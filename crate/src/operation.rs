@@ -12,8 +12,8 @@ use crate::input::{self, AngleUnit, FieldError};
 use crate::matrix::rows;
 use crate::steps::{Builder, Derivation};
 use crate::{
-    arbitrary_axis, chain, decompose, euler, inverse, pivot, rodrigues, rotation, scale, shear,
-    translation,
+    arbitrary_axis, chain, conversions, decompose, euler, inverse, pivot, quaternion, rodrigues,
+    rotation, scale, shear, translation,
 };
 
 /// The most points one request may transform.
@@ -141,6 +141,17 @@ impl Operation {
     }
 }
 
+/// The order quaternions are shown in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum QuatOrder {
+    /// The lecture's and glam's x, y, z, w.
+    #[default]
+    Xyzw,
+    /// scipy's scalar-first and many textbooks' w, x, y, z.
+    Wxyz,
+}
+
 /// Display options.
 #[derive(Clone, Copy, Debug, Default, Deserialize)]
 pub struct Options {
@@ -148,6 +159,65 @@ pub struct Options {
     pub precision: Option<u32>,
     #[serde(default)]
     pub angle_unit: AngleUnit,
+    #[serde(default)]
+    pub quat_order: QuatOrder,
+}
+
+impl Options {
+    fn settings(&self) -> Settings {
+        Settings {
+            unit: self.angle_unit,
+            precision: self.precision.unwrap_or(DEFAULT_PRECISION),
+        }
+    }
+
+    fn builder(&self, operation: &str) -> Builder {
+        Builder::new(operation, self.settings().precision)
+            .with_wxyz(self.quat_order == QuatOrder::Wxyz)
+    }
+}
+
+/// The operations of the rotation-representation half (quaternions).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "op", rename_all = "snake_case")]
+pub enum RotationOperation {
+    Convert(conversions::ConvertRequest),
+    Algebra(quaternion::AlgebraRequest),
+}
+
+/// What the quaternion panels send on every edit.
+#[derive(Clone, Debug, Deserialize)]
+pub struct RotationRequest {
+    pub operation: RotationOperation,
+    #[serde(default)]
+    pub options: Options,
+}
+
+/// Computes a rotation-representation request with its steps.
+///
+/// # Errors
+/// The first bad field (`q.w`, `axis.x`, `rows`, `to_sequence`, …).
+pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError> {
+    let s = req.options.settings();
+    let mut b = req.options.builder(match &req.operation {
+        RotationOperation::Convert(_) => "convert",
+        RotationOperation::Algebra(_) => "algebra",
+    });
+    match &req.operation {
+        RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
+        RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
+    }
+    b.convention(match s.unit {
+        AngleUnit::Deg => "Angles typed and shown in degrees; radians inside.",
+        AngleUnit::Rad => "Angles typed and shown in radians.",
+    });
+    b.convention(match req.options.quat_order {
+        QuatOrder::Xyzw => "Quaternions shown x, y, z, w (q = xi + yj + zk + w), as in the lecture and glam.",
+        QuatOrder::Wxyz => "Quaternions shown w, x, y, z (scalar first), as in scipy's scalar_first and many textbooks.",
+    });
+    b.convention("Hamilton's product (ij = k); the lecture's qq′ is Hamilton's q′·q.");
+    b.convention("Euler names as scipy: uppercase intrinsic (moving axes), lowercase extrinsic; ZYX = glam EulerRot::ZYX = three.js 'ZYX'.");
+    Ok(b.finish())
 }
 
 /// What the page sends on every edit.
@@ -166,12 +236,9 @@ pub struct Request {
 /// # Errors
 /// The first bad field, named by its id (`d.x`, `angle`, `points.2.y`, `items.1.angle`, …).
 pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
-    let s = Settings {
-        unit: req.options.angle_unit,
-        precision: req.options.precision.unwrap_or(DEFAULT_PRECISION),
-    };
+    let s = req.options.settings();
     let points = read_points(&req.points)?;
-    let mut b = Builder::new(req.operation.name(), s.precision);
+    let mut b = req.options.builder(req.operation.name());
     let built = req.operation.derive(&s, &mut b)?;
     let overflow = |what: &str| {
         FieldError::new(

@@ -30,6 +30,13 @@ pub enum Value {
         rows: Vec<Vec<f64>>,
         shown: Vec<Vec<String>>,
     },
+    /// A quaternion: `xyzw` always x, y, z, w; `values` and `shown` in the display `order`.
+    Quaternion {
+        xyzw: [f64; 4],
+        order: String,
+        values: Vec<f64>,
+        shown: Vec<String>,
+    },
 }
 
 impl Value {
@@ -47,6 +54,24 @@ impl Value {
                 .iter()
                 .map(|&v| format::number(v, precision))
                 .collect(),
+        }
+    }
+
+    pub fn quaternion(q: glam::DQuat, wxyz: bool, precision: u32) -> Self {
+        let xyzw = q.to_array();
+        let values: Vec<f64> = if wxyz {
+            vec![q.w, q.x, q.y, q.z]
+        } else {
+            xyzw.to_vec()
+        };
+        Value::Quaternion {
+            xyzw,
+            order: if wxyz { "wxyz".into() } else { "xyzw".into() },
+            shown: values
+                .iter()
+                .map(|&v| format::number(v, precision))
+                .collect(),
+            values,
         }
     }
 
@@ -94,6 +119,8 @@ pub struct Step {
 pub struct Derivation {
     pub operation: String,
     pub steps: Vec<Step>,
+    /// Things the student must know about this result (for example a gimbal lock).
+    pub warnings: Vec<String>,
     pub results: Vec<Named>,
     pub conventions: Vec<String>,
 }
@@ -111,6 +138,7 @@ impl Derivation {
 /// Builds a [`Derivation`] step by step, with the precision that every number uses.
 pub struct Builder {
     precision: u32,
+    wxyz: bool,
     derivation: Derivation,
 }
 
@@ -118,9 +146,11 @@ impl Builder {
     pub fn new(operation: &str, precision: u32) -> Self {
         Builder {
             precision,
+            wxyz: false,
             derivation: Derivation {
                 operation: operation.to_string(),
                 steps: Vec::new(),
+                warnings: Vec::new(),
                 results: Vec::new(),
                 conventions: Vec::new(),
             },
@@ -129,6 +159,43 @@ impl Builder {
 
     pub fn precision(&self) -> u32 {
         self.precision
+    }
+
+    /// Show quaternions w first (w, x, y, z) instead of the lecture's x, y, z, w.
+    pub fn with_wxyz(mut self, wxyz: bool) -> Self {
+        self.wxyz = wxyz;
+        self
+    }
+
+    pub fn wxyz(&self) -> bool {
+        self.wxyz
+    }
+
+    /// A quaternion in LaTeX, in the display order: ⟨x, y, z, w⟩ or ⟨w, x, y, z⟩.
+    pub fn tex_quat(&self, q: glam::DQuat) -> String {
+        let c = if self.wxyz {
+            [q.w, q.x, q.y, q.z]
+        } else {
+            [q.x, q.y, q.z, q.w]
+        };
+        format!(
+            "\\langle {} \\rangle",
+            c.iter()
+                .map(|&v| self.tex(v))
+                .collect::<Vec<_>>()
+                .join(",\\ ")
+        )
+    }
+
+    pub fn quat(&self, label: &str, q: glam::DQuat) -> Named {
+        Named {
+            label: label.into(),
+            value: Value::quaternion(q, self.wxyz, self.precision),
+        }
+    }
+
+    pub fn warning(&mut self, text: &str) {
+        self.derivation.warnings.push(text.into());
     }
 
     /// A number in LaTeX at this derivation's precision.

@@ -1,0 +1,540 @@
+//! Conversions between rotation representations: axis–angle, rotation vector, unit quaternion,
+//! rotation matrix and Euler angles (every one of the 24 conventions), each with its steps.
+//!
+//! * Quaternion → matrix in both of the lecture's forms: the general one (diagonal
+//!   x² − y² − z² + w², …), which for a non-unit q gives |q|²·R, and the reduced one
+//!   (1 − 2y² − 2z², …), which assumes |q| = 1.
+//! * Matrix → quaternion by the robust method that starts from the largest of the trace and the
+//!   diagonal entries (Shepperd's; scipy's `from_matrix` does the same), so no square root of a
+//!   tiny number is ever divided by.
+//! * Quaternion → axis–angle by θ = 2·atan2(|v|, w), not the slide's 2·acos(w), which loses half
+//!   the digits near θ = 0 and fails when rounding makes |w| > 1.
+//! * Quaternion → Euler angles by Bernardes & Viollet (2022), the direct method scipy uses; a
+//!   gimbal lock is detected, flagged and explained.
+
+use glam::{DMat3, DMat4, DQuat, DVec3};
+use serde::Deserialize;
+
+use crate::euler::{Extraction, Gimbal, Sequence};
+use crate::input::{self, FieldError};
+use crate::matrix::{rows3, Rows3};
+use crate::operation::Settings;
+use crate::quaternion::{self, canonical, norm};
+use crate::steps::Builder;
+
+/// Entries of RᵀR − I up to this size count as exactly orthogonal.
+pub const ORTHOGONAL_TOL: f64 = 1e-12;
+/// Up to this size the matrix is taken as a rounded rotation and replaced by the nearest one
+/// (with a warning); beyond it, it is refused. 1e-3 admits matrices typed to 4 decimals.
+pub const ROUNDED_TOL: f64 = 1e-3;
+
+/// [a·sin(θ/2), cos(θ/2)] for a unit axis a.
+pub fn axis_angle_to_quat(axis: DVec3, theta: f64) -> DQuat {
+    let (s, c) = (theta / 2.0).sin_cos();
+    DQuat::from_xyzw(axis.x * s, axis.y * s, axis.z * s, c)
+}
+
+/// (axis, θ) of a unit quaternion with θ = 2·atan2(|v|, w) ∈ [0, 2π]; the axis is None for the
+/// identity (θ = 0: every axis will do).
+pub fn quat_to_axis_angle(q: DQuat) -> (Option<DVec3>, f64) {
+    let v = q.xyz();
+    let s = v.length();
+    let theta = 2.0 * s.atan2(q.w);
+    if s == 0.0 {
+        (None, theta)
+    } else {
+        (Some(v / s), theta)
+    }
+}
+
+/// The rotation vector θ·a of the canonical quaternion (θ ∈ [0, π]).
+pub fn rotation_vector(q: DQuat) -> DVec3 {
+    match quat_to_axis_angle(canonical(q)) {
+        (Some(a), t) => a * t,
+        (None, _) => DVec3::ZERO,
+    }
+}
+
+/// The lecture's general quaternion → matrix form (correct for unit q; |q|²·R otherwise).
+pub fn quat_to_rows_general(q: DQuat) -> Rows3 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    [
+        [
+            x * x - y * y - z * z + w * w,
+            2.0 * x * y - 2.0 * w * z,
+            2.0 * x * z + 2.0 * w * y,
+        ],
+        [
+            2.0 * x * y + 2.0 * w * z,
+            -x * x + y * y - z * z + w * w,
+            2.0 * y * z - 2.0 * w * x,
+        ],
+        [
+            2.0 * x * z - 2.0 * w * y,
+            2.0 * y * z + 2.0 * w * x,
+            -x * x - y * y + z * z + w * w,
+        ],
+    ]
+}
+
+/// The lecture's reduced form, which assumes x² + y² + z² + w² = 1.
+pub fn quat_to_rows_reduced(q: DQuat) -> Rows3 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    [
+        [
+            1.0 - 2.0 * y * y - 2.0 * z * z,
+            2.0 * x * y - 2.0 * w * z,
+            2.0 * x * z + 2.0 * w * y,
+        ],
+        [
+            2.0 * x * y + 2.0 * w * z,
+            1.0 - 2.0 * x * x - 2.0 * z * z,
+            2.0 * y * z - 2.0 * w * x,
+        ],
+        [
+            2.0 * x * z - 2.0 * w * y,
+            2.0 * y * z + 2.0 * w * x,
+            1.0 - 2.0 * x * x - 2.0 * y * y,
+        ],
+    ]
+}
+
+/// The rotation matrix of a unit quaternion. The general form is used: on unit quaternions it
+/// is the more accurate of the two (its diagonal is a sum of four squares rather than 1 minus
+/// two of them), which keeps quaternion → matrix → quaternion within 1 ε per component.
+pub fn quat_to_matrix(q: DQuat) -> DMat4 {
+    crate::matrix::from_rows3(&quat_to_rows_general(q))
+}
+
+/// Matrix → unit quaternion (Shepperd's method): the component of largest magnitude comes from
+/// the largest of the trace and the diagonal, 4·q_i² = 1 + 2·r_ii − tr (or 4w² = 1 + tr), and
+/// the other three from off-diagonal sums and differences divided by 4·q_i, which is never
+/// small. On exact rotations the result has unit length to rounding and is not normalised
+/// again (that would only add rounding); on anything further off it is.
+pub fn rows_to_quat(r: &Rows3) -> DQuat {
+    let tr = r[0][0] + r[1][1] + r[2][2];
+    let decision = [r[0][0], r[1][1], r[2][2], tr];
+    let choice = (1..4).fold(0, |c, k| if decision[k] > decision[c] { k } else { c });
+    let mut q = [0.0; 4];
+    if choice == 3 {
+        let w = 0.5 * (1.0 + tr).sqrt();
+        let f = 0.25 / w;
+        q = [
+            (r[2][1] - r[1][2]) * f,
+            (r[0][2] - r[2][0]) * f,
+            (r[1][0] - r[0][1]) * f,
+            w,
+        ];
+    } else {
+        let i = choice;
+        let j = (i + 1) % 3;
+        let k = (j + 1) % 3;
+        let v = 0.5 * (1.0 - tr + 2.0 * r[i][i]).sqrt();
+        let f = 0.25 / v;
+        q[i] = v;
+        q[j] = (r[j][i] + r[i][j]) * f;
+        q[k] = (r[k][i] + r[i][k]) * f;
+        q[3] = (r[k][j] - r[j][k]) * f;
+    }
+    let q = DQuat::from_array(q);
+    let n = norm(q);
+    if (n - 1.0).abs() > 8.0 * f64::EPSILON {
+        DQuat::from_vec4(glam::DVec4::from(q) / n)
+    } else {
+        q
+    }
+}
+
+fn orthogonality_gap(m: &DMat3) -> f64 {
+    let p = m.transpose() * *m;
+    let mut worst = 0.0_f64;
+    for (j, col) in [p.x_axis, p.y_axis, p.z_axis].iter().enumerate() {
+        for (i, e) in col.to_array().iter().enumerate() {
+            worst = worst.max((e - if i == j { 1.0 } else { 0.0 }).abs());
+        }
+    }
+    worst
+}
+
+/// The rotation nearest to `m` (the orthogonal polar factor), for det m > 0: Newton's iteration
+/// X ← (X + X⁻ᵀ)/2, which converges quadratically.
+pub fn nearest_rotation(m: &DMat3) -> DMat3 {
+    let mut x = *m;
+    for _ in 0..60 {
+        let next = (x + x.inverse().transpose()) * 0.5;
+        let change = (next - x)
+            .to_cols_array()
+            .iter()
+            .fold(0.0_f64, |w, e| w.max(e.abs()));
+        x = next;
+        if change <= 4.0 * f64::EPSILON {
+            break;
+        }
+    }
+    x
+}
+
+/// How a pasted matrix was accepted as a rotation.
+pub enum Accepted {
+    Exact,
+    Rounded { gap: f64 },
+}
+
+/// Checks that `m` is a rotation, returning the rotation to use.
+pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), FieldError> {
+    let det = m.determinant();
+    if !det.is_finite() || det <= 0.0 {
+        let what = if det == 0.0 {
+            "flattens space"
+        } else {
+            "mirrors space (a reflection)"
+        };
+        return Err(FieldError::new(
+            field,
+            format!("det R = {det:.6} but a rotation has det = +1: this matrix {what}, so it is no rotation"),
+        ));
+    }
+    let gap = orthogonality_gap(m);
+    if gap <= ORTHOGONAL_TOL {
+        return Ok((*m, Accepted::Exact));
+    }
+    let nearest = nearest_rotation(m);
+    if gap <= ROUNDED_TOL {
+        return Ok((nearest, Accepted::Rounded { gap }));
+    }
+    let r = rows3(&DMat4::from_mat3(nearest));
+    let shown: Vec<String> = r
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|e| crate::format::number(*e, 6))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    Err(FieldError::new(
+        field,
+        format!(
+            "This matrix is not orthogonal (RᵀR differs from I by up to {gap:.2e}, more than {ROUNDED_TOL:e}), so it is no rotation. The nearest rotation is [{}]",
+            shown.join("; ")
+        ),
+    ))
+}
+
+/// Where the rotation comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum From {
+    Quaternion,
+    AxisAngle,
+    RotationVector,
+    Matrix,
+    Euler,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct ConvertRequest {
+    pub from: From,
+    #[serde(default)]
+    pub q: Option<[String; 4]>,
+    #[serde(default)]
+    pub axis: Option<[String; 3]>,
+    #[serde(default)]
+    pub angle: Option<String>,
+    /// θ·a, its length in the request's angle unit.
+    #[serde(default)]
+    pub rotvec: Option<[String; 3]>,
+    /// A 3×3 rotation matrix, row by row.
+    #[serde(default)]
+    pub rows: Option<[[String; 3]; 3]>,
+    #[serde(default)]
+    pub sequence: Option<String>,
+    #[serde(default)]
+    pub angles: Option<[String; 3]>,
+    /// The Euler convention to convert to (default: the input's, else the lecture's ZYX).
+    #[serde(default)]
+    pub to_sequence: Option<String>,
+}
+
+fn need<'a, T>(v: &'a Option<T>, field: &str, what: &str) -> Result<&'a T, FieldError> {
+    v.as_ref()
+        .ok_or_else(|| FieldError::new(field, format!("Type {what} to convert from")))
+}
+
+/// The unit quaternion of the input, with the steps that get there.
+fn input_quaternion(
+    req: &ConvertRequest,
+    s: &Settings,
+    b: &mut Builder,
+) -> Result<DQuat, FieldError> {
+    match req.from {
+        From::Quaternion => {
+            let q = quaternion::read_nonzero(
+                "q",
+                "q",
+                need(&req.q, "q.x", "a quaternion")?,
+                "which is no rotation (every rotation has |q| = 1)",
+            )?;
+            let u = quaternion::normalise_step(b, "q", q);
+            let n = norm(q);
+            if (n - 1.0).abs() > 4.0 * f64::EPSILON {
+                let general = quat_to_rows_general(q);
+                let reduced = quat_to_rows_reduced(q);
+                b.step(
+                    "What the two matrix forms do with a non-unit q",
+                    "The general form gives |q|² times the rotation (a rotation and a uniform scale); the reduced form assumed |q| = 1 and gives a matrix that is no rotation at all. Both are right again once q is normalised.",
+                    "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
+                    &format!("R_{{\\text{{general}}}}(q) = {},\\quad R_{{\\text{{reduced}}}}(q) = {}", b.tex_matrix3(&general), b.tex_matrix3(&reduced)),
+                    vec![b.matrix3("R_{\\text{general}}(q)", &general), b.matrix3("R_{\\text{reduced}}(q)", &reduced)],
+                );
+            }
+            Ok(u)
+        }
+        From::AxisAngle => {
+            let axis =
+                input::direction("axis", "The axis a", need(&req.axis, "axis.x", "an axis")?)?;
+            let (theta, typed) = s.angle(
+                "angle",
+                "The angle θ",
+                need(&req.angle, "angle", "an angle")?,
+            )?;
+            crate::rodrigues::normalise_step(b, "a", &axis);
+            let q = axis_angle_to_quat(axis.unit, theta);
+            b.step(
+                "Axis–angle → quaternion",
+                "A rotation by θ about the unit axis a is the quaternion with vector part a·sin(θ/2) and scalar part cos(θ/2); it has unit length because a does.",
+                "q = \\left[a_x\\sin\\tfrac{\\theta}{2},\\ a_y\\sin\\tfrac{\\theta}{2},\\ a_z\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right]",
+                &format!("\\theta = {},\\quad \\sin\\tfrac{{\\theta}}{{2}} = {},\\ \\cos\\tfrac{{\\theta}}{{2}} = {},\\quad q = {}", s.tex_angle(typed), b.tex((theta / 2.0).sin()), b.tex((theta / 2.0).cos()), b.tex_quat(q)),
+                vec![b.quat("q", q)],
+            );
+            Ok(q)
+        }
+        From::RotationVector => {
+            let r = input::vec3(
+                "rotvec",
+                ["r x", "r y", "r z"],
+                need(&req.rotvec, "rotvec.x", "a rotation vector")?,
+            )?;
+            let len = r.length();
+            let theta = match s.unit {
+                input::AngleUnit::Deg => len.to_radians(),
+                input::AngleUnit::Rad => len,
+            };
+            let axis = if len > 0.0 { r / len } else { DVec3::X };
+            let q = axis_angle_to_quat(axis, theta);
+            b.step(
+                "Rotation vector → quaternion",
+                if len > 0.0 {
+                    "A rotation vector r = θ·a packs the axis (its direction) and the angle (its length) into three numbers."
+                } else {
+                    "The zero rotation vector is the identity: no turn, about any axis."
+                },
+                "\\theta = |\\mathbf{r}|,\\quad a = \\frac{\\mathbf{r}}{|\\mathbf{r}|},\\quad q = \\left[a\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right]",
+                &format!("\\theta = {},\\quad q = {}", s.tex_angle(len), b.tex_quat(q)),
+                vec![b.quat("q", q)],
+            );
+            Ok(q)
+        }
+        From::Matrix => {
+            let texts = need(&req.rows, "rows.0.0", "a 3×3 matrix")?;
+            let mut r = [[0.0; 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    r[i][j] = input::number(
+                        &format!("rows.{i}.{j}"),
+                        &format!("The entry in row {}, column {}", i + 1, j + 1),
+                        &texts[i][j],
+                    )?;
+                }
+            }
+            let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
+            let m3 = DMat3::from_mat4(m);
+            let (rot, accepted) = check_rotation(&m3, "rows")?;
+            let used = rows3(&DMat4::from_mat3(rot));
+            match accepted {
+                Accepted::Exact => b.step(
+                    "Check: a rotation matrix",
+                    "A rotation matrix is orthogonal (RᵀR = I) with det R = +1; this one is, to rounding.",
+                    "R^T R = I,\\quad \\det R = 1",
+                    &format!("\\det R = {}", b.tex(m3.determinant())),
+                    vec![b.scalar("\\det R", m3.determinant())],
+                ),
+                Accepted::Rounded { gap } => {
+                    let text = format!(
+                        "The matrix is orthogonal only to {gap:.1e} (its entries look rounded), so the nearest rotation was used instead."
+                    );
+                    b.warning(&text);
+                    b.step(
+                        "The nearest rotation",
+                        &text,
+                        "R = \\operatorname{polar}(M) = \\lim X_k,\\quad X_{k+1} = \\tfrac12\\left(X_k + X_k^{-T}\\right)",
+                        &format!("\\max|M^TM - I| = {},\\quad R = {}", b.tex(gap), b.tex_matrix3(&used)),
+                        vec![b.scalar("\\max|M^TM - I|", gap), b.matrix3("R", &used)],
+                    )
+                }
+            }
+            let q = rows_to_quat(&used);
+            let tr = used[0][0] + used[1][1] + used[2][2];
+            let largest = ["r_{11}", "r_{22}", "r_{33}", "\\operatorname{tr} R"][{
+                let d = [used[0][0], used[1][1], used[2][2], tr];
+                (1..4).fold(0, |c, k| if d[k] > d[c] { k } else { c })
+            }];
+            b.step(
+                "Matrix → quaternion",
+                "Start from the largest of the trace and the three diagonal entries (here the one named below): it gives the component that is furthest from zero, and the other three follow from sums and differences of off-diagonal entries without dividing by anything small. Then normalise.",
+                "4w^2 = 1 + \\operatorname{tr} R,\\quad 4x^2 = 1 + r_{11} - r_{22} - r_{33},\\ \\ldots,\\quad 4wx = r_{32} - r_{23},\\ 4xy = r_{12} + r_{21},\\ \\ldots",
+                &format!("\\text{{largest: }} {largest},\\quad q = {}", b.tex_quat(q)),
+                vec![b.quat("q", q)],
+            );
+            Ok(q)
+        }
+        From::Euler => {
+            let seq = Sequence::parse(
+                "sequence",
+                need(&req.sequence, "sequence", "an Euler sequence")?,
+            )?;
+            let texts = need(&req.angles, "angles.0", "three Euler angles")?;
+            let mut rad = [0.0; 3];
+            let mut typed = [0.0; 3];
+            for i in 0..3 {
+                (rad[i], typed[i]) = s.angle(
+                    &format!("angles.{i}"),
+                    &format!("The angle θ{}", ["₁", "₂", "₃"][i]),
+                    &texts[i],
+                )?;
+            }
+            let q = seq.to_quat(rad);
+            b.step(
+                "Euler angles → quaternion",
+                &format!(
+                    "Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({}, {}).",
+                    seq.name(),
+                    if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" }
+                ),
+                &format!("q = {}", seq.quat_product_latex()),
+                &format!("\\theta = ({}),\\quad q = {}", typed.iter().map(|&t| s.tex_angle(t)).collect::<Vec<_>>().join(",\\ "), b.tex_quat(q)),
+                vec![b.quat("q", q)],
+            );
+            Ok(q)
+        }
+    }
+}
+
+pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
+    let q = input_quaternion(req, s, b)?;
+    let c = canonical(q);
+    b.step(
+        "q and −q are the same rotation",
+        "Negating all four components flips the axis and turns the angle into 360° − θ: the same rotation. The canonical form has w ≥ 0 (angle at most 180°).",
+        "q \\equiv -q,\\quad q_{\\text{canonical}}: w \\ge 0",
+        &format!("q = {},\\quad -q = {}", b.tex_quat(q), b.tex_quat(-q)),
+        vec![b.quat("q", q), b.quat("-q", -q)],
+    );
+    let general = quat_to_rows_general(q);
+    let reduced = quat_to_rows_reduced(q);
+    let gap = (0..9).fold(0.0_f64, |w, k| {
+        w.max((general[k / 3][k % 3] - reduced[k / 3][k % 3]).abs())
+    });
+    b.step(
+        "Quaternion → rotation matrix",
+        "The lecture gives the matrix twice: the general form, and the reduced form that uses x² + y² + z² + w² = 1 on the diagonal. For a unit quaternion they agree; the general form is the one kept, as it rounds less.",
+        "R = \\begin{bmatrix} x^2-y^2-z^2+w^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & -x^2+y^2-z^2+w^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & -x^2-y^2+z^2+w^2 \\end{bmatrix} = \\begin{bmatrix} 1-2y^2-2z^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & 1-2x^2-2z^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & 1-2x^2-2y^2 \\end{bmatrix}",
+        &format!("R = {},\\quad \\max|R_{{\\text{{general}}}} - R_{{\\text{{reduced}}}}| = {}", b.tex_matrix3(&general), b.tex(gap)),
+        vec![b.matrix3("R", &general), b.scalar("\\max|R_{\\text{general}} - R_{\\text{reduced}}|", gap)],
+    );
+    let (axis, theta) = quat_to_axis_angle(q);
+    let vlen = q.xyz().length();
+    match axis {
+        Some(a) => b.step(
+            "Quaternion → axis and angle",
+            "The slide's scale = √(x² + y² + z²) and θ = 2·acos(w) are right but lose accuracy near θ = 0 (acos is flat there) and fail if rounding makes |w| > 1; θ = 2·atan2(scale, w) gives the same angle stably.",
+            "\\text{scale} = \\sqrt{x^2+y^2+z^2},\\quad a = \\frac{(x, y, z)}{\\text{scale}},\\quad \\theta = 2\\operatorname{acos}(w) = 2\\operatorname{atan2}(\\text{scale}, w)",
+            &format!("\\text{{scale}} = {},\\quad a = {},\\quad \\theta = {}^\\circ", b.tex(vlen), b.tex_column(&a.to_array()), b.tex(theta.to_degrees())),
+            vec![b.scalar("\\text{scale}", vlen), b.vector("a", &a.to_array()), b.scalar("\\theta", theta)],
+        ),
+        None => b.step(
+            "Quaternion → axis and angle: the identity",
+            "The vector part is zero, so scale = 0 and x/scale is 0/0: this is the identity rotation (θ = 0°, or 360° for −1), and every axis describes it.",
+            "\\text{scale} = 0 \\;\\Rightarrow\\; \\theta = 2\\operatorname{atan2}(0, w),\\ a \\text{ arbitrary}",
+            &format!("\\theta = {}^\\circ", b.tex(theta.to_degrees())),
+            vec![b.scalar("\\theta", theta)],
+        ),
+    }
+    let rv = rotation_vector(q);
+    b.step(
+        "Rotation vector",
+        "The axis scaled by the angle, taken from the canonical quaternion so that the angle is at most 180°.",
+        "\\mathbf{r} = \\theta\\,a",
+        &format!("\\mathbf{{r}} = {}\\ \\text{{rad}} = {}^\\circ", b.tex_column(&rv.to_array()), b.tex_column(&(rv * 180.0 / std::f64::consts::PI).to_array())),
+        vec![b.vector("\\mathbf{r}\\ (\\text{rad})", &rv.to_array())],
+    );
+    let to = match (&req.to_sequence, &req.sequence) {
+        (Some(t), _) if !t.trim().is_empty() => Sequence::parse("to_sequence", t)?,
+        (_, Some(t)) if req.from == From::Euler => Sequence::parse("sequence", t)?,
+        _ => Sequence::LECTURE,
+    };
+    let ex = to.from_quat(q);
+    euler_step(b, s, to, &ex, q);
+
+    b.result(b.quat("q", c));
+    b.result(b.matrix3("R", &general));
+    if let Some(a) = axis {
+        b.result(b.vector("a", &a.to_array()));
+    }
+    b.result(b.scalar("\\theta", theta));
+    b.result(b.vector("\\mathbf{r}", &rv.to_array()));
+    b.result(b.vector(
+        &format!("\\theta_{{\\text{{{}}}}}", to.name()),
+        &ex.angles.map(|a| to_unit(a, s)),
+    ));
+    Ok(())
+}
+
+fn to_unit(rad: f64, s: &Settings) -> f64 {
+    match s.unit {
+        input::AngleUnit::Deg => rad.to_degrees(),
+        input::AngleUnit::Rad => rad,
+    }
+}
+
+fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: DQuat) {
+    let back = seq.to_quat(ex.angles);
+    let err = quaternion::angle_between(q, back);
+    let shown = ex.angles.map(|a| s.tex_angle(to_unit(a, s)));
+    b.step(
+        &format!("Quaternion → Euler angles ({})", seq.name()),
+        "Bernardes and Viollet's direct method: permute the quaternion's components for the sequence, then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock.",
+        "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
+        &format!("(\\theta_1, \\theta_2, \\theta_3) = ({}),\\quad \\angle(q, q(\\theta)) = {}\\ \\text{{rad}}", shown.join(",\\ "), b.tex(err)),
+        vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles), b.scalar("\\angle(q, q(\\theta))", err)],
+    );
+    if let Some(g) = ex.gimbal {
+        let (which, middle) = match (g, seq.axes[0] == seq.axes[2]) {
+            (Gimbal::Zero, true) => ("0°", "the first and third axes coincide"),
+            (Gimbal::Pi, true) => ("180°", "the first and third axes are opposite"),
+            (Gimbal::Zero, false) => ("−90°", "the first and third axes line up"),
+            (Gimbal::Pi, false) => ("+90°", "the first and third axes line up"),
+        };
+        let text = if ex.snapped {
+            format!(
+                "Gimbal lock: θ₂ is {which}, so {middle} and only the sum or difference of θ₁ and θ₃ is determined. θ₃ was set to 0 and θ₁ carries the whole turn; any pair with the same sum (or difference) is the same rotation."
+            )
+        } else {
+            format!(
+                "Near gimbal lock: θ₂ is within 1e-7 rad of {which}, where {middle}. θ₁ and θ₃ are still determined, but only just: a tiny change of the rotation can change them a lot while their sum (or difference) stays put. They are kept exactly rather than rounded to θ₃ = 0, which would move the rotation."
+            )
+        };
+        b.warning(&text);
+        b.step(
+            "Gimbal lock",
+            &text,
+            if ex.snapped {
+                "\\theta_3 := 0"
+            } else {
+                "\\theta_1 \\pm \\theta_3 \\text{ well determined}"
+            },
+            "",
+            vec![],
+        );
+    }
+}

@@ -1,0 +1,487 @@
+//! Quaternion algebra (the lecture's second half): q = xi + yj + zk + w = ⟨v, s⟩, stored x y z w
+//! (glam's `DQuat`), with i² = j² = k² = ijk = −1.
+//!
+//! * The product is Hamilton's (ij = k). The lecture writes qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩,
+//!   "q rotated by q′", which is Hamilton's q′·q ([`lecture_product`]).
+//! * The inverse is q⁻¹ = q*/|q|² (the slide's q*/|q| holds only for unit q). glam's own
+//!   `DQuat::inverse` assumes a unit quaternion and is never used here.
+//! * exp and log work for any quaternion: exp(q) = e^w (cos|v| + v̂ sin|v|),
+//!   log(q) = ln|q| + v̂·atan2(|v|, w).
+
+use glam::{DQuat, DVec3};
+use serde::Deserialize;
+
+use crate::input::{self, FieldError};
+use crate::operation::Settings;
+use crate::steps::Builder;
+
+/// Hamilton's product p·q, written out from its components.
+pub fn hamilton(p: DQuat, q: DQuat) -> DQuat {
+    DQuat::from_xyzw(
+        p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+        p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x,
+        p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w,
+        p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
+    )
+}
+
+/// The lecture's product qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ (equal to Hamilton's q′·q).
+pub fn lecture_product(q: DQuat, q2: DQuat) -> DQuat {
+    let (v, s) = (q.xyz(), q.w);
+    let (v2, s2) = (q2.xyz(), q2.w);
+    let vec = s * v2 + s2 * v + v2.cross(v);
+    DQuat::from_xyzw(vec.x, vec.y, vec.z, s * s2 - v.dot(v2))
+}
+
+pub fn conjugate(q: DQuat) -> DQuat {
+    DQuat::from_xyzw(-q.x, -q.y, -q.z, q.w)
+}
+
+/// |q| without overflow or underflow for any finite components.
+pub fn norm(q: DQuat) -> f64 {
+    let v = glam::DVec4::from(q);
+    let m = v.abs().max_element();
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * (v / m).length()
+}
+
+/// q⁻¹ = q*/|q|²; None for the zero quaternion.
+pub fn inverse(q: DQuat) -> Option<DQuat> {
+    let n = norm(q);
+    if n == 0.0 {
+        return None;
+    }
+    // Divide by |q| twice: q*/|q|² without squaring a tiny or huge norm.
+    let c = glam::DVec4::from(conjugate(q)) / n / n;
+    Some(DQuat::from_vec4(c))
+}
+
+/// exp(q) = e^w·(cos|v| + v̂·sin|v|); for a pure quaternion vθ (|v| = 1) the lecture's
+/// v sin θ + cos θ.
+pub fn exp(q: DQuat) -> DQuat {
+    let v = q.xyz();
+    let t = v.length();
+    let e = q.w.exp();
+    // sin t / t → 1 as t → 0; the series keeps full accuracy below 1e-4.
+    let sinc = if t < 1e-4 {
+        1.0 - t * t / 6.0
+    } else {
+        t.sin() / t
+    };
+    let xyz = v * (e * sinc);
+    DQuat::from_xyzw(xyz.x, xyz.y, xyz.z, e * t.cos())
+}
+
+/// log(q) = ln|q| + v̂·atan2(|v|, w); None for the zero quaternion. For q on the negative real
+/// axis (v = 0, w < 0) the axis is not unique: i·π is returned and [`log_is_ambiguous`] says so.
+pub fn log(q: DQuat) -> Option<DQuat> {
+    let n = norm(q);
+    if n == 0.0 {
+        return None;
+    }
+    let v = q.xyz();
+    let t = v.length();
+    let angle = t.atan2(q.w);
+    let xyz = if t > 0.0 {
+        v * (angle / t)
+    } else {
+        DVec3::new(angle, 0.0, 0.0)
+    };
+    Some(DQuat::from_xyzw(xyz.x, xyz.y, xyz.z, n.ln()))
+}
+
+pub fn log_is_ambiguous(q: DQuat) -> bool {
+    q.xyz() == DVec3::ZERO && q.w < 0.0
+}
+
+/// q^t = exp(t·log q); None for the zero quaternion.
+pub fn power(q: DQuat, t: f64) -> Option<DQuat> {
+    log(q).map(|l| exp(DQuat::from_vec4(glam::DVec4::from(l) * t)))
+}
+
+/// The rotation angle between two orientations (unit quaternions), in radians, in [0, π]:
+/// the 3D angle is twice the 4D angle φ between ±p and q, computed stably as
+/// 2·atan2(|v|, |w|) of p*·q rather than 2·acos(|p·q|).
+pub fn angle_between(p: DQuat, q: DQuat) -> f64 {
+    let r = hamilton(conjugate(p), q);
+    2.0 * r.xyz().length().atan2(r.w.abs())
+}
+
+/// Rotates v by the unit quaternion q: q·(v, 0)·q*.
+pub fn rotate(q: DQuat, v: DVec3) -> DVec3 {
+    let p = DQuat::from_xyzw(v.x, v.y, v.z, 0.0);
+    hamilton(hamilton(q, p), conjugate(q)).xyz()
+}
+
+/// The canonical one of ±q: w ≥ 0 (and, when w = 0, the first non-zero component positive).
+pub fn canonical(q: DQuat) -> DQuat {
+    let a = [q.w, q.x, q.y, q.z];
+    match a.iter().find(|&&c| c != 0.0) {
+        Some(&c) if c < 0.0 => -q,
+        _ => q,
+    }
+}
+
+/// Reads a quaternion from fields `{prefix}.x`, `.y`, `.z`, `.w`.
+pub fn read(prefix: &str, name: &str, texts: &[String; 4]) -> Result<DQuat, FieldError> {
+    let mut c = [0.0; 4];
+    for (i, part) in ["x", "y", "z", "w"].iter().enumerate() {
+        c[i] = input::number(
+            &format!("{prefix}.{part}"),
+            &format!("{name} {part}"),
+            &texts[i],
+        )?;
+    }
+    Ok(DQuat::from_array(c))
+}
+
+/// Reads a quaternion that must not be zero (its field error points at `{prefix}.w`).
+pub fn read_nonzero(
+    prefix: &str,
+    name: &str,
+    texts: &[String; 4],
+    why: &str,
+) -> Result<DQuat, FieldError> {
+    let q = read(prefix, name, texts)?;
+    if norm(q) == 0.0 {
+        return Err(FieldError::new(
+            &format!("{prefix}.w"),
+            format!("{name} is the zero quaternion, {why}"),
+        ));
+    }
+    if !norm(q).is_finite() {
+        return Err(FieldError::new(
+            &format!("{prefix}.w"),
+            format!("{name} is too large: |q| overflows a 64-bit number"),
+        ));
+    }
+    Ok(q)
+}
+
+/// Normalises a quaternion for use as a rotation, with the step that says so when needed.
+pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
+    let n = norm(q);
+    let u = DQuat::from_vec4(glam::DVec4::from(q) / n);
+    let unit = (n - 1.0).abs() <= 4.0 * f64::EPSILON;
+    b.step(
+        &format!("Unit length: |{label}|"),
+        if unit {
+            "A rotation needs a unit quaternion; this one already has length 1."
+        } else {
+            "A rotation needs a unit quaternion: it is divided by its length (q and any positive multiple of it give the same rotation)."
+        },
+        &format!("|{label}| = \\sqrt{{x^2 + y^2 + z^2 + w^2}},\\quad \\hat {label} = \\frac{{{label}}}{{|{label}|}}"),
+        &format!("|{label}| = {},\\quad \\hat {label} = {}", b.tex(n), b.tex_quat(u)),
+        vec![b.scalar(&format!("|{label}|"), n), b.quat(&format!("\\hat {label}"), u)],
+    );
+    u
+}
+
+/// Which algebra operation to show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AlgebraKind {
+    Product,
+    LectureProduct,
+    Dot,
+    Angle,
+    Add,
+    Negate,
+    Magnitude,
+    Conjugate,
+    Inverse,
+    Exp,
+    Log,
+    Power,
+    Rotate,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct AlgebraRequest {
+    pub kind: AlgebraKind,
+    /// q (x, y, z, w as typed).
+    pub q: [String; 4],
+    /// The second operand p (q′ in the lecture's product), where the operation has one.
+    #[serde(default)]
+    pub p: Option<[String; 4]>,
+    /// The exponent t of q^t.
+    #[serde(default)]
+    pub t: Option<String>,
+    /// The vector to rotate.
+    #[serde(default)]
+    pub v: Option<[String; 3]>,
+}
+
+fn second(req: &AlgebraRequest) -> Result<DQuat, FieldError> {
+    match &req.p {
+        Some(p) => read("p", "p", p),
+        None => Err(FieldError::new(
+            "p.x",
+            "This operation needs a second quaternion p",
+        )),
+    }
+}
+
+/// The algebra operations, each with its steps. Returns nothing: results go into `b`.
+pub fn derive(req: &AlgebraRequest, _s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
+    let q = read("q", "q", &req.q)?;
+    match req.kind {
+        AlgebraKind::Product => {
+            let p = second(req)?;
+            let pq = hamilton(p, q);
+            let qp = hamilton(q, p);
+            b.step(
+                "Hamilton's product p·q",
+                "Multiply term by term with i² = j² = k² = ijk = −1 (ij = k, jk = i, ki = j, and the reverse order negates); in scalar–vector form pq = ⟨s_p v_q + s_q v_p + v_p × v_q, s_p s_q − v_p·v_q⟩.",
+                "p\\,q = \\langle s_p\\mathbf{v}_q + s_q\\mathbf{v}_p + \\mathbf{v}_p \\times \\mathbf{v}_q,\\; s_p s_q - \\mathbf{v}_p\\cdot\\mathbf{v}_q \\rangle",
+                &format!("p\\,q = {},\\quad q\\,p = {}", b.tex_quat(pq), b.tex_quat(qp)),
+                vec![b.quat("pq", pq), b.quat("qp", qp)],
+            );
+            let commutator = glam::DVec4::from(pq) - glam::DVec4::from(qp);
+            b.step(
+                "The order matters",
+                "pq and qp differ by twice the cross product of the vector parts: quaternion multiplication is not commutative (pq = qp only when the vector parts are parallel).",
+                "p\\,q - q\\,p = \\langle 2\\,\\mathbf{v}_p \\times \\mathbf{v}_q,\\ 0\\rangle",
+                &format!("p\\,q - q\\,p = {}", b.tex_quat(DQuat::from_vec4(commutator))),
+                vec![],
+            );
+            b.result(b.quat("pq", pq));
+        }
+        AlgebraKind::LectureProduct => {
+            let q2 = second(req)?;
+            let lec = lecture_product(q, q2);
+            let ham = hamilton(q2, q);
+            b.step(
+                "The lecture's product qq′",
+                "The slide writes qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ and reads it as “q rotated by q′”: q acts first, then q′. Here q′ is the second quaternion p.",
+                "q\\,q' = \\langle s\\mathbf{v}' + s'\\mathbf{v} + \\mathbf{v}' \\times \\mathbf{v},\\; s s' - \\mathbf{v}\\cdot\\mathbf{v}' \\rangle",
+                &format!("q\\,q' = {}", b.tex_quat(lec)),
+                vec![b.quat("qq'", lec)],
+            );
+            b.step(
+                "It is Hamilton's q′·q",
+                "With v′×v (not v×v′) the slide's product is Hamilton's product in the other order: q′ is on the left, so it acts after q, as with matrices M′·M.",
+                "q\\,q'_{\\text{lecture}} = q' \\cdot q_{\\text{Hamilton}}",
+                &format!("q' \\cdot q = {}", b.tex_quat(ham)),
+                vec![b.quat("q' \\cdot q", ham)],
+            );
+            b.result(b.quat("qq'", lec));
+        }
+        AlgebraKind::Dot => {
+            let p = second(req)?;
+            let d = p.dot(q);
+            let (np, nq) = (norm(p), norm(q));
+            let cos_phi = if np > 0.0 && nq > 0.0 {
+                (d / np / nq).clamp(-1.0, 1.0)
+            } else {
+                f64::NAN
+            };
+            b.step(
+                "The dot product",
+                "As for vectors: the sum of the products of the components, equal to |p||q| cos φ where φ is the angle between them in 4D.",
+                "p \\cdot q = x_p x_q + y_p y_q + z_p z_q + w_p w_q = |p||q|\\cos\\varphi",
+                &format!("p\\cdot q = {},\\quad \\cos\\varphi = {}", b.tex(d), if cos_phi.is_nan() { "\\text{undefined (a zero quaternion)}".into() } else { b.tex(cos_phi) }),
+                vec![b.scalar("p \\cdot q", d)],
+            );
+            b.result(b.scalar("p \\cdot q", d));
+        }
+        AlgebraKind::Angle => {
+            let p = read_nonzero(
+                "p",
+                "p",
+                req.p.as_ref().ok_or_else(|| {
+                    FieldError::new("p.x", "This operation needs a second quaternion p")
+                })?,
+                "so it is no orientation",
+            )?;
+            let q = read_nonzero("q", "q", &req.q, "so it is no orientation")?;
+            let pu = normalise_step(b, "p", p);
+            let qu = normalise_step(b, "q", q);
+            let dot = pu.dot(qu);
+            let phi = dot.abs().clamp(0.0, 1.0).acos();
+            let theta = angle_between(pu, qu);
+            b.step(
+                "The angle between the orientations",
+                "The angle between two unit quaternions in 4D is half the angle of the 3D rotation that takes one orientation to the other; q and −q are the same orientation, hence |p·q|. It is computed as 2·atan2(|v|, |w|) of p*q, which stays accurate for nearly equal orientations where acos loses half the digits.",
+                "\\theta = 2\\varphi,\\quad \\cos\\varphi = |\\hat p \\cdot \\hat q|",
+                &format!("|\\hat p\\cdot\\hat q| = {},\\quad \\varphi = {}^\\circ,\\quad \\theta = {}^\\circ", b.tex(dot.abs()), b.tex(phi.to_degrees()), b.tex(theta.to_degrees())),
+                vec![b.scalar("\\varphi", phi), b.scalar("\\theta", theta)],
+            );
+            b.result(b.scalar("\\theta", theta));
+        }
+        AlgebraKind::Add => {
+            let p = second(req)?;
+            let sum = DQuat::from_vec4(glam::DVec4::from(p) + glam::DVec4::from(q));
+            b.step(
+                "The sum",
+                "Component by component; the sum of two unit quaternions is in general not a unit quaternion.",
+                "p + q = [\\mathbf{v}_p + \\mathbf{v}_q,\\ s_p + s_q]",
+                &format!("p + q = {},\\quad |p + q| = {}", b.tex_quat(sum), b.tex(norm(sum))),
+                vec![b.quat("p+q", sum)],
+            );
+            b.result(b.quat("p+q", sum));
+        }
+        AlgebraKind::Negate => {
+            let n = -q;
+            b.step(
+                "The negation",
+                "Every component changes sign. As a rotation −q is the same as q: the axis flips and the angle becomes 360° − θ, which is the same turn.",
+                "-q = [-\\mathbf{v},\\ -s] = [-x, -y, -z, -w]",
+                &format!("-q = {}", b.tex_quat(n)),
+                vec![b.quat("-q", n)],
+            );
+            b.result(b.quat("-q", n));
+        }
+        AlgebraKind::Magnitude => {
+            let n = norm(q);
+            b.step(
+                "The magnitude",
+                "The length of q as a 4-vector; unit quaternions (|q| = 1) are the rotations.",
+                "|q| = \\sqrt{x^2 + y^2 + z^2 + w^2}",
+                &format!("|q| = {}", b.tex(n)),
+                vec![b.scalar("|q|", n)],
+            );
+            b.result(b.scalar("|q|", n));
+        }
+        AlgebraKind::Conjugate => {
+            let c = conjugate(q);
+            b.step(
+                "The conjugate",
+                "The vector part changes sign; for a unit quaternion the conjugate is the inverse rotation.",
+                "q^* = [\\mathbf{v}\\ s]^* = [-\\mathbf{v}\\ s] = [-x, -y, -z, w]",
+                &format!("q^* = {}", b.tex_quat(c)),
+                vec![b.quat("q^*", c)],
+            );
+            b.result(b.quat("q^*", c));
+        }
+        AlgebraKind::Inverse => {
+            let n = norm(q);
+            let inv = inverse(q).ok_or_else(|| {
+                FieldError::new(
+                    "q.w",
+                    "q is the zero quaternion, which has no inverse (q·q⁻¹ = 1 is impossible)",
+                )
+            })?;
+            let check = hamilton(q, inv);
+            b.step(
+                "The inverse q⁻¹ = q*/|q|²",
+                "The slide writes q*/|q|; that is right only when |q| = 1. In general q·q* = |q|², so the conjugate must be divided by the squared length.",
+                "q^{-1} = \\frac{q^*}{|q|^2}\\quad\\left(\\text{not } \\tfrac{q^*}{|q|} \\text{ unless } |q| = 1\\right)",
+                &format!("|q| = {},\\quad q^{{-1}} = {},\\quad q\\,q^{{-1}} = {}", b.tex(n), b.tex_quat(inv), b.tex_quat(check)),
+                vec![b.scalar("|q|", n), b.quat("q^{-1}", inv), b.quat("qq^{-1}", check)],
+            );
+            if (n - 1.0).abs() > 4.0 * f64::EPSILON {
+                let slide = DQuat::from_vec4(glam::DVec4::from(conjugate(q)) / n);
+                b.step(
+                    "What the slide's formula would give",
+                    "q*/|q| is off by the factor |q|: multiplying back does not give 1.",
+                    "q\\,\\frac{q^*}{|q|} = |q| \\ne 1",
+                    &format!(
+                        "\\frac{{q^*}}{{|q|}} = {},\\quad q\\,\\frac{{q^*}}{{|q|}} = {}",
+                        b.tex_quat(slide),
+                        b.tex_quat(hamilton(q, slide))
+                    ),
+                    vec![b.quat("q^*/|q|", slide)],
+                );
+            }
+            b.result(b.quat("q^{-1}", inv));
+        }
+        AlgebraKind::Exp => {
+            let e = exp(q);
+            let t = q.xyz().length();
+            b.step(
+                "The exponential",
+                "For a pure quaternion vθ (|v| = 1) the lecture's exp(vθ) = v sin θ + cos θ; a real part w multiplies the result by e^w (a factor that glm once dropped).",
+                "\\exp(q) = e^{w}\\left(\\cos|\\mathbf{v}| + \\hat{\\mathbf{v}}\\sin|\\mathbf{v}|\\right),\\quad \\exp(\\mathbf{v}\\theta) = \\mathbf{v}\\sin\\theta + \\cos\\theta",
+                &format!("|\\mathbf{{v}}| = {},\\quad e^w = {},\\quad \\exp(q) = {}", b.tex(t), b.tex(q.w.exp()), b.tex_quat(e)),
+                vec![b.scalar("|\\mathbf{v}|", t), b.quat("\\exp(q)", e)],
+            );
+            if !e.is_finite() {
+                return Err(FieldError::new(
+                    "q.w",
+                    "q's real part w is too large: e^w overflows a 64-bit number",
+                ));
+            }
+            b.result(b.quat("\\exp(q)", e));
+        }
+        AlgebraKind::Log => {
+            let l = log(q).ok_or_else(|| {
+                FieldError::new(
+                    "q.w",
+                    "q is the zero quaternion, whose logarithm is undefined (ln 0)",
+                )
+            })?;
+            b.step(
+                "The logarithm",
+                if log_is_ambiguous(q) {
+                    "q lies on the negative real axis: its angle is π about any axis, so the vector part of log q is not unique; the x axis is used."
+                } else {
+                    "The inverse of exp: for a unit quaternion v sin θ + cos θ the lecture's log = vθ; in general the real part is ln|q| and the angle is atan2(|v|, w)."
+                },
+                "\\log(q) = \\ln|q| + \\hat{\\mathbf{v}}\\,\\operatorname{atan2}(|\\mathbf{v}|, w),\\quad \\log(\\mathbf{v}\\sin\\theta + \\cos\\theta) = \\mathbf{v}\\theta",
+                &format!("\\ln|q| = {},\\quad \\log(q) = {},\\quad \\exp(\\log q) = {}", b.tex(norm(q).ln()), b.tex_quat(l), b.tex_quat(exp(l))),
+                vec![b.quat("\\log(q)", l)],
+            );
+            b.result(b.quat("\\log(q)", l));
+        }
+        AlgebraKind::Power => {
+            let t = input::number("t", "The exponent t", req.t.as_deref().unwrap_or(""))?;
+            let r = power(q, t).ok_or_else(|| {
+                FieldError::new(
+                    "q.w",
+                    "q is the zero quaternion, so q^t = exp(t·log q) is undefined",
+                )
+            })?;
+            if !r.is_finite() {
+                return Err(FieldError::new(
+                    "t",
+                    "q^t overflows a 64-bit number: use a smaller exponent",
+                ));
+            }
+            b.step(
+                "The power q^t",
+                "Through the logarithm: q^t = exp(t·log q). For a unit quaternion this scales the rotation angle by t.",
+                "q^t = \\exp(t\\,\\log q)",
+                &format!("t = {},\\quad q^t = {}", b.tex(t), b.tex_quat(r)),
+                vec![b.scalar("t", t), b.quat("q^t", r)],
+            );
+            b.result(b.quat("q^t", r));
+        }
+        AlgebraKind::Rotate => {
+            let q = read_nonzero("q", "q", &req.q, "so it is no rotation")?;
+            let v = input::vec3(
+                "v",
+                ["v x", "v y", "v z"],
+                req.v
+                    .as_ref()
+                    .ok_or_else(|| FieldError::new("v.x", "This operation needs a vector v"))?,
+            )?;
+            let u = normalise_step(b, "q", q);
+            let r = rotate(u, v);
+            let m = crate::conversions::quat_to_matrix(u);
+            let via_matrix = m.transform_vector3(v);
+            b.step(
+                "Rotate v: q·v·q*",
+                "Write v as the pure quaternion ⟨v, 0⟩, multiply by q on the left and by q* on the right; the vector part is the rotated vector.",
+                "v' = q\\,\\langle \\mathbf{v}, 0\\rangle\\,q^*",
+                &format!("v' = {}", b.tex_column(&r.to_array())),
+                vec![b.vector("v'", &r.to_array())],
+            );
+            b.step(
+                "Check with the rotation matrix",
+                "The same rotation as a matrix R(q) gives the same vector.",
+                "v' = R(q)\\,\\mathbf{v}",
+                &format!(
+                    "R(q)\\,\\mathbf{{v}} = {},\\quad \\max|\\Delta| = {}",
+                    b.tex_column(&via_matrix.to_array()),
+                    b.tex((via_matrix - r).abs().max_element())
+                ),
+                vec![b.vector("R(q)v", &via_matrix.to_array())],
+            );
+            b.result(b.vector("v'", &r.to_array()));
+        }
+    }
+    Ok(())
+}
