@@ -3,7 +3,9 @@
 //! 1. quaternion → matrix → quaternion on N random rotations (default 10⁶): the worst
 //!    per-component error in ε, after canonicalising (q ≡ −q);
 //! 2. the gimbal sweep: Euler → quaternion → Euler at pitch π/2 − d for d from 1e-3 to 1e-15,
-//!    all 24 conventions: the worst rotation error of the round trip, against max(1e-12, 2d).
+//!    all 24 conventions: the worst rotation error of the round trip, against max(1e-12, 2d);
+//! 3. quaternion → Euler angles against scipy's as_euler (tests/reference/rotations.json), all
+//!    24 conventions: mean and worst angle difference.
 use glam::DQuat;
 use xform3d::conversions::{quat_to_rows_general, rows_to_quat};
 use xform3d::euler::Sequence;
@@ -83,4 +85,43 @@ fn main() {
         );
         d /= 10.0;
     }
+
+    let v: serde_json::Value =
+        serde_json::from_str(include_str!("../../tests/reference/rotations.json"))
+            .unwrap_or_default();
+    let (mut sum, mut count, mut worst) = (0.0, 0usize, 0.0_f64);
+    for case in v["quat_to_euler"].as_array().into_iter().flatten() {
+        let (Some(seq), Some(q), Some(angles)) = (
+            case["sequence"].as_str(),
+            case["q"].as_array(),
+            case["angles"].as_array(),
+        ) else {
+            continue;
+        };
+        let Ok(seq) = Sequence::parse("s", seq) else {
+            continue;
+        };
+        let q: Vec<f64> = q.iter().filter_map(|x| x.as_f64()).collect();
+        let ex = seq.from_quat(DQuat::from_xyzw(q[0], q[1], q[2], q[3]));
+        if ex.gimbal.is_some() && !ex.snapped {
+            continue;
+        }
+        for (k, a) in angles.iter().filter_map(|x| x.as_f64()).enumerate() {
+            let d = (ex.angles[k] - a).rem_euclid(std::f64::consts::TAU);
+            let g = d.min(std::f64::consts::TAU - d);
+            sum += g;
+            count += 1;
+            worst = worst.max(g);
+        }
+    }
+    println!(
+        "quaternion → Euler angles vs scipy {}, {count} angles in 24 conventions:",
+        v["oracles"]["scipy"]
+    );
+    println!(
+        "  mean difference {:.3e} rad, worst {:.3e} rad ({:.2} ε)",
+        sum / count.max(1) as f64,
+        worst,
+        worst / f64::EPSILON
+    );
 }

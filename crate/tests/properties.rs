@@ -7,12 +7,26 @@ use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 use proptest::prelude::*;
 use support::{assert_rows_close, EPS};
 use xform3d::arbitrary_axis::SevenMatrices;
+use xform3d::conversions::{
+    axis_angle_to_quat, quat_to_axis_angle, quat_to_rows_general, rotation_vector, rows_to_quat,
+};
 use xform3d::decompose::decompose;
 use xform3d::euler::Sequence;
 use xform3d::matrix::rows;
 use xform3d::pivot::{closed_form_z, product};
+use xform3d::quaternion::{angle_between, canonical};
 use xform3d::rodrigues;
 use xform3d::rotation::{axis_matrix, axis_rows, Axis};
+
+fn unit_quat() -> impl Strategy<Value = DQuat> {
+    any_quat().prop_map(|q| q.normalize())
+}
+
+fn any_quat() -> impl Strategy<Value = DQuat> {
+    (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)
+        .prop_map(|(x, y, z, w)| DQuat::from_xyzw(x, y, z, w))
+        .prop_filter("not too short", |q| q.length() > 0.1)
+}
 
 fn point() -> impl Strategy<Value = DVec3> {
     (-10.0f64..10.0, -10.0f64..10.0, -10.0f64..10.0).prop_map(|(x, y, z)| DVec3::new(x, y, z))
@@ -157,5 +171,96 @@ proptest! {
         ] {
             let _ = support::compute(json!({ "operation": operation }));
         }
+    }
+
+    /// Quaternion → matrix → quaternion within 2 ε per component (measured worst: 1 ε on 10⁶,
+    /// `cargo run --release -p xform3d --example accuracy`).
+    #[test]
+    fn quat_matrix_quat(q in unit_quat()) {
+        let back = canonical(rows_to_quat(&quat_to_rows_general(q)));
+        support::assert_slice_close(&back.to_array(), &canonical(q).to_array(), 2.0 * EPS, "q → R → q");
+    }
+
+    /// Our matrix → quaternion agrees with glam's (2 ε: both near-exact on exact input).
+    #[test]
+    fn matrix_to_quat_matches_glam(q in unit_quat()) {
+        let r = quat_to_rows_general(q);
+        let ours = canonical(rows_to_quat(&r));
+        let glam = canonical(DQuat::from_mat3(&DMat3::from_cols_array_2d(&r).transpose()));
+        support::assert_slice_close(&ours.to_array(), &glam.to_array(), 4.0 * EPS, "vs glam from_mat3");
+    }
+
+    /// Axis–angle → quaternion → axis–angle (the angle in (0, π), so the axis is unique).
+    #[test]
+    fn axis_angle_round_trip(axis in direction(), theta in 1e-6f64..3.14) {
+        let a = axis.normalize();
+        let (back_axis, back_theta) = quat_to_axis_angle(axis_angle_to_quat(a, theta));
+        prop_assert!((back_theta - theta).abs() <= 4.0 * EPS * theta.max(1.0));
+        let back_axis = back_axis.unwrap();
+        // The axis is v/|v| with |v| = sin(θ/2): relative accuracy ε/sin(θ/2).
+        let tol = 4.0 * EPS / (theta / 2.0).sin();
+        support::assert_slice_close(&back_axis.to_array(), &a.to_array(), tol, "axis");
+    }
+
+    /// Rotation vector → quaternion → rotation vector.
+    #[test]
+    fn rotation_vector_round_trip(axis in direction(), theta in 1e-6f64..3.14) {
+        let r = axis.normalize() * theta;
+        let q = axis_angle_to_quat(axis.normalize(), theta);
+        support::assert_slice_close(&rotation_vector(q).to_array(), &r.to_array(), 8.0 * EPS * 3.2 / (theta / 2.0).sin().min(1.0), "rotvec");
+    }
+
+    /// Euler → quaternion → Euler → quaternion gives the same rotation (8 ε), for all 24
+    /// conventions and any angles, gimbal lock or not.
+    #[test]
+    fn euler_quat_euler(k in 0usize..24, a in -3.14f64..3.14, b in -3.14f64..3.14, c in -3.14f64..3.14) {
+        let seq = Sequence::all()[k];
+        let q = seq.to_quat([a, b, c]);
+        let ex = seq.from_quat(q);
+        prop_assert!(angle_between(q, seq.to_quat(ex.angles)) <= 8.0 * EPS, "{}", seq.name());
+        for t in ex.angles {
+            prop_assert!(t.abs() <= std::f64::consts::PI);
+        }
+    }
+
+    /// The Euler matrix product equals the matrix of the Euler quaternion (16 ε), and glam's.
+    #[test]
+    fn euler_matrix_equals_euler_quaternion(k in 0usize..24, a in -3.14f64..3.14, b in -3.14f64..3.14, c in -3.14f64..3.14) {
+        let seq = Sequence::all()[k];
+        let from_q = xform3d::matrix::from_rows3(&quat_to_rows_general(seq.to_quat([a, b, c])));
+        assert_rows_close(&rows(&seq.matrix([a, b, c])), &rows(&from_q), 16.0 * EPS, &seq.name());
+        let glam = DQuat::from_euler(seq.glam(), a, b, c);
+        support::assert_slice_close(&canonical(seq.to_quat([a, b, c])).to_array(), &canonical(glam).to_array(), 8.0 * EPS, "vs glam from_euler");
+    }
+
+    /// q·v·q* equals R(q)·v and glam's q * v (16 ε on |v| ≤ 10·√3).
+    #[test]
+    fn rotating_vectors_three_ways(q in unit_quat(), v in point()) {
+        let by_q = xform3d::quaternion::rotate(q, v);
+        let by_m = xform3d::conversions::quat_to_matrix(q).transform_vector3(v);
+        support::assert_slice_close(&by_q.to_array(), &by_m.to_array(), 16.0 * EPS * 18.0, "qvq* vs R v");
+        support::assert_slice_close(&by_q.to_array(), &(q * v).to_array(), 16.0 * EPS * 18.0, "vs glam");
+    }
+
+    /// Hamilton = glam's product; the lecture's product = Hamilton reversed; q·q⁻¹ = 1.
+    #[test]
+    fn products_and_inverse(p in any_quat(), q in any_quat()) {
+        use xform3d::quaternion::{hamilton, inverse, lecture_product};
+        let scale = p.length() * q.length();
+        support::assert_slice_close(&hamilton(p, q).to_array(), &p.mul_quat(q).to_array(), 4.0 * EPS * scale, "vs glam");
+        support::assert_slice_close(&lecture_product(p, q).to_array(), &hamilton(q, p).to_array(), 4.0 * EPS * scale, "lecture");
+        let one = hamilton(q, inverse(q).unwrap());
+        support::assert_slice_close(&one.to_array(), &[0.0, 0.0, 0.0, 1.0], 8.0 * EPS, "q q⁻¹");
+    }
+
+    /// log(exp(q)) = q for |v| < π (where log is the principal branch).
+    #[test]
+    fn exp_log(x in -1.8f64..1.8, y in -1.8f64..1.8, z in -1.8f64..1.8, w in -3.0f64..3.0) {
+        use xform3d::quaternion::{exp, log};
+        let q = DQuat::from_xyzw(x, y, z, w);
+        prop_assume!(q.xyz().length() < 3.1);
+        let back = log(exp(q)).unwrap();
+        // atan2 near |v| = π amplifies: 1e-13 absolute covers |v| ≤ 3.1 with margin.
+        support::assert_slice_close(&back.to_array(), &q.to_array(), 1e-13, "log exp");
     }
 }

@@ -141,3 +141,58 @@ pub fn assert_field_error(request: serde_json::Value, field: &str, cause: &str) 
         }
     }
 }
+
+/// Runs a quaternion-half request written as JSON, as the page sends it.
+pub fn compute_rotation(
+    request: serde_json::Value,
+) -> Result<xform3d::steps::Derivation, xform3d::FieldError> {
+    let req: xform3d::operation::RotationRequest =
+        serde_json::from_value(request).expect("the request has the page's shape");
+    xform3d::operation::compute_rotation(&req)
+}
+
+/// The x, y, z, w of the quaternion result `label`.
+pub fn result_quat(d: &xform3d::steps::Derivation, label: &str) -> [f64; 4] {
+    match d.result(label) {
+        Some(xform3d::steps::Value::Quaternion { xyzw, .. }) => *xyzw,
+        other => panic!("no quaternion result {label}: {other:?}"),
+    }
+}
+
+/// The scalar result `label`.
+pub fn result_scalar(d: &xform3d::steps::Derivation, label: &str) -> f64 {
+    match d.result(label) {
+        Some(v) => scalar(v),
+        None => panic!("no scalar result {label}"),
+    }
+}
+
+/// Asserts that a quaternion-half request fails on `field` with a message containing `cause`.
+pub fn assert_rotation_error(request: serde_json::Value, field: &str, cause: &str) {
+    let what = request.to_string();
+    match compute_rotation(request) {
+        Ok(_) => panic!("{what}: expected an error on {field}"),
+        Err(e) => {
+            assert_eq!(e.field, field, "{what}: {}", e.message);
+            assert!(
+                e.message.contains(cause),
+                "{what}: “{}” does not say “{cause}”",
+                e.message
+            );
+        }
+    }
+}
+
+/// The 3×3 matrix result `label`.
+pub fn result_rows3(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 3]; 3] {
+    match d.result(label) {
+        Some(xform3d::steps::Value::Matrix { rows, .. }) if rows.len() == 3 => {
+            let mut r = [[0.0; 3]; 3];
+            for i in 0..3 {
+                r[i].copy_from_slice(&rows[i]);
+            }
+            r
+        }
+        other => panic!("no 3×3 matrix result {label}: {other:?}"),
+    }
+}

@@ -1,0 +1,170 @@
+//! Conversions between axis–angle, rotation vector, quaternion, matrix and Euler angles.
+mod support;
+
+use glam::{DMat3, DQuat, DVec3};
+use serde_json::json;
+use support::*;
+use xform3d::conversions::{
+    axis_angle_to_quat, quat_to_axis_angle, quat_to_rows_general, quat_to_rows_reduced,
+    rows_to_quat,
+};
+use xform3d::euler::Sequence;
+use xform3d::quaternion::{angle_between, canonical};
+
+fn convert(body: serde_json::Value) -> serde_json::Value {
+    json!({ "operation": body })
+}
+
+test_everywhere! {
+    fn axis_angle_to_quaternion_is_the_lectures_half_angle_form() {
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "axis_angle", "axis": ["0", "0", "2"], "angle": "90" }))).unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, h, h], EPS, "q");
+        assert!(d.steps[0].explanation.contains("divided by its length"), "the axis (0, 0, 2) is normalised");
+        // cos 90° is not 0 in f64 arithmetic: a rounding of 1 ε is left on the diagonal.
+        assert_slice_close(&result_rows3(&d, "R")[0], &[0.0, -1.0, 0.0], EPS, "first row");
+        assert!((result_scalar(&d, "\\theta") - std::f64::consts::FRAC_PI_2).abs() <= 2.0 * EPS);
+    }
+}
+
+test_everywhere! {
+    fn a_non_unit_quaternion_is_normalised_and_both_matrix_forms_are_explained() {
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": ["0", "0", "2", "2"] }))).unwrap();
+        assert!(d.steps[0].explanation.contains("divided by its length"));
+        assert_eq!(d.steps[1].title, "What the two matrix forms do with a non-unit q");
+        let raw = DQuat::from_xyzw(0.0, 0.0, 2.0, 2.0);
+        // General form = |q|²·R; reduced form is no rotation.
+        assert_eq!(quat_to_rows_general(raw)[0], [0.0, -8.0, 0.0]);
+        assert_eq!(quat_to_rows_reduced(raw)[0], [-7.0, -8.0, 0.0]);
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, h, h], EPS, "q̂");
+    }
+}
+
+test_everywhere! {
+    fn quaternion_to_axis_angle_is_stable_and_explains_the_identity() {
+        // θ = 2·atan2(|v|, w) keeps a 1e-10 rad rotation exact where 2·acos(w) returns 0.
+        let tiny = axis_angle_to_quat(DVec3::X, 2e-10);
+        let (axis, theta) = quat_to_axis_angle(tiny);
+        assert!((theta - 2e-10).abs() <= 2e-10 * 4.0 * EPS);
+        assert_eq!(axis, Some(DVec3::X));
+        assert_eq!(2.0 * tiny.w.acos(), 0.0, "the slide's formula loses it entirely");
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": ["0", "0", "0", "1"] }))).unwrap();
+        assert!(d.steps.iter().any(|s| s.title == "Quaternion → axis and angle: the identity"));
+        assert!(d.result("a").is_none(), "no axis for the identity");
+    }
+}
+
+test_everywhere! {
+    fn matrix_to_quaternion_handles_every_branch() {
+        // Trace largest, then each diagonal entry largest (near-180° turns about x, y, z).
+        for q in [
+            DQuat::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 0.5),
+            DQuat::from_axis_angle(DVec3::new(1.0, 0.1, 0.1).normalize(), 3.1),
+            DQuat::from_axis_angle(DVec3::new(0.1, 1.0, 0.1).normalize(), 3.1),
+            DQuat::from_axis_angle(DVec3::new(0.1, 0.1, 1.0).normalize(), 3.1),
+            DQuat::from_axis_angle(DVec3::Y, std::f64::consts::PI),
+        ] {
+            let back = rows_to_quat(&quat_to_rows_general(q));
+            assert_slice_close(&canonical(back).to_array(), &canonical(q).to_array(), 2.0 * EPS, "q → R → q");
+        }
+    }
+}
+
+test_everywhere! {
+    fn a_non_rotation_matrix_is_refused_with_the_nearest_rotation_offered() {
+        let m = |rows: [[&str; 3]; 3]| convert(json!({ "op": "convert", "from": "matrix", "rows": rows }));
+        assert_rotation_error(m([["-1", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]]), "rows", "mirrors space");
+        assert_rotation_error(m([["1", "0", "0"], ["0", "0", "0"], ["0", "0", "1"]]), "rows", "flattens space");
+        assert_rotation_error(m([["1", "0.2", "0"], ["0", "1", "0"], ["0", "0", "1"]]), "rows", "The nearest rotation is [");
+        // Typed to 6 decimals: accepted, projected, and said so.
+        let d = compute_rotation(m([["0.866025", "-0.5", "0"], ["0.5", "0.866025", "0"], ["0", "0", "1"]])).unwrap();
+        assert!(d.warnings.iter().any(|w| w.contains("nearest rotation was used")), "{:?}", d.warnings);
+        let theta = result_scalar(&d, "\\theta");
+        assert!((theta.to_degrees() - 30.0).abs() < 1e-4, "{}", theta.to_degrees());
+        let r = result_rows3(&d, "R");
+        let rm = DMat3::from_cols_array_2d(&r);
+        assert!((rm.determinant() - 1.0).abs() < 1e-14);
+        assert_rotation_error(m([["1", "0", "0"], ["0", "1", "0"], ["0", "0", "x"]]), "rows.2.2", "not a number");
+    }
+}
+
+test_everywhere! {
+    fn euler_conversion_round_trips_and_names_the_convention() {
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["30", "45", "60"], "to_sequence": "xyz" }))).unwrap();
+        let xform3d::steps::Value::Vector { values, .. } = d.result("\\theta_{\\text{xyz}}").unwrap() else { panic!() };
+        // Extrinsic xyz is intrinsic ZYX with the angles reversed.
+        assert_slice_close(values, &[60.0, 45.0, 30.0], 1e-12, "xyz angles");
+        let same = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "zxz", "angles": ["10", "20", "30"] }))).unwrap();
+        let xform3d::steps::Value::Vector { values, .. } = same.result("\\theta_{\\text{zxz}}").unwrap() else { panic!() };
+        assert_slice_close(values, &[10.0, 20.0, 30.0], 1e-12, "zxz back to itself");
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["1", "2", "3"], "to_sequence": "XXY" })), "to_sequence", "same axis");
+    }
+}
+
+test_everywhere! {
+    fn gimbal_lock_is_flagged_and_explained() {
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["40", "90", "25"] }))).unwrap();
+        assert_eq!(d.warnings.len(), 1, "{:?}", d.warnings);
+        assert!(d.warnings[0].starts_with("Gimbal lock: θ₂ is +90°"), "{}", d.warnings[0]);
+        assert!(d.warnings[0].contains("θ₃ was set to 0"));
+        let xform3d::steps::Value::Vector { values, .. } = d.result("\\theta_{\\text{ZYX}}").unwrap() else { panic!() };
+        // Only θ₁ − θ₃ is determined at +90° for ZYX: 40° − 25° = 15°.
+        assert_slice_close(values, &[15.0, 90.0, 0.0], 1e-9, "snapped angles");
+    }
+}
+
+test_everywhere! {
+    fn near_gimbal_sweep_stays_within_the_bound() {
+        // Round-trip rotation error ≤ max(1e-12, 2d) at middle angle π/2 − d (or d for proper
+        // sequences), for d = 1e-3 … 1e-15 and at the lock itself, in all 24 conventions.
+        let mut ds: Vec<f64> = (3..=15).map(|k| 10f64.powi(-k)).collect();
+        ds.push(0.0);
+        for d in ds {
+            let bound = (2.0 * d).max(1e-12);
+            for seq in Sequence::all() {
+                let proper = seq.axes[0] == seq.axes[2];
+                for side in [1.0, -1.0] {
+                    let middle = if proper { if side > 0.0 { d } else { std::f64::consts::PI - d } } else { side * (std::f64::consts::FRAC_PI_2 - d) };
+                    let q = seq.to_quat([0.7, middle, -1.3]);
+                    let ex = seq.from_quat(q);
+                    let err = angle_between(q, seq.to_quat(ex.angles));
+                    assert!(err <= bound, "{} d = {d:e}: {err:e} > {bound:e}", seq.name());
+                    assert!(err <= 8.0 * EPS, "{} d = {d:e}: {err:e}, more than 8 ε", seq.name());
+                    if d < 1e-7 {
+                        assert!(ex.gimbal.is_some(), "{} d = {d:e}: lock not flagged", seq.name());
+                    }
+                }
+            }
+        }
+    }
+}
+
+test_everywhere! {
+    fn display_order_wxyz_on_request() {
+        let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0.1", "0.2", "0.3", "0.927362"] }, "options": { "quat_order": "wxyz" } })).unwrap();
+        let Some(xform3d::steps::Value::Quaternion { order, shown, .. }) = d.result("q") else { panic!() };
+        assert_eq!(order, "wxyz");
+        assert_eq!(shown[1], "0.1");
+        assert!(d.conventions.iter().any(|c| c.contains("w, x, y, z")));
+    }
+}
+
+test_everywhere! {
+    fn bad_inputs_are_named() {
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q": ["0", "0", "0", "0"] })), "q.w", "zero quaternion");
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q": ["0", "inf", "0", "1"] })), "q.y", "not a number");
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "axis_angle", "axis": ["0", "0", "0"], "angle": "3" })), "axis.x", "zero vector");
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "matrix" })), "rows.0.0", "3×3 matrix");
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q": ["1e308", "1e308", "1e308", "1e308"] })), "q.w", "too large");
+    }
+}
+
+test_everywhere! {
+    fn rotation_vector_zero_is_the_identity() {
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "rotation_vector", "rotvec": ["0", "0", "0"] }))).unwrap();
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.0, 1.0], 0.0, "identity");
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "rotation_vector", "rotvec": ["0", "180", "0"] }))).unwrap();
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 1.0, 0.0, 0.0], 2.0 * EPS, "180° about y");
+    }
+}
