@@ -481,8 +481,8 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
     if let Some(a) = axis {
         b.result(b.vector("a", &a.to_array()));
     }
-    b.result(b.scalar("\\theta", theta));
-    b.result(b.vector("\\mathbf{r}", &rv.to_array()));
+    b.result(b.scalar("\\theta", to_unit(theta, s)));
+    b.result(b.vector("\\mathbf{r}", &rv.to_array().map(|c| to_unit(c, s))));
     b.result(b.vector(
         &format!("\\theta_{{\\text{{{}}}}}", to.name()),
         &ex.angles.map(|a| to_unit(a, s)),
@@ -490,7 +490,8 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
     Ok(())
 }
 
-fn to_unit(rad: f64, s: &Settings) -> f64 {
+/// An angle in radians in the unit the page shows (results are in the display unit).
+pub fn to_unit(rad: f64, s: &Settings) -> f64 {
     match s.unit {
         input::AngleUnit::Deg => rad.to_degrees(),
         input::AngleUnit::Rad => rad,

@@ -225,7 +225,7 @@ fn second(req: &AlgebraRequest) -> Result<DQuat, FieldError> {
 }
 
 /// The algebra operations, each with its steps. Returns nothing: results go into `b`.
-pub fn derive(req: &AlgebraRequest, _s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
+pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
     let q = read("q", "q", &req.q)?;
     match req.kind {
         AlgebraKind::Product => {
@@ -309,7 +309,7 @@ pub fn derive(req: &AlgebraRequest, _s: &Settings, b: &mut Builder) -> Result<()
                 &format!("|\\hat p\\cdot\\hat q| = {},\\quad \\varphi = {}^\\circ,\\quad \\theta = {}^\\circ", b.tex(dot.abs()), b.tex(phi.to_degrees()), b.tex(theta.to_degrees())),
                 vec![b.scalar("\\varphi", phi), b.scalar("\\theta", theta)],
             );
-            b.result(b.scalar("\\theta", theta));
+            b.result(b.scalar("\\theta", crate::conversions::to_unit(theta, s)));
         }
         AlgebraKind::Add => {
             let p = second(req)?;

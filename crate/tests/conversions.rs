@@ -23,7 +23,7 @@ test_everywhere! {
         assert!(d.steps[0].explanation.contains("divided by its length"), "the axis (0, 0, 2) is normalised");
         // cos 90° is not 0 in f64 arithmetic: a rounding of 1 ε is left on the diagonal.
         assert_slice_close(&result_rows3(&d, "R")[0], &[0.0, -1.0, 0.0], EPS, "first row");
-        assert!((result_scalar(&d, "\\theta") - std::f64::consts::FRAC_PI_2).abs() <= 2.0 * EPS);
+        assert!((result_scalar(&d, "\\theta") - 90.0).abs() <= 90.0 * 2.0 * EPS, "results are in degrees");
     }
 }
 
@@ -81,7 +81,7 @@ test_everywhere! {
         let d = compute_rotation(m([["0.866025", "-0.5", "0"], ["0.5", "0.866025", "0"], ["0", "0", "1"]])).unwrap();
         assert!(d.warnings.iter().any(|w| w.contains("nearest rotation was used")), "{:?}", d.warnings);
         let theta = result_scalar(&d, "\\theta");
-        assert!((theta.to_degrees() - 30.0).abs() < 1e-4, "{}", theta.to_degrees());
+        assert!((theta - 30.0).abs() < 1e-4, "{theta}");
         let r = result_rows3(&d, "R");
         let rm = DMat3::from_cols_array_2d(&r);
         assert!((rm.determinant() - 1.0).abs() < 1e-14);

@@ -106,7 +106,7 @@ test_everywhere! {
         let c = DQuat::from_rotation_z(0.3 + 1e-9);
         assert!((angle_between(a, c) - 1e-9).abs() <= 1e-9 * 1e-6, "{}", angle_between(a, c));
         let d = compute_rotation(algebra("angle", ["0", "0", "0.2955202066613396", "0.955336489125606"], Some(["0", "0", "0", "1"]))).unwrap();
-        assert!((result_scalar(&d, "\\theta") - 0.6).abs() <= 4.0 * EPS);
+        assert!((result_scalar(&d, "\\theta") - 0.6f64.to_degrees()).abs() <= 40.0 * 4.0 * EPS, "in degrees");
     }
 }
 

@@ -93,7 +93,7 @@ test('loads every panel with no console error and no CSP violation', async ({ pa
   await calc.open('rotate');
   for (const tab of await page.locator('nav .tab').all()) {
     await tab.click();
-    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-matrix')).toBeVisible();
+    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-main')).toBeVisible();
   }
   expect(problems).toEqual([]);
 });

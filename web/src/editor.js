@@ -2,11 +2,16 @@
 // `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
-import { OPERATIONS, ITEM_OPS } from './operations.js';
+import { OPERATIONS, ITEM_OPS, ROTATION_OPERATIONS } from './operations.js';
 
 const domId = (s) => s.replace(/[^A-Za-z0-9_-]/g, '-');
 
 let unitText = '(degrees)';
+let quatOrder = 'xyzw';
+/** The order quaternion inputs are laid out in (the options bar changes it). */
+export function setQuatOrder(order) {
+  quatOrder = order;
+}
 /** The unit shown next to every angle field; the options bar changes it. */
 export function setUnitText(text) {
   unitText = text;
@@ -36,7 +41,7 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
 export class OperationEditor {
   constructor({ op, prefix = '', base, values = {}, onChange }) {
     this.op = op;
-    this.def = OPERATIONS[op];
+    this.def = OPERATIONS[op] || ROTATION_OPERATIONS[op];
     this.prefix = prefix;
     this.base = base;
     this.onChange = onChange;
@@ -63,13 +68,41 @@ export class OperationEditor {
         if (f.kind === 'text') input.removeAttribute('inputmode');
         input.addEventListener('input', () => { v[f.id] = input.value; this.changed(f); });
         parts.push(node);
+      } else if (f.kind === 'quat4') {
+        const set = el('fieldset', { class: 'vec3 quat4' });
+        set.append(el('legend', {}, `${f.label} (${quatOrder === 'wxyz' ? 'w, x, y, z' : 'x, y, z, w'})`));
+        const order = quatOrder === 'wxyz' ? [3, 0, 1, 2] : [0, 1, 2, 3];
+        for (const i of order) {
+          const part = 'xyzw'[i];
+          const node = inputField(`${field}.${part}`, `${f.label} ${part}`, v[f.id][i], { base });
+          const input = node.querySelector('input');
+          input.addEventListener('input', () => { v[f.id][i] = input.value; this.changed(f); });
+          set.append(node);
+        }
+        parts.push(set);
+      } else if (f.kind === 'matrix3') {
+        const set = el('fieldset', { class: 'matrix4' });
+        set.append(el('legend', {}, f.label));
+        const grid = el('div', { class: 'grid3' });
+        for (let i = 0; i < 3; i++) {
+          for (let j = 0; j < 3; j++) {
+            const sub = `${field}.${i}.${j}`;
+            const input = el('input', { id: domId(`${base}-${sub}`), 'data-field': sub, inputmode: 'decimal', autocomplete: 'off', 'aria-label': `row ${i + 1}, column ${j + 1}` });
+            input.value = v[f.id][i][j];
+            input.addEventListener('input', () => { v[f.id][i][j] = input.value; this.changed(f); });
+            grid.append(input);
+          }
+        }
+        set.append(grid, errorSpan(field));
+        for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) set.append(errorSpan(`${field}.${i}.${j}`));
+        parts.push(set);
       } else if (f.kind === 'vec3' || f.kind === 'angles3') {
         const set = el('fieldset', { class: 'vec3' });
         set.append(el('legend', {}, f.label));
         const names = f.kind === 'vec3' ? f.names : this.angleNames();
         ['x', 'y', 'z'].forEach((axis, i) => {
           const sub = f.kind === 'vec3' ? `${field}.${axis}` : `${field}.${i}`;
-          const node = inputField(sub, names[i], v[f.id][i], { angle: f.kind === 'angles3', base });
+          const node = inputField(sub, names[i], v[f.id][i], { angle: f.kind === 'angles3' || (f.kind === 'vec3' && f.angle && i === 0), base });
           const input = node.querySelector('input');
           input.addEventListener('input', () => { v[f.id][i] = input.value; this.changed(f); });
           set.append(node);

@@ -2,14 +2,14 @@
 // last good result kept (dimmed) while the input is bad.
 import init, * as core from '../pkg/xform3d.js';
 import { el, renderDerivation } from './render.js';
-import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText } from './editor.js';
-import { OPERATIONS, PANELS } from './operations.js';
+import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder } from './editor.js';
+import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 
-const options = { angle_unit: 'deg', precision: 6 };
+const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw' };
 const panels = new Map();
 
 function panelTitle(p) {
-  return p.title || OPERATIONS[p.op].title;
+  return p.title || (p.op ? OPERATIONS[p.op] : ROTATION_OPERATIONS[p.rotation]).title;
 }
 
 function showError(panel, err) {
@@ -36,9 +36,11 @@ function clearErrors(panel) {
 }
 
 function update(panel) {
-  const request = { operation: panel.editor.operation(), options, points: panel.points.points };
   try {
-    const d = core.compute(request);
+    const operation = panel.editor.operation();
+    const d = panel.points
+      ? core.compute({ operation, options, points: panel.points.points })
+      : core.computeRotation({ operation, options });
     clearErrors(panel);
     panel.output.replaceChildren(...renderDerivation(d));
   } catch (err) {
@@ -64,11 +66,12 @@ function buildPanel(p) {
     }
     panel.editor = { element: inner.element, operation: () => ({ op: p.composite, of: inner.operation() }) };
   } else {
-    panel.editor = new OperationEditor({ op: p.op, base: p.id, onChange: changed });
+    panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
   }
-  panel.points = new PointsEditor({ base: p.id, onChange: changed });
+  if (!p.rotation) panel.points = new PointsEditor({ base: p.id, onChange: changed });
   panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
-  form.append(panel.editor.element, panel.points.element);
+  form.append(panel.editor.element);
+  if (panel.points) form.append(panel.points.element);
   panel.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
   section.append(form, panel.panelError, panel.output);
   panel.update = changed;
@@ -95,6 +98,16 @@ function buildOptions() {
     options.angle_unit = unit.value;
     setUnitText(unit.value === 'deg' ? '(degrees)' : '(radians)');
     for (const p of panels.values()) p.computed = false;
+    show(location.hash.slice(1));
+  });
+  const order = document.getElementById('opt-order');
+  order.addEventListener('change', () => {
+    options.quat_order = order.value;
+    setQuatOrder(order.value);
+    for (const p of panels.values()) {
+      if (p.editor.render) p.editor.render();
+      p.computed = false;
+    }
     show(location.hash.slice(1));
   });
   precision.addEventListener('input', () => {

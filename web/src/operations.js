@@ -84,6 +84,69 @@ export const OPERATIONS = {
   },
 };
 
+const q4 = (x, y, z, w) => [String(x), String(y), String(z), String(w)];
+const FROM = (...kinds) => (v) => kinds.includes(v.from);
+const ALGEBRA = (...kinds) => (v) => kinds.includes(v.kind);
+
+/** The quaternion half: sent to computeRotation. */
+export const ROTATION_OPERATIONS = {
+  convert: {
+    title: 'Convert a rotation',
+    fields: [
+      {
+        id: 'from', kind: 'select', label: 'From',
+        options: [['quaternion', 'a quaternion q'], ['axis_angle', 'an axis and angle'], ['rotation_vector', 'a rotation vector θ·a'], ['matrix', 'a 3×3 rotation matrix'], ['euler', 'Euler angles']],
+        value: 'quaternion',
+      },
+      { id: 'q', kind: 'quat4', label: 'q', value: q4(0.1, 0.2, 0.3, 0.9), when: FROM('quaternion') },
+      { id: 'axis', kind: 'vec3', label: 'Axis a', names: ['ax', 'ay', 'az'], value: v3(1, 1, 0), when: FROM('axis_angle') },
+      { id: 'angle', kind: 'angle', label: 'Angle θ', value: '90', when: FROM('axis_angle') },
+      { id: 'rotvec', kind: 'vec3', label: 'Rotation vector (length = angle)', names: ['rx', 'ry', 'rz'], value: v3(0, 0, 90), when: FROM('rotation_vector'), angle: true },
+      { id: 'rows', kind: 'matrix3', label: 'R (row by row)', value: [['0', '-1', '0'], ['1', '0', '0'], ['0', '0', '1']], when: FROM('matrix') },
+      { id: 'sequence', kind: 'text', label: 'Sequence (ZYX = intrinsic, xyz = extrinsic)', value: 'ZYX', when: FROM('euler') },
+      { id: 'angles', kind: 'angles3', label: 'θ₁, θ₂, θ₃', value: v3(30, 45, 60), when: FROM('euler') },
+      { id: 'to_sequence', kind: 'text', label: 'Euler angles out, in sequence', value: 'ZYX', hint: 'The lecture: ZYX, R = Rz·Ry·Rx.' },
+    ],
+    request: (v) => ({
+      from: v.from,
+      q: v.from === 'quaternion' ? v.q : undefined,
+      axis: v.from === 'axis_angle' ? v.axis : undefined,
+      angle: v.from === 'axis_angle' ? v.angle : undefined,
+      rotvec: v.from === 'rotation_vector' ? v.rotvec : undefined,
+      rows: v.from === 'matrix' ? v.rows : undefined,
+      sequence: v.from === 'euler' ? v.sequence : undefined,
+      angles: v.from === 'euler' ? v.angles : undefined,
+      to_sequence: v.to_sequence,
+    }),
+  },
+  algebra: {
+    title: 'Quaternion algebra',
+    fields: [
+      {
+        id: 'kind', kind: 'select', label: 'Operation',
+        options: [
+          ['product', 'Hamilton product p·q'], ['lecture_product', "the lecture's product qq′ (q′ = p)"], ['dot', 'dot product p·q'],
+          ['angle', 'angle between orientations'], ['add', 'sum p + q'], ['negate', 'negation −q'], ['magnitude', 'magnitude |q|'],
+          ['conjugate', 'conjugate q*'], ['inverse', 'inverse q⁻¹'], ['exp', 'exponential exp q'], ['log', 'logarithm log q'],
+          ['power', 'power q^t'], ['rotate', 'rotate a vector by q'],
+        ],
+        value: 'product',
+      },
+      { id: 'q', kind: 'quat4', label: 'q', value: q4(0, 0, 0.382683, 0.92388) },
+      { id: 'p', kind: 'quat4', label: 'p', value: q4(0.5, 0.5, 0.5, 0.5), when: ALGEBRA('product', 'lecture_product', 'dot', 'angle', 'add') },
+      { id: 't', kind: 'number', label: 'Exponent t', value: '0.5', when: ALGEBRA('power') },
+      { id: 'v', kind: 'vec3', label: 'Vector v', names: ['vx', 'vy', 'vz'], value: v3(1, 0, 0), when: ALGEBRA('rotate') },
+    ],
+    request: (v) => ({
+      kind: v.kind,
+      q: v.q,
+      p: ['product', 'lecture_product', 'dot', 'angle', 'add'].includes(v.kind) ? v.p : undefined,
+      t: v.kind === 'power' ? v.t : undefined,
+      v: v.kind === 'rotate' ? v.v : undefined,
+    }),
+  },
+};
+
 /** Operations that can stand inside a chain, or be inverted or decomposed. */
 export const ITEM_OPS = ['translate', 'scale', 'shear', 'rotate', 'euler', 'pivot', 'arbitrary_axis', 'rodrigues', 'matrix'];
 
@@ -100,4 +163,6 @@ export const PANELS = [
   { id: 'chain', composite: 'chain', title: 'Chain of transformations' },
   { id: 'inverse', composite: 'inverse', title: 'Inverse and determinant' },
   { id: 'decompose', composite: 'decompose', title: 'Decompose T·R·H·S' },
+  { id: 'convert', rotation: 'convert' },
+  { id: 'algebra', rotation: 'algebra' },
 ];

@@ -29,6 +29,12 @@ export function valueTable(value, testid) {
       row.forEach((cell, j) => tr.append(el('td', { 'data-row': i, 'data-col': j, title: String(value.rows[i][j]) }, cell)));
       body.append(tr);
     });
+  } else if (value.kind === 'quaternion') {
+    const head = el('tr', { class: 'order' });
+    for (const c of value.order) head.append(el('th', { scope: 'col' }, c));
+    const tr = el('tr');
+    value.shown.forEach((cell, i) => tr.append(el('td', { 'data-col': i, title: String(value.values[i]) }, cell)));
+    body.append(head, tr);
   } else if (value.kind === 'vector') {
     value.shown.forEach((cell, i) => {
       const tr = el('tr');
@@ -65,10 +71,18 @@ export function renderDerivation(d) {
   const result = el('div', { class: 'result' });
   d.results.forEach((r, i) => {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
-    fig.append(math(`${r.label} =`, false), valueTable(r.value, i === 0 ? 'result-matrix' : `result-${i}`));
+    if (i === 0) fig.dataset.testid = 'result-main';
+    fig.append(math(`${r.label} =`, false), valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`));
     result.append(fig);
   });
-  return [result, conventions(d), steps(d)];
+  const out = [result];
+  if (d.warnings && d.warnings.length) {
+    const box = el('div', { class: 'warnings', role: 'note', 'data-testid': 'warnings' });
+    for (const w of d.warnings) box.append(el('p', {}, w));
+    out.push(box);
+  }
+  out.push(conventions(d), steps(d));
+  return out;
 }
 
 export function conventions(derivation) {

@@ -8,7 +8,7 @@ export class Calculator {
     await this.page.goto(panel ? `./#${panel}` : './');
     await this.page.locator('body[data-ready="true"]').waitFor();
     this.panel = this.page.locator('section.panel:not([hidden])');
-    await this.panel.getByTestId('result-matrix').waitFor();
+    await this.panel.getByTestId('result-main').waitFor();
   }
 
   field(id) {
@@ -56,7 +56,8 @@ export class Calculator {
 
   /** The cells of the result labelled `label` (for example p'_{1}). */
   result(label) {
-    return this.panel.locator(`figure[data-label="${label}"] td`);
+    const quoted = label.replace(/\\/g, '\\\\').replace(/"/g, '\\"');
+    return this.panel.locator(`figure[data-label="${quoted}"] td`);
   }
 
   errorFor(field) {

@@ -1,0 +1,85 @@
+// The quaternion half: conversions and algebra, with the lecture's formulas and its slips.
+import { test, expect } from '@playwright/test';
+import { Calculator } from './pages/calculator.js';
+
+test('axis (0, 0, 1) and 90° give q = [0, 0, sin 45°, cos 45°] and Rz(90°)', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'axis_angle');
+  await calc.type('axis.x', '0');
+  await calc.type('axis.y', '0');
+  await calc.type('axis.z', '1');
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await expect(calc.result('R')).toHaveText(['0', '-1', '0', '1', '0', '0', '0', '0', '1']);
+  await expect(calc.result('\\theta_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);
+});
+
+test('a non-unit quaternion is normalised, and the step says so', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.type('q.x', '0');
+  await calc.type('q.y', '0');
+  await calc.type('q.z', '2');
+  await calc.type('q.w', '2');
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await expect(calc.stepTitles().nth(1)).toHaveText('What the two matrix forms do with a non-unit q');
+});
+
+test('w-first display order on request', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await page.locator('#opt-order').selectOption('wxyz');
+  await expect(calc.panel.locator('figure[data-label="q"] th')).toHaveText(['w', 'x', 'y', 'z']);
+  await expect(calc.result('q')).toHaveText(['0.923381', '0.102598', '0.205196', '0.307794']);
+});
+
+test('gimbal lock is flagged and explained', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'euler');
+  await calc.type('angles.0', '40');
+  await calc.type('angles.1', '90');
+  await calc.type('angles.2', '25');
+  await expect(calc.panel.getByTestId('warnings')).toContainText('Gimbal lock: θ₂ is +90°');
+  await expect(calc.result('\\theta_{\\text{ZYX}}')).toHaveText(['15', '90', '0']);
+});
+
+test('a mirror matrix is refused; a rounded one is accepted with a warning', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'matrix');
+  await calc.paste('rows.0.1', '1');
+  await calc.paste('rows.1.0', '1');
+  await expect(calc.errorFor('rows')).toContainText('mirrors space');
+  await calc.paste('rows.0.0', '0.866025');
+  await calc.paste('rows.0.1', '-0.5');
+  await calc.paste('rows.1.0', '0.5');
+  await calc.paste('rows.1.1', '0.866025');
+  await expect(calc.panel.getByTestId('warnings')).toContainText('nearest rotation was used');
+  await expect(calc.errorFor('rows')).toBeEmpty();
+});
+
+test('the inverse divides by |q|², and says the slide is wrong for non-unit q', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('algebra');
+  await calc.select('kind', 'inverse');
+  await calc.type('q.x', '1');
+  await calc.type('q.y', '2');
+  await calc.type('q.z', '0');
+  await calc.type('q.w', '2');
+  await expect(calc.result('q^{-1}')).toHaveText(['-0.111111', '-0.222222', '0', '0.222222']);
+  await expect(calc.stepTitles()).toContainText(["What the slide's formula would give"]);
+  await calc.type('q.x', '0');
+  await calc.type('q.y', '0');
+  await calc.type('q.w', '0');
+  await expect(calc.errorFor('q.w')).toContainText('no inverse');
+});
+
+test('the lecture product qq′ equals Hamilton q′·q', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('algebra');
+  await calc.select('kind', 'lecture_product');
+  await expect(calc.stepTitles()).toHaveText(["The lecture's product qq′", "It is Hamilton's q′·q"]);
+  // q = 45° about z = (0, 0, s, c), q′ = p = (½, ½, ½, ½): q′·q = ½(c + s, c − s, c + s, c − s).
+  await expect(calc.result("qq'")).toHaveText(['0.653282', '0.270599', '0.653282', '0.270599']);
+});
