@@ -502,9 +502,19 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
     let back = seq.to_quat(ex.angles);
     let err = quaternion::angle_between(q, back);
     let shown = ex.angles.map(|a| s.tex_angle(to_unit(a, s)));
+    let names = format!(
+        "{} is scipy's as_euler('{}'), glam's EulerRot::{:?}{}. ",
+        seq.name(),
+        seq.name(),
+        seq.glam(),
+        match seq.threejs() {
+            Some(o) => format!(", three.js order '{o}'"),
+            None => ", and has no three.js order".into(),
+        }
+    );
     b.step(
         &format!("Quaternion → Euler angles ({})", seq.name()),
-        "Bernardes and Viollet's direct method: permute the quaternion's components for the sequence, then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock.",
+        &(names + "Bernardes and Viollet's direct method: permute the quaternion's components for the sequence, then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock."),
         "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
         &format!("(\\theta_1, \\theta_2, \\theta_3) = ({}),\\quad \\angle(q, q(\\theta)) = {}\\ \\text{{rad}}", shown.join(",\\ "), b.tex(err)),
         vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles), b.scalar("\\angle(q, q(\\theta))", err)],

@@ -196,6 +196,7 @@ pub enum AlgebraKind {
     Log,
     Power,
     Rotate,
+    Normalise,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -448,6 +449,31 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 vec![b.scalar("t", t), b.quat("q^t", r)],
             );
             b.result(b.quat("q^t", r));
+        }
+        AlgebraKind::Normalise => {
+            let q = read_nonzero(
+                "q",
+                "q",
+                &req.q,
+                "which has no direction to keep (its length is 0)",
+            )?;
+            b.step(
+                "The form of q",
+                "q = xi + yj + zk + w: three imaginary parts forming the vector v = (x, y, z) and the real scalar s = w. The multiplicative identity is ⟨0, 0, 0, 1⟩ (q·1 = q, the rotation by 0°); the additive identity ⟨0, 0, 0, 0⟩ (q + 0 = q) is no rotation.",
+                "q = xi + yj + zk + w = \\langle \\mathbf{v}, s \\rangle,\\quad \\mathbf{v} = (x, y, z),\\ s = w",
+                &format!("\\mathbf{{v}} = {},\\quad s = {}", b.tex_column(&q.xyz().to_array()), b.tex(q.w)),
+                vec![b.vector("\\mathbf{v}", &q.xyz().to_array()), b.scalar("s", q.w)],
+            );
+            let u = normalise_step(b, "q", q);
+            let c = canonical(u);
+            b.step(
+                "q and −q, and the canonical form",
+                "Unit quaternions lie on the 4D unit sphere; q and −q are opposite points on it but the same rotation. The canonical one has w ≥ 0.",
+                "q \\equiv -q,\\quad w \\ge 0",
+                &format!("\\hat q_{{\\text{{canonical}}}} = {}", b.tex_quat(c)),
+                vec![b.quat("\\hat q_{\\text{canonical}}", c)],
+            );
+            b.result(b.quat("\\hat q", u));
         }
         AlgebraKind::Rotate => {
             let q = read_nonzero("q", "q", &req.q, "so it is no rotation")?;

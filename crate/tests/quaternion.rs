@@ -116,10 +116,14 @@ test_everywhere! {
             assert_rotation_error(algebra(kind, ["0", "0", "0", "1"], None), "p.x", "second quaternion");
             assert!(compute_rotation(algebra(kind, ["0.1", "0.2", "0.3", "0.9"], Some(["0.5", "0.5", "0.5", "0.5"]))).is_ok(), "{kind}");
         }
-        for kind in ["negate", "magnitude", "conjugate", "inverse", "exp", "log"] {
+        for kind in ["negate", "magnitude", "conjugate", "inverse", "exp", "log", "normalise"] {
             assert!(compute_rotation(algebra(kind, ["0.1", "0.2", "0.3", "0.9"], None)).is_ok(), "{kind}");
         }
         assert_eq!(canonical(q(0.0, 0.0, 0.0, -1.0)), DQuat::IDENTITY);
+        let n = compute_rotation(algebra("normalise", ["0", "0", "-3", "-4"], None)).unwrap();
+        assert_slice_close(&result_quat(&n, "\\hat q"), &[0.0, 0.0, -0.6, -0.8], EPS, "q/|q|");
+        assert!(n.steps[0].explanation.contains("multiplicative identity"));
+        assert_rotation_error(algebra("normalise", ["0", "0", "0", "0"], None), "q.w", "length is 0");
         assert_rotation_error(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "0", "1"], "t": "x" } }), "t", "not a number");
         assert_rotation_error(algebra("exp", ["0", "0", "0", "800"], None), "q.w", "too large");
         assert_rotation_error(algebra("magnitude", ["0", "nan", "0", "1"], None), "q.y", "not a number");

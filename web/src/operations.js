@@ -126,7 +126,7 @@ export const ROTATION_OPERATIONS = {
         id: 'kind', kind: 'select', label: 'Operation',
         options: [
           ['product', 'Hamilton product p·q'], ['lecture_product', "the lecture's product qq′ (q′ = p)"], ['dot', 'dot product p·q'],
-          ['angle', 'angle between orientations'], ['add', 'sum p + q'], ['negate', 'negation −q'], ['magnitude', 'magnitude |q|'],
+          ['angle', 'angle between orientations'], ['add', 'sum p + q'], ['negate', 'negation −q'], ['magnitude', 'magnitude |q|'], ['normalise', 'unit form, identities, q ≡ −q'],
           ['conjugate', 'conjugate q*'], ['inverse', 'inverse q⁻¹'], ['exp', 'exponential exp q'], ['log', 'logarithm log q'],
           ['power', 'power q^t'], ['rotate', 'rotate a vector by q'],
         ],
