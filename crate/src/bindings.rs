@@ -45,3 +45,111 @@ pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
         operation::RotationRequest,
     >(req)?))
 }
+
+/// Interpolates keyframes: `{ operation: { keys, t, shortest?, sequence?, samples? }, options? }`
+/// (see `interpolation::InterpolateRequest`). Returns `{ derivation, curves }`, or throws
+/// `{ field, message }`.
+#[wasm_bindgen]
+pub fn interpolate(req: JsValue) -> Result<JsValue, JsValue> {
+    respond(operation::compute_interpolation(&request::<
+        operation::InterpolationRequest,
+    >(req)?))
+}
+
+/// The batch sampler: one call fills wasm memory with n samples; JavaScript reads them through
+/// `new Float64Array(memory.buffer, sampler.quatsPtr, 4 * sampler.count)` (and `speedPtr`,
+/// `count`), created after the call.
+#[wasm_bindgen]
+pub struct Sampler {
+    inner: crate::interpolation::Samples,
+}
+
+#[wasm_bindgen]
+impl Sampler {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Sampler {
+        Sampler {
+            inner: crate::interpolation::Samples::default(),
+        }
+    }
+
+    /// `keys`: x, y, z, w per keyframe; `method`: "lerp" | "slerp" | "squad".
+    pub fn sample(
+        &mut self,
+        keys: &[f64],
+        method: &str,
+        n: usize,
+        shortest: bool,
+    ) -> Result<(), JsValue> {
+        self.inner
+            .sample(keys, method, n, shortest)
+            .map_err(|e| to_js(&e))
+    }
+
+    #[wasm_bindgen(getter, js_name = quatsPtr)]
+    pub fn quats_ptr(&self) -> *const f64 {
+        self.inner.quats.as_ptr()
+    }
+
+    #[wasm_bindgen(getter, js_name = speedPtr)]
+    pub fn speed_ptr(&self) -> *const f64 {
+        self.inner.speed.as_ptr()
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn count(&self) -> usize {
+        self.inner.speed.len()
+    }
+}
+
+impl Default for Sampler {
+    fn default() -> Self {
+        Sampler::new()
+    }
+}
+
+/// A batch of points in wasm memory, transformed in place: JavaScript writes x, y, z per point
+/// into `new Float64Array(memory.buffer, points.ptr, 3 * n)` after `resize(n)`, then calls
+/// `transform(m)` with the 16 entries of M row by row.
+#[wasm_bindgen]
+pub struct PointBatch {
+    xyz: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl PointBatch {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> PointBatch {
+        PointBatch { xyz: Vec::new() }
+    }
+
+    /// Makes room for n points (at most 2·10⁷); returns the pointer to their 3n numbers.
+    pub fn resize(&mut self, n: usize) -> Result<*mut f64, JsValue> {
+        if n > 20_000_000 {
+            return Err(to_js(&FieldError::new(
+                "n",
+                "At most 20 000 000 points can be transformed at once",
+            )));
+        }
+        self.xyz.resize(3 * n, 0.0);
+        Ok(self.xyz.as_mut_ptr())
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn ptr(&mut self) -> *mut f64 {
+        self.xyz.as_mut_ptr()
+    }
+
+    /// Applies M (16 numbers, row by row as on paper) to every point.
+    pub fn transform(&mut self, m: &[f64]) -> Result<(), JsValue> {
+        let rows = crate::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
+        crate::matrix::transform_points(&crate::matrix::from_rows(&rows), &mut self.xyz);
+        Ok(())
+    }
+}
+
+impl Default for PointBatch {
+    fn default() -> Self {
+        PointBatch::new()
+    }
+}

@@ -30,6 +30,7 @@ pub mod decompose;
 pub mod euler;
 pub mod format;
 pub mod input;
+pub mod interpolation;
 pub mod inverse;
 pub mod matrix;
 pub mod operation;

@@ -12,8 +12,8 @@ use crate::input::{self, AngleUnit, FieldError};
 use crate::matrix::rows;
 use crate::steps::{Builder, Derivation};
 use crate::{
-    arbitrary_axis, chain, conversions, decompose, euler, inverse, pivot, quaternion, rodrigues,
-    rotation, scale, shear, translation,
+    arbitrary_axis, chain, conversions, decompose, euler, interpolation, inverse, pivot,
+    quaternion, rodrigues, rotation, scale, shear, translation,
 };
 
 /// The most points one request may transform.
@@ -193,6 +193,44 @@ pub struct RotationRequest {
     pub options: Options,
 }
 
+/// What the interpolation panel sends on every edit.
+#[derive(Clone, Debug, Deserialize)]
+pub struct InterpolationRequest {
+    pub operation: interpolation::InterpolateRequest,
+    #[serde(default)]
+    pub options: Options,
+}
+
+/// The interpolation at the chosen t with its steps, and the plotted curves.
+///
+/// # Errors
+/// The first bad field (`keys.1.q.w`, `t`, `sequence`, …).
+pub fn compute_interpolation(
+    req: &InterpolationRequest,
+) -> Result<interpolation::Interpolation, FieldError> {
+    let s = req.options.settings();
+    let mut b = req.options.builder("interpolate");
+    let curves = interpolation::interpolate(&req.operation, &s, &mut b)?;
+    rotation_conventions(&mut b, &req.options);
+    Ok(interpolation::Interpolation {
+        derivation: b.finish(),
+        curves,
+    })
+}
+
+fn rotation_conventions(b: &mut Builder, o: &Options) {
+    b.convention(match o.angle_unit {
+        AngleUnit::Deg => "Angles typed and shown in degrees; radians inside.",
+        AngleUnit::Rad => "Angles typed and shown in radians.",
+    });
+    b.convention(match o.quat_order {
+        QuatOrder::Xyzw => "Quaternions shown x, y, z, w (q = xi + yj + zk + w), as in the lecture and glam.",
+        QuatOrder::Wxyz => "Quaternions shown w, x, y, z (scalar first), as in scipy's scalar_first and many textbooks.",
+    });
+    b.convention("Hamilton's product (ij = k); the lecture's qq′ is Hamilton's q′·q.");
+    b.convention("Euler names as scipy: uppercase intrinsic (moving axes), lowercase extrinsic; ZYX = glam EulerRot::ZYX = three.js 'ZYX'.");
+}
+
 /// Computes a rotation-representation request with its steps.
 ///
 /// # Errors
@@ -207,16 +245,7 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
     }
-    b.convention(match s.unit {
-        AngleUnit::Deg => "Angles typed and shown in degrees; radians inside.",
-        AngleUnit::Rad => "Angles typed and shown in radians.",
-    });
-    b.convention(match req.options.quat_order {
-        QuatOrder::Xyzw => "Quaternions shown x, y, z, w (q = xi + yj + zk + w), as in the lecture and glam.",
-        QuatOrder::Wxyz => "Quaternions shown w, x, y, z (scalar first), as in scipy's scalar_first and many textbooks.",
-    });
-    b.convention("Hamilton's product (ij = k); the lecture's qq′ is Hamilton's q′·q.");
-    b.convention("Euler names as scipy: uppercase intrinsic (moving axes), lowercase extrinsic; ZYX = glam EulerRot::ZYX = three.js 'ZYX'.");
+    rotation_conventions(&mut b, &req.options);
     Ok(b.finish())
 }
 

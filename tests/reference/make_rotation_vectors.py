@@ -7,6 +7,8 @@
 * matrix_to_quat: as_matrix of random rotations (and near-180° ones, trace ≈ −1) →
   from_matrix(...).as_quat(canonical=True).
 * quat_to_rotvec: as_rotvec.
+* slerp: scipy.spatial.transform.Slerp over two keyframes at times 0 and 1 (scipy always takes
+  the shortest path), sampled at several t; compared up to sign.
 
 Quaternions are scalar-last (x, y, z, w), scipy's default and ours.
 
@@ -19,7 +21,7 @@ import warnings
 
 import numpy as np
 import scipy
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation, Slerp
 
 rng = np.random.default_rng(4242)
 
@@ -65,6 +67,18 @@ def main():
     matrix_to_quat = [{"rows": r.as_matrix().tolist(), "q": list(r.as_quat(canonical=True))} for r in rots]
     quat_to_rotvec = [{"q": list(r.as_quat()), "rotvec": list(r.as_rotvec())} for r in rots[:100]]
 
+    slerp = []
+    ts = [0.0, 0.1, 0.25, 0.5, 0.73, 0.9, 1.0]
+    for _ in range(40):
+        keys = Rotation.random(2, random_state=rng)
+        slerp.append({"keys": keys.as_quat().tolist(), "t": ts, "q": Slerp([0.0, 1.0], keys)(ts).as_quat().tolist()})
+    # Nearly equal keyframes: 1e-9 rad apart.
+    for _ in range(5):
+        a = Rotation.random(random_state=rng)
+        b = Rotation.from_rotvec(rng.normal(size=3) * 1e-9) * a
+        keys = Rotation.concatenate([a, b])
+        slerp.append({"keys": keys.as_quat().tolist(), "t": ts, "q": Slerp([0.0, 1.0], keys)(ts).as_quat().tolist()})
+
     json.dump({
         "generator": "tests/reference/make_rotation_vectors.py",
         "oracles": {"scipy": scipy.__version__, "numpy": np.__version__},
@@ -72,6 +86,7 @@ def main():
         "euler_to_quat": euler_to_quat,
         "matrix_to_quat": matrix_to_quat,
         "quat_to_rotvec": quat_to_rotvec,
+        "slerp": slerp,
     }, sys.stdout)
     sys.stdout.write("\n")
 

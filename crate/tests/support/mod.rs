@@ -196,3 +196,12 @@ pub fn result_rows3(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 3]; 3
         other => panic!("no 3×3 matrix result {label}: {other:?}"),
     }
 }
+
+/// Runs an interpolation request written as JSON, as the page sends it.
+pub fn compute_interpolation(
+    request: serde_json::Value,
+) -> Result<xform3d::interpolation::Interpolation, xform3d::FieldError> {
+    let req: xform3d::operation::InterpolationRequest =
+        serde_json::from_value(request).expect("the request has the page's shape");
+    xform3d::operation::compute_interpolation(&req)
+}

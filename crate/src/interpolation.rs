@@ -1,0 +1,540 @@
+//! Keyframe interpolation: LERP, SLERP and SQUAD (the lecture's last slides).
+//!
+//! * LERP(q₁, q₂, t) = (1 − t)q₁ + t·q₂ leaves the unit sphere (|q(t)| < 1 between the ends); the
+//!   normalised form is offered.
+//! * SLERP(q₁, q₂, t) = q₁·sin((1 − t)Ω)/sin Ω + q₂·sin(tΩ)/sin Ω, with Ω the 4D angle between
+//!   them computed stably as 2·atan2(|q₂ − q₁|, |q₂ + q₁|). For Ω → 0 the weights tend to
+//!   (1 − t, t), used below Ω = 1e-8 where they agree to f64 precision. By default q₂ is negated
+//!   when q₁·q₂ < 0 (the shortest path; the lecture does not do this); a switch turns it off.
+//! * SQUAD(qᵢ, qᵢ₊₁, aᵢ, aᵢ₊₁, t) = slerp(slerp(qᵢ, qᵢ₊₁, t), slerp(aᵢ, aᵢ₊₁, t), 2t(1 − t)) with
+//!   Shoemake's inner points aᵢ = qᵢ·exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4) (the slide's is
+//!   garbled) and aᵢ = qᵢ at the two end keyframes. SQUAD is C¹ at the keyframes (the slide says C²).
+//!
+//! Several keyframes share t ∈ [0, 1] evenly: segment i covers [i/(n−1), (i+1)/(n−1)].
+
+use glam::{DQuat, DVec4};
+use serde::{Deserialize, Serialize};
+
+use crate::conversions::{self, axis_angle_to_quat};
+use crate::euler::Sequence;
+use crate::input::{self, FieldError};
+use crate::operation::Settings;
+use crate::quaternion::{self, angle_between, conjugate, exp, hamilton, log, norm};
+use crate::steps::{Builder, Derivation};
+
+/// The most keyframes one request may have.
+pub const MAX_KEYS: usize = 64;
+/// The most samples one batch may produce (64 MB of quaternions).
+pub const MAX_SAMPLES: usize = 2_000_000;
+/// Below this 4D angle SLERP's weights are (1 − t, t) to f64 precision.
+pub const SMALL_OMEGA: f64 = 1e-8;
+
+fn v4(q: DQuat) -> DVec4 {
+    DVec4::from(q)
+}
+
+fn q4(v: DVec4) -> DQuat {
+    DQuat::from_vec4(v)
+}
+
+/// (1 − t)q₁ + t·q₂, not normalised.
+pub fn lerp(q1: DQuat, q2: DQuat, t: f64) -> DQuat {
+    q4(v4(q1) * (1.0 - t) + v4(q2) * t)
+}
+
+/// The 4D angle Ω between unit q₁ and q₂, stably.
+pub fn omega(q1: DQuat, q2: DQuat) -> f64 {
+    2.0 * (v4(q2) - v4(q1)).length().atan2((v4(q2) + v4(q1)).length())
+}
+
+/// SLERP's two weights for angle Ω at t.
+pub fn slerp_weights(omega: f64, t: f64) -> (f64, f64) {
+    if omega < SMALL_OMEGA {
+        (1.0 - t, t)
+    } else {
+        let s = omega.sin();
+        (((1.0 - t) * omega).sin() / s, (t * omega).sin() / s)
+    }
+}
+
+/// The shortest-path partner of q₂ for q₁ (negated when q₁·q₂ < 0).
+pub fn shortest(q1: DQuat, q2: DQuat) -> DQuat {
+    if q1.dot(q2) < 0.0 {
+        -q2
+    } else {
+        q2
+    }
+}
+
+/// SLERP of unit quaternions, along the arc from q₁ to q₂ as given (no flip).
+pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> DQuat {
+    let (a, b) = slerp_weights(omega(q1, q2), t);
+    q4(v4(q1) * a + v4(q2) * b)
+}
+
+/// A SLERP segment prepared once and evaluated at many t (the batch path).
+#[derive(Clone, Copy, Debug)]
+pub struct SlerpSegment {
+    q1: DVec4,
+    q2: DVec4,
+    omega: f64,
+    inv_sin: f64,
+}
+
+impl SlerpSegment {
+    pub fn new(q1: DQuat, q2: DQuat) -> Self {
+        let omega = omega(q1, q2);
+        SlerpSegment {
+            q1: v4(q1),
+            q2: v4(q2),
+            omega,
+            inv_sin: 1.0 / omega.sin(),
+        }
+    }
+
+    #[inline]
+    pub fn at(&self, t: f64) -> DQuat {
+        let (a, b) = if self.omega < SMALL_OMEGA {
+            (1.0 - t, t)
+        } else {
+            (
+                ((1.0 - t) * self.omega).sin() * self.inv_sin,
+                (t * self.omega).sin() * self.inv_sin,
+            )
+        };
+        q4(self.q1 * a + self.q2 * b)
+    }
+}
+
+/// Shoemake's inner quadrangle point for keyframe i (qᵢ itself at the two ends).
+pub fn inner_point(prev: Option<DQuat>, q: DQuat, next: Option<DQuat>) -> DQuat {
+    match (prev, next) {
+        (Some(p), Some(n)) => {
+            let inv = conjugate(q); // unit: q⁻¹ = q*
+            let l1 = log(hamilton(inv, n)).unwrap_or(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0));
+            let l0 = log(hamilton(inv, p)).unwrap_or(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0));
+            let e = q4((v4(l1) + v4(l0)) * -0.25);
+            hamilton(q, exp(DQuat::from_xyzw(e.x, e.y, e.z, 0.0)))
+        }
+        _ => q,
+    }
+}
+
+/// How the keyframes are interpolated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    Lerp,
+    Slerp,
+    Squad,
+}
+
+impl Method {
+    pub const ALL: [Method; 3] = [Method::Lerp, Method::Slerp, Method::Squad];
+}
+
+/// Keyframes made ready for interpolation: unit, sign-aligned (if shortest), with SQUAD's
+/// inner points.
+#[derive(Clone, Debug)]
+pub struct Path {
+    pub keys: Vec<DQuat>,
+    pub inner: Vec<DQuat>,
+    pub segments: Vec<SlerpSegment>,
+    pub inner_segments: Vec<SlerpSegment>,
+}
+
+impl Path {
+    /// # Errors
+    /// Fewer than two keyframes, more than [`MAX_KEYS`], or a zero or non-finite keyframe.
+    pub fn new(keys: &[DQuat], shortest_path: bool) -> Result<Path, FieldError> {
+        if keys.len() < 2 {
+            return Err(FieldError::new(
+                "keys",
+                "Interpolation needs at least two keyframes",
+            ));
+        }
+        if keys.len() > MAX_KEYS {
+            return Err(FieldError::new(
+                "keys",
+                format!("At most {MAX_KEYS} keyframes are allowed"),
+            ));
+        }
+        let mut out: Vec<DQuat> = Vec::with_capacity(keys.len());
+        for (i, &k) in keys.iter().enumerate() {
+            let n = norm(k);
+            if !k.is_finite() || n == 0.0 || !n.is_finite() {
+                return Err(FieldError::new(
+                    &format!("keys.{i}"),
+                    format!("Keyframe {} is not a rotation (zero or too large)", i + 1),
+                ));
+            }
+            let u = q4(v4(k) / n);
+            let u = match out.last() {
+                Some(&prev) if shortest_path => shortest(prev, u),
+                _ => u,
+            };
+            out.push(u);
+        }
+        let inner: Vec<DQuat> = (0..out.len())
+            .map(|i| {
+                let prev = if i > 0 { Some(out[i - 1]) } else { None };
+                let next = out.get(i + 1).copied();
+                inner_point(prev, out[i], next)
+            })
+            .collect();
+        let segments = out
+            .windows(2)
+            .map(|w| SlerpSegment::new(w[0], w[1]))
+            .collect();
+        let inner_segments = inner
+            .windows(2)
+            .map(|w| SlerpSegment::new(w[0], w[1]))
+            .collect();
+        Ok(Path {
+            keys: out,
+            inner,
+            segments,
+            inner_segments,
+        })
+    }
+
+    /// The segment and local parameter for global t ∈ [0, 1].
+    #[inline]
+    pub fn locate(&self, t: f64) -> (usize, f64) {
+        let n = self.segments.len();
+        let u = t * n as f64;
+        let i = (u.floor() as usize).min(n - 1);
+        (i, u - i as f64)
+    }
+
+    /// The interpolated rotation at global t (LERP is normalised here).
+    #[inline]
+    pub fn at(&self, method: Method, t: f64) -> DQuat {
+        let (i, s) = self.locate(t);
+        match method {
+            Method::Lerp => {
+                let q = lerp(self.keys[i], self.keys[i + 1], s);
+                q4(v4(q) / v4(q).length())
+            }
+            Method::Slerp => self.segments[i].at(s),
+            Method::Squad => {
+                let a = self.segments[i].at(s);
+                let b = self.inner_segments[i].at(s);
+                slerp(a, b, 2.0 * s * (1.0 - s))
+            }
+        }
+    }
+
+    /// n samples at t = k/(n − 1), written as x, y, z, w into `quats` (4n) and the angular speed
+    /// |dθ/dt| (radians per unit t, central differences) into `speed` (n).
+    pub fn sample_into(&self, method: Method, quats: &mut [f64], speed: &mut [f64]) {
+        let n = speed.len();
+        if n == 0 {
+            return;
+        }
+        let step = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
+        for k in 0..n {
+            let q = self.at(method, k as f64 * step);
+            quats[4 * k..4 * k + 4].copy_from_slice(&q.to_array());
+        }
+        if n == 1 {
+            speed[0] = 0.0;
+            return;
+        }
+        let get = |k: usize| DQuat::from_slice(&quats[4 * k..4 * k + 4]);
+        for k in 0..n {
+            let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+            speed[k] = angle_between(get(a), get(b)) / ((b - a) as f64 * step);
+        }
+    }
+}
+
+/// A keyframe as typed.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Keyframe {
+    Quaternion { q: [String; 4] },
+    AxisAngle { axis: [String; 3], angle: String },
+    Euler { angles: [String; 3] },
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct InterpolateRequest {
+    pub keys: Vec<Keyframe>,
+    /// The t at which the steps are shown, in [0, 1].
+    pub t: String,
+    #[serde(default = "yes")]
+    pub shortest: bool,
+    /// The Euler convention of Euler keyframes and of the Euler angles shown (default ZYX).
+    #[serde(default)]
+    pub sequence: Option<String>,
+    /// How many samples each plotted curve has (default 101, at most 2001).
+    #[serde(default)]
+    pub samples: Option<usize>,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// One plotted curve: the angle turned from the first keyframe and the angular speed.
+#[derive(Clone, Debug, Serialize)]
+pub struct Curve {
+    pub method: Method,
+    pub t: Vec<f64>,
+    /// Degrees turned from the first keyframe.
+    pub angle: Vec<f64>,
+    /// Degrees per unit t.
+    pub speed: Vec<f64>,
+}
+
+/// The derivation at the chosen t, and the three curves for the plot.
+#[derive(Clone, Debug, Serialize)]
+pub struct Interpolation {
+    pub derivation: Derivation,
+    pub curves: Vec<Curve>,
+}
+
+fn read_keys(
+    req: &InterpolateRequest,
+    s: &Settings,
+    seq: Sequence,
+    b: &mut Builder,
+) -> Result<Vec<DQuat>, FieldError> {
+    let mut lines = Vec::new();
+    let mut values = Vec::new();
+    let mut out = Vec::new();
+    for (i, k) in req.keys.iter().enumerate() {
+        let pre = format!("keys.{i}");
+        let name = format!("Keyframe {}", i + 1);
+        let q = match k {
+            Keyframe::Quaternion { q } => {
+                quaternion::read_nonzero(&format!("{pre}.q"), &name, q, "which is no rotation")?
+            }
+            Keyframe::AxisAngle { axis, angle } => {
+                let a = input::direction(&format!("{pre}.axis"), &format!("{name}'s axis"), axis)?;
+                let (theta, _) =
+                    s.angle(&format!("{pre}.angle"), &format!("{name}'s angle"), angle)?;
+                axis_angle_to_quat(a.unit, theta)
+            }
+            Keyframe::Euler { angles } => {
+                let mut rad = [0.0; 3];
+                for j in 0..3 {
+                    (rad[j], _) = s.angle(
+                        &format!("{pre}.angles.{j}"),
+                        &format!("{name}'s θ{}", ["₁", "₂", "₃"][j]),
+                        &angles[j],
+                    )?;
+                }
+                seq.to_quat(rad)
+            }
+        };
+        let u = q4(v4(q) / norm(q));
+        lines.push(format!("q_{{{}}} = {}", i + 1, b.tex_quat(u)));
+        values.push(b.quat(&format!("q_{{{}}}", i + 1), u));
+        out.push(u);
+    }
+    b.step(
+        "Keyframes → quaternions",
+        &format!(
+            "The lecture's pipeline starts with q = Euler2Quaternion(frame): every keyframe becomes a unit quaternion (Euler angles in the {} convention, axis–angle as [a·sin(θ/2), cos(θ/2)], quaternions normalised).",
+            seq.name()
+        ),
+        "q_i = \\text{Euler2Quaternion}(\\text{frame}_i)",
+        &crate::matrix::latex_lines(&lines),
+        values,
+    );
+    Ok(out)
+}
+
+/// The derivation at t and the plotted curves.
+///
+/// # Errors
+/// Bad keyframes, fewer than two, t outside [0, 1] (the rule: t = 0 is the first keyframe and
+/// t = 1 the last; beyond them there is nothing to interpolate), or too many samples.
+pub fn interpolate(
+    req: &InterpolateRequest,
+    s: &Settings,
+    b: &mut Builder,
+) -> Result<Vec<Curve>, FieldError> {
+    let seq = match &req.sequence {
+        Some(t) if !t.trim().is_empty() => Sequence::parse("sequence", t)?,
+        _ => Sequence::LECTURE,
+    };
+    let t = input::number("t", "t", &req.t)?;
+    if !(0.0..=1.0).contains(&t) {
+        return Err(FieldError::new(
+            "t",
+            format!("t = {t} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them"),
+        ));
+    }
+    let samples = req.samples.unwrap_or(101);
+    if !(2..=2001).contains(&samples) {
+        return Err(FieldError::new(
+            "samples",
+            "The plot takes between 2 and 2001 samples",
+        ));
+    }
+    let raw = read_keys(req, s, seq, b)?;
+    let path = Path::new(&raw, req.shortest)?;
+    let flipped: Vec<usize> = (1..raw.len())
+        .filter(|&i| v4(path.keys[i]) != v4(raw[i]))
+        .map(|i| i + 1)
+        .collect();
+    b.step(
+        "The shortest path",
+        if !req.shortest {
+            "Off (as in the lecture): each keyframe is used as given, so where qᵢ·qᵢ₊₁ < 0 the interpolation takes the long way round (more than 180°)."
+        } else if flipped.is_empty() {
+            "On: q and −q are the same rotation, and each keyframe is negated if its dot product with the previous one is negative. None needed it here."
+        } else {
+            "On: q and −q are the same rotation, and each keyframe whose dot product with the previous one is negative is negated, so that every segment turns the short way (at most 180°)."
+        },
+        "q_i \\cdot q_{i+1} < 0 \\;\\Rightarrow\\; q_{i+1} := -q_{i+1}",
+        &if flipped.is_empty() { "\\text{no keyframe negated}".to_string() } else { format!("\\text{{negated: }} {}", flipped.iter().map(|i| format!("q_{{{i}}}")).collect::<Vec<_>>().join(", ")) },
+        vec![],
+    );
+    let (i, local) = path.locate(t);
+    let (qa, qb) = (path.keys[i], path.keys[i + 1]);
+    let seg = format!(
+        "segment {} (from keyframe {} to {}), local t = {}",
+        i + 1,
+        i + 1,
+        i + 2,
+        crate::format::number(local, b.precision())
+    );
+    let lerp_raw = lerp(qa, qb, local);
+    let lerp_n = norm(lerp_raw);
+    let lerp_u = q4(v4(lerp_raw) / lerp_n);
+    b.step(
+        "LERP",
+        &format!("A weighted average of the two keyframes ({seg}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant."),
+        "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
+        &format!("\\operatorname{{Lerp}} = {},\\quad |q(t)| = {},\\quad \\frac{{q(t)}}{{|q(t)|}} = {}", b.tex_quat(lerp_raw), b.tex(lerp_n), b.tex_quat(lerp_u)),
+        vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
+    );
+    let om = omega(qa, qb);
+    let (wa, wb) = slerp_weights(om, local);
+    let sl = path.at(Method::Slerp, t);
+    b.step(
+        "SLERP",
+        &format!(
+            "Along the great arc of the 4D sphere at constant angular speed ({seg}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){}.",
+            if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" }
+        ),
+        "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
+        &format!("\\Omega = {}^\\circ,\\ \\sin\\Omega = {},\\ w_1 = {},\\ w_2 = {},\\quad \\operatorname{{Slerp}} = {}", b.tex(om.to_degrees()), b.tex(om.sin()), b.tex(wa), b.tex(wb), b.tex_quat(sl)),
+        vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
+    );
+    let (ai, ai1) = (path.inner[i], path.inner[i + 1]);
+    let sq = path.at(Method::Squad, t);
+    let ends = if path.keys.len() == 2 {
+        "With only two keyframes both are ends, so aᵢ = qᵢ and SQUAD equals SLERP."
+    } else {
+        "At the first and last keyframe there is no neighbour on one side, so a = q there."
+    };
+    b.step(
+        "SQUAD",
+        &format!(
+            "A cubic blend of SLERPs ({seg}) whose inner points aᵢ make the curve's tangent continuous at the keyframes (C¹; the slide says C², which SQUAD is not). The slide's formula for aᵢ is garbled; Shoemake's is used. {ends}"
+        ),
+        "\\operatorname{Squad} = \\operatorname{slerp}\\!\\big(\\operatorname{slerp}(q_i, q_{i+1}, t), \\operatorname{slerp}(a_i, a_{i+1}, t), 2t(1-t)\\big),\\quad a_i = q_i \\exp\\!\\left(-\\frac{\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1})}{4}\\right)",
+        &format!("a_i = {},\\quad a_{{i+1}} = {},\\quad 2t(1-t) = {},\\quad \\operatorname{{Squad}} = {}", b.tex_quat(ai), b.tex_quat(ai1), b.tex(2.0 * local * (1.0 - local)), b.tex_quat(sq)),
+        vec![b.quat("a_i", ai), b.quat("a_{i+1}", ai1), b.quat("\\operatorname{Squad}", sq)],
+    );
+    let mut euler_lines = Vec::new();
+    for (m, q) in [("Lerp", lerp_u), ("Slerp", sl), ("Squad", sq)] {
+        let ex = seq.from_quat(q);
+        euler_lines.push(format!(
+            "\\operatorname{{{m}}}: ({})",
+            ex.angles
+                .map(|a| s.tex_angle(conversions::to_unit(a, s)))
+                .join(",\\ ")
+        ));
+        b.result(b.quat(&format!("q_{{\\text{{{}}}}}", m.to_lowercase()), q));
+        b.result(b.vector(
+            &format!("\\theta_{{\\text{{{}}}}}", m.to_lowercase()),
+            &ex.angles.map(|a| conversions::to_unit(a, s)),
+        ));
+    }
+    b.step(
+        "Back to Euler angles",
+        &format!("The lecture's pipeline ends with qr.Quaternion2Euler(): the interpolated rotations in the {} convention.", seq.name()),
+        "\\text{Quaternion2Euler}(q_r)",
+        &crate::matrix::latex_lines(&euler_lines),
+        vec![],
+    );
+    let mut curves = Vec::new();
+    for m in Method::ALL {
+        let mut quats = vec![0.0; 4 * samples];
+        let mut speed = vec![0.0; samples];
+        path.sample_into(m, &mut quats, &mut speed);
+        let q0 = path.keys[0];
+        let angle = (0..samples)
+            .map(|k| angle_between(q0, DQuat::from_slice(&quats[4 * k..4 * k + 4])).to_degrees())
+            .collect();
+        curves.push(Curve {
+            method: m,
+            t: (0..samples)
+                .map(|k| k as f64 / (samples - 1) as f64)
+                .collect(),
+            angle,
+            speed: speed.iter().map(|v| v.to_degrees()).collect(),
+        });
+    }
+    Ok(curves)
+}
+
+/// A reusable sample buffer for the batch API: JavaScript reads the results through
+/// Float64Array views of wasm memory at [`Samples::quats_ptr`] and [`Samples::speed_ptr`]
+/// (create the views after each call: a call may grow memory, which detaches old views).
+#[derive(Default)]
+pub struct Samples {
+    pub quats: Vec<f64>,
+    pub speed: Vec<f64>,
+}
+
+impl Samples {
+    /// Samples the path through `keys` (x, y, z, w per keyframe) n times.
+    ///
+    /// # Errors
+    /// A key count that is not a multiple of 4, fewer than two keyframes, bad keyframes, an
+    /// unknown method, n = 0 or n > [`MAX_SAMPLES`].
+    pub fn sample(
+        &mut self,
+        keys: &[f64],
+        method: &str,
+        n: usize,
+        shortest_path: bool,
+    ) -> Result<(), FieldError> {
+        let method = match method {
+            "lerp" => Method::Lerp,
+            "slerp" => Method::Slerp,
+            "squad" => Method::Squad,
+            _ => {
+                return Err(FieldError::new(
+                    "method",
+                    "The method must be lerp, slerp or squad",
+                ))
+            }
+        };
+        if keys.len() % 4 != 0 {
+            return Err(FieldError::new(
+                "keys",
+                "Keyframes come as x, y, z, w: the array length must be a multiple of 4",
+            ));
+        }
+        if n == 0 || n > MAX_SAMPLES {
+            return Err(FieldError::new(
+                "n",
+                format!("The number of samples must be between 1 and {MAX_SAMPLES}"),
+            ));
+        }
+        let qs: Vec<DQuat> = keys.chunks_exact(4).map(DQuat::from_slice).collect();
+        let path = Path::new(&qs, shortest_path)?;
+        self.quats.resize(4 * n, 0.0);
+        self.speed.resize(n, 0.0);
+        path.sample_into(method, &mut self.quats, &mut self.speed);
+        Ok(())
+    }
+}
