@@ -1,7 +1,7 @@
 # The two commands a newcomer needs (see README.md):
 #   make serve   set up, build, and serve the page on http://127.0.0.1:4173/
 #   make test    set up and run every test layer
-.PHONY: setup build serve dev test
+.PHONY: setup build serve dev test bench
 SHELL := /bin/bash
 
 setup:
@@ -20,3 +20,7 @@ dev: build
 
 test: setup
 	@bash tests/run-all
+
+# The benchmark (not a test): native Rust vs our wasm batch API under Node vs three.js vs gl-matrix.
+bench: build
+	@native="$$(cargo run --quiet --release -p xform3d --example bench)" && node tests/bench/bench.mjs "$$native"

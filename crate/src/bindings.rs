@@ -73,16 +73,18 @@ impl Sampler {
         }
     }
 
-    /// `keys`: x, y, z, w per keyframe; `method`: "lerp" | "slerp" | "squad".
+    /// `keys`: x, y, z, w per keyframe; `method`: "lerp" | "slerp" | "squad"; `speed`: also
+    /// write the angular speed of each sample (radians per unit t) at `speedPtr`.
     pub fn sample(
         &mut self,
         keys: &[f64],
         method: &str,
         n: usize,
         shortest: bool,
+        speed: bool,
     ) -> Result<(), JsValue> {
         self.inner
-            .sample(keys, method, n, shortest)
+            .sample(keys, method, n, shortest, speed)
             .map_err(|e| to_js(&e))
     }
 
@@ -98,7 +100,7 @@ impl Sampler {
 
     #[wasm_bindgen(getter)]
     pub fn count(&self) -> usize {
-        self.inner.speed.len()
+        self.inner.quats.len() / 4
     }
 }
 

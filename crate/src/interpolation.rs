@@ -225,18 +225,18 @@ impl Path {
         }
     }
 
-    /// n samples at t = k/(n − 1), written as x, y, z, w into `quats` (4n) and the angular speed
-    /// |dθ/dt| (radians per unit t, central differences) into `speed` (n).
-    pub fn sample_into(&self, method: Method, quats: &mut [f64], speed: &mut [f64]) {
-        let n = speed.len();
+    /// n = quats.len()/4 samples at t = k/(n − 1), written as x, y, z, w into `quats`, and, if
+    /// asked, the angular speed |dθ/dt| (radians per unit t, central differences) into `speed`.
+    pub fn sample_into(&self, method: Method, quats: &mut [f64], speed: Option<&mut [f64]>) {
+        let n = quats.len() / 4;
         if n == 0 {
             return;
         }
         let step = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
-        for k in 0..n {
-            let q = self.at(method, k as f64 * step);
-            quats[4 * k..4 * k + 4].copy_from_slice(&q.to_array());
+        for (k, out) in quats.chunks_exact_mut(4).enumerate() {
+            out.copy_from_slice(&self.at(method, k as f64 * step).to_array());
         }
+        let Some(speed) = speed else { return };
         if n == 1 {
             speed[0] = 0.0;
             return;
@@ -468,7 +468,7 @@ pub fn interpolate(
     for m in Method::ALL {
         let mut quats = vec![0.0; 4 * samples];
         let mut speed = vec![0.0; samples];
-        path.sample_into(m, &mut quats, &mut speed);
+        path.sample_into(m, &mut quats, Some(&mut speed));
         let q0 = path.keys[0];
         let angle = (0..samples)
             .map(|k| angle_between(q0, DQuat::from_slice(&quats[4 * k..4 * k + 4])).to_degrees())
@@ -495,7 +495,8 @@ pub struct Samples {
 }
 
 impl Samples {
-    /// Samples the path through `keys` (x, y, z, w per keyframe) n times.
+    /// Samples the path through `keys` (x, y, z, w per keyframe) n times, with the angular speed
+    /// of each sample if `with_speed` (otherwise `speed` is left empty).
     ///
     /// # Errors
     /// A key count that is not a multiple of 4, fewer than two keyframes, bad keyframes, an
@@ -506,6 +507,7 @@ impl Samples {
         method: &str,
         n: usize,
         shortest_path: bool,
+        with_speed: bool,
     ) -> Result<(), FieldError> {
         let method = match method {
             "lerp" => Method::Lerp,
@@ -533,8 +535,16 @@ impl Samples {
         let qs: Vec<DQuat> = keys.chunks_exact(4).map(DQuat::from_slice).collect();
         let path = Path::new(&qs, shortest_path)?;
         self.quats.resize(4 * n, 0.0);
-        self.speed.resize(n, 0.0);
-        path.sample_into(method, &mut self.quats, &mut self.speed);
+        self.speed.resize(if with_speed { n } else { 0 }, 0.0);
+        path.sample_into(
+            method,
+            &mut self.quats,
+            if with_speed {
+                Some(&mut self.speed)
+            } else {
+                None
+            },
+        );
         Ok(())
     }
 }

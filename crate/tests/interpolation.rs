@@ -157,7 +157,7 @@ test_everywhere! {
         let path = Path::new(&keys(), true).unwrap();
         let mut s = Samples::default();
         for (name, m) in [("lerp", Method::Lerp), ("slerp", Method::Slerp), ("squad", Method::Squad)] {
-            s.sample(&flat, name, 257, true).unwrap();
+            s.sample(&flat, name, 257, true, true).unwrap();
             for k in 0..257 {
                 let single = path.at(m, k as f64 / 256.0).to_array();
                 assert_eq!(&s.quats[4 * k..4 * k + 4], &single, "{name} sample {k}");
@@ -165,7 +165,7 @@ test_everywhere! {
             assert_eq!(s.speed.len(), 257);
         }
         // SLERP's speed within a segment is constant: 90° per third of t.
-        s.sample(&flat[..8], "slerp", 101, true).unwrap();
+        s.sample(&flat[..8], "slerp", 101, true, true).unwrap();
         for v in &s.speed {
             assert!((v - 90f64.to_radians()).abs() <= 1e-9, "{v}");
         }
@@ -175,13 +175,13 @@ test_everywhere! {
 test_everywhere! {
     fn bad_input_is_refused_not_panicked() {
         let mut s = Samples::default();
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0], "slerp", 10, true).unwrap_err().field, "keys");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0], "slerp", 10, true).unwrap_err().field, "keys");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0], "slerp", 10, true).unwrap_err().field, "keys.1");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 0, true).unwrap_err().field, "n");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 10_000_000, true).unwrap_err().field, "n");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, f64::NAN], "slerp", 10, true).unwrap_err().field, "keys.1");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "cubic", 10, true).unwrap_err().field, "method");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0], "slerp", 10, true, false).unwrap_err().field, "keys");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0], "slerp", 10, true, false).unwrap_err().field, "keys");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0], "slerp", 10, true, false).unwrap_err().field, "keys.1");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 0, true, false).unwrap_err().field, "n");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 10_000_000, true, false).unwrap_err().field, "n");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, f64::NAN], "slerp", 10, true, false).unwrap_err().field, "keys.1");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "cubic", 10, true, false).unwrap_err().field, "method");
         let one = json!({ "operation": { "keys": [{ "kind": "quaternion", "q": ["0", "0", "0", "1"] }], "t": "0.5" } });
         assert_eq!(compute_interpolation(one).unwrap_err().field, "keys");
         let two = |t: &str| json!({ "operation": { "keys": [
