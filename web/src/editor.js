@@ -2,7 +2,7 @@
 // `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
-import { OPERATIONS, ITEM_OPS, ROTATION_OPERATIONS } from './operations.js';
+import { OPERATIONS, ITEM_OPS, ROTATION_OPERATIONS, KEY_OPERATIONS } from './operations.js';
 
 const domId = (s) => s.replace(/[^A-Za-z0-9_-]/g, '-');
 
@@ -41,7 +41,7 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
 export class OperationEditor {
   constructor({ op, prefix = '', base, values = {}, onChange }) {
     this.op = op;
-    this.def = OPERATIONS[op] || ROTATION_OPERATIONS[op];
+    this.def = OPERATIONS[op] || ROTATION_OPERATIONS[op] || KEY_OPERATIONS[op];
     this.prefix = prefix;
     this.base = base;
     this.onChange = onChange;

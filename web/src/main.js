@@ -4,6 +4,7 @@ import init, * as core from '../pkg/xform3d.js';
 import { el, renderDerivation } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
+import { InterpolationEditor, chart, legend } from './interpolation.js';
 
 const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw' };
 const panels = new Map();
@@ -38,6 +39,15 @@ function clearErrors(panel) {
 function update(panel) {
   try {
     const operation = panel.editor.operation();
+    if (panel.interpolation) {
+      const r = core.interpolate({ operation, options });
+      clearErrors(panel);
+      const t = panel.editor.tValue();
+      const charts = el('div', { class: 'charts' });
+      charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend());
+      panel.output.replaceChildren(charts, ...renderDerivation(r.derivation));
+      return;
+    }
     const d = panel.points
       ? core.compute({ operation, options, points: panel.points.points })
       : core.computeRotation({ operation, options });
@@ -55,7 +65,10 @@ function buildPanel(p) {
   form.addEventListener('submit', (e) => e.preventDefault());
   const panel = { id: p.id, section };
   const changed = () => update(panel);
-  if (p.composite === 'chain') {
+  if (p.interpolation) {
+    panel.interpolation = true;
+    panel.editor = new InterpolationEditor({ base: p.id, onChange: changed });
+  } else if (p.composite === 'chain') {
     panel.editor = new ChainEditor({ base: p.id, onChange: changed });
   } else if (p.composite) {
     const inner = new ChoosableEditor({ prefix: 'of', base: p.id, op: p.composite === 'inverse' ? 'pivot' : 'matrix', label: p.composite === 'inverse' ? 'Invert' : 'Decompose', onChange: changed });
@@ -68,7 +81,7 @@ function buildPanel(p) {
   } else {
     panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
   }
-  if (!p.rotation) panel.points = new PointsEditor({ base: p.id, onChange: changed });
+  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed });
   panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
   form.append(panel.editor.element);
   if (panel.points) form.append(panel.points.element);

@@ -147,6 +147,19 @@ export const ROTATION_OPERATIONS = {
   },
 };
 
+/** Keyframe forms of the interpolation panel (ids under keys.i). */
+export const KEY_OPERATIONS = {
+  key_quaternion: { title: 'Quaternion keyframe', fields: [{ id: 'q', kind: 'quat4', label: 'q', value: q4(0, 0, 0, 1) }] },
+  key_axis_angle: {
+    title: 'Axis–angle keyframe',
+    fields: [
+      { id: 'axis', kind: 'vec3', label: 'Axis', names: ['ax', 'ay', 'az'], value: v3(0, 0, 1) },
+      { id: 'angle', kind: 'angle', label: 'Angle', value: '90' },
+    ],
+  },
+  key_euler: { title: 'Euler keyframe', fields: [{ id: 'angles', kind: 'angles3', label: 'θ₁, θ₂, θ₃', value: v3(0, 0, 0) }] },
+};
+
 /** Operations that can stand inside a chain, or be inverted or decomposed. */
 export const ITEM_OPS = ['translate', 'scale', 'shear', 'rotate', 'euler', 'pivot', 'arbitrary_axis', 'rodrigues', 'matrix'];
 
@@ -165,4 +178,5 @@ export const PANELS = [
   { id: 'decompose', composite: 'decompose', title: 'Decompose T·R·H·S' },
   { id: 'convert', rotation: 'convert' },
   { id: 'algebra', rotation: 'algebra' },
+  { id: 'interpolate', interpolation: true, title: 'Interpolation: LERP, SLERP, SQUAD' },
 ];

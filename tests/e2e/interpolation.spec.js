@@ -1,0 +1,39 @@
+// The interpolation panel: keyframes, the t slider, the steps at t and the three curves.
+import { test, expect } from '@playwright/test';
+import { Calculator } from './pages/calculator.js';
+
+test('opens on four Euler keyframes with the three curves drawn', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  for (const key of ['angle', 'speed']) {
+    await expect(calc.panel.getByTestId(`chart-${key}`).locator('path.curve')).toHaveCount(3);
+  }
+  await expect(calc.stepTitles()).toHaveText(['Keyframes → quaternions', 'The shortest path', 'LERP', 'SLERP', 'SQUAD', 'Back to Euler angles']);
+});
+
+test('half way between yaw 0° and 90° is yaw 45° by SLERP', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  for (let i = 0; i < 2; i++) await calc.panel.getByRole('button', { name: 'Remove keyframe 3' }).click();
+  await calc.type('t', '0.5');
+  await expect(calc.result('\\theta_{\\text{slerp}}')).toHaveText(['45', '0', '0']);
+  await expect(calc.result('\\theta_{\\text{squad}}')).toHaveText(['45', '0', '0']);
+});
+
+test('the slider scrubs t and moves the marker', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  const marker = calc.panel.getByTestId('chart-angle').locator('line.marker');
+  const before = await marker.getAttribute('x1');
+  await calc.panel.getByLabel('t slider').fill('0.9');
+  await expect(calc.field('t')).toHaveValue('0.9');
+  await expect(marker).not.toHaveAttribute('x1', before);
+});
+
+test('t outside [0, 1] is refused with the rule, and the last result stays', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  await calc.paste('t', '1.5');
+  await expect(calc.errorFor('t')).toContainText('outside [0, 1]');
+  await expect(calc.output).toHaveClass(/stale/);
+});

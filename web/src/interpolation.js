@@ -1,0 +1,127 @@
+// The interpolation panel: keyframes (quaternion, axis–angle or Euler), t scrubbed by a slider,
+// the steps at t, and the LERP / SLERP / SQUAD curves (angle turned and angular speed against t)
+// drawn as SVG from the core's numbers. One wasm call per edit.
+import { el } from './render.js';
+import { OperationEditor } from './editor.js';
+
+const SVG = 'http://www.w3.org/2000/svg';
+const COLORS = { lerp: '#c0392b', slerp: '#1f5fbf', squad: '#2e8b57' };
+
+function svg(tag, attrs = {}, text) {
+  const node = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, String(v));
+  if (text !== undefined) node.textContent = text;
+  return node;
+}
+
+/** A line chart of one quantity of the three curves, with a marker at t. */
+export function chart(curves, key, title, unit, t) {
+  const W = 320, H = 180, L = 44, R = 8, T = 22, B = 26;
+  const all = curves.flatMap((c) => c[key]);
+  let lo = Math.min(0, ...all), hi = Math.max(...all);
+  if (!(hi > lo)) hi = lo + 1;
+  const pad = 0.05 * (hi - lo);
+  lo -= pad; hi += pad;
+  const x = (v) => L + v * (W - L - R);
+  const y = (v) => T + (1 - (v - lo) / (hi - lo)) * (H - T - B);
+  const root = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'chart', role: 'img', 'aria-label': `${title} against t for LERP, SLERP and SQUAD`, 'data-testid': `chart-${key}` });
+  root.append(svg('text', { x: L, y: 14, class: 'chart-title' }, `${title} (${unit})`));
+  root.append(svg('line', { x1: L, y1: y(lo), x2: W - R, y2: y(lo), class: 'axis' }));
+  root.append(svg('line', { x1: L, y1: T, x2: L, y2: H - B, class: 'axis' }));
+  for (const v of [lo + pad, hi - pad]) root.append(svg('text', { x: L - 4, y: y(v) + 4, class: 'tick', 'text-anchor': 'end' }, v.toFixed(0)));
+  for (const v of [0, 0.5, 1]) root.append(svg('text', { x: x(v), y: H - 8, class: 'tick', 'text-anchor': 'middle' }, String(v)));
+  for (const c of curves) {
+    const d = c.t.map((tv, i) => `${i ? 'L' : 'M'}${x(tv).toFixed(2)},${y(c[key][i]).toFixed(2)}`).join('');
+    root.append(svg('path', { d, class: `curve ${c.method}`, stroke: COLORS[c.method], fill: 'none', 'data-method': c.method }));
+  }
+  root.append(svg('line', { x1: x(t), y1: T, x2: x(t), y2: H - B, class: 'marker' }));
+  return root;
+}
+
+export function legend() {
+  const ul = el('ul', { class: 'legend' });
+  for (const [m, label] of [['lerp', 'LERP (normalised)'], ['slerp', 'SLERP'], ['squad', 'SQUAD']]) {
+    const li = el('li', { class: `legend-${m}` }, label);
+    ul.append(li);
+  }
+  return ul;
+}
+
+const KEY_DEFAULTS = [
+  { kind: 'euler', values: { angles: ['0', '0', '0'] } },
+  { kind: 'euler', values: { angles: ['90', '0', '0'] } },
+  { kind: 'euler', values: { angles: ['90', '60', '0'] } },
+  { kind: 'euler', values: { angles: ['0', '30', '45'] } },
+];
+
+/** The keyframe list, the slider and the switches; `operation()` is the core's request body. */
+export class InterpolationEditor {
+  constructor({ base, onChange }) {
+    this.base = base;
+    this.onChange = onChange;
+    this.element = el('div', { class: 'interpolation' });
+    this.keys = KEY_DEFAULTS.map((k) => ({ ...k }));
+    this.list = el('ol', { class: 'keys' });
+    const add = el('button', { type: 'button', class: 'add' }, 'Add a keyframe');
+    add.addEventListener('click', () => { this.capture(); this.keys.push({ kind: 'quaternion' }); this.rebuild(); onChange(); });
+    const tId = `${base}-t`;
+    this.t = el('input', { id: tId, 'data-field': 't', inputmode: 'decimal', value: '0.4' });
+    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.005', value: '0.4', 'aria-label': 't slider' });
+    this.slider.addEventListener('input', () => { this.t.value = this.slider.value; onChange(); });
+    this.t.addEventListener('input', () => { const v = Number(this.t.value); if (v >= 0 && v <= 1) this.slider.value = String(v); onChange(); });
+    const tField = el('div', { class: 'field' });
+    tField.append(el('label', { for: tId }, 't (0 = first keyframe, 1 = last)'), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
+    const seqId = `${base}-sequence`;
+    this.sequence = el('input', { id: seqId, 'data-field': 'sequence', value: 'ZYX' });
+    this.sequence.addEventListener('input', onChange);
+    const seqField = el('div', { class: 'field' });
+    seqField.append(el('label', { for: seqId }, 'Euler sequence (keyframes and results)'), this.sequence, el('span', { class: 'field-error', 'data-error-for': 'sequence', role: 'alert' }));
+    const shortId = `${base}-shortest`;
+    this.shortest = el('input', { id: shortId, type: 'checkbox', checked: '' });
+    this.shortest.addEventListener('change', onChange);
+    const shortField = el('div', { class: 'field checkbox' });
+    shortField.append(this.shortest, el('label', { for: shortId }, 'Shortest path (negate a keyframe when qᵢ·qᵢ₊₁ < 0)'));
+    const controls = el('div', { class: 'editor' });
+    controls.append(tField, seqField, shortField);
+    this.element.append(this.list, el('span', { class: 'field-error', 'data-error-for': 'keys', role: 'alert' }), add, controls);
+    this.rebuild();
+  }
+
+  rebuild() {
+    this.editors = this.keys.map((k, i) => {
+      const wrap = el('li', { class: 'key' });
+      const id = `${this.base}-keys-${i}-kind`;
+      const select = el('select', { id });
+      for (const [v, text] of [['quaternion', 'quaternion'], ['axis_angle', 'axis–angle'], ['euler', 'Euler angles']]) select.append(el('option', { value: v }, text));
+      select.value = k.kind;
+      select.addEventListener('change', () => { this.capture(); this.keys[i] = { kind: select.value }; this.rebuild(); this.onChange(); });
+      const remove = el('button', { type: 'button', 'aria-label': `Remove keyframe ${i + 1}` }, '✕');
+      remove.addEventListener('click', () => { this.capture(); this.keys.splice(i, 1); this.rebuild(); this.onChange(); });
+      const head = el('div', { class: 'choosable-head' });
+      head.append(el('label', { for: id }, `Keyframe ${i + 1}`), select, remove);
+      const ed = new OperationEditor({ op: `key_${k.kind}`, prefix: `keys.${i}`, base: this.base, values: k.values, onChange: this.onChange });
+      wrap.append(head, el('span', { class: 'field-error', 'data-error-for': `keys.${i}`, role: 'alert' }), ed.element);
+      return { wrap, ed, kind: () => this.keys[i].kind };
+    });
+    this.list.replaceChildren(...this.editors.map((e) => e.wrap));
+  }
+
+  capture() {
+    this.editors.forEach((e, i) => { this.keys[i] = { kind: this.keys[i].kind, values: e.ed.values }; });
+  }
+
+  operation() {
+    return {
+      keys: this.editors.map((e, i) => ({ kind: this.keys[i].kind, ...e.ed.operation(), op: undefined })),
+      t: this.t.value,
+      shortest: this.shortest.checked,
+      sequence: this.sequence.value,
+      samples: 121,
+    };
+  }
+
+  tValue() {
+    const v = Number(this.t.value);
+    return v >= 0 && v <= 1 ? v : 0;
+  }
+}
