@@ -20,17 +20,7 @@ pub struct MatrixRequest {
 }
 
 fn read_matrix(req: &MatrixRequest) -> Result<Rows4, FieldError> {
-    let mut r = [[0.0; 4]; 4];
-    for i in 0..4 {
-        for j in 0..4 {
-            r[i][j] = input::number(
-                &format!("rows.{i}.{j}"),
-                &format!("The entry in row {}, column {}", i + 1, j + 1),
-                &req.rows[i][j],
-            )?;
-        }
-    }
-    Ok(r)
+    input::grid("rows", &req.rows)
 }
 
 pub fn build_matrix(req: &MatrixRequest) -> Result<Built, FieldError> {

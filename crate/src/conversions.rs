@@ -336,17 +336,7 @@ fn input_quaternion(
             Ok(q)
         }
         From::Matrix => {
-            let texts = need(&req.rows, "rows.0.0", "a 3×3 matrix")?;
-            let mut r = [[0.0; 3]; 3];
-            for i in 0..3 {
-                for j in 0..3 {
-                    r[i][j] = input::number(
-                        &format!("rows.{i}.{j}"),
-                        &format!("The entry in row {}, column {}", i + 1, j + 1),
-                        &texts[i][j],
-                    )?;
-                }
-            }
+            let r = input::grid("rows", need(&req.rows, "rows.0.0", "a 3×3 matrix")?)?;
             let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
             let m3 = DMat3::from_mat4(m);
             let (rot, accepted) = check_rotation(&m3, "rows")?;

@@ -190,3 +190,21 @@ pub fn direction(prefix: &str, name: &str, texts: &[String; 3]) -> Result<Direct
         length: m * n,
     })
 }
+
+/// Reads an N×N grid of entries from fields `{prefix}.i.j` (row i, column j, from 0).
+pub fn grid<const N: usize>(
+    prefix: &str,
+    texts: &[[String; N]; N],
+) -> Result<[[f64; N]; N], FieldError> {
+    let mut r = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..N {
+            r[i][j] = number(
+                &format!("{prefix}.{i}.{j}"),
+                &format!("The entry in row {}, column {}", i + 1, j + 1),
+                &texts[i][j],
+            )?;
+        }
+    }
+    Ok(r)
+}

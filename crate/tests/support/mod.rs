@@ -126,22 +126,6 @@ pub fn scalar(v: &xform3d::steps::Value) -> f64 {
     }
 }
 
-/// Asserts that a request fails on `field` with a message containing `cause`.
-pub fn assert_field_error(request: serde_json::Value, field: &str, cause: &str) {
-    let what = request.to_string();
-    match compute(request) {
-        Ok(_) => panic!("{what}: expected an error on {field}"),
-        Err(e) => {
-            assert_eq!(e.field, field, "{what}: {}", e.message);
-            assert!(
-                e.message.contains(cause),
-                "{what}: “{}” does not say “{cause}”",
-                e.message
-            );
-        }
-    }
-}
-
 /// Runs a quaternion-half request written as JSON, as the page sends it.
 pub fn compute_rotation(
     request: serde_json::Value,
@@ -167,22 +151,6 @@ pub fn result_scalar(d: &xform3d::steps::Derivation, label: &str) -> f64 {
     }
 }
 
-/// Asserts that a quaternion-half request fails on `field` with a message containing `cause`.
-pub fn assert_rotation_error(request: serde_json::Value, field: &str, cause: &str) {
-    let what = request.to_string();
-    match compute_rotation(request) {
-        Ok(_) => panic!("{what}: expected an error on {field}"),
-        Err(e) => {
-            assert_eq!(e.field, field, "{what}: {}", e.message);
-            assert!(
-                e.message.contains(cause),
-                "{what}: “{}” does not say “{cause}”",
-                e.message
-            );
-        }
-    }
-}
-
 /// The 3×3 matrix result `label`.
 pub fn result_rows3(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 3]; 3] {
     match d.result(label) {
@@ -204,4 +172,39 @@ pub fn compute_interpolation(
     let req: xform3d::operation::InterpolationRequest =
         serde_json::from_value(request).expect("the request has the page's shape");
     xform3d::operation::compute_interpolation(&req)
+}
+
+/// Asserts that a computation failed on `field` with a message containing `cause`.
+pub fn assert_error<T>(
+    what: &str,
+    result: Result<T, xform3d::FieldError>,
+    field: &str,
+    cause: &str,
+) {
+    match result {
+        Ok(_) => panic!("{what}: expected an error on {field}"),
+        Err(e) => {
+            assert_eq!(e.field, field, "{what}: {}", e.message);
+            assert!(
+                e.message.contains(cause),
+                "{what}: “{}” does not say “{cause}”",
+                e.message
+            );
+        }
+    }
+}
+
+/// Asserts that a transformation request fails on `field` with a message containing `cause`.
+pub fn assert_field_error(request: serde_json::Value, field: &str, cause: &str) {
+    assert_error(&request.to_string(), compute(request.clone()), field, cause);
+}
+
+/// Asserts that a quaternion-half request fails on `field` with a message containing `cause`.
+pub fn assert_rotation_error(request: serde_json::Value, field: &str, cause: &str) {
+    assert_error(
+        &request.to_string(),
+        compute_rotation(request.clone()),
+        field,
+        cause,
+    );
 }
