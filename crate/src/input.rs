@@ -56,7 +56,17 @@ fn quote(text: &str) -> String {
 }
 
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
+/// The text may be an expression (see [`crate::expression`]): `30°`, `pi/6`, `sqrt(3)/2`.
 pub fn number(field: &str, name: &str, text: &str) -> Result<f64, FieldError> {
+    evaluate(field, name, text).map(|e| e.value)
+}
+
+fn evaluate(
+    field: &str,
+    name: &str,
+    text: &str,
+) -> Result<crate::expression::Evaluated, FieldError> {
+    use crate::expression::{evaluate, MAX_LEN};
     let t = text.trim();
     if t.is_empty() {
         return Err(FieldError::new(
@@ -64,45 +74,21 @@ pub fn number(field: &str, name: &str, text: &str) -> Result<f64, FieldError> {
             format!("{name} is empty: type a number"),
         ));
     }
-    let normalised = t.replacen('−', "-", 1);
-    let plain = normalised
-        .chars()
-        .all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'));
-    let parsed = if plain {
-        normalised.parse::<f64>().ok()
-    } else {
-        None
-    };
-    match parsed {
-        None => Err(FieldError::new(
-            field,
+    evaluate(t).map_err(|e| {
+        let message = if e.message.starts_with("the result is too large") {
+            format!("{name}: “{}” is too large for a 64-bit number (the limit is about 1.8e308)", quote(t))
+        } else if e.message.starts_with("longer than") {
+            format!("{name} is longer than {MAX_LEN} characters: type a number or a short expression")
+        } else {
             format!(
-                "{name}: “{}” is not a number (for example 30, -1.5 or 2e-3)",
-                quote(t)
-            ),
-        )),
-        Some(v) if !v.is_finite() => Err(FieldError::new(
-            field,
-            format!(
-                "{name}: “{}” is too large for a 64-bit number (the limit is about 1.8e308)",
-                quote(t)
-            ),
-        )),
-        Some(v) => Ok(v),
-    }
-}
-
-/// Reads a point `(x, y, z)` from three fields `{prefix}.x`, `{prefix}.y`, `{prefix}.z`.
-pub fn point(prefix: &str, name: &str, texts: &[String; 3]) -> Result<[f64; 3], FieldError> {
-    let mut p = [0.0; 3];
-    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-        p[i] = number(
-            &format!("{prefix}.{axis}"),
-            &format!("{name} {axis}"),
-            &texts[i],
-        )?;
-    }
-    Ok(p)
+                "{name}: “{}” is not a number (for example 30, -1.5, 2e-3, pi/6 or sqrt(3)/2): {} at column {}",
+                quote(t),
+                e.message,
+                e.column
+            )
+        };
+        FieldError::new(field, message)
+    })
 }
 
 /// The unit the page's angle fields are typed in.
@@ -124,19 +110,20 @@ impl AngleUnit {
     }
 }
 
-/// Reads an angle typed in `unit` and returns it in radians, with the value as typed.
+/// Reads an angle typed in `unit` (unless the expression names its own: `30°`, `pi/6 rad`) and
+/// returns it in radians, with its value in the field's unit (for display).
 pub fn angle(
     field: &str,
     name: &str,
     text: &str,
     unit: AngleUnit,
 ) -> Result<(f64, f64), FieldError> {
-    let typed = number(field, name, text)?;
-    let rad = match unit {
-        AngleUnit::Deg => typed.to_radians(),
-        AngleUnit::Rad => typed,
-    };
-    Ok((rad, typed))
+    let e = evaluate(field, name, text)?;
+    Ok(match (e.explicit_angle, unit) {
+        (true, AngleUnit::Deg) => (e.value, e.value.to_degrees()),
+        (_, AngleUnit::Rad) => (e.value, e.value),
+        (false, AngleUnit::Deg) => (e.value.to_radians(), e.value),
+    })
 }
 
 /// Reads a 3-vector from fields `{prefix}.x`, `{prefix}.y`, `{prefix}.z` (components named by

@@ -274,4 +274,21 @@ proptest! {
             prop_assert!(ulps <= 2, "sin({a:e}): {ours:e} vs {:e} ({ulps} ulps)", a.sin());
         }
     }
+
+    /// Every finite f64, printed the usual ways, reads back exactly.
+    #[test]
+    fn numbers_read_back_exactly(x in proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO) {
+        for text in [format!("{x}"), format!("{x:e}"), format!("{x:E}")] {
+            let back = xform3d::expression::evaluate(&text).unwrap().value;
+            prop_assert_eq!(back.to_bits(), x.to_bits(), "{}", text);
+        }
+    }
+
+    /// Any text evaluates or fails with a column inside it (never a panic).
+    #[test]
+    fn any_text_evaluates_or_fails_cleanly(s in "[-+*/^()0-9.eEπ√°,a-z ]{0,40}") {
+        if let Err(e) = xform3d::expression::evaluate(&s) {
+            prop_assert!(e.column >= 1 && e.column <= s.chars().count() + 1, "{:?} column {}", s, e.column);
+        }
+    }
 }
