@@ -80,3 +80,46 @@ pub fn latex_number(x: f64, precision: u32) -> String {
         None => s.replace('∞', "\\infty").replace('−', "-"),
     }
 }
+
+/// How numbers are shown: the precision, and whether exact forms (√3/2) replace decimals where a
+/// value is exact to within 1e-12 ([`crate::exact`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Display {
+    pub precision: u32,
+    pub exact: bool,
+}
+
+impl Default for Display {
+    fn default() -> Self {
+        Display {
+            precision: DEFAULT_PRECISION,
+            exact: false,
+        }
+    }
+}
+
+impl Display {
+    /// The number as text.
+    pub fn text(&self, x: f64) -> String {
+        match self.exact_form(x) {
+            Some(e) => e.text,
+            None => number(x, self.precision),
+        }
+    }
+
+    /// The number in LaTeX.
+    pub fn latex(&self, x: f64) -> String {
+        match self.exact_form(x) {
+            Some(e) => e.latex,
+            None => latex_number(x, self.precision),
+        }
+    }
+
+    fn exact_form(&self, x: f64) -> Option<crate::exact::Exact> {
+        if self.exact {
+            crate::exact::exact(x)
+        } else {
+            None
+        }
+    }
+}

@@ -100,7 +100,7 @@ pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
 
 pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
     let of = {
-        let mut inner = Builder::new("of", b.precision());
+        let mut inner = b.sibling("of");
         let built = req
             .of
             .derive(s, &mut inner)

@@ -28,6 +28,7 @@ pub mod chain;
 pub mod conversions;
 pub mod decompose;
 pub mod euler;
+pub mod exact;
 pub mod expression;
 pub mod format;
 pub mod input;

@@ -24,6 +24,7 @@ pub const MAX_POINTS: usize = 1000;
 pub struct Settings {
     pub unit: AngleUnit,
     pub precision: u32,
+    pub exact: bool,
 }
 
 impl Default for Settings {
@@ -31,13 +32,18 @@ impl Default for Settings {
         Settings {
             unit: AngleUnit::Deg,
             precision: DEFAULT_PRECISION,
+            exact: false,
         }
     }
 }
 
 impl Settings {
     pub fn tex(&self, x: f64) -> String {
-        format::latex_number(x, self.precision)
+        format::Display {
+            precision: self.precision,
+            exact: self.exact,
+        }
+        .latex(x)
     }
 
     /// `2, 0, 1` in LaTeX.
@@ -161,6 +167,9 @@ pub struct Options {
     pub angle_unit: AngleUnit,
     #[serde(default)]
     pub quat_order: QuatOrder,
+    /// Show exact forms (√3/2) where a value is exact to within 1e-12.
+    #[serde(default)]
+    pub exact: bool,
 }
 
 impl Options {
@@ -168,12 +177,14 @@ impl Options {
         Settings {
             unit: self.angle_unit,
             precision: self.precision.unwrap_or(DEFAULT_PRECISION),
+            exact: self.exact,
         }
     }
 
     fn builder(&self, operation: &str) -> Builder {
         Builder::new(operation, self.settings().precision)
             .with_wxyz(self.quat_order == QuatOrder::Wxyz)
+            .with_exact(self.exact)
     }
 }
 

@@ -9,7 +9,7 @@
 
 use serde::Serialize;
 
-use crate::format;
+use crate::format::Display;
 use crate::matrix::{self, Rows3, Rows4};
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
@@ -40,24 +40,21 @@ pub enum Value {
 }
 
 impl Value {
-    pub fn scalar(value: f64, precision: u32) -> Self {
+    pub fn scalar(value: f64, d: Display) -> Self {
         Value::Scalar {
             value,
-            shown: format::number(value, precision),
+            shown: d.text(value),
         }
     }
 
-    pub fn vector(values: &[f64], precision: u32) -> Self {
+    pub fn vector(values: &[f64], d: Display) -> Self {
         Value::Vector {
             values: values.to_vec(),
-            shown: values
-                .iter()
-                .map(|&v| format::number(v, precision))
-                .collect(),
+            shown: values.iter().map(|&v| d.text(v)).collect(),
         }
     }
 
-    pub fn quaternion(q: glam::DQuat, wxyz: bool, precision: u32) -> Self {
+    pub fn quaternion(q: glam::DQuat, wxyz: bool, d: Display) -> Self {
         let xyzw = q.to_array();
         let values: Vec<f64> = if wxyz {
             vec![q.w, q.x, q.y, q.z]
@@ -67,27 +64,24 @@ impl Value {
         Value::Quaternion {
             xyzw,
             order: if wxyz { "wxyz".into() } else { "xyzw".into() },
-            shown: values
-                .iter()
-                .map(|&v| format::number(v, precision))
-                .collect(),
+            shown: values.iter().map(|&v| d.text(v)).collect(),
             values,
         }
     }
 
-    pub fn matrix(rows: &Rows4, precision: u32) -> Self {
-        Self::grid(rows.iter().map(|r| &r[..]), precision)
+    pub fn matrix(rows: &Rows4, d: Display) -> Self {
+        Self::grid(rows.iter().map(|r| &r[..]), d)
     }
 
-    pub fn matrix3(rows: &Rows3, precision: u32) -> Self {
-        Self::grid(rows.iter().map(|r| &r[..]), precision)
+    pub fn matrix3(rows: &Rows3, d: Display) -> Self {
+        Self::grid(rows.iter().map(|r| &r[..]), d)
     }
 
-    fn grid<'a>(rows: impl Iterator<Item = &'a [f64]>, precision: u32) -> Self {
+    fn grid<'a>(rows: impl Iterator<Item = &'a [f64]>, d: Display) -> Self {
         let rows: Vec<Vec<f64>> = rows.map(|r| r.to_vec()).collect();
         let shown = rows
             .iter()
-            .map(|r| r.iter().map(|&v| format::number(v, precision)).collect())
+            .map(|r| r.iter().map(|&v| d.text(v)).collect())
             .collect();
         Value::Matrix { rows, shown }
     }
@@ -137,7 +131,7 @@ impl Derivation {
 
 /// Builds a [`Derivation`] step by step, with the precision that every number uses.
 pub struct Builder {
-    precision: u32,
+    display: Display,
     wxyz: bool,
     derivation: Derivation,
 }
@@ -145,7 +139,10 @@ pub struct Builder {
 impl Builder {
     pub fn new(operation: &str, precision: u32) -> Self {
         Builder {
-            precision,
+            display: Display {
+                precision,
+                exact: false,
+            },
             wxyz: false,
             derivation: Derivation {
                 operation: operation.to_string(),
@@ -158,7 +155,24 @@ impl Builder {
     }
 
     pub fn precision(&self) -> u32 {
-        self.precision
+        self.display.precision
+    }
+
+    /// Show exact forms (√3/2) where a value is exact to within 1e-12.
+    pub fn with_exact(mut self, exact: bool) -> Self {
+        self.display.exact = exact;
+        self
+    }
+
+    pub fn display(&self) -> Display {
+        self.display
+    }
+
+    /// A new builder with the same display settings (for a derivation nested in another).
+    pub fn sibling(&self, operation: &str) -> Builder {
+        Builder::new(operation, self.display.precision)
+            .with_exact(self.display.exact)
+            .with_wxyz(self.wxyz)
     }
 
     /// Show quaternions w first (w, x, y, z) instead of the lecture's x, y, z, w.
@@ -190,7 +204,7 @@ impl Builder {
     pub fn quat(&self, label: &str, q: glam::DQuat) -> Named {
         Named {
             label: label.into(),
-            value: Value::quaternion(q, self.wxyz, self.precision),
+            value: Value::quaternion(q, self.wxyz, self.display),
         }
     }
 
@@ -200,7 +214,7 @@ impl Builder {
 
     /// A number in LaTeX at this derivation's precision.
     pub fn tex(&self, x: f64) -> String {
-        format::latex_number(x, self.precision)
+        self.display.latex(x)
     }
 
     /// A 4×4 matrix in LaTeX (`bmatrix`) at this derivation's precision.
@@ -227,28 +241,28 @@ impl Builder {
     pub fn scalar(&self, label: &str, value: f64) -> Named {
         Named {
             label: label.into(),
-            value: Value::scalar(value, self.precision),
+            value: Value::scalar(value, self.display),
         }
     }
 
     pub fn vector(&self, label: &str, values: &[f64]) -> Named {
         Named {
             label: label.into(),
-            value: Value::vector(values, self.precision),
+            value: Value::vector(values, self.display),
         }
     }
 
     pub fn matrix(&self, label: &str, rows: &Rows4) -> Named {
         Named {
             label: label.into(),
-            value: Value::matrix(rows, self.precision),
+            value: Value::matrix(rows, self.display),
         }
     }
 
     pub fn matrix3(&self, label: &str, rows: &Rows3) -> Named {
         Named {
             label: label.into(),
-            value: Value::matrix3(rows, self.precision),
+            value: Value::matrix3(rows, self.display),
         }
     }
 

@@ -291,4 +291,18 @@ proptest! {
             prop_assert!(e.column >= 1 && e.column <= s.chars().count() + 1, "{:?} column {}", s, e.column);
         }
     }
+
+    /// An exact form is never wrong: for random numbers and for constructed exact ones, any form
+    /// offered evaluates back (through the expression reader) to within 1e-12.
+    #[test]
+    fn exact_forms_evaluate_back(x in -10.0f64..10.0, p in -20i64..20, q in 1i64..13, k in 0usize..10) {
+        let roots = [1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0, 11.0, 13.0, 14.0];
+        let constructed = p as f64 / q as f64 * f64::sqrt(roots[k]);
+        for v in [x, constructed, constructed.sin(), (p as f64 * 7.5).to_radians().cos()] {
+            if let Some(e) = xform3d::exact::exact(v) {
+                let back = xform3d::expression::evaluate(&e.text).unwrap().value;
+                prop_assert!((back - v).abs() <= 1e-12, "{} shown as {} = {}", v, e.text, back);
+            }
+        }
+    }
 }

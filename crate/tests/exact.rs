@@ -1,0 +1,62 @@
+//! Exact forms: the standard-angle values, and never a wrong one.
+mod support;
+
+use serde_json::json;
+use support::*;
+use xform3d::exact::exact;
+use xform3d::expression::evaluate;
+
+fn text(x: f64) -> String {
+    exact(x)
+        .map(|e| e.text)
+        .unwrap_or_else(|| format!("{x} (no exact form)"))
+}
+
+test_everywhere! {
+    fn standard_angle_values() {
+        let d = |a: f64| a.to_radians();
+        assert_eq!(text(0.5), "1/2");
+        assert_eq!(text(-0.25), "-1/4");
+        assert_eq!(text(d(30.0).cos()), "√3/2");
+        assert_eq!(text(d(45.0).sin()), "√2/2");
+        assert_eq!(text(-d(60.0).tan()), "-√3");
+        assert_eq!(text(d(30.0).tan()), "√3/3");
+        assert_eq!(text(d(75.0).cos()), "(√6 − √2)/4");
+        assert_eq!(text(d(15.0).cos()), "(√2 + √6)/4");
+        assert_eq!(text(d(36.0).cos()), "(1 + √5)/4");
+        assert_eq!(text(d(72.0).cos()), "(√5 − 1)/4");
+        assert_eq!(text(d(22.5).cos()), "√(2 + √2)/2");
+        assert_eq!(text(2.0 * 2f64.sqrt() / 3.0), "2√2/3");
+        assert_eq!(exact(0.123456789), None);
+        assert_eq!(exact(3.0), None, "integers are the formatter's");
+        assert_eq!(exact(f64::NAN), None);
+    }
+}
+
+test_everywhere! {
+    fn exact_display_on_request() {
+        let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" }, "options": { "exact": true } })).unwrap();
+        assert_eq!(result_shown(&d, "R_z(\\theta)")[0], ["√3/2", "-1/2", "0", "0"]);
+        assert!(d.steps[1].numeric.contains("\\frac{\\sqrt{3}}{2}"), "{}", d.steps[1].numeric);
+        let off = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" } })).unwrap();
+        assert_eq!(result_shown(&off, "R_z(\\theta)")[0], ["0.866025", "-0.5", "0", "0"]);
+    }
+}
+
+test_everywhere! {
+    fn every_exact_form_reads_back_to_its_number() {
+        // Values of sin and cos at every multiple of 7.5° and of small fractions and roots.
+        let mut xs: Vec<f64> = (0..48).flat_map(|k| {
+            let a = (7.5 * k as f64).to_radians();
+            [a.sin(), a.cos(), a.tan()]
+        }).collect();
+        xs.extend((1..40).map(|k| k as f64 / 12.0));
+        xs.extend((1..40).map(|k| (k as f64).sqrt() / 7.0));
+        for x in xs {
+            if let Some(e) = exact(x) {
+                let back = evaluate(&e.text).unwrap().value;
+                assert!((back - x).abs() <= 1e-12, "{x} shown as {} = {back}", e.text);
+            }
+        }
+    }
+}
