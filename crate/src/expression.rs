@@ -373,6 +373,13 @@ impl<'a> Parser<'a> {
                         column: col,
                     });
                 }
+                if self.peek() != Tok::LParen && name != "atan2" {
+                    // sin 30°, cos x: a function applied to what follows, as written on paper.
+                    self.enter()?;
+                    let a = self.power()?;
+                    self.depth -= 1;
+                    return apply(&name, a, None, col);
+                }
                 self.expect(Tok::LParen, &format!("“(” after {name}"))?;
                 self.enter()?;
                 let a = self.sum()?;

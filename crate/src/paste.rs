@@ -1,0 +1,346 @@
+//! Reading pasted matrices and vectors in every common format, entries being expressions:
+//!
+//! * LaTeX `bmatrix`, `pmatrix`, `matrix`, `array` (rows `\\`, entries `&`; `\frac`, `\sqrt`,
+//!   `\pi`, `^\circ`, `\cdot`, `\sin`… inside entries);
+//! * a Markdown table (its header and `---` rule are skipped when not numeric);
+//! * Mathematica `{{a, b}, {c, d}}`;
+//! * NumPy / JSON nested lists `[[a, b], [c, d]]`, also inside `np.array(…)`;
+//! * MATLAB `[a b; c d]` or `[a, b; c, d]`;
+//! * plain rows: one per line or separated by `;`, entries separated by commas, tabs or spaces.
+//!
+//! The detected format is reported back. The work is bounded: at most [`MAX_BYTES`] of text and
+//! [`MAX_ENTRIES`] entries.
+
+use serde::Serialize;
+
+use crate::expression;
+
+pub const MAX_BYTES: usize = 100_000;
+pub const MAX_ENTRIES: usize = 256;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Detected {
+    Latex,
+    Markdown,
+    Mathematica,
+    Nested,
+    Matlab,
+    Plain,
+}
+
+impl Detected {
+    pub fn name(self) -> &'static str {
+        match self {
+            Detected::Latex => "LaTeX matrix",
+            Detected::Markdown => "Markdown table",
+            Detected::Mathematica => "Mathematica list",
+            Detected::Nested => "NumPy / JSON nested list",
+            Detected::Matlab => "MATLAB matrix",
+            Detected::Plain => "plain rows",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Pasted {
+    pub rows: Vec<Vec<f64>>,
+    pub format: Detected,
+}
+
+impl Pasted {
+    /// The numbers in reading order.
+    pub fn flat(&self) -> Vec<f64> {
+        self.rows.iter().flatten().copied().collect()
+    }
+
+    pub fn shape(&self) -> (usize, usize) {
+        (self.rows.len(), self.rows.first().map_or(0, Vec::len))
+    }
+}
+
+/// A LaTeX entry as an expression the reader understands.
+fn latex_to_expression(s: &str) -> String {
+    let mut t = s.to_string();
+    for (from, to) in [
+        ("\\left", ""),
+        ("\\right", ""),
+        ("\\cdot", "*"),
+        ("\\times", "*"),
+        ("\\pi", "pi"),
+        ("^\\circ", "°"),
+        ("^{\\circ}", "°"),
+        ("\\,", ""),
+        ("\\;", ""),
+        ("\\!", ""),
+        ("\\dfrac", "\\frac"),
+        ("\\tfrac", "\\frac"),
+    ] {
+        t = t.replace(from, to);
+    }
+    for f in [
+        "sin", "cos", "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "ln", "exp",
+    ] {
+        let plain = match f {
+            "arcsin" => "asin",
+            "arccos" => "acos",
+            "arctan" => "atan",
+            _ => f,
+        };
+        t = t.replace(&format!("\\{f}"), plain);
+    }
+    // \frac{a}{b} → ((a)/(b)) and \sqrt{x} → sqrt(x), innermost first; bounded by the length.
+    for _ in 0..64 {
+        let before = t.clone();
+        t = replace_command(&t, "\\frac", 2, |a| format!("(({})/({}))", a[0], a[1]));
+        t = replace_command(&t, "\\sqrt", 1, |a| format!("sqrt({})", a[0]));
+        if t == before {
+            break;
+        }
+    }
+    t.replace(['{', '}'], "")
+}
+
+/// Replaces the first `cmd{…}{…}` whose arguments hold no further braces.
+fn replace_command(s: &str, cmd: &str, n: usize, f: impl Fn(&[String]) -> String) -> String {
+    let mut search = 0;
+    while let Some(off) = s[search..].find(cmd) {
+        let start = search + off;
+        let mut pos = start + cmd.len();
+        let mut args = Vec::new();
+        let mut ok = true;
+        for _ in 0..n {
+            let rest = &s[pos..];
+            let trimmed = rest.trim_start();
+            pos += rest.len() - trimmed.len();
+            if !s[pos..].starts_with('{') {
+                ok = false;
+                break;
+            }
+            match s[pos + 1..].find(['{', '}']) {
+                Some(k) if s.as_bytes()[pos + 1 + k] == b'}' => {
+                    args.push(s[pos + 1..pos + 1 + k].to_string());
+                    pos += k + 2;
+                }
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if ok {
+            return format!("{}{}{}", &s[..start], f(&args), &s[pos..]);
+        }
+        search = start + cmd.len();
+    }
+    s.to_string()
+}
+
+fn split_top(s: &str, sep: char) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut depth = 0i32;
+    let mut cur = String::new();
+    for c in s.chars() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            _ => {}
+        }
+        if c == sep && depth == 0 {
+            out.push(std::mem::take(&mut cur));
+        } else {
+            cur.push(c);
+        }
+    }
+    out.push(cur);
+    out
+}
+
+/// Splits "[[a, b], [c, d]]" (or with braces) into rows of entry texts.
+fn nested(s: &str, open: char, close: char) -> Option<Vec<Vec<String>>> {
+    let t = s.trim();
+    let inner = t.strip_prefix(open)?.strip_suffix(close)?.trim();
+    if !inner.starts_with(open) {
+        // A single flat list: one row.
+        return Some(vec![split_top(inner, ',')]);
+    }
+    let mut rows = Vec::new();
+    for part in split_top(inner, ',') {
+        let p = part.trim();
+        let row = p.strip_prefix(open)?.strip_suffix(close)?;
+        rows.push(split_top(row, ','));
+    }
+    Some(rows)
+}
+
+fn split_entries(row: &str) -> Vec<String> {
+    if row.contains(',') {
+        split_top(row, ',')
+    } else if row.contains('\t') {
+        row.split('\t').map(str::to_string).collect()
+    } else {
+        row.split_whitespace().map(str::to_string).collect()
+    }
+}
+
+/// Why a paste could not be read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PasteError {
+    pub message: String,
+}
+
+fn err(message: impl Into<String>) -> PasteError {
+    PasteError {
+        message: message.into(),
+    }
+}
+
+/// Reads a pasted matrix or vector.
+///
+/// # Errors
+/// Empty or over-long text, ragged rows, too many entries, or an entry that is not a number or
+/// expression (with its row, column and the position inside it).
+pub fn parse(text: &str) -> Result<Pasted, PasteError> {
+    if text.len() > MAX_BYTES {
+        return Err(err(format!(
+            "The paste is {} bytes; at most {MAX_BYTES} are read",
+            text.len()
+        )));
+    }
+    let t = text.trim();
+    if t.is_empty() {
+        return Err(err("The paste is empty"));
+    }
+    let (format, cells): (Detected, Vec<Vec<String>>) = if t.contains("\\begin{") {
+        let start = t.find("\\begin{").map_or(0, |i| i);
+        let after = &t[start + 7..];
+        let env_end = after
+            .find('}')
+            .ok_or_else(|| err("The LaTeX \\begin{…} is not closed"))?;
+        let mut body = &after[env_end + 1..];
+        // array's column specification: {ccc}
+        if after[..env_end].trim() == "array" {
+            if let Some(rest) = body.trim_start().strip_prefix('{') {
+                body = rest.split_once('}').map_or(rest, |(_, b)| b);
+            }
+        }
+        let end = body
+            .find("\\end{")
+            .ok_or_else(|| err("The LaTeX matrix has no \\end{…}"))?;
+        let rows = body[..end]
+            .split("\\\\")
+            .map(str::trim)
+            .filter(|r| !r.is_empty() && *r != "\\hline")
+            .map(|r| r.split('&').map(latex_to_expression).collect())
+            .collect();
+        (Detected::Latex, rows)
+    } else if t.lines().filter(|l| l.trim().starts_with('|')).count() >= 1 {
+        let rows: Vec<Vec<String>> = t
+            .lines()
+            .map(str::trim)
+            .filter(|l| l.starts_with('|'))
+            .filter(|l| !l.chars().all(|c| matches!(c, '|' | '-' | ':' | ' ')))
+            .map(|l| {
+                l.trim_matches('|')
+                    .split('|')
+                    .map(|c| c.trim().to_string())
+                    .collect()
+            })
+            .collect();
+        // Drop a header row that is not numeric.
+        let rows = match rows.split_first() {
+            Some((first, rest))
+                if !rest.is_empty() && first.iter().any(|c| expression::evaluate(c).is_err()) =>
+            {
+                rest.to_vec()
+            }
+            _ => rows,
+        };
+        (Detected::Markdown, rows)
+    } else if t.starts_with('{') {
+        (
+            Detected::Mathematica,
+            nested(t, '{', '}')
+                .ok_or_else(|| err("The Mathematica list {{…}, {…}} is not well formed"))?,
+        )
+    } else if t.starts_with("np.array(")
+        || t.starts_with("array(")
+        || t.starts_with("numpy.array(")
+        || t.starts_with("[[")
+        || (t.starts_with('[') && !t.contains(';') && t.contains(','))
+    {
+        let inner = t.find('[').map(|i| &t[i..]).unwrap_or(t);
+        let inner = inner.trim_end().trim_end_matches(')').trim_end();
+        (
+            Detected::Nested,
+            nested(inner, '[', ']').ok_or_else(|| {
+                err("The nested list [[…], […]] is not well formed: check the brackets")
+            })?,
+        )
+    } else if t.starts_with('[') {
+        let inner = t
+            .strip_prefix('[')
+            .and_then(|s| s.strip_suffix(']'))
+            .ok_or_else(|| err("The MATLAB matrix […] is not closed"))?;
+        (
+            Detected::Matlab,
+            split_top(inner, ';')
+                .iter()
+                .map(|r| split_entries(r.trim()))
+                .filter(|r| !r.is_empty())
+                .collect(),
+        )
+    } else {
+        let rows: Vec<&str> = if t.contains('\n') {
+            t.lines().collect()
+        } else {
+            t.split(';').collect()
+        };
+        (
+            Detected::Plain,
+            rows.iter()
+                .map(|r| r.trim())
+                .filter(|r| !r.is_empty())
+                .map(split_entries)
+                .collect(),
+        )
+    };
+    let count: usize = cells.iter().map(Vec::len).sum();
+    if count > MAX_ENTRIES {
+        return Err(err(format!(
+            "The paste has {count} entries; at most {MAX_ENTRIES} are read"
+        )));
+    }
+    if cells.is_empty() || count == 0 {
+        return Err(err(format!("No numbers found in the {}", format.name())));
+    }
+    let width = cells[0].len();
+    if let Some((i, r)) = cells.iter().enumerate().find(|(_, r)| r.len() != width) {
+        return Err(err(format!(
+            "Row {} has {} entries but row 1 has {width}: every row of a matrix needs the same number of entries ({})",
+            i + 1,
+            r.len(),
+            format.name()
+        )));
+    }
+    let mut rows = Vec::with_capacity(cells.len());
+    for (i, r) in cells.iter().enumerate() {
+        let mut row = Vec::with_capacity(width);
+        for (j, c) in r.iter().enumerate() {
+            let v = expression::evaluate(c.trim()).map_err(|e| {
+                err(format!(
+                    "The entry in row {}, column {} (“{}”) is not a number: {} at column {} ({})",
+                    i + 1,
+                    j + 1,
+                    c.trim().chars().take(24).collect::<String>(),
+                    e.message,
+                    e.column,
+                    format.name()
+                ))
+            })?;
+            row.push(v.value);
+        }
+        rows.push(row);
+    }
+    Ok(Pasted { rows, format })
+}

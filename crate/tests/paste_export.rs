@@ -1,0 +1,104 @@
+//! Pasting matrices in every common format, exporting them in every format, and round trips.
+mod support;
+
+use support::*;
+use xform3d::euler::Sequence;
+use xform3d::export::{euler_snippets, grid, quaternion_snippets, Format, Numbers};
+use xform3d::paste::{parse, Detected};
+
+const M: [[f64; 3]; 2] = [[1.0, -2.5, 0.0], [3.0, 4.0, 0.125]];
+
+fn rows() -> Vec<Vec<f64>> {
+    M.iter().map(|r| r.to_vec()).collect()
+}
+
+test_everywhere! {
+    fn every_input_format_is_detected() {
+        let h = 3f64.sqrt() / 2.0;
+        let cases: [(&str, Detected, Vec<Vec<f64>>); 11] = [
+            ("1 -2.5 0\n3 4 0.125", Detected::Plain, rows()),
+            ("1, -2.5, 0; 3, 4, 0.125", Detected::Plain, rows()),
+            ("1\t-2.5\t0\n3\t4\t0.125", Detected::Plain, rows()),
+            ("[[1, -2.5, 0], [3, 4, 0.125]]", Detected::Nested, rows()),
+            ("np.array([[1, -2.5, 0],\n [3, 4, 0.125]])", Detected::Nested, rows()),
+            ("[1 -2.5 0; 3 4 0.125]", Detected::Matlab, rows()),
+            ("{{1, -2.5, 0}, {3, 4, 0.125}}", Detected::Mathematica, rows()),
+            ("\\begin{bmatrix} 1 & -2.5 & 0 \\\\ 3 & 4 & 0.125 \\end{bmatrix}", Detected::Latex, rows()),
+            ("\\begin{array}{ccc} 1 & -2.5 & 0 \\\\ 3 & 4 & 0.125 \\end{array}", Detected::Latex, rows()),
+            ("| a | b | c |\n|---|---|---|\n| 1 | -2.5 | 0 |\n| 3 | 4 | 0.125 |", Detected::Markdown, rows()),
+            ("\\begin{pmatrix} \\frac{\\sqrt{3}}{2} & -\\frac{1}{2} \\\\ \\sin 30^\\circ & \\cos(\\pi/6) \\end{pmatrix}", Detected::Latex, vec![vec![h, -0.5], vec![0.5, h]]),
+        ];
+        for (text, format, want) in cases {
+            let p = parse(text).unwrap_or_else(|e| panic!("{text}: {}", e.message));
+            assert_eq!(p.format, format, "{text}");
+            assert_eq!(p.rows.len(), want.len(), "{text}");
+            for (a, b) in p.rows.iter().zip(&want) {
+                assert_slice_close(a, b, 2.0 * EPS, text);
+            }
+        }
+        // Entries may be expressions; a vector is one row.
+        assert_eq!(parse("[1, sqrt(4), 2^3]").unwrap().rows, vec![vec![1.0, 2.0, 8.0]]);
+    }
+}
+
+test_everywhere! {
+    fn bad_pastes_say_what_and_where() {
+        let e = |t: &str| parse(t).unwrap_err().message;
+        assert!(e("").contains("empty"));
+        assert!(e("1 2 3\n4 5").contains("Row 2 has 2 entries but row 1 has 3"));
+        assert!(e("[[1, 2], [3, 4]").contains("not well formed"));
+        assert!(e("1 2\n3 x").contains("row 2, column 2"));
+        assert!(e(&"1 ".repeat(300)).contains("at most 256"));
+        assert!(e(&"1".repeat(10_000_000)).contains("at most 100000"));
+        assert!(e("\\begin{bmatrix} 1 & 2").contains("\\end"));
+        assert!(e("{{1, 2}, {3, 4}").contains("not well formed"));
+    }
+}
+
+test_everywhere! {
+    fn every_output_format_reads_back() {
+        let r = vec![vec![0.1 + 0.2, -1.0 / 3.0, 5.55e-17], vec![2.5e-9, 123456.789, -0.0]];
+        for f in Format::ALL {
+            let text = grid(&r, f, Numbers::Full, 6);
+            let back = parse(&text).unwrap_or_else(|e| panic!("{f:?}: {text}\n{}", e.message));
+            // Full precision: exact round trip, except noise (within 1e-12 of an integer, such as
+            // 5.55e-17) written as the integer, and −0 as 0.
+            let want = [[0.1 + 0.2, -1.0 / 3.0, 0.0], [2.5e-9, 123456.789, 0.0]];
+            for i in 0..2 {
+                assert_eq!(back.rows[i], want[i], "{f:?}: {text}");
+            }
+        }
+    }
+}
+
+test_everywhere! {
+    fn output_formats_look_right() {
+        let r = vec![vec![0.5, 3f64.sqrt() / 2.0], vec![-(3f64.sqrt()) / 2.0, 0.5]];
+        assert_eq!(grid(&r, Format::LatexBmatrix, Numbers::Exact, 6), "\\begin{bmatrix} \\frac{1}{2} & \\frac{\\sqrt{3}}{2} \\\\ -\\frac{\\sqrt{3}}{2} & \\frac{1}{2} \\end{bmatrix}");
+        assert_eq!(grid(&r, Format::Plain, Numbers::Exact, 6), "  1/2   √3/2\n-√3/2    1/2");
+        assert_eq!(grid(&r, Format::Matlab, Numbers::Rounded, 4), "[0.5 0.866; -0.866 0.5]");
+        assert_eq!(grid(&r, Format::Mathematica, Numbers::Rounded, 3), "{{0.5, 0.866}, {-0.866, 0.5}}");
+        assert_eq!(grid(&r, Format::Markdown, Numbers::Rounded, 3), "| c1 | c2 |\n|---:|---:|\n| 0.5 | 0.866 |\n| -0.866 | 0.5 |");
+        assert_eq!(grid(&r, Format::Csv, Numbers::Rounded, 3), "0.5,0.866\n-0.866,0.5");
+        // Exact forms never reach code formats.
+        assert!(grid(&r, Format::Numpy, Numbers::Exact, 6).starts_with("np.array([[0.5, 0.8660254037844386]"));
+        let exact_back = parse(&grid(&r, Format::Plain, Numbers::Exact, 6)).unwrap();
+        assert_slice_close(&exact_back.rows[1], &r[1], 2.0 * EPS, "exact text reads back");
+    }
+}
+
+test_everywhere! {
+    fn snippets_map_the_conventions() {
+        let s = euler_snippets(Sequence::LECTURE, [30.0, 45.0, 60.0]);
+        assert!(s.scipy.contains("Rotation.from_euler('ZYX', [30, 45, 60], degrees=True)"));
+        assert!(s.glam.contains("EulerRot::ZYX"));
+        // three.js: order 'ZYX' with the angles by axis: x = 60°, y = 45°, z = 30°.
+        assert!(s.threejs.contains("new THREE.Euler(THREE.MathUtils.degToRad(60), THREE.MathUtils.degToRad(45), THREE.MathUtils.degToRad(30), 'ZYX')"), "{}", s.threejs);
+        let ex = euler_snippets(Sequence::parse("s", "xyz").unwrap(), [60.0, 45.0, 30.0]);
+        assert!(ex.threejs.contains("'ZYX'"), "extrinsic xyz is three.js 'ZYX'");
+        assert!(euler_snippets(Sequence::parse("s", "ZXZ").unwrap(), [1.0, 2.0, 3.0]).threejs.contains("no proper-Euler order"));
+        let q = quaternion_snippets([0.0, 0.0, 0.5, 0.8660254037844386]);
+        assert!(q.scipy.contains("from_quat([0, 0, 0.5, 0.8660254037844386])"));
+        assert!(q.glam.contains("DQuat::from_xyzw(0, 0, 0.5, 0.8660254037844386)"));
+    }
+}
