@@ -155,3 +155,64 @@ impl Default for PointBatch {
         PointBatch::new()
     }
 }
+
+/// Checks a student's answer: `{ half: "transform" | "rotation", request, label?, answer }`.
+/// Returns `{ kind, message, format }`, or throws `{ field, message }`.
+#[wasm_bindgen(js_name = checkAnswer)]
+pub fn check_answer(req: JsValue) -> Result<JsValue, JsValue> {
+    respond(crate::checker::check(&request::<
+        crate::checker::CheckRequest,
+    >(req)?))
+}
+
+/// A result in a copy format: `{ rows: number[][], format, numbers?: "full" | "rounded" |
+/// "exact", precision? }` (a vector as rows of one entry, a quaternion as one row).
+#[wasm_bindgen(js_name = exportValue)]
+pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
+    #[derive(serde::Deserialize)]
+    struct Export {
+        rows: Vec<Vec<f64>>,
+        format: crate::export::Format,
+        #[serde(default)]
+        numbers: crate::export::Numbers,
+        #[serde(default)]
+        precision: Option<u32>,
+    }
+    let e: Export = request(req)?;
+    if e.rows.is_empty()
+        || e.rows.len() > 64
+        || e.rows
+            .iter()
+            .any(|r| r.len() != e.rows[0].len() || r.len() > 64)
+    {
+        return Err(to_js(&FieldError::new(
+            "rows",
+            "A value to export is a non-empty rectangular grid of at most 64×64 numbers",
+        )));
+    }
+    Ok(JsValue::from_str(&crate::export::grid(
+        &e.rows,
+        e.format,
+        e.numbers,
+        e.precision.unwrap_or(crate::format::DEFAULT_PRECISION),
+    )))
+}
+
+/// Code reproducing a rotation: `{ quaternion: [x, y, z, w] }` or `{ euler: { sequence,
+/// degrees: [θ₁, θ₂, θ₃] } }`. Returns `{ scipy, glam, threejs }`.
+#[wasm_bindgen]
+pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
+    #[derive(serde::Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    enum From {
+        Quaternion([f64; 4]),
+        Euler { sequence: String, degrees: [f64; 3] },
+    }
+    match request::<From>(req)? {
+        From::Quaternion(q) => respond(Ok(crate::export::quaternion_snippets(q))),
+        From::Euler { sequence, degrees } => respond(
+            crate::euler::Sequence::parse("sequence", &sequence)
+                .map(|s| crate::export::euler_snippets(s, degrees)),
+        ),
+    }
+}

@@ -25,6 +25,7 @@
 
 pub mod arbitrary_axis;
 pub mod chain;
+pub mod checker;
 pub mod conversions;
 pub mod decompose;
 pub mod euler;

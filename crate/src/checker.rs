@@ -1,0 +1,486 @@
+//! The answer checker: the student pastes their answer next to a result and is told whether it
+//! is correct, correct up to rounding (to how many decimals), correct as −q, or wrong, with the
+//! likely mistake named. Mistakes are found by recomputing the result the way the mistake would
+//! have: transposed (the inverse rotation), the row-vector convention, the multiplication order
+//! reversed, degrees read as radians (or the reverse), the sign of the angle, another Euler
+//! order, a missing normalisation; a quaternion may also be the conjugate or written w first.
+
+use glam::{DMat4, DQuat};
+use serde::{Deserialize, Serialize};
+
+use crate::conversions::{self, quat_to_rows_reduced};
+use crate::euler::Sequence;
+use crate::input::{AngleUnit, FieldError};
+use crate::operation::{self, Operation, Options, Request, RotationOperation, RotationRequest};
+use crate::paste::{self, Detected};
+use crate::quaternion;
+use crate::steps::{Derivation, Value};
+
+/// What the page sends: the computation (either half), which result, and the answer.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "half", rename_all = "snake_case")]
+pub enum CheckRequest {
+    Transform {
+        request: Request,
+        #[serde(default)]
+        label: Option<String>,
+        answer: String,
+    },
+    Rotation {
+        request: RotationRequest,
+        #[serde(default)]
+        label: Option<String>,
+        answer: String,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    Correct,
+    Rounded,
+    Equivalent,
+    Mistake,
+    Wrong,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Verdict {
+    pub kind: Kind,
+    pub message: String,
+    /// The format the answer was read in.
+    pub format: String,
+}
+
+/// The numbers of a result, in reading order, and its shape.
+fn numbers(v: &Value) -> (Vec<f64>, (usize, usize)) {
+    match v {
+        Value::Scalar { value, .. } => (vec![*value], (1, 1)),
+        Value::Vector { values, .. } => (values.clone(), (values.len(), 1)),
+        Value::Quaternion { xyzw, .. } => (xyzw.to_vec(), (1, 4)),
+        Value::Matrix { rows, .. } => (
+            rows.iter().flatten().copied().collect(),
+            (rows.len(), rows.first().map_or(0, Vec::len)),
+        ),
+    }
+}
+
+/// How many decimals the answer was rounded to: the most digits after a decimal point among its
+/// numbers as typed (0, 1 and −0.5 are exact and say nothing; 0.8660 says 4). None when no
+/// number has a decimal point (an exact answer such as √3/2 is compared exactly).
+fn decimals(answer: &str) -> Option<u32> {
+    answer
+        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .filter_map(|t| t.split_once('.'))
+        .map(|(_, f)| f.len() as u32)
+        .max()
+}
+
+struct Compare {
+    worst: f64,
+    at: usize,
+}
+
+fn compare(answer: &[f64], want: &[f64]) -> Option<Compare> {
+    if answer.len() != want.len() {
+        return None;
+    }
+    let mut c = Compare { worst: 0.0, at: 0 };
+    for (k, (a, w)) in answer.iter().zip(want).enumerate() {
+        let d = (a - w).abs();
+        if d > c.worst {
+            c = Compare { worst: d, at: k };
+        }
+    }
+    Some(c)
+}
+
+/// Within rounding to `dec` decimals (or, for exact-looking answers, 1e-9).
+fn matches(answer: &[f64], want: &[f64], dec: Option<u32>) -> bool {
+    let scale = want.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
+    let tol = match dec {
+        Some(d) => 0.5 * 10f64.powi(-(d as i32)) * (1.0 + 1e-9) + 1e-12 * scale,
+        None => 1e-9 * scale,
+    };
+    compare(answer, want).is_some_and(|c| c.worst <= tol)
+}
+
+fn transpose(values: &[f64], (r, c): (usize, usize)) -> Vec<f64> {
+    (0..c)
+        .flat_map(|j| (0..r).map(move |i| values[i * c + j]))
+        .collect()
+}
+
+/// The upper-left 3×3 block of a 4×4 matrix given in reading order.
+fn block3(v: &[f64]) -> Vec<f64> {
+    (0..3)
+        .flat_map(|i| (0..3).map(move |j| v[i * 4 + j]))
+        .collect()
+}
+
+fn result_of(d: &Derivation, label: &Option<String>) -> Result<Value, FieldError> {
+    let found = match label {
+        Some(l) => d.result(l).cloned(),
+        None => d.results.first().map(|n| n.value.clone()),
+    };
+    found.ok_or_else(|| FieldError::new("label", "There is no such result to check against"))
+}
+
+/// Negates every angle of an operation (the "sign of the angle" mistake).
+fn negate_angles(op: &Operation) -> Operation {
+    let neg = |s: &String| format!("-({s})");
+    let mut op = op.clone();
+    match &mut op {
+        Operation::Rotate(r) => r.angle = neg(&r.angle),
+        Operation::Euler(r) => r.angles = r.angles.clone().map(|a| neg(&a)),
+        Operation::Pivot(r) => r.angle = neg(&r.angle),
+        Operation::ArbitraryAxis(r) => r.angle = neg(&r.angle),
+        Operation::Rodrigues(r) => r.angle = neg(&r.angle),
+        Operation::Chain(c) => c.items = c.items.iter().map(negate_angles).collect(),
+        Operation::Inverse(i) => i.of = Box::new(negate_angles(&i.of)),
+        Operation::Decompose(i) => i.of = Box::new(negate_angles(&i.of)),
+        _ => {}
+    }
+    op
+}
+
+fn flipped_unit(o: &Options) -> (Options, &'static str) {
+    let mut f = *o;
+    let text = match o.angle_unit {
+        AngleUnit::Deg => {
+            f.angle_unit = AngleUnit::Rad;
+            "the angles (in degrees) were read as radians"
+        }
+        AngleUnit::Rad => {
+            f.angle_unit = AngleUnit::Deg;
+            "the angles (in radians) were read as degrees"
+        }
+    };
+    (f, text)
+}
+
+/// Candidate results of likely mistakes for a transformation request.
+fn transform_mistakes(
+    req: &Request,
+    want: &[f64],
+    shape: (usize, usize),
+) -> Vec<(String, Vec<f64>)> {
+    let mut out = Vec::new();
+    let main = |r: &Request| {
+        operation::compute(r)
+            .ok()
+            .and_then(|d| d.results.first().map(|n| numbers(&n.value).0))
+    };
+    if shape == (4, 4) {
+        let mut rot_t = want.to_vec();
+        for i in 0..3 {
+            for j in 0..3 {
+                rot_t[i * 4 + j] = want[j * 4 + i];
+            }
+        }
+        out.push((
+            "The rotation part is transposed: that is the inverse rotation (R⁻¹ = Rᵀ)".into(),
+            rot_t,
+        ));
+        out.push(("The whole matrix is transposed: that is the row-vector convention (p′ = p·M, translation in the bottom row); this course uses column vectors, p′ = M·p".into(), transpose(want, shape)));
+    }
+    let (o, text) = flipped_unit(&req.options);
+    if let Some(v) = main(&Request {
+        options: o,
+        ..req.clone()
+    }) {
+        out.push((format!("It looks as if {text}"), v));
+    }
+    if let Some(v) = main(&Request {
+        operation: negate_angles(&req.operation),
+        ..req.clone()
+    }) {
+        out.push(("The sign of the angle is reversed (a clockwise turn): positive angles turn counter-clockwise seen from the tip of the axis".into(), v));
+    }
+    match &req.operation {
+        Operation::Chain(c) => {
+            let mut r = c.clone();
+            r.items.reverse();
+            if let Some(v) = main(&Request {
+                operation: Operation::Chain(r),
+                ..req.clone()
+            }) {
+                out.push(("The multiplication order is reversed: with column vectors the first transformation stands rightmost, M = Mₙ ⋯ M₁".into(), v));
+            }
+        }
+        Operation::Euler(e) => {
+            if let Ok(seq) = Sequence::parse("sequence", &e.sequence) {
+                let rev = Sequence {
+                    axes: seq.axes,
+                    intrinsic: !seq.intrinsic,
+                };
+                let mut er = e.clone();
+                er.sequence = rev.name();
+                if let Some(v) = main(&Request {
+                    operation: Operation::Euler(er),
+                    ..req.clone()
+                }) {
+                    out.push((
+                        format!(
+                            "The multiplication order is reversed: that is {} ({}), not {}",
+                            rev.name(),
+                            if rev.intrinsic {
+                                "intrinsic"
+                            } else {
+                                "extrinsic"
+                            },
+                            seq.name()
+                        ),
+                        v,
+                    ));
+                }
+                for other in Sequence::all() {
+                    if other == seq || other == rev {
+                        continue;
+                    }
+                    let mut er = e.clone();
+                    er.sequence = other.name();
+                    if let Some(v) = main(&Request {
+                        operation: Operation::Euler(er),
+                        ..req.clone()
+                    }) {
+                        out.push((
+                            format!(
+                                "That is another Euler order: {} rather than {}",
+                                other.name(),
+                                seq.name()
+                            ),
+                            v,
+                        ));
+                    }
+                }
+            }
+        }
+        Operation::Pivot(p) => {
+            let s = req.options;
+            if let (Ok(axis), Ok(pf), Ok((theta, _))) = (
+                crate::input::direction("axis", "", &p.axis),
+                crate::input::vec3("pivot", ["", "", ""], &p.pivot),
+                crate::input::angle("angle", "", &p.angle, s.angle_unit),
+            ) {
+                let wrong = DMat4::from_translation(-pf)
+                    * crate::rodrigues::matrix(axis.unit, theta)
+                    * DMat4::from_translation(pf);
+                out.push(("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), crate::matrix::rows(&wrong).iter().flatten().copied().collect()));
+                if (axis.length - 1.0).abs() > 1e-12 {
+                    let raw = crate::rodrigues::matrix(axis.typed, theta);
+                    let m = DMat4::from_translation(pf) * raw * DMat4::from_translation(-pf);
+                    out.push((
+                        "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
+                        crate::matrix::rows(&m).iter().flatten().copied().collect(),
+                    ));
+                }
+            }
+        }
+        Operation::Rodrigues(r) => {
+            if let (Ok(axis), Ok((theta, _))) = (
+                crate::input::direction("axis", "", &r.axis),
+                crate::input::angle("angle", "", &r.angle, req.options.angle_unit),
+            ) {
+                if (axis.length - 1.0).abs() > 1e-12 {
+                    let raw = crate::rodrigues::matrix(axis.typed, theta);
+                    out.push((
+                        "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
+                        crate::matrix::rows(&raw)
+                            .iter()
+                            .flatten()
+                            .copied()
+                            .collect(),
+                    ));
+                }
+            }
+        }
+        _ => {}
+    }
+    out
+}
+
+/// Candidate results of likely mistakes for a quaternion-half request.
+fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(String, Vec<f64>)> {
+    let mut out = Vec::new();
+    let (want, shape) = numbers(value);
+    match value {
+        Value::Matrix { .. } if shape == (3, 3) => {
+            out.push((
+                "The matrix is transposed: that is the inverse rotation (R⁻¹ = Rᵀ)".into(),
+                transpose(&want, shape),
+            ));
+        }
+        Value::Quaternion { xyzw, .. } => {
+            let q = DQuat::from_array(*xyzw);
+            let c = quaternion::conjugate(q);
+            out.push((
+                "That is the conjugate q*: the inverse rotation".into(),
+                c.to_array().to_vec(),
+            ));
+            out.push((
+                "That is −q*: the inverse rotation".into(),
+                (-c).to_array().to_vec(),
+            ));
+        }
+        _ => {}
+    }
+    if let RotationOperation::Convert(c) = &req.operation {
+        if let (conversions::From::Quaternion, Some(qt)) = (c.from, &c.q) {
+            if let Ok(raw) = quaternion::read("q", "q", qt) {
+                if shape == (3, 3) {
+                    out.push(("The quaternion was not normalised before the reduced matrix form (which assumes |q| = 1)".into(), quat_to_rows_reduced(raw).iter().flatten().copied().collect()));
+                }
+                if shape == (1, 4) {
+                    out.push((
+                        "The quaternion was not normalised: a rotation needs |q| = 1".into(),
+                        raw.to_array().to_vec(),
+                    ));
+                }
+            }
+        }
+    }
+    let (o, text) = flipped_unit(&req.options);
+    if let Ok(d) = operation::compute_rotation(&RotationRequest {
+        options: o,
+        ..req.clone()
+    }) {
+        if let Some(n) = d.results.iter().find(|n| {
+            std::mem::discriminant(&n.value) == std::mem::discriminant(value)
+                && numbers(&n.value).1 == shape
+        }) {
+            out.push((format!("It looks as if {text}"), numbers(&n.value).0));
+        }
+    }
+    out
+}
+
+fn verdict(kind: Kind, message: impl Into<String>, format: Detected) -> Verdict {
+    Verdict {
+        kind,
+        message: message.into(),
+        format: format.name().into(),
+    }
+}
+
+/// Checks an answer.
+///
+/// # Errors
+/// The computation itself fails (its own field error), the answer cannot be read (field
+/// `answer`), or the label names no result.
+pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
+    let (d, label, answer) = match req {
+        CheckRequest::Transform {
+            request,
+            label,
+            answer,
+        } => (operation::compute(request)?, label, answer),
+        CheckRequest::Rotation {
+            request,
+            label,
+            answer,
+        } => (operation::compute_rotation(request)?, label, answer),
+    };
+    let value = result_of(&d, label)?;
+    let pasted = paste::parse(answer).map_err(|e| FieldError::new("answer", e.message))?;
+    let (want, shape) = numbers(&value);
+    let got = pasted.flat();
+    let dec = decimals(answer);
+    let f = pasted.format;
+    // A 3×3 answer to a 4×4 rotation (no translation): compare the rotation part.
+    let (want, shape) =
+        if shape == (4, 4) && got.len() == 9 && want[3] == 0.0 && want[7] == 0.0 && want[11] == 0.0
+        {
+            (block3(&want), (3, 3))
+        } else {
+            (want, shape)
+        };
+    if got.len() != want.len() {
+        return Ok(verdict(
+            Kind::Wrong,
+            format!("The answer has {} numbers but the result has {} ({}×{}): check that the whole result is pasted", got.len(), want.len(), shape.0, shape.1),
+            f,
+        ));
+    }
+    if matches(&got, &want, None) {
+        return Ok(verdict(Kind::Correct, "Correct.", f));
+    }
+    if let Some(dd) = dec {
+        if matches(&got, &want, Some(dd)) {
+            return Ok(verdict(
+                Kind::Rounded,
+                format!("Correct up to rounding to {dd} decimals."),
+                f,
+            ));
+        }
+    }
+    if let Value::Quaternion { xyzw, .. } = &value {
+        let neg: Vec<f64> = xyzw.iter().map(|c| -c).collect();
+        if matches(&got, &neg, dec) {
+            return Ok(verdict(
+                Kind::Equivalent,
+                "Correct as −q: q and −q are the same rotation.",
+                f,
+            ));
+        }
+        let wfirst = [xyzw[3], xyzw[0], xyzw[1], xyzw[2]];
+        if matches(&got, &wfirst, dec) || matches(&got, &wfirst.map(|c| -c), dec) {
+            return Ok(verdict(Kind::Equivalent, "Correct, written w first (w, x, y, z); here quaternions are x, y, z, w unless the order switch says otherwise.", f));
+        }
+    }
+    if let (Value::Vector { .. }, CheckRequest::Rotation { request, .. }) = (&value, req) {
+        // Euler angles may differ by whole turns.
+        let wrapped: Vec<f64> = got
+            .iter()
+            .zip(&want)
+            .map(|(g, w)| {
+                let turn = if request.options.angle_unit == AngleUnit::Deg {
+                    360.0
+                } else {
+                    std::f64::consts::TAU
+                };
+                g - ((g - w) / turn).round() * turn
+            })
+            .collect();
+        if matches(&wrapped, &want, dec) {
+            return Ok(verdict(
+                Kind::Equivalent,
+                "Correct up to whole turns (angles differing by 360° are the same).",
+                f,
+            ));
+        }
+    }
+    let candidates = match req {
+        CheckRequest::Transform { request, .. } => transform_mistakes(request, &want, shape),
+        CheckRequest::Rotation { request, .. } => rotation_mistakes(request, &value),
+    };
+    for (why, v) in candidates {
+        let v = if v.len() == 16 && want.len() == 9 {
+            block3(&v)
+        } else {
+            v
+        };
+        if matches(&got, &v, dec) {
+            return Ok(verdict(Kind::Mistake, format!("Not quite. {why}."), f));
+        }
+    }
+    let c = compare(&got, &want).unwrap_or(Compare {
+        worst: f64::NAN,
+        at: 0,
+    });
+    let place = if shape.1 > 1 {
+        format!("row {}, column {}", c.at / shape.1 + 1, c.at % shape.1 + 1)
+    } else {
+        format!("entry {}", c.at + 1)
+    };
+    Ok(verdict(
+        Kind::Wrong,
+        format!(
+            "Not correct: the largest difference is {} at {place} (expected {}, got {}), and it matches none of the usual mistakes.",
+            crate::format::number(c.worst, 6),
+            crate::format::number(want[c.at], 6),
+            crate::format::number(got[c.at], 6)
+        ),
+        f,
+    ))
+}

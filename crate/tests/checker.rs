@@ -1,0 +1,141 @@
+//! The answer checker: each diagnosis, with the mistake made on purpose.
+mod support;
+
+use glam::{DMat4, DVec3};
+use serde_json::json;
+use support::*;
+use xform3d::checker::{check, CheckRequest, Kind};
+use xform3d::export::{grid, Format, Numbers};
+use xform3d::matrix::rows;
+
+fn verdict(v: serde_json::Value) -> (Kind, String) {
+    let r: CheckRequest = serde_json::from_value(v).expect("check request");
+    let v = check(&r).unwrap();
+    (v.kind, v.message)
+}
+
+fn text(m: &DMat4, numbers: Numbers, precision: u32) -> String {
+    grid(
+        &rows(m).iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+        Format::Matlab,
+        numbers,
+        precision,
+    )
+}
+
+fn rz(deg: f64) -> DMat4 {
+    DMat4::from_rotation_z(deg.to_radians())
+}
+
+fn transform(op: serde_json::Value, answer: &str) -> (Kind, String) {
+    verdict(json!({ "half": "transform", "request": { "operation": op }, "answer": answer }))
+}
+
+test_everywhere! {
+    fn correct_and_rounded() {
+        let op = json!({ "op": "rotate", "axis": "z", "angle": "30" });
+        assert_eq!(transform(op.clone(), &text(&rz(30.0), Numbers::Full, 6)).0, Kind::Correct);
+        let (k, m) = transform(op.clone(), &text(&rz(30.0), Numbers::Rounded, 4));
+        assert_eq!(k, Kind::Rounded);
+        // 0.8660 is printed 0.866: three decimals.
+        assert!(m.contains("3 decimals"), "{m}");
+        // Exact forms are read too, and a 3×3 answer is fine for a rotation.
+        assert_eq!(transform(op.clone(), "[√3/2 -1/2 0; 1/2 √3/2 0; 0 0 1]").0, Kind::Correct);
+        // Rounded too far is not correct.
+        assert_ne!(transform(op, "[0.8 -0.5 0; 0.5 0.8 0; 0 0 1]").0, Kind::Correct);
+    }
+}
+
+test_everywhere! {
+    fn transposed_is_the_inverse_rotation() {
+        let (k, m) = transform(json!({ "op": "rotate", "axis": "z", "angle": "30" }), &text(&rz(30.0).transpose(), Numbers::Rounded, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("transposed") && m.contains("inverse"), "{m}");
+    }
+}
+
+test_everywhere! {
+    fn row_vector_convention() {
+        let op = json!({ "op": "chain", "items": [ { "op": "rotate", "axis": "z", "angle": "30" }, { "op": "translate", "d": ["1", "2", "3"] } ] });
+        let m = DMat4::from_translation(DVec3::new(1.0, 2.0, 3.0)) * rz(30.0);
+        let (k, msg) = transform(op, &text(&m.transpose(), Numbers::Full, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(msg.contains("row-vector convention"), "{msg}");
+    }
+}
+
+test_everywhere! {
+    fn multiplication_order_reversed() {
+        let op = json!({ "op": "chain", "items": [ { "op": "rotate", "axis": "z", "angle": "30" }, { "op": "translate", "d": ["1", "2", "3"] } ] });
+        let wrong = rz(30.0) * DMat4::from_translation(DVec3::new(1.0, 2.0, 3.0));
+        let (k, msg) = transform(op, &text(&wrong, Numbers::Full, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(msg.contains("order is reversed"), "{msg}");
+    }
+}
+
+test_everywhere! {
+    fn degrees_read_as_radians_and_the_sign() {
+        let op = json!({ "op": "rotate", "axis": "z", "angle": "30" });
+        let (k, msg) = transform(op.clone(), &text(&DMat4::from_rotation_z(30.0), Numbers::Rounded, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(msg.contains("read as radians"), "{msg}");
+        let (k, msg) = transform(op, &text(&rz(-30.0), Numbers::Rounded, 6));
+        assert_eq!(k, Kind::Mistake);
+        // Rz(−θ) is also Rz(θ)ᵀ: either diagnosis names the inverse turn.
+        assert!(msg.contains("transposed") || msg.contains("sign"), "{msg}");
+        let (k, msg) = transform(json!({ "op": "pivot", "pivot": ["1", "1", "0"], "angle": "30" }),
+            &text(&(DMat4::from_translation(DVec3::new(1.0, 1.0, 0.0)) * rz(-30.0) * DMat4::from_translation(DVec3::new(-1.0, -1.0, 0.0))), Numbers::Full, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(msg.contains("sign of the angle"), "{msg}");
+    }
+}
+
+test_everywhere! {
+    fn another_euler_order() {
+        let op = json!({ "op": "euler", "sequence": "ZYX", "angles": ["30", "45", "60"] });
+        let xyz = xform3d::euler::Sequence::parse("s", "XYZ").unwrap().matrix([30f64.to_radians(), 45f64.to_radians(), 60f64.to_radians()]);
+        let (k, msg) = transform(op, &text(&xyz, Numbers::Full, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(msg.contains("XYZ"), "{msg}");
+    }
+}
+
+test_everywhere! {
+    fn missing_normalisation() {
+        let op = json!({ "op": "rodrigues", "axis": ["0", "0", "2"], "angle": "90" });
+        let raw = xform3d::rodrigues::matrix(DVec3::new(0.0, 0.0, 2.0), 90f64.to_radians());
+        let (k, msg) = transform(op, &text(&raw, Numbers::Full, 6));
+        assert_eq!(k, Kind::Mistake);
+        assert!(msg.contains("not normalised"), "{msg}");
+    }
+}
+
+test_everywhere! {
+    fn quaternion_answers() {
+        let req = json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "90" } });
+        let rot = |answer: &str| verdict(json!({ "half": "rotation", "request": req, "label": "q", "answer": answer }));
+        assert_eq!(rot("[0, 0, 0.7071068, 0.7071068]").0, Kind::Rounded);
+        assert_eq!(rot("0 0 -0.70710678 -0.70710678").0, Kind::Equivalent);
+        assert!(rot("0 0 -0.70710678 -0.70710678").1.contains("−q"));
+        assert!(rot("0.70710678, 0, 0, 0.70710678").1.contains("w first"));
+        let (k, m) = rot("0 0 -0.70710678 0.70710678");
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("conjugate"), "{m}");
+        let (k, m) = rot("1 2 3 4");
+        assert_eq!(k, Kind::Wrong);
+        assert!(m.contains("largest difference"), "{m}");
+        let (k, m) = rot("1 2 3");
+        assert_eq!(k, Kind::Wrong);
+        assert!(m.contains("3 numbers but the result has 4"), "{m}");
+    }
+}
+
+test_everywhere! {
+    fn unreadable_answers_are_field_errors() {
+        let r: CheckRequest = serde_json::from_value(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "30" } }, "answer": "[[1, 2], [3" })).unwrap();
+        assert_eq!(check(&r).unwrap_err().field, "answer");
+        let r: CheckRequest = serde_json::from_value(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "x" } }, "answer": "1" })).unwrap();
+        assert_eq!(check(&r).unwrap_err().field, "angle");
+    }
+}
