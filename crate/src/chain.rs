@@ -17,10 +17,41 @@ pub const MAX_ITEMS: usize = 32;
 pub struct MatrixRequest {
     /// The 16 entries as typed, row by row as on paper.
     pub rows: [[String; 4]; 4],
+    /// A pasted matrix (any format of [`crate::paste`]); when present it replaces `rows`.
+    #[serde(default)]
+    pub paste: Option<String>,
 }
 
 fn read_matrix(req: &MatrixRequest) -> Result<Rows4, FieldError> {
-    input::grid("rows", &req.rows)
+    match req.paste.as_deref().map(str::trim) {
+        Some(text) if !text.is_empty() => read_pasted4(text),
+        _ => input::grid("rows", &req.rows),
+    }
+}
+
+/// A pasted 4×4 matrix, or a 3×3 one taken as the upper-left block (no translation).
+pub fn read_pasted4(text: &str) -> Result<Rows4, FieldError> {
+    let p = crate::paste::parse(text).map_err(|e| FieldError::new("paste", e.message))?;
+    let mut r = crate::matrix::rows(&DMat4::IDENTITY);
+    match p.shape() {
+        (4, 4) => {
+            for i in 0..4 {
+                r[i].copy_from_slice(&p.rows[i]);
+            }
+        }
+        (3, 3) => {
+            for i in 0..3 {
+                r[i][..3].copy_from_slice(&p.rows[i]);
+            }
+        }
+        (a, b) => {
+            return Err(FieldError::new(
+                "paste",
+                format!("The pasted {} is {a}×{b}; a transformation needs a 4×4 matrix (or a 3×3 one, used as its upper-left block)", p.format.name()),
+            ))
+        }
+    }
+    Ok(r)
 }
 
 pub fn build_matrix(req: &MatrixRequest) -> Result<Built, FieldError> {
@@ -36,7 +67,21 @@ pub fn derive_matrix(req: &MatrixRequest, b: &mut Builder) -> Result<Built, Fiel
     let r = rows(&built.matrix);
     b.step(
         "The matrix as entered",
-        "Read row by row, as on paper.",
+        &match req
+            .paste
+            .as_deref()
+            .map(str::trim)
+            .filter(|t| !t.is_empty())
+            .and_then(|t| crate::paste::parse(t).ok())
+        {
+            Some(p) => format!(
+                "Read as a {} ({}×{}), row by row as on paper.",
+                p.format.name(),
+                p.shape().0,
+                p.shape().1
+            ),
+            None => "Read row by row, as on paper.".to_string(),
+        },
         "M = [m_{ij}]",
         &format!("M = {}", b.tex_matrix(&r)),
         vec![b.matrix("M", &r)],

@@ -247,6 +247,9 @@ pub struct ConvertRequest {
     /// A 3×3 rotation matrix, row by row.
     #[serde(default)]
     pub rows: Option<[[String; 3]; 3]>,
+    /// A pasted rotation matrix (any format of [`crate::paste`]); replaces `rows` when present.
+    #[serde(default)]
+    pub paste: Option<String>,
     #[serde(default)]
     pub sequence: Option<String>,
     #[serde(default)]
@@ -336,7 +339,17 @@ fn input_quaternion(
             Ok(q)
         }
         From::Matrix => {
-            let r = input::grid("rows", need(&req.rows, "rows.0.0", "a 3×3 matrix")?)?;
+            let r = match req.paste.as_deref().map(str::trim) {
+                Some(t) if !t.is_empty() => {
+                    let r4 = crate::chain::read_pasted4(t)?;
+                    [
+                        [r4[0][0], r4[0][1], r4[0][2]],
+                        [r4[1][0], r4[1][1], r4[1][2]],
+                        [r4[2][0], r4[2][1], r4[2][2]],
+                    ]
+                }
+                _ => input::grid("rows", need(&req.rows, "rows.0.0", "a 3×3 matrix")?)?,
+            };
             let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
             let m3 = DMat3::from_mat4(m);
             let (rot, accepted) = check_rotation(&m3, "rows")?;

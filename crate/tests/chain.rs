@@ -6,6 +6,16 @@ use serde_json::json;
 use support::*;
 use xform3d::matrix::rows;
 
+test_everywhere! {
+    fn a_pasted_matrix_in_any_format() {
+        let d = compute(json!({ "operation": { "op": "matrix", "rows": [["1","0","0","0"],["0","1","0","0"],["0","0","1","0"],["0","0","0","1"]],
+            "paste": "[0 -1 0; 1 0 0; 0 0 1]" }, "points": [["1", "0", "0"]] })).unwrap();
+        assert_eq!(result_vector(&d, "p'_{1}"), [0.0, 1.0, 0.0, 1.0]);
+        assert!(d.steps[0].explanation.contains("MATLAB matrix (3×3)"), "{}", d.steps[0].explanation);
+        assert_field_error(json!({ "operation": { "op": "matrix", "rows": [["1","0","0","0"],["0","1","0","0"],["0","0","1","0"],["0","0","0","1"]], "paste": "1 2\n3 4" } }), "paste", "2×2");
+    }
+}
+
 fn m(rows: [[&str; 4]; 4]) -> serde_json::Value {
     json!({ "op": "matrix", "rows": rows })
 }
