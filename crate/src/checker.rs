@@ -171,6 +171,12 @@ fn transform_mistakes(
             .ok()
             .and_then(|d| d.results.first().map(|n| numbers(&n.value).0))
     };
+    if shape == (3, 3) {
+        out.push((
+            "The matrix is transposed: that is the inverse rotation (R⁻¹ = Rᵀ)".into(),
+            transpose(want, shape),
+        ));
+    }
     if shape == (4, 4) {
         let mut rot_t = want.to_vec();
         for i in 0..3 {

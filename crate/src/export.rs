@@ -67,8 +67,23 @@ fn num(x: f64, numbers: Numbers, precision: u32, code: bool, latex: bool) -> Str
     }
     match numbers {
         Numbers::Rounded => format::number(x, precision),
-        _ => format!("{x}"), // Rust's shortest round-trip representation
+        _ => short_decimal(x),
     }
+}
+
+/// Rust's shortest round-trip decimal, except that a value within 4 ulps of a decimal with at
+/// most 12 digits after the point is written as that decimal: sin 30° in f64 is
+/// 0.49999999999999994, one ulp from 0.5, and is exported as 0.5 (rounding noise, as 6e-17 is).
+fn short_decimal(x: f64) -> String {
+    let tol = 4.0 * f64::EPSILON * x.abs();
+    for k in 1..=12 {
+        let p = 10f64.powi(k);
+        let y = (x * p).round() / p;
+        if (y - x).abs() <= tol {
+            return format!("{}", y + 0.0);
+        }
+    }
+    format!("{x}")
 }
 
 /// Writes `rows` (a matrix; a vector is one column, given as n rows of 1) in `format`.

@@ -61,12 +61,17 @@ test_everywhere! {
         for f in Format::ALL {
             let text = grid(&r, f, Numbers::Full, 6);
             let back = parse(&text).unwrap_or_else(|e| panic!("{f:?}: {text}\n{}", e.message));
-            // Full precision: exact round trip, except noise (within 1e-12 of an integer, such as
-            // 5.55e-17) written as the integer, and −0 as 0.
-            let want = [[0.1 + 0.2, -1.0 / 3.0, 0.0], [2.5e-9, 123456.789, 0.0]];
+            // Full precision: a round trip within 4 ulps (rounding noise such as 0.1 + 0.2 =
+            // 0.30000000000000004 is written 0.3), noise near integers (5.55e-17) as the
+            // integer, and −0 as 0.
+            let want = [[0.3, -1.0 / 3.0, 0.0], [2.5e-9, 123456.789, 0.0]];
             for i in 0..2 {
-                assert_eq!(back.rows[i], want[i], "{f:?}: {text}");
+                for j in 0..3 {
+                    let (a, w) = (back.rows[i][j], want[i][j]);
+                    assert!((a - w).abs() <= 4.0 * EPS * w.abs(), "{f:?}: {text}");
+                }
             }
+            assert_eq!(back.rows[0][1], -1.0 / 3.0, "{f:?}: a value far from short decimals reads back exactly");
         }
     }
 }

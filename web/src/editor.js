@@ -68,6 +68,14 @@ export class OperationEditor {
         if (f.kind === 'text') input.removeAttribute('inputmode');
         input.addEventListener('input', () => { v[f.id] = input.value; this.changed(f); });
         parts.push(node);
+      } else if (f.kind === 'textarea') {
+        const id = domId(`${base}-${field}`);
+        const wrap = el('div', { class: 'field wide' });
+        const area = el('textarea', { id, 'data-field': field, rows: '3', spellcheck: 'false' });
+        area.value = v[f.id];
+        area.addEventListener('input', () => { v[f.id] = area.value; this.changed(f); });
+        wrap.append(el('label', { for: id }, f.label), area, errorSpan(field));
+        parts.push(wrap);
       } else if (f.kind === 'quat4') {
         const set = el('fieldset', { class: 'vec3 quat4' });
         set.append(el('legend', {}, `${f.label} (${quatOrder === 'wxyz' ? 'w, x, y, z' : 'x, y, z, w'})`));

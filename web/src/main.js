@@ -1,12 +1,28 @@
 // The page: one panel per operation, one wasm call per edit, errors next to their fields, and the
 // last good result kept (dimmed) while the input is bad.
 import init, * as core from '../pkg/xform3d.js';
-import { el, renderDerivation } from './render.js';
+import { el, renderDerivation, exportRows } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 
-const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw' };
+const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true };
+const COPY_KEY = 'xform3d.copyFormat';
+const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
+
+async function copyResult(r, button) {
+  const numbers = copy.format.startsWith('latex') || copy.format === 'plain' ? (options.exact ? 'exact' : 'full') : 'full';
+  const text = core.exportValue({ rows: exportRows(r.value), format: copy.format, numbers, precision: options.precision });
+  const out = document.getElementById('copied');
+  out.textContent = text;
+  try {
+    await navigator.clipboard.writeText(text);
+    button.textContent = 'Copied';
+  } catch {
+    button.textContent = 'Copy failed: the text is shown below';
+  }
+  setTimeout(() => { button.textContent = 'Copy'; }, 1500);
+}
 const panels = new Map();
 
 function panelTitle(p) {
@@ -45,17 +61,65 @@ function update(panel) {
       const t = panel.editor.tValue();
       const charts = el('div', { class: 'charts' });
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend());
-      panel.output.replaceChildren(charts, ...renderDerivation(r.derivation));
+      panel.output.replaceChildren(charts, ...renderDerivation(r.derivation, { onCopy: copyResult }));
       return;
     }
-    const d = panel.points
-      ? core.compute({ operation, options, points: panel.points.points })
-      : core.computeRotation({ operation, options });
+    const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
+    const d = panel.points ? core.compute(request) : core.computeRotation(request);
     clearErrors(panel);
-    panel.output.replaceChildren(...renderDerivation(d));
+    panel.lastRequest = request;
+    panel.output.replaceChildren(...renderDerivation(d, { onCopy: copyResult }), ...extras(panel, d, operation));
   } catch (err) {
     showError(panel, err);
   }
+}
+
+/** Under the steps: reproduce-in-code snippets for rotations. */
+function extras(panel, d, operation) {
+  const out = [];
+  let snip = null;
+  try {
+    if (operation.op === 'euler') {
+      const deg = operation.angles.map((a, i) => Number(d.steps[0].values[0].value.values[i]) * 180 / Math.PI);
+      snip = core.snippets({ euler: { sequence: operation.sequence, degrees: deg } });
+    } else if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
+      snip = core.snippets({ quaternion: d.results[0].value.xyzw });
+    }
+  } catch {
+    snip = null;
+  }
+  if (snip) {
+    const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
+    box.append(el('summary', {}, 'Reproduce in scipy, glam or three.js'));
+    for (const [name, code] of [['scipy', snip.scipy], ['glam (Rust)', snip.glam], ['three.js', snip.threejs]]) {
+      box.append(el('h4', {}, name), el('pre', {}, code));
+    }
+    out.push(box);
+  }
+  return out;
+}
+
+/** The "check my answer" box of a panel. */
+function checker(panel, half) {
+  const box = el('div', { class: 'checker' });
+  const id = `${panel.id}-answer`;
+  const area = el('textarea', { id, rows: '3', spellcheck: 'false', 'data-testid': 'answer', placeholder: 'Paste your matrix, quaternion or angles: [a b; c d], [[a, b], [c, d]], \\begin{bmatrix}…, 1 0 0 …' });
+  const verdict = el('p', { class: 'verdict', role: 'status', 'data-testid': 'verdict' });
+  const run = () => {
+    if (!area.value.trim() || !panel.lastRequest) { verdict.textContent = ''; verdict.className = 'verdict'; return; }
+    try {
+      const v = core.checkAnswer({ half, request: panel.lastRequest, answer: area.value });
+      verdict.textContent = `${v.message} (read as ${v.format})`;
+      verdict.className = `verdict ${v.kind}`;
+    } catch (err) {
+      verdict.textContent = err && err.message ? err.message : String(err);
+      verdict.className = 'verdict error';
+    }
+  };
+  area.addEventListener('input', run);
+  box.append(el('label', { for: id }, 'Check my answer (against the first result)'), area, verdict);
+  panel.runCheck = run;
+  return box;
 }
 
 function buildPanel(p) {
@@ -85,8 +149,10 @@ function buildPanel(p) {
   panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
   form.append(panel.editor.element);
   if (panel.points) form.append(panel.points.element);
+  if (!p.interpolation) panel.checkBox = checker(panel, p.rotation ? 'rotation' : 'transform');
   panel.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
   section.append(form, panel.panelError, panel.output);
+  if (panel.checkBox) section.append(panel.checkBox);
   panel.update = changed;
   return panel;
 }
@@ -112,6 +178,18 @@ function buildOptions() {
     setUnitText(unit.value === 'deg' ? '(degrees)' : '(radians)');
     for (const p of panels.values()) p.computed = false;
     show(location.hash.slice(1));
+  });
+  const exact = document.getElementById('opt-exact');
+  exact.addEventListener('change', () => {
+    options.exact = exact.checked;
+    for (const p of panels.values()) p.computed = false;
+    show(location.hash.slice(1));
+  });
+  const format = document.getElementById('opt-copy');
+  format.value = copy.format;
+  format.addEventListener('change', () => {
+    copy.format = format.value;
+    localStorage.setItem(COPY_KEY, format.value);
   });
   const order = document.getElementById('opt-order');
   order.addEventListener('change', () => {

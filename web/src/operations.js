@@ -80,7 +80,10 @@ export const OPERATIONS = {
   },
   matrix: {
     title: 'A 4×4 matrix',
-    fields: [{ id: 'rows', kind: 'matrix4', label: 'M (row by row)', value: IDENTITY }],
+    fields: [
+      { id: 'rows', kind: 'matrix4', label: 'M (row by row)', value: IDENTITY },
+      { id: 'paste', kind: 'textarea', label: 'or paste it (MATLAB, NumPy, LaTeX, Mathematica, Markdown, plain)', value: '' },
+    ],
   },
 };
 
@@ -103,6 +106,7 @@ export const ROTATION_OPERATIONS = {
       { id: 'angle', kind: 'angle', label: 'Angle θ', value: '90', when: FROM('axis_angle') },
       { id: 'rotvec', kind: 'vec3', label: 'Rotation vector (length = angle)', names: ['rx', 'ry', 'rz'], value: v3(0, 0, 90), when: FROM('rotation_vector'), angle: true },
       { id: 'rows', kind: 'matrix3', label: 'R (row by row)', value: [['0', '-1', '0'], ['1', '0', '0'], ['0', '0', '1']], when: FROM('matrix') },
+      { id: 'paste', kind: 'textarea', label: 'or paste R', value: '', when: FROM('matrix') },
       { id: 'sequence', kind: 'text', label: 'Sequence (ZYX = intrinsic, xyz = extrinsic)', value: 'ZYX', when: FROM('euler') },
       { id: 'angles', kind: 'angles3', label: 'θ₁, θ₂, θ₃', value: v3(30, 45, 60), when: FROM('euler') },
       { id: 'to_sequence', kind: 'text', label: 'Euler angles out, in sequence', value: 'ZYX', hint: 'The lecture: ZYX, R = Rz·Ry·Rx.' },
@@ -114,6 +118,7 @@ export const ROTATION_OPERATIONS = {
       angle: v.from === 'axis_angle' ? v.angle : undefined,
       rotvec: v.from === 'rotation_vector' ? v.rotvec : undefined,
       rows: v.from === 'matrix' ? v.rows : undefined,
+      paste: v.from === 'matrix' ? v.paste : undefined,
       sequence: v.from === 'euler' ? v.sequence : undefined,
       angles: v.from === 'euler' ? v.angles : undefined,
       to_sequence: v.to_sequence,

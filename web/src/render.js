@@ -67,12 +67,25 @@ export function steps(derivation) {
 }
 
 /** A whole derivation: the results (prominent), the conventions, then the steps. */
-export function renderDerivation(d) {
+/** The rows of a value for export: a matrix as is, a vector as a column, a quaternion as a row. */
+export function exportRows(value) {
+  if (value.kind === 'matrix') return value.rows;
+  if (value.kind === 'vector') return value.values.map((v) => [v]);
+  if (value.kind === 'quaternion') return [value.values];
+  return [[value.value]];
+}
+
+export function renderDerivation(d, { onCopy } = {}) {
   const result = el('div', { class: 'result' });
   d.results.forEach((r, i) => {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
     if (i === 0) fig.dataset.testid = 'result-main';
     fig.append(math(`${r.label} =`, false), valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`));
+    if (onCopy) {
+      const button = el('button', { type: 'button', class: 'copy', 'aria-label': 'Copy this result' }, 'Copy');
+      button.addEventListener('click', () => onCopy(r, button));
+      fig.append(button);
+    }
     result.append(fig);
   });
   const out = [result];

@@ -4,10 +4,14 @@ export class Calculator {
     this.page = page;
   }
 
-  async open(panel = '') {
+  /** Opens a panel. Specs read decimals unless they ask for exact values (the page's default). */
+  async open(panel = '', { exact = false } = {}) {
     await this.page.goto(panel ? `./#${panel}` : './');
     await this.page.locator('body[data-ready="true"]').waitFor();
     this.panel = this.page.locator('section.panel:not([hidden])');
+    await this.panel.getByTestId('result-main').waitFor();
+    const box = this.page.locator('#opt-exact');
+    if ((await box.isChecked()) !== exact) await box.setChecked(exact);
     await this.panel.getByTestId('result-main').waitFor();
   }
 

@@ -1,0 +1,56 @@
+// Numbers in and out: expressions, exact values, pasted matrices, copying, checking answers.
+import { test, expect } from '@playwright/test';
+import { Calculator } from './pages/calculator.js';
+
+test('exact values are shown by default', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  expect((await calc.matrixShown())[0]).toEqual(['√3/2', '-1/2', '0', '0']);
+});
+
+test('an angle typed as an expression, with its own unit', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  await calc.paste('angle', 'pi/2 rad');
+  expect((await calc.matrixShown())[0]).toEqual(['0', '-1', '0', '0']);
+  await calc.paste('angle', '2 * (3 + 4');
+  await expect(calc.errorFor('angle')).toContainText('at column 11');
+});
+
+test('a pasted MATLAB matrix is read and its format named', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('inverse');
+  await calc.panel.locator('[data-op-select="of"]').selectOption('matrix');
+  await calc.paste('of.paste', '[2 0 0 1; 0 2 0 2; 0 0 2 3; 0 0 0 1]');
+  await expect(calc.panel.locator('.steps .explanation').first()).toContainText('MATLAB matrix (4×4)');
+  expect((await calc.matrixShown())[0]).toEqual(['0.5', '0', '0', '-0.5']);
+});
+
+test('copy puts the result on the clipboard in the chosen format, and remembers it', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  await page.locator('#opt-copy').selectOption('matlab');
+  await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
+  await expect(page.getByTestId('copied')).toContainText('[0.8660254037844387 -0.5 0 0; 0.5 0.8660254037844387 0 0;');
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('[0.8660254037844387 -0.5 0 0; 0.5 0.8660254037844387 0 0;');
+  await page.locator('#opt-copy').selectOption('latex_bmatrix');
+  await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('\\frac{\\sqrt{3}}{2} & -\\frac{1}{2}');
+  await page.reload();
+  await expect(page.locator('#opt-copy')).toHaveValue('latex_bmatrix');
+});
+
+test('the answer checker says correct, rounded, or names the mistake', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  const answer = calc.panel.getByTestId('answer');
+  const verdict = calc.panel.getByTestId('verdict');
+  await answer.fill('[√3/2 -1/2 0; 1/2 √3/2 0; 0 0 1]');
+  await expect(verdict).toHaveText(/^Correct\./);
+  await answer.fill('0.866 -0.5 0\n0.5 0.866 0\n0 0 1');
+  await expect(verdict).toContainText('Correct up to rounding to 3 decimals');
+  await answer.fill('[[0.866, 0.5, 0], [-0.5, 0.866, 0], [0, 0, 1]]');
+  await expect(verdict).toContainText('transposed');
+  await expect(verdict).toContainText('NumPy / JSON nested list');
+});
