@@ -216,3 +216,10 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
         ),
     }
 }
+
+/// Reads a pasted matrix, vector or quaternion in any supported format:
+/// returns `{ rows, format }`, or throws `{ field: "paste", message }`.
+#[wasm_bindgen(js_name = parsePaste)]
+pub fn parse_paste(text: &str) -> Result<JsValue, JsValue> {
+    respond(crate::paste::parse(text).map_err(|e| FieldError::new("paste", e.message)))
+}

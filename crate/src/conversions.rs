@@ -237,6 +237,9 @@ pub struct ConvertRequest {
     pub from: From,
     #[serde(default)]
     pub q: Option<[String; 4]>,
+    /// A pasted quaternion (four numbers x, y, z, w in any format); replaces `q` when present.
+    #[serde(default)]
+    pub q_paste: Option<String>,
     #[serde(default)]
     pub axis: Option<[String; 3]>,
     #[serde(default)]
@@ -264,6 +267,29 @@ fn need<'a, T>(v: &'a Option<T>, field: &str, what: &str) -> Result<&'a T, Field
         .ok_or_else(|| FieldError::new(field, format!("Type {what} to convert from")))
 }
 
+/// A pasted quaternion: four numbers, x, y, z, w, in any format of [`crate::paste`].
+fn pasted_quaternion(text: &str) -> Result<DQuat, FieldError> {
+    let p = crate::paste::parse(text).map_err(|e| FieldError::new("q_paste", e.message))?;
+    let f = p.flat();
+    if f.len() != 4 {
+        return Err(FieldError::new(
+            "q_paste",
+            format!(
+                "A quaternion has four numbers (x, y, z, w); the paste has {}",
+                f.len()
+            ),
+        ));
+    }
+    let q = DQuat::from_xyzw(f[0], f[1], f[2], f[3]);
+    if norm(q) == 0.0 || !norm(q).is_finite() {
+        return Err(FieldError::new(
+            "q_paste",
+            "The pasted quaternion is zero or too large, so it is no rotation",
+        ));
+    }
+    Ok(q)
+}
+
 /// The unit quaternion of the input, with the steps that get there.
 fn input_quaternion(
     req: &ConvertRequest,
@@ -272,12 +298,15 @@ fn input_quaternion(
 ) -> Result<DQuat, FieldError> {
     match req.from {
         From::Quaternion => {
-            let q = quaternion::read_nonzero(
-                "q",
-                "q",
-                need(&req.q, "q.x", "a quaternion")?,
-                "which is no rotation (every rotation has |q| = 1)",
-            )?;
+            let q = match req.q_paste.as_deref().map(str::trim) {
+                Some(t) if !t.is_empty() => pasted_quaternion(t)?,
+                _ => quaternion::read_nonzero(
+                    "q",
+                    "q",
+                    need(&req.q, "q.x", "a quaternion")?,
+                    "which is no rotation (every rotation has |q| = 1)",
+                )?,
+            };
             let u = quaternion::normalise_step(b, "q", q);
             let n = norm(q);
             if (n - 1.0).abs() > 4.0 * f64::EPSILON {

@@ -168,3 +168,11 @@ test_everywhere! {
         assert_slice_close(&result_quat(&d, "q"), &[0.0, 1.0, 0.0, 0.0], 2.0 * EPS, "180° about y");
     }
 }
+
+test_everywhere! {
+    fn a_pasted_quaternion() {
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "[0, 0, 0.6, 0.8]" }))).unwrap();
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted q");
+        assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "1 2 3" })), "q_paste", "four numbers");
+    }
+}

@@ -54,3 +54,11 @@ test('the answer checker says correct, rounded, or names the mistake', async ({ 
   await expect(verdict).toContainText('transposed');
   await expect(verdict).toContainText('NumPy / JSON nested list');
 });
+
+test('points can be pasted in any format', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('translate');
+  await calc.panel.getByTestId('points-paste').fill('[[0, 0, 0], [1, 1, 1]]');
+  await expect(calc.result("p'_{2}")).toHaveText(['3', '0', '4', '1']);
+  await expect(calc.panel.locator('.points .hint[role="status"]')).toContainText('Read 2 point(s)');
+});

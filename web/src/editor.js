@@ -256,9 +256,10 @@ export class ChainEditor {
 
 /** The points to transform with a panel's result. */
 export class PointsEditor {
-  constructor({ base, onChange, points = [['1', '2', '3']] }) {
+  constructor({ base, onChange, points = [['1', '2', '3']], parse }) {
     this.base = base;
     this.onChange = onChange;
+    this.parse = parse;
     this.points = points.map((p) => [...p]);
     this.element = el('fieldset', { class: 'points' });
     this.render();
@@ -282,6 +283,26 @@ export class PointsEditor {
     });
     const add = el('button', { type: 'button', class: 'add' }, 'Add a point');
     add.addEventListener('click', () => { this.points.push(['0', '0', '0']); this.render(); this.onChange(); });
-    this.element.replaceChildren(legend, ...rows, errorSpan('points'), add);
+    const pasteId = `${this.base}-points-paste`;
+    const paste = el('textarea', { id: pasteId, rows: '2', spellcheck: 'false', 'data-testid': 'points-paste', placeholder: '1 2 3\n4 5 6   or   [[1, 2, 3], [4, 5, 6]]' });
+    const note = el('span', { class: 'hint', role: 'status' });
+    paste.addEventListener('input', () => {
+      if (!paste.value.trim() || !this.parse) return;
+      try {
+        const p = this.parse(paste.value);
+        const rows = p.rows[0].length === 3 ? p.rows : p.rows.length === 3 ? p.rows[0].map((_, j) => p.rows.map((r) => r[j])) : null;
+        if (!rows) { note.textContent = 'Points need three coordinates each (one point per row).'; return; }
+        this.points = rows.map((r) => r.map(String));
+        note.textContent = `Read ${rows.length} point(s) as ${p.format.replace(/_/g, ' ')}.`;
+        this.render();
+        this.onChange();
+      } catch (err) {
+        note.textContent = err && err.message ? err.message : String(err);
+      }
+    });
+    const pasteField = el('div', { class: 'field wide' });
+    pasteField.append(el('label', { for: pasteId }, 'or paste points (any format)'), paste, note);
+    this.pasteField = this.pasteField || pasteField;
+    this.element.replaceChildren(legend, ...rows, errorSpan('points'), add, this.pasteField);
   }
 }

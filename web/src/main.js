@@ -145,7 +145,7 @@ function buildPanel(p) {
   } else {
     panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
   }
-  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed });
+  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed, parse: (t) => core.parsePaste(t) });
   panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
   form.append(panel.editor.element);
   if (panel.points) form.append(panel.points.element);

@@ -102,6 +102,7 @@ export const ROTATION_OPERATIONS = {
         value: 'quaternion',
       },
       { id: 'q', kind: 'quat4', label: 'q', value: q4(0.1, 0.2, 0.3, 0.9), when: FROM('quaternion') },
+      { id: 'q_paste', kind: 'textarea', label: 'or paste q (x, y, z, w in any format)', value: '', when: FROM('quaternion') },
       { id: 'axis', kind: 'vec3', label: 'Axis a', names: ['ax', 'ay', 'az'], value: v3(1, 1, 0), when: FROM('axis_angle') },
       { id: 'angle', kind: 'angle', label: 'Angle θ', value: '90', when: FROM('axis_angle') },
       { id: 'rotvec', kind: 'vec3', label: 'Rotation vector (length = angle)', names: ['rx', 'ry', 'rz'], value: v3(0, 0, 90), when: FROM('rotation_vector'), angle: true },
@@ -114,6 +115,7 @@ export const ROTATION_OPERATIONS = {
     request: (v) => ({
       from: v.from,
       q: v.from === 'quaternion' ? v.q : undefined,
+      q_paste: v.from === 'quaternion' ? v.q_paste : undefined,
       axis: v.from === 'axis_angle' ? v.axis : undefined,
       angle: v.from === 'axis_angle' ? v.angle : undefined,
       rotvec: v.from === 'rotation_vector' ? v.rotvec : undefined,
