@@ -3,6 +3,7 @@
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
 import { OPERATIONS, ITEM_OPS, ROTATION_OPERATIONS, KEY_OPERATIONS } from './operations.js';
+import { cleanValues, cleanItems, cleanPoints } from './state.js';
 
 const domId = (s) => s.replace(/[^A-Za-z0-9_-]/g, '-');
 
@@ -52,6 +53,17 @@ export class OperationEditor {
 
   fid(id) {
     return this.prefix ? `${this.prefix}.${id}` : id;
+  }
+
+  getState() {
+    return structuredClone(this.values);
+  }
+
+  /** Replaces the values (validated; throws on anything malformed). */
+  setState(values) {
+    const clean = cleanValues(this.op, values);
+    this.values = { ...Object.fromEntries(this.def.fields.map((f) => [f.id, structuredClone(f.value)])), ...clean };
+    this.render();
   }
 
   render() {
@@ -202,6 +214,16 @@ export class ChoosableEditor {
   operation() {
     return this.editor.operation();
   }
+
+  getState() {
+    return { op: this.editor.op, values: this.editor.getState() };
+  }
+
+  setState(st) {
+    const [item] = cleanItems([st]);
+    this.select.value = item.op;
+    this.build(item.op, item.values);
+  }
 }
 
 /** A list of operations, applied in order (the first acts first). */
@@ -249,6 +271,16 @@ export class ChainEditor {
     this.items = this.editors.map((e) => ({ op: e.editor.op, values: e.editor.values }));
   }
 
+  getState() {
+    this.capture();
+    return { items: structuredClone(this.items) };
+  }
+
+  setState(st) {
+    this.items = cleanItems(st && st.items);
+    this.rebuild();
+  }
+
   operation() {
     return { op: 'chain', items: this.editors.map((e) => e.operation()) };
   }
@@ -256,6 +288,15 @@ export class ChainEditor {
 
 /** The points to transform with a panel's result. */
 export class PointsEditor {
+  getState() {
+    return structuredClone(this.points);
+  }
+
+  setState(points) {
+    this.points = cleanPoints(points);
+    this.render();
+  }
+
   constructor({ base, onChange, points = [['1', '2', '3']], parse }) {
     this.base = base;
     this.onChange = onChange;

@@ -3,6 +3,7 @@
 // drawn as SVG from the core's numbers. One wasm call per edit.
 import { el } from './render.js';
 import { OperationEditor } from './editor.js';
+import { cleanValues } from './state.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const COLORS = { lerp: '#c0392b', slerp: '#1f5fbf', squad: '#2e8b57' };
@@ -118,6 +119,28 @@ export class InterpolationEditor {
       sequence: this.sequence.value,
       samples: 121,
     };
+  }
+
+  getState() {
+    this.capture();
+    return { keys: structuredClone(this.keys), t: this.t.value, sequence: this.sequence.value, shortest: this.shortest.checked };
+  }
+
+  setState(st) {
+    const kinds = ['quaternion', 'axis_angle', 'euler'];
+    if (!st || !Array.isArray(st.keys) || st.keys.length > 64) throw new Error('bad keys');
+    const keys = st.keys.map((k) => {
+      if (!k || !kinds.includes(k.kind)) throw new Error('bad keyframe');
+      return { kind: k.kind, values: cleanValues(`key_${k.kind}`, k.values || {}) };
+    });
+    const text = (v) => typeof v === 'string' && v.length <= 1000;
+    if (!text(st.t) || !text(st.sequence) || typeof st.shortest !== 'boolean') throw new Error('bad settings');
+    this.keys = keys;
+    this.t.value = st.t;
+    this.slider.value = String(this.tValue());
+    this.sequence.value = st.sequence;
+    this.shortest.checked = st.shortest;
+    this.rebuild();
   }
 
   tValue() {

@@ -5,6 +5,7 @@ import { el, renderDerivation, exportRows } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
+import { readHash, permalink, saveLocal, loadLocal, cleanOptions } from './state.js';
 
 const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true };
 const COPY_KEY = 'xform3d.copyFormat';
@@ -52,12 +53,33 @@ function clearErrors(panel) {
   panel.output.classList.remove('stale');
 }
 
+function panelState(panel) {
+  const st = { editor: panel.editor.getState() };
+  if (panel.points) st.points = panel.points.getState();
+  return st;
+}
+
+function applyPanelState(panel, st) {
+  if (!st || typeof st !== 'object') throw new Error('bad panel state');
+  panel.editor.setState(st.editor);
+  if (panel.points && st.points !== undefined) panel.points.setState(st.points);
+  panel.computed = false;
+}
+
+function remember(panel) {
+  const all = loadLocal() || {};
+  all[panel.id] = panelState(panel);
+  all.options = options;
+  saveLocal(all);
+}
+
 function update(panel) {
   try {
     const operation = panel.editor.operation();
     if (panel.interpolation) {
       const r = core.interpolate({ operation, options });
       clearErrors(panel);
+      remember(panel);
       const t = panel.editor.tValue();
       const charts = el('div', { class: 'charts' });
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend());
@@ -68,6 +90,7 @@ function update(panel) {
     const d = panel.points ? core.compute(request) : core.computeRotation(request);
     clearErrors(panel);
     panel.lastRequest = request;
+    remember(panel);
     panel.output.replaceChildren(...renderDerivation(d, { onCopy: copyResult }), ...extras(panel, d, operation));
   } catch (err) {
     showError(panel, err);
@@ -141,7 +164,12 @@ function buildPanel(p) {
         rows: [['2', '-1', '0', '4'], ['1', '2', '0.5', '-1'], ['0', '0', '3', '2'], ['0', '0', '0', '1']],
       });
     }
-    panel.editor = { element: inner.element, operation: () => ({ op: p.composite, of: inner.operation() }) };
+    panel.editor = {
+      element: inner.element,
+      operation: () => ({ op: p.composite, of: inner.operation() }),
+      getState: () => inner.getState(),
+      setState: (st) => inner.setState(st),
+    };
   } else {
     panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
   }
@@ -177,19 +205,35 @@ function buildOptions() {
     options.angle_unit = unit.value;
     setUnitText(unit.value === 'deg' ? '(degrees)' : '(radians)');
     for (const p of panels.values()) p.computed = false;
-    show(location.hash.slice(1));
+    show(currentPanel());
   });
   const exact = document.getElementById('opt-exact');
   exact.addEventListener('change', () => {
     options.exact = exact.checked;
     for (const p of panels.values()) p.computed = false;
-    show(location.hash.slice(1));
+    show(currentPanel());
   });
   const format = document.getElementById('opt-copy');
   format.value = copy.format;
   format.addEventListener('change', () => {
     copy.format = format.value;
     localStorage.setItem(COPY_KEY, format.value);
+  });
+  document.getElementById('permalink').addEventListener('click', async () => {
+    const id = panels.has(currentPanel()) ? currentPanel() : PANELS[0].id;
+    history.replaceState(null, '', permalink(id, { ...panelState(panels.get(id)), options }));
+    const url = location.href;
+    document.getElementById('copied').textContent = url;
+    try {
+      await navigator.clipboard.writeText(url);
+    } catch {
+      // The link is shown under "Last copied" and in the address bar.
+    }
+  });
+  document.getElementById('reset').addEventListener('click', () => {
+    localStorage.removeItem('xform3d.state');
+    history.replaceState(null, '', `#${panels.has(currentPanel()) ? currentPanel() : PANELS[0].id}`);
+    location.reload();
   });
   const order = document.getElementById('opt-order');
   order.addEventListener('change', () => {
@@ -199,16 +243,83 @@ function buildOptions() {
       if (p.editor.render) p.editor.render();
       p.computed = false;
     }
-    show(location.hash.slice(1));
+    show(currentPanel());
   });
   precision.addEventListener('input', () => {
     const n = Number.parseInt(precision.value, 10);
     if (Number.isInteger(n) && n >= 1 && n <= 15) {
       options.precision = n;
       for (const p of panels.values()) p.computed = false;
-      show(location.hash.slice(1));
+      show(currentPanel());
     }
   });
+}
+
+function currentPanel() {
+  try {
+    return readHash(location.hash).panel;
+  } catch {
+    return location.hash.slice(1).split('?')[0];
+  }
+}
+
+function setOptions(o) {
+  Object.assign(options, cleanOptions(o));
+  document.getElementById('opt-unit').value = options.angle_unit;
+  document.getElementById('opt-order').value = options.quat_order;
+  document.getElementById('opt-precision').value = String(options.precision);
+  document.getElementById('opt-exact').checked = options.exact;
+  setUnitText(options.angle_unit === 'deg' ? '(degrees)' : '(radians)');
+  setQuatOrder(options.quat_order);
+  for (const p of panels.values()) {
+    if (p.editor.render) p.editor.render();
+    p.computed = false;
+  }
+}
+
+function notice(text) {
+  const box = document.getElementById('notice');
+  box.textContent = text;
+  box.hidden = !text;
+}
+
+/** A permalink in the address bar, if there is one: validated, else the defaults and a notice. */
+function applyHash() {
+  let parsed;
+  try {
+    parsed = readHash(location.hash);
+  } catch (err) {
+    notice(`This link could not be read (${err.message}), so the defaults are shown.`);
+    return;
+  }
+  if (!parsed.state) return;
+  const panel = panels.get(parsed.panel);
+  try {
+    if (!panel) throw new Error(`there is no panel “${String(parsed.panel).slice(0, 40)}”`);
+    setOptions(parsed.state.options || {});
+    applyPanelState(panel, parsed.state);
+    notice('');
+  } catch (err) {
+    notice(`This link could not be read (${err.message}), so the defaults are shown.`);
+  }
+}
+
+/** The last state of every panel from localStorage, then the permalink (which wins). */
+function restore() {
+  const all = loadLocal();
+  if (all) {
+    setOptions(all.options || {});
+    for (const [id, panel] of panels) {
+      if (all[id]) {
+        try {
+          applyPanelState(panel, all[id]);
+        } catch {
+          // A stale or damaged entry: that panel keeps its defaults.
+        }
+      }
+    }
+  }
+  applyHash();
 }
 
 async function start() {
@@ -231,8 +342,9 @@ async function start() {
     panels.set(p.id, panel);
   }
   buildOptions();
-  window.addEventListener('hashchange', () => show(location.hash.slice(1)));
-  show(location.hash.slice(1));
+  restore();
+  window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
+  show(currentPanel());
   document.body.dataset.ready = 'true';
 }
 

@@ -14,7 +14,8 @@ export function el(tag, attrs = {}, text) {
 }
 
 export function math(latex, display = true) {
-  const holder = el('div', { class: display ? 'math display' : 'math' });
+  // Display formulas may scroll sideways on narrow screens: focusable, so the keyboard can too.
+  const holder = el('div', display ? { class: 'math display', tabindex: '0' } : { class: 'math' });
   katex.render(latex, holder, { ...KATEX_OPTIONS, displayMode: display });
   return holder;
 }

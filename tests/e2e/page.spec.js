@@ -1,0 +1,152 @@
+// The page as a product: permalinks, memory across reloads, hostile links, the CSP, no network
+// beyond the page's own files, accessibility, a narrow screen, and a screenshot of every panel.
+import { test, expect } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { Calculator } from './pages/calculator.js';
+
+const require = createRequire(import.meta.url);
+const AXE = readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
+
+test('a permalink restores the panel, its inputs and the conventions', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('pivot');
+  await calc.type('angle', '45');
+  await page.locator('#opt-unit').selectOption('rad');
+  await calc.paste('angle', '0.5');
+  await page.locator('#permalink').click();
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(link).toContain('#pivot?s=');
+  const before = await calc.matrixShown();
+  const fresh = await context.newPage();
+  await fresh.evaluate(() => localStorage.clear()).catch(() => {});
+  await fresh.goto(link);
+  await fresh.locator('body[data-ready="true"]').waitFor();
+  const other = new Calculator(fresh);
+  other.panel = fresh.locator('section.panel:not([hidden])');
+  await expect(other.field('angle')).toHaveValue('0.5');
+  await expect(fresh.locator('#opt-unit')).toHaveValue('rad');
+  expect(await other.matrixShown()).toEqual(before);
+});
+
+test('a reload restores what was typed', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('translate');
+  await calc.type('d.x', '7');
+  await page.reload();
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(calc.field('d.x')).toHaveValue('7');
+});
+
+for (const hostile of [
+  '#pivot?s=%3Cscript%3Ealert(1)%3C%2Fscript%3E',
+  '#rotate?s=eyJlZGl0b3IiOnsiYXhpcyI6InciLCJhbmdsZSI6IjMwIn19', // axis "w"
+  '#nothing?s=e30',
+  '#rotate?s=' + 'A'.repeat(30000),
+  '#rotate?x=1',
+]) {
+  test(`a malformed or hostile link falls back to defaults: ${hostile.slice(0, 40)}`, async ({ page }) => {
+    const problems = [];
+    page.on('pageerror', (e) => problems.push(String(e)));
+    page.on('dialog', (d) => { problems.push('dialog'); d.dismiss(); });
+    await page.goto(`./${hostile}`);
+    await page.locator('body[data-ready="true"]').waitFor();
+    await expect(page.locator('#notice')).toContainText('could not be read');
+    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-main')).toBeVisible();
+    expect(problems).toEqual([]);
+  });
+}
+
+test('no CSP violation and no request beyond the page\'s own files', async ({ page, baseURL }) => {
+  const violations = [];
+  const foreign = [];
+  page.on('request', (r) => { if (!r.url().startsWith(baseURL) && !r.url().startsWith('data:')) foreign.push(r.url()); });
+  await page.addInitScript(() => {
+    window.__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  const afterLoad = [];
+  page.on('request', (r) => afterLoad.push(r.url()));
+  for (const tab of await page.locator('nav .tab').all()) {
+    await tab.click();
+    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-main')).toBeVisible();
+  }
+  await page.locator('nav .tab[data-panel="rotate"]').click();
+  await calc.type('angle', '45');
+  await expect(calc.result("p'_{1}").first()).toBeVisible();
+  expect(await page.evaluate(() => window.__csp)).toEqual([]);
+  expect(foreign).toEqual([]);
+  expect(afterLoad).toEqual([]);
+});
+
+test('axe-core finds no accessibility violation on any panel', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  const found = [];
+  for (const tab of await page.locator('nav .tab').all()) {
+    await tab.click();
+    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-main')).toBeVisible();
+    // axe-core is injected through the test harness, not the page, so the CSP stays strict.
+    const result = await page.evaluate(async (src) => {
+      if (!window.axe) (0, eval)(src);
+      const r = await window.axe.run(document, { resultTypes: ['violations'] });
+      return r.violations.map((v) => `${v.id}: ${v.nodes.length} (${v.nodes[0].target.join(' ')})`);
+    }, AXE);
+    for (const v of result) found.push(`${await tab.textContent()} → ${v}`);
+  }
+  expect(found).toEqual([]);
+});
+
+test('usable at 375 px wide: no sideways scrolling of the page', async ({ page }) => {
+  await page.setViewportSize({ width: 375, height: 800 });
+  const calc = new Calculator(page);
+  await calc.open('arbitrary_axis', { exact: true });
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+  expect(overflow).toBeLessThanOrEqual(0);
+});
+
+test('a screenshot of every panel, light and dark (artifacts)', async ({ page }, info) => {
+  test.setTimeout(90_000);
+  for (const scheme of ['light', 'dark']) {
+    await page.emulateMedia({ colorScheme: scheme });
+    const calc = new Calculator(page);
+    await calc.open('translate', { exact: true });
+    for (const tab of await page.locator('nav .tab').all()) {
+      await tab.click();
+      const id = await tab.getAttribute('data-panel');
+      await expect(page.locator(`#panel-${id}`).getByTestId('result-main')).toBeVisible();
+      await page.screenshot({ path: `artifacts/screenshots/${scheme}-${id}.png`, fullPage: true });
+    }
+  }
+  info.annotations.push({ type: 'screenshots', description: 'tests/artifacts/screenshots/' });
+});
+
+test('keystroke-to-repaint latency (a measurement, printed, not asserted)', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('arbitrary_axis', { exact: true });
+  const input = calc.field('angle');
+  await input.fill('1');
+  const samples = [];
+  for (let k = 0; k < 60; k++) {
+    const ms = await page.evaluate(() => new Promise((resolve) => {
+      const el = document.querySelector('section.panel:not([hidden]) [data-field="angle"]');
+      const out = document.querySelector('section.panel:not([hidden]) [data-testid="output"]');
+      const t0 = performance.now();
+      const obs = new MutationObserver(() => {
+        obs.disconnect();
+        requestAnimationFrame(() => resolve(performance.now() - t0));
+      });
+      obs.observe(out, { childList: true, subtree: true });
+      el.value = String(10 + Math.random() * 300);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }));
+    samples.push(ms);
+  }
+  samples.sort((a, b) => a - b);
+  const p = (q) => samples[Math.min(samples.length - 1, Math.floor(q * samples.length))].toFixed(1);
+  console.log(`latency: keystroke → repaint on the 7-matrix panel, 60 edits: median ${p(0.5)} ms, p95 ${p(0.95)} ms`);
+  expect(samples.length).toBe(60);
+});

@@ -1,0 +1,105 @@
+// The page's state in the URL (a permalink) and in localStorage. Everything read back is
+// validated against the forms' own definitions: unknown names, wrong shapes and over-long
+// strings are dropped, and a malformed or hostile URL falls back to the defaults with a message.
+import { OPERATIONS, ROTATION_OPERATIONS, KEY_OPERATIONS, ITEM_OPS } from './operations.js';
+
+const MAX_TEXT = 1000;
+const MAX_ITEMS = 32;
+const STORE_KEY = 'xform3d.state';
+
+const DEFS = { ...OPERATIONS, ...ROTATION_OPERATIONS, ...KEY_OPERATIONS };
+
+function isText(v) {
+  return typeof v === 'string' && v.length <= MAX_TEXT;
+}
+
+function shapeOk(def, v) {
+  const f = def.value;
+  if (typeof f === 'string') return isText(v);
+  if (!Array.isArray(v) || v.length !== f.length) return false;
+  return f.every((x, i) => (Array.isArray(x) ? Array.isArray(v[i]) && v[i].length === x.length && v[i].every(isText) : isText(v[i])));
+}
+
+/** The values of one form, keeping only known fields of the right shape. */
+export function cleanValues(op, values) {
+  const def = DEFS[op];
+  if (!def || typeof values !== 'object' || values === null) throw new Error('unknown form');
+  const out = {};
+  for (const f of def.fields) {
+    if (f.id in values) {
+      if (!shapeOk(f, values[f.id])) throw new Error(`bad field ${f.id}`);
+      if (f.kind === 'select' && !f.options.some(([o]) => o === values[f.id])) throw new Error(`bad choice ${f.id}`);
+      out[f.id] = structuredClone(values[f.id]);
+    }
+  }
+  return out;
+}
+
+export function cleanItems(items) {
+  if (!Array.isArray(items) || items.length > MAX_ITEMS) throw new Error('bad items');
+  return items.map((it) => {
+    if (!it || !ITEM_OPS.includes(it.op)) throw new Error('bad item');
+    return { op: it.op, values: cleanValues(it.op, it.values || {}) };
+  });
+}
+
+export function cleanPoints(points) {
+  if (!Array.isArray(points) || points.length > 100 || !points.every((p) => Array.isArray(p) && p.length === 3 && p.every(isText))) {
+    throw new Error('bad points');
+  }
+  return points.map((p) => [...p]);
+}
+
+export function cleanOptions(o) {
+  const out = {};
+  if (!o || typeof o !== 'object') return out;
+  if (o.angle_unit === 'deg' || o.angle_unit === 'rad') out.angle_unit = o.angle_unit;
+  if (o.quat_order === 'xyzw' || o.quat_order === 'wxyz') out.quat_order = o.quat_order;
+  if (Number.isInteger(o.precision) && o.precision >= 1 && o.precision <= 15) out.precision = o.precision;
+  if (typeof o.exact === 'boolean') out.exact = o.exact;
+  return out;
+}
+
+function toBase64Url(text) {
+  const bytes = new TextEncoder().encode(text);
+  let bin = '';
+  for (const b of bytes) bin += String.fromCharCode(b);
+  return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+function fromBase64Url(s) {
+  if (!/^[A-Za-z0-9_-]{0,20000}$/.test(s)) throw new Error('not base64url');
+  const bin = atob(s.replace(/-/g, '+').replace(/_/g, '/'));
+  return new TextDecoder('utf-8', { fatal: true }).decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
+}
+
+/** `#panel` or `#panel?s=…` → { panel, state } (state undefined when absent). */
+export function readHash(hash) {
+  const h = hash.startsWith('#') ? hash.slice(1) : hash;
+  const [panel, query] = h.split('?', 2);
+  if (!query) return { panel };
+  const m = /^s=(.*)$/.exec(query);
+  if (!m) throw new Error('unknown parameters');
+  return { panel, state: JSON.parse(fromBase64Url(m[1])) };
+}
+
+export function permalink(panel, state) {
+  return `#${panel}?s=${toBase64Url(JSON.stringify(state))}`;
+}
+
+export function saveLocal(all) {
+  try {
+    localStorage.setItem(STORE_KEY, JSON.stringify(all));
+  } catch {
+    // Storage may be full or disabled: the permalink still works.
+  }
+}
+
+export function loadLocal() {
+  try {
+    const v = JSON.parse(localStorage.getItem(STORE_KEY) || 'null');
+    return v && typeof v === 'object' ? v : null;
+  } catch {
+    return null;
+  }
+}
