@@ -307,8 +307,20 @@ impl Path {
             return;
         }
         let step = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
-        for (k, out) in quats.chunks_exact_mut(4).enumerate() {
-            out.copy_from_slice(&self.at(method, k as f64 * step).to_array());
+        // One loop per method, so that each inner loop is the method alone (the same operations
+        // as `at`, hence bit for bit the same results).
+        match method {
+            Method::Lerp => fill(quats, step, |t| self.at(Method::Lerp, t)),
+            Method::Slerp => {
+                if let [seg] = self.segments[..] {
+                    // A single segment: no search for it per sample (locate gives i = 0 and
+                    // s = t·1 − 0 = t, exactly).
+                    fill(quats, step, |t| seg.at(t));
+                } else {
+                    fill(quats, step, |t| self.at(Method::Slerp, t));
+                }
+            }
+            Method::Squad => fill(quats, step, |t| self.at(Method::Squad, t)),
         }
         let Some(speed) = speed else { return };
         if n == 1 {
@@ -320,6 +332,14 @@ impl Path {
             let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
             speed[k] = angle_between(get(a), get(b)) / ((b - a) as f64 * step);
         }
+    }
+}
+
+/// Writes f(k·step) for every sample k as x, y, z, w.
+#[inline(always)]
+fn fill(quats: &mut [f64], step: f64, f: impl Fn(f64) -> DQuat) {
+    for (k, out) in quats.chunks_exact_mut(4).enumerate() {
+        out.copy_from_slice(&f(k as f64 * step).to_array());
     }
 }
 

@@ -279,14 +279,13 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             } else {
                 f64::NAN
             };
-            b.step(
+            b.step_and_result(
                 "The dot product",
                 "As for vectors: the sum of the products of the components, equal to |p||q| cos φ where φ is the angle between them in 4D.",
                 "p \\cdot q = x_p x_q + y_p y_q + z_p z_q + w_p w_q = |p||q|\\cos\\varphi",
                 &format!("p\\cdot q = {},\\quad \\cos\\varphi = {}", b.tex(d), if cos_phi.is_nan() { "\\text{undefined (a zero quaternion)}".into() } else { b.tex(cos_phi) }),
-                vec![b.scalar("p \\cdot q", d)],
+                b.scalar("p \\cdot q", d),
             );
-            b.result(b.scalar("p \\cdot q", d));
         }
         AlgebraKind::Angle => {
             let p = read_nonzero(
@@ -315,47 +314,43 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
         AlgebraKind::Add => {
             let p = second(req)?;
             let sum = DQuat::from_vec4(glam::DVec4::from(p) + glam::DVec4::from(q));
-            b.step(
+            b.step_and_result(
                 "The sum",
                 "Component by component; the sum of two unit quaternions is in general not a unit quaternion.",
                 "p + q = [\\mathbf{v}_p + \\mathbf{v}_q,\\ s_p + s_q]",
                 &format!("p + q = {},\\quad |p + q| = {}", b.tex_quat(sum), b.tex(norm(sum))),
-                vec![b.quat("p+q", sum)],
+                b.quat("p+q", sum),
             );
-            b.result(b.quat("p+q", sum));
         }
         AlgebraKind::Negate => {
             let n = -q;
-            b.step(
+            b.step_and_result(
                 "The negation",
                 "Every component changes sign. As a rotation −q is the same as q: the axis flips and the angle becomes 360° − θ, which is the same turn.",
                 "-q = [-\\mathbf{v},\\ -s] = [-x, -y, -z, -w]",
                 &format!("-q = {}", b.tex_quat(n)),
-                vec![b.quat("-q", n)],
+                b.quat("-q", n),
             );
-            b.result(b.quat("-q", n));
         }
         AlgebraKind::Magnitude => {
             let n = norm(q);
-            b.step(
+            b.step_and_result(
                 "The magnitude",
                 "The length of q as a 4-vector; unit quaternions (|q| = 1) are the rotations.",
                 "|q| = \\sqrt{x^2 + y^2 + z^2 + w^2}",
                 &format!("|q| = {}", b.tex(n)),
-                vec![b.scalar("|q|", n)],
+                b.scalar("|q|", n),
             );
-            b.result(b.scalar("|q|", n));
         }
         AlgebraKind::Conjugate => {
             let c = conjugate(q);
-            b.step(
+            b.step_and_result(
                 "The conjugate",
                 "The vector part changes sign; for a unit quaternion the conjugate is the inverse rotation.",
                 "q^* = [\\mathbf{v}\\ s]^* = [-\\mathbf{v}\\ s] = [-x, -y, -z, w]",
                 &format!("q^* = {}", b.tex_quat(c)),
-                vec![b.quat("q^*", c)],
+                b.quat("q^*", c),
             );
-            b.result(b.quat("q^*", c));
         }
         AlgebraKind::Inverse => {
             let n = norm(q);

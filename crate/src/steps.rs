@@ -288,6 +288,19 @@ impl Builder {
         self.derivation.steps.push(step);
     }
 
+    /// A step whose one value is also a result of the derivation.
+    pub fn step_and_result(
+        &mut self,
+        title: &str,
+        explanation: &str,
+        symbolic: &str,
+        numeric: &str,
+        named: Named,
+    ) {
+        self.step(title, explanation, symbolic, numeric, vec![named.clone()]);
+        self.result(named);
+    }
+
     /// Puts the main result first (the operation's matrix, ahead of what its steps added).
     pub fn main_result(&mut self, named: Named) {
         self.derivation.results.insert(0, named);
