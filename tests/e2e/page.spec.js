@@ -150,3 +150,23 @@ test('keystroke-to-repaint latency (a measurement, printed, not asserted)', asyn
   console.log(`latency: keystroke → repaint on the 7-matrix panel, 60 edits: median ${p(0.5)} ms, p95 ${p(0.95)} ms`);
   expect(samples.length).toBe(60);
 });
+
+test('every panel offers the lecture examples, and choosing one computes it', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  for (const tab of await page.locator('nav .tab').all()) {
+    await tab.click();
+    const panel = page.locator('section.panel:not([hidden])');
+    const select = panel.getByTestId('preset');
+    const n = await select.locator('option').count();
+    expect(n, await tab.textContent()).toBeGreaterThan(1);
+    for (let i = 0; i < n - 1; i++) {
+      await select.selectOption(String(i));
+      await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+      await expect(panel.getByTestId('result-main')).toBeVisible();
+    }
+  }
+  await page.locator('nav .tab[data-panel="pivot"]').click();
+  await calc.panel.getByTestId('preset').selectOption('0');
+  await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '0', '1']);
+});

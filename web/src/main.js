@@ -6,6 +6,7 @@ import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitTex
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions } from './state.js';
+import { PRESETS } from './presets.js';
 
 const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true };
 const COPY_KEY = 'xform3d.copyFormat';
@@ -148,6 +149,23 @@ function checker(panel, half) {
 function buildPanel(p) {
   const section = el('section', { class: 'panel', id: `panel-${p.id}`, 'aria-labelledby': `title-${p.id}`, hidden: '' });
   section.append(el('h2', { id: `title-${p.id}` }, panelTitle(p)));
+  const presets = PRESETS[p.id] || [];
+  if (presets.length) {
+    const id = `${p.id}-preset`;
+    const select = el('select', { id, 'data-testid': 'preset' });
+    select.append(el('option', { value: '' }, 'Choose a worked example…'));
+    presets.forEach(([name], i) => select.append(el('option', { value: String(i) }, name)));
+    select.addEventListener('change', () => {
+      const chosen = presets[Number(select.value)];
+      if (!chosen) return;
+      applyPanelState(panel, chosen[1]);
+      panel.update();
+      select.value = '';
+    });
+    const wrap = el('div', { class: 'presets' });
+    wrap.append(el('label', { for: id }, 'Lecture examples'), select);
+    section.append(wrap);
+  }
   const form = el('form', { class: 'inputs', autocomplete: 'off', novalidate: '' });
   form.addEventListener('submit', (e) => e.preventDefault());
   const panel = { id: p.id, section };
