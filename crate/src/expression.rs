@@ -321,7 +321,7 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn expect(&mut self, want: Tok, what: &str) -> Result<(), ExprError> {
+    fn consume(&mut self, want: Tok, what: &str) -> Result<(), ExprError> {
         if self.peek() == want {
             self.pos += 1;
             Ok(())
@@ -356,7 +356,7 @@ impl<'a> Parser<'a> {
             Tok::LParen => {
                 self.pos += 1;
                 let v = self.sum()?;
-                self.expect(Tok::RParen, "“)”")?;
+                self.consume(Tok::RParen, "“)”")?;
                 Ok(v)
             }
             Tok::Ident(..) => {
@@ -380,16 +380,16 @@ impl<'a> Parser<'a> {
                     self.depth -= 1;
                     return apply(&name, a, None, col);
                 }
-                self.expect(Tok::LParen, &format!("“(” after {name}"))?;
+                self.consume(Tok::LParen, &format!("“(” after {name}"))?;
                 self.enter()?;
                 let a = self.sum()?;
                 let b = if name == "atan2" {
-                    self.expect(Tok::Comma, "“,” between atan2's two arguments")?;
+                    self.consume(Tok::Comma, "“,” between atan2's two arguments")?;
                     Some(self.sum()?)
                 } else {
                     None
                 };
-                self.expect(Tok::RParen, "“)”")?;
+                self.consume(Tok::RParen, "“)”")?;
                 self.depth -= 1;
                 apply(&name, a, b, col)
             }
