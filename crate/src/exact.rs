@@ -64,9 +64,31 @@ fn close(value: f64, x: f64) -> bool {
     (value - x).abs() <= TOLERANCE
 }
 
+thread_local! {
+    /// A derivation shows the same numbers many times (in its values, its LaTeX and its
+    /// results): remember the last few thousand answers.
+    static CACHE: std::cell::RefCell<std::collections::HashMap<u64, Option<Exact>>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
+}
+
 /// The exact form of `x`, if there is one this module knows; None for integers (the formatter
 /// shows those already), non-finite values and numbers with no such form.
 pub fn exact(x: f64) -> Option<Exact> {
+    if let Some(hit) = CACHE.with(|c| c.borrow().get(&x.to_bits()).cloned()) {
+        return hit;
+    }
+    let found = search(x);
+    CACHE.with(|c| {
+        let mut c = c.borrow_mut();
+        if c.len() > 4096 {
+            c.clear();
+        }
+        c.insert(x.to_bits(), found.clone());
+    });
+    found
+}
+
+fn search(x: f64) -> Option<Exact> {
     if !x.is_finite() || x.abs() > 1e6 || (x - x.round()).abs() <= TOLERANCE {
         return None;
     }
@@ -75,7 +97,7 @@ pub fn exact(x: f64) -> Option<Exact> {
     // p/q
     for q in 2..=16i64 {
         let p = (ax * q as f64).round() as i64;
-        if p != 0 && gcd(p, q) == 1 && close(p as f64 / q as f64, ax) {
+        if p != 0 && close(p as f64 / q as f64, ax) && gcd(p, q) == 1 {
             return Some(Exact {
                 text: format!("{sign}{p}/{q}"),
                 latex: format!("{sign}\\frac{{{p}}}{{{q}}}"),
@@ -87,10 +109,10 @@ pub fn exact(x: f64) -> Option<Exact> {
         for k in SQUAREFREE {
             let r = (k as f64).sqrt();
             let p = (ax * q as f64 / r).round() as i64;
-            if p == 0 || p.abs() > 100 || gcd(p, q) != 1 {
+            if p == 0 || p.abs() > 100 || !close(p as f64 * r / q as f64, ax) || gcd(p, q) != 1 {
                 continue;
             }
-            if close(p as f64 * r / q as f64, ax) {
+            {
                 let (t, l) = (term_text(p, k), term_latex(p, k));
                 return Some(if q == 1 {
                     Exact {
@@ -113,10 +135,14 @@ pub fn exact(x: f64) -> Option<Exact> {
                 let (rm, rn) = ((m as f64).sqrt(), (n as f64).sqrt());
                 for b in (-6i64..=6).filter(|&b| b != 0) {
                     let a = ((ax * q as f64 - b as f64 * rn) / rm).round() as i64;
-                    if a == 0 || a.abs() > 12 || gcd(gcd(a, b), q) != 1 {
+                    if a == 0
+                        || a.abs() > 12
+                        || !close((a as f64 * rm + b as f64 * rn) / q as f64, ax)
+                        || gcd(gcd(a, b), q) != 1
+                    {
                         continue;
                     }
-                    if close((a as f64 * rm + b as f64 * rn) / q as f64, ax) {
+                    {
                         // The positive term first: a√m + b√n, or b√n − |a|√m.
                         let ((p, pm), (r, rm_)) = if a > 0 {
                             ((a, m), (b, n))

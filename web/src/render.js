@@ -13,10 +13,51 @@ export function el(tag, attrs = {}, text) {
   return node;
 }
 
+// Typesetting is the slow part of a repaint, so display formulas are typeset in small batches
+// after the results are on screen (a keystroke repaints at once and the steps fill in within a
+// few frames). A newer derivation cancels the batches of an older one.
+let generation = 0;
+let queue = [];
+let scheduled = false;
+const BUDGET_MS = 6;
+
+function typeset(latex, holder, display) {
+  katex.render(latex, holder, { ...KATEX_OPTIONS, displayMode: display });
+}
+
+function drain() {
+  scheduled = false;
+  const t0 = performance.now();
+  while (queue.length && performance.now() - t0 < BUDGET_MS) {
+    const job = queue.shift();
+    if (job.generation === generation) typeset(job.latex, job.holder, true);
+  }
+  if (queue.length) schedule();
+}
+
+function schedule() {
+  if (!scheduled) {
+    scheduled = true;
+    // After the next frame, so that the results are painted before any typesetting starts.
+    requestAnimationFrame(() => setTimeout(drain, 0));
+  }
+}
+
+/** Starts a new derivation: formulas still queued for an older one are dropped. */
+export function newDerivation() {
+  generation += 1;
+  queue = [];
+}
+
 export function math(latex, display = true) {
   // Display formulas may scroll sideways on narrow screens: focusable, so the keyboard can too.
   const holder = el('div', display ? { class: 'math display', tabindex: '0' } : { class: 'math' });
-  katex.render(latex, holder, { ...KATEX_OPTIONS, displayMode: display });
+  if (display) {
+    queue.push({ latex, holder, generation });
+    schedule();
+  } else {
+    typeset(latex, holder, false);
+  }
   return holder;
 }
 
@@ -77,6 +118,7 @@ export function exportRows(value) {
 }
 
 export function renderDerivation(d, { onCopy } = {}) {
+  newDerivation();
   const result = el('div', { class: 'result' });
   d.results.forEach((r, i) => {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
