@@ -21,8 +21,20 @@ let queue = [];
 let scheduled = false;
 const BUDGET_MS = 6;
 
+// Symbolic formulas and labels repeat from one edit to the next: typeset each once and clone it.
+const cache = new Map();
+const CACHE_SIZE = 600;
+
 function typeset(latex, holder, display) {
-  katex.render(latex, holder, { ...KATEX_OPTIONS, displayMode: display });
+  const key = `${display ? 'D' : 'I'}${latex}`;
+  let typeset = cache.get(key);
+  if (!typeset) {
+    typeset = document.createElement('div');
+    katex.render(latex, typeset, { ...KATEX_OPTIONS, displayMode: display });
+    if (cache.size >= CACHE_SIZE) cache.delete(cache.keys().next().value);
+    cache.set(key, typeset);
+  }
+  holder.replaceChildren(...[...typeset.childNodes].map((n) => n.cloneNode(true)));
 }
 
 function drain() {
@@ -56,7 +68,7 @@ export function math(latex, display = true) {
     queue.push({ latex, holder, generation });
     schedule();
   } else {
-    typeset(latex, holder, false);
+    typeset(latex, holder, display);
   }
   return holder;
 }
