@@ -170,3 +170,28 @@ test('every panel offers the lecture examples, and choosing one computes it', as
   await calc.panel.getByTestId('preset').selectOption('0');
   await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '0', '1']);
 });
+
+test('the 3D view loads only when opened, and follows the result', async ({ page, baseURL }) => {
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await page.addInitScript(() => {
+    window.__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  const calc = new Calculator(page);
+  await calc.open('arbitrary_axis');
+  expect(requests.some((u) => u.includes('view3d'))).toBe(false);
+  const view = calc.panel.getByTestId('view3d');
+  await view.getByRole('button', { name: 'Show in 3D' }).click();
+  await expect(view.locator('.hint')).toHaveText(/Grey: before|could not start/);
+  expect(requests.some((u) => u.includes('view3d'))).toBe(true);
+  expect(requests.every((u) => u.startsWith(baseURL) || u.startsWith('data:'))).toBe(true);
+  if ((await view.locator('.hint').textContent()).startsWith('Grey')) {
+    await expect(view.locator('canvas')).toBeVisible();
+    await calc.type('angle', '120'); // the view follows without an error
+    await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
+  }
+  await view.getByRole('button', { name: 'Hide the 3D view' }).click();
+  await expect(view.locator('.view3d-canvas')).toBeHidden();
+  expect(await page.evaluate(() => window.__csp)).toEqual([]);
+});

@@ -92,6 +92,8 @@ function update(panel) {
     clearErrors(panel);
     panel.lastRequest = request;
     remember(panel);
+    panel.lastDerivation = d;
+    if (panel.view) panel.view.update(viewData(d));
     panel.output.replaceChildren(...renderDerivation(d, { onCopy: copyResult }), ...extras(panel, d, operation));
   } catch (err) {
     showError(panel, err);
@@ -121,6 +123,50 @@ function extras(panel, d, operation) {
     out.push(box);
   }
   return out;
+}
+
+/** What the 3D view shows for a transformation's derivation. */
+function viewData(d) {
+  const value = (label) => {
+    for (const s of d.steps) for (const n of s.values) if (n.label === label) return n.value.values;
+    return undefined;
+  };
+  const rows = d.results[0].value.rows;
+  const points = d.results.filter((r) => r.label.startsWith("p'_")).map((r) => r.value.values.slice(0, 3));
+  const p0 = value('P_0');
+  const u = value('u');
+  const line = p0 && u ? [p0, p0.map((c, i) => c + u[i])] : undefined;
+  return { rows, points, line, pivot: value('p_f') };
+}
+
+/** The "Show in 3D" control: three.js is fetched only when it is first opened. */
+function viewControl(panel) {
+  const box = el('div', { class: 'view3d', 'data-testid': 'view3d' });
+  const button = el('button', { type: 'button' }, 'Show in 3D');
+  const status = el('p', { class: 'hint', role: 'status' });
+  const holder = el('div', { class: 'view3d-canvas' });
+  button.addEventListener('click', async () => {
+    if (panel.view) {
+      holder.hidden = !holder.hidden;
+      button.textContent = holder.hidden ? 'Show in 3D' : 'Hide the 3D view';
+      return;
+    }
+    button.disabled = true;
+    status.textContent = 'Loading the 3D view…';
+    try {
+      const { View3D } = await import('./view3d.js');
+      panel.view = new View3D(holder);
+      if (panel.lastDerivation) panel.view.update(viewData(panel.lastDerivation));
+      status.textContent = 'Grey: before; blue: after. Drag to orbit, scroll to zoom.';
+      button.textContent = 'Hide the 3D view';
+    } catch (err) {
+      status.textContent = `The 3D view could not start here (it needs WebGL): ${err && err.message ? err.message : err}`;
+    } finally {
+      button.disabled = false;
+    }
+  });
+  box.append(button, status, holder);
+  return box;
 }
 
 /** The "check my answer" box of a panel. */
@@ -198,6 +244,7 @@ function buildPanel(p) {
   if (!p.interpolation) panel.checkBox = checker(panel, p.rotation ? 'rotation' : 'transform');
   panel.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
   section.append(form, panel.panelError, panel.output);
+  if (panel.points) section.append(viewControl(panel));
   if (panel.checkBox) section.append(panel.checkBox);
   panel.update = changed;
   return panel;

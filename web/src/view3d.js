@@ -1,0 +1,94 @@
+// The 3D view, loaded only when opened (three.js is not in the first download): the axes, a
+// letter F before (grey) and after (blue) the transformation, the transformed points, and the
+// axis through P1 and P2 or the pivot when the panel has one. Orbit with the mouse.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+function letterF() {
+  // An F in the xy-plane, made of three boxes, so that any turn or mirror is visible.
+  const group = new THREE.Group();
+  const parts = [
+    [0.2, 1.6, 0.2, 0.1, 0.8, 0],
+    [0.9, 0.2, 0.2, 0.55, 1.5, 0],
+    [0.6, 0.2, 0.2, 0.4, 0.9, 0],
+  ];
+  for (const [w, h, d, x, y, z] of parts) {
+    const mesh = new THREE.Mesh(new THREE.BoxGeometry(w, h, d));
+    mesh.position.set(x, y, z);
+    group.add(mesh);
+  }
+  return group;
+}
+
+function paint(group, color, opacity) {
+  group.traverse((o) => {
+    if (o.isMesh) o.material = new THREE.MeshStandardMaterial({ color, transparent: opacity < 1, opacity });
+  });
+}
+
+export class View3D {
+  constructor(container) {
+    this.container = container;
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('aria-label', '3D view of the transformation: grey before, blue after');
+    canvas.setAttribute('role', 'img');
+    container.append(canvas);
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    this.scene = new THREE.Scene();
+    const dark = window.matchMedia && window.matchMedia('(prefers-color-scheme: dark)').matches;
+    this.scene.background = new THREE.Color(dark ? 0x15181c : 0xf7f7f5);
+    this.camera = new THREE.PerspectiveCamera(45, 4 / 3, 0.1, 200);
+    this.camera.position.set(6, 5, 8);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.addEventListener('change', () => this.draw());
+    this.scene.add(new THREE.AmbientLight(0xffffff, 0.7));
+    const sun = new THREE.DirectionalLight(0xffffff, 0.8);
+    sun.position.set(3, 5, 4);
+    this.scene.add(sun, new THREE.AxesHelper(3), new THREE.GridHelper(10, 10, 0x888888, 0xcccccc));
+    this.before = letterF();
+    paint(this.before, 0x9aa4af, 0.5);
+    this.after = letterF();
+    paint(this.after, 0x1f5fbf, 1);
+    this.after.matrixAutoUpdate = false;
+    this.extras = new THREE.Group();
+    this.scene.add(this.before, this.after, this.extras);
+    this.resize();
+  }
+
+  resize() {
+    const w = Math.min(this.container.clientWidth || 480, 640);
+    this.renderer.setSize(w, Math.round(w * 0.75));
+    this.camera.aspect = 4 / 3;
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** rows: the 4×4 result row by row; points: transformed points; line: [p1, p2]; pivot. */
+  update({ rows, points = [], line, pivot }) {
+    const m = new THREE.Matrix4();
+    m.set(...rows.flat()); // set() takes rows, as on paper
+    this.after.matrix.copy(m);
+    this.after.matrixWorldNeedsUpdate = true;
+    this.extras.clear();
+    const dot = (p, color) => {
+      const s = new THREE.Mesh(new THREE.SphereGeometry(0.08), new THREE.MeshStandardMaterial({ color }));
+      s.position.set(p[0], p[1], p[2]);
+      this.extras.add(s);
+    };
+    for (const p of points) dot(p, 0xc0392b);
+    if (pivot) dot(pivot, 0x2e8b57);
+    if (line) {
+      const [a, b] = line.map((p) => new THREE.Vector3(...p));
+      const dir = b.clone().sub(a).normalize().multiplyScalar(20);
+      const geo = new THREE.BufferGeometry().setFromPoints([a.clone().sub(dir), a.clone().add(dir)]);
+      this.extras.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ color: 0x2e8b57 })));
+      dot(line[0], 0x2e8b57);
+      dot(line[1], 0x2e8b57);
+    }
+    this.draw();
+  }
+
+  draw() {
+    this.renderer.render(this.scene, this.camera);
+  }
+}
