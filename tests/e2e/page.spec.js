@@ -195,3 +195,31 @@ test('the 3D view loads only when opened, and follows the result', async ({ page
   await expect(view.locator('.view3d-canvas')).toBeHidden();
   expect(await page.evaluate(() => window.__csp)).toEqual([]);
 });
+
+test('the conventions bar switches the product and the Euler sequence everywhere', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('algebra');
+  await expect(calc.stepTitles().first()).toHaveText("Hamilton's product p·q");
+  await page.locator('#opt-product').selectOption('lecture');
+  await expect(calc.stepTitles().first()).toHaveText("The lecture's product qq′");
+  await page.locator('#opt-sequence').fill('xyz');
+  await page.locator('#opt-sequence').dispatchEvent('change');
+  await page.locator('nav .tab[data-panel="euler"]').click();
+  await expect(page.locator('#panel-euler [data-field="sequence"]')).toHaveValue('xyz');
+  await expect(page.locator('#panel-euler .steps summary').first()).toHaveText('The convention: xyz extrinsic');
+  await page.locator('nav .tab[data-panel="convert"]').click();
+  await expect(page.locator('#panel-convert [data-field="to_sequence"]')).toHaveValue('xyz');
+});
+
+test('script tags typed into a field are shown as text, never run', async ({ page }) => {
+  const dialogs = [];
+  page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  await calc.paste('angle', '<img src=x onerror=alert(1)><script>alert(2)</script>');
+  await expect(calc.errorFor('angle')).toContainText('“<img src=x onerror=alert…”');
+  await calc.panel.getByTestId('answer').fill('<script>alert(3)</script>');
+  await expect(calc.panel.getByTestId('verdict')).not.toBeEmpty();
+  expect(await page.locator('section.panel:not([hidden]) img, section.panel:not([hidden]) script').count()).toBe(0);
+  expect(dialogs).toEqual([]);
+});

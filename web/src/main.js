@@ -9,6 +9,8 @@ import { readHash, permalink, saveLocal, loadLocal, cleanOptions } from './state
 import { PRESETS } from './presets.js';
 
 const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true };
+// Page-level conventions: the product shown for p·q, and the Euler sequence every panel starts with.
+const ui = { product: 'hamilton', sequence: 'ZYX' };
 const COPY_KEY = 'xform3d.copyFormat';
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
@@ -74,9 +76,17 @@ function remember(panel) {
   saveLocal(all);
 }
 
+/** The conventions bar's product switch applies to the algebra panel's product. */
+function withProduct(operation) {
+  if (operation.op === 'algebra' && operation.kind === 'product' && ui.product === 'lecture') {
+    return { ...operation, kind: 'lecture_product' };
+  }
+  return operation;
+}
+
 function update(panel) {
   try {
-    const operation = panel.editor.operation();
+    const operation = withProduct(panel.editor.operation());
     if (panel.interpolation) {
       const r = core.interpolate({ operation, options });
       clearErrors(panel);
@@ -299,6 +309,39 @@ function buildOptions() {
     localStorage.removeItem('xform3d.state');
     history.replaceState(null, '', `#${panels.has(currentPanel()) ? currentPanel() : PANELS[0].id}`);
     location.reload();
+  });
+  const product = document.getElementById('opt-product');
+  product.addEventListener('change', () => {
+    ui.product = product.value;
+    const algebra = panels.get('algebra');
+    if (algebra) algebra.computed = false;
+    show(currentPanel());
+  });
+  const sequence = document.getElementById('opt-sequence');
+  sequence.addEventListener('change', () => {
+    ui.sequence = sequence.value.trim();
+    // The Euler sequence of every panel that has one follows the bar (each can still be edited).
+    const set = (panel, field, value) => {
+      const st = panel.editor.getState();
+      const target = st.values ? st.values : st;
+      if (field in target) {
+        target[field] = value;
+        try { panel.editor.setState(st.values ? st : target); } catch { /* keep the panel as it was */ }
+        panel.computed = false;
+      }
+    };
+    for (const panel of panels.values()) {
+      if (panel.interpolation) {
+        const st = panel.editor.getState();
+        st.sequence = ui.sequence;
+        try { panel.editor.setState(st); } catch { /* keep it */ }
+        panel.computed = false;
+      } else if (panel.editor.getState) {
+        set(panel, 'sequence', ui.sequence);
+        set(panel, 'to_sequence', ui.sequence);
+      }
+    }
+    show(currentPanel());
   });
   const order = document.getElementById('opt-order');
   order.addEventListener('change', () => {
