@@ -223,3 +223,20 @@ test('script tags typed into a field are shown as text, never run', async ({ pag
   expect(await page.locator('section.panel:not([hidden]) img, section.panel:not([hidden]) script').count()).toBe(0);
   expect(dialogs).toEqual([]);
 });
+
+test('the single self-contained HTML file works from disk with no network at all', async ({ page }) => {
+  const file = new URL('../../web/dist-single/index.html', import.meta.url).href;
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+  page.on('pageerror', (e) => problems.push(String(e)));
+  await page.goto(`${file}#arbitrary_axis`);
+  await page.locator('body[data-ready="true"]').waitFor();
+  const panel = page.locator('section.panel:not([hidden])');
+  await expect(panel.getByTestId('result-main')).toBeVisible();
+  await panel.locator('[data-field="angle"]').fill('90');
+  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+  expect(requests.every((u) => u.startsWith('file:') || u.startsWith('data:'))).toBe(true);
+  expect(problems).toEqual([]);
+});
