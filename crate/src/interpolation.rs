@@ -380,6 +380,8 @@ pub struct Curve {
     pub angle: Vec<f64>,
     /// Degrees per unit t.
     pub speed: Vec<f64>,
+    /// The rotations themselves, x, y, z, w per sample (for the 3D view).
+    pub quats: Vec<[f64; 4]>,
 }
 
 /// The derivation at the chosen t, and the three curves for the plot.
@@ -574,6 +576,10 @@ pub fn interpolate(
                 .collect(),
             angle,
             speed: speed.iter().map(|v| v.to_degrees()).collect(),
+            quats: quats
+                .chunks_exact(4)
+                .map(|c| [c[0], c[1], c[2], c[3]])
+                .collect(),
         });
     }
     Ok(curves)

@@ -37,3 +37,17 @@ test('t outside [0, 1] is refused with the rule, and the last result stays', asy
   await expect(calc.errorFor('t')).toContainText('outside [0, 1]');
   await expect(calc.output).toHaveClass(/stale/);
 });
+
+test('the 3D view shows the paths on the sphere and follows the t slider', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  const view = calc.panel.getByTestId('view3d');
+  await view.getByRole('button', { name: 'Show in 3D' }).click();
+  await expect(view.locator('.hint')).toHaveText(/paths of the z axis tip|could not start/);
+  if ((await view.locator('.hint').textContent()).includes('paths')) {
+    await expect(view.locator('canvas')).toBeVisible();
+    await calc.panel.getByLabel('t slider').fill('0.8');
+    await expect(calc.field('t')).toHaveValue('0.8');
+    await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
+  }
+});

@@ -92,6 +92,8 @@ function update(panel) {
       clearErrors(panel);
       remember(panel);
       const t = panel.editor.tValue();
+      panel.lastCurves = r.curves;
+      if (panel.view) panel.view.updatePaths(r.curves, t);
       const charts = el('div', { class: 'charts' });
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend());
       panel.output.replaceChildren(charts, ...renderDerivation(r.derivation, { onCopy: copyResult }));
@@ -166,8 +168,11 @@ function viewControl(panel) {
     try {
       const { View3D } = await import('./view3d.js');
       panel.view = new View3D(holder);
-      if (panel.lastDerivation) panel.view.update(viewData(panel.lastDerivation));
-      status.textContent = 'Grey: before; blue: after. Drag to orbit, scroll to zoom.';
+      if (panel.interpolation && panel.lastCurves) panel.view.updatePaths(panel.lastCurves, panel.editor.tValue());
+      else if (panel.lastDerivation) panel.view.update(viewData(panel.lastDerivation));
+      status.textContent = panel.interpolation
+        ? 'The paths of the z axis tip under LERP (red), SLERP (blue) and SQUAD (green); the F turns with SLERP as t moves. Drag to orbit.'
+        : 'Grey: before; blue: after. Drag to orbit, scroll to zoom.';
       button.textContent = 'Hide the 3D view';
     } catch (err) {
       status.textContent = `The 3D view could not start here (it needs WebGL): ${err && err.message ? err.message : err}`;
@@ -254,7 +259,7 @@ function buildPanel(p) {
   if (!p.interpolation) panel.checkBox = checker(panel, p.rotation ? 'rotation' : 'transform');
   panel.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
   section.append(form, panel.panelError, panel.output);
-  if (panel.points) section.append(viewControl(panel));
+  if (panel.points || panel.interpolation) section.append(viewControl(panel));
   if (panel.checkBox) section.append(panel.checkBox);
   panel.update = changed;
   return panel;

@@ -88,6 +88,35 @@ export class View3D {
     this.draw();
   }
 
+  /**
+   * Interpolation: the path that the tip of the z axis follows on the unit sphere under each
+   * method, the three tips at t, and the letter F turned by SLERP at t.
+   */
+  updatePaths(curves, t) {
+    const colors = { lerp: 0xc0392b, slerp: 0x1f5fbf, squad: 0x2e8b57 };
+    this.extras.clear();
+    this.before.visible = false;
+    if (!this.sphere) {
+      this.sphere = new THREE.Mesh(new THREE.SphereGeometry(2, 24, 16), new THREE.MeshBasicMaterial({ color: 0x888888, wireframe: true, transparent: true, opacity: 0.25 }));
+      this.scene.add(this.sphere);
+    }
+    const tip = (q) => new THREE.Vector3(0, 0, 2).applyQuaternion(new THREE.Quaternion(q[0], q[1], q[2], q[3]));
+    for (const c of curves) {
+      const pts = c.quats.map(tip);
+      this.extras.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), new THREE.LineBasicMaterial({ color: colors[c.method] })));
+      const k = Math.round(t * (c.quats.length - 1));
+      const dot = new THREE.Mesh(new THREE.SphereGeometry(0.08), new THREE.MeshStandardMaterial({ color: colors[c.method] }));
+      dot.position.copy(pts[k]);
+      this.extras.add(dot);
+      if (c.method === 'slerp') {
+        const q = c.quats[k];
+        this.after.matrix.makeRotationFromQuaternion(new THREE.Quaternion(q[0], q[1], q[2], q[3]));
+        this.after.matrixWorldNeedsUpdate = true;
+      }
+    }
+    this.draw();
+  }
+
   draw() {
     this.renderer.render(this.scene, this.camera);
   }
