@@ -62,3 +62,13 @@ test('points can be pasted in any format', async ({ page }) => {
   await expect(calc.result("p'_{2}")).toHaveText(['3', '0', '4', '1']);
   await expect(calc.panel.locator('.points .hint[role="status"]')).toContainText('Read 2 point(s)');
 });
+
+test('a 1 MB paste is refused with a message, and the page stays alive', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'matrix');
+  await calc.paste('paste', '1 '.repeat(500_000));
+  await expect(calc.errorFor('paste')).toContainText('at most 100000 are read');
+  await calc.paste('paste', '');
+  await expect(calc.output).not.toHaveClass(/stale/);
+});
