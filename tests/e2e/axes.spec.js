@@ -58,3 +58,12 @@ test('Rodrigues: 120° about (1, 1, 1) permutes the axes', async ({ page }) => {
   await expect(calc.result('R(x)')).toHaveText(['3', '1', '2']);
   expect(await calc.matrixShown()).toEqual([['0', '0', '1', '0'], ['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '0', '1']]);
 });
+
+test('the Euler panel reproduces its rotation in scipy, glam and three.js', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('euler');
+  const box = calc.panel.getByTestId('snippets');
+  await box.locator('summary').click();
+  await expect(box.locator('pre').first()).toContainText("Rotation.from_euler('ZYX', [30, 45, 60], degrees=True)");
+  await expect(box.locator('pre').nth(2)).toContainText("'ZYX'");
+});

@@ -112,29 +112,32 @@ function update(panel) {
   }
 }
 
-/** Under the steps: reproduce-in-code snippets for rotations. */
+/** Under the steps: reproduce-in-code snippets for rotations, made only when opened (so an edit
+ * stays one call into the core). */
 function extras(panel, d, operation) {
-  const out = [];
-  let snip = null;
-  try {
-    if (operation.op === 'euler') {
-      const deg = operation.angles.map((a, i) => Number(d.steps[0].values[0].value.values[i]) * 180 / Math.PI);
-      snip = core.snippets({ euler: { sequence: operation.sequence, degrees: deg } });
-    } else if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
-      snip = core.snippets({ quaternion: d.results[0].value.xyzw });
-    }
-  } catch {
-    snip = null;
+  let request = null;
+  if (operation.op === 'euler' && d.steps[0] && d.steps[0].values[0]) {
+    const degrees = d.steps[0].values[0].value.values.map((r) => (r * 180) / Math.PI);
+    request = { euler: { sequence: operation.sequence, degrees } };
+  } else if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
+    request = { quaternion: d.results[0].value.xyzw };
   }
-  if (snip) {
-    const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
-    box.append(el('summary', {}, 'Reproduce in scipy, glam or three.js'));
-    for (const [name, code] of [['scipy', snip.scipy], ['glam (Rust)', snip.glam], ['three.js', snip.threejs]]) {
-      box.append(el('h4', {}, name), el('pre', {}, code));
+  if (!request) return [];
+  const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
+  box.append(el('summary', {}, 'Reproduce in scipy, glam or three.js'));
+  box.addEventListener('toggle', () => {
+    if (!box.open || box.dataset.filled) return;
+    box.dataset.filled = 'true';
+    try {
+      const snip = core.snippets(request);
+      for (const [name, code] of [['scipy', snip.scipy], ['glam (Rust)', snip.glam], ['three.js', snip.threejs]]) {
+        box.append(el('h4', {}, name), el('pre', {}, code));
+      }
+    } catch (err) {
+      box.append(el('p', { class: 'field-error' }, err && err.message ? err.message : String(err)));
     }
-    out.push(box);
-  }
-  return out;
+  });
+  return [box];
 }
 
 /** What the 3D view shows for a transformation's derivation. */
