@@ -215,14 +215,15 @@ pub struct AlgebraRequest {
     pub v: Option<[String; 3]>,
 }
 
+/// The typed second operand p, or the error that says it is missing.
+fn second_text(req: &AlgebraRequest) -> Result<&[String; 4], FieldError> {
+    req.p
+        .as_ref()
+        .ok_or_else(|| FieldError::new("p.x", "This operation needs a second quaternion p"))
+}
+
 fn second(req: &AlgebraRequest) -> Result<DQuat, FieldError> {
-    match &req.p {
-        Some(p) => read("p", "p", p),
-        None => Err(FieldError::new(
-            "p.x",
-            "This operation needs a second quaternion p",
-        )),
-    }
+    read("p", "p", second_text(req)?)
 }
 
 /// The algebra operations, each with its steps. Returns nothing: results go into `b`.
@@ -288,14 +289,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             );
         }
         AlgebraKind::Angle => {
-            let p = read_nonzero(
-                "p",
-                "p",
-                req.p.as_ref().ok_or_else(|| {
-                    FieldError::new("p.x", "This operation needs a second quaternion p")
-                })?,
-                "so it is no orientation",
-            )?;
+            let p = read_nonzero("p", "p", second_text(req)?, "so it is no orientation")?;
             let q = read_nonzero("q", "q", &req.q, "so it is no orientation")?;
             let pu = normalise_step(b, "p", p);
             let qu = normalise_step(b, "q", q);
