@@ -140,10 +140,35 @@ pub fn shortest(q1: DQuat, q2: DQuat) -> DQuat {
     }
 }
 
-/// SLERP of unit quaternions, along the arc from q₁ to q₂ as given (no flip).
+/// SLERP of unit quaternions, along the arc from q₁ to q₂ as given (no flip); exactly q₁ at
+/// t = 0 and q₂ at t = 1, and for opposite q₁, q₂ the circle of [`SlerpSegment::with_axis`].
 pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> DQuat {
-    let (a, b) = slerp_weights(omega(q1, q2), t);
-    q4(v4(q1) * a + v4(q2) * b)
+    SlerpSegment::new(q1, q2).at(t)
+}
+
+/// Below this chord |q₁ + q₂| the keyframes are opposite points of the 4D sphere (q₂ ≈ −q₁).
+///
+/// Every great circle through q₁ also passes through −q₁, so two (nearly) opposite keyframes do
+/// not say which circle SLERP should follow, and the usual weights sin((1 − t)Ω)/sin Ω divide by
+/// a sin Ω that is all rounding. Inside this band the circle is built from q₁ and a unit 4D
+/// direction e ⟂ q₁ instead: q(t) = q₁·cos(tΩ) + e·sin(tΩ), which has unit length by construction.
+pub const ANTIPODAL: f64 = 1e-6;
+
+/// The part of q₂ perpendicular to q₁ smaller than this is rounding, not a direction.
+pub const NOISE: f64 = 1e-12;
+
+/// How a segment's great circle was chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Circle {
+    /// The two keyframes determine it (the ordinary case).
+    Defined,
+    /// Nearly opposite keyframes whose small difference still fixes the circle; it is very
+    /// sensitive to their last digits.
+    Sensitive,
+    /// Opposite keyframes: the circle is the turn about this axis, the keyframes' own.
+    FromAxis(glam::DVec3),
+    /// Opposite keyframes with no axis of their own: the turn about this axis was taken.
+    Ambiguous(glam::DVec3),
 }
 
 /// A SLERP segment prepared once and evaluated at many t (the batch path).
@@ -153,21 +178,83 @@ pub struct SlerpSegment {
     q2: DVec4,
     omega: f64,
     inv_sin: f64,
+    /// For (nearly) opposite keyframes: the unit direction e ⟂ q₁ of the circle.
+    perp: Option<DVec4>,
+    pub circle: Circle,
+}
+
+/// The own axis of a unit quaternion (v/|v|), if it is not a turn by (a multiple of) 360°.
+fn own_axis(q: DQuat) -> Option<glam::DVec3> {
+    let v = q.xyz();
+    (v.length() >= ANTIPODAL).then(|| v.normalize())
 }
 
 impl SlerpSegment {
+    /// The segment from unit q₁ to unit q₂ as given.
     pub fn new(q1: DQuat, q2: DQuat) -> Self {
-        let omega = omega(q1, q2);
-        SlerpSegment {
-            q1: v4(q1),
-            q2: v4(q2),
-            omega,
-            inv_sin: 1.0 / omega.sin(),
-        }
+        Self::with_axis(q1, q2, None)
     }
 
+    /// The segment from unit q₁ to unit q₂; `axis` is the axis the keyframes were typed with
+    /// (axis–angle keyframes), which decides the circle when q₂ = −q₁.
+    pub fn with_axis(q1: DQuat, q2: DQuat, axis: Option<glam::DVec3>) -> Self {
+        let omega = omega(q1, q2);
+        let (a, b) = (v4(q1), v4(q2));
+        let gap = (a + b).length();
+        let mut seg = SlerpSegment {
+            q1: a,
+            q2: b,
+            omega,
+            inv_sin: 1.0 / omega.sin(),
+            perp: None,
+            circle: Circle::Defined,
+        };
+        if gap >= ANTIPODAL {
+            return seg;
+        }
+        let p = b - a * a.dot(b);
+        let (e, circle) = if p.length() >= NOISE {
+            (p / p.length(), Circle::Sensitive)
+        } else {
+            let hint = axis.or_else(|| own_axis(q1)).or_else(|| own_axis(q2));
+            let (u, circle) = match hint {
+                Some(u) => (u, Circle::FromAxis(u)),
+                None => (glam::DVec3::Z, Circle::Ambiguous(glam::DVec3::Z)),
+            };
+            // q₁·(u, 0) is the velocity of turning about u from q₁: a unit 4D vector ⟂ q₁.
+            let e = v4(quaternion::hamilton(q1, DQuat::from_xyzw(u.x, u.y, u.z, 0.0)));
+            // Of the circle's two senses, the one towards q₂ (its rounding says which way the
+            // keyframes were typed: z 0° → z 360° turns positively).
+            (if e.dot(b) < 0.0 { -e } else { e }, circle)
+        };
+        seg.perp = Some(e);
+        seg.circle = circle;
+        seg
+    }
+
+    /// The 4D angle Ω of the segment.
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    /// SLERP's two weights at t on the ordinary path (None on an opposite-keyframe circle).
+    pub fn weights(&self, t: f64) -> Option<(f64, f64)> {
+        self.perp.is_none().then(|| slerp_weights(self.omega, t))
+    }
+
+    /// The rotation at local t; exactly the keyframes at t = 0 and t = 1.
     #[inline]
     pub fn at(&self, t: f64) -> DQuat {
+        if t == 0.0 {
+            return q4(self.q1);
+        }
+        if t == 1.0 {
+            return q4(self.q2);
+        }
+        if let Some(e) = self.perp {
+            let (s, c) = (t * self.omega).sin_cos();
+            return q4(self.q1 * c + e * s);
+        }
         let (a, b) = if self.omega < SMALL_OMEGA {
             (1.0 - t, t)
         } else {
@@ -221,6 +308,20 @@ impl Path {
     /// # Errors
     /// Fewer than two keyframes, more than [`MAX_KEYS`], or a zero or non-finite keyframe.
     pub fn new(keys: &[DQuat], shortest_path: bool) -> Result<Path, FieldError> {
+        Self::with_axes(keys, &[], shortest_path)
+    }
+
+    /// As [`Path::new`], with the axis each keyframe was typed with (`None` where it has none,
+    /// or `axes` empty): where two neighbouring keyframes are opposite quaternions, that axis
+    /// decides which great circle joins them (z 0° → z 360° turns about z).
+    ///
+    /// # Errors
+    /// As [`Path::new`].
+    pub fn with_axes(
+        keys: &[DQuat],
+        axes: &[Option<glam::DVec3>],
+        shortest_path: bool,
+    ) -> Result<Path, FieldError> {
         if keys.len() < 2 {
             return Err(FieldError::new(
                 "keys",
@@ -256,13 +357,16 @@ impl Path {
                 inner_point(prev, out[i], next)
             })
             .collect();
+        let axis = |i: usize| axes.get(i).copied().flatten();
         let segments = out
             .windows(2)
-            .map(|w| SlerpSegment::new(w[0], w[1]))
+            .enumerate()
+            .map(|(i, w)| SlerpSegment::with_axis(w[0], w[1], axis(i + 1).or(axis(i))))
             .collect();
         let inner_segments = inner
             .windows(2)
-            .map(|w| SlerpSegment::new(w[0], w[1]))
+            .enumerate()
+            .map(|(i, w)| SlerpSegment::with_axis(w[0], w[1], axis(i + 1).or(axis(i))))
             .collect();
         Ok(Path {
             keys: out,
@@ -270,6 +374,15 @@ impl Path {
             segments,
             inner_segments,
         })
+    }
+
+    /// The first segment whose keyframes are opposite quaternions (q₂ ≈ −q₁, |q₁ + q₂| below
+    /// [`ANTIPODAL`]): LERP's chord between them passes through (or next to) the zero
+    /// quaternion, which is no rotation.
+    pub fn opposite_segment(&self) -> Option<usize> {
+        self.keys
+            .windows(2)
+            .position(|w| (v4(w[0]) + v4(w[1])).length() < ANTIPODAL)
     }
 
     /// The segment and local parameter for global t ∈ [0, 1].
@@ -396,13 +509,15 @@ fn read_keys(
     s: &Settings,
     seq: Sequence,
     b: &mut Builder,
-) -> Result<Vec<DQuat>, FieldError> {
+) -> Result<(Vec<DQuat>, Vec<Option<glam::DVec3>>), FieldError> {
     let mut lines = Vec::new();
     let mut values = Vec::new();
     let mut out = Vec::new();
+    let mut axes = Vec::new();
     for (i, k) in req.keys.iter().enumerate() {
         let pre = format!("keys.{i}");
         let name = format!("Keyframe {}", i + 1);
+        axes.push(None);
         let q = match k {
             Keyframe::Quaternion { q } => {
                 quaternion::read_nonzero(&format!("{pre}.q"), &name, q, "which is no rotation")?
@@ -411,6 +526,7 @@ fn read_keys(
                 let a = input::direction(&format!("{pre}.axis"), &format!("{name}'s axis"), axis)?;
                 let (theta, _) =
                     s.angle(&format!("{pre}.angle"), &format!("{name}'s angle"), angle)?;
+                axes[i] = Some(a.unit);
                 axis_angle_to_quat(a.unit, theta)
             }
             Keyframe::Euler { angles } => {
@@ -440,7 +556,7 @@ fn read_keys(
         &crate::matrix::latex_lines(&lines),
         values,
     );
-    Ok(out)
+    Ok((out, axes))
 }
 
 /// The derivation at t and the plotted curves.
@@ -471,8 +587,8 @@ pub fn interpolate(
             "The plot takes between 2 and 2001 samples",
         ));
     }
-    let raw = read_keys(req, s, seq, b)?;
-    let path = Path::new(&raw, req.shortest)?;
+    let (raw, axes) = read_keys(req, s, seq, b)?;
+    let path = Path::with_axes(&raw, &axes, req.shortest)?;
     let flipped: Vec<usize> = (1..raw.len())
         .filter(|&i| v4(path.keys[i]) != v4(raw[i]))
         .map(|i| i + 1)
@@ -501,27 +617,74 @@ pub fn interpolate(
     );
     let lerp_raw = lerp(qa, qb, local);
     let lerp_n = norm(lerp_raw);
-    let lerp_u = q4(v4(lerp_raw) / lerp_n);
-    b.step(
-        "LERP",
-        &format!("A weighted average of the two keyframes ({seg}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant."),
-        "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
-        &format!("\\operatorname{{Lerp}} = {},\\quad |q(t)| = {},\\quad \\frac{{q(t)}}{{|q(t)|}} = {}", b.tex_quat(lerp_raw), b.tex(lerp_n), b.tex_quat(lerp_u)),
-        vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
-    );
-    let om = omega(qa, qb);
-    let (wa, wb) = slerp_weights(om, local);
+    let opposite = path.opposite_segment();
+    let lerp_u = match opposite {
+        Some(j) => {
+            let refusal = lerp_refusal(j).message;
+            b.step(
+                "LERP",
+                &format!("A weighted average of the two keyframes ({seg}). {refusal} So LERP is not shown here."),
+                "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2,\\quad q_2 = -q_1 \\;\\Rightarrow\\; \\operatorname{Lerp}(q_1, q_2, \\tfrac12) = 0",
+                &format!("\\operatorname{{Lerp}} = {},\\quad |q(t)| = {}", b.tex_quat(lerp_raw), b.tex(lerp_n)),
+                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n)],
+            );
+            b.warning(&refusal);
+            None
+        }
+        None => {
+            let lerp_u = q4(v4(lerp_raw) / lerp_n);
+            b.step(
+                "LERP",
+                &format!("A weighted average of the two keyframes ({seg}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant."),
+                "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
+                &format!("\\operatorname{{Lerp}} = {},\\quad |q(t)| = {},\\quad \\frac{{q(t)}}{{|q(t)|}} = {}", b.tex_quat(lerp_raw), b.tex(lerp_n), b.tex_quat(lerp_u)),
+                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
+            );
+            Some(lerp_u)
+        }
+    };
+    for (j, sg) in path.segments.iter().enumerate() {
+        let between = format!("Keyframes {} and {}", j + 1, j + 2);
+        match sg.circle {
+            Circle::Ambiguous(u) => b.warning(&format!(
+                "{between} are opposite quaternions (q₂ = −q₁) and neither has an axis of its own, so no single great circle joins them: every turn by 360° about any axis does. The path shown turns about the {} axis.",
+                axis_name(u)
+            )),
+            Circle::Sensitive => b.warning(&format!(
+                "{between} are nearly opposite quaternions (|q₁ + q₂| < 10⁻⁶): the great circle between them is fixed only by their last digits, and a change in the eighth decimal can turn the path about another axis."
+            )),
+            Circle::FromAxis(_) | Circle::Defined => {}
+        }
+    }
+    let cur = path.segments[i];
+    let om = cur.omega();
     let sl = path.at(Method::Slerp, t);
-    b.step(
-        "SLERP",
-        &format!(
-            "Along the great arc of the 4D sphere at constant angular speed ({seg}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){}.",
-            if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" }
+    match (cur.weights(local), cur.circle) {
+        (Some((wa, wb)), _) => b.step(
+            "SLERP",
+            &format!(
+                "Along the great arc of the 4D sphere at constant angular speed ({seg}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){}.",
+                if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" }
+            ),
+            "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
+            &format!("\\Omega = {}^\\circ,\\ \\sin\\Omega = {},\\ w_1 = {},\\ w_2 = {},\\quad \\operatorname{{Slerp}} = {}", b.tex(om.to_degrees()), b.tex(om.sin()), b.tex(wa), b.tex(wb), b.tex_quat(sl)),
+            vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
         ),
-        "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
-        &format!("\\Omega = {}^\\circ,\\ \\sin\\Omega = {},\\ w_1 = {},\\ w_2 = {},\\quad \\operatorname{{Slerp}} = {}", b.tex(om.to_degrees()), b.tex(om.sin()), b.tex(wa), b.tex(wb), b.tex_quat(sl)),
-        vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
-    );
+        (None, circle) => {
+            let why = match circle {
+                Circle::FromAxis(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁: a turn by 360° apart), so sin Ω = 0 and the usual weights divide by zero; and every great circle through q₁ reaches −q₁. The keyframes' own axis, the {} axis, picks the circle: the turn about it, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u)),
+                Circle::Ambiguous(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁) and have no axis of their own, so the path is ambiguous: the turn about the {} axis is taken, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u)),
+                _ => "The keyframes are nearly opposite quaternions, so sin Ω is tiny and the usual weights would magnify rounding: the circle is written as q(t) = q₁·cos(tΩ) + e·sin(tΩ), with e the unit part of q₂ perpendicular to q₁.".to_string(),
+            };
+            b.step(
+                "SLERP",
+                &format!("Along a great arc of the 4D sphere at constant angular speed ({seg}). {why}"),
+                "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\cos(t\\Omega) + e\\,\\sin(t\\Omega),\\quad e \\perp q_1,\\ |e| = 1",
+                &format!("\\Omega = {}^\\circ,\\quad \\operatorname{{Slerp}} = {}", b.tex(om.to_degrees()), b.tex_quat(sl)),
+                vec![b.scalar("\\Omega", om), b.quat("\\operatorname{Slerp}", sl)],
+            )
+        }
+    }
     let (ai, ai1) = (path.inner[i], path.inner[i + 1]);
     let sq = path.at(Method::Squad, t);
     let ends = if path.keys.len() == 2 {
@@ -539,7 +702,8 @@ pub fn interpolate(
         vec![b.quat("a_i", ai), b.quat("a_{i+1}", ai1), b.quat("\\operatorname{Squad}", sq)],
     );
     let mut euler_lines = Vec::new();
-    for (m, q) in [("Lerp", lerp_u), ("Slerp", sl), ("Squad", sq)] {
+    let shown = [("Lerp", lerp_u), ("Slerp", Some(sl)), ("Squad", Some(sq))];
+    for (m, q) in shown.iter().filter_map(|&(m, q)| q.map(|q| (m, q))) {
         let ex = seq.from_quat(q);
         euler_lines.push(format!(
             "\\operatorname{{{m}}}: ({})",
@@ -562,6 +726,9 @@ pub fn interpolate(
     );
     let mut curves = Vec::new();
     for m in Method::ALL {
+        if m == Method::Lerp && opposite.is_some() {
+            continue;
+        }
         let mut quats = vec![0.0; 4 * samples];
         let mut speed = vec![0.0; samples];
         path.sample_into(m, &mut quats, Some(&mut speed));
@@ -583,6 +750,33 @@ pub fn interpolate(
         });
     }
     Ok(curves)
+}
+
+/// "x", "y", "z" for a coordinate axis, else the direction's components.
+fn axis_name(u: glam::DVec3) -> String {
+    for (name, a) in [("x", glam::DVec3::X), ("y", glam::DVec3::Y), ("z", glam::DVec3::Z)] {
+        if (u - a).length() < 1e-12 {
+            return name.into();
+        }
+        if (u + a).length() < 1e-12 {
+            return format!("−{name}");
+        }
+    }
+    format!(
+        "({})",
+        u.to_array().map(|c| crate::format::number(c, 6)).join(", ")
+    )
+}
+
+fn lerp_refusal(i: usize) -> FieldError {
+    FieldError::new(
+        &format!("keys.{}", i + 1),
+        format!(
+            "Keyframes {} and {} are opposite quaternions (q₂ = −q₁, the same rotation): LERP's straight line between them passes through the zero quaternion, which is no rotation. Turn the shortest path on, or use SLERP.",
+            i + 1,
+            i + 2
+        ),
+    )
 }
 
 /// A reusable sample buffer for the batch API: JavaScript reads the results through
@@ -634,6 +828,11 @@ impl Samples {
         }
         let qs: Vec<DQuat> = keys.chunks_exact(4).map(DQuat::from_slice).collect();
         let path = Path::new(&qs, shortest_path)?;
+        if method == Method::Lerp {
+            if let Some(i) = path.opposite_segment() {
+                return Err(lerp_refusal(i));
+            }
+        }
         self.quats.resize(4 * n, 0.0);
         self.speed.resize(if with_speed { n } else { 0 }, 0.0);
         path.sample_into(

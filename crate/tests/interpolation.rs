@@ -212,3 +212,124 @@ test_everywhere! {
         assert_eq!(d.curves[1].t.len(), 101);
     }
 }
+
+/// The rotation angle of a unit quaternion, in degrees, in [0, 180] (2·atan2(|v|, |w|)).
+fn angle_deg(q: [f64; 4]) -> f64 {
+    let v = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    (2.0 * v.atan2(q[3].abs())).to_degrees()
+}
+
+fn unit_length_error(q: [f64; 4]) -> f64 {
+    ((q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt() - 1.0).abs()
+}
+
+fn axis_angle_keys(a: (&str, &str), b: (&str, &str), t: &str, shortest: bool) -> serde_json::Value {
+    json!({ "operation": { "keys": [
+        { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": a.1 },
+        { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": b.1 }
+    ], "t": t, "shortest": shortest } })
+}
+
+test_everywhere! {
+    fn the_long_way_from_z_0_to_z_360_turns_about_z() {
+        // Issue "Edges" 1: with the shortest path off, z 0° → z 360° at t = ¼ showed
+        // (0, 0, √2/2, 1), |q| = 1.22 and 70.53°. The keyframes' own axis decides the circle:
+        // a quarter of a 360° turn about z is 90° about z, q = (0, 0, sin 45°, cos 45°).
+        let d = compute_interpolation(axis_angle_keys(("z", "0"), ("z", "360"), "0.25", false)).unwrap();
+        let q = result_quat(&d.derivation, "q_{\\text{slerp}}");
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        // Closed form; the circle's e is exact and cos/sin of tΩ = π/4 are within 1 ulp: 2 ε.
+        assert_slice_close(&q, &[0.0, 0.0, h, h], 2.0 * EPS, "SLERP at t = 1/4");
+        assert!((angle_deg(q) - 90.0).abs() <= 1e-12, "{}", angle_deg(q));
+        let step = d.derivation.steps.iter().find(|s| s.title == "SLERP").unwrap();
+        assert!(step.explanation.contains("own axis, the z axis"), "{}", step.explanation);
+        // SQUAD with two keys is SLERP.
+        assert_slice_close(&result_quat(&d.derivation, "q_{\\text{squad}}"), &q, 2.0 * EPS, "SQUAD");
+        // LERP is refused by name, not NaN, and its curve is left out.
+        assert!(d.derivation.warnings.iter().any(|w| w.contains("opposite quaternions")), "{:?}", d.derivation.warnings);
+        assert!(d.derivation.result("q_{\\text{lerp}}").is_none());
+        assert!(d.curves.iter().all(|c| c.method != Method::Lerp));
+        // Every plotted sample is a unit quaternion, and the SLERP angle grows linearly to 360°:
+        // the 3D angle turned from keyframe 1 is 360°·t folded into [0, 180].
+        for c in &d.curves {
+            for (k, q) in c.quats.iter().enumerate() {
+                assert!(unit_length_error(*q) <= 4.0 * EPS, "{:?} sample {k}: {q:?}", c.method);
+                let t = c.t[k];
+                let expected = 360.0 * t;
+                let folded = if expected > 180.0 { 360.0 - expected } else { expected };
+                assert!((c.angle[k] - folded).abs() <= 1e-9, "{:?} t = {t}: {} vs {folded}", c.method, c.angle[k]);
+            }
+        }
+        // The reverse direction turns back: z 360° → z 0° at t = ¼ is 270° about z.
+        let d = compute_interpolation(axis_angle_keys(("z", "360"), ("z", "0"), "0.25", false)).unwrap();
+        let q = result_quat(&d.derivation, "q_{\\text{slerp}}");
+        assert_slice_close(&q, &[0.0, 0.0, h, -h], 2.0 * EPS, "z 360° → z 0° at t = 1/4");
+    }
+}
+
+test_everywhere! {
+    fn opposite_quaternions_with_no_axis_are_an_ambiguous_path_said_so() {
+        // (0,0,0,1) → (0,0,0,−1) gave the zero quaternion and LERP NaN.
+        let d = compute_interpolation(json!({ "operation": { "keys": [
+            { "kind": "quaternion", "q": ["0", "0", "0", "1"] }, { "kind": "quaternion", "q": ["0", "0", "0", "-1"] }
+        ], "t": "0.5", "shortest": false } })).unwrap();
+        let q = result_quat(&d.derivation, "q_{\\text{slerp}}");
+        // Half way round the circle through the identity and (z, 0): exactly the 180° turn about z.
+        assert_slice_close(&q, &[0.0, 0.0, 1.0, 0.0], 2.0 * EPS, "SLERP at t = 1/2");
+        assert!(d.derivation.warnings.iter().any(|w| w.contains("ambiguous") || w.contains("no single great circle")), "{:?}", d.derivation.warnings);
+        assert!(d.derivation.warnings.iter().any(|w| w.contains("about the z axis")));
+        // The batch refuses LERP by name; SLERP and SQUAD give unit quaternions.
+        let flat = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0];
+        let mut s = Samples::default();
+        assert_error("LERP of opposite keys", s.sample(&flat, "lerp", 11, false, false), "keys.1", "opposite quaternions");
+        for m in ["slerp", "squad"] {
+            s.sample(&flat, m, 101, false, true).unwrap();
+            for q in s.quats.chunks_exact(4) {
+                assert!(unit_length_error([q[0], q[1], q[2], q[3]]) <= 4.0 * EPS, "{m}: {q:?}");
+            }
+            assert!(s.speed.iter().all(|v| v.is_finite()));
+        }
+        // With the shortest path on they are the same rotation: no turn at all.
+        s.sample(&flat, "lerp", 11, true, false).unwrap();
+        for q in s.quats.chunks_exact(4) {
+            assert_slice_close(q, &[0.0, 0.0, 0.0, 1.0], EPS, "shortest path");
+        }
+    }
+}
+
+test_everywhere! {
+    fn nearly_opposite_keys_follow_their_own_circle_and_are_warned() {
+        // q₂ = −q₁ turned by a further 1e-9 rad about x: the two keys fix the circle (about x)
+        // only through that small difference; SLERP must stay on it and stay unit.
+        let a = qa([0.0, 0.0, 1.0], 40.0);
+        let b = -hamilton(a, qa([1.0, 0.0, 0.0], 1e-9f64.to_degrees()));
+        let path = Path::new(&[a, b], false).unwrap();
+        assert_eq!(path.segments[0].circle, xform3d::interpolation::Circle::Sensitive);
+        for k in 0..=8 {
+            let t = k as f64 / 8.0;
+            let q = path.at(Method::Slerp, t);
+            assert!(unit_length_error(q.to_array()) <= 4.0 * EPS, "t = {t}: {q:?}");
+            // The relative rotation a*·q(t) is a turn about x (the circle's own axis), up to the
+            // conditioning of the circle, ε/|q₂ − (q₁·q₂)q₁| ≈ 2e-7.
+            let r = hamilton(conjugate(a), q);
+            assert!(r.y.abs() + r.z.abs() <= 1e-6, "t = {t}: {r:?}");
+        }
+    }
+}
+
+test_everywhere! {
+    fn endpoints_are_the_keyframes_exactly() {
+        // Issue "Edges" 11 (three.js guarantees it): t = 0 and t = 1 return the keyframes, not
+        // the keyframe times (1 − 1.1e-16).
+        let ks = keys();
+        let path = Path::new(&ks, true).unwrap();
+        for m in Method::ALL {
+            assert_eq!(path.at(m, 0.0), path.keys[0], "{m:?} at 0");
+            assert_eq!(path.at(m, 1.0), *path.keys.last().unwrap(), "{m:?} at 1");
+        }
+        for (a, b) in [(qa([1.0, 0.0, 0.0], 10.0), qa([0.0, 1.0, 0.0], 170.0)), (qa([1.0, 2.0, 3.0], 33.0), qa([3.0, 2.0, 1.0], -99.0))] {
+            assert_eq!(xform3d::interpolation::slerp(a, b, 0.0), a);
+            assert_eq!(xform3d::interpolation::slerp(a, b, 1.0), b);
+        }
+    }
+}
