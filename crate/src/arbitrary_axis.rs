@@ -61,7 +61,8 @@ impl SevenMatrices {
         let scaled = u / m;
         let v = scaled / scaled.length();
         let length = m * scaled.length();
-        let d = (v.y * v.y + v.z * v.z).sqrt();
+        // hypot scales: √(αy² + αz²) squared would underflow for d below 1.5e-154.
+        let d = v.y.hypot(v.z);
         let x_turn = if d > 0.0 {
             (v.z / d, v.y / d)
         } else {
@@ -179,10 +180,10 @@ pub fn derive(
         "d is what the x-turn works with: the part of v that the turn about x can move.",
         "d = \\sqrt{\\alpha_y^2 + \\alpha_z^2}",
         &format!(
-            "d = \\sqrt{{{}^2 + {}^2}} = {}",
-            b.tex(v.y),
-            b.tex(v.z),
-            b.tex(sm.d)
+            "d = \\sqrt{{({})^2 + ({})^2}} = {}",
+            b.tex_nonzero(v.y),
+            b.tex_nonzero(v.z),
+            b.tex_nonzero(sm.d)
         ),
         vec![b.scalar("d", sm.d)],
     );
@@ -193,7 +194,12 @@ pub fn derive(
         b.step(
             "Rx(θx): turn v about x into the xz-plane",
             &format!(
-                "cos θx = αz/d and sin θx = αy/d, so θx = {}°; afterwards v has no y component.",
+                "{}cos θx = αz/d and sin θx = αy/d, so θx = {}°; afterwards v has no y component.",
+                if sm.d <= crate::format::INTEGER_TOLERANCE {
+                    format!("d = {} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made. ", crate::format::number_nonzero(sm.d, b.precision()))
+                } else {
+                    String::new()
+                },
                 crate::format::number(theta_x.to_degrees(), b.precision())
             ),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",

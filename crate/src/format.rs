@@ -51,6 +51,17 @@ pub fn number(x: f64, precision: u32) -> String {
     trimmed
 }
 
+/// As [`number`], except that a non-zero value is never shown as `0`: values that rule 1 would
+/// round to 0 (|x| ≤ 1e-12) are shown in scientific notation instead. For quantities whose
+/// being zero or not decides a branch of the derivation (the 7-matrix method's d).
+pub fn number_nonzero(x: f64, precision: u32) -> String {
+    if x != 0.0 && x.is_finite() && x.abs() <= INTEGER_TOLERANCE {
+        scientific(x, precision)
+    } else {
+        number(x, precision)
+    }
+}
+
 fn scientific(x: f64, precision: u32) -> String {
     let s = format!("{:.*e}", precision.min(6) as usize, x);
     match s.split_once('e') {
@@ -74,7 +85,15 @@ fn trim_zeros(s: &str) -> String {
 /// The LaTeX form of a formatted number: the ASCII minus becomes LaTeX's `-` (already right) and
 /// scientific notation becomes `m \times 10^{e}`.
 pub fn latex_number(x: f64, precision: u32) -> String {
-    let s = number(x, precision);
+    to_latex(number(x, precision))
+}
+
+/// [`latex_number`] of [`number_nonzero`].
+pub fn latex_nonzero(x: f64, precision: u32) -> String {
+    to_latex(number_nonzero(x, precision))
+}
+
+fn to_latex(s: String) -> String {
     match s.split_once('e') {
         Some((mantissa, exponent)) => format!("{mantissa} \\times 10^{{{exponent}}}"),
         None => s.replace('∞', "\\infty").replace('−', "-"),

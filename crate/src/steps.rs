@@ -217,6 +217,12 @@ impl Builder {
         self.display.latex(x)
     }
 
+    /// A number in LaTeX that is never shown as 0 unless it is 0 (tiny values in scientific
+    /// notation), for values whose being zero decides a branch.
+    pub fn tex_nonzero(&self, x: f64) -> String {
+        crate::format::latex_nonzero(x, self.display.precision)
+    }
+
     /// A 4×4 matrix in LaTeX (`bmatrix`) at this derivation's precision.
     pub fn tex_matrix(&self, rows: &Rows4) -> String {
         matrix::latex_bmatrix(

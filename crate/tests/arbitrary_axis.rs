@@ -101,3 +101,32 @@ test_everywhere! {
         );
     }
 }
+
+test_everywhere! {
+    fn a_tiny_d_does_not_underflow_and_the_text_follows_the_branch_taken() {
+        // Issue "Edges" 2: d = √(αy² + αz²) underflowed for 1e-162 < d < 1.5e-154, so
+        // P2 = (1, 1e-160, 0), θ = 90° gave entries ±1.000011. The axis is x to 1e-160, so M is
+        // Rx(90°) to within rounding (closed form: entries 0, ±1; cos 90° = 6.1e-17 in f64).
+        for tiny in [1e-160, 1e-155, 1e-200, 1e-300, 5e-324] {
+            let sm = SevenMatrices::new(DVec3::ZERO, DVec3::new(1.0, tiny, 0.0), 90f64.to_radians()).unwrap();
+            assert_eq!(sm.d, tiny, "d for αy = {tiny:e}");
+            let rx90 = [[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+            // Seven products of exact 0/±1 entries and cos 90° = 6.1e-17: a few ε.
+            assert_rows_close(&rows(&sm.matrix()), &rx90, 4.0 * EPS, "7-matrix, d tiny");
+            let quat = independent(DVec3::ZERO, DVec3::new(1.0, tiny, 0.0), 90f64.to_radians());
+            assert_rows_close(&rows(&sm.matrix()), &rows(&quat), 4.0 * EPS, "7-matrix vs quaternion, d tiny");
+        }
+        // The step shows d as it is (scientific notation, never "0") and says the x-turn is made.
+        for (y, shown) in [("1e-160", "1 \\times 10^{-160}"), ("1e-13", "1 \\times 10^{-13}")] {
+            let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["0", "0", "0"], "p2": ["1", y, "0"], "angle": "90" } })).unwrap();
+            let step = d.steps.iter().find(|s| s.title.starts_with("d, the length")).unwrap();
+            assert!(step.numeric.ends_with(&format!("= {shown}")), "{y}: {}", step.numeric);
+            let rx = d.steps.iter().find(|s| s.title.starts_with("Rx(θx)")).unwrap();
+            assert!(rx.title.contains("turn v about x"), "{y}: {}", rx.title);
+            assert!(rx.explanation.contains("tiny but not 0"), "{y}: {}", rx.explanation);
+        }
+        // d = 0 exactly takes the other branch and says so.
+        let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["0", "0", "0"], "p2": ["1", "0", "0"], "angle": "90" } })).unwrap();
+        assert!(d.steps.iter().any(|s| s.title.starts_with("Rx(θx): not needed")));
+    }
+}
