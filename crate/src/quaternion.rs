@@ -47,6 +47,22 @@ pub fn norm(q: DQuat) -> f64 {
     m * (v / m).length()
 }
 
+/// |v| of a 3-vector without overflow or underflow for any finite components (scaled by the
+/// largest one, as [`norm`]).
+pub fn length3(v: DVec3) -> f64 {
+    let m = v.abs().max_element();
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * (v / m).length()
+}
+
+/// v/|v| for any finite non-zero v (scaled first, so 1e-200 and 1e200 components work).
+fn direction3(v: DVec3) -> DVec3 {
+    let m = v.abs().max_element();
+    (v / m).normalize()
+}
+
 /// q⁻¹ = q*/|q|²; None for the zero quaternion.
 pub fn inverse(q: DQuat) -> Option<DQuat> {
     let n = norm(q);
@@ -62,15 +78,15 @@ pub fn inverse(q: DQuat) -> Option<DQuat> {
 /// v sin θ + cos θ.
 pub fn exp(q: DQuat) -> DQuat {
     let v = q.xyz();
-    let t = v.length();
+    let t = length3(v);
     let e = q.w.exp();
-    // sin t / t → 1 as t → 0; the series keeps full accuracy below 1e-4.
-    let sinc = if t < 1e-4 {
-        1.0 - t * t / 6.0
+    let xyz = if t < 1e-4 {
+        // sin t / t → 1 as t → 0; the series keeps full accuracy below 1e-4.
+        v * (e * (1.0 - t * t / 6.0))
     } else {
-        t.sin() / t
+        // v̂·sin t, with v̂ scaled so that |v| = 1e160 does not overflow on the way.
+        direction3(v) * (e * t.sin())
     };
-    let xyz = v * (e * sinc);
     DQuat::from_xyzw(xyz.x, xyz.y, xyz.z, e * t.cos())
 }
 
@@ -82,10 +98,11 @@ pub fn log(q: DQuat) -> Option<DQuat> {
         return None;
     }
     let v = q.xyz();
-    let t = v.length();
+    // Scaled: |v| of (1e-200, 1e-200, 1e-200) is 1.7e-200, not 0, and of 1e160s not ∞.
+    let t = length3(v);
     let angle = t.atan2(q.w);
     let xyz = if t > 0.0 {
-        v * (angle / t)
+        direction3(v) * angle
     } else {
         DVec3::new(angle, 0.0, 0.0)
     };
@@ -380,7 +397,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
         }
         AlgebraKind::Exp => {
             let e = exp(q);
-            let t = q.xyz().length();
+            let t = length3(q.xyz());
             b.step(
                 "The exponential",
                 "For a pure quaternion vθ (|v| = 1) the lecture's exp(vθ) = v sin θ + cos θ; a real part w multiplies the result by e^w (a factor that glm once dropped).",
@@ -389,10 +406,17 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 vec![b.scalar("|\\mathbf{v}|", t), b.quat("\\exp(q)", e)],
             );
             if !e.is_finite() {
-                return Err(FieldError::new(
-                    "q.w",
-                    "q's real part w is too large: e^w overflows a 64-bit number",
-                ));
+                return Err(if q.w.exp().is_finite() {
+                    FieldError::new(
+                        "q.x",
+                        "q's vector part is too long: |v| overflows a 64-bit number",
+                    )
+                } else {
+                    FieldError::new(
+                        "q.w",
+                        "q's real part w is too large: e^w overflows a 64-bit number",
+                    )
+                });
             }
             b.result(b.quat("\\exp(q)", e));
         }
@@ -430,14 +454,38 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     "q^t overflows a 64-bit number: use a smaller exponent",
                 ));
             }
+            let n = norm(q);
+            let half = length3(q.xyz()).atan2(q.w);
             b.step(
                 "The power q^t",
-                "Through the logarithm: q^t = exp(t·log q). For a unit quaternion this scales the rotation angle by t.",
-                "q^t = \\exp(t\\,\\log q)",
-                &format!("t = {},\\quad q^t = {}", b.tex(t), b.tex_quat(r)),
-                vec![b.scalar("t", t), b.quat("q^t", r)],
+                &format!(
+                    "Through the logarithm: q^t = exp(t·log q). With q = |q|(v̂ sin(θ/2) + cos(θ/2)) and θ = 2·atan2(|v|, w) = {}° ∈ [0°, 360°], q^t = |q|^t (v̂ sin(tθ/2) + cos(tθ/2)): for a unit q it turns by t·θ about v̂.",
+                    crate::format::number((2.0 * half).to_degrees(), b.precision())
+                ),
+                "q^t = \\exp(t\\,\\log q) = |q|^t\\left(\\hat{\\mathbf{v}}\\sin\\frac{t\\theta}{2} + \\cos\\frac{t\\theta}{2}\\right),\\quad \\theta = 2\\operatorname{atan2}(|\\mathbf{v}|, w)",
+                &format!("t = {},\\quad \\theta = {}^\\circ,\\quad q^t = {}", b.tex(t), b.tex((2.0 * half).to_degrees()), b.tex_quat(r)),
+                vec![b.scalar("t", t), b.scalar("\\theta", 2.0 * half), b.quat("q^t", r)],
             );
             b.result(b.quat("q^t", r));
+            if q.w < 0.0 && n.is_finite() {
+                // −q is the same rotation with θ′ = 360° − θ ≤ 180°; its power is scipy's
+                // Rotation ** t (which canonicalises first).
+                let c = power(-q, t).unwrap_or(r);
+                if c.is_finite() {
+                    b.step(
+                        "The rotation power (scipy's Rotation ** t)",
+                        &format!(
+                            "q has w < 0, so its angle θ = {}° is more than 180°. As a rotation q is the same as −q, a turn by 360° − θ = {}° the other way round; scaling that angle by t, as scipy's Rotation ** t and most rotation libraries do, gives (−q)^t, which is a different rotation from the algebraic q^t unless t is a whole number. Both are shown: q^t is the quaternion algebra of the lecture, (−q)^t the rotation power.",
+                            crate::format::number((2.0 * half).to_degrees(), b.precision()),
+                            crate::format::number(360.0 - (2.0 * half).to_degrees(), b.precision())
+                        ),
+                        "(-q)^t = \\exp(t\\,\\log(-q)),\\quad \\theta' = 360^\\circ - \\theta",
+                        &format!("(-q)^t = {}", b.tex_quat(c)),
+                        vec![b.quat("(-q)^t", c)],
+                    );
+                    b.result(b.quat("(-q)^t", c));
+                }
+            }
         }
         AlgebraKind::Normalise => {
             let q = read_nonzero(

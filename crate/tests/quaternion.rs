@@ -129,3 +129,56 @@ test_everywhere! {
         assert_rotation_error(algebra("magnitude", ["0", "nan", "0", "1"], None), "q.y", "not a number");
     }
 }
+
+test_everywhere! {
+    fn log_power_and_exp_survive_a_vector_part_that_under_or_overflows() {
+        // Issue "Edges" 3. Closed forms: for q = (s, s, s, −1) with s = 1e-200, |v| = √3·s
+        // underflows when squared, but log q = v̂·atan2(|v|, w) = (π/√3)(1, 1, 1), w = ln|q| = 0.
+        let pi_root3 = std::f64::consts::PI / 3f64.sqrt();
+        let l = log(q(1e-200, 1e-200, 1e-200, -1.0)).unwrap();
+        // atan2 and the scaled direction: 2 ε relative each.
+        assert_slice_close(&l.to_array(), &[pi_root3, pi_root3, pi_root3, 0.0], 4.0 * EPS, "log of a tiny v");
+        // q^½ = exp(½ log q) = v̂·sin(π/2) + cos(π/2) = (1/√3)(1, 1, 1) + 0.
+        let r = 1.0 / 3f64.sqrt();
+        let h = power(q(1e-200, 1e-200, 1e-200, -1.0), 0.5).unwrap();
+        assert_slice_close(&h.to_array(), &[r, r, r, 0.0], 4.0 * EPS, "q^½ of a tiny v");
+        // q = (1e160, 1e160, 1e160, 1): |v|² overflows. log q = (π/2 − 1/|v|)·v̂ + ln|q| with
+        // ln|q| = 160 ln 10 + ln √3; the 1/|v| = 5.8e-161 correction is far below ε.
+        let big = log(q(1e160, 1e160, 1e160, 1.0)).unwrap();
+        let each = std::f64::consts::FRAC_PI_2 * r;
+        let ln = 160.0 * std::f64::consts::LN_10 + 0.5 * 3f64.ln();
+        assert_slice_close(&big.xyz().to_array(), &[each, each, each], 4.0 * EPS, "log of a huge v");
+        assert!((big.w - ln).abs() <= 4.0 * EPS * ln, "{} vs {ln}", big.w);
+        // exp of that q: w = 1, so |exp q| = e (v̂ sin|v| + cos|v| has length 1) and no overflow.
+        let e = exp(q(1e160, 1e160, 1e160, 1.0));
+        assert!(e.is_finite(), "{e:?}");
+        assert!((e.length() - std::f64::consts::E).abs() <= 8.0 * EPS, "{}", e.length());
+        // On the page: exp reports no overflow, log shows the closed form.
+        let d = compute_rotation(algebra("exp", ["1e160", "1e160", "1e160", "1"], None)).unwrap();
+        assert!(result_quat(&d, "\\exp(q)").iter().all(|c| c.is_finite()));
+        let d = compute_rotation(algebra("log", ["1e-200", "1e-200", "1e-200", "-1"], None)).unwrap();
+        assert_slice_close(&result_quat(&d, "\\log(q)"), &[pi_root3, pi_root3, pi_root3, 0.0], 4.0 * EPS, "page log");
+        // A vector part beyond f64 is refused by name, on the vector, not on w.
+        assert_rotation_error(algebra("exp", ["1.5e308", "1.5e308", "1.5e308", "1"], None), "q.x", "too long");
+    }
+}
+
+test_everywhere! {
+    fn the_power_of_a_quaternion_with_negative_w_shows_the_rotation_power_too() {
+        // Issue "Edges" 11: q = (0, 0, sin 150°, cos 150°) is a turn by 300° about z (w < 0). The
+        // algebraic q^½ turns by 150°; scipy's rotation power scales the rotation's own angle
+        // (−60°, i.e. 60° about −z) to −30°. Closed forms: q^½ = (0, 0, sin 75°, cos 75°),
+        // (−q)^½ = (0, 0, −sin 15°, cos 15°).
+        let d = compute_rotation(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "sin(150°)", "cos(150°)"], "t": "0.5" } })).unwrap();
+        let (s75, c75) = 75f64.to_radians().sin_cos();
+        let (s15, c15) = 15f64.to_radians().sin_cos();
+        assert_slice_close(&result_quat(&d, "q^t"), &[0.0, 0.0, s75, c75], 4.0 * EPS, "q^½");
+        assert_slice_close(&result_quat(&d, "(-q)^t"), &[0.0, 0.0, -s15, c15], 4.0 * EPS, "(−q)^½");
+        assert_eq!(d.results[0].label, "q^t", "the algebraic power stays the headline");
+        let step = d.steps.iter().find(|s| s.title.starts_with("The rotation power")).unwrap();
+        assert!(step.explanation.contains("scipy"));
+        // w ≥ 0: the two agree, and only q^t is shown.
+        let d = compute_rotation(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "sin(30°)", "cos(30°)"], "t": "0.5" } })).unwrap();
+        assert!(d.result("(-q)^t").is_none());
+    }
+}
