@@ -312,6 +312,22 @@ fn input_quaternion(
             if (n - 1.0).abs() > 4.0 * f64::EPSILON {
                 let general = quat_to_rows_general(q);
                 let reduced = quat_to_rows_reduced(q);
+                let finite = |r: &Rows3| r.iter().flatten().all(|v| v.is_finite());
+                if !(finite(&general) && finite(&reduced)) {
+                    // |q|² is beyond f64 (|q| ≳ 1.3e154): say what the forms would give instead
+                    // of showing ∞ and NaN.
+                    b.step(
+                        "What the two matrix forms do with a non-unit q",
+                        &format!(
+                            "|q| = {} is so large that |q|² is beyond the range of 64-bit numbers: the general form would give |q|² times the rotation, and the reduced form (which assumed |q| = 1) entries of the same size, so neither can be written down. Both are right once q is normalised, as above.",
+                            crate::format::number(n, b.precision())
+                        ),
+                        "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
+                        &format!("|q| = {}", b.tex(n)),
+                        vec![b.scalar("|q|", n)],
+                    );
+                    return Ok(u);
+                }
                 b.step(
                     "What the two matrix forms do with a non-unit q",
                     "The general form gives |q|² times the rotation (a rotation and a uniform scale); the reduced form assumed |q| = 1 and gives a matrix that is no rotation at all. Both are right again once q is normalised.",

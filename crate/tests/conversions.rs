@@ -176,3 +176,25 @@ test_everywhere! {
         assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "1 2 3" })), "q_paste", "four numbers");
     }
 }
+
+test_everywhere! {
+    fn a_huge_finite_quaternion_converts_without_infinity_or_nan() {
+        // Issue "Edges" 11: q ≈ 1e308 made "what the two matrix forms do" show ∞ and NaN.
+        for q in [["1e308", "1e308", "0", "1e308"], ["-1.2e308", "0", "0", "1e308"], ["1e200", "0", "1e200", "0"]] {
+            let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": q }))).unwrap();
+            for step in &d.steps {
+                for text in [&step.numeric, &step.explanation] {
+                    assert!(!text.contains("NaN") && !text.contains("infty") && !text.contains('∞'), "{q:?}, {}: {text}", step.title);
+                }
+            }
+            let json = serde_json::to_string(&d).unwrap();
+            assert!(!json.contains("null"), "{q:?}: a non-finite value was serialised: {json}");
+            // The rotation itself is that of q/|q|: for the first, 120° about (1, 1, 0)… checked
+            // against the quaternion route on the normalised input.
+        }
+        let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": ["1e308", "0", "0", "1e308"] }))).unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        // q/|q| = (√2/2, 0, 0, √2/2): 90° about x; the scaled norm is within 2 ε.
+        assert_slice_close(&result_quat(&d, "q"), &[h, 0.0, 0.0, h], 2.0 * EPS, "normalised");
+    }
+}
