@@ -156,22 +156,49 @@ fn orthogonality_gap(m: &DMat3) -> f64 {
     worst
 }
 
-/// The rotation nearest to `m` (the orthogonal polar factor), for det m > 0: Newton's iteration
-/// X ← (X + X⁻ᵀ)/2, which converges quadratically.
-pub fn nearest_rotation(m: &DMat3) -> DMat3 {
-    let mut x = *m;
-    for _ in 0..60 {
-        let next = (x + x.inverse().transpose()) * 0.5;
+fn frobenius(m: &DMat3) -> f64 {
+    m.to_cols_array().iter().map(|e| e * e).sum::<f64>().sqrt()
+}
+
+/// The rotation nearest to `m` in the Frobenius norm (the orthogonal polar factor), for
+/// det m > 0; None when the iteration does not reach a rotation (never offered then).
+///
+/// Newton's iteration X ← (γX + (γX)⁻ᵀ)/2 with Higham's scaling γ = √(‖X⁻¹‖/‖X‖), which
+/// converges in a few steps even for badly conditioned m (diag(1, 1, 1e-20) takes 8; without γ
+/// it crawls by halving and stopped at its cap with a diagonal of 86.74). m is first divided by
+/// its largest entry, which does not change the polar factor and keeps X⁻¹ in range.
+pub fn nearest_rotation(m: &DMat3) -> Option<DMat3> {
+    let big = m.to_cols_array().iter().fold(0.0_f64, |w, e| w.max(e.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return None;
+    }
+    let mut x = *m * (1.0 / big);
+    let mut scaling = true;
+    for _ in 0..100 {
+        let inv_t = x.inverse().transpose();
+        if !inv_t.is_finite() {
+            return None;
+        }
+        let g = if scaling {
+            (frobenius(&inv_t) / frobenius(&x)).sqrt()
+        } else {
+            1.0
+        };
+        let next = (x * g + inv_t * (1.0 / g)) * 0.5;
         let change = (next - x)
             .to_cols_array()
             .iter()
             .fold(0.0_f64, |w, e| w.max(e.abs()));
         x = next;
+        // Near the answer γ ≈ 1 only adds rounding: plain Newton finishes quadratically.
+        if change < 1e-2 {
+            scaling = false;
+        }
         if change <= 4.0 * f64::EPSILON {
             break;
         }
     }
-    x
+    (orthogonality_gap(&x) <= ORTHOGONAL_TOL && x.determinant() > 0.0).then_some(x)
 }
 
 /// How a pasted matrix was accepted as a rotation.
@@ -181,17 +208,46 @@ pub enum Accepted {
 }
 
 /// Checks that `m` is a rotation, returning the rotation to use.
+///
+/// # Errors
+/// A matrix that flattens space (det 0), mirrors it (det < 0), scales it uniformly (c·R with
+/// c ≠ 1, whatever the size of c: 1e200·I is judged without overflowing), or is further from
+/// orthogonal than [`ROUNDED_TOL`] (the nearest rotation is offered when one was found).
 pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), FieldError> {
-    let det = m.determinant();
-    if !det.is_finite() || det <= 0.0 {
+    let big = m.to_cols_array().iter().fold(0.0_f64, |w, e| w.max(e.abs()));
+    if !big.is_finite() {
+        return Err(FieldError::new(field, "An entry is not a finite number"));
+    }
+    // Judged on m/big: its determinant cannot overflow, and only its sign matters here.
+    let unit = if big > 0.0 { *m * (1.0 / big) } else { *m };
+    let det = unit.determinant();
+    if det <= 0.0 {
         let what = if det == 0.0 {
             "flattens space"
         } else {
             "mirrors space (a reflection)"
         };
+        let shown = m.determinant();
+        let shown = if shown.is_finite() {
+            format!("det R = {}", crate::format::number(shown, 6))
+        } else {
+            "det R < 0".to_string()
+        };
         return Err(FieldError::new(
             field,
-            format!("det R = {det:.6} but a rotation has det = +1: this matrix {what}, so it is no rotation"),
+            format!("{shown} but a rotation has det = +1: this matrix {what}, so it is no rotation"),
+        ));
+    }
+    // A uniform scale c·R: c = big·∛det(m/big), found without forming det m.
+    let c = big * det.cbrt();
+    if (c - 1.0).abs() > ROUNDED_TOL && orthogonality_gap(&(*m * (1.0 / c))) <= ROUNDED_TOL {
+        return Err(FieldError::new(
+            field,
+            format!(
+                "This matrix is {} times a rotation: it scales space by that factor as well as turning it, so it is no rotation. Divide it by {} to get the rotation.",
+                crate::format::number(c, 6),
+                crate::format::number(c, 6)
+            ),
         ));
     }
     let gap = orthogonality_gap(m);
@@ -200,24 +256,34 @@ pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), Field
     }
     let nearest = nearest_rotation(m);
     if gap <= ROUNDED_TOL {
-        return Ok((nearest, Accepted::Rounded { gap }));
+        if let Some(r) = nearest {
+            return Ok((r, Accepted::Rounded { gap }));
+        }
     }
-    let r = rows3(&DMat4::from_mat3(nearest));
-    let shown: Vec<String> = r
-        .iter()
-        .map(|row| {
-            row.iter()
-                .map(|e| crate::format::number(*e, 6))
-                .collect::<Vec<_>>()
-                .join(", ")
-        })
-        .collect();
+    let offer = match nearest {
+        Some(n) => {
+            let r = rows3(&DMat4::from_mat3(n));
+            let shown: Vec<String> = r
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .map(|e| crate::format::number(*e, 6))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .collect();
+            format!(" The nearest rotation is [{}]", shown.join("; "))
+        }
+        None => String::new(),
+    };
+    let gap_text = if gap.is_finite() {
+        format!(" (RᵀR differs from I by up to {gap:.2e}, more than {ROUNDED_TOL:e})")
+    } else {
+        String::new()
+    };
     Err(FieldError::new(
         field,
-        format!(
-            "This matrix is not orthogonal (RᵀR differs from I by up to {gap:.2e}, more than {ROUNDED_TOL:e}), so it is no rotation. The nearest rotation is [{}]",
-            shown.join("; ")
-        ),
+        format!("This matrix is not orthogonal{gap_text}, so it is no rotation.{offer}"),
     ))
 }
 

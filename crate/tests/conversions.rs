@@ -198,3 +198,28 @@ test_everywhere! {
         assert_slice_close(&result_quat(&d, "q"), &[h, 0.0, 0.0, h], 2.0 * EPS, "normalised");
     }
 }
+
+test_everywhere! {
+    fn the_nearest_rotation_offered_is_a_rotation_and_a_scale_is_called_a_scale() {
+        use xform3d::conversions::nearest_rotation;
+        let m = |rows: [[&str; 3]; 3]| convert(json!({ "op": "convert", "from": "matrix", "rows": rows }));
+        // Issue "Edges" 5: diag(1, 1, 1e-20) offered "the nearest rotation" with a diagonal
+        // 86.74. Its polar factor is the identity (closed form: diag(1, 1, 1) = U·Vᵀ of its SVD).
+        let n = nearest_rotation(&DMat3::from_diagonal(DVec3::new(1.0, 1.0, 1e-20))).unwrap();
+        assert_slice_close(&n.to_cols_array(), &DMat3::IDENTITY.to_cols_array(), 4.0 * EPS, "polar factor of diag(1, 1, 1e-20)");
+        assert_rotation_error(m([["1", "0", "0"], ["0", "1", "0"], ["0", "0", "1e-20"]]), "rows", "The nearest rotation is [1, 0, 0; 0, 1, 0; 0, 0, 1]");
+        // Independent check on a general matrix: the polar factor Q of A = Q·H has H = QᵀA
+        // symmetric positive definite (the defining property), and Q is a rotation.
+        let a = DMat3::from_cols_array(&[2.0, 0.3, -0.1, 0.5, 1.0, 0.2, 0.0, -0.4, 3.0]);
+        let q = nearest_rotation(&a).unwrap();
+        let h = q.transpose() * a;
+        let asym = (h - h.transpose()).to_cols_array().iter().fold(0.0_f64, |w, e| w.max(e.abs()));
+        assert!(asym <= 16.0 * EPS * 3.0, "QᵀA not symmetric: {asym:e}");
+        assert!((q.determinant() - 1.0).abs() <= 8.0 * EPS && h.determinant() > 0.0);
+        // 1e200·I was called "a reflection" with det = inf: it is a scale.
+        assert_rotation_error(m([["1e200", "0", "0"], ["0", "1e200", "0"], ["0", "0", "1e200"]]), "rows", "times a rotation: it scales space");
+        assert_rotation_error(m([["2", "0", "0"], ["0", "0", "-2"], ["0", "2", "0"]]), "rows", "2 times a rotation");
+        assert_rotation_error(m([["-1e200", "0", "0"], ["0", "1e200", "0"], ["0", "0", "1e200"]]), "rows", "det R < 0 but a rotation has det = +1: this matrix mirrors space");
+        assert_rotation_error(m([["1e-200", "0", "0"], ["0", "1e-200", "0"], ["0", "0", "1e-200"]]), "rows", "times a rotation");
+    }
+}
