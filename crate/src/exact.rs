@@ -16,6 +16,12 @@ pub struct Exact {
     pub latex: String,
 }
 
+/// The largest numerator of p/q offered: beyond it the decimal is simpler (961695.5 is better
+/// read as it is than as 1923391/2).
+const MAX_NUMERATOR: i64 = 10_000;
+/// The largest integer a under the root of √(a ± b√m)/q.
+const MAX_NESTED: i64 = 16;
+
 const SQUAREFREE: [u32; 10] = [2, 3, 5, 6, 7, 10, 11, 13, 14, 15];
 const SUM_ROOTS: [u32; 5] = [1, 2, 3, 5, 6];
 
@@ -97,7 +103,7 @@ fn search(x: f64) -> Option<Exact> {
     // p/q
     for q in 2..=16i64 {
         let p = (ax * q as f64).round() as i64;
-        if p != 0 && close(p as f64 / q as f64, ax) && gcd(p, q) == 1 {
+        if p != 0 && p <= MAX_NUMERATOR && close(p as f64 / q as f64, ax) && gcd(p, q) == 1 {
             return Some(Exact {
                 text: format!("{sign}{p}/{q}"),
                 latex: format!("{sign}\\frac{{{p}}}{{{q}}}"),
@@ -178,7 +184,9 @@ fn search(x: f64) -> Option<Exact> {
             for b in (-4i64..=4).filter(|&b| b != 0) {
                 let a = (ax * ax * (q * q) as f64 - b as f64 * rm).round() as i64;
                 let inner = a as f64 + b as f64 * rm;
-                if a <= 0 || inner <= 0.0 {
+                // Standard angles give a ≤ 8 (cos 7.5° = √(8 + … )); a bound keeps huge values
+                // from getting forms like √(14797732863395 + √5)/4, which are no simpler.
+                if a <= 0 || a > MAX_NESTED || inner <= 0.0 {
                     continue;
                 }
                 if close(inner.sqrt() / q as f64, ax) {

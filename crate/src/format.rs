@@ -8,10 +8,18 @@
 //!    zeros are dropped (`0.866025`, `0.5`).
 //! 3. A value too small to show at that precision (but not noise) is shown in scientific
 //!    notation (`3.2e-9`), so that a small non-zero entry never looks like an exact zero.
+//!    It shows no digit below [`ABSOLUTE_NOISE`]: the core's values come from sums of terms of
+//!    size about 1, whose rounding leaves an absolute error of a few ε in each, so a small value
+//!    made by cancellation (1 − cos θ, a difference of products) carries no digit below that
+//!    (4.1271625e-9 is shown 4.12716e-9, not 4.127163e-9 from a computed 4.12716296e-9).
 //! 4. Very large values (|x| ≥ 1e15) are shown in scientific notation.
 
 /// Values closer than this to an integer are shown as the integer (floating-point noise).
 pub const INTEGER_TOLERANCE: f64 = 1e-12;
+
+/// The absolute size below which a shown digit would be rounding (≈ 45 ε): small values in
+/// scientific notation stop at this digit.
+pub const ABSOLUTE_NOISE: f64 = 1e-14;
 
 /// The default number of digits after the decimal point.
 pub const DEFAULT_PRECISION: u32 = 6;
@@ -45,8 +53,11 @@ pub fn number(x: f64, precision: u32) -> String {
     let fixed = format!("{:.*}", precision as usize, x);
     let trimmed = trim_zeros(&fixed);
     if trimmed == "0" || trimmed == "-0" {
-        // Not noise (rule 1 did not apply) but below the chosen precision.
-        return scientific(x, precision);
+        // Not noise (rule 1 did not apply) but below the chosen precision: as many digits as
+        // lie above the absolute noise (rule 3).
+        let exponent = x.abs().log10().floor();
+        let supported = (exponent - ABSOLUTE_NOISE.log10()).max(0.0) as u32;
+        return scientific(x, precision.min(supported));
     }
     trimmed
 }
@@ -62,8 +73,9 @@ pub fn number_nonzero(x: f64, precision: u32) -> String {
     }
 }
 
-fn scientific(x: f64, precision: u32) -> String {
-    let s = format!("{:.*e}", precision.min(6) as usize, x);
+/// `x` in scientific notation with `decimals` (at most 6) digits after the mantissa's point.
+fn scientific(x: f64, decimals: u32) -> String {
+    let s = format!("{:.*e}", decimals.min(6) as usize, x);
     match s.split_once('e') {
         Some((mantissa, exponent)) => format!("{}e{}", trim_zeros(mantissa), exponent),
         None => s,

@@ -60,3 +60,33 @@ test_everywhere! {
         }
     }
 }
+
+test_everywhere! {
+    fn no_exact_form_that_is_not_simpler_than_the_decimal() {
+        // Issue "Edges" 4: translate d = (961695.536, 0, 0) showed √(14797732863395 + √5)/4;
+        // about 5 % of 3-decimal values in [1e5, 1e6) got such forms.
+        assert_eq!(exact(961695.536), None);
+        let d = compute(json!({ "operation": { "op": "translate", "d": ["961695.536", "0", "0"] }, "options": { "exact": true } })).unwrap();
+        assert_eq!(result_shown(&d, "T")[0][3], "961695.536");
+        // A deterministic sweep of 3-decimal values (an LCG over [1e5, 1e6)): none gets a form.
+        let mut x: u64 = 12345;
+        for _ in 0..4_000 {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let v = 1e5 + ((x >> 11) % 900_000_000) as f64 / 1000.0;
+            assert_eq!(exact(v), None, "{v}");
+        }
+        // Below that, every form offered has bounded integers (none above 10 000), is rational
+        // for these rational values, and evaluates back within the tolerance.
+        for k in 1..4_000u64 {
+            let v = (k * 7919 % 100_000) as f64 / 1000.0;
+            if let Some(e) = exact(v) {
+                let ints = e.text.split(|c: char| !c.is_ascii_digit()).filter(|t| !t.is_empty());
+                assert!(ints.map(|t| t.parse::<u64>().unwrap()).all(|n| n <= 10_000), "{v}: {}", e.text);
+                assert!(!e.text.contains('√'), "{v}: a 3-decimal value is rational: {}", e.text);
+                assert!((evaluate(&e.text).unwrap().value - v).abs() <= 1e-12, "{v}: {}", e.text);
+            }
+        }
+        // The standard-angle forms with the largest integers are still found: sin 72°.
+        assert_eq!(text(72f64.to_radians().sin()), "√(10 + 2√5)/4");
+    }
+}

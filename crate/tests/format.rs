@@ -40,3 +40,33 @@ test_everywhere! {
         assert_eq!(number(1.0 / 3.0, 15), "0.333333333333333");
     }
 }
+
+test_everywhere! {
+    fn a_value_made_by_cancellation_shows_only_the_digits_it_has() {
+        // Issue "Edges" 6: 4.1271625e-9 computed as 4.12716296e-9 was shown 4.127163e-9. Digits
+        // stop at 1e-14 absolute (the rounding of terms of size 1), so both show 4.12716e-9.
+        assert_eq!(number(4.1271625e-9, 6), "4.12716e-9");
+        assert_eq!(number(4.12716296e-9, 6), "4.12716e-9");
+        assert_eq!(number(2.5e-12, 6), "2.5e-12");
+        assert_eq!(number(3.1415e-13 * 10.0, 6), "3.14e-12");
+        // A real cancellation: 1 − cos θ (error ≈ 1.1e-16 absolute) against the truth
+        // 2·sin²(θ/2) (no cancellation, 2 ε relative). What is shown is within one unit of its
+        // last digit of the truth, and that unit is never below the noise (1e-14).
+        for k in 1..=200 {
+            let theta = k as f64 * 4.5e-7;
+            let cancelled = 1.0 - theta.cos();
+            let truth = 2.0 * (theta / 2.0).sin().powi(2);
+            let shown = number(cancelled, 6);
+            let unit = match shown.split_once('e') {
+                Some((mantissa, exponent)) => {
+                    let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
+                    10f64.powi(exponent.parse::<i32>().unwrap() - decimals)
+                }
+                None => 1e-6, // fixed notation at precision 6
+            };
+            assert!(unit >= 1e-14 * 0.999, "θ = {theta:e}: {shown} shows digits below 1e-14");
+            let back: f64 = shown.parse().unwrap();
+            assert!((back - truth).abs() <= unit, "θ = {theta:e}: {shown} vs the truth {truth:e}");
+        }
+    }
+}
