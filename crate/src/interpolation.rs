@@ -154,6 +154,9 @@ pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> DQuat {
 /// direction e ⟂ q₁ instead: q(t) = q₁·cos(tΩ) + e·sin(tΩ), which has unit length by construction.
 pub const ANTIPODAL: f64 = 1e-6;
 
+/// Below this sin Ω a SLERP sample is normalised (see `SlerpSegment::renormalise`).
+pub const RENORMALISE_BELOW: f64 = 0.25;
+
 /// The part of q₂ perpendicular to q₁ smaller than this is rounding, not a direction.
 pub const NOISE: f64 = 1e-12;
 
@@ -180,6 +183,9 @@ pub struct SlerpSegment {
     inv_sin: f64,
     /// For (nearly) opposite keyframes: the unit direction e ⟂ q₁ of the circle.
     perp: Option<DVec4>,
+    /// sin Ω is small enough (Ω near π) that the weights, about 1/sin Ω each, magnify rounding
+    /// off the unit sphere: the sample is normalised (|q| = 1 to 1 ε instead of ε/sin Ω).
+    renormalise: bool,
     pub circle: Circle,
 }
 
@@ -207,6 +213,7 @@ impl SlerpSegment {
             omega,
             inv_sin: 1.0 / omega.sin(),
             perp: None,
+            renormalise: omega > SMALL_OMEGA && omega.sin() < RENORMALISE_BELOW,
             circle: Circle::Defined,
         };
         if gap >= ANTIPODAL {
@@ -227,7 +234,10 @@ impl SlerpSegment {
             // keyframes were typed: z 0° → z 360° turns positively).
             (if e.dot(b) < 0.0 { -e } else { e }, circle)
         };
-        seg.perp = Some(e);
+        // Once more against q₁ (Gram–Schmidt twice): p came from a cancellation, and any part
+        // of e along q₁ would take the samples off the unit sphere.
+        let e = e - a * a.dot(e);
+        seg.perp = Some(e / e.length());
         seg.circle = circle;
         seg
     }
@@ -263,7 +273,12 @@ impl SlerpSegment {
                 (t * self.omega).sin() * self.inv_sin,
             )
         };
-        q4(self.q1 * a + self.q2 * b)
+        let q = self.q1 * a + self.q2 * b;
+        if self.renormalise {
+            q4(q / q.length())
+        } else {
+            q4(q)
+        }
     }
 }
 
@@ -343,7 +358,7 @@ impl Path {
                     format!("Keyframe {} is not a rotation (zero or too large)", i + 1),
                 ));
             }
-            let u = q4(v4(k) / n);
+            let u = quaternion::unit(k);
             let u = match out.last() {
                 Some(&prev) if shortest_path => shortest(prev, u),
                 _ => u,
@@ -541,7 +556,7 @@ fn read_keys(
                 seq.to_quat(rad)
             }
         };
-        let u = q4(v4(q) / norm(q));
+        let u = quaternion::unit(q);
         lines.push(format!("q_{{{}}} = {}", i + 1, b.tex_quat(u)));
         values.push(b.quat(&format!("q_{{{}}}", i + 1), u));
         out.push(u);

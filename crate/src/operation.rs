@@ -224,9 +224,27 @@ pub fn compute_interpolation(
     let curves = interpolation::interpolate(&req.operation, &s, &mut b)?;
     rotation_conventions(&mut b, &req.options);
     Ok(interpolation::Interpolation {
-        derivation: b.finish(),
+        derivation: finite(b.finish())?,
         curves,
     })
+}
+
+/// The panel-level error for a result that overflowed: no single field is to blame.
+fn overflow(what: &str) -> FieldError {
+    FieldError::new(
+        "result",
+        format!("{what} is too large for a 64-bit number (a value overflowed to infinity): use smaller values"),
+    )
+}
+
+/// The derivation if every number in it is finite, else the overflow error (never ∞ or NaN on
+/// the page).
+fn finite(d: Derivation) -> Result<Derivation, FieldError> {
+    if d.is_finite() {
+        Ok(d)
+    } else {
+        Err(overflow("A value of the result"))
+    }
 }
 
 fn rotation_conventions(b: &mut Builder, o: &Options) {
@@ -257,7 +275,7 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
     }
     rotation_conventions(&mut b, &req.options);
-    Ok(b.finish())
+    finite(b.finish())
 }
 
 /// What the page sends on every edit.
@@ -280,12 +298,6 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let points = read_points(&req.points)?;
     let mut b = req.options.builder(req.operation.name());
     let built = req.operation.derive(&s, &mut b)?;
-    let overflow = |what: &str| {
-        FieldError::new(
-            "result",
-            format!("{what} is too large for a 64-bit number (an entry overflowed to infinity): use smaller values"),
-        )
-    };
     if !built.matrix.is_finite() {
         return Err(overflow("The resulting matrix"));
     }
@@ -304,7 +316,7 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     b.convention("Right-handed: a positive angle turns counter-clockwise seen from the axis tip.");
     b.convention("Column vectors: p′ = M·p; points have w = 1. A product applies its rightmost matrix first.");
     b.convention("Matrices are shown row by row, as on paper.");
-    Ok(b.finish())
+    finite(b.finish())
 }
 
 fn read_points(texts: &[[String; 3]]) -> Result<Vec<DVec4>, FieldError> {

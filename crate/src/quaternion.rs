@@ -63,6 +63,15 @@ fn direction3(v: DVec3) -> DVec3 {
     (v / m).normalize()
 }
 
+/// q/|q| for any finite non-zero q: divided by its largest component first, so subnormal and
+/// huge components keep their precision (4.4e-320 / |q| directly loses digits).
+pub fn unit(q: DQuat) -> DQuat {
+    let v = glam::DVec4::from(q);
+    let m = v.abs().max_element();
+    let s = v / m;
+    DQuat::from_vec4(s / s.length())
+}
+
 /// q⁻¹ = q*/|q|²; None for the zero quaternion.
 pub fn inverse(q: DQuat) -> Option<DQuat> {
     let n = norm(q);
@@ -180,11 +189,11 @@ pub fn read_nonzero(
 /// Normalises a quaternion for use as a rotation, with the step that says so when needed.
 pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
     let n = norm(q);
-    let u = DQuat::from_vec4(glam::DVec4::from(q) / n);
-    let unit = (n - 1.0).abs() <= 4.0 * f64::EPSILON;
+    let u = unit(q);
+    let is_unit = (n - 1.0).abs() <= 4.0 * f64::EPSILON;
     b.step(
         &format!("Unit length: |{label}|"),
-        if unit {
+        if is_unit {
             "A rotation needs a unit quaternion; this one already has length 1."
         } else {
             "A rotation needs a unit quaternion: it is divided by its length (q and any positive multiple of it give the same rotation)."

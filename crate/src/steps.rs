@@ -119,7 +119,35 @@ pub struct Derivation {
     pub conventions: Vec<String>,
 }
 
+impl Value {
+    /// Every number in it is finite.
+    pub fn is_finite(&self) -> bool {
+        match self {
+            Value::Scalar { value, .. } => value.is_finite(),
+            Value::Vector { values, .. } | Value::Quaternion { values, .. } => {
+                values.iter().all(|v| v.is_finite())
+            }
+            Value::Matrix { rows, .. } => rows.iter().flatten().all(|v| v.is_finite()),
+        }
+    }
+}
+
 impl Derivation {
+    /// Every number in every step and result is finite (no overflow to ∞, no NaN), also those
+    /// that appear only in a formula (the formatter is the only source of `\\infty` and `NaN`).
+    pub fn is_finite(&self) -> bool {
+        let text_ok = |t: &str| !t.contains("\\infty") && !t.contains("NaN") && !t.contains('∞');
+        self.steps
+            .iter()
+            .flat_map(|s| &s.values)
+            .chain(&self.results)
+            .all(|n| n.value.is_finite())
+            && self
+                .steps
+                .iter()
+                .all(|s| text_ok(&s.numeric) && text_ok(&s.explanation))
+    }
+
     /// The result with this label, if any.
     pub fn result(&self, label: &str) -> Option<&Value> {
         self.results

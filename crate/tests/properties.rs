@@ -41,6 +41,144 @@ fn any_axis() -> impl Strategy<Value = Axis> {
     prop_oneof![Just(Axis::X), Just(Axis::Y), Just(Axis::Z)]
 }
 
+fn extreme() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(0.0), Just(-0.0), Just(1e308), Just(-1e308), Just(1e-308), Just(5e-324), Just(1e-160),
+        Just(1e160), Just(1e-12), Just(90.0), Just(180.0), Just(360.0), Just(1.0), Just(-1.0),
+        -1e3f64..1e3,
+    ]
+}
+
+/// What a student might type: a number (often extreme), an expression, or any text.
+fn field_text() -> impl Strategy<Value = String> {
+    prop_oneof![
+        3 => extreme().prop_map(|x| format!("{x:e}")),
+        3 => extreme().prop_map(|x| x.to_string()),
+        2 => prop_oneof![Just("pi/6"), Just("sqrt(3)/2"), Just("1e999"), Just("-"), Just(""), Just("atan2(1, 1)"), Just("90°"), Just("2 rad")].prop_map(String::from),
+        1 => ".{0,10}",
+    ]
+}
+
+/// How many request shapes [`request`] makes.
+const OPERATIONS: usize = 40;
+
+/// Request number `op` (every operation of both halves, the interpolation and the checker),
+/// its fields filled from `t`.
+fn request(op: usize, t: &[String]) -> Request {
+    use serde_json::json;
+    let v3 = |i: usize| json!([t[i], t[i + 1], t[i + 2]]);
+    let v4 = |i: usize| json!([t[i], t[i + 1], t[i + 2], t[i + 3]]);
+    let rows4 = json!([v4(0), v4(4), v4(8), v4(12)]);
+    let rows3 = json!([v3(0), v3(3), v3(6)]);
+    let transform = |operation: serde_json::Value| json!({ "operation": operation, "points": [v3(13)], "options": { "exact": op % 2 == 0 } });
+    let kinds = ["product", "lecture_product", "dot", "angle", "add", "negate", "magnitude", "conjugate", "inverse", "exp", "log", "power", "rotate", "normalise"];
+    let planes = ["xy", "xz", "yx", "yz", "zx", "zy"];
+    match op {
+        0 => Request::Transform(transform(json!({ "op": "translate", "d": v3(0) }))),
+        1 => Request::Transform(transform(json!({ "op": "scale", "s": v3(0), "fixed": v3(3) }))),
+        2 => Request::Transform(transform(json!({ "op": "shear", "plane": planes[t[0].len() % 6], "value": t[1] }))),
+        3 => Request::Transform(transform(json!({ "op": "shear", "plane": "zx", "by": "factor", "value": t[1] }))),
+        4 => Request::Transform(transform(json!({ "op": "rotate", "axis": (["x", "y", "z"][t[0].len() % 3]), "angle": t[1] }))),
+        5 => Request::Transform(transform(json!({ "op": "euler", "sequence": (["ZYX", "xyz", "ZXZ", "yzy"][t[0].len() % 4]), "angles": v3(1) }))),
+        6 => Request::Transform(transform(json!({ "op": "pivot", "axis": v3(0), "pivot": v3(3), "angle": t[6] }))),
+        7 => Request::Transform(transform(json!({ "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] }))),
+        8 => Request::Transform(transform(json!({ "op": "rodrigues", "axis": v3(0), "angle": t[3], "point": v3(4) }))),
+        9 => Request::Transform(transform(json!({ "op": "matrix", "rows": rows4 }))),
+        10 => Request::Transform(transform(json!({ "op": "chain", "items": [{ "op": "rotate", "axis": "x", "angle": t[0] }, { "op": "translate", "d": v3(1) }, { "op": "scale", "s": v3(4), "fixed": v3(7) }] }))),
+        11 => Request::Transform(transform(json!({ "op": "inverse", "of": { "op": "matrix", "rows": rows4 } }))),
+        12 => Request::Transform(transform(json!({ "op": "inverse", "of": { "op": "scale", "s": v3(0), "fixed": v3(3) } }))),
+        13 => Request::Transform(transform(json!({ "op": "decompose", "of": { "op": "matrix", "rows": rows4 } }))),
+        14 => Request::Transform(transform(json!({ "op": "decompose", "of": { "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] } }))),
+        15 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": v4(0) } })),
+        16 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": v3(0), "angle": t[3] } })),
+        17 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "rotation_vector", "rotvec": v3(0) } })),
+        18 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "matrix", "rows": rows3 } })),
+        19 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": (["ZYX", "zxz"][t[0].len() % 2]), "angles": v3(1), "to_sequence": "XYZ" } })),
+        20..=33 => Request::Rotation(json!({ "operation": { "op": "algebra", "kind": kinds[op - 20], "q": v4(0), "p": v4(4), "t": t[8], "v": v3(9) }, "options": { "quat_order": (["xyzw", "wxyz"][op % 2]) } })),
+        34 => Request::Interpolation(json!({ "operation": { "keys": [
+            { "kind": "quaternion", "q": v4(0) }, { "kind": "axis_angle", "axis": v3(4), "angle": t[7] }, { "kind": "euler", "angles": v3(8) }
+        ], "t": t[11], "shortest": t[12].len() % 2 == 0, "samples": 11 } })),
+        35 => Request::Interpolation(json!({ "operation": { "keys": [
+            { "kind": "axis_angle", "axis": v3(0), "angle": t[3] }, { "kind": "axis_angle", "axis": v3(0), "angle": t[4] }
+        ], "t": "0.25", "shortest": false, "samples": 11 } })),
+        36 => Request::Interpolation(json!({ "operation": { "keys": [
+            { "kind": "quaternion", "q": v4(0) }, { "kind": "quaternion", "q": [format!("-{}", t[0]), format!("-{}", t[1]), format!("-{}", t[2]), format!("-{}", t[3])] }
+        ], "t": "0.5", "shortest": false, "samples": 11 } })),
+        37 => Request::Check(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": t[0] } }, "answer": t[1..10].join(" ") })),
+        38 => Request::Check(json!({ "half": "rotation", "request": { "operation": { "op": "convert", "from": "axis_angle", "axis": v3(0), "angle": t[3] } }, "answer": t[4..8].join(", ") })),
+        _ => Request::Samples(t[..8].iter().map(|x| x.parse().unwrap_or(0.5)).collect(), ["lerp", "slerp", "squad"][t[8].len() % 3], t[9].len() % 2 == 0),
+    }
+}
+
+/// A request of one of the four entry points.
+enum Request {
+    Transform(serde_json::Value),
+    Rotation(serde_json::Value),
+    Interpolation(serde_json::Value),
+    Check(serde_json::Value),
+    /// The batch sampler: flat keys, method, shortest path.
+    Samples(Vec<f64>, &'static str, bool),
+}
+
+/// Every key of a JSON request, at any depth: the fields an error may name.
+fn keys(v: &serde_json::Value, out: &mut Vec<String>) {
+    match v {
+        serde_json::Value::Object(m) => {
+            for (k, x) in m {
+                out.push(k.clone());
+                keys(x, out);
+            }
+        }
+        serde_json::Value::Array(a) => a.iter().for_each(|x| keys(x, out)),
+        _ => {}
+    }
+}
+
+/// Asserts what the two request properties promise: Ok → every number in the serialised
+/// result is finite (serde_json writes NaN and ∞ as null) and no text shows NaN or ∞;
+/// Err → the error names a field of the request (its first segment is one of the request's
+/// keys) and says something.
+fn assert_sound(req: &Request) {
+    let (json, result): (serde_json::Value, Result<String, xform3d::FieldError>) = match req {
+        Request::Transform(j) => (j.clone(), support::compute(j.clone()).map(|d| serde_json::to_string(&d).unwrap())),
+        Request::Rotation(j) => (j.clone(), support::compute_rotation(j.clone()).map(|d| serde_json::to_string(&d).unwrap())),
+        Request::Interpolation(j) => (j.clone(), support::compute_interpolation(j.clone()).map(|d| serde_json::to_string(&d.derivation).unwrap() + &serde_json::to_string(&d.curves).unwrap())),
+        Request::Check(j) => {
+            let r: xform3d::checker::CheckRequest = serde_json::from_value(j.clone()).expect("the checker's shape");
+            (j.clone(), xform3d::checker::check(&r).map(|v| serde_json::to_string(&v).unwrap()))
+        }
+        Request::Samples(keys, method, shortest) => {
+            let mut s = xform3d::interpolation::Samples::default();
+            let r = s.sample(keys, method, 33, *shortest, true).map(|()| {
+                assert!(s.quats.iter().chain(&s.speed).all(|x| x.is_finite()), "{method} {keys:?}: {:?}", s.quats);
+                for q in s.quats.chunks_exact(4) {
+                    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+                    assert!((n - 1.0).abs() <= 8.0 * EPS, "{method} {keys:?}: |q| = {n}");
+                }
+                String::new()
+            });
+            (serde_json::json!({ "keys": keys, "method": method, "n": 33 }), r)
+        }
+    };
+    match result {
+        Ok(text) => {
+            let near = |pat: &str| text.find(pat).map(|i| text[i.saturating_sub(300)..].chars().take(400).collect::<String>()).unwrap_or_default();
+            assert!(!text.contains("null"), "a non-finite number in the result: …{}… for {json}", near("null"));
+            for bad in ["NaN", "\\\\infty", "∞"] {
+                assert!(!text.contains(bad), "the result shows {bad}: …{}… for {json}", near(bad));
+            }
+        }
+        Err(e) => {
+            let mut names = Vec::new();
+            keys(&json, &mut names);
+            let first = e.field.split('.').next().unwrap_or("");
+            // "result" is the panel's own error line: an overflow no single field is to blame for.
+            assert!(first == "result" || names.iter().any(|k| k == first), "the error names “{}”, which is no field of the request ({}) for {json}", e.field, e.message);
+            assert!(e.message.chars().count() >= 10, "the message says nothing: {:?} for {json}", e.message);
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(10_000))]
 
@@ -140,37 +278,21 @@ proptest! {
         prop_assert!((d.scale.x - sx).abs() <= 1e-9 * scale);
     }
 
-    /// Any text in any field gives a result or a field error: never a panic.
+    /// Any text in any field of any operation, of both halves, the interpolation and the
+    /// checker: a derivation with only finite numbers, or an error that names a field of the
+    /// request in words (see `assert_sound`). Texts are mostly well-formed extreme numbers, so
+    /// every operation is reached past its first field (random text alone almost never parsed).
     #[test]
-    fn arbitrary_text_never_panics(texts in proptest::collection::vec(".{0,12}", 6), op in 0usize..8) {
-        use serde_json::json;
-        let t = |i: usize| texts[i].clone();
-        let operation = match op {
-            0 => json!({ "op": "translate", "d": [t(0), t(1), t(2)] }),
-            1 => json!({ "op": "scale", "s": [t(0), t(1), t(2)], "fixed": [t(3), t(4), t(5)] }),
-            2 => json!({ "op": "shear", "plane": "xy", "value": t(0) }),
-            3 => json!({ "op": "euler", "sequence": t(3), "angles": [t(0), t(1), t(2)] }),
-            4 => json!({ "op": "pivot", "axis": [t(0), t(1), t(2)], "pivot": [t(3), t(4), t(5)], "angle": t(0) }),
-            5 => json!({ "op": "arbitrary_axis", "p1": [t(0), t(1), t(2)], "p2": [t(3), t(4), t(5)], "angle": t(1) }),
-            6 => json!({ "op": "rodrigues", "axis": [t(0), t(1), t(2)], "angle": t(3), "point": [t(4), t(5), t(0)] }),
-            _ => json!({ "op": "inverse", "of": { "op": "matrix", "rows": [[t(0), t(1), t(2), t(3)], [t(4), t(5), t(0), t(1)], [t(2), t(3), t(4), t(5)], ["0", "0", "0", "1"]] } }),
-        };
-        let _ = support::compute(json!({ "operation": operation, "points": [[t(5), t(4), t(3)]] }));
+    fn any_request_gives_a_finite_result_or_names_a_field(texts in proptest::collection::vec(field_text(), 16), op in 0usize..OPERATIONS) {
+        let req = request(op, &texts);
+        assert_sound(&req);
     }
 
-    /// The same, with numbers that parse: huge, tiny and zero values stay finite or error.
+    /// The same with numbers only: huge, tiny, subnormal and zero values in every field.
     #[test]
-    fn extreme_numbers_never_panic(v in proptest::collection::vec(prop_oneof![Just(0.0), Just(1e308), Just(-1e308), Just(1e-308), -1e3f64..1e3], 6)) {
-        use serde_json::json;
-        let t = |i: usize| v[i].to_string();
-        for operation in [
-            json!({ "op": "arbitrary_axis", "p1": [t(0), t(1), t(2)], "p2": [t(3), t(4), t(5)], "angle": t(1) }),
-            json!({ "op": "pivot", "axis": [t(0), t(1), t(2)], "pivot": [t(3), t(4), t(5)], "angle": t(5) }),
-            json!({ "op": "decompose", "of": { "op": "matrix", "rows": [[t(0), t(1), t(2), t(3)], [t(4), t(5), t(0), t(1)], [t(2), t(3), t(4), t(5)], ["0", "0", "0", "1"]] } }),
-            json!({ "op": "inverse", "of": { "op": "scale", "s": [t(0), t(1), t(2)], "fixed": [t(3), t(4), t(5)] } }),
-        ] {
-            let _ = support::compute(json!({ "operation": operation }));
-        }
+    fn extreme_numbers_give_a_finite_result_or_name_a_field(v in proptest::collection::vec(extreme(), 16), op in 0usize..OPERATIONS) {
+        let texts: Vec<String> = v.iter().map(|x| format!("{x:e}")).collect();
+        assert_sound(&request(op, &texts));
     }
 
     /// Quaternion → matrix → quaternion within 2 ε per component (measured worst: 1 ε on 10⁶,
@@ -197,9 +319,11 @@ proptest! {
         let (back_axis, back_theta) = quat_to_axis_angle(axis_angle_to_quat(a, theta));
         prop_assert!((back_theta - theta).abs() <= 4.0 * EPS * theta.max(1.0));
         let back_axis = back_axis.unwrap();
-        // The axis is v/|v| with |v| = sin(θ/2): relative accuracy ε/sin(θ/2).
-        let tol = 4.0 * EPS / (theta / 2.0).sin();
-        support::assert_slice_close(&back_axis.to_array(), &a.to_array(), tol, "axis");
+        // Error model: v = a·sin(θ/2) rounds each component once (relative ε), and v/|v| divides
+        // by a norm with relative error ≤ 1.5 ε, so the axis is a to within about 3 ε whatever θ
+        // (the ratio cancels the scale of sin(θ/2); measured worst 1.5 ε). The old bound,
+        // 4 ε/sin(θ/2), grew to 1.8e-9 at θ = 1e-6 and could not fail.
+        support::assert_slice_close(&back_axis.to_array(), &a.to_array(), 4.0 * EPS, "axis");
     }
 
     /// Rotation vector → quaternion → rotation vector.
@@ -207,7 +331,10 @@ proptest! {
     fn rotation_vector_round_trip(axis in direction(), theta in 1e-6f64..3.14) {
         let r = axis.normalize() * theta;
         let q = axis_angle_to_quat(axis.normalize(), theta);
-        support::assert_slice_close(&rotation_vector(q).to_array(), &r.to_array(), 8.0 * EPS * 3.2 / (theta / 2.0).sin().min(1.0), "rotvec");
+        // Error model: r = axis·θ with the axis within 3 ε (above) and θ = 2·atan2(|v|, w)
+        // within 2 ε relative, so each component is within about 5 ε·θ of the truth (|r| = θ).
+        // The old bound, 8 ε·3.2/sin(θ/2), was 1.1 % of |r| at θ = 1e-6.
+        support::assert_slice_close(&rotation_vector(q).to_array(), &r.to_array(), 6.0 * EPS * theta, "rotvec");
     }
 
     /// Euler → quaternion → Euler → quaternion gives the same rotation (8 ε), for all 24

@@ -1,4 +1,5 @@
-//! Whole requests as the page sends them (JSON): any of them computes or gives a field error.
+//! Whole requests as the page sends them (JSON): any of them computes or gives a field error;
+//! interpolation (the panel's request and the batch sampler) gives unit quaternions only.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
@@ -11,5 +12,30 @@ fuzz_target!(|data: &[u8]| {
     }
     if let Ok(req) = serde_json::from_slice::<xform3d::checker::CheckRequest>(data) {
         let _ = xform3d::checker::check(&req);
+    }
+    if let Ok(req) = serde_json::from_slice::<xform3d::operation::InterpolationRequest>(data) {
+        if let Ok(r) = xform3d::operation::compute_interpolation(&req) {
+            for c in &r.curves {
+                for q in &c.quats {
+                    let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    assert!((n - 1.0).abs() < 1e-12, "an interpolated quaternion is not unit: {q:?}");
+                }
+            }
+        }
+    }
+    // The batch sampler on raw numbers: the first 8·k bytes as keyframes.
+    if data.len() >= 65 {
+        let keys: Vec<f64> = data[1..65]
+            .chunks_exact(8)
+            .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+            .collect();
+        let method = ["lerp", "slerp", "squad"][data[0] as usize % 3];
+        let mut s = xform3d::interpolation::Samples::default();
+        if s.sample(&keys, method, 17, data[0] & 4 == 0, true).is_ok() {
+            for q in s.quats.chunks_exact(4) {
+                let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+                assert!((n - 1.0).abs() < 1e-12, "{method}: not unit: {q:?} from {keys:?}");
+            }
+        }
     }
 });
