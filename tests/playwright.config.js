@@ -12,7 +12,10 @@ export default defineConfig({
   retries: 0,
   forbidOnly: true,
   reporter: [['list']],
-  timeout: 30_000,
+  // Sized for a newcomer's 2-core laptop that is busy with other work (the suite is run beside
+  // two CPU-heavy processes before a change lands): one panel per test keeps each well inside.
+  timeout: 60_000,
+  expect: { timeout: 15_000 },
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     browserName: 'chromium',
@@ -35,7 +38,7 @@ export default defineConfig({
     command: `npm --prefix ../web run preview -- --port ${PORT} --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
-    timeout: 30_000,
+    timeout: 60_000,
     stdout: 'ignore',
   },
 });

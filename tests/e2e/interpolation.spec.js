@@ -43,11 +43,25 @@ test('the 3D view shows the paths on the sphere and follows the t slider', async
   await calc.open('interpolate');
   const view = calc.panel.getByTestId('view3d');
   await view.getByRole('button', { name: 'Show in 3D' }).click();
-  await expect(view.locator('.hint')).toHaveText(/paths of the z axis tip|could not start/);
-  if ((await view.locator('.hint').textContent()).includes('paths')) {
-    await expect(view.locator('canvas')).toBeVisible();
-    await calc.panel.getByLabel('t slider').fill('0.8');
-    await expect(calc.field('t')).toHaveValue('0.8');
-    await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
-  }
+  // Debian's headless Chromium gives WebGL 2 (also with --disable-gpu): a view that cannot
+  // start is a failure, not a skipped check.
+  await expect(view.locator('.hint')).toHaveText(/paths of the z axis tip/);
+  await expect(view.locator('canvas')).toBeVisible();
+  const box = await view.locator('canvas').boundingBox();
+  expect(box.width).toBeGreaterThan(100);
+  await calc.panel.getByLabel('t slider').fill('0.8');
+  await expect(calc.field('t')).toHaveValue('0.8');
+  await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
+});
+
+test('the long way from z 0° to z 360° turns about z: 90° at t = ¼, LERP refused by name', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  // The lecture example: two axis–angle keyframes about z, 0° and 360°, shortest path off, t = ¼.
+  await calc.panel.getByTestId('preset').selectOption('3');
+  await expect(calc.output).not.toHaveClass(/stale/);
+  // q_slerp = (0, 0, sin 45°, cos 45°): 90° about z, a unit quaternion.
+  await expect(calc.result('q_{\\text{slerp}}')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await expect(calc.panel.getByTestId('warnings')).toContainText('opposite quaternions');
+  await expect(calc.panel).not.toContainText('NaN');
 });

@@ -4,6 +4,8 @@ import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { Calculator } from './pages/calculator.js';
+import { PANELS } from '../../web/src/operations.js';
+import { PRESETS } from '../../web/src/presets.js';
 
 const require = createRequire(import.meta.url);
 const AXE = readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
@@ -58,47 +60,71 @@ for (const hostile of [
   });
 }
 
-test('no CSP violation and no request beyond the page\'s own files', async ({ page, baseURL }) => {
-  const violations = [];
-  const foreign = [];
-  page.on('request', (r) => { if (!r.url().startsWith(baseURL) && !r.url().startsWith('data:')) foreign.push(r.url()); });
-  await page.addInitScript(() => {
-    window.__csp = [];
-    document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+// One panel per test: a walk over all fourteen ran past its timeout on a busy 2-core machine.
+for (const { id } of PANELS) {
+  test(`${id}: no CSP violation and no request beyond the page's own files`, async ({ page, baseURL }) => {
+    const violations = [];
+    const foreign = [];
+    page.on('request', (r) => { if (!r.url().startsWith(baseURL) && !r.url().startsWith('data:')) foreign.push(r.url()); });
+    await page.addInitScript(() => {
+      window.__csp = [];
+      document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+    });
+    const calc = new Calculator(page);
+    await calc.open(id, { exact: true });
+    const afterLoad = [];
+    page.on('request', (r) => afterLoad.push(r.url()));
+    // An edit after load: the first field of the panel gets a new value, computed without a request.
+    const first = calc.panel.locator('input[data-field]:not([data-field*="sequence"])').first();
+    await first.fill('2');
+    await expect(calc.output).not.toHaveClass(/stale/);
+    await expect(calc.panel.getByTestId('result-main')).toContainText(/\d/);
+    expect(await page.evaluate(() => window.__csp)).toEqual(violations);
+    expect(foreign).toEqual([]);
+    expect(afterLoad).toEqual([]);
   });
-  const calc = new Calculator(page);
-  await calc.open('rotate', { exact: true });
-  const afterLoad = [];
-  page.on('request', (r) => afterLoad.push(r.url()));
-  for (const tab of await page.locator('nav .tab').all()) {
-    await tab.click();
-    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-main')).toBeVisible();
-  }
-  await page.locator('nav .tab[data-panel="rotate"]').click();
-  await calc.type('angle', '45');
-  await expect(calc.result("p'_{1}").first()).toBeVisible();
-  expect(await page.evaluate(() => window.__csp)).toEqual([]);
-  expect(foreign).toEqual([]);
-  expect(afterLoad).toEqual([]);
-});
 
-test('axe-core finds no accessibility violation on any panel', async ({ page }) => {
-  const calc = new Calculator(page);
-  await calc.open('rotate', { exact: true });
-  const found = [];
-  for (const tab of await page.locator('nav .tab').all()) {
-    await tab.click();
-    await expect(page.locator('section.panel:not([hidden])').getByTestId('result-main')).toBeVisible();
+  test(`${id}: axe-core finds no accessibility violation`, async ({ page }) => {
+    const calc = new Calculator(page);
+    await calc.open(id, { exact: true });
     // axe-core is injected through the test harness, not the page, so the CSP stays strict.
-    const result = await page.evaluate(async (src) => {
-      if (!window.axe) (0, eval)(src);
+    const found = await page.evaluate(async (src) => {
+      (0, eval)(src);
       const r = await window.axe.run(document, { resultTypes: ['violations'] });
       return r.violations.map((v) => `${v.id}: ${v.nodes.length} (${v.nodes[0].target.join(' ')})`);
     }, AXE);
-    for (const v of result) found.push(`${await tab.textContent()} → ${v}`);
+    expect(found).toEqual([]);
+  });
+
+  for (const scheme of ['light', 'dark']) {
+    test(`${id}: a screenshot, ${scheme} (artifact), with a computed result`, async ({ page }) => {
+      await page.emulateMedia({ colorScheme: scheme });
+      const calc = new Calculator(page);
+      await calc.open(id, { exact: true });
+      const main = calc.panel.getByTestId('result-main');
+      // A value, not only a box: the headline result holds numbers, and no NaN or ∞.
+      await expect(main).toContainText(/\d/);
+      await expect(main).not.toContainText(/NaN|∞/);
+      await page.screenshot({ path: `artifacts/screenshots/${scheme}-${id}.png`, fullPage: true });
+    });
   }
-  expect(found).toEqual([]);
-});
+
+  test(`${id}: every lecture example computes`, async ({ page }) => {
+    const calc = new Calculator(page);
+    await calc.open(id);
+    const select = calc.panel.getByTestId('preset');
+    const n = await select.locator('option').count();
+    // The placeholder option plus one per example.
+    expect(n).toBe((PRESETS[id] || []).length + 1);
+    expect(n).toBeGreaterThan(1);
+    for (let i = 0; i < n - 1; i++) {
+      await select.selectOption(String(i));
+      await expect(calc.output).not.toHaveClass(/stale/);
+      await expect(calc.panel.getByTestId('result-main')).toContainText(/\d/);
+      await expect(calc.panel.getByTestId('result-main')).not.toContainText(/NaN|∞/);
+    }
+  });
+}
 
 test('usable at 375 px wide: no sideways scrolling of the page', async ({ page }) => {
   await page.setViewportSize({ width: 375, height: 800 });
@@ -106,22 +132,6 @@ test('usable at 375 px wide: no sideways scrolling of the page', async ({ page }
   await calc.open('arbitrary_axis', { exact: true });
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   expect(overflow).toBeLessThanOrEqual(0);
-});
-
-test('a screenshot of every panel, light and dark (artifacts)', async ({ page }, info) => {
-  test.setTimeout(90_000);
-  for (const scheme of ['light', 'dark']) {
-    await page.emulateMedia({ colorScheme: scheme });
-    const calc = new Calculator(page);
-    await calc.open('translate', { exact: true });
-    for (const tab of await page.locator('nav .tab').all()) {
-      await tab.click();
-      const id = await tab.getAttribute('data-panel');
-      await expect(page.locator(`#panel-${id}`).getByTestId('result-main')).toBeVisible();
-      await page.screenshot({ path: `artifacts/screenshots/${scheme}-${id}.png`, fullPage: true });
-    }
-  }
-  info.annotations.push({ type: 'screenshots', description: 'tests/artifacts/screenshots/' });
 });
 
 test('keystroke-to-repaint latency (a measurement, printed, not asserted)', async ({ page }) => {
@@ -148,25 +158,16 @@ test('keystroke-to-repaint latency (a measurement, printed, not asserted)', asyn
   samples.sort((a, b) => a - b);
   const p = (q) => samples[Math.min(samples.length - 1, Math.floor(q * samples.length))].toFixed(1);
   console.log(`latency: keystroke → repaint on the 7-matrix panel, 60 edits: median ${p(0.5)} ms, p95 ${p(0.95)} ms`);
-  expect(samples.length).toBe(60);
+  // What can fail: every edit was painted (a finite time), and the last edit is what is shown.
+  expect(samples.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
+  await input.fill('90');
+  await expect(calc.output).not.toHaveClass(/stale/);
+  await expect(calc.panel.getByTestId('steps')).toContainText('90');
 });
 
-test('every panel offers the lecture examples, and choosing one computes it', async ({ page }) => {
+test('the pivot example computes the lecture\'s point', async ({ page }) => {
   const calc = new Calculator(page);
-  await calc.open('rotate');
-  for (const tab of await page.locator('nav .tab').all()) {
-    await tab.click();
-    const panel = page.locator('section.panel:not([hidden])');
-    const select = panel.getByTestId('preset');
-    const n = await select.locator('option').count();
-    expect(n, await tab.textContent()).toBeGreaterThan(1);
-    for (let i = 0; i < n - 1; i++) {
-      await select.selectOption(String(i));
-      await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
-      await expect(panel.getByTestId('result-main')).toBeVisible();
-    }
-  }
-  await page.locator('nav .tab[data-panel="pivot"]').click();
+  await calc.open('pivot');
   await calc.panel.getByTestId('preset').selectOption('0');
   await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '0', '1']);
 });
@@ -183,14 +184,14 @@ test('the 3D view loads only when opened, and follows the result', async ({ page
   expect(requests.some((u) => u.includes('view3d'))).toBe(false);
   const view = calc.panel.getByTestId('view3d');
   await view.getByRole('button', { name: 'Show in 3D' }).click();
-  await expect(view.locator('.hint')).toHaveText(/Grey: before|could not start/);
+  // Debian's headless Chromium gives WebGL 2 (also with --disable-gpu): a view that cannot start
+  // is a failure here, not a skipped check.
+  await expect(view.locator('.hint')).toHaveText(/Grey: before/);
   expect(requests.some((u) => u.includes('view3d'))).toBe(true);
   expect(requests.every((u) => u.startsWith(baseURL) || u.startsWith('data:'))).toBe(true);
-  if ((await view.locator('.hint').textContent()).startsWith('Grey')) {
-    await expect(view.locator('canvas')).toBeVisible();
-    await calc.type('angle', '120'); // the view follows without an error
-    await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
-  }
+  await expect(view.locator('canvas')).toBeVisible();
+  await calc.type('angle', '120'); // the view follows without an error
+  await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
   await view.getByRole('button', { name: 'Hide the 3D view' }).click();
   await expect(view.locator('.view3d-canvas')).toBeHidden();
   expect(await page.evaluate(() => window.__csp)).toEqual([]);

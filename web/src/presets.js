@@ -68,5 +68,6 @@ export const PRESETS = {
     ['Euler keyframes through the lecture pipeline', { editor: { keys: [{ kind: 'euler', values: { angles: ['0', '0', '0'] } }, { kind: 'euler', values: { angles: ['90', '0', '0'] } }, { kind: 'euler', values: { angles: ['90', '60', '0'] } }, { kind: 'euler', values: { angles: ['0', '30', '45'] } }], t: '0.4', sequence: 'ZYX', shortest: true } }],
     ['Two keyframes: SLERP = SQUAD', { editor: { keys: [{ kind: 'axis_angle', values: { axis: ['0', '0', '1'], angle: '0' } }, { kind: 'axis_angle', values: { axis: ['0', '0', '1'], angle: '120' } }], t: '0.5', sequence: 'ZYX', shortest: true } }],
     ['The long way round (shortest path off)', { editor: { keys: [{ kind: 'quaternion', values: { q: ['0', '0', '0', '1'] } }, { kind: 'quaternion', values: { q: ['0', '0', '-0.707107', '-0.707107'] } }], t: '0.5', sequence: 'ZYX', shortest: false } }],
+    ['A full turn the long way: z 0° → z 360° (q₂ = −q₁)', { editor: { keys: [{ kind: 'axis_angle', values: { axis: ['0', '0', '1'], angle: '0' } }, { kind: 'axis_angle', values: { axis: ['0', '0', '1'], angle: '360' } }], t: '0.25', sequence: 'ZYX', shortest: false } }],
   ],
 };
