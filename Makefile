@@ -1,11 +1,15 @@
 # The two commands a newcomer needs (see README.md):
 #   make serve   set up, build, and serve the page on http://127.0.0.1:4173/
 #   make test    set up and run every test layer
-.PHONY: setup build serve dev test bench
+.PHONY: setup setup-tests build serve dev test bench
 SHELL := /bin/bash
 
+# What the page needs (no root); setup-tests adds the test tools (Chromium from apt: root).
 setup:
 	@bash .ci/setup
+
+setup-tests:
+	@bash .ci/setup --tests
 
 build: setup
 	@bash web/build
@@ -18,9 +22,10 @@ serve: build
 dev: build
 	@npm --prefix web run --silent dev
 
-test: setup
+test: setup-tests
 	@bash tests/run-all
 
 # The benchmark (not a test): native Rust vs our wasm batch API under Node vs three.js vs gl-matrix.
-bench: build
+bench: setup-tests
+	@bash web/build
 	@native="$$(cargo run --quiet --release -p xform3d --example bench)" && node tests/bench/bench.mjs "$$native"

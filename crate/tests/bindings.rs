@@ -2,6 +2,10 @@
 //! through the `#[wasm_bindgen_test]` attribute on each test.
 #![cfg(target_arch = "wasm32")]
 
+// Under `wasm-pack test --chrome` this file runs in the browser too: see crate/build.rs.
+#[cfg(wasm_browser_tests)]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use wasm_bindgen_test::wasm_bindgen_test;

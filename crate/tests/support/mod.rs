@@ -1,6 +1,11 @@
 //! Shared test support: one test body for every target, and assertions that explain themselves.
 #![allow(dead_code)]
 
+// Under `wasm-pack test --chrome` (and --firefox, --safari) every test file runs in the browser:
+// see crate/build.rs.
+#[cfg(all(target_arch = "wasm32", wasm_browser_tests))]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
 /// f64 machine epsilon (2.22e-16), the unit every tolerance below is written in.
 pub const EPS: f64 = f64::EPSILON;
 
