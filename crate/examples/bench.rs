@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use glam::{DMat4, DQuat, DVec3};
 use xform3d::interpolation::Samples;
-use xform3d::matrix::transform_points;
+use xform3d::points::transform_points_affine;
 
 const N: usize = 1_000_000;
 const RUNS: usize = 9;
@@ -39,7 +39,7 @@ fn main() {
     let mut points = Vec::new();
     for _ in 0..RUNS {
         let t0 = Instant::now();
-        transform_points(&m, &mut pts);
+        transform_points_affine(&m, &mut pts).expect("M is affine");
         points.push(t0.elapsed().as_secs_f64() * 1e3);
         check += pts[3 * (N / 2)];
     }

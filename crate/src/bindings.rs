@@ -110,19 +110,30 @@ impl Default for Sampler {
     }
 }
 
-/// A batch of points in wasm memory, transformed in place: JavaScript writes x, y, z per point
-/// into `new Float64Array(memory.buffer, points.ptr, 3 * n)` after `resize(n)`, then calls
-/// `transform(m)` with the 16 entries of M row by row.
+/// A batch of points (or directions) in wasm memory, transformed in place: JavaScript writes
+/// x, y, z per point into `new Float64Array(memory.buffer, batch.ptr, 3 * n)` after
+/// `resize(n)`, then calls one of the transforms with the 16 entries of M row by row. See
+/// [`crate::points`] for what each computes.
 #[wasm_bindgen]
 pub struct PointBatch {
     xyz: Vec<f64>,
+    /// One byte per point after `transform`: 1 where w′ = 0 (the point went to infinity).
+    status: Vec<u8>,
+}
+
+fn matrix_arg(m: &[f64]) -> Result<glam::DMat4, JsValue> {
+    let rows = crate::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
+    Ok(crate::matrix::from_rows(&rows))
 }
 
 #[wasm_bindgen]
 impl PointBatch {
     #[wasm_bindgen(constructor)]
     pub fn new() -> PointBatch {
-        PointBatch { xyz: Vec::new() }
+        PointBatch {
+            xyz: Vec::new(),
+            status: Vec::new(),
+        }
     }
 
     /// Makes room for n points (at most 2·10⁷); returns the pointer to their 3n numbers.
@@ -134,6 +145,7 @@ impl PointBatch {
             )));
         }
         self.xyz.resize(3 * n, 0.0);
+        self.status.resize(n, 0);
         Ok(self.xyz.as_mut_ptr())
     }
 
@@ -142,11 +154,32 @@ impl PointBatch {
         self.xyz.as_mut_ptr()
     }
 
-    /// Applies M (16 numbers, row by row as on paper) to every point.
-    pub fn transform(&mut self, m: &[f64]) -> Result<(), JsValue> {
-        let rows = crate::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
-        crate::matrix::transform_points(&crate::matrix::from_rows(&rows), &mut self.xyz);
-        Ok(())
+    /// The n status bytes of the last `transform` (`new Uint8Array(memory.buffer, statusPtr, n)`).
+    #[wasm_bindgen(getter, js_name = statusPtr)]
+    pub fn status_ptr(&mut self) -> *mut u8 {
+        self.status.as_mut_ptr()
+    }
+
+    /// Applies any 4×4 M (16 numbers, row by row as on paper) to every point at w = 1 and
+    /// divides by w′. Returns how many points went to infinity (w′ = 0): they are NaN and
+    /// marked 1 in the status bytes.
+    pub fn transform(&mut self, m: &[f64]) -> Result<u32, JsValue> {
+        let m = matrix_arg(m)?;
+        Ok(crate::points::transform_points(&m, &mut self.xyz, &mut self.status) as u32)
+    }
+
+    /// The fast path for an affine M (bottom row 0 0 0 1, checked; a projective M throws).
+    #[wasm_bindgen(js_name = transformAffine)]
+    pub fn transform_affine(&mut self, m: &[f64]) -> Result<(), JsValue> {
+        let m = matrix_arg(m)?;
+        crate::points::transform_points_affine(&m, &mut self.xyz).map_err(|e| to_js(&e))
+    }
+
+    /// Directions (w = 0) through an affine M: no translation (a projective M throws).
+    #[wasm_bindgen(js_name = transformDirections)]
+    pub fn transform_directions(&mut self, m: &[f64]) -> Result<(), JsValue> {
+        let m = matrix_arg(m)?;
+        crate::points::transform_directions(&m, &mut self.xyz).map_err(|e| to_js(&e))
     }
 }
 

@@ -40,6 +40,7 @@ pub mod matrix;
 pub mod operation;
 pub mod paste;
 pub mod pivot;
+pub mod points;
 pub mod quaternion;
 pub mod rodrigues;
 pub mod rotation;

@@ -75,18 +75,6 @@ pub fn latex_lines(lines: &[String]) -> String {
     )
 }
 
-/// Transforms points in place: `xyz` holds x, y, z per point; `m` is applied with w = 1 (an
-/// affine matrix: the bottom row is ignored, as for every point p′ = M·p with w′ = 1).
-pub fn transform_points(m: &DMat4, xyz: &mut [f64]) {
-    let (c0, c1, c2, c3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
-    for p in xyz.chunks_exact_mut(3) {
-        let (x, y, z) = (p[0], p[1], p[2]);
-        p[0] = c0.x * x + c1.x * y + c2.x * z + c3.x;
-        p[1] = c0.y * x + c1.y * y + c2.y * z + c3.y;
-        p[2] = c0.z * x + c1.z * y + c2.z * z + c3.z;
-    }
-}
-
 /// 16 numbers, row by row, as a matrix; refuses any other count and non-finite entries.
 pub fn rows_from_slice(m: &[f64]) -> Result<Rows4, crate::FieldError> {
     if m.len() != 16 || m.iter().any(|e| !e.is_finite()) {

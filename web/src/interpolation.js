@@ -39,10 +39,12 @@ export function chart(curves, key, title, unit, t) {
   return root;
 }
 
-export function legend() {
+/** The legend of the curves drawn; a method the core left out (LERP of opposite keyframes) says so. */
+export function legend(curves) {
   const ul = el('ul', { class: 'legend' });
+  const drawn = new Set(curves.map((c) => c.method));
   for (const [m, label] of [['lerp', 'LERP (normalised)'], ['slerp', 'SLERP'], ['squad', 'SQUAD']]) {
-    const li = el('li', { class: `legend-${m}` }, label);
+    const li = el('li', { class: `legend-${m}` }, drawn.has(m) ? label : `${label}: not drawn (see the warning)`);
     ul.append(li);
   }
   return ul;

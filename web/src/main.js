@@ -95,7 +95,7 @@ function update(panel) {
       panel.lastCurves = r.curves;
       if (panel.view) panel.view.updatePaths(r.curves, t);
       const charts = el('div', { class: 'charts' });
-      charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend());
+      charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend(r.curves));
       panel.output.replaceChildren(charts, ...renderDerivation(r.derivation, { onCopy: copyResult }));
       return;
     }
