@@ -25,7 +25,9 @@ dev: build
 test: setup-tests
 	@bash tests/run-all
 
-# The benchmark (not a test): native Rust vs our wasm batch API under Node vs three.js vs gl-matrix.
+# The benchmark (not a test): criterion on the native Rust, then our wasm builds (scalar and SIMD)
+# against three.js, gl-matrix and a tuned plain JS loop at 10³…10⁷ samples (tests/bench/bench.mjs).
 bench: setup-tests
 	@bash web/build
-	@native="$$(cargo run --quiet --release -p xform3d --example bench)" && node tests/bench/bench.mjs "$$native"
+	@cargo bench --quiet -p xform3d --bench batch
+	@node tests/bench/bench.mjs

@@ -24,8 +24,8 @@ use crate::steps::{Builder, Derivation};
 
 /// The most keyframes one request may have.
 pub const MAX_KEYS: usize = 64;
-/// The most samples one batch may produce (64 MB of quaternions).
-pub const MAX_SAMPLES: usize = 2_000_000;
+/// The most samples one batch may produce (10⁷: 320 MB of quaternions).
+pub const MAX_SAMPLES: usize = 10_000_000;
 /// Below this 4D angle SLERP's weights are (1 − t, t) to f64 precision.
 pub const SMALL_OMEGA: f64 = 1e-8;
 
@@ -121,6 +121,176 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
     w + (((1.0 - w) - hz) + (z * r - x * y))
 }
 
+/// (sin x, cos x) for x ∈ [0, π], both to within about 1 ε absolute (SLERP multiplies them
+/// by unit quaternions, so absolute accuracy is what counts).
+///
+/// One Cody–Waite reduction x = n·π/2 + r, |r| ≤ π/4, n ∈ {0, 1, 2}, shared by both; then the
+/// fdlibm minimax polynomials for sin r and cos r (Sun Microsystems' public coefficients),
+/// evaluated side by side: in a build with WebAssembly SIMD (`+simd128`) as the two lanes of one
+/// f64x2, otherwise as two scalar Horner chains with the same operations in the same order, so
+/// the two builds give the same bits ([`sin_cos_0_pi_scalar`] is the scalar one, in every build,
+/// for the test that says so). Outside [0, π] it falls back to `f64::sin_cos`.
+#[inline]
+pub fn sin_cos_0_pi(x: f64) -> (f64, f64) {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        simd::sin_cos_0_pi(x)
+    }
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    {
+        sin_cos_0_pi_scalar(x)
+    }
+}
+
+/// The polynomial coefficients of [`sin_cos_0_pi`]: sin r = r + r·z·S(z), cos r = 1 − z/2 +
+/// z²·C(z) with z = r², S and C of degree 5 (fdlibm's __kernel_sin S1…S6, __kernel_cos C1…C6).
+const SIN_C: [f64; 6] = [
+    -1.666_666_666_666_663_243_48e-01,
+    8.333_333_333_322_489_461_24e-03,
+    -1.984_126_982_985_794_931_26e-04,
+    2.755_731_370_707_006_767_89e-06,
+    -2.505_076_025_340_686_341_95e-08,
+    1.589_690_995_211_550_102_21e-10,
+];
+const COS_C: [f64; 6] = [
+    4.166_666_666_666_660_190_37e-02,
+    -1.388_888_888_887_410_957_49e-03,
+    2.480_158_728_947_672_941_57e-05,
+    -2.755_731_435_139_066_330_35e-07,
+    2.087_572_321_298_174_827_47e-09,
+    -1.135_964_755_778_819_482_28e-11,
+];
+
+/// The reduction of [`sin_cos_0_pi`]: (n, r) with x = n·π/2 + r.
+#[inline(always)]
+fn reduce_0_pi(x: f64) -> (u32, f64) {
+    const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of π/2
+    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11; // π/2 − PIO2_1
+    let n = if x <= std::f64::consts::FRAC_PI_4 {
+        0
+    } else if x < 3.0 * std::f64::consts::FRAC_PI_4 {
+        1
+    } else {
+        2
+    };
+    let nf = n as f64;
+    // x − n·PIO2_1 is exact (Sterbenz); the tail PIO2_1T leaves an absolute error near 1e-21.
+    (n, (x - nf * PIO2_1) - nf * PIO2_1T)
+}
+
+/// (sin x, cos x) from the kernel values (sin r, cos r) and the quadrant n.
+#[inline(always)]
+fn quadrant(n: u32, s: f64, c: f64) -> (f64, f64) {
+    match n {
+        0 => (s, c),
+        1 => (c, -s),
+        _ => (-s, -c),
+    }
+}
+
+/// The scalar [`sin_cos_0_pi`] (every build has it).
+#[inline]
+pub fn sin_cos_0_pi_scalar(x: f64) -> (f64, f64) {
+    if !(0.0..=std::f64::consts::PI).contains(&x) {
+        return x.sin_cos();
+    }
+    let (n, r) = reduce_0_pi(x);
+    let z = r * r;
+    // Estrin's scheme (z², z⁴ alongside): shorter dependency chains than Horner's, so the
+    // pipelined SIMD loop is not latency-bound; the same order in both builds.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let ps = (SIN_C[0] + SIN_C[1] * z) + z2 * (SIN_C[2] + SIN_C[3] * z) + z4 * (SIN_C[4] + SIN_C[5] * z);
+    let pc = (COS_C[0] + COS_C[1] * z) + z2 * (COS_C[2] + COS_C[3] * z) + z4 * (COS_C[4] + COS_C[5] * z);
+    let s = r + (r * z) * ps;
+    let c = (1.0 - 0.5 * z) + (z * z) * pc;
+    quadrant(n, s, c)
+}
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd {
+    //! The two Horner chains of `sin_cos_0_pi` as the lanes of one f64x2 (lane 0 sin, lane 1
+    //! cos): the same operations per lane as the scalar code, hence the same bits.
+    use core::arch::wasm32::*;
+
+    use super::{quadrant, reduce_0_pi, COS_C, SIN_C};
+
+    #[inline]
+    pub fn sin_cos_0_pi(x: f64) -> (f64, f64) {
+        if !(0.0..=std::f64::consts::PI).contains(&x) {
+            return x.sin_cos();
+        }
+        let (n, r) = reduce_0_pi(x);
+        let z = r * r;
+        let (zz, z2) = (f64x2_splat(z), f64x2_splat(z * z));
+        let z4 = f64x2_mul(z2, z2);
+        let pair = |a: usize| f64x2_add(f64x2(SIN_C[a], COS_C[a]), f64x2_mul(f64x2(SIN_C[a + 1], COS_C[a + 1]), zz));
+        let p = f64x2_add(f64x2_add(pair(0), f64x2_mul(z2, pair(2))), f64x2_mul(z4, pair(4)));
+        let v = f64x2_add(f64x2(r, 1.0 - 0.5 * z), f64x2_mul(f64x2(r * z, z * z), p));
+        quadrant(n, f64x2_extract_lane::<0>(v), f64x2_extract_lane::<1>(v))
+    }
+
+    /// q₁·cos(x) + e·sin(x) at x = k·step·Ω for every sample k, two samples per iteration (one
+    /// per lane): the reduction, both polynomials and the quadrant choice of the scalar code
+    /// done lane-wise with the same operations, so every bit agrees with `sin_cos_0_pi`.
+    pub fn fill_arc(q1: glam::DVec4, e: glam::DVec4, om: f64, step: f64, quats: &mut [f64]) {
+        const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
+        const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
+        let one = f64x2_splat(1.0);
+        let (p4, p34) = (
+            f64x2_splat(std::f64::consts::FRAC_PI_4),
+            f64x2_splat(3.0 * std::f64::consts::FRAC_PI_4),
+        );
+        let n = quats.len() / 4;
+        let mut chunks = quats.chunks_exact_mut(8);
+        let mut k = 0usize;
+        // [k, k + 1] as f64 (exact: integers below 2⁵³), so x = (k·step)·Ω as the scalar code.
+        let (mut kk, two, stepv, omv) = (f64x2(0.0, 1.0), f64x2_splat(2.0), f64x2_splat(step), f64x2_splat(om));
+        for out in &mut chunks {
+            let x = f64x2_mul(f64x2_mul(kk, stepv), omv);
+            kk = f64x2_add(kk, two);
+            // n = [x > π/4] + [x ≥ 3π/4], as the scalar branches choose it.
+            let m1 = f64x2_gt(x, p4);
+            let m2 = f64x2_ge(x, p34);
+            let nf = f64x2_add(v128_and(m1, one), v128_and(m2, one));
+            let r = f64x2_sub(f64x2_sub(x, f64x2_mul(nf, f64x2_splat(PIO2_1))), f64x2_mul(nf, f64x2_splat(PIO2_1T)));
+            let z = f64x2_mul(r, r);
+            let z2 = f64x2_mul(z, z);
+            let z4 = f64x2_mul(z2, z2);
+            let est = |c: &[f64; 6]| {
+                let pair = |a: usize| f64x2_add(f64x2_splat(c[a]), f64x2_mul(f64x2_splat(c[a + 1]), z));
+                f64x2_add(f64x2_add(pair(0), f64x2_mul(z2, pair(2))), f64x2_mul(z4, pair(4)))
+            };
+            let (ps, pc) = (est(&SIN_C), est(&COS_C));
+            let sk = f64x2_add(r, f64x2_mul(f64x2_mul(r, z), ps));
+            let ck = f64x2_add(f64x2_sub(one, f64x2_mul(f64x2_splat(0.5), z)), f64x2_mul(f64x2_mul(z, z), pc));
+            // Quadrants: n = 0 → (S, C); 1 → (C, −S); 2 → (−S, −C).
+            let s = v128_bitselect(v128_bitselect(f64x2_neg(sk), ck, m2), sk, m1);
+            let c = v128_bitselect(v128_bitselect(f64x2_neg(ck), f64x2_neg(sk), m2), ck, m1);
+            // The four components of both samples as vectors (lane 0 sample k, lane 1 k + 1),
+            // then interleaved into x y z w x y z w.
+            let xs = f64x2_add(f64x2_mul(f64x2_splat(q1.x), c), f64x2_mul(f64x2_splat(e.x), s));
+            let ys = f64x2_add(f64x2_mul(f64x2_splat(q1.y), c), f64x2_mul(f64x2_splat(e.y), s));
+            let zs = f64x2_add(f64x2_mul(f64x2_splat(q1.z), c), f64x2_mul(f64x2_splat(e.z), s));
+            let ws = f64x2_add(f64x2_mul(f64x2_splat(q1.w), c), f64x2_mul(f64x2_splat(e.w), s));
+            let ptr = out.as_mut_ptr() as *mut v128;
+            // SAFETY: `out` is a chunk of exactly 8 f64 (64 bytes); v128_store allows any
+            // alignment.
+            unsafe {
+                v128_store(ptr, i64x2_shuffle::<0, 2>(xs, ys));
+                v128_store(ptr.add(1), i64x2_shuffle::<0, 2>(zs, ws));
+                v128_store(ptr.add(2), i64x2_shuffle::<1, 3>(xs, ys));
+                v128_store(ptr.add(3), i64x2_shuffle::<1, 3>(zs, ws));
+            }
+            k += 2;
+        }
+        if k < n {
+            let (s, c) = sin_cos_0_pi(k as f64 * step * om);
+            chunks.into_remainder().copy_from_slice(&(q1 * c + e * s).to_array());
+        }
+    }
+}
+
 /// SLERP's two weights for angle Ω at t.
 pub fn slerp_weights(omega: f64, t: f64) -> (f64, f64) {
     if omega < SMALL_OMEGA {
@@ -154,9 +324,6 @@ pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> DQuat {
 /// direction e ⟂ q₁ instead: q(t) = q₁·cos(tΩ) + e·sin(tΩ), which has unit length by construction.
 pub const ANTIPODAL: f64 = 1e-6;
 
-/// Below this sin Ω a SLERP sample is normalised (see `SlerpSegment::renormalise`).
-pub const RENORMALISE_BELOW: f64 = 0.25;
-
 /// The part of q₂ perpendicular to q₁ smaller than this is rounding, not a direction.
 pub const NOISE: f64 = 1e-12;
 
@@ -174,18 +341,19 @@ pub enum Circle {
     Ambiguous(glam::DVec3),
 }
 
-/// A SLERP segment prepared once and evaluated at many t (the batch path).
+/// A SLERP segment prepared once and evaluated at many t (the batch path):
+/// q(t) = q₁·cos(tΩ) + e·sin(tΩ), with e the unit 4D direction ⟂ q₁ in the plane of q₁ and q₂
+/// (the same great arc as the lecture's q₁·sin((1 − t)Ω)/sin Ω + q₂·sin(tΩ)/sin Ω, written
+/// so that one sine–cosine pair per sample suffices and |q(t)| = 1 to rounding even when
+/// sin Ω is tiny).
 #[derive(Clone, Copy, Debug)]
 pub struct SlerpSegment {
     q1: DVec4,
     q2: DVec4,
     omega: f64,
-    inv_sin: f64,
-    /// For (nearly) opposite keyframes: the unit direction e ⟂ q₁ of the circle.
-    perp: Option<DVec4>,
-    /// sin Ω is small enough (Ω near π) that the weights, about 1/sin Ω each, magnify rounding
-    /// off the unit sphere: the sample is normalised (|q| = 1 to 1 ε instead of ε/sin Ω).
-    renormalise: bool,
+    /// The unit direction e ⟂ q₁ of the circle (zero below [`SMALL_OMEGA`], where the
+    /// weights are (1 − t, t)).
+    e: DVec4,
     pub circle: Circle,
 }
 
@@ -206,22 +374,21 @@ impl SlerpSegment {
     pub fn with_axis(q1: DQuat, q2: DQuat, axis: Option<glam::DVec3>) -> Self {
         let omega = omega(q1, q2);
         let (a, b) = (v4(q1), v4(q2));
-        let gap = (a + b).length();
         let mut seg = SlerpSegment {
             q1: a,
             q2: b,
             omega,
-            inv_sin: 1.0 / omega.sin(),
-            perp: None,
-            renormalise: omega > SMALL_OMEGA && omega.sin() < RENORMALISE_BELOW,
+            e: DVec4::ZERO,
             circle: Circle::Defined,
         };
-        if gap >= ANTIPODAL {
+        if omega < SMALL_OMEGA {
             return seg;
         }
         let p = b - a * a.dot(b);
-        let (e, circle) = if p.length() >= NOISE {
-            (p / p.length(), Circle::Sensitive)
+        let (e, circle) = if (a + b).length() >= ANTIPODAL {
+            (p, Circle::Defined)
+        } else if p.length() >= NOISE {
+            (p, Circle::Sensitive)
         } else {
             let hint = axis.or_else(|| own_axis(q1)).or_else(|| own_axis(q2));
             let (u, circle) = match hint {
@@ -234,10 +401,11 @@ impl SlerpSegment {
             // keyframes were typed: z 0° → z 360° turns positively).
             (if e.dot(b) < 0.0 { -e } else { e }, circle)
         };
-        // Once more against q₁ (Gram–Schmidt twice): p came from a cancellation, and any part
-        // of e along q₁ would take the samples off the unit sphere.
+        // Once more against q₁ (Gram–Schmidt twice): p comes from a cancellation when q₂ is
+        // near ±q₁, and any part of e along q₁ would take the samples off the unit sphere.
+        let e = e / e.length();
         let e = e - a * a.dot(e);
-        seg.perp = Some(e / e.length());
+        seg.e = e / e.length();
         seg.circle = circle;
         seg
     }
@@ -247,9 +415,10 @@ impl SlerpSegment {
         self.omega
     }
 
-    /// SLERP's two weights at t on the ordinary path (None on an opposite-keyframe circle).
+    /// The lecture's two weights sin((1 − t)Ω)/sin Ω and sin(tΩ)/sin Ω at t, for the steps
+    /// (None on an opposite-keyframe circle, where sin Ω = 0).
     pub fn weights(&self, t: f64) -> Option<(f64, f64)> {
-        self.perp.is_none().then(|| slerp_weights(self.omega, t))
+        matches!(self.circle, Circle::Defined).then(|| slerp_weights(self.omega, t))
     }
 
     /// The rotation at local t; exactly the keyframes at t = 0 and t = 1.
@@ -261,24 +430,37 @@ impl SlerpSegment {
         if t == 1.0 {
             return q4(self.q2);
         }
-        if let Some(e) = self.perp {
-            let (s, c) = (t * self.omega).sin_cos();
-            return q4(self.q1 * c + e * s);
+        if self.omega < SMALL_OMEGA {
+            return q4(self.q1 * (1.0 - t) + self.q2 * t);
         }
-        let (a, b) = if self.omega < SMALL_OMEGA {
-            (1.0 - t, t)
-        } else {
-            (
-                ((1.0 - t) * self.omega).sin() * self.inv_sin,
-                (t * self.omega).sin() * self.inv_sin,
-            )
-        };
-        let q = self.q1 * a + self.q2 * b;
-        if self.renormalise {
-            q4(q / q.length())
-        } else {
-            q4(q)
+        let (s, c) = sin_cos_0_pi(t * self.omega);
+        q4(self.q1 * c + self.e * s)
+    }
+
+    /// `at(k·step)` for every sample k, as x, y, z, w into `quats`, bit for bit: the same
+    /// operations with the per-sample tests of `at` hoisted out (t = 0 and t = 1 are written
+    /// last). With SIMD, two samples per step, one per lane.
+    pub fn fill(&self, quats: &mut [f64], step: f64) {
+        let n = quats.len() / 4;
+        if self.omega < SMALL_OMEGA || n < 2 {
+            fill(quats, step, |t| self.at(t));
+            return;
         }
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        simd::fill_arc(self.q1, self.e, self.omega, step, quats);
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            let (q1, e, om) = (self.q1, self.e, self.omega);
+            for (k, out) in quats.chunks_exact_mut(4).enumerate() {
+                let (s, c) = sin_cos_0_pi_scalar(k as f64 * step * om);
+                out.copy_from_slice(&(q1 * c + e * s).to_array());
+            }
+        }
+        // The ends as `at` gives them: q₁ at t = 0, and at the last t (1, or what (n − 1)·step
+        // rounds to) whatever `at` says, also when that t lies a rounding beyond 1.
+        quats[..4].copy_from_slice(&self.q1.to_array());
+        let last = (n - 1) as f64 * step;
+        quats[4 * (n - 1)..4 * n].copy_from_slice(&self.at(last).to_array());
     }
 }
 
@@ -442,8 +624,8 @@ impl Path {
             Method::Slerp => {
                 if let [seg] = self.segments[..] {
                     // A single segment: no search for it per sample (locate gives i = 0 and
-                    // s = t·1 − 0 = t, exactly).
-                    fill(quats, step, |t| seg.at(t));
+                    // s = t·1 − 0 = t, exactly), and a loop of its own.
+                    seg.fill(quats, step);
                 } else {
                     fill(quats, step, |t| self.at(Method::Slerp, t));
                 }

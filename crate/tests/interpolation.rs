@@ -179,7 +179,7 @@ test_everywhere! {
         assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0], "slerp", 10, true, false).unwrap_err().field, "keys");
         assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0], "slerp", 10, true, false).unwrap_err().field, "keys.1");
         assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 0, true, false).unwrap_err().field, "n");
-        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 10_000_000, true, false).unwrap_err().field, "n");
+        assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "slerp", 10_000_001, true, false).unwrap_err().field, "n");
         assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, f64::NAN], "slerp", 10, true, false).unwrap_err().field, "keys.1");
         assert_eq!(s.sample(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0], "cubic", 10, true, false).unwrap_err().field, "method");
         let one = json!({ "operation": { "keys": [{ "kind": "quaternion", "q": ["0", "0", "0", "1"] }], "t": "0.5" } });
@@ -330,6 +330,32 @@ test_everywhere! {
         for (a, b) in [(qa([1.0, 0.0, 0.0], 10.0), qa([0.0, 1.0, 0.0], 170.0)), (qa([1.0, 2.0, 3.0], 33.0), qa([3.0, 2.0, 1.0], -99.0))] {
             assert_eq!(xform3d::interpolation::slerp(a, b, 0.0), a);
             assert_eq!(xform3d::interpolation::slerp(a, b, 1.0), b);
+        }
+    }
+}
+
+test_everywhere! {
+    fn the_simd_and_scalar_sine_cosine_give_the_same_bits() {
+        // In a build with +simd128 (the `simd` layer of tests/run-all) `sin_cos_0_pi` runs as the
+        // lanes of one f64x2; it must equal the scalar chains bit for bit, over [0, π], at the
+        // quadrant boundaries π/4 and 3π/4, and next to 0 and π. In the scalar build the two are
+        // one function and this checks the sweep against f64's own sin and cos instead (2 ε).
+        use xform3d::interpolation::{sin_cos_0_pi, sin_cos_0_pi_scalar};
+        let pi = std::f64::consts::PI;
+        let mut xs: Vec<f64> = (0..=20_000).map(|k| pi * k as f64 / 20_000.0).collect();
+        for b in [0.0, pi / 4.0, 3.0 * pi / 4.0, pi] {
+            let mut x = b;
+            for _ in 0..8 {
+                xs.extend([x, f64::from_bits(x.to_bits() + 1), f64::from_bits(x.to_bits().saturating_sub(1))]);
+                x = f64::from_bits(x.to_bits() + 1);
+            }
+        }
+        for x in xs.into_iter().filter(|x| (0.0..=pi).contains(x)) {
+            let (s, c) = sin_cos_0_pi(x);
+            let (ss, cs) = sin_cos_0_pi_scalar(x);
+            assert_eq!((s.to_bits(), c.to_bits()), (ss.to_bits(), cs.to_bits()), "x = {x:e}");
+            // Absolute accuracy (what SLERP needs): within 2 ε of the platform's sin and cos.
+            assert!((s - x.sin()).abs() <= 2.0 * EPS && (c - x.cos()).abs() <= 2.0 * EPS, "x = {x:e}: ({s}, {c}) vs ({}, {})", x.sin(), x.cos());
         }
     }
 }
