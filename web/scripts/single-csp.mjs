@@ -1,5 +1,6 @@
 // After `vite build --mode single`: pins the single file's CSP to the sha256 of its inlined
-// script and style (no 'unsafe-inline'), allows the wasm as a data: URL, and nothing else.
+// script and style (no 'unsafe-inline'), allows the wasm and the math font as data: URLs, and
+// nothing else.
 import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
@@ -15,6 +16,8 @@ const csp = [
   `script-src ${scripts.join(' ')} 'wasm-unsafe-eval'`,
   `style-src ${styles.length ? styles.join(' ') : "'none'"}`,
   'img-src data:',
+  // The math font (web/src/fonts), inlined as a data: URL like the wasm.
+  'font-src data:',
   'connect-src data:',
   "object-src 'none'",
   "base-uri 'none'",

@@ -1,0 +1,88 @@
+// Matrix brackets stretch to their matrix on a machine with no math font of its own: Chromium is
+// started with a fontconfig that hides every system math font (tests/e2e/fixtures), so only the
+// page's own Latin Modern Math subset can draw them. Judged by their pixels: a fence's layout box
+// is as tall as the matrix even when its glyph is one row tall, so the ink is measured.
+import { test, expect } from '@playwright/test';
+import config from '../playwright.config.js';
+
+const FONTCONFIG = new URL('./fixtures/no-math-fonts.conf', import.meta.url).pathname;
+
+for (const panel of ['rotate', 'arbitrary_axis', 'convert']) {
+  test(`${panel}: every matrix fence spans ≥ 85 % of its matrix with no system math font`, async ({ playwright, baseURL }) => {
+    // Every fence is scrolled to and photographed: about 50 on the 7-matrix panel.
+    test.setTimeout(150_000);
+    const browser = await playwright.chromium.launch({ ...config.use.launchOptions, env: { ...process.env, FONTCONFIG_FILE: FONTCONFIG } });
+    try {
+      const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 800 } });
+      const page = await context.newPage();
+      await page.goto(`./#${panel}`);
+      await page.locator('body[data-ready="true"]').waitFor();
+      const p = page.locator('section.panel:not([hidden])');
+      await p.getByTestId('result-main').waitFor();
+      // The system math fonts are hidden indeed: none of them is found.
+      // (A font that is missing falls back to monospace, so its text is as wide as monospace's.)
+      const found = await page.evaluate(() => {
+        const g = document.createElement('canvas').getContext('2d');
+        const width = (font) => { g.font = font; return g.measureText('mmmmmmiiiiiiWW∑∫').width; };
+        const mono = width('40px monospace');
+        return ['Latin Modern Math', 'STIX Two Math', 'DejaVu Math TeX Gyre', 'TeX Gyre Termes Math', 'Cambria Math']
+          .filter((f) => width(`40px "${f}", monospace`) !== mono);
+      });
+      expect(found).toEqual([]);
+      await p.locator('details').evaluateAll((ds) => ds.forEach((d) => { d.open = true; }));
+      // Typesetting runs in batches after the first paint: wait until the formulas stop coming.
+      await expect.poll(async () => {
+        const a = await p.locator('math').count();
+        await page.waitForTimeout(300);
+        return a > 0 && a === (await p.locator('math').count());
+      }).toBe(true);
+      await page.evaluate(() => document.fonts.ready);
+      const ids = await p.locator('math mo').evaluateAll((mos) => mos.flatMap((mo, i) => {
+        const t = mo.textContent.trim();
+        const opening = '[(|‖'.includes(t);
+        const table = opening ? mo.nextElementSibling : mo.previousElementSibling;
+        if (!'[]()|‖'.includes(t) || !table || table.localName !== 'mtable') return [];
+        mo.setAttribute('data-fence', String(i));
+        return [i];
+      }));
+      expect(ids.length).toBeGreaterThan(3);
+      const decoder = await context.newPage();
+      const short = [];
+      for (const i of ids) {
+        const mo = p.locator(`[data-fence="${i}"]`);
+        await mo.scrollIntoViewIfNeeded();
+        const box = await mo.boundingBox();
+        const table = await mo.evaluate((m) => {
+          const t = m.nextElementSibling?.localName === 'mtable' ? m.nextElementSibling : m.previousElementSibling;
+          const r = t.getBoundingClientRect();
+          return { y: r.y, h: r.height };
+        });
+        const png = await page.screenshot({ clip: { x: box.x, y: table.y - 4, width: Math.max(2, box.width), height: table.h + 8 } });
+        // The rows with ink (darker than mid grey) in the fence's column, decoded in a blank page.
+        const ink = await decoder.evaluate(async (b64) => {
+          const img = new Image();
+          img.src = `data:image/png;base64,${b64}`;
+          await img.decode();
+          const c = document.createElement('canvas');
+          c.width = img.width; c.height = img.height;
+          const g = c.getContext('2d');
+          g.drawImage(img, 0, 0);
+          const d = g.getImageData(0, 0, c.width, c.height).data;
+          let first = -1, last = -1;
+          for (let y = 0; y < c.height; y++) {
+            for (let x = 0; x < c.width; x++) {
+              const k = 4 * (y * c.width + x);
+              if (d[k] + d[k + 1] + d[k + 2] < 3 * 140) { if (first < 0) first = y; last = y; break; }
+            }
+          }
+          return first < 0 ? 0 : last - first + 1;
+        }, png.toString('base64'));
+        // Device pixels = CSS pixels here (scale 1).
+        if (ink < 0.85 * table.h) short.push(`fence ${i}: ink ${ink} px of a ${Math.round(table.h)} px matrix`);
+      }
+      expect(short).toEqual([]);
+    } finally {
+      await browser.close();
+    }
+  });
+}
