@@ -440,6 +440,9 @@ function restore() {
 
 async function start() {
   const status = document.getElementById('status');
+  // The math font (style.css) is fetched while the core loads, not at the first formula: the
+  // page then makes no request after it is ready. Failing to load it leaves the font stack.
+  document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
   try {
     await init();
   } catch (err) {
