@@ -95,7 +95,8 @@ fn trim_zeros(s: &str) -> String {
 }
 
 /// The LaTeX form of a formatted number: the ASCII minus becomes LaTeX's `-` (already right) and
-/// scientific notation becomes `m \times 10^{e}`.
+/// scientific notation becomes `{m \times 10^{e}}`, braced so that a superscript after it (a degree
+/// sign: `{1 \times 10^{-7}}^\circ`) is not a double superscript.
 pub fn latex_number(x: f64, precision: u32) -> String {
     to_latex(number(x, precision))
 }
@@ -107,7 +108,7 @@ pub fn latex_nonzero(x: f64, precision: u32) -> String {
 
 fn to_latex(s: String) -> String {
     match s.split_once('e') {
-        Some((mantissa, exponent)) => format!("{mantissa} \\times 10^{{{exponent}}}"),
+        Some((mantissa, exponent)) => format!("{{{mantissa} \\times 10^{{{exponent}}}}}"),
         None => s.replace('∞', "\\infty").replace('−', "-"),
     }
 }

@@ -27,7 +27,7 @@ test_everywhere! {
     fn small_and_huge_values_use_scientific_notation() {
         assert_eq!(number(3.2e-9, 6), "3.2e-9");
         assert_eq!(number(1.5e20, 6), "1.5e20");
-        assert_eq!(latex_number(3.2e-9, 6), "3.2 \\times 10^{-9}");
+        assert_eq!(latex_number(3.2e-9, 6), "{3.2 \\times 10^{-9}}");
         assert_eq!(number(f64::INFINITY, 6), "∞");
         assert_eq!(number(f64::NAN, 6), "NaN");
     }
@@ -68,5 +68,16 @@ test_everywhere! {
             let back: f64 = shown.parse().unwrap();
             assert!((back - truth).abs() <= unit, "θ = {theta:e}: {shown} vs the truth {truth:e}");
         }
+    }
+}
+
+test_everywhere! {
+    fn a_tiny_angle_is_no_double_superscript() {
+        // Issue "Math as data": 1e-7° made `1\times10^{-7}^\circ`, a KaTeX "Double superscript"
+        // error shown raw on the page. The scientific form is braced, so ^\circ applies to it.
+        let d = support::compute(serde_json::json!({ "operation": { "op": "rotate", "axis": "z", "angle": "1e-7" } })).unwrap();
+        let all: String = d.steps.iter().map(|s| format!("{} {}", s.symbolic, s.numeric)).collect();
+        assert!(all.contains("{1 \\times 10^{-7}}^\\circ"), "{all}");
+        assert!(!all.contains("}^\\circ^") && !all.contains("10^{-7}^"), "{all}");
     }
 }
