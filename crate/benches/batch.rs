@@ -22,7 +22,11 @@ fn keys() -> Vec<f64> {
 /// makePerspective) after T = (1, −2, −8), R = the first keyframe, S = (2, 1, 0.5).
 fn matrices() -> (DMat4, DMat4) {
     let a = DQuat::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 0.3);
-    let affine = DMat4::from_scale_rotation_translation(DVec3::new(2.0, 1.0, 0.5), a, DVec3::new(1.0, -2.0, -8.0));
+    let affine = DMat4::from_scale_rotation_translation(
+        DVec3::new(2.0, 1.0, 0.5),
+        a,
+        DVec3::new(1.0, -2.0, -8.0),
+    );
     let (near, far, f) = (0.1, 100.0, 1.0 / (30f64.to_radians()).tan());
     let p = DMat4::from_cols_array_2d(&[
         [f / 1.5, 0.0, 0.0, 0.0],
@@ -41,13 +45,17 @@ fn bench(c: &mut Criterion) {
     let keys = keys();
     let (projective, affine) = matrices();
     let mut slerp = c.benchmark_group("slerp");
-    slerp.warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(10);
+    slerp
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(10);
     for n in SIZES {
         slerp.throughput(Throughput::Elements(n as u64));
         let mut s = Samples::default();
         slerp.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
             b.iter(|| {
-                s.sample(black_box(&keys), "slerp", n, true, false).expect("valid keys");
+                s.sample(black_box(&keys), "slerp", n, true, false)
+                    .expect("valid keys");
                 black_box(s.quats[0])
             })
         });
@@ -55,7 +63,9 @@ fn bench(c: &mut Criterion) {
     slerp.finish();
     for (name, m) in [("points", projective), ("points_affine", affine)] {
         let mut g = c.benchmark_group(name);
-        g.warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(10);
+        g.warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(2))
+            .sample_size(10);
         for n in SIZES {
             g.throughput(Throughput::Elements(n as u64));
             let pristine = points(n);

@@ -168,7 +168,10 @@ fn frobenius(m: &DMat3) -> f64 {
 /// it crawls by halving and stopped at its cap with a diagonal of 86.74). m is first divided by
 /// its largest entry, which does not change the polar factor and keeps X⁻¹ in range.
 pub fn nearest_rotation(m: &DMat3) -> Option<DMat3> {
-    let big = m.to_cols_array().iter().fold(0.0_f64, |w, e| w.max(e.abs()));
+    let big = m
+        .to_cols_array()
+        .iter()
+        .fold(0.0_f64, |w, e| w.max(e.abs()));
     if big == 0.0 || !big.is_finite() {
         return None;
     }
@@ -214,7 +217,10 @@ pub enum Accepted {
 /// c ≠ 1, whatever the size of c: 1e200·I is judged without overflowing), or is further from
 /// orthogonal than [`ROUNDED_TOL`] (the nearest rotation is offered when one was found).
 pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), FieldError> {
-    let big = m.to_cols_array().iter().fold(0.0_f64, |w, e| w.max(e.abs()));
+    let big = m
+        .to_cols_array()
+        .iter()
+        .fold(0.0_f64, |w, e| w.max(e.abs()));
     if !big.is_finite() {
         return Err(FieldError::new(field, "An entry is not a finite number"));
     }
@@ -235,7 +241,9 @@ pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), Field
         };
         return Err(FieldError::new(
             field,
-            format!("{shown} but a rotation has det = +1: this matrix {what}, so it is no rotation"),
+            format!(
+                "{shown} but a rotation has det = +1: this matrix {what}, so it is no rotation"
+            ),
         ));
     }
     // A uniform scale c·R: c = big·∛det(m/big), found without forming det m.

@@ -200,8 +200,10 @@ pub fn sin_cos_0_pi_scalar(x: f64) -> (f64, f64) {
     // pipelined SIMD loop is not latency-bound; the same order in both builds.
     let z2 = z * z;
     let z4 = z2 * z2;
-    let ps = (SIN_C[0] + SIN_C[1] * z) + z2 * (SIN_C[2] + SIN_C[3] * z) + z4 * (SIN_C[4] + SIN_C[5] * z);
-    let pc = (COS_C[0] + COS_C[1] * z) + z2 * (COS_C[2] + COS_C[3] * z) + z4 * (COS_C[4] + COS_C[5] * z);
+    let ps =
+        (SIN_C[0] + SIN_C[1] * z) + z2 * (SIN_C[2] + SIN_C[3] * z) + z4 * (SIN_C[4] + SIN_C[5] * z);
+    let pc =
+        (COS_C[0] + COS_C[1] * z) + z2 * (COS_C[2] + COS_C[3] * z) + z4 * (COS_C[4] + COS_C[5] * z);
     let s = r + (r * z) * ps;
     let c = (1.0 - 0.5 * z) + (z * z) * pc;
     quadrant(n, s, c)
@@ -224,8 +226,16 @@ mod simd {
         let z = r * r;
         let (zz, z2) = (f64x2_splat(z), f64x2_splat(z * z));
         let z4 = f64x2_mul(z2, z2);
-        let pair = |a: usize| f64x2_add(f64x2(SIN_C[a], COS_C[a]), f64x2_mul(f64x2(SIN_C[a + 1], COS_C[a + 1]), zz));
-        let p = f64x2_add(f64x2_add(pair(0), f64x2_mul(z2, pair(2))), f64x2_mul(z4, pair(4)));
+        let pair = |a: usize| {
+            f64x2_add(
+                f64x2(SIN_C[a], COS_C[a]),
+                f64x2_mul(f64x2(SIN_C[a + 1], COS_C[a + 1]), zz),
+            )
+        };
+        let p = f64x2_add(
+            f64x2_add(pair(0), f64x2_mul(z2, pair(2))),
+            f64x2_mul(z4, pair(4)),
+        );
         let v = f64x2_add(f64x2(r, 1.0 - 0.5 * z), f64x2_mul(f64x2(r * z, z * z), p));
         quadrant(n, f64x2_extract_lane::<0>(v), f64x2_extract_lane::<1>(v))
     }
@@ -245,7 +255,12 @@ mod simd {
         let mut chunks = quats.chunks_exact_mut(8);
         let mut k = 0usize;
         // [k, k + 1] as f64 (exact: integers below 2⁵³), so x = (k·step)·Ω as the scalar code.
-        let (mut kk, two, stepv, omv) = (f64x2(0.0, 1.0), f64x2_splat(2.0), f64x2_splat(step), f64x2_splat(om));
+        let (mut kk, two, stepv, omv) = (
+            f64x2(0.0, 1.0),
+            f64x2_splat(2.0),
+            f64x2_splat(step),
+            f64x2_splat(om),
+        );
         for out in &mut chunks {
             let x = f64x2_mul(f64x2_mul(kk, stepv), omv);
             kk = f64x2_add(kk, two);
@@ -253,26 +268,48 @@ mod simd {
             let m1 = f64x2_gt(x, p4);
             let m2 = f64x2_ge(x, p34);
             let nf = f64x2_add(v128_and(m1, one), v128_and(m2, one));
-            let r = f64x2_sub(f64x2_sub(x, f64x2_mul(nf, f64x2_splat(PIO2_1))), f64x2_mul(nf, f64x2_splat(PIO2_1T)));
+            let r = f64x2_sub(
+                f64x2_sub(x, f64x2_mul(nf, f64x2_splat(PIO2_1))),
+                f64x2_mul(nf, f64x2_splat(PIO2_1T)),
+            );
             let z = f64x2_mul(r, r);
             let z2 = f64x2_mul(z, z);
             let z4 = f64x2_mul(z2, z2);
             let est = |c: &[f64; 6]| {
-                let pair = |a: usize| f64x2_add(f64x2_splat(c[a]), f64x2_mul(f64x2_splat(c[a + 1]), z));
-                f64x2_add(f64x2_add(pair(0), f64x2_mul(z2, pair(2))), f64x2_mul(z4, pair(4)))
+                let pair =
+                    |a: usize| f64x2_add(f64x2_splat(c[a]), f64x2_mul(f64x2_splat(c[a + 1]), z));
+                f64x2_add(
+                    f64x2_add(pair(0), f64x2_mul(z2, pair(2))),
+                    f64x2_mul(z4, pair(4)),
+                )
             };
             let (ps, pc) = (est(&SIN_C), est(&COS_C));
             let sk = f64x2_add(r, f64x2_mul(f64x2_mul(r, z), ps));
-            let ck = f64x2_add(f64x2_sub(one, f64x2_mul(f64x2_splat(0.5), z)), f64x2_mul(f64x2_mul(z, z), pc));
+            let ck = f64x2_add(
+                f64x2_sub(one, f64x2_mul(f64x2_splat(0.5), z)),
+                f64x2_mul(f64x2_mul(z, z), pc),
+            );
             // Quadrants: n = 0 → (S, C); 1 → (C, −S); 2 → (−S, −C).
             let s = v128_bitselect(v128_bitselect(f64x2_neg(sk), ck, m2), sk, m1);
             let c = v128_bitselect(v128_bitselect(f64x2_neg(ck), f64x2_neg(sk), m2), ck, m1);
             // The four components of both samples as vectors (lane 0 sample k, lane 1 k + 1),
             // then interleaved into x y z w x y z w.
-            let xs = f64x2_add(f64x2_mul(f64x2_splat(q1.x), c), f64x2_mul(f64x2_splat(e.x), s));
-            let ys = f64x2_add(f64x2_mul(f64x2_splat(q1.y), c), f64x2_mul(f64x2_splat(e.y), s));
-            let zs = f64x2_add(f64x2_mul(f64x2_splat(q1.z), c), f64x2_mul(f64x2_splat(e.z), s));
-            let ws = f64x2_add(f64x2_mul(f64x2_splat(q1.w), c), f64x2_mul(f64x2_splat(e.w), s));
+            let xs = f64x2_add(
+                f64x2_mul(f64x2_splat(q1.x), c),
+                f64x2_mul(f64x2_splat(e.x), s),
+            );
+            let ys = f64x2_add(
+                f64x2_mul(f64x2_splat(q1.y), c),
+                f64x2_mul(f64x2_splat(e.y), s),
+            );
+            let zs = f64x2_add(
+                f64x2_mul(f64x2_splat(q1.z), c),
+                f64x2_mul(f64x2_splat(e.z), s),
+            );
+            let ws = f64x2_add(
+                f64x2_mul(f64x2_splat(q1.w), c),
+                f64x2_mul(f64x2_splat(e.w), s),
+            );
             let ptr = out.as_mut_ptr() as *mut v128;
             // SAFETY: `out` is a chunk of exactly 8 f64 (64 bytes); v128_store allows any
             // alignment.
@@ -286,7 +323,9 @@ mod simd {
         }
         if k < n {
             let (s, c) = sin_cos_0_pi(k as f64 * step * om);
-            chunks.into_remainder().copy_from_slice(&(q1 * c + e * s).to_array());
+            chunks
+                .into_remainder()
+                .copy_from_slice(&(q1 * c + e * s).to_array());
         }
     }
 }
@@ -396,7 +435,10 @@ impl SlerpSegment {
                 None => (glam::DVec3::Z, Circle::Ambiguous(glam::DVec3::Z)),
             };
             // q₁·(u, 0) is the velocity of turning about u from q₁: a unit 4D vector ⟂ q₁.
-            let e = v4(quaternion::hamilton(q1, DQuat::from_xyzw(u.x, u.y, u.z, 0.0)));
+            let e = v4(quaternion::hamilton(
+                q1,
+                DQuat::from_xyzw(u.x, u.y, u.z, 0.0),
+            ));
             // Of the circle's two senses, the one towards q₂ (its rounding says which way the
             // keyframes were typed: z 0° → z 360° turns positively).
             (if e.dot(b) < 0.0 { -e } else { e }, circle)
@@ -951,7 +993,11 @@ pub fn interpolate(
 
 /// "x", "y", "z" for a coordinate axis, else the direction's components.
 fn axis_name(u: glam::DVec3) -> String {
-    for (name, a) in [("x", glam::DVec3::X), ("y", glam::DVec3::Y), ("z", glam::DVec3::Z)] {
+    for (name, a) in [
+        ("x", glam::DVec3::X),
+        ("y", glam::DVec3::Y),
+        ("z", glam::DVec3::Z),
+    ] {
         if (u - a).length() < 1e-12 {
             return name.into();
         }

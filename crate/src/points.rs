@@ -89,13 +89,19 @@ mod simd {
         let (m20, m21, m22, m23) = (sp(c0.z), sp(c1.z), sp(c2.z), sp(c3.z));
         let (m30, m31, m32, m33) = (sp(c0.w), sp(c1.w), sp(c2.w), sp(c3.w));
         let (one, zero) = (sp(1.0), sp(0.0));
-        let row = |a, b, c, d, x, y, z| f64x2_add(f64x2_add(f64x2_add(f64x2_mul(a, x), f64x2_mul(b, y)), f64x2_mul(c, z)), d);
+        let row = |a, b, c, d, x, y, z| {
+            f64x2_add(
+                f64x2_add(f64x2_add(f64x2_mul(a, x), f64x2_mul(b, y)), f64x2_mul(c, z)),
+                d,
+            )
+        };
         let pairs = xyz.len() / 6;
         for (i, p) in xyz.chunks_exact_mut(6).enumerate() {
             let ptr = p.as_mut_ptr() as *mut v128;
             // SAFETY: `p` is a chunk of exactly 6 f64 (48 bytes = three v128); unaligned
             // loads and stores are allowed.
-            let (a, b, c) = unsafe { (v128_load(ptr), v128_load(ptr.add(1)), v128_load(ptr.add(2))) };
+            let (a, b, c) =
+                unsafe { (v128_load(ptr), v128_load(ptr.add(1)), v128_load(ptr.add(2))) };
             // x0 y0 | z0 x1 | y1 z1 → X = (x0, x1), Y = (y0, y1), Z = (z0, z1).
             let x = i64x2_shuffle::<0, 3>(a, b);
             let y = i64x2_shuffle::<1, 2>(a, c);

@@ -6,7 +6,9 @@ mod support;
 
 use glam::{DMat4, DQuat, DVec3, DVec4};
 use support::*;
-use xform3d::points::{transform_directions, transform_point, transform_points, transform_points_affine};
+use xform3d::points::{
+    transform_directions, transform_point, transform_points, transform_points_affine,
+};
 
 fn perspective() -> DMat4 {
     // OpenGL's perspective (fov 60°, aspect 1.5, near 0.1, far 100) after a rigid motion.
@@ -18,11 +20,17 @@ fn perspective() -> DMat4 {
         DVec4::new(0.0, 0.0, 2.0 * far * near / (near - far), 0.0),
     );
     let q = DQuat::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 0.3);
-    p * DMat4::from_scale_rotation_translation(DVec3::new(2.0, 1.0, 0.5), q, DVec3::new(1.0, -2.0, -8.0))
+    p * DMat4::from_scale_rotation_translation(
+        DVec3::new(2.0, 1.0, 0.5),
+        q,
+        DVec3::new(1.0, -2.0, -8.0),
+    )
 }
 
 fn grid(n: usize) -> Vec<f64> {
-    (0..3 * n).map(|k| ((k * 37) % 1001) as f64 * 0.002 - 1.0).collect()
+    (0..3 * n)
+        .map(|k| ((k * 37) % 1001) as f64 * 0.002 - 1.0)
+        .collect()
 }
 
 test_everywhere! {

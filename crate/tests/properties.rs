@@ -43,8 +43,20 @@ fn any_axis() -> impl Strategy<Value = Axis> {
 
 fn extreme() -> impl Strategy<Value = f64> {
     prop_oneof![
-        Just(0.0), Just(-0.0), Just(1e308), Just(-1e308), Just(1e-308), Just(5e-324), Just(1e-160),
-        Just(1e160), Just(1e-12), Just(90.0), Just(180.0), Just(360.0), Just(1.0), Just(-1.0),
+        Just(0.0),
+        Just(-0.0),
+        Just(1e308),
+        Just(-1e308),
+        Just(1e-308),
+        Just(5e-324),
+        Just(1e-160),
+        Just(1e160),
+        Just(1e-12),
+        Just(90.0),
+        Just(180.0),
+        Just(360.0),
+        Just(1.0),
+        Just(-1.0),
         -1e3f64..1e3,
     ]
 }
@@ -71,30 +83,83 @@ fn request(op: usize, t: &[String]) -> Request {
     let rows4 = json!([v4(0), v4(4), v4(8), v4(12)]);
     let rows3 = json!([v3(0), v3(3), v3(6)]);
     let transform = |operation: serde_json::Value| json!({ "operation": operation, "points": [v3(13)], "options": { "exact": op % 2 == 0 } });
-    let kinds = ["product", "lecture_product", "dot", "angle", "add", "negate", "magnitude", "conjugate", "inverse", "exp", "log", "power", "rotate", "normalise"];
+    let kinds = [
+        "product",
+        "lecture_product",
+        "dot",
+        "angle",
+        "add",
+        "negate",
+        "magnitude",
+        "conjugate",
+        "inverse",
+        "exp",
+        "log",
+        "power",
+        "rotate",
+        "normalise",
+    ];
     let planes = ["xy", "xz", "yx", "yz", "zx", "zy"];
     match op {
         0 => Request::Transform(transform(json!({ "op": "translate", "d": v3(0) }))),
-        1 => Request::Transform(transform(json!({ "op": "scale", "s": v3(0), "fixed": v3(3) }))),
-        2 => Request::Transform(transform(json!({ "op": "shear", "plane": planes[t[0].len() % 6], "value": t[1] }))),
-        3 => Request::Transform(transform(json!({ "op": "shear", "plane": "zx", "by": "factor", "value": t[1] }))),
-        4 => Request::Transform(transform(json!({ "op": "rotate", "axis": (["x", "y", "z"][t[0].len() % 3]), "angle": t[1] }))),
-        5 => Request::Transform(transform(json!({ "op": "euler", "sequence": (["ZYX", "xyz", "ZXZ", "yzy"][t[0].len() % 4]), "angles": v3(1) }))),
-        6 => Request::Transform(transform(json!({ "op": "pivot", "axis": v3(0), "pivot": v3(3), "angle": t[6] }))),
-        7 => Request::Transform(transform(json!({ "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] }))),
-        8 => Request::Transform(transform(json!({ "op": "rodrigues", "axis": v3(0), "angle": t[3], "point": v3(4) }))),
+        1 => Request::Transform(transform(
+            json!({ "op": "scale", "s": v3(0), "fixed": v3(3) }),
+        )),
+        2 => Request::Transform(transform(
+            json!({ "op": "shear", "plane": planes[t[0].len() % 6], "value": t[1] }),
+        )),
+        3 => Request::Transform(transform(
+            json!({ "op": "shear", "plane": "zx", "by": "factor", "value": t[1] }),
+        )),
+        4 => Request::Transform(transform(
+            json!({ "op": "rotate", "axis": (["x", "y", "z"][t[0].len() % 3]), "angle": t[1] }),
+        )),
+        5 => Request::Transform(transform(
+            json!({ "op": "euler", "sequence": (["ZYX", "xyz", "ZXZ", "yzy"][t[0].len() % 4]), "angles": v3(1) }),
+        )),
+        6 => Request::Transform(transform(
+            json!({ "op": "pivot", "axis": v3(0), "pivot": v3(3), "angle": t[6] }),
+        )),
+        7 => Request::Transform(transform(
+            json!({ "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] }),
+        )),
+        8 => Request::Transform(transform(
+            json!({ "op": "rodrigues", "axis": v3(0), "angle": t[3], "point": v3(4) }),
+        )),
         9 => Request::Transform(transform(json!({ "op": "matrix", "rows": rows4 }))),
-        10 => Request::Transform(transform(json!({ "op": "chain", "items": [{ "op": "rotate", "axis": "x", "angle": t[0] }, { "op": "translate", "d": v3(1) }, { "op": "scale", "s": v3(4), "fixed": v3(7) }] }))),
-        11 => Request::Transform(transform(json!({ "op": "inverse", "of": { "op": "matrix", "rows": rows4 } }))),
-        12 => Request::Transform(transform(json!({ "op": "inverse", "of": { "op": "scale", "s": v3(0), "fixed": v3(3) } }))),
-        13 => Request::Transform(transform(json!({ "op": "decompose", "of": { "op": "matrix", "rows": rows4 } }))),
-        14 => Request::Transform(transform(json!({ "op": "decompose", "of": { "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] } }))),
-        15 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": v4(0) } })),
-        16 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": v3(0), "angle": t[3] } })),
-        17 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "rotation_vector", "rotvec": v3(0) } })),
-        18 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "matrix", "rows": rows3 } })),
-        19 => Request::Rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": (["ZYX", "zxz"][t[0].len() % 2]), "angles": v3(1), "to_sequence": "XYZ" } })),
-        20..=33 => Request::Rotation(json!({ "operation": { "op": "algebra", "kind": kinds[op - 20], "q": v4(0), "p": v4(4), "t": t[8], "v": v3(9) }, "options": { "quat_order": (["xyzw", "wxyz"][op % 2]) } })),
+        10 => Request::Transform(transform(
+            json!({ "op": "chain", "items": [{ "op": "rotate", "axis": "x", "angle": t[0] }, { "op": "translate", "d": v3(1) }, { "op": "scale", "s": v3(4), "fixed": v3(7) }] }),
+        )),
+        11 => Request::Transform(transform(
+            json!({ "op": "inverse", "of": { "op": "matrix", "rows": rows4 } }),
+        )),
+        12 => Request::Transform(transform(
+            json!({ "op": "inverse", "of": { "op": "scale", "s": v3(0), "fixed": v3(3) } }),
+        )),
+        13 => Request::Transform(transform(
+            json!({ "op": "decompose", "of": { "op": "matrix", "rows": rows4 } }),
+        )),
+        14 => Request::Transform(transform(
+            json!({ "op": "decompose", "of": { "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] } }),
+        )),
+        15 => Request::Rotation(
+            json!({ "operation": { "op": "convert", "from": "quaternion", "q": v4(0) } }),
+        ),
+        16 => Request::Rotation(
+            json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": v3(0), "angle": t[3] } }),
+        ),
+        17 => Request::Rotation(
+            json!({ "operation": { "op": "convert", "from": "rotation_vector", "rotvec": v3(0) } }),
+        ),
+        18 => Request::Rotation(
+            json!({ "operation": { "op": "convert", "from": "matrix", "rows": rows3 } }),
+        ),
+        19 => Request::Rotation(
+            json!({ "operation": { "op": "convert", "from": "euler", "sequence": (["ZYX", "zxz"][t[0].len() % 2]), "angles": v3(1), "to_sequence": "XYZ" } }),
+        ),
+        20..=33 => Request::Rotation(
+            json!({ "operation": { "op": "algebra", "kind": kinds[op - 20], "q": v4(0), "p": v4(4), "t": t[8], "v": v3(9) }, "options": { "quat_order": (["xyzw", "wxyz"][op % 2]) } }),
+        ),
         34 => Request::Interpolation(json!({ "operation": { "keys": [
             { "kind": "quaternion", "q": v4(0) }, { "kind": "axis_angle", "axis": v3(4), "angle": t[7] }, { "kind": "euler", "angles": v3(8) }
         ], "t": t[11], "shortest": t[12].len() % 2 == 0, "samples": 11 } })),
@@ -104,9 +169,17 @@ fn request(op: usize, t: &[String]) -> Request {
         36 => Request::Interpolation(json!({ "operation": { "keys": [
             { "kind": "quaternion", "q": v4(0) }, { "kind": "quaternion", "q": [format!("-{}", t[0]), format!("-{}", t[1]), format!("-{}", t[2]), format!("-{}", t[3])] }
         ], "t": "0.5", "shortest": false, "samples": 11 } })),
-        37 => Request::Check(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": t[0] } }, "answer": t[1..10].join(" ") })),
-        38 => Request::Check(json!({ "half": "rotation", "request": { "operation": { "op": "convert", "from": "axis_angle", "axis": v3(0), "angle": t[3] } }, "answer": t[4..8].join(", ") })),
-        _ => Request::Samples(t[..8].iter().map(|x| x.parse().unwrap_or(0.5)).collect(), ["lerp", "slerp", "squad"][t[8].len() % 3], t[9].len() % 2 == 0),
+        37 => Request::Check(
+            json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": t[0] } }, "answer": t[1..10].join(" ") }),
+        ),
+        38 => Request::Check(
+            json!({ "half": "rotation", "request": { "operation": { "op": "convert", "from": "axis_angle", "axis": v3(0), "angle": t[3] } }, "answer": t[4..8].join(", ") }),
+        ),
+        _ => Request::Samples(
+            t[..8].iter().map(|x| x.parse().unwrap_or(0.5)).collect(),
+            ["lerp", "slerp", "squad"][t[8].len() % 3],
+            t[9].len() % 2 == 0,
+        ),
     }
 }
 
@@ -140,32 +213,72 @@ fn keys(v: &serde_json::Value, out: &mut Vec<String>) {
 /// keys) and says something.
 fn assert_sound(req: &Request) {
     let (json, result): (serde_json::Value, Result<String, xform3d::FieldError>) = match req {
-        Request::Transform(j) => (j.clone(), support::compute(j.clone()).map(|d| serde_json::to_string(&d).unwrap())),
-        Request::Rotation(j) => (j.clone(), support::compute_rotation(j.clone()).map(|d| serde_json::to_string(&d).unwrap())),
-        Request::Interpolation(j) => (j.clone(), support::compute_interpolation(j.clone()).map(|d| serde_json::to_string(&d.derivation).unwrap() + &serde_json::to_string(&d.curves).unwrap())),
+        Request::Transform(j) => (
+            j.clone(),
+            support::compute(j.clone()).map(|d| serde_json::to_string(&d).unwrap()),
+        ),
+        Request::Rotation(j) => (
+            j.clone(),
+            support::compute_rotation(j.clone()).map(|d| serde_json::to_string(&d).unwrap()),
+        ),
+        Request::Interpolation(j) => (
+            j.clone(),
+            support::compute_interpolation(j.clone()).map(|d| {
+                serde_json::to_string(&d.derivation).unwrap()
+                    + &serde_json::to_string(&d.curves).unwrap()
+            }),
+        ),
         Request::Check(j) => {
-            let r: xform3d::checker::CheckRequest = serde_json::from_value(j.clone()).expect("the checker's shape");
-            (j.clone(), xform3d::checker::check(&r).map(|v| serde_json::to_string(&v).unwrap()))
+            let r: xform3d::checker::CheckRequest =
+                serde_json::from_value(j.clone()).expect("the checker's shape");
+            (
+                j.clone(),
+                xform3d::checker::check(&r).map(|v| serde_json::to_string(&v).unwrap()),
+            )
         }
         Request::Samples(keys, method, shortest) => {
             let mut s = xform3d::interpolation::Samples::default();
             let r = s.sample(keys, method, 33, *shortest, true).map(|()| {
-                assert!(s.quats.iter().chain(&s.speed).all(|x| x.is_finite()), "{method} {keys:?}: {:?}", s.quats);
+                assert!(
+                    s.quats.iter().chain(&s.speed).all(|x| x.is_finite()),
+                    "{method} {keys:?}: {:?}",
+                    s.quats
+                );
                 for q in s.quats.chunks_exact(4) {
                     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
                     assert!((n - 1.0).abs() <= 8.0 * EPS, "{method} {keys:?}: |q| = {n}");
                 }
                 String::new()
             });
-            (serde_json::json!({ "keys": keys, "method": method, "n": 33 }), r)
+            (
+                serde_json::json!({ "keys": keys, "method": method, "n": 33 }),
+                r,
+            )
         }
     };
     match result {
         Ok(text) => {
-            let near = |pat: &str| text.find(pat).map(|i| text[i.saturating_sub(300)..].chars().take(400).collect::<String>()).unwrap_or_default();
-            assert!(!text.contains("null"), "a non-finite number in the result: …{}… for {json}", near("null"));
+            let near = |pat: &str| {
+                text.find(pat)
+                    .map(|i| {
+                        text[i.saturating_sub(300)..]
+                            .chars()
+                            .take(400)
+                            .collect::<String>()
+                    })
+                    .unwrap_or_default()
+            };
+            assert!(
+                !text.contains("null"),
+                "a non-finite number in the result: …{}… for {json}",
+                near("null")
+            );
             for bad in ["NaN", "\\\\infty", "∞"] {
-                assert!(!text.contains(bad), "the result shows {bad}: …{}… for {json}", near(bad));
+                assert!(
+                    !text.contains(bad),
+                    "the result shows {bad}: …{}… for {json}",
+                    near(bad)
+                );
             }
         }
         Err(e) => {
@@ -173,8 +286,17 @@ fn assert_sound(req: &Request) {
             keys(&json, &mut names);
             let first = e.field.split('.').next().unwrap_or("");
             // "result" is the panel's own error line: an overflow no single field is to blame for.
-            assert!(first == "result" || names.iter().any(|k| k == first), "the error names “{}”, which is no field of the request ({}) for {json}", e.field, e.message);
-            assert!(e.message.chars().count() >= 10, "the message says nothing: {:?} for {json}", e.message);
+            assert!(
+                first == "result" || names.iter().any(|k| k == first),
+                "the error names “{}”, which is no field of the request ({}) for {json}",
+                e.field,
+                e.message
+            );
+            assert!(
+                e.message.chars().count() >= 10,
+                "the message says nothing: {:?} for {json}",
+                e.message
+            );
         }
     }
 }

@@ -7,7 +7,10 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
         match xform3d::expression::evaluate(text) {
             Ok(e) => assert!(e.value.is_finite()),
-            Err(e) => assert!(e.column >= 1 && e.column <= text.chars().count().max(xform3d::expression::MAX_LEN) + 1),
+            Err(e) => assert!(
+                e.column >= 1
+                    && e.column <= text.chars().count().max(xform3d::expression::MAX_LEN) + 1
+            ),
         }
     }
 });

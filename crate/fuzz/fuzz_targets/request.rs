@@ -18,7 +18,10 @@ fuzz_target!(|data: &[u8]| {
             for c in &r.curves {
                 for q in &c.quats {
                     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
-                    assert!((n - 1.0).abs() < 1e-12, "an interpolated quaternion is not unit: {q:?}");
+                    assert!(
+                        (n - 1.0).abs() < 1e-12,
+                        "an interpolated quaternion is not unit: {q:?}"
+                    );
                 }
             }
         }
@@ -34,7 +37,10 @@ fuzz_target!(|data: &[u8]| {
         if s.sample(&keys, method, 17, data[0] & 4 == 0, true).is_ok() {
             for q in s.quats.chunks_exact(4) {
                 let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
-                assert!((n - 1.0).abs() < 1e-12, "{method}: not unit: {q:?} from {keys:?}");
+                assert!(
+                    (n - 1.0).abs() < 1e-12,
+                    "{method}: not unit: {q:?} from {keys:?}"
+                );
             }
         }
     }
