@@ -47,6 +47,10 @@ pub fn omega(q1: DQuat, q2: DQuat) -> f64 {
     2.0 * (v4(q2) - v4(q1)).length().atan2((v4(q2) + v4(q1)).length())
 }
 
+/// π/2 in two parts for the Cody–Waite reductions: its first 33 bits, and the rest.
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
+const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
+
 /// sin x for x ∈ [0, π] (SLERP's arguments tΩ and (1 − t)Ω never leave it), to within 1 ulp.
 ///
 /// The general `sin` first reduces any argument modulo π/2 with a long path for huge ones; here
@@ -55,8 +59,6 @@ pub fn omega(q1: DQuat, q2: DQuat) -> f64 {
 /// sample in wasm, where `sin` is a software routine. Outside [0, π] it falls back to `f64::sin`.
 #[inline]
 pub fn sin_0_pi(x: f64) -> f64 {
-    const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of π/2
-    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11; // π/2 − PIO2_1
     if !(0.0..=std::f64::consts::PI).contains(&x) {
         return x.sin();
     }
@@ -92,30 +94,20 @@ pub fn sin_0_pi(x: f64) -> f64 {
 /// fdlibm's __kernel_sin(x, y, 1): sin(x + y) for |x| ≤ π/4, y the tail of x.
 #[inline]
 fn kernel_sin(x: f64, y: f64) -> f64 {
-    const S1: f64 = -1.666_666_666_666_663_243_48e-01;
-    const S2: f64 = 8.333_333_333_322_489_461_24e-03;
-    const S3: f64 = -1.984_126_982_985_794_931_26e-04;
-    const S4: f64 = 2.755_731_370_707_006_767_89e-06;
-    const S5: f64 = -2.505_076_025_340_686_341_95e-08;
-    const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+    let [s1, s2, s3, s4, s5, s6] = SIN_C;
     let z = x * x;
     let v = z * x;
-    let r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-    x - ((z * (0.5 * y - v * r) - y) - v * S1)
+    let r = s2 + z * (s3 + z * (s4 + z * (s5 + z * s6)));
+    x - ((z * (0.5 * y - v * r) - y) - v * s1)
 }
 
 /// fdlibm's __kernel_cos(x, y): cos(x + y) for |x| ≤ π/4.
 #[inline]
 fn kernel_cos(x: f64, y: f64) -> f64 {
-    const C1: f64 = 4.166_666_666_666_660_190_37e-02;
-    const C2: f64 = -1.388_888_888_887_410_957_49e-03;
-    const C3: f64 = 2.480_158_728_947_672_941_57e-05;
-    const C4: f64 = -2.755_731_435_139_066_330_35e-07;
-    const C5: f64 = 2.087_572_321_298_174_827_47e-09;
-    const C6: f64 = -1.135_964_755_778_819_482_28e-11;
+    let [c1, c2, c3, c4, c5, c6] = COS_C;
     let z = x * x;
     let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+    let r = z * (c1 + z * (c2 + z * c3)) + w * w * (c4 + z * (c5 + z * c6));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     w + (((1.0 - w) - hz) + (z * r - x * y))
@@ -164,8 +156,6 @@ const COS_C: [f64; 6] = [
 /// The reduction of [`sin_cos_0_pi`]: (n, r) with x = n·π/2 + r.
 #[inline(always)]
 fn reduce_0_pi(x: f64) -> (u32, f64) {
-    const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of π/2
-    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11; // π/2 − PIO2_1
     let n = if x <= std::f64::consts::FRAC_PI_4 {
         0
     } else if x < 3.0 * std::f64::consts::FRAC_PI_4 {
@@ -215,7 +205,7 @@ mod simd {
     //! cos): the same operations per lane as the scalar code, hence the same bits.
     use core::arch::wasm32::*;
 
-    use super::{quadrant, reduce_0_pi, COS_C, SIN_C};
+    use super::{quadrant, reduce_0_pi, COS_C, PIO2_1, PIO2_1T, SIN_C};
 
     #[inline]
     pub fn sin_cos_0_pi(x: f64) -> (f64, f64) {
@@ -244,8 +234,6 @@ mod simd {
     /// per lane): the reduction, both polynomials and the quadrant choice of the scalar code
     /// done lane-wise with the same operations, so every bit agrees with `sin_cos_0_pi`.
     pub fn fill_arc(q1: glam::DVec4, e: glam::DVec4, om: f64, step: f64, quats: &mut [f64]) {
-        const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
-        const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
         let one = f64x2_splat(1.0);
         let (p4, p34) = (
             f64x2_splat(std::f64::consts::FRAC_PI_4),
@@ -619,9 +607,10 @@ impl Path {
     /// [`ANTIPODAL`]): LERP's chord between them passes through (or next to) the zero
     /// quaternion, which is no rotation.
     pub fn opposite_segment(&self) -> Option<usize> {
-        self.keys
-            .windows(2)
-            .position(|w| (v4(w[0]) + v4(w[1])).length() < ANTIPODAL)
+        // Exactly the segments whose circle was not fixed by the two keyframes alone.
+        self.segments
+            .iter()
+            .position(|s| !matches!(s.circle, Circle::Defined))
     }
 
     /// The segment and local parameter for global t ∈ [0, 1].
