@@ -250,9 +250,15 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
     }
 }
 
-/// Reads a pasted matrix, vector or quaternion in any supported format:
-/// returns `{ rows, format }`, or throws `{ field: "paste", message }`.
+/// Reads a pasted matrix, vector or quaternion in any supported format, with angles in
+/// `angle_unit` ("deg" | "rad", as the options bar): returns `{ rows, format }`, or throws
+/// `{ field: "paste", message }`.
 #[wasm_bindgen(js_name = parsePaste)]
-pub fn parse_paste(text: &str) -> Result<JsValue, JsValue> {
-    respond(crate::paste::parse(text).map_err(|e| FieldError::new("paste", e.message)))
+pub fn parse_paste(text: &str, angle_unit: &str) -> Result<JsValue, JsValue> {
+    let unit = if angle_unit == "rad" {
+        crate::input::AngleUnit::Rad
+    } else {
+        crate::input::AngleUnit::Deg
+    };
+    respond(crate::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
 }

@@ -22,16 +22,16 @@ pub struct MatrixRequest {
     pub paste: Option<String>,
 }
 
-fn read_matrix(req: &MatrixRequest) -> Result<Rows4, FieldError> {
+fn read_matrix(req: &MatrixRequest, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
     match req.paste.as_deref().map(str::trim) {
-        Some(text) if !text.is_empty() => read_pasted4(text),
-        _ => input::grid("rows", &req.rows),
+        Some(text) if !text.is_empty() => read_pasted4(text, unit),
+        _ => input::grid("rows", &req.rows, unit),
     }
 }
 
 /// A pasted 4×4 matrix, or a 3×3 one taken as the upper-left block (no translation).
-pub fn read_pasted4(text: &str) -> Result<Rows4, FieldError> {
-    let p = crate::paste::parse(text).map_err(|e| FieldError::new("paste", e.message))?;
+pub fn read_pasted4(text: &str, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
+    let p = crate::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message))?;
     let mut r = crate::matrix::rows(&DMat4::IDENTITY);
     match p.shape() {
         (4, 4) => {
@@ -54,16 +54,20 @@ pub fn read_pasted4(text: &str) -> Result<Rows4, FieldError> {
     Ok(r)
 }
 
-pub fn build_matrix(req: &MatrixRequest) -> Result<Built, FieldError> {
+pub fn build_matrix(req: &MatrixRequest, s: &Settings) -> Result<Built, FieldError> {
     Ok(Built {
-        matrix: from_rows(&read_matrix(req)?),
+        matrix: from_rows(&read_matrix(req, s.unit)?),
         symbol: "M".into(),
         label: "M".into(),
     })
 }
 
-pub fn derive_matrix(req: &MatrixRequest, b: &mut Builder) -> Result<Built, FieldError> {
-    let built = build_matrix(req)?;
+pub fn derive_matrix(
+    req: &MatrixRequest,
+    s: &Settings,
+    b: &mut Builder,
+) -> Result<Built, FieldError> {
+    let built = build_matrix(req, s)?;
     let r = rows(&built.matrix);
     b.step(
         "The matrix as entered",
@@ -72,7 +76,7 @@ pub fn derive_matrix(req: &MatrixRequest, b: &mut Builder) -> Result<Built, Fiel
             .as_deref()
             .map(str::trim)
             .filter(|t| !t.is_empty())
-            .and_then(|t| crate::paste::parse(t).ok())
+            .and_then(|t| crate::paste::parse(t, s.unit).ok())
         {
             Some(p) => format!(
                 "Read as a {} ({}×{}), row by row as on paper.",
@@ -122,7 +126,9 @@ fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldErro
                     format!("Transformation {}: a chain cannot contain another chain; paste its matrix instead", k + 1),
                 ));
             }
-            item.build(s).map_err(|e| e.within(&format!("items.{k}"), &format!("Transformation {}: ", k + 1)))
+            let prefix = format!("items.{k}");
+            input::readings_within(&prefix, || item.build(s))
+                .map_err(|e| e.within(&prefix, &format!("Transformation {}: ", k + 1)))
         })
         .collect()
 }

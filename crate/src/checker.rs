@@ -265,8 +265,8 @@ fn transform_mistakes(
         Operation::Pivot(p) => {
             let s = req.options;
             if let (Ok(axis), Ok(pf), Ok((theta, _))) = (
-                crate::input::direction("axis", "", &p.axis),
-                crate::input::vec3("pivot", ["", "", ""], &p.pivot),
+                crate::input::direction("axis", "", &p.axis, s.angle_unit),
+                crate::input::vec3("pivot", ["", "", ""], &p.pivot, s.angle_unit),
                 crate::input::angle("angle", "", &p.angle, s.angle_unit),
             ) {
                 let wrong = DMat4::from_translation(-pf)
@@ -285,7 +285,7 @@ fn transform_mistakes(
         }
         Operation::Rodrigues(r) => {
             if let (Ok(axis), Ok((theta, _))) = (
-                crate::input::direction("axis", "", &r.axis),
+                crate::input::direction("axis", "", &r.axis, req.options.angle_unit),
                 crate::input::angle("angle", "", &r.angle, req.options.angle_unit),
             ) {
                 if (axis.length - 1.0).abs() > 1e-12 {
@@ -333,7 +333,7 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(String, Vec<f
     }
     if let RotationOperation::Convert(c) = &req.operation {
         if let (conversions::From::Quaternion, Some(qt)) = (c.from, &c.q) {
-            if let Ok(raw) = quaternion::read("q", "q", qt) {
+            if let Ok(raw) = quaternion::read("q", "q", qt, req.options.angle_unit) {
                 if shape == (3, 3) {
                     out.push(("The quaternion was not normalised before the reduced matrix form (which assumes |q| = 1)".into(), quat_to_rows_reduced(raw).iter().flatten().copied().collect()));
                 }
@@ -375,20 +375,30 @@ fn verdict(kind: Kind, message: impl Into<String>, format: Detected) -> Verdict 
 /// The computation itself fails (its own field error), the answer cannot be read (field
 /// `answer`), or the label names no result.
 pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
-    let (d, label, answer) = match req {
+    let (d, label, answer, unit) = match req {
         CheckRequest::Transform {
             request,
             label,
             answer,
-        } => (operation::compute(request)?, label, answer),
+        } => (
+            operation::compute(request)?,
+            label,
+            answer,
+            request.options.angle_unit,
+        ),
         CheckRequest::Rotation {
             request,
             label,
             answer,
-        } => (operation::compute_rotation(request)?, label, answer),
+        } => (
+            operation::compute_rotation(request)?,
+            label,
+            answer,
+            request.options.angle_unit,
+        ),
     };
     let value = result_of(&d, label)?;
-    let pasted = paste::parse(answer).map_err(|e| FieldError::new("answer", e.message))?;
+    let pasted = paste::parse(answer, unit).map_err(|e| FieldError::new("answer", e.message))?;
     let (want, shape) = numbers(&value);
     let got = pasted.flat();
     let dec = decimals(answer);

@@ -342,8 +342,8 @@ fn need<'a, T>(v: &'a Option<T>, field: &str, what: &str) -> Result<&'a T, Field
 }
 
 /// A pasted quaternion: four numbers, x, y, z, w, in any format of [`crate::paste`].
-fn pasted_quaternion(text: &str) -> Result<DQuat, FieldError> {
-    let p = crate::paste::parse(text).map_err(|e| FieldError::new("q_paste", e.message))?;
+fn pasted_quaternion(text: &str, unit: input::AngleUnit) -> Result<DQuat, FieldError> {
+    let p = crate::paste::parse(text, unit).map_err(|e| FieldError::new("q_paste", e.message))?;
     let f = p.flat();
     if f.len() != 4 {
         return Err(FieldError::new(
@@ -373,12 +373,13 @@ fn input_quaternion(
     match req.from {
         From::Quaternion => {
             let q = match req.q_paste.as_deref().map(str::trim) {
-                Some(t) if !t.is_empty() => pasted_quaternion(t)?,
+                Some(t) if !t.is_empty() => pasted_quaternion(t, s.unit)?,
                 _ => quaternion::read_nonzero(
                     "q",
                     "q",
                     need(&req.q, "q.x", "a quaternion")?,
                     "which is no rotation (every rotation has |q| = 1)",
+                    s.unit,
                 )?,
             };
             let u = quaternion::normalise_step(b, "q", q);
@@ -414,7 +415,7 @@ fn input_quaternion(
         }
         From::AxisAngle => {
             let axis =
-                input::direction("axis", "The axis a", need(&req.axis, "axis.x", "an axis")?)?;
+                input::direction("axis", "The axis a", need(&req.axis, "axis.x", "an axis")?, s.unit)?;
             let (theta, typed) = s.angle(
                 "angle",
                 "The angle θ",
@@ -436,6 +437,7 @@ fn input_quaternion(
                 "rotvec",
                 ["r x", "r y", "r z"],
                 need(&req.rotvec, "rotvec.x", "a rotation vector")?,
+                s.unit,
             )?;
             let len = r.length();
             let theta = match s.unit {
@@ -460,14 +462,14 @@ fn input_quaternion(
         From::Matrix => {
             let r = match req.paste.as_deref().map(str::trim) {
                 Some(t) if !t.is_empty() => {
-                    let r4 = crate::chain::read_pasted4(t)?;
+                    let r4 = crate::chain::read_pasted4(t, s.unit)?;
                     [
                         [r4[0][0], r4[0][1], r4[0][2]],
                         [r4[1][0], r4[1][1], r4[1][2]],
                         [r4[2][0], r4[2][1], r4[2][2]],
                     ]
                 }
-                _ => input::grid("rows", need(&req.rows, "rows.0.0", "a 3×3 matrix")?)?,
+                _ => input::grid("rows", need(&req.rows, "rows.0.0", "a 3×3 matrix")?, s.unit)?,
             };
             let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
             let m3 = DMat3::from_mat4(m);

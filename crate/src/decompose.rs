@@ -96,7 +96,7 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
 }
 
 pub fn build(req: &DecomposeRequest, s: &Settings) -> Result<Built, FieldError> {
-    req.of.build(s).map_err(|e| e.within("of", ""))
+    crate::input::readings_within("of", || req.of.build(s)).map_err(|e| e.within("of", ""))
 }
 
 fn r3(m: &DMat3) -> Rows3 {

@@ -5,17 +5,23 @@
 //!
 //! ```text
 //! sum     := product (("+" | "-" | "−") product)*
-//! product := unary (("*" | "×" | "·" | "/" | "÷") unary | implicit)*    (2pi, 3sqrt(2), 2(1+1))
+//! product := unary (("*" | "×" | "·" | "/" | "÷") unary | implicit | unit)*
+//!                                                      (2pi, 3sqrt(2), 2(1+1), pi/6 rad)
+//! unit    := "°" | "deg" | "rad"      (applies to the product before it: pi/6 rad = (pi/6) rad)
 //! unary   := ("-" | "−" | "+") unary | power
-//! power   := postfix ("^" unary)?
-//! postfix := atom ("°" | "deg" | "rad")*
+//! power   := atom ("^" unary)?
 //! atom    := number | "pi" | "π" | "e" | "(" sum ")" | function "(" sum ("," sum)? ")"
-//!          | "√" atom
+//!          | function power unit*  (sin 30°)  | "√" atom
 //! ```
 //!
 //! Functions: sqrt, sin, cos, tan, cot, sec, csc, asin, acos, atan, atan2(y, x), abs, ln, exp.
-//! Trigonometric functions take radians; `°`/`deg` converts to radians, and marks the value as
-//! an angle with an explicit unit (it then overrides the field's default unit).
+//!
+//! Angles are read as on a scientific calculator in the page's angle mode ([`AngleUnit`]): in
+//! degree mode sin/cos/tan/cot/sec/csc take degrees and asin/acos/atan/atan2 return degrees
+//! (`sin(30)` = 0.5, `asin(0.5)` = 30, `atan2(1, 1)` = 45); in radian mode both are radians. A
+//! unit written after a value overrides the mode: `30°` and `30 deg` are degrees, `pi/6 rad` is
+//! radians, in either mode. The value of an expression is in the mode's unit wherever it is an
+//! angle (`pi/6 rad` in degree mode is 30).
 //!
 //! The work is bounded: at most [`MAX_LEN`] characters and [`MAX_DEPTH`] nested levels, so no
 //! input can make it hang or overflow the stack. Errors give the column (from 1).
@@ -25,12 +31,65 @@ pub const MAX_LEN: usize = 1000;
 /// Deeper nesting (parentheses, function calls, unary signs) is refused.
 pub const MAX_DEPTH: usize = 64;
 
+/// The unit angles are typed and shown in (the page's angle mode); the core works in radians.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AngleUnit {
+    #[default]
+    Deg,
+    Rad,
+}
+
+impl AngleUnit {
+    /// A value in this unit, in radians.
+    pub fn to_radians(self, x: f64) -> f64 {
+        match self {
+            AngleUnit::Deg => x.to_radians(),
+            AngleUnit::Rad => x,
+        }
+    }
+
+    /// A value in degrees, in this unit (exactly, in degrees).
+    pub fn from_degrees(self, x: f64) -> f64 {
+        match self {
+            AngleUnit::Deg => x,
+            AngleUnit::Rad => x.to_radians(),
+        }
+    }
+
+    /// A value in radians, in this unit.
+    pub fn from_radians(self, x: f64) -> f64 {
+        match self {
+            AngleUnit::Deg => x.to_degrees(),
+            AngleUnit::Rad => x,
+        }
+    }
+
+    /// The unit's symbol in LaTeX, after a number.
+    pub fn latex(self) -> &'static str {
+        match self {
+            AngleUnit::Deg => "^\\circ",
+            AngleUnit::Rad => "\\ \\text{rad}",
+        }
+    }
+
+    /// The unit's symbol in text, after a number (`30°`, `0.5 rad`).
+    pub fn text(self) -> &'static str {
+        match self {
+            AngleUnit::Deg => "°",
+            AngleUnit::Rad => " rad",
+        }
+    }
+}
+
 /// What an expression evaluated to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Evaluated {
+    /// The value; where it is an angle, in the mode's unit.
     pub value: f64,
-    /// The expression carried its own angle unit (`°`, `deg` or `rad`): `value` is in radians.
-    pub explicit_angle: bool,
+    /// The text was a plain number (`-1.5`, `2e-3`), not an expression: nothing to show of how
+    /// it was read.
+    pub plain: bool,
 }
 
 /// Why an expression could not be read: the message and the column (from 1) where it went wrong.
@@ -142,7 +201,11 @@ struct Parser<'a> {
     lex: Lexer<'a>,
     pos: usize,
     depth: usize,
-    explicit_angle: bool,
+    unit: AngleUnit,
+    /// How many π were read so far, and how many units (°, deg, rad): an argument of sin that
+    /// holds a π but no unit is ambiguous in degree mode.
+    pis: usize,
+    units: usize,
 }
 
 const FUNCTIONS: [&str; 14] = [
@@ -232,6 +295,8 @@ impl<'a> Parser<'a> {
         let mut v = self.unary()?;
         loop {
             match self.peek() {
+                Tok::Op('°') => v = self.units(v),
+                _ if self.is_unit() => v = self.units(v),
                 Tok::Op('*') | Tok::Op('×') | Tok::Op('·') | Tok::Op('⋅') => {
                     self.pos += 1;
                     v *= self.unary()?;
@@ -287,7 +352,7 @@ impl<'a> Parser<'a> {
     }
 
     fn power(&mut self) -> Result<f64, ExprError> {
-        let base = self.postfix()?;
+        let base = self.atom()?;
         if self.peek() == Tok::Op('^') {
             self.pos += 1;
             self.enter()?;
@@ -298,25 +363,26 @@ impl<'a> Parser<'a> {
         Ok(base)
     }
 
-    fn postfix(&mut self) -> Result<f64, ExprError> {
-        let mut v = self.atom()?;
+    /// `v` followed by its units (`°`, `deg`, `rad`), in the mode's unit.
+    fn units(&mut self, mut v: f64) -> f64 {
         loop {
+            if matches!(self.peek(), Tok::Op('°')) || self.is_unit() {
+                self.units += 1;
+            }
             match self.peek() {
                 Tok::Op('°') => {
                     self.pos += 1;
-                    v = v.to_radians();
-                    self.explicit_angle = true;
+                    v = self.unit.from_degrees(v);
                 }
                 t if self.ident(t) == "deg" => {
                     self.pos += 1;
-                    v = v.to_radians();
-                    self.explicit_angle = true;
+                    v = self.unit.from_degrees(v);
                 }
                 t if self.ident(t) == "rad" => {
                     self.pos += 1;
-                    self.explicit_angle = true;
+                    v = self.unit.from_radians(v);
                 }
-                _ => return Ok(v),
+                _ => return v,
             }
         }
     }
@@ -344,12 +410,13 @@ impl<'a> Parser<'a> {
             }
             Tok::Op('π') => {
                 self.pos += 1;
+                self.pis += 1;
                 Ok(std::f64::consts::PI)
             }
             Tok::Op('√') => {
                 self.pos += 1;
                 self.enter()?;
-                let v = self.postfix()?;
+                let v = self.atom()?;
                 self.depth -= 1;
                 checked_sqrt(v, col)
             }
@@ -363,7 +430,10 @@ impl<'a> Parser<'a> {
                 let name = self.ident(t).to_ascii_lowercase();
                 self.pos += 1;
                 match name.as_str() {
-                    "pi" => return Ok(std::f64::consts::PI),
+                    "pi" => {
+                        self.pis += 1;
+                        return Ok(std::f64::consts::PI);
+                    }
                     "e" => return Ok(std::f64::consts::E),
                     _ => {}
                 }
@@ -373,12 +443,15 @@ impl<'a> Parser<'a> {
                         column: col,
                     });
                 }
+                let mark = (self.pis, self.units);
                 if self.peek() != Tok::LParen && name != "atan2" {
                     // sin 30°, cos x: a function applied to what follows, as written on paper.
                     self.enter()?;
                     let a = self.power()?;
+                    let a = self.units(a);
                     self.depth -= 1;
-                    return apply(&name, a, None, col);
+                    self.unambiguous(&name, mark, col)?;
+                    return apply(&name, a, None, col, self.unit);
                 }
                 self.consume(Tok::LParen, &format!("“(” after {name}"))?;
                 self.enter()?;
@@ -391,10 +464,29 @@ impl<'a> Parser<'a> {
                 };
                 self.consume(Tok::RParen, "“)”")?;
                 self.depth -= 1;
-                apply(&name, a, b, col)
+                self.unambiguous(&name, mark, col)?;
+                apply(&name, a, b, col, self.unit)
             }
             _ => Err(self.unexpected()),
         }
+    }
+}
+
+impl Parser<'_> {
+    /// In degree mode, sin(pi/6) would be the sine of 0.52°, almost surely not what was meant
+    /// (π belongs to radians): such an argument must say its unit. `mark` is (π, units) read
+    /// before the argument.
+    fn unambiguous(&self, name: &str, mark: (usize, usize), column: usize) -> Result<(), ExprError> {
+        let forward = matches!(name, "sin" | "cos" | "tan" | "cot" | "sec" | "csc");
+        if forward && self.unit == AngleUnit::Deg && self.pis > mark.0 && self.units == mark.1 {
+            return Err(ExprError {
+                message: format!(
+                    "{name} takes degrees in degree mode, but its argument holds π, which belongs to radians: write {name}(pi/6 rad) for radians or {name}(30) for degrees"
+                ),
+                column,
+            });
+        }
+        Ok(())
     }
 }
 
@@ -409,7 +501,38 @@ fn checked_sqrt(v: f64, column: usize) -> Result<f64, ExprError> {
     }
 }
 
-fn apply(name: &str, a: f64, b: Option<f64>, column: usize) -> Result<f64, ExprError> {
+/// sin and cos of an angle in `unit`. In degrees the argument is first reduced exactly (a
+/// remainder of whole degrees is exact in f64) so that whole quarter turns give exactly 0 and ±1
+/// (cos 90 = 0, not 6.1e-17).
+fn sin_cos(a: f64, unit: AngleUnit) -> (f64, f64) {
+    match unit {
+        AngleUnit::Rad => a.sin_cos(),
+        AngleUnit::Deg => {
+            let r = a.rem_euclid(360.0);
+            if r == 0.0 {
+                (0.0, 1.0)
+            } else if r == 90.0 {
+                (1.0, 0.0)
+            } else if r == 180.0 {
+                (0.0, -1.0)
+            } else if r == 270.0 {
+                (-1.0, 0.0)
+            } else {
+                // (−180°, 180°]: the smaller the argument, the smaller the rounding of π/180.
+                let r = if r > 180.0 { r - 360.0 } else { r };
+                r.to_radians().sin_cos()
+            }
+        }
+    }
+}
+
+fn apply(
+    name: &str,
+    a: f64,
+    b: Option<f64>,
+    column: usize,
+    unit: AngleUnit,
+) -> Result<f64, ExprError> {
     let domain = |ok: bool, what: &str| {
         if ok {
             Ok(())
@@ -422,28 +545,44 @@ fn apply(name: &str, a: f64, b: Option<f64>, column: usize) -> Result<f64, ExprE
     };
     Ok(match name {
         "sqrt" => return checked_sqrt(a, column),
-        "sin" => a.sin(),
-        "cos" => a.cos(),
-        "tan" => a.tan(),
-        "cot" => 1.0 / a.tan(),
-        "sec" => 1.0 / a.cos(),
-        "csc" => 1.0 / a.sin(),
+        "sin" => sin_cos(a, unit).0,
+        "cos" => sin_cos(a, unit).1,
+        "tan" => {
+            let (s, c) = sin_cos(a, unit);
+            domain(c != 0.0, "tan is undefined where cos is 0 (90°, 270°, …)")?;
+            s / c
+        }
+        "cot" => {
+            let (s, c) = sin_cos(a, unit);
+            domain(s != 0.0, "cot is undefined where sin is 0 (0°, 180°, …)")?;
+            c / s
+        }
+        "sec" => {
+            let c = sin_cos(a, unit).1;
+            domain(c != 0.0, "sec is undefined where cos is 0 (90°, 270°, …)")?;
+            1.0 / c
+        }
+        "csc" => {
+            let s = sin_cos(a, unit).0;
+            domain(s != 0.0, "csc is undefined where sin is 0 (0°, 180°, …)")?;
+            1.0 / s
+        }
         "asin" => {
             domain(
                 (-1.0..=1.0).contains(&a),
                 "asin takes a value between −1 and 1",
             )?;
-            a.asin()
+            unit.from_radians(a.asin())
         }
         "acos" => {
             domain(
                 (-1.0..=1.0).contains(&a),
                 "acos takes a value between −1 and 1",
             )?;
-            a.acos()
+            unit.from_radians(a.acos())
         }
-        "atan" => a.atan(),
-        "atan2" => a.atan2(b.unwrap_or(1.0)),
+        "atan" => unit.from_radians(a.atan()),
+        "atan2" => unit.from_radians(a.atan2(b.unwrap_or(1.0))),
         "abs" => a.abs(),
         "ln" => {
             domain(a > 0.0, "ln takes a positive value")?;
@@ -453,12 +592,12 @@ fn apply(name: &str, a: f64, b: Option<f64>, column: usize) -> Result<f64, ExprE
     })
 }
 
-/// Evaluates an expression.
+/// Evaluates an expression, reading angles in `unit` (see the module docs).
 ///
 /// # Errors
 /// Empty or too long input, a syntax error (with its column), an unknown name, a value out of a
 /// function's domain, division by zero, or a result that is not a finite number.
-pub fn evaluate(text: &str) -> Result<Evaluated, ExprError> {
+pub fn evaluate(text: &str, unit: AngleUnit) -> Result<Evaluated, ExprError> {
     if text.chars().count() > MAX_LEN {
         return Err(ExprError {
             message: format!("longer than {MAX_LEN} characters"),
@@ -472,11 +611,14 @@ pub fn evaluate(text: &str) -> Result<Evaluated, ExprError> {
         });
     }
     let lex = Lexer::lex(text)?;
+    let plain = is_plain_number(&lex);
     let mut p = Parser {
         lex,
         pos: 0,
         depth: 0,
-        explicit_angle: false,
+        unit,
+        pis: 0,
+        units: 0,
     };
     let value = p.sum()?;
     if p.peek() != Tok::End {
@@ -488,8 +630,14 @@ pub fn evaluate(text: &str) -> Result<Evaluated, ExprError> {
             column: 1,
         });
     }
-    Ok(Evaluated {
-        value,
-        explicit_angle: p.explicit_angle,
-    })
+    Ok(Evaluated { value, plain })
+}
+
+/// A number with at most a sign before it.
+fn is_plain_number(lex: &Lexer) -> bool {
+    let toks: Vec<Tok> = lex.toks.iter().map(|t| t.0).collect();
+    matches!(
+        toks.as_slice(),
+        [Tok::Num(_), Tok::End] | [Tok::Op('-' | '−' | '+'), Tok::Num(_), Tok::End]
+    )
 }

@@ -5,7 +5,7 @@
 //! own parser would accept, are refused, and so is anything that overflows `f64` (`1e999`).
 
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// An input error: which field, and what is wrong with it, in a student's words.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -55,16 +55,92 @@ fn quote(text: &str) -> String {
     q
 }
 
+pub use crate::expression::AngleUnit;
+
+/// How a field holding an expression was read (`asin(0.5)` → 30°), for the page to show beside
+/// the field; plain numbers are not recorded.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Reading {
+    /// The field's id (`angle`, `d.x`, `items.1.angle`).
+    pub field: String,
+    /// The value it was read as, formatted, with the angle unit where it is an angle.
+    pub shown: String,
+}
+
+/// The most readings one request records (a pasted 1000-point list need not echo every one).
+const MAX_READINGS: usize = 64;
+
+thread_local! {
+    /// The readings of the request being computed: each entry point starts with
+    /// [`start_readings`] and ends with [`take_readings`] (wasm is single-threaded; natively
+    /// each thread has its own list, so parallel tests do not mix).
+    static READINGS: std::cell::RefCell<Vec<(String, f64, Option<AngleUnit>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Forgets the readings of an earlier request.
+pub fn start_readings() {
+    READINGS.with(|r| r.borrow_mut().clear());
+}
+
+/// The readings recorded since [`start_readings`], formatted to `precision` decimals.
+pub fn take_readings(precision: u32) -> Vec<Reading> {
+    READINGS.with(|r| {
+        r.borrow_mut()
+            .drain(..)
+            .map(|(field, value, unit)| Reading {
+                field,
+                shown: format!(
+                    "{}{}",
+                    crate::format::number(value, precision),
+                    unit.map_or("", |u| u.text())
+                ),
+            })
+            .collect()
+    })
+}
+
+/// Runs `read` and puts `prefix.` before the fields of the readings it recorded (as
+/// [`FieldError::within`] does for its errors): the items of a chain are `items.2.angle`.
+pub fn readings_within<T>(prefix: &str, read: impl FnOnce() -> T) -> T {
+    let mark = READINGS.with(|r| r.borrow().len());
+    let out = read();
+    READINGS.with(|r| {
+        for entry in r.borrow_mut().iter_mut().skip(mark) {
+            entry.0 = format!("{prefix}.{}", entry.0);
+        }
+    });
+    out
+}
+
+fn record(field: &str, value: f64, unit: Option<AngleUnit>) {
+    READINGS.with(|r| {
+        let mut r = r.borrow_mut();
+        // A field read twice (an operation's matrix, then its steps) is recorded once.
+        if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
+            *old = (field.to_string(), value, unit);
+        } else if r.len() < MAX_READINGS {
+            r.push((field.to_string(), value, unit));
+        }
+    });
+}
+
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
-/// The text may be an expression (see [`crate::expression`]): `30°`, `pi/6`, `sqrt(3)/2`.
-pub fn number(field: &str, name: &str, text: &str) -> Result<f64, FieldError> {
-    evaluate(field, name, text).map(|e| e.value)
+/// The text may be an expression (see [`crate::expression`]): `2cos(30)`, `pi/6`, `sqrt(3)/2`;
+/// its trigonometric functions read angles in `unit`, as a calculator in that mode does.
+pub fn number(field: &str, name: &str, text: &str, unit: AngleUnit) -> Result<f64, FieldError> {
+    let e = evaluate(field, name, text, unit)?;
+    if !e.plain {
+        record(field, e.value, None);
+    }
+    Ok(e.value)
 }
 
 fn evaluate(
     field: &str,
     name: &str,
     text: &str,
+    unit: AngleUnit,
 ) -> Result<crate::expression::Evaluated, FieldError> {
     use crate::expression::{evaluate, MAX_LEN};
     let t = text.trim();
@@ -74,7 +150,7 @@ fn evaluate(
             format!("{name} is empty: type a number"),
         ));
     }
-    evaluate(t).map_err(|e| {
+    evaluate(t, unit).map_err(|e| {
         let message = if e.message.starts_with("the result is too large") {
             format!("{name}: “{}” is too large for a 64-bit number (the limit is about 1.8e308)", quote(t))
         } else if e.message.starts_with("longer than") {
@@ -91,25 +167,6 @@ fn evaluate(
     })
 }
 
-/// The unit the page's angle fields are typed in.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum AngleUnit {
-    #[default]
-    Deg,
-    Rad,
-}
-
-impl AngleUnit {
-    /// The unit's symbol in LaTeX, after a number.
-    pub fn latex(self) -> &'static str {
-        match self {
-            AngleUnit::Deg => "^\\circ",
-            AngleUnit::Rad => "\\ \\text{rad}",
-        }
-    }
-}
-
 /// Reads an angle typed in `unit` (unless the expression names its own: `30°`, `pi/6 rad`) and
 /// returns it in radians, with its value in the field's unit (for display).
 pub fn angle(
@@ -118,20 +175,24 @@ pub fn angle(
     text: &str,
     unit: AngleUnit,
 ) -> Result<(f64, f64), FieldError> {
-    let e = evaluate(field, name, text)?;
-    Ok(match (e.explicit_angle, unit) {
-        (true, AngleUnit::Deg) => (e.value, e.value.to_degrees()),
-        (_, AngleUnit::Rad) => (e.value, e.value),
-        (false, AngleUnit::Deg) => (e.value.to_radians(), e.value),
-    })
+    let e = evaluate(field, name, text, unit)?;
+    if !e.plain {
+        record(field, e.value, Some(unit));
+    }
+    Ok((unit.to_radians(e.value), e.value))
 }
 
 /// Reads a 3-vector from fields `{prefix}.x`, `{prefix}.y`, `{prefix}.z` (components named by
 /// `names`, for example `["dx", "dy", "dz"]`).
-pub fn vec3(prefix: &str, names: [&str; 3], texts: &[String; 3]) -> Result<DVec3, FieldError> {
+pub fn vec3(
+    prefix: &str,
+    names: [&str; 3],
+    texts: &[String; 3],
+    unit: AngleUnit,
+) -> Result<DVec3, FieldError> {
     let mut p = [0.0; 3];
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-        p[i] = number(&format!("{prefix}.{axis}"), names[i], &texts[i])?;
+        p[i] = number(&format!("{prefix}.{axis}"), names[i], &texts[i], unit)?;
     }
     Ok(DVec3::from_array(p))
 }
@@ -150,7 +211,12 @@ pub struct Direction {
 /// # Errors
 /// The zero vector (or one so small that its length underflows) has no direction; a vector so
 /// large that its length overflows is refused too.
-pub fn direction(prefix: &str, name: &str, texts: &[String; 3]) -> Result<Direction, FieldError> {
+pub fn direction(
+    prefix: &str,
+    name: &str,
+    texts: &[String; 3],
+    unit: AngleUnit,
+) -> Result<Direction, FieldError> {
     let a = vec3(
         prefix,
         [
@@ -159,6 +225,7 @@ pub fn direction(prefix: &str, name: &str, texts: &[String; 3]) -> Result<Direct
             &format!("{name} z"),
         ],
         texts,
+        unit,
     )?;
     // Scale by the largest component first, so that neither tiny nor huge components lose
     // the direction to underflow or overflow.
@@ -182,6 +249,7 @@ pub fn direction(prefix: &str, name: &str, texts: &[String; 3]) -> Result<Direct
 pub fn grid<const N: usize>(
     prefix: &str,
     texts: &[[String; N]; N],
+    unit: AngleUnit,
 ) -> Result<[[f64; N]; N], FieldError> {
     let mut r = [[0.0; N]; N];
     for i in 0..N {
@@ -190,6 +258,7 @@ pub fn grid<const N: usize>(
                 &format!("{prefix}.{i}.{j}"),
                 &format!("The entry in row {}, column {}", i + 1, j + 1),
                 &texts[i][j],
+                unit,
             )?;
         }
     }

@@ -748,10 +748,10 @@ fn read_keys(
         axes.push(None);
         let q = match k {
             Keyframe::Quaternion { q } => {
-                quaternion::read_nonzero(&format!("{pre}.q"), &name, q, "which is no rotation")?
+                quaternion::read_nonzero(&format!("{pre}.q"), &name, q, "which is no rotation", s.unit)?
             }
             Keyframe::AxisAngle { axis, angle } => {
-                let a = input::direction(&format!("{pre}.axis"), &format!("{name}'s axis"), axis)?;
+                let a = input::direction(&format!("{pre}.axis"), &format!("{name}'s axis"), axis, s.unit)?;
                 let (theta, _) =
                     s.angle(&format!("{pre}.angle"), &format!("{name}'s angle"), angle)?;
                 axes[i] = Some(a.unit);
@@ -801,7 +801,7 @@ pub fn interpolate(
         Some(t) if !t.trim().is_empty() => Sequence::parse("sequence", t)?,
         _ => Sequence::LECTURE,
     };
-    let t = input::number("t", "t", &req.t)?;
+    let t = input::number("t", "t", &req.t, s.unit)?;
     if !(0.0..=1.0).contains(&t) {
         return Err(FieldError::new(
             "t",

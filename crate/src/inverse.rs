@@ -90,7 +90,8 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
 }
 
 pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
-    let of = req.of.build(s).map_err(|e| e.within("of", ""))?;
+    let of = crate::input::readings_within("of", || req.of.build(s))
+        .map_err(|e| e.within("of", ""))?;
     Ok(Built {
         matrix: invert(&of.matrix, "of")?,
         symbol: "M^{-1}".into(),
@@ -101,9 +102,7 @@ pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
 pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
     let of = {
         let mut inner = b.sibling("of");
-        let built = req
-            .of
-            .derive(s, &mut inner)
+        let built = crate::input::readings_within("of", || req.of.derive(s, &mut inner))
             .map_err(|e| e.within("of", ""))?;
         for step in inner.finish().steps {
             b.push(step);

@@ -121,7 +121,7 @@ impl Operation {
             Operation::Pivot(r) => pivot::build(r, s),
             Operation::ArbitraryAxis(r) => arbitrary_axis::build(r, s),
             Operation::Rodrigues(r) => rodrigues::build(r, s),
-            Operation::Matrix(r) => chain::build_matrix(r),
+            Operation::Matrix(r) => chain::build_matrix(r, s),
             Operation::Chain(r) => chain::build(r, s),
             Operation::Inverse(r) => inverse::build(r, s),
             Operation::Decompose(r) => r.of.build(s),
@@ -139,7 +139,7 @@ impl Operation {
             Operation::Pivot(r) => pivot::derive(r, s, b),
             Operation::ArbitraryAxis(r) => arbitrary_axis::derive(r, s, b),
             Operation::Rodrigues(r) => rodrigues::derive(r, s, b),
-            Operation::Matrix(r) => chain::derive_matrix(r, b),
+            Operation::Matrix(r) => chain::derive_matrix(r, s, b),
             Operation::Chain(r) => chain::derive(r, s, b),
             Operation::Inverse(r) => inverse::derive(r, s, b),
             Operation::Decompose(r) => decompose::derive(r, s, b),
@@ -221,12 +221,19 @@ pub fn compute_interpolation(
 ) -> Result<interpolation::Interpolation, FieldError> {
     let s = req.options.settings();
     let mut b = req.options.builder("interpolate");
+    input::start_readings();
     let curves = interpolation::interpolate(&req.operation, &s, &mut b)?;
     rotation_conventions(&mut b, &req.options);
     Ok(interpolation::Interpolation {
-        derivation: finite(b.finish())?,
+        derivation: with_readings(finite(b.finish())?, &s),
         curves,
     })
+}
+
+/// The derivation with the readings of its fields' expressions (see [`input::Reading`]).
+fn with_readings(mut d: Derivation, s: &Settings) -> Derivation {
+    d.readings = input::take_readings(s.precision);
+    d
 }
 
 /// The panel-level error for a result that overflowed: no single field is to blame.
@@ -270,12 +277,13 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         RotationOperation::Convert(_) => "convert",
         RotationOperation::Algebra(_) => "algebra",
     });
+    input::start_readings();
     match &req.operation {
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
     }
     rotation_conventions(&mut b, &req.options);
-    finite(b.finish())
+    finite(b.finish()).map(|d| with_readings(d, &s))
 }
 
 /// What the page sends on every edit.
@@ -295,7 +303,8 @@ pub struct Request {
 /// The first bad field, named by its id (`d.x`, `angle`, `points.2.y`, `items.1.angle`, …).
 pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let s = req.options.settings();
-    let points = read_points(&req.points)?;
+    input::start_readings();
+    let points = read_points(&req.points, s.unit)?;
     let mut b = req.options.builder(req.operation.name());
     let built = req.operation.derive(&s, &mut b)?;
     if !built.matrix.is_finite() {
@@ -316,10 +325,10 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     b.convention("Right-handed: a positive angle turns counter-clockwise seen from the axis tip.");
     b.convention("Column vectors: p′ = M·p; points have w = 1. A product applies its rightmost matrix first.");
     b.convention("Matrices are shown row by row, as on paper.");
-    finite(b.finish())
+    finite(b.finish()).map(|d| with_readings(d, &s))
 }
 
-fn read_points(texts: &[[String; 3]]) -> Result<Vec<DVec4>, FieldError> {
+fn read_points(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, FieldError> {
     if texts.len() > MAX_POINTS {
         return Err(FieldError::new(
             "points",
@@ -342,6 +351,7 @@ fn read_points(texts: &[[String; 3]]) -> Result<Vec<DVec4>, FieldError> {
                     &format!("Point {n} z"),
                 ],
                 t,
+                unit,
             )
             .map(|p| p.extend(1.0))
         })

@@ -13,7 +13,7 @@
 
 use serde::Serialize;
 
-use crate::expression;
+use crate::expression::{self, AngleUnit};
 
 pub const MAX_BYTES: usize = 100_000;
 pub const MAX_ENTRIES: usize = 256;
@@ -70,6 +70,8 @@ fn latex_to_expression(s: &str) -> String {
         ("\\pi", "pi"),
         ("^\\circ", "°"),
         ("^{\\circ}", "°"),
+        ("\\text{rad}", " rad"),
+        ("\\mathrm{rad}", " rad"),
         ("\\,", ""),
         ("\\;", ""),
         ("\\!", ""),
@@ -200,7 +202,7 @@ fn err(message: impl Into<String>) -> PasteError {
 /// # Errors
 /// Empty or over-long text, ragged rows, too many entries, or an entry that is not a number or
 /// expression (with its row, column and the position inside it).
-pub fn parse(text: &str) -> Result<Pasted, PasteError> {
+pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
     if text.len() > MAX_BYTES {
         return Err(err(format!(
             "The paste is {} bytes; at most {MAX_BYTES} are read",
@@ -250,7 +252,7 @@ pub fn parse(text: &str) -> Result<Pasted, PasteError> {
         // Drop a header row that is not numeric.
         let rows = match rows.split_first() {
             Some((first, rest))
-                if !rest.is_empty() && first.iter().any(|c| expression::evaluate(c).is_err()) =>
+                if !rest.is_empty() && first.iter().any(|c| expression::evaluate(c, unit).is_err()) =>
             {
                 rest.to_vec()
             }
@@ -327,7 +329,7 @@ pub fn parse(text: &str) -> Result<Pasted, PasteError> {
     for (i, r) in cells.iter().enumerate() {
         let mut row = Vec::with_capacity(width);
         for (j, c) in r.iter().enumerate() {
-            let v = expression::evaluate(c.trim()).map_err(|e| {
+            let v = expression::evaluate(c.trim(), unit).map_err(|e| {
                 err(format!(
                     "The entry in row {}, column {} (“{}”) is not a number: {} at column {} ({})",
                     i + 1,

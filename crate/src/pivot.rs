@@ -35,11 +35,12 @@ struct Read {
 }
 
 fn read(req: &PivotRequest, s: &Settings) -> Result<Read, FieldError> {
-    let axis = input::direction("axis", "The axis direction", &req.axis)?;
+    let axis = input::direction("axis", "The axis direction", &req.axis, s.unit)?;
     let pf = input::vec3(
         "pivot",
         ["The pivot x", "The pivot y", "The pivot z"],
         &req.pivot,
+        s.unit,
     )?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     Ok(Read {

@@ -151,13 +151,19 @@ pub fn canonical(q: DQuat) -> DQuat {
 }
 
 /// Reads a quaternion from fields `{prefix}.x`, `.y`, `.z`, `.w`.
-pub fn read(prefix: &str, name: &str, texts: &[String; 4]) -> Result<DQuat, FieldError> {
+pub fn read(
+    prefix: &str,
+    name: &str,
+    texts: &[String; 4],
+    unit: input::AngleUnit,
+) -> Result<DQuat, FieldError> {
     let mut c = [0.0; 4];
     for (i, part) in ["x", "y", "z", "w"].iter().enumerate() {
         c[i] = input::number(
             &format!("{prefix}.{part}"),
             &format!("{name} {part}"),
             &texts[i],
+            unit,
         )?;
     }
     Ok(DQuat::from_array(c))
@@ -169,8 +175,9 @@ pub fn read_nonzero(
     name: &str,
     texts: &[String; 4],
     why: &str,
+    unit: input::AngleUnit,
 ) -> Result<DQuat, FieldError> {
-    let q = read(prefix, name, texts)?;
+    let q = read(prefix, name, texts, unit)?;
     if norm(q) == 0.0 {
         return Err(FieldError::new(
             &format!("{prefix}.w"),
@@ -248,16 +255,16 @@ fn second_text(req: &AlgebraRequest) -> Result<&[String; 4], FieldError> {
         .ok_or_else(|| FieldError::new("p.x", "This operation needs a second quaternion p"))
 }
 
-fn second(req: &AlgebraRequest) -> Result<DQuat, FieldError> {
-    read("p", "p", second_text(req)?)
+fn second(req: &AlgebraRequest, s: &Settings) -> Result<DQuat, FieldError> {
+    read("p", "p", second_text(req)?, s.unit)
 }
 
 /// The algebra operations, each with its steps. Returns nothing: results go into `b`.
 pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
-    let q = read("q", "q", &req.q)?;
+    let q = read("q", "q", &req.q, s.unit)?;
     match req.kind {
         AlgebraKind::Product => {
-            let p = second(req)?;
+            let p = second(req, s)?;
             let pq = hamilton(p, q);
             let qp = hamilton(q, p);
             b.step(
@@ -278,7 +285,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.quat("pq", pq));
         }
         AlgebraKind::LectureProduct => {
-            let q2 = second(req)?;
+            let q2 = second(req, s)?;
             let lec = lecture_product(q, q2);
             let ham = hamilton(q2, q);
             b.step(
@@ -298,7 +305,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.quat("qq'", lec));
         }
         AlgebraKind::Dot => {
-            let p = second(req)?;
+            let p = second(req, s)?;
             let d = p.dot(q);
             let (np, nq) = (norm(p), norm(q));
             let cos_phi = if np > 0.0 && nq > 0.0 {
@@ -315,8 +322,8 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             );
         }
         AlgebraKind::Angle => {
-            let p = read_nonzero("p", "p", second_text(req)?, "so it is no orientation")?;
-            let q = read_nonzero("q", "q", &req.q, "so it is no orientation")?;
+            let p = read_nonzero("p", "p", second_text(req)?, "so it is no orientation", s.unit)?;
+            let q = read_nonzero("q", "q", &req.q, "so it is no orientation", s.unit)?;
             let pu = normalise_step(b, "p", p);
             let qu = normalise_step(b, "q", q);
             let dot = pu.dot(qu);
@@ -332,7 +339,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.scalar("\\theta", crate::conversions::to_unit(theta, s)));
         }
         AlgebraKind::Add => {
-            let p = second(req)?;
+            let p = second(req, s)?;
             let sum = DQuat::from_vec4(glam::DVec4::from(p) + glam::DVec4::from(q));
             b.step_and_result(
                 "The sum",
@@ -450,7 +457,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.quat("\\log(q)", l));
         }
         AlgebraKind::Power => {
-            let t = input::number("t", "The exponent t", req.t.as_deref().unwrap_or(""))?;
+            let t = input::number("t", "The exponent t", req.t.as_deref().unwrap_or(""), s.unit)?;
             let r = power(q, t).ok_or_else(|| {
                 FieldError::new(
                     "q.w",
@@ -502,6 +509,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "q",
                 &req.q,
                 "which has no direction to keep (its length is 0)",
+                s.unit,
             )?;
             b.step(
                 "The form of q",
@@ -522,13 +530,14 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.quat("\\hat q", u));
         }
         AlgebraKind::Rotate => {
-            let q = read_nonzero("q", "q", &req.q, "so it is no rotation")?;
+            let q = read_nonzero("q", "q", &req.q, "so it is no rotation", s.unit)?;
             let v = input::vec3(
                 "v",
                 ["v x", "v y", "v z"],
                 req.v
                     .as_ref()
                     .ok_or_else(|| FieldError::new("v.x", "This operation needs a vector v"))?,
+                s.unit,
             )?;
             let u = normalise_step(b, "q", q);
             let r = rotate(u, v);

@@ -70,13 +70,14 @@ struct Read {
 }
 
 fn read(req: &RodriguesRequest, s: &Settings) -> Result<Read, FieldError> {
-    let axis = input::direction("axis", "The axis a", &req.axis)?;
+    let axis = input::direction("axis", "The axis a", &req.axis, s.unit)?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     let x = match &req.point {
         Some(p) => Some(input::vec3(
             "point",
             ["The point x", "The point y", "The point z"],
             p,
+            s.unit,
         )?),
         None => None,
     };

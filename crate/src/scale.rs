@@ -24,8 +24,8 @@ struct Read {
     fixed: Option<DVec3>,
 }
 
-fn read(req: &ScaleRequest) -> Result<Read, FieldError> {
-    let s = input::vec3("s", ["sx", "sy", "sz"], &req.s)?;
+fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
+    let s = input::vec3("s", ["sx", "sy", "sz"], &req.s, settings.unit)?;
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         if s[i] == 0.0 {
             return Err(FieldError::new(
@@ -43,6 +43,7 @@ fn read(req: &ScaleRequest) -> Result<Read, FieldError> {
                 "The fixed point z",
             ],
             f,
+            settings.unit,
         )?),
         None => None,
     };
@@ -55,7 +56,7 @@ pub fn about_point(s: DVec3, pf: DVec3) -> DMat4 {
 }
 
 pub fn build(req: &ScaleRequest, st: &Settings) -> Result<Built, FieldError> {
-    let r = read(req)?;
+    let r = read(req, st)?;
     Ok(match r.fixed {
         None => Built {
             matrix: DMat4::from_scale(r.s),
@@ -73,7 +74,7 @@ pub fn build(req: &ScaleRequest, st: &Settings) -> Result<Built, FieldError> {
 const S_SYMBOLIC: &str = "S = \\begin{bmatrix} s_x & 0 & 0 & 0 \\\\ 0 & s_y & 0 & 0 \\\\ 0 & 0 & s_z & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}";
 
 pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let r = read(req)?;
+    let r = read(req, st)?;
     let s_rows = rows(&DMat4::from_scale(r.s));
     b.step(
         "The scale matrix S",

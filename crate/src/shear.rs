@@ -88,7 +88,7 @@ pub fn shear_rows(plane: ShearPlane, k: f64) -> Rows4 {
 fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), FieldError> {
     match req.by {
         ShearBy::Factor => {
-            let k = input::number("value", "The shear factor k", &req.value)?;
+            let k = input::number("value", "The shear factor k", &req.value, s.unit)?;
             Ok((k, 1.0_f64.atan2(k), None))
         }
         ShearBy::Angle => {

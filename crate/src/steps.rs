@@ -117,6 +117,9 @@ pub struct Derivation {
     pub warnings: Vec<String>,
     pub results: Vec<Named>,
     pub conventions: Vec<String>,
+    /// How each field holding an expression was read (`asin(0.5)` → 30°), for the page to show
+    /// beside it.
+    pub readings: Vec<crate::input::Reading>,
 }
 
 impl Value {
@@ -178,6 +181,7 @@ impl Builder {
                 warnings: Vec::new(),
                 results: Vec::new(),
                 conventions: Vec::new(),
+                readings: Vec::new(),
             },
         }
     }

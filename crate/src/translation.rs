@@ -26,13 +26,13 @@ pub fn translation_rows(d: DVec3) -> Rows4 {
 
 pub const T_SYMBOLIC: &str = "\\begin{bmatrix} 1 & 0 & 0 & d_x \\\\ 0 & 1 & 0 & d_y \\\\ 0 & 0 & 1 & d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}";
 
-fn read(req: &TranslateRequest) -> Result<DVec3, FieldError> {
-    input::vec3("d", ["dx", "dy", "dz"], &req.d)
+fn read(req: &TranslateRequest, s: &Settings) -> Result<DVec3, FieldError> {
+    input::vec3("d", ["dx", "dy", "dz"], &req.d, s.unit)
 }
 
 /// T(d) with a short label, for a chain.
 pub fn build(req: &TranslateRequest, s: &Settings) -> Result<Built, FieldError> {
-    let d = read(req)?;
+    let d = read(req, s)?;
     Ok(Built {
         matrix: DMat4::from_translation(d),
         symbol: "T".into(),
@@ -42,7 +42,7 @@ pub fn build(req: &TranslateRequest, s: &Settings) -> Result<Built, FieldError> 
 
 /// T(d) and T⁻¹ with their steps.
 pub fn derive(req: &TranslateRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let d = read(req)?;
+    let d = read(req, s)?;
     let t = translation_rows(d);
     b.step(
         "The translation matrix T(d)",

@@ -54,7 +54,7 @@ test_everywhere! {
         xs.extend((1..40).map(|k| (k as f64).sqrt() / 7.0));
         for x in xs {
             if let Some(e) = exact(x) {
-                let back = evaluate(&e.text).unwrap().value;
+                let back = evaluate(&e.text, xform3d::expression::AngleUnit::Rad).unwrap().value;
                 assert!((back - x).abs() <= 1e-12, "{x} shown as {} = {back}", e.text);
             }
         }
@@ -83,7 +83,7 @@ test_everywhere! {
                 let ints = e.text.split(|c: char| !c.is_ascii_digit()).filter(|t| !t.is_empty());
                 assert!(ints.map(|t| t.parse::<u64>().unwrap()).all(|n| n <= 10_000), "{v}: {}", e.text);
                 assert!(!e.text.contains('√'), "{v}: a 3-decimal value is rational: {}", e.text);
-                assert!((evaluate(&e.text).unwrap().value - v).abs() <= 1e-12, "{v}: {}", e.text);
+                assert!((evaluate(&e.text, xform3d::expression::AngleUnit::Rad).unwrap().value - v).abs() <= 1e-12, "{v}: {}", e.text);
             }
         }
         // The standard-angle forms with the largest integers are still found: sin 72°.

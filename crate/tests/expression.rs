@@ -3,16 +3,21 @@ mod support;
 
 use serde_json::json;
 use support::*;
-use xform3d::expression::evaluate;
+use xform3d::expression::{evaluate, AngleUnit};
 
+/// The value in radian mode (where trigonometric functions take and give radians).
 fn value(s: &str) -> f64 {
-    evaluate(s)
+    value_in(s, AngleUnit::Rad)
+}
+
+fn value_in(s: &str, unit: AngleUnit) -> f64 {
+    evaluate(s, unit)
         .unwrap_or_else(|e| panic!("{s}: {} at column {}", e.message, e.column))
         .value
 }
 
 fn error(s: &str) -> (String, usize) {
-    let e = evaluate(s).expect_err(s);
+    let e = evaluate(s, AngleUnit::Rad).expect_err(s);
     (e.message, e.column)
 }
 
@@ -38,9 +43,10 @@ test_everywhere! {
         assert_eq!(value("30°"), 30f64.to_radians());
         assert_eq!(value("30 deg"), 30f64.to_radians());
         assert!((value("sin(30°)") - 0.5).abs() <= EPS);
-        assert!(evaluate("90°").unwrap().explicit_angle);
-        assert!(evaluate("pi/2 rad").unwrap().explicit_angle);
-        assert!(!evaluate("pi/2").unwrap().explicit_angle);
+        assert!(!evaluate("90°", AngleUnit::Rad).unwrap().plain);
+        assert!(evaluate("-1.5e3", AngleUnit::Rad).unwrap().plain);
+        assert!(evaluate("−2", AngleUnit::Deg).unwrap().plain);
+        assert!(!evaluate("2 + 1", AngleUnit::Deg).unwrap().plain);
         // In a degree field, an explicit unit overrides the default.
         let deg = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "pi/2 rad" }, "points": [["1", "0", "0"]] })).unwrap();
         assert_slice_close(&result_vector(&deg, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "π/2 rad in a degree field");
@@ -87,5 +93,99 @@ test_everywhere! {
     fn field_errors_keep_the_students_words() {
         assert_field_error(json!({ "operation": { "op": "translate", "d": ["2 * (3", "0", "0"] } }), "d.x", "at column 7");
         assert_field_error(json!({ "operation": { "op": "translate", "d": ["1", "sqrt(-4)", "0"] } }), "d.y", "not real");
+    }
+}
+
+test_everywhere! {
+    fn degree_mode_reads_angles_as_a_calculator_in_deg_mode() {
+        let deg = |s: &str| value_in(s, AngleUnit::Deg);
+        // Trigonometric functions take degrees; inverse ones give degrees (issue "Homework flow", 1).
+        assert!((deg("sin(30)") - 0.5).abs() <= EPS);
+        assert!((deg("cos(60)") - 0.5).abs() <= 2.0 * EPS);
+        assert!((deg("tan(45)") - 1.0).abs() <= 2.0 * EPS);
+        assert!((deg("cot(45)") - 1.0).abs() <= 2.0 * EPS);
+        assert!((deg("sec(60)") - 2.0).abs() <= 4.0 * EPS);
+        assert!((deg("csc(30)") - 2.0).abs() <= 4.0 * EPS);
+        assert!((deg("asin(0.5)") - 30.0).abs() <= 30.0 * 2.0 * EPS);
+        assert!((deg("acos(0.5)") - 60.0).abs() <= 60.0 * 2.0 * EPS);
+        assert!((deg("atan(1)") - 45.0).abs() <= 45.0 * EPS);
+        assert!((deg("atan2(1, 1)") - 45.0).abs() <= 45.0 * EPS);
+        // Whole quarter turns are exact: no 6.1e-17 for cos 90°.
+        assert_eq!(deg("cos(90)"), 0.0);
+        assert_eq!(deg("sin(-270)"), 1.0);
+        assert_eq!(deg("cos(180)"), -1.0);
+        assert!(evaluate("tan(90)", AngleUnit::Deg).unwrap_err().message.contains("undefined"));
+        // A unit written after a value overrides the mode; the value is in the mode's unit.
+        assert!((deg("sin(pi/6 rad)") - 0.5).abs() <= EPS);
+        assert!((deg("pi/6 rad") - 30.0).abs() <= 30.0 * 2.0 * EPS);
+        assert_eq!(deg("30°"), 30.0);
+        assert!((value("30°") - 30f64.to_radians()).abs() <= EPS);
+        assert!((value("sin(30°)") - 0.5).abs() <= EPS);
+        assert!((value("asin(0.5)") - std::f64::consts::FRAC_PI_6).abs() <= EPS);
+        // π is a number, not an angle unit: in degree mode pi/6 is 0.5236 (degrees, if an angle).
+        assert!((deg("pi/6") - std::f64::consts::FRAC_PI_6).abs() <= EPS);
+        // But sin(pi/6) in degree mode would be sin 0.52°, almost surely a slip: refused, with
+        // both ways out; with a unit it is read.
+        let e = evaluate("2·cos(pi/6)", AngleUnit::Deg).unwrap_err();
+        assert!(e.message.contains("cos(pi/6 rad)") && e.message.contains("cos(30)"), "{}", e.message);
+        assert_eq!(e.column, 3);
+        assert!((value("cos(pi/3)") - 0.5).abs() <= 2.0 * EPS);
+    }
+}
+
+test_everywhere! {
+    fn degree_mode_holds_wherever_an_expression_is_read() {
+        // An angle field: asin(0.5) is 30°, so Rz(asin(0.5)) turns x to (cos 30°, sin 30°).
+        let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "asin(0.5)" }, "points": [["1", "0", "0"]] })).unwrap();
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[3f64.sqrt() / 2.0, 0.5, 0.0, 1.0], 2.0 * EPS, "θ = asin(0.5)");
+        assert_eq!(d.readings.len(), 1);
+        assert_eq!(d.readings[0].field, "angle");
+        assert_eq!(d.readings[0].shown, "30°");
+        // The README's atan2(1, 1) is 45°.
+        let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "atan2(1, 1)" } })).unwrap();
+        assert_eq!(d.readings[0].shown, "45°");
+        // A matrix cell: cos(30) is cos 30°.
+        let mut rows = vec![vec!["1".to_string(), "0".into(), "0".into(), "0".into()]; 4];
+        for (i, r) in rows.iter_mut().enumerate() {
+            for (j, c) in r.iter_mut().enumerate() {
+                *c = if i == j { "1".into() } else { "0".into() };
+            }
+        }
+        rows[0][0] = "cos(30)".into();
+        rows[0][1] = "-sin(30)".into();
+        let d = compute(json!({ "operation": { "op": "matrix", "rows": rows } })).unwrap();
+        let m = result_rows(&d, "M");
+        assert!((m[0][0] - 3f64.sqrt() / 2.0).abs() <= EPS && (m[0][1] + 0.5).abs() <= EPS, "{m:?}");
+        assert_eq!(d.readings.iter().map(|r| r.field.as_str()).collect::<Vec<_>>(), ["rows.0.0", "rows.0.1"]);
+        // In radian mode the same cell is cos(30 rad).
+        let d = compute(json!({ "operation": { "op": "matrix", "rows": rows }, "options": { "angle_unit": "rad" } })).unwrap();
+        assert!((result_rows(&d, "M")[0][0] - 30f64.cos()).abs() <= EPS);
+        // Pasted text.
+        let d = compute(json!({ "operation": { "op": "matrix", "rows": rows, "paste": "[[cos(90), -sin(90), 0], [sin(90), cos(90), 0], [0, 0, 1]]" } })).unwrap();
+        assert_eq!(result_rows(&d, "M")[0][1], -1.0);
+        // The items of a chain name their own fields.
+        let d = compute(json!({ "operation": { "op": "chain", "items": [
+            { "op": "translate", "d": ["1", "0", "0"] },
+            { "op": "rotate", "axis": "z", "angle": "2*45" } ] } })).unwrap();
+        assert_eq!(d.readings[0].field, "items.1.angle");
+        assert_eq!(d.readings[0].shown, "90°");
+        // Plain numbers are not echoed.
+        let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" } })).unwrap();
+        assert!(d.readings.is_empty());
+        // A quaternion typed with trigonometric functions (the rotation half).
+        let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0", "0", "sin(45)", "cos(45)"] } })).unwrap();
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.5f64.sqrt(), 0.5f64.sqrt()], 2.0 * EPS, "q = (0, 0, sin 45°, cos 45°)");
+    }
+}
+
+test_everywhere! {
+    fn the_checker_reads_the_answer_in_the_same_mode() {
+        let r: xform3d::checker::CheckRequest = serde_json::from_value(json!({
+            "half": "transform",
+            "request": { "operation": { "op": "rotate", "axis": "z", "angle": "45" } },
+            "answer": "[cos(45), -sin(45), 0, 0; sin(45), cos(45), 0, 0; 0, 0, 1, 0; 0, 0, 0, 1]"
+        })).unwrap();
+        let v = xform3d::checker::check(&r).unwrap();
+        assert_eq!(v.kind, xform3d::checker::Kind::Correct, "{}", v.message);
     }
 }

@@ -4,6 +4,7 @@ mod support;
 use support::*;
 use xform3d::euler::Sequence;
 use xform3d::export::{euler_snippets, grid, quaternion_snippets, Format, Numbers};
+use xform3d::expression::AngleUnit;
 use xform3d::paste::{parse, Detected};
 
 const M: [[f64; 3]; 2] = [[1.0, -2.5, 0.0], [3.0, 4.0, 0.125]];
@@ -26,10 +27,10 @@ test_everywhere! {
             ("\\begin{bmatrix} 1 & -2.5 & 0 \\\\ 3 & 4 & 0.125 \\end{bmatrix}", Detected::Latex, rows()),
             ("\\begin{array}{ccc} 1 & -2.5 & 0 \\\\ 3 & 4 & 0.125 \\end{array}", Detected::Latex, rows()),
             ("| a | b | c |\n|---|---|---|\n| 1 | -2.5 | 0 |\n| 3 | 4 | 0.125 |", Detected::Markdown, rows()),
-            ("\\begin{pmatrix} \\frac{\\sqrt{3}}{2} & -\\frac{1}{2} \\\\ \\sin 30^\\circ & \\cos(\\pi/6) \\end{pmatrix}", Detected::Latex, vec![vec![h, -0.5], vec![0.5, h]]),
+            ("\\begin{pmatrix} \\frac{\\sqrt{3}}{2} & -\\frac{1}{2} \\\\ \\sin 30^\\circ & \\cos(\\pi/6\\,\\text{rad}) \\end{pmatrix}", Detected::Latex, vec![vec![h, -0.5], vec![0.5, h]]),
         ];
         for (text, format, want) in cases {
-            let p = parse(text).unwrap_or_else(|e| panic!("{text}: {}", e.message));
+            let p = parse(text, AngleUnit::Deg).unwrap_or_else(|e| panic!("{text}: {}", e.message));
             assert_eq!(p.format, format, "{text}");
             assert_eq!(p.rows.len(), want.len(), "{text}");
             for (a, b) in p.rows.iter().zip(&want) {
@@ -37,13 +38,13 @@ test_everywhere! {
             }
         }
         // Entries may be expressions; a vector is one row.
-        assert_eq!(parse("[1, sqrt(4), 2^3]").unwrap().rows, vec![vec![1.0, 2.0, 8.0]]);
+        assert_eq!(parse("[1, sqrt(4), 2^3]", AngleUnit::Deg).unwrap().rows, vec![vec![1.0, 2.0, 8.0]]);
     }
 }
 
 test_everywhere! {
     fn bad_pastes_say_what_and_where() {
-        let e = |t: &str| parse(t).unwrap_err().message;
+        let e = |t: &str| parse(t, AngleUnit::Deg).unwrap_err().message;
         assert!(e("").contains("empty"));
         assert!(e("1 2 3\n4 5").contains("Row 2 has 2 entries but row 1 has 3"));
         assert!(e("[[1, 2], [3, 4]").contains("not well formed"));
@@ -60,7 +61,7 @@ test_everywhere! {
         let r = vec![vec![0.1 + 0.2, -1.0 / 3.0, 5.55e-17], vec![2.5e-9, 123456.789, -0.0]];
         for f in Format::ALL {
             let text = grid(&r, f, Numbers::Full, 6);
-            let back = parse(&text).unwrap_or_else(|e| panic!("{f:?}: {text}\n{}", e.message));
+            let back = parse(&text, AngleUnit::Deg).unwrap_or_else(|e| panic!("{f:?}: {text}\n{}", e.message));
             // Full precision: a round trip within 4 ulps (rounding noise such as 0.1 + 0.2 =
             // 0.30000000000000004 is written 0.3), noise near integers (5.55e-17) as the
             // integer, and −0 as 0.
@@ -87,7 +88,7 @@ test_everywhere! {
         assert_eq!(grid(&r, Format::Csv, Numbers::Rounded, 3), "0.5,0.866\n-0.866,0.5");
         // Exact forms never reach code formats.
         assert!(grid(&r, Format::Numpy, Numbers::Exact, 6).starts_with("np.array([[0.5, 0.8660254037844386]"));
-        let exact_back = parse(&grid(&r, Format::Plain, Numbers::Exact, 6)).unwrap();
+        let exact_back = parse(&grid(&r, Format::Plain, Numbers::Exact, 6), AngleUnit::Deg).unwrap();
         assert_slice_close(&exact_back.rows[1], &r[1], 2.0 * EPS, "exact text reads back");
     }
 }

@@ -528,7 +528,7 @@ proptest! {
     #[test]
     fn numbers_read_back_exactly(x in proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO) {
         for text in [format!("{x}"), format!("{x:e}"), format!("{x:E}")] {
-            let back = xform3d::expression::evaluate(&text).unwrap().value;
+            let back = xform3d::expression::evaluate(&text, xform3d::expression::AngleUnit::Rad).unwrap().value;
             prop_assert_eq!(back.to_bits(), x.to_bits(), "{}", text);
         }
     }
@@ -536,7 +536,7 @@ proptest! {
     /// Any text evaluates or fails with a column inside it (never a panic).
     #[test]
     fn any_text_evaluates_or_fails_cleanly(s in "[-+*/^()0-9.eEπ√°,a-z ]{0,40}") {
-        if let Err(e) = xform3d::expression::evaluate(&s) {
+        if let Err(e) = xform3d::expression::evaluate(&s, xform3d::expression::AngleUnit::Rad) {
             prop_assert!(e.column >= 1 && e.column <= s.chars().count() + 1, "{:?} column {}", s, e.column);
         }
     }
@@ -549,7 +549,7 @@ proptest! {
         let constructed = p as f64 / q as f64 * f64::sqrt(roots[k]);
         for v in [x, constructed, constructed.sin(), (p as f64 * 7.5).to_radians().cos()] {
             if let Some(e) = xform3d::exact::exact(v) {
-                let back = xform3d::expression::evaluate(&e.text).unwrap().value;
+                let back = xform3d::expression::evaluate(&e.text, xform3d::expression::AngleUnit::Rad).unwrap().value;
                 prop_assert!((back - v).abs() <= 1e-12, "{} shown as {} = {}", v, e.text, back);
             }
         }
