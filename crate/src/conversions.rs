@@ -414,8 +414,12 @@ fn input_quaternion(
             Ok(u)
         }
         From::AxisAngle => {
-            let axis =
-                input::direction("axis", "The axis a", need(&req.axis, "axis.x", "an axis")?, s.unit)?;
+            let axis = input::direction(
+                "axis",
+                "The axis a",
+                need(&req.axis, "axis.x", "an axis")?,
+                s.unit,
+            )?;
             let (theta, typed) = s.angle(
                 "angle",
                 "The angle θ",

@@ -476,7 +476,12 @@ impl Parser<'_> {
     /// In degree mode, sin(pi/6) would be the sine of 0.52°, almost surely not what was meant
     /// (π belongs to radians): such an argument must say its unit. `mark` is (π, units) read
     /// before the argument.
-    fn unambiguous(&self, name: &str, mark: (usize, usize), column: usize) -> Result<(), ExprError> {
+    fn unambiguous(
+        &self,
+        name: &str,
+        mark: (usize, usize),
+        column: usize,
+    ) -> Result<(), ExprError> {
         let forward = matches!(name, "sin" | "cos" | "tan" | "cot" | "sec" | "csc");
         if forward && self.unit == AngleUnit::Deg && self.pis > mark.0 && self.units == mark.1 {
             return Err(ExprError {

@@ -747,11 +747,20 @@ fn read_keys(
         let name = format!("Keyframe {}", i + 1);
         axes.push(None);
         let q = match k {
-            Keyframe::Quaternion { q } => {
-                quaternion::read_nonzero(&format!("{pre}.q"), &name, q, "which is no rotation", s.unit)?
-            }
+            Keyframe::Quaternion { q } => quaternion::read_nonzero(
+                &format!("{pre}.q"),
+                &name,
+                q,
+                "which is no rotation",
+                s.unit,
+            )?,
             Keyframe::AxisAngle { axis, angle } => {
-                let a = input::direction(&format!("{pre}.axis"), &format!("{name}'s axis"), axis, s.unit)?;
+                let a = input::direction(
+                    &format!("{pre}.axis"),
+                    &format!("{name}'s axis"),
+                    axis,
+                    s.unit,
+                )?;
                 let (theta, _) =
                     s.angle(&format!("{pre}.angle"), &format!("{name}'s angle"), angle)?;
                 axes[i] = Some(a.unit);

@@ -90,8 +90,8 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
 }
 
 pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
-    let of = crate::input::readings_within("of", || req.of.build(s))
-        .map_err(|e| e.within("of", ""))?;
+    let of =
+        crate::input::readings_within("of", || req.of.build(s)).map_err(|e| e.within("of", ""))?;
     Ok(Built {
         matrix: invert(&of.matrix, "of")?,
         symbol: "M^{-1}".into(),

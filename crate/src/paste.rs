@@ -252,7 +252,8 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
         // Drop a header row that is not numeric.
         let rows = match rows.split_first() {
             Some((first, rest))
-                if !rest.is_empty() && first.iter().any(|c| expression::evaluate(c, unit).is_err()) =>
+                if !rest.is_empty()
+                    && first.iter().any(|c| expression::evaluate(c, unit).is_err()) =>
             {
                 rest.to_vec()
             }

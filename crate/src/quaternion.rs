@@ -285,12 +285,15 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.quat("pq", pq));
         }
         AlgebraKind::LectureProduct => {
-            let q2 = second(req, s)?;
+            // The factors in the order the slide writes them: the first field (id `p`, shown
+            // above) is the lecture's q, the second (id `q`) is q′.
+            let first = read("p", "q (the first factor)", second_text(req)?, s.unit)?;
+            let (q, q2) = (first, q);
             let lec = lecture_product(q, q2);
             let ham = hamilton(q2, q);
             b.step(
                 "The lecture's product qq′",
-                "The slide writes qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ and reads it as “q rotated by q′”: q acts first, then q′. Here q′ is the second quaternion p.",
+                "The slide writes qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ and reads it as “q rotated by q′”: q acts first, then q′. The factors are typed in that order: q first, q′ second.",
                 "q\\,q' = \\langle s\\mathbf{v}' + s'\\mathbf{v} + \\mathbf{v}' \\times \\mathbf{v},\\; s s' - \\mathbf{v}\\cdot\\mathbf{v}' \\rangle",
                 &format!("q\\,q' = {}", b.tex_quat(lec)),
                 vec![b.quat("qq'", lec)],
@@ -322,7 +325,13 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             );
         }
         AlgebraKind::Angle => {
-            let p = read_nonzero("p", "p", second_text(req)?, "so it is no orientation", s.unit)?;
+            let p = read_nonzero(
+                "p",
+                "p",
+                second_text(req)?,
+                "so it is no orientation",
+                s.unit,
+            )?;
             let q = read_nonzero("q", "q", &req.q, "so it is no orientation", s.unit)?;
             let pu = normalise_step(b, "p", p);
             let qu = normalise_step(b, "q", q);
@@ -457,7 +466,12 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result(b.quat("\\log(q)", l));
         }
         AlgebraKind::Power => {
-            let t = input::number("t", "The exponent t", req.t.as_deref().unwrap_or(""), s.unit)?;
+            let t = input::number(
+                "t",
+                "The exponent t",
+                req.t.as_deref().unwrap_or(""),
+                s.unit,
+            )?;
             let r = power(q, t).ok_or_else(|| {
                 FieldError::new(
                     "q.w",

@@ -35,9 +35,15 @@ test_everywhere! {
         assert_slice_close(&hamilton(a, b).to_array(), &a.mul_quat(b).to_array(), 2.0 * EPS, "vs glam");
         // The slide: qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ = Hamilton's q′·q.
         assert_slice_close(&lecture_product(a, b).to_array(), &hamilton(b, a).to_array(), 2.0 * EPS, "lecture = q'q");
-        let d = compute_rotation(algebra("lecture_product", ["0.1", "-0.7", "0.3", "0.5"], Some(["-0.4", "0.2", "0.9", "-0.1"]))).unwrap();
+        // The factors in reading order: the first field (id p) is the lecture's q = a, the
+        // second (id q) is q′ = b; the page gives qq′ = b·a.
+        let d = compute_rotation(algebra("lecture_product", ["-0.4", "0.2", "0.9", "-0.1"], Some(["0.1", "-0.7", "0.3", "0.5"]))).unwrap();
         assert_eq!(d.steps[1].title, "It is Hamilton's q′·q");
         assert_slice_close(&result_quat(&d, "qq'"), &hamilton(b, a).to_array(), 2.0 * EPS, "page");
+        // Hamilton's p·q with the same two fields: first field p = a, second q = b gives a·b —
+        // the product switch changes the computation, not only its label.
+        let h = compute_rotation(algebra("product", ["-0.4", "0.2", "0.9", "-0.1"], Some(["0.1", "-0.7", "0.3", "0.5"]))).unwrap();
+        assert_slice_close(&result_quat(&h, "pq"), &hamilton(a, b).to_array(), 2.0 * EPS, "p·q");
     }
 }
 

@@ -80,6 +80,7 @@ test('the lecture product qq′ equals Hamilton q′·q', async ({ page }) => {
   await calc.open('algebra');
   await calc.select('kind', 'lecture_product');
   await expect(calc.stepTitles()).toHaveText(["The lecture's product qq′", "It is Hamilton's q′·q"]);
-  // q = 45° about z = (0, 0, s, c), q′ = p = (½, ½, ½, ½): q′·q = ½(c + s, c − s, c + s, c − s).
-  await expect(calc.result("qq'")).toHaveText(['0.653282', '0.270599', '0.653282', '0.270599']);
+  // Typed in the slide's order: q = (½, ½, ½, ½) first, q′ = 45° about z = (0, 0, s, c) second;
+  // qq′ = Hamilton's q′·q = ½(c − s, c + s, c + s, c − s).
+  await expect(calc.result("qq'")).toHaveText(['0.270599', '0.653282', '0.653282', '0.270599']);
 });

@@ -13,6 +13,11 @@ let quatOrder = 'xyzw';
 export function setQuatOrder(order) {
   quatOrder = order;
 }
+/** The conventions bar's settings that change how fields are labelled (the product). */
+const conventions = { product: 'hamilton' };
+export function setProductConvention(product) {
+  conventions.product = product;
+}
 /** The unit shown next to every angle field; the options bar changes it. */
 export function setUnitText(text) {
   unitText = text;
@@ -69,8 +74,9 @@ export class OperationEditor {
   render() {
     const v = this.values;
     const parts = [];
-    for (const f of this.def.fields) {
-      if (f.when && !f.when(v)) continue;
+    for (const def of this.def.fields) {
+      if (def.when && !def.when(v)) continue;
+      const f = typeof def.label === 'function' ? { ...def, label: def.label(v, conventions) } : def;
       const field = this.fid(f.id);
       const base = this.base;
       if (f.kind === 'number' || f.kind === 'angle' || f.kind === 'text') {
@@ -94,7 +100,7 @@ export class OperationEditor {
         const order = quatOrder === 'wxyz' ? [3, 0, 1, 2] : [0, 1, 2, 3];
         for (const i of order) {
           const part = 'xyzw'[i];
-          const node = inputField(`${field}.${part}`, `${f.label} ${part}`, v[f.id][i], { base });
+          const node = inputField(`${field}.${part}`, `${f.label.split(' ')[0]} ${part}`, v[f.id][i], { base });
           const input = node.querySelector('input');
           input.addEventListener('input', () => { v[f.id][i] = input.value; this.changed(f); });
           set.append(node);

@@ -2,7 +2,7 @@
 // last good result kept (dimmed) while the input is bad.
 import init, * as core from '../pkg/xform3d.js';
 import { el, renderDerivation, exportRows } from './render.js';
-import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder } from './editor.js';
+import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions } from './state.js';
@@ -48,6 +48,29 @@ function showError(panel, err) {
   const input = root.querySelector(`[data-field="${CSS.escape(field)}"]`);
   if (input) input.setAttribute('aria-invalid', 'true');
   panel.output.classList.add('stale');
+  showReadings(panel, []);
+}
+
+/** Beside each field that holds an expression, the value the core read it as (`asin(0.5)` → = 30°),
+ * so that a unit slip shows before it costs an answer. */
+function showReadings(panel, readings) {
+  const root = panel.section;
+  for (const span of root.querySelectorAll('.reading')) span.remove();
+  for (const r of readings || []) {
+    const input = root.querySelector(`[data-field="${CSS.escape(r.field)}"]`);
+    if (!input) continue;
+    const span = el('span', { class: 'reading', 'data-reading-for': r.field, 'data-testid': 'reading' });
+    const field = input.closest('.field');
+    if (field) {
+      span.textContent = `= ${r.shown}`;
+      field.append(span);
+    } else {
+      const box = input.closest('fieldset');
+      if (!box) continue;
+      span.textContent = `${input.getAttribute('aria-label') || r.field}: ${input.value.trim()} = ${r.shown}`;
+      box.append(span);
+    }
+  }
 }
 
 function clearErrors(panel) {
@@ -90,6 +113,7 @@ function update(panel) {
     if (panel.interpolation) {
       const r = core.interpolate({ operation, options });
       clearErrors(panel);
+      showReadings(panel, r.derivation.readings);
       remember(panel);
       const t = panel.editor.tValue();
       panel.lastCurves = r.curves;
@@ -102,6 +126,7 @@ function update(panel) {
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
     const d = panel.points ? core.compute(request) : core.computeRotation(request);
     clearErrors(panel);
+    showReadings(panel, d.readings);
     panel.lastRequest = request;
     remember(panel);
     panel.lastDerivation = d;
@@ -255,7 +280,7 @@ function buildPanel(p) {
   } else {
     panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
   }
-  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed, parse: (t) => core.parsePaste(t) });
+  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed, parse: (t) => core.parsePaste(t, options.angle_unit) });
   panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
   form.append(panel.editor.element);
   if (panel.points) form.append(panel.points.element);
@@ -321,8 +346,12 @@ function buildOptions() {
   const product = document.getElementById('opt-product');
   product.addEventListener('change', () => {
     ui.product = product.value;
+    setProductConvention(ui.product);
     const algebra = panels.get('algebra');
-    if (algebra) algebra.computed = false;
+    if (algebra) {
+      algebra.editor.render();
+      algebra.computed = false;
+    }
     show(currentPanel());
   });
   const sequence = document.getElementById('opt-sequence');

@@ -90,6 +90,8 @@ export const OPERATIONS = {
 const q4 = (x, y, z, w) => [String(x), String(y), String(z), String(w)];
 const FROM = (...kinds) => (v) => kinds.includes(v.from);
 const ALGEBRA = (...kinds) => (v) => kinds.includes(v.kind);
+/** The algebra panel computes the lecture's qq′: chosen as such, or "product" with the bar set so. */
+export const lectureProduct = (v, conventions) => v.kind === 'lecture_product' || (v.kind === 'product' && conventions.product === 'lecture');
 
 /** The quaternion half: sent to computeRotation. */
 export const ROTATION_OPERATIONS = {
@@ -132,15 +134,17 @@ export const ROTATION_OPERATIONS = {
       {
         id: 'kind', kind: 'select', label: 'Operation',
         options: [
-          ['product', 'Hamilton product p·q'], ['lecture_product', "the lecture's product qq′ (q′ = p)"], ['dot', 'dot product p·q'],
+          ['product', 'product (as the bar: Hamilton p·q or the lecture qq′)'], ['lecture_product', "the lecture's product qq′ (= Hamilton's q′·q)"], ['dot', 'dot product p·q'],
           ['angle', 'angle between orientations'], ['add', 'sum p + q'], ['negate', 'negation −q'], ['magnitude', 'magnitude |q|'], ['normalise', 'unit form, identities, q ≡ −q'],
           ['conjugate', 'conjugate q*'], ['inverse', 'inverse q⁻¹'], ['exp', 'exponential exp q'], ['log', 'logarithm log q'],
           ['power', 'power q^t'], ['rotate', 'rotate a vector by q'],
         ],
         value: 'product',
       },
-      { id: 'q', kind: 'quat4', label: 'q', value: q4(0, 0, 0.382683, 0.92388) },
-      { id: 'p', kind: 'quat4', label: 'p', value: q4(0.5, 0.5, 0.5, 0.5), when: ALGEBRA('product', 'lecture_product', 'dot', 'angle', 'add') },
+      // Two operands are laid out in the order of the formula: the first factor (id p) above the
+      // second (id q). In the lecture's qq′ the first is its q and the second its q′.
+      { id: 'p', kind: 'quat4', label: (v, c) => (lectureProduct(v, c) ? 'q (first factor of qq′)' : v.kind === 'product' ? 'p (left factor of p·q)' : 'p'), value: q4(0.5, 0.5, 0.5, 0.5), when: ALGEBRA('product', 'lecture_product', 'dot', 'angle', 'add') },
+      { id: 'q', kind: 'quat4', label: (v, c) => (lectureProduct(v, c) ? 'q′ (second factor of qq′)' : v.kind === 'product' ? 'q (right factor of p·q)' : 'q'), value: q4(0, 0, 0.382683, 0.92388) },
       { id: 't', kind: 'number', label: 'Exponent t', value: '0.5', when: ALGEBRA('power') },
       { id: 'v', kind: 'vec3', label: 'Vector v', names: ['vx', 'vy', 'vz'], value: v3(1, 0, 0), when: ALGEBRA('rotate') },
     ],

@@ -60,7 +60,7 @@ export const PRESETS = {
   ],
   algebra: [
     ["The inverse q⁻¹ = q*/|q|² (the slide's q*/|q| is a slip)", E({ kind: 'inverse', q: ['1', '2', '0', '2'] })],
-    ["The lecture's product qq′ = Hamilton's q′·q", E({ kind: 'lecture_product', q: ['0', '0', '0.382683', '0.92388'], p: ['0.5', '0.5', '0.5', '0.5'] })],
+    ["The lecture's product qq′ = Hamilton's q′·q", E({ kind: 'lecture_product', p: ['0', '0', '0.382683', '0.92388'], q: ['0.5', '0.5', '0.5', '0.5'] })],
     ['exp(vθ) = v sin θ + cos θ', E({ kind: 'exp', q: ['0', '0', '0.5', '0'] })],
     ['The angle between two orientations (half-angle remark)', E({ kind: 'angle', q: ['0', '0', '0.382683', '0.92388'], p: ['0', '0', '0', '1'] })],
   ],
