@@ -1,6 +1,7 @@
-//! Exact forms of numbers that are exact to within 1e-12: integers, p/q with a small q,
-//! (p/q)·√k, the sums that standard angles produce such as (√6 − √2)/4 = cos 75°, and nested
-//! roots such as √(2 + √2)/2 = cos 22.5°.
+//! Exact forms of numbers that are exact to within 1e-12: p/q (q ≤ 100), (p/q)·√k (k ≤ 100, so
+//! also √30/30), a fraction plus a radical (a + b√k)/q such as (6 + 45√3)/50, the sums that
+//! standard angles produce such as (√6 − √2)/4 = cos 75°, nested roots such as √(2 + √2)/2 =
+//! cos 22.5°, and rational multiples of π (π/4, 5π/6) for angles in radians.
 //!
 //! A form is only ever offered after it has been evaluated back in f64 and found within
 //! [`TOLERANCE`] of the number, so an exact form is never wrong by more than that; the text form
@@ -21,9 +22,6 @@ pub struct Exact {
 const MAX_NUMERATOR: i64 = 10_000;
 /// The largest integer a under the root of √(a ± b√m)/q.
 const MAX_NESTED: i64 = 16;
-
-const SQUAREFREE: [u32; 10] = [2, 3, 5, 6, 7, 10, 11, 13, 14, 15];
-const SUM_ROOTS: [u32; 5] = [1, 2, 3, 5, 6];
 
 fn gcd(a: i64, b: i64) -> i64 {
     let (mut a, mut b) = (a.abs(), b.abs());
@@ -94,88 +92,220 @@ pub fn exact(x: f64) -> Option<Exact> {
     found
 }
 
+/// The simplest p/q (q ≤ `max_q`, |p| ≤ [`MAX_NUMERATOR`]) within `tol` of `x`, from the
+/// continued fraction of `x`: if any such fraction exists it is a convergent (|x − p/q| is far
+/// below 1/(2q²) for every q allowed here, Legendre's theorem).
+fn rational(x: f64, max_q: i64, tol: f64) -> Option<(i64, i64)> {
+    let (mut p0, mut q0, mut p1, mut q1) = (0i64, 1i64, 1i64, 0i64);
+    let mut r = x;
+    for _ in 0..40 {
+        let a = r.floor();
+        if a.abs() > MAX_NUMERATOR as f64 {
+            return None;
+        }
+        let a = a as i64;
+        let (p2, q2) = (
+            a.checked_mul(p1)?.checked_add(p0)?,
+            a.checked_mul(q1)?.checked_add(q0)?,
+        );
+        if q2 > max_q || p2.abs() > MAX_NUMERATOR {
+            return None;
+        }
+        if (p2 as f64 / q2 as f64 - x).abs() <= tol {
+            return Some((p2, q2));
+        }
+        (p0, q0, p1, q1) = (p1, q1, p2, q2);
+        let f = r - a as f64;
+        if f == 0.0 {
+            return None;
+        }
+        r = 1.0 / f;
+    }
+    None
+}
+
+/// p/q as text and LaTeX, with `sign` before it; `q` may be 1.
+fn fraction(sign: &str, p: i64, q: i64) -> Exact {
+    if q == 1 {
+        Exact {
+            text: format!("{sign}{p}"),
+            latex: format!("{sign}{p}"),
+        }
+    } else {
+        Exact {
+            text: format!("{sign}{p}/{q}"),
+            latex: format!("{sign}\\frac{{{p}}}{{{q}}}"),
+        }
+    }
+}
+
+/// (p/q)·√k as text and LaTeX, with `sign` before it.
+fn root_fraction(sign: &str, p: i64, k: u32, q: i64) -> Exact {
+    let (t, l) = (term_text(p, k), term_latex(p, k));
+    if q == 1 {
+        Exact {
+            text: format!("{sign}{t}"),
+            latex: format!("{sign}{l}"),
+        }
+    } else {
+        Exact {
+            text: format!("{sign}{t}/{q}"),
+            latex: format!("{sign}\\frac{{{l}}}{{{q}}}"),
+        }
+    }
+}
+
+/// Squarefree k ≤ 100 (for (p/q)·√k: √30/30 is a unit quaternion's 1/√30).
+fn squarefree_upto_100() -> impl Iterator<Item = u32> {
+    (2u32..=100).filter(|k| (2u32..=10).all(|d| k % (d * d) != 0))
+}
+
+fn is_square(n: i64) -> Option<i64> {
+    if n < 0 {
+        return None;
+    }
+    let r = (n as f64).sqrt().round() as i64;
+    (r - 1..=r + 1).find(|s| *s >= 0 && s * s == n)
+}
+
+/// Two-term forms (a√m + b√n)/q, m < n (m = 1 is a fraction plus a radical, 3/25 + 9√3/10 =
+/// (6 + 45√3)/50): x·q/√m − b√(n/m) = a must be an integer, so the fractional parts of x·q/√m and
+/// b·√(n/m) agree. For each m, a table of those fractional parts over every n and b, sorted, so
+/// that each q costs one binary search instead of a loop over n and b.
+struct TwoTerms {
+    m: u32,
+    /// The largest |a|, |b| and q of this family.
+    max_a: i64,
+    max_q: i64,
+    /// (fractional part of b·√(n/m), n, b), sorted.
+    table: Vec<(f64, u32, i64)>,
+}
+
+fn two_term_tables() -> &'static [TwoTerms] {
+    static TABLES: std::sync::OnceLock<Vec<TwoTerms>> = std::sync::OnceLock::new();
+    TABLES.get_or_init(|| {
+        // m = 1: the radicals of standard angles and short axes, |b| ≤ 100, q ≤ 100 (the
+        // 7-matrix's (4 − 3√3)/18). m > 1: sums of standard-angle radicals such as
+        // (√6 − √2)/4 = cos 75°, with small integers.
+        let families: [(u32, &[u32], i64, i64, i64); 4] = [
+            (1, &[2, 3, 5, 6, 7, 10], 100, MAX_NUMERATOR, 100),
+            (2, &[3, 5, 6], 6, 12, 12),
+            (3, &[5, 6], 6, 12, 12),
+            (5, &[6], 6, 12, 12),
+        ];
+        families
+            .iter()
+            .map(|&(m, ns, max_b, max_a, max_q)| {
+                let mut table = Vec::new();
+                for &n in ns {
+                    let r = (n as f64 / m as f64).sqrt();
+                    for b in (-max_b..=max_b).filter(|&b| b != 0) {
+                        let v = b as f64 * r;
+                        table.push((v - v.floor(), n, b));
+                    }
+                }
+                table.sort_by(|a, b| a.0.total_cmp(&b.0));
+                TwoTerms {
+                    m,
+                    max_a,
+                    max_q,
+                    table,
+                }
+            })
+            .collect()
+    })
+}
+
+/// (a, m, b, n, q) with x = (a√m + b√n)/q, a ≠ 0, b ≠ 0, within the bounds of its family.
+fn two_terms(ax: f64) -> Option<(i64, u32, i64, u32, i64)> {
+    let w = 1e-9;
+    for fam in two_term_tables() {
+        let rm = (fam.m as f64).sqrt();
+        let table = &fam.table;
+        for q in 1..=fam.max_q {
+            let t = ax * q as f64 / rm;
+            if t > fam.max_a as f64 + 100.0 * 4.0 {
+                break;
+            }
+            let f = t - t.floor();
+            let lo = table.partition_point(|e| e.0 < f - w);
+            let hi = table.partition_point(|e| e.0 <= f + w);
+            // Near 0 and 1 the window wraps round.
+            let wrap = if f < w {
+                &table[table.partition_point(|e| e.0 < f + 1.0 - w)..]
+            } else if f > 1.0 - w {
+                &table[..table.partition_point(|e| e.0 <= f - 1.0 + w)]
+            } else {
+                &[]
+            };
+            for &(_, n, b) in table[lo..hi].iter().chain(wrap) {
+                let rn = (n as f64).sqrt();
+                let a = ((ax * q as f64 - b as f64 * rn) / rm).round() as i64;
+                if a != 0
+                    && a.abs() <= fam.max_a
+                    && gcd(gcd(a, b), q) == 1
+                    && close((a as f64 * rm + b as f64 * rn) / q as f64, ax)
+                {
+                    return Some((a, fam.m, b, n, q));
+                }
+            }
+        }
+    }
+    None
+}
+
 fn search(x: f64) -> Option<Exact> {
     if !x.is_finite() || x.abs() > 1e6 || (x - x.round()).abs() <= TOLERANCE {
         return None;
     }
     let sign = if x < 0.0 { "-" } else { "" };
     let ax = x.abs();
-    // p/q
-    for q in 2..=16i64 {
-        let p = (ax * q as f64).round() as i64;
-        if p != 0 && p <= MAX_NUMERATOR && close(p as f64 / q as f64, ax) && gcd(p, q) == 1 {
-            return Some(Exact {
-                text: format!("{sign}{p}/{q}"),
-                latex: format!("{sign}\\frac{{{p}}}{{{q}}}"),
-            });
-        }
+    // p/q: 17/25, −1/30, the 7-matrix's 13/18.
+    if let Some((p, q)) = rational(ax, 100, TOLERANCE) {
+        return Some(fraction(sign, p, q));
     }
-    // (p/q)·√k
-    for q in 1..=12i64 {
-        for k in SQUAREFREE {
-            let r = (k as f64).sqrt();
-            let p = (ax * q as f64 / r).round() as i64;
-            if p == 0 || p.abs() > 100 || !close(p as f64 * r / q as f64, ax) || gcd(p, q) != 1 {
+    // (p/q)·√k: x² = p²k/q² is rational; read it off and split p²k into a square and k.
+    if let Some((n, d)) = rational(ax * ax, 10_000, 4.0 * TOLERANCE * ax.max(1.0)) {
+        let nd = n.checked_mul(d)?;
+        for k in squarefree_upto_100() {
+            if nd % k as i64 != 0 {
                 continue;
             }
-            {
-                let (t, l) = (term_text(p, k), term_latex(p, k));
-                return Some(if q == 1 {
-                    Exact {
-                        text: format!("{sign}{t}"),
-                        latex: format!("{sign}{l}"),
-                    }
-                } else {
-                    Exact {
-                        text: format!("{sign}{t}/{q}"),
-                        latex: format!("{sign}\\frac{{{l}}}{{{q}}}"),
-                    }
-                });
-            }
-        }
-    }
-    // (a√m + b√n)/q
-    for q in 1..=12i64 {
-        for (mi, &m) in SUM_ROOTS.iter().enumerate() {
-            for &n in &SUM_ROOTS[mi + 1..] {
-                let (rm, rn) = ((m as f64).sqrt(), (n as f64).sqrt());
-                for b in (-6i64..=6).filter(|&b| b != 0) {
-                    let a = ((ax * q as f64 - b as f64 * rn) / rm).round() as i64;
-                    if a == 0
-                        || a.abs() > 12
-                        || !close((a as f64 * rm + b as f64 * rn) / q as f64, ax)
-                        || gcd(gcd(a, b), q) != 1
-                    {
-                        continue;
-                    }
-                    {
-                        // The positive term first: a√m + b√n, or b√n − |a|√m.
-                        let ((p, pm), (r, rm_)) = if a > 0 {
-                            ((a, m), (b, n))
-                        } else {
-                            ((b, n), (a, m))
-                        };
-                        let op = if r < 0 { "−" } else { "+" };
-                        let opl = if r < 0 { "-" } else { "+" };
-                        let (nt, nl) = (
-                            format!("{} {op} {}", term_text(p, pm), term_text(r, rm_)),
-                            format!("{} {opl} {}", term_latex(p, pm), term_latex(r, rm_)),
-                        );
-                        return Some(if q == 1 {
-                            Exact {
-                                text: format!("{sign}({nt})"),
-                                latex: format!("{sign}({nl})"),
-                            }
-                        } else {
-                            Exact {
-                                text: format!("{sign}({nt})/{q}"),
-                                latex: format!("{sign}\\frac{{{nl}}}{{{q}}}"),
-                            }
-                        });
-                    }
+            if let Some(s) = is_square(nd / k as i64) {
+                // x = √(n/d) = √(nd)/d = s√k/d
+                let g = gcd(s, d);
+                let (p, q) = (s / g, d / g);
+                if p > 0
+                    && p <= 1000
+                    && q <= 100
+                    && close(p as f64 * (k as f64).sqrt() / q as f64, ax)
+                {
+                    return Some(root_fraction(sign, p, k, q));
                 }
             }
         }
+    }
+    // (a√m + b√n)/q, m = 1 included: the positive term first (a√m + b√n, or b√n − |a|√m).
+    if let Some((a, m, b, n, q)) = two_terms(ax) {
+        let ((p, pm), (r, rm)) = if a > 0 {
+            ((a, m), (b, n))
+        } else {
+            ((b, n), (a, m))
+        };
+        let op = if r < 0 { ("−", "-") } else { ("+", "+") };
+        let nt = format!("{} {} {}", term_text(p, pm), op.0, term_text(r, rm));
+        let nl = format!("{} {} {}", term_latex(p, pm), op.1, term_latex(r, rm));
+        return Some(if q == 1 {
+            Exact {
+                text: format!("{sign}({nt})"),
+                latex: format!("{sign}({nl})"),
+            }
+        } else {
+            Exact {
+                text: format!("{sign}({nt})/{q}"),
+                latex: format!("{sign}\\frac{{{nl}}}{{{q}}}"),
+            }
+        });
     }
     // √(a + b√m)/q
     for q in [1i64, 2, 4] {
@@ -209,6 +339,27 @@ fn search(x: f64) -> Option<Exact> {
                     });
                 }
             }
+        }
+    }
+    // (p/q)·π: angles in radians (log q = (0, 0, π/4, 0)).
+    if let Some((p, q)) = rational(ax / std::f64::consts::PI, 180, TOLERANCE / 4.0) {
+        if close(p as f64 * std::f64::consts::PI / q as f64, ax) {
+            let (t, l) = if p == 1 {
+                ("π".to_string(), "\\pi".to_string())
+            } else {
+                (format!("{p}π"), format!("{p}\\pi"))
+            };
+            return Some(if q == 1 {
+                Exact {
+                    text: format!("{sign}{t}"),
+                    latex: format!("{sign}{l}"),
+                }
+            } else {
+                Exact {
+                    text: format!("{sign}{t}/{q}"),
+                    latex: format!("{sign}\\frac{{{l}}}{{{q}}}"),
+                }
+            });
         }
     }
     None

@@ -34,6 +34,32 @@ test_everywhere! {
 }
 
 test_everywhere! {
+    fn homework_forms_fractions_a_fraction_plus_a_radical_and_pi() {
+        // Issue "Homework flow" 3: forms that homework answers (from sympy) take.
+        let r3 = 3f64.sqrt();
+        assert_eq!(text(17.0 / 25.0), "17/25");
+        assert_eq!(text(6.0 / 25.0), "6/25");
+        assert_eq!(text(-1.0 / 30.0), "-1/30");
+        assert_eq!(text(13.0 / 18.0), "13/18");
+        assert_eq!(text((4.0 - 3.0 * r3) / 18.0), "-(3√3 − 4)/18");
+        assert_eq!(text(3.0 / 25.0 + 9.0 * r3 / 10.0), "(6 + 45√3)/50");
+        assert_eq!(text(-6.0 * r3 / 5.0 - 4.0 / 25.0), "-(4 + 30√3)/25");
+        assert_eq!(text(1.0 / 30f64.sqrt()), "√30/30");
+        assert_eq!(text(4.0 / 30f64.sqrt()), "2√30/15");
+        assert_eq!(text(std::f64::consts::FRAC_PI_4), "π/4");
+        assert_eq!(text(-5.0 * std::f64::consts::PI / 6.0), "-5π/6");
+        assert_eq!(text(std::f64::consts::PI), "π");
+        assert_eq!(exact(-0.033333), None, "a rounded decimal is not −1/30");
+        assert_eq!(exact(0.722222), None);
+        for x in [17.0 / 25.0, (4.0 - 3.0 * r3) / 18.0, 3.0 / 25.0 + 9.0 * r3 / 10.0, 2.0 / 30f64.sqrt(), 5.0 * std::f64::consts::PI / 6.0] {
+            let e = exact(x).unwrap();
+            let back = evaluate(&e.text, xform3d::expression::AngleUnit::Rad).unwrap().value;
+            assert!((back - x).abs() <= 1e-12, "{x} shown as {} = {back}", e.text);
+        }
+    }
+}
+
+test_everywhere! {
     fn exact_display_on_request() {
         let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" }, "options": { "exact": true } })).unwrap();
         assert_eq!(result_shown(&d, "R_z(\\theta)")[0], ["√3/2", "-1/2", "0", "0"]);
