@@ -49,7 +49,8 @@ pub enum Numbers {
     Full,
     /// The display precision.
     Rounded,
-    /// Exact forms where there are some (LaTeX and plain text only; code formats stay decimal).
+    /// Exact forms where there are some (LaTeX, plain text and Markdown; code formats stay
+    /// decimal); other entries at the display precision, as [`Numbers::Rounded`].
     Exact,
 }
 
@@ -58,7 +59,13 @@ pub enum Numbers {
 fn num(x: f64, numbers: Numbers, precision: u32, code: bool, latex: bool) -> String {
     if numbers == Numbers::Exact && !code {
         if let Some(e) = exact(x) {
-            return if latex { e.latex } else { e.text };
+            // Plain text separates entries by spaces: a form such as (3√2 − 2)/8 is written
+            // without them, so that it pastes back as one entry.
+            return if latex {
+                e.latex
+            } else {
+                e.text.replace(' ', "")
+            };
         }
     }
     let nearest = x.round();
@@ -66,8 +73,8 @@ fn num(x: f64, numbers: Numbers, precision: u32, code: bool, latex: bool) -> Str
         return format!("{}", nearest + 0.0);
     }
     match numbers {
-        Numbers::Rounded => format::number(x, precision),
-        _ => short_decimal(x),
+        Numbers::Rounded | Numbers::Exact => format::number(x, precision),
+        Numbers::Full => short_decimal(x),
     }
 }
 
@@ -86,7 +93,8 @@ fn short_decimal(x: f64) -> String {
     format!("{x}")
 }
 
-/// Writes `rows` (a matrix; a vector is one column, given as n rows of 1) in `format`.
+/// Writes `rows` (a matrix; a vector is one column, given as n rows of 1) in `format`; a scalar
+/// (one row of one) is written as a number, not as a 1×1 matrix.
 pub fn grid(rows: &[Vec<f64>], format: Format, numbers: Numbers, precision: u32) -> String {
     let code = matches!(
         format,
@@ -101,6 +109,11 @@ pub fn grid(rows: &[Vec<f64>], format: Format, numbers: Numbers, precision: u32)
                 .collect()
         })
         .collect();
+    if let [row] = &cells[..] {
+        if let [one] = &row[..] {
+            return one.clone();
+        }
+    }
     let join = |sep: &str, open: &str, close: &str, row_sep: &str| {
         cells
             .iter()

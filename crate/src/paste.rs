@@ -4,7 +4,9 @@
 //!   `\pi`, `^\circ`, `\cdot`, `\sin`… inside entries);
 //! * a Markdown table (its header and `---` rule are skipped when not numeric);
 //! * Mathematica `{{a, b}, {c, d}}`;
-//! * NumPy / JSON nested lists `[[a, b], [c, d]]`, also inside `np.array(…)`;
+//! * NumPy / JSON nested lists `[[a, b], [c, d]]`, also inside `np.array(…)` or `array(…)`, and
+//!   NumPy's `print` output without commas (`[[ 0. -1.  0.]  [ 1.  0.  0.] …]`);
+//! * sympy `Matrix([[…], […]])` and PyTorch `tensor([[…]], dtype=…)`;
 //! * MATLAB `[a b; c d]` or `[a, b; c, d]`;
 //! * plain rows: one per line or separated by `;`, entries separated by commas, tabs or spaces.
 //!
@@ -25,6 +27,9 @@ pub enum Detected {
     Markdown,
     Mathematica,
     Nested,
+    Numpy,
+    Sympy,
+    Torch,
     Matlab,
     Plain,
 }
@@ -35,7 +40,10 @@ impl Detected {
             Detected::Latex => "LaTeX matrix",
             Detected::Markdown => "Markdown table",
             Detected::Mathematica => "Mathematica list",
-            Detected::Nested => "NumPy / JSON nested list",
+            Detected::Nested => "nested list (JSON, Python)",
+            Detected::Numpy => "NumPy array",
+            Detected::Sympy => "sympy Matrix",
+            Detected::Torch => "PyTorch tensor",
             Detected::Matlab => "MATLAB matrix",
             Detected::Plain => "plain rows",
         }
@@ -45,7 +53,11 @@ impl Detected {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Pasted {
     pub rows: Vec<Vec<f64>>,
+    /// Each entry as an expression the fields read (`sqrt(3)/2`, `0.5`), for filling a grid.
+    pub cells: Vec<Vec<String>>,
     pub format: Detected,
+    /// The format's name for the student (`NumPy array`).
+    pub name: &'static str,
 }
 
 impl Pasted {
@@ -158,21 +170,68 @@ fn split_top(s: &str, sep: char) -> Vec<String> {
     out
 }
 
-/// Splits "[[a, b], [c, d]]" (or with braces) into rows of entry texts.
-fn nested(s: &str, open: char, close: char) -> Option<Vec<Vec<String>>> {
+/// The text inside `open … close` starting at byte `at` (which holds `open`), and the byte after
+/// the matching `close`; None if it is never closed.
+fn bracketed(s: &str, at: usize, open: char, close: char) -> Option<(&str, usize)> {
+    let mut depth = 0i32;
+    for (i, c) in s[at..].char_indices() {
+        if c == open {
+            depth += 1;
+        } else if c == close {
+            depth -= 1;
+            if depth == 0 {
+                return Some((&s[at + open.len_utf8()..at + i], at + i + close.len_utf8()));
+            }
+        }
+    }
+    None
+}
+
+/// Splits "[[a, b], [c, d]]" (or with braces) into rows of entry texts. Rows may be separated by
+/// commas or only by white space (NumPy's print), entries by commas or white space.
+fn nested(s: &str, open: char, close: char, what: &str) -> Result<Vec<Vec<String>>, PasteError> {
     let t = s.trim();
-    let inner = t.strip_prefix(open)?.strip_suffix(close)?.trim();
+    let start = t
+        .find(open)
+        .ok_or_else(|| err(format!("The {what} has no “{open}”")))?;
+    let (inner, _) = bracketed(t, start, open, close).ok_or_else(|| {
+        err(format!(
+            "The {what} is not well formed: the “{open}” at character {} is never closed",
+            t[..start].chars().count() + 1
+        ))
+    })?;
+    let inner = inner.trim();
     if !inner.starts_with(open) {
         // A single flat list: one row.
-        return Some(vec![split_top(inner, ',')]);
+        return Ok(vec![split_entries(inner)]);
     }
     let mut rows = Vec::new();
-    for part in split_top(inner, ',') {
-        let p = part.trim();
-        let row = p.strip_prefix(open)?.strip_suffix(close)?;
-        rows.push(split_top(row, ','));
+    let mut at = 0;
+    while let Some(off) = inner[at..].find(open) {
+        let between = inner[at..at + off].trim().trim_matches(',').trim();
+        if !between.is_empty() {
+            return Err(err(format!(
+                "The {what} is not well formed: “{}” stands between two rows (row {})",
+                between.chars().take(24).collect::<String>(),
+                rows.len() + 1
+            )));
+        }
+        let (row, next) = bracketed(inner, at + off, open, close).ok_or_else(|| {
+            err(format!(
+                "The {what} is not well formed: row {} is never closed with “{close}”",
+                rows.len() + 1
+            ))
+        })?;
+        if row.contains(open) {
+            return Err(err(format!(
+                "The {what} is nested deeper than a matrix (row {} holds a list)",
+                rows.len() + 1
+            )));
+        }
+        rows.push(split_entries(row));
+        at = next;
     }
-    Some(rows)
+    Ok(rows)
 }
 
 fn split_entries(row: &str) -> Vec<String> {
@@ -263,23 +322,21 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
     } else if t.starts_with('{') {
         (
             Detected::Mathematica,
-            nested(t, '{', '}')
-                .ok_or_else(|| err("The Mathematica list {{…}, {…}} is not well formed"))?,
+            nested(t, '{', '}', "Mathematica list {{…}, {…}}")?,
         )
-    } else if t.starts_with("np.array(")
-        || t.starts_with("array(")
-        || t.starts_with("numpy.array(")
-        || t.starts_with("[[")
+    } else if let Some(format) = python_wrapper(t) {
+        (format, nested(t, '[', ']', format.name())?)
+    } else if t.starts_with("[[")
+        || (t.starts_with('[') && t[1..].trim_start().starts_with('['))
         || (t.starts_with('[') && !t.contains(';') && t.contains(','))
     {
-        let inner = t.find('[').map(|i| &t[i..]).unwrap_or(t);
-        let inner = inner.trim_end().trim_end_matches(')').trim_end();
-        (
-            Detected::Nested,
-            nested(inner, '[', ']').ok_or_else(|| {
-                err("The nested list [[…], […]] is not well formed: check the brackets")
-            })?,
-        )
+        // NumPy prints without commas; JSON and Python lists have them.
+        let format = if t.contains(',') {
+            Detected::Nested
+        } else {
+            Detected::Numpy
+        };
+        (format, nested(t, '[', ']', format.name())?)
     } else if t.starts_with('[') {
         let inner = t
             .strip_prefix('[')
@@ -291,6 +348,17 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
                 .iter()
                 .map(|r| split_entries(r.trim()))
                 .filter(|r| !r.is_empty())
+                .collect(),
+        )
+    } else if t.contains('\\') {
+        // LaTeX outside a matrix environment: a scalar copied as \frac{1}{4} or
+        // (3\sqrt{3} - 1), or bare rows a & b \\ c & d.
+        (
+            Detected::Latex,
+            t.split("\\\\")
+                .map(str::trim)
+                .filter(|r| !r.is_empty())
+                .map(|r| r.split('&').map(latex_to_expression).collect())
                 .collect(),
         )
     } else {
@@ -345,5 +413,25 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
         }
         rows.push(row);
     }
-    Ok(Pasted { rows, format })
+    let cells = cells
+        .iter()
+        .map(|r| r.iter().map(|c| c.trim().to_string()).collect())
+        .collect();
+    Ok(Pasted {
+        rows,
+        cells,
+        format,
+        name: format.name(),
+    })
+}
+
+/// `np.array(…)`, `array(…)`, `Matrix(…)`, `tensor(…)`: the library whose printed form it is.
+fn python_wrapper(t: &str) -> Option<Detected> {
+    let (name, _) = t.split_once('(')?;
+    match name.trim() {
+        "np.array" | "numpy.array" | "array" => Some(Detected::Numpy),
+        "Matrix" | "sympy.Matrix" | "sp.Matrix" | "ImmutableMatrix" => Some(Detected::Sympy),
+        "tensor" | "torch.tensor" => Some(Detected::Torch),
+        _ => None,
+    }
 }

@@ -16,12 +16,17 @@ fn rows() -> Vec<Vec<f64>> {
 test_everywhere! {
     fn every_input_format_is_detected() {
         let h = 3f64.sqrt() / 2.0;
-        let cases: [(&str, Detected, Vec<Vec<f64>>); 11] = [
+        let cases: [(&str, Detected, Vec<Vec<f64>>); 15] = [
             ("1 -2.5 0\n3 4 0.125", Detected::Plain, rows()),
             ("1, -2.5, 0; 3, 4, 0.125", Detected::Plain, rows()),
             ("1\t-2.5\t0\n3\t4\t0.125", Detected::Plain, rows()),
             ("[[1, -2.5, 0], [3, 4, 0.125]]", Detected::Nested, rows()),
-            ("np.array([[1, -2.5, 0],\n [3, 4, 0.125]])", Detected::Nested, rows()),
+            ("np.array([[1, -2.5, 0],\n [3, 4, 0.125]])", Detected::Numpy, rows()),
+            // NumPy's print (no commas), its repr, sympy, PyTorch.
+            ("[[ 1.  -2.5   0.   ]\n [ 3.   4.    0.125]]", Detected::Numpy, rows()),
+            ("array([[ 1.   , -2.5  ,  0.   ],\n       [ 3.   ,  4.   ,  0.125]])", Detected::Numpy, rows()),
+            ("Matrix([\n[1, -5/2, 0],\n[3, 4, 1/8]])", Detected::Sympy, rows()),
+            ("tensor([[ 1.0000, -2.5000,  0.0000],\n        [ 3.0000,  4.0000,  0.1250]], dtype=torch.float64)", Detected::Torch, rows()),
             ("[1 -2.5 0; 3 4 0.125]", Detected::Matlab, rows()),
             ("{{1, -2.5, 0}, {3, 4, 0.125}}", Detected::Mathematica, rows()),
             ("\\begin{bmatrix} 1 & -2.5 & 0 \\\\ 3 & 4 & 0.125 \\end{bmatrix}", Detected::Latex, rows()),
@@ -78,6 +83,29 @@ test_everywhere! {
 }
 
 test_everywhere! {
+    fn scipy_as_quat_and_numpy_print_vectors_are_read() {
+        for (text, format) in [
+            ("array([0.        , 0.        , 0.38268343, 0.92387953])", Detected::Numpy),
+            ("[0.         0.         0.38268343 0.92387953]", Detected::Matlab),
+        ] {
+            let p = parse(text, AngleUnit::Deg).unwrap_or_else(|e| panic!("{text}: {}", e.message));
+            assert_eq!(p.format, format, "{text}");
+            assert_eq!(p.rows, vec![vec![0.0, 0.0, 0.38268343, 0.92387953]], "{text}");
+        }
+        // The cells come back as the expressions typed, for filling a grid.
+        let p = parse("Matrix([[sqrt(3)/2, -1/2], [1/2, sqrt(3)/2]])", AngleUnit::Deg).unwrap();
+        assert_eq!(p.cells, vec![vec!["sqrt(3)/2", "-1/2"], vec!["1/2", "sqrt(3)/2"]]);
+        // A rejected paste names the format it tried and the place.
+        let e = parse("[[1 2 3] [4 5]]", AngleUnit::Deg).unwrap_err().message;
+        assert!(e.contains("Row 2") && e.contains("NumPy"), "{e}");
+        let e = parse("tensor([[1, 2], [3, x]])", AngleUnit::Deg).unwrap_err().message;
+        assert!(e.contains("row 2, column 2") && e.contains("PyTorch"), "{e}");
+        let e = parse("[[1, 2], [3, 4]", AngleUnit::Deg).unwrap_err().message;
+        assert!(e.contains("never closed") && e.contains("character 1"), "{e}");
+    }
+}
+
+test_everywhere! {
     fn output_formats_look_right() {
         let r = vec![vec![0.5, 3f64.sqrt() / 2.0], vec![-(3f64.sqrt()) / 2.0, 0.5]];
         assert_eq!(grid(&r, Format::LatexBmatrix, Numbers::Exact, 6), "\\begin{bmatrix} \\frac{1}{2} & \\frac{\\sqrt{3}}{2} \\\\ -\\frac{\\sqrt{3}}{2} & \\frac{1}{2} \\end{bmatrix}");
@@ -86,8 +114,15 @@ test_everywhere! {
         assert_eq!(grid(&r, Format::Mathematica, Numbers::Rounded, 3), "{{0.5, 0.866}, {-0.866, 0.5}}");
         assert_eq!(grid(&r, Format::Markdown, Numbers::Rounded, 3), "| c1 | c2 |\n|---:|---:|\n| 0.5 | 0.866 |\n| -0.866 | 0.5 |");
         assert_eq!(grid(&r, Format::Csv, Numbers::Rounded, 3), "0.5,0.866\n-0.866,0.5");
-        // Exact forms never reach code formats.
-        assert!(grid(&r, Format::Numpy, Numbers::Exact, 6).starts_with("np.array([[0.5, 0.8660254037844386]"));
+        // Exact forms never reach code formats; their decimals follow the Decimals setting.
+        assert!(grid(&r, Format::Numpy, Numbers::Exact, 6).starts_with("np.array([[0.5, 0.866025]"));
+        assert!(grid(&r, Format::Numpy, Numbers::Full, 6).starts_with("np.array([[0.5, 0.8660254037844386]"));
+        // A scalar is a number, not a 1×1 matrix.
+        assert_eq!(grid(&[vec![0.25]], Format::LatexBmatrix, Numbers::Exact, 6), "\\frac{1}{4}");
+        assert_eq!(grid(&[vec![-2.0]], Format::Json, Numbers::Full, 6), "-2");
+        // An exact form with a sum is written without spaces in plain text, so it pastes back.
+        let sum = vec![vec![(3.0 * 2f64.sqrt() - 2.0) / 8.0, 1.0], vec![0.0, 2.0]];
+        assert_eq!(grid(&sum, Format::Plain, Numbers::Exact, 6), "(3√2−2)/8          1\n        0          2");
         let exact_back = parse(&grid(&r, Format::Plain, Numbers::Exact, 6), AngleUnit::Deg).unwrap();
         assert_slice_close(&exact_back.rows[1], &r[1], 2.0 * EPS, "exact text reads back");
     }

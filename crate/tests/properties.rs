@@ -541,6 +541,49 @@ proptest! {
         }
     }
 
+    /// Every copy format, in every numbers mode, reads back through the paste reader to the same
+    /// numbers: bit for bit within 4 ulps for full decimals (short decimals absorb rounding
+    /// noise), within 1e-12 for exact forms, within half a unit of the last decimal for rounded
+    /// ones. Entries are a mix of exact values (fractions, radicals, sums) and arbitrary ones.
+    #[test]
+    fn every_copy_format_pastes_back(raw in proptest::collection::vec((-1000.0f64..1000.0, 0usize..8, -20i64..20, 1i64..30), 1..16), cols in 1usize..5, precision in 1u32..10) {
+        use xform3d::export::{grid, Format, Numbers};
+        let r2 = 2f64.sqrt();
+        let r3 = 3f64.sqrt();
+        let values: Vec<f64> = raw.iter().map(|&(x, kind, p, q)| {
+            let (p, q) = (p as f64, q as f64);
+            match kind {
+                0 => p / q,
+                1 => p / q * r2,
+                2 => (p + 3.0 * r3) / q,
+                3 => (p * r2 - r3) / q,
+                4 => x * 1e-9,
+                5 => x.round(),
+                _ => x,
+            }
+        }).collect();
+        let cols = cols.min(values.len());
+        let rows: Vec<Vec<f64>> = values.chunks(cols).filter(|c| c.len() == cols).map(<[f64]>::to_vec).collect();
+        prop_assume!(!rows.is_empty());
+        for f in Format::ALL {
+            for numbers in [Numbers::Full, Numbers::Rounded, Numbers::Exact] {
+                let text = grid(&rows, f, numbers, precision);
+                let back = xform3d::paste::parse(&text, xform3d::expression::AngleUnit::Deg)
+                    .map_err(|e| TestCaseError::fail(format!("{f:?} {numbers:?}: {text}\n{}", e.message)))?;
+                prop_assert_eq!(back.shape(), (rows.len(), cols), "{:?} {:?}: {}", f, numbers, text);
+                for (a, w) in back.flat().iter().zip(rows.iter().flatten()) {
+                    let tol = match numbers {
+                        Numbers::Full => 4.0 * f64::EPSILON * w.abs() + 1e-12 * (w.abs() < 1e-11) as u8 as f64,
+                        // Rounded to `precision` decimals, or to 6 significant digits in
+                        // scientific notation for tiny and huge values (the formatter's rule).
+                        _ => (0.5 * 10f64.powi(-(precision as i32))).max(w.abs() * 1e-5) + 1e-12,
+                    };
+                    prop_assert!((a - w).abs() <= tol, "{:?} {:?}: {} read back as {} in {}", f, numbers, w, a, text);
+                }
+            }
+        }
+    }
+
     /// An exact form is never wrong: for random numbers and for constructed exact ones, any form
     /// offered evaluates back (through the expression reader) to within 1e-12.
     #[test]

@@ -22,8 +22,14 @@ test('a pasted MATLAB matrix is read and its format named', async ({ page }) => 
   await calc.open('inverse');
   await calc.panel.locator('[data-op-select="of"]').selectOption('matrix');
   await calc.paste('of.paste', '[2 0 0 1; 0 2 0 2; 0 0 2 3; 0 0 0 1]');
-  await expect(calc.panel.locator('.steps .explanation').first()).toContainText('MATLAB matrix (4×4)');
-  expect((await calc.matrixShown())[0]).toEqual(['0.5', '0', '0', '-0.5']);
+  // The paste fills the grid (so the grid shows what is computed) and says what it read.
+  await expect(calc.panel.getByTestId('paste-note')).toHaveText('Read as a MATLAB matrix (4×4) and filled in above.');
+  await expect(calc.field('of.rows.0.3')).toHaveValue('1');
+  await expect(calc.field('of.paste')).toHaveValue('');
+  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0.5', '0', '0', '-0.5']);
+  // Later edits of the grid count.
+  await calc.type('of.rows.0.0', '4');
+  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0.25', '0', '0', '-0.25']);
 });
 
 test('copy puts the result on the clipboard in the chosen format, and remembers it', async ({ page, context }) => {
@@ -32,8 +38,8 @@ test('copy puts the result on the clipboard in the chosen format, and remembers 
   await calc.open('rotate', { exact: true });
   await page.locator('#opt-copy').selectOption('matlab');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
-  await expect(page.getByTestId('copied')).toContainText('[0.8660254037844387 -0.5 0 0; 0.5 0.8660254037844387 0 0;');
-  expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('[0.8660254037844387 -0.5 0 0; 0.5 0.8660254037844387 0 0;');
+  await expect(page.getByTestId('copied')).toContainText('[0.866025 -0.5 0 0; 0.5 0.866025 0 0;');
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('[0.866025 -0.5 0 0; 0.5 0.866025 0 0;');
   await page.locator('#opt-copy').selectOption('latex_bmatrix');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('\\frac{\\sqrt{3}}{2} & -\\frac{1}{2}');
@@ -52,7 +58,7 @@ test('the answer checker says correct, rounded, or names the mistake', async ({ 
   await expect(verdict).toContainText('Correct up to rounding to 3 decimals');
   await answer.fill('[[0.866, 0.5, 0], [-0.5, 0.866, 0], [0, 0, 1]]');
   await expect(verdict).toContainText('transposed');
-  await expect(verdict).toContainText('NumPy / JSON nested list');
+  await expect(verdict).toContainText('nested list (JSON, Python)');
 });
 
 test('points can be pasted in any format', async ({ page }) => {

@@ -65,3 +65,60 @@ test('operands in reading order: p·q with p = (1, 2, 3, 4) typed first is (24, 
   await expect(legends).toHaveText(['q (first factor of qq′) (x, y, z, w)', 'q′ (second factor of qq′) (x, y, z, w)']);
   await expect(calc.result("qq'")).toHaveText(['32', '32', '56', '-6']);
 });
+
+test('copy that pastes back: an exact plain-text matrix pasted into another panel fills its grid', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  await calc.select('axis', 'z');
+  await calc.type('angle', '45');
+  await page.locator('#opt-copy').selectOption('plain');
+  await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
+  const text = await page.evaluate(() => navigator.clipboard.readText());
+  expect(text.split('\n')[0].trim().split(/\s+/)).toEqual(['√2/2', '-√2/2', '0', '0']);
+  await page.locator('nav .tab[data-panel="inverse"]').click();
+  const inv = new Calculator(page);
+  inv.panel = page.locator('#panel-inverse');
+  await inv.panel.locator('[data-op-select="of"]').selectOption('matrix');
+  await inv.paste('of.paste', text);
+  await expect(inv.field('of.rows.0.1')).toHaveValue('-√2/2');
+  // The inverse of Rz(45°) is Rz(−45°).
+  await expect.poll(async () => (await inv.matrixShown())[0]).toEqual(['√2/2', '√2/2', '0', '0']);
+});
+
+test('paste as people paste: NumPy print, scipy as_quat, sympy Matrix', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'matrix');
+  await calc.paste('paste', '[[ 0. -1.  0.]\n [ 1.  0.  0.]\n [ 0.  0.  1.]]');
+  await expect(calc.panel.getByTestId('paste-note')).toHaveText('Read as a NumPy array (3×3) and filled in above.');
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await calc.paste('paste', 'Matrix([\n[sqrt(3)/2, -1/2, 0],\n[1/2, sqrt(3)/2, 0],\n[0, 0, 1]])');
+  await expect(calc.field('rows.0.0')).toHaveValue('sqrt(3)/2');
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.258819', '0.965926']);
+  await calc.select('from', 'quaternion');
+  await calc.paste('q_paste', 'array([0.        , 0.        , 0.38268343, 0.92387953])');
+  await expect(calc.field('q.z')).toHaveValue('0.38268343');
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.382683', '0.92388']);
+  // A paste that cannot be read names the format it tried and the place.
+  await calc.select('from', 'matrix');
+  await calc.paste('paste', 'tensor([[1, 0, 0], [0, 1, 0], [0, 0, x]])');
+  await expect(calc.errorFor('paste')).toContainText('row 3, column 3');
+  await expect(calc.errorFor('paste')).toContainText('PyTorch tensor');
+});
+
+test('a scalar copies as a scalar, in the Decimals setting', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('algebra', { exact: true });
+  await calc.select('kind', 'dot');
+  for (const [i, v] of ['0.5', '0', '0', '0'].entries()) await calc.field(`q.${'xyzw'[i]}`).fill(v);
+  await page.locator('#opt-copy').selectOption('latex_bmatrix');
+  await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe('\\frac{1}{4}');
+  await page.locator('#opt-exact').setChecked(false);
+  await page.locator('#opt-precision').fill('3');
+  await page.locator('#opt-precision').dispatchEvent('change');
+  await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe('0.25');
+});

@@ -13,6 +13,34 @@ let quatOrder = 'xyzw';
 export function setQuatOrder(order) {
   quatOrder = order;
 }
+/** The core's paste reader (text → { rows, cells, format }), set once the core is loaded. */
+let readPaste = null;
+export function setPasteReader(read) {
+  readPaste = read;
+}
+
+/** The grid `kind` (matrix4, matrix3, quat4) filled from a paste's entries, or a reason it cannot
+ * be: a 3×3 matrix fills the upper-left block of a 4×4 (the rest as the identity), a 4×4 with no
+ * translation or projection fills a 3×3, four numbers in a row or column fill a quaternion. */
+function fillFromPaste(kind, p) {
+  const [n, m] = [p.cells.length, p.cells[0].length];
+  const size = kind === 'matrix4' ? 4 : kind === 'matrix3' ? 3 : 0;
+  if (kind === 'quat4') {
+    const flat = p.cells.flat();
+    return flat.length === 4 && (n === 1 || m === 1) ? { value: flat } : { why: `q needs four numbers x, y, z, w; the ${p.name} has ${n}×${m}` };
+  }
+  if (n === size && m === size) return { value: p.cells.map((r) => [...r]) };
+  if (size === 4 && n === 3 && m === 3) {
+    const value = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i < 3 && j < 3 ? p.cells[i][j] : i === j ? '1' : '0')));
+    return { value };
+  }
+  if (size === 3 && n === 4 && m === 4) {
+    const rest = [p.rows[0][3], p.rows[1][3], p.rows[2][3], p.rows[3][0], p.rows[3][1], p.rows[3][2]];
+    if (rest.every((x) => x === 0) && p.rows[3][3] === 1) return { value: [0, 1, 2].map((i) => p.cells[i].slice(0, 3)) };
+  }
+  return null; // the core reads it (and says what is wrong with it)
+}
+
 /** The conventions bar's settings that change how fields are labelled (the product). */
 const conventions = { product: 'hamilton' };
 export function setProductConvention(product) {
@@ -91,8 +119,32 @@ export class OperationEditor {
         const wrap = el('div', { class: 'field wide' });
         const area = el('textarea', { id, 'data-field': field, rows: '3', spellcheck: 'false' });
         area.value = v[f.id];
-        area.addEventListener('input', () => { v[f.id] = area.value; this.changed(f); });
-        wrap.append(el('label', { for: id }, f.label), area, errorSpan(field));
+        const note = el('span', { class: 'hint', role: 'status', 'data-testid': 'paste-note' }, this.pasteNotes?.[f.id] || '');
+        area.addEventListener('input', () => {
+          v[f.id] = area.value;
+          // A paste fills the grid it stands for, so the grid shows what is computed and later
+          // edits of the grid count; the box empties and says what it read.
+          const target = f.fills && this.def.fields.find((g) => g.id === f.fills);
+          if (target && readPaste && area.value.trim()) {
+            try {
+              const p = readPaste(area.value);
+              const filled = fillFromPaste(target.kind, p);
+              if (filled && filled.value) {
+                v[target.id] = filled.value;
+                v[f.id] = '';
+                this.pasteNotes = { ...this.pasteNotes, [f.id]: `Read as a ${p.name} (${p.cells.length}×${p.cells[0].length}) and filled in above.` };
+                this.render();
+                this.changed(f);
+                return;
+              }
+              if (filled && filled.why) note.textContent = filled.why;
+            } catch {
+              // Not readable yet (or at all): the core's error lands next to the box.
+            }
+          }
+          this.changed(f);
+        });
+        wrap.append(el('label', { for: id }, f.label), area, note, errorSpan(field));
         parts.push(wrap);
       } else if (f.kind === 'quat4') {
         const set = el('fieldset', { class: 'vec3 quat4' });
@@ -337,10 +389,11 @@ export class PointsEditor {
       if (!paste.value.trim() || !this.parse) return;
       try {
         const p = this.parse(paste.value);
-        const rows = p.rows[0].length === 3 ? p.rows : p.rows.length === 3 ? p.rows[0].map((_, j) => p.rows.map((r) => r[j])) : null;
+        const c = p.cells;
+        const rows = c[0].length === 3 ? c : c.length === 3 ? c[0].map((_, j) => c.map((r) => r[j])) : null;
         if (!rows) { note.textContent = 'Points need three coordinates each (one point per row).'; return; }
-        this.points = rows.map((r) => r.map(String));
-        note.textContent = `Read ${rows.length} point(s) as ${p.format.replace(/_/g, ' ')}.`;
+        this.points = rows.map((r) => [...r]);
+        note.textContent = `Read ${rows.length} point(s) as a ${p.name}.`;
         this.render();
         this.onChange();
       } catch (err) {

@@ -2,7 +2,7 @@
 // last good result kept (dimmed) while the input is bad.
 import init, * as core from '../pkg/xform3d.js';
 import { el, renderDerivation, exportRows } from './render.js';
-import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention } from './editor.js';
+import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention, setPasteReader } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions } from './state.js';
@@ -15,7 +15,9 @@ const COPY_KEY = 'xform3d.copyFormat';
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
 async function copyResult(r, button) {
-  const numbers = copy.format.startsWith('latex') || copy.format === 'plain' ? (options.exact ? 'exact' : 'full') : 'full';
+  // Exact forms where the exact-values box is ticked (LaTeX, plain, Markdown); every decimal at
+  // the Decimals setting, as shown.
+  const numbers = options.exact ? 'exact' : 'rounded';
   const text = core.exportValue({ rows: exportRows(r.value), format: copy.format, numbers, precision: options.precision });
   const out = document.getElementById('copied');
   out.textContent = text;
@@ -479,6 +481,7 @@ async function start() {
     return;
   }
   status.remove();
+  setPasteReader((text) => core.parsePaste(text, options.angle_unit));
   const nav = document.getElementById('panels-nav');
   const main = document.getElementById('panels');
   for (const p of PANELS) {

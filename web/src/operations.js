@@ -82,7 +82,7 @@ export const OPERATIONS = {
     title: 'A 4×4 matrix',
     fields: [
       { id: 'rows', kind: 'matrix4', label: 'M (row by row)', value: IDENTITY },
-      { id: 'paste', kind: 'textarea', label: 'or paste it (MATLAB, NumPy, LaTeX, Mathematica, Markdown, plain)', value: '' },
+      { id: 'paste', kind: 'textarea', label: 'or paste it (MATLAB, NumPy, sympy, PyTorch, LaTeX, Mathematica, Markdown, plain): it fills the grid', value: '', fills: 'rows' },
     ],
   },
 };
@@ -104,12 +104,12 @@ export const ROTATION_OPERATIONS = {
         value: 'quaternion',
       },
       { id: 'q', kind: 'quat4', label: 'q', value: q4(0.1, 0.2, 0.3, 0.9), when: FROM('quaternion') },
-      { id: 'q_paste', kind: 'textarea', label: 'or paste q (x, y, z, w in any format)', value: '', when: FROM('quaternion') },
+      { id: 'q_paste', kind: 'textarea', label: 'or paste q (x, y, z, w in any format, e.g. scipy as_quat()): it fills q', value: '', when: FROM('quaternion'), fills: 'q' },
       { id: 'axis', kind: 'vec3', label: 'Axis a', names: ['ax', 'ay', 'az'], value: v3(1, 1, 0), when: FROM('axis_angle') },
       { id: 'angle', kind: 'angle', label: 'Angle θ', value: '90', when: FROM('axis_angle') },
       { id: 'rotvec', kind: 'vec3', label: 'Rotation vector (length = angle)', names: ['rx', 'ry', 'rz'], value: v3(0, 0, 90), when: FROM('rotation_vector'), angle: true },
       { id: 'rows', kind: 'matrix3', label: 'R (row by row)', value: [['0', '-1', '0'], ['1', '0', '0'], ['0', '0', '1']], when: FROM('matrix') },
-      { id: 'paste', kind: 'textarea', label: 'or paste R', value: '', when: FROM('matrix') },
+      { id: 'paste', kind: 'textarea', label: 'or paste R (any format): it fills the grid', value: '', when: FROM('matrix'), fills: 'rows' },
       { id: 'sequence', kind: 'text', label: 'Sequence (ZYX = intrinsic, xyz = extrinsic)', value: 'ZYX', when: FROM('euler') },
       { id: 'angles', kind: 'angles3', label: 'θ₁, θ₂, θ₃', value: v3(30, 45, 60), when: FROM('euler') },
       { id: 'to_sequence', kind: 'text', label: 'Euler angles out, in sequence', value: 'ZYX', hint: 'The lecture: ZYX, R = Rz·Ry·Rx.' },
