@@ -611,10 +611,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
     }
     b.result(b.scalar("\\theta", to_unit(theta, s)));
     b.result(b.vector("\\mathbf{r}", &rv.to_array().map(|c| to_unit(c, s))));
-    b.result(b.vector(
-        &format!("\\theta_{{\\text{{{}}}}}", to.name()),
-        &ex.angles.map(|a| to_unit(a, s)),
-    ));
+    b.result(b.vector(&to.angles_label(), &ex.angles.map(|a| to_unit(a, s))));
     Ok(())
 }
 

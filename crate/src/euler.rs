@@ -55,27 +55,55 @@ impl Sequence {
         v
     }
 
-    /// Reads `ZYX` (intrinsic) or `xyz` (extrinsic) from the field `field`.
+    /// Reads `ZYX` (intrinsic) or `xyz` (extrinsic) from the field `field`, and records how it was
+    /// read, in words, for the page to show as it is typed ([`Sequence::describe`]).
+    ///
+    /// Also read: spaces, dashes, commas and dots between the letters (`Z Y X`, `Z-Y-X`); primes
+    /// marking the moving axes (`Z-Y′-X″`, `z-y'-x''`: intrinsic whatever the case); `ypr`
+    /// (yaw, pitch, roll: intrinsic ZYX) and `rpy` (roll, pitch, yaw about the fixed axes:
+    /// extrinsic xyz, the same rotation), the aerospace and ROS meanings.
     pub fn parse(field: &str, text: &str) -> Result<Sequence, FieldError> {
+        let seq = Self::read(field, text)?;
+        crate::input::note(field, seq.describe());
+        Ok(seq)
+    }
+
+    fn read(field: &str, text: &str) -> Result<Sequence, FieldError> {
         let t = text.trim();
-        let chars: Vec<char> = t.chars().collect();
         let bad = |why: &str| {
             FieldError::new(
                 field,
                 format!(
                     "The Euler sequence “{}” {why}",
-                    t.chars().take(8).collect::<String>()
+                    t.chars().take(12).collect::<String>()
                 ),
             )
         };
+        match t.to_ascii_lowercase().as_str() {
+            "ypr" | "yaw-pitch-roll" | "yaw pitch roll" => return Ok(Sequence::LECTURE),
+            "rpy" | "roll-pitch-yaw" | "roll pitch yaw" => {
+                return Ok(Sequence::LECTURE.equivalent())
+            }
+            _ => {}
+        }
+        let primed = t.chars().any(|c| matches!(c, '\'' | '′' | '″' | '"'));
+        let chars: Vec<char> = t
+            .chars()
+            .filter(|c| {
+                !matches!(
+                    c,
+                    ' ' | '-' | '–' | ',' | '.' | '·' | '\'' | '′' | '″' | '"'
+                )
+            })
+            .collect();
         if chars.len() != 3 {
             return Err(bad(
-                "must have exactly three axis letters, such as ZYX (intrinsic) or xyz (extrinsic)",
+                "must have exactly three axis letters, such as ZYX (intrinsic) or xyz (extrinsic); spaces and dashes between them are fine",
             ));
         }
         let upper = chars.iter().all(|c| matches!(c, 'X' | 'Y' | 'Z'));
         let lower = chars.iter().all(|c| matches!(c, 'x' | 'y' | 'z'));
-        if !upper && !lower {
+        if !upper && !lower && !(primed && chars.iter().all(|c| "xyzXYZ".contains(*c))) {
             return Err(bad("must be all uppercase (intrinsic, moving axes) or all lowercase (extrinsic, fixed axes), using only x, y and z"));
         }
         let axis = |c: char| match c.to_ascii_lowercase() {
@@ -89,8 +117,75 @@ impl Sequence {
         }
         Ok(Sequence {
             axes,
-            intrinsic: upper,
+            intrinsic: upper || primed,
         })
+    }
+
+    /// The sequence in words, with its twin: “intrinsic Z, then the new Y, then the newest X
+    /// (= extrinsic x, y, z: the same rotation with the angles in reverse order)”.
+    pub fn describe(self) -> String {
+        let l = |k: usize| self.axes[k].letter();
+        let u = |k: usize| self.axes[k].letter().to_ascii_uppercase();
+        let (this, twin) = if self.intrinsic {
+            (
+                format!(
+                    "intrinsic {}, then the new {}, then the newest {} (moving axes)",
+                    u(0),
+                    u(1),
+                    u(2)
+                ),
+                format!("extrinsic {}, {}, {}", l(2), l(1), l(0)),
+            )
+        } else {
+            (
+                format!(
+                    "extrinsic {}, then {}, then {} (fixed axes)",
+                    l(0),
+                    l(1),
+                    l(2)
+                ),
+                format!(
+                    "intrinsic {}, then the new {}, then the newest {}",
+                    u(2),
+                    u(1),
+                    u(0)
+                ),
+            )
+        };
+        let ypr = match (self.intrinsic, self.axes) {
+            (true, [Axis::Z, Axis::Y, Axis::X]) => " The angles are yaw (θz), pitch (θy), roll (θx); R = Rz·Ry·Rx, the lecture's.",
+            (false, [Axis::X, Axis::Y, Axis::Z]) => " The angles are roll (θx), pitch (θy), yaw (θz) (ROS's rpy); R = Rz·Ry·Rx, the lecture's.",
+            _ => "",
+        };
+        format!(
+            "{} = {this} = {twin}, the same rotation with the angles in reverse order.{ypr}",
+            self.name()
+        )
+    }
+
+    /// The angles' names in the order of the letters, as LaTeX: θ_z, θ_y, θ_x; a letter that
+    /// comes back (proper Euler, ZXZ) is primed: θ_z, θ_x, θ_{z′}.
+    pub fn angle_names(self) -> [String; 3] {
+        let mut out: [String; 3] = Default::default();
+        for k in 0..3 {
+            let l = self.axes[k].letter();
+            let again = self.axes[..k].contains(&self.axes[k]);
+            out[k] = if again {
+                format!("\\theta_{{{l}'}}")
+            } else {
+                format!("\\theta_{{{l}}}")
+            };
+        }
+        out
+    }
+
+    /// The label of a result holding the three angles: (θ_z, θ_y, θ_x)_ZYX.
+    pub fn angles_label(self) -> String {
+        format!(
+            "({})_{{\\text{{{}}}}}",
+            self.angle_names().join(", "),
+            self.name()
+        )
     }
 
     /// scipy's name: `ZYX` or `xyz`.

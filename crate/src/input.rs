@@ -63,7 +63,8 @@ pub use crate::expression::AngleUnit;
 pub struct Reading {
     /// The field's id (`angle`, `d.x`, `items.1.angle`).
     pub field: String,
-    /// The value it was read as, formatted, with the angle unit where it is an angle.
+    /// What it was read as: `= 30°` (formatted, with the angle unit where it is an angle), or a
+    /// sentence (an Euler sequence in words).
     pub shown: String,
 }
 
@@ -74,7 +75,7 @@ thread_local! {
     /// The readings of the request being computed: each entry point starts with
     /// [`start_readings`] and ends with [`take_readings`] (wasm is single-threaded; natively
     /// each thread has its own list, so parallel tests do not mix).
-    static READINGS: std::cell::RefCell<Vec<(String, f64, Option<AngleUnit>)>> =
+    static READINGS: std::cell::RefCell<Vec<(String, Read)>> =
         const { std::cell::RefCell::new(Vec::new()) };
 }
 
@@ -88,13 +89,16 @@ pub fn take_readings(precision: u32) -> Vec<Reading> {
     READINGS.with(|r| {
         r.borrow_mut()
             .drain(..)
-            .map(|(field, value, unit)| Reading {
+            .map(|(field, read)| Reading {
                 field,
-                shown: format!(
-                    "{}{}",
-                    crate::format::number(value, precision),
-                    unit.map_or("", |u| u.text())
-                ),
+                shown: match read {
+                    Read::Number(value, unit) => format!(
+                        "= {}{}",
+                        crate::format::number(value, precision),
+                        unit.map_or("", |u| u.text())
+                    ),
+                    Read::Text(text) => text,
+                },
             })
             .collect()
     })
@@ -113,14 +117,32 @@ pub fn readings_within<T>(prefix: &str, read: impl FnOnce() -> T) -> T {
     out
 }
 
+/// Records how a field that is not a number was read (an Euler sequence, in words).
+pub fn note(field: &str, text: String) {
+    READINGS.with(|r| {
+        let mut r = r.borrow_mut();
+        if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
+            *old = (field.to_string(), Read::Text(text));
+        } else if r.len() < MAX_READINGS {
+            r.push((field.to_string(), Read::Text(text)));
+        }
+    });
+}
+
+/// What a field was read as: a number (an angle where it has a unit), or words.
+enum Read {
+    Number(f64, Option<AngleUnit>),
+    Text(String),
+}
+
 fn record(field: &str, value: f64, unit: Option<AngleUnit>) {
     READINGS.with(|r| {
         let mut r = r.borrow_mut();
         // A field read twice (an operation's matrix, then its steps) is recorded once.
         if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
-            *old = (field.to_string(), value, unit);
+            *old = (field.to_string(), Read::Number(value, unit));
         } else if r.len() < MAX_READINGS {
-            r.push((field.to_string(), value, unit));
+            r.push((field.to_string(), Read::Number(value, unit)));
         }
     });
 }

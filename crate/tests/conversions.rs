@@ -92,11 +92,11 @@ test_everywhere! {
 test_everywhere! {
     fn euler_conversion_round_trips_and_names_the_convention() {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["30", "45", "60"], "to_sequence": "xyz" }))).unwrap();
-        let xform3d::steps::Value::Vector { values, .. } = d.result("\\theta_{\\text{xyz}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = d.result("(\\theta_{x}, \\theta_{y}, \\theta_{z})_{\\text{xyz}}").unwrap() else { panic!() };
         // Extrinsic xyz is intrinsic ZYX with the angles reversed.
         assert_slice_close(values, &[60.0, 45.0, 30.0], 1e-12, "xyz angles");
         let same = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "zxz", "angles": ["10", "20", "30"] }))).unwrap();
-        let xform3d::steps::Value::Vector { values, .. } = same.result("\\theta_{\\text{zxz}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = same.result("(\\theta_{z}, \\theta_{x}, \\theta_{z'})_{\\text{zxz}}").unwrap() else { panic!() };
         assert_slice_close(values, &[10.0, 20.0, 30.0], 1e-12, "zxz back to itself");
         assert_rotation_error(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["1", "2", "3"], "to_sequence": "XXY" })), "to_sequence", "same axis");
     }
@@ -108,7 +108,7 @@ test_everywhere! {
         assert_eq!(d.warnings.len(), 1, "{:?}", d.warnings);
         assert!(d.warnings[0].starts_with("Gimbal lock: θ₂ is +90°"), "{}", d.warnings[0]);
         assert!(d.warnings[0].contains("θ₃ was set to 0"));
-        let xform3d::steps::Value::Vector { values, .. } = d.result("\\theta_{\\text{ZYX}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = d.result("(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}").unwrap() else { panic!() };
         // Only θ₁ − θ₃ is determined at +90° for ZYX: 40° − 25° = 15°.
         assert_slice_close(values, &[15.0, 90.0, 0.0], 1e-9, "snapped angles");
     }

@@ -83,3 +83,26 @@ test_everywhere! {
         assert_field_error(json!({ "operation": { "op": "euler", "angles": ["1", "", "3"] } }), "angles.1", "empty");
     }
 }
+
+test_everywhere! {
+    fn sequences_are_read_as_people_write_them_and_said_in_words() {
+        let p = |t: &str| xform3d::euler::Sequence::parse("sequence", t).map(|s| s.name());
+        for t in ["ZYX", "Z Y X", "Z-Y-X", "z-y'-x''", "Z-Y′-X″", "ypr", "YPR"] {
+            assert_eq!(p(t).unwrap(), "ZYX", "{t}");
+        }
+        for t in ["xyz", "x y z", "x-y-z", "rpy"] {
+            assert_eq!(p(t).unwrap(), "xyz", "{t}");
+        }
+        assert!(p("ZyX").unwrap_err().message.contains("all uppercase"));
+        assert!(p("ZZY").unwrap_err().message.contains("twice in a row"));
+        let words = xform3d::euler::Sequence::parse("s", "ZYX").unwrap().describe();
+        assert_eq!(words, "ZYX = intrinsic Z, then the new Y, then the newest X (moving axes) = extrinsic x, y, z, the same rotation with the angles in reverse order. The angles are yaw (θz), pitch (θy), roll (θx); R = Rz·Ry·Rx, the lecture's.");
+        // The page shows it beside the field, as it is typed.
+        let d = compute(json!({ "operation": { "op": "euler", "sequence": "z-x-z", "angles": ["30", "45", "60"] } })).unwrap();
+        let r = d.readings.iter().find(|r| r.field == "sequence").unwrap();
+        assert!(r.shown.starts_with("zxz = extrinsic z, then x, then z (fixed axes) = intrinsic Z, then the new X, then the newest Z"), "{}", r.shown);
+        // The outputs are named by axis.
+        let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0", "0", "0", "1"], "to_sequence": "ZXZ" } })).unwrap();
+        assert!(d.result("(\\theta_{z}, \\theta_{x}, \\theta_{z'})_{\\text{ZXZ}}").is_some());
+    }
+}

@@ -140,10 +140,10 @@ test_everywhere! {
         assert_slice_close(&result_vector(&d, "p'_{1}"), &[3f64.sqrt() / 2.0, 0.5, 0.0, 1.0], 2.0 * EPS, "θ = asin(0.5)");
         assert_eq!(d.readings.len(), 1);
         assert_eq!(d.readings[0].field, "angle");
-        assert_eq!(d.readings[0].shown, "30°");
+        assert_eq!(d.readings[0].shown, "= 30°");
         // The README's atan2(1, 1) is 45°.
         let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "atan2(1, 1)" } })).unwrap();
-        assert_eq!(d.readings[0].shown, "45°");
+        assert_eq!(d.readings[0].shown, "= 45°");
         // A matrix cell: cos(30) is cos 30°.
         let mut rows = vec![vec!["1".to_string(), "0".into(), "0".into(), "0".into()]; 4];
         for (i, r) in rows.iter_mut().enumerate() {
@@ -168,7 +168,7 @@ test_everywhere! {
             { "op": "translate", "d": ["1", "0", "0"] },
             { "op": "rotate", "axis": "z", "angle": "2*45" } ] } })).unwrap();
         assert_eq!(d.readings[0].field, "items.1.angle");
-        assert_eq!(d.readings[0].shown, "90°");
+        assert_eq!(d.readings[0].shown, "= 90°");
         // Plain numbers are not echoed.
         let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" } })).unwrap();
         assert!(d.readings.is_empty());

@@ -11,7 +11,7 @@ test('axis (0, 0, 1) and 90° give q = [0, 0, sin 45°, cos 45°] and Rz(90°)',
   await calc.type('axis.z', '1');
   await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
   await expect(calc.result('R')).toHaveText(['0', '-1', '0', '1', '0', '0', '0', '0', '1']);
-  await expect(calc.result('\\theta_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);
+  await expect(calc.result('(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);
 });
 
 test('a non-unit quaternion is normalised, and the step says so', async ({ page }) => {
@@ -41,7 +41,7 @@ test('gimbal lock is flagged and explained', async ({ page }) => {
   await calc.type('angles.1', '90');
   await calc.type('angles.2', '25');
   await expect(calc.panel.getByTestId('warnings')).toContainText('Gimbal lock: θ₂ is +90°');
-  await expect(calc.result('\\theta_{\\text{ZYX}}')).toHaveText(['15', '90', '0']);
+  await expect(calc.result('(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}')).toHaveText(['15', '90', '0']);
 });
 
 test('a mirror matrix is refused; a rounded one is accepted with a warning', async ({ page }) => {

@@ -122,3 +122,66 @@ test('a scalar copies as a scalar, in the Decimals setting', async ({ page, cont
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toBe('0.25');
 });
+
+test('the Euler sequence says what it means as it is typed; spaces, dashes and ypr are read', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('euler');
+  const reading = calc.panel.locator('[data-reading-for="sequence"]');
+  await expect(reading).toContainText('ZYX = intrinsic Z, then the new Y, then the newest X');
+  await calc.type('sequence', 'z y x');
+  await expect(reading).toContainText('zyx = extrinsic z, then y, then x (fixed axes) = intrinsic X, then the new Y, then the newest Z');
+  await calc.type('sequence', 'ypr');
+  await expect(reading).toContainText('yaw (θz), pitch (θy), roll (θx)');
+  await expect(calc.panel.locator('fieldset.vec3 label').first()).toContainText('θz (1st, about Z)');
+  await calc.type('sequence', 'Z Y X');
+  await expect(calc.errorFor('sequence')).toHaveText('');
+});
+
+test('state that is kept: permalink leaves the bar once applied, settings saved, reset undoable', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('algebra');
+  await page.locator('#opt-product').selectOption('lecture');
+  await page.locator('#permalink').click();
+  await expect(page.locator('#permalink')).toHaveText('Link copied');
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(page.url()).not.toContain('?s=');
+  // The product setting is saved across a reload …
+  await page.reload();
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(page.locator('#opt-product')).toHaveValue('lecture');
+  // … and carried by the link; once applied the link leaves the address bar, so an edit and a
+  // reload keep the edit.
+  const fresh = await context.newPage();
+  await fresh.goto(link);
+  await fresh.locator('body[data-ready="true"]').waitFor();
+  await expect(fresh.locator('#opt-product')).toHaveValue('lecture');
+  await expect.poll(() => fresh.url()).not.toContain('?s=');
+  const other = new Calculator(fresh);
+  other.panel = fresh.locator('section.panel:not([hidden])');
+  await other.type('q.x', '0.25');
+  await fresh.reload();
+  await fresh.locator('body[data-ready="true"]').waitFor();
+  await expect(other.field('q.x')).toHaveValue('0.25');
+  // Reset, then undo it.
+  await fresh.locator('#reset').click();
+  await fresh.locator('body[data-ready="true"]').waitFor();
+  await expect(other.field('q.x')).toHaveValue('0');
+  await fresh.getByTestId('undo-reset').click();
+  await fresh.locator('body[data-ready="true"]').waitFor();
+  await expect(other.field('q.x')).toHaveValue('0.25');
+});
+
+test('the loaded lecture example is named, and the checker verdict follows every edit', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  await calc.panel.getByTestId('preset').selectOption({ index: 1 });
+  await expect(calc.panel.getByTestId('example-loaded')).toContainText('Showing the lecture example:');
+  await calc.select('axis', 'z');
+  await expect(calc.panel.getByTestId('example-loaded')).toHaveText('');
+  await calc.type('angle', '30');
+  await calc.panel.getByTestId('answer').fill('[√3/2 -1/2 0; 1/2 √3/2 0; 0 0 1]');
+  await expect(calc.panel.getByTestId('verdict')).toHaveText(/^Correct\./);
+  await calc.type('angle', '60');
+  await expect(calc.panel.getByTestId('verdict')).not.toHaveText(/^Correct\./);
+});

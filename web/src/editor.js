@@ -221,8 +221,16 @@ export class OperationEditor {
 
   /** Labels of the three Euler angles from the sequence's letters. */
   angleNames() {
-    const seq = String(this.values.sequence || '');
-    return [0, 1, 2].map((i) => `θ${'₁₂₃'[i]}${seq[i] ? ` (about ${seq[i]})` : ''}`);
+    const typed = String(this.values.sequence ?? '').trim();
+    const word = typed.toLowerCase();
+    const seq = word === 'ypr' ? 'ZYX' : word === 'rpy' ? 'xyz' : typed.replace(/[^xyzXYZ]/g, '');
+    if (seq.length !== 3) return [0, 1, 2].map((i) => `θ${'₁₂₃'[i]}`);
+    // θz, θy, θx by axis (a letter that comes back is primed: ZXZ gives θz, θx, θz′).
+    return [0, 1, 2].map((i) => {
+      const l = seq[i].toLowerCase();
+      const again = seq.slice(0, i).toLowerCase().includes(l);
+      return `θ${l}${again ? '′' : ''} (${['1st', '2nd', '3rd'][i]}, about ${seq[i]})`;
+    });
   }
 
   changed(f) {

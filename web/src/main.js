@@ -5,13 +5,29 @@ import { el, renderDerivation, exportRows } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention, setPasteReader } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
-import { readHash, permalink, saveLocal, loadLocal, cleanOptions } from './state.js';
+import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi } from './state.js';
 import { PRESETS } from './presets.js';
 
 const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true };
 // Page-level conventions: the product shown for p·q, and the Euler sequence every panel starts with.
 const ui = { product: 'hamilton', sequence: 'ZYX' };
 const COPY_KEY = 'xform3d.copyFormat';
+const UNDO_KEY = 'xform3d.beforeReset';
+
+/** The conventions bar's product and Euler sequence, saved with the inputs. */
+function rememberUi() {
+  const all = loadLocal() || {};
+  all.ui = ui;
+  saveLocal(all);
+}
+
+function setUi(u) {
+  const clean = cleanUi(u);
+  Object.assign(ui, clean);
+  document.getElementById('opt-product').value = ui.product;
+  document.getElementById('opt-sequence').value = ui.sequence;
+  setProductConvention(ui.product);
+}
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
 async function copyResult(r, button) {
@@ -64,12 +80,12 @@ function showReadings(panel, readings) {
     const span = el('span', { class: 'reading', 'data-reading-for': r.field, 'data-testid': 'reading' });
     const field = input.closest('.field');
     if (field) {
-      span.textContent = `= ${r.shown}`;
+      span.textContent = r.shown;
       field.append(span);
     } else {
       const box = input.closest('fieldset');
       if (!box) continue;
-      span.textContent = `${input.getAttribute('aria-label') || r.field}: ${input.value.trim()} = ${r.shown}`;
+      span.textContent = `${input.getAttribute('aria-label') || r.field}: ${input.value.trim()} ${r.shown}`;
       box.append(span);
     }
   }
@@ -98,6 +114,7 @@ function remember(panel) {
   const all = loadLocal() || {};
   all[panel.id] = panelState(panel);
   all.options = options;
+  all.ui = ui;
   saveLocal(all);
 }
 
@@ -134,6 +151,8 @@ function update(panel) {
     panel.lastDerivation = d;
     if (panel.view) panel.view.update(viewData(d));
     panel.output.replaceChildren(...renderDerivation(d, { onCopy: copyResult }), ...extras(panel, d, operation));
+    // The verdict follows the inputs: an answer checked before an edit is checked again.
+    if (panel.runCheck) panel.runCheck();
   } catch (err) {
     showError(panel, err);
   }
@@ -241,6 +260,8 @@ function buildPanel(p) {
   const section = el('section', { class: 'panel', id: `panel-${p.id}`, 'aria-labelledby': `title-${p.id}`, hidden: '' });
   section.append(el('h2', { id: `title-${p.id}` }, panelTitle(p)));
   const presets = PRESETS[p.id] || [];
+  // Which lecture example is on the page (named until the inputs are edited).
+  const loaded = el('span', { class: 'hint', role: 'status', 'data-testid': 'example-loaded' });
   if (presets.length) {
     const id = `${p.id}-preset`;
     const select = el('select', { id, 'data-testid': 'preset' });
@@ -250,17 +271,22 @@ function buildPanel(p) {
       const chosen = presets[Number(select.value)];
       if (!chosen) return;
       applyPanelState(panel, chosen[1]);
-      panel.update();
+      update(panel);
       select.value = '';
+      // Which example is on the page, until the inputs are edited.
+      loaded.textContent = `Showing the lecture example: ${chosen[0]}`;
     });
     const wrap = el('div', { class: 'presets' });
-    wrap.append(el('label', { for: id }, 'Lecture examples'), select);
+    wrap.append(el('label', { for: id }, 'Lecture examples'), select, loaded);
     section.append(wrap);
   }
   const form = el('form', { class: 'inputs', autocomplete: 'off', novalidate: '' });
   form.addEventListener('submit', (e) => e.preventDefault());
-  const panel = { id: p.id, section };
-  const changed = () => update(panel);
+  const panel = { id: p.id, section, exampleLoaded: loaded };
+  const changed = () => {
+    if (panel.exampleLoaded) panel.exampleLoaded.textContent = '';
+    update(panel);
+  };
   if (p.interpolation) {
     panel.interpolation = true;
     panel.editor = new InterpolationEditor({ base: p.id, onChange: changed });
@@ -291,7 +317,7 @@ function buildPanel(p) {
   section.append(form, panel.panelError, panel.output);
   if (panel.points || panel.interpolation) section.append(viewControl(panel));
   if (panel.checkBox) section.append(panel.checkBox);
-  panel.update = changed;
+  panel.update = () => update(panel);
   return panel;
 }
 
@@ -329,18 +355,26 @@ function buildOptions() {
     copy.format = format.value;
     localStorage.setItem(COPY_KEY, format.value);
   });
-  document.getElementById('permalink').addEventListener('click', async () => {
+  const linkButton = document.getElementById('permalink');
+  linkButton.addEventListener('click', async () => {
     const id = panels.has(currentPanel()) ? currentPanel() : PANELS[0].id;
-    history.replaceState(null, '', permalink(id, { ...panelState(panels.get(id)), options }));
-    const url = location.href;
+    // The link is copied, not left in the address bar: a link there would win over later edits
+    // at the next reload.
+    const url = new URL(permalink(id, { ...panelState(panels.get(id)), options, ui }), location.href).href;
     document.getElementById('copied').textContent = url;
+    let said = 'Link copied';
     try {
       await navigator.clipboard.writeText(url);
     } catch {
-      // The link is shown under "Last copied" and in the address bar.
+      said = 'Link shown below (copying was refused)';
     }
+    linkButton.textContent = said;
+    setTimeout(() => { linkButton.textContent = 'Permalink'; }, 2000);
   });
   document.getElementById('reset').addEventListener('click', () => {
+    // Undoable: the inputs are kept aside until the page has been reloaded once.
+    const all = loadLocal();
+    if (all) localStorage.setItem(UNDO_KEY, JSON.stringify(all));
     localStorage.removeItem('xform3d.state');
     history.replaceState(null, '', `#${panels.has(currentPanel()) ? currentPanel() : PANELS[0].id}`);
     location.reload();
@@ -348,6 +382,7 @@ function buildOptions() {
   const product = document.getElementById('opt-product');
   product.addEventListener('change', () => {
     ui.product = product.value;
+    rememberUi();
     setProductConvention(ui.product);
     const algebra = panels.get('algebra');
     if (algebra) {
@@ -358,7 +393,8 @@ function buildOptions() {
   });
   const sequence = document.getElementById('opt-sequence');
   sequence.addEventListener('change', () => {
-    ui.sequence = sequence.value.trim();
+    ui.sequence = sequence.value.trim().slice(0, 16);
+    rememberUi();
     // The Euler sequence of every panel that has one follows the bar (each can still be edited).
     const set = (panel, field, value) => {
       const st = panel.editor.getState();
@@ -444,8 +480,13 @@ function applyHash() {
   try {
     if (!panel) throw new Error(`there is no panel “${String(parsed.panel).slice(0, 40)}”`);
     setOptions(parsed.state.options || {});
+    setUi(parsed.state.ui || {});
     applyPanelState(panel, parsed.state);
     notice('');
+    // Applied: the inputs are now the page's own (saved as they are edited), so the link leaves
+    // the address bar; a reload after an edit keeps the edit.
+    history.replaceState(null, '', `#${parsed.panel}`);
+    remember(panel);
   } catch (err) {
     notice(`This link could not be read (${err.message}), so the defaults are shown.`);
   }
@@ -456,6 +497,7 @@ function restore() {
   const all = loadLocal();
   if (all) {
     setOptions(all.options || {});
+    setUi(all.ui || {});
     for (const [id, panel] of panels) {
       if (all[id]) {
         try {
@@ -467,6 +509,27 @@ function restore() {
     }
   }
   applyHash();
+  offerUndo();
+}
+
+/** After "Reset", once: the inputs from before it, one click away. */
+function offerUndo() {
+  let before = null;
+  try {
+    before = localStorage.getItem(UNDO_KEY);
+    localStorage.removeItem(UNDO_KEY);
+  } catch {
+    return;
+  }
+  if (!before) return;
+  const box = document.getElementById('notice');
+  const undo = el('button', { type: 'button', 'data-testid': 'undo-reset' }, 'Undo the reset');
+  undo.addEventListener('click', () => {
+    localStorage.setItem('xform3d.state', before);
+    location.reload();
+  });
+  box.replaceChildren("Every panel was reset to the lecture's examples. ", undo);
+  box.hidden = false;
 }
 
 async function start() {

@@ -60,6 +60,15 @@ export function cleanOptions(o) {
   return out;
 }
 
+/** The conventions bar's product and Euler sequence. */
+export function cleanUi(u) {
+  const out = {};
+  if (!u || typeof u !== 'object') return out;
+  if (u.product === 'hamilton' || u.product === 'lecture') out.product = u.product;
+  if (typeof u.sequence === 'string' && u.sequence.length <= 16) out.sequence = u.sequence;
+  return out;
+}
+
 function toBase64Url(text) {
   const bytes = new TextEncoder().encode(text);
   let bin = '';
