@@ -204,6 +204,17 @@ fn transform_mistakes(
         out.push(("The sign of the angle is reversed (a clockwise turn): positive angles turn counter-clockwise seen from the tip of the axis".into(), v));
     }
     match &req.operation {
+        Operation::Shear(h) => {
+            // A shear's sign: −k (or the angle measured the other way, cot(−θ) = −cot θ).
+            let mut neg = h.clone();
+            neg.value = format!("-({})", h.value);
+            if let Some(v) = main(&Request {
+                operation: Operation::Shear(neg),
+                ..req.clone()
+            }) {
+                out.push(("The shear has the wrong sign: x′ = x + k·y with k = cot θ, positive for θ below 90° (θ is measured from the x axis)".into(), v));
+            }
+        }
         Operation::Chain(c) => {
             let mut r = c.clone();
             r.items.reverse();
@@ -328,6 +339,15 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(String, Vec<f
                 "That is −q*: the inverse rotation".into(),
                 (-c).to_array().to_vec(),
             ));
+            // The full angle where the half angle belongs: (a·sin θ, cos θ) instead of
+            // (a·sin θ/2, cos θ/2), that is, the quaternion of twice the turn.
+            let full = quaternion::hamilton(q, q);
+            for v in [full, -full] {
+                out.push((
+                    "That uses the full angle θ where the half angle θ/2 belongs: q = [a·sin(θ/2), cos(θ/2)]".into(),
+                    v.to_array().to_vec(),
+                ));
+            }
         }
         _ => {}
     }
@@ -397,8 +417,68 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
             request.options.angle_unit,
         ),
     };
-    let value = result_of(&d, label)?;
     let pasted = paste::parse(answer, unit).map_err(|e| FieldError::new("answer", e.message))?;
+    // A panel with many results (convert: q, R, axis, angle, rotation vector, Euler angles;
+    // decompose: M, t, R, a, θ, H, s): with no label, the answer is checked against each result
+    // of its size, and the best verdict wins.
+    if label.is_none() && d.results.len() > 1 {
+        {
+            let n = pasted.flat().len();
+            let mut best: Option<(usize, Verdict)> = None;
+            for r in d.results.iter().filter(|r| {
+                let (v, _) = numbers(&r.value);
+                v.len() == n || (n == 9 && v.len() == 16)
+            }) {
+                let v = judge(req, &r.value, &pasted, answer)?;
+                let rank = match v.kind {
+                    Kind::Correct => 0,
+                    Kind::Rounded => 1,
+                    Kind::Equivalent => 2,
+                    Kind::Mistake => 3,
+                    Kind::Wrong => 4,
+                };
+                if best.as_ref().is_none_or(|(b, _)| rank < *b) {
+                    let named = Verdict {
+                        message: format!("{} (compared with {})", v.message, result_name(&r.label)),
+                        ..v
+                    };
+                    best = Some((rank, named));
+                }
+            }
+            if let Some((_, v)) = best {
+                return Ok(v);
+            }
+        }
+    }
+    let value = result_of(&d, label)?;
+    judge(req, &value, &pasted, answer)
+}
+
+/// A result's name for the student.
+fn result_name(label: &str) -> String {
+    match label {
+        "q" => "the quaternion q".into(),
+        "R" => "the rotation matrix R".into(),
+        "a" | "\\mathbf{a}" => "the axis a".into(),
+        "t" => "the translation t".into(),
+        "H" => "the shear H".into(),
+        "s" => "the scale factors s".into(),
+        "M" => "the matrix M".into(),
+        "\\theta" => "the angle θ".into(),
+        "\\mathbf{r}" => "the rotation vector r".into(),
+        l if l.starts_with("(\\theta") => "the Euler angles".into(),
+        l => format!("the result {l}"),
+    }
+}
+
+/// The verdict on a pasted answer against one result.
+fn judge(
+    req: &CheckRequest,
+    value: &Value,
+    pasted: &paste::Pasted,
+    answer: &str,
+) -> Result<Verdict, FieldError> {
+    let value = value.clone();
     let (want, shape) = numbers(&value);
     let got = pasted.flat();
     let dec = decimals(answer);

@@ -121,15 +121,32 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         &format!("t = {}", b.tex_column(&d.translation.to_array())),
         vec![b.vector("t", &d.translation.to_array())],
     );
-    let angle = ((d.rotation.x_axis.x + d.rotation.y_axis.y + d.rotation.z_axis.z - 1.0) / 2.0)
-        .clamp(-1.0, 1.0)
-        .acos();
+    // R as an axis and a signed angle (in the page's unit): the axis is turned so that its
+    // largest component is positive, and the angle carries the sign (−30° about z, not 30°
+    // about −z); θ = 2·atan2(|v|, w) of R's quaternion, accurate for small angles too.
+    let q = crate::conversions::rows_to_quat(&r3(&d.rotation));
+    let (axis, mut theta) = crate::conversions::quat_to_axis_angle(q);
+    let mut axis = axis.unwrap_or(glam::DVec3::Z);
+    if theta > std::f64::consts::PI {
+        theta -= std::f64::consts::TAU;
+    }
+    let big = axis.abs().max_element();
+    if axis
+        .to_array()
+        .iter()
+        .find(|c| c.abs() == big)
+        .is_some_and(|c| *c < 0.0)
+    {
+        axis = -axis;
+        theta = -theta;
+    }
+    let shown_angle = crate::conversions::to_unit(theta, s);
     b.step(
         "Rotation: Gram–Schmidt on the columns of A",
-        "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1.",
-        "A = R\\,U,\\quad R^T R = I,\\quad \\det R = 1,\\quad \\text{angle} = \\arccos\\frac{\\operatorname{tr} R - 1}{2}",
-        &format!("R = {},\\quad \\text{{angle}} = {}^\\circ", b.tex_matrix3(&r3(&d.rotation)), b.tex(angle.to_degrees())),
-        vec![b.matrix3("R", &r3(&d.rotation)), b.scalar("\\text{angle}", angle)],
+        "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1. R turns by θ about the unit axis a (θ = 2·atan2(|v|, w) of its quaternion; the axis is taken with its largest component positive, so θ carries the sign).",
+        "A = R\\,U,\\quad R^T R = I,\\quad \\det R = 1,\\quad R = R_{\\mathbf{a}}(\\theta)",
+        &format!("R = {},\\quad \\mathbf{{a}} = {},\\quad \\theta = {}", b.tex_matrix3(&r3(&d.rotation)), b.tex_column(&axis.to_array()), s.tex_angle(shown_angle)),
+        vec![b.matrix3("R", &r3(&d.rotation)), b.vector("\\mathbf{a}", &axis.to_array()), b.scalar("\\theta", shown_angle)],
     );
     b.step(
         "Scale and shear: U = H·S",
@@ -147,5 +164,12 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         &format!("T R H S = {},\\quad \\max|TRHS - M| = {}", b.tex_matrix(&rows(&back)), b.tex(gap)),
         vec![b.matrix("TRHS", &rows(&back)), b.scalar("\\max|TRHS - M|", gap)],
     );
+    // Each factor is an answer of its own (copied and checked like the main result).
+    b.result(b.vector("t", &d.translation.to_array()));
+    b.result(b.matrix3("R", &r3(&d.rotation)));
+    b.result(b.vector("\\mathbf{a}", &axis.to_array()));
+    b.result(b.scalar("\\theta", shown_angle));
+    b.result(b.matrix3("H", &r3(&d.shear)));
+    b.result(b.vector("s", &d.scale.to_array()));
     Ok(of)
 }

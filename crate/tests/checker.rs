@@ -139,3 +139,38 @@ test_everywhere! {
         assert_eq!(check(&r).unwrap_err().field, "angle");
     }
 }
+
+test_everywhere! {
+    fn convert_checks_every_result_and_names_the_half_angle_slip() {
+        let convert = |answer: &str| verdict(json!({ "half": "rotation", "request": { "operation": {
+            "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "90", "to_sequence": "ZYX" } }, "answer": answer }));
+        let (k, m) = convert("[0, 0, √2/2, √2/2]");
+        assert_eq!(k, Kind::Correct, "{m}");
+        assert!(m.contains("the quaternion q"), "{m}");
+        let (k, m) = convert("[0 -1 0; 1 0 0; 0 0 1]");
+        assert_eq!(k, Kind::Correct, "{m}");
+        assert!(m.contains("the rotation matrix R"), "{m}");
+        let (k, m) = convert("90 0 0");
+        assert_eq!(k, Kind::Correct, "{m}");
+        assert!(m.contains("the Euler angles"), "{m}");
+        let (k, m) = convert("90");
+        assert_eq!(k, Kind::Correct, "{m}");
+        // sin 90°, cos 90° where sin 45°, cos 45° belong.
+        let (k, m) = convert("0 0 1 0");
+        assert_eq!(k, Kind::Mistake, "{m}");
+        assert!(m.contains("half angle"), "{m}");
+        // The verdict follows the request: the same answer against 60° is wrong.
+        let (k, _) = verdict(json!({ "half": "rotation", "request": { "operation": {
+            "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "60" } }, "answer": "[0, 0, √2/2, √2/2]" }));
+        assert_ne!(k, Kind::Correct);
+    }
+}
+
+test_everywhere! {
+    fn a_shear_with_the_wrong_sign_is_named() {
+        let op = json!({ "op": "shear", "plane": "xy", "by": "angle", "value": "60" });
+        let (k, m) = transform(op, "[1 -√3/3 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]");
+        assert_eq!(k, Kind::Mistake, "{m}");
+        assert!(m.contains("wrong sign"), "{m}");
+    }
+}

@@ -53,3 +53,23 @@ test_everywhere! {
         );
     }
 }
+
+test_everywhere! {
+    fn every_factor_is_a_result_and_r_has_an_axis_and_a_signed_angle() {
+        let d = compute(json!({ "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "z", "angle": "-30" } } })).unwrap();
+        for label in ["t", "R", "\\mathbf{a}", "\\theta", "H", "s"] {
+            assert!(d.result(label).is_some(), "{label}");
+        }
+        // −30° about +z (the axis's largest component positive), in the bar's unit (degrees).
+        assert_slice_close(&result_vector(&d, "\\mathbf{a}"), &[0.0, 0.0, 1.0], EPS, "axis");
+        assert!((result_scalar(&d, "\\theta") + 30.0).abs() <= 64.0 * EPS * 30.0, "{}", result_scalar(&d, "\\theta"));
+        let rad = compute(json!({ "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "x", "angle": "0.5" } }, "options": { "angle_unit": "rad" } })).unwrap();
+        assert!((result_scalar(&rad, "\\theta") - 0.5).abs() <= 8.0 * EPS);
+        // The answer checker finds the factor an answer is for.
+        let r: xform3d::checker::CheckRequest = serde_json::from_value(json!({ "half": "transform",
+            "request": { "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "z", "angle": "-30" } } }, "answer": "-30" })).unwrap();
+        let v = xform3d::checker::check(&r).unwrap();
+        assert_eq!(v.kind, xform3d::checker::Kind::Correct, "{}", v.message);
+        assert!(v.message.contains("the angle θ"), "{}", v.message);
+    }
+}
