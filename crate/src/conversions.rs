@@ -623,7 +623,75 @@ pub fn to_unit(rad: f64, s: &Settings) -> f64 {
     }
 }
 
+/// The lecture's route from R to Euler angles for a Tait–Bryan sequence (three different axes):
+/// written out, R = R_i(θ₁)·R_j(θ₂)·R_k(θ₃) (intrinsic ijk) has r_ik = s·sin θ₂, and θ₁, θ₃ in
+/// the ratios of the entries of row j, column k and of row i, where s = +1 for a cyclic order
+/// (xyz, yzx, zxy) and −1 otherwise:
+/// θ₂ = atan2(s·r_ik, √(r_ii² + r_ij²)), θ₁ = atan2(−s·r_jk, r_kk), θ₃ = atan2(−s·r_ij, r_ii).
+/// An extrinsic sequence abc is the intrinsic cba with its angles in reverse order. Returns the
+/// angles (radians, in the order of the letters), or None for a proper Euler sequence.
+fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Option<[f64; 3]> {
+    let intr = if seq.intrinsic { seq } else { seq.equivalent() };
+    let [i, j, k] = intr.axes.map(|a| a.index());
+    if i == k {
+        return None;
+    }
+    let sign = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
+    let e = |a: usize, c: usize| r[a][c];
+    let t2 = (sign * e(i, k)).atan2((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt());
+    let t1 = (-sign * e(j, k)).atan2(e(k, k));
+    let t3 = (-sign * e(i, j)).atan2(e(i, i));
+    let name = |a: usize, c: usize| format!("r_{{{}{}}}", a + 1, c + 1);
+    let (neg, pos) = if sign > 0.0 { ("-", "") } else { ("", "-") };
+    let names = intr.angle_names();
+    let symbolic = format!(
+        "{} = \\operatorname{{atan2}}\\!\\left({pos}{},\\ \\sqrt{{{}^2 + {}^2}}\\right),\\quad {} = \\operatorname{{atan2}}({neg}{}, {}),\\quad {} = \\operatorname{{atan2}}({neg}{}, {})",
+        names[1], name(i, k), name(i, i), name(i, j),
+        names[0], name(j, k), name(k, k),
+        names[2], name(i, j), name(i, i),
+    );
+    let v = |x: f64| b.tex(x);
+    let numeric = format!(
+        "{} = \\operatorname{{atan2}}({}, {}) = {},\\quad {} = \\operatorname{{atan2}}({}, {}) = {},\\quad {} = \\operatorname{{atan2}}({}, {}) = {}",
+        names[1], v(sign * e(i, k)), v((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt()), s.tex_angle(to_unit(t2, s)),
+        names[0], v(-sign * e(j, k)), v(e(k, k)), s.tex_angle(to_unit(t1, s)),
+        names[2], v(-sign * e(i, j)), v(e(i, i)), s.tex_angle(to_unit(t3, s)),
+    );
+    let product = intr
+        .axes
+        .iter()
+        .zip(&names)
+        .map(|(a, n)| {
+            format!(
+                "R{}({})",
+                a.letter(),
+                n.replace("\\theta_{", "θ").replace('}', "")
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("·");
+    let twin = if seq.intrinsic {
+        String::new()
+    } else {
+        format!(" {} is the intrinsic {} with the angles in reverse order, so its angles are read off the same way.", seq.name(), intr.name())
+    };
+    let angles = if seq.intrinsic {
+        [t1, t2, t3]
+    } else {
+        [t3, t2, t1]
+    };
+    b.step(
+        &format!("Read the angles off R ({})", seq.name()),
+        &format!("The lecture's route: write R = {product} out; one entry is ±sin of the middle angle and the others come in pairs whose ratio is a tangent. atan2 keeps the quadrant, and the square root (the cos of the middle angle, ≥ 0) is better than an arcsin near ±90°.{twin}"),
+        &symbolic,
+        &numeric,
+        vec![b.vector("\\theta_{\\text{from } R}", &angles.map(|a| to_unit(a, s)))],
+    );
+    Some(angles)
+}
+
 fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: DQuat) {
+    let route = lecture_route(b, s, seq, &quat_to_rows_general(q.normalize()));
     let back = seq.to_quat(ex.angles);
     let err = quaternion::angle_between(q, back);
     let shown = ex.angles.map(|a| s.tex_angle(to_unit(a, s)));
@@ -637,9 +705,28 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
             None => ", and has no three.js order".into(),
         }
     );
+    let abcd = seq
+        .bv_components(q.normalize())
+        .iter()
+        .zip(["a", "b", "c", "d"])
+        .map(|((f, v), n)| format!("{n} = {f} = {}", crate::format::number(*v, b.precision())))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let agree = match route {
+        Some(r) if ex.gimbal.is_none() => {
+            let gap = r
+                .iter()
+                .zip(&ex.angles)
+                .map(|(a, c)| (a - c).abs())
+                .fold(0.0, f64::max);
+            format!("It agrees with the matrix route above to {} rad. ", crate::format::number_nonzero(gap, 2))
+        }
+        Some(_) => "At gimbal lock the matrix route cannot separate θ₁ from θ₃ (both atan2 arguments vanish); this method decides as below. ".into(),
+        None => String::new(),
+    };
     b.step(
         &format!("Quaternion → Euler angles ({})", seq.name()),
-        &(names + "Bernardes and Viollet's direct method: permute the quaternion's components for the sequence, then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock."),
+        &(names + &agree + &format!("The general method, which scipy uses and this page reports: Bernardes and Viollet's direct method permutes the quaternion's components for the sequence — here {} — then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock, and it covers the proper Euler sequences (ZXZ, …) too.", abcd)),
         "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
         &format!("(\\theta_1, \\theta_2, \\theta_3) = ({}),\\quad \\angle(q, q(\\theta)) = {}\\ \\text{{rad}}", shown.join(",\\ "), b.tex(err)),
         vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles), b.scalar("\\angle(q, q(\\theta))", err)],

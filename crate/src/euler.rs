@@ -413,6 +413,46 @@ impl Sequence {
     }
 
     /// Euler angles of a unit quaternion by Bernardes & Viollet (2022), as in scipy.
+    /// The a, b, c, d of Bernardes and Viollet's method for this sequence, as formulas in x, y,
+    /// z, w (`w − y`) and as values for `q` (the same permutation [`Sequence::from_quat`] uses).
+    pub fn bv_components(self, q: DQuat) -> [(String, f64); 4] {
+        let seq = if self.intrinsic {
+            [self.axes[2], self.axes[1], self.axes[0]]
+        } else {
+            self.axes
+        };
+        let (i, j) = (seq[0].index(), seq[1].index());
+        let proper = seq[0] == seq[2];
+        let k = if proper { 3 - i - j } else { seq[2].index() };
+        let sign =
+            ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
+        let c = q.to_array();
+        let n = ["x", "y", "z", "w"];
+        let signed = |idx: usize| {
+            if sign > 0.0 {
+                n[idx].to_string()
+            } else {
+                format!("−{}", n[idx])
+            }
+        };
+        if proper {
+            [
+                ("w".into(), c[3]),
+                (n[i].into(), c[i]),
+                (n[j].into(), c[j]),
+                (signed(k), c[k] * sign),
+            ]
+        } else {
+            let plus = if sign > 0.0 { "+" } else { "−" };
+            [
+                (format!("w − {}", n[j]), c[3] - c[j]),
+                (format!("{} {plus} {}", n[i], n[k]), c[i] + c[k] * sign),
+                (format!("{} + w", n[j]), c[j] + c[3]),
+                (format!("{} − {}", signed(k), n[i]), c[k] * sign - c[i]),
+            ]
+        }
+    }
+
     pub fn from_quat(self, q: DQuat) -> Extraction {
         use std::f64::consts::PI;
         // The method is written for extrinsic sequences; an intrinsic one is the reversed

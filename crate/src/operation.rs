@@ -317,6 +317,9 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     b.main_result(b.matrix(&built.symbol, &m_rows));
     if !points.is_empty() {
         apply_to_points(&built, &points, &mut b);
+        if let Operation::Rodrigues(r) = &req.operation {
+            rodrigues::vector_forms(r, &s, &points, &mut b)?;
+        }
     }
     b.convention(match s.unit {
         AngleUnit::Deg => "Angles typed in degrees; radians inside.",
@@ -390,4 +393,34 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
         ),
         values,
     );
+    // Each coordinate of the first points as the row-times-column sum it is, with the numbers.
+    const WRITTEN_OUT: usize = 3;
+    for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {
+        let q = built.matrix * *p;
+        let coords = if projective { 4 } else { 3 };
+        let name = ["x", "y", "z", "w"];
+        let lines: Vec<String> = (0..coords)
+            .map(|i| {
+                let terms: Vec<String> = (0..4)
+                    .map(|j| format!("({})({})", b.tex(m_rows[i][j]), b.tex(p[j])))
+                    .collect();
+                format!("{}' = {} = {}", name[i], terms.join(" + "), b.tex(q[i]))
+            })
+            .collect();
+        let more = if n + 1 == WRITTEN_OUT && points.len() > WRITTEN_OUT {
+            format!(
+                " The other {} points are multiplied the same way (their results are below).",
+                points.len() - WRITTEN_OUT
+            )
+        } else {
+            String::new()
+        };
+        b.step(
+            &format!("Point {}: each row times the column", n + 1),
+            &format!("Each coordinate of p′ is a row of the matrix times the column (x, y, z, 1): the sum of four products.{more}"),
+            "x' = m_{11}x + m_{12}y + m_{13}z + m_{14}\\cdot 1,\\quad y' = m_{21}x + \\dots,\\quad z' = m_{31}x + \\dots",
+            &lines.join(",\\quad "),
+            vec![],
+        );
+    }
 }

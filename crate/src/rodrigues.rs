@@ -57,36 +57,18 @@ pub struct RodriguesRequest {
     /// The axis a (any length but zero), as typed.
     pub axis: [String; 3],
     pub angle: String,
-    /// A point x to rotate by the vector-component form.
-    #[serde(default)]
-    pub point: Option<[String; 3]>,
 }
 
 struct Read {
     axis: Direction,
     theta: f64,
     typed: f64,
-    x: Option<DVec3>,
 }
 
 fn read(req: &RodriguesRequest, s: &Settings) -> Result<Read, FieldError> {
     let axis = input::direction("axis", "The axis a", &req.axis, s.unit)?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
-    let x = match &req.point {
-        Some(p) => Some(input::vec3(
-            "point",
-            ["The point x", "The point y", "The point z"],
-            p,
-            s.unit,
-        )?),
-        None => None,
-    };
-    Ok(Read {
-        axis,
-        theta,
-        typed,
-        x,
-    })
+    Ok(Read { axis, theta, typed })
 }
 
 pub fn build(req: &RodriguesRequest, s: &Settings) -> Result<Built, FieldError> {
@@ -161,18 +143,37 @@ pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<B
         &format!("R = {}", b.tex_matrix3(&rm)),
         vec![b.matrix3("R", &rm)],
     );
-    if let Some(x) = r.x {
+    Ok(built)
+}
+
+/// The vector-component form for each of the points to transform (the first few): the same
+/// answers as the matrix (p′ = R·p), found the other way, so both forms are shown for one list
+/// of points.
+pub fn vector_forms(
+    req: &RodriguesRequest,
+    s: &Settings,
+    points: &[glam::DVec4],
+    b: &mut Builder,
+) -> Result<(), FieldError> {
+    const WRITTEN_OUT: usize = 3;
+    let r = read(req, s)?;
+    let a = r.axis.unit;
+    let (sin, cos) = r.theta.sin_cos();
+    let m = matrix(a, r.theta);
+    for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {
+        let x = p.truncate();
         let par = a * a.dot(x);
         let perp = x - par;
         let w = a.cross(x);
         let rx = cos * x + (1.0 - cos) * a.dot(x) * a + sin * w;
-        let via_matrix = built.matrix.transform_point3(x);
+        let via_matrix = m.transform_point3(x);
         b.step(
-            "The vector-component form",
-            "Split x into its part along the axis, which does not move, and the part across it, which turns by θ towards w = a × x.",
+            &format!("The vector-component form (point {})", n + 1),
+            "Split x into its part along the axis, which does not move, and the part across it, which turns by θ towards w = a × x. It gives the same point as R·p above.",
             "x_\\parallel = (a\\cdot x)a,\\quad x_\\perp = x - x_\\parallel,\\quad w = a \\times x_\\perp = a \\times x,\\quad R(x) = x_\\parallel + \\cos\\theta\\,x_\\perp + \\sin\\theta\\,w = \\cos\\theta\\,x + (1-\\cos\\theta)(a\\cdot x)a + \\sin\\theta\\,(a\\times x)",
             &format!(
-                "a\\cdot x = {},\\quad x_\\parallel = {},\\quad x_\\perp = {},\\quad w = {},\\quad R(x) = {}",
+                "x = {},\\quad a\\cdot x = {},\\quad x_\\parallel = {},\\quad x_\\perp = {},\\quad w = {},\\quad R(x) = {}",
+                b.tex_column(&x.to_array()),
                 b.tex(a.dot(x)),
                 b.tex_column(&par.to_array()),
                 b.tex_column(&perp.to_array()),
@@ -187,7 +188,6 @@ pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<B
                 b.vector("R\\,x", &via_matrix.to_array()),
             ],
         );
-        b.result(b.vector("R(x)", &rx.to_array()));
     }
-    Ok(built)
+    Ok(())
 }

@@ -223,3 +223,24 @@ test_everywhere! {
         assert_rotation_error(m([["1e-200", "0", "0"], ["0", "1e-200", "0"], ["0", "0", "1e-200"]]), "rows", "times a rotation");
     }
 }
+
+test_everywhere! {
+    fn the_lecture_route_off_r_agrees_with_the_general_method_for_every_tait_bryan_sequence() {
+        for seq in xform3d::euler::Sequence::all().into_iter().filter(|s| s.axes[0] != s.axes[2]) {
+            for angles in [["30", "45", "60"], ["-120", "20", "170"], ["10", "-80", "-35"]] {
+                let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": seq.name(), "angles": angles, "to_sequence": seq.name() } })).unwrap();
+                let step = d.steps.iter().find(|s| s.title.starts_with("Read the angles off R")).unwrap_or_else(|| panic!("{}: no matrix route", seq.name()));
+                let xform3d::steps::Value::Vector { values: route, .. } = &step.values[0].value else { panic!() };
+                let typed: Vec<f64> = angles.iter().map(|a| a.parse().unwrap()).collect();
+                // Degrees through a quaternion and a matrix and back: a few ε of 180°.
+                assert_slice_close(route, &typed, 64.0 * EPS * 180.0, &seq.name());
+                assert!(step.symbolic.contains("atan2"), "{}", step.symbolic);
+            }
+        }
+        // Proper Euler sequences take the general method only (said so in its step).
+        let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": "ZXZ", "angles": ["30", "45", "60"], "to_sequence": "ZXZ" } })).unwrap();
+        assert!(!d.steps.iter().any(|s| s.title.starts_with("Read the angles off R")));
+        let general = d.steps.iter().find(|s| s.title.starts_with("Quaternion → Euler")).unwrap();
+        assert!(general.explanation.contains("a = w = "), "{}", general.explanation);
+    }
+}

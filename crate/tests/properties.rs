@@ -124,7 +124,7 @@ fn request(op: usize, t: &[String]) -> Request {
             json!({ "op": "arbitrary_axis", "p1": v3(0), "p2": v3(3), "angle": t[6] }),
         )),
         8 => Request::Transform(transform(
-            json!({ "op": "rodrigues", "axis": v3(0), "angle": t[3], "point": v3(4) }),
+            json!({ "op": "rodrigues", "axis": v3(0), "angle": t[3] }),
         )),
         9 => Request::Transform(transform(json!({ "op": "matrix", "rows": rows4 }))),
         10 => Request::Transform(transform(

@@ -29,9 +29,9 @@ test_everywhere! {
 
 test_everywhere! {
     fn a_non_unit_axis_is_normalised_and_the_step_says_so() {
-        let d = compute(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "2"], "angle": "90", "point": ["1", "0", "0"] } })).unwrap();
+        let d = compute(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "2"], "angle": "90" }, "points": [["1", "0", "0"]] })).unwrap();
         assert!(d.steps[0].explanation.contains("divided by its length"));
-        assert_slice_close(&result_vector(&d, "R(x)"), &[0.0, 1.0, 0.0], 2.0 * EPS, "R(x)");
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "R(x)");
         let unit = compute(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "1"], "angle": "90" } })).unwrap();
         assert!(unit.steps[0].explanation.contains("already is"));
     }
@@ -39,10 +39,12 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_vector_component_form_equals_the_matrix() {
-        let d = compute(json!({ "operation": { "op": "rodrigues", "axis": ["1", "1", "1"], "angle": "120", "point": ["1", "2", "3"] } })).unwrap();
+        // One list of points, both forms shown for each (the first three written out).
+        let d = compute(json!({ "operation": { "op": "rodrigues", "axis": ["1", "1", "1"], "angle": "120" }, "points": [["1", "2", "3"], ["0", "0", "1"]] })).unwrap();
         // 120° about (1, 1, 1) permutes the axes: (x, y, z) → (z, x, y).
-        assert_slice_close(&result_vector(&d, "R(x)"), &[3.0, 1.0, 2.0], 16.0 * EPS, "R(x)");
-        let step = d.steps.iter().find(|s| s.title == "The vector-component form").unwrap();
+        assert_slice_close(&result_vector(&d, "p'_{1}"), &[3.0, 1.0, 2.0, 1.0], 16.0 * EPS, "R·p");
+        assert!(d.steps.iter().any(|s| s.title == "The vector-component form (point 2)"));
+        let step = d.steps.iter().find(|s| s.title == "The vector-component form (point 1)").unwrap();
         let get = |l: &str| match &step.values.iter().find(|n| n.label == l).unwrap().value {
             xform3d::steps::Value::Vector { values, .. } => values.clone(),
             _ => panic!(),
@@ -56,6 +58,6 @@ test_everywhere! {
 test_everywhere! {
     fn rodrigues_bad_input() {
         assert_field_error(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "0"], "angle": "9" } }), "axis.x", "zero vector");
-        assert_field_error(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "1"], "angle": "9", "point": ["a", "0", "0"] } }), "point.x", "not a number");
+        assert_field_error(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "1"], "angle": "9" }, "points": [["a", "0", "0"]] }), "points.0.x", "not a number");
     }
 }

@@ -88,8 +88,11 @@ test_everywhere! {
         let titles: Vec<&str> = d.steps.iter().map(|s| s.title.as_str()).collect();
         assert_eq!(
             titles,
-            ["The angle", "The rotation matrix Ry(θ)", "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)", "Apply the matrix to the points"]
+            ["The angle", "The rotation matrix Ry(θ)", "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)", "Apply the matrix to the points", "Point 1: each row times the column"]
         );
+        // Each coordinate as its row-times-column sum, with the numbers.
+        let sums = &d.steps[4].numeric;
+        assert!(sums.starts_with("x' = (") && sums.contains("y' = (") && sums.contains("z' = ("), "{sums}");
         assert!(d.steps[1].symbolic.contains("-\\sin\\theta & 0 & \\cos\\theta"));
         assert!(d.steps[1].numeric.contains("0.707107"));
         // The inverse check: Rᵀ and R(−θ) agree exactly (the same cos and ±sin).

@@ -37,6 +37,7 @@ test('the 7-matrix method shows every factor and agrees with Rodrigues', async (
     'Multiply the seven matrices, right to left',
     "Check against Rodrigues' formula",
     'Apply the matrix to the points',
+    'Point 1: each row times the column',
   ]);
   // P1 is on the axis, so it does not move.
   await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '3', '1']);
@@ -55,7 +56,9 @@ test('P1 = P2 is explained next to P2', async ({ page }) => {
 test('Rodrigues: 120° about (1, 1, 1) permutes the axes', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rodrigues');
-  await expect(calc.result('R(x)')).toHaveText(['3', '1', '2']);
+  // The points list (1, 2, 3) by the matrix, and by the vector-component form in the steps.
+  await expect(calc.result("p'_{1}")).toHaveText(['3', '1', '2', '1']);
+  await expect(calc.stepTitles()).toContainText(['The vector-component form (point 1)']);
   expect(await calc.matrixShown()).toEqual([['0', '0', '1', '0'], ['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '0', '1']]);
 });
 

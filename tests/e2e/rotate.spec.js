@@ -72,6 +72,7 @@ test('shows the derivation steps with typeset mathematics', async ({ page }) => 
   await calc.open('rotate');
   await expect(calc.stepTitles()).toHaveText([
     'The angle', 'The rotation matrix Rz(θ)', 'Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)', 'Apply the matrix to the points',
+    'Point 1: each row times the column',
   ]);
   await expect(calc.panel.locator('.steps math').first()).toBeVisible();
 });

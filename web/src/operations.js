@@ -75,7 +75,6 @@ export const OPERATIONS = {
     fields: [
       { id: 'axis', kind: 'vec3', label: 'Axis a', names: ['ax', 'ay', 'az'], value: v3(1, 1, 1) },
       { id: 'angle', kind: 'angle', label: 'Angle θ', value: '120' },
-      { id: 'point', kind: 'vec3', label: 'Point x (vector-component form)', names: ['x', 'y', 'z'], value: v3(1, 2, 3) },
     ],
   },
   matrix: {

@@ -1,0 +1,153 @@
+//! Homework-style problems across every panel with exact answers from sympy
+//! (tests/reference/make_homework.py → homework.json): each request is what the page sends when
+//! the inputs are typed in the order the problem states them. Every answer must be right (within
+//! 64 ε relative: the longest chain here is the 7-matrix product, seven 4×4 products of entries
+//! ≤ 5, measured worst about 8 ε), shown exactly (no decimal where sympy has an exact form; the
+//! form read back within 1e-12) and copyable in every format and numbers mode and back.
+mod support;
+
+use serde::Deserialize;
+use support::*;
+use xform3d::export::{grid, Format, Numbers};
+use xform3d::expression::{evaluate, AngleUnit};
+use xform3d::paste::parse;
+use xform3d::steps::Value;
+
+const HOMEWORK: &str = include_str!("../../tests/reference/homework.json");
+
+#[derive(Deserialize)]
+struct Set {
+    problems: Vec<Problem>,
+}
+
+#[derive(Deserialize)]
+struct Problem {
+    id: String,
+    panel: String,
+    half: String,
+    request: serde_json::Value,
+    label: String,
+    values: serde_json::Value,
+}
+
+/// The result as the page's Copy button sends it to the exporter: a matrix by rows, a vector as
+/// a column, a quaternion as one row, a scalar as one number; and the cells as shown.
+fn layout(v: &Value) -> (Vec<Vec<f64>>, Vec<String>) {
+    match v {
+        Value::Matrix { rows, shown } => (rows.clone(), shown.iter().flatten().cloned().collect()),
+        Value::Vector { values, shown } => {
+            (values.iter().map(|x| vec![*x]).collect(), shown.clone())
+        }
+        Value::Quaternion { xyzw, shown, .. } => (vec![xyzw.to_vec()], shown.clone()),
+        Value::Scalar { value, shown } => (vec![vec![*value]], vec![shown.clone()]),
+    }
+}
+
+fn flatten(v: &serde_json::Value) -> Vec<f64> {
+    match v {
+        serde_json::Value::Array(a) => a.iter().flat_map(flatten).collect(),
+        serde_json::Value::Number(n) => vec![n.as_f64().unwrap()],
+        other => panic!("not a number: {other}"),
+    }
+}
+
+fn check(p: &Problem) -> Result<(), String> {
+    let d = match p.half.as_str() {
+        "transform" => compute(p.request.clone()),
+        "rotation" => compute_rotation(p.request.clone()),
+        _ => compute_interpolation(p.request.clone()).map(|i| i.derivation),
+    }
+    .map_err(|e| format!("refused: {e}"))?;
+    let value = d
+        .result(&p.label)
+        .ok_or_else(|| format!("no result {}", p.label))?;
+    let (rows, shown) = layout(value);
+    let got: Vec<f64> = rows.iter().flatten().copied().collect();
+    let want = flatten(&p.values);
+    if got.len() != want.len() {
+        return Err(format!("{} numbers, sympy has {}", got.len(), want.len()));
+    }
+    for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+        if (g - w).abs() > 64.0 * EPS * w.abs().max(1.0) {
+            return Err(format!("entry {k}: {g} but sympy {w}"));
+        }
+    }
+    // Exact: no decimals on the page, and every form reads back.
+    for (s, w) in shown.iter().zip(&want) {
+        if s.contains('.') || s.contains('e') {
+            return Err(format!("shown as the decimal {s}, sympy has an exact form"));
+        }
+        let back = evaluate(s, AngleUnit::Rad)
+            .map_err(|e| format!("{s}: {}", e.message))?
+            .value;
+        if (back - w).abs() > 1e-12 {
+            return Err(format!("{s} reads back as {back}, not {w}"));
+        }
+    }
+    // Copyable in every format and numbers mode, and back through the paste reader.
+    for f in Format::ALL {
+        for numbers in [Numbers::Exact, Numbers::Rounded, Numbers::Full] {
+            let text = grid(&rows, f, numbers, 6);
+            if numbers == Numbers::Exact
+                && matches!(
+                    f,
+                    Format::LatexBmatrix | Format::LatexPmatrix | Format::Plain
+                )
+                && text.contains('.')
+            {
+                return Err(format!("{f:?} exact copy mixes in decimals: {text}"));
+            }
+            let back = parse(&text, AngleUnit::Deg).map_err(|e| {
+                format!(
+                    "{f:?} {numbers:?} copy does not paste back: {}\n{text}",
+                    e.message
+                )
+            })?;
+            // Decimals follow the Decimals setting (6 here) in rounded mode, and in exact mode
+            // for the code formats, which take no exact forms.
+            let code = !matches!(
+                f,
+                Format::LatexBmatrix | Format::LatexPmatrix | Format::Plain | Format::Markdown
+            );
+            let tol = if numbers == Numbers::Rounded || (numbers == Numbers::Exact && code) {
+                5e-7
+            } else {
+                1e-12
+            };
+            for (b, w) in back.flat().iter().zip(&want) {
+                if (b - w).abs() > tol * w.abs().max(1.0) {
+                    return Err(format!(
+                        "{f:?} {numbers:?} copy reads back {b}, not {w}: {text}"
+                    ));
+                }
+            }
+            if back.flat().len() != want.len() {
+                return Err(format!(
+                    "{f:?} {numbers:?} copy reads back {} numbers",
+                    back.flat().len()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+test_everywhere! {
+    fn homework_answers_are_right_exact_and_copyable() {
+        let set: Set = serde_json::from_str(HOMEWORK).unwrap();
+        let panels: std::collections::BTreeSet<&str> = set.problems.iter().map(|p| p.panel.as_str()).collect();
+        assert!(set.problems.len() >= 30 && panels.len() == 14, "{} problems, {} panels", set.problems.len(), panels.len());
+        let failures: Vec<String> = set
+            .problems
+            .iter()
+            .filter_map(|p| check(p).err().map(|e| format!("{} ({}): {e}", p.id, p.panel)))
+            .collect();
+        println!(
+            "homework: {}/{} answers right, exact and copyable (9 formats × 3 number modes) across {} panels",
+            set.problems.len() - failures.len(),
+            set.problems.len(),
+            panels.len()
+        );
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+    }
+}
