@@ -185,3 +185,25 @@ test('the loaded lecture example is named, and the checker verdict follows every
   await calc.type('angle', '60');
   await expect(calc.panel.getByTestId('verdict')).not.toHaveText(/^Correct\./);
 });
+
+test('invert takes a chain directly, with errors next to the chain item that caused them', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('inverse');
+  await calc.panel.locator('[data-op-select="of"]').selectOption('chain');
+  // Item 1 a translation by (1, 0, 0), item 2 a 90° turn about z: (Rz·T)⁻¹ = T⁻¹·Rz⁻¹.
+  await calc.panel.locator('[data-op-select="of.items.0"]').selectOption('translate');
+  await calc.type('of.items.0.d.x', '1');
+  await calc.type('of.items.0.d.y', '0');
+  await calc.type('of.items.0.d.z', '0');
+  await calc.panel.locator('[data-op-select="of.items.1"]').selectOption('rotate');
+  await calc.select('of.items.1.axis', 'z');
+  await calc.type('of.items.1.angle', '90');
+  await calc.panel.locator('[data-op-select="of.items.2"]').selectOption('scale');
+  await calc.type('of.items.2.s.x', '1');
+  await calc.type('of.items.2.s.y', '1');
+  await calc.type('of.items.2.s.z', '1');
+  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0', '1', '0', '-1']);
+  await expect.poll(async () => (await calc.matrixShown())[1]).toEqual(['-1', '0', '0', '0']);
+  await calc.type('of.items.1.angle', 'x');
+  await expect(calc.errorFor('of.items.1.angle')).toContainText('Transformation 2');
+});

@@ -254,7 +254,7 @@ export class OperationEditor {
 
 /** An operation whose kind can be chosen (an item of a chain, or what to invert). */
 export class ChoosableEditor {
-  constructor({ prefix, base, op = 'matrix', label, onChange, extra }) {
+  constructor({ prefix, base, op = 'matrix', label, onChange, extra, chain = false }) {
     this.prefix = prefix;
     this.base = base;
     this.onChange = onChange;
@@ -262,6 +262,8 @@ export class ChoosableEditor {
     const id = domId(`${base}-${prefix}-op`);
     this.select = el('select', { id, 'data-op-select': prefix });
     for (const o of ITEM_OPS) this.select.append(el('option', { value: o }, OPERATIONS[o].title));
+    // What to invert may be a whole chain (a chain's items cannot be chains themselves).
+    if (chain) this.select.append(el('option', { value: 'chain' }, 'A chain of transformations'));
     this.select.value = op;
     this.select.addEventListener('change', () => { this.build(this.select.value); this.onChange(); });
     const head = el('div', { class: 'choosable-head' });
@@ -273,7 +275,13 @@ export class ChoosableEditor {
   }
 
   build(op, values) {
-    this.editor = new OperationEditor({ op, prefix: this.prefix, base: this.base, values, onChange: this.onChange });
+    if (op === 'chain') {
+      this.editor = new ChainEditor({ base: this.base, prefix: this.prefix, onChange: this.onChange });
+      this.editor.op = 'chain';
+      if (values && values.items) this.editor.setState(values);
+    } else {
+      this.editor = new OperationEditor({ op, prefix: this.prefix, base: this.base, values, onChange: this.onChange });
+    }
     this.body.replaceChildren(this.editor.element);
   }
 
@@ -286,6 +294,11 @@ export class ChoosableEditor {
   }
 
   setState(st) {
+    if (st && st.op === 'chain' && [...this.select.options].some((o) => o.value === 'chain')) {
+      this.select.value = 'chain';
+      this.build('chain', { items: cleanItems(st.values && st.values.items) });
+      return;
+    }
     const [item] = cleanItems([st]);
     this.select.value = item.op;
     this.build(item.op, item.values);
@@ -294,8 +307,9 @@ export class ChoosableEditor {
 
 /** A list of operations, applied in order (the first acts first). */
 export class ChainEditor {
-  constructor({ base, onChange, items = [['translate'], ['rotate'], ['scale']] }) {
+  constructor({ base, onChange, prefix = '', items = [['translate'], ['rotate'], ['scale']] }) {
     this.base = base;
+    this.prefix = prefix;
     this.onChange = onChange;
     this.element = el('div', { class: 'chain' });
     this.list = el('ol', { class: 'chain-items' });
@@ -304,7 +318,7 @@ export class ChainEditor {
     this.element.append(
       el('p', { class: 'hint' }, 'In the order they act: item 1 first. The product is written right to left, M = Mₙ ⋯ M₂·M₁.'),
       this.list,
-      errorSpan('items'),
+      errorSpan(this.prefix ? `${this.prefix}.items` : 'items'),
       add,
     );
     this.items = items.map(([op, values]) => ({ op, values }));
@@ -316,7 +330,7 @@ export class ChainEditor {
       const up = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} up` }, '↑');
       const down = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} down` }, '↓');
       const remove = el('button', { type: 'button', 'aria-label': `Remove item ${k + 1}` }, '✕');
-      const ed = new ChoosableEditor({ prefix: `items.${k}`, base: this.base, op: item.op, label: `M${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
+      const ed = new ChoosableEditor({ prefix: this.prefix ? `${this.prefix}.items.${k}` : `items.${k}`, base: this.base, op: item.op, label: `M${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
       if (item.values) ed.build(item.op, item.values);
       const swap = (a, b) => {
         this.capture();

@@ -293,7 +293,7 @@ function buildPanel(p) {
   } else if (p.composite === 'chain') {
     panel.editor = new ChainEditor({ base: p.id, onChange: changed });
   } else if (p.composite) {
-    const inner = new ChoosableEditor({ prefix: 'of', base: p.id, op: p.composite === 'inverse' ? 'pivot' : 'matrix', label: p.composite === 'inverse' ? 'Invert' : 'Decompose', onChange: changed });
+    const inner = new ChoosableEditor({ prefix: 'of', base: p.id, op: p.composite === 'inverse' ? 'pivot' : 'matrix', label: p.composite === 'inverse' ? 'Invert' : 'Decompose', onChange: changed, chain: true });
     if (p.composite === 'decompose') {
       inner.build('matrix', {
         rows: [['2', '-1', '0', '4'], ['1', '2', '0.5', '-1'], ['0', '0', '3', '2'], ['0', '0', '0', '1']],
