@@ -22,7 +22,15 @@ export function setPasteReader(read) {
 /** The grid `kind` (matrix4, matrix3, quat4) filled from a paste's entries, or a reason it cannot
  * be: a 3×3 matrix fills the upper-left block of a 4×4 (the rest as the identity), a 4×4 with no
  * translation or projection fills a 3×3, four numbers in a row or column fill a quaternion. */
-function fillFromPaste(kind, p) {
+/** A pasted entry as the grid shows it: a plain number in its shortest form (NumPy's `0.` and
+ * `1.0000` as 0 and 1), an expression (`sqrt(3)/2`) as it was written. */
+const PLAIN_NUMBER = /^[-+−]?(\d+\.?\d*|\.\d+)([eE][-+−]?\d+)?$/;
+function cellText(text, value) {
+  return PLAIN_NUMBER.test(text) ? String(value + 0) : text;
+}
+
+function fillFromPaste(kind, pasted) {
+  const p = { ...pasted, cells: pasted.cells.map((r, i) => r.map((c, j) => cellText(c, pasted.rows[i][j]))) };
   const [n, m] = [p.cells.length, p.cells[0].length];
   const size = kind === 'matrix4' ? 4 : kind === 'matrix3' ? 3 : 0;
   if (kind === 'quat4') {
@@ -411,7 +419,7 @@ export class PointsEditor {
       if (!paste.value.trim() || !this.parse) return;
       try {
         const p = this.parse(paste.value);
-        const c = p.cells;
+        const c = p.cells.map((r, i) => r.map((t, j) => cellText(t, p.rows[i][j])));
         const rows = c[0].length === 3 ? c : c.length === 3 ? c[0].map((_, j) => c.map((r) => r[j])) : null;
         if (!rows) { note.textContent = 'Points need three coordinates each (one point per row).'; return; }
         this.points = rows.map((r) => [...r]);
