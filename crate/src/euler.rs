@@ -413,9 +413,11 @@ impl Sequence {
     }
 
     /// Euler angles of a unit quaternion by Bernardes & Viollet (2022), as in scipy.
-    /// The a, b, c, d of Bernardes and Viollet's method for this sequence, as formulas in x, y,
-    /// z, w (`w − y`) and as values for `q` (the same permutation [`Sequence::from_quat`] uses).
-    pub fn bv_components(self, q: DQuat) -> [(String, f64); 4] {
+    /// The permutation of Bernardes and Viollet's method: the sequence as an extrinsic one
+    /// (an intrinsic sequence is the reversed extrinsic one with the angles reversed), its first
+    /// two axes i, j, the third k (for a proper sequence the axis not used), whether it is
+    /// proper, and +1 for an even permutation (i, j, k), −1 for an odd one.
+    fn permutation(self) -> (usize, usize, usize, bool, f64) {
         let seq = if self.intrinsic {
             [self.axes[2], self.axes[1], self.axes[0]]
         } else {
@@ -426,6 +428,13 @@ impl Sequence {
         let k = if proper { 3 - i - j } else { seq[2].index() };
         let sign =
             ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
+        (i, j, k, proper, sign)
+    }
+
+    /// The a, b, c, d of Bernardes and Viollet's method for this sequence, as formulas in x, y,
+    /// z, w (`w − y`) and as values for `q` (the values [`Sequence::from_quat`] works with).
+    pub fn bv_components(self, q: DQuat) -> [(String, f64); 4] {
+        let (i, j, k, proper, sign) = self.permutation();
         let c = q.to_array();
         let n = ["x", "y", "z", "w"];
         let signed = |idx: usize| {
@@ -455,30 +464,8 @@ impl Sequence {
 
     pub fn from_quat(self, q: DQuat) -> Extraction {
         use std::f64::consts::PI;
-        // The method is written for extrinsic sequences; an intrinsic one is the reversed
-        // extrinsic sequence with the angles reversed.
-        let seq = if self.intrinsic {
-            [self.axes[2], self.axes[1], self.axes[0]]
-        } else {
-            self.axes
-        };
-        let (i, j) = (seq[0].index(), seq[1].index());
-        let proper = seq[0] == seq[2];
-        let k = if proper { 3 - i - j } else { seq[2].index() };
-        // +1 for an even permutation (i, j, k), −1 for an odd one.
-        let sign =
-            ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
-        let c = q.to_array();
-        let (a, b, cc, d) = if proper {
-            (c[3], c[i], c[j], c[k] * sign)
-        } else {
-            (
-                c[3] - c[j],
-                c[i] + c[k] * sign,
-                c[j] + c[3],
-                c[k] * sign - c[i],
-            )
-        };
+        let (_, _, _, proper, sign) = self.permutation();
+        let [(_, a), (_, b), (_, cc), (_, d)] = self.bv_components(q);
         let mut angles = [0.0; 3];
         angles[1] = 2.0 * cc.hypot(d).atan2(a.hypot(b));
         let gimbal = if angles[1].abs() <= GIMBAL_TOL {

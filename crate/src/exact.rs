@@ -124,33 +124,21 @@ fn rational(x: f64, max_q: i64, tol: f64) -> Option<(i64, i64)> {
     None
 }
 
-/// p/q as text and LaTeX, with `sign` before it; `q` may be 1.
-fn fraction(sign: &str, p: i64, q: i64) -> Exact {
+/// `sign`·(numerator)/q as text and LaTeX; `q` may be 1. A numerator that is a sum (`sum`) is
+/// put in parentheses where it is not already a fraction's: (1 + √5)/4, \\frac{1 + \\sqrt{5}}{4},
+/// and (2 + √3) with q = 1.
+fn over(sign: &str, text: String, latex: String, q: i64, sum: bool) -> Exact {
+    let text = if sum { format!("({text})") } else { text };
     if q == 1 {
+        let latex = if sum { format!("({latex})") } else { latex };
         Exact {
-            text: format!("{sign}{p}"),
-            latex: format!("{sign}{p}"),
+            text: format!("{sign}{text}"),
+            latex: format!("{sign}{latex}"),
         }
     } else {
         Exact {
-            text: format!("{sign}{p}/{q}"),
-            latex: format!("{sign}\\frac{{{p}}}{{{q}}}"),
-        }
-    }
-}
-
-/// (p/q)·√k as text and LaTeX, with `sign` before it.
-fn root_fraction(sign: &str, p: i64, k: u32, q: i64) -> Exact {
-    let (t, l) = (term_text(p, k), term_latex(p, k));
-    if q == 1 {
-        Exact {
-            text: format!("{sign}{t}"),
-            latex: format!("{sign}{l}"),
-        }
-    } else {
-        Exact {
-            text: format!("{sign}{t}/{q}"),
-            latex: format!("{sign}\\frac{{{l}}}{{{q}}}"),
+            text: format!("{sign}{text}/{q}"),
+            latex: format!("{sign}\\frac{{{latex}}}{{{q}}}"),
         }
     }
 }
@@ -262,7 +250,7 @@ fn search(x: f64) -> Option<Exact> {
     let ax = x.abs();
     // p/q: 17/25, −1/30, the 7-matrix's 13/18.
     if let Some((p, q)) = rational(ax, 100, TOLERANCE) {
-        return Some(fraction(sign, p, q));
+        return Some(over(sign, p.to_string(), p.to_string(), q, false));
     }
     // (p/q)·√k: x² = p²k/q² is rational; read it off and split p²k into a square and k.
     if let Some((n, d)) = rational(ax * ax, 10_000, 4.0 * TOLERANCE * ax.max(1.0)) {
@@ -280,7 +268,7 @@ fn search(x: f64) -> Option<Exact> {
                     && q <= 100
                     && close(p as f64 * (k as f64).sqrt() / q as f64, ax)
                 {
-                    return Some(root_fraction(sign, p, k, q));
+                    return Some(over(sign, term_text(p, k), term_latex(p, k), q, false));
                 }
             }
         }
@@ -295,17 +283,7 @@ fn search(x: f64) -> Option<Exact> {
         let op = if r < 0 { ("−", "-") } else { ("+", "+") };
         let nt = format!("{} {} {}", term_text(p, pm), op.0, term_text(r, rm));
         let nl = format!("{} {} {}", term_latex(p, pm), op.1, term_latex(r, rm));
-        return Some(if q == 1 {
-            Exact {
-                text: format!("{sign}({nt})"),
-                latex: format!("{sign}({nl})"),
-            }
-        } else {
-            Exact {
-                text: format!("{sign}({nt})/{q}"),
-                latex: format!("{sign}\\frac{{{nl}}}{{{q}}}"),
-            }
-        });
+        return Some(over(sign, nt, nl, q, true));
     }
     // √(a + b√m)/q
     for q in [1i64, 2, 4] {
@@ -326,17 +304,13 @@ fn search(x: f64) -> Option<Exact> {
                         format!("{a} {op} {}", term_text(b, m)),
                         format!("{a} {opl} {}", term_latex(b, m)),
                     );
-                    return Some(if q == 1 {
-                        Exact {
-                            text: format!("{sign}√({it})"),
-                            latex: format!("{sign}\\sqrt{{{il}}}"),
-                        }
-                    } else {
-                        Exact {
-                            text: format!("{sign}√({it})/{q}"),
-                            latex: format!("{sign}\\frac{{\\sqrt{{{il}}}}}{{{q}}}"),
-                        }
-                    });
+                    return Some(over(
+                        sign,
+                        format!("√({it})"),
+                        format!("\\sqrt{{{il}}}"),
+                        q,
+                        false,
+                    ));
                 }
             }
         }
@@ -349,17 +323,7 @@ fn search(x: f64) -> Option<Exact> {
             } else {
                 (format!("{p}π"), format!("{p}\\pi"))
             };
-            return Some(if q == 1 {
-                Exact {
-                    text: format!("{sign}{t}"),
-                    latex: format!("{sign}{l}"),
-                }
-            } else {
-                Exact {
-                    text: format!("{sign}{t}/{q}"),
-                    latex: format!("{sign}\\frac{{{l}}}{{{q}}}"),
-                }
-            });
+            return Some(over(sign, t, l, q, false));
         }
     }
     None

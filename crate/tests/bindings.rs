@@ -48,7 +48,8 @@ fn call(axis: &str, angle: &str, point: [&str; 3]) -> Result<Derivation, Error> 
 #[wasm_bindgen_test]
 fn boundary_returns_the_derivation_as_plain_objects() {
     let d = call("z", "90", ["1", "0", "0"]).unwrap();
-    assert_eq!(d.steps.len(), 4);
+    // The angle, Rz(θ), the inverse check, the points, and point 1 row by row.
+    assert_eq!(d.steps.len(), 5);
     let p = d.results.iter().find(|n| n.label == "p'_{1}").unwrap();
     assert_eq!(p.value["kind"], "vector");
     assert_eq!(p.value["shown"], serde_json::json!(["0", "1", "0", "1"]));
