@@ -207,3 +207,21 @@ test('invert takes a chain directly, with errors next to the chain item that cau
   await calc.type('of.items.1.angle', 'x');
   await expect(calc.errorFor('of.items.1.angle')).toContainText('Transformation 2');
 });
+
+test('steps a student can follow: Euler angles read off R first, and the checker compares every result', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'axis_angle');
+  await calc.type('axis.x', '0');
+  await calc.type('axis.y', '0');
+  await calc.type('axis.z', '1');
+  await calc.type('angle', '90');
+  await expect(calc.stepTitles()).toContainText(['Read the angles off R (ZYX)', 'Quaternion → Euler angles (ZYX)']);
+  await expect(calc.result('(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);
+  const answer = calc.panel.getByTestId('answer');
+  const verdict = calc.panel.getByTestId('verdict');
+  await answer.fill('90 0 0');
+  await expect(verdict).toContainText('compared with the Euler angles');
+  await answer.fill('0 0 1 0');
+  await expect(verdict).toContainText('half angle');
+});

@@ -1,16 +1,19 @@
 //! The expression reader: any text evaluates or fails with a column inside it; never a panic,
-//! a hang or a non-finite value.
+//! a hang or a non-finite value, in either angle mode.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        match xform3d::expression::evaluate(text) {
-            Ok(e) => assert!(e.value.is_finite()),
-            Err(e) => assert!(
-                e.column >= 1
-                    && e.column <= text.chars().count().max(xform3d::expression::MAX_LEN) + 1
-            ),
+        use xform3d::expression::AngleUnit;
+        for unit in [AngleUnit::Deg, AngleUnit::Rad] {
+            match xform3d::expression::evaluate(text, unit) {
+                Ok(e) => assert!(e.value.is_finite()),
+                Err(e) => assert!(
+                    e.column >= 1
+                        && e.column <= text.chars().count().max(xform3d::expression::MAX_LEN) + 1
+                ),
+            }
         }
     }
 });
