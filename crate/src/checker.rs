@@ -420,38 +420,54 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
     let pasted = paste::parse(answer, unit).map_err(|e| FieldError::new("answer", e.message))?;
     // A panel with many results (convert: q, R, axis, angle, rotation vector, Euler angles;
     // decompose: M, t, R, a, θ, H, s): with no label, the answer is checked against each result
-    // of its size, and the best verdict wins.
+    // of its size and the best verdict wins. The usual mistakes (each a recomputation of the
+    // request) are only tried once no result is right.
     if label.is_none() && d.results.len() > 1 {
-        {
-            let n = pasted.flat().len();
-            let mut best: Option<(usize, Verdict)> = None;
-            for r in d.results.iter().filter(|r| {
+        let n = pasted.flat().len();
+        let sized: Vec<_> = d
+            .results
+            .iter()
+            .filter(|r| {
                 let (v, _) = numbers(&r.value);
                 v.len() == n || (n == 9 && v.len() == 16)
-            }) {
-                let v = judge(req, &r.value, &pasted, answer)?;
-                let rank = match v.kind {
-                    Kind::Correct => 0,
-                    Kind::Rounded => 1,
-                    Kind::Equivalent => 2,
-                    Kind::Mistake => 3,
-                    Kind::Wrong => 4,
-                };
-                if best.as_ref().is_none_or(|(b, _)| rank < *b) {
-                    let named = Verdict {
-                        message: format!("{} (compared with {})", v.message, result_name(&r.label)),
-                        ..v
-                    };
-                    best = Some((rank, named));
+            })
+            .collect();
+        let named = |r: &crate::steps::Named, v: Verdict| Verdict {
+            message: format!("{} (compared with {})", v.message, result_name(&r.label)),
+            ..v
+        };
+        let mut first_wrong = None;
+        let mut best: Option<(u8, Verdict)> = None;
+        for r in &sized {
+            let v = named(r, judge(req, &r.value, &pasted, answer, false)?);
+            let rank = match v.kind {
+                Kind::Correct => 0,
+                Kind::Rounded => 1,
+                Kind::Equivalent => 2,
+                _ => {
+                    first_wrong.get_or_insert(v);
+                    continue;
                 }
+            };
+            if best.as_ref().is_none_or(|(b, _)| rank < *b) {
+                best = Some((rank, v));
             }
-            if let Some((_, v)) = best {
-                return Ok(v);
+        }
+        if let Some((_, v)) = best {
+            return Ok(v);
+        }
+        for r in &sized {
+            let v = judge(req, &r.value, &pasted, answer, true)?;
+            if v.kind == Kind::Mistake {
+                return Ok(named(r, v));
             }
+        }
+        if let Some(v) = first_wrong {
+            return Ok(v);
         }
     }
     let value = result_of(&d, label)?;
-    judge(req, &value, &pasted, answer)
+    judge(req, &value, &pasted, answer, true)
 }
 
 /// A result's name for the student.
@@ -471,15 +487,16 @@ fn result_name(label: &str) -> String {
     }
 }
 
-/// The verdict on a pasted answer against one result.
+/// The verdict on a pasted answer against one result; the usual mistakes are tried only with
+/// `mistakes` (they recompute the request).
 fn judge(
     req: &CheckRequest,
     value: &Value,
     pasted: &paste::Pasted,
     answer: &str,
+    mistakes: bool,
 ) -> Result<Verdict, FieldError> {
-    let value = value.clone();
-    let (want, shape) = numbers(&value);
+    let (want, shape) = numbers(value);
     let got = pasted.flat();
     let dec = decimals(answer);
     let f = pasted.format;
@@ -510,7 +527,7 @@ fn judge(
             ));
         }
     }
-    if let Value::Quaternion { xyzw, .. } = &value {
+    if let Value::Quaternion { xyzw, .. } = value {
         let neg: Vec<f64> = xyzw.iter().map(|c| -c).collect();
         if matches(&got, &neg, dec) {
             return Ok(verdict(
@@ -524,7 +541,7 @@ fn judge(
             return Ok(verdict(Kind::Equivalent, "Correct, written w first (w, x, y, z); here quaternions are x, y, z, w unless the order switch says otherwise.", f));
         }
     }
-    if let (Value::Vector { .. }, CheckRequest::Rotation { request, .. }) = (&value, req) {
+    if let (Value::Vector { .. }, CheckRequest::Rotation { request, .. }) = (value, req) {
         // Euler angles may differ by whole turns.
         let wrapped: Vec<f64> = got
             .iter()
@@ -547,8 +564,9 @@ fn judge(
         }
     }
     let candidates = match req {
+        _ if !mistakes => Vec::new(),
         CheckRequest::Transform { request, .. } => transform_mistakes(request, &want, shape),
-        CheckRequest::Rotation { request, .. } => rotation_mistakes(request, &value),
+        CheckRequest::Rotation { request, .. } => rotation_mistakes(request, value),
     };
     for (why, v) in candidates {
         let v = if v.len() == 16 && want.len() == 9 {

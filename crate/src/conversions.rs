@@ -444,10 +444,7 @@ fn input_quaternion(
                 s.unit,
             )?;
             let len = r.length();
-            let theta = match s.unit {
-                input::AngleUnit::Deg => len.to_radians(),
-                input::AngleUnit::Rad => len,
-            };
+            let theta = s.unit.to_radians(len);
             let axis = if len > 0.0 { r / len } else { DVec3::X };
             let q = axis_angle_to_quat(axis, theta);
             b.step(
@@ -602,7 +599,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         _ => Sequence::LECTURE,
     };
     let ex = to.from_quat(q);
-    euler_step(b, s, to, &ex, q);
+    euler_step(b, s, to, &ex, q, &general);
 
     b.result(b.quat("q", c));
     b.result(b.matrix3("R", &general));
@@ -617,10 +614,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
 
 /// An angle in radians in the unit the page shows (results are in the display unit).
 pub fn to_unit(rad: f64, s: &Settings) -> f64 {
-    match s.unit {
-        input::AngleUnit::Deg => rad.to_degrees(),
-        input::AngleUnit::Rad => rad,
-    }
+    s.unit.from_radians(rad)
 }
 
 /// The lecture's route from R to Euler angles for a Tait–Bryan sequence (three different axes):
@@ -690,8 +684,10 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
     Some(angles)
 }
 
-fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: DQuat) {
-    let route = lecture_route(b, s, seq, &quat_to_rows_general(q.normalize()));
+/// Quaternion (unit) → Euler angles: the lecture's route off its matrix `r` first, then the
+/// general method that gives the reported angles `ex`.
+fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: DQuat, r: &Rows3) {
+    let route = lecture_route(b, s, seq, r);
     let back = seq.to_quat(ex.angles);
     let err = quaternion::angle_between(q, back);
     let shown = ex.angles.map(|a| s.tex_angle(to_unit(a, s)));
@@ -706,7 +702,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
         }
     );
     let abcd = seq
-        .bv_components(q.normalize())
+        .bv_components(q)
         .iter()
         .zip(["a", "b", "c", "d"])
         .map(|((f, v), n)| format!("{n} = {f} = {}", crate::format::number(*v, b.precision())))

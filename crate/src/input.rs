@@ -119,14 +119,7 @@ pub fn readings_within<T>(prefix: &str, read: impl FnOnce() -> T) -> T {
 
 /// Records how a field that is not a number was read (an Euler sequence, in words).
 pub fn note(field: &str, text: String) {
-    READINGS.with(|r| {
-        let mut r = r.borrow_mut();
-        if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
-            *old = (field.to_string(), Read::Text(text));
-        } else if r.len() < MAX_READINGS {
-            r.push((field.to_string(), Read::Text(text)));
-        }
-    });
+    store(field, Read::Text(text));
 }
 
 /// What a field was read as: a number (an angle where it has a unit), or words.
@@ -135,14 +128,14 @@ enum Read {
     Text(String),
 }
 
-fn record(field: &str, value: f64, unit: Option<AngleUnit>) {
+fn store(field: &str, read: Read) {
     READINGS.with(|r| {
         let mut r = r.borrow_mut();
         // A field read twice (an operation's matrix, then its steps) is recorded once.
         if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
-            *old = (field.to_string(), Read::Number(value, unit));
+            old.1 = read;
         } else if r.len() < MAX_READINGS {
-            r.push((field.to_string(), Read::Number(value, unit)));
+            r.push((field.to_string(), read));
         }
     });
 }
@@ -153,7 +146,7 @@ fn record(field: &str, value: f64, unit: Option<AngleUnit>) {
 pub fn number(field: &str, name: &str, text: &str, unit: AngleUnit) -> Result<f64, FieldError> {
     let e = evaluate(field, name, text, unit)?;
     if !e.plain {
-        record(field, e.value, None);
+        store(field, Read::Number(e.value, None));
     }
     Ok(e.value)
 }
@@ -199,7 +192,7 @@ pub fn angle(
 ) -> Result<(f64, f64), FieldError> {
     let e = evaluate(field, name, text, unit)?;
     if !e.plain {
-        record(field, e.value, Some(unit));
+        store(field, Read::Number(e.value, Some(unit)));
     }
     Ok((unit.to_radians(e.value), e.value))
 }

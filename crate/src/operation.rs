@@ -318,7 +318,7 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     if !points.is_empty() {
         apply_to_points(&built, &points, &mut b);
         if let Operation::Rodrigues(r) = &req.operation {
-            rodrigues::vector_forms(r, &s, &points, &mut b)?;
+            rodrigues::vector_forms(r, &s, &built.matrix, &points, &mut b)?;
         }
     }
     b.convention(match s.unit {

@@ -20,8 +20,8 @@ use crate::expression::{self, AngleUnit};
 pub const MAX_BYTES: usize = 100_000;
 pub const MAX_ENTRIES: usize = 256;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+/// The format a paste was read as; the page gets its name for the student (`NumPy array`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Detected {
     Latex,
     Markdown,
@@ -50,14 +50,18 @@ impl Detected {
     }
 }
 
+impl Serialize for Detected {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Pasted {
     pub rows: Vec<Vec<f64>>,
     /// Each entry as an expression the fields read (`sqrt(3)/2`, `0.5`), for filling a grid.
     pub cells: Vec<Vec<String>>,
     pub format: Detected,
-    /// The format's name for the student (`NumPy array`).
-    pub name: &'static str,
 }
 
 impl Pasted {
@@ -421,7 +425,6 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
         rows,
         cells,
         format,
-        name: format.name(),
     })
 }
 

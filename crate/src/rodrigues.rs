@@ -152,6 +152,7 @@ pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<B
 pub fn vector_forms(
     req: &RodriguesRequest,
     s: &Settings,
+    m: &DMat4,
     points: &[glam::DVec4],
     b: &mut Builder,
 ) -> Result<(), FieldError> {
@@ -159,7 +160,6 @@ pub fn vector_forms(
     let r = read(req, s)?;
     let a = r.axis.unit;
     let (sin, cos) = r.theta.sin_cos();
-    let m = matrix(a, r.theta);
     for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {
         let x = p.truncate();
         let par = a * a.dot(x);

@@ -19,9 +19,6 @@ export function setPasteReader(read) {
   readPaste = read;
 }
 
-/** The grid `kind` (matrix4, matrix3, quat4) filled from a paste's entries, or a reason it cannot
- * be: a 3×3 matrix fills the upper-left block of a 4×4 (the rest as the identity), a 4×4 with no
- * translation or projection fills a 3×3, four numbers in a row or column fill a quaternion. */
 /** A pasted entry as the grid shows it: a plain number in its shortest form (NumPy's `0.` and
  * `1.0000` as 0 and 1), an expression (`sqrt(3)/2`) as it was written. */
 const PLAIN_NUMBER = /^[-+−]?(\d+\.?\d*|\.\d+)([eE][-+−]?\d+)?$/;
@@ -29,13 +26,16 @@ function cellText(text, value) {
   return PLAIN_NUMBER.test(text) ? String(value + 0) : text;
 }
 
+/** The grid `kind` (matrix4, matrix3, quat4) filled from a paste's entries, or a reason it cannot
+ * be: a 3×3 matrix fills the upper-left block of a 4×4 (the rest as the identity), a 4×4 with no
+ * translation or projection fills a 3×3, four numbers in a row or column fill a quaternion. */
 function fillFromPaste(kind, pasted) {
   const p = { ...pasted, cells: pasted.cells.map((r, i) => r.map((c, j) => cellText(c, pasted.rows[i][j]))) };
   const [n, m] = [p.cells.length, p.cells[0].length];
   const size = kind === 'matrix4' ? 4 : kind === 'matrix3' ? 3 : 0;
   if (kind === 'quat4') {
     const flat = p.cells.flat();
-    return flat.length === 4 && (n === 1 || m === 1) ? { value: flat } : { why: `q needs four numbers x, y, z, w; the ${p.name} has ${n}×${m}` };
+    return flat.length === 4 && (n === 1 || m === 1) ? { value: flat } : { why: `q needs four numbers x, y, z, w; the ${p.format} has ${n}×${m}` };
   }
   if (n === size && m === size) return { value: p.cells.map((r) => [...r]) };
   if (size === 4 && n === 3 && m === 3) {
@@ -140,7 +140,7 @@ export class OperationEditor {
               if (filled && filled.value) {
                 v[target.id] = filled.value;
                 v[f.id] = '';
-                this.pasteNotes = { ...this.pasteNotes, [f.id]: `Read as a ${p.name} (${p.cells.length}×${p.cells[0].length}) and filled in above.` };
+                this.pasteNotes = { ...this.pasteNotes, [f.id]: `Read as a ${p.format} (${p.cells.length}×${p.cells[0].length}) and filled in above.` };
                 this.render();
                 this.changed(f);
                 return;
@@ -385,10 +385,9 @@ export class PointsEditor {
     this.render();
   }
 
-  constructor({ base, onChange, points = [['1', '2', '3']], parse }) {
+  constructor({ base, onChange, points = [['1', '2', '3']] }) {
     this.base = base;
     this.onChange = onChange;
-    this.parse = parse;
     this.points = points.map((p) => [...p]);
     this.element = el('fieldset', { class: 'points' });
     this.render();
@@ -416,14 +415,14 @@ export class PointsEditor {
     const paste = el('textarea', { id: pasteId, rows: '2', spellcheck: 'false', 'data-testid': 'points-paste', placeholder: '1 2 3\n4 5 6   or   [[1, 2, 3], [4, 5, 6]]' });
     const note = el('span', { class: 'hint', role: 'status' });
     paste.addEventListener('input', () => {
-      if (!paste.value.trim() || !this.parse) return;
+      if (!paste.value.trim() || !readPaste) return;
       try {
-        const p = this.parse(paste.value);
+        const p = readPaste(paste.value);
         const c = p.cells.map((r, i) => r.map((t, j) => cellText(t, p.rows[i][j])));
         const rows = c[0].length === 3 ? c : c.length === 3 ? c[0].map((_, j) => c.map((r) => r[j])) : null;
         if (!rows) { note.textContent = 'Points need three coordinates each (one point per row).'; return; }
         this.points = rows.map((r) => [...r]);
-        note.textContent = `Read ${rows.length} point(s) as a ${p.name}.`;
+        note.textContent = `Read ${rows.length} point(s) as a ${p.format}.`;
         this.render();
         this.onChange();
       } catch (err) {

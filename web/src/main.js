@@ -14,13 +14,6 @@ const ui = { product: 'hamilton', sequence: 'ZYX' };
 const COPY_KEY = 'xform3d.copyFormat';
 const UNDO_KEY = 'xform3d.beforeReset';
 
-/** The conventions bar's product and Euler sequence, saved with the inputs. */
-function rememberUi() {
-  const all = loadLocal() || {};
-  all.ui = ui;
-  saveLocal(all);
-}
-
 function setUi(u) {
   const clean = cleanUi(u);
   Object.assign(ui, clean);
@@ -110,9 +103,10 @@ function applyPanelState(panel, st) {
   panel.computed = false;
 }
 
+/** Saves a panel's inputs (when given) with the options and the conventions bar. */
 function remember(panel) {
   const all = loadLocal() || {};
-  all[panel.id] = panelState(panel);
+  if (panel) all[panel.id] = panelState(panel);
   all.options = options;
   all.ui = ui;
   saveLocal(all);
@@ -308,7 +302,7 @@ function buildPanel(p) {
   } else {
     panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
   }
-  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed, parse: (t) => core.parsePaste(t, options.angle_unit) });
+  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed });
   panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
   form.append(panel.editor.element);
   if (panel.points) form.append(panel.points.element);
@@ -382,7 +376,7 @@ function buildOptions() {
   const product = document.getElementById('opt-product');
   product.addEventListener('change', () => {
     ui.product = product.value;
-    rememberUi();
+    remember();
     setProductConvention(ui.product);
     const algebra = panels.get('algebra');
     if (algebra) {
@@ -394,7 +388,7 @@ function buildOptions() {
   const sequence = document.getElementById('opt-sequence');
   sequence.addEventListener('change', () => {
     ui.sequence = sequence.value.trim().slice(0, 16);
-    rememberUi();
+    remember();
     // The Euler sequence of every panel that has one follows the bar (each can still be edited).
     const set = (panel, field, value) => {
       const st = panel.editor.getState();
@@ -525,7 +519,11 @@ function offerUndo() {
   const box = document.getElementById('notice');
   const undo = el('button', { type: 'button', 'data-testid': 'undo-reset' }, 'Undo the reset');
   undo.addEventListener('click', () => {
-    localStorage.setItem('xform3d.state', before);
+    try {
+      saveLocal(JSON.parse(before));
+    } catch {
+      // A damaged copy: the reset stands.
+    }
     location.reload();
   });
   box.replaceChildren("Every panel was reset to the lecture's examples. ", undo);
