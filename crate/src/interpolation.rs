@@ -522,13 +522,28 @@ impl Method {
 }
 
 /// Keyframes made ready for interpolation: unit, sign-aligned (if shortest), with SQUAD's
-/// inner points.
+/// inner points made on first use (LERP and SLERP do not need their logs and exponentials).
 #[derive(Clone, Debug)]
 pub struct Path {
     pub keys: Vec<DQuat>,
-    pub inner: Vec<DQuat>,
     pub segments: Vec<SlerpSegment>,
-    pub inner_segments: Vec<SlerpSegment>,
+    /// The axis each keyframe was typed with (empty when none), for the inner segments.
+    axes: Vec<Option<glam::DVec3>>,
+    squad: std::cell::OnceCell<SquadInner>,
+}
+
+/// SQUAD's inner points sᵢ and the segments between neighbouring ones.
+#[derive(Clone, Debug)]
+struct SquadInner {
+    points: Vec<DQuat>,
+    segments: Vec<SlerpSegment>,
+}
+
+/// The axis typed with keyframe i + 1, else with keyframe i: it decides segment i's circle
+/// when its keyframes are opposite.
+fn typed_axis(axes: &[Option<glam::DVec3>], i: usize) -> Option<glam::DVec3> {
+    let axis = |i: usize| axes.get(i).copied().flatten();
+    axis(i + 1).or(axis(i))
 }
 
 impl Path {
@@ -577,30 +592,45 @@ impl Path {
             };
             out.push(u);
         }
-        let inner: Vec<DQuat> = (0..out.len())
-            .map(|i| {
-                let prev = if i > 0 { Some(out[i - 1]) } else { None };
-                let next = out.get(i + 1).copied();
-                inner_point(prev, out[i], next)
-            })
-            .collect();
-        let axis = |i: usize| axes.get(i).copied().flatten();
         let segments = out
             .windows(2)
             .enumerate()
-            .map(|(i, w)| SlerpSegment::with_axis(w[0], w[1], axis(i + 1).or(axis(i))))
-            .collect();
-        let inner_segments = inner
-            .windows(2)
-            .enumerate()
-            .map(|(i, w)| SlerpSegment::with_axis(w[0], w[1], axis(i + 1).or(axis(i))))
+            .map(|(i, w)| SlerpSegment::with_axis(w[0], w[1], typed_axis(axes, i)))
             .collect();
         Ok(Path {
             keys: out,
-            inner,
             segments,
-            inner_segments,
+            axes: axes.to_vec(),
+            squad: std::cell::OnceCell::new(),
         })
+    }
+
+    fn squad(&self) -> &SquadInner {
+        self.squad.get_or_init(|| {
+            let keys = &self.keys;
+            let points: Vec<DQuat> = (0..keys.len())
+                .map(|i| {
+                    let prev = if i > 0 { Some(keys[i - 1]) } else { None };
+                    inner_point(prev, keys[i], keys.get(i + 1).copied())
+                })
+                .collect();
+            let segments = points
+                .windows(2)
+                .enumerate()
+                .map(|(i, w)| SlerpSegment::with_axis(w[0], w[1], typed_axis(&self.axes, i)))
+                .collect();
+            SquadInner { points, segments }
+        })
+    }
+
+    /// SQUAD's inner points s₀ … sₙ₋₁ (one per keyframe).
+    pub fn inner(&self) -> &[DQuat] {
+        &self.squad().points
+    }
+
+    /// The SLERP segments between neighbouring inner points.
+    pub fn inner_segments(&self) -> &[SlerpSegment] {
+        &self.squad().segments
     }
 
     /// The first segment whose keyframes are opposite quaternions (q₂ ≈ −q₁, |q₁ + q₂| below
@@ -634,7 +664,7 @@ impl Path {
             Method::Slerp => self.segments[i].at(s),
             Method::Squad => {
                 let a = self.segments[i].at(s);
-                let b = self.inner_segments[i].at(s);
+                let b = self.inner_segments()[i].at(s);
                 slerp(a, b, 2.0 * s * (1.0 - s))
             }
         }
@@ -922,7 +952,7 @@ pub fn interpolate(
             )
         }
     }
-    let (ai, ai1) = (path.inner[i], path.inner[i + 1]);
+    let (ai, ai1) = (path.inner()[i], path.inner()[i + 1]);
     let sq = path.at(Method::Squad, t);
     let ends = if path.keys.len() == 2 {
         "With only two keyframes both are ends, so aᵢ = qᵢ and SQUAD equals SLERP."

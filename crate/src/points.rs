@@ -48,14 +48,17 @@ pub fn transform_point(m: &DMat4, x: f64, y: f64, z: f64) -> Option<[f64; 3]> {
 
 /// Points at w = 1 through any 4×4 M, divided by w′. Returns how many points went to infinity
 /// (w′ = 0): those are written as NaN and marked 1 in `status` (0 for the others), which must
-/// have one byte per point. With WebAssembly SIMD two points per step, with the same bits.
+/// have one byte per point. With WebAssembly SIMD each point as two lanes of two, with the same bits.
 pub fn transform_points(m: &DMat4, xyz: &mut [f64], status: &mut [u8]) -> usize {
     // All finite until shown otherwise: one memset rather than a byte store per point.
     status.fill(0);
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    let done = simd::transform_pairs(m, xyz);
+    let done = simd::transform_leading(m, xyz);
     #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
     let done = 0;
+    // Only the points from the first at infinity on can be at infinity: count them here, not
+    // in another pass over `status`.
+    let mut at_infinity = 0;
     for (p, s) in xyz[3 * done..]
         .chunks_exact_mut(3)
         .zip(status[done..].iter_mut())
@@ -65,64 +68,61 @@ pub fn transform_points(m: &DMat4, xyz: &mut [f64], status: &mut [u8]) -> usize 
             None => {
                 p.copy_from_slice(&[f64::NAN; 3]);
                 *s = 1;
+                at_infinity += 1;
             }
         }
     }
-    status.iter().filter(|&&s| s == 1).count()
+    at_infinity
 }
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
-    //! Two points per step (lane 0 the first, lane 1 the second), the scalar operations done
-    //! lane-wise; a pair with a w′ = 0 goes through the scalar code.
+    //! One point per step as two lanes of two, (x′, y′) and (z′, w′), with the scalar code's
+    //! operations in its order (so the same bits); from the first point with w′ = 0 on, the
+    //! scalar code takes over.
     use core::arch::wasm32::*;
 
     use glam::DMat4;
 
-    /// Transforms the leading pairs of points, up to the first pair with a point at infinity;
-    /// returns how many points it did (even).
-    pub fn transform_pairs(m: &DMat4, xyz: &mut [f64]) -> usize {
-        let (c0, c1, c2, c3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
-        let sp = f64x2_splat;
-        let (m00, m01, m02, m03) = (sp(c0.x), sp(c1.x), sp(c2.x), sp(c3.x));
-        let (m10, m11, m12, m13) = (sp(c0.y), sp(c1.y), sp(c2.y), sp(c3.y));
-        let (m20, m21, m22, m23) = (sp(c0.z), sp(c1.z), sp(c2.z), sp(c3.z));
-        let (m30, m31, m32, m33) = (sp(c0.w), sp(c1.w), sp(c2.w), sp(c3.w));
-        let (one, zero) = (sp(1.0), sp(0.0));
-        let row = |a, b, c, d, x, y, z| {
+    /// Transforms the leading points, up to the first point at infinity; returns how many it
+    /// did. One point per step, its 4-vector (x′, y′ | z′, w′) as two lanes of two: the matrix
+    /// columns stay in eight registers (the row-per-lane form needs sixteen splats and spills
+    /// them, and rebuilds its constants, in V8's code), and x, y, z are splatted by the load.
+    pub fn transform_leading(m: &DMat4, xyz: &mut [f64]) -> usize {
+        let c = m.to_cols_array();
+        let pair = |k: usize| f64x2(c[k], c[k + 1]);
+        let (c0xy, c0zw, c1xy, c1zw) = (pair(0), pair(2), pair(4), pair(6));
+        let (c2xy, c2zw, c3xy, c3zw) = (pair(8), pair(10), pair(12), pair(14));
+        // Not a constant: V8 would rebuild a constant 1.0 in every step (four instructions).
+        let one = f64x2_splat(core::hint::black_box(1.0));
+        let column = |x, y, z, a, b, c, d| {
             f64x2_add(
                 f64x2_add(f64x2_add(f64x2_mul(a, x), f64x2_mul(b, y)), f64x2_mul(c, z)),
                 d,
             )
         };
-        let pairs = xyz.len() / 6;
-        for (i, p) in xyz.chunks_exact_mut(6).enumerate() {
-            let ptr = p.as_mut_ptr() as *mut v128;
-            // SAFETY: `p` is a chunk of exactly 6 f64 (48 bytes = three v128); unaligned
-            // loads and stores are allowed.
-            let (a, b, c) =
-                unsafe { (v128_load(ptr), v128_load(ptr.add(1)), v128_load(ptr.add(2))) };
-            // x0 y0 | z0 x1 | y1 z1 → X = (x0, x1), Y = (y0, y1), Z = (z0, z1).
-            let x = i64x2_shuffle::<0, 3>(a, b);
-            let y = i64x2_shuffle::<1, 2>(a, c);
-            let z = i64x2_shuffle::<0, 3>(b, c);
-            let w = row(m30, m31, m32, m33, x, y, z);
-            if v128_any_true(f64x2_eq(w, zero)) {
-                // A point at infinity: the scalar code takes over from this pair and says so.
-                return 2 * i;
-            }
-            let inv = f64x2_div(one, w);
-            let ox = f64x2_mul(row(m00, m01, m02, m03, x, y, z), inv);
-            let oy = f64x2_mul(row(m10, m11, m12, m13, x, y, z), inv);
-            let oz = f64x2_mul(row(m20, m21, m22, m23, x, y, z), inv);
-            // SAFETY: as above.
+        let points = xyz.len() / 3;
+        let base = xyz.as_mut_ptr();
+        for i in 0..points {
+            // SAFETY: i < points, so the three f64 at 3i, 3i + 1, 3i + 2 lie in `xyz`; each
+            // load reads one of them, the stores write the first two (unaligned) and the third.
             unsafe {
-                v128_store(ptr, i64x2_shuffle::<0, 2>(ox, oy));
-                v128_store(ptr.add(1), i64x2_shuffle::<0, 3>(oz, ox));
-                v128_store(ptr.add(2), i64x2_shuffle::<1, 3>(oy, oz));
+                let ptr = base.add(3 * i);
+                let x = v128_load64_splat(ptr as *const u64);
+                let y = v128_load64_splat(ptr.add(1) as *const u64);
+                let z = v128_load64_splat(ptr.add(2) as *const u64);
+                let zw = column(x, y, z, c0zw, c1zw, c2zw, c3zw);
+                if f64x2_extract_lane::<1>(zw) == 0.0 {
+                    // A point at infinity: the scalar code takes over from here and says so.
+                    return i;
+                }
+                let inv = f64x2_div(one, i64x2_shuffle::<1, 1>(zw, zw));
+                let xy = f64x2_mul(column(x, y, z, c0xy, c1xy, c2xy, c3xy), inv);
+                v128_store(ptr as *mut v128, xy);
+                v128_store64_lane::<0>(f64x2_mul(zw, inv), ptr.add(2) as *mut u64);
             }
         }
-        2 * pairs
+        points
     }
 }
 
