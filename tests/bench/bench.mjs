@@ -89,13 +89,27 @@ function jsPoints(m, xyz) {
 }
 
 // --- the peers, per size ------------------------------------------------------------------------
+// A view of wasm memory, made on the first call and again only when the memory has grown (as a
+// user keeps it): a new Float64Array (and a pointer getter, itself a call into wasm) per call
+// would be timed as ours, while the JS peers return their array for free. The pointer is stable
+// once the first call at a size has made room.
+function view(memory, ptr, length) {
+  let v = null;
+  return () => {
+    const buffer = memory().buffer;
+    if (!v || v.buffer !== buffer) v = new Float64Array(buffer, ptr(), length);
+    return v;
+  };
+}
+
 glMatrix.setMatrixArrayType(Float64Array);
 
 function slerpPeers(n) {
   const step = 1 / (n - 1);
   const peers = builds.map(({ name, glue, memory }) => {
     const s = new glue.Sampler();
-    return { name, run: () => { s.sample(keys, 'slerp', n, true, false); return new Float64Array(memory().buffer, s.quatsPtr, 4 * n); } };
+    const out = view(memory, () => s.quatsPtr, 4 * n);
+    return { name, run: () => { s.sample(keys, 'slerp', n, true, false); return out(); } };
   });
   const threeOut = new Float64Array(4 * n);
   const ta = new THREE.Quaternion(...qa), tb = new THREE.Quaternion(...qb), tq = new THREE.Quaternion();
@@ -124,10 +138,11 @@ function pointPeers(n, m) {
   const peers = builds.map(({ name, glue, memory }) => {
     const b = new glue.PointBatch();
     b.resize(n);
+    const xyz = view(memory, () => b.ptr, 3 * n);
     return {
       name,
-      reset: () => new Float64Array(memory().buffer, b.ptr, 3 * n).set(pristine),
-      run: () => { b.transform(rows); return new Float64Array(memory().buffer, b.ptr, 3 * n); },
+      reset: () => xyz().set(pristine),
+      run: () => { b.transform(rows); return xyz(); },
     };
   });
   const own = (name, body) => { const a = new Float64Array(3 * n); peers.push({ name, reset: () => a.set(pristine), run: () => { body(a); return a; } }); };
