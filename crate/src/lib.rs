@@ -36,6 +36,7 @@ pub mod format;
 pub mod input;
 pub mod interpolation;
 pub mod inverse;
+pub mod math;
 pub mod matrix;
 pub mod operation;
 pub mod paste;

@@ -93,6 +93,19 @@ pub struct Named {
     /// A LaTeX label chosen by the core.
     pub label: String,
     pub value: Value,
+    /// For a result: `label =` as MathML, for the page (made by [`Builder::finish`]).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub mathml: String,
+}
+
+impl Named {
+    pub fn new(label: &str, value: Value) -> Self {
+        Named {
+            label: label.into(),
+            value,
+            mathml: String::new(),
+        }
+    }
 }
 
 /// One step of a derivation.
@@ -106,6 +119,9 @@ pub struct Step {
     /// The same formula with the numbers substituted (LaTeX); empty when there are none.
     pub numeric: String,
     pub values: Vec<Named>,
+    /// `symbolic` and (if any) `numeric` as MathML Core display formulas, for the page (made by
+    /// [`Builder::finish`] through [`crate::math`]).
+    pub mathml: Vec<String>,
 }
 
 /// A whole derivation: the steps, the final results and the conventions assumed.
@@ -234,10 +250,7 @@ impl Builder {
     }
 
     pub fn quat(&self, label: &str, q: glam::DQuat) -> Named {
-        Named {
-            label: label.into(),
-            value: Value::quaternion(q, self.wxyz, self.display),
-        }
+        Named::new(label, Value::quaternion(q, self.wxyz, self.display))
     }
 
     pub fn warning(&mut self, text: &str) {
@@ -277,31 +290,19 @@ impl Builder {
     }
 
     pub fn scalar(&self, label: &str, value: f64) -> Named {
-        Named {
-            label: label.into(),
-            value: Value::scalar(value, self.display),
-        }
+        Named::new(label, Value::scalar(value, self.display))
     }
 
     pub fn vector(&self, label: &str, values: &[f64]) -> Named {
-        Named {
-            label: label.into(),
-            value: Value::vector(values, self.display),
-        }
+        Named::new(label, Value::vector(values, self.display))
     }
 
     pub fn matrix(&self, label: &str, rows: &Rows4) -> Named {
-        Named {
-            label: label.into(),
-            value: Value::matrix(rows, self.display),
-        }
+        Named::new(label, Value::matrix(rows, self.display))
     }
 
     pub fn matrix3(&self, label: &str, rows: &Rows3) -> Named {
-        Named {
-            label: label.into(),
-            value: Value::matrix3(rows, self.display),
-        }
+        Named::new(label, Value::matrix3(rows, self.display))
     }
 
     pub fn step(
@@ -318,6 +319,7 @@ impl Builder {
             symbolic: symbolic.into(),
             numeric: numeric.into(),
             values,
+            mathml: Vec::new(),
         });
     }
 
@@ -352,7 +354,21 @@ impl Builder {
         self.derivation.conventions.push(text.into());
     }
 
-    pub fn finish(self) -> Derivation {
+    /// The derivation, with its formulas and result labels drawn as MathML.
+    pub fn finish(mut self) -> Derivation {
+        let d = &mut self.derivation;
+        for step in &mut d.steps {
+            if step.mathml.is_empty() {
+                step.mathml = [&step.symbolic, &step.numeric]
+                    .into_iter()
+                    .filter(|t| !t.is_empty())
+                    .map(|t| crate::math::mathml(t, true))
+                    .collect();
+            }
+        }
+        for r in &mut d.results {
+            r.mathml = crate::math::mathml(&format!("{} =", r.label), false);
+        }
         self.derivation
     }
 }

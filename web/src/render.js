@@ -1,10 +1,8 @@
 // Rendering of the core's step model. User text never reaches the DOM as HTML: numbers and labels
-// come from the core, text goes through textContent, and LaTeX (built by the core from its own
-// numbers) is typeset by KaTeX with trust: false into MathML (no inline styles, so the strict CSP
-// holds).
-import katex from 'katex';
-
-const KATEX_OPTIONS = { trust: false, throwOnError: false, output: 'mathml', maxExpand: 1000, maxSize: 20 };
+// come from the core, text goes through textContent, and formulas arrive as MathML Core that the
+// core drew from its own formula tree (crate/src/math.rs: every element closed, every text
+// escaped). The page only turns that markup into nodes with an XML parser (no HTML parsing, no
+// script, no inline style: the strict CSP holds); the browser lays out MathML itself.
 
 export function el(tag, attrs = {}, text) {
   const node = document.createElement(tag);
@@ -13,63 +11,31 @@ export function el(tag, attrs = {}, text) {
   return node;
 }
 
-// Typesetting is the slow part of a repaint, so display formulas are typeset in small batches
-// after the results are on screen (a keystroke repaints at once and the steps fill in within a
-// few frames). A newer derivation cancels the batches of an older one.
-let generation = 0;
-let queue = [];
-let scheduled = false;
-const BUDGET_MS = 6;
+const xml = new DOMParser();
 
-// Symbolic formulas and labels repeat from one edit to the next: typeset each once and clone it.
+// Symbolic formulas and labels repeat from one edit to the next: parse each once and clone it.
 const cache = new Map();
 const CACHE_SIZE = 600;
 
-function typeset(latex, holder, display) {
-  const key = `${display ? 'D' : 'I'}${latex}`;
-  let typeset = cache.get(key);
-  if (!typeset) {
-    typeset = document.createElement('div');
-    katex.render(latex, typeset, { ...KATEX_OPTIONS, displayMode: display });
+function mathNode(markup) {
+  let node = cache.get(markup);
+  if (!node) {
+    const doc = xml.parseFromString(markup, 'application/xml');
+    const root = doc.documentElement;
+    node = root.localName === 'math' && !doc.getElementsByTagName('parsererror').length
+      ? document.importNode(root, true)
+      : el('span', { class: 'math-error' }, 'This formula could not be drawn.');
     if (cache.size >= CACHE_SIZE) cache.delete(cache.keys().next().value);
-    cache.set(key, typeset);
+    cache.set(markup, node);
   }
-  holder.replaceChildren(...[...typeset.childNodes].map((n) => n.cloneNode(true)));
+  return node.cloneNode(true);
 }
 
-function drain() {
-  scheduled = false;
-  const t0 = performance.now();
-  while (queue.length && performance.now() - t0 < BUDGET_MS) {
-    const job = queue.shift();
-    if (job.generation === generation) typeset(job.latex, job.holder, true);
-  }
-  if (queue.length) schedule();
-}
-
-function schedule() {
-  if (!scheduled) {
-    scheduled = true;
-    // After the next frame, so that the results are painted before any typesetting starts.
-    requestAnimationFrame(() => setTimeout(drain, 0));
-  }
-}
-
-/** Starts a new derivation: formulas still queued for an older one are dropped. */
-export function newDerivation() {
-  generation += 1;
-  queue = [];
-}
-
-export function math(latex, display = true) {
+/** A formula from the core's MathML (`display`: a block that may scroll sideways). */
+export function math(markup, display = true) {
   // Display formulas may scroll sideways on narrow screens: focusable, so the keyboard can too.
   const holder = el('div', display ? { class: 'math display', tabindex: '0' } : { class: 'math' });
-  if (display) {
-    queue.push({ latex, holder, generation });
-    schedule();
-  } else {
-    typeset(latex, holder, display);
-  }
+  holder.append(mathNode(markup));
   return holder;
 }
 
@@ -112,8 +78,7 @@ export function steps(derivation) {
     const details = el('details', { open: '' });
     details.append(el('summary', {}, step.title));
     details.append(el('p', { class: 'explanation' }, step.explanation));
-    details.append(math(step.symbolic));
-    if (step.numeric) details.append(math(step.numeric));
+    for (const formula of step.mathml) details.append(math(formula));
     li.append(details);
     list.append(li);
   }
@@ -130,12 +95,11 @@ export function exportRows(value) {
 }
 
 export function renderDerivation(d, { onCopy } = {}) {
-  newDerivation();
   const result = el('div', { class: 'result' });
   d.results.forEach((r, i) => {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
     if (i === 0) fig.dataset.testid = 'result-main';
-    fig.append(math(`${r.label} =`, false), valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`));
+    fig.append(math(r.mathml, false), valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`));
     if (onCopy) {
       const button = el('button', { type: 'button', class: 'copy', 'aria-label': 'Copy this result' }, 'Copy');
       button.addEventListener('click', () => onCopy(r, button));

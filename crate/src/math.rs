@@ -1,0 +1,1123 @@
+//! Math as data: the formula tree ([`Node`]) and its three renderers — MathML Core for the page
+//! ([`Node::mathml`]), LaTeX (amsmath) for copying ([`Node::latex`]) and plain text
+//! ([`Node::text`]).
+//!
+//! The operations still write their formulas as LaTeX strings (from their own numbers through
+//! [`crate::format`] and their own labels, never from user text); [`parse`] reads that LaTeX,
+//! strictly, into the tree: an unknown command, an unbalanced brace, a `\left` without its
+//! `\right` or a double superscript is an error, not a guess. The renderers cannot produce
+//! malformed output: every element is opened and closed by the same match arm and every text is
+//! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
+//! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
+
+use serde::Serialize;
+
+/// One node of a formula.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub enum Node {
+    /// A number as shown (`0.707107`, `12`).
+    Number(String),
+    /// An identifier: a letter (italic), a word such as `cos` or `slerp` (upright), or a bold
+    /// vector name.
+    Ident(String, Style),
+    /// An operator, a separator or a fence character.
+    Operator(String),
+    /// An operator drawn large (Σ).
+    Large(String),
+    /// Words inside a formula.
+    Text(String),
+    /// Horizontal space in eighteenths of an em (negative: a thin back-space).
+    Space(i32),
+    Row(Vec<Node>),
+    /// Numerator over denominator; `small` for the lecture's inline ½ (`\tfrac`).
+    Fraction {
+        num: Box<Node>,
+        den: Box<Node>,
+        small: bool,
+    },
+    Sqrt(Box<Node>),
+    Root {
+        radicand: Box<Node>,
+        index: Box<Node>,
+    },
+    Scripts {
+        base: Box<Node>,
+        sub: Option<Box<Node>>,
+        sup: Option<Box<Node>>,
+    },
+    /// An accent over its base (v̂).
+    Accent {
+        base: Box<Node>,
+        accent: String,
+    },
+    /// A pair of fences that stretch to their content (`\left( … \right)`); an empty string is no
+    /// fence on that side.
+    Fenced {
+        open: String,
+        close: String,
+        body: Box<Node>,
+    },
+    /// A fixed, slightly enlarged fence (`\big(`).
+    Big(String),
+    /// A matrix between brackets, row by row.
+    Matrix(Vec<Vec<Node>>),
+    /// Formulas one per line, centred (`gathered`).
+    Lines(Vec<Node>),
+    /// The rest of the group in text style (`\textstyle`).
+    TextStyle,
+}
+
+/// How an identifier is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Style {
+    /// Single letters (the MathML default for a one-character `mi`).
+    Italic,
+    /// Words and function names.
+    Upright,
+    Bold,
+    /// A word through `\operatorname` (spaced as a function).
+    Operator,
+}
+
+/// Why a LaTeX string is not a formula of the core's vocabulary.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseError {
+    pub at: usize,
+    pub message: String,
+}
+
+impl std::fmt::Display for ParseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} at byte {}", self.message, self.at)
+    }
+}
+
+/// Greek letters and symbols: the command, its character, and whether it is an identifier
+/// (`true`) or an operator.
+const SYMBOLS: &[(&str, &str, bool)] = &[
+    ("alpha", "α", true),
+    ("beta", "β", true),
+    ("gamma", "γ", true),
+    ("delta", "δ", true),
+    ("epsilon", "ϵ", true),
+    ("varepsilon", "ε", true),
+    ("theta", "θ", true),
+    ("lambda", "λ", true),
+    ("mu", "μ", true),
+    ("pi", "π", true),
+    ("sigma", "σ", true),
+    ("tau", "τ", true),
+    ("phi", "ϕ", true),
+    ("varphi", "φ", true),
+    ("psi", "ψ", true),
+    ("omega", "ω", true),
+    ("Delta", "Δ", true),
+    ("Theta", "Θ", true),
+    ("Phi", "Φ", true),
+    ("Psi", "Ψ", true),
+    ("Omega", "Ω", true),
+    ("infty", "∞", true),
+    ("ldots", "…", true),
+    ("dots", "…", true),
+    ("cdots", "⋯", true),
+    ("angle", "∠", true),
+    ("cdot", "·", false),
+    ("times", "×", false),
+    ("circ", "∘", false),
+    ("pm", "±", false),
+    ("mp", "∓", false),
+    ("ne", "≠", false),
+    ("neq", "≠", false),
+    ("le", "≤", false),
+    ("leq", "≤", false),
+    ("ge", "≥", false),
+    ("geq", "≥", false),
+    ("approx", "≈", false),
+    ("equiv", "≡", false),
+    ("perp", "⊥", false),
+    ("parallel", "∥", false),
+    ("to", "→", false),
+    ("mapsto", "↦", false),
+    ("Rightarrow", "⇒", false),
+    ("Leftarrow", "⇐", false),
+    ("Leftrightarrow", "⇔", false),
+    ("Longleftrightarrow", "⟺", false),
+    ("in", "∈", false),
+    ("langle", "⟨", false),
+    ("rangle", "⟩", false),
+    ("lVert", "‖", false),
+    ("rVert", "‖", false),
+    ("lvert", "|", false),
+    ("rvert", "|", false),
+    ("{", "{", false),
+    ("}", "}", false),
+];
+
+/// Function names written `\cos` and drawn upright.
+const FUNCTIONS: &[&str] = &[
+    "sin", "cos", "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "log", "ln", "exp",
+    "det", "max", "min", "lim", "arg",
+];
+
+/// Spaces in eighteenths of an em.
+const SPACES: &[(&str, i32)] = &[
+    (",", 3),
+    (":", 4),
+    (">", 4),
+    (";", 5),
+    ("!", -3),
+    (" ", 6),
+    ("quad", 18),
+    ("qquad", 36),
+];
+
+fn symbol(name: &str) -> Option<(&'static str, bool)> {
+    SYMBOLS
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|&(_, c, ident)| (c, ident))
+}
+
+fn symbol_command(c: &str) -> Option<&'static str> {
+    SYMBOLS
+        .iter()
+        .find(|(_, ch, _)| *ch == c)
+        .map(|&(n, _, _)| n)
+}
+
+/// Parses the core's LaTeX into a formula tree (see the module documentation).
+///
+/// # Errors
+/// Anything outside the vocabulary, or not well formed.
+pub fn parse(latex: &str) -> Result<Node, ParseError> {
+    let mut p = Parser { s: latex, i: 0 };
+    let node = p.row(&[])?;
+    p.skip_space();
+    if p.i < p.s.len() {
+        return Err(p.error("unexpected input"));
+    }
+    Ok(node)
+}
+
+/// The core's LaTeX as MathML Core: parsed and rendered, or, should the LaTeX be outside the
+/// vocabulary (a bug, which the tests look for across every panel), an `merror` that shows the
+/// LaTeX as text rather than a blank or a broken page.
+pub fn mathml(latex: &str, display: bool) -> String {
+    match parse(latex) {
+        Ok(node) => node.mathml(display),
+        Err(_) => {
+            let mut out = String::from(if display {
+                "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"
+            } else {
+                "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">"
+            });
+            out.push_str("<merror><mtext>");
+            escape(latex, &mut out);
+            out.push_str("</mtext></merror></math>");
+            out
+        }
+    }
+}
+
+struct Parser<'a> {
+    s: &'a str,
+    i: usize,
+}
+
+/// What ends a row.
+#[derive(Clone, Copy, PartialEq)]
+enum Stop {
+    Brace,
+    Cell,
+    Line,
+    End,
+    Right,
+    Bracket,
+}
+
+impl<'a> Parser<'a> {
+    fn error(&self, message: &str) -> ParseError {
+        ParseError {
+            at: self.i,
+            message: message.to_string(),
+        }
+    }
+
+    fn peek(&self) -> Option<char> {
+        self.s[self.i..].chars().next()
+    }
+
+    fn skip_space(&mut self) {
+        while let Some(c) = self.peek() {
+            if c.is_whitespace() {
+                self.i += c.len_utf8();
+            } else {
+                break;
+            }
+        }
+    }
+
+    /// The command after a backslash at `self.i` (letters, or one other character), without
+    /// consuming it.
+    fn command_at(&self, at: usize) -> Option<&'a str> {
+        let rest = self.s.get(at..)?.strip_prefix('\\')?;
+        let letters = rest
+            .char_indices()
+            .find(|(_, c)| !c.is_ascii_alphabetic())
+            .map_or(rest.len(), |(k, _)| k);
+        if letters > 0 {
+            Some(&rest[..letters])
+        } else {
+            rest.chars().next().map(|c| &rest[..c.len_utf8()])
+        }
+    }
+
+    /// What, if anything, ends the row at the current position.
+    fn stop_here(&self) -> Option<Stop> {
+        match self.peek()? {
+            '}' => Some(Stop::Brace),
+            '&' => Some(Stop::Cell),
+            ']' => Some(Stop::Bracket),
+            '\\' => match self.command_at(self.i)? {
+                "\\" => Some(Stop::Line),
+                "end" => Some(Stop::End),
+                "right" => Some(Stop::Right),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// Nodes up to one of `stops` (or the end of input); the stop itself is not consumed.
+    fn row(&mut self, stops: &[Stop]) -> Result<Node, ParseError> {
+        let mut items = Vec::new();
+        loop {
+            self.skip_space();
+            if self.i >= self.s.len() {
+                break;
+            }
+            if let Some(stop) = self.stop_here() {
+                if stops.contains(&stop) {
+                    break;
+                }
+                if stop != Stop::Bracket {
+                    return Err(self.error("unexpected end of a group"));
+                }
+            }
+            let atom = self.atom()?;
+            let atom = self.scripts(atom)?;
+            items.push(atom);
+        }
+        Ok(if items.len() == 1 {
+            items.pop().unwrap_or(Node::Row(Vec::new()))
+        } else {
+            Node::Row(items)
+        })
+    }
+
+    /// Sub- and superscripts (and primes) after a base.
+    fn scripts(&mut self, base: Node) -> Result<Node, ParseError> {
+        let mut sub = None;
+        let mut sup: Option<Node> = None;
+        loop {
+            self.skip_space();
+            match self.peek() {
+                Some('_') => {
+                    if sub.is_some() {
+                        return Err(self.error("double subscript"));
+                    }
+                    self.i += 1;
+                    sub = Some(self.argument()?);
+                }
+                Some('^') => {
+                    if sup.is_some() {
+                        return Err(self.error("double superscript"));
+                    }
+                    self.i += 1;
+                    sup = Some(self.argument()?);
+                }
+                Some('\'') => {
+                    if sup.is_some() {
+                        return Err(self.error("a prime after a superscript"));
+                    }
+                    self.i += 1;
+                    sup = Some(Node::Operator("′".into()));
+                }
+                _ => break,
+            }
+        }
+        if sub.is_none() && sup.is_none() {
+            return Ok(base);
+        }
+        Ok(Node::Scripts {
+            base: Box::new(base),
+            sub: sub.map(Box::new),
+            sup: sup.map(Box::new),
+        })
+    }
+
+    /// A braced group, or a single character or command (`\tfrac12`, `x^2`, `^\circ`).
+    fn argument(&mut self) -> Result<Node, ParseError> {
+        self.skip_space();
+        match self.peek() {
+            Some('{') => self.group(),
+            Some('\\') => self.atom(),
+            Some(c) if c.is_ascii_digit() => {
+                self.i += 1;
+                Ok(Node::Number(c.to_string()))
+            }
+            Some(c) if c.is_alphabetic() => {
+                self.i += c.len_utf8();
+                Ok(Node::Ident(c.to_string(), Style::Italic))
+            }
+            Some(c) if "+-*".contains(c) => {
+                self.i += 1;
+                Ok(Node::Operator(minus(c)))
+            }
+            _ => Err(self.error("a script or argument is missing")),
+        }
+    }
+
+    fn group(&mut self) -> Result<Node, ParseError> {
+        self.expect('{')?;
+        let inner = self.row(&[Stop::Brace])?;
+        self.expect('}')?;
+        Ok(inner)
+    }
+
+    fn expect(&mut self, c: char) -> Result<(), ParseError> {
+        self.skip_space();
+        if self.peek() == Some(c) {
+            self.i += c.len_utf8();
+            Ok(())
+        } else {
+            Err(self.error(&format!("expected {c}")))
+        }
+    }
+
+    /// The raw text of a braced group (for `\text`, `\operatorname`, environment names).
+    fn raw_group(&mut self) -> Result<&'a str, ParseError> {
+        self.expect('{')?;
+        let start = self.i;
+        let mut depth = 0usize;
+        for (k, c) in self.s[start..].char_indices() {
+            match c {
+                '{' => depth += 1,
+                '}' if depth == 0 => {
+                    self.i = start + k + 1;
+                    return Ok(&self.s[start..start + k]);
+                }
+                '}' => depth -= 1,
+                '\\' | '$' | '^' | '_' | '&' | '#' | '%' | '~' => {
+                    return Err(ParseError {
+                        at: start + k,
+                        message: "a special character inside text".into(),
+                    })
+                }
+                _ => {}
+            }
+        }
+        Err(self.error("unclosed brace"))
+    }
+
+    fn atom(&mut self) -> Result<Node, ParseError> {
+        let c = self.peek().ok_or_else(|| self.error("unexpected end"))?;
+        match c {
+            '{' => self.group(),
+            '\\' => self.command(),
+            '0'..='9' | '.' => {
+                let start = self.i;
+                while let Some(d) = self.peek() {
+                    if d.is_ascii_digit() || d == '.' {
+                        self.i += 1;
+                    } else {
+                        break;
+                    }
+                }
+                Ok(Node::Number(self.s[start..self.i].to_string()))
+            }
+            '^' | '_' => Err(self.error("a script without a base")),
+            '#' | '$' | '%' | '~' => Err(self.error("a special character")),
+            c if c.is_alphabetic() => {
+                self.i += c.len_utf8();
+                Ok(Node::Ident(c.to_string(), Style::Italic))
+            }
+            c => {
+                self.i += c.len_utf8();
+                Ok(Node::Operator(minus(c)))
+            }
+        }
+    }
+
+    fn command(&mut self) -> Result<Node, ParseError> {
+        let name = self
+            .command_at(self.i)
+            .ok_or_else(|| self.error("a lone backslash"))?;
+        let at = self.i;
+        self.i += 1 + name.len();
+        if let Some(&(_, em)) = SPACES.iter().find(|(n, _)| *n == name) {
+            return Ok(Node::Space(em));
+        }
+        if let Some((c, ident)) = symbol(name) {
+            return Ok(if ident {
+                Node::Ident(c.into(), Style::Italic)
+            } else {
+                Node::Operator(c.into())
+            });
+        }
+        if FUNCTIONS.contains(&name) {
+            return Ok(Node::Ident(name.into(), Style::Operator));
+        }
+        match name {
+            "frac" | "tfrac" | "dfrac" => {
+                let num = self.argument()?;
+                let den = self.argument()?;
+                Ok(Node::Fraction {
+                    num: Box::new(num),
+                    den: Box::new(den),
+                    small: name == "tfrac",
+                })
+            }
+            "sqrt" => {
+                self.skip_space();
+                if self.peek() == Some('[') {
+                    self.i += 1;
+                    let index = self.row(&[Stop::Bracket])?;
+                    self.expect(']')?;
+                    let radicand = self.argument()?;
+                    Ok(Node::Root {
+                        radicand: Box::new(radicand),
+                        index: Box::new(index),
+                    })
+                } else {
+                    Ok(Node::Sqrt(Box::new(self.argument()?)))
+                }
+            }
+            "text" | "mathrm" => {
+                Ok(Node::Text(self.raw_group()?.to_string())).map(|t| match (name, t) {
+                    ("mathrm", Node::Text(t)) => Node::Ident(t, Style::Upright),
+                    (_, t) => t,
+                })
+            }
+            "operatorname" => Ok(Node::Ident(self.raw_group()?.to_string(), Style::Operator)),
+            "mathbf" => {
+                let t = self.raw_group()?;
+                if t.chars().all(|c| c.is_alphanumeric()) && !t.is_empty() {
+                    Ok(Node::Ident(t.to_string(), Style::Bold))
+                } else {
+                    Err(self.error("\\mathbf takes letters only"))
+                }
+            }
+            "hat" => Ok(Node::Accent {
+                base: Box::new(self.argument()?),
+                accent: "^".into(),
+            }),
+            "textstyle" => Ok(Node::TextStyle),
+            "sum" => Ok(Node::Large("∑".into())),
+            "big" => {
+                self.skip_space();
+                let c = self
+                    .peek()
+                    .ok_or_else(|| self.error("\\big without a fence"))?;
+                if !"()[]|".contains(c) {
+                    return Err(self.error("\\big without a fence"));
+                }
+                self.i += 1;
+                Ok(Node::Big(c.to_string()))
+            }
+            "left" => {
+                let open = self.delimiter()?;
+                let body = self.row(&[Stop::Right])?;
+                if self.stop_here() != Some(Stop::Right) {
+                    return Err(self.error("\\left without \\right"));
+                }
+                self.i += "\\right".len();
+                let close = self.delimiter()?;
+                Ok(Node::Fenced {
+                    open,
+                    close,
+                    body: Box::new(body),
+                })
+            }
+            "begin" => {
+                let env = self.raw_group()?;
+                let rows = self.environment_rows()?;
+                let end = self.raw_group()?;
+                if end != env {
+                    return Err(self.error("\\end does not match its \\begin"));
+                }
+                match env {
+                    "bmatrix" => Ok(Node::Matrix(rows)),
+                    "gathered" => rows
+                        .into_iter()
+                        .map(|mut r| {
+                            if r.len() == 1 {
+                                Ok(r.pop().unwrap_or(Node::Row(Vec::new())))
+                            } else {
+                                Err(self.error("a line of gathered has an &"))
+                            }
+                        })
+                        .collect::<Result<Vec<_>, _>>()
+                        .map(Node::Lines),
+                    _ => Err(ParseError {
+                        at,
+                        message: format!("unknown environment {env}"),
+                    }),
+                }
+            }
+            _ => Err(ParseError {
+                at,
+                message: format!("unknown command \\{name}"),
+            }),
+        }
+    }
+
+    /// The rows of an environment up to its `\end` (which is left for the caller, the `\end`
+    /// consumed).
+    fn environment_rows(&mut self) -> Result<Vec<Vec<Node>>, ParseError> {
+        let mut rows = Vec::new();
+        let mut row = Vec::new();
+        loop {
+            let cell = self.row(&[Stop::Cell, Stop::Line, Stop::End])?;
+            row.push(cell);
+            match self.stop_here() {
+                Some(Stop::Cell) => self.i += 1,
+                Some(Stop::Line) => {
+                    self.i += 2;
+                    rows.push(std::mem::take(&mut row));
+                }
+                Some(Stop::End) => {
+                    self.i += "\\end".len();
+                    rows.push(row);
+                    break;
+                }
+                _ => return Err(self.error("an environment without \\end")),
+            }
+        }
+        let width = rows.first().map_or(0, Vec::len);
+        if rows.iter().any(|r| r.len() != width) {
+            return Err(self.error("rows of different lengths"));
+        }
+        Ok(rows)
+    }
+
+    /// A fence after `\left` or `\right`.
+    fn delimiter(&mut self) -> Result<String, ParseError> {
+        self.skip_space();
+        match self.peek() {
+            Some(c) if "()[]|.".contains(c) => {
+                self.i += 1;
+                Ok(if c == '.' {
+                    String::new()
+                } else {
+                    c.to_string()
+                })
+            }
+            Some('\\') => {
+                let name = self.command_at(self.i).unwrap_or("");
+                match symbol(name) {
+                    Some((c, false)) if "⟨⟩‖|{}".contains(c) => {
+                        self.i += 1 + name.len();
+                        Ok(c.to_string())
+                    }
+                    _ => Err(self.error("not a fence after \\left or \\right")),
+                }
+            }
+            _ => Err(self.error("a fence is missing after \\left or \\right")),
+        }
+    }
+}
+
+/// LaTeX's `-` is a minus sign.
+fn minus(c: char) -> String {
+    if c == '-' {
+        "−".into()
+    } else {
+        c.to_string()
+    }
+}
+
+fn escape(s: &str, out: &mut String) {
+    for c in s.chars() {
+        match c {
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+}
+
+/// Fences and separators, whose spacing MathML's operator dictionary would otherwise guess.
+fn is_fence(s: &str) -> bool {
+    matches!(s, "(" | ")" | "[" | "]" | "|" | "‖" | "⟨" | "⟩" | "{" | "}")
+}
+
+impl Node {
+    /// The formula as MathML Core (`<math>` with `display="block"` when `display`).
+    pub fn mathml(&self, display: bool) -> String {
+        let mut out = String::from(if display {
+            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"
+        } else {
+            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">"
+        });
+        self.mathml_into(&mut out);
+        out.push_str("</math>");
+        out
+    }
+
+    fn element(out: &mut String, tag: &str, attrs: &str, text: &str) {
+        out.push('<');
+        out.push_str(tag);
+        out.push_str(attrs);
+        out.push('>');
+        escape(text, out);
+        out.push_str("</");
+        out.push_str(tag);
+        out.push('>');
+    }
+
+    fn wrapped(out: &mut String, tag: &str, attrs: &str, children: &[&Node]) {
+        out.push('<');
+        out.push_str(tag);
+        out.push_str(attrs);
+        out.push('>');
+        for c in children {
+            c.mathml_arg(out);
+        }
+        out.push_str("</");
+        out.push_str(tag);
+        out.push('>');
+    }
+
+    /// As an argument of a fraction or script: exactly one element.
+    fn mathml_arg(&self, out: &mut String) {
+        match self {
+            Node::Row(items) if items.len() != 1 => {
+                out.push_str("<mrow>");
+                self.mathml_into(out);
+                out.push_str("</mrow>");
+            }
+            Node::Space(_) | Node::TextStyle => {
+                out.push_str("<mrow>");
+                self.mathml_into(out);
+                out.push_str("</mrow>");
+            }
+            // One element: the name without its function-application sign.
+            Node::Ident(t, Style::Operator) => Self::element(out, "mi", "", t),
+            _ => self.mathml_into(out),
+        }
+    }
+
+    fn mathml_into(&self, out: &mut String) {
+        match self {
+            Node::Number(n) => Self::element(out, "mn", "", n),
+            Node::Ident(t, style) => {
+                let attrs = match (style, t.chars().count()) {
+                    (Style::Bold, _) => " mathvariant=\"bold\"",
+                    (Style::Italic, _) | (Style::Upright | Style::Operator, 2..) => "",
+                    (Style::Upright | Style::Operator, _) => " mathvariant=\"normal\"",
+                };
+                Self::element(out, "mi", attrs, t);
+                if *style == Style::Operator {
+                    // Function application: no visible sign, the spacing of a function name.
+                    out.push_str("<mo>\u{2061}</mo>");
+                }
+            }
+            Node::Operator(o) => {
+                let attrs = if is_fence(o) {
+                    " stretchy=\"false\""
+                } else {
+                    ""
+                };
+                Self::element(out, "mo", attrs, o)
+            }
+            Node::Large(o) => Self::element(out, "mo", " largeop=\"true\"", o),
+            Node::Text(t) => Self::element(out, "mtext", "", t),
+            Node::Space(n) => {
+                out.push_str(&format!(
+                    "<mspace width=\"{}em\"></mspace>",
+                    crate::format::number(*n as f64 / 18.0, 4)
+                ));
+            }
+            Node::Row(items) => {
+                for (k, item) in items.iter().enumerate() {
+                    if *item == Node::TextStyle {
+                        // The rest of the row in text style.
+                        out.push_str("<mstyle displaystyle=\"false\">");
+                        for rest in &items[k + 1..] {
+                            rest.mathml_into(out);
+                        }
+                        out.push_str("</mstyle>");
+                        break;
+                    }
+                    item.mathml_into(out);
+                }
+            }
+            Node::Fraction { num, den, small } => {
+                if *small {
+                    out.push_str("<mstyle displaystyle=\"false\">");
+                }
+                Self::wrapped(out, "mfrac", "", &[num, den]);
+                if *small {
+                    out.push_str("</mstyle>");
+                }
+            }
+            Node::Sqrt(x) => {
+                out.push_str("<msqrt>");
+                x.mathml_into(out);
+                out.push_str("</msqrt>");
+            }
+            Node::Root { radicand, index } => Self::wrapped(out, "mroot", "", &[radicand, index]),
+            Node::Scripts { base, sub, sup } => match (sub, sup) {
+                (Some(b), Some(p)) => Self::wrapped(out, "msubsup", "", &[base, b, p]),
+                (Some(b), None) => Self::wrapped(out, "msub", "", &[base, b]),
+                (None, Some(p)) => Self::wrapped(out, "msup", "", &[base, p]),
+                (None, None) => base.mathml_into(out),
+            },
+            Node::Accent { base, accent } => {
+                out.push_str("<mover accent=\"true\">");
+                base.mathml_arg(out);
+                Self::element(out, "mo", "", accent);
+                out.push_str("</mover>");
+            }
+            Node::Fenced { open, close, body } => {
+                out.push_str("<mrow>");
+                if !open.is_empty() {
+                    Self::element(out, "mo", " fence=\"true\"", open);
+                }
+                body.mathml_into(out);
+                if !close.is_empty() {
+                    Self::element(out, "mo", " fence=\"true\"", close);
+                }
+                out.push_str("</mrow>");
+            }
+            Node::Big(f) => Self::element(
+                out,
+                "mo",
+                " fence=\"true\" stretchy=\"true\" minsize=\"1.2em\" maxsize=\"1.2em\"",
+                f,
+            ),
+            Node::Matrix(rows) => {
+                out.push_str("<mrow><mo fence=\"true\">[</mo>");
+                Self::table(out, rows.iter().map(|r| r.as_slice()), "matrix");
+                out.push_str("<mo fence=\"true\">]</mo></mrow>");
+            }
+            Node::Lines(lines) => {
+                Self::table(out, lines.iter().map(std::slice::from_ref), "lines");
+            }
+            Node::TextStyle => {}
+        }
+    }
+
+    fn table<'a>(out: &mut String, rows: impl Iterator<Item = &'a [Node]>, class: &str) {
+        out.push_str("<mtable class=\"");
+        out.push_str(class);
+        out.push_str("\">");
+        for row in rows {
+            out.push_str("<mtr>");
+            for cell in row {
+                out.push_str("<mtd>");
+                cell.mathml_into(out);
+                out.push_str("</mtd>");
+            }
+            out.push_str("</mtr>");
+        }
+        out.push_str("</mtable>");
+    }
+
+    /// The formula as LaTeX (amsmath), for copying.
+    pub fn latex(&self) -> String {
+        let mut out = String::new();
+        self.latex_into(&mut out);
+        out.trim().to_string()
+    }
+
+    fn latex_arg(&self, out: &mut String) {
+        match self {
+            Node::Number(n) if n.len() == 1 => out.push_str(n),
+            Node::Ident(t, Style::Italic) if t.len() == 1 => out.push_str(t),
+            _ => {
+                out.push('{');
+                self.latex_into(out);
+                out.push('}');
+            }
+        }
+    }
+
+    fn latex_into(&self, out: &mut String) {
+        let word = |out: &mut String, s: &str| {
+            // A command followed by a letter needs a separating space.
+            out.push_str(s);
+            out.push(' ');
+        };
+        match self {
+            Node::Number(n) => out.push_str(n),
+            Node::Ident(t, style) => match (style, symbol_command(t)) {
+                (Style::Italic, Some(cmd)) => word(out, &format!("\\{cmd}")),
+                (Style::Italic, None) => out.push_str(t),
+                (Style::Upright, _) => out.push_str(&format!("\\mathrm{{{t}}}")),
+                (Style::Bold, _) => out.push_str(&format!("\\mathbf{{{t}}}")),
+                (Style::Operator, _) if FUNCTIONS.contains(&t.as_str()) => {
+                    word(out, &format!("\\{t}"))
+                }
+                (Style::Operator, _) => out.push_str(&format!("\\operatorname{{{t}}}")),
+            },
+            Node::Operator(o) => match (o.as_str(), symbol_command(o)) {
+                ("−", _) => out.push('-'),
+                ("′", _) => out.push('\''),
+                ("{", _) => out.push_str("\\{"),
+                ("}", _) => out.push_str("\\}"),
+                (_, Some(cmd)) => word(out, &format!("\\{cmd}")),
+                (o, None) => out.push_str(o),
+            },
+            Node::Large(o) => word(out, &format!("\\{}", large_command(o))),
+            Node::Text(t) => out.push_str(&format!("\\text{{{t}}}")),
+            Node::Space(n) => match SPACES.iter().find(|(_, em)| em == n) {
+                Some((" ", _)) => out.push_str("\\ "),
+                Some((name, _)) if name.len() > 1 => word(out, &format!("\\{name}")),
+                Some((name, _)) => out.push_str(&format!("\\{name}")),
+                None => out.push_str(&format!("\\hspace{{{}em}}", *n as f64 / 18.0)),
+            },
+            // A row inside a row came from a braced group: braced again, the same tree.
+            Node::Row(items) => items.iter().for_each(|i| match i {
+                Node::Row(_) => i.latex_arg_braced(out),
+                _ => i.latex_into(out),
+            }),
+            Node::Fraction { num, den, small } => {
+                out.push_str(if *small { "\\tfrac" } else { "\\frac" });
+                num.latex_arg_braced(out);
+                den.latex_arg_braced(out);
+            }
+            Node::Sqrt(x) => {
+                out.push_str("\\sqrt");
+                x.latex_arg_braced(out);
+            }
+            Node::Root { radicand, index } => {
+                out.push_str("\\sqrt[");
+                index.latex_into(out);
+                out.push(']');
+                radicand.latex_arg_braced(out);
+            }
+            Node::Scripts { base, sub, sup } => {
+                base.latex_base(out);
+                if let Some(b) = sub {
+                    out.push('_');
+                    b.latex_arg(out);
+                }
+                if let Some(p) = sup {
+                    if **p == Node::Operator("′".into()) {
+                        out.push('\'');
+                    } else {
+                        out.push('^');
+                        p.latex_arg(out);
+                    }
+                }
+            }
+            Node::Accent { base, .. } => {
+                out.push_str("\\hat");
+                base.latex_arg_braced(out);
+            }
+            Node::Fenced { open, close, body } => {
+                out.push_str("\\left");
+                out.push_str(&latex_fence(open));
+                body.latex_into(out);
+                out.push_str("\\right");
+                out.push_str(&latex_fence(close));
+            }
+            Node::Big(f) => out.push_str(&format!("\\big{f}")),
+            Node::Matrix(rows) => {
+                out.push_str("\\begin{bmatrix} ");
+                Self::latex_rows(out, rows.iter().map(|r| r.as_slice()));
+                out.push_str(" \\end{bmatrix}");
+            }
+            Node::Lines(lines) => {
+                out.push_str("\\begin{gathered} ");
+                Self::latex_rows(out, lines.iter().map(std::slice::from_ref));
+                out.push_str(" \\end{gathered}");
+            }
+            Node::TextStyle => word(out, "\\textstyle"),
+        }
+    }
+
+    /// A base of scripts: braced unless it is one atom.
+    fn latex_base(&self, out: &mut String) {
+        match self {
+            Node::Row(_) | Node::Scripts { .. } | Node::Fraction { .. } => {
+                out.push('{');
+                self.latex_into(out);
+                out.push('}');
+            }
+            _ => self.latex_into(out),
+        }
+    }
+
+    fn latex_arg_braced(&self, out: &mut String) {
+        out.push('{');
+        self.latex_into(out);
+        out.push('}');
+    }
+
+    fn latex_rows<'a>(out: &mut String, rows: impl Iterator<Item = &'a [Node]>) {
+        for (k, row) in rows.enumerate() {
+            if k > 0 {
+                out.push_str(" \\\\ ");
+            }
+            for (j, cell) in row.iter().enumerate() {
+                if j > 0 {
+                    out.push_str(" & ");
+                }
+                cell.latex_into(out);
+            }
+        }
+    }
+
+    /// The formula as plain text (Unicode), for a plain copy and for screen readers' fallbacks:
+    /// fractions as (a)/(b), matrices as [[a, b], [c, d]], scripts with _ and ^.
+    pub fn text(&self) -> String {
+        let mut out = String::new();
+        self.text_into(&mut out);
+        out.split_whitespace().collect::<Vec<_>>().join(" ")
+    }
+
+    fn text_atom(&self, out: &mut String) {
+        let simple = matches!(self, Node::Number(_) | Node::Ident(..) | Node::Operator(_))
+            || matches!(self, Node::Row(items) if items.len() == 1);
+        if simple {
+            self.text_into(out);
+        } else {
+            out.push('(');
+            self.text_into(out);
+            out.push(')');
+        }
+    }
+
+    fn text_into(&self, out: &mut String) {
+        match self {
+            Node::Number(n) => out.push_str(n),
+            Node::Ident(t, Style::Operator) => {
+                out.push_str(t);
+                out.push(' ');
+            }
+            Node::Ident(t, _) | Node::Large(t) => out.push_str(t),
+            Node::Operator(o) => match o.as_str() {
+                "=" | "+" | "−" | "×" | "·" | "⇒" | "⇔" | "⟺" | "≈" | "≠" | "≤" | "≥" | "≡"
+                | "±" => {
+                    out.push(' ');
+                    out.push_str(o);
+                    out.push(' ');
+                }
+                "," => out.push_str(", "),
+                o => out.push_str(o),
+            },
+            Node::Text(t) => out.push_str(t),
+            Node::Space(n) if *n >= 18 => out.push_str("   "),
+            Node::Space(n) if *n > 0 => out.push(' '),
+            Node::Space(_) | Node::TextStyle => {}
+            Node::Row(items) => {
+                for (k, item) in items.iter().enumerate() {
+                    // A sign at the start or after another operator is unary: no spaces.
+                    let unary = matches!(item, Node::Operator(o) if o == "−" || o == "+")
+                        && (k == 0
+                            || matches!(&items[k - 1], Node::Operator(p) if !matches!(p.as_str(), ")" | "]" | "|" | "‖" | "⟩"))
+                            || matches!(&items[k - 1], Node::Space(_)));
+                    match item {
+                        Node::Operator(o) if unary => out.push_str(o),
+                        _ => item.text_into(out),
+                    }
+                }
+            }
+            Node::Fraction { num, den, .. } => {
+                num.text_atom(out);
+                out.push('/');
+                den.text_atom(out);
+            }
+            Node::Sqrt(x) => {
+                out.push('√');
+                x.text_atom(out);
+            }
+            Node::Root { radicand, index } => {
+                out.push_str("root(");
+                index.text_into(out);
+                out.push_str(", ");
+                radicand.text_into(out);
+                out.push(')');
+            }
+            Node::Scripts { base, sub, sup } => {
+                base.text_atom(out);
+                if let Some(b) = sub {
+                    out.push('_');
+                    b.text_atom(out);
+                }
+                if let Some(p) = sup {
+                    if **p == Node::Operator("′".into()) || **p == Node::Operator("∘".into()) {
+                        out.push_str(if **p == Node::Operator("∘".into()) {
+                            "°"
+                        } else {
+                            "′"
+                        });
+                    } else {
+                        out.push('^');
+                        p.text_atom(out);
+                    }
+                }
+            }
+            Node::Accent { base, .. } => {
+                base.text_into(out);
+                out.push('\u{0302}');
+            }
+            Node::Fenced { open, close, body } => {
+                out.push_str(open);
+                body.text_into(out);
+                out.push_str(close);
+            }
+            Node::Big(f) => out.push_str(f),
+            Node::Matrix(rows) => {
+                out.push('[');
+                for (k, row) in rows.iter().enumerate() {
+                    if k > 0 {
+                        out.push_str(", ");
+                    }
+                    out.push('[');
+                    for (j, cell) in row.iter().enumerate() {
+                        if j > 0 {
+                            out.push_str(", ");
+                        }
+                        cell.text_into(out);
+                    }
+                    out.push(']');
+                }
+                out.push(']');
+            }
+            Node::Lines(lines) => {
+                for (k, line) in lines.iter().enumerate() {
+                    if k > 0 {
+                        out.push_str(";  ");
+                    }
+                    line.text_into(out);
+                }
+            }
+        }
+    }
+}
+
+fn large_command(o: &str) -> &'static str {
+    match o {
+        "∑" => "sum",
+        "∏" => "prod",
+        _ => "sum",
+    }
+}
+
+fn latex_fence(f: &str) -> String {
+    match f {
+        "" => ".".into(),
+        "⟨" => "\\langle ".into(),
+        "⟩" => "\\rangle ".into(),
+        "‖" => "\\Vert ".into(),
+        "{" => "\\{".into(),
+        "}" => "\\}".into(),
+        f => f.into(),
+    }
+}

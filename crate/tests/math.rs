@@ -1,0 +1,256 @@
+//! The formula tree (`xform3d::math`): every formula every panel builds — the homework set's
+//! 46 problems across the 14 panels, in exact and decimal mode, x y z w and w x y z, at 6 and 15
+//! digits, and again with every number in the request replaced by an extreme one (1e-7, 3.6e17,
+//! 1e-300, −0, 1e15) — parses strictly, renders as well-formed MathML Core (elements of MathML
+//! Core only, no `merror`), and its LaTeX rendering reads back as the same tree.
+mod support;
+
+use serde::Deserialize;
+use support::*;
+use xform3d::math::{mathml, parse, Node};
+use xform3d::steps::Derivation;
+
+const HOMEWORK: &str = include_str!("../../tests/reference/homework.json");
+
+/// The elements of MathML Core (https://w3c.github.io/mathml-core/) the renderer may use.
+const MATHML_CORE: &[&str] = &[
+    "math",
+    "mi",
+    "mn",
+    "mo",
+    "mtext",
+    "mspace",
+    "mrow",
+    "mfrac",
+    "msqrt",
+    "mroot",
+    "mstyle",
+    "msub",
+    "msup",
+    "msubsup",
+    "mover",
+    "munder",
+    "munderover",
+    "mtable",
+    "mtr",
+    "mtd",
+    "mpadded",
+    "mphantom",
+];
+
+const MATHML_NS: &str = "http://www.w3.org/1998/Math/MathML";
+
+#[derive(Deserialize)]
+struct Set {
+    problems: Vec<Problem>,
+}
+
+#[derive(Deserialize)]
+struct Problem {
+    id: String,
+    half: String,
+    request: serde_json::Value,
+}
+
+fn derive(half: &str, request: serde_json::Value) -> Option<Derivation> {
+    match half {
+        "transform" => compute(request).ok(),
+        "rotation" => compute_rotation(request).ok(),
+        _ => compute_interpolation(request).ok().map(|i| i.derivation),
+    }
+}
+
+/// Well-formed XML, MathML Core elements only, in the MathML namespace, no `merror`.
+fn check_mathml(markup: &str) -> Result<(), String> {
+    let doc = roxmltree::Document::parse(markup).map_err(|e| format!("not well formed: {e}"))?;
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        let tag = node.tag_name();
+        if tag.namespace() != Some(MATHML_NS) || !MATHML_CORE.contains(&tag.name()) {
+            return Err(format!("<{}> is not MathML Core", tag.name()));
+        }
+    }
+    if doc.root_element().tag_name().name() != "math" {
+        return Err("the root is not <math>".into());
+    }
+    Ok(())
+}
+
+/// Parses strictly, renders valid MathML, and the LaTeX rendering reads back as the same tree.
+fn check_formula(latex: &str) -> Result<Node, String> {
+    let node = parse(latex).map_err(|e| format!("{e} in {latex}"))?;
+    let again = node.latex();
+    let back = parse(&again).map_err(|e| format!("its LaTeX {again} does not parse: {e}"))?;
+    if back != node {
+        return Err(format!("{latex} → {again} reads back as another tree"));
+    }
+    check_mathml(&node.mathml(true)).map_err(|e| format!("{e} in the MathML of {latex}"))?;
+    if node.text().is_empty() {
+        return Err(format!("{latex} has no text form"));
+    }
+    Ok(node)
+}
+
+/// Every formula and result label of a derivation; the count of formulas checked.
+fn check_derivation(d: &Derivation) -> Result<usize, String> {
+    let mut n = 0;
+    for step in &d.steps {
+        for latex in [&step.symbolic, &step.numeric] {
+            if !latex.is_empty() {
+                check_formula(latex).map_err(|e| format!("step {:?}: {e}", step.title))?;
+                n += 1;
+            }
+        }
+        for m in &step.mathml {
+            check_mathml(m).map_err(|e| format!("step {:?}: {e}", step.title))?;
+        }
+        if step.mathml.len() != 1 + usize::from(!step.numeric.is_empty()) {
+            return Err(format!("step {:?} lacks its MathML", step.title));
+        }
+    }
+    for r in &d.results {
+        check_formula(&format!("{} =", r.label)).map_err(|e| format!("result label: {e}"))?;
+        check_mathml(&r.mathml).map_err(|e| format!("result {}: {e}", r.label))?;
+        n += 1;
+    }
+    Ok(n)
+}
+
+/// The request with every number-like text leaf replaced by `value`.
+fn with_numbers(v: &serde_json::Value, value: &str) -> serde_json::Value {
+    match v {
+        serde_json::Value::String(s) if s.trim().parse::<f64>().is_ok() => value.into(),
+        serde_json::Value::Array(a) => a.iter().map(|x| with_numbers(x, value)).collect(),
+        serde_json::Value::Object(o) => o
+            .iter()
+            .map(|(k, x)| (k.clone(), with_numbers(x, value)))
+            .collect(),
+        other => other.clone(),
+    }
+}
+
+fn with_options(
+    v: &serde_json::Value,
+    exact: bool,
+    wxyz: bool,
+    precision: u32,
+) -> serde_json::Value {
+    let mut v = v.clone();
+    v["options"]["exact"] = exact.into();
+    v["options"]["quat_order"] = (if wxyz { "wxyz" } else { "xyzw" }).into();
+    v["options"]["precision"] = precision.into();
+    v
+}
+
+#[test]
+fn every_formula_of_every_panel_parses_and_renders_as_mathml_core() {
+    let set: Set = serde_json::from_str(HOMEWORK).unwrap();
+    let mut formulas = 0;
+    let mut derivations = 0;
+    let mut failures = Vec::new();
+    for p in &set.problems {
+        let mut requests = Vec::new();
+        for exact in [true, false] {
+            for wxyz in [false, true] {
+                for precision in [6, 15] {
+                    requests.push(with_options(&p.request, exact, wxyz, precision));
+                }
+            }
+        }
+        for extreme in ["1e-7", "3.6e17", "1e-300", "-0", "1e15", "-123456.789"] {
+            requests.push(with_numbers(&p.request, extreme));
+            requests.push(with_options(
+                &with_numbers(&p.request, extreme),
+                false,
+                true,
+                15,
+            ));
+        }
+        for request in requests {
+            // Extreme inputs may be refused (P1 = P2, a zero quaternion): refused is fine here.
+            let Some(d) = derive(&p.half, request) else {
+                continue;
+            };
+            derivations += 1;
+            match check_derivation(&d) {
+                Ok(n) => formulas += n,
+                Err(e) => failures.push(format!("{}: {e}", p.id)),
+            }
+        }
+    }
+    println!("math: {formulas} formulas of {derivations} derivations parsed and rendered");
+    assert!(
+        failures.is_empty(),
+        "{} failures, first: {:#?}",
+        failures.len(),
+        &failures[..failures.len().min(5)]
+    );
+    assert!(
+        derivations > 700 && formulas > 9_000,
+        "too few checked: {derivations}, {formulas}"
+    );
+}
+
+#[test]
+fn malformed_latex_is_refused_by_name() {
+    for (latex, cause) in [
+        ("x^2^3", "double superscript"),
+        ("{1 \\times 10^{-7}^\\circ", "double superscript"),
+        ("\\frac{1}", "missing"),
+        ("\\left( x", "\\right"),
+        ("x \\right)", "unexpected"),
+        (
+            "\\begin{bmatrix} 1 & 2 \\\\ 3 \\end{bmatrix}",
+            "different lengths",
+        ),
+        ("\\begin{bmatrix} 1 \\end{pmatrix}", "does not match"),
+        ("\\foo", "unknown command"),
+        ("a}", "unexpected"),
+        ("\\text{a$b}", "special character"),
+        ("x_", "missing"),
+    ] {
+        let e = parse(latex).expect_err(latex);
+        assert!(e.message.contains(cause), "{latex}: {e}");
+    }
+}
+
+#[test]
+fn an_unparsable_formula_is_shown_as_an_error_with_its_text_not_dropped() {
+    let m = mathml("x^2^3 <b>", true);
+    assert!(
+        m.contains("<merror><mtext>x^2^3 &lt;b&gt;</mtext></merror>"),
+        "{m}"
+    );
+    assert!(roxmltree::Document::parse(&m).is_ok());
+}
+
+#[test]
+fn the_renderers_agree_on_a_lecture_formula() {
+    let node = parse("R_x(\\theta) = \\begin{bmatrix} 1 & 0 \\\\ 0 & \\cos\\theta \\end{bmatrix},\\quad q^{-1} = \\frac{q^*}{\\lVert q \\rVert^2}").unwrap();
+    assert_eq!(
+        node.text(),
+        "R_x(θ) = [[1, 0], [0, cos θ]], q^(−1) = (q^*)/(‖q‖^2)"
+    );
+    let m = node.mathml(true);
+    assert!(m.starts_with("<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"));
+    assert!(m.contains("<msub><mi>R</mi><mi>x</mi></msub>"), "{m}");
+    assert!(
+        m.contains(
+            "<mrow><mo fence=\"true\">[</mo><mtable class=\"matrix\"><mtr><mtd><mn>1</mn></mtd>"
+        ),
+        "{m}"
+    );
+    assert!(m.contains("<mi>cos</mi><mo>\u{2061}</mo><mi>θ</mi>"), "{m}");
+    assert!(
+        m.contains("<mfrac><msup><mi>q</mi><mo>*</mo></msup>"),
+        "{m}"
+    );
+    assert_eq!(parse(&node.latex()).unwrap(), node);
+}
+
+#[test]
+fn a_tiny_angle_is_one_superscript_in_every_renderer() {
+    // The scientific form is braced by the formatter, so the degree sign is its own script.
+    let latex = format!("{}^\\circ", xform3d::format::latex_number(1e-7, 6));
+    let node = check_formula(&latex).unwrap();
+    assert_eq!(node.text(), "(1 × 10^(−7))°");
+}
