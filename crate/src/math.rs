@@ -442,6 +442,11 @@ impl<'a> Parser<'a> {
                 self.i += c.len_utf8();
                 Ok(Node::Ident(c.to_string(), Style::Italic))
             }
+            ':' if self.s[self.i..].starts_with(":=") => {
+                // One relation, as TeX spaces it (two would be spaced apart).
+                self.i += 2;
+                Ok(Node::Operator(":=".into()))
+            }
             c => {
                 self.i += c.len_utf8();
                 Ok(Node::Operator(minus(c)))
@@ -628,6 +633,19 @@ impl<'a> Parser<'a> {
     }
 }
 
+/// A sign at the start of a row or after another operator (not a closing fence), a space or a
+/// function name is unary: drawn without the spaces of a binary operator (`(−θ)`, `⟨−½`).
+fn is_unary(items: &[Node], k: usize) -> bool {
+    let sign = matches!(&items[k], Node::Operator(o) if matches!(o.as_str(), "−" | "+" | "±"));
+    sign && (k == 0
+        || match &items[k - 1] {
+            Node::Operator(p) => !matches!(p.as_str(), ")" | "]" | "|" | "‖" | "⟩" | "′" | "!"),
+            Node::Space(_) | Node::Ident(_, Style::Operator) | Node::TextStyle => true,
+            Node::Big(f) => matches!(f.as_str(), "(" | "["),
+            _ => false,
+        })
+}
+
 /// LaTeX's `-` is a minus sign.
 fn minus(c: char) -> String {
     if c == '-' {
@@ -713,21 +731,12 @@ impl Node {
     fn mathml_into(&self, out: &mut String) {
         match self {
             Node::Number(n) => Self::element(out, "mn", "", n),
-            Node::Ident(t, style) => {
-                let attrs = match (style, t.chars().count()) {
-                    (Style::Bold, _) => " mathvariant=\"bold\"",
-                    (Style::Italic, _) | (Style::Upright | Style::Operator, 2..) => "",
-                    (Style::Upright | Style::Operator, _) => " mathvariant=\"normal\"",
-                };
-                Self::element(out, "mi", attrs, t);
-                if *style == Style::Operator {
-                    // Function application: no visible sign, the spacing of a function name.
-                    out.push_str("<mo>\u{2061}</mo>");
-                }
-            }
+            Node::Ident(t, style) => Self::ident(out, t, *style, None),
             Node::Operator(o) => {
+                // Fences as TeX spaces them (none), not as MathML's dictionary guesses for
+                // an operator in the middle of a row.
                 let attrs = if is_fence(o) {
-                    " stretchy=\"false\""
+                    " stretchy=\"false\" lspace=\"0\" rspace=\"0\""
                 } else {
                     ""
                 };
@@ -743,16 +752,20 @@ impl Node {
             }
             Node::Row(items) => {
                 for (k, item) in items.iter().enumerate() {
-                    if *item == Node::TextStyle {
-                        // The rest of the row in text style.
-                        out.push_str("<mstyle displaystyle=\"false\">");
-                        for rest in &items[k + 1..] {
-                            rest.mathml_into(out);
+                    match item {
+                        Node::TextStyle => {
+                            // The rest of the row in text style.
+                            out.push_str("<mstyle displaystyle=\"false\">");
+                            Node::Row(items[k + 1..].to_vec()).mathml_into(out);
+                            out.push_str("</mstyle>");
+                            break;
                         }
-                        out.push_str("</mstyle>");
-                        break;
+                        Node::Operator(o) if is_unary(items, k) => {
+                            Self::element(out, "mo", " lspace=\"0\" rspace=\"0\"", o)
+                        }
+                        Node::Ident(t, style) => Self::ident(out, t, *style, items.get(k + 1)),
+                        _ => item.mathml_into(out),
                     }
-                    item.mathml_into(out);
                 }
             }
             Node::Fraction { num, den, small } => {
@@ -796,7 +809,7 @@ impl Node {
             Node::Big(f) => Self::element(
                 out,
                 "mo",
-                " fence=\"true\" stretchy=\"true\" minsize=\"1.2em\" maxsize=\"1.2em\"",
+                " fence=\"true\" stretchy=\"true\" minsize=\"1.2em\" maxsize=\"1.2em\" lspace=\"0\" rspace=\"0\"",
                 f,
             ),
             Node::Matrix(rows) => {
@@ -808,6 +821,37 @@ impl Node {
                 Self::table(out, lines.iter().map(std::slice::from_ref), "lines");
             }
             Node::TextStyle => {}
+        }
+    }
+
+    /// An identifier; after a function name the invisible function application, with TeX's
+    /// thin space before an operand (`cos θ`, but `slerp(q₁, q₂, t)` and `Lerp =`).
+    fn ident(out: &mut String, t: &str, style: Style, next: Option<&Node>) {
+        let attrs = match (style, t.chars().count()) {
+            (Style::Bold, _) => " mathvariant=\"bold\"",
+            (Style::Italic, _) | (Style::Upright | Style::Operator, 2..) => "",
+            (Style::Upright | Style::Operator, _) => " mathvariant=\"normal\"",
+        };
+        Self::element(out, "mi", attrs, t);
+        if style == Style::Operator {
+            // The thin space only before an operand written without parentheses.
+            let operand = matches!(
+                next,
+                Some(
+                    Node::Ident(..)
+                        | Node::Number(_)
+                        | Node::Scripts { .. }
+                        | Node::Fraction { .. }
+                        | Node::Sqrt(_)
+                        | Node::Accent { .. }
+                        | Node::Row(_)
+                )
+            );
+            out.push_str(if operand {
+                "<mo lspace=\"0\" rspace=\"0.1667em\">\u{2061}</mo>"
+            } else {
+                "<mo>\u{2061}</mo>"
+            });
         }
     }
 
@@ -1017,13 +1061,8 @@ impl Node {
             Node::Space(_) | Node::TextStyle => {}
             Node::Row(items) => {
                 for (k, item) in items.iter().enumerate() {
-                    // A sign at the start or after another operator is unary: no spaces.
-                    let unary = matches!(item, Node::Operator(o) if o == "−" || o == "+")
-                        && (k == 0
-                            || matches!(&items[k - 1], Node::Operator(p) if !matches!(p.as_str(), ")" | "]" | "|" | "‖" | "⟩"))
-                            || matches!(&items[k - 1], Node::Space(_)));
                     match item {
-                        Node::Operator(o) if unary => out.push_str(o),
+                        Node::Operator(o) if is_unary(items, k) => out.push_str(o),
                         _ => item.text_into(out),
                     }
                 }

@@ -239,7 +239,21 @@ fn the_renderers_agree_on_a_lecture_formula() {
         ),
         "{m}"
     );
-    assert!(m.contains("<mi>cos</mi><mo>\u{2061}</mo><mi>θ</mi>"), "{m}");
+    // cos θ with TeX's thin space after the function name; none before a parenthesis.
+    assert!(
+        m.contains("<mi>cos</mi><mo lspace=\"0\" rspace=\"0.1667em\">\u{2061}</mo><mi>θ</mi>"),
+        "{m}"
+    );
+    let slerp = parse("\\operatorname{slerp}(q_1, -q_2, t) - 1")
+        .unwrap()
+        .mathml(true);
+    assert!(slerp.contains("<mi>slerp</mi><mo>\u{2061}</mo><mo stretchy=\"false\" lspace=\"0\" rspace=\"0\">(</mo>"), "{slerp}");
+    // The unary minus is drawn close to its operand, the binary one spaced.
+    assert!(
+        slerp.contains("<mo>,</mo><mo lspace=\"0\" rspace=\"0\">−</mo><msub>"),
+        "{slerp}"
+    );
+    assert!(slerp.contains("<mo>−</mo><mn>1</mn>"), "{slerp}");
     assert!(
         m.contains("<mfrac><msup><mi>q</mi><mo>*</mo></msup>"),
         "{m}"
