@@ -262,3 +262,34 @@ pub fn parse_paste(text: &str, angle_unit: &str) -> Result<JsValue, JsValue> {
     };
     respond(crate::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
 }
+
+/// The derivation as a LaTeX document or Markdown, or one step of it: `half` is "transform",
+/// "rotation" or "interpolation" and `req` the request the panel computes (read by the same code
+/// as `compute`, `computeRotation` and `interpolate`); `kind` "latex" | "markdown"; `given`
+/// `[{ label, text, field? }]`; `step` from 0, or undefined for the whole document. Returns the
+/// text, or throws `{ field, message }`.
+#[wasm_bindgen(js_name = copyDerivation)]
+pub fn copy_derivation(
+    half: &str,
+    req: JsValue,
+    kind: &str,
+    title: &str,
+    given: JsValue,
+    step: Option<u32>,
+) -> Result<String, JsValue> {
+    use crate::document::{self, Computation};
+    let c = match half {
+        "transform" => Computation::Transform(request(req)?),
+        "rotation" => Computation::Rotation(request(req)?),
+        "interpolation" => Computation::Interpolation(request(req)?),
+        _ => {
+            return Err(to_js(&FieldError::new(
+                "half",
+                "The half is transform, rotation or interpolation",
+            )))
+        }
+    };
+    let kind = document::Kind::parse(kind).map_err(|e| to_js(&e))?;
+    let given: Vec<document::Given> = request(given)?;
+    document::copy(&c, kind, title, &given, step.map(|k| k as usize)).map_err(|e| to_js(&e))
+}

@@ -28,6 +28,7 @@ pub mod chain;
 pub mod checker;
 pub mod conversions;
 pub mod decompose;
+pub mod document;
 pub mod euler;
 pub mod exact;
 pub mod export;

@@ -178,6 +178,13 @@ fn symbol(name: &str) -> Option<(&'static str, bool)> {
         .map(|&(_, c, ident)| (c, ident))
 }
 
+/// The LaTeX command of a Greek letter or symbol character (`θ` → `theta`), for text that
+/// must become LaTeX.
+pub fn symbol_name(c: char) -> Option<&'static str> {
+    let mut buf = [0u8; 4];
+    symbol_command(c.encode_utf8(&mut buf))
+}
+
 fn symbol_command(c: &str) -> Option<&'static str> {
     SYMBOLS
         .iter()

@@ -23,11 +23,9 @@ function setUi(u) {
 }
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
-async function copyResult(r, button) {
-  // Exact forms where the exact-values box is ticked (LaTeX, plain, Markdown); every decimal at
-  // the Decimals setting, as shown.
-  const numbers = options.exact ? 'exact' : 'rounded';
-  const text = core.exportValue({ rows: exportRows(r.value), format: copy.format, numbers, precision: options.precision });
+/** Puts `text` on the clipboard (and in the copied box, to see it), and says so on the button. */
+async function writeCopy(text, button) {
+  const idle = button.textContent;
   const out = document.getElementById('copied');
   out.textContent = text;
   try {
@@ -36,7 +34,51 @@ async function copyResult(r, button) {
   } catch {
     button.textContent = 'Copy failed: the text is shown below';
   }
-  setTimeout(() => { button.textContent = 'Copy'; }, 1500);
+  setTimeout(() => { button.textContent = idle; }, 1500);
+}
+
+async function copyResult(r, button) {
+  // Exact forms where the exact-values box is ticked (LaTeX, plain, Markdown); every decimal at
+  // the Decimals setting, as shown.
+  const numbers = options.exact ? 'exact' : 'rounded';
+  const text = core.exportValue({ rows: exportRows(r.value), format: copy.format, numbers, precision: options.precision });
+  await writeCopy(text, button);
+}
+
+/** The panel's inputs as shown: each field's label and what was typed (for the copied
+ * derivation's "Given"; the core escapes them). */
+function givens(panel) {
+  const out = [];
+  for (const input of panel.section.querySelectorAll('form [data-field]')) {
+    if (input.closest('[hidden]') || input.type === 'checkbox' || input.type === 'radio') continue;
+    const text = String(input.value ?? '');
+    if (!text.trim() || input.localName === 'textarea') continue;
+    const named = input.labels && input.labels[0] ? input.labels[0].textContent : input.getAttribute('aria-label');
+    out.push({ label: (named || input.dataset.field).replace(/\s+/g, ' ').trim(), text, field: input.dataset.field });
+  }
+  return out;
+}
+
+/** The derivation on the page, copied as LaTeX (a document pdflatex compiles) or, where Copy as
+ * is Markdown, as Markdown; `step` copies that step alone. One call into the core, on click. */
+async function copyDerivation(panel, button, step) {
+  if (!panel.lastCopy) return;
+  const kind = copy.format === 'markdown' ? 'markdown' : 'latex';
+  try {
+    const { half, request } = panel.lastCopy;
+    const text = core.copyDerivation(half, request, kind, panelTitle(panel.spec), givens(panel), step);
+    await writeCopy(text, button);
+  } catch (err) {
+    showError(panel, err);
+  }
+}
+
+function copyActions(panel) {
+  return {
+    onCopy: copyResult,
+    onCopyStep: (k, button) => copyDerivation(panel, button, k),
+    onCopyDerivation: (button) => copyDerivation(panel, button),
+  };
 }
 const panels = new Map();
 
@@ -133,7 +175,8 @@ function update(panel) {
       if (panel.view) panel.view.updatePaths(r.curves, t);
       const charts = el('div', { class: 'charts' });
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend(r.curves));
-      panel.output.replaceChildren(charts, ...renderDerivation(r.derivation, { onCopy: copyResult }));
+      panel.lastCopy = { half: 'interpolation', request: { operation, options } };
+      panel.output.replaceChildren(charts, ...renderDerivation(r.derivation, copyActions(panel)));
       return;
     }
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
@@ -141,10 +184,11 @@ function update(panel) {
     clearErrors(panel);
     showReadings(panel, d.readings);
     panel.lastRequest = request;
+    panel.lastCopy = { half: panel.points ? 'transform' : 'rotation', request };
     remember(panel);
     panel.lastDerivation = d;
     if (panel.view) panel.view.update(viewData(d));
-    panel.output.replaceChildren(...renderDerivation(d, { onCopy: copyResult }), ...extras(panel, d, operation));
+    panel.output.replaceChildren(...renderDerivation(d, copyActions(panel)), ...extras(panel, d, operation));
     // The verdict follows the inputs: an answer checked before an edit is checked again.
     if (panel.runCheck) panel.runCheck();
   } catch (err) {
@@ -276,7 +320,7 @@ function buildPanel(p) {
   }
   const form = el('form', { class: 'inputs', autocomplete: 'off', novalidate: '' });
   form.addEventListener('submit', (e) => e.preventDefault());
-  const panel = { id: p.id, section, exampleLoaded: loaded };
+  const panel = { id: p.id, spec: p, section, exampleLoaded: loaded };
   const changed = () => {
     if (panel.exampleLoaded) panel.exampleLoaded.textContent = '';
     update(panel);

@@ -70,18 +70,26 @@ export function valueTable(value, testid) {
   return table;
 }
 
-/** The steps of a derivation as an ordered list. */
-export function steps(derivation) {
+/** A small Copy button that runs `action(button)`. */
+function copyButton(label, action, { text = 'Copy', ...attrs } = {}) {
+  const button = el('button', { type: 'button', class: 'copy', 'aria-label': label, ...attrs }, text);
+  button.addEventListener('click', () => action(button));
+  return button;
+}
+
+/** The steps of a derivation as an ordered list (each with a Copy button when `onCopyStep`). */
+export function steps(derivation, { onCopyStep } = {}) {
   const list = el('ol', { class: 'steps', 'data-testid': 'steps' });
-  for (const step of derivation.steps) {
+  derivation.steps.forEach((step, k) => {
     const li = el('li', { class: 'step' });
     const details = el('details', { open: '' });
     details.append(el('summary', {}, step.title));
+    if (onCopyStep) details.append(copyButton(`Copy step ${k + 1}`, (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
     details.append(el('p', { class: 'explanation' }, step.explanation));
     for (const formula of step.mathml) details.append(math(formula));
     li.append(details);
     list.append(li);
-  }
+  });
   return list;
 }
 
@@ -94,7 +102,7 @@ export function exportRows(value) {
   return [[value.value]];
 }
 
-export function renderDerivation(d, { onCopy } = {}) {
+export function renderDerivation(d, { onCopy, onCopyStep, onCopyDerivation } = {}) {
   const result = el('div', { class: 'result' });
   d.results.forEach((r, i) => {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
@@ -113,7 +121,13 @@ export function renderDerivation(d, { onCopy } = {}) {
     for (const w of d.warnings) box.append(el('p', {}, w));
     out.push(box);
   }
-  out.push(conventions(d), steps(d));
+  out.push(conventions(d));
+  if (onCopyDerivation) {
+    const bar = el('div', { class: 'derivation-copy' });
+    bar.append(copyButton('Copy the derivation', onCopyDerivation, { text: 'Copy the derivation', 'data-testid': 'copy-derivation' }));
+    out.push(bar);
+  }
+  out.push(steps(d, { onCopyStep }));
   return out;
 }
 

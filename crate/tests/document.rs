@@ -1,0 +1,185 @@
+//! Copying the derivation (`xform3d::document`): for every panel of the homework set, the whole
+//! worked solution as LaTeX and as Markdown — every sentence's characters mapped (none left as
+//! a code point), every formula one the strict reader accepts, the student's text escaped — and,
+//! where pdflatex is installed (`make test` installs it and sets XFORM3D_PDFLATEX=1), each LaTeX
+//! document compiles with no error, the 7-matrix and SQUAD derivations among them.
+mod support;
+
+use std::process::Command;
+
+use serde::Deserialize;
+use xform3d::document::{self, Computation, Given, Kind};
+
+const HOMEWORK: &str = include_str!("../../tests/reference/homework.json");
+
+#[derive(Deserialize)]
+struct Set {
+    problems: Vec<Problem>,
+}
+
+#[derive(Deserialize)]
+struct Problem {
+    id: String,
+    panel: String,
+    half: String,
+    request: serde_json::Value,
+}
+
+/// A student's text with every character LaTeX or Markdown could take as markup.
+const NASTY: &str = "\\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ";
+
+/// What the page's buttons send for problem `p`.
+fn computation(p: &Problem) -> Computation {
+    let r = p.request.clone();
+    match p.half.as_str() {
+        "transform" => Computation::Transform(serde_json::from_value(r).unwrap()),
+        "rotation" => Computation::Rotation(serde_json::from_value(r).unwrap()),
+        _ => Computation::Interpolation(serde_json::from_value(r).unwrap()),
+    }
+}
+
+fn given() -> Vec<Given> {
+    serde_json::from_value(serde_json::json!([
+        { "label": "Angle θ", "text": "asin(0.5)", "field": "angle" },
+        { "label": "A note", "text": NASTY },
+    ]))
+    .unwrap()
+}
+
+fn copy(p: &Problem, kind: Kind, step: Option<usize>) -> Result<String, xform3d::FieldError> {
+    document::copy(
+        &computation(p),
+        kind,
+        &format!("{} — {}", p.panel, p.id),
+        &given(),
+        step,
+    )
+}
+
+fn problems() -> Vec<Problem> {
+    serde_json::from_str::<Set>(HOMEWORK).unwrap().problems
+}
+
+#[test]
+fn every_panel_copies_its_derivation_as_latex_and_markdown() {
+    let mut panels = std::collections::BTreeSet::new();
+    for p in problems() {
+        let latex = copy(&p, Kind::Latex, None).unwrap_or_else(|e| panic!("{}: {e}", p.id));
+        let markdown = copy(&p, Kind::Markdown, None).unwrap();
+        for doc in [&latex, &markdown] {
+            assert!(
+                !doc.contains("[U+"),
+                "{}: a character the copy does not know:\n{doc}",
+                p.id
+            );
+            assert!(doc.contains("Steps") && doc.contains("Result"), "{}", p.id);
+        }
+        assert!(
+            latex.starts_with("\\documentclass{article}")
+                && latex.trim_end().ends_with("\\end{document}")
+        );
+        assert!(latex.contains("\\usepackage{amsmath,amssymb}"));
+        // The student's text is escaped: no \input command, every special character quoted.
+        assert!(!latex.contains("\\input{"), "{latex}");
+        assert!(latex.contains("\\texttt{\\textbackslash{}input\\{/etc/passwd\\} \\$x\\$ \\& \\# \\% \\_ \\^{} \\~{} \\{\\}"), "{latex}");
+        assert!(
+            markdown.contains("`` \\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ ``"),
+            "{markdown}"
+        );
+        // Every display formula is one the strict reader accepts.
+        for f in latex.split("\\[").skip(1) {
+            let f = f.split("\\]").next().unwrap();
+            xform3d::math::parse(f).unwrap_or_else(|e| panic!("{}: {e} in {f}", p.id));
+        }
+        let steps = markdown.matches("$$\n").count() / 2;
+        assert!(steps >= 2, "{}: {steps} formulas", p.id);
+        // One step alone, and a step that does not exist refused by name.
+        let one = copy(&p, Kind::Markdown, Some(0)).unwrap();
+        assert!(one.starts_with("**") && one.contains("$$"), "{one}");
+        let e = copy(&p, Kind::Latex, Some(999)).unwrap_err();
+        assert_eq!(e.field, "step");
+        panels.insert(p.panel.clone());
+    }
+    assert_eq!(panels.len(), 14, "{panels:?}");
+}
+
+#[test]
+fn the_reading_of_an_expression_is_copied_beside_what_was_typed() {
+    let mut p = problems()
+        .into_iter()
+        .find(|p| p.panel == "rotate")
+        .unwrap();
+    p.request["operation"]["angle"] = "asin(0.5)".into();
+    let doc = copy(&p, Kind::Markdown, None).unwrap();
+    assert!(
+        doc.contains("- Angle θ: ` asin(0.5) ` (read as 30°)"),
+        "{doc}"
+    );
+}
+
+#[test]
+fn a_copy_is_latex_or_markdown_and_nothing_else() {
+    assert_eq!(Kind::parse("markdown").unwrap(), Kind::Markdown);
+    assert_eq!(Kind::parse("html").unwrap_err().field, "kind");
+}
+
+/// Compiles every panel's LaTeX document with pdflatex (when XFORM3D_PDFLATEX=1; `make test`
+/// sets it after installing TeX Live's base and recommended packages).
+#[test]
+fn pdflatex_compiles_every_panels_document() {
+    if std::env::var("XFORM3D_PDFLATEX").as_deref() != Ok("1") {
+        println!(
+            "pdflatex: not run (set XFORM3D_PDFLATEX=1 with pdflatex installed; make test does)"
+        );
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("xform3d-pdflatex-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut compiled = Vec::new();
+    let mut seen = std::collections::BTreeSet::new();
+    // The interpolation panel's derivation has LERP, SLERP and SQUAD steps.
+    let mut squad = false;
+    for p in problems() {
+        // One document per panel, and every interpolation problem (SQUAD among them).
+        if !seen.insert(p.panel.clone()) && p.panel != "interpolate" {
+            continue;
+        }
+        let latex = copy(&p, Kind::Latex, None).unwrap();
+        if latex.contains("\\textbf{SQUAD.}") {
+            squad = true;
+        }
+        let name = format!("{}.tex", p.id);
+        std::fs::write(dir.join(&name), &latex).unwrap();
+        let out = Command::new("pdflatex")
+            .args([
+                "-interaction=nonstopmode",
+                "-halt-on-error",
+                "-no-shell-escape",
+                &name,
+            ])
+            .current_dir(&dir)
+            .output()
+            .expect("pdflatex runs (XFORM3D_PDFLATEX=1 says it is installed)");
+        let log = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{}: pdflatex failed:\n{}",
+            p.id,
+            &log[log.len().saturating_sub(3000)..]
+        );
+        assert!(!log.contains("! "), "{}: a LaTeX error:\n{log}", p.id);
+        assert!(dir.join(format!("{}.pdf", p.id)).exists());
+        compiled.push(p.id.clone());
+    }
+    assert!(
+        compiled.iter().any(|id| id.starts_with("seven-matrix")),
+        "{compiled:?}"
+    );
+    assert!(squad, "no compiled document had the SQUAD step");
+    println!(
+        "pdflatex: {} documents compiled: {}",
+        compiled.len(),
+        compiled.join(", ")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

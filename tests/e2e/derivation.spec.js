@@ -1,0 +1,61 @@
+// Copying the derivation: the whole worked solution as a LaTeX document (Copy as: any LaTeX or
+// code format) or as Markdown (Copy as: Markdown), and one step alone; formulas drawn by the
+// core's MathML with no KaTeX on the page. (crate/tests/document.rs compiles the LaTeX of every
+// panel with pdflatex.)
+import { test, expect } from '@playwright/test';
+import { Calculator } from './pages/calculator.js';
+
+test('the 7-matrix derivation copies as a LaTeX document with every step', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('arbitrary_axis', { exact: true });
+  const steps = await calc.panel.locator('[data-testid="steps"] > li').count();
+  await calc.panel.getByTestId('copy-derivation').click();
+  await expect(calc.panel.getByTestId('copy-derivation')).toHaveText('Copied');
+  const tex = await page.evaluate(() => navigator.clipboard.readText());
+  expect(tex.startsWith('\\documentclass{article}')).toBe(true);
+  expect(tex.trim().endsWith('\\end{document}')).toBe(true);
+  expect(tex).toContain('\\usepackage{amsmath,amssymb}');
+  // What was given, each step (title, sentence, formulas), the result and the conventions.
+  expect(tex).toContain('\\subsection*{Given}');
+  expect(tex).toContain('Angle $\\theta$ (degrees): \\texttt{60}');
+  const body = tex.split('\\subsection*{Steps}')[1].split('\\subsection*{Result}')[0];
+  expect(body.match(/^\\item \\textbf\{/gm).length).toBe(steps);
+  expect(tex).toContain('\\textbf{Multiply the seven matrices, right to left.}');
+  expect(tex).toMatch(/\\\[ M=T\(P_0\)R_x\(-\\theta _x\)/);
+  expect(tex).toContain('\\subsection*{Conventions}');
+  expect(tex).not.toContain('[U+');
+});
+
+test('with Copy as Markdown the derivation is Markdown with $$ formulas, and one step copies alone', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('interpolate', { exact: true });
+  await page.locator('#opt-copy').selectOption('markdown');
+  await calc.panel.getByTestId('copy-derivation').click();
+  const md = await page.evaluate(() => navigator.clipboard.readText());
+  expect(md.startsWith('# ')).toBe(true);
+  expect(md).toContain('## Steps');
+  expect(md).toMatch(/\*\*SQUAD\.\*\* /);
+  expect(md).toContain('$$\n');
+  // The third step's own Copy button: that step only.
+  await calc.panel.getByTestId('copy-step').nth(2).click();
+  const one = await page.evaluate(() => navigator.clipboard.readText());
+  const title = await calc.panel.locator('[data-testid="steps"] > li').nth(2).locator('summary').textContent();
+  expect(one.startsWith(`**${title}.**`)).toBe(true);
+  expect(one).not.toContain('## Steps');
+});
+
+test('formulas are the core\'s MathML: no KaTeX, no error, brackets around matrices', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  expect(await page.locator('.katex, .katex-error, merror, .math-error').count()).toBe(0);
+  const m = calc.panel.locator('[data-testid="steps"] math').first();
+  await expect(m).toHaveAttribute('display', 'block');
+  expect(await calc.panel.locator('mtable.matrix').count()).toBeGreaterThan(0);
+  expect(await calc.panel.locator('mo[fence="true"]').first().textContent()).toBe('[');
+  // A tiny angle is one superscript, drawn (it was a KaTeX "Double superscript" error).
+  await calc.type('angle', '1e-7');
+  await expect(calc.panel.locator('[data-testid="steps"]')).toContainText('10');
+  expect(await page.locator('merror, .math-error').count()).toBe(0);
+});
