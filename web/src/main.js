@@ -1,7 +1,7 @@
 // The page: one panel per operation, one wasm call per edit, errors next to their fields, and the
 // last good result kept (dimmed) while the input is bad.
 import init, * as core from '../pkg/xform3d.js';
-import { el, renderDerivation, exportRows } from './render.js';
+import { el, showDerivation, exportRows } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention, setPasteReader } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
@@ -166,7 +166,9 @@ function update(panel) {
   try {
     const operation = withProduct(panel.editor.operation());
     if (panel.interpolation) {
+      const t0 = performance.now();
       const r = core.interpolate({ operation, options });
+      performance.measure('xform3d:compute', { start: t0 });
       clearErrors(panel);
       showReadings(panel, r.derivation.readings);
       remember(panel);
@@ -176,11 +178,14 @@ function update(panel) {
       const charts = el('div', { class: 'charts' });
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend(r.curves));
       panel.lastCopy = { half: 'interpolation', request: { operation, options } };
-      panel.output.replaceChildren(charts, ...renderDerivation(r.derivation, copyActions(panel)));
+      showDerivation(panel.output, r.derivation, copyActions(panel), { before: [charts] });
       return;
     }
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
+    const t0 = performance.now();
     const d = panel.points ? core.compute(request) : core.computeRotation(request);
+    // The one call into the core per edit, timed for the speed spec.
+    performance.measure('xform3d:compute', { start: t0 });
     clearErrors(panel);
     showReadings(panel, d.readings);
     panel.lastRequest = request;
@@ -188,7 +193,7 @@ function update(panel) {
     remember(panel);
     panel.lastDerivation = d;
     if (panel.view) panel.view.update(viewData(d));
-    panel.output.replaceChildren(...renderDerivation(d, copyActions(panel)), ...extras(panel, d, operation));
+    showDerivation(panel.output, d, copyActions(panel), { after: extras(panel, d, operation) });
     // The verdict follows the inputs: an answer checked before an edit is checked again.
     if (panel.runCheck) panel.runCheck();
   } catch (err) {
@@ -602,6 +607,8 @@ async function start() {
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
   show(currentPanel());
   document.body.dataset.ready = 'true';
+  // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page.
+  requestAnimationFrame(() => setTimeout(() => performance.mark('xform3d:first-result'), 0));
 }
 
 start();

@@ -86,14 +86,17 @@ export function steps(derivation, { onCopyStep } = {}) {
     details.append(el('summary', {}, step.title));
     if (onCopyStep) details.append(copyButton(`Copy step ${k + 1}`, (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
     details.append(el('p', { class: 'explanation' }, step.explanation));
-    for (const formula of step.mathml) details.append(math(formula));
+    for (const formula of step.mathml) {
+      const holder = math(formula);
+      holder.markup = formula;
+      details.append(holder);
+    }
     li.append(details);
     list.append(li);
   });
   return list;
 }
 
-/** A whole derivation: the results (prominent), the conventions, then the steps. */
 /** The rows of a value for export: a matrix as is, a vector as a column, a quaternion as a row. */
 export function exportRows(value) {
   if (value.kind === 'matrix') return value.rows;
@@ -102,33 +105,128 @@ export function exportRows(value) {
   return [[value.value]];
 }
 
-export function renderDerivation(d, { onCopy, onCopyStep, onCopyDerivation } = {}) {
-  const result = el('div', { class: 'result' });
-  d.results.forEach((r, i) => {
+/** The cells of a value in the order valueTable makes them: shown text and full value. */
+function cells(value) {
+  if (value.kind === 'matrix') return value.shown.flatMap((row, i) => row.map((t, j) => [t, value.rows[i][j]]));
+  if (value.kind === 'quaternion' || value.kind === 'vector') return value.shown.map((t, i) => [t, value.values[i]]);
+  return [[value.shown, value.value]];
+}
+
+function sameShape(a, b) {
+  if (a.kind !== b.kind) return false;
+  if (a.kind === 'matrix') return a.rows.length === b.rows.length && a.rows[0].length === b.rows[0].length;
+  if (a.kind === 'quaternion') return a.order === b.order;
+  if (a.kind === 'vector') return a.values.length === b.values.length;
+  return true;
+}
+
+/** Where a new derivation can be drawn over the old one in place: the same results (kinds and
+ * shapes), the same number of steps with as many formulas each. */
+function samePlan(a, b) {
+  return a.results.length === b.results.length
+    && a.results.every((r, i) => sameShape(r.value, b.results[i].value))
+    && a.steps.length === b.steps.length
+    && a.steps.every((s, i) => s.mathml.length === b.steps[i].mathml.length);
+}
+
+function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
+}
+
+/** A formula holder shows `markup` (parsed and swapped only when it changed). */
+function setMath(holder, markup) {
+  if (holder.markup === markup) return;
+  holder.replaceChildren(mathNode(markup));
+  holder.markup = markup;
+}
+
+function warningsBox(d) {
+  const box = el('div', { class: 'warnings', role: 'note', 'data-testid': 'warnings' });
+  for (const w of d.warnings || []) box.append(el('p', {}, w));
+  box.hidden = !(d.warnings && d.warnings.length);
+  return box;
+}
+
+/** Builds the derivation's nodes once; `view.d` is the derivation shown (buttons read it). */
+function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
+  const view = { d };
+  view.result = el('div', { class: 'result' });
+  view.figures = d.results.map((r, i) => {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
     if (i === 0) fig.dataset.testid = 'result-main';
-    fig.append(math(r.mathml, false), valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`));
-    if (onCopy) {
-      const button = el('button', { type: 'button', class: 'copy', 'aria-label': 'Copy this result' }, 'Copy');
-      button.addEventListener('click', () => onCopy(r, button));
-      fig.append(button);
-    }
-    result.append(fig);
+    const label = math(r.mathml, false);
+    label.markup = r.mathml;
+    const table = valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`);
+    fig.append(label, table);
+    if (onCopy) fig.append(copyButton('Copy this result', (b) => onCopy(view.d.results[i], b)));
+    view.result.append(fig);
+    return { fig, label, table };
   });
-  const out = [result];
-  if (d.warnings && d.warnings.length) {
-    const box = el('div', { class: 'warnings', role: 'note', 'data-testid': 'warnings' });
-    for (const w of d.warnings) box.append(el('p', {}, w));
-    out.push(box);
-  }
-  out.push(conventions(d));
+  view.warnings = warningsBox(d);
+  view.conventions = conventions(d);
+  view.top = [view.result, view.warnings, view.conventions];
   if (onCopyDerivation) {
     const bar = el('div', { class: 'derivation-copy' });
     bar.append(copyButton('Copy the derivation', onCopyDerivation, { text: 'Copy the derivation', 'data-testid': 'copy-derivation' }));
-    out.push(bar);
+    view.top.push(bar);
   }
-  out.push(steps(d, { onCopyStep }));
-  return out;
+  view.steps = steps(d, { onCopyStep });
+  view.top.push(view.steps);
+  return view;
+}
+
+/** Draws `next` over the view of the derivation shown before it, changing only what changed. */
+function patch(view, next) {
+  next.results.forEach((r, i) => {
+    const f = view.figures[i];
+    f.fig.dataset.label = r.label;
+    setMath(f.label, r.mathml);
+    const tds = f.table.querySelectorAll('td');
+    cells(r.value).forEach(([text, full], k) => {
+      setText(tds[k], text);
+      if (tds[k].title !== String(full)) tds[k].title = String(full);
+    });
+  });
+  const w = warningsBox(next);
+  if (w.textContent !== view.warnings.textContent || w.hidden !== view.warnings.hidden) {
+    view.warnings.replaceWith(w);
+    view.warnings = w;
+  }
+  if (next.conventions.join('\n') !== view.d.conventions.join('\n')) {
+    const c = conventions(next);
+    view.conventions.replaceWith(c);
+    view.conventions = c;
+  }
+  const items = view.steps.children;
+  next.steps.forEach((step, k) => {
+    const details = items[k].firstElementChild;
+    setText(details.querySelector('summary'), step.title);
+    setText(details.querySelector('.explanation'), step.explanation);
+    const holders = details.querySelectorAll(':scope > .math');
+    step.mathml.forEach((m, j) => setMath(holders[j], m));
+  });
+  view.d = next;
+}
+
+/**
+ * Shows a derivation in `output` (with `before` and `after` nodes around it, rebuilt each time):
+ * in place over the one shown before when it has the same plan — an edit changes numbers, so
+ * only the changed text and formulas are touched and the browser lays out only those — else
+ * built afresh.
+ */
+export function showDerivation(output, d, actions = {}, { before = [], after = [] } = {}) {
+  let view = output.derivationView;
+  if (!view || !samePlan(view.d, d)) {
+    view = build(d, actions);
+    view.before = el('div', { class: 'output-zone' });
+    view.after = el('div', { class: 'output-zone' });
+    output.derivationView = view;
+    output.replaceChildren(view.before, ...view.top, view.after);
+  } else {
+    patch(view, d);
+  }
+  view.before.replaceChildren(...before);
+  view.after.replaceChildren(...after);
 }
 
 export function conventions(derivation) {

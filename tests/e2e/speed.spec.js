@@ -1,0 +1,90 @@
+// What the user waits for (measurements, printed, not asserted; see the README):
+//   - first load: every file fetched until the first result is on screen, gzipped as served by a
+//     static host (sizes from web/dist), and when that first result was painted;
+//   - keystroke → everything painted (formulas included) on the 7-matrix and rotate panels over
+//     60 edits, and the one call into the core per edit (the page's `xform3d:compute` measure).
+import { test, expect } from '@playwright/test';
+import { gzipSync } from 'node:zlib';
+import { readFileSync, existsSync } from 'node:fs';
+
+const DIST = new URL('../../web/dist/', import.meta.url);
+const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+const quantile = (xs, q) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(q * xs.length))];
+
+test('first load: bytes until the first result, and when it is painted (printed)', async ({ page }) => {
+  await page.goto('./#arbitrary_axis');
+  await page.locator('body[data-ready="true"]').waitFor();
+  await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+  const seen = await page.evaluate(() => {
+    const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
+    const files = performance.getEntriesByType('resource')
+      .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
+      .map((e) => new URL(e.name).pathname);
+    return { first, files };
+  });
+  const files = ['/index.html', ...new Set(seen.files)];
+  let total = 0;
+  let wasm = 0;
+  const lines = [];
+  for (const f of files) {
+    const path = new URL(`.${f === '/' ? '/index.html' : f}`, DIST);
+    if (!existsSync(path)) continue;
+    const gz = gzipSync(readFileSync(path), { level: 9 }).length;
+    total += gz;
+    if (f.endsWith('.wasm')) wasm += gz;
+    lines.push(`    ${f.padEnd(52)} ${kb(gz).padStart(9)} gzip`);
+  }
+  console.log(`first load until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; first result painted ${seen.first.toFixed(0)} ms after navigation`);
+  expect(total).toBeGreaterThan(0);
+  expect(wasm).toBeGreaterThan(0);
+});
+
+for (const [panel, name] of [['arbitrary_axis', '7-matrix'], ['rotate', 'rotate']]) {
+  test(`keystroke → everything painted on the ${name} panel (printed)`, async ({ page }) => {
+    await page.goto(`./#${panel}`);
+    await page.locator('body[data-ready="true"]').waitFor();
+    await page.locator('section.panel:not([hidden]) [data-testid="result-main"]').waitFor();
+    const paint = [];
+    const compute = [];
+    for (let k = 0; k < 60; k++) {
+      const r = await page.evaluate((k) => new Promise((resolve) => {
+        const input = document.querySelector('section.panel:not([hidden]) [data-field="angle"]');
+        const out = document.querySelector('section.panel:not([hidden]) [data-testid="output"]');
+        const before = performance.getEntriesByName('xform3d:compute').length;
+        const t0 = performance.now();
+        // Everything painted: the paint after the last change to the output, once two frames in
+        // a row changed nothing (so work deferred to later frames is counted too).
+        let changed = false;
+        let painted = NaN;
+        let quiet = 0;
+        const obs = new MutationObserver(() => { changed = true; });
+        const frame = () => requestAnimationFrame(() => setTimeout(() => {
+          if (changed) {
+            changed = false;
+            quiet = 0;
+            painted = performance.now();
+          } else if (!Number.isNaN(painted) && ++quiet >= 2) {
+            obs.disconnect();
+            const m = performance.getEntriesByName('xform3d:compute');
+            resolve({ ms: painted - t0, compute: m.length > before ? m[m.length - 1].duration : NaN });
+            return;
+          }
+          frame();
+        }, 0));
+        frame();
+        obs.observe(out, { childList: true, subtree: true, characterData: true, attributes: true });
+        input.value = String(11 + ((k * 37) % 300) + 0.5);
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+      }), k);
+      paint.push(r.ms);
+      compute.push(r.compute);
+    }
+    const f = (xs, q) => quantile(xs, q).toFixed(2);
+    console.log(`speed: ${name} panel, 60 edits: keystroke → painted median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms; core call median ${f(compute, 0.5)} ms, p95 ${f(compute, 0.95)} ms`);
+    expect(paint.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
+    expect(compute.every((ms) => Number.isFinite(ms))).toBe(true);
+    // The last edit is what is shown, not a stale result.
+    await expect(page.locator('section.panel:not([hidden]) [data-testid="output"]')).not.toHaveClass(/stale/);
+    await expect(page.locator('section.panel:not([hidden]) [data-testid="steps"]')).toContainText('189');
+  });
+}
