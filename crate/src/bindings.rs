@@ -1,6 +1,11 @@
 //! The only `#[wasm_bindgen]` file: thin wrappers that convert between JavaScript values and the
 //! core's types, nothing else. Every export returns a `Result`, so bad input reaches the page as a
 //! `{ field, message }` object and never as a panic.
+//!
+//! Two builds: with the default feature `extra`, everything (the batch API, tests, and the page's
+//! second module); without it (`--no-default-features`), the page's first load: `compute`,
+//! `computeRotation` and `parsePaste` only, so link-time optimisation leaves out the
+//! interpolation, the checker, the exporter, the copied derivation and the batch loops.
 
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -46,6 +51,7 @@ pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
     >(req)?))
 }
 
+#[cfg(feature = "extra")]
 /// Interpolates keyframes: `{ operation: { keys, t, shortest?, sequence?, samples? }, options? }`
 /// (see `interpolation::InterpolateRequest`). Returns `{ derivation, curves }`, or throws
 /// `{ field, message }`.
@@ -56,6 +62,7 @@ pub fn interpolate(req: JsValue) -> Result<JsValue, JsValue> {
     >(req)?))
 }
 
+#[cfg(feature = "extra")]
 /// The batch sampler: one call fills wasm memory with n samples; JavaScript reads them through
 /// `new Float64Array(memory.buffer, sampler.quatsPtr, 4 * sampler.count)` (and `speedPtr`,
 /// `count`), created after the call.
@@ -64,6 +71,7 @@ pub struct Sampler {
     inner: crate::interpolation::Samples,
 }
 
+#[cfg(feature = "extra")]
 #[wasm_bindgen]
 impl Sampler {
     #[wasm_bindgen(constructor)]
@@ -104,12 +112,14 @@ impl Sampler {
     }
 }
 
+#[cfg(feature = "extra")]
 impl Default for Sampler {
     fn default() -> Self {
         Sampler::new()
     }
 }
 
+#[cfg(feature = "extra")]
 /// A batch of points (or directions) in wasm memory, transformed in place: JavaScript writes
 /// x, y, z per point into `new Float64Array(memory.buffer, batch.ptr, 3 * n)` after
 /// `resize(n)`, then calls one of the transforms with the 16 entries of M row by row. See
@@ -121,11 +131,13 @@ pub struct PointBatch {
     status: Vec<u8>,
 }
 
+#[cfg(feature = "extra")]
 fn matrix_arg(m: &[f64]) -> Result<glam::DMat4, JsValue> {
     let rows = crate::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
     Ok(crate::matrix::from_rows(&rows))
 }
 
+#[cfg(feature = "extra")]
 #[wasm_bindgen]
 impl PointBatch {
     #[wasm_bindgen(constructor)]
@@ -183,12 +195,14 @@ impl PointBatch {
     }
 }
 
+#[cfg(feature = "extra")]
 impl Default for PointBatch {
     fn default() -> Self {
         PointBatch::new()
     }
 }
 
+#[cfg(feature = "extra")]
 /// Checks a student's answer: `{ half: "transform" | "rotation", request, label?, answer }`.
 /// Returns `{ kind, message, format }`, or throws `{ field, message }`.
 #[wasm_bindgen(js_name = checkAnswer)]
@@ -198,6 +212,7 @@ pub fn check_answer(req: JsValue) -> Result<JsValue, JsValue> {
     >(req)?))
 }
 
+#[cfg(feature = "extra")]
 /// A result in a copy format: `{ rows: number[][], format, numbers?: "full" | "rounded" |
 /// "exact", precision? }` (a vector as rows of one entry, a quaternion as one row).
 #[wasm_bindgen(js_name = exportValue)]
@@ -231,6 +246,7 @@ pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
     )))
 }
 
+#[cfg(feature = "extra")]
 /// Code reproducing a rotation: `{ quaternion: [x, y, z, w] }` or `{ euler: { sequence,
 /// degrees: [θ₁, θ₂, θ₃] } }`. Returns `{ scipy, glam, threejs }`.
 #[wasm_bindgen]
@@ -263,6 +279,7 @@ pub fn parse_paste(text: &str, angle_unit: &str) -> Result<JsValue, JsValue> {
     respond(crate::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
 }
 
+#[cfg(feature = "extra")]
 /// The derivation as a LaTeX document or Markdown, or one step of it: `half` is "transform",
 /// "rotation" or "interpolation" and `req` the request the panel computes (read by the same code
 /// as `compute`, `computeRotation` and `interpolate`); `kind` "latex" | "markdown"; `given`

@@ -1,6 +1,8 @@
 // The page: one panel per operation, one wasm call per edit, errors next to their fields, and the
 // last good result kept (dimmed) while the input is bad.
-import init, * as core from '../pkg/xform3d.js';
+// The first load is the lean build (compute, computeRotation, parsePaste); everything else comes
+// from the second module, fetched when idle after the first result or on first use (loadExtra).
+import init, * as core from '../pkg-lite/xform3d.js';
 import { el, showDerivation, exportRows } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention, setPasteReader } from './editor.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
@@ -23,6 +25,27 @@ function setUi(u) {
 }
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
+// The second module: interpolation, the answer checker, copying and code snippets.
+let extra = null;
+let extraLoading = null;
+function loadExtra() {
+  if (!extraLoading) {
+    extraLoading = import('../pkg/xform3d.js').then(async (m) => {
+      await m.default();
+      extra = m;
+      document.body.dataset.extra = 'ready';
+      return m;
+    });
+    // A failed fetch is tried again on the next use.
+    extraLoading.catch(() => { extraLoading = null; });
+  }
+  return extraLoading;
+}
+
+function extraFailed(err) {
+  return { field: 'request', message: `This part of the calculator could not be loaded (${err && err.message ? err.message : err}); check the connection and try again.` };
+}
+
 /** Puts `text` on the clipboard (and in the copied box, to see it), and says so on the button. */
 async function writeCopy(text, button) {
   const idle = button.textContent;
@@ -41,7 +64,14 @@ async function copyResult(r, button) {
   // Exact forms where the exact-values box is ticked (LaTeX, plain, Markdown); every decimal at
   // the Decimals setting, as shown.
   const numbers = options.exact ? 'exact' : 'rounded';
-  const text = core.exportValue({ rows: exportRows(r.value), format: copy.format, numbers, precision: options.precision });
+  let m;
+  try {
+    m = await loadExtra();
+  } catch (err) {
+    button.textContent = extraFailed(err).message;
+    return;
+  }
+  const text = m.exportValue({ rows: exportRows(r.value), format: copy.format, numbers, precision: options.precision });
   await writeCopy(text, button);
 }
 
@@ -66,7 +96,8 @@ async function copyDerivation(panel, button, step) {
   const kind = copy.format === 'markdown' ? 'markdown' : 'latex';
   try {
     const { half, request } = panel.lastCopy;
-    const text = core.copyDerivation(half, request, kind, panelTitle(panel.spec), givens(panel), step);
+    const m = await loadExtra().catch((err) => { throw extraFailed(err); });
+    const text = m.copyDerivation(half, request, kind, panelTitle(panel.spec), givens(panel), step);
     await writeCopy(text, button);
   } catch (err) {
     showError(panel, err);
@@ -166,8 +197,14 @@ function update(panel) {
   try {
     const operation = withProduct(panel.editor.operation());
     if (panel.interpolation) {
+      if (!extra) {
+        // The interpolation lives in the second module: computed as soon as it is here.
+        panel.output.classList.add('stale');
+        loadExtra().then(() => update(panel), (err) => showError(panel, extraFailed(err)));
+        return;
+      }
       const t0 = performance.now();
-      const r = core.interpolate({ operation, options });
+      const r = extra.interpolate({ operation, options });
       performance.measure('xform3d:compute', { start: t0 });
       clearErrors(panel);
       showReadings(panel, r.derivation.readings);
@@ -217,14 +254,14 @@ function extras(panel, d, operation) {
   box.addEventListener('toggle', () => {
     if (!box.open || box.dataset.filled) return;
     box.dataset.filled = 'true';
-    try {
-      const snip = core.snippets(request);
+    loadExtra().then((m) => {
+      const snip = m.snippets(request);
       for (const [name, code] of [['scipy', snip.scipy], ['glam (Rust)', snip.glam], ['three.js', snip.threejs]]) {
         box.append(el('h4', {}, name), el('pre', {}, code));
       }
-    } catch (err) {
+    }).catch((err) => {
       box.append(el('p', { class: 'field-error' }, err && err.message ? err.message : String(err)));
-    }
+    });
   });
   return [box];
 }
@@ -284,8 +321,13 @@ function checker(panel, half) {
   const verdict = el('p', { class: 'verdict', role: 'status', 'data-testid': 'verdict' });
   const run = () => {
     if (!area.value.trim() || !panel.lastRequest) { verdict.textContent = ''; verdict.className = 'verdict'; return; }
+    if (!extra) {
+      verdict.textContent = 'Loading the answer checker…';
+      loadExtra().then(run, (err) => { verdict.textContent = extraFailed(err).message; verdict.className = 'verdict error'; });
+      return;
+    }
     try {
-      const v = core.checkAnswer({ half, request: panel.lastRequest, answer: area.value });
+      const v = extra.checkAnswer({ half, request: panel.lastRequest, answer: area.value });
       verdict.textContent = `${v.message} (read as ${v.format})`;
       verdict.className = `verdict ${v.kind}`;
     } catch (err) {
@@ -607,8 +649,12 @@ async function start() {
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
   show(currentPanel());
   document.body.dataset.ready = 'true';
-  // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page.
-  requestAnimationFrame(() => setTimeout(() => performance.mark('xform3d:first-result'), 0));
+  // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page. Then,
+  // when the page is idle, the second module.
+  requestAnimationFrame(() => setTimeout(() => {
+    performance.mark('xform3d:first-result');
+    (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(() => loadExtra().catch(() => {}));
+  }, 0));
 }
 
 start();

@@ -10,6 +10,8 @@ export class Calculator {
     await this.page.locator('body[data-ready="true"]').waitFor();
     this.panel = this.page.locator('section.panel:not([hidden])');
     await this.panel.getByTestId('result-main').waitFor();
+    // The second module (checker, copying, interpolation) is fetched when the page is idle.
+    await this.page.locator('body[data-extra="ready"]').waitFor();
     const box = this.page.locator('#opt-exact');
     if ((await box.isChecked()) !== exact) await box.setChecked(exact);
     await this.panel.getByTestId('result-main').waitFor();
