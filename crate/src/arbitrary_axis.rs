@@ -200,7 +200,7 @@ pub fn derive(
                 } else {
                     String::new()
                 },
-                crate::format::number(theta_x.to_degrees(), b.precision())
+                b.display().text(theta_x.to_degrees())
             ),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             &format!(
@@ -229,7 +229,7 @@ pub fn derive(
         "Ry(θy): turn v about y onto the z axis",
         &format!(
             "The slide's Ry(θy) has d on the diagonal and −αx top right: cos θy = d and sin θy = −αx, so θy = atan2(−αx, d) = {}° (negative when αx > 0). Afterwards v is the z axis.",
-            crate::format::number(theta_y.to_degrees(), b.precision())
+            b.display().text(theta_y.to_degrees())
         ),
         "\\cos\\theta_y = d,\\quad \\sin\\theta_y = -\\alpha_x,\\quad R_y(\\theta_y) = \\begin{bmatrix} d & 0 & -\\alpha_x & 0 \\\\ 0 & 1 & 0 & 0 \\\\ \\alpha_x & 0 & d & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         &format!(

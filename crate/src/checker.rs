@@ -489,6 +489,15 @@ fn result_name(label: &str) -> String {
 
 /// The verdict on a pasted answer against one result; the usual mistakes are tried only with
 /// `mistakes` (they recompute the request).
+impl CheckRequest {
+    fn options(&self) -> &Options {
+        match self {
+            CheckRequest::Transform { request, .. } => &request.options,
+            CheckRequest::Rotation { request, .. } => &request.options,
+        }
+    }
+}
+
 fn judge(
     req: &CheckRequest,
     value: &Value,
@@ -591,9 +600,10 @@ fn judge(
         Kind::Wrong,
         format!(
             "Not correct: the largest difference is {} at {place} (expected {}, got {}), and it matches none of the usual mistakes.",
-            crate::format::number(c.worst, 6),
-            crate::format::number(want[c.at], 6),
-            crate::format::number(got[c.at], 6)
+            // At the request's precision (and exact where the expected value is).
+            req.options().display().text(c.worst),
+            req.options().display().text(want[c.at]),
+            req.options().display().text(got[c.at])
         ),
         f,
     ))

@@ -216,7 +216,11 @@ pub enum Accepted {
 /// A matrix that flattens space (det 0), mirrors it (det < 0), scales it uniformly (c·R with
 /// c ≠ 1, whatever the size of c: 1e200·I is judged without overflowing), or is further from
 /// orthogonal than [`ROUNDED_TOL`] (the nearest rotation is offered when one was found).
-pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), FieldError> {
+pub fn check_rotation(
+    m: &DMat3,
+    field: &str,
+    d: crate::format::Display,
+) -> Result<(DMat3, Accepted), FieldError> {
     let big = m
         .to_cols_array()
         .iter()
@@ -235,7 +239,7 @@ pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), Field
         };
         let shown = m.determinant();
         let shown = if shown.is_finite() {
-            format!("det R = {}", crate::format::number(shown, 6))
+            format!("det R = {}", d.text(shown))
         } else {
             "det R < 0".to_string()
         };
@@ -253,8 +257,8 @@ pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), Field
             field,
             format!(
                 "This matrix is {} times a rotation: it scales space by that factor as well as turning it, so it is no rotation. Divide it by {} to get the rotation.",
-                crate::format::number(c, 6),
-                crate::format::number(c, 6)
+                d.text(c),
+                d.text(c)
             ),
         ));
     }
@@ -275,7 +279,7 @@ pub fn check_rotation(m: &DMat3, field: &str) -> Result<(DMat3, Accepted), Field
                 .iter()
                 .map(|row| {
                     row.iter()
-                        .map(|e| crate::format::number(*e, 6))
+                        .map(|e| d.text(*e))
                         .collect::<Vec<_>>()
                         .join(", ")
                 })
@@ -395,7 +399,7 @@ fn input_quaternion(
                         "What the two matrix forms do with a non-unit q",
                         &format!(
                             "|q| = {} is so large that |q|² is beyond the range of 64-bit numbers: the general form would give |q|² times the rotation, and the reduced form (which assumed |q| = 1) entries of the same size, so neither can be written down. Both are right once q is normalised, as above.",
-                            crate::format::number(n, b.precision())
+                            b.display().text(n)
                         ),
                         "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
                         &format!("|q| = {}", b.tex(n)),
@@ -474,7 +478,7 @@ fn input_quaternion(
             };
             let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
             let m3 = DMat3::from_mat4(m);
-            let (rot, accepted) = check_rotation(&m3, "rows")?;
+            let (rot, accepted) = check_rotation(&m3, "rows", b.display())?;
             let used = rows3(&DMat4::from_mat3(rot));
             match accepted {
                 Accepted::Exact => b.step(
@@ -705,7 +709,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
         .bv_components(q)
         .iter()
         .zip(["a", "b", "c", "d"])
-        .map(|((f, v), n)| format!("{n} = {f} = {}", crate::format::number(*v, b.precision())))
+        .map(|((f, v), n)| format!("{n} = {f} = {}", b.display().text(*v)))
         .collect::<Vec<_>>()
         .join(", ");
     let agree = match route {

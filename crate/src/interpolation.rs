@@ -880,7 +880,7 @@ pub fn interpolate(
         i + 1,
         i + 1,
         i + 2,
-        crate::format::number(local, b.precision())
+        b.display().text(local)
     );
     let lerp_raw = lerp(qa, qb, local);
     let lerp_n = norm(lerp_raw);
@@ -915,7 +915,7 @@ pub fn interpolate(
         match sg.circle {
             Circle::Ambiguous(u) => b.warning(&format!(
                 "{between} are opposite quaternions (q₂ = −q₁) and neither has an axis of its own, so no single great circle joins them: every turn by 360° about any axis does. The path shown turns about the {} axis.",
-                axis_name(u)
+                axis_name(u, b.display())
             )),
             Circle::Sensitive => b.warning(&format!(
                 "{between} are nearly opposite quaternions (|q₁ + q₂| < 10⁻⁶): the great circle between them is fixed only by their last digits, and a change in the eighth decimal can turn the path about another axis."
@@ -939,8 +939,8 @@ pub fn interpolate(
         ),
         (None, circle) => {
             let why = match circle {
-                Circle::FromAxis(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁: a turn by 360° apart), so sin Ω = 0 and the usual weights divide by zero; and every great circle through q₁ reaches −q₁. The keyframes' own axis, the {} axis, picks the circle: the turn about it, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u)),
-                Circle::Ambiguous(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁) and have no axis of their own, so the path is ambiguous: the turn about the {} axis is taken, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u)),
+                Circle::FromAxis(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁: a turn by 360° apart), so sin Ω = 0 and the usual weights divide by zero; and every great circle through q₁ reaches −q₁. The keyframes' own axis, the {} axis, picks the circle: the turn about it, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u, b.display())),
+                Circle::Ambiguous(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁) and have no axis of their own, so the path is ambiguous: the turn about the {} axis is taken, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u, b.display())),
                 _ => "The keyframes are nearly opposite quaternions, so sin Ω is tiny and the usual weights would magnify rounding: the circle is written as q(t) = q₁·cos(tΩ) + e·sin(tΩ), with e the unit part of q₂ perpendicular to q₁.".to_string(),
             };
             b.step(
@@ -1019,8 +1019,9 @@ pub fn interpolate(
     Ok(curves)
 }
 
-/// "x", "y", "z" for a coordinate axis, else the direction's components.
-fn axis_name(u: glam::DVec3) -> String {
+/// "x", "y", "z" for a coordinate axis, else the direction's components as the derivation
+/// shows numbers.
+fn axis_name(u: glam::DVec3, d: crate::format::Display) -> String {
     for (name, a) in [
         ("x", glam::DVec3::X),
         ("y", glam::DVec3::Y),
@@ -1035,7 +1036,7 @@ fn axis_name(u: glam::DVec3) -> String {
     }
     format!(
         "({})",
-        u.to_array().map(|c| crate::format::number(c, 6)).join(", ")
+        u.to_array().map(|c| d.text(c)).join(", ")
     )
 }
 

@@ -181,6 +181,15 @@ impl Options {
         }
     }
 
+    /// How this request's numbers are shown (its precision and exact mode), for text built
+    /// outside a derivation (the checker's verdicts).
+    pub fn display(&self) -> crate::format::Display {
+        crate::format::Display {
+            precision: self.precision.unwrap_or(DEFAULT_PRECISION),
+            exact: self.exact,
+        }
+    }
+
     fn builder(&self, operation: &str) -> Builder {
         Builder::new(operation, self.settings().precision)
             .with_wxyz(self.quat_order == QuatOrder::Wxyz)

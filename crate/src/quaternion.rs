@@ -490,7 +490,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The power q^t",
                 &format!(
                     "Through the logarithm: q^t = exp(t·log q). With q = |q|(v̂ sin(θ/2) + cos(θ/2)) and θ = 2·atan2(|v|, w) = {}° ∈ [0°, 360°], q^t = |q|^t (v̂ sin(tθ/2) + cos(tθ/2)): for a unit q it turns by t·θ about v̂.",
-                    crate::format::number((2.0 * half).to_degrees(), b.precision())
+                    b.display().text((2.0 * half).to_degrees())
                 ),
                 "q^t = \\exp(t\\,\\log q) = |q|^t\\left(\\hat{\\mathbf{v}}\\sin\\frac{t\\theta}{2} + \\cos\\frac{t\\theta}{2}\\right),\\quad \\theta = 2\\operatorname{atan2}(|\\mathbf{v}|, w)",
                 &format!("t = {},\\quad \\theta = {}^\\circ,\\quad q^t = {}", b.tex(t), b.tex((2.0 * half).to_degrees()), b.tex_quat(r)),
@@ -506,8 +506,8 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                         "The rotation power (scipy's Rotation ** t)",
                         &format!(
                             "q has w < 0, so its angle θ = {}° is more than 180°. As a rotation q is the same as −q, a turn by 360° − θ = {}° the other way round; scaling that angle by t, as scipy's Rotation ** t and most rotation libraries do, gives (−q)^t, which is a different rotation from the algebraic q^t unless t is a whole number. Both are shown: q^t is the quaternion algebra of the lecture, (−q)^t the rotation power.",
-                            crate::format::number((2.0 * half).to_degrees(), b.precision()),
-                            crate::format::number(360.0 - (2.0 * half).to_degrees(), b.precision())
+                            b.display().text((2.0 * half).to_degrees()),
+                            b.display().text(360.0 - (2.0 * half).to_degrees())
                         ),
                         "(-q)^t = \\exp(t\\,\\log(-q)),\\quad \\theta' = 360^\\circ - \\theta",
                         &format!("(-q)^t = {}", b.tex_quat(c)),

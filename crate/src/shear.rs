@@ -167,8 +167,8 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
         None => b.step(
             "The shear factor",
             &format!(
-                "The factor k is given directly; it is cot θ for the angle θ = {:.6}° between the {a} axis and the sheared {c} axis.",
-                deg
+                "The factor k is given directly; it is cot θ for the angle θ = {}° between the {a} axis and the sheared {c} axis.",
+                b.display().text(deg)
             ),
             "k = \\cot\\theta \\;\\Leftrightarrow\\; \\theta = \\operatorname{arccot} k",
             &format!("k = {},\\quad \\theta = {}^\\circ", b.tex(k), b.tex(deg)),
