@@ -155,8 +155,8 @@ pub fn derive(
             b.tex_column(&sm.p0.to_array())
         ),
         vec![
-            b.vector("u", &sm.u.to_array()),
-            b.vector("P_0", &sm.p0.to_array()),
+            b.vector("u", &sm.u.to_array()).keyed("axis"),
+            b.vector("P_0", &sm.p0.to_array()).keyed("p0"),
         ],
     );
     let phi = [v.x.acos(), v.y.acos(), v.z.acos()].map(f64::to_degrees);

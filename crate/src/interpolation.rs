@@ -1034,10 +1034,7 @@ fn axis_name(u: glam::DVec3, d: crate::format::Display) -> String {
             return format!("−{name}");
         }
     }
-    format!(
-        "({})",
-        u.to_array().map(|c| d.text(c)).join(", ")
-    )
+    format!("({})", u.to_array().map(|c| d.text(c)).join(", "))
 }
 
 fn lerp_refusal(i: usize) -> FieldError {

@@ -382,8 +382,9 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
             projective = true;
         }
         lines.push(format!("{label} = {}", b.tex_column(&q.to_array())));
-        values.push(b.vector(&label, &q.to_array()));
-        b.result(b.vector(&label, &q.to_array()));
+        let key = format!("point.{}", i + 1);
+        values.push(b.vector(&label, &q.to_array()).keyed(&key));
+        b.result(b.vector(&label, &q.to_array()).keyed(&key));
     }
     let explanation = if projective {
         "Each point is written as a column with w = 1 and multiplied by the matrix; where w′ ≠ 1 the matrix is projective and the point in space is (x′/w′, y′/w′, z′/w′)."

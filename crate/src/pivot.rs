@@ -100,7 +100,7 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "T(−pf) takes the pivot to the origin, R turns about the axis there, and T(pf) takes the pivot back; the rightmost matrix acts first.",
         if is_z { "M = T(p_f)\\,R_z(\\theta)\\,T(-p_f)" } else { "M = T(p_f)\\,R\\,T(-p_f)" },
         &format!("M = {} {} {}", b.tex_matrix(&t_back), b.tex_matrix(&rot), b.tex_matrix(&t_to)),
-        vec![b.vector("p_f", &r.pf.to_array()), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
+        vec![b.vector("p_f", &r.pf.to_array()).keyed("pivot"), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
     );
     let m = rows(&built.matrix);
     let t = r.pf - rodrigues::matrix(r.axis.unit, r.theta).transform_vector3(r.pf);

@@ -93,7 +93,7 @@ pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
         &format!("{label} = \\frac{{u}}{{\\lVert u \\rVert}}"),
         &format!("\\lVert u \\rVert = {},\\quad {label} = {}", b.tex(d.length), b.tex_column(&d.unit.to_array())),
         vec![
-            b.vector("u", &d.typed.to_array()),
+            b.vector("u", &d.typed.to_array()).keyed("axis"),
             b.scalar("\\lVert u \\rVert", d.length),
             b.vector(label, &d.unit.to_array()),
         ],

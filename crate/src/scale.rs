@@ -99,7 +99,7 @@ pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Buil
             "Scaling about a point other than the origin: T(−pf) moves pf to the origin, S scales there, and T(pf) moves it back; the rightmost matrix acts first.",
             "M = T(p_f)\\,S\\,T(-p_f)",
             &format!("M = {} {} {}", b.tex_matrix(&t_back), b.tex_matrix(&s_rows), b.tex_matrix(&t_to)),
-            vec![b.vector("p_f", &pf.to_array())],
+            vec![b.vector("p_f", &pf.to_array()).keyed("pivot")],
         );
         let m = about_point(r.s, pf);
         let closed = (DVec3::ONE - r.s) * pf;

@@ -96,6 +96,10 @@ pub struct Named {
     /// For a result: `label =` as MathML, for the page (made by [`Builder::finish`]).
     #[serde(skip_serializing_if = "String::is_empty")]
     pub mathml: String,
+    /// A stable name that the page and the tests use (`axis`, `p0`, `pivot`, `point.1`): the
+    /// label is for display only and may change. Empty when nothing refers to the value.
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub key: String,
 }
 
 impl Named {
@@ -104,7 +108,14 @@ impl Named {
             label: label.into(),
             value,
             mathml: String::new(),
+            key: String::new(),
         }
+    }
+
+    /// The same value with a stable key.
+    pub fn keyed(mut self, key: &str) -> Self {
+        self.key = key.into();
+        self
     }
 }
 

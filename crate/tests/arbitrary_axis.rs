@@ -130,3 +130,25 @@ test_everywhere! {
         assert!(d.steps.iter().any(|s| s.title.starts_with("Rx(θx): not needed")));
     }
 }
+
+test_everywhere! {
+    fn the_values_the_page_draws_carry_stable_keys_not_labels() {
+        // The 3D view draws the axis line from P0 along u and the transformed points: it finds
+        // them by key (the labels are for display and may change).
+        let d = compute(json!({
+            "operation": { "op": "arbitrary_axis", "p1": ["1", "2", "3"], "p2": ["2", "4", "5"], "angle": "60" },
+            "points": [["1", "0", "0"], ["0", "1", "0"]]
+        }))
+        .unwrap();
+        let keyed = |key: &str| d.steps.iter().flat_map(|s| &s.values).find(|n| n.key == key).map(|n| n.value.clone());
+        match (keyed("p0"), keyed("axis")) {
+            (Some(xform3d::steps::Value::Vector { values: p0, .. }), Some(xform3d::steps::Value::Vector { values: u, .. })) => {
+                assert_eq!(p0, vec![1.0, 2.0, 3.0]);
+                assert_eq!(u, vec![1.0, 2.0, 2.0]);
+            }
+            other => panic!("p0 and axis not found by key: {other:?}"),
+        }
+        let points: Vec<&str> = d.results.iter().map(|r| r.key.as_str()).filter(|k| k.starts_with("point.")).collect();
+        assert_eq!(points, ["point.1", "point.2"]);
+    }
+}

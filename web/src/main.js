@@ -268,16 +268,17 @@ function extras(panel, d, operation) {
 
 /** What the 3D view shows for a transformation's derivation. */
 function viewData(d) {
-  const value = (label) => {
-    for (const s of d.steps) for (const n of s.values) if (n.label === label) return n.value.values;
+  // Values found by the core's stable keys, never by their (display-only) labels.
+  const value = (key) => {
+    for (const s of d.steps) for (const n of s.values) if (n.key === key) return n.value.values;
     return undefined;
   };
   const rows = d.results[0].value.rows;
-  const points = d.results.filter((r) => r.label.startsWith("p'_")).map((r) => r.value.values.slice(0, 3));
-  const p0 = value('P_0');
-  const u = value('u');
+  const points = d.results.filter((r) => (r.key || '').startsWith('point.')).map((r) => r.value.values.slice(0, 3));
+  const p0 = value('p0');
+  const u = value('axis');
   const line = p0 && u ? [p0, p0.map((c, i) => c + u[i])] : undefined;
-  return { rows, points, line, pivot: value('p_f') };
+  return { rows, points, line, pivot: value('pivot') };
 }
 
 /** The "Show in 3D" control: three.js is fetched only when it is first opened. */
