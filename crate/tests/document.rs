@@ -7,23 +7,9 @@ mod support;
 
 use std::process::Command;
 
-use serde::Deserialize;
+use support::{homework, Problem};
+
 use xform3d::document::{self, Computation, Given, Kind};
-
-const HOMEWORK: &str = include_str!("../../tests/reference/homework.json");
-
-#[derive(Deserialize)]
-struct Set {
-    problems: Vec<Problem>,
-}
-
-#[derive(Deserialize)]
-struct Problem {
-    id: String,
-    panel: String,
-    half: String,
-    request: serde_json::Value,
-}
 
 /// A student's text with every character LaTeX or Markdown could take as markup.
 const NASTY: &str = "\\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ";
@@ -57,7 +43,7 @@ fn copy(p: &Problem, kind: Kind, step: Option<usize>) -> Result<String, xform3d:
 }
 
 fn problems() -> Vec<Problem> {
-    serde_json::from_str::<Set>(HOMEWORK).unwrap().problems
+    homework()
 }
 
 #[test]

@@ -6,29 +6,11 @@
 //! form read back within 1e-12) and copyable in every format and numbers mode and back.
 mod support;
 
-use serde::Deserialize;
 use support::*;
 use xform3d::export::{grid, Format, Numbers};
 use xform3d::expression::{evaluate, AngleUnit};
 use xform3d::paste::parse;
 use xform3d::steps::Value;
-
-const HOMEWORK: &str = include_str!("../../tests/reference/homework.json");
-
-#[derive(Deserialize)]
-struct Set {
-    problems: Vec<Problem>,
-}
-
-#[derive(Deserialize)]
-struct Problem {
-    id: String,
-    panel: String,
-    half: String,
-    request: serde_json::Value,
-    label: String,
-    values: serde_json::Value,
-}
 
 /// The result as the page's Copy button sends it to the exporter: a matrix by rows, a vector as
 /// a column, a quaternion as one row, a scalar as one number; and the cells as shown.
@@ -134,18 +116,17 @@ fn check(p: &Problem) -> Result<(), String> {
 
 test_everywhere! {
     fn homework_answers_are_right_exact_and_copyable() {
-        let set: Set = serde_json::from_str(HOMEWORK).unwrap();
-        let panels: std::collections::BTreeSet<&str> = set.problems.iter().map(|p| p.panel.as_str()).collect();
-        assert!(set.problems.len() >= 30 && panels.len() == 14, "{} problems, {} panels", set.problems.len(), panels.len());
-        let failures: Vec<String> = set
-            .problems
+        let problems = homework();
+        let panels: std::collections::BTreeSet<&str> = problems.iter().map(|p| p.panel.as_str()).collect();
+        assert!(problems.len() >= 30 && panels.len() == 14, "{} problems, {} panels", problems.len(), panels.len());
+        let failures: Vec<String> = problems
             .iter()
             .filter_map(|p| check(p).err().map(|e| format!("{} ({}): {e}", p.id, p.panel)))
             .collect();
         println!(
             "homework: {}/{} answers right, exact and copyable (9 formats × 3 number modes) across {} panels",
-            set.problems.len() - failures.len(),
-            set.problems.len(),
+            problems.len() - failures.len(),
+            problems.len(),
             panels.len()
         );
         assert!(failures.is_empty(), "{}", failures.join("\n"));

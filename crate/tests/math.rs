@@ -5,12 +5,9 @@
 //! Core only, no `merror`), and its LaTeX rendering reads back as the same tree.
 mod support;
 
-use serde::Deserialize;
 use support::*;
 use xform3d::math::{mathml, parse, Node};
 use xform3d::steps::Derivation;
-
-const HOMEWORK: &str = include_str!("../../tests/reference/homework.json");
 
 /// The elements of MathML Core (https://w3c.github.io/mathml-core/) the renderer may use.
 const MATHML_CORE: &[&str] = &[
@@ -39,18 +36,6 @@ const MATHML_CORE: &[&str] = &[
 ];
 
 const MATHML_NS: &str = "http://www.w3.org/1998/Math/MathML";
-
-#[derive(Deserialize)]
-struct Set {
-    problems: Vec<Problem>,
-}
-
-#[derive(Deserialize)]
-struct Problem {
-    id: String,
-    half: String,
-    request: serde_json::Value,
-}
 
 fn derive(half: &str, request: serde_json::Value) -> Option<Derivation> {
     match half {
@@ -143,11 +128,10 @@ fn with_options(
 
 #[test]
 fn every_formula_of_every_panel_parses_and_renders_as_mathml_core() {
-    let set: Set = serde_json::from_str(HOMEWORK).unwrap();
     let mut formulas = 0;
     let mut derivations = 0;
     let mut failures = Vec::new();
-    for p in &set.problems {
+    for p in &homework() {
         let mut requests = Vec::new();
         for exact in [true, false] {
             for wxyz in [false, true] {

@@ -213,3 +213,26 @@ pub fn assert_rotation_error(request: serde_json::Value, field: &str, cause: &st
         cause,
     );
 }
+
+/// The homework set (tests/reference/make_homework.py → homework.json): problems across every
+/// panel, each with the request the page sends and sympy's answer.
+#[derive(serde::Deserialize)]
+pub struct Problem {
+    pub id: String,
+    pub panel: String,
+    /// "transform", "rotation" or "interpolation".
+    pub half: String,
+    pub request: serde_json::Value,
+    pub label: String,
+    pub values: serde_json::Value,
+}
+
+pub fn homework() -> Vec<Problem> {
+    #[derive(serde::Deserialize)]
+    struct Set {
+        problems: Vec<Problem>,
+    }
+    serde_json::from_str::<Set>(include_str!("../../../tests/reference/homework.json"))
+        .expect("homework.json has the set's shape")
+        .problems
+}
