@@ -10,10 +10,11 @@ use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
 use crate::input::{self, FieldError};
+use crate::matrix::max_abs_difference;
 use crate::matrix::{from_rows, rows, Rows4};
 use crate::operation::{Built, Settings};
 use crate::rodrigues;
-use crate::rotation::{axis_rows, axis_rows_cs, max_abs_difference, Axis};
+use crate::rotation::{axis_rows, axis_rows_cs, Axis};
 use crate::steps::Builder;
 use crate::translation::translation_rows;
 

@@ -24,34 +24,9 @@ pub struct MatrixRequest {
 
 fn read_matrix(req: &MatrixRequest, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
     match req.paste.as_deref().map(str::trim) {
-        Some(text) if !text.is_empty() => read_pasted4(text, unit),
+        Some(text) if !text.is_empty() => crate::paste::matrix4(text, unit),
         _ => input::grid("rows", &req.rows, unit),
     }
-}
-
-/// A pasted 4×4 matrix, or a 3×3 one taken as the upper-left block (no translation).
-pub fn read_pasted4(text: &str, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
-    let p = crate::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message))?;
-    let mut r = crate::matrix::rows(&DMat4::IDENTITY);
-    match p.shape() {
-        (4, 4) => {
-            for i in 0..4 {
-                r[i].copy_from_slice(&p.rows[i]);
-            }
-        }
-        (3, 3) => {
-            for i in 0..3 {
-                r[i][..3].copy_from_slice(&p.rows[i]);
-            }
-        }
-        (a, b) => {
-            return Err(FieldError::new(
-                "paste",
-                format!("The pasted {} is {a}×{b}; a transformation needs a 4×4 matrix (or a 3×3 one, used as its upper-left block)", p.format.name()),
-            ))
-        }
-    }
-    Ok(r)
 }
 
 pub fn build_matrix(req: &MatrixRequest, s: &Settings) -> Result<Built, FieldError> {

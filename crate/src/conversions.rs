@@ -467,7 +467,7 @@ fn input_quaternion(
         From::Matrix => {
             let r = match req.paste.as_deref().map(str::trim) {
                 Some(t) if !t.is_empty() => {
-                    let r4 = crate::chain::read_pasted4(t, s.unit)?;
+                    let r4 = crate::paste::matrix4(t, s.unit)?;
                     [
                         [r4[0][0], r4[0][1], r4[0][2]],
                         [r4[1][0], r4[1][1], r4[1][2]],
@@ -610,15 +610,16 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
     if let Some(a) = axis {
         b.result(b.vector("a", &a.to_array()));
     }
-    b.result(b.scalar("\\theta", to_unit(theta, s)));
-    b.result(b.vector("\\mathbf{r}", &rv.to_array().map(|c| to_unit(c, s))));
-    b.result(b.vector(&to.angles_label(), &ex.angles.map(|a| to_unit(a, s))));
+    b.result(b.scalar("\\theta", s.unit.from_radians(theta)));
+    b.result(b.vector(
+        "\\mathbf{r}",
+        &rv.to_array().map(|c| s.unit.from_radians(c)),
+    ));
+    b.result(b.vector(
+        &to.angles_label(),
+        &ex.angles.map(|a| s.unit.from_radians(a)),
+    ));
     Ok(())
-}
-
-/// An angle in radians in the unit the page shows (results are in the display unit).
-pub fn to_unit(rad: f64, s: &Settings) -> f64 {
-    s.unit.from_radians(rad)
 }
 
 /// The lecture's route from R to Euler angles for a Tait–Bryan sequence (three different axes):
@@ -651,9 +652,9 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
     let v = |x: f64| b.tex(x);
     let numeric = format!(
         "{} = \\operatorname{{atan2}}({}, {}) = {},\\quad {} = \\operatorname{{atan2}}({}, {}) = {},\\quad {} = \\operatorname{{atan2}}({}, {}) = {}",
-        names[1], v(sign * e(i, k)), v((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt()), s.tex_angle(to_unit(t2, s)),
-        names[0], v(-sign * e(j, k)), v(e(k, k)), s.tex_angle(to_unit(t1, s)),
-        names[2], v(-sign * e(i, j)), v(e(i, i)), s.tex_angle(to_unit(t3, s)),
+        names[1], v(sign * e(i, k)), v((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt()), s.tex_angle(s.unit.from_radians(t2)),
+        names[0], v(-sign * e(j, k)), v(e(k, k)), s.tex_angle(s.unit.from_radians(t1)),
+        names[2], v(-sign * e(i, j)), v(e(i, i)), s.tex_angle(s.unit.from_radians(t3)),
     );
     let product = intr
         .axes
@@ -683,7 +684,7 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         &format!("The lecture's route: write R = {product} out; one entry is ±sin of the middle angle and the others come in pairs whose ratio is a tangent. atan2 keeps the quadrant, and the square root (the cos of the middle angle, ≥ 0) is better than an arcsin near ±90°.{twin}"),
         &symbolic,
         &numeric,
-        vec![b.vector("\\theta_{\\text{from } R}", &angles.map(|a| to_unit(a, s)))],
+        vec![b.vector("\\theta_{\\text{from } R}", &angles.map(|a| s.unit.from_radians(a)))],
     );
     Some(angles)
 }
@@ -694,7 +695,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
     let route = lecture_route(b, s, seq, r);
     let back = seq.to_quat(ex.angles);
     let err = quaternion::angle_between(q, back);
-    let shown = ex.angles.map(|a| s.tex_angle(to_unit(a, s)));
+    let shown = ex.angles.map(|a| s.tex_angle(s.unit.from_radians(a)));
     let names = format!(
         "{} is scipy's as_euler('{}'), glam's EulerRot::{:?}{}. ",
         seq.name(),

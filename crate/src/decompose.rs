@@ -10,9 +10,9 @@ use serde::Deserialize;
 
 use crate::input::FieldError;
 use crate::inverse::is_singular;
+use crate::matrix::max_abs_difference;
 use crate::matrix::{rows, rows3, Rows3};
 use crate::operation::{Built, Operation, Settings};
-use crate::rotation::max_abs_difference;
 use crate::steps::Builder;
 
 /// The bottom row may differ from 0 0 0 1 by this much and still count as affine.
@@ -140,7 +140,7 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         axis = -axis;
         theta = -theta;
     }
-    let shown_angle = crate::conversions::to_unit(theta, s);
+    let shown_angle = s.unit.from_radians(theta);
     b.step(
         "Rotation: Gram–Schmidt on the columns of A",
         "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1. R turns by θ about the unit axis a (θ = 2·atan2(|v|, w) of its quaternion; the axis is taken with its largest component positive, so θ carries the sign).",

@@ -15,7 +15,7 @@
 use glam::{DQuat, DVec4};
 use serde::{Deserialize, Serialize};
 
-use crate::conversions::{self, axis_angle_to_quat};
+use crate::conversions::axis_angle_to_quat;
 use crate::euler::Sequence;
 use crate::input::{self, FieldError};
 use crate::operation::Settings;
@@ -975,13 +975,13 @@ pub fn interpolate(
         euler_lines.push(format!(
             "\\operatorname{{{m}}}: ({})",
             ex.angles
-                .map(|a| s.tex_angle(conversions::to_unit(a, s)))
+                .map(|a| s.tex_angle(s.unit.from_radians(a)))
                 .join(",\\ ")
         ));
         b.result(b.quat(&format!("q_{{\\text{{{}}}}}", m.to_lowercase()), q));
         b.result(b.vector(
             &format!("\\theta_{{\\text{{{}}}}}", m.to_lowercase()),
-            &ex.angles.map(|a| conversions::to_unit(a, s)),
+            &ex.angles.map(|a| s.unit.from_radians(a)),
         ));
     }
     b.step(

@@ -6,9 +6,9 @@ use glam::{DMat3, DMat4, DVec3};
 use serde::Deserialize;
 
 use crate::input::FieldError;
+use crate::matrix::max_abs_difference;
 use crate::matrix::{rows, rows3};
 use crate::operation::{Built, Operation, Settings};
-use crate::rotation::max_abs_difference;
 use crate::steps::Builder;
 
 /// A matrix is treated as singular when |det M| is below this fraction of the Hadamard bound

@@ -89,3 +89,14 @@ pub fn rows_from_slice(m: &[f64]) -> Result<Rows4, crate::FieldError> {
     }
     Ok(r)
 }
+
+/// The largest entry-wise difference of two matrices (a check shown in steps).
+pub fn max_abs_difference(a: &Rows4, b: &Rows4) -> f64 {
+    let mut worst = 0.0_f64;
+    for i in 0..4 {
+        for j in 0..4 {
+            worst = worst.max((a[i][j] - b[i][j]).abs());
+        }
+    }
+    worst
+}

@@ -438,3 +438,32 @@ fn python_wrapper(t: &str) -> Option<Detected> {
         _ => None,
     }
 }
+
+/// A pasted 4×4 matrix, or a 3×3 one taken as the upper-left block (no translation).
+pub fn matrix4(
+    text: &str,
+    unit: crate::input::AngleUnit,
+) -> Result<crate::matrix::Rows4, crate::FieldError> {
+    use crate::FieldError;
+    let p = parse(text, unit).map_err(|e| FieldError::new("paste", e.message))?;
+    let mut r = crate::matrix::rows(&glam::DMat4::IDENTITY);
+    match p.shape() {
+        (4, 4) => {
+            for i in 0..4 {
+                r[i].copy_from_slice(&p.rows[i]);
+            }
+        }
+        (3, 3) => {
+            for i in 0..3 {
+                r[i][..3].copy_from_slice(&p.rows[i]);
+            }
+        }
+        (a, b) => {
+            return Err(FieldError::new(
+                "paste",
+                format!("The pasted {} is {a}×{b}; a transformation needs a 4×4 matrix (or a 3×3 one, used as its upper-left block)", p.format.name()),
+            ))
+        }
+    }
+    Ok(r)
+}

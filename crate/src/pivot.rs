@@ -6,10 +6,10 @@ use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
 use crate::input::{self, Direction, FieldError};
+use crate::matrix::max_abs_difference;
 use crate::matrix::{rows, Rows4};
 use crate::operation::{Built, Settings};
 use crate::rodrigues;
-use crate::rotation::max_abs_difference;
 use crate::steps::Builder;
 use crate::translation::translation_rows;
 

@@ -345,7 +345,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 &format!("|\\hat p\\cdot\\hat q| = {},\\quad \\varphi = {}^\\circ,\\quad \\theta = {}^\\circ", b.tex(dot.abs()), b.tex(phi.to_degrees()), b.tex(theta.to_degrees())),
                 vec![b.scalar("\\varphi", phi), b.scalar("\\theta", theta)],
             );
-            b.result(b.scalar("\\theta", crate::conversions::to_unit(theta, s)));
+            b.result(b.scalar("\\theta", s.unit.from_radians(theta)));
         }
         AlgebraKind::Add => {
             let p = second(req, s)?;

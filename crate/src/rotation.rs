@@ -162,7 +162,7 @@ pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Buil
     );
     let t = rows(&built.matrix.transpose());
     let neg = axis_rows(req.axis, -theta);
-    let gap = max_abs_difference(&t, &neg);
+    let gap = crate::matrix::max_abs_difference(&t, &neg);
     b.step(
         "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)",
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
@@ -179,15 +179,4 @@ fn axis_equations_plain(axis: Axis) -> &'static str {
         Axis::Y => "x′ = x cos θ + z sin θ, y′ = y, z′ = −x sin θ + z cos θ",
         Axis::Z => "x′ = x cos θ − y sin θ, y′ = x sin θ + y cos θ, z′ = z",
     }
-}
-
-/// The largest entry-wise difference of two matrices (a check shown in steps).
-pub fn max_abs_difference(a: &Rows4, b: &Rows4) -> f64 {
-    let mut worst = 0.0_f64;
-    for i in 0..4 {
-        for j in 0..4 {
-            worst = worst.max((a[i][j] - b[i][j]).abs());
-        }
-    }
-    worst
 }
