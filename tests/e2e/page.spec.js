@@ -134,36 +134,7 @@ test('usable at 375 px wide: no sideways scrolling of the page', async ({ page }
   expect(overflow).toBeLessThanOrEqual(0);
 });
 
-test('keystroke-to-repaint latency (a measurement, printed, not asserted)', async ({ page }) => {
-  const calc = new Calculator(page);
-  await calc.open('arbitrary_axis', { exact: true });
-  const input = calc.field('angle');
-  await input.fill('1');
-  const samples = [];
-  for (let k = 0; k < 60; k++) {
-    const ms = await page.evaluate(() => new Promise((resolve) => {
-      const el = document.querySelector('section.panel:not([hidden]) [data-field="angle"]');
-      const out = document.querySelector('section.panel:not([hidden]) [data-testid="output"]');
-      const t0 = performance.now();
-      const obs = new MutationObserver(() => {
-        obs.disconnect();
-        requestAnimationFrame(() => resolve(performance.now() - t0));
-      });
-      obs.observe(out, { childList: true, subtree: true });
-      el.value = String(10 + Math.random() * 300);
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-    }));
-    samples.push(ms);
-  }
-  samples.sort((a, b) => a - b);
-  const p = (q) => samples[Math.min(samples.length - 1, Math.floor(q * samples.length))].toFixed(1);
-  console.log(`latency: keystroke → repaint on the 7-matrix panel, 60 edits: median ${p(0.5)} ms, p95 ${p(0.95)} ms`);
-  // What can fail: every edit was painted (a finite time), and the last edit is what is shown.
-  expect(samples.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
-  await input.fill('90');
-  await expect(calc.output).not.toHaveClass(/stale/);
-  await expect(calc.panel.getByTestId('steps')).toContainText('90');
-});
+// Keystroke → everything painted is measured (and printed) by speed.spec.js.
 
 test('the pivot example computes the lecture\'s point', async ({ page }) => {
   const calc = new Calculator(page);
