@@ -33,7 +33,7 @@ fn respond<T: Serialize>(result: Result<T, FieldError>) -> Result<JsValue, JsVal
     result.map(|v| to_js(&v)).map_err(|e| to_js(&e))
 }
 
-/// Computes one request of the transformation half: `{ operation: { op, ...fields }, options?,
+/// Computes one request of the transformation half: `{ operation: { op, ...fields } (op first), options?,
 /// points? }` (see `operation::Request`; angles in `options.angle_unit`, degrees by default).
 /// Returns the whole derivation, or throws `{ field, message }`.
 #[wasm_bindgen]

@@ -16,22 +16,62 @@ use crate::paste::{self, Detected};
 use crate::quaternion;
 use crate::steps::{Derivation, Value};
 
-/// What the page sends: the computation (either half), which result, and the answer.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "half", rename_all = "snake_case")]
+/// What the page sends: the computation (either half), which result, and the answer; read from
+/// `{ half, ...fields }` with `half` first, as requests are (see [`operation::Tagged`]).
+#[derive(Clone, Debug)]
 pub enum CheckRequest {
     Transform {
         request: Request,
-        #[serde(default)]
         label: Option<String>,
         answer: String,
     },
     Rotation {
         request: RotationRequest,
-        #[serde(default)]
         label: Option<String>,
         answer: String,
     },
+}
+
+/// The fields of a check, for either half's request.
+#[derive(Deserialize)]
+struct Fields<R> {
+    request: R,
+    #[serde(default)]
+    label: Option<String>,
+    answer: String,
+}
+
+impl operation::Tagged for CheckRequest {
+    const TAG: &'static str = "half";
+    const VARIANTS: &'static [&'static str] = &["transform", "rotation"];
+
+    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
+        Ok(match tag {
+            "transform" => {
+                let f: Fields<Request> = operation::fields(m)?;
+                CheckRequest::Transform {
+                    request: f.request,
+                    label: f.label,
+                    answer: f.answer,
+                }
+            }
+            "rotation" => {
+                let f: Fields<RotationRequest> = operation::fields(m)?;
+                CheckRequest::Rotation {
+                    request: f.request,
+                    label: f.label,
+                    answer: f.answer,
+                }
+            }
+            other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for CheckRequest {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        operation::tagged(d)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

@@ -74,9 +74,9 @@ pub struct Built {
     pub label: String,
 }
 
-/// Every operation of the lecture's transformation half.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "op", rename_all = "snake_case")]
+/// Every operation of the lecture's transformation half. Read from `{ op, ...fields }` with `op`
+/// first (see [`Tagged`]).
+#[derive(Clone, Debug)]
 pub enum Operation {
     Translate(translation::TranslateRequest),
     Scale(scale::ScaleRequest),
@@ -147,6 +147,111 @@ impl Operation {
     }
 }
 
+/// A request enum read from `{ op: "name", ...fields }` whose `op` comes first, as the page
+/// writes it: the tag picks the variant and its fields are read straight from the same map.
+/// (serde's internally tagged enums buffer the whole map before reading it, which compiled every
+/// request reader twice: 16 KB of the first-load wasm, gzipped.)
+pub trait Tagged: Sized {
+    /// The tag's key: `op` unless said otherwise.
+    const TAG: &'static str = "op";
+    const VARIANTS: &'static [&'static str];
+    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, fields: A) -> Result<Self, A::Error>;
+}
+
+struct TaggedVisitor<T>(std::marker::PhantomData<T>);
+
+impl<'de, T: Tagged> serde::de::Visitor<'de> for TaggedVisitor<T> {
+    type Value = T;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "an object whose first key is {}", T::TAG)
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<T, A::Error> {
+        use serde::de::Error;
+        match map.next_key::<String>()? {
+            Some(key) if key == T::TAG => {
+                let tag: String = map.next_value()?;
+                T::read(&tag, map)
+            }
+            _ => Err(A::Error::custom(format!(
+                "the request's first key must be {}",
+                T::TAG
+            ))),
+        }
+    }
+}
+
+pub fn tagged<'de, T: Tagged, D: serde::Deserializer<'de>>(d: D) -> Result<T, D::Error> {
+    d.deserialize_map(TaggedVisitor(std::marker::PhantomData))
+}
+
+/// The variant `tag`'s fields from the rest of the map.
+pub fn fields<'de, T: Deserialize<'de>, A: serde::de::MapAccess<'de>>(
+    map: A,
+) -> Result<T, A::Error> {
+    T::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+}
+
+impl Tagged for Operation {
+    const VARIANTS: &'static [&'static str] = &[
+        "translate",
+        "scale",
+        "shear",
+        "rotate",
+        "euler",
+        "pivot",
+        "arbitrary_axis",
+        "rodrigues",
+        "matrix",
+        "chain",
+        "inverse",
+        "decompose",
+    ];
+
+    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
+        Ok(match tag {
+            "translate" => Operation::Translate(fields(m)?),
+            "scale" => Operation::Scale(fields(m)?),
+            "shear" => Operation::Shear(fields(m)?),
+            "rotate" => Operation::Rotate(fields(m)?),
+            "euler" => Operation::Euler(fields(m)?),
+            "pivot" => Operation::Pivot(fields(m)?),
+            "arbitrary_axis" => Operation::ArbitraryAxis(fields(m)?),
+            "rodrigues" => Operation::Rodrigues(fields(m)?),
+            "matrix" => Operation::Matrix(fields(m)?),
+            "chain" => Operation::Chain(fields(m)?),
+            "inverse" => Operation::Inverse(fields(m)?),
+            "decompose" => Operation::Decompose(fields(m)?),
+            other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for Operation {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        tagged(d)
+    }
+}
+
+impl Tagged for RotationOperation {
+    const VARIANTS: &'static [&'static str] = &["convert", "algebra"];
+
+    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
+        Ok(match tag {
+            "convert" => RotationOperation::Convert(fields(m)?),
+            "algebra" => RotationOperation::Algebra(fields(m)?),
+            other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for RotationOperation {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        tagged(d)
+    }
+}
+
 /// The order quaternions are shown in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -197,9 +302,8 @@ impl Options {
     }
 }
 
-/// The operations of the rotation-representation half (quaternions).
-#[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "op", rename_all = "snake_case")]
+/// The operations of the rotation-representation half (quaternions), read as [`Operation`] is.
+#[derive(Clone, Debug)]
 pub enum RotationOperation {
     Convert(conversions::ConvertRequest),
     Algebra(quaternion::AlgebraRequest),

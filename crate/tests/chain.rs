@@ -123,3 +123,31 @@ test_everywhere! {
         );
     }
 }
+
+test_everywhere! {
+    fn requests_are_read_tag_first_and_nested_operations_too() {
+        // The page writes { op, ...fields }; nested operations (chain items, an inverse's
+        // operand) are read the same way, straight from the map.
+        let d = compute(json!({
+            "operation": { "op": "inverse", "of": { "op": "chain", "items": [
+                { "op": "translate", "d": ["1", "2", "3"] },
+                { "op": "rotate", "axis": "z", "angle": "90" }
+            ] } }
+        }))
+        .unwrap();
+        assert!(!d.results.is_empty());
+        // op not first, or unknown: refused with a message, never a panic.
+        let later: Result<xform3d::operation::Request, _> = serde_json::from_value(json!({
+            "operation": { "d": ["1", "2", "3"], "op": "translate" }
+        }));
+        assert!(later.unwrap_err().to_string().contains("first key must be op"));
+        let unknown: Result<xform3d::operation::Request, _> = serde_json::from_value(json!({
+            "operation": { "op": "teleport" }
+        }));
+        assert!(unknown.unwrap_err().to_string().contains("unknown variant `teleport`"));
+        let check: Result<xform3d::checker::CheckRequest, _> = serde_json::from_value(json!({
+            "answer": "1", "half": "transform"
+        }));
+        assert!(check.unwrap_err().to_string().contains("first key must be half"));
+    }
+}
