@@ -236,48 +236,50 @@ impl Writer {
     }
 }
 
-/// The Unicode characters of the core's sentences as LaTeX (text mode); `None` for the others.
+/// The Unicode characters of the core's sentences that pdflatex's utf8 input does not know, as
+/// LaTeX (text mode); Greek letters and the symbols of [`math`] come from its table.
+const TEXT_CHARS: &[(char, &str)] = &[
+    ('·', "$\\cdot$"),
+    ('−', "$-$"),
+    ('×', "$\\times$"),
+    ('÷', "$\\div$"),
+    ('°', "$^\\circ$"),
+    ('′', "$'$"),
+    ('…', "\\dots{}"),
+    ('⋯', "\\dots{}"),
+    ('“', "``"),
+    ('”', "''"),
+    ('‘', "`"),
+    ('’', "'"),
+    ('–', "--"),
+    ('—', "---"),
+    ('→', "$\\to$"),
+    ('⟂', "$\\perp$"),
+    ('√', "$\\surd$"),
+    ('∏', "$\\prod$"),
+    ('∑', "$\\sum$"),
+    ('∂', "$\\partial$"),
+    ('ᵢ', "$_i$"),
+    ('ₙ', "$_n$"),
+    ('ₖ', "$_k$"),
+    ('₊', "$_+$"),
+    ('₋', "$_-$"),
+    ('⁻', "$^-$"),
+    ('ᵀ', "$^T$"),
+];
+
+/// A character of the core's sentences as LaTeX (text mode); `None` for one it does not know.
 fn latex_char(c: char) -> Option<String> {
-    let math = |s: &str| Some(format!("$\\{s}$"));
-    match c {
-        '·' => math("cdot"),
-        '−' => Some("$-$".into()),
-        '×' => math("times"),
-        '÷' => math("div"),
-        '°' => Some("$^\\circ$".into()),
-        '′' => Some("$'$".into()),
-        '…' | '⋯' => Some("\\dots{}".into()),
-        '“' => Some("``".into()),
-        '”' => Some("''".into()),
-        '‘' => Some("`".into()),
-        '’' => Some("'".into()),
-        '–' => Some("--".into()),
-        '—' => Some("---".into()),
-        '→' => math("to"),
-        '⟂' => math("perp"),
-        '√' => math("surd"),
-        '∏' => math("prod"),
-        '∑' => math("sum"),
-        '∂' => math("partial"),
-        _ => {
-            if let Some(k) = "₀₁₂₃₄₅₆₇₈₉".chars().position(|d| d == c) {
-                return Some(format!("$_{k}$"));
-            }
-            if let Some(k) = "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c) {
-                return Some(format!("$^{k}$"));
-            }
-            match c {
-                'ᵢ' => Some("$_i$".into()),
-                'ₙ' => Some("$_n$".into()),
-                'ₖ' => Some("$_k$".into()),
-                '₊' => Some("$_+$".into()),
-                '₋' => Some("$_-$".into()),
-                '⁻' => Some("$^-$".into()),
-                'ᵀ' => Some("$^T$".into()),
-                _ => math::symbol_name(c).map(|name| format!("$\\{name}$")),
-            }
-        }
+    if let Some((_, s)) = TEXT_CHARS.iter().find(|(t, _)| *t == c) {
+        return Some((*s).to_string());
     }
+    if let Some(k) = "₀₁₂₃₄₅₆₇₈₉".chars().position(|d| d == c) {
+        return Some(format!("$_{k}$"));
+    }
+    if let Some(k) = "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c) {
+        return Some(format!("$^{k}$"));
+    }
+    math::symbol_name(c).map(|name| format!("$\\{name}$"))
 }
 
 fn latex_text(t: &str) -> String {
