@@ -13,6 +13,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::input::FieldError;
 use crate::operation;
+use crate::steps::Derivation;
 
 fn request<T: DeserializeOwned>(value: JsValue) -> Result<T, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(|e| {
@@ -38,7 +39,7 @@ fn respond<T: Serialize>(result: Result<T, FieldError>) -> Result<JsValue, JsVal
 /// Returns the whole derivation, or throws `{ field, message }`.
 #[wasm_bindgen]
 pub fn compute(req: JsValue) -> Result<JsValue, JsValue> {
-    respond(operation::compute(&request::<operation::Request>(req)?))
+    respond(operation::compute(&request::<operation::Request>(req)?).map(Derivation::draw))
 }
 
 /// Computes one request of the quaternion half: `{ operation: { op: "convert" | "algebra", … },
@@ -46,9 +47,10 @@ pub fn compute(req: JsValue) -> Result<JsValue, JsValue> {
 /// `{ field, message }`.
 #[wasm_bindgen(js_name = computeRotation)]
 pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
-    respond(operation::compute_rotation(&request::<
-        operation::RotationRequest,
-    >(req)?))
+    respond(
+        operation::compute_rotation(&request::<operation::RotationRequest>(req)?)
+            .map(Derivation::draw),
+    )
 }
 
 #[cfg(feature = "extra")]
@@ -57,9 +59,14 @@ pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
 /// `{ field, message }`.
 #[wasm_bindgen]
 pub fn interpolate(req: JsValue) -> Result<JsValue, JsValue> {
-    respond(operation::compute_interpolation(&request::<
-        operation::InterpolationRequest,
-    >(req)?))
+    respond(
+        operation::compute_interpolation(&request::<operation::InterpolationRequest>(req)?).map(
+            |mut i| {
+                i.derivation = i.derivation.draw();
+                i
+            },
+        ),
+    )
 }
 
 #[cfg(feature = "extra")]

@@ -386,13 +386,13 @@ impl<'a> Parser<'a> {
     }
 
     fn group(&mut self) -> Result<Node, ParseError> {
-        self.expect('{')?;
+        self.require('{')?;
         let inner = self.row(&[Stop::Brace])?;
-        self.expect('}')?;
+        self.require('}')?;
         Ok(inner)
     }
 
-    fn expect(&mut self, c: char) -> Result<(), ParseError> {
+    fn require(&mut self, c: char) -> Result<(), ParseError> {
         self.skip_space();
         if self.peek() == Some(c) {
             self.i += c.len_utf8();
@@ -404,7 +404,7 @@ impl<'a> Parser<'a> {
 
     /// The raw text of a braced group (for `\text`, `\operatorname`, environment names).
     fn raw_group(&mut self) -> Result<&'a str, ParseError> {
-        self.expect('{')?;
+        self.require('{')?;
         let start = self.i;
         let mut depth = 0usize;
         for (k, c) in self.s[start..].char_indices() {
@@ -495,7 +495,7 @@ impl<'a> Parser<'a> {
                 if self.peek() == Some('[') {
                     self.i += 1;
                     let index = self.row(&[Stop::Bracket])?;
-                    self.expect(']')?;
+                    self.require(']')?;
                     let radicand = self.argument()?;
                     Ok(Node::Root {
                         radicand: Box::new(radicand),

@@ -93,7 +93,7 @@ pub struct Named {
     /// A LaTeX label chosen by the core.
     pub label: String,
     pub value: Value,
-    /// For a result: `label =` as MathML, for the page (made by [`Builder::finish`]).
+    /// For a result: `label =` as MathML, for the page (made by [`Derivation::draw`]).
     #[serde(skip_serializing_if = "String::is_empty")]
     pub mathml: String,
     /// A stable name that the page and the tests use (`axis`, `p0`, `pivot`, `point.1`): the
@@ -131,7 +131,7 @@ pub struct Step {
     pub numeric: String,
     pub values: Vec<Named>,
     /// `symbolic` and (if any) `numeric` as MathML Core display formulas, for the page (made by
-    /// [`Builder::finish`] through [`crate::math`]).
+    /// [`Derivation::draw`] through [`crate::math`]).
     pub mathml: Vec<String>,
 }
 
@@ -365,21 +365,25 @@ impl Builder {
         self.derivation.conventions.push(text.into());
     }
 
-    /// The derivation, with its formulas and result labels drawn as MathML.
-    pub fn finish(mut self) -> Derivation {
-        let d = &mut self.derivation;
-        for step in &mut d.steps {
-            if step.mathml.is_empty() {
-                step.mathml = [&step.symbolic, &step.numeric]
-                    .into_iter()
-                    .filter(|t| !t.is_empty())
-                    .map(|t| crate::math::mathml(t, true))
-                    .collect();
-            }
+    pub fn finish(self) -> Derivation {
+        self.derivation
+    }
+}
+
+impl Derivation {
+    /// Draws every step's formulas and every result's label as MathML, for the page. Only the
+    /// derivation the page shows needs it (not the checker's recomputations, not a copy).
+    pub fn draw(mut self) -> Derivation {
+        for step in &mut self.steps {
+            step.mathml = [&step.symbolic, &step.numeric]
+                .into_iter()
+                .filter(|t| !t.is_empty())
+                .map(|t| crate::math::mathml(t, true))
+                .collect();
         }
-        for r in &mut d.results {
+        for r in &mut self.results {
             r.mathml = crate::math::mathml(&format!("{} =", r.label), false);
         }
-        self.derivation
+        self
     }
 }

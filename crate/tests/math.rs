@@ -37,12 +37,14 @@ const MATHML_CORE: &[&str] = &[
 
 const MATHML_NS: &str = "http://www.w3.org/1998/Math/MathML";
 
+/// The derivation as the page gets it (drawn as MathML at the boundary).
 fn derive(half: &str, request: serde_json::Value) -> Option<Derivation> {
     match half {
         "transform" => compute(request).ok(),
         "rotation" => compute_rotation(request).ok(),
         _ => compute_interpolation(request).ok().map(|i| i.derivation),
     }
+    .map(Derivation::draw)
 }
 
 /// Well-formed XML, MathML Core elements only, in the MathML namespace, no `merror`.

@@ -47,9 +47,7 @@ test('the 7-matrix method shows every factor and agrees with Rodrigues', async (
 test('P1 = P2 is explained next to P2', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('arbitrary_axis');
-  await calc.type('p2.x', '1');
-  await calc.type('p2.y', '2');
-  await calc.type('p2.z', '3');
+  await calc.typeVector('p2', ['1', '2', '3']);
   await expect(calc.errorFor('p2.x')).toHaveText('P1 and P2 are the same point, so they define no axis');
 });
 

@@ -6,9 +6,7 @@ test('axis (0, 0, 1) and 90° give q = [0, 0, sin 45°, cos 45°] and Rz(90°)',
   const calc = new Calculator(page);
   await calc.open('convert');
   await calc.select('from', 'axis_angle');
-  await calc.type('axis.x', '0');
-  await calc.type('axis.y', '0');
-  await calc.type('axis.z', '1');
+  await calc.typeVector('axis', ['0', '0', '1']);
   await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
   await expect(calc.result('R')).toHaveText(['0', '-1', '0', '1', '0', '0', '0', '0', '1']);
   await expect(calc.result('(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);
@@ -17,10 +15,7 @@ test('axis (0, 0, 1) and 90° give q = [0, 0, sin 45°, cos 45°] and Rz(90°)',
 test('a non-unit quaternion is normalised, and the step says so', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('convert');
-  await calc.type('q.x', '0');
-  await calc.type('q.y', '0');
-  await calc.type('q.z', '2');
-  await calc.type('q.w', '2');
+  await calc.typeVector('q', ['0', '0', '2', '2']);
   await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
   await expect(calc.stepTitles().nth(1)).toHaveText('What the two matrix forms do with a non-unit q');
 });
@@ -63,10 +58,7 @@ test('the inverse divides by |q|², and says the slide is wrong for non-unit q',
   const calc = new Calculator(page);
   await calc.open('algebra');
   await calc.select('kind', 'inverse');
-  await calc.type('q.x', '1');
-  await calc.type('q.y', '2');
-  await calc.type('q.z', '0');
-  await calc.type('q.w', '2');
+  await calc.typeVector('q', ['1', '2', '0', '2']);
   await expect(calc.result('q^{-1}')).toHaveText(['-0.111111', '-0.222222', '0', '0.222222']);
   await expect(calc.stepTitles()).toContainText(["What the slide's formula would give"]);
   await calc.type('q.x', '0');

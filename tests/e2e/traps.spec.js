@@ -192,16 +192,12 @@ test('invert takes a chain directly, with errors next to the chain item that cau
   await calc.panel.locator('[data-op-select="of"]').selectOption('chain');
   // Item 1 a translation by (1, 0, 0), item 2 a 90° turn about z: (Rz·T)⁻¹ = T⁻¹·Rz⁻¹.
   await calc.panel.locator('[data-op-select="of.items.0"]').selectOption('translate');
-  await calc.type('of.items.0.d.x', '1');
-  await calc.type('of.items.0.d.y', '0');
-  await calc.type('of.items.0.d.z', '0');
+  await calc.typeVector('of.items.0.d', ['1', '0', '0']);
   await calc.panel.locator('[data-op-select="of.items.1"]').selectOption('rotate');
   await calc.select('of.items.1.axis', 'z');
   await calc.type('of.items.1.angle', '90');
   await calc.panel.locator('[data-op-select="of.items.2"]').selectOption('scale');
-  await calc.type('of.items.2.s.x', '1');
-  await calc.type('of.items.2.s.y', '1');
-  await calc.type('of.items.2.s.z', '1');
+  await calc.typeVector('of.items.2.s', ['1', '1', '1']);
   await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0', '1', '0', '-1']);
   await expect.poll(async () => (await calc.matrixShown())[1]).toEqual(['-1', '0', '0', '0']);
   await calc.type('of.items.1.angle', 'x');
@@ -212,9 +208,7 @@ test('steps a student can follow: Euler angles read off R first, and the checker
   const calc = new Calculator(page);
   await calc.open('convert');
   await calc.select('from', 'axis_angle');
-  await calc.type('axis.x', '0');
-  await calc.type('axis.y', '0');
-  await calc.type('axis.z', '1');
+  await calc.typeVector('axis', ['0', '0', '1']);
   await calc.type('angle', '90');
   await expect(calc.stepTitles()).toContainText(['Read the angles off R (ZYX)', 'Quaternion → Euler angles (ZYX)']);
   await expect(calc.result('(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);

@@ -28,6 +28,11 @@ export class Calculator {
     if (text) await input.pressSequentially(text);
   }
 
+  /** Types a vector or quaternion component by component: `id.x`, `id.y`, `id.z` (and `id.w`). */
+  async typeVector(id, texts) {
+    for (const [k, text] of texts.entries()) await this.type(`${id}.${'xyzw'[k]}`, text);
+  }
+
   /** Replaces a field's text in one edit, as a paste does. */
   async paste(id, text) {
     await this.field(id).fill(text);
