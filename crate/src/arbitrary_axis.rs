@@ -10,6 +10,7 @@ use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
 use crate::input::{self, FieldError};
+use crate::math::Node;
 use crate::matrix::max_abs_difference;
 use crate::matrix::{from_rows, rows, Rows4};
 use crate::operation::{Built, Settings};
@@ -124,7 +125,7 @@ pub fn build(req: &ArbitraryAxisRequest, s: &Settings) -> Result<Built, FieldErr
     Ok(Built {
         matrix: sm.matrix(),
         symbol: "M".into(),
-        label: format!("R_{{P_1P_2}}({})", s.tex_angle(typed)),
+        label: crate::formula!("R_{P_1P_2}(#)", s.typed_angle(typed)),
     })
 }
 
@@ -150,10 +151,10 @@ pub fn derive(
         "The axis vector u = P2 − P1",
         "The axis runs from P1 to P2; P0 = P1 is the point on it that is moved to the origin.",
         "u = P_2 - P_1 = (x_2 - x_1,\\ y_2 - y_1,\\ z_2 - z_1)",
-        &format!(
-            "u = {},\\quad P_0 = P_1 = {}",
-            b.tex_column(&sm.u.to_array()),
-            b.tex_column(&sm.p0.to_array())
+        crate::formula!(
+            "u = #,\\quad P_0 = P_1 = #",
+            b.column(&sm.u.to_array()),
+            b.column(&sm.p0.to_array())
         ),
         vec![
             b.vector("u", &sm.u.to_array()).keyed("axis"),
@@ -165,26 +166,18 @@ pub fn derive(
         "Normalise: v and its direction cosines",
         "Dividing by the length gives the unit vector v = (αx, αy, αz); each α is the cosine of the angle between the axis and a coordinate axis, and their squares add to 1.",
         "v = \\frac{u}{\\lVert u \\rVert} = (\\alpha_x, \\alpha_y, \\alpha_z),\\quad \\cos\\phi_x = \\alpha_x,\\ \\cos\\phi_y = \\alpha_y,\\ \\cos\\phi_z = \\alpha_z,\\quad \\alpha_x^2 + \\alpha_y^2 + \\alpha_z^2 = 1",
-        &format!(
-            "\\lVert u \\rVert = {},\\quad v = {},\\quad \\phi_x = {}^\\circ,\\ \\phi_y = {}^\\circ,\\ \\phi_z = {}^\\circ,\\quad \\textstyle\\sum \\alpha^2 = {}",
-            b.tex(sm.length),
-            b.tex_column(&v.to_array()),
-            b.tex(phi[0]),
-            b.tex(phi[1]),
-            b.tex(phi[2]),
-            b.tex(v.length_squared())
-        ),
+        crate::formula!("\\lVert u \\rVert = #,\\quad v = #,\\quad \\phi_x = #^\\circ,\\ \\phi_y = #^\\circ,\\ \\phi_z = #^\\circ,\\quad \\textstyle\\sum \\alpha^2 = #", b.num(sm.length), b.column(&v.to_array()), b.num(phi[0]), b.num(phi[1]), b.num(phi[2]), b.num(v.length_squared())),
         vec![b.scalar("\\lVert u \\rVert", sm.length), b.vector("v", &v.to_array()), b.vector("\\phi\\ (^\\circ)", &phi)],
     );
     b.step(
         "d, the length of v's projection on the yz-plane",
         "d is what the x-turn works with: the part of v that the turn about x can move.",
         "d = \\sqrt{\\alpha_y^2 + \\alpha_z^2}",
-        &format!(
-            "d = \\sqrt{{({})^2 + ({})^2}} = {}",
-            b.tex_nonzero(v.y),
-            b.tex_nonzero(v.z),
-            b.tex_nonzero(sm.d)
+        crate::formula!(
+            "d = \\sqrt{(#)^2 + (#)^2} = #",
+            b.num_nonzero(v.y),
+            b.num_nonzero(v.z),
+            b.num_nonzero(sm.d)
         ),
         vec![b.scalar("d", sm.d)],
     );
@@ -204,14 +197,7 @@ pub fn derive(
                 b.display().text(theta_x.to_degrees())
             ),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-            &format!(
-                "\\cos\\theta_x = {},\\ \\sin\\theta_x = {},\\ \\theta_x = {}^\\circ,\\quad R_x(\\theta_x) = {},\\quad R_x(\\theta_x)\\,v = {}",
-                b.tex(cx),
-                b.tex(sx),
-                b.tex(theta_x.to_degrees()),
-                b.tex_matrix(&sm.factors[5]),
-                b.tex_column(&in_xz.to_array())
-            ),
+            crate::formula!("\\cos\\theta_x = #,\\ \\sin\\theta_x = #,\\ \\theta_x = #^\\circ,\\quad R_x(\\theta_x) = #,\\quad R_x(\\theta_x)\\,v = #", b.num(cx), b.num(sx), b.num(theta_x.to_degrees()), b.mat(&sm.factors[5]), b.column(&in_xz.to_array())),
             vec![b.scalar("\\theta_x", theta_x), b.matrix("R_x(\\theta_x)", &sm.factors[5]), b.vector("R_x(\\theta_x)\\,v", &in_xz.to_array())],
         );
     } else {
@@ -219,7 +205,7 @@ pub fn derive(
             "Rx(θx): not needed, the axis is the x axis",
             "d = 0 means αy = αz = 0: v already lies in the xz-plane (it is ±x), so αz/d is 0/0 and no x-turn is made: θx = 0 and Rx(θx) is the identity.",
             "d = 0 \\;\\Rightarrow\\; \\theta_x = 0,\\quad R_x(\\theta_x) = I",
-            &format!("R_x(\\theta_x) = {}", b.tex_matrix(&sm.factors[5])),
+            crate::formula!("R_x(\\theta_x) = #", b.mat(&sm.factors[5])),
             vec![b.scalar("\\theta_x", 0.0), b.matrix("R_x(\\theta_x)", &sm.factors[5])],
         );
     }
@@ -233,31 +219,21 @@ pub fn derive(
             b.display().text(theta_y.to_degrees())
         ),
         "\\cos\\theta_y = d,\\quad \\sin\\theta_y = -\\alpha_x,\\quad R_y(\\theta_y) = \\begin{bmatrix} d & 0 & -\\alpha_x & 0 \\\\ 0 & 1 & 0 & 0 \\\\ \\alpha_x & 0 & d & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        &format!(
-            "\\theta_y = {}^\\circ,\\quad R_y(\\theta_y) = {},\\quad R_y(\\theta_y)R_x(\\theta_x)\\,v = {}",
-            b.tex(theta_y.to_degrees()),
-            b.tex_matrix(&sm.factors[4]),
-            b.tex_column(&on_z.to_array())
-        ),
+        crate::formula!("\\theta_y = #^\\circ,\\quad R_y(\\theta_y) = #,\\quad R_y(\\theta_y)R_x(\\theta_x)\\,v = #", b.num(theta_y.to_degrees()), b.mat(&sm.factors[4]), b.column(&on_z.to_array())),
         vec![b.scalar("\\theta_y", theta_y), b.matrix("R_y(\\theta_y)", &sm.factors[4]), b.vector("R_yR_x\\,v", &on_z.to_array())],
     );
     b.step(
         "Rz(θ): the rotation itself, about the aligned axis",
         "With the axis on z, the wanted rotation is the lecture's Rz(θ).",
         "R_z(\\theta) = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & 0 \\\\ \\sin\\theta & \\cos\\theta & 0 & 0 \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        &format!("\\theta = {},\\quad R_z(\\theta) = {}", s.tex_angle(typed), b.tex_matrix(&sm.factors[3])),
+        crate::formula!("\\theta = #,\\quad R_z(\\theta) = #", s.typed_angle(typed), b.mat(&sm.factors[3])),
         vec![b.matrix("R_z(\\theta)", &sm.factors[3])],
     );
     b.step(
         "Undo the alignment and the translation",
         "Rx(−θx) and Ry(−θy) are the transposes of Rx(θx) and Ry(θy) (the signs of the sines flip); T(P0) moves back.",
         "R_x(-\\theta_x) = R_x(\\theta_x)^T,\\quad R_y(-\\theta_y) = R_y(\\theta_y)^T,\\quad T(P_0)",
-        &format!(
-            "R_x(-\\theta_x) = {},\\quad R_y(-\\theta_y) = {},\\quad T(P_0) = {}",
-            b.tex_matrix(&sm.factors[1]),
-            b.tex_matrix(&sm.factors[2]),
-            b.tex_matrix(&sm.factors[0])
-        ),
+        crate::formula!("R_x(-\\theta_x) = #,\\quad R_y(-\\theta_y) = #,\\quad T(P_0) = #", b.mat(&sm.factors[1]), b.mat(&sm.factors[2]), b.mat(&sm.factors[0])),
         vec![
             b.matrix("R_x(-\\theta_x)", &sm.factors[1]),
             b.matrix("R_y(-\\theta_y)", &sm.factors[2]),
@@ -270,14 +246,18 @@ pub fn derive(
     let mut values = Vec::new();
     for (k, p) in partials.iter().enumerate() {
         let label: String = FACTOR_LABELS[6 - k..].concat();
-        numeric.push(format!("{label} = {}", b.tex_matrix(&rows(p))));
+        numeric.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
+            b.mat(&rows(p))
+        ));
         values.push(b.matrix(&label, &rows(p)));
     }
     b.step(
         "Multiply the seven matrices, right to left",
         "T(−P0) acts first, so the product is built from the right; each line adds one factor on the left.",
-        &format!("M = {}", FACTOR_LABELS.concat()),
-        &crate::matrix::latex_lines(&numeric),
+        crate::formula!("M = #", Node::label(&FACTOR_LABELS.concat())),
+        crate::math::Node::lines(numeric),
         values,
     );
     let rodrigues = rows(
@@ -291,7 +271,7 @@ pub fn derive(
         "Check against Rodrigues' formula",
         "The same rotation built directly from the axis v and θ (moved to P0 the same way) agrees with the seven-matrix product.",
         "M = T(P_0)\\left(I\\cos\\theta + \\operatorname{Sym}(v)(1-\\cos\\theta) + \\operatorname{Skew}(v)\\sin\\theta\\right)T(-P_0)",
-        &format!("M_{{\\text{{Rodrigues}}}} = {},\\quad \\max|M - M_{{\\text{{Rodrigues}}}}| = {}", b.tex_matrix(&rodrigues), b.tex(gap)),
+        crate::formula!("M_{\\text{Rodrigues}} = #,\\quad \\max|M - M_{\\text{Rodrigues}}| = #", b.mat(&rodrigues), b.num(gap)),
         vec![b.matrix("M_{\\text{Rodrigues}}", &rodrigues), b.scalar("\\max|M - M_{\\text{Rodrigues}}|", gap)],
     );
     Ok(built)

@@ -6,6 +6,7 @@ use glam::DMat4;
 use serde::Deserialize;
 
 use crate::input::{self, FieldError};
+use crate::math::Node;
 use crate::matrix::{from_rows, rows, Rows4};
 use crate::operation::{Built, Operation, Settings};
 use crate::steps::Builder;
@@ -62,7 +63,7 @@ pub fn derive_matrix(
             None => "Read row by row, as on paper.".to_string(),
         },
         "M = [m_{ij}]",
-        &format!("M = {}", b.tex_matrix(&r)),
+        crate::formula!("M = #", b.mat(&r)),
         vec![b.matrix("M", &r)],
     );
     Ok(built)
@@ -136,19 +137,19 @@ pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built
     let mut values = Vec::new();
     for (k, it) in items.iter().enumerate() {
         let r = rows(&it.matrix);
-        defs.push(format!(
-            "{} = {} = {}",
-            item_symbol(k),
-            it.label,
-            b.tex_matrix(&r)
+        defs.push(crate::formula!(
+            "# = # = #",
+            Node::label(&item_symbol(k)),
+            &it.label,
+            b.mat(&r)
         ));
         values.push(b.matrix(&item_symbol(k), &r));
     }
     b.step(
         "The transformations, in the order they act",
         "With column vectors (p′ = M·p) the first transformation stands rightmost: M₁ acts first, so the product is written Mₙ ⋯ M₂·M₁.",
-        &format!("M = {}", written.join("\\,")),
-        &crate::matrix::latex_lines(&defs),
+        crate::formula!("M = #", Node::label(&written.join("\\,"))),
+        crate::math::Node::lines(defs),
         values,
     );
     let mut acc = DMat4::IDENTITY;
@@ -157,14 +158,18 @@ pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built
     for (k, it) in items.iter().enumerate() {
         acc = it.matrix * acc;
         let label: String = (0..=k).rev().map(item_symbol).collect();
-        numeric.push(format!("{label} = {}", b.tex_matrix(&rows(&acc))));
+        numeric.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
+            b.mat(&rows(&acc))
+        ));
         partials.push(b.matrix(&label, &rows(&acc)));
     }
     b.step(
         "Multiply, one transformation at a time",
         "Each partial product puts the next transformation on the left of what has been done so far.",
-        &format!("M = {}", written.join("\\,")),
-        &crate::matrix::latex_lines(&numeric),
+        crate::formula!("M = #", Node::label(&written.join("\\,"))),
+        crate::math::Node::lines(numeric),
         partials,
     );
     crate::inverse::determinant_step(b, &acc);

@@ -17,6 +17,7 @@ use serde::Deserialize;
 
 use crate::euler::{Extraction, Gimbal, Sequence};
 use crate::input::{self, FieldError};
+use crate::math::Node;
 use crate::matrix::{rows3, Rows3};
 use crate::operation::Settings;
 use crate::quaternion::{self, canonical, norm};
@@ -402,7 +403,7 @@ fn input_quaternion(
                             b.display().text(n)
                         ),
                         "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
-                        &format!("|q| = {}", b.tex(n)),
+                        crate::formula!("|q| = #", b.num(n)),
                         vec![b.scalar("|q|", n)],
                     );
                     return Ok(u);
@@ -411,7 +412,7 @@ fn input_quaternion(
                     "What the two matrix forms do with a non-unit q",
                     "The general form gives |q|² times the rotation (a rotation and a uniform scale); the reduced form assumed |q| = 1 and gives a matrix that is no rotation at all. Both are right again once q is normalised.",
                     "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
-                    &format!("R_{{\\text{{general}}}}(q) = {},\\quad R_{{\\text{{reduced}}}}(q) = {}", b.tex_matrix3(&general), b.tex_matrix3(&reduced)),
+                    crate::formula!("R_{\\text{general}}(q) = #,\\quad R_{\\text{reduced}}(q) = #", b.mat3(&general), b.mat3(&reduced)),
                     vec![b.matrix3("R_{\\text{general}}(q)", &general), b.matrix3("R_{\\text{reduced}}(q)", &reduced)],
                 );
             }
@@ -435,7 +436,7 @@ fn input_quaternion(
                 "Axis–angle → quaternion",
                 "A rotation by θ about the unit axis a is the quaternion with vector part a·sin(θ/2) and scalar part cos(θ/2); it has unit length because a does.",
                 "q = \\left[a_x\\sin\\tfrac{\\theta}{2},\\ a_y\\sin\\tfrac{\\theta}{2},\\ a_z\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right]",
-                &format!("\\theta = {},\\quad \\sin\\tfrac{{\\theta}}{{2}} = {},\\ \\cos\\tfrac{{\\theta}}{{2}} = {},\\quad q = {}", s.tex_angle(typed), b.tex((theta / 2.0).sin()), b.tex((theta / 2.0).cos()), b.tex_quat(q)),
+                crate::formula!("\\theta = #,\\quad \\sin\\tfrac{\\theta}{2} = #,\\ \\cos\\tfrac{\\theta}{2} = #,\\quad q = #", s.typed_angle(typed), b.num((theta / 2.0).sin()), b.num((theta / 2.0).cos()), b.quat_vec(q)),
                 vec![b.quat("q", q)],
             );
             Ok(q)
@@ -459,7 +460,7 @@ fn input_quaternion(
                     "The zero rotation vector is the identity: no turn, about any axis."
                 },
                 "\\theta = |\\mathbf{r}|,\\quad a = \\frac{\\mathbf{r}}{|\\mathbf{r}|},\\quad q = \\left[a\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right]",
-                &format!("\\theta = {},\\quad q = {}", s.tex_angle(len), b.tex_quat(q)),
+                crate::formula!("\\theta = #,\\quad q = #", s.typed_angle(len), b.quat_vec(q)),
                 vec![b.quat("q", q)],
             );
             Ok(q)
@@ -485,7 +486,7 @@ fn input_quaternion(
                     "Check: a rotation matrix",
                     "A rotation matrix is orthogonal (RᵀR = I) with det R = +1; this one is, to rounding.",
                     "R^T R = I,\\quad \\det R = 1",
-                    &format!("\\det R = {}", b.tex(m3.determinant())),
+                    crate::formula!("\\det R = #", b.num(m3.determinant())),
                     vec![b.scalar("\\det R", m3.determinant())],
                 ),
                 Accepted::Rounded { gap } => {
@@ -497,7 +498,7 @@ fn input_quaternion(
                         "The nearest rotation",
                         &text,
                         "R = \\operatorname{polar}(M) = \\lim X_k,\\quad X_{k+1} = \\tfrac12\\left(X_k + X_k^{-T}\\right)",
-                        &format!("\\max|M^TM - I| = {},\\quad R = {}", b.tex(gap), b.tex_matrix3(&used)),
+                        crate::formula!("\\max|M^TM - I| = #,\\quad R = #", b.num(gap), b.mat3(&used)),
                         vec![b.scalar("\\max|M^TM - I|", gap), b.matrix3("R", &used)],
                     )
                 }
@@ -512,7 +513,7 @@ fn input_quaternion(
                 "Matrix → quaternion",
                 "Start from the largest of the trace and the three diagonal entries (here the one named below): it gives the component that is furthest from zero, and the other three follow from sums and differences of off-diagonal entries without dividing by anything small. Then normalise.",
                 "4w^2 = 1 + \\operatorname{tr} R,\\quad 4x^2 = 1 + r_{11} - r_{22} - r_{33},\\ \\ldots,\\quad 4wx = r_{32} - r_{23},\\ 4xy = r_{12} + r_{21},\\ \\ldots",
-                &format!("\\text{{largest: }} {largest},\\quad q = {}", b.tex_quat(q)),
+                crate::formula!("\\text{largest: } #,\\quad q = #", largest, b.quat_vec(q)),
                 vec![b.quat("q", q)],
             );
             Ok(q)
@@ -540,8 +541,8 @@ fn input_quaternion(
                     seq.name(),
                     if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" }
                 ),
-                &format!("q = {}", seq.quat_product_latex()),
-                &format!("\\theta = ({}),\\quad q = {}", typed.iter().map(|&t| s.tex_angle(t)).collect::<Vec<_>>().join(",\\ "), b.tex_quat(q)),
+                crate::formula!("q = #", seq.quat_product()),
+                crate::formula!("\\theta = (#),\\quad q = #", Node::join(typed.iter().map(|&t| s.typed_angle(t)), ",\\ "), b.quat_vec(q)),
                 vec![b.quat("q", q)],
             );
             Ok(q)
@@ -556,7 +557,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         "q and −q are the same rotation",
         "Negating all four components flips the axis and turns the angle into 360° − θ: the same rotation. The canonical form has w ≥ 0 (angle at most 180°).",
         "q \\equiv -q,\\quad q_{\\text{canonical}}: w \\ge 0",
-        &format!("q = {},\\quad -q = {}", b.tex_quat(q), b.tex_quat(-q)),
+        crate::formula!("q = #,\\quad -q = #", b.quat_vec(q), b.quat_vec(-q)),
         vec![b.quat("q", q), b.quat("-q", -q)],
     );
     let general = quat_to_rows_general(q);
@@ -568,7 +569,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         "Quaternion → rotation matrix",
         "The lecture gives the matrix twice: the general form, and the reduced form that uses x² + y² + z² + w² = 1 on the diagonal. For a unit quaternion they agree; the general form is the one kept, as it rounds less.",
         "R = \\begin{bmatrix} x^2-y^2-z^2+w^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & -x^2+y^2-z^2+w^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & -x^2-y^2+z^2+w^2 \\end{bmatrix} = \\begin{bmatrix} 1-2y^2-2z^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & 1-2x^2-2z^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & 1-2x^2-2y^2 \\end{bmatrix}",
-        &format!("R = {},\\quad \\max|R_{{\\text{{general}}}} - R_{{\\text{{reduced}}}}| = {}", b.tex_matrix3(&general), b.tex(gap)),
+        crate::formula!("R = #,\\quad \\max|R_{\\text{general}} - R_{\\text{reduced}}| = #", b.mat3(&general), b.num(gap)),
         vec![b.matrix3("R", &general), b.scalar("\\max|R_{\\text{general}} - R_{\\text{reduced}}|", gap)],
     );
     let (axis, theta) = quat_to_axis_angle(q);
@@ -578,14 +579,14 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
             "Quaternion → axis and angle",
             "The slide's scale = √(x² + y² + z²) and θ = 2·acos(w) are right but lose accuracy near θ = 0 (acos is flat there) and fail if rounding makes |w| > 1; θ = 2·atan2(scale, w) gives the same angle stably.",
             "\\text{scale} = \\sqrt{x^2+y^2+z^2},\\quad a = \\frac{(x, y, z)}{\\text{scale}},\\quad \\theta = 2\\operatorname{acos}(w) = 2\\operatorname{atan2}(\\text{scale}, w)",
-            &format!("\\text{{scale}} = {},\\quad a = {},\\quad \\theta = {}^\\circ", b.tex(vlen), b.tex_column(&a.to_array()), b.tex(theta.to_degrees())),
+            crate::formula!("\\text{scale} = #,\\quad a = #,\\quad \\theta = #^\\circ", b.num(vlen), b.column(&a.to_array()), b.num(theta.to_degrees())),
             vec![b.scalar("\\text{scale}", vlen), b.vector("a", &a.to_array()), b.scalar("\\theta", theta)],
         ),
         None => b.step(
             "Quaternion → axis and angle: the identity",
             "The vector part is zero, so scale = 0 and x/scale is 0/0: this is the identity rotation (θ = 0°, or 360° for −1), and every axis describes it.",
             "\\text{scale} = 0 \\;\\Rightarrow\\; \\theta = 2\\operatorname{atan2}(0, w),\\ a \\text{ arbitrary}",
-            &format!("\\theta = {}^\\circ", b.tex(theta.to_degrees())),
+            crate::formula!("\\theta = #^\\circ", b.num(theta.to_degrees())),
             vec![b.scalar("\\theta", theta)],
         ),
     }
@@ -594,7 +595,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         "Rotation vector",
         "The axis scaled by the angle, taken from the canonical quaternion so that the angle is at most 180°.",
         "\\mathbf{r} = \\theta\\,a",
-        &format!("\\mathbf{{r}} = {}\\ \\text{{rad}} = {}^\\circ", b.tex_column(&rv.to_array()), b.tex_column(&(rv * 180.0 / std::f64::consts::PI).to_array())),
+        crate::formula!("\\mathbf{r} = #\\ \\text{rad} = #^\\circ", b.column(&rv.to_array()), b.column(&(rv * 180.0 / std::f64::consts::PI).to_array())),
         vec![b.vector("\\mathbf{r}\\ (\\text{rad})", &rv.to_array())],
     );
     let to = match (&req.to_sequence, &req.sequence) {
@@ -640,26 +641,17 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
     let t2 = (sign * e(i, k)).atan2((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt());
     let t1 = (-sign * e(j, k)).atan2(e(k, k));
     let t3 = (-sign * e(i, j)).atan2(e(i, i));
-    let name = |a: usize, c: usize| format!("r_{{{}{}}}", a + 1, c + 1);
+    let name = |a: usize, c: usize| crate::formula!("r_{##}", a + 1, c + 1);
     let (neg, pos) = if sign > 0.0 { ("-", "") } else { ("", "-") };
-    let names = intr.angle_names();
-    let symbolic = format!(
-        "{} = \\operatorname{{atan2}}\\!\\left({pos}{},\\ \\sqrt{{{}^2 + {}^2}}\\right),\\quad {} = \\operatorname{{atan2}}({neg}{}, {}),\\quad {} = \\operatorname{{atan2}}({neg}{}, {})",
-        names[1], name(i, k), name(i, i), name(i, j),
-        names[0], name(j, k), name(k, k),
-        names[2], name(i, j), name(i, i),
-    );
-    let v = |x: f64| b.tex(x);
-    let numeric = format!(
-        "{} = \\operatorname{{atan2}}({}, {}) = {},\\quad {} = \\operatorname{{atan2}}({}, {}) = {},\\quad {} = \\operatorname{{atan2}}({}, {}) = {}",
-        names[1], v(sign * e(i, k)), v((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt()), s.tex_angle(s.unit.from_radians(t2)),
-        names[0], v(-sign * e(j, k)), v(e(k, k)), s.tex_angle(s.unit.from_radians(t1)),
-        names[2], v(-sign * e(i, j)), v(e(i, i)), s.tex_angle(s.unit.from_radians(t3)),
-    );
+    let name_texts = intr.angle_names();
+    let names = name_texts.clone().map(|n| Node::label(&n));
+    let symbolic = crate::formula!("# = \\operatorname{atan2}\\!\\left(##,\\ \\sqrt{#^2 + #^2}\\right),\\quad # = \\operatorname{atan2}(##, #),\\quad # = \\operatorname{atan2}(##, #)", &names[1], pos, name(i, k), name(i, i), name(i, j), &names[0], neg, name(j, k), name(k, k), &names[2], neg, name(i, j), name(i, i));
+    let v = |x: f64| b.num(x);
+    let numeric = crate::formula!("# = \\operatorname{atan2}(#, #) = #,\\quad # = \\operatorname{atan2}(#, #) = #,\\quad # = \\operatorname{atan2}(#, #) = #", &names[1], v(sign * e(i, k)), v((e(i, i) * e(i, i) + e(i, j) * e(i, j)).sqrt()), s.typed_angle(s.unit.from_radians(t2)), &names[0], v(-sign * e(j, k)), v(e(k, k)), s.typed_angle(s.unit.from_radians(t1)), &names[2], v(-sign * e(i, j)), v(e(i, i)), s.typed_angle(s.unit.from_radians(t3)));
     let product = intr
         .axes
         .iter()
-        .zip(&names)
+        .zip(&name_texts)
         .map(|(a, n)| {
             format!(
                 "R{}({})",
@@ -695,7 +687,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
     let route = lecture_route(b, s, seq, r);
     let back = seq.to_quat(ex.angles);
     let err = quaternion::angle_between(q, back);
-    let shown = ex.angles.map(|a| s.tex_angle(s.unit.from_radians(a)));
+    let shown = ex.angles.map(|a| s.typed_angle(s.unit.from_radians(a)));
     let names = format!(
         "{} is scipy's as_euler('{}'), glam's EulerRot::{:?}{}. ",
         seq.name(),
@@ -729,7 +721,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
         &format!("Quaternion → Euler angles ({})", seq.name()),
         &(names + &agree + &format!("The general method, which scipy uses and this page reports: Bernardes and Viollet's direct method permutes the quaternion's components for the sequence — here {} — then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock, and it covers the proper Euler sequences (ZXZ, …) too.", abcd)),
         "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
-        &format!("(\\theta_1, \\theta_2, \\theta_3) = ({}),\\quad \\angle(q, q(\\theta)) = {}\\ \\text{{rad}}", shown.join(",\\ "), b.tex(err)),
+        crate::formula!("(\\theta_1, \\theta_2, \\theta_3) = (#),\\quad \\angle(q, q(\\theta)) = #\\ \\text{rad}", Node::join(shown, ",\\ "), b.num(err)),
         vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles), b.scalar("\\angle(q, q(\\theta))", err)],
     );
     if let Some(g) = ex.gimbal {

@@ -110,7 +110,7 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         "The matrix to decompose",
         "An affine matrix has bottom row 0 0 0 1; its upper-left 3×3 block A carries rotation, scale and shear, its last column the translation.",
         "M = \\begin{bmatrix} A & t \\\\ 0 & 1 \\end{bmatrix}",
-        &format!("M = {}", b.tex_matrix(&rows(&m))),
+        crate::formula!("M = #", b.mat(&rows(&m))),
         vec![b.matrix("M", &rows(&m))],
     );
     let d = decompose(&m, "of")?;
@@ -118,7 +118,7 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         "Translation",
         "The last column is where the origin goes.",
         "t = (m_{14}, m_{24}, m_{34})",
-        &format!("t = {}", b.tex_column(&d.translation.to_array())),
+        crate::formula!("t = #", b.column(&d.translation.to_array())),
         vec![b.vector("t", &d.translation.to_array())],
     );
     // R as an axis and a signed angle (in the page's unit): the axis is turned so that its
@@ -145,14 +145,14 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         "Rotation: Gram–Schmidt on the columns of A",
         "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1. R turns by θ about the unit axis a (θ = 2·atan2(|v|, w) of its quaternion; the axis is taken with its largest component positive, so θ carries the sign).",
         "A = R\\,U,\\quad R^T R = I,\\quad \\det R = 1,\\quad R = R_{\\mathbf{a}}(\\theta)",
-        &format!("R = {},\\quad \\mathbf{{a}} = {},\\quad \\theta = {}", b.tex_matrix3(&r3(&d.rotation)), b.tex_column(&axis.to_array()), s.tex_angle(shown_angle)),
+        crate::formula!("R = #,\\quad \\mathbf{a} = #,\\quad \\theta = #", b.mat3(&r3(&d.rotation)), b.column(&axis.to_array()), s.typed_angle(shown_angle)),
         vec![b.matrix3("R", &r3(&d.rotation)), b.vector("\\mathbf{a}", &axis.to_array()), b.scalar("\\theta", shown_angle)],
     );
     b.step(
         "Scale and shear: U = H·S",
         "The diagonal of U holds the scale factors; dividing each column of U by its factor leaves a unit upper-triangular shear H (x′ = x + h_xy·y + h_xz·z, y′ = y + h_yz·z).",
         "U = H\\,S,\\quad S = \\operatorname{diag}(s_x, s_y, s_z),\\quad H = \\begin{bmatrix} 1 & h_{xy} & h_{xz} \\\\ 0 & 1 & h_{yz} \\\\ 0 & 0 & 1 \\end{bmatrix}",
-        &format!("s = {},\\quad H = {}", b.tex_column(&d.scale.to_array()), b.tex_matrix3(&r3(&d.shear))),
+        crate::formula!("s = #,\\quad H = #", b.column(&d.scale.to_array()), b.mat3(&r3(&d.shear))),
         vec![b.vector("s", &d.scale.to_array()), b.matrix3("H", &r3(&d.shear))],
     );
     let back = d.recompose();
@@ -161,7 +161,7 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
         "Check: T·R·H·S = M",
         "Multiplying the factors back (scale first, then shear, rotation, translation) gives the matrix again.",
         "M = T(t)\\,R\\,H\\,S",
-        &format!("T R H S = {},\\quad \\max|TRHS - M| = {}", b.tex_matrix(&rows(&back)), b.tex(gap)),
+        crate::formula!("T R H S = #,\\quad \\max|TRHS - M| = #", b.mat(&rows(&back)), b.num(gap)),
         vec![b.matrix("TRHS", &rows(&back)), b.scalar("\\max|TRHS - M|", gap)],
     );
     // Each factor is an answer of its own (copied and checked like the main result).

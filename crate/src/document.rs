@@ -81,7 +81,11 @@ pub fn document(
     w.heading(&mut out, 2, "Result");
     for r in &d.results {
         let value = value_latex(&r.value, numbering);
-        out.push_str(&w.display(&format!("{} = {}", r.label, value)));
+        // The result as Copy writes it (full precision or exact forms), read as a formula.
+        out.push_str(&w.display(&math::formula(
+            &format!("{} = {}", r.label, value),
+            Vec::new(),
+        )));
     }
     if !d.warnings.is_empty() {
         w.heading(&mut out, 2, "Warnings");
@@ -180,11 +184,9 @@ impl Writer {
         }
     }
 
-    /// A formula on its own line, in the core's LaTeX as the strict reader reads it.
-    fn display(&self, latex: &str) -> String {
-        let latex = math::parse(latex)
-            .map(|n| n.latex())
-            .unwrap_or_else(|_| latex.to_string());
+    /// A formula on its own line.
+    fn display(&self, f: &math::Node) -> String {
+        let latex = f.latex();
         match self.kind {
             Kind::Latex => format!("\\[ {latex} \\]\n"),
             Kind::Markdown => format!("\n$$\n{latex}\n$$\n"),

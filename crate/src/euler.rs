@@ -15,6 +15,7 @@ use glam::{DMat4, DQuat, DVec3, EulerRot};
 use serde::Deserialize;
 
 use crate::input::FieldError;
+use crate::math::Node;
 use crate::matrix::rows;
 use crate::operation::{Built, Settings};
 use crate::rotation::{axis_matrix, axis_symbolic, Axis};
@@ -171,9 +172,9 @@ impl Sequence {
             let l = self.axes[k].letter();
             let again = self.axes[..k].contains(&self.axes[k]);
             out[k] = if again {
-                format!("\\theta_{{{l}'}}")
+                format!("\\theta_{{{}'}}", l)
             } else {
-                format!("\\theta_{{{l}}}")
+                format!("\\theta_{{{}}}", l)
             };
         }
         out
@@ -398,18 +399,20 @@ impl Sequence {
     }
 
     /// The quaternion product in LaTeX (`q_Z(\theta_1) q_Y(\theta_2) q_X(\theta_3)`).
-    pub fn quat_product_latex(self) -> String {
-        self.product_order()
-            .iter()
-            .map(|&(a, k)| {
-                let l = if self.intrinsic {
-                    a.letter().to_ascii_uppercase()
-                } else {
-                    a.letter().to_string()
-                };
-                format!("q_{{{l}}}(\\theta_{})", k + 1)
-            })
-            .collect()
+    pub fn quat_product(self) -> Node {
+        Node::row(
+            self.product_order()
+                .iter()
+                .map(|&(a, k)| {
+                    let l = if self.intrinsic {
+                        a.letter().to_ascii_uppercase()
+                    } else {
+                        a.letter().to_string()
+                    };
+                    crate::formula!("q_{#}(\\theta_#)", Node::label(&l), k + 1)
+                })
+                .collect(),
+        )
     }
 
     /// Euler angles of a unit quaternion by Bernardes & Viollet (2022), as in scipy.
@@ -553,7 +556,7 @@ fn factor_label(axis: Axis, k: usize, intrinsic: bool) -> String {
     } else {
         axis.letter().to_string()
     };
-    format!("R_{{{a}}}(\\theta_{})", k + 1)
+    format!("R_{{{}}}(\\theta_{})", a, k + 1)
 }
 
 pub fn build(req: &EulerRequest, s: &Settings) -> Result<Built, FieldError> {
@@ -561,14 +564,10 @@ pub fn build(req: &EulerRequest, s: &Settings) -> Result<Built, FieldError> {
     Ok(Built {
         matrix: seq.matrix(rad),
         symbol: "R".into(),
-        label: format!(
-            "R_{{\\text{{{}}}}}({})",
-            seq.name(),
-            typed
-                .iter()
-                .map(|&t| s.tex_angle(t))
-                .collect::<Vec<_>>()
-                .join(", ")
+        label: crate::formula!(
+            "R_{#}(#)",
+            Node::Text(seq.name()),
+            Node::join(typed.iter().map(|&t| s.typed_angle(t)), ", ")
         ),
     })
 }
@@ -604,13 +603,8 @@ pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built
             seq.name(),
             seq.glam(),
         ),
-        &format!("R = {symbolic_product}"),
-        &format!(
-            "\\theta_1 = {},\\ \\theta_2 = {},\\ \\theta_3 = {}",
-            s.tex_angle(typed[0]),
-            s.tex_angle(typed[1]),
-            s.tex_angle(typed[2])
-        ),
+        crate::formula!("R = #", Node::label(&symbolic_product)),
+        crate::formula!("\\theta_1 = #,\\ \\theta_2 = #,\\ \\theta_3 = #", s.typed_angle(typed[0]), s.typed_angle(typed[1]), s.typed_angle(typed[2])),
         vec![b.vector("\\theta\\ (\\text{rad})", &rad)],
     );
     let mut values = Vec::new();
@@ -619,18 +613,19 @@ pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built
     for &(a, k) in &order {
         let label = factor_label(a, k, seq.intrinsic);
         let r = rows(&axis_matrix(a, rad[k]));
-        symbolic.push(format!(
-            "{label} = {}",
+        symbolic.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
             axis_symbolic(a, &format!("\\theta_{}", k + 1))
         ));
-        numeric.push(format!("{label} = {}", b.tex_matrix(&r)));
+        numeric.push(crate::formula!("# = #", Node::label(&label), b.mat(&r)));
         values.push(b.matrix(&label, &r));
     }
     b.step(
         "The three elementary rotations",
         "Each turn is one of the lecture's Rx, Ry, Rz with its own angle.",
-        &symbolic.join(",\\quad "),
-        &numeric.join(",\\quad "),
+        Node::join(symbolic, ",\\quad "),
+        Node::join(numeric, ",\\quad "),
         values,
     );
     let [(a0, k0), (a1, k1), (a2, k2)] = order;
@@ -643,14 +638,17 @@ pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built
     b.step(
         "Multiply, right to left",
         "First the two rightmost matrices, then the leftmost one times that product.",
-        &format!(
-            "{right_label},\\quad R = {}\\,({right_label})",
-            factor_label(a0, k0, seq.intrinsic)
+        crate::formula!(
+            "#,\\quad R = #\\,(#)",
+            Node::label(&right_label),
+            Node::label(&factor_label(a0, k0, seq.intrinsic)),
+            Node::label(&right_label)
         ),
-        &format!(
-            "{right_label} = {},\\quad R = {}",
-            b.tex_matrix(&rows(&right)),
-            b.tex_matrix(&rows(&built.matrix))
+        crate::formula!(
+            "# = #,\\quad R = #",
+            Node::label(&right_label),
+            b.mat(&rows(&right)),
+            b.mat(&rows(&built.matrix))
         ),
         vec![
             b.matrix(&right_label, &rows(&right)),

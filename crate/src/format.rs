@@ -94,25 +94,6 @@ fn trim_zeros(s: &str) -> String {
     }
 }
 
-/// The LaTeX form of a formatted number: the ASCII minus becomes LaTeX's `-` (already right) and
-/// scientific notation becomes `{m \times 10^{e}}`, braced so that a superscript after it (a degree
-/// sign: `{1 \times 10^{-7}}^\circ`) is not a double superscript.
-pub fn latex_number(x: f64, precision: u32) -> String {
-    to_latex(number(x, precision))
-}
-
-/// [`latex_number`] of [`number_nonzero`].
-pub fn latex_nonzero(x: f64, precision: u32) -> String {
-    to_latex(number_nonzero(x, precision))
-}
-
-fn to_latex(s: String) -> String {
-    match s.split_once('e') {
-        Some((mantissa, exponent)) => format!("{{{mantissa} \\times 10^{{{exponent}}}}}"),
-        None => s.replace('∞', "\\infty").replace('−', "-"),
-    }
-}
-
 /// How numbers are shown: the precision, and whether exact forms (√3/2) replace decimals where a
 /// value is exact to within 1e-12 ([`crate::exact`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -139,12 +120,33 @@ impl Display {
         }
     }
 
-    /// The number in LaTeX.
-    pub fn latex(&self, x: f64) -> String {
+    /// The number as a formula node: an exact form as its fraction and roots, a decimal as a
+    /// number (m × 10^e in scientific notation).
+    pub fn node(&self, x: f64) -> crate::math::Node {
         match self.exact_form(x) {
-            Some(e) => e.latex,
-            None => latex_number(x, self.precision),
+            Some(e) => {
+                crate::math::parse(&e.latex).unwrap_or_else(|_| crate::math::Node::number(&e.text))
+            }
+            None => crate::math::Node::number(&number(x, self.precision)),
         }
+    }
+
+    /// Numbers with `separator` (LaTeX of the core's) between them.
+    pub fn list(&self, xs: &[f64], separator: &'static str) -> crate::math::Node {
+        crate::math::Node::join(xs.iter().map(|&x| self.node(x)), separator)
+    }
+
+    /// A matrix of numbers, row by row.
+    pub fn grid<'a>(&self, rows: impl Iterator<Item = &'a [f64]>) -> crate::math::Node {
+        crate::math::Node::matrix(
+            rows.map(|r| r.iter().map(|&x| self.node(x)).collect())
+                .collect(),
+        )
+    }
+
+    /// A column vector.
+    pub fn column(&self, values: &[f64]) -> crate::math::Node {
+        crate::math::Node::matrix(values.iter().map(|&x| vec![self.node(x)]).collect())
     }
 
     fn exact_form(&self, x: f64) -> Option<crate::exact::Exact> {

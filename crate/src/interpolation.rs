@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 use crate::conversions::axis_angle_to_quat;
 use crate::euler::Sequence;
 use crate::input::{self, FieldError};
+use crate::math::Node;
 use crate::operation::Settings;
 use crate::quaternion::{self, angle_between, conjugate, exp, hamilton, log, norm};
 use crate::steps::{Builder, Derivation};
@@ -809,7 +810,7 @@ fn read_keys(
             }
         };
         let u = quaternion::unit(q);
-        lines.push(format!("q_{{{}}} = {}", i + 1, b.tex_quat(u)));
+        lines.push(crate::formula!("q_{#} = #", i + 1, b.quat_vec(u)));
         values.push(b.quat(&format!("q_{{{}}}", i + 1), u));
         out.push(u);
     }
@@ -820,7 +821,7 @@ fn read_keys(
             seq.name()
         ),
         "q_i = \\text{Euler2Quaternion}(\\text{frame}_i)",
-        &crate::matrix::latex_lines(&lines),
+        crate::math::Node::lines(lines),
         values,
     );
     Ok((out, axes))
@@ -870,7 +871,7 @@ pub fn interpolate(
             "On: q and −q are the same rotation, and each keyframe whose dot product with the previous one is negative is negated, so that every segment turns the short way (at most 180°)."
         },
         "q_i \\cdot q_{i+1} < 0 \\;\\Rightarrow\\; q_{i+1} := -q_{i+1}",
-        &if flipped.is_empty() { "\\text{no keyframe negated}".to_string() } else { format!("\\text{{negated: }} {}", flipped.iter().map(|i| format!("q_{{{i}}}")).collect::<Vec<_>>().join(", ")) },
+        if flipped.is_empty() { Node::from("\\text{no keyframe negated}") } else { crate::formula!("\\text{negated: } #", Node::join(flipped.iter().map(|&i| crate::formula!("q_{#}", i)), ", ")) },
         vec![],
     );
     let (i, local) = path.locate(t);
@@ -892,7 +893,7 @@ pub fn interpolate(
                 "LERP",
                 &format!("A weighted average of the two keyframes ({seg}). {refusal} So LERP is not shown here."),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2,\\quad q_2 = -q_1 \\;\\Rightarrow\\; \\operatorname{Lerp}(q_1, q_2, \\tfrac12) = 0",
-                &format!("\\operatorname{{Lerp}} = {},\\quad |q(t)| = {}", b.tex_quat(lerp_raw), b.tex(lerp_n)),
+                crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #", b.quat_vec(lerp_raw), b.num(lerp_n)),
                 vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n)],
             );
             b.warning(&refusal);
@@ -904,7 +905,7 @@ pub fn interpolate(
                 "LERP",
                 &format!("A weighted average of the two keyframes ({seg}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant."),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
-                &format!("\\operatorname{{Lerp}} = {},\\quad |q(t)| = {},\\quad \\frac{{q(t)}}{{|q(t)|}} = {}", b.tex_quat(lerp_raw), b.tex(lerp_n), b.tex_quat(lerp_u)),
+                crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #,\\quad \\frac{q(t)}{|q(t)|} = #", b.quat_vec(lerp_raw), b.num(lerp_n), b.quat_vec(lerp_u)),
                 vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
             );
             Some(lerp_u)
@@ -934,7 +935,7 @@ pub fn interpolate(
                 if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" }
             ),
             "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
-            &format!("\\Omega = {}^\\circ,\\ \\sin\\Omega = {},\\ w_1 = {},\\ w_2 = {},\\quad \\operatorname{{Slerp}} = {}", b.tex(om.to_degrees()), b.tex(om.sin()), b.tex(wa), b.tex(wb), b.tex_quat(sl)),
+            crate::formula!("\\Omega = #^\\circ,\\ \\sin\\Omega = #,\\ w_1 = #,\\ w_2 = #,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.num(om.sin()), b.num(wa), b.num(wb), b.quat_vec(sl)),
             vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
         ),
         (None, circle) => {
@@ -947,7 +948,7 @@ pub fn interpolate(
                 "SLERP",
                 &format!("Along a great arc of the 4D sphere at constant angular speed ({seg}). {why}"),
                 "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\cos(t\\Omega) + e\\,\\sin(t\\Omega),\\quad e \\perp q_1,\\ |e| = 1",
-                &format!("\\Omega = {}^\\circ,\\quad \\operatorname{{Slerp}} = {}", b.tex(om.to_degrees()), b.tex_quat(sl)),
+                crate::formula!("\\Omega = #^\\circ,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.quat_vec(sl)),
                 vec![b.scalar("\\Omega", om), b.quat("\\operatorname{Slerp}", sl)],
             )
         }
@@ -965,18 +966,20 @@ pub fn interpolate(
             "A cubic blend of SLERPs ({seg}) whose inner points aᵢ make the curve's tangent continuous at the keyframes (C¹; the slide says C², which SQUAD is not). The slide's formula for aᵢ is garbled; Shoemake's is used. {ends}"
         ),
         "\\operatorname{Squad} = \\operatorname{slerp}\\!\\big(\\operatorname{slerp}(q_i, q_{i+1}, t), \\operatorname{slerp}(a_i, a_{i+1}, t), 2t(1-t)\\big),\\quad a_i = q_i \\exp\\!\\left(-\\frac{\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1})}{4}\\right)",
-        &format!("a_i = {},\\quad a_{{i+1}} = {},\\quad 2t(1-t) = {},\\quad \\operatorname{{Squad}} = {}", b.tex_quat(ai), b.tex_quat(ai1), b.tex(2.0 * local * (1.0 - local)), b.tex_quat(sq)),
+        crate::formula!("a_i = #,\\quad a_{i+1} = #,\\quad 2t(1-t) = #,\\quad \\operatorname{Squad} = #", b.quat_vec(ai), b.quat_vec(ai1), b.num(2.0 * local * (1.0 - local)), b.quat_vec(sq)),
         vec![b.quat("a_i", ai), b.quat("a_{i+1}", ai1), b.quat("\\operatorname{Squad}", sq)],
     );
     let mut euler_lines = Vec::new();
     let shown = [("Lerp", lerp_u), ("Slerp", Some(sl)), ("Squad", Some(sq))];
     for (m, q) in shown.iter().filter_map(|&(m, q)| q.map(|q| (m, q))) {
         let ex = seq.from_quat(q);
-        euler_lines.push(format!(
-            "\\operatorname{{{m}}}: ({})",
-            ex.angles
-                .map(|a| s.tex_angle(s.unit.from_radians(a)))
-                .join(",\\ ")
+        euler_lines.push(crate::formula!(
+            "#: (#)",
+            Node::Ident(m.into(), crate::math::Style::Operator),
+            Node::join(
+                ex.angles.map(|a| s.typed_angle(s.unit.from_radians(a))),
+                ",\\ "
+            )
         ));
         b.result(b.quat(&format!("q_{{\\text{{{}}}}}", m.to_lowercase()), q));
         b.result(b.vector(
@@ -988,7 +991,7 @@ pub fn interpolate(
         "Back to Euler angles",
         &format!("The lecture's pipeline ends with qr.Quaternion2Euler(): the interpolated rotations in the {} convention.", seq.name()),
         "\\text{Quaternion2Euler}(q_r)",
-        &crate::matrix::latex_lines(&euler_lines),
+        crate::math::Node::lines(euler_lines),
         vec![],
     );
     let mut curves = Vec::new();

@@ -65,7 +65,7 @@ pub fn determinant_step(b: &mut Builder, m: &DMat4) {
         "The determinant",
         meaning,
         "\\det M",
-        &format!("\\det M = {}", b.tex(det)),
+        crate::formula!("\\det M = #", b.num(det)),
         vec![b.scalar("\\det M", det)],
     );
 }
@@ -95,7 +95,7 @@ pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
     Ok(Built {
         matrix: invert(&of.matrix, "of")?,
         symbol: "M^{-1}".into(),
-        label: format!("\\left({}\\right)^{{-1}}", of.label),
+        label: crate::formula!("\\left(#\\right)^{-1}", of.label),
     })
 }
 
@@ -121,7 +121,7 @@ pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Bui
             "A rigid motion: invert in closed form",
             "The rotation part R is orthonormal (RᵀR = I), so its inverse is its transpose, and the translation t is undone by −Rᵀt.",
             "M = \\begin{bmatrix} R & t \\\\ 0 & 1 \\end{bmatrix} \\;\\Rightarrow\\; M^{-1} = \\begin{bmatrix} R^T & -R^T t \\\\ 0 & 1 \\end{bmatrix}",
-            &format!("R^T = {},\\quad -R^T t = {}", b.tex_matrix3(&rows3(&rt)), b.tex_column(&minus.to_array())),
+            crate::formula!("R^T = #,\\quad -R^T t = #", b.mat3(&rows3(&rt)), b.column(&minus.to_array())),
             vec![b.matrix3("R^T", &rows3(&rt)), b.vector("-R^T t", &minus.to_array())],
         );
     } else {
@@ -129,7 +129,7 @@ pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Bui
             "The general inverse",
             "The matrix is not a rigid motion, so it is inverted by the adjugate over the determinant.",
             "M^{-1} = \\frac{1}{\\det M}\\operatorname{adj} M",
-            &format!("M^{{-1}} = {}", b.tex_matrix(&rows(&inv))),
+            crate::formula!("M^{-1} = #", b.mat(&rows(&inv))),
             vec![b.matrix("M^{-1}", &rows(&inv))],
         );
     }
@@ -138,10 +138,10 @@ pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Bui
         "Check: M·M⁻¹ = I",
         "Multiplying back gives the identity, up to rounding.",
         "M\\,M^{-1} = I",
-        &format!(
-            "M^{{-1}} = {},\\quad \\max|M M^{{-1}} - I| = {}",
-            b.tex_matrix(&rows(&inv)),
-            b.tex(gap)
+        crate::formula!(
+            "M^{-1} = #,\\quad \\max|M M^{-1} - I| = #",
+            b.mat(&rows(&inv)),
+            b.num(gap)
         ),
         vec![
             b.matrix("M^{-1}", &rows(&inv)),
@@ -151,6 +151,6 @@ pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Bui
     Ok(Built {
         matrix: inv,
         symbol: "M^{-1}".into(),
-        label: format!("\\left({}\\right)^{{-1}}", of.label),
+        label: crate::formula!("\\left(#\\right)^{-1}", of.label),
     })
 }

@@ -2,10 +2,13 @@
 //! ([`Node::mathml`]), LaTeX (amsmath) for copying ([`Node::latex`]) and plain text
 //! ([`Node::text`]).
 //!
-//! The operations still write their formulas as LaTeX strings (from their own numbers through
-//! [`crate::format`] and their own labels, never from user text); [`parse`] reads that LaTeX,
-//! strictly, into the tree: an unknown command, an unbalanced brace, a `\left` without its
-//! `\right` or a double superscript is an error, not a guess. The renderers cannot produce
+//! The operations build their formulas through one small vocabulary: [`formula`] (a constant
+//! LaTeX template of the core's own, whose `#` holes take nodes in order), the numbers of
+//! [`crate::format::Display::node`] (built as nodes, never as text: a tiny angle is a number node
+//! under a degree sign, so `1×10⁻⁷°` cannot become a double superscript), and the matrices,
+//! vectors and lists below. The template is read by [`parse`], strictly: an unknown command, an
+//! unbalanced brace, a `\left` without its `\right`, a double superscript or a hole without its
+//! node is an error, not a guess, and the tests render every operation to find one. The renderers cannot produce
 //! malformed output: every element is opened and closed by the same match arm and every text is
 //! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
 //! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
@@ -65,6 +68,9 @@ pub enum Node {
     Lines(Vec<Node>),
     /// The rest of the group in text style (`\textstyle`).
     TextStyle,
+    /// A template of the core's that did not parse (a bug the tests look for): drawn as an
+    /// error with the template's text, never as a broken page.
+    Error(String),
 }
 
 /// How an identifier is drawn.
@@ -197,13 +203,153 @@ fn symbol_command(c: &str) -> Option<&'static str> {
 /// # Errors
 /// Anything outside the vocabulary, or not well formed.
 pub fn parse(latex: &str) -> Result<Node, ParseError> {
-    let mut p = Parser { s: latex, i: 0 };
+    parse_with(latex, Vec::new())
+}
+
+fn parse_with(latex: &str, holes: Vec<Node>) -> Result<Node, ParseError> {
+    let mut holes = holes;
+    holes.reverse();
+    let mut p = Parser {
+        s: latex,
+        i: 0,
+        holes,
+    };
     let node = p.row(&[])?;
     p.skip_space();
     if p.i < p.s.len() {
         return Err(p.error("unexpected input"));
     }
+    if !p.holes.is_empty() {
+        return Err(p.error("more nodes than holes"));
+    }
     Ok(node)
+}
+
+/// A formula from one of the core's templates: `template` is LaTeX in the vocabulary of
+/// [`parse`] whose every `#` is filled, in order, by the next of `holes` (a number, a matrix, a
+/// label). Nothing typed by a user is ever a template.
+pub fn formula(template: &str, holes: Vec<Node>) -> Node {
+    parse_with(template, holes).unwrap_or_else(|_| Node::Error(template.to_string()))
+}
+
+/// `formula!("T = #", a, b)`: [`formula`] with its holes converted by [`Node::from`].
+#[macro_export]
+macro_rules! formula {
+    ($template:expr $(, $hole:expr)* $(,)?) => {
+        $crate::math::formula($template, vec![$($crate::math::Node::from($hole)),*])
+    };
+}
+
+impl From<&'static str> for Node {
+    /// A constant LaTeX formula (or a symbol such as `T` or `R_z(\theta)`) of the core's own.
+    fn from(latex: &'static str) -> Node {
+        formula(latex, Vec::new())
+    }
+}
+
+impl From<usize> for Node {
+    /// An index or a count (`M_3`).
+    fn from(n: usize) -> Node {
+        Node::Number(n.to_string())
+    }
+}
+
+impl From<&Node> for Node {
+    fn from(n: &Node) -> Node {
+        n.clone()
+    }
+}
+
+impl Node {
+    /// No formula (a step with nothing to substitute).
+    pub fn none() -> Node {
+        Node::Row(Vec::new())
+    }
+
+    pub fn is_empty(&self) -> bool {
+        matches!(self, Node::Row(items) if items.is_empty())
+    }
+
+    /// A number as the formatter shows it (`0.5`, `-0.5`, `3.2e-9`, `∞`): the sign as an
+    /// operator and scientific notation as m × 10^e.
+    pub fn number(shown: &str) -> Node {
+        let (sign, digits) = match shown.strip_prefix('-').or_else(|| shown.strip_prefix('−')) {
+            Some(rest) => (true, rest),
+            None => (false, shown),
+        };
+        let body = match digits.split_once('e') {
+            Some((m, e)) => {
+                let exp = match e.strip_prefix('-') {
+                    Some(k) => Node::Row(vec![
+                        Node::Operator("−".into()),
+                        Node::Number(k.trim_start_matches('+').into()),
+                    ]),
+                    None => Node::Number(e.trim_start_matches('+').into()),
+                };
+                vec![
+                    Node::Number(m.into()),
+                    Node::Operator("×".into()),
+                    Node::Scripts {
+                        base: Box::new(Node::Number("10".into())),
+                        sub: None,
+                        sup: Some(Box::new(exp)),
+                    },
+                ]
+            }
+            None if digits == "∞" => vec![Node::Ident("∞".into(), Style::Upright)],
+            None => vec![Node::Number(digits.into())],
+        };
+        let mut items = Vec::with_capacity(body.len() + 1);
+        if sign {
+            items.push(Node::Operator("−".into()));
+        }
+        items.extend(body);
+        if items.len() == 1 {
+            items.pop().unwrap_or_else(Node::none)
+        } else {
+            Node::Row(items)
+        }
+    }
+
+    /// Nodes side by side.
+    pub fn row(items: Vec<Node>) -> Node {
+        Node::Row(items)
+    }
+
+    /// Nodes with `separator` (LaTeX of the core's, such as `,\ `) between them.
+    pub fn join(items: impl IntoIterator<Item = Node>, separator: &'static str) -> Node {
+        let sep = Node::from(separator);
+        let mut out = Vec::new();
+        for (k, item) in items.into_iter().enumerate() {
+            if k > 0 {
+                match &sep {
+                    Node::Row(s) => out.extend(s.iter().cloned()),
+                    s => out.push(s.clone()),
+                }
+            }
+            match item {
+                Node::Row(inner) => out.extend(inner),
+                other => out.push(other),
+            }
+        }
+        Node::Row(out)
+    }
+
+    /// A label of the core's (`p'_{1}`, `R_z(\theta)`): LaTeX made from its own symbols and
+    /// indices, never from a number it computed or a text it was given.
+    pub fn label(latex: &str) -> Node {
+        formula(latex, Vec::new())
+    }
+
+    /// Formulas one per line (`gathered`, so that the line breaks survive any renderer).
+    pub fn lines(lines: Vec<Node>) -> Node {
+        Node::Lines(lines)
+    }
+
+    /// A matrix (or, with one entry per row, a column vector) between brackets.
+    pub fn matrix(rows: Vec<Vec<Node>>) -> Node {
+        Node::Matrix(rows)
+    }
 }
 
 /// The core's LaTeX as MathML Core: parsed and rendered, or, should the LaTeX be outside the
@@ -229,6 +375,8 @@ pub fn mathml(latex: &str, display: bool) -> String {
 struct Parser<'a> {
     s: &'a str,
     i: usize,
+    /// The nodes for the template's `#` holes, last first.
+    holes: Vec<Node>,
 }
 
 /// What ends a row.
@@ -311,6 +459,17 @@ impl<'a> Parser<'a> {
                     return Err(self.error("unexpected end of a group"));
                 }
             }
+            if self.peek() == Some('#') {
+                // A hole: its node, spliced into the row when it is a row and takes no scripts
+                // (a signed number: the same tree as if it had been written in place).
+                let hole = self.hole()?;
+                let hole = self.scripts(hole)?;
+                match hole {
+                    Node::Row(inner) => items.extend(inner),
+                    other => items.push(other),
+                }
+                continue;
+            }
             let atom = self.atom()?;
             let atom = self.scripts(atom)?;
             items.push(atom);
@@ -368,7 +527,7 @@ impl<'a> Parser<'a> {
         self.skip_space();
         match self.peek() {
             Some('{') => self.group(),
-            Some('\\') => self.atom(),
+            Some('\\') | Some('#') => self.atom(),
             Some(c) if c.is_ascii_digit() => {
                 self.i += 1;
                 Ok(Node::Number(c.to_string()))
@@ -427,10 +586,18 @@ impl<'a> Parser<'a> {
         Err(self.error("unclosed brace"))
     }
 
+    fn hole(&mut self) -> Result<Node, ParseError> {
+        self.i += 1;
+        self.holes
+            .pop()
+            .ok_or_else(|| self.error("a hole with no node to fill it"))
+    }
+
     fn atom(&mut self) -> Result<Node, ParseError> {
         let c = self.peek().ok_or_else(|| self.error("unexpected end"))?;
         match c {
             '{' => self.group(),
+            '#' => self.hole(),
             '\\' => self.command(),
             '0'..='9' | '.' => {
                 let start = self.i;
@@ -444,7 +611,7 @@ impl<'a> Parser<'a> {
                 Ok(Node::Number(self.s[start..self.i].to_string()))
             }
             '^' | '_' => Err(self.error("a script without a base")),
-            '#' | '$' | '%' | '~' => Err(self.error("a special character")),
+            '$' | '%' | '~' => Err(self.error("a special character")),
             c if c.is_alphabetic() => {
                 self.i += c.len_utf8();
                 Ok(Node::Ident(c.to_string(), Style::Italic))
@@ -828,6 +995,11 @@ impl Node {
                 Self::table(out, lines.iter().map(std::slice::from_ref), "lines");
             }
             Node::TextStyle => {}
+            Node::Error(t) => {
+                out.push_str("<merror>");
+                Self::element(out, "mtext", "", t);
+                out.push_str("</merror>");
+            }
         }
     }
 
@@ -989,6 +1161,7 @@ impl Node {
                 out.push_str(" \\end{gathered}");
             }
             Node::TextStyle => word(out, "\\textstyle"),
+            Node::Error(_) => out.push_str("\\text{(a formula the calculator could not write)}"),
         }
     }
 
@@ -1066,6 +1239,7 @@ impl Node {
             Node::Space(n) if *n >= 18 => out.push_str("   "),
             Node::Space(n) if *n > 0 => out.push(' '),
             Node::Space(_) | Node::TextStyle => {}
+            Node::Error(t) => out.push_str(t),
             Node::Row(items) => {
                 for (k, item) in items.iter().enumerate() {
                     match item {

@@ -51,30 +51,6 @@ pub fn from_rows(r: &Rows4) -> DMat4 {
     )
 }
 
-/// A LaTeX `bmatrix` from rows of already-formatted LaTeX entries (the core's own strings).
-pub fn latex_bmatrix<R, E>(rows: R) -> String
-where
-    R: IntoIterator<Item = E>,
-    E: IntoIterator<Item = String>,
-{
-    let body: Vec<String> = rows
-        .into_iter()
-        .map(|r| r.into_iter().collect::<Vec<_>>().join(" & "))
-        .collect();
-    format!(
-        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
-        body.join(" \\\\ ")
-    )
-}
-
-/// Several formulas, one per line (a `gathered` block, so line breaks survive any renderer).
-pub fn latex_lines(lines: &[String]) -> String {
-    format!(
-        "\\begin{{gathered}} {} \\end{{gathered}}",
-        lines.join(" \\\\ ")
-    )
-}
-
 /// 16 numbers, row by row, as a matrix; refuses any other count and non-finite entries.
 pub fn rows_from_slice(m: &[f64]) -> Result<Rows4, crate::FieldError> {
     if m.len() != 16 || m.iter().any(|e| !e.is_finite()) {

@@ -9,6 +9,7 @@ use serde::Deserialize;
 
 use crate::format::{self, DEFAULT_PRECISION};
 use crate::input::{self, AngleUnit, FieldError};
+use crate::math::Node;
 use crate::matrix::rows;
 use crate::steps::{Builder, Derivation};
 use crate::{
@@ -38,25 +39,29 @@ impl Default for Settings {
 }
 
 impl Settings {
-    pub fn tex(&self, x: f64) -> String {
+    /// How this request's numbers are shown.
+    pub fn display(&self) -> format::Display {
         format::Display {
             precision: self.precision,
             exact: self.exact,
         }
-        .latex(x)
     }
 
-    /// `2, 0, 1` in LaTeX.
-    pub fn tex_list(&self, xs: &[f64]) -> String {
-        xs.iter()
-            .map(|&x| self.tex(x))
-            .collect::<Vec<_>>()
-            .join(", ")
+    pub fn num(&self, x: f64) -> Node {
+        self.display().node(x)
     }
 
-    /// An angle as typed, with its unit (`30^\circ` or `0.5\ \text{rad}`).
-    pub fn tex_angle(&self, typed: f64) -> String {
-        format!("{}{}", self.tex(typed), self.unit.latex())
+    /// `2, 0, 1`.
+    pub fn list(&self, xs: &[f64]) -> Node {
+        self.display().list(xs, ", ")
+    }
+
+    /// An angle as typed, with its unit (`30°` or `0.5 rad`).
+    pub fn typed_angle(&self, typed: f64) -> Node {
+        match self.unit {
+            AngleUnit::Deg => crate::formula!("#^\\circ", self.num(typed)),
+            AngleUnit::Rad => crate::formula!("#\\ \\text{rad}", self.num(typed)),
+        }
     }
 
     /// Reads an angle field in this request's unit; returns (radians, as typed).
@@ -66,12 +71,13 @@ impl Settings {
 }
 
 /// The matrix an operation produced, with its symbol (`T`, `R_z(\theta)`, `M`) and a label with
-/// its values for a chain (`T(2, 0, 1)`), both LaTeX built by the core.
+/// its values for a chain (`T(2, 0, 1)`).
 #[derive(Clone, Debug)]
 pub struct Built {
     pub matrix: DMat4,
+    /// A label of the core's (see [`Node::label`]).
     pub symbol: String,
-    pub label: String,
+    pub label: Node,
 }
 
 /// Every operation of the lecture's transformation half. Read from `{ op, ...fields }` with `op`
@@ -485,7 +491,11 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
         if q.w != 1.0 {
             projective = true;
         }
-        lines.push(format!("{label} = {}", b.tex_column(&q.to_array())));
+        lines.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
+            b.column(&q.to_array())
+        ));
         let key = format!("point.{}", i + 1);
         values.push(b.vector(&label, &q.to_array()).keyed(&key));
         b.result(b.vector(&label, &q.to_array()).keyed(&key));
@@ -498,12 +508,12 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
     b.step(
         "Apply the matrix to the points",
         explanation,
-        &format!("p' = {}\\,p", built.symbol),
-        &format!(
-            "{} = {} \\cdot p,\\quad {}",
-            built.symbol,
-            b.tex_matrix(&m_rows),
-            lines.join(",\\quad ")
+        crate::formula!("p' = #\\,p", Node::label(&built.symbol)),
+        crate::formula!(
+            "# = # \\cdot p,\\quad #",
+            Node::label(&built.symbol),
+            b.mat(&m_rows),
+            Node::join(lines, ",\\quad ")
         ),
         values,
     );
@@ -513,12 +523,11 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
         let q = built.matrix * *p;
         let coords = if projective { 4 } else { 3 };
         let name = ["x", "y", "z", "w"];
-        let lines: Vec<String> = (0..coords)
+        let lines: Vec<Node> = (0..coords)
             .map(|i| {
-                let terms: Vec<String> = (0..4)
-                    .map(|j| format!("({})({})", b.tex(m_rows[i][j]), b.tex(p[j])))
-                    .collect();
-                format!("{}' = {} = {}", name[i], terms.join(" + "), b.tex(q[i]))
+                let terms =
+                    (0..4).map(|j| crate::formula!("(#)(#)", b.num(m_rows[i][j]), b.num(p[j])));
+                crate::formula!("#' = # = #", name[i], Node::join(terms, " + "), b.num(q[i]))
             })
             .collect();
         let more = if n + 1 == WRITTEN_OUT && points.len() > WRITTEN_OUT {
@@ -533,7 +542,7 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
             &format!("Point {}: each row times the column", n + 1),
             &format!("Each coordinate of p′ is a row of the matrix times the column (x, y, z, 1): the sum of four products.{more}"),
             "x' = m_{11}x + m_{12}y + m_{13}z + m_{14}\\cdot 1,\\quad y' = m_{21}x + \\dots,\\quad z' = m_{31}x + \\dots",
-            &lines.join(",\\quad "),
+            Node::join(lines, ",\\quad "),
             vec![],
         );
     }

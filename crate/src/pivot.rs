@@ -73,7 +73,7 @@ pub fn build(req: &PivotRequest, s: &Settings) -> Result<Built, FieldError> {
     Ok(Built {
         matrix: product(r.axis.unit, r.pf, r.theta),
         symbol: "M".into(),
-        label: format!("R_{{p_f}}({})", s.tex_angle(r.typed)),
+        label: crate::formula!("R_{p_f}(#)", s.typed_angle(r.typed)),
     })
 }
 
@@ -91,7 +91,7 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
             "The rotation by θ about the axis a through the origin (Rodrigues' formula)."
         },
         if is_z { "R = R_z(\\theta)" } else { "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta" },
-        &format!("\\theta = {},\\quad R = {}", s.tex_angle(r.typed), b.tex_matrix(&rot)),
+        crate::formula!("\\theta = #,\\quad R = #", s.typed_angle(r.typed), b.mat(&rot)),
         vec![b.matrix("R", &rot)],
     );
     let (t_to, t_back) = (translation_rows(-r.pf), translation_rows(r.pf));
@@ -99,7 +99,7 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "Move the pivot to the origin, rotate, move it back",
         "T(−pf) takes the pivot to the origin, R turns about the axis there, and T(pf) takes the pivot back; the rightmost matrix acts first.",
         if is_z { "M = T(p_f)\\,R_z(\\theta)\\,T(-p_f)" } else { "M = T(p_f)\\,R\\,T(-p_f)" },
-        &format!("M = {} {} {}", b.tex_matrix(&t_back), b.tex_matrix(&rot), b.tex_matrix(&t_to)),
+        crate::formula!("M = # # #", b.mat(&t_back), b.mat(&rot), b.mat(&t_to)),
         vec![b.vector("p_f", &r.pf.to_array()).keyed("pivot"), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
     );
     let m = rows(&built.matrix);
@@ -108,7 +108,7 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "The product",
         "The rotation part is R itself; the last column is pf − R·pf, the shift that keeps the pivot where it is.",
         "M = \\begin{bmatrix} R & p_f - R\\,p_f \\\\ 0 & 1 \\end{bmatrix}",
-        &format!("p_f - R\\,p_f = {},\\quad M = {}", b.tex_column(&t.to_array()), b.tex_matrix(&m)),
+        crate::formula!("p_f - R\\,p_f = #,\\quad M = #", b.column(&t.to_array()), b.mat(&m)),
         vec![b.vector("p_f - R\\,p_f", &t.to_array()), b.matrix("M", &m)],
     );
     if is_z {
@@ -118,7 +118,7 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
             "The lecture's closed form (z axis)",
             "Multiplying out T(pf)·Rz(θ)·T(−pf) by hand gives these entries; they agree with the product above.",
             "M = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & x_f - x_f\\cos\\theta + y_f\\sin\\theta \\\\ \\sin\\theta & \\cos\\theta & 0 & y_f - x_f\\sin\\theta - y_f\\cos\\theta \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-            &format!("M = {},\\quad \\max|M_{{\\text{{closed}}}} - M| = {}", b.tex_matrix(&closed), b.tex(gap)),
+            crate::formula!("M = #,\\quad \\max|M_{\\text{closed}} - M| = #", b.mat(&closed), b.num(gap)),
             vec![b.matrix("M_{\\text{closed}}", &closed), b.scalar("\\max|M_{\\text{closed}} - M|", gap)],
         );
     }
@@ -127,7 +127,7 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "Check: the pivot stays fixed",
         "A rotation about a pivot must leave the pivot where it is.",
         "M\\,p_f = p_f",
-        &format!("M\\,p_f = {}", b.tex_column(&fixed.to_array())),
+        crate::formula!("M\\,p_f = #", b.column(&fixed.to_array())),
         vec![b.vector("M\\,p_f", &fixed.to_array())],
     );
     Ok(built)

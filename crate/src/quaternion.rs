@@ -12,6 +12,7 @@ use glam::{DQuat, DVec3};
 use serde::Deserialize;
 
 use crate::input::{self, FieldError};
+use crate::math::Node;
 use crate::operation::Settings;
 use crate::steps::Builder;
 
@@ -195,6 +196,7 @@ pub fn read_nonzero(
 
 /// Normalises a quaternion for use as a rotation, with the step that says so when needed.
 pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
+    let name = Node::label(label);
     let n = norm(q);
     let u = unit(q);
     let is_unit = (n - 1.0).abs() <= 4.0 * f64::EPSILON;
@@ -205,9 +207,9 @@ pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
         } else {
             "A rotation needs a unit quaternion: it is divided by its length (q and any positive multiple of it give the same rotation)."
         },
-        &format!("|{label}| = \\sqrt{{x^2 + y^2 + z^2 + w^2}},\\quad \\hat {label} = \\frac{{{label}}}{{|{label}|}}"),
-        &format!("|{label}| = {},\\quad \\hat {label} = {}", b.tex(n), b.tex_quat(u)),
-        vec![b.scalar(&format!("|{label}|"), n), b.quat(&format!("\\hat {label}"), u)],
+        crate::formula!("|#| = \\sqrt{x^2 + y^2 + z^2 + w^2},\\quad \\hat # = \\frac{#}{|#|}", &name, &name, &name, &name),
+        crate::formula!("|#| = #,\\quad \\hat # = #", &name, b.num(n), &name, b.quat_vec(u)),
+        vec![b.scalar(&format!("|{label}|"), n), b.quat(&format!("\\hat {}", label), u)],
     );
     u
 }
@@ -271,7 +273,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Hamilton's product p·q",
                 "Multiply term by term with i² = j² = k² = ijk = −1 (ij = k, jk = i, ki = j, and the reverse order negates); in scalar–vector form pq = ⟨s_p v_q + s_q v_p + v_p × v_q, s_p s_q − v_p·v_q⟩.",
                 "p\\,q = \\langle s_p\\mathbf{v}_q + s_q\\mathbf{v}_p + \\mathbf{v}_p \\times \\mathbf{v}_q,\\; s_p s_q - \\mathbf{v}_p\\cdot\\mathbf{v}_q \\rangle",
-                &format!("p\\,q = {},\\quad q\\,p = {}", b.tex_quat(pq), b.tex_quat(qp)),
+                crate::formula!("p\\,q = #,\\quad q\\,p = #", b.quat_vec(pq), b.quat_vec(qp)),
                 vec![b.quat("pq", pq), b.quat("qp", qp)],
             );
             let commutator = glam::DVec4::from(pq) - glam::DVec4::from(qp);
@@ -279,7 +281,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The order matters",
                 "pq and qp differ by twice the cross product of the vector parts: quaternion multiplication is not commutative (pq = qp only when the vector parts are parallel).",
                 "p\\,q - q\\,p = \\langle 2\\,\\mathbf{v}_p \\times \\mathbf{v}_q,\\ 0\\rangle",
-                &format!("p\\,q - q\\,p = {}", b.tex_quat(DQuat::from_vec4(commutator))),
+                crate::formula!("p\\,q - q\\,p = #", b.quat_vec(DQuat::from_vec4(commutator))),
                 vec![],
             );
             b.result(b.quat("pq", pq));
@@ -295,14 +297,14 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The lecture's product qq′",
                 "The slide writes qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ and reads it as “q rotated by q′”: q acts first, then q′. The factors are typed in that order: q first, q′ second.",
                 "q\\,q' = \\langle s\\mathbf{v}' + s'\\mathbf{v} + \\mathbf{v}' \\times \\mathbf{v},\\; s s' - \\mathbf{v}\\cdot\\mathbf{v}' \\rangle",
-                &format!("q\\,q' = {}", b.tex_quat(lec)),
+                crate::formula!("q\\,q' = #", b.quat_vec(lec)),
                 vec![b.quat("qq'", lec)],
             );
             b.step(
                 "It is Hamilton's q′·q",
                 "With v′×v (not v×v′) the slide's product is Hamilton's product in the other order: q′ is on the left, so it acts after q, as with matrices M′·M.",
                 "q\\,q'_{\\text{lecture}} = q' \\cdot q_{\\text{Hamilton}}",
-                &format!("q' \\cdot q = {}", b.tex_quat(ham)),
+                crate::formula!("q' \\cdot q = #", b.quat_vec(ham)),
                 vec![b.quat("q' \\cdot q", ham)],
             );
             b.result(b.quat("qq'", lec));
@@ -320,7 +322,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The dot product",
                 "As for vectors: the sum of the products of the components, equal to |p||q| cos φ where φ is the angle between them in 4D.",
                 "p \\cdot q = x_p x_q + y_p y_q + z_p z_q + w_p w_q = |p||q|\\cos\\varphi",
-                &format!("p\\cdot q = {},\\quad \\cos\\varphi = {}", b.tex(d), if cos_phi.is_nan() { "\\text{undefined (a zero quaternion)}".into() } else { b.tex(cos_phi) }),
+                crate::formula!("p\\cdot q = #,\\quad \\cos\\varphi = #", b.num(d), if cos_phi.is_nan() { "\\text{undefined (a zero quaternion)}".into() } else { b.num(cos_phi) }),
                 b.scalar("p \\cdot q", d),
             );
         }
@@ -342,7 +344,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The angle between the orientations",
                 "The angle between two unit quaternions in 4D is half the angle of the 3D rotation that takes one orientation to the other; q and −q are the same orientation, hence |p·q|. It is computed as 2·atan2(|v|, |w|) of p*q, which stays accurate for nearly equal orientations where acos loses half the digits.",
                 "\\theta = 2\\varphi,\\quad \\cos\\varphi = |\\hat p \\cdot \\hat q|",
-                &format!("|\\hat p\\cdot\\hat q| = {},\\quad \\varphi = {}^\\circ,\\quad \\theta = {}^\\circ", b.tex(dot.abs()), b.tex(phi.to_degrees()), b.tex(theta.to_degrees())),
+                crate::formula!("|\\hat p\\cdot\\hat q| = #,\\quad \\varphi = #^\\circ,\\quad \\theta = #^\\circ", b.num(dot.abs()), b.num(phi.to_degrees()), b.num(theta.to_degrees())),
                 vec![b.scalar("\\varphi", phi), b.scalar("\\theta", theta)],
             );
             b.result(b.scalar("\\theta", s.unit.from_radians(theta)));
@@ -354,7 +356,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The sum",
                 "Component by component; the sum of two unit quaternions is in general not a unit quaternion.",
                 "p + q = [\\mathbf{v}_p + \\mathbf{v}_q,\\ s_p + s_q]",
-                &format!("p + q = {},\\quad |p + q| = {}", b.tex_quat(sum), b.tex(norm(sum))),
+                crate::formula!("p + q = #,\\quad |p + q| = #", b.quat_vec(sum), b.num(norm(sum))),
                 b.quat("p+q", sum),
             );
         }
@@ -364,7 +366,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The negation",
                 "Every component changes sign. As a rotation −q is the same as q: the axis flips and the angle becomes 360° − θ, which is the same turn.",
                 "-q = [-\\mathbf{v},\\ -s] = [-x, -y, -z, -w]",
-                &format!("-q = {}", b.tex_quat(n)),
+                crate::formula!("-q = #", b.quat_vec(n)),
                 b.quat("-q", n),
             );
         }
@@ -374,7 +376,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The magnitude",
                 "The length of q as a 4-vector; unit quaternions (|q| = 1) are the rotations.",
                 "|q| = \\sqrt{x^2 + y^2 + z^2 + w^2}",
-                &format!("|q| = {}", b.tex(n)),
+                crate::formula!("|q| = #", b.num(n)),
                 b.scalar("|q|", n),
             );
         }
@@ -384,7 +386,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The conjugate",
                 "The vector part changes sign; for a unit quaternion the conjugate is the inverse rotation.",
                 "q^* = [\\mathbf{v}\\ s]^* = [-\\mathbf{v}\\ s] = [-x, -y, -z, w]",
-                &format!("q^* = {}", b.tex_quat(c)),
+                crate::formula!("q^* = #", b.quat_vec(c)),
                 b.quat("q^*", c),
             );
         }
@@ -401,7 +403,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The inverse q⁻¹ = q*/|q|²",
                 "The slide writes q*/|q|; that is right only when |q| = 1. In general q·q* = |q|², so the conjugate must be divided by the squared length.",
                 "q^{-1} = \\frac{q^*}{|q|^2}\\quad\\left(\\text{not } \\tfrac{q^*}{|q|} \\text{ unless } |q| = 1\\right)",
-                &format!("|q| = {},\\quad q^{{-1}} = {},\\quad q\\,q^{{-1}} = {}", b.tex(n), b.tex_quat(inv), b.tex_quat(check)),
+                crate::formula!("|q| = #,\\quad q^{-1} = #,\\quad q\\,q^{-1} = #", b.num(n), b.quat_vec(inv), b.quat_vec(check)),
                 vec![b.scalar("|q|", n), b.quat("q^{-1}", inv), b.quat("qq^{-1}", check)],
             );
             if (n - 1.0).abs() > 4.0 * f64::EPSILON {
@@ -410,10 +412,10 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     "What the slide's formula would give",
                     "q*/|q| is off by the factor |q|: multiplying back does not give 1.",
                     "q\\,\\frac{q^*}{|q|} = |q| \\ne 1",
-                    &format!(
-                        "\\frac{{q^*}}{{|q|}} = {},\\quad q\\,\\frac{{q^*}}{{|q|}} = {}",
-                        b.tex_quat(slide),
-                        b.tex_quat(hamilton(q, slide))
+                    crate::formula!(
+                        "\\frac{q^*}{|q|} = #,\\quad q\\,\\frac{q^*}{|q|} = #",
+                        b.quat_vec(slide),
+                        b.quat_vec(hamilton(q, slide))
                     ),
                     vec![b.quat("q^*/|q|", slide)],
                 );
@@ -427,7 +429,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The exponential",
                 "For a pure quaternion vθ (|v| = 1) the lecture's exp(vθ) = v sin θ + cos θ; a real part w multiplies the result by e^w (a factor that glm once dropped).",
                 "\\exp(q) = e^{w}\\left(\\cos|\\mathbf{v}| + \\hat{\\mathbf{v}}\\sin|\\mathbf{v}|\\right),\\quad \\exp(\\mathbf{v}\\theta) = \\mathbf{v}\\sin\\theta + \\cos\\theta",
-                &format!("|\\mathbf{{v}}| = {},\\quad e^w = {},\\quad \\exp(q) = {}", b.tex(t), b.tex(q.w.exp()), b.tex_quat(e)),
+                crate::formula!("|\\mathbf{v}| = #,\\quad e^w = #,\\quad \\exp(q) = #", b.num(t), b.num(q.w.exp()), b.quat_vec(e)),
                 vec![b.scalar("|\\mathbf{v}|", t), b.quat("\\exp(q)", e)],
             );
             if !e.is_finite() {
@@ -460,7 +462,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     "The inverse of exp: for a unit quaternion v sin θ + cos θ the lecture's log = vθ; in general the real part is ln|q| and the angle is atan2(|v|, w)."
                 },
                 "\\log(q) = \\ln|q| + \\hat{\\mathbf{v}}\\,\\operatorname{atan2}(|\\mathbf{v}|, w),\\quad \\log(\\mathbf{v}\\sin\\theta + \\cos\\theta) = \\mathbf{v}\\theta",
-                &format!("\\ln|q| = {},\\quad \\log(q) = {},\\quad \\exp(\\log q) = {}", b.tex(norm(q).ln()), b.tex_quat(l), b.tex_quat(exp(l))),
+                crate::formula!("\\ln|q| = #,\\quad \\log(q) = #,\\quad \\exp(\\log q) = #", b.num(norm(q).ln()), b.quat_vec(l), b.quat_vec(exp(l))),
                 vec![b.quat("\\log(q)", l)],
             );
             b.result(b.quat("\\log(q)", l));
@@ -493,7 +495,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     b.display().text((2.0 * half).to_degrees())
                 ),
                 "q^t = \\exp(t\\,\\log q) = |q|^t\\left(\\hat{\\mathbf{v}}\\sin\\frac{t\\theta}{2} + \\cos\\frac{t\\theta}{2}\\right),\\quad \\theta = 2\\operatorname{atan2}(|\\mathbf{v}|, w)",
-                &format!("t = {},\\quad \\theta = {}^\\circ,\\quad q^t = {}", b.tex(t), b.tex((2.0 * half).to_degrees()), b.tex_quat(r)),
+                crate::formula!("t = #,\\quad \\theta = #^\\circ,\\quad q^t = #", b.num(t), b.num((2.0 * half).to_degrees()), b.quat_vec(r)),
                 vec![b.scalar("t", t), b.scalar("\\theta", 2.0 * half), b.quat("q^t", r)],
             );
             b.result(b.quat("q^t", r));
@@ -510,7 +512,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                             b.display().text(360.0 - (2.0 * half).to_degrees())
                         ),
                         "(-q)^t = \\exp(t\\,\\log(-q)),\\quad \\theta' = 360^\\circ - \\theta",
-                        &format!("(-q)^t = {}", b.tex_quat(c)),
+                        crate::formula!("(-q)^t = #", b.quat_vec(c)),
                         vec![b.quat("(-q)^t", c)],
                     );
                     b.result(b.quat("(-q)^t", c));
@@ -529,7 +531,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The form of q",
                 "q = xi + yj + zk + w: three imaginary parts forming the vector v = (x, y, z) and the real scalar s = w. The multiplicative identity is ⟨0, 0, 0, 1⟩ (q·1 = q, the rotation by 0°); the additive identity ⟨0, 0, 0, 0⟩ (q + 0 = q) is no rotation.",
                 "q = xi + yj + zk + w = \\langle \\mathbf{v}, s \\rangle,\\quad \\mathbf{v} = (x, y, z),\\ s = w",
-                &format!("\\mathbf{{v}} = {},\\quad s = {}", b.tex_column(&q.xyz().to_array()), b.tex(q.w)),
+                crate::formula!("\\mathbf{v} = #,\\quad s = #", b.column(&q.xyz().to_array()), b.num(q.w)),
                 vec![b.vector("\\mathbf{v}", &q.xyz().to_array()), b.scalar("s", q.w)],
             );
             let u = normalise_step(b, "q", q);
@@ -538,7 +540,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "q and −q, and the canonical form",
                 "Unit quaternions lie on the 4D unit sphere; q and −q are opposite points on it but the same rotation. The canonical one has w ≥ 0.",
                 "q \\equiv -q,\\quad w \\ge 0",
-                &format!("\\hat q_{{\\text{{canonical}}}} = {}", b.tex_quat(c)),
+                crate::formula!("\\hat q_{\\text{canonical}} = #", b.quat_vec(c)),
                 vec![b.quat("\\hat q_{\\text{canonical}}", c)],
             );
             b.result(b.quat("\\hat q", u));
@@ -561,17 +563,17 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Rotate v: q·v·q*",
                 "Write v as the pure quaternion ⟨v, 0⟩, multiply by q on the left and by q* on the right; the vector part is the rotated vector.",
                 "v' = q\\,\\langle \\mathbf{v}, 0\\rangle\\,q^*",
-                &format!("v' = {}", b.tex_column(&r.to_array())),
+                crate::formula!("v' = #", b.column(&r.to_array())),
                 vec![b.vector("v'", &r.to_array())],
             );
             b.step(
                 "Check with the rotation matrix",
                 "The same rotation as a matrix R(q) gives the same vector.",
                 "v' = R(q)\\,\\mathbf{v}",
-                &format!(
-                    "R(q)\\,\\mathbf{{v}} = {},\\quad \\max|\\Delta| = {}",
-                    b.tex_column(&via_matrix.to_array()),
-                    b.tex((via_matrix - r).abs().max_element())
+                crate::formula!(
+                    "R(q)\\,\\mathbf{v} = #,\\quad \\max|\\Delta| = #",
+                    b.column(&via_matrix.to_array()),
+                    b.num((via_matrix - r).abs().max_element())
                 ),
                 vec![b.vector("R(q)v", &via_matrix.to_array())],
             );

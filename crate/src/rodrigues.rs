@@ -6,6 +6,7 @@ use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
 use crate::input::{self, Direction, FieldError};
+use crate::math::Node;
 use crate::matrix::{from_rows3, rows3, Rows3};
 use crate::operation::{Built, Settings};
 use crate::steps::Builder;
@@ -76,12 +77,13 @@ pub fn build(req: &RodriguesRequest, s: &Settings) -> Result<Built, FieldError> 
     Ok(Built {
         matrix: matrix(r.axis.unit, r.theta),
         symbol: "R".into(),
-        label: format!("R_{{a}}({})", s.tex_angle(r.typed)),
+        label: crate::formula!("R_{a}(#)", s.typed_angle(r.typed)),
     })
 }
 
 /// Writes the normalisation step shared by every construction that takes an axis.
 pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
+    let name = Node::label(label);
     let unit = (d.length - 1.0).abs() <= 4.0 * f64::EPSILON;
     b.step(
         "Normalise the axis",
@@ -90,8 +92,8 @@ pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
         } else {
             "The axis must be a unit vector: it is divided by its length (the direction is all that matters)."
         },
-        &format!("{label} = \\frac{{u}}{{\\lVert u \\rVert}}"),
-        &format!("\\lVert u \\rVert = {},\\quad {label} = {}", b.tex(d.length), b.tex_column(&d.unit.to_array())),
+        crate::formula!("# = \\frac{u}{\\lVert u \\rVert}", &name),
+        crate::formula!("\\lVert u \\rVert = #,\\quad # = #", b.num(d.length), &name, b.column(&d.unit.to_array())),
         vec![
             b.vector("u", &d.typed.to_array()).keyed("axis"),
             b.scalar("\\lVert u \\rVert", d.length),
@@ -111,7 +113,7 @@ pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<B
         "Symmetric and skew matrices of a",
         "Sym(a) = a·aᵀ projects onto the axis (Sym(a)·x = a(a·x)); Skew(a) makes the cross product (Skew(a)·x = a × x).",
         "\\operatorname{Sym}(a) = \\begin{bmatrix} a_x^2 & a_xa_y & a_xa_z \\\\ a_xa_y & a_y^2 & a_ya_z \\\\ a_xa_z & a_ya_z & a_z^2 \\end{bmatrix},\\quad \\operatorname{Skew}(a) = \\begin{bmatrix} 0 & -a_z & a_y \\\\ a_z & 0 & -a_x \\\\ -a_y & a_x & 0 \\end{bmatrix}",
-        &format!("\\operatorname{{Sym}}(a) = {},\\quad \\operatorname{{Skew}}(a) = {}", b.tex_matrix3(&sy), b.tex_matrix3(&sk)),
+        crate::formula!("\\operatorname{Sym}(a) = #,\\quad \\operatorname{Skew}(a) = #", b.mat3(&sy), b.mat3(&sk)),
         vec![b.matrix3("\\operatorname{Sym}(a)", &sy), b.matrix3("\\operatorname{Skew}(a)", &sk)],
     );
     let (t1, t2, t3) = (
@@ -123,16 +125,7 @@ pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<B
         "The three weighted terms",
         "Each matrix is weighted by its factor: cos θ, 1 − cos θ and sin θ.",
         "I\\cos\\theta,\\quad \\operatorname{Sym}(a)(1-\\cos\\theta),\\quad \\operatorname{Skew}(a)\\sin\\theta",
-        &format!(
-            "\\theta = {},\\ \\cos\\theta = {},\\ 1-\\cos\\theta = {},\\ \\sin\\theta = {}:\\quad {},\\quad {},\\quad {}",
-            s.tex_angle(r.typed),
-            b.tex(cos),
-            b.tex(1.0 - cos),
-            b.tex(sin),
-            b.tex_matrix3(&t1),
-            b.tex_matrix3(&t2),
-            b.tex_matrix3(&t3)
-        ),
+        crate::formula!("\\theta = #,\\ \\cos\\theta = #,\\ 1-\\cos\\theta = #,\\ \\sin\\theta = #:\\quad #,\\quad #,\\quad #", s.typed_angle(r.typed), b.num(cos), b.num(1.0 - cos), b.num(sin), b.mat3(&t1), b.mat3(&t2), b.mat3(&t3)),
         vec![b.matrix3("I\\cos\\theta", &t1), b.matrix3("\\operatorname{Sym}(a)(1-\\cos\\theta)", &t2), b.matrix3("\\operatorname{Skew}(a)\\sin\\theta", &t3)],
     );
     let rm = rows3(&built.matrix);
@@ -140,7 +133,7 @@ pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<B
         "Add them: the rotation matrix",
         "The sum is the lecture's written-out matrix; its diagonal entries are a² + cos θ(1 − a²).",
         "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta = \\begin{bmatrix} a_x^2+\\cos\\theta(1-a_x^2) & a_xa_y(1-\\cos\\theta)-a_z\\sin\\theta & a_xa_z(1-\\cos\\theta)+a_y\\sin\\theta \\\\ a_xa_y(1-\\cos\\theta)+a_z\\sin\\theta & a_y^2+\\cos\\theta(1-a_y^2) & a_ya_z(1-\\cos\\theta)-a_x\\sin\\theta \\\\ a_xa_z(1-\\cos\\theta)-a_y\\sin\\theta & a_ya_z(1-\\cos\\theta)+a_x\\sin\\theta & a_z^2+\\cos\\theta(1-a_z^2) \\end{bmatrix}",
-        &format!("R = {}", b.tex_matrix3(&rm)),
+        crate::formula!("R = #", b.mat3(&rm)),
         vec![b.matrix3("R", &rm)],
     );
     Ok(built)
@@ -171,15 +164,7 @@ pub fn vector_forms(
             &format!("The vector-component form (point {})", n + 1),
             "Split x into its part along the axis, which does not move, and the part across it, which turns by θ towards w = a × x. It gives the same point as R·p above.",
             "x_\\parallel = (a\\cdot x)a,\\quad x_\\perp = x - x_\\parallel,\\quad w = a \\times x_\\perp = a \\times x,\\quad R(x) = x_\\parallel + \\cos\\theta\\,x_\\perp + \\sin\\theta\\,w = \\cos\\theta\\,x + (1-\\cos\\theta)(a\\cdot x)a + \\sin\\theta\\,(a\\times x)",
-            &format!(
-                "x = {},\\quad a\\cdot x = {},\\quad x_\\parallel = {},\\quad x_\\perp = {},\\quad w = {},\\quad R(x) = {}",
-                b.tex_column(&x.to_array()),
-                b.tex(a.dot(x)),
-                b.tex_column(&par.to_array()),
-                b.tex_column(&perp.to_array()),
-                b.tex_column(&w.to_array()),
-                b.tex_column(&rx.to_array())
-            ),
+            crate::formula!("x = #,\\quad a\\cdot x = #,\\quad x_\\parallel = #,\\quad x_\\perp = #,\\quad w = #,\\quad R(x) = #", b.column(&x.to_array()), b.num(a.dot(x)), b.column(&par.to_array()), b.column(&perp.to_array()), b.column(&w.to_array()), b.column(&rx.to_array())),
             vec![
                 b.vector("x_\\parallel", &par.to_array()),
                 b.vector("x_\\perp", &perp.to_array()),

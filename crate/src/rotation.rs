@@ -8,6 +8,7 @@ use glam::DMat4;
 use serde::Deserialize;
 
 use crate::input::FieldError;
+use crate::math::Node;
 use crate::matrix::{self, rows, Rows4};
 use crate::operation::{Built, Settings};
 use crate::steps::Builder;
@@ -75,28 +76,25 @@ pub fn axis_matrix(axis: Axis, theta: f64) -> DMat4 {
 }
 
 /// The symbolic form of the lecture's matrix for angle `t` (a LaTeX symbol such as `\theta`).
-pub fn axis_symbolic(axis: Axis, t: &str) -> String {
+pub fn axis_symbolic(axis: Axis, t: &str) -> Node {
+    let t = Node::label(t);
     let (c, sn, ms) = (
-        format!("\\cos{t}"),
-        format!("\\sin{t}"),
-        format!("-\\sin{t}"),
+        crate::formula!("\\cos#", &t),
+        crate::formula!("\\sin#", &t),
+        crate::formula!("-\\sin#", &t),
     );
-    let m: [[&str; 3]; 3] = match axis {
-        Axis::X => [["1", "0", "0"], ["0", &c, &ms], ["0", &sn, &c]],
-        Axis::Y => [[&c, "0", &sn], ["0", "1", "0"], [&ms, "0", &c]],
-        Axis::Z => [[&c, &ms, "0"], [&sn, &c, "0"], ["0", "0", "1"]],
+    let (one, zero) = (Node::Number("1".into()), Node::Number("0".into()));
+    let m: [[&Node; 3]; 3] = match axis {
+        Axis::X => [[&one, &zero, &zero], [&zero, &c, &ms], [&zero, &sn, &c]],
+        Axis::Y => [[&c, &zero, &sn], [&zero, &one, &zero], [&ms, &zero, &c]],
+        Axis::Z => [[&c, &ms, &zero], [&sn, &c, &zero], [&zero, &zero, &one]],
     };
-    let mut all: Vec<Vec<String>> = m
+    let mut all: Vec<Vec<Node>> = m
         .iter()
-        .map(|r| {
-            r.iter()
-                .map(|e| e.to_string())
-                .chain(["0".to_string()])
-                .collect()
-        })
+        .map(|r| r.iter().map(|&e| e.clone()).chain([zero.clone()]).collect())
         .collect();
-    all.push(["0", "0", "0", "1"].map(String::from).to_vec());
-    matrix::latex_bmatrix(all)
+    all.push(vec![zero.clone(), zero.clone(), zero, one]);
+    Node::matrix(all)
 }
 
 /// The lecture's component equations for the rotated point, in LaTeX.
@@ -122,7 +120,7 @@ pub fn build(req: &RotateRequest, s: &Settings) -> Result<Built, FieldError> {
     Ok(Built {
         matrix: axis_matrix(req.axis, theta),
         symbol: format!("R_{a}(\\theta)"),
-        label: format!("R_{a}({})", s.tex_angle(typed)),
+        label: crate::formula!("R_#(#)", a, s.typed_angle(typed)),
     })
 }
 
@@ -136,12 +134,12 @@ pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Buil
         "The angle",
         "The core works in radians; cos θ and sin θ are all the matrix needs.",
         "\\theta_{\\text{rad}} = \\theta^\\circ \\cdot \\frac{\\pi}{180}",
-        &format!(
-            "\\theta = {} = {}\\ \\text{{rad}},\\quad \\cos\\theta = {},\\quad \\sin\\theta = {}",
-            s.tex_angle(typed),
-            b.tex(theta),
-            b.tex(cos),
-            b.tex(sin)
+        crate::formula!(
+            "\\theta = # = #\\ \\text{rad},\\quad \\cos\\theta = #,\\quad \\sin\\theta = #",
+            s.typed_angle(typed),
+            b.num(theta),
+            b.num(cos),
+            b.num(sin)
         ),
         vec![
             b.scalar("\\theta", theta),
@@ -156,8 +154,8 @@ pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Buil
             "A rotation about the {a} axis leaves {a} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis: {}.",
             axis_equations_plain(req.axis)
         ),
-        &format!("{} = {} \\quad\\Longleftrightarrow\\quad {}", built.symbol, axis_symbolic(req.axis, "\\theta"), axis_equations(req.axis)),
-        &format!("{} = {}", built.symbol, b.tex_matrix(&r)),
+        crate::formula!("# = # \\quad\\Longleftrightarrow\\quad #", Node::label(&built.symbol), axis_symbolic(req.axis, "\\theta"), axis_equations(req.axis)),
+        crate::formula!("# = #", Node::label(&built.symbol), b.mat(&r)),
         vec![b.matrix(&built.symbol, &r)],
     );
     let t = rows(&built.matrix.transpose());
@@ -166,9 +164,9 @@ pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Buil
     b.step(
         "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)",
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
-        &format!("R_{a}^{{-1}}(\\theta) = R_{a}(-\\theta) = R_{a}^{{T}}(\\theta)"),
-        &format!("R_{a}^{{T}}(\\theta) = {},\\quad \\max|R^T - R(-\\theta)| = {}", b.tex_matrix(&t), b.tex(gap)),
-        vec![b.matrix(&format!("R_{a}^{{-1}}(\\theta)"), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap)],
+        crate::formula!("R_#^{-1}(\\theta) = R_#(-\\theta) = R_#^{T}(\\theta)", a, a, a),
+        crate::formula!("R_#^{T}(\\theta) = #,\\quad \\max|R^T - R(-\\theta)| = #", a, b.mat(&t), b.num(gap)),
+        vec![b.matrix(&format!("R_{}^{{-1}}(\\theta)", a), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap)],
     );
     Ok(built)
 }

@@ -61,12 +61,12 @@ pub fn build(req: &ScaleRequest, st: &Settings) -> Result<Built, FieldError> {
         None => Built {
             matrix: DMat4::from_scale(r.s),
             symbol: "S".into(),
-            label: format!("S({})", st.tex_list(&r.s.to_array())),
+            label: crate::formula!("S(#)", st.list(&r.s.to_array())),
         },
         Some(pf) => Built {
             matrix: about_point(r.s, pf),
             symbol: "M".into(),
-            label: format!("S_{{p_f}}({})", st.tex_list(&r.s.to_array())),
+            label: crate::formula!("S_{p_f}(#)", st.list(&r.s.to_array())),
         },
     })
 }
@@ -80,7 +80,7 @@ pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Buil
         "The scale matrix S",
         "Scaling multiplies each coordinate by its own factor: x′ = sx·x, y′ = sy·y, z′ = sz·z, about the origin.",
         S_SYMBOLIC,
-        &format!("S = {}", b.tex_matrix(&s_rows)),
+        crate::formula!("S = #", b.mat(&s_rows)),
         vec![b.vector("s", &r.s.to_array()), b.matrix("S", &s_rows)],
     );
     let inv = rows(&DMat4::from_scale(r.s.recip()));
@@ -88,7 +88,7 @@ pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Buil
         "The inverse S⁻¹",
         "Undoing a scale divides by each factor again (none is 0).",
         "S^{-1} = \\begin{bmatrix} 1/s_x & 0 & 0 & 0 \\\\ 0 & 1/s_y & 0 & 0 \\\\ 0 & 0 & 1/s_z & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        &format!("S^{{-1}} = {}", b.tex_matrix(&inv)),
+        crate::formula!("S^{-1} = #", b.mat(&inv)),
         vec![b.matrix("S^{-1}", &inv)],
     );
     if let Some(pf) = r.fixed {
@@ -98,7 +98,7 @@ pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Buil
             "Move the fixed point to the origin, scale, move it back",
             "Scaling about a point other than the origin: T(−pf) moves pf to the origin, S scales there, and T(pf) moves it back; the rightmost matrix acts first.",
             "M = T(p_f)\\,S\\,T(-p_f)",
-            &format!("M = {} {} {}", b.tex_matrix(&t_back), b.tex_matrix(&s_rows), b.tex_matrix(&t_to)),
+            crate::formula!("M = # # #", b.mat(&t_back), b.mat(&s_rows), b.mat(&t_to)),
             vec![b.vector("p_f", &pf.to_array()).keyed("pivot")],
         );
         let m = about_point(r.s, pf);
@@ -107,7 +107,7 @@ pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Buil
             "The product",
             "The fixed point stays where it is: the last column is (1 − s)·pf, component by component.",
             "M = \\begin{bmatrix} s_x & 0 & 0 & (1-s_x)x_f \\\\ 0 & s_y & 0 & (1-s_y)y_f \\\\ 0 & 0 & s_z & (1-s_z)z_f \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-            &format!("M = {}", b.tex_matrix(&rows(&m))),
+            crate::formula!("M = #", b.mat(&rows(&m))),
             vec![b.vector("(1-s)p_f", &closed.to_array()), b.matrix("M", &rows(&m))],
         );
     }

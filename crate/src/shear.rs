@@ -10,6 +10,7 @@ use glam::DMat4;
 use serde::Deserialize;
 
 use crate::input::{self, AngleUnit, FieldError};
+use crate::math::Node;
 use crate::matrix::{self, rows, Rows4};
 use crate::operation::{Built, Settings};
 use crate::steps::Builder;
@@ -126,27 +127,27 @@ pub fn build(req: &ShearRequest, s: &Settings) -> Result<Built, FieldError> {
     let (k, _, typed) = read(req, s)?;
     let (a, c) = req.plane.letters();
     let arg = match typed {
-        Some(t) => s.tex_angle(t),
-        None => format!("k = {}", s.tex(k)),
+        Some(t) => s.typed_angle(t),
+        None => crate::formula!("k = #", s.num(k)),
     };
     Ok(Built {
         matrix: matrix::from_rows(&shear_rows(req.plane, k)),
         symbol: format!("H_{{{a}{c}}}"),
-        label: format!("H_{{{a}{c}}}({arg})"),
+        label: crate::formula!("H_{##}(#)", a, c, arg),
     })
 }
 
-fn symbolic(plane: ShearPlane, entry: &str) -> String {
-    let mut r: Vec<Vec<String>> = (0..4)
+fn symbolic(plane: ShearPlane, entry: &'static str) -> Node {
+    let mut r: Vec<Vec<Node>> = (0..4)
         .map(|i| {
             (0..4)
-                .map(|j| if i == j { "1".into() } else { "0".into() })
+                .map(|j| Node::Number(if i == j { "1" } else { "0" }.into()))
                 .collect()
         })
         .collect();
     let (i, j) = plane.indices();
-    r[i][j] = entry.to_string();
-    matrix::latex_bmatrix(r)
+    r[i][j] = Node::from(entry);
+    Node::matrix(r)
 }
 
 pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
@@ -160,8 +161,8 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
             &format!(
                 "θ is the angle between the {a} axis and the sheared {c} axis; a point at height {c} moves by {c}·cot θ along {a}, so 90° is no shear."
             ),
-            &format!("\\tan\\theta = \\frac{{{c}}}{{{a}' - {a}}} \\;\\Rightarrow\\; \\cot\\theta = \\frac{{{a}' - {a}}}{{{c}}}"),
-            &format!("\\theta = {},\\quad \\cot\\theta = {}", s.tex_angle(t), b.tex(k)),
+            crate::formula!("\\tan\\theta = \\frac{#}{#' - #} \\;\\Rightarrow\\; \\cot\\theta = \\frac{#' - #}{#}", c, a, a, a, a, c),
+            crate::formula!("\\theta = #,\\quad \\cot\\theta = #", s.typed_angle(t), b.num(k)),
             vec![b.scalar("\\theta", theta), b.scalar("\\cot\\theta", k)],
         ),
         None => b.step(
@@ -171,29 +172,31 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
                 b.display().text(deg)
             ),
             "k = \\cot\\theta \\;\\Leftrightarrow\\; \\theta = \\operatorname{arccot} k",
-            &format!("k = {},\\quad \\theta = {}^\\circ", b.tex(k), b.tex(deg)),
+            crate::formula!("k = #,\\quad \\theta = #^\\circ", b.num(k), b.num(deg)),
             vec![b.scalar("k", k), b.scalar("\\theta", theta)],
         ),
     }
     let r = rows(&built.matrix);
-    let sym = &built.symbol;
+    let sym = &Node::label(&built.symbol);
     b.step(
         &format!("The shear matrix H{a}{c}"),
         &format!("Only {a} changes: {a}′ = {a} + {c}·cot θ; the other coordinates stay, so cot θ sits in row {a}, column {c}."),
-        &format!("{sym}(\\theta) = {},\\quad {a}' = {a} + {c}\\cot\\theta", symbolic(req.plane, "\\cot\\theta")),
-        &format!("{sym} = {}", b.tex_matrix(&r)),
-        vec![b.matrix(sym, &r)],
+        crate::formula!("#(\\theta) = #,\\quad #' = # + #\\cot\\theta", sym, symbolic(req.plane, "\\cot\\theta"), a, a, c),
+        crate::formula!("# = #", sym, b.mat(&r)),
+        vec![b.matrix(&built.symbol, &r)],
     );
     let inv = shear_rows(req.plane, -k);
     b.step(
         "The inverse",
         &format!("Shearing back by −cot θ (the angle 180° − θ) undoes it: {a} = {a}′ − {c}·cot θ."),
-        &format!(
-            "{sym}^{{-1}}(\\theta) = {sym}(180^\\circ - \\theta) = {}",
+        crate::formula!(
+            "#^{-1}(\\theta) = #(180^\\circ - \\theta) = #",
+            sym,
+            sym,
             symbolic(req.plane, "-\\cot\\theta")
         ),
-        &format!("{sym}^{{-1}} = {}", b.tex_matrix(&inv)),
-        vec![b.matrix(&format!("{sym}^{{-1}}"), &inv)],
+        crate::formula!("#^{-1} = #", sym, b.mat(&inv)),
+        vec![b.matrix(&format!("{}^{{-1}}", built.symbol), &inv)],
     );
     Ok(built)
 }

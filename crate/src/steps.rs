@@ -10,7 +10,8 @@
 use serde::Serialize;
 
 use crate::format::Display;
-use crate::matrix::{self, Rows3, Rows4};
+use crate::math::Node;
+use crate::matrix::{Rows3, Rows4};
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
 /// and the formatted strings (for display), so the page never formats a number itself.
@@ -125,10 +126,12 @@ pub struct Step {
     pub title: String,
     /// One sentence in plain words.
     pub explanation: String,
-    /// The formula in its symbolic form (LaTeX).
-    pub symbolic: String,
-    /// The same formula with the numbers substituted (LaTeX); empty when there are none.
-    pub numeric: String,
+    /// The formula in its symbolic form.
+    #[serde(skip)]
+    pub symbolic: Node,
+    /// The same formula with the numbers substituted; [`Node::none`] when there are none.
+    #[serde(skip)]
+    pub numeric: Node,
     pub values: Vec<Named>,
     /// `symbolic` and (if any) `numeric` as MathML Core display formulas, for the page (made by
     /// [`Derivation::draw`] through [`crate::math`]).
@@ -166,7 +169,7 @@ impl Derivation {
     /// Every number in every step and result is finite (no overflow to ∞, no NaN), also those
     /// that appear only in a formula (the formatter is the only source of `\\infty` and `NaN`).
     pub fn is_finite(&self) -> bool {
-        let text_ok = |t: &str| !t.contains("\\infty") && !t.contains("NaN") && !t.contains('∞');
+        let text_ok = |t: &str| !t.contains("NaN") && !t.contains('∞');
         self.steps
             .iter()
             .flat_map(|s| &s.values)
@@ -175,7 +178,7 @@ impl Derivation {
             && self
                 .steps
                 .iter()
-                .all(|s| text_ok(&s.numeric) && text_ok(&s.explanation))
+                .all(|s| text_ok(&s.numeric.text()) && text_ok(&s.explanation))
     }
 
     /// The result with this label, if any.
@@ -244,20 +247,14 @@ impl Builder {
         self.wxyz
     }
 
-    /// A quaternion in LaTeX, in the display order: ⟨x, y, z, w⟩ or ⟨w, x, y, z⟩.
-    pub fn tex_quat(&self, q: glam::DQuat) -> String {
+    /// A quaternion ⟨x, y, z, w⟩ (or ⟨w, x, y, z⟩ in that display order).
+    pub fn quat_vec(&self, q: glam::DQuat) -> Node {
         let c = if self.wxyz {
             [q.w, q.x, q.y, q.z]
         } else {
             [q.x, q.y, q.z, q.w]
         };
-        format!(
-            "\\langle {} \\rangle",
-            c.iter()
-                .map(|&v| self.tex(v))
-                .collect::<Vec<_>>()
-                .join(",\\ ")
-        )
+        crate::formula!("\\langle # \\rangle", self.list_sep(&c, ",\\ "))
     }
 
     pub fn quat(&self, label: &str, q: glam::DQuat) -> Named {
@@ -268,36 +265,35 @@ impl Builder {
         self.derivation.warnings.push(text.into());
     }
 
-    /// A number in LaTeX at this derivation's precision.
-    pub fn tex(&self, x: f64) -> String {
-        self.display.latex(x)
+    /// A number at this derivation's precision (and exact form, where it shows them).
+    pub fn num(&self, x: f64) -> Node {
+        self.display.node(x)
     }
 
-    /// A number in LaTeX that is never shown as 0 unless it is 0 (tiny values in scientific
-    /// notation), for values whose being zero decides a branch.
-    pub fn tex_nonzero(&self, x: f64) -> String {
-        crate::format::latex_nonzero(x, self.display.precision)
+    /// A number that is never shown as 0 unless it is 0 (tiny values in scientific notation),
+    /// for values whose being zero decides a branch.
+    pub fn num_nonzero(&self, x: f64) -> Node {
+        Node::number(&crate::format::number_nonzero(x, self.display.precision))
     }
 
-    /// A 4×4 matrix in LaTeX (`bmatrix`) at this derivation's precision.
-    pub fn tex_matrix(&self, rows: &Rows4) -> String {
-        matrix::latex_bmatrix(
-            rows.iter()
-                .map(|r| r.iter().map(|&v| self.tex(v)).collect::<Vec<_>>()),
-        )
+    /// Numbers with `separator` between them (`2, 0, 1`).
+    pub fn list_sep(&self, xs: &[f64], separator: &'static str) -> Node {
+        self.display.list(xs, separator)
     }
 
-    /// A 3×3 matrix in LaTeX (`bmatrix`) at this derivation's precision.
-    pub fn tex_matrix3(&self, rows: &Rows3) -> String {
-        matrix::latex_bmatrix(
-            rows.iter()
-                .map(|r| r.iter().map(|&v| self.tex(v)).collect::<Vec<_>>()),
-        )
+    /// A 4×4 matrix between brackets.
+    pub fn mat(&self, rows: &Rows4) -> Node {
+        self.display.grid(rows.iter().map(|r| &r[..]))
     }
 
-    /// A column vector in LaTeX at this derivation's precision.
-    pub fn tex_column(&self, values: &[f64]) -> String {
-        matrix::latex_bmatrix(values.iter().map(|&v| vec![self.tex(v)]))
+    /// A 3×3 matrix between brackets.
+    pub fn mat3(&self, rows: &Rows3) -> Node {
+        self.display.grid(rows.iter().map(|r| &r[..]))
+    }
+
+    /// A column vector.
+    pub fn column(&self, values: &[f64]) -> Node {
+        self.display.column(values)
     }
 
     pub fn scalar(&self, label: &str, value: f64) -> Named {
@@ -316,12 +312,14 @@ impl Builder {
         Named::new(label, Value::matrix3(rows, self.display))
     }
 
+    /// A step: its formula symbolic (a constant of the core's, or a node) and with the numbers
+    /// substituted (`""` for none).
     pub fn step(
         &mut self,
         title: &str,
         explanation: &str,
-        symbolic: &str,
-        numeric: &str,
+        symbolic: impl Into<Node>,
+        numeric: impl Into<Node>,
         values: Vec<Named>,
     ) {
         self.derivation.steps.push(Step {
@@ -344,8 +342,8 @@ impl Builder {
         &mut self,
         title: &str,
         explanation: &str,
-        symbolic: &str,
-        numeric: &str,
+        symbolic: impl Into<Node>,
+        numeric: impl Into<Node>,
         named: Named,
     ) {
         self.step(title, explanation, symbolic, numeric, vec![named.clone()]);
@@ -378,7 +376,7 @@ impl Derivation {
             step.mathml = [&step.symbolic, &step.numeric]
                 .into_iter()
                 .filter(|t| !t.is_empty())
-                .map(|t| crate::math::mathml(t, true))
+                .map(|t| t.mathml(true))
                 .collect();
         }
         for r in &mut self.results {

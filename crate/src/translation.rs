@@ -36,7 +36,7 @@ pub fn build(req: &TranslateRequest, s: &Settings) -> Result<Built, FieldError> 
     Ok(Built {
         matrix: DMat4::from_translation(d),
         symbol: "T".into(),
-        label: format!("T({})", s.tex_list(&d.to_array())),
+        label: crate::formula!("T(#)", s.list(&d.to_array())),
     })
 }
 
@@ -47,8 +47,8 @@ pub fn derive(req: &TranslateRequest, s: &Settings, b: &mut Builder) -> Result<B
     b.step(
         "The translation matrix T(d)",
         "A translation adds d to every point: p′ = p + d, written as one matrix product p′ = T·p with the point's w = 1 (a direction, w = 0, is not moved).",
-        &format!("T = {T_SYMBOLIC}"),
-        &format!("T = {}", b.tex_matrix(&t)),
+        crate::formula!("T = #", T_SYMBOLIC),
+        crate::formula!("T = #", b.mat(&t)),
         vec![b.vector("d", &d.to_array()), b.matrix("T", &t)],
     );
     let inv = translation_rows(-d);
@@ -57,7 +57,7 @@ pub fn derive(req: &TranslateRequest, s: &Settings, b: &mut Builder) -> Result<B
         "The inverse T⁻¹ = T(−d)",
         "Undoing a translation moves back by −d; the check T·T⁻¹ = I holds exactly.",
         "T^{-1} = \\begin{bmatrix} 1 & 0 & 0 & -d_x \\\\ 0 & 1 & 0 & -d_y \\\\ 0 & 0 & 1 & -d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        &format!("T^{{-1}} = {},\\quad T\\,T^{{-1}} = {}", b.tex_matrix(&inv), b.tex_matrix(&rows(&product))),
+        crate::formula!("T^{-1} = #,\\quad T\\,T^{-1} = #", b.mat(&inv), b.mat(&rows(&product))),
         vec![b.matrix("T^{-1}", &inv)],
     );
     build(req, s)

@@ -117,10 +117,10 @@ test_everywhere! {
             assert_rows_close(&rows(&sm.matrix()), &rows(&quat), 4.0 * EPS, "7-matrix vs quaternion, d tiny");
         }
         // The step shows d as it is (scientific notation, never "0") and says the x-turn is made.
-        for (y, shown) in [("1e-160", "{1 \\times 10^{-160}}"), ("1e-13", "{1 \\times 10^{-13}}")] {
+        for (y, shown) in [("1e-160", "1 \\times 10^{-160}"), ("1e-13", "1 \\times 10^{-13}")] {
             let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["0", "0", "0"], "p2": ["1", y, "0"], "angle": "90" } })).unwrap();
             let step = d.steps.iter().find(|s| s.title.starts_with("d, the length")).unwrap();
-            assert!(step.numeric.ends_with(&format!("= {shown}")), "{y}: {}", step.numeric);
+            assert!(step.numeric.latex().ends_with(&support::tex(&format!("= {shown}"))), "{y}: {}", step.numeric.latex());
             let rx = d.steps.iter().find(|s| s.title.starts_with("Rx(θx)")).unwrap();
             assert!(rx.title.contains("turn v about x"), "{y}: {}", rx.title);
             assert!(rx.explanation.contains("tiny but not 0"), "{y}: {}", rx.explanation);

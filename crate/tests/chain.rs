@@ -35,7 +35,7 @@ test_everywhere! {
         assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 2.0, 0.0, 1.0], 4.0 * EPS, "S·Rz·T·0");
         let want = DMat4::from_scale(DVec3::splat(2.0)) * DMat4::from_rotation_z(90f64.to_radians()) * DMat4::from_translation(DVec3::X);
         assert_rows_close(&result_rows(&d, "M"), &rows(&want), 4.0 * EPS, "M");
-        assert_eq!(d.steps[0].symbolic, "M = M_{3}\\,M_{2}\\,M_{1}");
+        assert_eq!(d.steps[0].symbolic.latex(), support::tex("M = M_{3}\\,M_{2}\\,M_{1}"));
         let partial_labels: Vec<&str> = d.steps[1].values.iter().map(|n| n.label.as_str()).collect();
         assert_eq!(partial_labels, ["M_{1}", "M_{2}M_{1}", "M_{3}M_{2}M_{1}"]);
         assert_eq!(d.steps[2].title, "The determinant");

@@ -183,7 +183,7 @@ test_everywhere! {
         for q in [["1e308", "1e308", "0", "1e308"], ["-1.2e308", "0", "0", "1e308"], ["1e200", "0", "1e200", "0"]] {
             let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": q }))).unwrap();
             for step in &d.steps {
-                for text in [&step.numeric, &step.explanation] {
+                for text in [&step.numeric.latex(), &step.explanation] {
                     assert!(!text.contains("NaN") && !text.contains("infty") && !text.contains('∞'), "{q:?}, {}: {text}", step.title);
                 }
             }
@@ -234,7 +234,7 @@ test_everywhere! {
                 let typed: Vec<f64> = angles.iter().map(|a| a.parse().unwrap()).collect();
                 // Degrees through a quaternion and a matrix and back: a few ε of 180°.
                 assert_slice_close(route, &typed, 64.0 * EPS * 180.0, &seq.name());
-                assert!(step.symbolic.contains("atan2"), "{}", step.symbolic);
+                assert!(step.symbolic.latex().contains("atan2"), "{}", step.symbolic.latex());
             }
         }
         // Proper Euler sequences take the general method only (said so in its step).

@@ -1,6 +1,6 @@
 mod support;
 
-use xform3d::format::{latex_number, number};
+use xform3d::format::{number, Display};
 
 test_everywhere! {
     fn noise_and_negative_zero_are_shown_as_integers() {
@@ -27,7 +27,10 @@ test_everywhere! {
     fn small_and_huge_values_use_scientific_notation() {
         assert_eq!(number(3.2e-9, 6), "3.2e-9");
         assert_eq!(number(1.5e20, 6), "1.5e20");
-        assert_eq!(latex_number(3.2e-9, 6), "{3.2 \\times 10^{-9}}");
+        // As a formula: m × 10^e, built as nodes (never the text 3.2e-9).
+        let d = Display { precision: 6, exact: false };
+        assert_eq!(d.node(3.2e-9).latex(), "3.2\\times 10^{-9}");
+        assert_eq!(d.node(-1.5e20).text(), "−1.5 × 10^20");
         assert_eq!(number(f64::INFINITY, 6), "∞");
         assert_eq!(number(f64::NAN, 6), "NaN");
     }
@@ -76,8 +79,8 @@ test_everywhere! {
         // Issue "Math as data": 1e-7° made `1\times10^{-7}^\circ`, a KaTeX "Double superscript"
         // error shown raw on the page. The scientific form is braced, so ^\circ applies to it.
         let d = support::compute(serde_json::json!({ "operation": { "op": "rotate", "axis": "z", "angle": "1e-7" } })).unwrap();
-        let all: String = d.steps.iter().map(|s| format!("{} {}", s.symbolic, s.numeric)).collect();
-        assert!(all.contains("{1 \\times 10^{-7}}^\\circ"), "{all}");
-        assert!(!all.contains("}^\\circ^") && !all.contains("10^{-7}^"), "{all}");
+        let all: String = d.steps.iter().map(|s| format!("{} {}", s.symbolic.latex(), s.numeric.latex())).collect();
+        assert!(all.contains(&support::tex("{1 \\times 10^{-7}}^\\circ")), "{all}");
+        assert!(!all.contains("}^{\\circ }^") && !all.contains("10^{-7}^"), "{all}");
     }
 }

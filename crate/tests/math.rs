@@ -77,13 +77,33 @@ fn check_formula(latex: &str) -> Result<Node, String> {
     Ok(node)
 }
 
+/// A formula built by an operation: no template failed (no error node), its LaTeX parses
+/// strictly and writes back the same (a fixed point), its MathML is valid MathML Core, and it has
+/// a text form.
+fn check_node(node: &Node) -> Result<(), String> {
+    let mathml = node.mathml(true);
+    if mathml.contains("<merror>") {
+        return Err(format!("a template did not parse: {node:?}"));
+    }
+    let latex = node.latex();
+    let back = parse(&latex).map_err(|e| format!("its LaTeX {latex} does not parse: {e}"))?;
+    if back.latex() != latex {
+        return Err(format!("{latex} → {} is not a fixed point", back.latex()));
+    }
+    check_mathml(&mathml).map_err(|e| format!("{e} in the MathML of {latex}"))?;
+    if node.text().is_empty() {
+        return Err(format!("{latex} has no text form"));
+    }
+    Ok(())
+}
+
 /// Every formula and result label of a derivation; the count of formulas checked.
 fn check_derivation(d: &Derivation) -> Result<usize, String> {
     let mut n = 0;
     for step in &d.steps {
-        for latex in [&step.symbolic, &step.numeric] {
-            if !latex.is_empty() {
-                check_formula(latex).map_err(|e| format!("step {:?}: {e}", step.title))?;
+        for f in [&step.symbolic, &step.numeric] {
+            if !f.is_empty() {
+                check_node(f).map_err(|e| format!("step {:?}: {e}", step.title))?;
                 n += 1;
             }
         }
@@ -249,8 +269,13 @@ fn the_renderers_agree_on_a_lecture_formula() {
 
 #[test]
 fn a_tiny_angle_is_one_superscript_in_every_renderer() {
-    // The scientific form is braced by the formatter, so the degree sign is its own script.
-    let latex = format!("{}^\\circ", xform3d::format::latex_number(1e-7, 6));
-    let node = check_formula(&latex).unwrap();
+    // The scientific form is a node in a hole, so the degree sign is one script on all of it.
+    let number = xform3d::format::Display {
+        precision: 6,
+        exact: false,
+    }
+    .node(1e-7);
+    let node = xform3d::formula!("#^\\circ", number);
+    check_node(&node).unwrap();
     assert_eq!(node.text(), "(1 × 10^(−7))°");
 }

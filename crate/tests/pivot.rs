@@ -44,7 +44,7 @@ test_everywhere! {
             "Check: the pivot stays fixed",
         ]);
         assert!(scalar(step_value(&d, "The lecture's closed form", "\\max|M_{\\text{closed}} - M|")) <= PIVOT_TOL);
-        assert!(d.steps[4].symbolic.contains("x_f - x_f\\cos\\theta + y_f\\sin\\theta"));
+        assert!(d.steps[4].symbolic.latex().contains(&support::tex("x_f - x_f\\cos\\theta + y_f\\sin\\theta")));
         let xform3d::steps::Value::Vector { values, .. } = step_value(&d, "Check", "M\\,p_f") else { panic!() };
         assert_slice_close(values, &[2.0, 3.0, 0.0], 8.0 * EPS * 3.0, "M·pf = pf");
     }

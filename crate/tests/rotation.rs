@@ -91,10 +91,10 @@ test_everywhere! {
             ["The angle", "The rotation matrix Ry(θ)", "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)", "Apply the matrix to the points", "Point 1: each row times the column"]
         );
         // Each coordinate as its row-times-column sum, with the numbers.
-        let sums = &d.steps[4].numeric;
-        assert!(sums.starts_with("x' = (") && sums.contains("y' = (") && sums.contains("z' = ("), "{sums}");
-        assert!(d.steps[1].symbolic.contains("-\\sin\\theta & 0 & \\cos\\theta"));
-        assert!(d.steps[1].numeric.contains("0.707107"));
+        let sums = &d.steps[4].numeric.latex();
+        assert!(sums.starts_with("x'=(") && sums.contains("y'=(") && sums.contains("z'=("), "{sums}");
+        assert!(d.steps[1].symbolic.latex().contains("-\\sin \\theta  & 0 & \\cos \\theta"));
+        assert!(d.steps[1].numeric.latex().contains("0.707107"));
         // The inverse check: Rᵀ and R(−θ) agree exactly (the same cos and ±sin).
         assert_eq!(support::scalar(&d.steps[2].values[1].value), 0.0);
         assert!(!d.conventions.is_empty());

@@ -16,7 +16,7 @@ test_everywhere! {
         assert_rows_close(&h, &[[1.0, 1.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]], 2.0 * EPS, "H_xy(45°)");
         // x' = x + y cot θ = 1 + 2·1
         assert_slice_close(&result_vector(&d, "p'_{1}"), &[3.0, 2.0, 3.0, 1.0], 4.0 * EPS, "H_xy(45°)·p");
-        assert!(d.steps[0].symbolic.contains("\\tan\\theta = \\frac{y}{x' - x}"));
+        assert!(d.steps[0].symbolic.latex().contains(&support::tex("\\tan\\theta = \\frac{y}{x' - x}")));
     }
 }
 

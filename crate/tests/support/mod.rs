@@ -236,3 +236,12 @@ pub fn homework() -> Vec<Problem> {
         .expect("homework.json has the set's shape")
         .problems
 }
+
+/// LaTeX as the core's renderer writes it (its spacing), to compare a formula with an expected
+/// fragment: `tex("x' = x + y")` is `x'=x+y`.
+#[allow(dead_code)]
+pub fn tex(latex: &str) -> String {
+    xform3d::math::parse(latex)
+        .expect("an expected formula parses")
+        .latex()
+}
