@@ -187,15 +187,12 @@ pub fn derive(
     if sm.d > 0.0 {
         b.step(
             "Rx(θx): turn v about x into the xz-plane",
-            &format!(
-                "{}cos θx = αz/d and sin θx = αy/d, so θx = {}°; afterwards v has no y component.",
-                if sm.d <= crate::format::INTEGER_TOLERANCE {
-                    format!("d = {} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made. ", crate::format::number_nonzero(sm.d, b.precision()))
-                } else {
-                    String::new()
-                },
-                b.display().text(theta_x.to_degrees())
-            ),
+            if sm.d <= crate::format::INTEGER_TOLERANCE {
+                crate::say!("d = {0} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made.", crate::format::number_nonzero(sm.d, b.precision()))
+            } else {
+                crate::sentence::Sentence::none()
+            }
+            .and(crate::say!("cos θx = αz/d and sin θx = αy/d, so θx = {0}°; afterwards v has no y component.", b.display().text(theta_x.to_degrees()))),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("\\cos\\theta_x = #,\\ \\sin\\theta_x = #,\\ \\theta_x = #^\\circ,\\quad R_x(\\theta_x) = #,\\quad R_x(\\theta_x)\\,v = #", b.num(cx), b.num(sx), b.num(theta_x.to_degrees()), b.mat(&sm.factors[5]), b.column(&in_xz.to_array())),
             vec![b.scalar("\\theta_x", theta_x), b.matrix("R_x(\\theta_x)", &sm.factors[5]), b.vector("R_x(\\theta_x)\\,v", &in_xz.to_array())],
@@ -214,10 +211,7 @@ pub fn derive(
     let on_z = from_rows(&sm.factors[4]).transform_vector3(in_xz);
     b.step(
         "Ry(θy): turn v about y onto the z axis",
-        &format!(
-            "The slide's Ry(θy) has d on the diagonal and −αx top right: cos θy = d and sin θy = −αx, so θy = atan2(−αx, d) = {}° (negative when αx > 0). Afterwards v is the z axis.",
-            b.display().text(theta_y.to_degrees())
-        ),
+        crate::say!("The slide's Ry(θy) has d on the diagonal and −αx top right: cos θy = d and sin θy = −αx, so θy = atan2(−αx, d) = {0}° (negative when αx > 0). Afterwards v is the z axis.", b.display().text(theta_y.to_degrees())),
         "\\cos\\theta_y = d,\\quad \\sin\\theta_y = -\\alpha_x,\\quad R_y(\\theta_y) = \\begin{bmatrix} d & 0 & -\\alpha_x & 0 \\\\ 0 & 1 & 0 & 0 \\\\ \\alpha_x & 0 & d & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("\\theta_y = #^\\circ,\\quad R_y(\\theta_y) = #,\\quad R_y(\\theta_y)R_x(\\theta_x)\\,v = #", b.num(theta_y.to_degrees()), b.mat(&sm.factors[4]), b.column(&on_z.to_array())),
         vec![b.scalar("\\theta_y", theta_y), b.matrix("R_y(\\theta_y)", &sm.factors[4]), b.vector("R_yR_x\\,v", &on_z.to_array())],

@@ -47,20 +47,20 @@ pub fn derive_matrix(
     let r = rows(&built.matrix);
     b.step(
         "The matrix as entered",
-        &match req
+        match req
             .paste
             .as_deref()
             .map(str::trim)
             .filter(|t| !t.is_empty())
             .and_then(|t| crate::paste::parse(t, s.unit).ok())
         {
-            Some(p) => format!(
-                "Read as a {} ({}×{}), row by row as on paper.",
+            Some(p) => crate::say!(
+                "Read as a {0} ({1}×{2}), row by row as on paper.",
                 p.format.name(),
                 p.shape().0,
                 p.shape().1
             ),
-            None => "Read row by row, as on paper.".to_string(),
+            None => "Read row by row, as on paper.".into(),
         },
         "M = [m_{ij}]",
         crate::formula!("M = #", b.mat(&r)),
@@ -98,7 +98,7 @@ fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldErro
         .map(|(k, item)| {
             if matches!(item, Operation::Chain(_)) {
                 return Err(FieldError::new(
-                    &format!("items.{k}"),
+                    &format!("items.{}", k),
                     format!("Transformation {}: a chain cannot contain another chain; paste its matrix instead", k + 1),
                 ));
             }

@@ -398,10 +398,7 @@ fn input_quaternion(
                     // of showing ∞ and NaN.
                     b.step(
                         "What the two matrix forms do with a non-unit q",
-                        &format!(
-                            "|q| = {} is so large that |q|² is beyond the range of 64-bit numbers: the general form would give |q|² times the rotation, and the reduced form (which assumed |q| = 1) entries of the same size, so neither can be written down. Both are right once q is normalised, as above.",
-                            b.display().text(n)
-                        ),
+                        crate::say!("|q| = {0} is so large that |q|² is beyond the range of 64-bit numbers: the general form would give |q|² times the rotation, and the reduced form (which assumed |q| = 1) entries of the same size, so neither can be written down. Both are right once q is normalised, as above.", b.display().text(n)),
                         "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
                         crate::formula!("|q| = #", b.num(n)),
                         vec![b.scalar("|q|", n)],
@@ -490,13 +487,14 @@ fn input_quaternion(
                     vec![b.scalar("\\det R", m3.determinant())],
                 ),
                 Accepted::Rounded { gap } => {
-                    let text = format!(
-                        "The matrix is orthogonal only to {gap:.1e} (its entries look rounded), so the nearest rotation was used instead."
+                    let text = crate::say!(
+                        "The matrix is orthogonal only to {0} (its entries look rounded), so the nearest rotation was used instead.",
+                        crate::format::number_nonzero(gap, 1)
                     );
-                    b.warning(&text);
+                    b.warning(text.clone());
                     b.step(
                         "The nearest rotation",
-                        &text,
+                        text,
                         "R = \\operatorname{polar}(M) = \\lim X_k,\\quad X_{k+1} = \\tfrac12\\left(X_k + X_k^{-T}\\right)",
                         crate::formula!("\\max|M^TM - I| = #,\\quad R = #", b.num(gap), b.mat3(&used)),
                         vec![b.scalar("\\max|M^TM - I|", gap), b.matrix3("R", &used)],
@@ -528,7 +526,7 @@ fn input_quaternion(
             let mut typed = [0.0; 3];
             for i in 0..3 {
                 (rad[i], typed[i]) = s.angle(
-                    &format!("angles.{i}"),
+                    &format!("angles.{}", i),
                     &format!("The angle θ{}", ["₁", "₂", "₃"][i]),
                     &texts[i],
                 )?;
@@ -536,11 +534,7 @@ fn input_quaternion(
             let q = seq.to_quat(rad);
             b.step(
                 "Euler angles → quaternion",
-                &format!(
-                    "Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({}, {}).",
-                    seq.name(),
-                    if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" }
-                ),
+                crate::say!("Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({0}, {1}).", seq.name(), crate::sentence::Sentence::from(if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" })),
                 crate::formula!("q = #", seq.quat_product()),
                 crate::formula!("\\theta = (#),\\quad q = #", Node::join(typed.iter().map(|&t| s.typed_angle(t)), ",\\ "), b.quat_vec(q)),
                 vec![b.quat("q", q)],
@@ -662,9 +656,9 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         .collect::<Vec<_>>()
         .join("·");
     let twin = if seq.intrinsic {
-        String::new()
+        crate::sentence::Sentence::none()
     } else {
-        format!(" {} is the intrinsic {} with the angles in reverse order, so its angles are read off the same way.", seq.name(), intr.name())
+        crate::say!("{0} is the intrinsic {1} with the angles in reverse order, so its angles are read off the same way.", seq.name(), intr.name())
     };
     let angles = if seq.intrinsic {
         [t1, t2, t3]
@@ -672,8 +666,8 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         [t3, t2, t1]
     };
     b.step(
-        &format!("Read the angles off R ({})", seq.name()),
-        &format!("The lecture's route: write R = {product} out; one entry is ±sin of the middle angle and the others come in pairs whose ratio is a tangent. atan2 keeps the quadrant, and the square root (the cos of the middle angle, ≥ 0) is better than an arcsin near ±90°.{twin}"),
+        crate::say!("Read the angles off R ({0})", seq.name()),
+        crate::say!("The lecture's route: write R = {0} out; one entry is ±sin of the middle angle and the others come in pairs whose ratio is a tangent. atan2 keeps the quadrant, and the square root (the cos of the middle angle, ≥ 0) is better than an arcsin near ±90°.", product).and(twin),
         &symbolic,
         &numeric,
         vec![b.vector("\\theta_{\\text{from } R}", &angles.map(|a| s.unit.from_radians(a)))],
@@ -688,16 +682,19 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
     let back = seq.to_quat(ex.angles);
     let err = quaternion::angle_between(q, back);
     let shown = ex.angles.map(|a| s.typed_angle(s.unit.from_radians(a)));
-    let names = format!(
-        "{} is scipy's as_euler('{}'), glam's EulerRot::{:?}{}. ",
-        seq.name(),
-        seq.name(),
-        seq.glam(),
-        match seq.threejs() {
-            Some(o) => format!(", three.js order '{o}'"),
-            None => ", and has no three.js order".into(),
-        }
-    );
+    let names = match seq.threejs() {
+        Some(o) => crate::say!(
+            "{0} is scipy's as_euler('{0}'), glam's EulerRot::{1}, three.js order '{2}'.",
+            seq.name(),
+            format!("{:?}", seq.glam()),
+            o
+        ),
+        None => crate::say!(
+            "{0} is scipy's as_euler('{0}'), glam's EulerRot::{1}, and has no three.js order.",
+            seq.name(),
+            format!("{:?}", seq.glam())
+        ),
+    };
     let abcd = seq
         .bv_components(q)
         .iter()
@@ -712,14 +709,14 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
                 .zip(&ex.angles)
                 .map(|(a, c)| (a - c).abs())
                 .fold(0.0, f64::max);
-            format!("It agrees with the matrix route above to {} rad. ", crate::format::number_nonzero(gap, 2))
+            crate::say!("It agrees with the matrix route above to {0} rad.", crate::format::number_nonzero(gap, 2))
         }
-        Some(_) => "At gimbal lock the matrix route cannot separate θ₁ from θ₃ (both atan2 arguments vanish); this method decides as below. ".into(),
-        None => String::new(),
+        Some(_) => "At gimbal lock the matrix route cannot separate θ₁ from θ₃ (both atan2 arguments vanish); this method decides as below.".into(),
+        None => crate::sentence::Sentence::none(),
     };
     b.step(
-        &format!("Quaternion → Euler angles ({})", seq.name()),
-        &(names + &agree + &format!("The general method, which scipy uses and this page reports: Bernardes and Viollet's direct method permutes the quaternion's components for the sequence — here {} — then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock, and it covers the proper Euler sequences (ZXZ, …) too.", abcd)),
+        crate::say!("Quaternion → Euler angles ({0})", seq.name()),
+        names.and(agree).and(crate::say!("The general method, which scipy uses and this page reports: Bernardes and Viollet's direct method permutes the quaternion's components for the sequence — here {0} — then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock, and it covers the proper Euler sequences (ZXZ, …) too.", abcd)),
         "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
         crate::formula!("(\\theta_1, \\theta_2, \\theta_3) = (#),\\quad \\angle(q, q(\\theta)) = #\\ \\text{rad}", Node::join(shown, ",\\ "), b.num(err)),
         vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles), b.scalar("\\angle(q, q(\\theta))", err)],
@@ -731,19 +728,24 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
             (Gimbal::Zero, false) => ("−90°", "the first and third axes line up"),
             (Gimbal::Pi, false) => ("+90°", "the first and third axes line up"),
         };
+        let middle = crate::sentence::Sentence::from(middle);
         let text = if ex.snapped {
-            format!(
-                "Gimbal lock: θ₂ is {which}, so {middle} and only the sum or difference of θ₁ and θ₃ is determined. θ₃ was set to 0 and θ₁ carries the whole turn; any pair with the same sum (or difference) is the same rotation."
+            crate::say!(
+                "Gimbal lock: θ₂ is {0}, so {1} and only the sum or difference of θ₁ and θ₃ is determined. θ₃ was set to 0 and θ₁ carries the whole turn; any pair with the same sum (or difference) is the same rotation.",
+                which,
+                middle
             )
         } else {
-            format!(
-                "Near gimbal lock: θ₂ is within 1e-7 rad of {which}, where {middle}. θ₁ and θ₃ are still determined, but only just: a tiny change of the rotation can change them a lot while their sum (or difference) stays put. They are kept exactly rather than rounded to θ₃ = 0, which would move the rotation."
+            crate::say!(
+                "Near gimbal lock: θ₂ is within 1e-7 rad of {0}, where {1}. θ₁ and θ₃ are still determined, but only just: a tiny change of the rotation can change them a lot while their sum (or difference) stays put. They are kept exactly rather than rounded to θ₃ = 0, which would move the rotation.",
+                which,
+                middle
             )
         };
-        b.warning(&text);
+        b.warning(text.clone());
         b.step(
             "Gimbal lock",
-            &text,
+            text,
             if ex.snapped {
                 "\\theta_3 := 0"
             } else {

@@ -545,7 +545,7 @@ fn read(req: &EulerRequest, s: &Settings) -> Result<(Sequence, [f64; 3], [f64; 3
             ["₁", "₂", "₃"][i],
             seq.axes[i].letter()
         );
-        (rad[i], typed[i]) = s.angle(&format!("angles.{i}"), &name, &req.angles[i])?;
+        (rad[i], typed[i]) = s.angle(&format!("angles.{}", i), &name, &req.angles[i])?;
     }
     Ok((seq, rad, typed))
 }
@@ -576,33 +576,23 @@ pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built
     let built = build(req, s)?;
     let (seq, rad, typed) = read(req, s)?;
     let eq = seq.equivalent();
-    let kind = if seq.intrinsic {
+    let kind = crate::sentence::Sentence::from(if seq.intrinsic {
         "intrinsic (about the moving axes)"
     } else {
         "extrinsic (about the fixed axes)"
-    };
+    });
     let order = seq.product_order();
     let symbolic_product: String = order
         .iter()
         .map(|&(a, k)| factor_label(a, k, seq.intrinsic))
         .collect();
     let three = match seq.threejs() {
-        Some(o) => format!("three.js order '{o}' (angles given by axis)"),
+        Some(o) => crate::say!("three.js order '{0}' (angles given by axis)", o),
         None => "three.js has no proper-Euler orders".into(),
     };
     b.step(
-        &format!("The convention: {} {}", seq.name(), if seq.intrinsic { "intrinsic" } else { "extrinsic" }),
-        &format!(
-            "{} is {kind}: θ₁ about {}, then θ₂ about {}, then θ₃ about {}. It equals {} {} with the angles in reverse order. scipy from_euler('{}', [θ₁, θ₂, θ₃]); glam EulerRot::{:?}; {three}.",
-            seq.name(),
-            seq.axes[0].letter(),
-            seq.axes[1].letter(),
-            seq.axes[2].letter(),
-            if eq.intrinsic { "intrinsic" } else { "extrinsic" },
-            eq.name(),
-            seq.name(),
-            seq.glam(),
-        ),
+        crate::say!("The convention: {0} {1}", seq.name(), crate::sentence::Sentence::from(if seq.intrinsic { "intrinsic" } else { "extrinsic" })),
+        crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
         crate::formula!("R = #", Node::label(&symbolic_product)),
         crate::formula!("\\theta_1 = #,\\ \\theta_2 = #,\\ \\theta_3 = #", s.typed_angle(typed[0]), s.typed_angle(typed[1]), s.typed_angle(typed[2])),
         vec![b.vector("\\theta\\ (\\text{rad})", &rad)],

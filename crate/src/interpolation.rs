@@ -582,7 +582,7 @@ impl Path {
             let n = norm(k);
             if !k.is_finite() || n == 0.0 || !n.is_finite() {
                 return Err(FieldError::new(
-                    &format!("keys.{i}"),
+                    &format!("keys.{}", i),
                     format!("Keyframe {} is not a rotation (zero or too large)", i + 1),
                 ));
             }
@@ -779,7 +779,7 @@ fn read_keys(
         axes.push(None);
         let q = match k {
             Keyframe::Quaternion { q } => quaternion::read_nonzero(
-                &format!("{pre}.q"),
+                &format!("{}.q", pre),
                 &name,
                 q,
                 "which is no rotation",
@@ -787,13 +787,16 @@ fn read_keys(
             )?,
             Keyframe::AxisAngle { axis, angle } => {
                 let a = input::direction(
-                    &format!("{pre}.axis"),
-                    &format!("{name}'s axis"),
+                    &format!("{}.axis", pre),
+                    &format!("{}'s axis", name),
                     axis,
                     s.unit,
                 )?;
-                let (theta, _) =
-                    s.angle(&format!("{pre}.angle"), &format!("{name}'s angle"), angle)?;
+                let (theta, _) = s.angle(
+                    &format!("{}.angle", pre),
+                    &format!("{}'s angle", name),
+                    angle,
+                )?;
                 axes[i] = Some(a.unit);
                 axis_angle_to_quat(a.unit, theta)
             }
@@ -801,8 +804,8 @@ fn read_keys(
                 let mut rad = [0.0; 3];
                 for j in 0..3 {
                     (rad[j], _) = s.angle(
-                        &format!("{pre}.angles.{j}"),
-                        &format!("{name}'s θ{}", ["₁", "₂", "₃"][j]),
+                        &format!("{}.angles.{}", pre, j),
+                        &format!("{}'s θ{}", name, ["₁", "₂", "₃"][j]),
                         &angles[j],
                     )?;
                 }
@@ -816,10 +819,7 @@ fn read_keys(
     }
     b.step(
         "Keyframes → quaternions",
-        &format!(
-            "The lecture's pipeline starts with q = Euler2Quaternion(frame): every keyframe becomes a unit quaternion (Euler angles in the {} convention, axis–angle as [a·sin(θ/2), cos(θ/2)], quaternions normalised).",
-            seq.name()
-        ),
+        crate::say!("The lecture's pipeline starts with q = Euler2Quaternion(frame): every keyframe becomes a unit quaternion (Euler angles in the {0} convention, axis–angle as [a·sin(θ/2), cos(θ/2)], quaternions normalised).", seq.name()),
         "q_i = \\text{Euler2Quaternion}(\\text{frame}_i)",
         crate::math::Node::lines(lines),
         values,
@@ -876,9 +876,8 @@ pub fn interpolate(
     );
     let (i, local) = path.locate(t);
     let (qa, qb) = (path.keys[i], path.keys[i + 1]);
-    let seg = format!(
-        "segment {} (from keyframe {} to {}), local t = {}",
-        i + 1,
+    let seg = crate::say!(
+        "segment {0} (from keyframe {0} to {1}), local t = {2}",
         i + 1,
         i + 2,
         b.display().text(local)
@@ -891,19 +890,20 @@ pub fn interpolate(
             let refusal = lerp_refusal(j).message;
             b.step(
                 "LERP",
-                &format!("A weighted average of the two keyframes ({seg}). {refusal} So LERP is not shown here."),
+                crate::say!("A weighted average of the two keyframes ({0}). {1} So LERP is not shown here.", seg, refusal),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2,\\quad q_2 = -q_1 \\;\\Rightarrow\\; \\operatorname{Lerp}(q_1, q_2, \\tfrac12) = 0",
                 crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #", b.quat_vec(lerp_raw), b.num(lerp_n)),
                 vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n)],
             );
-            b.warning(&refusal);
+            // An error message of the core's (a FieldError, in the errors' catalogue).
+            b.warning(crate::say!("{0}", refusal));
             None
         }
         None => {
             let lerp_u = q4(v4(lerp_raw) / lerp_n);
             b.step(
                 "LERP",
-                &format!("A weighted average of the two keyframes ({seg}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant."),
+                crate::say!("A weighted average of the two keyframes ({0}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant.", seg),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
                 crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #,\\quad \\frac{q(t)}{|q(t)|} = #", b.quat_vec(lerp_raw), b.num(lerp_n), b.quat_vec(lerp_u)),
                 vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
@@ -912,15 +912,9 @@ pub fn interpolate(
         }
     };
     for (j, sg) in path.segments.iter().enumerate() {
-        let between = format!("Keyframes {} and {}", j + 1, j + 2);
         match sg.circle {
-            Circle::Ambiguous(u) => b.warning(&format!(
-                "{between} are opposite quaternions (q₂ = −q₁) and neither has an axis of its own, so no single great circle joins them: every turn by 360° about any axis does. The path shown turns about the {} axis.",
-                axis_name(u, b.display())
-            )),
-            Circle::Sensitive => b.warning(&format!(
-                "{between} are nearly opposite quaternions (|q₁ + q₂| < 10⁻⁶): the great circle between them is fixed only by their last digits, and a change in the eighth decimal can turn the path about another axis."
-            )),
+            Circle::Ambiguous(u) => b.warning(crate::say!("Keyframes {0} and {1} are opposite quaternions (q₂ = −q₁) and neither has an axis of its own, so no single great circle joins them: every turn by 360° about any axis does. The path shown turns about the {2} axis.", j + 1, j + 2, axis_name(u, b.display()))),
+            Circle::Sensitive => b.warning(crate::say!("Keyframes {0} and {1} are nearly opposite quaternions (|q₁ + q₂| < 10⁻⁶): the great circle between them is fixed only by their last digits, and a change in the eighth decimal can turn the path about another axis.", j + 1, j + 2)),
             Circle::FromAxis(_) | Circle::Defined => {}
         }
     }
@@ -930,23 +924,20 @@ pub fn interpolate(
     match (cur.weights(local), cur.circle) {
         (Some((wa, wb)), _) => b.step(
             "SLERP",
-            &format!(
-                "Along the great arc of the 4D sphere at constant angular speed ({seg}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){}.",
-                if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" }
-            ),
+            crate::say!("Along the great arc of the 4D sphere at constant angular speed ({0}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){1}.", seg, crate::sentence::Sentence::from(if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" })),
             "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
             crate::formula!("\\Omega = #^\\circ,\\ \\sin\\Omega = #,\\ w_1 = #,\\ w_2 = #,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.num(om.sin()), b.num(wa), b.num(wb), b.quat_vec(sl)),
             vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
         ),
         (None, circle) => {
             let why = match circle {
-                Circle::FromAxis(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁: a turn by 360° apart), so sin Ω = 0 and the usual weights divide by zero; and every great circle through q₁ reaches −q₁. The keyframes' own axis, the {} axis, picks the circle: the turn about it, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u, b.display())),
-                Circle::Ambiguous(u) => format!("The keyframes are opposite quaternions (q₂ = −q₁) and have no axis of their own, so the path is ambiguous: the turn about the {} axis is taken, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u, b.display())),
-                _ => "The keyframes are nearly opposite quaternions, so sin Ω is tiny and the usual weights would magnify rounding: the circle is written as q(t) = q₁·cos(tΩ) + e·sin(tΩ), with e the unit part of q₂ perpendicular to q₁.".to_string(),
+                Circle::FromAxis(u) => crate::say!("The keyframes are opposite quaternions (q₂ = −q₁: a turn by 360° apart), so sin Ω = 0 and the usual weights divide by zero; and every great circle through q₁ reaches −q₁. The keyframes' own axis, the {0} axis, picks the circle: the turn about it, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u, b.display())),
+                Circle::Ambiguous(u) => crate::say!("The keyframes are opposite quaternions (q₂ = −q₁) and have no axis of their own, so the path is ambiguous: the turn about the {0} axis is taken, q(t) = q₁·cos(tΩ) + e·sin(tΩ) with e = q₁·(u, 0) ⟂ q₁.", axis_name(u, b.display())),
+                _ => "The keyframes are nearly opposite quaternions, so sin Ω is tiny and the usual weights would magnify rounding: the circle is written as q(t) = q₁·cos(tΩ) + e·sin(tΩ), with e the unit part of q₂ perpendicular to q₁.".into(),
             };
             b.step(
                 "SLERP",
-                &format!("Along a great arc of the 4D sphere at constant angular speed ({seg}). {why}"),
+                crate::say!("Along a great arc of the 4D sphere at constant angular speed ({0}).", seg).and(why),
                 "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\cos(t\\Omega) + e\\,\\sin(t\\Omega),\\quad e \\perp q_1,\\ |e| = 1",
                 crate::formula!("\\Omega = #^\\circ,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.quat_vec(sl)),
                 vec![b.scalar("\\Omega", om), b.quat("\\operatorname{Slerp}", sl)],
@@ -962,9 +953,7 @@ pub fn interpolate(
     };
     b.step(
         "SQUAD",
-        &format!(
-            "A cubic blend of SLERPs ({seg}) whose inner points aᵢ make the curve's tangent continuous at the keyframes (C¹; the slide says C², which SQUAD is not). The slide's formula for aᵢ is garbled; Shoemake's is used. {ends}"
-        ),
+        crate::say!("A cubic blend of SLERPs ({0}) whose inner points aᵢ make the curve's tangent continuous at the keyframes (C¹; the slide says C², which SQUAD is not). The slide's formula for aᵢ is garbled; Shoemake's is used. {1}", seg, ends),
         "\\operatorname{Squad} = \\operatorname{slerp}\\!\\big(\\operatorname{slerp}(q_i, q_{i+1}, t), \\operatorname{slerp}(a_i, a_{i+1}, t), 2t(1-t)\\big),\\quad a_i = q_i \\exp\\!\\left(-\\frac{\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1})}{4}\\right)",
         crate::formula!("a_i = #,\\quad a_{i+1} = #,\\quad 2t(1-t) = #,\\quad \\operatorname{Squad} = #", b.quat_vec(ai), b.quat_vec(ai1), b.num(2.0 * local * (1.0 - local)), b.quat_vec(sq)),
         vec![b.quat("a_i", ai), b.quat("a_{i+1}", ai1), b.quat("\\operatorname{Squad}", sq)],
@@ -989,7 +978,7 @@ pub fn interpolate(
     }
     b.step(
         "Back to Euler angles",
-        &format!("The lecture's pipeline ends with qr.Quaternion2Euler(): the interpolated rotations in the {} convention.", seq.name()),
+        crate::say!("The lecture's pipeline ends with qr.Quaternion2Euler(): the interpolated rotations in the {0} convention.", seq.name()),
         "\\text{Quaternion2Euler}(q_r)",
         crate::math::Node::lines(euler_lines),
         vec![],

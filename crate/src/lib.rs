@@ -47,6 +47,7 @@ pub mod quaternion;
 pub mod rodrigues;
 pub mod rotation;
 pub mod scale;
+pub mod sentence;
 pub mod shear;
 pub mod steps;
 pub mod translation;

@@ -466,11 +466,11 @@ fn read_points(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, Fie
         .map(|(i, t)| {
             let n = i + 1;
             input::vec3(
-                &format!("points.{i}"),
+                &format!("points.{}", i),
                 [
-                    &format!("Point {n} x"),
-                    &format!("Point {n} y"),
-                    &format!("Point {n} z"),
+                    &format!("Point {} x", n),
+                    &format!("Point {} y", n),
+                    &format!("Point {} z", n),
                 ],
                 t,
                 unit,
@@ -531,16 +531,16 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
             })
             .collect();
         let more = if n + 1 == WRITTEN_OUT && points.len() > WRITTEN_OUT {
-            format!(
-                " The other {} points are multiplied the same way (their results are below).",
+            crate::say!(
+                "The other {0} points are multiplied the same way (their results are below).",
                 points.len() - WRITTEN_OUT
             )
         } else {
-            String::new()
+            crate::sentence::Sentence::none()
         };
         b.step(
-            &format!("Point {}: each row times the column", n + 1),
-            &format!("Each coordinate of p′ is a row of the matrix times the column (x, y, z, 1): the sum of four products.{more}"),
+            crate::say!("Point {0}: each row times the column", n + 1),
+            crate::say!("Each coordinate of p′ is a row of the matrix times the column (x, y, z, 1): the sum of four products.").and(more),
             "x' = m_{11}x + m_{12}y + m_{13}z + m_{14}\\cdot 1,\\quad y' = m_{21}x + \\dots,\\quad z' = m_{31}x + \\dots",
             Node::join(lines, ",\\quad "),
             vec![],

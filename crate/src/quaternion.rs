@@ -161,8 +161,8 @@ pub fn read(
     let mut c = [0.0; 4];
     for (i, part) in ["x", "y", "z", "w"].iter().enumerate() {
         c[i] = input::number(
-            &format!("{prefix}.{part}"),
-            &format!("{name} {part}"),
+            &format!("{}.{}", prefix, part),
+            &format!("{} {}", name, part),
             &texts[i],
             unit,
         )?;
@@ -181,13 +181,13 @@ pub fn read_nonzero(
     let q = read(prefix, name, texts, unit)?;
     if norm(q) == 0.0 {
         return Err(FieldError::new(
-            &format!("{prefix}.w"),
+            &format!("{}.w", prefix),
             format!("{name} is the zero quaternion, {why}"),
         ));
     }
     if !norm(q).is_finite() {
         return Err(FieldError::new(
-            &format!("{prefix}.w"),
+            &format!("{}.w", prefix),
             format!("{name} is too large: |q| overflows a 64-bit number"),
         ));
     }
@@ -201,7 +201,7 @@ pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
     let u = unit(q);
     let is_unit = (n - 1.0).abs() <= 4.0 * f64::EPSILON;
     b.step(
-        &format!("Unit length: |{label}|"),
+        crate::say!("Unit length: |{0}|", label),
         if is_unit {
             "A rotation needs a unit quaternion; this one already has length 1."
         } else {
@@ -490,10 +490,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             let half = length3(q.xyz()).atan2(q.w);
             b.step(
                 "The power q^t",
-                &format!(
-                    "Through the logarithm: q^t = exp(t·log q). With q = |q|(v̂ sin(θ/2) + cos(θ/2)) and θ = 2·atan2(|v|, w) = {}° ∈ [0°, 360°], q^t = |q|^t (v̂ sin(tθ/2) + cos(tθ/2)): for a unit q it turns by t·θ about v̂.",
-                    b.display().text((2.0 * half).to_degrees())
-                ),
+                crate::say!("Through the logarithm: q^t = exp(t·log q). With q = |q|(v̂ sin(θ/2) + cos(θ/2)) and θ = 2·atan2(|v|, w) = {0}° ∈ [0°, 360°], q^t = |q|^t (v̂ sin(tθ/2) + cos(tθ/2)): for a unit q it turns by t·θ about v̂.", b.display().text((2.0 * half).to_degrees())),
                 "q^t = \\exp(t\\,\\log q) = |q|^t\\left(\\hat{\\mathbf{v}}\\sin\\frac{t\\theta}{2} + \\cos\\frac{t\\theta}{2}\\right),\\quad \\theta = 2\\operatorname{atan2}(|\\mathbf{v}|, w)",
                 crate::formula!("t = #,\\quad \\theta = #^\\circ,\\quad q^t = #", b.num(t), b.num((2.0 * half).to_degrees()), b.quat_vec(r)),
                 vec![b.scalar("t", t), b.scalar("\\theta", 2.0 * half), b.quat("q^t", r)],
@@ -506,11 +503,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 if c.is_finite() {
                     b.step(
                         "The rotation power (scipy's Rotation ** t)",
-                        &format!(
-                            "q has w < 0, so its angle θ = {}° is more than 180°. As a rotation q is the same as −q, a turn by 360° − θ = {}° the other way round; scaling that angle by t, as scipy's Rotation ** t and most rotation libraries do, gives (−q)^t, which is a different rotation from the algebraic q^t unless t is a whole number. Both are shown: q^t is the quaternion algebra of the lecture, (−q)^t the rotation power.",
-                            b.display().text((2.0 * half).to_degrees()),
-                            b.display().text(360.0 - (2.0 * half).to_degrees())
-                        ),
+                        crate::say!("q has w < 0, so its angle θ = {0}° is more than 180°. As a rotation q is the same as −q, a turn by 360° − θ = {1}° the other way round; scaling that angle by t, as scipy's Rotation ** t and most rotation libraries do, gives (−q)^t, which is a different rotation from the algebraic q^t unless t is a whole number. Both are shown: q^t is the quaternion algebra of the lecture, (−q)^t the rotation power.", b.display().text((2.0 * half).to_degrees()), b.display().text(360.0 - (2.0 * half).to_degrees())),
                         "(-q)^t = \\exp(t\\,\\log(-q)),\\quad \\theta' = 360^\\circ - \\theta",
                         crate::formula!("(-q)^t = #", b.quat_vec(c)),
                         vec![b.quat("(-q)^t", c)],

@@ -161,7 +161,7 @@ pub fn vector_forms(
         let rx = cos * x + (1.0 - cos) * a.dot(x) * a + sin * w;
         let via_matrix = m.transform_point3(x);
         b.step(
-            &format!("The vector-component form (point {})", n + 1),
+            crate::say!("The vector-component form (point {0})", n + 1),
             "Split x into its part along the axis, which does not move, and the part across it, which turns by θ towards w = a × x. It gives the same point as R·p above.",
             "x_\\parallel = (a\\cdot x)a,\\quad x_\\perp = x - x_\\parallel,\\quad w = a \\times x_\\perp = a \\times x,\\quad R(x) = x_\\parallel + \\cos\\theta\\,x_\\perp + \\sin\\theta\\,w = \\cos\\theta\\,x + (1-\\cos\\theta)(a\\cdot x)a + \\sin\\theta\\,(a\\times x)",
             crate::formula!("x = #,\\quad a\\cdot x = #,\\quad x_\\parallel = #,\\quad x_\\perp = #,\\quad w = #,\\quad R(x) = #", b.column(&x.to_array()), b.num(a.dot(x)), b.column(&par.to_array()), b.column(&perp.to_array()), b.column(&w.to_array()), b.column(&rx.to_array())),

@@ -149,11 +149,8 @@ pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Buil
     );
     let r = rows(&built.matrix);
     b.step(
-        &format!("The rotation matrix R{a}(θ)"),
-        &format!(
-            "A rotation about the {a} axis leaves {a} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis: {}.",
-            axis_equations_plain(req.axis)
-        ),
+        crate::say!("The rotation matrix R{0}(θ)", a),
+        crate::say!("A rotation about the {0} axis leaves {0} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis: {1}.", a, axis_equations_plain(req.axis)),
         crate::formula!("# = # \\quad\\Longleftrightarrow\\quad #", Node::label(&built.symbol), axis_symbolic(req.axis, "\\theta"), axis_equations(req.axis)),
         crate::formula!("# = #", Node::label(&built.symbol), b.mat(&r)),
         vec![b.matrix(&built.symbol, &r)],

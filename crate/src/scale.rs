@@ -29,7 +29,7 @@ fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         if s[i] == 0.0 {
             return Err(FieldError::new(
-                &format!("s.{axis}"),
+                &format!("s.{}", axis),
                 format!("s{axis} is 0: scaling by 0 flattens every point onto a plane, so nothing can undo it (S has no inverse)"),
             ));
         }

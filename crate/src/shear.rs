@@ -158,19 +158,14 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
     match typed {
         Some(t) => b.step(
             "The shear factor from the angle",
-            &format!(
-                "θ is the angle between the {a} axis and the sheared {c} axis; a point at height {c} moves by {c}·cot θ along {a}, so 90° is no shear."
-            ),
+            crate::say!("θ is the angle between the {0} axis and the sheared {1} axis; a point at height {1} moves by {1}·cot θ along {0}, so 90° is no shear.", a, c),
             crate::formula!("\\tan\\theta = \\frac{#}{#' - #} \\;\\Rightarrow\\; \\cot\\theta = \\frac{#' - #}{#}", c, a, a, a, a, c),
             crate::formula!("\\theta = #,\\quad \\cot\\theta = #", s.typed_angle(t), b.num(k)),
             vec![b.scalar("\\theta", theta), b.scalar("\\cot\\theta", k)],
         ),
         None => b.step(
             "The shear factor",
-            &format!(
-                "The factor k is given directly; it is cot θ for the angle θ = {}° between the {a} axis and the sheared {c} axis.",
-                b.display().text(deg)
-            ),
+            crate::say!("The factor k is given directly; it is cot θ for the angle θ = {0}° between the {1} axis and the sheared {2} axis.", b.display().text(deg), a, c),
             "k = \\cot\\theta \\;\\Leftrightarrow\\; \\theta = \\operatorname{arccot} k",
             crate::formula!("k = #,\\quad \\theta = #^\\circ", b.num(k), b.num(deg)),
             vec![b.scalar("k", k), b.scalar("\\theta", theta)],
@@ -179,8 +174,8 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
     let r = rows(&built.matrix);
     let sym = &Node::label(&built.symbol);
     b.step(
-        &format!("The shear matrix H{a}{c}"),
-        &format!("Only {a} changes: {a}′ = {a} + {c}·cot θ; the other coordinates stay, so cot θ sits in row {a}, column {c}."),
+        crate::say!("The shear matrix H{0}{1}", a, c),
+        crate::say!("Only {0} changes: {0}′ = {0} + {1}·cot θ; the other coordinates stay, so cot θ sits in row {0}, column {1}.", a, c),
         crate::formula!("#(\\theta) = #,\\quad #' = # + #\\cot\\theta", sym, symbolic(req.plane, "\\cot\\theta"), a, a, c),
         crate::formula!("# = #", sym, b.mat(&r)),
         vec![b.matrix(&built.symbol, &r)],
@@ -188,7 +183,11 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
     let inv = shear_rows(req.plane, -k);
     b.step(
         "The inverse",
-        &format!("Shearing back by −cot θ (the angle 180° − θ) undoes it: {a} = {a}′ − {c}·cot θ."),
+        crate::say!(
+            "Shearing back by −cot θ (the angle 180° − θ) undoes it: {0} = {0}′ − {1}·cot θ.",
+            a,
+            c
+        ),
         crate::formula!(
             "#^{-1}(\\theta) = #(180^\\circ - \\theta) = #",
             sym,

@@ -12,6 +12,7 @@ use serde::Serialize;
 use crate::format::Display;
 use crate::math::Node;
 use crate::matrix::{Rows3, Rows4};
+use crate::sentence::Sentence;
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
 /// and the formatted strings (for display), so the page never formats a number itself.
@@ -123,9 +124,9 @@ impl Named {
 /// One step of a derivation.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Step {
-    pub title: String,
+    pub title: Sentence,
     /// One sentence in plain words.
-    pub explanation: String,
+    pub explanation: Sentence,
     /// The formula in its symbolic form.
     #[serde(skip)]
     pub symbolic: Node,
@@ -144,9 +145,9 @@ pub struct Derivation {
     pub operation: String,
     pub steps: Vec<Step>,
     /// Things the student must know about this result (for example a gimbal lock).
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Sentence>,
     pub results: Vec<Named>,
-    pub conventions: Vec<String>,
+    pub conventions: Vec<Sentence>,
     /// How each field holding an expression was read (`asin(0.5)` → 30°), for the page to show
     /// beside it.
     pub readings: Vec<crate::input::Reading>,
@@ -261,7 +262,7 @@ impl Builder {
         Named::new(label, Value::quaternion(q, self.wxyz, self.display))
     }
 
-    pub fn warning(&mut self, text: &str) {
+    pub fn warning(&mut self, text: impl Into<Sentence>) {
         self.derivation.warnings.push(text.into());
     }
 
@@ -316,8 +317,8 @@ impl Builder {
     /// substituted (`""` for none).
     pub fn step(
         &mut self,
-        title: &str,
-        explanation: &str,
+        title: impl Into<Sentence>,
+        explanation: impl Into<Sentence>,
         symbolic: impl Into<Node>,
         numeric: impl Into<Node>,
         values: Vec<Named>,
@@ -340,8 +341,8 @@ impl Builder {
     /// A step whose one value is also a result of the derivation.
     pub fn step_and_result(
         &mut self,
-        title: &str,
-        explanation: &str,
+        title: impl Into<Sentence>,
+        explanation: impl Into<Sentence>,
         symbolic: impl Into<Node>,
         numeric: impl Into<Node>,
         named: Named,
@@ -359,7 +360,7 @@ impl Builder {
         self.derivation.results.push(named);
     }
 
-    pub fn convention(&mut self, text: &str) {
+    pub fn convention(&mut self, text: impl Into<Sentence>) {
         self.derivation.conventions.push(text.into());
     }
 

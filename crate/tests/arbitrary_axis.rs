@@ -51,7 +51,7 @@ test_everywhere! {
 test_everywhere! {
     fn the_seven_matrix_steps_have_every_factor_and_partial_product() {
         let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["1", "2", "3"], "p2": ["2", "4", "5"], "angle": "60" } })).unwrap();
-        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.as_str()).collect();
+        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.text()).collect();
         assert_eq!(titles, [
             "The axis vector u = P2 − P1",
             "Normalise: v and its direction cosines",

@@ -183,7 +183,7 @@ test_everywhere! {
         for q in [["1e308", "1e308", "0", "1e308"], ["-1.2e308", "0", "0", "1e308"], ["1e200", "0", "1e200", "0"]] {
             let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": q }))).unwrap();
             for step in &d.steps {
-                for text in [&step.numeric.latex(), &step.explanation] {
+                for text in [step.numeric.latex().as_str(), step.explanation.text()] {
                     assert!(!text.contains("NaN") && !text.contains("infty") && !text.contains('∞'), "{q:?}, {}: {text}", step.title);
                 }
             }

@@ -39,7 +39,7 @@ test_everywhere! {
 test_everywhere! {
     fn decompose_steps_and_refusals() {
         let d = compute(json!({ "operation": { "op": "decompose", "of": { "op": "euler", "angles": ["10", "20", "30"] } } })).unwrap();
-        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.as_str()).collect();
+        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.text()).collect();
         assert_eq!(titles[..5], ["The matrix to decompose", "Translation", "Rotation: Gram–Schmidt on the columns of A", "Scale and shear: U = H·S", "Check: T·R·H·S = M"]);
         assert_field_error(
             json!({ "operation": { "op": "decompose", "of": { "op": "matrix", "rows": [["1", "0", "0", "0"], ["0", "1", "0", "0"], ["0", "0", "1", "0"], ["0", "0", "0.5", "1"]] } } }),

@@ -203,7 +203,7 @@ test_everywhere! {
         let d = compute_interpolation(json!({ "operation": { "keys": [
             { "kind": "euler", "angles": ["0", "0", "0"] }, { "kind": "euler", "angles": ["90", "0", "0"] }
         ], "t": "0.5" } })).unwrap();
-        let titles: Vec<&str> = d.derivation.steps.iter().map(|s| s.title.as_str()).collect();
+        let titles: Vec<&str> = d.derivation.steps.iter().map(|s| s.title.text()).collect();
         assert_eq!(titles, ["Keyframes → quaternions", "The shortest path", "LERP", "SLERP", "SQUAD", "Back to Euler angles"]);
         // Half way between yaw 0° and 90° (ZYX): yaw 45°.
         let xform3d::steps::Value::Vector { values, .. } = d.derivation.result("\\theta_{\\text{slerp}}").unwrap() else { panic!() };

@@ -97,10 +97,29 @@ fn check_node(node: &Node) -> Result<(), String> {
     Ok(())
 }
 
+/// A sentence's every slot has its argument and every argument a slot (recursively).
+fn check_sentence(s: &xform3d::sentence::Sentence) -> Result<(), String> {
+    let slots: std::collections::BTreeSet<usize> = (0..10).filter(|k| s.id.contains(&format!("{{{k}}}"))).collect();
+    if slots != (0..s.args.len()).collect() {
+        return Err(format!("{:?} has slots {slots:?} for {} arguments", s.id, s.args.len()));
+    }
+    for a in &s.args {
+        if let xform3d::sentence::Part::Say(inner) = a {
+            check_sentence(inner)?;
+        }
+    }
+    s.more.iter().try_for_each(check_sentence)
+}
+
 /// Every formula and result label of a derivation; the count of formulas checked.
 fn check_derivation(d: &Derivation) -> Result<usize, String> {
     let mut n = 0;
+    for s in d.warnings.iter().chain(&d.conventions) {
+        check_sentence(s)?;
+    }
     for step in &d.steps {
+        check_sentence(&step.title)?;
+        check_sentence(&step.explanation)?;
         for f in [&step.symbolic, &step.numeric] {
             if !f.is_empty() {
                 check_node(f).map_err(|e| format!("step {:?}: {e}", step.title))?;

@@ -34,7 +34,7 @@ test_everywhere! {
 test_everywhere! {
     fn pivot_steps_show_the_product_the_closed_form_and_the_check() {
         let d = compute(json!({ "operation": { "op": "pivot", "pivot": ["2", "3", "0"], "angle": "30" } })).unwrap();
-        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.as_str()).collect();
+        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.text()).collect();
         assert_eq!(titles, [
             "Normalise the axis",
             "The rotation about the origin",

@@ -85,7 +85,7 @@ test_everywhere! {
 test_everywhere! {
     fn rotation_steps_have_the_expected_structure() {
         let d = compute(request("y", "45", ["1", "2", "3"])).unwrap();
-        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.as_str()).collect();
+        let titles: Vec<&str> = d.steps.iter().map(|s| s.title.text()).collect();
         assert_eq!(
             titles,
             ["The angle", "The rotation matrix Ry(θ)", "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)", "Apply the matrix to the points", "Point 1: each row times the column"]

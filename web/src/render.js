@@ -11,6 +11,32 @@ export function el(tag, attrs = {}, text) {
   return node;
 }
 
+/**
+ * A sentence of the core's ({ id, args?, more? }, crate/src/sentence.rs) as text: its template
+ * from the language's catalogue (the id itself, which is the English template, when the
+ * catalogue has none), the {0}, {1}, … slots filled with the arguments (a nested sentence is
+ * said the same way), then the sentences that follow it.
+ */
+let catalogue = null;
+export function setCatalogue(c) {
+  catalogue = c;
+}
+
+export function say(sentence) {
+  if (typeof sentence === 'string') return sentence;
+  if (!sentence || !sentence.id) return '';
+  const template = (catalogue && catalogue[sentence.id]) || sentence.id;
+  const args = sentence.args || [];
+  let text = args.length
+    ? template.replace(/\{(\d+)\}/g, (slot, k) => (k < args.length ? say(args[k]) : slot))
+    : template;
+  for (const next of sentence.more || []) {
+    const t = say(next);
+    if (t) text = text ? `${text} ${t}` : t;
+  }
+  return text;
+}
+
 const xml = new DOMParser();
 
 // Symbolic formulas and labels repeat from one edit to the next: parse each once and clone it.
@@ -83,9 +109,9 @@ export function steps(derivation, { onCopyStep } = {}) {
   derivation.steps.forEach((step, k) => {
     const li = el('li', { class: 'step' });
     const details = el('details', { open: '' });
-    details.append(el('summary', {}, step.title));
+    details.append(el('summary', {}, say(step.title)));
     if (onCopyStep) details.append(copyButton(`Copy step ${k + 1}`, (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
-    details.append(el('p', { class: 'explanation' }, step.explanation));
+    details.append(el('p', { class: 'explanation' }, say(step.explanation)));
     for (const formula of step.mathml) {
       const holder = math(formula);
       holder.markup = formula;
@@ -142,7 +168,7 @@ function setMath(holder, markup) {
 
 function warningsBox(d) {
   const box = el('div', { class: 'warnings', role: 'note', 'data-testid': 'warnings' });
-  for (const w of d.warnings || []) box.append(el('p', {}, w));
+  for (const w of d.warnings || []) box.append(el('p', {}, say(w)));
   box.hidden = !(d.warnings && d.warnings.length);
   return box;
 }
@@ -194,7 +220,7 @@ function patch(view, next) {
     view.warnings.replaceWith(w);
     view.warnings = w;
   }
-  if (next.conventions.join('\n') !== view.d.conventions.join('\n')) {
+  if (next.conventions.map(say).join('\n') !== view.d.conventions.map(say).join('\n')) {
     const c = conventions(next);
     view.conventions.replaceWith(c);
     view.conventions = c;
@@ -202,8 +228,8 @@ function patch(view, next) {
   const items = view.steps.children;
   next.steps.forEach((step, k) => {
     const details = items[k].firstElementChild;
-    setText(details.querySelector('summary'), step.title);
-    setText(details.querySelector('.explanation'), step.explanation);
+    setText(details.querySelector('summary'), say(step.title));
+    setText(details.querySelector('.explanation'), say(step.explanation));
     const holders = details.querySelectorAll(':scope > .math');
     step.mathml.forEach((m, j) => setMath(holders[j], m));
   });
@@ -233,6 +259,6 @@ export function showDerivation(output, d, actions = {}, { before = [], after = [
 
 export function conventions(derivation) {
   const ul = el('ul', { class: 'result-conventions', 'aria-label': 'Conventions used' });
-  for (const c of derivation.conventions) ul.append(el('li', {}, c));
+  for (const c of derivation.conventions) ul.append(el('li', {}, say(c)));
   return ul;
 }

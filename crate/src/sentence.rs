@@ -1,0 +1,189 @@
+//! Sentences as data: every title, explanation, warning and convention of a derivation is a
+//! [`Sentence`], a template with numbered slots (`"A rotation about the {0} axis leaves {0}
+//! unchanged"`) and the arguments that fill them, so that a second language replaces the
+//! template and keeps the arguments.
+//!
+//! The English template is the message's id (as in gettext): the page shows a sentence by
+//! looking the id up in the language's catalogue, falling back to the id itself, and filling the
+//! slots. Arguments are never English words: a number (through [`crate::format`]), a letter, a
+//! label, a name such as `ZYX`, or another sentence's text chosen by the core.
+
+use serde::Serialize;
+
+/// One sentence: its template (also its id) and the slots' arguments, then the sentences that
+/// follow it in the same paragraph.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sentence {
+    pub id: &'static str,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub args: Vec<Part>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub more: Vec<Sentence>,
+    /// The English text, filled (for the core's own uses: a copied derivation, the tests).
+    #[serde(skip)]
+    text: String,
+}
+
+/// A slot's argument: text the core made (a number, a letter, a name), or a phrase that is
+/// itself translated.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Part {
+    Text(String),
+    Say(Sentence),
+}
+
+impl Part {
+    fn text(&self) -> &str {
+        match self {
+            Part::Text(t) => t,
+            Part::Say(s) => &s.text,
+        }
+    }
+}
+
+impl Sentence {
+    pub fn new(id: &'static str, args: Vec<Part>) -> Sentence {
+        let text = fill(id, &args);
+        Sentence {
+            id,
+            args,
+            more: Vec::new(),
+            text,
+        }
+    }
+
+    /// The English text.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// This sentence, then `next` (one paragraph).
+    pub fn and(mut self, next: Sentence) -> Sentence {
+        if !next.id.is_empty() {
+            if !self.text.is_empty() {
+                self.text.push(' ');
+            }
+            self.text.push_str(&next.text);
+            self.more.push(next);
+        }
+        self
+    }
+
+    /// No sentence (a paragraph that may get one).
+    pub fn none() -> Sentence {
+        Sentence::from("")
+    }
+}
+
+impl From<&'static str> for Sentence {
+    fn from(id: &'static str) -> Sentence {
+        Sentence {
+            id,
+            args: Vec::new(),
+            more: Vec::new(),
+            text: id.to_string(),
+        }
+    }
+}
+
+impl std::ops::Deref for Sentence {
+    type Target = str;
+    fn deref(&self) -> &str {
+        &self.text
+    }
+}
+
+impl PartialEq<&str> for Sentence {
+    /// Compares the English text.
+    fn eq(&self, other: &&str) -> bool {
+        self.text == *other
+    }
+}
+
+impl std::fmt::Display for Sentence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+/// An argument of a sentence: text the core made (a number through the formatter, a letter, a
+/// label, a name) or a phrase ([`Sentence`]). Not implemented for `f64`, so that no number
+/// reaches a sentence unformatted.
+pub trait Arg {
+    fn arg(self) -> Part;
+}
+
+impl Arg for &str {
+    fn arg(self) -> Part {
+        Part::Text(self.to_string())
+    }
+}
+
+impl Arg for String {
+    fn arg(self) -> Part {
+        Part::Text(self)
+    }
+}
+
+impl<T: Arg + Clone> Arg for &T {
+    fn arg(self) -> Part {
+        self.clone().arg()
+    }
+}
+
+impl Arg for char {
+    fn arg(self) -> Part {
+        Part::Text(self.to_string())
+    }
+}
+
+impl Arg for usize {
+    fn arg(self) -> Part {
+        Part::Text(self.to_string())
+    }
+}
+
+impl Arg for Sentence {
+    fn arg(self) -> Part {
+        Part::Say(self)
+    }
+}
+
+/// `{0}`, `{1}`, … in `template` replaced by the arguments; a slot without its argument is
+/// left as it is (a bug the tests look for).
+pub fn fill(template: &str, args: &[Part]) -> String {
+    if args.is_empty() {
+        return template.to_string();
+    }
+    let mut out = String::with_capacity(template.len() + 16);
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let after = &rest[open + 1..];
+        let slot = after
+            .find('}')
+            .and_then(|close| Some((after[..close].parse::<usize>().ok()?, close)));
+        match slot.and_then(|(k, close)| Some((args.get(k)?, close))) {
+            Some((arg, close)) => {
+                out.push_str(arg.text());
+                rest = &after[close + 1..];
+            }
+            None => {
+                out.push('{');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// `say!("The {0} axis", a)`: a [`Sentence`] from a constant template and its arguments
+/// (borrowed, as `format!` does).
+#[macro_export]
+macro_rules! say {
+    ($template:expr $(, $arg:expr)* $(,)?) => {
+        $crate::sentence::Sentence::new($template, vec![$($crate::sentence::Arg::arg(&$arg)),*])
+    };
+}
