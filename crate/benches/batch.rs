@@ -7,8 +7,8 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
 use glam::{DMat4, DQuat, DVec3};
-use xform3d::interpolation::Samples;
-use xform3d::points::{transform_points, transform_points_affine};
+use xform3d::rotations::interpolation::Samples;
+use xform3d::transformations::points::{transform_points, transform_points_affine};
 
 const SIZES: [usize; 4] = [1_000, 10_000, 1_000_000, 10_000_000];
 

@@ -7,9 +7,9 @@
 //! 3. quaternion → Euler angles against scipy's as_euler (tests/reference/rotations.json), all
 //!    24 conventions: mean and worst angle difference.
 use glam::DQuat;
-use xform3d::conversions::{quat_to_rows_general, rows_to_quat};
-use xform3d::euler::Sequence;
-use xform3d::quaternion::{angle_between, canonical};
+use xform3d::rotations::conversions::{quat_to_rows_general, rows_to_quat};
+use xform3d::rotations::euler::Sequence;
+use xform3d::rotations::quaternion::{angle_between, canonical};
 
 /// A small deterministic generator (xorshift64*), so every run measures the same rotations.
 struct Rng(u64);

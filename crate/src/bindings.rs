@@ -11,9 +11,9 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::input::FieldError;
 use crate::operation;
 use crate::steps::Derivation;
+use crate::text::input::FieldError;
 
 fn request<T: DeserializeOwned>(value: JsValue) -> Result<T, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(|e| {
@@ -75,7 +75,7 @@ pub fn interpolate(req: JsValue) -> Result<JsValue, JsValue> {
 /// `count`), created after the call.
 #[wasm_bindgen]
 pub struct Sampler {
-    inner: crate::interpolation::Samples,
+    inner: crate::rotations::interpolation::Samples,
 }
 
 #[cfg(feature = "extra")]
@@ -84,7 +84,7 @@ impl Sampler {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Sampler {
         Sampler {
-            inner: crate::interpolation::Samples::default(),
+            inner: crate::rotations::interpolation::Samples::default(),
         }
     }
 
@@ -130,7 +130,7 @@ impl Default for Sampler {
 /// A batch of points (or directions) in wasm memory, transformed in place: JavaScript writes
 /// x, y, z per point into `new Float64Array(memory.buffer, batch.ptr, 3 * n)` after
 /// `resize(n)`, then calls one of the transforms with the 16 entries of M row by row. See
-/// [`crate::points`] for what each computes.
+/// [`crate::transformations::points`] for what each computes.
 #[wasm_bindgen]
 pub struct PointBatch {
     xyz: Vec<f64>,
@@ -140,8 +140,8 @@ pub struct PointBatch {
 
 #[cfg(feature = "extra")]
 fn matrix_arg(m: &[f64]) -> Result<glam::DMat4, JsValue> {
-    let rows = crate::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
-    Ok(crate::matrix::from_rows(&rows))
+    let rows = crate::transformations::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
+    Ok(crate::transformations::matrix::from_rows(&rows))
 }
 
 #[cfg(feature = "extra")]
@@ -184,21 +184,26 @@ impl PointBatch {
     /// marked 1 in the status bytes.
     pub fn transform(&mut self, m: &[f64]) -> Result<u32, JsValue> {
         let m = matrix_arg(m)?;
-        Ok(crate::points::transform_points(&m, &mut self.xyz, &mut self.status) as u32)
+        Ok(
+            crate::transformations::points::transform_points(&m, &mut self.xyz, &mut self.status)
+                as u32,
+        )
     }
 
     /// The fast path for an affine M (bottom row 0 0 0 1, checked; a projective M throws).
     #[wasm_bindgen(js_name = transformAffine)]
     pub fn transform_affine(&mut self, m: &[f64]) -> Result<(), JsValue> {
         let m = matrix_arg(m)?;
-        crate::points::transform_points_affine(&m, &mut self.xyz).map_err(|e| to_js(&e))
+        crate::transformations::points::transform_points_affine(&m, &mut self.xyz)
+            .map_err(|e| to_js(&e))
     }
 
     /// Directions (w = 0) through an affine M: no translation (a projective M throws).
     #[wasm_bindgen(js_name = transformDirections)]
     pub fn transform_directions(&mut self, m: &[f64]) -> Result<(), JsValue> {
         let m = matrix_arg(m)?;
-        crate::points::transform_directions(&m, &mut self.xyz).map_err(|e| to_js(&e))
+        crate::transformations::points::transform_directions(&m, &mut self.xyz)
+            .map_err(|e| to_js(&e))
     }
 }
 
@@ -227,9 +232,9 @@ pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
     #[derive(serde::Deserialize)]
     struct Export {
         rows: Vec<Vec<f64>>,
-        format: crate::export::Format,
+        format: crate::text::export::Format,
         #[serde(default)]
-        numbers: crate::export::Numbers,
+        numbers: crate::text::export::Numbers,
         #[serde(default)]
         precision: Option<u32>,
     }
@@ -245,11 +250,12 @@ pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
             "A value to export is a non-empty rectangular grid of at most 64×64 numbers",
         )));
     }
-    Ok(JsValue::from_str(&crate::export::grid(
+    Ok(JsValue::from_str(&crate::text::export::grid(
         &e.rows,
         e.format,
         e.numbers,
-        e.precision.unwrap_or(crate::format::DEFAULT_PRECISION),
+        e.precision
+            .unwrap_or(crate::text::format::DEFAULT_PRECISION),
     )))
 }
 
@@ -265,10 +271,10 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
         Euler { sequence: String, degrees: [f64; 3] },
     }
     match request::<From>(req)? {
-        From::Quaternion(q) => respond(Ok(crate::export::quaternion_snippets(q))),
+        From::Quaternion(q) => respond(Ok(crate::text::export::quaternion_snippets(q))),
         From::Euler { sequence, degrees } => respond(
-            crate::euler::Sequence::parse("sequence", &sequence)
-                .map(|s| crate::export::euler_snippets(s, degrees)),
+            crate::rotations::euler::Sequence::parse("sequence", &sequence)
+                .map(|s| crate::text::export::euler_snippets(s, degrees)),
         ),
     }
 }
@@ -279,11 +285,11 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = parsePaste)]
 pub fn parse_paste(text: &str, angle_unit: &str) -> Result<JsValue, JsValue> {
     let unit = if angle_unit == "rad" {
-        crate::input::AngleUnit::Rad
+        crate::text::input::AngleUnit::Rad
     } else {
-        crate::input::AngleUnit::Deg
+        crate::text::input::AngleUnit::Deg
     };
-    respond(crate::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
+    respond(crate::text::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
 }
 
 #[cfg(feature = "extra")]
@@ -301,7 +307,7 @@ pub fn copy_derivation(
     given: JsValue,
     step: Option<u32>,
 ) -> Result<String, JsValue> {
-    use crate::document::{self, Computation};
+    use crate::text::document::{self, Computation};
     let c = match half {
         "transform" => Computation::Transform(request(req)?),
         "rotation" => Computation::Rotation(request(req)?),

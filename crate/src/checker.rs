@@ -8,13 +8,13 @@
 use glam::{DMat4, DQuat};
 use serde::{Deserialize, Serialize};
 
-use crate::conversions::{self, quat_to_rows_reduced};
-use crate::euler::Sequence;
-use crate::input::{AngleUnit, FieldError};
 use crate::operation::{self, Operation, Options, Request, RotationOperation, RotationRequest};
-use crate::paste::{self, Detected};
-use crate::quaternion;
+use crate::rotations::conversions::{self, quat_to_rows_reduced};
+use crate::rotations::euler::Sequence;
+use crate::rotations::quaternion;
 use crate::steps::{Derivation, Value};
+use crate::text::input::{AngleUnit, FieldError};
+use crate::text::paste::{self, Detected};
 
 /// What the page sends: the computation (either half), which result, and the answer; read from
 /// `{ half, ...fields }` with `half` first, as requests are (see [`operation::Tagged`]).
@@ -316,34 +316,38 @@ fn transform_mistakes(
         Operation::Pivot(p) => {
             let s = req.options;
             if let (Ok(axis), Ok(pf), Ok((theta, _))) = (
-                crate::input::direction("axis", "", &p.axis, s.angle_unit),
-                crate::input::vec3("pivot", ["", "", ""], &p.pivot, s.angle_unit),
-                crate::input::angle("angle", "", &p.angle, s.angle_unit),
+                crate::text::input::direction("axis", "", &p.axis, s.angle_unit),
+                crate::text::input::vec3("pivot", ["", "", ""], &p.pivot, s.angle_unit),
+                crate::text::input::angle("angle", "", &p.angle, s.angle_unit),
             ) {
                 let wrong = DMat4::from_translation(-pf)
-                    * crate::rodrigues::matrix(axis.unit, theta)
+                    * crate::rotations::rodrigues::matrix(axis.unit, theta)
                     * DMat4::from_translation(pf);
-                out.push(("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), crate::matrix::rows(&wrong).iter().flatten().copied().collect()));
+                out.push(("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), crate::transformations::matrix::rows(&wrong).iter().flatten().copied().collect()));
                 if (axis.length - 1.0).abs() > 1e-12 {
-                    let raw = crate::rodrigues::matrix(axis.typed, theta);
+                    let raw = crate::rotations::rodrigues::matrix(axis.typed, theta);
                     let m = DMat4::from_translation(pf) * raw * DMat4::from_translation(-pf);
                     out.push((
                         "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
-                        crate::matrix::rows(&m).iter().flatten().copied().collect(),
+                        crate::transformations::matrix::rows(&m)
+                            .iter()
+                            .flatten()
+                            .copied()
+                            .collect(),
                     ));
                 }
             }
         }
         Operation::Rodrigues(r) => {
             if let (Ok(axis), Ok((theta, _))) = (
-                crate::input::direction("axis", "", &r.axis, req.options.angle_unit),
-                crate::input::angle("angle", "", &r.angle, req.options.angle_unit),
+                crate::text::input::direction("axis", "", &r.axis, req.options.angle_unit),
+                crate::text::input::angle("angle", "", &r.angle, req.options.angle_unit),
             ) {
                 if (axis.length - 1.0).abs() > 1e-12 {
-                    let raw = crate::rodrigues::matrix(axis.typed, theta);
+                    let raw = crate::rotations::rodrigues::matrix(axis.typed, theta);
                     out.push((
                         "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
-                        crate::matrix::rows(&raw)
+                        crate::transformations::matrix::rows(&raw)
                             .iter()
                             .flatten()
                             .copied()

@@ -23,35 +23,16 @@
 //! A panic would poison the WebAssembly instance, so every operation returns a
 //! `Result<_, FieldError>` whose message names the field and the cause in a student's words.
 
-pub mod arbitrary_axis;
-pub mod chain;
-pub mod checker;
-pub mod conversions;
-pub mod decompose;
-pub mod document;
-pub mod euler;
-pub mod exact;
-pub mod export;
-pub mod expression;
-pub mod format;
-pub mod input;
-pub mod interpolation;
-pub mod inverse;
-pub mod math;
-pub mod matrix;
-pub mod operation;
-pub mod paste;
-pub mod pivot;
-pub mod points;
-pub mod quaternion;
-pub mod rodrigues;
-pub mod rotation;
-pub mod scale;
-pub mod sentence;
-pub mod shear;
+// The layers, one folder each: text in and out, the step model, the lecture's rotations and its
+// transformations; the dispatcher, the answer checker and the wasm boundary stand above them.
+pub mod rotations;
 pub mod steps;
-pub mod translation;
+pub mod text;
+pub mod transformations;
+
+pub mod checker;
+pub mod operation;
 
 pub mod bindings;
 
-pub use input::FieldError;
+pub use text::input::FieldError;

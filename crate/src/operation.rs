@@ -7,15 +7,15 @@
 use glam::{DMat4, DVec4};
 use serde::Deserialize;
 
-use crate::format::{self, DEFAULT_PRECISION};
-use crate::input::{self, AngleUnit, FieldError};
-use crate::math::Node;
-use crate::matrix::rows;
-use crate::steps::{Builder, Derivation};
-use crate::{
-    arbitrary_axis, chain, conversions, decompose, euler, interpolation, inverse, pivot,
-    quaternion, rodrigues, rotation, scale, shear, translation,
+use crate::rotations::{
+    arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
 };
+use crate::steps::math::Node;
+use crate::steps::{Builder, Derivation};
+use crate::text::format::{self, DEFAULT_PRECISION};
+use crate::text::input::{self, AngleUnit, FieldError};
+use crate::transformations::matrix::rows;
+use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation};
 
 /// The most points one request may transform.
 pub const MAX_POINTS: usize = 1000;
@@ -294,8 +294,8 @@ impl Options {
 
     /// How this request's numbers are shown (its precision and exact mode), for text built
     /// outside a derivation (the checker's verdicts).
-    pub fn display(&self) -> crate::format::Display {
-        crate::format::Display {
+    pub fn display(&self) -> crate::text::format::Display {
+        crate::text::format::Display {
             precision: self.precision.unwrap_or(DEFAULT_PRECISION),
             exact: self.exact,
         }
@@ -536,7 +536,7 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
                 points.len() - WRITTEN_OUT
             )
         } else {
-            crate::sentence::Sentence::none()
+            crate::steps::sentence::Sentence::none()
         };
         b.step(
             crate::say!("Point {0}: each row times the column", n + 1),

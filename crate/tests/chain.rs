@@ -4,7 +4,7 @@ mod support;
 use glam::{DMat4, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::matrix::rows;
+use xform3d::transformations::matrix::rows;
 
 test_everywhere! {
     fn a_pasted_matrix_in_any_format() {
@@ -80,8 +80,8 @@ test_everywhere! {
         }))
         .unwrap();
         assert!(d.steps.iter().any(|s| s.title == "A rigid motion: invert in closed form"));
-        let inv = xform3d::matrix::from_rows(&result_rows(&d, "M^{-1}"));
-        let fwd = xform3d::pivot::product(DVec3::new(1.0, 1.0, 0.0).normalize(), DVec3::new(1.0, 2.0, 3.0), 40f64.to_radians());
+        let inv = xform3d::transformations::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let fwd = xform3d::transformations::pivot::product(DVec3::new(1.0, 1.0, 0.0).normalize(), DVec3::new(1.0, 2.0, 3.0), 40f64.to_radians());
         assert_rows_close(&rows(&(inv * fwd)), &rows(&DMat4::IDENTITY), 16.0 * EPS * 3.0, "M⁻¹·M");
         assert_rows_close(&rows(&inv), &rows(&fwd.inverse()), 16.0 * EPS * 3.0, "closed form vs glam's general inverse");
     }
@@ -92,7 +92,7 @@ test_everywhere! {
         let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": ["2", "4", "-8"], "fixed": ["1", "1", "1"] } } })).unwrap();
         assert!(d.steps.iter().any(|s| s.title == "The general inverse"));
         let inv = result_rows(&d, "M^{-1}");
-        assert_rows_close(&inv, &rows(&xform3d::scale::about_point(DVec3::new(0.5, 0.25, -0.125), DVec3::ONE)), 4.0 * EPS, "S⁻¹ about pf");
+        assert_rows_close(&inv, &rows(&xform3d::transformations::scale::about_point(DVec3::new(0.5, 0.25, -0.125), DVec3::ONE)), 4.0 * EPS, "S⁻¹ about pf");
         assert_field_error(
             json!({ "operation": { "op": "inverse", "of": m([["1", "2", "3", "0"], ["2", "4", "6", "0"], ["0", "0", "1", "0"], ["0", "0", "0", "1"]]) } }),
             "of",

@@ -3,10 +3,9 @@ mod support;
 
 use glam::{DMat4, DVec3};
 use serde_json::json;
-use support::*;
 use xform3d::checker::{check, CheckRequest, Kind};
-use xform3d::export::{grid, Format, Numbers};
-use xform3d::matrix::rows;
+use xform3d::text::export::{grid, Format, Numbers};
+use xform3d::transformations::matrix::rows;
 
 fn verdict(v: serde_json::Value) -> (Kind, String) {
     let r: CheckRequest = serde_json::from_value(v).expect("check request");
@@ -94,7 +93,7 @@ test_everywhere! {
 test_everywhere! {
     fn another_euler_order() {
         let op = json!({ "op": "euler", "sequence": "ZYX", "angles": ["30", "45", "60"] });
-        let xyz = xform3d::euler::Sequence::parse("s", "XYZ").unwrap().matrix([30f64.to_radians(), 45f64.to_radians(), 60f64.to_radians()]);
+        let xyz = xform3d::rotations::euler::Sequence::parse("s", "XYZ").unwrap().matrix([30f64.to_radians(), 45f64.to_radians(), 60f64.to_radians()]);
         let (k, msg) = transform(op, &text(&xyz, Numbers::Full, 6));
         assert_eq!(k, Kind::Mistake);
         assert!(msg.contains("XYZ"), "{msg}");
@@ -104,7 +103,7 @@ test_everywhere! {
 test_everywhere! {
     fn missing_normalisation() {
         let op = json!({ "op": "rodrigues", "axis": ["0", "0", "2"], "angle": "90" });
-        let raw = xform3d::rodrigues::matrix(DVec3::new(0.0, 0.0, 2.0), 90f64.to_radians());
+        let raw = xform3d::rotations::rodrigues::matrix(DVec3::new(0.0, 0.0, 2.0), 90f64.to_radians());
         let (k, msg) = transform(op, &text(&raw, Numbers::Full, 6));
         assert_eq!(k, Kind::Mistake);
         assert!(msg.contains("not normalised"), "{msg}");

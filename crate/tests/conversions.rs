@@ -4,12 +4,12 @@ mod support;
 use glam::{DMat3, DQuat, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::conversions::{
+use xform3d::rotations::conversions::{
     axis_angle_to_quat, quat_to_axis_angle, quat_to_rows_general, quat_to_rows_reduced,
     rows_to_quat,
 };
-use xform3d::euler::Sequence;
-use xform3d::quaternion::{angle_between, canonical};
+use xform3d::rotations::euler::Sequence;
+use xform3d::rotations::quaternion::{angle_between, canonical};
 
 fn convert(body: serde_json::Value) -> serde_json::Value {
     json!({ "operation": body })
@@ -201,7 +201,7 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_nearest_rotation_offered_is_a_rotation_and_a_scale_is_called_a_scale() {
-        use xform3d::conversions::nearest_rotation;
+        use xform3d::rotations::conversions::nearest_rotation;
         let m = |rows: [[&str; 3]; 3]| convert(json!({ "op": "convert", "from": "matrix", "rows": rows }));
         // Issue "Edges" 5: diag(1, 1, 1e-20) offered "the nearest rotation" with a diagonal
         // 86.74. Its polar factor is the identity (closed form: diag(1, 1, 1) = U·Vᵀ of its SVD).
@@ -226,7 +226,7 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_lecture_route_off_r_agrees_with_the_general_method_for_every_tait_bryan_sequence() {
-        for seq in xform3d::euler::Sequence::all().into_iter().filter(|s| s.axes[0] != s.axes[2]) {
+        for seq in xform3d::rotations::euler::Sequence::all().into_iter().filter(|s| s.axes[0] != s.axes[2]) {
             for angles in [["30", "45", "60"], ["-120", "20", "170"], ["10", "-80", "-35"]] {
                 let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": seq.name(), "angles": angles, "to_sequence": seq.name() } })).unwrap();
                 let step = d.steps.iter().find(|s| s.title.starts_with("Read the angles off R")).unwrap_or_else(|| panic!("{}: no matrix route", seq.name()));

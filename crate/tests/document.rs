@@ -1,4 +1,4 @@
-//! Copying the derivation (`xform3d::document`): for every panel of the homework set, the whole
+//! Copying the derivation (`xform3d::text::document`): for every panel of the homework set, the whole
 //! worked solution as LaTeX and as Markdown — every sentence's characters mapped (none left as
 //! a code point), every formula one the strict reader accepts, the student's text escaped — and,
 //! where pdflatex is installed (`make test` installs it and sets XFORM3D_PDFLATEX=1), each LaTeX
@@ -9,7 +9,7 @@ use std::process::Command;
 
 use support::{homework, Problem};
 
-use xform3d::document::{self, Computation, Given, Kind};
+use xform3d::text::document::{self, Computation, Given, Kind};
 
 /// A student's text with every character LaTeX or Markdown could take as markup.
 const NASTY: &str = "\\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ";
@@ -75,7 +75,7 @@ fn every_panel_copies_its_derivation_as_latex_and_markdown() {
         // Every display formula is one the strict reader accepts.
         for f in latex.split("\\[").skip(1) {
             let f = f.split("\\]").next().unwrap();
-            xform3d::math::parse(f).unwrap_or_else(|e| panic!("{}: {e} in {f}", p.id));
+            xform3d::steps::math::parse(f).unwrap_or_else(|e| panic!("{}: {e} in {f}", p.id));
         }
         let steps = markdown.matches("$$\n").count() / 2;
         assert!(steps >= 2, "{}: {steps} formulas", p.id);

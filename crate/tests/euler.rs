@@ -5,9 +5,9 @@ mod support;
 use glam::{DMat4, DQuat};
 use serde_json::json;
 use support::*;
-use xform3d::euler::Sequence;
-use xform3d::matrix::rows;
-use xform3d::rotation::{axis_matrix, Axis};
+use xform3d::rotations::euler::Sequence;
+use xform3d::rotations::rotation::{axis_matrix, Axis};
+use xform3d::transformations::matrix::rows;
 
 /// Three products of rotation matrices with entries ≤ 1 (each entry a sum of 3 products twice
 /// over), against glam's quaternion route: 16 ε covers the two routes' rounding with margin.
@@ -86,7 +86,7 @@ test_everywhere! {
 
 test_everywhere! {
     fn sequences_are_read_as_people_write_them_and_said_in_words() {
-        let p = |t: &str| xform3d::euler::Sequence::parse("sequence", t).map(|s| s.name());
+        let p = |t: &str| xform3d::rotations::euler::Sequence::parse("sequence", t).map(|s| s.name());
         for t in ["ZYX", "Z Y X", "Z-Y-X", "z-y'-x''", "Z-Y′-X″", "ypr", "YPR"] {
             assert_eq!(p(t).unwrap(), "ZYX", "{t}");
         }
@@ -95,7 +95,7 @@ test_everywhere! {
         }
         assert!(p("ZyX").unwrap_err().message.contains("all uppercase"));
         assert!(p("ZZY").unwrap_err().message.contains("twice in a row"));
-        let words = xform3d::euler::Sequence::parse("s", "ZYX").unwrap().describe();
+        let words = xform3d::rotations::euler::Sequence::parse("s", "ZYX").unwrap().describe();
         assert_eq!(words, "ZYX = intrinsic Z, then the new Y, then the newest X (moving axes) = extrinsic x, y, z, the same rotation with the angles in reverse order. The angles are yaw (θz), pitch (θy), roll (θx); R = Rz·Ry·Rx, the lecture's.");
         // The page shows it beside the field, as it is typed.
         let d = compute(json!({ "operation": { "op": "euler", "sequence": "z-x-z", "angles": ["30", "45", "60"] } })).unwrap();

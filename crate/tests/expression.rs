@@ -3,7 +3,7 @@ mod support;
 
 use serde_json::json;
 use support::*;
-use xform3d::expression::{evaluate, AngleUnit};
+use xform3d::text::expression::{evaluate, AngleUnit};
 
 /// The value in radian mode (where trigonometric functions take and give radians).
 fn value(s: &str) -> f64 {

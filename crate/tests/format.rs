@@ -1,6 +1,6 @@
 mod support;
 
-use xform3d::format::{number, Display};
+use xform3d::text::format::{number, Display};
 
 test_everywhere! {
     fn noise_and_negative_zero_are_shown_as_integers() {

@@ -7,10 +7,10 @@
 mod support;
 
 use support::*;
-use xform3d::export::{grid, Format, Numbers};
-use xform3d::expression::{evaluate, AngleUnit};
-use xform3d::paste::parse;
 use xform3d::steps::Value;
+use xform3d::text::export::{grid, Format, Numbers};
+use xform3d::text::expression::{evaluate, AngleUnit};
+use xform3d::text::paste::parse;
 
 /// The result as the page's Copy button sends it to the exporter: a matrix by rows, a vector as
 /// a column, a quaternion as one row, a scalar as one number; and the cells as shown.

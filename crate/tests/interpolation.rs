@@ -6,8 +6,8 @@ use glam::{DQuat, DVec3};
 use serde::Deserialize;
 use serde_json::json;
 use support::*;
-use xform3d::interpolation::{Method, Path, Samples};
-use xform3d::quaternion::{angle_between, canonical, conjugate, hamilton, power};
+use xform3d::rotations::interpolation::{Method, Path, Samples};
+use xform3d::rotations::quaternion::{angle_between, canonical, conjugate, hamilton, power};
 
 fn qa(axis: [f64; 3], deg: f64) -> DQuat {
     DQuat::from_axis_angle(DVec3::from_array(axis).normalize(), deg.to_radians())
@@ -304,7 +304,7 @@ test_everywhere! {
         let a = qa([0.0, 0.0, 1.0], 40.0);
         let b = -hamilton(a, qa([1.0, 0.0, 0.0], 1e-9f64.to_degrees()));
         let path = Path::new(&[a, b], false).unwrap();
-        assert_eq!(path.segments[0].circle, xform3d::interpolation::Circle::Sensitive);
+        assert_eq!(path.segments[0].circle, xform3d::rotations::interpolation::Circle::Sensitive);
         for k in 0..=8 {
             let t = k as f64 / 8.0;
             let q = path.at(Method::Slerp, t);
@@ -328,8 +328,8 @@ test_everywhere! {
             assert_eq!(path.at(m, 1.0), *path.keys.last().unwrap(), "{m:?} at 1");
         }
         for (a, b) in [(qa([1.0, 0.0, 0.0], 10.0), qa([0.0, 1.0, 0.0], 170.0)), (qa([1.0, 2.0, 3.0], 33.0), qa([3.0, 2.0, 1.0], -99.0))] {
-            assert_eq!(xform3d::interpolation::slerp(a, b, 0.0), a);
-            assert_eq!(xform3d::interpolation::slerp(a, b, 1.0), b);
+            assert_eq!(xform3d::rotations::interpolation::slerp(a, b, 0.0), a);
+            assert_eq!(xform3d::rotations::interpolation::slerp(a, b, 1.0), b);
         }
     }
 }
@@ -340,7 +340,7 @@ test_everywhere! {
         // lanes of one f64x2; it must equal the scalar chains bit for bit, over [0, π], at the
         // quadrant boundaries π/4 and 3π/4, and next to 0 and π. In the scalar build the two are
         // one function and this checks the sweep against f64's own sin and cos instead (2 ε).
-        use xform3d::interpolation::{sin_cos_0_pi, sin_cos_0_pi_scalar};
+        use xform3d::rotations::interpolation::{sin_cos_0_pi, sin_cos_0_pi_scalar};
         let pi = std::f64::consts::PI;
         let mut xs: Vec<f64> = (0..=20_000).map(|k| pi * k as f64 / 20_000.0).collect();
         for b in [0.0, pi / 4.0, 3.0 * pi / 4.0, pi] {

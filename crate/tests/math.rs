@@ -1,4 +1,4 @@
-//! The formula tree (`xform3d::math`): every formula every panel builds — the homework set's
+//! The formula tree (`xform3d::steps::math`): every formula every panel builds — the homework set's
 //! 46 problems across the 14 panels, in exact and decimal mode, x y z w and w x y z, at 6 and 15
 //! digits, and again with every number in the request replaced by an extreme one (1e-7, 3.6e17,
 //! 1e-300, −0, 1e15) — parses strictly, renders as well-formed MathML Core (elements of MathML
@@ -6,7 +6,7 @@
 mod support;
 
 use support::*;
-use xform3d::math::{mathml, parse, Node};
+use xform3d::steps::math::{mathml, parse, Node};
 use xform3d::steps::Derivation;
 
 /// The elements of MathML Core (https://w3c.github.io/mathml-core/) the renderer may use.
@@ -98,13 +98,19 @@ fn check_node(node: &Node) -> Result<(), String> {
 }
 
 /// A sentence's every slot has its argument and every argument a slot (recursively).
-fn check_sentence(s: &xform3d::sentence::Sentence) -> Result<(), String> {
-    let slots: std::collections::BTreeSet<usize> = (0..10).filter(|k| s.id.contains(&format!("{{{k}}}"))).collect();
+fn check_sentence(s: &xform3d::steps::sentence::Sentence) -> Result<(), String> {
+    let slots: std::collections::BTreeSet<usize> = (0..10)
+        .filter(|k| s.id.contains(&format!("{{{k}}}")))
+        .collect();
     if slots != (0..s.args.len()).collect() {
-        return Err(format!("{:?} has slots {slots:?} for {} arguments", s.id, s.args.len()));
+        return Err(format!(
+            "{:?} has slots {slots:?} for {} arguments",
+            s.id,
+            s.args.len()
+        ));
     }
     for a in &s.args {
-        if let xform3d::sentence::Part::Say(inner) = a {
+        if let xform3d::steps::sentence::Part::Say(inner) = a {
             check_sentence(inner)?;
         }
     }
@@ -289,7 +295,7 @@ fn the_renderers_agree_on_a_lecture_formula() {
 #[test]
 fn a_tiny_angle_is_one_superscript_in_every_renderer() {
     // The scientific form is a node in a hole, so the degree sign is one script on all of it.
-    let number = xform3d::format::Display {
+    let number = xform3d::text::format::Display {
         precision: 6,
         exact: false,
     }

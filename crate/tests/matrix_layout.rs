@@ -2,7 +2,7 @@
 mod support;
 
 use glam::{DMat4, DVec3};
-use xform3d::matrix::{from_rows, rows};
+use xform3d::transformations::matrix::{from_rows, rows};
 
 test_everywhere! {
     fn translation_column_is_the_last_column_on_paper() {
@@ -26,8 +26,8 @@ test_everywhere! {
 
 test_everywhere! {
     fn latex_matrix_is_row_by_row() {
-        let cell = |c: &'static str| xform3d::math::Node::from(c);
-        let s = xform3d::math::Node::matrix(vec![vec![cell("a"), cell("b")], vec![cell("c"), cell("d")]]).latex();
+        let cell = |c: &'static str| xform3d::steps::math::Node::from(c);
+        let s = xform3d::steps::math::Node::matrix(vec![vec![cell("a"), cell("b")], vec![cell("c"), cell("d")]]).latex();
         assert_eq!(s, "\\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix}");
     }
 }

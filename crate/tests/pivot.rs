@@ -4,8 +4,8 @@ mod support;
 use glam::{DMat4, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::matrix::rows;
-use xform3d::pivot::{closed_form_z, product};
+use xform3d::transformations::matrix::rows;
+use xform3d::transformations::pivot::{closed_form_z, product};
 
 /// The closed form and the product differ in how the last column is summed (three products,
 /// entries up to |pf| ≤ 10): 8 ε relative to 10.

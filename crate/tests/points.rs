@@ -6,7 +6,7 @@ mod support;
 
 use glam::{DMat4, DQuat, DVec3, DVec4};
 use support::*;
-use xform3d::points::{
+use xform3d::transformations::points::{
     transform_directions, transform_point, transform_points, transform_points_affine,
 };
 

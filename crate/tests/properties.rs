@@ -6,17 +6,17 @@ mod support;
 use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 use proptest::prelude::*;
 use support::{assert_rows_close, EPS};
-use xform3d::arbitrary_axis::SevenMatrices;
-use xform3d::conversions::{
+use xform3d::rotations::arbitrary_axis::SevenMatrices;
+use xform3d::rotations::conversions::{
     axis_angle_to_quat, quat_to_axis_angle, quat_to_rows_general, rotation_vector, rows_to_quat,
 };
-use xform3d::decompose::decompose;
-use xform3d::euler::Sequence;
-use xform3d::matrix::rows;
-use xform3d::pivot::{closed_form_z, product};
-use xform3d::quaternion::{angle_between, canonical};
-use xform3d::rodrigues;
-use xform3d::rotation::{axis_matrix, axis_rows, Axis};
+use xform3d::rotations::euler::Sequence;
+use xform3d::rotations::quaternion::{angle_between, canonical};
+use xform3d::rotations::rodrigues;
+use xform3d::rotations::rotation::{axis_matrix, axis_rows, Axis};
+use xform3d::transformations::decompose::decompose;
+use xform3d::transformations::matrix::rows;
+use xform3d::transformations::pivot::{closed_form_z, product};
 
 fn unit_quat() -> impl Strategy<Value = DQuat> {
     any_quat().prop_map(|q| q.normalize())
@@ -237,7 +237,7 @@ fn assert_sound(req: &Request) {
             )
         }
         Request::Samples(keys, method, shortest) => {
-            let mut s = xform3d::interpolation::Samples::default();
+            let mut s = xform3d::rotations::interpolation::Samples::default();
             let r = s.sample(keys, method, 33, *shortest, true).map(|()| {
                 assert!(
                     s.quats.iter().chain(&s.speed).all(|x| x.is_finite()),
@@ -476,7 +476,7 @@ proptest! {
     #[test]
     fn euler_matrix_equals_euler_quaternion(k in 0usize..24, a in -3.14f64..3.14, b in -3.14f64..3.14, c in -3.14f64..3.14) {
         let seq = Sequence::all()[k];
-        let from_q = xform3d::matrix::from_rows3(&quat_to_rows_general(seq.to_quat([a, b, c])));
+        let from_q = xform3d::transformations::matrix::from_rows3(&quat_to_rows_general(seq.to_quat([a, b, c])));
         assert_rows_close(&rows(&seq.matrix([a, b, c])), &rows(&from_q), 16.0 * EPS, &seq.name());
         let glam = DQuat::from_euler(seq.glam(), a, b, c);
         support::assert_slice_close(&canonical(seq.to_quat([a, b, c])).to_array(), &canonical(glam).to_array(), 8.0 * EPS, "vs glam from_euler");
@@ -485,8 +485,8 @@ proptest! {
     /// q·v·q* equals R(q)·v and glam's q * v (16 ε on |v| ≤ 10·√3).
     #[test]
     fn rotating_vectors_three_ways(q in unit_quat(), v in point()) {
-        let by_q = xform3d::quaternion::rotate(q, v);
-        let by_m = xform3d::conversions::quat_to_matrix(q).transform_vector3(v);
+        let by_q = xform3d::rotations::quaternion::rotate(q, v);
+        let by_m = xform3d::rotations::conversions::quat_to_matrix(q).transform_vector3(v);
         support::assert_slice_close(&by_q.to_array(), &by_m.to_array(), 16.0 * EPS * 18.0, "qvq* vs R v");
         support::assert_slice_close(&by_q.to_array(), &(q * v).to_array(), 16.0 * EPS * 18.0, "vs glam");
     }
@@ -494,7 +494,7 @@ proptest! {
     /// Hamilton = glam's product; the lecture's product = Hamilton reversed; q·q⁻¹ = 1.
     #[test]
     fn products_and_inverse(p in any_quat(), q in any_quat()) {
-        use xform3d::quaternion::{hamilton, inverse, lecture_product};
+        use xform3d::rotations::quaternion::{hamilton, inverse, lecture_product};
         let scale = p.length() * q.length();
         support::assert_slice_close(&hamilton(p, q).to_array(), &p.mul_quat(q).to_array(), 4.0 * EPS * scale, "vs glam");
         support::assert_slice_close(&lecture_product(p, q).to_array(), &hamilton(q, p).to_array(), 4.0 * EPS * scale, "lecture");
@@ -505,7 +505,7 @@ proptest! {
     /// log(exp(q)) = q for |v| < π (where log is the principal branch).
     #[test]
     fn exp_log(x in -1.8f64..1.8, y in -1.8f64..1.8, z in -1.8f64..1.8, w in -3.0f64..3.0) {
-        use xform3d::quaternion::{exp, log};
+        use xform3d::rotations::quaternion::{exp, log};
         let q = DQuat::from_xyzw(x, y, z, w);
         prop_assume!(q.xyz().length() < 3.1);
         let back = log(exp(q)).unwrap();
@@ -518,7 +518,7 @@ proptest! {
     #[test]
     fn sin_0_pi_matches_sin(x in 0.0f64..=std::f64::consts::PI, near in 0.0f64..1e-3) {
         for a in [x, std::f64::consts::PI - near] {
-            let ours = xform3d::interpolation::sin_0_pi(a);
+            let ours = xform3d::rotations::interpolation::sin_0_pi(a);
             let ulps = (ours.to_bits() as i64 - a.sin().to_bits() as i64).abs();
             prop_assert!(ulps <= 2, "sin({a:e}): {ours:e} vs {:e} ({ulps} ulps)", a.sin());
         }
@@ -528,7 +528,7 @@ proptest! {
     #[test]
     fn numbers_read_back_exactly(x in proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO) {
         for text in [format!("{x}"), format!("{x:e}"), format!("{x:E}")] {
-            let back = xform3d::expression::evaluate(&text, xform3d::expression::AngleUnit::Rad).unwrap().value;
+            let back = xform3d::text::expression::evaluate(&text, xform3d::text::expression::AngleUnit::Rad).unwrap().value;
             prop_assert_eq!(back.to_bits(), x.to_bits(), "{}", text);
         }
     }
@@ -536,7 +536,7 @@ proptest! {
     /// Any text evaluates or fails with a column inside it (never a panic).
     #[test]
     fn any_text_evaluates_or_fails_cleanly(s in "[-+*/^()0-9.eEπ√°,a-z ]{0,40}") {
-        if let Err(e) = xform3d::expression::evaluate(&s, xform3d::expression::AngleUnit::Rad) {
+        if let Err(e) = xform3d::text::expression::evaluate(&s, xform3d::text::expression::AngleUnit::Rad) {
             prop_assert!(e.column >= 1 && e.column <= s.chars().count() + 1, "{:?} column {}", s, e.column);
         }
     }
@@ -547,7 +547,7 @@ proptest! {
     /// ones. Entries are a mix of exact values (fractions, radicals, sums) and arbitrary ones.
     #[test]
     fn every_copy_format_pastes_back(raw in proptest::collection::vec((-1000.0f64..1000.0, 0usize..8, -20i64..20, 1i64..30), 1..16), cols in 1usize..5, precision in 1u32..10) {
-        use xform3d::export::{grid, Format, Numbers};
+        use xform3d::text::export::{grid, Format, Numbers};
         let r2 = 2f64.sqrt();
         let r3 = 3f64.sqrt();
         let values: Vec<f64> = raw.iter().map(|&(x, kind, p, q)| {
@@ -568,7 +568,7 @@ proptest! {
         for f in Format::ALL {
             for numbers in [Numbers::Full, Numbers::Rounded, Numbers::Exact] {
                 let text = grid(&rows, f, numbers, precision);
-                let back = xform3d::paste::parse(&text, xform3d::expression::AngleUnit::Deg)
+                let back = xform3d::text::paste::parse(&text, xform3d::text::expression::AngleUnit::Deg)
                     .map_err(|e| TestCaseError::fail(format!("{f:?} {numbers:?}: {text}\n{}", e.message)))?;
                 prop_assert_eq!(back.shape(), (rows.len(), cols), "{:?} {:?}: {}", f, numbers, text);
                 for (a, w) in back.flat().iter().zip(rows.iter().flatten()) {
@@ -591,8 +591,8 @@ proptest! {
         let roots = [1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0, 11.0, 13.0, 14.0];
         let constructed = p as f64 / q as f64 * f64::sqrt(roots[k]);
         for v in [x, constructed, constructed.sin(), (p as f64 * 7.5).to_radians().cos()] {
-            if let Some(e) = xform3d::exact::exact(v) {
-                let back = xform3d::expression::evaluate(&e.text, xform3d::expression::AngleUnit::Rad).unwrap().value;
+            if let Some(e) = xform3d::text::exact::exact(v) {
+                let back = xform3d::text::expression::evaluate(&e.text, xform3d::text::expression::AngleUnit::Rad).unwrap().value;
                 prop_assert!((back - v).abs() <= 1e-12, "{} shown as {} = {}", v, e.text, back);
             }
         }

@@ -4,7 +4,7 @@ mod support;
 use glam::{DQuat, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::quaternion::{
+use xform3d::rotations::quaternion::{
     angle_between, canonical, exp, hamilton, inverse, lecture_product, log, power, rotate,
 };
 

@@ -4,9 +4,9 @@ mod support;
 use glam::DQuat;
 use serde::Deserialize;
 use support::*;
-use xform3d::conversions::{rotation_vector, rows_to_quat};
-use xform3d::euler::Sequence;
-use xform3d::quaternion::{angle_between, canonical};
+use xform3d::rotations::conversions::{rotation_vector, rows_to_quat};
+use xform3d::rotations::euler::Sequence;
+use xform3d::rotations::quaternion::{angle_between, canonical};
 
 const VECTORS: &str = include_str!("../../tests/reference/rotations.json");
 

@@ -4,8 +4,8 @@ mod support;
 use glam::DVec3;
 use serde_json::json;
 use support::*;
-use xform3d::matrix::rows;
-use xform3d::scale::about_point;
+use xform3d::transformations::matrix::rows;
+use xform3d::transformations::scale::about_point;
 
 test_everywhere! {
     fn scale_and_its_inverse() {

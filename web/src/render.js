@@ -1,6 +1,6 @@
 // Rendering of the core's step model. User text never reaches the DOM as HTML: numbers and labels
 // come from the core, text goes through textContent, and formulas arrive as MathML Core that the
-// core drew from its own formula tree (crate/src/math.rs: every element closed, every text
+// core drew from its own formula tree (crate/src/steps/math.rs: every element closed, every text
 // escaped). The page only turns that markup into nodes with an XML parser (no HTML parsing, no
 // script, no inline style: the strict CSP holds); the browser lays out MathML itself.
 
@@ -12,7 +12,7 @@ export function el(tag, attrs = {}, text) {
 }
 
 /**
- * A sentence of the core's ({ id, args?, more? }, crate/src/sentence.rs) as text: its template
+ * A sentence of the core's ({ id, args?, more? }, crate/src/steps/sentence.rs) as text: its template
  * from the language's catalogue (the id itself, which is the English template, when the
  * catalogue has none), the {0}, {1}, … slots filled with the arguments (a nested sentence is
  * said the same way), then the sentences that follow it.

@@ -5,13 +5,13 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        use xform3d::expression::AngleUnit;
+        use xform3d::text::expression::AngleUnit;
         for unit in [AngleUnit::Deg, AngleUnit::Rad] {
-            match xform3d::expression::evaluate(text, unit) {
+            match xform3d::text::expression::evaluate(text, unit) {
                 Ok(e) => assert!(e.value.is_finite()),
                 Err(e) => assert!(
                     e.column >= 1
-                        && e.column <= text.chars().count().max(xform3d::expression::MAX_LEN) + 1
+                        && e.column <= text.chars().count().max(xform3d::text::expression::MAX_LEN) + 1
                 ),
             }
         }

@@ -33,7 +33,7 @@ fuzz_target!(|data: &[u8]| {
             .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
             .collect();
         let method = ["lerp", "slerp", "squad"][data[0] as usize % 3];
-        let mut s = xform3d::interpolation::Samples::default();
+        let mut s = xform3d::rotations::interpolation::Samples::default();
         if s.sample(&keys, method, 17, data[0] & 4 == 0, true).is_ok() {
             for q in s.quats.chunks_exact(4) {
                 let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();

@@ -173,7 +173,7 @@ pub fn result_rows3(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 3]; 3
 /// Runs an interpolation request written as JSON, as the page sends it.
 pub fn compute_interpolation(
     request: serde_json::Value,
-) -> Result<xform3d::interpolation::Interpolation, xform3d::FieldError> {
+) -> Result<xform3d::rotations::interpolation::Interpolation, xform3d::FieldError> {
     let req: xform3d::operation::InterpolationRequest =
         serde_json::from_value(request).expect("the request has the page's shape");
     xform3d::operation::compute_interpolation(&req)
@@ -241,7 +241,7 @@ pub fn homework() -> Vec<Problem> {
 /// fragment: `tex("x' = x + y")` is `x'=x+y`.
 #[allow(dead_code)]
 pub fn tex(latex: &str) -> String {
-    xform3d::math::parse(latex)
+    xform3d::steps::math::parse(latex)
         .expect("an expected formula parses")
         .latex()
 }

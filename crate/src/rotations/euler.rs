@@ -14,12 +14,12 @@
 use glam::{DMat4, DQuat, DVec3, EulerRot};
 use serde::Deserialize;
 
-use crate::input::FieldError;
-use crate::math::Node;
-use crate::matrix::rows;
 use crate::operation::{Built, Settings};
-use crate::rotation::{axis_matrix, axis_symbolic, Axis};
+use crate::rotations::rotation::{axis_matrix, axis_symbolic, Axis};
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::FieldError;
+use crate::transformations::matrix::rows;
 
 /// One of the 24 Euler conventions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,7 +65,7 @@ impl Sequence {
     /// extrinsic xyz, the same rotation), the aerospace and ROS meanings.
     pub fn parse(field: &str, text: &str) -> Result<Sequence, FieldError> {
         let seq = Self::read(field, text)?;
-        crate::input::note(field, seq.describe());
+        crate::text::input::note(field, seq.describe());
         Ok(seq)
     }
 
@@ -394,7 +394,10 @@ impl Sequence {
         self.product_order()
             .iter()
             .fold(DQuat::IDENTITY, |acc, &(a, k)| {
-                crate::quaternion::hamilton(acc, DQuat::from_axis_angle(unit_axis(a), angles[k]))
+                crate::rotations::quaternion::hamilton(
+                    acc,
+                    DQuat::from_axis_angle(unit_axis(a), angles[k]),
+                )
             })
     }
 
@@ -506,7 +509,7 @@ impl Sequence {
             Gimbal::Pi => 2.0 * half_diff * if self.intrinsic { 1.0 } else { -1.0 },
         };
         let snapped = finish(snapped);
-        if crate::quaternion::angle_between(q, self.to_quat(snapped)) <= SNAP_TOL {
+        if crate::rotations::quaternion::angle_between(q, self.to_quat(snapped)) <= SNAP_TOL {
             Extraction {
                 angles: snapped,
                 gimbal,
@@ -576,7 +579,7 @@ pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built
     let built = build(req, s)?;
     let (seq, rad, typed) = read(req, s)?;
     let eq = seq.equivalent();
-    let kind = crate::sentence::Sentence::from(if seq.intrinsic {
+    let kind = crate::steps::sentence::Sentence::from(if seq.intrinsic {
         "intrinsic (about the moving axes)"
     } else {
         "extrinsic (about the fixed axes)"
@@ -591,8 +594,8 @@ pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built
         None => "three.js has no proper-Euler orders".into(),
     };
     b.step(
-        crate::say!("The convention: {0} {1}", seq.name(), crate::sentence::Sentence::from(if seq.intrinsic { "intrinsic" } else { "extrinsic" })),
-        crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
+        crate::say!("The convention: {0} {1}", seq.name(), crate::steps::sentence::Sentence::from(if seq.intrinsic { "intrinsic" } else { "extrinsic" })),
+        crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::steps::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
         crate::formula!("R = #", Node::label(&symbolic_product)),
         crate::formula!("\\theta_1 = #,\\ \\theta_2 = #,\\ \\theta_3 = #", s.typed_angle(typed[0]), s.typed_angle(typed[1]), s.typed_angle(typed[2])),
         vec![b.vector("\\theta\\ (\\text{rad})", &rad)],

@@ -5,7 +5,7 @@
 //!
 //! The English template is the message's id (as in gettext): the page shows a sentence by
 //! looking the id up in the language's catalogue, falling back to the id itself, and filling the
-//! slots. Arguments are never English words: a number (through [`crate::format`]), a letter, a
+//! slots. Arguments are never English words: a number (through [`crate::text::format`]), a letter, a
 //! label, a name such as `ZYX`, or another sentence's text chosen by the core.
 
 use serde::Serialize;
@@ -184,6 +184,6 @@ pub fn fill(template: &str, args: &[Part]) -> String {
 #[macro_export]
 macro_rules! say {
     ($template:expr $(, $arg:expr)* $(,)?) => {
-        $crate::sentence::Sentence::new($template, vec![$($crate::sentence::Arg::arg(&$arg)),*])
+        $crate::steps::sentence::Sentence::new($template, vec![$($crate::steps::sentence::Arg::arg(&$arg)),*])
     };
 }

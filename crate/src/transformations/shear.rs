@@ -9,11 +9,11 @@
 use glam::DMat4;
 use serde::Deserialize;
 
-use crate::input::{self, AngleUnit, FieldError};
-use crate::math::Node;
-use crate::matrix::{self, rows, Rows4};
 use crate::operation::{Built, Settings};
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::{self, AngleUnit, FieldError};
+use crate::transformations::matrix::{self, rows, Rows4};
 
 /// A shear plane: the first letter is the coordinate that changes, the second the one it is
 /// proportional to.
@@ -109,7 +109,7 @@ fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), Fie
                     "value",
                     format!(
                         "The shear angle θ is {}: cot θ is undefined there, because the sheared axis would lie flat on the other one (use 90° for no shear)",
-                        if s.unit == AngleUnit::Deg { format!("{typed}°") } else { format!("{typed} rad") }
+                        format!("{}{}", s.display().text(typed), s.unit.text())
                     ),
                 ));
             }

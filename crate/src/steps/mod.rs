@@ -4,15 +4,18 @@
 //! result assumes. Each step has a title, one sentence of explanation, its formula in LaTeX (the
 //! symbolic form, then the numbers substituted) and the values it produced.
 //!
-//! LaTeX is built only by the core, from its own numbers (through [`crate::format`]) and its own
+//! LaTeX is built only by the core, from its own numbers (through [`crate::text::format`]) and its own
 //! labels, never from user text.
 
 use serde::Serialize;
 
-use crate::format::Display;
-use crate::math::Node;
-use crate::matrix::{Rows3, Rows4};
-use crate::sentence::Sentence;
+pub mod math;
+pub mod sentence;
+
+use crate::steps::math::Node;
+use crate::steps::sentence::Sentence;
+use crate::text::format::Display;
+use crate::transformations::matrix::{Rows3, Rows4};
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
 /// and the formatted strings (for display), so the page never formats a number itself.
@@ -135,7 +138,7 @@ pub struct Step {
     pub numeric: Node,
     pub values: Vec<Named>,
     /// `symbolic` and (if any) `numeric` as MathML Core display formulas, for the page (made by
-    /// [`Derivation::draw`] through [`crate::math`]).
+    /// [`Derivation::draw`] through [`crate::steps::math`]).
     pub mathml: Vec<String>,
 }
 
@@ -150,7 +153,7 @@ pub struct Derivation {
     pub conventions: Vec<Sentence>,
     /// How each field holding an expression was read (`asin(0.5)` → 30°), for the page to show
     /// beside it.
-    pub readings: Vec<crate::input::Reading>,
+    pub readings: Vec<crate::text::input::Reading>,
 }
 
 impl Value {
@@ -274,7 +277,10 @@ impl Builder {
     /// A number that is never shown as 0 unless it is 0 (tiny values in scientific notation),
     /// for values whose being zero decides a branch.
     pub fn num_nonzero(&self, x: f64) -> Node {
-        Node::number(&crate::format::number_nonzero(x, self.display.precision))
+        Node::number(&crate::text::format::number_nonzero(
+            x,
+            self.display.precision,
+        ))
     }
 
     /// Numbers with `separator` between them (`2, 0, 1`).
@@ -381,7 +387,7 @@ impl Derivation {
                 .collect();
         }
         for r in &mut self.results {
-            r.mathml = crate::math::mathml(&format!("{} =", r.label), false);
+            r.mathml = crate::steps::math::mathml(&format!("{} =", r.label), false);
         }
         self
     }

@@ -11,10 +11,10 @@
 use glam::{DQuat, DVec3};
 use serde::Deserialize;
 
-use crate::input::{self, FieldError};
-use crate::math::Node;
 use crate::operation::Settings;
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::{self, FieldError};
 
 /// Hamilton's product p·q, written out from its components.
 pub fn hamilton(p: DQuat, q: DQuat) -> DQuat {
@@ -550,7 +550,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             )?;
             let u = normalise_step(b, "q", q);
             let r = rotate(u, v);
-            let m = crate::conversions::quat_to_matrix(u);
+            let m = crate::rotations::conversions::quat_to_matrix(u);
             let via_matrix = m.transform_vector3(v);
             b.step(
                 "Rotate v: q·v·q*",

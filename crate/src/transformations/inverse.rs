@@ -5,11 +5,11 @@
 use glam::{DMat3, DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::FieldError;
-use crate::matrix::max_abs_difference;
-use crate::matrix::{rows, rows3};
 use crate::operation::{Built, Operation, Settings};
 use crate::steps::Builder;
+use crate::text::input::FieldError;
+use crate::transformations::matrix::max_abs_difference;
+use crate::transformations::matrix::{rows, rows3};
 
 /// A matrix is treated as singular when |det M| is below this fraction of the Hadamard bound
 /// (the product of its row lengths, the largest |det| rows of those lengths can have).
@@ -76,8 +76,8 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
         return Err(FieldError::new(
             field,
             format!(
-                "The matrix is singular (det M = {:e}): it flattens space onto a plane, a line or a point, so no inverse exists",
-                m.determinant()
+                "The matrix is singular (det M = {}): it flattens space onto a plane, a line or a point, so no inverse exists",
+                crate::text::format::number_nonzero(m.determinant(), crate::text::format::DEFAULT_PRECISION)
             ),
         ));
     }
@@ -90,8 +90,8 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
 }
 
 pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
-    let of =
-        crate::input::readings_within("of", || req.of.build(s)).map_err(|e| e.within("of", ""))?;
+    let of = crate::text::input::readings_within("of", || req.of.build(s))
+        .map_err(|e| e.within("of", ""))?;
     Ok(Built {
         matrix: invert(&of.matrix, "of")?,
         symbol: "M^{-1}".into(),
@@ -102,7 +102,7 @@ pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
 pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
     let of = {
         let mut inner = b.sibling("of");
-        let built = crate::input::readings_within("of", || req.of.derive(s, &mut inner))
+        let built = crate::text::input::readings_within("of", || req.of.derive(s, &mut inner))
             .map_err(|e| e.within("of", ""))?;
         for step in inner.finish().steps {
             b.push(step);

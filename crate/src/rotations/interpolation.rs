@@ -15,13 +15,13 @@
 use glam::{DQuat, DVec4};
 use serde::{Deserialize, Serialize};
 
-use crate::conversions::axis_angle_to_quat;
-use crate::euler::Sequence;
-use crate::input::{self, FieldError};
-use crate::math::Node;
 use crate::operation::Settings;
-use crate::quaternion::{self, angle_between, conjugate, exp, hamilton, log, norm};
+use crate::rotations::conversions::axis_angle_to_quat;
+use crate::rotations::euler::Sequence;
+use crate::rotations::quaternion::{self, angle_between, conjugate, exp, hamilton, log, norm};
+use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
+use crate::text::input::{self, FieldError};
 
 /// The most keyframes one request may have.
 pub const MAX_KEYS: usize = 64;
@@ -821,7 +821,7 @@ fn read_keys(
         "Keyframes → quaternions",
         crate::say!("The lecture's pipeline starts with q = Euler2Quaternion(frame): every keyframe becomes a unit quaternion (Euler angles in the {0} convention, axis–angle as [a·sin(θ/2), cos(θ/2)], quaternions normalised).", seq.name()),
         "q_i = \\text{Euler2Quaternion}(\\text{frame}_i)",
-        crate::math::Node::lines(lines),
+        crate::steps::math::Node::lines(lines),
         values,
     );
     Ok((out, axes))
@@ -924,7 +924,7 @@ pub fn interpolate(
     match (cur.weights(local), cur.circle) {
         (Some((wa, wb)), _) => b.step(
             "SLERP",
-            crate::say!("Along the great arc of the 4D sphere at constant angular speed ({0}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){1}.", seg, crate::sentence::Sentence::from(if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" })),
+            crate::say!("Along the great arc of the 4D sphere at constant angular speed ({0}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){1}.", seg, crate::steps::sentence::Sentence::from(if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" })),
             "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
             crate::formula!("\\Omega = #^\\circ,\\ \\sin\\Omega = #,\\ w_1 = #,\\ w_2 = #,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.num(om.sin()), b.num(wa), b.num(wb), b.quat_vec(sl)),
             vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
@@ -964,7 +964,7 @@ pub fn interpolate(
         let ex = seq.from_quat(q);
         euler_lines.push(crate::formula!(
             "#: (#)",
-            Node::Ident(m.into(), crate::math::Style::Operator),
+            Node::Ident(m.into(), crate::steps::math::Style::Operator),
             Node::join(
                 ex.angles.map(|a| s.typed_angle(s.unit.from_radians(a))),
                 ",\\ "
@@ -980,7 +980,7 @@ pub fn interpolate(
         "Back to Euler angles",
         crate::say!("The lecture's pipeline ends with qr.Quaternion2Euler(): the interpolated rotations in the {0} convention.", seq.name()),
         "\\text{Quaternion2Euler}(q_r)",
-        crate::math::Node::lines(euler_lines),
+        crate::steps::math::Node::lines(euler_lines),
         vec![],
     );
     let mut curves = Vec::new();
@@ -1013,7 +1013,7 @@ pub fn interpolate(
 
 /// "x", "y", "z" for a coordinate axis, else the direction's components as the derivation
 /// shows numbers.
-fn axis_name(u: glam::DVec3, d: crate::format::Display) -> String {
+fn axis_name(u: glam::DVec3, d: crate::text::format::Display) -> String {
     for (name, a) in [
         ("x", glam::DVec3::X),
         ("y", glam::DVec3::Y),

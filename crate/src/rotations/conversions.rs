@@ -15,13 +15,13 @@
 use glam::{DMat3, DMat4, DQuat, DVec3};
 use serde::Deserialize;
 
-use crate::euler::{Extraction, Gimbal, Sequence};
-use crate::input::{self, FieldError};
-use crate::math::Node;
-use crate::matrix::{rows3, Rows3};
 use crate::operation::Settings;
-use crate::quaternion::{self, canonical, norm};
+use crate::rotations::euler::{Extraction, Gimbal, Sequence};
+use crate::rotations::quaternion::{self, canonical, norm};
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::{self, FieldError};
+use crate::transformations::matrix::{rows3, Rows3};
 
 /// Entries of RᵀR − I up to this size count as exactly orthogonal.
 pub const ORTHOGONAL_TOL: f64 = 1e-12;
@@ -104,7 +104,7 @@ pub fn quat_to_rows_reduced(q: DQuat) -> Rows3 {
 /// is the more accurate of the two (its diagonal is a sum of four squares rather than 1 minus
 /// two of them), which keeps quaternion → matrix → quaternion within 1 ε per component.
 pub fn quat_to_matrix(q: DQuat) -> DMat4 {
-    crate::matrix::from_rows3(&quat_to_rows_general(q))
+    crate::transformations::matrix::from_rows3(&quat_to_rows_general(q))
 }
 
 /// Matrix → unit quaternion (Shepperd's method): the component of largest magnitude comes from
@@ -220,7 +220,7 @@ pub enum Accepted {
 pub fn check_rotation(
     m: &DMat3,
     field: &str,
-    d: crate::format::Display,
+    d: crate::text::format::Display,
 ) -> Result<(DMat3, Accepted), FieldError> {
     let big = m
         .to_cols_array()
@@ -290,7 +290,11 @@ pub fn check_rotation(
         None => String::new(),
     };
     let gap_text = if gap.is_finite() {
-        format!(" (RᵀR differs from I by up to {gap:.2e}, more than {ROUNDED_TOL:e})")
+        format!(
+            " (RᵀR differs from I by up to {}, more than {})",
+            crate::text::format::number_nonzero(gap, 2),
+            crate::text::format::number_nonzero(ROUNDED_TOL, 2)
+        )
     } else {
         String::new()
     };
@@ -329,7 +333,7 @@ pub struct ConvertRequest {
     /// A 3×3 rotation matrix, row by row.
     #[serde(default)]
     pub rows: Option<[[String; 3]; 3]>,
-    /// A pasted rotation matrix (any format of [`crate::paste`]); replaces `rows` when present.
+    /// A pasted rotation matrix (any format of [`crate::text::paste`]); replaces `rows` when present.
     #[serde(default)]
     pub paste: Option<String>,
     #[serde(default)]
@@ -346,9 +350,10 @@ fn need<'a, T>(v: &'a Option<T>, field: &str, what: &str) -> Result<&'a T, Field
         .ok_or_else(|| FieldError::new(field, format!("Type {what} to convert from")))
 }
 
-/// A pasted quaternion: four numbers, x, y, z, w, in any format of [`crate::paste`].
+/// A pasted quaternion: four numbers, x, y, z, w, in any format of [`crate::text::paste`].
 fn pasted_quaternion(text: &str, unit: input::AngleUnit) -> Result<DQuat, FieldError> {
-    let p = crate::paste::parse(text, unit).map_err(|e| FieldError::new("q_paste", e.message))?;
+    let p =
+        crate::text::paste::parse(text, unit).map_err(|e| FieldError::new("q_paste", e.message))?;
     let f = p.flat();
     if f.len() != 4 {
         return Err(FieldError::new(
@@ -427,7 +432,7 @@ fn input_quaternion(
                 "The angle θ",
                 need(&req.angle, "angle", "an angle")?,
             )?;
-            crate::rodrigues::normalise_step(b, "a", &axis);
+            crate::rotations::rodrigues::normalise_step(b, "a", &axis);
             let q = axis_angle_to_quat(axis.unit, theta);
             b.step(
                 "Axis–angle → quaternion",
@@ -465,7 +470,7 @@ fn input_quaternion(
         From::Matrix => {
             let r = match req.paste.as_deref().map(str::trim) {
                 Some(t) if !t.is_empty() => {
-                    let r4 = crate::paste::matrix4(t, s.unit)?;
+                    let r4 = crate::text::paste::matrix4(t, s.unit)?;
                     [
                         [r4[0][0], r4[0][1], r4[0][2]],
                         [r4[1][0], r4[1][1], r4[1][2]],
@@ -489,7 +494,7 @@ fn input_quaternion(
                 Accepted::Rounded { gap } => {
                     let text = crate::say!(
                         "The matrix is orthogonal only to {0} (its entries look rounded), so the nearest rotation was used instead.",
-                        crate::format::number_nonzero(gap, 1)
+                        crate::text::format::number_nonzero(gap, 1)
                     );
                     b.warning(text.clone());
                     b.step(
@@ -534,7 +539,7 @@ fn input_quaternion(
             let q = seq.to_quat(rad);
             b.step(
                 "Euler angles → quaternion",
-                crate::say!("Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({0}, {1}).", seq.name(), crate::sentence::Sentence::from(if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" })),
+                crate::say!("Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({0}, {1}).", seq.name(), crate::steps::sentence::Sentence::from(if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" })),
                 crate::formula!("q = #", seq.quat_product()),
                 crate::formula!("\\theta = (#),\\quad q = #", Node::join(typed.iter().map(|&t| s.typed_angle(t)), ",\\ "), b.quat_vec(q)),
                 vec![b.quat("q", q)],
@@ -656,7 +661,7 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         .collect::<Vec<_>>()
         .join("·");
     let twin = if seq.intrinsic {
-        crate::sentence::Sentence::none()
+        crate::steps::sentence::Sentence::none()
     } else {
         crate::say!("{0} is the intrinsic {1} with the angles in reverse order, so its angles are read off the same way.", seq.name(), intr.name())
     };
@@ -709,10 +714,10 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
                 .zip(&ex.angles)
                 .map(|(a, c)| (a - c).abs())
                 .fold(0.0, f64::max);
-            crate::say!("It agrees with the matrix route above to {0} rad.", crate::format::number_nonzero(gap, 2))
+            crate::say!("It agrees with the matrix route above to {0} rad.", crate::text::format::number_nonzero(gap, 2))
         }
         Some(_) => "At gimbal lock the matrix route cannot separate θ₁ from θ₃ (both atan2 arguments vanish); this method decides as below.".into(),
-        None => crate::sentence::Sentence::none(),
+        None => crate::steps::sentence::Sentence::none(),
     };
     b.step(
         crate::say!("Quaternion → Euler angles ({0})", seq.name()),
@@ -728,7 +733,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
             (Gimbal::Zero, false) => ("−90°", "the first and third axes line up"),
             (Gimbal::Pi, false) => ("+90°", "the first and third axes line up"),
         };
-        let middle = crate::sentence::Sentence::from(middle);
+        let middle = crate::steps::sentence::Sentence::from(middle);
         let text = if ex.snapped {
             crate::say!(
                 "Gimbal lock: θ₂ is {0}, so {1} and only the sum or difference of θ₁ and θ₃ is determined. θ₃ was set to 0 and θ₁ carries the whole turn; any pair with the same sum (or difference) is the same rotation.",

@@ -5,13 +5,13 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::{self, Direction, FieldError};
-use crate::matrix::max_abs_difference;
-use crate::matrix::{rows, Rows4};
 use crate::operation::{Built, Settings};
-use crate::rodrigues;
+use crate::rotations::rodrigues;
 use crate::steps::Builder;
-use crate::translation::translation_rows;
+use crate::text::input::{self, Direction, FieldError};
+use crate::transformations::matrix::max_abs_difference;
+use crate::transformations::matrix::{rows, Rows4};
+use crate::transformations::translation::translation_rows;
 
 #[derive(Clone, Debug, Deserialize)]
 pub struct PivotRequest {

@@ -3,13 +3,13 @@
 //! that reproduces a rotation in scipy, glam and three.js with the conventions mapped.
 //!
 //! Decimal exports carry 17 significant digits (every f64 reads back exactly) unless the caller
-//! asks for the display precision; exact exports use the forms of [`crate::exact`].
+//! asks for the display precision; exact exports use the forms of [`crate::text::exact`].
 
 use serde::{Deserialize, Serialize};
 
-use crate::euler::Sequence;
-use crate::exact::exact;
-use crate::format;
+use crate::rotations::euler::Sequence;
+use crate::text::exact::exact;
+use crate::text::format;
 
 /// The formats a value can be copied in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]

@@ -3,10 +3,10 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::{self, FieldError};
-use crate::matrix::{rows, Rows4};
 use crate::operation::{Built, Settings};
 use crate::steps::Builder;
+use crate::text::input::{self, FieldError};
+use crate::transformations::matrix::{rows, Rows4};
 
 #[derive(Clone, Debug, Deserialize)]
 pub struct TranslateRequest {

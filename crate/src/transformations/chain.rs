@@ -5,11 +5,11 @@
 use glam::DMat4;
 use serde::Deserialize;
 
-use crate::input::{self, FieldError};
-use crate::math::Node;
-use crate::matrix::{from_rows, rows, Rows4};
 use crate::operation::{Built, Operation, Settings};
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::{self, FieldError};
+use crate::transformations::matrix::{from_rows, rows, Rows4};
 
 /// The most items one chain may have.
 pub const MAX_ITEMS: usize = 32;
@@ -18,14 +18,14 @@ pub const MAX_ITEMS: usize = 32;
 pub struct MatrixRequest {
     /// The 16 entries as typed, row by row as on paper.
     pub rows: [[String; 4]; 4],
-    /// A pasted matrix (any format of [`crate::paste`]); when present it replaces `rows`.
+    /// A pasted matrix (any format of [`crate::text::paste`]); when present it replaces `rows`.
     #[serde(default)]
     pub paste: Option<String>,
 }
 
 fn read_matrix(req: &MatrixRequest, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
     match req.paste.as_deref().map(str::trim) {
-        Some(text) if !text.is_empty() => crate::paste::matrix4(text, unit),
+        Some(text) if !text.is_empty() => crate::text::paste::matrix4(text, unit),
         _ => input::grid("rows", &req.rows, unit),
     }
 }
@@ -52,7 +52,7 @@ pub fn derive_matrix(
             .as_deref()
             .map(str::trim)
             .filter(|t| !t.is_empty())
-            .and_then(|t| crate::paste::parse(t, s.unit).ok())
+            .and_then(|t| crate::text::paste::parse(t, s.unit).ok())
         {
             Some(p) => crate::say!(
                 "Read as a {0} ({1}×{2}), row by row as on paper.",
@@ -149,7 +149,7 @@ pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "The transformations, in the order they act",
         "With column vectors (p′ = M·p) the first transformation stands rightmost: M₁ acts first, so the product is written Mₙ ⋯ M₂·M₁.",
         crate::formula!("M = #", Node::label(&written.join("\\,"))),
-        crate::math::Node::lines(defs),
+        crate::steps::math::Node::lines(defs),
         values,
     );
     let mut acc = DMat4::IDENTITY;
@@ -169,10 +169,10 @@ pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built
         "Multiply, one transformation at a time",
         "Each partial product puts the next transformation on the left of what has been done so far.",
         crate::formula!("M = #", Node::label(&written.join("\\,"))),
-        crate::math::Node::lines(numeric),
+        crate::steps::math::Node::lines(numeric),
         partials,
     );
-    crate::inverse::determinant_step(b, &acc);
+    crate::transformations::inverse::determinant_step(b, &acc);
     Ok(Built {
         matrix: acc,
         symbol: "M".into(),

@@ -55,7 +55,7 @@ fn quote(text: &str) -> String {
     q
 }
 
-pub use crate::expression::AngleUnit;
+pub use crate::text::expression::AngleUnit;
 
 /// How a field holding an expression was read (`asin(0.5)` → 30°), for the page to show beside
 /// the field; plain numbers are not recorded.
@@ -94,7 +94,7 @@ pub fn take_readings(precision: u32) -> Vec<Reading> {
                 shown: match read {
                     Read::Number(value, unit) => format!(
                         "= {}{}",
-                        crate::format::number(value, precision),
+                        crate::text::format::number(value, precision),
                         unit.map_or("", |u| u.text())
                     ),
                     Read::Text(text) => text,
@@ -141,7 +141,7 @@ fn store(field: &str, read: Read) {
 }
 
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
-/// The text may be an expression (see [`crate::expression`]): `2cos(30)`, `pi/6`, `sqrt(3)/2`;
+/// The text may be an expression (see [`crate::text::expression`]): `2cos(30)`, `pi/6`, `sqrt(3)/2`;
 /// its trigonometric functions read angles in `unit`, as a calculator in that mode does.
 pub fn number(field: &str, name: &str, text: &str, unit: AngleUnit) -> Result<f64, FieldError> {
     let e = evaluate(field, name, text, unit)?;
@@ -156,8 +156,8 @@ fn evaluate(
     name: &str,
     text: &str,
     unit: AngleUnit,
-) -> Result<crate::expression::Evaluated, FieldError> {
-    use crate::expression::{evaluate, MAX_LEN};
+) -> Result<crate::text::expression::Evaluated, FieldError> {
+    use crate::text::expression::{evaluate, MAX_LEN};
     let t = text.trim();
     if t.is_empty() {
         return Err(FieldError::new(

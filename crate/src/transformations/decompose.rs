@@ -8,12 +8,12 @@
 use glam::{DMat3, DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::FieldError;
-use crate::inverse::is_singular;
-use crate::matrix::max_abs_difference;
-use crate::matrix::{rows, rows3, Rows3};
 use crate::operation::{Built, Operation, Settings};
 use crate::steps::Builder;
+use crate::text::input::FieldError;
+use crate::transformations::inverse::is_singular;
+use crate::transformations::matrix::max_abs_difference;
+use crate::transformations::matrix::{rows, rows3, Rows3};
 
 /// The bottom row may differ from 0 0 0 1 by this much and still count as affine.
 pub const AFFINE_TOL: f64 = 1e-12;
@@ -50,7 +50,10 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
             field,
             format!(
                 "The bottom row is ({}, {}, {}, {}), not (0, 0, 0, 1): the matrix is projective, not affine, so it has no translation–rotation–scale–shear form",
-                bottom.x, bottom.y, bottom.z, bottom.w
+                crate::text::format::number(bottom.x, crate::text::format::DEFAULT_PRECISION),
+                crate::text::format::number(bottom.y, crate::text::format::DEFAULT_PRECISION),
+                crate::text::format::number(bottom.z, crate::text::format::DEFAULT_PRECISION),
+                crate::text::format::number(bottom.w, crate::text::format::DEFAULT_PRECISION)
             ),
         ));
     }
@@ -96,7 +99,7 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
 }
 
 pub fn build(req: &DecomposeRequest, s: &Settings) -> Result<Built, FieldError> {
-    crate::input::readings_within("of", || req.of.build(s)).map_err(|e| e.within("of", ""))
+    crate::text::input::readings_within("of", || req.of.build(s)).map_err(|e| e.within("of", ""))
 }
 
 fn r3(m: &DMat3) -> Rows3 {
@@ -124,8 +127,8 @@ pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<B
     // R as an axis and a signed angle (in the page's unit): the axis is turned so that its
     // largest component is positive, and the angle carries the sign (−30° about z, not 30°
     // about −z); θ = 2·atan2(|v|, w) of R's quaternion, accurate for small angles too.
-    let q = crate::conversions::rows_to_quat(&r3(&d.rotation));
-    let (axis, mut theta) = crate::conversions::quat_to_axis_angle(q);
+    let q = crate::rotations::conversions::rows_to_quat(&r3(&d.rotation));
+    let (axis, mut theta) = crate::rotations::conversions::quat_to_axis_angle(q);
     let mut axis = axis.unwrap_or(glam::DVec3::Z);
     if theta > std::f64::consts::PI {
         theta -= std::f64::consts::TAU;

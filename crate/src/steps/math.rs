@@ -4,7 +4,7 @@
 //!
 //! The operations build their formulas through one small vocabulary: [`formula`] (a constant
 //! LaTeX template of the core's own, whose `#` holes take nodes in order), the numbers of
-//! [`crate::format::Display::node`] (built as nodes, never as text: a tiny angle is a number node
+//! [`crate::text::format::Display::node`] (built as nodes, never as text: a tiny angle is a number node
 //! under a degree sign, so `1×10⁻⁷°` cannot become a double superscript), and the matrices,
 //! vectors and lists below. The template is read by [`parse`], strictly: an unknown command, an
 //! unbalanced brace, a `\left` without its `\right`, a double superscript or a hole without its
@@ -236,7 +236,7 @@ pub fn formula(template: &str, holes: Vec<Node>) -> Node {
 #[macro_export]
 macro_rules! formula {
     ($template:expr $(, $hole:expr)* $(,)?) => {
-        $crate::math::formula($template, vec![$($crate::math::Node::from($hole)),*])
+        $crate::steps::math::formula($template, vec![$($crate::steps::math::Node::from($hole)),*])
     };
 }
 
@@ -921,7 +921,7 @@ impl Node {
             Node::Space(n) => {
                 out.push_str(&format!(
                     "<mspace width=\"{}em\"></mspace>",
-                    crate::format::number(*n as f64 / 18.0, 4)
+                    crate::text::format::number(*n as f64 / 18.0, 4)
                 ));
             }
             Node::Row(items) => {

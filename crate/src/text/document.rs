@@ -3,14 +3,14 @@
 //! amssymb only; pdflatex compiles it) or as Markdown with `$$…$$` formulas (KaTeX and MathJax
 //! render it); or one step alone.
 //!
-//! Formulas are the core's own LaTeX (read by [`crate::math::parse`] and written back by its
+//! Formulas are the core's own LaTeX (read by [`crate::steps::math::parse`] and written back by its
 //! LaTeX renderer, so a copied formula is one the strict reader accepts). Sentences are the core's
 //! own text; what the student typed appears only in the list of givens, escaped character by
 //! character, so no text can become a command.
 
-use crate::export::{self, Format, Numbers};
-use crate::math;
+use crate::steps::math;
 use crate::steps::{Derivation, Step, Value};
+use crate::text::export::{self, Format, Numbers};
 
 /// The two forms of a copied derivation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -386,7 +386,7 @@ pub fn copy(
         },
         precision: options
             .precision
-            .unwrap_or(crate::format::DEFAULT_PRECISION),
+            .unwrap_or(crate::text::format::DEFAULT_PRECISION),
     };
     match step {
         Some(k) => self::step(&d, k, kind).ok_or_else(|| {

@@ -15,7 +15,7 @@
 
 use serde::Serialize;
 
-use crate::expression::{self, AngleUnit};
+use crate::text::expression::{self, AngleUnit};
 
 pub const MAX_BYTES: usize = 100_000;
 pub const MAX_ENTRIES: usize = 256;
@@ -442,11 +442,11 @@ fn python_wrapper(t: &str) -> Option<Detected> {
 /// A pasted 4×4 matrix, or a 3×3 one taken as the upper-left block (no translation).
 pub fn matrix4(
     text: &str,
-    unit: crate::input::AngleUnit,
-) -> Result<crate::matrix::Rows4, crate::FieldError> {
+    unit: crate::text::input::AngleUnit,
+) -> Result<crate::transformations::matrix::Rows4, crate::FieldError> {
     use crate::FieldError;
     let p = parse(text, unit).map_err(|e| FieldError::new("paste", e.message))?;
-    let mut r = crate::matrix::rows(&glam::DMat4::IDENTITY);
+    let mut r = crate::transformations::matrix::rows(&glam::DMat4::IDENTITY);
     match p.shape() {
         (4, 4) => {
             for i in 0..4 {

@@ -9,15 +9,15 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::{self, FieldError};
-use crate::math::Node;
-use crate::matrix::max_abs_difference;
-use crate::matrix::{from_rows, rows, Rows4};
 use crate::operation::{Built, Settings};
-use crate::rodrigues;
-use crate::rotation::{axis_rows, axis_rows_cs, Axis};
+use crate::rotations::rodrigues;
+use crate::rotations::rotation::{axis_rows, axis_rows_cs, Axis};
+use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::translation::translation_rows;
+use crate::text::input::{self, FieldError};
+use crate::transformations::matrix::max_abs_difference;
+use crate::transformations::matrix::{from_rows, rows, Rows4};
+use crate::transformations::translation::translation_rows;
 
 #[derive(Clone, Debug, Deserialize)]
 pub struct ArbitraryAxisRequest {
@@ -187,10 +187,10 @@ pub fn derive(
     if sm.d > 0.0 {
         b.step(
             "Rx(θx): turn v about x into the xz-plane",
-            if sm.d <= crate::format::INTEGER_TOLERANCE {
-                crate::say!("d = {0} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made.", crate::format::number_nonzero(sm.d, b.precision()))
+            if sm.d <= crate::text::format::INTEGER_TOLERANCE {
+                crate::say!("d = {0} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made.", crate::text::format::number_nonzero(sm.d, b.precision()))
             } else {
-                crate::sentence::Sentence::none()
+                crate::steps::sentence::Sentence::none()
             }
             .and(crate::say!("cos θx = αz/d and sin θx = αy/d, so θx = {0}°; afterwards v has no y component.", b.display().text(theta_x.to_degrees()))),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
@@ -251,7 +251,7 @@ pub fn derive(
         "Multiply the seven matrices, right to left",
         "T(−P0) acts first, so the product is built from the right; each line adds one factor on the left.",
         crate::formula!("M = #", Node::label(&FACTOR_LABELS.concat())),
-        crate::math::Node::lines(numeric),
+        crate::steps::math::Node::lines(numeric),
         values,
     );
     let rodrigues = rows(

@@ -4,11 +4,11 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::{self, FieldError};
-use crate::matrix::rows;
 use crate::operation::{Built, Settings};
 use crate::steps::Builder;
-use crate::translation::translation_rows;
+use crate::text::input::{self, FieldError};
+use crate::transformations::matrix::rows;
+use crate::transformations::translation::translation_rows;
 
 #[derive(Clone, Debug, Deserialize)]
 pub struct ScaleRequest {

@@ -5,11 +5,11 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::input::{self, Direction, FieldError};
-use crate::math::Node;
-use crate::matrix::{from_rows3, rows3, Rows3};
 use crate::operation::{Built, Settings};
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::{self, Direction, FieldError};
+use crate::transformations::matrix::{from_rows3, rows3, Rows3};
 
 /// Sym(a) = a·aᵀ, the outer product: Sym(a)·x = a(a·x).
 pub fn sym(a: DVec3) -> Rows3 {

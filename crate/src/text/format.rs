@@ -95,7 +95,7 @@ fn trim_zeros(s: &str) -> String {
 }
 
 /// How numbers are shown: the precision, and whether exact forms (√3/2) replace decimals where a
-/// value is exact to within 1e-12 ([`crate::exact`]).
+/// value is exact to within 1e-12 ([`crate::text::exact`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Display {
     pub precision: u32,
@@ -122,36 +122,35 @@ impl Display {
 
     /// The number as a formula node: an exact form as its fraction and roots, a decimal as a
     /// number (m × 10^e in scientific notation).
-    pub fn node(&self, x: f64) -> crate::math::Node {
+    pub fn node(&self, x: f64) -> crate::steps::math::Node {
         match self.exact_form(x) {
-            Some(e) => {
-                crate::math::parse(&e.latex).unwrap_or_else(|_| crate::math::Node::number(&e.text))
-            }
-            None => crate::math::Node::number(&number(x, self.precision)),
+            Some(e) => crate::steps::math::parse(&e.latex)
+                .unwrap_or_else(|_| crate::steps::math::Node::number(&e.text)),
+            None => crate::steps::math::Node::number(&number(x, self.precision)),
         }
     }
 
     /// Numbers with `separator` (LaTeX of the core's) between them.
-    pub fn list(&self, xs: &[f64], separator: &'static str) -> crate::math::Node {
-        crate::math::Node::join(xs.iter().map(|&x| self.node(x)), separator)
+    pub fn list(&self, xs: &[f64], separator: &'static str) -> crate::steps::math::Node {
+        crate::steps::math::Node::join(xs.iter().map(|&x| self.node(x)), separator)
     }
 
     /// A matrix of numbers, row by row.
-    pub fn grid<'a>(&self, rows: impl Iterator<Item = &'a [f64]>) -> crate::math::Node {
-        crate::math::Node::matrix(
+    pub fn grid<'a>(&self, rows: impl Iterator<Item = &'a [f64]>) -> crate::steps::math::Node {
+        crate::steps::math::Node::matrix(
             rows.map(|r| r.iter().map(|&x| self.node(x)).collect())
                 .collect(),
         )
     }
 
     /// A column vector.
-    pub fn column(&self, values: &[f64]) -> crate::math::Node {
-        crate::math::Node::matrix(values.iter().map(|&x| vec![self.node(x)]).collect())
+    pub fn column(&self, values: &[f64]) -> crate::steps::math::Node {
+        crate::steps::math::Node::matrix(values.iter().map(|&x| vec![self.node(x)]).collect())
     }
 
-    fn exact_form(&self, x: f64) -> Option<crate::exact::Exact> {
+    fn exact_form(&self, x: f64) -> Option<crate::text::exact::Exact> {
         if self.exact {
-            crate::exact::exact(x)
+            crate::text::exact::exact(x)
         } else {
             None
         }

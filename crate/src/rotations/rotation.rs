@@ -7,11 +7,11 @@
 use glam::DMat4;
 use serde::Deserialize;
 
-use crate::input::FieldError;
-use crate::math::Node;
-use crate::matrix::{self, rows, Rows4};
 use crate::operation::{Built, Settings};
+use crate::steps::math::Node;
 use crate::steps::Builder;
+use crate::text::input::FieldError;
+use crate::transformations::matrix::{self, rows, Rows4};
 
 /// A coordinate axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -157,7 +157,7 @@ pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Buil
     );
     let t = rows(&built.matrix.transpose());
     let neg = axis_rows(req.axis, -theta);
-    let gap = crate::matrix::max_abs_difference(&t, &neg);
+    let gap = crate::transformations::matrix::max_abs_difference(&t, &neg);
     b.step(
         "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)",
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",

@@ -15,7 +15,7 @@
 
 use glam::DMat4;
 
-use crate::input::FieldError;
+use crate::text::input::FieldError;
 
 /// The bottom row of M is exactly 0 0 0 1.
 pub fn is_affine(m: &DMat4) -> bool {

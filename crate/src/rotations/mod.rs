@@ -1,0 +1,9 @@
+//! The lecture's rotations: about the coordinate axes, Euler angles, Rodrigues, the 7-matrix method about an arbitrary axis, quaternions and their algebra, the conversions between them, and LERP/SLERP/SQUAD.
+
+pub mod arbitrary_axis;
+pub mod conversions;
+pub mod euler;
+pub mod interpolation;
+pub mod quaternion;
+pub mod rodrigues;
+pub mod rotation;
