@@ -31,6 +31,7 @@ pub mod text;
 pub mod transformations;
 
 pub mod checker;
+pub mod context;
 pub mod operation;
 
 pub mod bindings;

@@ -4,81 +4,22 @@
 //! Every operation yields a 4×4 matrix (a [`Built`]), so any of them can stand in a chain, be
 //! inverted or be decomposed.
 
-use glam::{DMat4, DVec4};
+use glam::DVec4;
 use serde::Deserialize;
 
+pub use crate::context::{Built, Settings, Transformation};
 use crate::rotations::{
     arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
 };
 use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
-use crate::text::format::{self, DEFAULT_PRECISION};
+use crate::text::format::DEFAULT_PRECISION;
 use crate::text::input::{self, AngleUnit, FieldError};
 use crate::transformations::matrix::rows;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation};
 
 /// The most points one request may transform.
 pub const MAX_POINTS: usize = 1000;
-
-/// Settings every operation reads: the unit of angle fields and the display precision.
-#[derive(Clone, Copy, Debug)]
-pub struct Settings {
-    pub unit: AngleUnit,
-    pub precision: u32,
-    pub exact: bool,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Settings {
-            unit: AngleUnit::Deg,
-            precision: DEFAULT_PRECISION,
-            exact: false,
-        }
-    }
-}
-
-impl Settings {
-    /// How this request's numbers are shown.
-    pub fn display(&self) -> format::Display {
-        format::Display {
-            precision: self.precision,
-            exact: self.exact,
-        }
-    }
-
-    pub fn num(&self, x: f64) -> Node {
-        self.display().node(x)
-    }
-
-    /// `2, 0, 1`.
-    pub fn list(&self, xs: &[f64]) -> Node {
-        self.display().list(xs, ", ")
-    }
-
-    /// An angle as typed, with its unit (`30°` or `0.5 rad`).
-    pub fn typed_angle(&self, typed: f64) -> Node {
-        match self.unit {
-            AngleUnit::Deg => crate::formula!("#^\\circ", self.num(typed)),
-            AngleUnit::Rad => crate::formula!("#\\ \\text{rad}", self.num(typed)),
-        }
-    }
-
-    /// Reads an angle field in this request's unit; returns (radians, as typed).
-    pub fn angle(&self, field: &str, name: &str, text: &str) -> Result<(f64, f64), FieldError> {
-        input::angle(field, name, text, self.unit)
-    }
-}
-
-/// The matrix an operation produced, with its symbol (`T`, `R_z(\theta)`, `M`) and a label with
-/// its values for a chain (`T(2, 0, 1)`).
-#[derive(Clone, Debug)]
-pub struct Built {
-    pub matrix: DMat4,
-    /// A label of the core's (see [`Node::label`]).
-    pub symbol: String,
-    pub label: Node,
-}
 
 /// Every operation of the lecture's transformation half. Read from `{ op, ...fields }` with `op`
 /// first (see [`Tagged`]).
@@ -116,40 +57,36 @@ impl Operation {
         }
     }
 
-    /// The matrix only, without steps (for the items of a chain, and the operand of an inverse).
+    /// The operation read from its request (the one dispatch): every field parsed and checked,
+    /// once.
+    pub fn parse<'a>(&'a self, s: &Settings) -> Result<Box<dyn Transformation + 'a>, FieldError> {
+        Ok(match self {
+            Operation::Translate(r) => Box::new(translation::Translation::parse(r, s)?),
+            Operation::Scale(r) => Box::new(scale::Scale::parse(r, s)?),
+            Operation::Shear(r) => Box::new(shear::Shear::parse(r, s)?),
+            Operation::Rotate(r) => Box::new(rotation::Rotation::parse(r, s)?),
+            Operation::Euler(r) => Box::new(euler::EulerRotation::parse(r, s)?),
+            Operation::Pivot(r) => Box::new(pivot::Pivot::parse(r, s)?),
+            Operation::ArbitraryAxis(r) => Box::new(arbitrary_axis::ArbitraryAxis::parse(r, s)?),
+            Operation::Rodrigues(r) => Box::new(rodrigues::Rodrigues::parse(r, s)?),
+            Operation::Matrix(r) => Box::new(chain::Matrix::parse(r, s)?),
+            Operation::Chain(r) => Box::new(chain::Chain::parse(r, s)?),
+            Operation::Inverse(r) => Box::new(inverse::Inverse::parse(r, s)?),
+            Operation::Decompose(r) => Box::new(decompose::Decompose::parse(r, s)?),
+        })
+    }
+
+    /// The matrix only, without steps (for the items of a chain, and the operand of an
+    /// inverse).
     pub fn build(&self, s: &Settings) -> Result<Built, FieldError> {
-        match self {
-            Operation::Translate(r) => translation::build(r, s),
-            Operation::Scale(r) => scale::build(r, s),
-            Operation::Shear(r) => shear::build(r, s),
-            Operation::Rotate(r) => rotation::build(r, s),
-            Operation::Euler(r) => euler::build(r, s),
-            Operation::Pivot(r) => pivot::build(r, s),
-            Operation::ArbitraryAxis(r) => arbitrary_axis::build(r, s),
-            Operation::Rodrigues(r) => rodrigues::build(r, s),
-            Operation::Matrix(r) => chain::build_matrix(r, s),
-            Operation::Chain(r) => chain::build(r, s),
-            Operation::Inverse(r) => inverse::build(r, s),
-            Operation::Decompose(r) => r.of.build(s),
-        }
+        Ok(self.parse(s)?.built())
     }
 
     /// The matrix with every step of its derivation written into `b`.
     pub fn derive(&self, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-        match self {
-            Operation::Translate(r) => translation::derive(r, s, b),
-            Operation::Scale(r) => scale::derive(r, s, b),
-            Operation::Shear(r) => shear::derive(r, s, b),
-            Operation::Rotate(r) => rotation::derive(r, s, b),
-            Operation::Euler(r) => euler::derive(r, s, b),
-            Operation::Pivot(r) => pivot::derive(r, s, b),
-            Operation::ArbitraryAxis(r) => arbitrary_axis::derive(r, s, b),
-            Operation::Rodrigues(r) => rodrigues::derive(r, s, b),
-            Operation::Matrix(r) => chain::derive_matrix(r, s, b),
-            Operation::Chain(r) => chain::derive(r, s, b),
-            Operation::Inverse(r) => inverse::derive(r, s, b),
-            Operation::Decompose(r) => decompose::derive(r, s, b),
-        }
+        let t = self.parse(s)?;
+        t.explain(b)?;
+        Ok(t.built())
     }
 }
 
@@ -287,8 +224,7 @@ impl Options {
     fn settings(&self) -> Settings {
         Settings {
             unit: self.angle_unit,
-            precision: self.precision.unwrap_or(DEFAULT_PRECISION),
-            exact: self.exact,
+            display: self.display(),
         }
     }
 
@@ -302,9 +238,7 @@ impl Options {
     }
 
     fn builder(&self, operation: &str) -> Builder {
-        Builder::new(operation, self.settings().precision)
-            .with_wxyz(self.quat_order == QuatOrder::Wxyz)
-            .with_exact(self.exact)
+        Builder::new(operation, self.display()).with_wxyz(self.quat_order == QuatOrder::Wxyz)
     }
 }
 
@@ -351,7 +285,7 @@ pub fn compute_interpolation(
 
 /// The derivation with the readings of its fields' expressions (see [`input::Reading`]).
 fn with_readings(mut d: Derivation, s: &Settings) -> Derivation {
-    d.readings = input::take_readings(s.precision);
+    d.readings = input::take_readings(s.display.precision);
     d
 }
 
@@ -425,7 +359,9 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     input::start_readings();
     let points = read_points(&req.points, s.unit)?;
     let mut b = req.options.builder(req.operation.name());
-    let built = req.operation.derive(&s, &mut b)?;
+    let t = req.operation.parse(&s)?;
+    t.explain(&mut b)?;
+    let built = t.built();
     if !built.matrix.is_finite() {
         return Err(overflow("The resulting matrix"));
     }
@@ -436,9 +372,7 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     b.main_result(b.matrix(&built.symbol, &m_rows));
     if !points.is_empty() {
         apply_to_points(&built, &points, &mut b);
-        if let Operation::Rodrigues(r) = &req.operation {
-            rodrigues::vector_forms(r, &s, &built.matrix, &points, &mut b)?;
-        }
+        t.explain_points(&points, &mut b);
     }
     b.convention(match s.unit {
         AngleUnit::Deg => "Angles typed in degrees; radians inside.",

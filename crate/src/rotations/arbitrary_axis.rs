@@ -9,7 +9,7 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Built, Settings, Transformation};
 use crate::rotations::rodrigues;
 use crate::rotations::rotation::{axis_rows, axis_rows_cs, Axis};
 use crate::steps::math::Node;
@@ -120,13 +120,24 @@ fn read(req: &ArbitraryAxisRequest, s: &Settings) -> Result<(SevenMatrices, f64)
     Ok((SevenMatrices::new(p1, p2, theta)?, typed))
 }
 
-pub fn build(req: &ArbitraryAxisRequest, s: &Settings) -> Result<Built, FieldError> {
-    let (sm, typed) = read(req, s)?;
-    Ok(Built {
-        matrix: sm.matrix(),
-        symbol: "M".into(),
-        label: crate::formula!("R_{P_1P_2}(#)", s.typed_angle(typed)),
-    })
+/// The rotation about the axis through P1 and P2 (the 7-matrix method), read from its request.
+pub struct ArbitraryAxis {
+    s: Settings,
+    read: (SevenMatrices, f64),
+    built: Built,
+}
+
+impl ArbitraryAxis {
+    pub fn parse(req: &ArbitraryAxisRequest, s: &Settings) -> Result<Self, FieldError> {
+        let read = read(req, s)?;
+        let (sm, typed) = &read;
+        let built = Built {
+            matrix: sm.matrix(),
+            symbol: "M".into(),
+            label: crate::formula!("R_{P_1P_2}(#)", s.typed_angle(*typed)),
+        };
+        Ok(ArbitraryAxis { s: *s, read, built })
+    }
 }
 
 const FACTOR_LABELS: [&str; 7] = [
@@ -139,53 +150,62 @@ const FACTOR_LABELS: [&str; 7] = [
     "T(-P_0)",
 ];
 
-pub fn derive(
-    req: &ArbitraryAxisRequest,
-    s: &Settings,
-    b: &mut Builder,
-) -> Result<Built, FieldError> {
-    let built = build(req, s)?;
-    let (sm, typed) = read(req, s)?;
-    let v = sm.v;
-    b.step(
-        "The axis vector u = P2 − P1",
-        "The axis runs from P1 to P2; P0 = P1 is the point on it that is moved to the origin.",
-        "u = P_2 - P_1 = (x_2 - x_1,\\ y_2 - y_1,\\ z_2 - z_1)",
-        crate::formula!(
-            "u = #,\\quad P_0 = P_1 = #",
-            b.column(&sm.u.to_array()),
-            b.column(&sm.p0.to_array())
-        ),
-        vec![
-            b.vector("u", &sm.u.to_array()).keyed("axis"),
-            b.vector("P_0", &sm.p0.to_array()).keyed("p0"),
-        ],
-    );
-    let phi = [v.x.acos(), v.y.acos(), v.z.acos()].map(f64::to_degrees);
-    b.step(
+impl Transformation for ArbitraryAxis {
+    fn matrix(&self) -> DMat4 {
+        self.built.matrix
+    }
+
+    fn symbol(&self) -> String {
+        self.built.symbol.clone()
+    }
+
+    fn label(&self) -> Node {
+        self.built.label.clone()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (s, built) = (&self.s, self.built.clone());
+        let (sm, typed) = self.read.clone();
+        let v = sm.v;
+        b.step(
+            "The axis vector u = P2 − P1",
+            "The axis runs from P1 to P2; P0 = P1 is the point on it that is moved to the origin.",
+            "u = P_2 - P_1 = (x_2 - x_1,\\ y_2 - y_1,\\ z_2 - z_1)",
+            crate::formula!(
+                "u = #,\\quad P_0 = P_1 = #",
+                b.column(&sm.u.to_array()),
+                b.column(&sm.p0.to_array())
+            ),
+            vec![
+                b.vector("u", &sm.u.to_array()).keyed("axis"),
+                b.vector("P_0", &sm.p0.to_array()).keyed("p0"),
+            ],
+        );
+        let phi = [v.x.acos(), v.y.acos(), v.z.acos()].map(f64::to_degrees);
+        b.step(
         "Normalise: v and its direction cosines",
         "Dividing by the length gives the unit vector v = (αx, αy, αz); each α is the cosine of the angle between the axis and a coordinate axis, and their squares add to 1.",
         "v = \\frac{u}{\\lVert u \\rVert} = (\\alpha_x, \\alpha_y, \\alpha_z),\\quad \\cos\\phi_x = \\alpha_x,\\ \\cos\\phi_y = \\alpha_y,\\ \\cos\\phi_z = \\alpha_z,\\quad \\alpha_x^2 + \\alpha_y^2 + \\alpha_z^2 = 1",
         crate::formula!("\\lVert u \\rVert = #,\\quad v = #,\\quad \\phi_x = #^\\circ,\\ \\phi_y = #^\\circ,\\ \\phi_z = #^\\circ,\\quad \\textstyle\\sum \\alpha^2 = #", b.num(sm.length), b.column(&v.to_array()), b.num(phi[0]), b.num(phi[1]), b.num(phi[2]), b.num(v.length_squared())),
         vec![b.scalar("\\lVert u \\rVert", sm.length), b.vector("v", &v.to_array()), b.vector("\\phi\\ (^\\circ)", &phi)],
     );
-    b.step(
-        "d, the length of v's projection on the yz-plane",
-        "d is what the x-turn works with: the part of v that the turn about x can move.",
-        "d = \\sqrt{\\alpha_y^2 + \\alpha_z^2}",
-        crate::formula!(
-            "d = \\sqrt{(#)^2 + (#)^2} = #",
-            b.num_nonzero(v.y),
-            b.num_nonzero(v.z),
-            b.num_nonzero(sm.d)
-        ),
-        vec![b.scalar("d", sm.d)],
-    );
-    let (cx, sx) = sm.x_turn;
-    let theta_x = sx.atan2(cx);
-    let in_xz = from_rows(&sm.factors[5]).transform_vector3(v);
-    if sm.d > 0.0 {
         b.step(
+            "d, the length of v's projection on the yz-plane",
+            "d is what the x-turn works with: the part of v that the turn about x can move.",
+            "d = \\sqrt{\\alpha_y^2 + \\alpha_z^2}",
+            crate::formula!(
+                "d = \\sqrt{(#)^2 + (#)^2} = #",
+                b.num_nonzero(v.y),
+                b.num_nonzero(v.z),
+                b.num_nonzero(sm.d)
+            ),
+            vec![b.scalar("d", sm.d)],
+        );
+        let (cx, sx) = sm.x_turn;
+        let theta_x = sx.atan2(cx);
+        let in_xz = from_rows(&sm.factors[5]).transform_vector3(v);
+        if sm.d > 0.0 {
+            b.step(
             "Rx(θx): turn v about x into the xz-plane",
             if sm.d <= crate::text::format::INTEGER_TOLERANCE {
                 crate::say!("d = {0} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made.", crate::text::format::number_nonzero(sm.d, b.precision()))
@@ -197,33 +217,33 @@ pub fn derive(
             crate::formula!("\\cos\\theta_x = #,\\ \\sin\\theta_x = #,\\ \\theta_x = #^\\circ,\\quad R_x(\\theta_x) = #,\\quad R_x(\\theta_x)\\,v = #", b.num(cx), b.num(sx), b.num(theta_x.to_degrees()), b.mat(&sm.factors[5]), b.column(&in_xz.to_array())),
             vec![b.scalar("\\theta_x", theta_x), b.matrix("R_x(\\theta_x)", &sm.factors[5]), b.vector("R_x(\\theta_x)\\,v", &in_xz.to_array())],
         );
-    } else {
-        b.step(
+        } else {
+            b.step(
             "Rx(θx): not needed, the axis is the x axis",
             "d = 0 means αy = αz = 0: v already lies in the xz-plane (it is ±x), so αz/d is 0/0 and no x-turn is made: θx = 0 and Rx(θx) is the identity.",
             "d = 0 \\;\\Rightarrow\\; \\theta_x = 0,\\quad R_x(\\theta_x) = I",
             crate::formula!("R_x(\\theta_x) = #", b.mat(&sm.factors[5])),
             vec![b.scalar("\\theta_x", 0.0), b.matrix("R_x(\\theta_x)", &sm.factors[5])],
         );
-    }
-    let (cy, sy) = sm.y_turn;
-    let theta_y = sy.atan2(cy);
-    let on_z = from_rows(&sm.factors[4]).transform_vector3(in_xz);
-    b.step(
+        }
+        let (cy, sy) = sm.y_turn;
+        let theta_y = sy.atan2(cy);
+        let on_z = from_rows(&sm.factors[4]).transform_vector3(in_xz);
+        b.step(
         "Ry(θy): turn v about y onto the z axis",
         crate::say!("The slide's Ry(θy) has d on the diagonal and −αx top right: cos θy = d and sin θy = −αx, so θy = atan2(−αx, d) = {0}° (negative when αx > 0). Afterwards v is the z axis.", b.display().text(theta_y.to_degrees())),
         "\\cos\\theta_y = d,\\quad \\sin\\theta_y = -\\alpha_x,\\quad R_y(\\theta_y) = \\begin{bmatrix} d & 0 & -\\alpha_x & 0 \\\\ 0 & 1 & 0 & 0 \\\\ \\alpha_x & 0 & d & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("\\theta_y = #^\\circ,\\quad R_y(\\theta_y) = #,\\quad R_y(\\theta_y)R_x(\\theta_x)\\,v = #", b.num(theta_y.to_degrees()), b.mat(&sm.factors[4]), b.column(&on_z.to_array())),
         vec![b.scalar("\\theta_y", theta_y), b.matrix("R_y(\\theta_y)", &sm.factors[4]), b.vector("R_yR_x\\,v", &on_z.to_array())],
     );
-    b.step(
+        b.step(
         "Rz(θ): the rotation itself, about the aligned axis",
         "With the axis on z, the wanted rotation is the lecture's Rz(θ).",
         "R_z(\\theta) = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & 0 \\\\ \\sin\\theta & \\cos\\theta & 0 & 0 \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("\\theta = #,\\quad R_z(\\theta) = #", s.typed_angle(typed), b.mat(&sm.factors[3])),
         vec![b.matrix("R_z(\\theta)", &sm.factors[3])],
     );
-    b.step(
+        b.step(
         "Undo the alignment and the translation",
         "Rx(−θx) and Ry(−θy) are the transposes of Rx(θx) and Ry(θy) (the signs of the sines flip); T(P0) moves back.",
         "R_x(-\\theta_x) = R_x(\\theta_x)^T,\\quad R_y(-\\theta_y) = R_y(\\theta_y)^T,\\quad T(P_0)",
@@ -235,38 +255,39 @@ pub fn derive(
             b.matrix("T(-P_0)", &sm.factors[6]),
         ],
     );
-    let partials = sm.partial_products();
-    let mut numeric = Vec::new();
-    let mut values = Vec::new();
-    for (k, p) in partials.iter().enumerate() {
-        let label: String = FACTOR_LABELS[6 - k..].concat();
-        numeric.push(crate::formula!(
-            "# = #",
-            Node::label(&label),
-            b.mat(&rows(p))
-        ));
-        values.push(b.matrix(&label, &rows(p)));
-    }
-    b.step(
+        let partials = sm.partial_products();
+        let mut numeric = Vec::new();
+        let mut values = Vec::new();
+        for (k, p) in partials.iter().enumerate() {
+            let label: String = FACTOR_LABELS[6 - k..].concat();
+            numeric.push(crate::formula!(
+                "# = #",
+                Node::label(&label),
+                b.mat(&rows(p))
+            ));
+            values.push(b.matrix(&label, &rows(p)));
+        }
+        b.step(
         "Multiply the seven matrices, right to left",
         "T(−P0) acts first, so the product is built from the right; each line adds one factor on the left.",
         crate::formula!("M = #", Node::label(&FACTOR_LABELS.concat())),
         crate::steps::math::Node::lines(numeric),
         values,
     );
-    let rodrigues = rows(
-        &(DMat4::from_translation(sm.p0)
-            * rodrigues::matrix(v, sm.theta)
-            * DMat4::from_translation(-sm.p0)),
-    );
-    let m = rows(&built.matrix);
-    let gap = max_abs_difference(&m, &rodrigues);
-    b.step(
+        let rodrigues = rows(
+            &(DMat4::from_translation(sm.p0)
+                * rodrigues::matrix(v, sm.theta)
+                * DMat4::from_translation(-sm.p0)),
+        );
+        let m = rows(&built.matrix);
+        let gap = max_abs_difference(&m, &rodrigues);
+        b.step(
         "Check against Rodrigues' formula",
         "The same rotation built directly from the axis v and θ (moved to P0 the same way) agrees with the seven-matrix product.",
         "M = T(P_0)\\left(I\\cos\\theta + \\operatorname{Sym}(v)(1-\\cos\\theta) + \\operatorname{Skew}(v)\\sin\\theta\\right)T(-P_0)",
         crate::formula!("M_{\\text{Rodrigues}} = #,\\quad \\max|M - M_{\\text{Rodrigues}}| = #", b.mat(&rodrigues), b.num(gap)),
         vec![b.matrix("M_{\\text{Rodrigues}}", &rodrigues), b.scalar("\\max|M - M_{\\text{Rodrigues}}|", gap)],
     );
-    Ok(built)
+        Ok(())
+    }
 }

@@ -15,7 +15,7 @@
 use glam::{DMat3, DMat4, DQuat, DVec3};
 use serde::Deserialize;
 
-use crate::operation::Settings;
+use crate::context::Settings;
 use crate::rotations::euler::{Extraction, Gimbal, Sequence};
 use crate::rotations::quaternion::{self, canonical, norm};
 use crate::steps::math::Node;

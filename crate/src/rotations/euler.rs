@@ -14,7 +14,7 @@
 use glam::{DMat4, DQuat, DVec3, EulerRot};
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Built, Settings, Transformation};
 use crate::rotations::rotation::{axis_matrix, axis_symbolic, Axis};
 use crate::steps::math::Node;
 use crate::steps::Builder;
@@ -562,91 +562,116 @@ fn factor_label(axis: Axis, k: usize, intrinsic: bool) -> String {
     format!("R_{{{}}}(\\theta_{})", a, k + 1)
 }
 
-pub fn build(req: &EulerRequest, s: &Settings) -> Result<Built, FieldError> {
-    let (seq, rad, typed) = read(req, s)?;
-    Ok(Built {
-        matrix: seq.matrix(rad),
-        symbol: "R".into(),
-        label: crate::formula!(
-            "R_{#}(#)",
-            Node::Text(seq.name()),
-            Node::join(typed.iter().map(|&t| s.typed_angle(t)), ", ")
-        ),
-    })
+/// R from three Euler angles, read from its request.
+pub struct EulerRotation {
+    s: Settings,
+    read: (Sequence, [f64; 3], [f64; 3]),
+    built: Built,
 }
 
-pub fn derive(req: &EulerRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let built = build(req, s)?;
-    let (seq, rad, typed) = read(req, s)?;
-    let eq = seq.equivalent();
-    let kind = crate::steps::sentence::Sentence::from(if seq.intrinsic {
-        "intrinsic (about the moving axes)"
-    } else {
-        "extrinsic (about the fixed axes)"
-    });
-    let order = seq.product_order();
-    let symbolic_product: String = order
-        .iter()
-        .map(|&(a, k)| factor_label(a, k, seq.intrinsic))
-        .collect();
-    let three = match seq.threejs() {
-        Some(o) => crate::say!("three.js order '{0}' (angles given by axis)", o),
-        None => "three.js has no proper-Euler orders".into(),
-    };
-    b.step(
+impl EulerRotation {
+    pub fn parse(req: &EulerRequest, s: &Settings) -> Result<Self, FieldError> {
+        let read = read(req, s)?;
+        let (seq, rad, typed) = read;
+        let built = Built {
+            matrix: seq.matrix(rad),
+            symbol: "R".into(),
+            label: crate::formula!(
+                "R_{#}(#)",
+                Node::Text(seq.name()),
+                Node::join(typed.iter().map(|&t| s.typed_angle(t)), ", ")
+            ),
+        };
+        Ok(EulerRotation { s: *s, read, built })
+    }
+}
+
+impl Transformation for EulerRotation {
+    fn matrix(&self) -> DMat4 {
+        self.built.matrix
+    }
+
+    fn symbol(&self) -> String {
+        self.built.symbol.clone()
+    }
+
+    fn label(&self) -> Node {
+        self.built.label.clone()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (s, built) = (&self.s, self.built.clone());
+        let (seq, rad, typed) = self.read;
+        let eq = seq.equivalent();
+        let kind = crate::steps::sentence::Sentence::from(if seq.intrinsic {
+            "intrinsic (about the moving axes)"
+        } else {
+            "extrinsic (about the fixed axes)"
+        });
+        let order = seq.product_order();
+        let symbolic_product: String = order
+            .iter()
+            .map(|&(a, k)| factor_label(a, k, seq.intrinsic))
+            .collect();
+        let three = match seq.threejs() {
+            Some(o) => crate::say!("three.js order '{0}' (angles given by axis)", o),
+            None => "three.js has no proper-Euler orders".into(),
+        };
+        b.step(
         crate::say!("The convention: {0} {1}", seq.name(), crate::steps::sentence::Sentence::from(if seq.intrinsic { "intrinsic" } else { "extrinsic" })),
         crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::steps::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
         crate::formula!("R = #", Node::label(&symbolic_product)),
         crate::formula!("\\theta_1 = #,\\ \\theta_2 = #,\\ \\theta_3 = #", s.typed_angle(typed[0]), s.typed_angle(typed[1]), s.typed_angle(typed[2])),
         vec![b.vector("\\theta\\ (\\text{rad})", &rad)],
     );
-    let mut values = Vec::new();
-    let mut numeric = Vec::new();
-    let mut symbolic = Vec::new();
-    for &(a, k) in &order {
-        let label = factor_label(a, k, seq.intrinsic);
-        let r = rows(&axis_matrix(a, rad[k]));
-        symbolic.push(crate::formula!(
-            "# = #",
-            Node::label(&label),
-            axis_symbolic(a, &format!("\\theta_{}", k + 1))
-        ));
-        numeric.push(crate::formula!("# = #", Node::label(&label), b.mat(&r)));
-        values.push(b.matrix(&label, &r));
+        let mut values = Vec::new();
+        let mut numeric = Vec::new();
+        let mut symbolic = Vec::new();
+        for &(a, k) in &order {
+            let label = factor_label(a, k, seq.intrinsic);
+            let r = rows(&axis_matrix(a, rad[k]));
+            symbolic.push(crate::formula!(
+                "# = #",
+                Node::label(&label),
+                axis_symbolic(a, &format!("\\theta_{}", k + 1))
+            ));
+            numeric.push(crate::formula!("# = #", Node::label(&label), b.mat(&r)));
+            values.push(b.matrix(&label, &r));
+        }
+        b.step(
+            "The three elementary rotations",
+            "Each turn is one of the lecture's Rx, Ry, Rz with its own angle.",
+            Node::join(symbolic, ",\\quad "),
+            Node::join(numeric, ",\\quad "),
+            values,
+        );
+        let [(a0, k0), (a1, k1), (a2, k2)] = order;
+        let right = axis_matrix(a1, rad[k1]) * axis_matrix(a2, rad[k2]);
+        let right_label = format!(
+            "{}{}",
+            factor_label(a1, k1, seq.intrinsic),
+            factor_label(a2, k2, seq.intrinsic)
+        );
+        b.step(
+            "Multiply, right to left",
+            "First the two rightmost matrices, then the leftmost one times that product.",
+            crate::formula!(
+                "#,\\quad R = #\\,(#)",
+                Node::label(&right_label),
+                Node::label(&factor_label(a0, k0, seq.intrinsic)),
+                Node::label(&right_label)
+            ),
+            crate::formula!(
+                "# = #,\\quad R = #",
+                Node::label(&right_label),
+                b.mat(&rows(&right)),
+                b.mat(&rows(&built.matrix))
+            ),
+            vec![
+                b.matrix(&right_label, &rows(&right)),
+                b.matrix("R", &rows(&built.matrix)),
+            ],
+        );
+        Ok(())
     }
-    b.step(
-        "The three elementary rotations",
-        "Each turn is one of the lecture's Rx, Ry, Rz with its own angle.",
-        Node::join(symbolic, ",\\quad "),
-        Node::join(numeric, ",\\quad "),
-        values,
-    );
-    let [(a0, k0), (a1, k1), (a2, k2)] = order;
-    let right = axis_matrix(a1, rad[k1]) * axis_matrix(a2, rad[k2]);
-    let right_label = format!(
-        "{}{}",
-        factor_label(a1, k1, seq.intrinsic),
-        factor_label(a2, k2, seq.intrinsic)
-    );
-    b.step(
-        "Multiply, right to left",
-        "First the two rightmost matrices, then the leftmost one times that product.",
-        crate::formula!(
-            "#,\\quad R = #\\,(#)",
-            Node::label(&right_label),
-            Node::label(&factor_label(a0, k0, seq.intrinsic)),
-            Node::label(&right_label)
-        ),
-        crate::formula!(
-            "# = #,\\quad R = #",
-            Node::label(&right_label),
-            b.mat(&rows(&right)),
-            b.mat(&rows(&built.matrix))
-        ),
-        vec![
-            b.matrix(&right_label, &rows(&right)),
-            b.matrix("R", &rows(&built.matrix)),
-        ],
-    );
-    Ok(built)
 }

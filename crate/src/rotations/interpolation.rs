@@ -15,7 +15,7 @@
 use glam::{DQuat, DVec4};
 use serde::{Deserialize, Serialize};
 
-use crate::operation::Settings;
+use crate::context::Settings;
 use crate::rotations::conversions::axis_angle_to_quat;
 use crate::rotations::euler::Sequence;
 use crate::rotations::quaternion::{self, angle_between, conjugate, exp, hamilton, log, norm};

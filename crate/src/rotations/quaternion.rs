@@ -11,7 +11,7 @@
 use glam::{DQuat, DVec3};
 use serde::Deserialize;
 
-use crate::operation::Settings;
+use crate::context::Settings;
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};

@@ -5,7 +5,7 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Built, Settings, Transformation};
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, Direction, FieldError};
@@ -60,6 +60,7 @@ pub struct RodriguesRequest {
     pub angle: String,
 }
 
+#[derive(Clone)]
 struct Read {
     axis: Direction,
     theta: f64,
@@ -72,13 +73,24 @@ fn read(req: &RodriguesRequest, s: &Settings) -> Result<Read, FieldError> {
     Ok(Read { axis, theta, typed })
 }
 
-pub fn build(req: &RodriguesRequest, s: &Settings) -> Result<Built, FieldError> {
-    let r = read(req, s)?;
-    Ok(Built {
-        matrix: matrix(r.axis.unit, r.theta),
-        symbol: "R".into(),
-        label: crate::formula!("R_{a}(#)", s.typed_angle(r.typed)),
-    })
+/// The rotation about an axis through the origin (Rodrigues), read from its request.
+pub struct Rodrigues {
+    s: Settings,
+    read: Read,
+    built: Built,
+}
+
+impl Rodrigues {
+    pub fn parse(req: &RodriguesRequest, s: &Settings) -> Result<Self, FieldError> {
+        let read = read(req, s)?;
+        let r = &read;
+        let built = Built {
+            matrix: matrix(r.axis.unit, r.theta),
+            symbol: "R".into(),
+            label: crate::formula!("R_{a}(#)", s.typed_angle(r.typed)),
+        };
+        Ok(Rodrigues { s: *s, read, built })
+    }
 }
 
 /// Writes the normalisation step shared by every construction that takes an axis.
@@ -102,55 +114,66 @@ pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
     );
 }
 
-pub fn derive(req: &RodriguesRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let built = build(req, s)?;
-    let r = read(req, s)?;
-    let a = r.axis.unit;
-    normalise_step(b, "a", &r.axis);
-    let (sin, cos) = r.theta.sin_cos();
-    let (sy, sk) = (sym(a), skew(a));
-    b.step(
+impl Transformation for Rodrigues {
+    fn explain_points(&self, points: &[glam::DVec4], b: &mut Builder) {
+        vector_forms(&self.read, &self.built.matrix, points, b);
+    }
+
+    fn matrix(&self) -> DMat4 {
+        self.built.matrix
+    }
+
+    fn symbol(&self) -> String {
+        self.built.symbol.clone()
+    }
+
+    fn label(&self) -> Node {
+        self.built.label.clone()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (s, built) = (&self.s, self.built.clone());
+        let r = self.read.clone();
+        let a = r.axis.unit;
+        normalise_step(b, "a", &r.axis);
+        let (sin, cos) = r.theta.sin_cos();
+        let (sy, sk) = (sym(a), skew(a));
+        b.step(
         "Symmetric and skew matrices of a",
         "Sym(a) = a·aᵀ projects onto the axis (Sym(a)·x = a(a·x)); Skew(a) makes the cross product (Skew(a)·x = a × x).",
         "\\operatorname{Sym}(a) = \\begin{bmatrix} a_x^2 & a_xa_y & a_xa_z \\\\ a_xa_y & a_y^2 & a_ya_z \\\\ a_xa_z & a_ya_z & a_z^2 \\end{bmatrix},\\quad \\operatorname{Skew}(a) = \\begin{bmatrix} 0 & -a_z & a_y \\\\ a_z & 0 & -a_x \\\\ -a_y & a_x & 0 \\end{bmatrix}",
         crate::formula!("\\operatorname{Sym}(a) = #,\\quad \\operatorname{Skew}(a) = #", b.mat3(&sy), b.mat3(&sk)),
         vec![b.matrix3("\\operatorname{Sym}(a)", &sy), b.matrix3("\\operatorname{Skew}(a)", &sk)],
     );
-    let (t1, t2, t3) = (
-        scaled(&IDENTITY3, cos),
-        scaled(&sy, 1.0 - cos),
-        scaled(&sk, sin),
-    );
-    b.step(
+        let (t1, t2, t3) = (
+            scaled(&IDENTITY3, cos),
+            scaled(&sy, 1.0 - cos),
+            scaled(&sk, sin),
+        );
+        b.step(
         "The three weighted terms",
         "Each matrix is weighted by its factor: cos θ, 1 − cos θ and sin θ.",
         "I\\cos\\theta,\\quad \\operatorname{Sym}(a)(1-\\cos\\theta),\\quad \\operatorname{Skew}(a)\\sin\\theta",
         crate::formula!("\\theta = #,\\ \\cos\\theta = #,\\ 1-\\cos\\theta = #,\\ \\sin\\theta = #:\\quad #,\\quad #,\\quad #", s.typed_angle(r.typed), b.num(cos), b.num(1.0 - cos), b.num(sin), b.mat3(&t1), b.mat3(&t2), b.mat3(&t3)),
         vec![b.matrix3("I\\cos\\theta", &t1), b.matrix3("\\operatorname{Sym}(a)(1-\\cos\\theta)", &t2), b.matrix3("\\operatorname{Skew}(a)\\sin\\theta", &t3)],
     );
-    let rm = rows3(&built.matrix);
-    b.step(
+        let rm = rows3(&built.matrix);
+        b.step(
         "Add them: the rotation matrix",
         "The sum is the lecture's written-out matrix; its diagonal entries are a² + cos θ(1 − a²).",
         "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta = \\begin{bmatrix} a_x^2+\\cos\\theta(1-a_x^2) & a_xa_y(1-\\cos\\theta)-a_z\\sin\\theta & a_xa_z(1-\\cos\\theta)+a_y\\sin\\theta \\\\ a_xa_y(1-\\cos\\theta)+a_z\\sin\\theta & a_y^2+\\cos\\theta(1-a_y^2) & a_ya_z(1-\\cos\\theta)-a_x\\sin\\theta \\\\ a_xa_z(1-\\cos\\theta)-a_y\\sin\\theta & a_ya_z(1-\\cos\\theta)+a_x\\sin\\theta & a_z^2+\\cos\\theta(1-a_z^2) \\end{bmatrix}",
         crate::formula!("R = #", b.mat3(&rm)),
         vec![b.matrix3("R", &rm)],
     );
-    Ok(built)
+        Ok(())
+    }
 }
 
 /// The vector-component form for each of the points to transform (the first few): the same
 /// answers as the matrix (p′ = R·p), found the other way, so both forms are shown for one list
 /// of points.
-pub fn vector_forms(
-    req: &RodriguesRequest,
-    s: &Settings,
-    m: &DMat4,
-    points: &[glam::DVec4],
-    b: &mut Builder,
-) -> Result<(), FieldError> {
+fn vector_forms(r: &Read, m: &DMat4, points: &[glam::DVec4], b: &mut Builder) {
     const WRITTEN_OUT: usize = 3;
-    let r = read(req, s)?;
     let a = r.axis.unit;
     let (sin, cos) = r.theta.sin_cos();
     for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {
@@ -174,5 +197,4 @@ pub fn vector_forms(
             ],
         );
     }
-    Ok(())
 }

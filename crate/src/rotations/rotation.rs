@@ -7,7 +7,7 @@
 use glam::DMat4;
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Settings, Transformation};
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
@@ -114,58 +114,83 @@ pub struct RotateRequest {
     pub angle: String,
 }
 
-pub fn build(req: &RotateRequest, s: &Settings) -> Result<Built, FieldError> {
-    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
-    let a = req.axis.letter();
-    Ok(Built {
-        matrix: axis_matrix(req.axis, theta),
-        symbol: format!("R_{a}(\\theta)"),
-        label: crate::formula!("R_#(#)", a, s.typed_angle(typed)),
-    })
+/// Rx, Ry or Rz, read from its request.
+pub struct Rotation {
+    axis: Axis,
+    /// θ in radians, and as typed.
+    theta: f64,
+    typed: f64,
+    s: Settings,
 }
 
-/// Rx, Ry or Rz with the angle, the symbolic and numeric matrix and the inverse check.
-pub fn derive(req: &RotateRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let built = build(req, s)?;
-    let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
-    let a = req.axis.letter();
-    let (sin, cos) = theta.sin_cos();
-    b.step(
-        "The angle",
-        "The core works in radians; cos θ and sin θ are all the matrix needs.",
-        "\\theta_{\\text{rad}} = \\theta^\\circ \\cdot \\frac{\\pi}{180}",
-        crate::formula!(
-            "\\theta = # = #\\ \\text{rad},\\quad \\cos\\theta = #,\\quad \\sin\\theta = #",
-            s.typed_angle(typed),
-            b.num(theta),
-            b.num(cos),
-            b.num(sin)
-        ),
-        vec![
-            b.scalar("\\theta", theta),
-            b.scalar("\\cos\\theta", cos),
-            b.scalar("\\sin\\theta", sin),
-        ],
-    );
-    let r = rows(&built.matrix);
-    b.step(
+impl Rotation {
+    pub fn parse(req: &RotateRequest, s: &Settings) -> Result<Self, FieldError> {
+        let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
+        Ok(Rotation {
+            axis: req.axis,
+            theta,
+            typed,
+            s: *s,
+        })
+    }
+}
+
+impl Transformation for Rotation {
+    fn matrix(&self) -> DMat4 {
+        axis_matrix(self.axis, self.theta)
+    }
+
+    fn symbol(&self) -> String {
+        format!("R_{}(\\theta)", self.axis.letter())
+    }
+
+    fn label(&self) -> Node {
+        crate::formula!("R_#(#)", self.axis.letter(), self.s.typed_angle(self.typed))
+    }
+
+    /// Rx, Ry or Rz with the angle, the symbolic and numeric matrix and the inverse check.
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (s, built, theta, typed) = (&self.s, self.built(), self.theta, self.typed);
+        let req = self;
+        let a = req.axis.letter();
+        let (sin, cos) = theta.sin_cos();
+        b.step(
+            "The angle",
+            "The core works in radians; cos θ and sin θ are all the matrix needs.",
+            "\\theta_{\\text{rad}} = \\theta^\\circ \\cdot \\frac{\\pi}{180}",
+            crate::formula!(
+                "\\theta = # = #\\ \\text{rad},\\quad \\cos\\theta = #,\\quad \\sin\\theta = #",
+                s.typed_angle(typed),
+                b.num(theta),
+                b.num(cos),
+                b.num(sin)
+            ),
+            vec![
+                b.scalar("\\theta", theta),
+                b.scalar("\\cos\\theta", cos),
+                b.scalar("\\sin\\theta", sin),
+            ],
+        );
+        let r = rows(&built.matrix);
+        b.step(
         crate::say!("The rotation matrix R{0}(θ)", a),
         crate::say!("A rotation about the {0} axis leaves {0} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis: {1}.", a, axis_equations_plain(req.axis)),
         crate::formula!("# = # \\quad\\Longleftrightarrow\\quad #", Node::label(&built.symbol), axis_symbolic(req.axis, "\\theta"), axis_equations(req.axis)),
         crate::formula!("# = #", Node::label(&built.symbol), b.mat(&r)),
         vec![b.matrix(&built.symbol, &r)],
     );
-    let t = rows(&built.matrix.transpose());
-    let neg = axis_rows(req.axis, -theta);
-    let gap = crate::transformations::matrix::max_abs_difference(&t, &neg);
-    b.step(
+        let t = rows(&built.matrix.transpose());
+        let neg = axis_rows(req.axis, -theta);
+        let gap = crate::transformations::matrix::max_abs_difference(&t, &neg);
+        b.step(
         "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)",
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
         crate::formula!("R_#^{-1}(\\theta) = R_#(-\\theta) = R_#^{T}(\\theta)", a, a, a),
         crate::formula!("R_#^{T}(\\theta) = #,\\quad \\max|R^T - R(-\\theta)| = #", a, b.mat(&t), b.num(gap)),
         vec![b.matrix(&format!("R_{}^{{-1}}(\\theta)", a), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap)],
     );
-    Ok(built)
+        Ok(())
+    }
 }
 
 fn axis_equations_plain(axis: Axis) -> &'static str {

@@ -202,12 +202,9 @@ pub struct Builder {
 }
 
 impl Builder {
-    pub fn new(operation: &str, precision: u32) -> Self {
+    pub fn new(operation: &str, display: Display) -> Self {
         Builder {
-            display: Display {
-                precision,
-                exact: false,
-            },
+            display,
             wxyz: false,
             derivation: Derivation {
                 operation: operation.to_string(),
@@ -224,21 +221,13 @@ impl Builder {
         self.display.precision
     }
 
-    /// Show exact forms (√3/2) where a value is exact to within 1e-12.
-    pub fn with_exact(mut self, exact: bool) -> Self {
-        self.display.exact = exact;
-        self
-    }
-
     pub fn display(&self) -> Display {
         self.display
     }
 
     /// A new builder with the same display settings (for a derivation nested in another).
     pub fn sibling(&self, operation: &str) -> Builder {
-        Builder::new(operation, self.display.precision)
-            .with_exact(self.display.exact)
-            .with_wxyz(self.wxyz)
+        Builder::new(operation, self.display).with_wxyz(self.wxyz)
     }
 
     /// Show quaternions w first (w, x, y, z) instead of the lecture's x, y, z, w.

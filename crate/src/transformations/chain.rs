@@ -5,7 +5,8 @@
 use glam::DMat4;
 use serde::Deserialize;
 
-use crate::operation::{Built, Operation, Settings};
+use crate::context::{Built, Settings, Transformation};
+use crate::operation::Operation;
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
@@ -30,43 +31,62 @@ fn read_matrix(req: &MatrixRequest, unit: input::AngleUnit) -> Result<Rows4, Fie
     }
 }
 
-pub fn build_matrix(req: &MatrixRequest, s: &Settings) -> Result<Built, FieldError> {
-    Ok(Built {
-        matrix: from_rows(&read_matrix(req, s.unit)?),
-        symbol: "M".into(),
-        label: "M".into(),
-    })
+/// A matrix as entered (typed or pasted), read from its request.
+pub struct Matrix<'a> {
+    req: &'a MatrixRequest,
+    s: Settings,
+    matrix: DMat4,
 }
 
-pub fn derive_matrix(
-    req: &MatrixRequest,
-    s: &Settings,
-    b: &mut Builder,
-) -> Result<Built, FieldError> {
-    let built = build_matrix(req, s)?;
-    let r = rows(&built.matrix);
-    b.step(
-        "The matrix as entered",
-        match req
-            .paste
-            .as_deref()
-            .map(str::trim)
-            .filter(|t| !t.is_empty())
-            .and_then(|t| crate::text::paste::parse(t, s.unit).ok())
-        {
-            Some(p) => crate::say!(
-                "Read as a {0} ({1}×{2}), row by row as on paper.",
-                p.format.name(),
-                p.shape().0,
-                p.shape().1
-            ),
-            None => "Read row by row, as on paper.".into(),
-        },
-        "M = [m_{ij}]",
-        crate::formula!("M = #", b.mat(&r)),
-        vec![b.matrix("M", &r)],
-    );
-    Ok(built)
+impl<'a> Matrix<'a> {
+    pub fn parse(req: &'a MatrixRequest, s: &Settings) -> Result<Self, FieldError> {
+        Ok(Matrix {
+            req,
+            s: *s,
+            matrix: from_rows(&read_matrix(req, s.unit)?),
+        })
+    }
+}
+
+impl Transformation for Matrix<'_> {
+    fn matrix(&self) -> DMat4 {
+        self.matrix
+    }
+
+    fn symbol(&self) -> String {
+        "M".into()
+    }
+
+    fn label(&self) -> Node {
+        "M".into()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (req, s) = (self.req, &self.s);
+        let r = rows(&self.matrix);
+        b.step(
+            "The matrix as entered",
+            match req
+                .paste
+                .as_deref()
+                .map(str::trim)
+                .filter(|t| !t.is_empty())
+                .and_then(|t| crate::text::paste::parse(t, s.unit).ok())
+            {
+                Some(p) => crate::say!(
+                    "Read as a {0} ({1}×{2}), row by row as on paper.",
+                    p.format.name(),
+                    p.shape().0,
+                    p.shape().1
+                ),
+                None => "Read row by row, as on paper.".into(),
+            },
+            "M = [m_{ij}]",
+            crate::formula!("M = #", b.mat(&r)),
+            vec![b.matrix("M", &r)],
+        );
+        Ok(())
+    }
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -116,66 +136,80 @@ pub fn product(items: &[Built]) -> DMat4 {
         .fold(DMat4::IDENTITY, |acc, it| it.matrix * acc)
 }
 
-pub fn build(req: &ChainRequest, s: &Settings) -> Result<Built, FieldError> {
-    let items = build_items(req, s)?;
-    Ok(Built {
-        matrix: product(&items),
-        symbol: "M".into(),
-        label: "M".into(),
-    })
+/// A chain of transformations, read from its request (each item read once).
+pub struct Chain {
+    items: Vec<Built>,
+}
+
+impl Chain {
+    pub fn parse(req: &ChainRequest, s: &Settings) -> Result<Self, FieldError> {
+        Ok(Chain {
+            items: build_items(req, s)?,
+        })
+    }
 }
 
 fn item_symbol(k: usize) -> String {
     format!("M_{{{}}}", k + 1)
 }
 
-pub fn derive(req: &ChainRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let items = build_items(req, s)?;
-    let n = items.len();
-    let written: Vec<String> = (0..n).rev().map(item_symbol).collect();
-    let mut defs = Vec::new();
-    let mut values = Vec::new();
-    for (k, it) in items.iter().enumerate() {
-        let r = rows(&it.matrix);
-        defs.push(crate::formula!(
-            "# = # = #",
-            Node::label(&item_symbol(k)),
-            &it.label,
-            b.mat(&r)
-        ));
-        values.push(b.matrix(&item_symbol(k), &r));
+impl Transformation for Chain {
+    fn matrix(&self) -> DMat4 {
+        product(&self.items)
     }
-    b.step(
+
+    fn symbol(&self) -> String {
+        "M".into()
+    }
+
+    fn label(&self) -> Node {
+        "M".into()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let items = &self.items;
+        let n = items.len();
+        let written: Vec<String> = (0..n).rev().map(item_symbol).collect();
+        let mut defs = Vec::new();
+        let mut values = Vec::new();
+        for (k, it) in items.iter().enumerate() {
+            let r = rows(&it.matrix);
+            defs.push(crate::formula!(
+                "# = # = #",
+                Node::label(&item_symbol(k)),
+                &it.label,
+                b.mat(&r)
+            ));
+            values.push(b.matrix(&item_symbol(k), &r));
+        }
+        b.step(
         "The transformations, in the order they act",
         "With column vectors (p′ = M·p) the first transformation stands rightmost: M₁ acts first, so the product is written Mₙ ⋯ M₂·M₁.",
         crate::formula!("M = #", Node::label(&written.join("\\,"))),
         crate::steps::math::Node::lines(defs),
         values,
     );
-    let mut acc = DMat4::IDENTITY;
-    let mut numeric = Vec::new();
-    let mut partials = Vec::new();
-    for (k, it) in items.iter().enumerate() {
-        acc = it.matrix * acc;
-        let label: String = (0..=k).rev().map(item_symbol).collect();
-        numeric.push(crate::formula!(
-            "# = #",
-            Node::label(&label),
-            b.mat(&rows(&acc))
-        ));
-        partials.push(b.matrix(&label, &rows(&acc)));
-    }
-    b.step(
+        let mut acc = DMat4::IDENTITY;
+        let mut numeric = Vec::new();
+        let mut partials = Vec::new();
+        for (k, it) in items.iter().enumerate() {
+            acc = it.matrix * acc;
+            let label: String = (0..=k).rev().map(item_symbol).collect();
+            numeric.push(crate::formula!(
+                "# = #",
+                Node::label(&label),
+                b.mat(&rows(&acc))
+            ));
+            partials.push(b.matrix(&label, &rows(&acc)));
+        }
+        b.step(
         "Multiply, one transformation at a time",
         "Each partial product puts the next transformation on the left of what has been done so far.",
         crate::formula!("M = #", Node::label(&written.join("\\,"))),
         crate::steps::math::Node::lines(numeric),
         partials,
     );
-    crate::transformations::inverse::determinant_step(b, &acc);
-    Ok(Built {
-        matrix: acc,
-        symbol: "M".into(),
-        label: "M".into(),
-    })
+        crate::transformations::inverse::determinant_step(b, &acc);
+        Ok(())
+    }
 }

@@ -8,7 +8,9 @@
 use glam::{DMat3, DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Operation, Settings};
+use crate::context::{Settings, Transformation};
+use crate::operation::Operation;
+use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
 use crate::transformations::inverse::is_singular;
@@ -98,81 +100,111 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
     })
 }
 
-pub fn build(req: &DecomposeRequest, s: &Settings) -> Result<Built, FieldError> {
-    crate::text::input::readings_within("of", || req.of.build(s)).map_err(|e| e.within("of", ""))
+/// The matrix of an operation and its factors, read from its request (the operand read once,
+/// with its fields named `of.…`).
+pub struct Decompose {
+    m: DMat4,
+    d: Decomposition,
+    s: Settings,
+}
+
+impl Decompose {
+    pub fn parse(req: &DecomposeRequest, s: &Settings) -> Result<Self, FieldError> {
+        let m = crate::text::input::readings_within("of", || req.of.build(s))
+            .map_err(|e| e.within("of", ""))?
+            .matrix;
+        Ok(Decompose {
+            m,
+            d: decompose(&m, "of")?,
+            s: *s,
+        })
+    }
 }
 
 fn r3(m: &DMat3) -> Rows3 {
     rows3(&DMat4::from_mat3(*m))
 }
 
-pub fn derive(req: &DecomposeRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let of = build(req, s)?;
-    let m = of.matrix;
-    b.step(
+impl Transformation for Decompose {
+    fn matrix(&self) -> DMat4 {
+        self.m
+    }
+
+    fn symbol(&self) -> String {
+        "M".into()
+    }
+
+    fn label(&self) -> Node {
+        "M".into()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (m, s) = (self.m, &self.s);
+        b.step(
         "The matrix to decompose",
         "An affine matrix has bottom row 0 0 0 1; its upper-left 3×3 block A carries rotation, scale and shear, its last column the translation.",
         "M = \\begin{bmatrix} A & t \\\\ 0 & 1 \\end{bmatrix}",
         crate::formula!("M = #", b.mat(&rows(&m))),
         vec![b.matrix("M", &rows(&m))],
     );
-    let d = decompose(&m, "of")?;
-    b.step(
-        "Translation",
-        "The last column is where the origin goes.",
-        "t = (m_{14}, m_{24}, m_{34})",
-        crate::formula!("t = #", b.column(&d.translation.to_array())),
-        vec![b.vector("t", &d.translation.to_array())],
-    );
-    // R as an axis and a signed angle (in the page's unit): the axis is turned so that its
-    // largest component is positive, and the angle carries the sign (−30° about z, not 30°
-    // about −z); θ = 2·atan2(|v|, w) of R's quaternion, accurate for small angles too.
-    let q = crate::rotations::conversions::rows_to_quat(&r3(&d.rotation));
-    let (axis, mut theta) = crate::rotations::conversions::quat_to_axis_angle(q);
-    let mut axis = axis.unwrap_or(glam::DVec3::Z);
-    if theta > std::f64::consts::PI {
-        theta -= std::f64::consts::TAU;
-    }
-    let big = axis.abs().max_element();
-    if axis
-        .to_array()
-        .iter()
-        .find(|c| c.abs() == big)
-        .is_some_and(|c| *c < 0.0)
-    {
-        axis = -axis;
-        theta = -theta;
-    }
-    let shown_angle = s.unit.from_radians(theta);
-    b.step(
+        let d = self.d;
+        b.step(
+            "Translation",
+            "The last column is where the origin goes.",
+            "t = (m_{14}, m_{24}, m_{34})",
+            crate::formula!("t = #", b.column(&d.translation.to_array())),
+            vec![b.vector("t", &d.translation.to_array())],
+        );
+        // R as an axis and a signed angle (in the page's unit): the axis is turned so that its
+        // largest component is positive, and the angle carries the sign (−30° about z, not 30°
+        // about −z); θ = 2·atan2(|v|, w) of R's quaternion, accurate for small angles too.
+        let q = crate::rotations::conversions::rows_to_quat(&r3(&d.rotation));
+        let (axis, mut theta) = crate::rotations::conversions::quat_to_axis_angle(q);
+        let mut axis = axis.unwrap_or(glam::DVec3::Z);
+        if theta > std::f64::consts::PI {
+            theta -= std::f64::consts::TAU;
+        }
+        let big = axis.abs().max_element();
+        if axis
+            .to_array()
+            .iter()
+            .find(|c| c.abs() == big)
+            .is_some_and(|c| *c < 0.0)
+        {
+            axis = -axis;
+            theta = -theta;
+        }
+        let shown_angle = s.unit.from_radians(theta);
+        b.step(
         "Rotation: Gram–Schmidt on the columns of A",
         "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1. R turns by θ about the unit axis a (θ = 2·atan2(|v|, w) of its quaternion; the axis is taken with its largest component positive, so θ carries the sign).",
         "A = R\\,U,\\quad R^T R = I,\\quad \\det R = 1,\\quad R = R_{\\mathbf{a}}(\\theta)",
         crate::formula!("R = #,\\quad \\mathbf{a} = #,\\quad \\theta = #", b.mat3(&r3(&d.rotation)), b.column(&axis.to_array()), s.typed_angle(shown_angle)),
         vec![b.matrix3("R", &r3(&d.rotation)), b.vector("\\mathbf{a}", &axis.to_array()), b.scalar("\\theta", shown_angle)],
     );
-    b.step(
+        b.step(
         "Scale and shear: U = H·S",
         "The diagonal of U holds the scale factors; dividing each column of U by its factor leaves a unit upper-triangular shear H (x′ = x + h_xy·y + h_xz·z, y′ = y + h_yz·z).",
         "U = H\\,S,\\quad S = \\operatorname{diag}(s_x, s_y, s_z),\\quad H = \\begin{bmatrix} 1 & h_{xy} & h_{xz} \\\\ 0 & 1 & h_{yz} \\\\ 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("s = #,\\quad H = #", b.column(&d.scale.to_array()), b.mat3(&r3(&d.shear))),
         vec![b.vector("s", &d.scale.to_array()), b.matrix3("H", &r3(&d.shear))],
     );
-    let back = d.recompose();
-    let gap = max_abs_difference(&rows(&back), &rows(&m));
-    b.step(
+        let back = d.recompose();
+        let gap = max_abs_difference(&rows(&back), &rows(&m));
+        b.step(
         "Check: T·R·H·S = M",
         "Multiplying the factors back (scale first, then shear, rotation, translation) gives the matrix again.",
         "M = T(t)\\,R\\,H\\,S",
         crate::formula!("T R H S = #,\\quad \\max|TRHS - M| = #", b.mat(&rows(&back)), b.num(gap)),
         vec![b.matrix("TRHS", &rows(&back)), b.scalar("\\max|TRHS - M|", gap)],
     );
-    // Each factor is an answer of its own (copied and checked like the main result).
-    b.result(b.vector("t", &d.translation.to_array()));
-    b.result(b.matrix3("R", &r3(&d.rotation)));
-    b.result(b.vector("\\mathbf{a}", &axis.to_array()));
-    b.result(b.scalar("\\theta", shown_angle));
-    b.result(b.matrix3("H", &r3(&d.shear)));
-    b.result(b.vector("s", &d.scale.to_array()));
-    Ok(of)
+        // Each factor is an answer of its own (copied and checked like the main result).
+        b.result(b.vector("t", &d.translation.to_array()));
+        b.result(b.matrix3("R", &r3(&d.rotation)));
+        b.result(b.vector("\\mathbf{a}", &axis.to_array()));
+        b.result(b.scalar("\\theta", shown_angle));
+        b.result(b.matrix3("H", &r3(&d.shear)));
+        b.result(b.vector("s", &d.scale.to_array()));
+        Ok(())
+    }
 }

@@ -5,7 +5,9 @@
 use glam::{DMat3, DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Operation, Settings};
+use crate::context::{Settings, Transformation};
+use crate::operation::Operation;
+use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
 use crate::transformations::matrix::max_abs_difference;
@@ -89,68 +91,82 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
     Ok(m.inverse())
 }
 
-pub fn build(req: &InverseRequest, s: &Settings) -> Result<Built, FieldError> {
-    let of = crate::text::input::readings_within("of", || req.of.build(s))
-        .map_err(|e| e.within("of", ""))?;
-    Ok(Built {
-        matrix: invert(&of.matrix, "of")?,
-        symbol: "M^{-1}".into(),
-        label: crate::formula!("\\left(#\\right)^{-1}", of.label),
-    })
+/// M⁻¹ of an operation, read from its request (the operand read once, with its fields named
+/// `of.…`).
+pub struct Inverse<'a> {
+    of: Box<dyn Transformation + 'a>,
+    inv: DMat4,
 }
 
-pub fn derive(req: &InverseRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let of = {
+impl<'a> Inverse<'a> {
+    pub fn parse(req: &'a InverseRequest, s: &Settings) -> Result<Self, FieldError> {
+        let of = crate::text::input::readings_within("of", || req.of.parse(s))
+            .map_err(|e| e.within("of", ""))?;
+        let inv = invert(&of.matrix(), "of")?;
+        Ok(Inverse { of, inv })
+    }
+}
+
+impl Transformation for Inverse<'_> {
+    fn matrix(&self) -> DMat4 {
+        self.inv
+    }
+
+    fn symbol(&self) -> String {
+        "M^{-1}".into()
+    }
+
+    fn label(&self) -> Node {
+        crate::formula!("\\left(#\\right)^{-1}", self.of.label())
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
         let mut inner = b.sibling("of");
-        let built = crate::text::input::readings_within("of", || req.of.derive(s, &mut inner))
+        self.of
+            .explain(&mut inner)
             .map_err(|e| e.within("of", ""))?;
         for step in inner.finish().steps {
             b.push(step);
         }
-        built
-    };
-    let m = of.matrix;
-    determinant_step(b, &m);
-    let inv = invert(&m, "of")?;
-    if is_rigid(&m) {
-        let r = DMat3::from_mat4(m);
-        let t: DVec3 = m.w_axis.truncate();
-        let rt = DMat4::from_mat3(r.transpose());
-        let minus = -(r.transpose() * t);
-        b.step(
+        let m = self.of.matrix();
+        determinant_step(b, &m);
+        let inv = self.inv;
+        if is_rigid(&m) {
+            let r = DMat3::from_mat4(m);
+            let t: DVec3 = m.w_axis.truncate();
+            let rt = DMat4::from_mat3(r.transpose());
+            let minus = -(r.transpose() * t);
+            b.step(
             "A rigid motion: invert in closed form",
             "The rotation part R is orthonormal (RᵀR = I), so its inverse is its transpose, and the translation t is undone by −Rᵀt.",
             "M = \\begin{bmatrix} R & t \\\\ 0 & 1 \\end{bmatrix} \\;\\Rightarrow\\; M^{-1} = \\begin{bmatrix} R^T & -R^T t \\\\ 0 & 1 \\end{bmatrix}",
             crate::formula!("R^T = #,\\quad -R^T t = #", b.mat3(&rows3(&rt)), b.column(&minus.to_array())),
             vec![b.matrix3("R^T", &rows3(&rt)), b.vector("-R^T t", &minus.to_array())],
         );
-    } else {
-        b.step(
+        } else {
+            b.step(
             "The general inverse",
             "The matrix is not a rigid motion, so it is inverted by the adjugate over the determinant.",
             "M^{-1} = \\frac{1}{\\det M}\\operatorname{adj} M",
             crate::formula!("M^{-1} = #", b.mat(&rows(&inv))),
             vec![b.matrix("M^{-1}", &rows(&inv))],
         );
+        }
+        let gap = max_abs_difference(&rows(&(m * inv)), &rows(&DMat4::IDENTITY));
+        b.step(
+            "Check: M·M⁻¹ = I",
+            "Multiplying back gives the identity, up to rounding.",
+            "M\\,M^{-1} = I",
+            crate::formula!(
+                "M^{-1} = #,\\quad \\max|M M^{-1} - I| = #",
+                b.mat(&rows(&inv)),
+                b.num(gap)
+            ),
+            vec![
+                b.matrix("M^{-1}", &rows(&inv)),
+                b.scalar("\\max|MM^{-1} - I|", gap),
+            ],
+        );
+        Ok(())
     }
-    let gap = max_abs_difference(&rows(&(m * inv)), &rows(&DMat4::IDENTITY));
-    b.step(
-        "Check: M·M⁻¹ = I",
-        "Multiplying back gives the identity, up to rounding.",
-        "M\\,M^{-1} = I",
-        crate::formula!(
-            "M^{-1} = #,\\quad \\max|M M^{-1} - I| = #",
-            b.mat(&rows(&inv)),
-            b.num(gap)
-        ),
-        vec![
-            b.matrix("M^{-1}", &rows(&inv)),
-            b.scalar("\\max|MM^{-1} - I|", gap),
-        ],
-    );
-    Ok(Built {
-        matrix: inv,
-        symbol: "M^{-1}".into(),
-        label: crate::formula!("\\left(#\\right)^{-1}", of.label),
-    })
 }

@@ -5,8 +5,9 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Settings, Transformation};
 use crate::rotations::rodrigues;
+use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, Direction, FieldError};
 use crate::transformations::matrix::max_abs_difference;
@@ -68,22 +69,40 @@ pub fn closed_form_z(pf: DVec3, theta: f64) -> Rows4 {
     ]
 }
 
-pub fn build(req: &PivotRequest, s: &Settings) -> Result<Built, FieldError> {
-    let r = read(req, s)?;
-    Ok(Built {
-        matrix: product(r.axis.unit, r.pf, r.theta),
-        symbol: "M".into(),
-        label: crate::formula!("R_{p_f}(#)", s.typed_angle(r.typed)),
-    })
+/// R about the pivot pf, read from its request.
+pub struct Pivot {
+    r: Read,
+    s: Settings,
+    matrix: DMat4,
 }
 
-pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let built = build(req, s)?;
-    let r = read(req, s)?;
-    let is_z = r.axis.unit == DVec3::Z;
-    rodrigues::normalise_step(b, "a", &r.axis);
-    let rot = rows(&rodrigues::matrix(r.axis.unit, r.theta));
-    b.step(
+impl Pivot {
+    pub fn parse(req: &PivotRequest, s: &Settings) -> Result<Self, FieldError> {
+        let r = read(req, s)?;
+        let matrix = product(r.axis.unit, r.pf, r.theta);
+        Ok(Pivot { r, s: *s, matrix })
+    }
+}
+
+impl Transformation for Pivot {
+    fn matrix(&self) -> DMat4 {
+        self.matrix
+    }
+
+    fn symbol(&self) -> String {
+        "M".into()
+    }
+
+    fn label(&self) -> Node {
+        crate::formula!("R_{p_f}(#)", self.s.typed_angle(self.r.typed))
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (r, s, built) = (&self.r, &self.s, self.built());
+        let is_z = r.axis.unit == DVec3::Z;
+        rodrigues::normalise_step(b, "a", &r.axis);
+        let rot = rows(&rodrigues::matrix(r.axis.unit, r.theta));
+        b.step(
         "The rotation about the origin",
         if is_z {
             "The axis is z, so R is the lecture's Rz(θ)."
@@ -94,41 +113,42 @@ pub fn derive(req: &PivotRequest, s: &Settings, b: &mut Builder) -> Result<Built
         crate::formula!("\\theta = #,\\quad R = #", s.typed_angle(r.typed), b.mat(&rot)),
         vec![b.matrix("R", &rot)],
     );
-    let (t_to, t_back) = (translation_rows(-r.pf), translation_rows(r.pf));
-    b.step(
+        let (t_to, t_back) = (translation_rows(-r.pf), translation_rows(r.pf));
+        b.step(
         "Move the pivot to the origin, rotate, move it back",
         "T(−pf) takes the pivot to the origin, R turns about the axis there, and T(pf) takes the pivot back; the rightmost matrix acts first.",
         if is_z { "M = T(p_f)\\,R_z(\\theta)\\,T(-p_f)" } else { "M = T(p_f)\\,R\\,T(-p_f)" },
         crate::formula!("M = # # #", b.mat(&t_back), b.mat(&rot), b.mat(&t_to)),
         vec![b.vector("p_f", &r.pf.to_array()).keyed("pivot"), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
     );
-    let m = rows(&built.matrix);
-    let t = r.pf - rodrigues::matrix(r.axis.unit, r.theta).transform_vector3(r.pf);
-    b.step(
+        let m = rows(&built.matrix);
+        let t = r.pf - rodrigues::matrix(r.axis.unit, r.theta).transform_vector3(r.pf);
+        b.step(
         "The product",
         "The rotation part is R itself; the last column is pf − R·pf, the shift that keeps the pivot where it is.",
         "M = \\begin{bmatrix} R & p_f - R\\,p_f \\\\ 0 & 1 \\end{bmatrix}",
         crate::formula!("p_f - R\\,p_f = #,\\quad M = #", b.column(&t.to_array()), b.mat(&m)),
         vec![b.vector("p_f - R\\,p_f", &t.to_array()), b.matrix("M", &m)],
     );
-    if is_z {
-        let closed = closed_form_z(r.pf, r.theta);
-        let gap = max_abs_difference(&closed, &m);
-        b.step(
+        if is_z {
+            let closed = closed_form_z(r.pf, r.theta);
+            let gap = max_abs_difference(&closed, &m);
+            b.step(
             "The lecture's closed form (z axis)",
             "Multiplying out T(pf)·Rz(θ)·T(−pf) by hand gives these entries; they agree with the product above.",
             "M = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & x_f - x_f\\cos\\theta + y_f\\sin\\theta \\\\ \\sin\\theta & \\cos\\theta & 0 & y_f - x_f\\sin\\theta - y_f\\cos\\theta \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("M = #,\\quad \\max|M_{\\text{closed}} - M| = #", b.mat(&closed), b.num(gap)),
             vec![b.matrix("M_{\\text{closed}}", &closed), b.scalar("\\max|M_{\\text{closed}} - M|", gap)],
         );
+        }
+        let fixed = built.matrix.transform_point3(r.pf);
+        b.step(
+            "Check: the pivot stays fixed",
+            "A rotation about a pivot must leave the pivot where it is.",
+            "M\\,p_f = p_f",
+            crate::formula!("M\\,p_f = #", b.column(&fixed.to_array())),
+            vec![b.vector("M\\,p_f", &fixed.to_array())],
+        );
+        Ok(())
     }
-    let fixed = built.matrix.transform_point3(r.pf);
-    b.step(
-        "Check: the pivot stays fixed",
-        "A rotation about a pivot must leave the pivot where it is.",
-        "M\\,p_f = p_f",
-        crate::formula!("M\\,p_f = #", b.column(&fixed.to_array())),
-        vec![b.vector("M\\,p_f", &fixed.to_array())],
-    );
-    Ok(built)
 }

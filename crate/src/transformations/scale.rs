@@ -4,7 +4,8 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Settings, Transformation};
+use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
 use crate::transformations::matrix::rows;
@@ -55,61 +56,80 @@ pub fn about_point(s: DVec3, pf: DVec3) -> DMat4 {
     DMat4::from_translation(pf) * DMat4::from_scale(s) * DMat4::from_translation(-pf)
 }
 
-pub fn build(req: &ScaleRequest, st: &Settings) -> Result<Built, FieldError> {
-    let r = read(req, st)?;
-    Ok(match r.fixed {
-        None => Built {
-            matrix: DMat4::from_scale(r.s),
-            symbol: "S".into(),
-            label: crate::formula!("S(#)", st.list(&r.s.to_array())),
-        },
-        Some(pf) => Built {
-            matrix: about_point(r.s, pf),
-            symbol: "M".into(),
-            label: crate::formula!("S_{p_f}(#)", st.list(&r.s.to_array())),
-        },
-    })
+/// S (about the origin or about pf), read from its request.
+pub struct Scale {
+    r: Read,
+    label: Node,
+}
+
+impl Scale {
+    pub fn parse(req: &ScaleRequest, st: &Settings) -> Result<Self, FieldError> {
+        let r = read(req, st)?;
+        let list = st.list(&r.s.to_array());
+        let label = match r.fixed {
+            None => crate::formula!("S(#)", list),
+            Some(_) => crate::formula!("S_{p_f}(#)", list),
+        };
+        Ok(Scale { r, label })
+    }
 }
 
 const S_SYMBOLIC: &str = "S = \\begin{bmatrix} s_x & 0 & 0 & 0 \\\\ 0 & s_y & 0 & 0 \\\\ 0 & 0 & s_z & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}";
 
-pub fn derive(req: &ScaleRequest, st: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let r = read(req, st)?;
-    let s_rows = rows(&DMat4::from_scale(r.s));
-    b.step(
+impl Transformation for Scale {
+    fn matrix(&self) -> DMat4 {
+        match self.r.fixed {
+            None => DMat4::from_scale(self.r.s),
+            Some(pf) => about_point(self.r.s, pf),
+        }
+    }
+
+    fn symbol(&self) -> String {
+        if self.r.fixed.is_some() { "M" } else { "S" }.into()
+    }
+
+    fn label(&self) -> Node {
+        self.label.clone()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let r = &self.r;
+        let s_rows = rows(&DMat4::from_scale(r.s));
+        b.step(
         "The scale matrix S",
         "Scaling multiplies each coordinate by its own factor: x′ = sx·x, y′ = sy·y, z′ = sz·z, about the origin.",
         S_SYMBOLIC,
         crate::formula!("S = #", b.mat(&s_rows)),
         vec![b.vector("s", &r.s.to_array()), b.matrix("S", &s_rows)],
     );
-    let inv = rows(&DMat4::from_scale(r.s.recip()));
-    b.step(
+        let inv = rows(&DMat4::from_scale(r.s.recip()));
+        b.step(
         "The inverse S⁻¹",
         "Undoing a scale divides by each factor again (none is 0).",
         "S^{-1} = \\begin{bmatrix} 1/s_x & 0 & 0 & 0 \\\\ 0 & 1/s_y & 0 & 0 \\\\ 0 & 0 & 1/s_z & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("S^{-1} = #", b.mat(&inv)),
         vec![b.matrix("S^{-1}", &inv)],
     );
-    if let Some(pf) = r.fixed {
-        let t_back = translation_rows(pf);
-        let t_to = translation_rows(-pf);
-        b.step(
+        if let Some(pf) = r.fixed {
+            let t_back = translation_rows(pf);
+            let t_to = translation_rows(-pf);
+            b.step(
             "Move the fixed point to the origin, scale, move it back",
             "Scaling about a point other than the origin: T(−pf) moves pf to the origin, S scales there, and T(pf) moves it back; the rightmost matrix acts first.",
             "M = T(p_f)\\,S\\,T(-p_f)",
             crate::formula!("M = # # #", b.mat(&t_back), b.mat(&s_rows), b.mat(&t_to)),
             vec![b.vector("p_f", &pf.to_array()).keyed("pivot")],
         );
-        let m = about_point(r.s, pf);
-        let closed = (DVec3::ONE - r.s) * pf;
-        b.step(
+            let m = about_point(r.s, pf);
+            let closed = (DVec3::ONE - r.s) * pf;
+            b.step(
             "The product",
             "The fixed point stays where it is: the last column is (1 − s)·pf, component by component.",
             "M = \\begin{bmatrix} s_x & 0 & 0 & (1-s_x)x_f \\\\ 0 & s_y & 0 & (1-s_y)y_f \\\\ 0 & 0 & s_z & (1-s_z)z_f \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("M = #", b.mat(&rows(&m))),
             vec![b.vector("(1-s)p_f", &closed.to_array()), b.matrix("M", &rows(&m))],
         );
+        }
+        Ok(())
     }
-    build(req, st)
 }

@@ -9,7 +9,7 @@
 use glam::DMat4;
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Built, Settings, Transformation};
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, AngleUnit, FieldError};
@@ -108,8 +108,9 @@ fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), Fie
                 return Err(FieldError::new(
                     "value",
                     format!(
-                        "The shear angle θ is {}: cot θ is undefined there, because the sheared axis would lie flat on the other one (use 90° for no shear)",
-                        format!("{}{}", s.display().text(typed), s.unit.text())
+                        "The shear angle θ is {}{}: cot θ is undefined there, because the sheared axis would lie flat on the other one (use 90° for no shear)",
+                        s.display.text(typed),
+                        s.unit.text()
                     ),
                 ));
             }
@@ -123,18 +124,35 @@ fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), Fie
     }
 }
 
-pub fn build(req: &ShearRequest, s: &Settings) -> Result<Built, FieldError> {
-    let (k, _, typed) = read(req, s)?;
-    let (a, c) = req.plane.letters();
-    let arg = match typed {
-        Some(t) => s.typed_angle(t),
-        None => crate::formula!("k = #", s.num(k)),
-    };
-    Ok(Built {
-        matrix: matrix::from_rows(&shear_rows(req.plane, k)),
-        symbol: format!("H_{{{a}{c}}}"),
-        label: crate::formula!("H_{##}(#)", a, c, arg),
-    })
+/// A shear, read from its request.
+pub struct Shear<'a> {
+    req: &'a ShearRequest,
+    s: Settings,
+    read: (f64, f64, Option<f64>),
+    built: Built,
+}
+
+impl<'a> Shear<'a> {
+    pub fn parse(req: &'a ShearRequest, s: &Settings) -> Result<Self, FieldError> {
+        let read = read(req, s)?;
+        let (k, _, typed) = read;
+        let (a, c) = req.plane.letters();
+        let arg = match typed {
+            Some(t) => s.typed_angle(t),
+            None => crate::formula!("k = #", s.num(k)),
+        };
+        let built = Built {
+            matrix: matrix::from_rows(&shear_rows(req.plane, k)),
+            symbol: format!("H_{{{a}{c}}}"),
+            label: crate::formula!("H_{##}(#)", a, c, arg),
+        };
+        Ok(Shear {
+            req,
+            s: *s,
+            read,
+            built,
+        })
+    }
 }
 
 fn symbolic(plane: ShearPlane, entry: &'static str) -> Node {
@@ -150,12 +168,25 @@ fn symbolic(plane: ShearPlane, entry: &'static str) -> Node {
     Node::matrix(r)
 }
 
-pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let built = build(req, s)?;
-    let (k, theta, typed) = read(req, s)?;
-    let (a, c) = req.plane.letters();
-    let deg = theta.to_degrees();
-    match typed {
+impl Transformation for Shear<'_> {
+    fn matrix(&self) -> DMat4 {
+        self.built.matrix
+    }
+
+    fn symbol(&self) -> String {
+        self.built.symbol.clone()
+    }
+
+    fn label(&self) -> Node {
+        self.built.label.clone()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let (req, s, built) = (self.req, &self.s, self.built.clone());
+        let (k, theta, typed) = self.read;
+        let (a, c) = req.plane.letters();
+        let deg = theta.to_degrees();
+        match typed {
         Some(t) => b.step(
             "The shear factor from the angle",
             crate::say!("θ is the angle between the {0} axis and the sheared {1} axis; a point at height {1} moves by {1}·cot θ along {0}, so 90° is no shear.", a, c),
@@ -171,31 +202,32 @@ pub fn derive(req: &ShearRequest, s: &Settings, b: &mut Builder) -> Result<Built
             vec![b.scalar("k", k), b.scalar("\\theta", theta)],
         ),
     }
-    let r = rows(&built.matrix);
-    let sym = &Node::label(&built.symbol);
-    b.step(
+        let r = rows(&built.matrix);
+        let sym = &Node::label(&built.symbol);
+        b.step(
         crate::say!("The shear matrix H{0}{1}", a, c),
         crate::say!("Only {0} changes: {0}′ = {0} + {1}·cot θ; the other coordinates stay, so cot θ sits in row {0}, column {1}.", a, c),
         crate::formula!("#(\\theta) = #,\\quad #' = # + #\\cot\\theta", sym, symbolic(req.plane, "\\cot\\theta"), a, a, c),
         crate::formula!("# = #", sym, b.mat(&r)),
         vec![b.matrix(&built.symbol, &r)],
     );
-    let inv = shear_rows(req.plane, -k);
-    b.step(
-        "The inverse",
-        crate::say!(
-            "Shearing back by −cot θ (the angle 180° − θ) undoes it: {0} = {0}′ − {1}·cot θ.",
-            a,
-            c
-        ),
-        crate::formula!(
-            "#^{-1}(\\theta) = #(180^\\circ - \\theta) = #",
-            sym,
-            sym,
-            symbolic(req.plane, "-\\cot\\theta")
-        ),
-        crate::formula!("#^{-1} = #", sym, b.mat(&inv)),
-        vec![b.matrix(&format!("{}^{{-1}}", built.symbol), &inv)],
-    );
-    Ok(built)
+        let inv = shear_rows(req.plane, -k);
+        b.step(
+            "The inverse",
+            crate::say!(
+                "Shearing back by −cot θ (the angle 180° − θ) undoes it: {0} = {0}′ − {1}·cot θ.",
+                a,
+                c
+            ),
+            crate::formula!(
+                "#^{-1}(\\theta) = #(180^\\circ - \\theta) = #",
+                sym,
+                sym,
+                symbolic(req.plane, "-\\cot\\theta")
+            ),
+            crate::formula!("#^{-1} = #", sym, b.mat(&inv)),
+            vec![b.matrix(&format!("{}^{{-1}}", built.symbol), &inv)],
+        );
+        Ok(())
+    }
 }

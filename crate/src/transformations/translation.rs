@@ -3,7 +3,8 @@
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 
-use crate::operation::{Built, Settings};
+use crate::context::{Settings, Transformation};
+use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
 use crate::transformations::matrix::{rows, Rows4};
@@ -26,39 +27,55 @@ pub fn translation_rows(d: DVec3) -> Rows4 {
 
 pub const T_SYMBOLIC: &str = "\\begin{bmatrix} 1 & 0 & 0 & d_x \\\\ 0 & 1 & 0 & d_y \\\\ 0 & 0 & 1 & d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}";
 
-fn read(req: &TranslateRequest, s: &Settings) -> Result<DVec3, FieldError> {
-    input::vec3("d", ["dx", "dy", "dz"], &req.d, s.unit)
+/// T(d), read from its request.
+pub struct Translation {
+    d: DVec3,
+    label: Node,
 }
 
-/// T(d) with a short label, for a chain.
-pub fn build(req: &TranslateRequest, s: &Settings) -> Result<Built, FieldError> {
-    let d = read(req, s)?;
-    Ok(Built {
-        matrix: DMat4::from_translation(d),
-        symbol: "T".into(),
-        label: crate::formula!("T(#)", s.list(&d.to_array())),
-    })
+impl Translation {
+    pub fn parse(req: &TranslateRequest, s: &Settings) -> Result<Self, FieldError> {
+        let d = input::vec3("d", ["dx", "dy", "dz"], &req.d, s.unit)?;
+        Ok(Translation {
+            d,
+            label: crate::formula!("T(#)", s.list(&d.to_array())),
+        })
+    }
 }
 
-/// T(d) and T⁻¹ with their steps.
-pub fn derive(req: &TranslateRequest, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-    let d = read(req, s)?;
-    let t = translation_rows(d);
-    b.step(
-        "The translation matrix T(d)",
-        "A translation adds d to every point: p′ = p + d, written as one matrix product p′ = T·p with the point's w = 1 (a direction, w = 0, is not moved).",
-        crate::formula!("T = #", T_SYMBOLIC),
-        crate::formula!("T = #", b.mat(&t)),
-        vec![b.vector("d", &d.to_array()), b.matrix("T", &t)],
-    );
-    let inv = translation_rows(-d);
-    let product = DMat4::from_translation(d) * DMat4::from_translation(-d);
-    b.step(
-        "The inverse T⁻¹ = T(−d)",
-        "Undoing a translation moves back by −d; the check T·T⁻¹ = I holds exactly.",
-        "T^{-1} = \\begin{bmatrix} 1 & 0 & 0 & -d_x \\\\ 0 & 1 & 0 & -d_y \\\\ 0 & 0 & 1 & -d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        crate::formula!("T^{-1} = #,\\quad T\\,T^{-1} = #", b.mat(&inv), b.mat(&rows(&product))),
-        vec![b.matrix("T^{-1}", &inv)],
-    );
-    build(req, s)
+impl Transformation for Translation {
+    fn matrix(&self) -> DMat4 {
+        DMat4::from_translation(self.d)
+    }
+
+    fn symbol(&self) -> String {
+        "T".into()
+    }
+
+    fn label(&self) -> Node {
+        self.label.clone()
+    }
+
+    /// T(d) and T⁻¹ with their steps.
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let d = self.d;
+        let t = translation_rows(d);
+        b.step(
+            "The translation matrix T(d)",
+            "A translation adds d to every point: p′ = p + d, written as one matrix product p′ = T·p with the point's w = 1 (a direction, w = 0, is not moved).",
+            crate::formula!("T = #", T_SYMBOLIC),
+            crate::formula!("T = #", b.mat(&t)),
+            vec![b.vector("d", &d.to_array()), b.matrix("T", &t)],
+        );
+        let inv = translation_rows(-d);
+        let product = DMat4::from_translation(d) * DMat4::from_translation(-d);
+        b.step(
+            "The inverse T⁻¹ = T(−d)",
+            "Undoing a translation moves back by −d; the check T·T⁻¹ = I holds exactly.",
+            "T^{-1} = \\begin{bmatrix} 1 & 0 & 0 & -d_x \\\\ 0 & 1 & 0 & -d_y \\\\ 0 & 0 & 1 & -d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+            crate::formula!("T^{-1} = #,\\quad T\\,T^{-1} = #", b.mat(&inv), b.mat(&rows(&product))),
+            vec![b.matrix("T^{-1}", &inv)],
+        );
+        Ok(())
+    }
 }

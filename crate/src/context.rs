@@ -1,0 +1,92 @@
+//! What every operation shares, and nothing else (a leaf: it knows the step model and the text
+//! layer, not the operations): the request's [`Settings`] with its one display context, what an
+//! operation yields ([`Built`]), and the shape of an operation read from its request
+//! ([`Transformation`]).
+
+use glam::{DMat4, DVec4};
+
+use crate::steps::math::Node;
+use crate::steps::Builder;
+use crate::text::format::{Display, DEFAULT_PRECISION};
+use crate::text::input::{self, AngleUnit, FieldError};
+
+/// How a request is read and shown: the unit of its angle fields and the one display context
+/// (precision, exact forms) that every number of its derivation goes through.
+#[derive(Clone, Copy, Debug)]
+pub struct Settings {
+    pub unit: AngleUnit,
+    pub display: Display,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            unit: AngleUnit::Deg,
+            display: Display {
+                precision: DEFAULT_PRECISION,
+                exact: false,
+            },
+        }
+    }
+}
+
+impl Settings {
+    pub fn num(&self, x: f64) -> Node {
+        self.display.node(x)
+    }
+
+    /// `2, 0, 1`.
+    pub fn list(&self, xs: &[f64]) -> Node {
+        self.display.list(xs, ", ")
+    }
+
+    /// An angle as typed, with its unit (`30°` or `0.5 rad`).
+    pub fn typed_angle(&self, typed: f64) -> Node {
+        match self.unit {
+            AngleUnit::Deg => crate::formula!("#^\\circ", self.num(typed)),
+            AngleUnit::Rad => crate::formula!("#\\ \\text{rad}", self.num(typed)),
+        }
+    }
+
+    /// Reads an angle field in this request's unit; returns (radians, as typed).
+    pub fn angle(&self, field: &str, name: &str, text: &str) -> Result<(f64, f64), FieldError> {
+        input::angle(field, name, text, self.unit)
+    }
+}
+
+/// The matrix an operation produced, with its symbol (`T`, `R_z(\theta)`, `M`) and a label with
+/// its values for a chain (`T(2, 0, 1)`).
+#[derive(Clone, Debug)]
+pub struct Built {
+    pub matrix: DMat4,
+    /// A label of the core's (see [`Node::label`]).
+    pub symbol: String,
+    pub label: Node,
+}
+
+/// An operation of the transformation half, read from its request once (every field parsed
+/// and checked): its matrix, its symbol and label, and its derivation.
+pub trait Transformation {
+    fn matrix(&self) -> DMat4;
+    /// Its symbol (`T`, `R_z(\theta)`): a label of the core's.
+    fn symbol(&self) -> String;
+    /// Its label with its values, for a chain (`T(2, 0, 1)`).
+    fn label(&self) -> Node;
+    /// Writes every step of its derivation.
+    ///
+    /// # Errors
+    /// Only where a step needs a check the reading cannot make (an operand's own derivation).
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError>;
+
+    /// Steps of its own for the points it is applied to (after the matrix-times-column steps
+    /// every operation gets); none unless the lecture has another way to write them.
+    fn explain_points(&self, _points: &[DVec4], _b: &mut Builder) {}
+
+    fn built(&self) -> Built {
+        Built {
+            matrix: self.matrix(),
+            symbol: self.symbol(),
+            label: self.label(),
+        }
+    }
+}
