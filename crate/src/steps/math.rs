@@ -266,6 +266,27 @@ impl Node {
         Node::Row(Vec::new())
     }
 
+    /// No number in it is ∞ or NaN (the formatter's only ways of writing a non-finite value).
+    pub fn is_finite(&self) -> bool {
+        match self {
+            Node::Number(n) => n != "NaN",
+            Node::Ident(t, _) => t != "∞",
+            Node::Row(items) | Node::Lines(items) => items.iter().all(Node::is_finite),
+            Node::Matrix(rows) => rows.iter().flatten().all(Node::is_finite),
+            Node::Fraction { num, den, .. } => num.is_finite() && den.is_finite(),
+            Node::Sqrt(x) => x.is_finite(),
+            Node::Root { radicand, index } => radicand.is_finite() && index.is_finite(),
+            Node::Scripts { base, sub, sup } => {
+                base.is_finite()
+                    && sub.as_ref().is_none_or(|b| b.is_finite())
+                    && sup.as_ref().is_none_or(|p| p.is_finite())
+            }
+            Node::Accent { base, .. } => base.is_finite(),
+            Node::Fenced { body, .. } => body.is_finite(),
+            _ => true,
+        }
+    }
+
     pub fn is_empty(&self) -> bool {
         matches!(self, Node::Row(items) if items.is_empty())
     }

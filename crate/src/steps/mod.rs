@@ -182,7 +182,7 @@ impl Derivation {
             && self
                 .steps
                 .iter()
-                .all(|s| text_ok(&s.numeric.text()) && text_ok(&s.explanation))
+                .all(|s| s.numeric.is_finite() && text_ok(&s.explanation))
     }
 
     /// The result with this label, if any.
