@@ -132,8 +132,29 @@ fn check_derivation(d: &Derivation) -> Result<usize, String> {
                 n += 1;
             }
         }
-        for m in &step.mathml {
+        for m in step.mathml.iter().flatten().flatten() {
             check_mathml(m).map_err(|e| format!("step {:?}: {e}", step.title))?;
+        }
+        // The pieces are the formula, cut only at the top level: their LaTeX, put back
+        // together, reads as the formula's own (spaces aside).
+        for f in [&step.symbolic, &step.numeric] {
+            if f.is_empty() {
+                continue;
+            }
+            let joined: String = f.pieces().iter().flatten().map(Node::latex).collect();
+            let squeeze = |t: &str| {
+                t.replace(['\\', ' '], "")
+                    .replace("quad", "")
+                    .replace("begin{gathered}", "")
+                    .replace("end{gathered}", "")
+            };
+            if squeeze(&joined) != squeeze(&f.latex()) {
+                return Err(format!(
+                    "step {:?}: its pieces {joined} are not its formula {}",
+                    step.title,
+                    f.latex()
+                ));
+            }
         }
         if step.mathml.len() != 1 + usize::from(!step.numeric.is_empty()) {
             return Err(format!("step {:?} lacks its MathML", step.title));

@@ -3,7 +3,7 @@
 // core's MathML with no KaTeX on the page. (crate/tests/document.rs compiles the LaTeX of every
 // panel with pdflatex.)
 import { test, expect } from '@playwright/test';
-import { Calculator } from './pages/calculator.js';
+import { Calculator, conventionsBar } from './pages/calculator.js';
 
 test('the 7-matrix derivation copies as a LaTeX document with every step', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
@@ -31,7 +31,7 @@ test('with Copy as Markdown the derivation is Markdown with $$ formulas, and one
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const calc = new Calculator(page);
   await calc.open('interpolate', { exact: true });
-  await page.locator('#opt-copy').selectOption('markdown');
+  await (await conventionsBar(page)).locator('#opt-copy').selectOption('markdown');
   await calc.panel.getByTestId('copy-derivation').click();
   const md = await page.evaluate(() => navigator.clipboard.readText());
   expect(md.startsWith('# ')).toBe(true);

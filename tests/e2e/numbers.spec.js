@@ -1,6 +1,6 @@
 // Numbers in and out: expressions, exact values, pasted matrices, copying, checking answers.
 import { test, expect } from '@playwright/test';
-import { Calculator } from './pages/calculator.js';
+import { Calculator, conventionsBar } from './pages/calculator.js';
 
 test('exact values are shown by default', async ({ page }) => {
   const calc = new Calculator(page);
@@ -36,15 +36,15 @@ test('copy puts the result on the clipboard in the chosen format, and remembers 
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const calc = new Calculator(page);
   await calc.open('rotate', { exact: true });
-  await page.locator('#opt-copy').selectOption('matlab');
+  await (await conventionsBar(page)).locator('#opt-copy').selectOption('matlab');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   await expect(page.getByTestId('copied')).toContainText('[0.866025 -0.5 0 0; 0.5 0.866025 0 0;');
   expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('[0.866025 -0.5 0 0; 0.5 0.866025 0 0;');
-  await page.locator('#opt-copy').selectOption('latex_bmatrix');
+  await (await conventionsBar(page)).locator('#opt-copy').selectOption('latex_bmatrix');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('\\frac{\\sqrt{3}}{2} & -\\frac{1}{2}');
   await page.reload();
-  await expect(page.locator('#opt-copy')).toHaveValue('latex_bmatrix');
+  await expect((await conventionsBar(page)).locator('#opt-copy')).toHaveValue('latex_bmatrix');
 });
 
 test('the answer checker says correct, rounded, or names the mistake', async ({ page }) => {

@@ -3,7 +3,7 @@
 import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { Calculator } from './pages/calculator.js';
+import { Calculator, conventionsBar } from './pages/calculator.js';
 import { PANELS } from '../../web/src/operations.js';
 import { PRESETS } from '../../web/src/presets.js';
 
@@ -15,9 +15,9 @@ test('a permalink restores the panel, its inputs and the conventions', async ({ 
   const calc = new Calculator(page);
   await calc.open('pivot');
   await calc.type('angle', '45');
-  await page.locator('#opt-unit').selectOption('rad');
+  await (await conventionsBar(page)).locator('#opt-unit').selectOption('rad');
   await calc.paste('angle', '0.5');
-  await page.locator('#permalink').click();
+  await (await conventionsBar(page)).locator('#permalink').click();
   const link = await page.evaluate(() => navigator.clipboard.readText());
   expect(link).toContain('#pivot?s=');
   const before = await calc.matrixShown();
@@ -28,7 +28,7 @@ test('a permalink restores the panel, its inputs and the conventions', async ({ 
   const other = new Calculator(fresh);
   other.panel = fresh.locator('section.panel:not([hidden])');
   await expect(other.field('angle')).toHaveValue('0.5');
-  await expect(fresh.locator('#opt-unit')).toHaveValue('rad');
+  await expect((await conventionsBar(fresh)).locator('#opt-unit')).toHaveValue('rad');
   expect(await other.matrixShown()).toEqual(before);
 });
 
@@ -172,10 +172,10 @@ test('the conventions bar switches the product and the Euler sequence everywhere
   const calc = new Calculator(page);
   await calc.open('algebra');
   await expect(calc.stepTitles().first()).toHaveText("Hamilton's product p·q");
-  await page.locator('#opt-product').selectOption('lecture');
+  await (await conventionsBar(page)).locator('#opt-product').selectOption('lecture');
   await expect(calc.stepTitles().first()).toHaveText("The lecture's product qq′");
-  await page.locator('#opt-sequence').fill('xyz');
-  await page.locator('#opt-sequence').dispatchEvent('change');
+  await (await conventionsBar(page)).locator('#opt-sequence').fill('xyz');
+  await (await conventionsBar(page)).locator('#opt-sequence').dispatchEvent('change');
   await page.locator('nav .tab[data-panel="euler"]').click();
   await expect(page.locator('#panel-euler [data-field="sequence"]')).toHaveValue('xyz');
   await expect(page.locator('#panel-euler .steps summary').first()).toHaveText('The convention: xyz extrinsic');

@@ -1,6 +1,6 @@
 // The quaternion half: conversions and algebra, with the lecture's formulas and its slips.
 import { test, expect } from '@playwright/test';
-import { Calculator } from './pages/calculator.js';
+import { Calculator, conventionsBar } from './pages/calculator.js';
 
 test('axis (0, 0, 1) and 90° give q = [0, 0, sin 45°, cos 45°] and Rz(90°)', async ({ page }) => {
   const calc = new Calculator(page);
@@ -23,7 +23,7 @@ test('a non-unit quaternion is normalised, and the step says so', async ({ page 
 test('w-first display order on request', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('convert');
-  await page.locator('#opt-order').selectOption('wxyz');
+  await (await conventionsBar(page)).locator('#opt-order').selectOption('wxyz');
   await expect(calc.panel.locator('figure[data-label="q"] th')).toHaveText(['w', 'x', 'y', 'z']);
   await expect(calc.result('q')).toHaveText(['0.923381', '0.102598', '0.205196', '0.307794']);
 });

@@ -1,5 +1,5 @@
 import { test, expect } from '@playwright/test';
-import { Calculator } from './pages/calculator.js';
+import { Calculator, conventionsBar } from './pages/calculator.js';
 
 test('shows Rz(30°) and the rotated point on load', async ({ page }) => {
   const calc = new Calculator(page);
@@ -80,7 +80,7 @@ test('shows the derivation steps with typeset mathematics', async ({ page }) => 
 test('radians when the conventions bar says so', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate');
-  await page.locator('#opt-unit').selectOption('rad');
+  await (await conventionsBar(page)).locator('#opt-unit').selectOption('rad');
   await calc.type('angle', '3.141592653589793');
   await expect(calc.result("p'_{1}")).toHaveText(['-1', '-2', '3', '1']);
   await expect(calc.panel.locator('.unit').first()).toHaveText('(radians)');

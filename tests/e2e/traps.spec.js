@@ -1,7 +1,7 @@
 // The homework traps of issue "Homework flow without traps": each types what a student would type
 // and reads the answer off the page.
 import { test, expect } from '@playwright/test';
-import { Calculator } from './pages/calculator.js';
+import { Calculator, conventionsBar } from './pages/calculator.js';
 
 test('degree mode: asin(0.5) as an angle is 30°, and the field says how it was read', async ({ page }) => {
   const calc = new Calculator(page);
@@ -34,7 +34,7 @@ test('degree mode: cos(30) in a matrix cell is cos 30°', async ({ page }) => {
   await expect(calc.result('q')).toHaveText(['0', '0', '0.258819', '0.965926']);
   await expect(calc.panel.locator('[data-reading-for="rows.0.0"]')).toHaveText('row 1, column 1: cos(30) = 0.866025');
   // In radian mode the same cell is cos(30 rad).
-  await page.locator('#opt-unit').selectOption('rad');
+  await (await conventionsBar(page)).locator('#opt-unit').selectOption('rad');
   await expect(calc.panel.locator('[data-reading-for="rows.0.0"]')).toHaveText('row 1, column 1: cos(30) = 0.154251');
 });
 
@@ -61,7 +61,7 @@ test('operands in reading order: p·q with p = (1, 2, 3, 4) typed first is (24, 
   await expect(calc.result('pq')).toHaveText(['24', '48', '48', '-6']);
   // The bar's switch changes the computation: the lecture's qq′ of the same two typed factors is
   // Hamilton's q′·q = (5, 6, 7, 8)·(1, 2, 3, 4) = (32, 32, 56, −6).
-  await page.locator('#opt-product').selectOption('lecture');
+  await (await conventionsBar(page)).locator('#opt-product').selectOption('lecture');
   await expect(legends).toHaveText(['q (first factor of qq′) (x, y, z, w)', 'q′ (second factor of qq′) (x, y, z, w)']);
   await expect(calc.result("qq'")).toHaveText(['32', '32', '56', '-6']);
 });
@@ -72,7 +72,7 @@ test('copy that pastes back: an exact plain-text matrix pasted into another pane
   await calc.open('rotate', { exact: true });
   await calc.select('axis', 'z');
   await calc.type('angle', '45');
-  await page.locator('#opt-copy').selectOption('plain');
+  await (await conventionsBar(page)).locator('#opt-copy').selectOption('plain');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   const text = await page.evaluate(() => navigator.clipboard.readText());
   expect(text.split('\n')[0].trim().split(/\s+/)).toEqual(['√2/2', '-√2/2', '0', '0']);
@@ -113,12 +113,12 @@ test('a scalar copies as a scalar, in the Decimals setting', async ({ page, cont
   await calc.open('algebra', { exact: true });
   await calc.select('kind', 'dot');
   for (const [i, v] of ['0.5', '0', '0', '0'].entries()) await calc.field(`q.${'xyzw'[i]}`).fill(v);
-  await page.locator('#opt-copy').selectOption('latex_bmatrix');
+  await (await conventionsBar(page)).locator('#opt-copy').selectOption('latex_bmatrix');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toBe('\\frac{1}{4}');
-  await page.locator('#opt-exact').setChecked(false);
-  await page.locator('#opt-precision').fill('3');
-  await page.locator('#opt-precision').dispatchEvent('change');
+  await (await conventionsBar(page)).locator('#opt-exact').setChecked(false);
+  await (await conventionsBar(page)).locator('#opt-precision').fill('3');
+  await (await conventionsBar(page)).locator('#opt-precision').dispatchEvent('change');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toBe('0.25');
 });
@@ -141,21 +141,21 @@ test('state that is kept: permalink leaves the bar once applied, settings saved,
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const calc = new Calculator(page);
   await calc.open('algebra');
-  await page.locator('#opt-product').selectOption('lecture');
-  await page.locator('#permalink').click();
-  await expect(page.locator('#permalink')).toHaveText('Link copied');
+  await (await conventionsBar(page)).locator('#opt-product').selectOption('lecture');
+  await (await conventionsBar(page)).locator('#permalink').click();
+  await expect((await conventionsBar(page)).locator('#permalink')).toHaveText('Link copied');
   const link = await page.evaluate(() => navigator.clipboard.readText());
   expect(page.url()).not.toContain('?s=');
   // The product setting is saved across a reload …
   await page.reload();
   await page.locator('body[data-ready="true"]').waitFor();
-  await expect(page.locator('#opt-product')).toHaveValue('lecture');
+  await expect((await conventionsBar(page)).locator('#opt-product')).toHaveValue('lecture');
   // … and carried by the link; once applied the link leaves the address bar, so an edit and a
   // reload keep the edit.
   const fresh = await context.newPage();
   await fresh.goto(link);
   await fresh.locator('body[data-ready="true"]').waitFor();
-  await expect(fresh.locator('#opt-product')).toHaveValue('lecture');
+  await expect((await conventionsBar(fresh)).locator('#opt-product')).toHaveValue('lecture');
   await expect.poll(() => fresh.url()).not.toContain('?s=');
   const other = new Calculator(fresh);
   other.panel = fresh.locator('section.panel:not([hidden])');
@@ -164,7 +164,7 @@ test('state that is kept: permalink leaves the bar once applied, settings saved,
   await fresh.locator('body[data-ready="true"]').waitFor();
   await expect(other.field('q.x')).toHaveValue('0.25');
   // Reset, then undo it.
-  await fresh.locator('#reset').click();
+  await (await conventionsBar(fresh)).locator('#reset').click();
   await fresh.locator('body[data-ready="true"]').waitFor();
   await expect(other.field('q.x')).toHaveValue('0');
   await fresh.getByTestId('undo-reset').click();

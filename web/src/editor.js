@@ -72,7 +72,7 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
     label.append(' ');
     label.append(el('span', { class: 'unit', 'data-angle-unit': '' }, unitText));
   }
-  const input = el('input', { id, 'data-field': field, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false' });
+  const input = el('input', { id, 'data-field': field, autocomplete: 'off', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', enterkeyhint: 'next' });
   input.value = value;
   wrap.append(label, input, errorSpan(field));
   if (hint) wrap.append(el('span', { class: 'hint' }, hint));
@@ -119,7 +119,6 @@ export class OperationEditor {
         const angle = f.kind === 'angle' || (f.angleWhen && f.angleWhen(v));
         const node = inputField(field, f.label, v[f.id], { angle, base, hint: f.hint });
         const input = node.querySelector('input');
-        if (f.kind === 'text') input.removeAttribute('inputmode');
         input.addEventListener('input', () => { v[f.id] = input.value; this.changed(f); });
         parts.push(node);
       } else if (f.kind === 'textarea') {
@@ -173,7 +172,7 @@ export class OperationEditor {
         for (let i = 0; i < 3; i++) {
           for (let j = 0; j < 3; j++) {
             const sub = `${field}.${i}.${j}`;
-            const input = el('input', { id: domId(`${base}-${sub}`), 'data-field': sub, inputmode: 'decimal', autocomplete: 'off', 'aria-label': `row ${i + 1}, column ${j + 1}` });
+            const input = el('input', { id: domId(`${base}-${sub}`), 'data-field': sub, autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', 'aria-label': `row ${i + 1}, column ${j + 1}` });
             input.value = v[f.id][i][j];
             input.addEventListener('input', () => { v[f.id][i][j] = input.value; this.changed(f); });
             grid.append(input);
@@ -211,7 +210,7 @@ export class OperationEditor {
           for (let j = 0; j < 4; j++) {
             const sub = `${field}.${i}.${j}`;
             const input = el('input', {
-              id: domId(`${base}-${sub}`), 'data-field': sub, inputmode: 'decimal', autocomplete: 'off',
+              id: domId(`${base}-${sub}`), 'data-field': sub, autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false',
               'aria-label': `row ${i + 1}, column ${j + 1}`,
             });
             input.value = v[f.id][i][j];

@@ -68,8 +68,8 @@ export class InterpolationEditor {
     const add = el('button', { type: 'button', class: 'add' }, 'Add a keyframe');
     add.addEventListener('click', () => { this.capture(); this.keys.push({ kind: 'quaternion' }); this.rebuild(); onChange(); });
     const tId = `${base}-t`;
-    this.t = el('input', { id: tId, 'data-field': 't', inputmode: 'decimal', value: '0.4' });
-    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.005', value: '0.4', 'aria-label': 't slider' });
+    this.t = el('input', { id: tId, 'data-field': 't', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: '0.4' });
+    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: '0.4', 'aria-label': 't slider' });
     this.slider.addEventListener('input', () => { this.t.value = this.slider.value; onChange(); });
     this.t.addEventListener('input', () => { const v = Number(this.t.value); if (v >= 0 && v <= 1) this.slider.value = String(v); onChange(); });
     const tField = el('div', { class: 'field' });

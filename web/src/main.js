@@ -5,7 +5,7 @@
 import init, * as core from '../pkg-lite/xform3d.js';
 import { el, showDerivation, exportRows } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention, setPasteReader } from './editor.js';
-import { OPERATIONS, ROTATION_OPERATIONS, PANELS } from './operations.js';
+import { OPERATIONS, ROTATION_OPERATIONS, PANELS, GROUPS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi } from './state.js';
 import { PRESETS } from './presets.js';
@@ -22,6 +22,7 @@ function setUi(u) {
   document.getElementById('opt-product').value = ui.product;
   document.getElementById('opt-sequence').value = ui.sequence;
   setProductConvention(ui.product);
+  summarise();
 }
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
@@ -216,6 +217,7 @@ function update(panel) {
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend(r.curves));
       panel.lastCopy = { half: 'interpolation', request: { operation, options } };
       showDerivation(panel.output, r.derivation, copyActions(panel), { before: [charts] });
+      statement(panel);
       return;
     }
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
@@ -231,11 +233,18 @@ function update(panel) {
     panel.lastDerivation = d;
     if (panel.view) panel.view.update(viewData(d));
     showDerivation(panel.output, d, copyActions(panel), { after: extras(panel, d, operation) });
+    statement(panel);
     // The verdict follows the inputs: an answer checked before an edit is checked again.
     if (panel.runCheck) panel.runCheck();
   } catch (err) {
     showError(panel, err);
   }
+}
+
+/** The inputs as one line, for paper (the print stylesheet shows it instead of the form). */
+function statement(panel) {
+  const text = `Given: ${givens(panel).map((g) => `${g.label} = ${g.text}`).join(', ')}`;
+  if (panel.statement.textContent !== text) panel.statement.textContent = text;
 }
 
 /** Under the steps: reproduce-in-code snippets for rotations, made only when opened (so an edit
@@ -400,7 +409,8 @@ function buildPanel(p) {
   if (panel.points) form.append(panel.points.element);
   if (!p.interpolation) panel.checkBox = checker(panel, p.rotation ? 'rotation' : 'transform');
   panel.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
-  section.append(form, panel.panelError, panel.output);
+  panel.statement = el('p', { class: 'print-statement', 'data-testid': 'print-statement' });
+  section.append(form, panel.statement, panel.panelError, panel.output);
   if (panel.points || panel.interpolation) section.append(viewControl(panel));
   if (panel.checkBox) section.append(panel.checkBox);
   panel.update = () => update(panel);
@@ -532,6 +542,19 @@ function currentPanel() {
   }
 }
 
+/** The conventions bar, closed, as one line: what every panel currently assumes. */
+function summarise() {
+  const parts = [
+    options.angle_unit === 'deg' ? 'degrees' : 'radians',
+    options.quat_order === 'xyzw' ? 'x y z w' : 'w x y z',
+    ui.product === 'hamilton' ? 'Hamilton' : "the lecture's qq′",
+    ui.sequence,
+    options.exact ? 'exact' : 'decimals only',
+    `${options.precision} decimals`,
+  ];
+  document.getElementById('conventions-summary').textContent = parts.join(' · ');
+}
+
 function setOptions(o) {
   Object.assign(options, cleanOptions(o));
   document.getElementById('opt-unit').value = options.angle_unit;
@@ -544,6 +567,7 @@ function setOptions(o) {
     if (p.editor.render) p.editor.render();
     p.computed = false;
   }
+  summarise();
 }
 
 function notice(text) {
@@ -622,6 +646,36 @@ function offerUndo() {
   box.hidden = false;
 }
 
+/**
+ * On a touch screen, a row of the keys a phone keyboard hides (π, √, °, ^, …) above it while
+ * a number field has the focus; a key types into that field as the keyboard would.
+ */
+function keysRow() {
+  const row = document.getElementById('keys-row');
+  if (!matchMedia('(pointer: coarse)').matches) return;
+  let field = null;
+  document.addEventListener('focusin', (e) => {
+    const t = e.target;
+    if (t instanceof HTMLInputElement && t.dataset.field && t.type !== 'checkbox' && t.type !== 'radio') {
+      field = t;
+      row.hidden = false;
+    }
+  });
+  document.addEventListener('focusout', (e) => {
+    if (e.target === field && !row.contains(e.relatedTarget)) setTimeout(() => { if (document.activeElement !== field) row.hidden = true; }, 0);
+  });
+  // pointerdown, not click: the field keeps the focus (and the phone its keyboard).
+  row.addEventListener('pointerdown', (e) => {
+    const key = e.target.closest('button');
+    if (!key || !field) return;
+    e.preventDefault();
+    const start = field.selectionStart ?? field.value.length;
+    const end = field.selectionEnd ?? start;
+    field.setRangeText(key.dataset.insert, start, end, 'end');
+    field.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+}
+
 async function start() {
   const status = document.getElementById('status');
   // The math font (style.css) is fetched while the core loads, not at the first formula: the
@@ -637,15 +691,26 @@ async function start() {
   setPasteReader((text) => core.parsePaste(text, options.angle_unit));
   const nav = document.getElementById('panels-nav');
   const main = document.getElementById('panels');
+  // The menu, grouped as the lecture groups its topics; each link named in full for screen
+  // readers and on hover.
+  const groups = new Map(GROUPS.map(([id, name]) => {
+    const g = el('div', { class: 'group', role: 'group', 'aria-label': name });
+    g.append(el('span', { class: 'group-name', 'aria-hidden': 'true' }, name));
+    nav.append(g);
+    return [id, g];
+  }));
   for (const p of PANELS) {
     const panel = buildPanel(p);
-    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id }, panelTitle(p));
+    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: panelTitle(p), 'aria-label': panelTitle(p) }, p.short || panelTitle(p));
     panel.tab = tab;
-    nav.append(tab);
+    groups.get(p.group).append(tab);
     main.append(panel.section);
     panels.set(p.id, panel);
   }
   buildOptions();
+  keysRow();
+  document.getElementById('conventions-bar').addEventListener('change', summarise);
+  summarise();
   restore();
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
   show(currentPanel());

@@ -175,18 +175,27 @@ export const ITEM_OPS = ['translate', 'scale', 'shear', 'rotate', 'euler', 'pivo
 
 /** The panels of the page, in order. Composite panels edit other operations. */
 export const PANELS = [
-  { id: 'translate', op: 'translate' },
-  { id: 'scale', op: 'scale' },
-  { id: 'shear', op: 'shear' },
-  { id: 'rotate', op: 'rotate' },
-  { id: 'euler', op: 'euler' },
-  { id: 'pivot', op: 'pivot' },
-  { id: 'arbitrary_axis', op: 'arbitrary_axis' },
-  { id: 'rodrigues', op: 'rodrigues' },
-  { id: 'chain', composite: 'chain', title: 'Chain of transformations' },
-  { id: 'inverse', composite: 'inverse', title: 'Inverse and determinant' },
-  { id: 'decompose', composite: 'decompose', title: 'Decompose T·R·H·S' },
-  { id: 'convert', rotation: 'convert' },
-  { id: 'algebra', rotation: 'algebra' },
-  { id: 'interpolate', interpolation: true, title: 'Interpolation: LERP, SLERP, SQUAD' },
+  { id: 'translate', op: 'translate', group: 'basic', short: 'Translate' },
+  { id: 'scale', op: 'scale', group: 'basic', short: 'Scale' },
+  { id: 'shear', op: 'shear', group: 'basic', short: 'Shear' },
+  { id: 'rotate', op: 'rotate', group: 'rotations', short: 'Rx, Ry, Rz' },
+  { id: 'euler', op: 'euler', group: 'rotations', short: 'Euler angles' },
+  { id: 'pivot', op: 'pivot', group: 'rotations', short: 'About a pivot' },
+  { id: 'arbitrary_axis', op: 'arbitrary_axis', group: 'rotations', short: 'Axis P1P2 (7 matrices)' },
+  { id: 'rodrigues', op: 'rodrigues', group: 'rotations', short: 'Rodrigues' },
+  { id: 'chain', composite: 'chain', title: 'Chain of transformations', group: 'composing', short: 'Chain' },
+  { id: 'inverse', composite: 'inverse', title: 'Inverse and determinant', group: 'composing', short: 'Inverse' },
+  { id: 'decompose', composite: 'decompose', title: 'Decompose T·R·H·S', group: 'composing', short: 'Decompose' },
+  { id: 'convert', rotation: 'convert', group: 'quaternions', short: 'Convert' },
+  { id: 'algebra', rotation: 'algebra', group: 'quaternions', short: 'Algebra' },
+  { id: 'interpolate', interpolation: true, title: 'Interpolation: LERP, SLERP, SQUAD', group: 'interpolation', short: 'LERP · SLERP · SQUAD' },
+];
+
+/** The menu's groups, as the lecture groups its topics. */
+export const GROUPS = [
+  ['basic', 'Basic'],
+  ['rotations', 'Rotations'],
+  ['composing', 'Composing'],
+  ['quaternions', 'Quaternions'],
+  ['interpolation', 'Interpolation'],
 ];

@@ -57,11 +57,74 @@ function mathNode(markup) {
   return node.cloneNode(true);
 }
 
-/** A formula from the core's MathML (`display`: a block that may scroll sideways). */
-export function math(markup, display = true) {
-  // Display formulas may scroll sideways on narrow screens: focusable, so the keyboard can too.
-  const holder = el('div', display ? { class: 'math display', tabindex: '0' } : { class: 'math' });
+/** An inline formula from the core's MathML (a result's label). */
+function math(markup) {
+  const holder = el('div', { class: 'math' });
   holder.append(mathNode(markup));
+  return holder;
+}
+
+// On a narrow screen a piece wider than its line (one big matrix) is set smaller, in steps,
+// before it would scroll: the pieces drawn since the last frame are measured once, together.
+const narrow = typeof matchMedia === 'function' ? matchMedia('(max-width: 600px)') : { matches: false };
+const SHRINK = [['', 1], ['shrink-1', 0.85], ['shrink-2', 0.72], ['shrink-3', 0.6]];
+let drawn = [];
+function fitPieces() {
+  const pieces = drawn;
+  drawn = [];
+  const widths = pieces.map((p) => [p, p.isConnected ? p.getBoundingClientRect().width : 0, p.parentElement ? p.parentElement.clientWidth : 0]);
+  for (const [p, w, room] of widths) {
+    if (!w || !room || w <= room) continue;
+    const fit = SHRINK.find(([, f]) => w * f <= room) || SHRINK[SHRINK.length - 1];
+    p.classList.add(fit[0]);
+  }
+}
+
+/** A piece of a formula: one <math>, remembering its markup. */
+function piece(markup) {
+  const node = mathNode(markup);
+  node.markup = markup;
+  if (narrow.matches) {
+    if (!drawn.length) requestAnimationFrame(fitPieces);
+    drawn.push(node);
+  }
+  return node;
+}
+
+function line(pieces) {
+  const div = el('div', { class: 'line' });
+  for (const m of pieces) div.append(piece(m));
+  return div;
+}
+
+/**
+ * A display formula as the core cut it (crate/src/steps/math.rs, Node::pieces): lines of
+ * pieces, each piece one <math>, so a narrow screen wraps a line between its pieces (after a
+ * comma, before =, between factors) instead of running off the edge. Only what changed is
+ * swapped: a piece whose markup is new, or the lines when the shape changed.
+ */
+function setFormula(holder, formula) {
+  const key = formula.map((l) => l.join('')).join('\n');
+  if (holder.markup === key) return;
+  const shape = formula.map((l) => l.length).join(',');
+  if (holder.shape === shape) {
+    formula.forEach((l, i) => {
+      const nodes = holder.children[i].children;
+      l.forEach((m, j) => {
+        if (nodes[j].markup !== m) nodes[j].replaceWith(piece(m));
+      });
+    });
+  } else {
+    holder.replaceChildren(...formula.map(line));
+    holder.shape = shape;
+  }
+  holder.markup = key;
+}
+
+function formula(f) {
+  // Focusable: a piece wider than a phone scrolls sideways, by keyboard too.
+  const holder = el('div', { class: 'math display', tabindex: '0' });
+  setFormula(holder, f);
   return holder;
 }
 
@@ -112,11 +175,7 @@ export function steps(derivation, { onCopyStep } = {}) {
     details.append(el('summary', {}, say(step.title)));
     if (onCopyStep) details.append(copyButton(`Copy step ${k + 1}`, (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
     details.append(el('p', { class: 'explanation' }, say(step.explanation)));
-    for (const formula of step.mathml) {
-      const holder = math(formula);
-      holder.markup = formula;
-      details.append(holder);
-    }
+    for (const f of step.mathml) details.append(formula(f));
     li.append(details);
     list.append(li);
   });
@@ -181,7 +240,7 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
     const fig = el('figure', { class: 'result-item', 'data-label': r.label });
     if (i === 0) fig.dataset.testid = 'result-main';
     if (r.key) fig.dataset.key = r.key;
-    const label = math(r.mathml, false);
+    const label = math(r.mathml);
     label.markup = r.mathml;
     const table = valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`);
     fig.append(label, table);
@@ -231,7 +290,7 @@ function patch(view, next) {
     setText(details.querySelector('summary'), say(step.title));
     setText(details.querySelector('.explanation'), say(step.explanation));
     const holders = details.querySelectorAll(':scope > .math');
-    step.mathml.forEach((m, j) => setMath(holders[j], m));
+    step.mathml.forEach((f, j) => setFormula(holders[j], f));
   });
   view.d = next;
 }

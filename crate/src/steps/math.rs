@@ -287,6 +287,54 @@ impl Node {
         }
     }
 
+    /// The formula cut where a narrow screen may wrap it: lines (of a `gathered` block), each a
+    /// list of pieces that the page lays out side by side and wraps. A top-level row is cut
+    /// after a separator (`,\quad`: the comma stays, the space goes), before a relation
+    /// (`=`, `⇒`, `⟺`, `≈`, `:=`), and between two matrices multiplied side by side (one factor
+    /// per piece); nothing inside a matrix, a fraction or a script is ever cut.
+    pub fn pieces(&self) -> Vec<Vec<Node>> {
+        match self {
+            Node::Lines(lines) => lines.iter().flat_map(Node::pieces).collect(),
+            Node::Row(items) if !items.iter().any(|i| matches!(i, Node::TextStyle)) => {
+                let mut pieces: Vec<Vec<Node>> = vec![Vec::new()];
+                for item in items {
+                    let current = pieces.last_mut().map_or(0, |p| p.len());
+                    let last = pieces.last().and_then(|p| p.last());
+                    let relation = matches!(item, Node::Operator(o)
+                        if matches!(o.as_str(), "=" | "⇒" | "⟺" | "⇔" | "≈" | ":=" | "≡"));
+                    let factor = matches!(item, Node::Matrix(_))
+                        && matches!(last, Some(Node::Matrix(_) | Node::Fenced { .. }));
+                    match item {
+                        Node::Space(n) if *n >= 18 => {
+                            if current > 0 {
+                                pieces.push(Vec::new());
+                            }
+                            continue;
+                        }
+                        _ if (relation || factor) && current > 0 => pieces.push(Vec::new()),
+                        _ => {}
+                    }
+                    if let Some(p) = pieces.last_mut() {
+                        p.push(item.clone());
+                    }
+                }
+                let pieces: Vec<Node> = pieces
+                    .into_iter()
+                    .filter(|p| !p.is_empty())
+                    .map(|mut p| {
+                        if p.len() == 1 {
+                            p.pop().unwrap_or_else(Node::none)
+                        } else {
+                            Node::Row(p)
+                        }
+                    })
+                    .collect();
+                vec![pieces]
+            }
+            other => vec![vec![other.clone()]],
+        }
+    }
+
     pub fn is_empty(&self) -> bool {
         matches!(self, Node::Row(items) if items.is_empty())
     }

@@ -137,9 +137,10 @@ pub struct Step {
     #[serde(skip)]
     pub numeric: Node,
     pub values: Vec<Named>,
-    /// `symbolic` and (if any) `numeric` as MathML Core display formulas, for the page (made by
-    /// [`Derivation::draw`] through [`crate::steps::math`]).
-    pub mathml: Vec<String>,
+    /// `symbolic` and (if any) `numeric` as MathML Core, for the page (made by
+    /// [`Derivation::draw`]): each formula as lines of pieces ([`Node::pieces`]), each piece one
+    /// `<math>`, so that a narrow screen wraps a formula where it may be cut.
+    pub mathml: Vec<Vec<Vec<String>>>,
 }
 
 /// A whole derivation: the steps, the final results and the conventions assumed.
@@ -372,7 +373,12 @@ impl Derivation {
             step.mathml = [&step.symbolic, &step.numeric]
                 .into_iter()
                 .filter(|t| !t.is_empty())
-                .map(|t| t.mathml(true))
+                .map(|t| {
+                    t.pieces()
+                        .iter()
+                        .map(|line| line.iter().map(|p| p.mathml(true)).collect())
+                        .collect()
+                })
                 .collect();
         }
         for r in &mut self.results {

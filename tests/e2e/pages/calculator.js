@@ -1,4 +1,12 @@
 // Page object for the calculator: one panel at a time, fields found by the core's field ids.
+
+/** The conventions bar is one summary line until it is opened: opens it, as a user clicks it. */
+export async function conventionsBar(page) {
+  const bar = page.locator('#conventions-bar');
+  if (!(await bar.evaluate((d) => d.open))) await bar.locator('summary').click();
+  return page;
+}
+
 export class Calculator {
   constructor(page) {
     this.page = page;
@@ -13,7 +21,12 @@ export class Calculator {
     // The second module (checker, copying, interpolation) is fetched when the page is idle.
     await this.page.locator('body[data-extra="ready"]').waitFor();
     const box = this.page.locator('#opt-exact');
-    if ((await box.isChecked()) !== exact) await box.setChecked(exact);
+    if ((await box.isChecked()) !== exact) {
+      // As a user would: open the bar, tick, close it again.
+      await conventionsBar(this.page);
+      await box.setChecked(exact);
+      await this.page.locator('#conventions-bar > summary').click();
+    }
     await this.panel.getByTestId('result-main').waitFor();
   }
 
