@@ -69,3 +69,30 @@ test('paper: the P1–P2 derivation prints on at most two A4 pages, without cont
   }
   await expect(calc.panel.getByTestId('steps')).toBeVisible();
 });
+
+test('offline: after one visit the page, both wasm modules and the 3D view work without a network', async ({ page, context }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  // The service worker (dist/sw.js) is registered once the page is idle, and takes control.
+  await page.waitForFunction(async () => (await navigator.serviceWorker.ready) && navigator.serviceWorker.controller);
+  await context.setOffline(true);
+  await page.reload();
+  await page.locator('body[data-ready="true"]').waitFor();
+  await page.locator('body[data-extra="ready"]').waitFor();
+  await calc.type('angle', '90');
+  await expect(calc.matrix.locator('tr').first().locator('td').first()).toHaveText('0');
+  await calc.panel.getByRole('button', { name: 'Show in 3D' }).click();
+  await expect(calc.panel.getByTestId('view3d').locator('canvas')).toBeVisible();
+  await context.setOffline(false);
+});
+
+test('the footer offers the page as one file, and the page is installable (manifest, icons)', async ({ page, request }) => {
+  const calc = new Calculator(page);
+  await calc.open('translate');
+  const link = page.locator('#download-single');
+  await expect(link).toHaveAttribute('download', '');
+  expect((await request.get(await link.getAttribute('href'))).ok()).toBe(true);
+  const manifest = await (await request.get('./manifest.webmanifest')).json();
+  expect(manifest.display).toBe('standalone');
+  for (const icon of manifest.icons) expect((await request.get(icon.src)).ok(), icon.src).toBe(true);
+});

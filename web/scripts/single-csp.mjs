@@ -23,6 +23,8 @@ const csp = [
   "base-uri 'none'",
   "form-action 'none'",
 ].join('; ');
+// The single file is the download itself: no manifest, no link to itself.
+html = html.replace(/<link rel="manifest"[^>]*>\s*/, '').replace(/<link rel="icon"[^>]*>/, '<link rel="icon" href="data:," />').replace(/<p id="offline">[\s\S]*?<\/p>/, '');
 const before = html.length;
 html = html.replace(/<meta\s+http-equiv="Content-Security-Policy"\s+content="[^"]*"\s*\/?>/, `<meta http-equiv="Content-Security-Policy" content="${csp}" />`);
 if (html.length === before && !html.includes(csp)) throw new Error('the CSP meta tag was not found');

@@ -71,6 +71,15 @@ export class InterpolationEditor {
     this.t = el('input', { id: tId, 'data-field': 't', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: '0.4' });
     this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: '0.4', 'aria-label': 't slider' });
     this.slider.addEventListener('input', () => { this.t.value = this.slider.value; onChange(); });
+    // Arrow keys move t by 0.01 (the step); Page Up and Page Down by 0.1.
+    this.slider.addEventListener('keydown', (e) => {
+      const by = { PageUp: 0.1, PageDown: -0.1 }[e.key];
+      if (by === undefined) return;
+      e.preventDefault();
+      const v = Math.min(1, Math.max(0, Math.round((Number(this.slider.value) + by) * 100) / 100));
+      this.slider.value = String(v);
+      this.slider.dispatchEvent(new Event('input', { bubbles: true }));
+    });
     this.t.addEventListener('input', () => { const v = Number(this.t.value); if (v >= 0 && v <= 1) this.slider.value = String(v); onChange(); });
     const tField = el('div', { class: 'field' });
     tField.append(el('label', { for: tId }, 't (0 = first keyframe, 1 = last)'), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));

@@ -362,7 +362,24 @@ function buildPanel(p) {
     const select = el('select', { id, 'data-testid': 'preset' });
     select.append(el('option', { value: '' }, 'Choose a worked example…'));
     presets.forEach(([name], i) => select.append(el('option', { value: String(i) }, name)));
+    // A click or a tap applies the example at once; arrow keys on the closed list only move the
+    // choice (Chromium would fire change on each), applied with Enter or on leaving the list.
+    let moved = false;
+    select.addEventListener('keydown', (e) => {
+      if (['ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown'].includes(e.key)) moved = true;
+      if (e.key === 'Enter' && moved) {
+        moved = false;
+        select.dispatchEvent(new Event('change'));
+      }
+    });
+    select.addEventListener('blur', () => {
+      if (moved) {
+        moved = false;
+        select.dispatchEvent(new Event('change'));
+      }
+    });
     select.addEventListener('change', () => {
+      if (moved) return;
       const chosen = presets[Number(select.value)];
       if (!chosen) return;
       applyPanelState(panel, chosen[1]);
@@ -691,8 +708,8 @@ async function start() {
   setPasteReader((text) => core.parsePaste(text, options.angle_unit));
   const nav = document.getElementById('panels-nav');
   const main = document.getElementById('panels');
-  // The menu, grouped as the lecture groups its topics; each link named in full for screen
-  // readers and on hover.
+  // The menu, grouped as the lecture groups its topics (each group named for screen readers);
+  // each link's full name on hover.
   const groups = new Map(GROUPS.map(([id, name]) => {
     const g = el('div', { class: 'group', role: 'group', 'aria-label': name });
     g.append(el('span', { class: 'group-name', 'aria-hidden': 'true' }, name));
@@ -701,7 +718,7 @@ async function start() {
   }));
   for (const p of PANELS) {
     const panel = buildPanel(p);
-    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: panelTitle(p), 'aria-label': panelTitle(p) }, p.short || panelTitle(p));
+    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: panelTitle(p) }, p.short || panelTitle(p));
     panel.tab = tab;
     groups.get(p.group).append(tab);
     main.append(panel.section);
@@ -709,6 +726,12 @@ async function start() {
   }
   buildOptions();
   keysRow();
+  document.getElementById('skip').addEventListener('click', (e) => {
+    const first = document.querySelector('section.panel:not([hidden]) form.inputs input[data-field], section.panel:not([hidden]) form.inputs select');
+    if (!first) return;
+    e.preventDefault();
+    first.focus();
+  });
   document.getElementById('conventions-bar').addEventListener('change', summarise);
   summarise();
   restore();
@@ -719,7 +742,13 @@ async function start() {
   // when the page is idle, the second module.
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('xform3d:first-result');
-    (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(() => loadExtra().catch(() => {}));
+    (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(() => {
+      // Offline after this visit (dist/sw.js, made at build time; not from disk or the dev server).
+      if (import.meta.env.PROD && 'serviceWorker' in navigator && location.protocol.startsWith('http')) {
+        navigator.serviceWorker.register('./sw.js').catch(() => {});
+      }
+      loadExtra().catch(() => {});
+    });
   }, 0));
 }
 

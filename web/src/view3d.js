@@ -26,12 +26,30 @@ function paint(group, color, opacity) {
   });
 }
 
+/** An axis name drawn where its axis ends (a sprite: it faces the camera). */
+function axisLabel(text, color, at) {
+  const c = document.createElement('canvas');
+  c.width = 64;
+  c.height = 64;
+  const g = c.getContext('2d');
+  g.fillStyle = color;
+  g.font = 'italic bold 44px serif';
+  g.textAlign = 'center';
+  g.textBaseline = 'middle';
+  g.fillText(text, 32, 34);
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(c), depthTest: false }));
+  sprite.position.set(...at);
+  sprite.scale.set(0.6, 0.6, 0.6);
+  return sprite;
+}
+
 export class View3D {
   constructor(container) {
     this.container = container;
     const canvas = document.createElement('canvas');
-    canvas.setAttribute('aria-label', '3D view of the transformation: grey before, blue after');
+    canvas.setAttribute('aria-label', '3D view of the transformation: grey before, blue after; arrow keys turn it');
     canvas.setAttribute('role', 'img');
+    canvas.tabIndex = 0;
     container.append(canvas);
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
@@ -46,6 +64,23 @@ export class View3D {
     const sun = new THREE.DirectionalLight(0xffffff, 0.8);
     sun.position.set(3, 5, 4);
     this.scene.add(sun, new THREE.AxesHelper(3), new THREE.GridHelper(10, 10, 0x888888, 0xcccccc));
+    // The axes named as in the lecture (x red, y green, z blue, as AxesHelper draws them).
+    this.scene.add(axisLabel('x', '#e53935', [3.4, 0, 0]), axisLabel('y', '#43a047', [0, 3.4, 0]), axisLabel('z', '#1e88e5', [0, 0, 3.4]));
+    // The keyboard turns the view as the mouse does: ← → about the vertical, ↑ ↓ over the top.
+    canvas.addEventListener('keydown', (e) => {
+      const turns = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+      const t = turns[e.key];
+      if (!t) return;
+      e.preventDefault();
+      const offset = this.camera.position.clone().sub(this.controls.target);
+      const s = new THREE.Spherical().setFromVector3(offset);
+      s.theta += (t[0] * Math.PI) / 18;
+      s.phi = Math.min(Math.PI - 0.05, Math.max(0.05, s.phi + (t[1] * Math.PI) / 18));
+      offset.setFromSpherical(s);
+      this.camera.position.copy(this.controls.target).add(offset);
+      this.camera.lookAt(this.controls.target);
+      this.draw();
+    });
     this.before = letterF();
     paint(this.before, 0x9aa4af, 0.5);
     this.after = letterF();

@@ -1,0 +1,49 @@
+// After `vite build`: writes dist/sw.js, the service worker that keeps the page usable offline
+// once it has been opened (issue "Layout", item 5). It caches every file of the build — the page,
+// both wasm modules, the math font, the 3D chunk — under a name made from their hashed names, so
+// a new build replaces the old cache; requests are answered from the cache first.
+import { createHash } from 'node:crypto';
+import { readdirSync, statSync, writeFileSync } from 'node:fs';
+import { join, relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const dist = fileURLToPath(new URL('../dist/', import.meta.url));
+const files = [];
+(function walk(dir) {
+  for (const name of readdirSync(dir)) {
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) walk(path);
+    else files.push(relative(dist, path).split('\\').join('/'));
+  }
+})(dist);
+const cached = files.filter((f) => f !== 'sw.js' && !f.endsWith('.html') || f === 'index.html').sort();
+const version = createHash('sha256').update(cached.join('\n')).digest('hex').slice(0, 12);
+const urls = ['./', ...cached.map((f) => `./${f}`)];
+writeFileSync(join(dist, 'sw.js'), `// Made by web/scripts/make-sw.mjs from the build's files: do not edit.
+const CACHE = 'xform3d-${version}';
+const FILES = ${JSON.stringify(urls, null, 2)};
+
+self.addEventListener('install', (e) => {
+  e.waitUntil(caches.open(CACHE).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));
+});
+
+self.addEventListener('activate', (e) => {
+  e.waitUntil(
+    caches.keys()
+      .then((keys) => Promise.all(keys.filter((k) => k.startsWith('xform3d-') && k !== CACHE).map((k) => caches.delete(k))))
+      .then(() => self.clients.claim()),
+  );
+});
+
+// The page's own files from the cache (a permalink's #hash is not part of the request; a module
+// script's Origin header does not matter: the server answers Vary: Origin); anything
+// else, and anything not cached, from the network.
+self.addEventListener('fetch', (e) => {
+  const url = new URL(e.request.url);
+  if (e.request.method !== 'GET' || url.origin !== self.location.origin) return;
+  e.respondWith(
+    caches.match(e.request, { ignoreSearch: true, ignoreVary: true }).then((hit) => hit || fetch(e.request)),
+  );
+});
+`);
+console.log(`size: service worker dist/sw.js caches ${urls.length} files (cache xform3d-${version})`);
