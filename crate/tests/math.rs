@@ -141,7 +141,11 @@ fn check_derivation(d: &Derivation) -> Result<usize, String> {
             if f.is_empty() {
                 continue;
             }
-            let joined: String = f.pieces().iter().flatten().map(Node::latex).collect();
+            let latex = |p: &&[Node]| match p {
+                [one] => one.latex(),
+                _ => Node::Row(p.to_vec()).latex(),
+            };
+            let joined: String = f.pieces().iter().flatten().map(latex).collect();
             let squeeze = |t: &str| {
                 t.replace(['\\', ' '], "")
                     .replace("quad", "")

@@ -291,48 +291,56 @@ impl Node {
     /// list of pieces that the page lays out side by side and wraps. A top-level row is cut
     /// after a separator (`,\quad`: the comma stays, the space goes), before a relation
     /// (`=`, `⇒`, `⟺`, `≈`, `:=`), and between two matrices multiplied side by side (one factor
-    /// per piece); nothing inside a matrix, a fraction or a script is ever cut.
-    pub fn pieces(&self) -> Vec<Vec<Node>> {
+    /// per piece); nothing inside a matrix, a fraction or a script is ever cut. Each piece is a
+    /// run of the formula's own nodes (nothing is copied).
+    pub fn pieces(&self) -> Vec<Vec<&[Node]>> {
         match self {
             Node::Lines(lines) => lines.iter().flat_map(Node::pieces).collect(),
             Node::Row(items) if !items.iter().any(|i| matches!(i, Node::TextStyle)) => {
-                let mut pieces: Vec<Vec<Node>> = vec![Vec::new()];
-                for item in items {
-                    let current = pieces.last_mut().map_or(0, |p| p.len());
-                    let last = pieces.last().and_then(|p| p.last());
+                let mut pieces = Vec::new();
+                let mut start = 0;
+                for (k, item) in items.iter().enumerate() {
                     let relation = matches!(item, Node::Operator(o)
                         if matches!(o.as_str(), "=" | "⇒" | "⟺" | "⇔" | "≈" | ":=" | "≡"));
                     let factor = matches!(item, Node::Matrix(_))
-                        && matches!(last, Some(Node::Matrix(_) | Node::Fenced { .. }));
+                        && k > start
+                        && matches!(items[k - 1], Node::Matrix(_) | Node::Fenced { .. });
                     match item {
                         Node::Space(n) if *n >= 18 => {
-                            if current > 0 {
-                                pieces.push(Vec::new());
+                            if k > start {
+                                pieces.push(&items[start..k]);
                             }
-                            continue;
+                            start = k + 1;
                         }
-                        _ if (relation || factor) && current > 0 => pieces.push(Vec::new()),
+                        _ if (relation || factor) && k > start => {
+                            pieces.push(&items[start..k]);
+                            start = k;
+                        }
                         _ => {}
                     }
-                    if let Some(p) = pieces.last_mut() {
-                        p.push(item.clone());
-                    }
                 }
-                let pieces: Vec<Node> = pieces
-                    .into_iter()
-                    .filter(|p| !p.is_empty())
-                    .map(|mut p| {
-                        if p.len() == 1 {
-                            p.pop().unwrap_or_else(Node::none)
-                        } else {
-                            Node::Row(p)
-                        }
-                    })
-                    .collect();
+                if start < items.len() {
+                    pieces.push(&items[start..]);
+                }
                 vec![pieces]
             }
-            other => vec![vec![other.clone()]],
+            other => vec![vec![std::slice::from_ref(other)]],
         }
+    }
+
+    /// A run of nodes (a piece of [`Node::pieces`]) as one MathML Core formula.
+    pub fn mathml_of(items: &[Node], display: bool) -> String {
+        let mut out = String::from(if display {
+            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"
+        } else {
+            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">"
+        });
+        match items {
+            [one] => one.mathml_into(&mut out),
+            _ => Node::row_mathml_into(items, &mut out),
+        }
+        out.push_str("</math>");
+        out
     }
 
     pub fn is_empty(&self) -> bool {
@@ -993,24 +1001,7 @@ impl Node {
                     crate::text::format::number(*n as f64 / 18.0, 4)
                 ));
             }
-            Node::Row(items) => {
-                for (k, item) in items.iter().enumerate() {
-                    match item {
-                        Node::TextStyle => {
-                            // The rest of the row in text style.
-                            out.push_str("<mstyle displaystyle=\"false\">");
-                            Node::Row(items[k + 1..].to_vec()).mathml_into(out);
-                            out.push_str("</mstyle>");
-                            break;
-                        }
-                        Node::Operator(o) if is_unary(items, k) => {
-                            Self::element(out, "mo", " lspace=\"0\" rspace=\"0\"", o)
-                        }
-                        Node::Ident(t, style) => Self::ident(out, t, *style, items.get(k + 1)),
-                        _ => item.mathml_into(out),
-                    }
-                }
-            }
+            Node::Row(items) => Node::row_mathml_into(items, out),
             Node::Fraction { num, den, small } => {
                 if *small {
                     out.push_str("<mstyle displaystyle=\"false\">");
@@ -1068,6 +1059,25 @@ impl Node {
                 out.push_str("<merror>");
                 Self::element(out, "mtext", "", t);
                 out.push_str("</merror>");
+            }
+        }
+    }
+
+    fn row_mathml_into(items: &[Node], out: &mut String) {
+        for (k, item) in items.iter().enumerate() {
+            match item {
+                Node::TextStyle => {
+                    // The rest of the row in text style.
+                    out.push_str("<mstyle displaystyle=\"false\">");
+                    Node::row_mathml_into(&items[k + 1..], out);
+                    out.push_str("</mstyle>");
+                    break;
+                }
+                Node::Operator(o) if is_unary(items, k) => {
+                    Self::element(out, "mo", " lspace=\"0\" rspace=\"0\"", o)
+                }
+                Node::Ident(t, style) => Self::ident(out, t, *style, items.get(k + 1)),
+                _ => item.mathml_into(out),
             }
         }
     }

@@ -376,7 +376,7 @@ impl Derivation {
                 .map(|t| {
                     t.pieces()
                         .iter()
-                        .map(|line| line.iter().map(|p| p.mathml(true)).collect())
+                        .map(|line| line.iter().map(|p| Node::mathml_of(p, true)).collect())
                         .collect()
                 })
                 .collect();

@@ -158,8 +158,9 @@ fn is_square(n: i64) -> Option<i64> {
 
 /// Two-term forms (a√m + b√n)/q, m < n (m = 1 is a fraction plus a radical, 3/25 + 9√3/10 =
 /// (6 + 45√3)/50): x·q/√m − b√(n/m) = a must be an integer, so the fractional parts of x·q/√m and
-/// b·√(n/m) agree. For each m, a table of those fractional parts over every n and b, sorted, so
-/// that each q costs one binary search instead of a loop over n and b.
+/// b·√(n/m) agree. For each m, a table of those fractional parts over every n and b, sorted and
+/// indexed by [`BUCKETS`] equal slices of [0, 1), so that each q costs one lookup of a slice
+/// (almost always empty) instead of a loop over n and b or a binary search.
 struct TwoTerms {
     m: u32,
     /// The largest |a|, |b| and q of this family.
@@ -167,6 +168,30 @@ struct TwoTerms {
     max_q: i64,
     /// (fractional part of b·√(n/m), n, b), sorted.
     table: Vec<(f64, u32, i64)>,
+    /// `index[k]`: the first entry of the table at or above k / BUCKETS (and the table's length
+    /// at k = BUCKETS).
+    index: Vec<u32>,
+}
+
+/// Slices of [0, 1) in the index of a [`TwoTerms`] table: about four times its entries, so that
+/// a slice holds at most a few.
+const BUCKETS: usize = 4096;
+
+/// The largest f64 below 1.
+const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
+
+impl TwoTerms {
+    /// The entries whose fractional part lies in [lo, hi] (0 ≤ lo ≤ hi < 1).
+    fn between(&self, lo: f64, hi: f64) -> impl Iterator<Item = &(f64, u32, i64)> {
+        let bucket = |x: f64| ((x * BUCKETS as f64) as usize).min(BUCKETS - 1);
+        let (from, to) = (
+            self.index[bucket(lo)] as usize,
+            self.index[bucket(hi) + 1] as usize,
+        );
+        self.table[from..to]
+            .iter()
+            .filter(move |e| e.0 >= lo && e.0 <= hi)
+    }
 }
 
 fn two_term_tables() -> &'static [TwoTerms] {
@@ -193,11 +218,15 @@ fn two_term_tables() -> &'static [TwoTerms] {
                     }
                 }
                 table.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let index = (0..=BUCKETS)
+                    .map(|k| table.partition_point(|e| e.0 < k as f64 / BUCKETS as f64) as u32)
+                    .collect();
                 TwoTerms {
                     m,
                     max_a,
                     max_q,
                     table,
+                    index,
                 }
             })
             .collect()
@@ -209,24 +238,24 @@ fn two_terms(ax: f64) -> Option<(i64, u32, i64, u32, i64)> {
     let w = 1e-9;
     for fam in two_term_tables() {
         let rm = (fam.m as f64).sqrt();
-        let table = &fam.table;
         for q in 1..=fam.max_q {
             let t = ax * q as f64 / rm;
             if t > fam.max_a as f64 + 100.0 * 4.0 {
                 break;
             }
             let f = t - t.floor();
-            let lo = table.partition_point(|e| e.0 < f - w);
-            let hi = table.partition_point(|e| e.0 <= f + w);
-            // Near 0 and 1 the window wraps round.
-            let wrap = if f < w {
-                &table[table.partition_point(|e| e.0 < f + 1.0 - w)..]
+            // [f − w, f + w], wrapped round at 0 and 1.
+            let (main, wrap) = if f < w {
+                ((0.0, f + w), Some((f + 1.0 - w, BELOW_ONE)))
             } else if f > 1.0 - w {
-                &table[..table.partition_point(|e| e.0 <= f - 1.0 + w)]
+                ((f - w, BELOW_ONE), Some((0.0, f - 1.0 + w)))
             } else {
-                &[]
+                ((f - w, f + w), None)
             };
-            for &(_, n, b) in table[lo..hi].iter().chain(wrap) {
+            let near = fam
+                .between(main.0, main.1)
+                .chain(wrap.into_iter().flat_map(|(lo, hi)| fam.between(lo, hi)));
+            for &(_, n, b) in near {
                 let rn = (n as f64).sqrt();
                 let a = ((ax * q as f64 - b as f64 * rn) / rm).round() as i64;
                 if a != 0
