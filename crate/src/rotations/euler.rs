@@ -578,7 +578,7 @@ impl EulerRotation {
             symbol: "R".into(),
             label: crate::formula!(
                 "R_{#}(#)",
-                Node::Text(seq.name()),
+                Node::Text(seq.name().into()),
                 Node::join(typed.iter().map(|&t| s.typed_angle(t)), ", ")
             ),
         };

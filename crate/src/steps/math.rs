@@ -15,20 +15,24 @@
 
 use serde::Serialize;
 
+/// A node's text: borrowed from the core's templates and tables (most of them, and free to
+/// copy), or made for it (a number).
+pub type Str = std::borrow::Cow<'static, str>;
+
 /// One node of a formula.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub enum Node {
     /// A number as shown (`0.707107`, `12`).
-    Number(String),
+    Number(Str),
     /// An identifier: a letter (italic), a word such as `cos` or `slerp` (upright), or a bold
     /// vector name.
-    Ident(String, Style),
+    Ident(Str, Style),
     /// An operator, a separator or a fence character.
-    Operator(String),
+    Operator(Str),
     /// An operator drawn large (Σ).
-    Large(String),
+    Large(Str),
     /// Words inside a formula.
-    Text(String),
+    Text(Str),
     /// Horizontal space in eighteenths of an em (negative: a thin back-space).
     Space(i32),
     Row(Vec<Node>),
@@ -51,13 +55,13 @@ pub enum Node {
     /// An accent over its base (v̂).
     Accent {
         base: Box<Node>,
-        accent: String,
+        accent: Str,
     },
     /// A pair of fences that stretch to their content (`\left( … \right)`); an empty string is no
     /// fence on that side.
     Fenced {
-        open: String,
-        close: String,
+        open: Str,
+        close: Str,
         body: Box<Node>,
     },
     /// A fixed, slightly enlarged fence (`\big(`).
@@ -70,7 +74,10 @@ pub enum Node {
     TextStyle,
     /// A template of the core's that did not parse (a bug the tests look for): drawn as an
     /// error with the template's text, never as a broken page.
-    Error(String),
+    Error(Str),
+    /// The k-th `#` of a template as it is kept between uses ([`formula_static`]), before its
+    /// node fills it; never drawn (drawn as an error if it were).
+    Hole(usize),
 }
 
 /// How an identifier is drawn.
@@ -203,54 +210,103 @@ fn symbol_command(c: &str) -> Option<&'static str> {
 /// # Errors
 /// Anything outside the vocabulary, or not well formed.
 pub fn parse(latex: &str) -> Result<Node, ParseError> {
-    parse_with(latex, Vec::new())
+    parse_with(latex, None, Vec::new())
 }
 
-fn parse_with(latex: &str, holes: Vec<Node>) -> Result<Node, ParseError> {
+fn parse_with(
+    latex: &str,
+    statik: Option<&'static str>,
+    holes: Vec<Node>,
+) -> Result<Node, ParseError> {
     let mut holes = holes;
     holes.reverse();
     let mut p = Parser {
         s: latex,
+        statik,
         i: 0,
         holes,
+        marks: None,
     };
-    let node = p.row(&[])?;
-    p.skip_space();
-    if p.i < p.s.len() {
-        return Err(p.error("unexpected input"));
-    }
+    let node = p.whole()?;
     if !p.holes.is_empty() {
         return Err(p.error("more nodes than holes"));
     }
     Ok(node)
 }
 
+impl Parser<'_> {
+    /// The whole text as one row.
+    fn whole(&mut self) -> Result<Node, ParseError> {
+        let node = self.row(&[])?;
+        self.skip_space();
+        if self.i < self.s.len() {
+            return Err(self.error("unexpected input"));
+        }
+        Ok(node)
+    }
+}
+
 /// A formula from one of the core's templates: `template` is LaTeX in the vocabulary of
 /// [`parse`] whose every `#` is filled, in order, by the next of `holes` (a number, a matrix, a
 /// label). Nothing typed by a user is ever a template.
 pub fn formula(template: &str, holes: Vec<Node>) -> Node {
-    parse_with(template, holes).unwrap_or_else(|_| Node::Error(template.to_string()))
+    parse_with(template, None, holes).unwrap_or_else(|_| Node::Error(template.to_string().into()))
+}
+
+/// [`formula`] for a template that lives as long as the program (the core's constants): the
+/// tree borrows its text from it instead of copying it.
+///
+/// Each template is read once and kept (with its holes marked); a use copies the kept tree,
+/// whose text is borrowed, and puts the nodes in.
+pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
+    thread_local! {
+        static TEMPLATES: std::cell::RefCell<std::collections::HashMap<(usize, usize), Option<(Node, usize)>>> =
+            std::cell::RefCell::new(std::collections::HashMap::new());
+    }
+    let key = (template.as_ptr() as usize, template.len());
+    let kept = TEMPLATES.with(|t| {
+        t.borrow_mut()
+            .entry(key)
+            .or_insert_with(|| {
+                let mut p = Parser {
+                    s: template,
+                    statik: Some(template),
+                    i: 0,
+                    holes: Vec::new(),
+                    marks: Some(0),
+                };
+                p.whole().ok().map(|n| (n, p.marks.unwrap_or(0)))
+            })
+            .clone()
+    });
+    match kept {
+        Some((tree, count)) if count == holes.len() => {
+            let mut holes: Vec<Option<Node>> = holes.into_iter().map(Some).collect();
+            tree.fill(&mut holes)
+        }
+        _ => Node::Error(template.into()),
+    }
 }
 
 /// `formula!("T = #", a, b)`: [`formula`] with its holes converted by [`Node::from`].
 #[macro_export]
 macro_rules! formula {
     ($template:expr $(, $hole:expr)* $(,)?) => {
-        $crate::steps::math::formula($template, vec![$($crate::steps::math::Node::from($hole)),*])
+        $crate::steps::math::formula_static($template, vec![$($crate::steps::math::Node::from($hole)),*])
     };
 }
 
 impl From<&'static str> for Node {
     /// A constant LaTeX formula (or a symbol such as `T` or `R_z(\theta)`) of the core's own.
     fn from(latex: &'static str) -> Node {
-        formula(latex, Vec::new())
+        formula_static(latex, Vec::new())
     }
 }
 
 impl From<usize> for Node {
     /// An index or a count (`M_3`).
     fn from(n: usize) -> Node {
-        Node::Number(n.to_string())
+        Node::Number(n.to_string().into())
     }
 }
 
@@ -261,6 +317,65 @@ impl From<&Node> for Node {
 }
 
 impl Node {
+    /// A kept template with its holes filled: a hole standing in a row takes its node's items
+    /// when the node is a row (as the reader splices it), anywhere else the node itself.
+    fn fill(self, holes: &mut [Option<Node>]) -> Node {
+        let take = |k: usize, holes: &mut [Option<Node>]| {
+            holes
+                .get_mut(k)
+                .and_then(Option::take)
+                .unwrap_or_else(|| Node::Error("a hole filled twice".into()))
+        };
+        let boxed = |b: Box<Node>, holes: &mut [Option<Node>]| Box::new(b.fill(holes));
+        match self {
+            Node::Hole(k) => take(k, holes),
+            Node::Row(items) => {
+                let mut out = Vec::with_capacity(items.len());
+                for item in items {
+                    match item {
+                        Node::Hole(k) => match take(k, holes) {
+                            Node::Row(inner) => out.extend(inner),
+                            n => out.push(n),
+                        },
+                        other => out.push(other.fill(holes)),
+                    }
+                }
+                Node::Row(out)
+            }
+            Node::Lines(lines) => Node::Lines(lines.into_iter().map(|l| l.fill(holes)).collect()),
+            Node::Matrix(rows) => Node::Matrix(
+                rows.into_iter()
+                    .map(|r| r.into_iter().map(|c| c.fill(holes)).collect())
+                    .collect(),
+            ),
+            Node::Fraction { num, den, small } => Node::Fraction {
+                num: boxed(num, holes),
+                den: boxed(den, holes),
+                small,
+            },
+            Node::Sqrt(x) => Node::Sqrt(boxed(x, holes)),
+            Node::Root { radicand, index } => Node::Root {
+                radicand: boxed(radicand, holes),
+                index: boxed(index, holes),
+            },
+            Node::Scripts { base, sub, sup } => Node::Scripts {
+                base: boxed(base, holes),
+                sub: sub.map(|b| boxed(b, holes)),
+                sup: sup.map(|b| boxed(b, holes)),
+            },
+            Node::Accent { base, accent } => Node::Accent {
+                base: boxed(base, holes),
+                accent,
+            },
+            Node::Fenced { open, close, body } => Node::Fenced {
+                open,
+                close,
+                body: boxed(body, holes),
+            },
+            leaf => leaf,
+        }
+    }
+
     /// No formula (a step with nothing to substitute).
     pub fn none() -> Node {
         Node::Row(Vec::new())
@@ -301,7 +416,7 @@ impl Node {
                 let mut start = 0;
                 for (k, item) in items.iter().enumerate() {
                     let relation = matches!(item, Node::Operator(o)
-                        if matches!(o.as_str(), "=" | "⇒" | "⟺" | "⇔" | "≈" | ":=" | "≡"));
+                        if matches!(o.as_ref(), "=" | "⇒" | "⟺" | "⇔" | "≈" | ":=" | "≡"));
                     let factor = matches!(item, Node::Matrix(_))
                         && k > start
                         && matches!(items[k - 1], Node::Matrix(_) | Node::Fenced { .. });
@@ -359,12 +474,12 @@ impl Node {
                 let exp = match e.strip_prefix('-') {
                     Some(k) => Node::Row(vec![
                         Node::Operator("−".into()),
-                        Node::Number(k.trim_start_matches('+').into()),
+                        Node::Number(k.trim_start_matches('+').to_string().into()),
                     ]),
-                    None => Node::Number(e.trim_start_matches('+').into()),
+                    None => Node::Number(e.trim_start_matches('+').to_string().into()),
                 };
                 vec![
-                    Node::Number(m.into()),
+                    Node::Number(m.to_string().into()),
                     Node::Operator("×".into()),
                     Node::Scripts {
                         base: Box::new(Node::Number("10".into())),
@@ -374,7 +489,7 @@ impl Node {
                 ]
             }
             None if digits == "∞" => vec![Node::Ident("∞".into(), Style::Upright)],
-            None => vec![Node::Number(digits.into())],
+            None => vec![Node::Number(digits.to_string().into())],
         };
         let mut items = Vec::with_capacity(body.len() + 1);
         if sign {
@@ -451,9 +566,14 @@ pub fn mathml(latex: &str, display: bool) -> String {
 
 struct Parser<'a> {
     s: &'a str,
+    /// The same text when it lives as long as the program: nodes then borrow from it.
+    statik: Option<&'static str>,
     i: usize,
     /// The nodes for the template's `#` holes, last first.
     holes: Vec<Node>,
+    /// When the template is kept for later uses: its holes are marked ([`Node::Hole`]) instead,
+    /// and counted here.
+    marks: Option<usize>,
 }
 
 /// What ends a row.
@@ -472,6 +592,23 @@ impl<'a> Parser<'a> {
         ParseError {
             at: self.i,
             message: message.to_string(),
+        }
+    }
+
+    /// The text from `a` to `b`, borrowed where the template is static.
+    fn text(&self, a: usize, b: usize) -> Str {
+        match self.statik {
+            Some(s) => Str::Borrowed(&s[a..b]),
+            None => Str::Owned(self.s[a..b].to_string()),
+        }
+    }
+
+    /// An operator character (LaTeX's `-` is a minus sign).
+    fn operator(&self, c: char) -> Str {
+        if c == '-' {
+            Str::Borrowed("−")
+        } else {
+            self.text(self.i - c.len_utf8(), self.i)
         }
     }
 
@@ -607,15 +744,18 @@ impl<'a> Parser<'a> {
             Some('\\') | Some('#') => self.atom(),
             Some(c) if c.is_ascii_digit() => {
                 self.i += 1;
-                Ok(Node::Number(c.to_string()))
+                Ok(Node::Number(self.text(self.i - 1, self.i)))
             }
             Some(c) if c.is_alphabetic() => {
                 self.i += c.len_utf8();
-                Ok(Node::Ident(c.to_string(), Style::Italic))
+                Ok(Node::Ident(
+                    self.text(self.i - c.len_utf8(), self.i),
+                    Style::Italic,
+                ))
             }
             Some(c) if "+-*".contains(c) => {
                 self.i += 1;
-                Ok(Node::Operator(minus(c)))
+                Ok(Node::Operator(self.operator(c)))
             }
             _ => Err(self.error("a script or argument is missing")),
         }
@@ -636,6 +776,13 @@ impl<'a> Parser<'a> {
         } else {
             Err(self.error(&format!("expected {c}")))
         }
+    }
+
+    /// Where the raw text of a braced group lies (see [`Parser::raw_group`]).
+    fn raw_span(&mut self) -> Result<(usize, usize), ParseError> {
+        let t = self.raw_group()?;
+        let end = self.i - 1;
+        Ok((end - t.len(), end))
     }
 
     /// The raw text of a braced group (for `\text`, `\operatorname`, environment names).
@@ -665,6 +812,10 @@ impl<'a> Parser<'a> {
 
     fn hole(&mut self) -> Result<Node, ParseError> {
         self.i += 1;
+        if let Some(k) = self.marks {
+            self.marks = Some(k + 1);
+            return Ok(Node::Hole(k));
+        }
         self.holes
             .pop()
             .ok_or_else(|| self.error("a hole with no node to fill it"))
@@ -685,13 +836,16 @@ impl<'a> Parser<'a> {
                         break;
                     }
                 }
-                Ok(Node::Number(self.s[start..self.i].to_string()))
+                Ok(Node::Number(self.text(start, self.i)))
             }
             '^' | '_' => Err(self.error("a script without a base")),
             '$' | '%' | '~' => Err(self.error("a special character")),
             c if c.is_alphabetic() => {
                 self.i += c.len_utf8();
-                Ok(Node::Ident(c.to_string(), Style::Italic))
+                Ok(Node::Ident(
+                    self.text(self.i - c.len_utf8(), self.i),
+                    Style::Italic,
+                ))
             }
             ':' if self.s[self.i..].starts_with(":=") => {
                 // One relation, as TeX spaces it (two would be spaced apart).
@@ -700,7 +854,7 @@ impl<'a> Parser<'a> {
             }
             c => {
                 self.i += c.len_utf8();
-                Ok(Node::Operator(minus(c)))
+                Ok(Node::Operator(self.operator(c)))
             }
         }
     }
@@ -721,8 +875,8 @@ impl<'a> Parser<'a> {
                 Node::Operator(c.into())
             });
         }
-        if FUNCTIONS.contains(&name) {
-            return Ok(Node::Ident(name.into(), Style::Operator));
+        if let Some(&f) = FUNCTIONS.iter().find(|&&f| f == name) {
+            return Ok(Node::Ident(f.into(), Style::Operator));
         }
         match name {
             "frac" | "tfrac" | "dfrac" => {
@@ -750,16 +904,20 @@ impl<'a> Parser<'a> {
                 }
             }
             "text" | "mathrm" => {
-                Ok(Node::Text(self.raw_group()?.to_string())).map(|t| match (name, t) {
+                let (a, b) = self.raw_span()?;
+                Ok(Node::Text(self.text(a, b))).map(|t| match (name, t) {
                     ("mathrm", Node::Text(t)) => Node::Ident(t, Style::Upright),
                     (_, t) => t,
                 })
             }
-            "operatorname" => Ok(Node::Ident(self.raw_group()?.to_string(), Style::Operator)),
+            "operatorname" => {
+                let (a, b) = self.raw_span()?;
+                Ok(Node::Ident(self.text(a, b), Style::Operator))
+            }
             "mathbf" => {
                 let t = self.raw_group()?;
                 if t.chars().all(|c| c.is_alphanumeric()) && !t.is_empty() {
-                    Ok(Node::Ident(t.to_string(), Style::Bold))
+                    Ok(Node::Ident(t.to_string().into(), Style::Bold))
                 } else {
                     Err(self.error("\\mathbf takes letters only"))
                 }
@@ -790,8 +948,8 @@ impl<'a> Parser<'a> {
                 self.i += "\\right".len();
                 let close = self.delimiter()?;
                 Ok(Node::Fenced {
-                    open,
-                    close,
+                    open: open.into(),
+                    close: close.into(),
                     body: Box::new(body),
                 })
             }
@@ -887,23 +1045,14 @@ impl<'a> Parser<'a> {
 /// A sign at the start of a row or after another operator (not a closing fence), a space or a
 /// function name is unary: drawn without the spaces of a binary operator (`(−θ)`, `⟨−½`).
 fn is_unary(items: &[Node], k: usize) -> bool {
-    let sign = matches!(&items[k], Node::Operator(o) if matches!(o.as_str(), "−" | "+" | "±"));
+    let sign = matches!(&items[k], Node::Operator(o) if matches!(o.as_ref(), "−" | "+" | "±"));
     sign && (k == 0
         || match &items[k - 1] {
-            Node::Operator(p) => !matches!(p.as_str(), ")" | "]" | "|" | "‖" | "⟩" | "′" | "!"),
+            Node::Operator(p) => !matches!(p.as_ref(), ")" | "]" | "|" | "‖" | "⟩" | "′" | "!"),
             Node::Space(_) | Node::Ident(_, Style::Operator) | Node::TextStyle => true,
-            Node::Big(f) => matches!(f.as_str(), "(" | "["),
+            Node::Big(f) => matches!(f.as_ref(), "(" | "["),
             _ => false,
         })
-}
-
-/// LaTeX's `-` is a minus sign.
-fn minus(c: char) -> String {
-    if c == '-' {
-        "−".into()
-    } else {
-        c.to_string()
-    }
 }
 
 fn escape(s: &str, out: &mut String) {
@@ -1060,6 +1209,7 @@ impl Node {
                 Self::element(out, "mtext", "", t);
                 out.push_str("</merror>");
             }
+            Node::Hole(_) => out.push_str("<merror><mtext>?</mtext></merror>"),
         }
     }
 
@@ -1161,12 +1311,12 @@ impl Node {
                 (Style::Italic, None) => out.push_str(t),
                 (Style::Upright, _) => out.push_str(&format!("\\mathrm{{{t}}}")),
                 (Style::Bold, _) => out.push_str(&format!("\\mathbf{{{t}}}")),
-                (Style::Operator, _) if FUNCTIONS.contains(&t.as_str()) => {
+                (Style::Operator, _) if FUNCTIONS.contains(&t.as_ref()) => {
                     word(out, &format!("\\{t}"))
                 }
                 (Style::Operator, _) => out.push_str(&format!("\\operatorname{{{t}}}")),
             },
-            Node::Operator(o) => match (o.as_str(), symbol_command(o)) {
+            Node::Operator(o) => match (o.as_ref(), symbol_command(o)) {
                 ("−", _) => out.push('-'),
                 ("′", _) => out.push('\''),
                 ("{", _) => out.push_str("\\{"),
@@ -1240,7 +1390,9 @@ impl Node {
                 out.push_str(" \\end{gathered}");
             }
             Node::TextStyle => word(out, "\\textstyle"),
-            Node::Error(_) => out.push_str("\\text{(a formula the calculator could not write)}"),
+            Node::Error(_) | Node::Hole(_) => {
+                out.push_str("\\text{(a formula the calculator could not write)}")
+            }
         }
     }
 
@@ -1304,7 +1456,7 @@ impl Node {
                 out.push(' ');
             }
             Node::Ident(t, _) | Node::Large(t) => out.push_str(t),
-            Node::Operator(o) => match o.as_str() {
+            Node::Operator(o) => match o.as_ref() {
                 "=" | "+" | "−" | "×" | "·" | "⇒" | "⇔" | "⟺" | "≈" | "≠" | "≤" | "≥" | "≡"
                 | "±" => {
                     out.push(' ');
@@ -1319,6 +1471,7 @@ impl Node {
             Node::Space(n) if *n > 0 => out.push(' '),
             Node::Space(_) | Node::TextStyle => {}
             Node::Error(t) => out.push_str(t),
+            Node::Hole(_) => out.push('?'),
             Node::Row(items) => {
                 for (k, item) in items.iter().enumerate() {
                     match item {
