@@ -90,3 +90,22 @@ pub trait Transformation {
         }
     }
 }
+
+/// `matrix`, `symbol` and `label` of a [`Transformation`] that keeps its [`Built`] in a field
+/// `built` (made once, when it was read).
+#[macro_export]
+macro_rules! built_accessors {
+    () => {
+        fn matrix(&self) -> glam::DMat4 {
+            self.built.matrix
+        }
+
+        fn symbol(&self) -> String {
+            self.built.symbol.clone()
+        }
+
+        fn label(&self) -> $crate::steps::math::Node {
+            self.built.label.clone()
+        }
+    };
+}

@@ -151,17 +151,7 @@ const FACTOR_LABELS: [&str; 7] = [
 ];
 
 impl Transformation for ArbitraryAxis {
-    fn matrix(&self) -> DMat4 {
-        self.built.matrix
-    }
-
-    fn symbol(&self) -> String {
-        self.built.symbol.clone()
-    }
-
-    fn label(&self) -> Node {
-        self.built.label.clone()
-    }
+    crate::built_accessors!();
 
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
         let (s, built) = (&self.s, self.built.clone());

@@ -587,17 +587,7 @@ impl EulerRotation {
 }
 
 impl Transformation for EulerRotation {
-    fn matrix(&self) -> DMat4 {
-        self.built.matrix
-    }
-
-    fn symbol(&self) -> String {
-        self.built.symbol.clone()
-    }
-
-    fn label(&self) -> Node {
-        self.built.label.clone()
-    }
+    crate::built_accessors!();
 
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
         let (s, built) = (&self.s, self.built.clone());

@@ -119,17 +119,7 @@ impl Transformation for Rodrigues {
         vector_forms(&self.read, &self.built.matrix, points, b);
     }
 
-    fn matrix(&self) -> DMat4 {
-        self.built.matrix
-    }
-
-    fn symbol(&self) -> String {
-        self.built.symbol.clone()
-    }
-
-    fn label(&self) -> Node {
-        self.built.label.clone()
-    }
+    crate::built_accessors!();
 
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
         let (s, built) = (&self.s, self.built.clone());

@@ -169,17 +169,7 @@ fn symbolic(plane: ShearPlane, entry: &'static str) -> Node {
 }
 
 impl Transformation for Shear<'_> {
-    fn matrix(&self) -> DMat4 {
-        self.built.matrix
-    }
-
-    fn symbol(&self) -> String {
-        self.built.symbol.clone()
-    }
-
-    fn label(&self) -> Node {
-        self.built.label.clone()
-    }
+    crate::built_accessors!();
 
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
         let (req, s, built) = (self.req, &self.s, self.built.clone());
