@@ -4,15 +4,10 @@
 import { el } from './render.js';
 import { OPERATIONS, ITEM_OPS, ROTATION_OPERATIONS, KEY_OPERATIONS } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';
+import { store, unitText } from './conventions.js';
 
 const domId = (s) => s.replace(/[^A-Za-z0-9_-]/g, '-');
 
-let unitText = '(degrees)';
-let quatOrder = 'xyzw';
-/** The order quaternion inputs are laid out in (the options bar changes it). */
-export function setQuatOrder(order) {
-  quatOrder = order;
-}
 /** The core's paste reader (text → { rows, cells, format }), set once the core is loaded. */
 let readPaste = null;
 export function setPasteReader(read) {
@@ -49,16 +44,11 @@ function fillFromPaste(kind, pasted) {
   return null; // the core reads it (and says what is wrong with it)
 }
 
-/** The conventions bar's settings that change how fields are labelled (the product). */
-const conventions = { product: 'hamilton' };
-export function setProductConvention(product) {
-  conventions.product = product;
-}
-/** The unit shown next to every angle field; the options bar changes it. */
-export function setUnitText(text) {
-  unitText = text;
-  for (const span of document.querySelectorAll('.unit[data-angle-unit]')) span.textContent = text;
-}
+// The unit shown next to every angle field follows the conventions bar.
+store.subscribe((part, changed) => {
+  if (part !== 'options' || !changed.includes('angle_unit')) return;
+  for (const span of document.querySelectorAll('.unit[data-angle-unit]')) span.textContent = unitText();
+});
 
 function errorSpan(field) {
   return el('span', { class: 'field-error', 'data-error-for': field, role: 'alert' });
@@ -70,7 +60,7 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
   const label = el('label', { for: id }, labelText);
   if (angle) {
     label.append(' ');
-    label.append(el('span', { class: 'unit', 'data-angle-unit': '' }, unitText));
+    label.append(el('span', { class: 'unit', 'data-angle-unit': '' }, unitText()));
   }
   const input = el('input', { id, 'data-field': field, autocomplete: 'off', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', enterkeyhint: 'next' });
   input.value = value;
@@ -78,6 +68,131 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
   if (hint) wrap.append(el('span', { class: 'hint' }, hint));
   return wrap;
 }
+
+// How each kind of field is drawn: kind → (editor, field, its id, the editor's values) → node.
+// Every renderer writes the typed text back into the values and tells the editor.
+
+function textField(ed, f, field, v) {
+  const angle = f.kind === 'angle' || (f.angleWhen && f.angleWhen(v));
+  const node = inputField(field, f.label, v[f.id], { angle, base: ed.base, hint: f.hint });
+  const input = node.querySelector('input');
+  input.addEventListener('input', () => { v[f.id] = input.value; ed.changed(f); });
+  return node;
+}
+
+/** A paste box: a paste fills the grid it stands for (`fills`), so the grid shows what is
+ * computed and later edits of the grid count; the box empties and says what it read. */
+function pasteBox(ed, f, field, v) {
+  const id = domId(`${ed.base}-${field}`);
+  const wrap = el('div', { class: 'field wide' });
+  const area = el('textarea', { id, 'data-field': field, rows: '3', spellcheck: 'false' });
+  area.value = v[f.id];
+  const note = el('span', { class: 'hint', role: 'status', 'data-testid': 'paste-note' }, ed.pasteNotes?.[f.id] || '');
+  area.addEventListener('input', () => {
+    v[f.id] = area.value;
+    const target = f.fills && ed.def.fields.find((g) => g.id === f.fills);
+    if (target && readPaste && area.value.trim()) {
+      try {
+        const p = readPaste(area.value);
+        const filled = fillFromPaste(target.kind, p);
+        if (filled && filled.value) {
+          v[target.id] = filled.value;
+          v[f.id] = '';
+          ed.pasteNotes = { ...ed.pasteNotes, [f.id]: `Read as a ${p.format} (${p.cells.length}×${p.cells[0].length}) and filled in above.` };
+          ed.render();
+          ed.changed(f);
+          return;
+        }
+        if (filled && filled.why) note.textContent = filled.why;
+      } catch {
+        // Not readable yet (or at all): the core's error lands next to the box.
+      }
+    }
+    ed.changed(f);
+  });
+  wrap.append(el('label', { for: id }, f.label), area, note, errorSpan(field));
+  return wrap;
+}
+
+/** Four components in the conventions bar's order (x, y, z, w or w, x, y, z); ids .x .y .z .w. */
+function quaternion(ed, f, field, v) {
+  const set = el('fieldset', { class: 'vec3 quat4' });
+  const wxyz = store.options.quat_order === 'wxyz';
+  set.append(el('legend', {}, `${f.label} (${wxyz ? 'w, x, y, z' : 'x, y, z, w'})`));
+  for (const i of wxyz ? [3, 0, 1, 2] : [0, 1, 2, 3]) {
+    const part = 'xyzw'[i];
+    const node = inputField(`${field}.${part}`, `${f.label.split(' ')[0]} ${part}`, v[f.id][i], { base: ed.base });
+    const input = node.querySelector('input');
+    input.addEventListener('input', () => { v[f.id][i] = input.value; ed.changed(f); });
+    set.append(node);
+  }
+  return set;
+}
+
+/** Three inputs: a vector (ids .x .y .z) or three Euler angles (ids .0 .1 .2, named by axis). */
+function triple(ed, f, field, v) {
+  const set = el('fieldset', { class: 'vec3' });
+  set.append(el('legend', {}, f.label));
+  const names = f.kind === 'vec3' ? f.names : ed.angleNames();
+  ['x', 'y', 'z'].forEach((axis, i) => {
+    const sub = f.kind === 'vec3' ? `${field}.${axis}` : `${field}.${i}`;
+    const node = inputField(sub, names[i], v[f.id][i], { angle: f.kind === 'angles3' || (f.kind === 'vec3' && f.angle && i === 0), base: ed.base });
+    const input = node.querySelector('input');
+    input.addEventListener('input', () => { v[f.id][i] = input.value; ed.changed(f); });
+    set.append(node);
+  });
+  return set;
+}
+
+function choice(ed, f, field, v) {
+  const id = domId(`${ed.base}-${field}`);
+  const wrap = el('div', { class: 'field' });
+  const select = el('select', { id, 'data-field': field });
+  for (const [value, text] of f.options) select.append(el('option', { value }, text));
+  select.value = v[f.id];
+  select.addEventListener('change', () => { v[f.id] = select.value; ed.render(); ed.changed(f); });
+  wrap.append(el('label', { for: id }, f.label), select, errorSpan(field));
+  return wrap;
+}
+
+/** An n×n grid of cells, row by row as on paper (ids .i.j); a 3×3 also has an error line of its
+ * own. */
+function grid(n) {
+  return (ed, f, field, v) => {
+    const set = el('fieldset', { class: 'matrix4' });
+    set.append(el('legend', {}, f.label));
+    const cells = el('div', { class: `grid${n}` });
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j < n; j++) {
+        const sub = `${field}.${i}.${j}`;
+        const input = el('input', {
+          id: domId(`${ed.base}-${sub}`), 'data-field': sub, autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false',
+          'aria-label': `row ${i + 1}, column ${j + 1}`,
+        });
+        input.value = v[f.id][i][j];
+        input.addEventListener('input', () => { v[f.id][i][j] = input.value; ed.changed(f); });
+        cells.append(input);
+      }
+    }
+    set.append(cells);
+    if (n === 3) set.append(errorSpan(field));
+    for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) set.append(errorSpan(`${field}.${i}.${j}`));
+    return set;
+  };
+}
+
+const FIELD_KINDS = {
+  number: textField,
+  angle: textField,
+  text: textField,
+  textarea: pasteBox,
+  quat4: quaternion,
+  vec3: triple,
+  angles3: triple,
+  select: choice,
+  matrix3: grid(3),
+  matrix4: grid(4),
+};
 
 /** One operation's fields. `prefix` is put before every field id (`items.2`, `of`). */
 export class OperationEditor {
@@ -112,116 +227,8 @@ export class OperationEditor {
     const parts = [];
     for (const def of this.def.fields) {
       if (def.when && !def.when(v)) continue;
-      const f = typeof def.label === 'function' ? { ...def, label: def.label(v, conventions) } : def;
-      const field = this.fid(f.id);
-      const base = this.base;
-      if (f.kind === 'number' || f.kind === 'angle' || f.kind === 'text') {
-        const angle = f.kind === 'angle' || (f.angleWhen && f.angleWhen(v));
-        const node = inputField(field, f.label, v[f.id], { angle, base, hint: f.hint });
-        const input = node.querySelector('input');
-        input.addEventListener('input', () => { v[f.id] = input.value; this.changed(f); });
-        parts.push(node);
-      } else if (f.kind === 'textarea') {
-        const id = domId(`${base}-${field}`);
-        const wrap = el('div', { class: 'field wide' });
-        const area = el('textarea', { id, 'data-field': field, rows: '3', spellcheck: 'false' });
-        area.value = v[f.id];
-        const note = el('span', { class: 'hint', role: 'status', 'data-testid': 'paste-note' }, this.pasteNotes?.[f.id] || '');
-        area.addEventListener('input', () => {
-          v[f.id] = area.value;
-          // A paste fills the grid it stands for, so the grid shows what is computed and later
-          // edits of the grid count; the box empties and says what it read.
-          const target = f.fills && this.def.fields.find((g) => g.id === f.fills);
-          if (target && readPaste && area.value.trim()) {
-            try {
-              const p = readPaste(area.value);
-              const filled = fillFromPaste(target.kind, p);
-              if (filled && filled.value) {
-                v[target.id] = filled.value;
-                v[f.id] = '';
-                this.pasteNotes = { ...this.pasteNotes, [f.id]: `Read as a ${p.format} (${p.cells.length}×${p.cells[0].length}) and filled in above.` };
-                this.render();
-                this.changed(f);
-                return;
-              }
-              if (filled && filled.why) note.textContent = filled.why;
-            } catch {
-              // Not readable yet (or at all): the core's error lands next to the box.
-            }
-          }
-          this.changed(f);
-        });
-        wrap.append(el('label', { for: id }, f.label), area, note, errorSpan(field));
-        parts.push(wrap);
-      } else if (f.kind === 'quat4') {
-        const set = el('fieldset', { class: 'vec3 quat4' });
-        set.append(el('legend', {}, `${f.label} (${quatOrder === 'wxyz' ? 'w, x, y, z' : 'x, y, z, w'})`));
-        const order = quatOrder === 'wxyz' ? [3, 0, 1, 2] : [0, 1, 2, 3];
-        for (const i of order) {
-          const part = 'xyzw'[i];
-          const node = inputField(`${field}.${part}`, `${f.label.split(' ')[0]} ${part}`, v[f.id][i], { base });
-          const input = node.querySelector('input');
-          input.addEventListener('input', () => { v[f.id][i] = input.value; this.changed(f); });
-          set.append(node);
-        }
-        parts.push(set);
-      } else if (f.kind === 'matrix3') {
-        const set = el('fieldset', { class: 'matrix4' });
-        set.append(el('legend', {}, f.label));
-        const grid = el('div', { class: 'grid3' });
-        for (let i = 0; i < 3; i++) {
-          for (let j = 0; j < 3; j++) {
-            const sub = `${field}.${i}.${j}`;
-            const input = el('input', { id: domId(`${base}-${sub}`), 'data-field': sub, autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', 'aria-label': `row ${i + 1}, column ${j + 1}` });
-            input.value = v[f.id][i][j];
-            input.addEventListener('input', () => { v[f.id][i][j] = input.value; this.changed(f); });
-            grid.append(input);
-          }
-        }
-        set.append(grid, errorSpan(field));
-        for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) set.append(errorSpan(`${field}.${i}.${j}`));
-        parts.push(set);
-      } else if (f.kind === 'vec3' || f.kind === 'angles3') {
-        const set = el('fieldset', { class: 'vec3' });
-        set.append(el('legend', {}, f.label));
-        const names = f.kind === 'vec3' ? f.names : this.angleNames();
-        ['x', 'y', 'z'].forEach((axis, i) => {
-          const sub = f.kind === 'vec3' ? `${field}.${axis}` : `${field}.${i}`;
-          const node = inputField(sub, names[i], v[f.id][i], { angle: f.kind === 'angles3' || (f.kind === 'vec3' && f.angle && i === 0), base });
-          const input = node.querySelector('input');
-          input.addEventListener('input', () => { v[f.id][i] = input.value; this.changed(f); });
-          set.append(node);
-        });
-        parts.push(set);
-      } else if (f.kind === 'select') {
-        const id = domId(`${base}-${field}`);
-        const wrap = el('div', { class: 'field' });
-        const select = el('select', { id, 'data-field': field });
-        for (const [value, text] of f.options) select.append(el('option', { value }, text));
-        select.value = v[f.id];
-        select.addEventListener('change', () => { v[f.id] = select.value; this.render(); this.changed(f); });
-        wrap.append(el('label', { for: id }, f.label), select, errorSpan(field));
-        parts.push(wrap);
-      } else if (f.kind === 'matrix4') {
-        const set = el('fieldset', { class: 'matrix4' });
-        set.append(el('legend', {}, f.label));
-        const grid = el('div', { class: 'grid4' });
-        for (let i = 0; i < 4; i++) {
-          for (let j = 0; j < 4; j++) {
-            const sub = `${field}.${i}.${j}`;
-            const input = el('input', {
-              id: domId(`${base}-${sub}`), 'data-field': sub, autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false',
-              'aria-label': `row ${i + 1}, column ${j + 1}`,
-            });
-            input.value = v[f.id][i][j];
-            input.addEventListener('input', () => { v[f.id][i][j] = input.value; this.changed(f); });
-            grid.append(input);
-          }
-        }
-        set.append(grid);
-        for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) set.append(errorSpan(`${field}.${i}.${j}`));
-        parts.push(set);
-      }
+      const f = typeof def.label === 'function' ? { ...def, label: def.label(v, store.ui) } : def;
+      parts.push(FIELD_KINDS[f.kind](this, f, this.fid(f.id), v));
     }
     this.element.replaceChildren(...parts);
   }

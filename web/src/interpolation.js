@@ -3,7 +3,7 @@
 // drawn as SVG from the core's numbers. One wasm call per edit.
 import { el } from './render.js';
 import { OperationEditor } from './editor.js';
-import { cleanValues } from './state.js';
+import { cleanValues, limit } from './state.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const COLORS = { lerp: '#c0392b', slerp: '#1f5fbf', squad: '#2e8b57' };
@@ -139,7 +139,7 @@ export class InterpolationEditor {
 
   setState(st) {
     const kinds = ['quaternion', 'axis_angle', 'euler'];
-    if (!st || !Array.isArray(st.keys) || st.keys.length > 64) throw new Error('bad keys');
+    if (!st || !Array.isArray(st.keys) || st.keys.length > limit('keyframes')) throw new Error('bad keys');
     const keys = st.keys.map((k) => {
       if (!k || !kinds.includes(k.kind)) throw new Error('bad keyframe');
       return { kind: k.kind, values: cleanValues(`key_${k.kind}`, k.values || {}) };

@@ -4,25 +4,22 @@
 // from the second module, fetched when idle after the first result or on first use (loadExtra).
 import init, * as core from '../pkg-lite/xform3d.js';
 import { el, showDerivation, exportRows } from './render.js';
-import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setUnitText, setQuatOrder, setProductConvention, setPasteReader } from './editor.js';
+import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setPasteReader } from './editor.js';
+import { store } from './conventions.js';
 import { OPERATIONS, ROTATION_OPERATIONS, PANELS, GROUPS } from './operations.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
-import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi } from './state.js';
+import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, setLimits } from './state.js';
 import { PRESETS } from './presets.js';
 
-const options = { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true };
-// Page-level conventions: the product shown for p·q, and the Euler sequence every panel starts with.
-const ui = { product: 'hamilton', sequence: 'ZYX' };
+// The conventions bar's store (conventions.js): read here, written only through store.set.
+const { options, ui } = store;
 const COPY_KEY = 'xform3d.copyFormat';
 const UNDO_KEY = 'xform3d.beforeReset';
 
 function setUi(u) {
-  const clean = cleanUi(u);
-  Object.assign(ui, clean);
+  store.set('ui', cleanUi(u));
   document.getElementById('opt-product').value = ui.product;
   document.getElementById('opt-sequence').value = ui.sequence;
-  setProductConvention(ui.product);
-  summarise();
 }
 const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
 
@@ -450,18 +447,9 @@ function show(id) {
 function buildOptions() {
   const unit = document.getElementById('opt-unit');
   const precision = document.getElementById('opt-precision');
-  unit.addEventListener('change', () => {
-    options.angle_unit = unit.value;
-    setUnitText(unit.value === 'deg' ? '(degrees)' : '(radians)');
-    for (const p of panels.values()) p.computed = false;
-    show(currentPanel());
-  });
+  unit.addEventListener('change', () => store.set('options', { angle_unit: unit.value }));
   const exact = document.getElementById('opt-exact');
-  exact.addEventListener('change', () => {
-    options.exact = exact.checked;
-    for (const p of panels.values()) p.computed = false;
-    show(currentPanel());
-  });
+  exact.addEventListener('change', () => store.set('options', { exact: exact.checked }));
   const format = document.getElementById('opt-copy');
   format.value = copy.format;
   format.addEventListener('change', () => {
@@ -494,61 +482,67 @@ function buildOptions() {
   });
   const product = document.getElementById('opt-product');
   product.addEventListener('change', () => {
-    ui.product = product.value;
+    store.set('ui', { product: product.value });
     remember();
-    setProductConvention(ui.product);
-    const algebra = panels.get('algebra');
-    if (algebra) {
-      algebra.editor.render();
-      algebra.computed = false;
-    }
-    show(currentPanel());
   });
   const sequence = document.getElementById('opt-sequence');
   sequence.addEventListener('change', () => {
-    ui.sequence = sequence.value.trim().slice(0, 16);
+    store.set('ui', { sequence: sequence.value.trim().slice(0, 16) });
     remember();
-    // The Euler sequence of every panel that has one follows the bar (each can still be edited).
-    const set = (panel, field, value) => {
-      const st = panel.editor.getState();
-      const target = st.values ? st.values : st;
-      if (field in target) {
-        target[field] = value;
-        try { panel.editor.setState(st.values ? st : target); } catch { /* keep the panel as it was */ }
-        panel.computed = false;
-      }
-    };
-    for (const panel of panels.values()) {
-      if (panel.interpolation) {
-        const st = panel.editor.getState();
-        st.sequence = ui.sequence;
-        try { panel.editor.setState(st); } catch { /* keep it */ }
-        panel.computed = false;
-      } else if (panel.editor.getState) {
-        set(panel, 'sequence', ui.sequence);
-        set(panel, 'to_sequence', ui.sequence);
-      }
-    }
+    // The Euler sequence of every panel that has one follows the bar (a restored state keeps
+    // each panel's own).
+    followSequence();
     show(currentPanel());
   });
   const order = document.getElementById('opt-order');
-  order.addEventListener('change', () => {
-    options.quat_order = order.value;
-    setQuatOrder(order.value);
-    for (const p of panels.values()) {
-      if (p.editor.render) p.editor.render();
-      p.computed = false;
-    }
-    show(currentPanel());
-  });
+  order.addEventListener('change', () => store.set('options', { quat_order: order.value }));
   precision.addEventListener('input', () => {
     const n = Number.parseInt(precision.value, 10);
-    if (Number.isInteger(n) && n >= 1 && n <= 15) {
-      options.precision = n;
-      for (const p of panels.values()) p.computed = false;
-      show(currentPanel());
-    }
+    if (Number.isInteger(n) && n >= 1 && n <= 15) store.set('options', { precision: n });
   });
+}
+
+/**
+ * The panels follow the conventions store: every change is a new computation of the panel shown
+ * (the others when they are next shown); a new quaternion order or product redraws the editors
+ * that depend on it; the bar's summary line follows.
+ */
+function followConventions() {
+  store.subscribe((part, changed) => {
+    if (changed.includes('quat_order')) {
+      for (const p of panels.values()) if (p.editor.render) p.editor.render();
+    }
+    if (changed.includes('product')) {
+      const algebra = panels.get('algebra');
+      if (algebra) algebra.editor.render();
+    }
+    for (const p of panels.values()) p.computed = false;
+    summarise();
+    if (document.body.dataset.ready) show(currentPanel());
+  });
+}
+
+function followSequence() {
+  // The Euler sequence of every panel that has one follows the bar (each can still be edited).
+  const set = (panel, field, value) => {
+    const st = panel.editor.getState();
+    const target = st.values ? st.values : st;
+    if (field in target) {
+      target[field] = value;
+      try { panel.editor.setState(st.values ? st : target); } catch { /* keep the panel as it was */ }
+      panel.computed = false;
+    }
+  };
+  for (const panel of panels.values()) {
+    if (panel.interpolation) {
+      const st = panel.editor.getState();
+      st.sequence = ui.sequence;
+      try { panel.editor.setState(st); } catch { /* keep it */ }
+    } else if (panel.editor.getState) {
+      set(panel, 'sequence', ui.sequence);
+      set(panel, 'to_sequence', ui.sequence);
+    }
+  }
 }
 
 function currentPanel() {
@@ -573,18 +567,11 @@ function summarise() {
 }
 
 function setOptions(o) {
-  Object.assign(options, cleanOptions(o));
+  store.set('options', cleanOptions(o));
   document.getElementById('opt-unit').value = options.angle_unit;
   document.getElementById('opt-order').value = options.quat_order;
   document.getElementById('opt-precision').value = String(options.precision);
   document.getElementById('opt-exact').checked = options.exact;
-  setUnitText(options.angle_unit === 'deg' ? '(degrees)' : '(radians)');
-  setQuatOrder(options.quat_order);
-  for (const p of panels.values()) {
-    if (p.editor.render) p.editor.render();
-    p.computed = false;
-  }
-  summarise();
 }
 
 function notice(text) {
@@ -706,6 +693,7 @@ async function start() {
   }
   status.remove();
   setPasteReader((text) => core.parsePaste(text, options.angle_unit));
+  setLimits(core.limits());
   const nav = document.getElementById('panels-nav');
   const main = document.getElementById('panels');
   // The menu, grouped as the lecture groups its topics (each group named for screen readers);
@@ -725,6 +713,7 @@ async function start() {
     panels.set(p.id, panel);
   }
   buildOptions();
+  followConventions();
   keysRow();
   document.getElementById('skip').addEventListener('click', (e) => {
     const first = document.querySelector('section.panel:not([hidden]) form.inputs input[data-field], section.panel:not([hidden]) form.inputs select');

@@ -3,21 +3,31 @@
 // strings are dropped, and a malformed or hostile URL falls back to the defaults with a message.
 import { OPERATIONS, ROTATION_OPERATIONS, KEY_OPERATIONS, ITEM_OPS } from './operations.js';
 
-const MAX_TEXT = 1000;
-const MAX_ITEMS = 32;
 const STORE_KEY = 'xform3d.state';
+
+// The core's limits (bindings.rs, `limits()`), set once the core is loaded: the page declares none
+// of its own. Until then nothing saved is read.
+let LIMITS = null;
+export function setLimits(limits) {
+  LIMITS = limits;
+}
+export function limit(name) {
+  if (!LIMITS) throw new Error('the core is not loaded');
+  return LIMITS[name];
+}
 
 const DEFS = { ...OPERATIONS, ...ROTATION_OPERATIONS, ...KEY_OPERATIONS };
 
-function isText(v) {
-  return typeof v === 'string' && v.length <= MAX_TEXT;
+/** A field's text: an expression, or a pasted matrix (a textarea) up to the paste limit. */
+function isText(v, pasted = false) {
+  return typeof v === 'string' && v.length <= limit(pasted ? 'paste_bytes' : 'expression_chars');
 }
 
 function shapeOk(def, v) {
   const f = def.value;
-  if (typeof f === 'string') return isText(v);
+  if (typeof f === 'string') return isText(v, def.kind === 'textarea');
   if (!Array.isArray(v) || v.length !== f.length) return false;
-  return f.every((x, i) => (Array.isArray(x) ? Array.isArray(v[i]) && v[i].length === x.length && v[i].every(isText) : isText(v[i])));
+  return f.every((x, i) => (Array.isArray(x) ? Array.isArray(v[i]) && v[i].length === x.length && v[i].every((t) => isText(t)) : isText(v[i])));
 }
 
 /** The values of one form, keeping only known fields of the right shape. */
@@ -36,7 +46,7 @@ export function cleanValues(op, values) {
 }
 
 export function cleanItems(items) {
-  if (!Array.isArray(items) || items.length > MAX_ITEMS) throw new Error('bad items');
+  if (!Array.isArray(items) || items.length > limit('chain_items')) throw new Error('bad items');
   return items.map((it) => {
     if (!it || !ITEM_OPS.includes(it.op)) throw new Error('bad item');
     return { op: it.op, values: cleanValues(it.op, it.values || {}) };
@@ -44,7 +54,7 @@ export function cleanItems(items) {
 }
 
 export function cleanPoints(points) {
-  if (!Array.isArray(points) || points.length > 100 || !points.every((p) => Array.isArray(p) && p.length === 3 && p.every(isText))) {
+  if (!Array.isArray(points) || points.length > limit('points') || !points.every((p) => Array.isArray(p) && p.length === 3 && p.every((t) => isText(t)))) {
     throw new Error('bad points');
   }
   return points.map((p) => [...p]);
@@ -55,7 +65,7 @@ export function cleanOptions(o) {
   if (!o || typeof o !== 'object') return out;
   if (o.angle_unit === 'deg' || o.angle_unit === 'rad') out.angle_unit = o.angle_unit;
   if (o.quat_order === 'xyzw' || o.quat_order === 'wxyz') out.quat_order = o.quat_order;
-  if (Number.isInteger(o.precision) && o.precision >= 1 && o.precision <= 15) out.precision = o.precision;
+  if (Number.isInteger(o.precision) && o.precision >= 1 && o.precision <= limit('precision_max')) out.precision = o.precision;
   if (typeof o.exact === 'boolean') out.exact = o.exact;
   return out;
 }
