@@ -404,16 +404,19 @@ impl Node {
 
     /// The formula cut where a narrow screen may wrap it: lines (of a `gathered` block), each a
     /// list of pieces that the page lays out side by side and wraps. A top-level row is cut
-    /// after a separator (`,\quad`: the comma stays, the space goes), before a relation
-    /// (`=`, `⇒`, `⟺`, `≈`, `:=`), and between two matrices multiplied side by side (one factor
-    /// per piece); nothing inside a matrix, a fraction or a script is ever cut. Each piece is a
-    /// run of the formula's own nodes (nothing is copied).
+    /// after a separator (`,\quad`: the comma stays, the space goes), before every relation
+    /// after the first of a clause (`x' = a = b` is cut before `= b`, so a left side stays with
+    /// its first right side), and between two matrices multiplied side by side (one factor per
+    /// piece); nothing inside a matrix, a fraction or a script is ever cut. Each piece is a run
+    /// of the formula's own nodes (nothing is copied).
     pub fn pieces(&self) -> Vec<Vec<&[Node]>> {
         match self {
             Node::Lines(lines) => lines.iter().flat_map(Node::pieces).collect(),
             Node::Row(items) if !items.iter().any(|i| matches!(i, Node::TextStyle)) => {
                 let mut pieces = Vec::new();
                 let mut start = 0;
+                // Relations met in this clause (since the last separator).
+                let mut relations = 0;
                 for (k, item) in items.iter().enumerate() {
                     let relation = matches!(item, Node::Operator(o)
                         if matches!(o.as_ref(), "=" | "⇒" | "⟺" | "⇔" | "≈" | ":=" | "≡"));
@@ -426,12 +429,16 @@ impl Node {
                                 pieces.push(&items[start..k]);
                             }
                             start = k + 1;
+                            relations = 0;
                         }
-                        _ if (relation || factor) && k > start => {
+                        _ if ((relation && relations > 0) || factor) && k > start => {
                             pieces.push(&items[start..k]);
                             start = k;
                         }
                         _ => {}
+                    }
+                    if relation {
+                        relations += 1;
                     }
                 }
                 if start < items.len() {
