@@ -68,10 +68,15 @@ pub struct Built {
 /// and checked): its matrix, its symbol and label, and its derivation.
 pub trait Transformation {
     fn matrix(&self) -> DMat4;
-    /// Its symbol (`T`, `R_z(\theta)`): a label of the core's.
-    fn symbol(&self) -> String;
-    /// Its label with its values, for a chain (`T(2, 0, 1)`).
-    fn label(&self) -> Node;
+    /// Its symbol (`T`, `R_z(\theta)`): a label of the core's; a general matrix is the
+    /// lecture's M.
+    fn symbol(&self) -> String {
+        "M".into()
+    }
+    /// Its label with its values, for a chain (`T(2, 0, 1)`); a general matrix is just M.
+    fn label(&self) -> Node {
+        "M".into()
+    }
     /// Writes every step of its derivation.
     ///
     /// # Errors

@@ -13,10 +13,10 @@
 //!   directions `w = 0`.
 //! * **Composition**: `M = Mₙ ⋯ M₂·M₁` applies `M₁` first (rightmost first).
 //! * **Display vs storage**: matrices are shown and serialised row by row, as on paper; glam stores
-//!   them column-major. The conversion happens in one place only: [`matrix`].
+//!   them column-major. The conversion happens in one place only: [`transformations::matrix`].
 //! * **Angles**: radians inside the core. The page takes degrees by default; a request says which
 //!   unit each angle field is in.
-//! * **Numbers**: `f64` everywhere; every number shown passes through [`format::number`].
+//! * **Numbers**: `f64` everywhere; every number shown passes through [`text::format::number`].
 //!
 //! ## Errors, never panics
 //!

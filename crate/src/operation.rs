@@ -81,13 +81,6 @@ impl Operation {
     pub fn build(&self, s: &Settings) -> Result<Built, FieldError> {
         Ok(self.parse(s)?.built())
     }
-
-    /// The matrix with every step of its derivation written into `b`.
-    pub fn derive(&self, s: &Settings, b: &mut Builder) -> Result<Built, FieldError> {
-        let t = self.parse(s)?;
-        t.explain(b)?;
-        Ok(t.built())
-    }
 }
 
 /// A request enum read from `{ op: "name", ...fields }` whose `op` comes first, as the page

@@ -57,13 +57,14 @@ for (const screen of SCREENS) {
 test('paper: the P1–P2 derivation prints on at most two A4 pages, without controls', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('arbitrary_axis', { exact: true });
+  // The statement is written when the page is about to be printed.
+  await page.emulateMedia({ media: 'print' });
   await expect(calc.panel.getByTestId('print-statement')).toContainText('Given: x1 = 1');
   const pdf = await page.pdf({ format: 'A4' });
   const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) || []).length;
   console.log(`layout paper: the P1–P2 derivation prints on ${pages} A4 pages`);
   expect(pages).toBeGreaterThan(0);
   expect(pages).toBeLessThanOrEqual(2);
-  await page.emulateMedia({ media: 'print' });
   for (const hidden of ['nav', '#conventions-bar', 'section.panel:not([hidden]) form.inputs', 'section.panel:not([hidden]) .checker']) {
     await expect(page.locator(hidden).first()).toBeHidden();
   }
@@ -95,4 +96,23 @@ test('the footer offers the page as one file, and the page is installable (manif
   const manifest = await (await request.get('./manifest.webmanifest')).json();
   expect(manifest.display).toBe('standalone');
   for (const icon of manifest.icons) expect((await request.get(icon.src)).ok(), icon.src).toBe(true);
+});
+
+test('the closed conventions bar says what every panel assumes, and follows each change', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('algebra', { exact: true });
+  const summary = page.locator('#conventions-summary');
+  await expect(summary).toHaveText('degrees · x y z w · Hamilton · ZYX · exact · 6 decimals');
+  await page.locator('#conventions-bar > summary').click();
+  await page.locator('#opt-unit').selectOption('rad');
+  await page.locator('#opt-order').selectOption('wxyz');
+  await page.locator('#opt-product').selectOption('lecture');
+  await page.locator('#opt-sequence').fill('xyz');
+  await page.locator('#opt-sequence').dispatchEvent('change');
+  await page.locator('#opt-exact').setChecked(false);
+  await page.locator('#opt-precision').fill('3');
+  await page.locator('#opt-precision').dispatchEvent('input');
+  await expect(summary).toHaveText("radians · w x y z · the lecture's qq′ · xyz · decimals only · 3 decimals");
+  // The same state the panels use: the algebra panel's operands are now written w first.
+  await expect(calc.panel.locator('legend').first()).toContainText('(w, x, y, z)');
 });

@@ -214,7 +214,6 @@ function update(panel) {
       charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend(r.curves));
       panel.lastCopy = { half: 'interpolation', request: { operation, options } };
       showDerivation(panel.output, r.derivation, copyActions(panel), { before: [charts] });
-      statement(panel);
       return;
     }
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
@@ -230,7 +229,6 @@ function update(panel) {
     panel.lastDerivation = d;
     if (panel.view) panel.view.update(viewData(d));
     showDerivation(panel.output, d, copyActions(panel), { after: extras(panel, d, operation) });
-    statement(panel);
     // The verdict follows the inputs: an answer checked before an edit is checked again.
     if (panel.runCheck) panel.runCheck();
   } catch (err) {
@@ -238,7 +236,8 @@ function update(panel) {
   }
 }
 
-/** The inputs as one line, for paper (the print stylesheet shows it instead of the form). */
+/** The inputs as one line, for paper (the print stylesheet shows it instead of the form): written
+ * when the page is about to be printed, not on every edit. */
 function statement(panel) {
   const text = `Given: ${givens(panel).map((g) => `${g.label} = ${g.text}`).join(', ')}`;
   if (panel.statement.textContent !== text) panel.statement.textContent = text;
@@ -487,11 +486,14 @@ function buildOptions() {
   });
   const sequence = document.getElementById('opt-sequence');
   sequence.addEventListener('change', () => {
-    store.set('ui', { sequence: sequence.value.trim().slice(0, 16) });
-    remember();
+    const value = sequence.value.trim().slice(0, 16);
     // The Euler sequence of every panel that has one follows the bar (a restored state keeps
-    // each panel's own).
-    followSequence();
+    // each panel's own), before the store's change computes the panel shown.
+    followSequence(value);
+    store.set('ui', { sequence: value });
+    remember();
+    // Computes the panel shown if the store's change has not (the bar's sequence was already
+    // this one, but a panel's was not).
     show(currentPanel());
   });
   const order = document.getElementById('opt-order');
@@ -522,7 +524,7 @@ function followConventions() {
   });
 }
 
-function followSequence() {
+function followSequence(sequence) {
   // The Euler sequence of every panel that has one follows the bar (each can still be edited).
   const set = (panel, field, value) => {
     const st = panel.editor.getState();
@@ -536,11 +538,11 @@ function followSequence() {
   for (const panel of panels.values()) {
     if (panel.interpolation) {
       const st = panel.editor.getState();
-      st.sequence = ui.sequence;
+      st.sequence = sequence;
       try { panel.editor.setState(st); } catch { /* keep it */ }
     } else if (panel.editor.getState) {
-      set(panel, 'sequence', ui.sequence);
-      set(panel, 'to_sequence', ui.sequence);
+      set(panel, 'sequence', sequence);
+      set(panel, 'to_sequence', sequence);
     }
   }
 }
@@ -714,6 +716,9 @@ async function start() {
   }
   buildOptions();
   followConventions();
+  const forPaper = () => { for (const p of panels.values()) if (!p.section.hidden) statement(p); };
+  window.addEventListener('beforeprint', forPaper);
+  matchMedia('print').addEventListener('change', (e) => { if (e.matches) forPaper(); });
   keysRow();
   document.getElementById('skip').addEventListener('click', (e) => {
     const first = document.querySelector('section.panel:not([hidden]) form.inputs input[data-field], section.panel:not([hidden]) form.inputs select');
@@ -721,7 +726,6 @@ async function start() {
     e.preventDefault();
     first.focus();
   });
-  document.getElementById('conventions-bar').addEventListener('change', summarise);
   summarise();
   restore();
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });

@@ -104,8 +104,6 @@ function line(pieces) {
  * swapped: a piece whose markup is new, or the lines when the shape changed.
  */
 function setFormula(holder, formula) {
-  const key = formula.map((l) => l.join('')).join('\n');
-  if (holder.markup === key) return;
   const shape = formula.map((l) => l.length).join(',');
   if (holder.shape === shape) {
     formula.forEach((l, i) => {
@@ -118,7 +116,6 @@ function setFormula(holder, formula) {
     holder.replaceChildren(...formula.map(line));
     holder.shape = shape;
   }
-  holder.markup = key;
 }
 
 function formula(f) {

@@ -2,13 +2,14 @@
 //! ([`Node::mathml`]), LaTeX (amsmath) for copying ([`Node::latex`]) and plain text
 //! ([`Node::text`]).
 //!
-//! The operations build their formulas through one small vocabulary: [`formula`] (a constant
-//! LaTeX template of the core's own, whose `#` holes take nodes in order), the numbers of
+//! The operations build their formulas through one small vocabulary: `formula!` /
+//! [`formula_static`] (a constant LaTeX template of the core's own, whose `#` holes take nodes in
+//! order), the numbers of
 //! [`crate::text::format::Display::node`] (built as nodes, never as text: a tiny angle is a number node
 //! under a degree sign, so `1×10⁻⁷°` cannot become a double superscript), and the matrices,
 //! vectors and lists below. The template is read by [`parse`], strictly: an unknown command, an
-//! unbalanced brace, a `\left` without its `\right`, a double superscript or a hole without its
-//! node is an error, not a guess, and the tests render every operation to find one. The renderers cannot produce
+//! unbalanced brace, a `\left` without its `\right`, a double superscript, or a template whose holes
+//! and nodes do not match, is an error, not a guess, and the tests render every operation to find one. The renderers cannot produce
 //! malformed output: every element is opened and closed by the same match arm and every text is
 //! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
 //! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
@@ -210,28 +211,13 @@ fn symbol_command(c: &str) -> Option<&'static str> {
 /// # Errors
 /// Anything outside the vocabulary, or not well formed.
 pub fn parse(latex: &str) -> Result<Node, ParseError> {
-    parse_with(latex, None, Vec::new())
-}
-
-fn parse_with(
-    latex: &str,
-    statik: Option<&'static str>,
-    holes: Vec<Node>,
-) -> Result<Node, ParseError> {
-    let mut holes = holes;
-    holes.reverse();
-    let mut p = Parser {
+    Parser {
         s: latex,
-        statik,
+        statik: None,
         i: 0,
-        holes,
         marks: None,
-    };
-    let node = p.whole()?;
-    if !p.holes.is_empty() {
-        return Err(p.error("more nodes than holes"));
     }
-    Ok(node)
+    .whole()
 }
 
 impl Parser<'_> {
@@ -246,18 +232,18 @@ impl Parser<'_> {
     }
 }
 
+/// The core's LaTeX as a formula, or (outside the vocabulary: a bug the tests look for) an error
+/// node that shows the text rather than a blank or a broken page.
+pub fn read(latex: &str) -> Node {
+    parse(latex).unwrap_or_else(|_| Node::Error(latex.to_string().into()))
+}
+
 /// A formula from one of the core's templates: `template` is LaTeX in the vocabulary of
 /// [`parse`] whose every `#` is filled, in order, by the next of `holes` (a number, a matrix, a
 /// label). Nothing typed by a user is ever a template.
-pub fn formula(template: &str, holes: Vec<Node>) -> Node {
-    parse_with(template, None, holes).unwrap_or_else(|_| Node::Error(template.to_string().into()))
-}
-
-/// [`formula`] for a template that lives as long as the program (the core's constants): the
-/// tree borrows its text from it instead of copying it.
 ///
-/// Each template is read once and kept (with its holes marked); a use copies the kept tree,
-/// whose text is borrowed, and puts the nodes in.
+/// Each template is read once and kept (with its holes marked, [`Node::Hole`]); a use copies
+/// the kept tree, whose text is borrowed from the template, and puts the nodes in.
 pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
     thread_local! {
         static TEMPLATES: std::cell::RefCell<std::collections::HashMap<(usize, usize), Option<(Node, usize)>>> =
@@ -272,7 +258,6 @@ pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
                     s: template,
                     statik: Some(template),
                     i: 0,
-                    holes: Vec::new(),
                     marks: Some(0),
                 };
                 p.whole().ok().map(|n| (n, p.marks.unwrap_or(0)))
@@ -288,7 +273,7 @@ pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
     }
 }
 
-/// `formula!("T = #", a, b)`: [`formula`] with its holes converted by [`Node::from`].
+/// `formula!("T = #", a, b)`: [`formula_static`] with its holes converted by [`Node::from`].
 #[macro_export]
 macro_rules! formula {
     ($template:expr $(, $hole:expr)* $(,)?) => {
@@ -537,7 +522,7 @@ impl Node {
     /// A label of the core's (`p'_{1}`, `R_z(\theta)`): LaTeX made from its own symbols and
     /// indices, never from a number it computed or a text it was given.
     pub fn label(latex: &str) -> Node {
-        formula(latex, Vec::new())
+        read(latex)
     }
 
     /// Formulas one per line (`gathered`, so that the line breaks survive any renderer).
@@ -551,24 +536,9 @@ impl Node {
     }
 }
 
-/// The core's LaTeX as MathML Core: parsed and rendered, or, should the LaTeX be outside the
-/// vocabulary (a bug, which the tests look for across every panel), an `merror` that shows the
-/// LaTeX as text rather than a blank or a broken page.
+/// The core's LaTeX as MathML Core ([`read`], then drawn).
 pub fn mathml(latex: &str, display: bool) -> String {
-    match parse(latex) {
-        Ok(node) => node.mathml(display),
-        Err(_) => {
-            let mut out = String::from(if display {
-                "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"
-            } else {
-                "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">"
-            });
-            out.push_str("<merror><mtext>");
-            escape(latex, &mut out);
-            out.push_str("</mtext></merror></math>");
-            out
-        }
-    }
+    read(latex).mathml(display)
 }
 
 struct Parser<'a> {
@@ -576,10 +546,8 @@ struct Parser<'a> {
     /// The same text when it lives as long as the program: nodes then borrow from it.
     statik: Option<&'static str>,
     i: usize,
-    /// The nodes for the template's `#` holes, last first.
-    holes: Vec<Node>,
-    /// When the template is kept for later uses: its holes are marked ([`Node::Hole`]) instead,
-    /// and counted here.
+    /// In a template, the count of its `#` holes so far (each marked [`Node::Hole`]); outside
+    /// one, a `#` is an error.
     marks: Option<usize>,
 }
 
@@ -679,17 +647,6 @@ impl<'a> Parser<'a> {
                 if stop != Stop::Bracket {
                     return Err(self.error("unexpected end of a group"));
                 }
-            }
-            if self.peek() == Some('#') {
-                // A hole: its node, spliced into the row when it is a row and takes no scripts
-                // (a signed number: the same tree as if it had been written in place).
-                let hole = self.hole()?;
-                let hole = self.scripts(hole)?;
-                match hole {
-                    Node::Row(inner) => items.extend(inner),
-                    other => items.push(other),
-                }
-                continue;
             }
             let atom = self.atom()?;
             let atom = self.scripts(atom)?;
@@ -818,14 +775,12 @@ impl<'a> Parser<'a> {
     }
 
     fn hole(&mut self) -> Result<Node, ParseError> {
+        let k = self
+            .marks
+            .ok_or_else(|| self.error("a hole outside a template"))?;
         self.i += 1;
-        if let Some(k) = self.marks {
-            self.marks = Some(k + 1);
-            return Ok(Node::Hole(k));
-        }
-        self.holes
-            .pop()
-            .ok_or_else(|| self.error("a hole with no node to fill it"))
+        self.marks = Some(k + 1);
+        Ok(Node::Hole(k))
     }
 
     fn atom(&mut self) -> Result<Node, ParseError> {

@@ -382,7 +382,7 @@ impl Derivation {
                 .collect();
         }
         for r in &mut self.results {
-            r.mathml = crate::steps::math::mathml(&format!("{} =", r.label), false);
+            r.mathml = Node::label(&format!("{} =", r.label)).mathml(false);
         }
         self
     }

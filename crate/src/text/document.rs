@@ -82,10 +82,7 @@ pub fn document(
     for r in &d.results {
         let value = value_latex(&r.value, numbering);
         // The result as Copy writes it (full precision or exact forms), read as a formula.
-        out.push_str(&w.display(&math::formula(
-            &format!("{} = {}", r.label, value),
-            Vec::new(),
-        )));
+        out.push_str(&w.display(&math::read(&format!("{} = {}", r.label, value))));
     }
     if !d.warnings.is_empty() {
         w.heading(&mut out, 2, "Warnings");

@@ -53,14 +53,6 @@ impl Transformation for Matrix<'_> {
         self.matrix
     }
 
-    fn symbol(&self) -> String {
-        "M".into()
-    }
-
-    fn label(&self) -> Node {
-        "M".into()
-    }
-
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
         let (req, s) = (self.req, &self.s);
         let r = rows(&self.matrix);
@@ -156,14 +148,6 @@ fn item_symbol(k: usize) -> String {
 impl Transformation for Chain {
     fn matrix(&self) -> DMat4 {
         product(&self.items)
-    }
-
-    fn symbol(&self) -> String {
-        "M".into()
-    }
-
-    fn label(&self) -> Node {
-        "M".into()
     }
 
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {

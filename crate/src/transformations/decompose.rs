@@ -10,7 +10,6 @@ use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::operation::Operation;
-use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
 use crate::transformations::inverse::is_singular;
@@ -128,14 +127,6 @@ fn r3(m: &DMat3) -> Rows3 {
 impl Transformation for Decompose {
     fn matrix(&self) -> DMat4 {
         self.m
-    }
-
-    fn symbol(&self) -> String {
-        "M".into()
-    }
-
-    fn label(&self) -> Node {
-        "M".into()
     }
 
     fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
