@@ -279,32 +279,6 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
     }
 }
 
-/// The limits the core enforces, for the page to check saved state and typed lists against (so
-/// the page never declares its own): `{ points, chain_items, keyframes, samples, expression_chars,
-/// paste_bytes, precision_max }`.
-#[wasm_bindgen]
-pub fn limits() -> JsValue {
-    #[derive(Serialize)]
-    struct Limits {
-        points: usize,
-        chain_items: usize,
-        keyframes: usize,
-        samples: usize,
-        expression_chars: usize,
-        paste_bytes: usize,
-        precision_max: u32,
-    }
-    to_js(&Limits {
-        points: operation::MAX_POINTS,
-        chain_items: crate::transformations::chain::MAX_ITEMS,
-        keyframes: crate::rotations::interpolation::MAX_KEYS,
-        samples: crate::rotations::interpolation::MAX_SAMPLES,
-        expression_chars: crate::text::expression::MAX_LEN,
-        paste_bytes: crate::text::paste::MAX_BYTES,
-        precision_max: crate::text::format::MAX_PRECISION,
-    })
-}
-
 /// Reads a pasted matrix, vector or quaternion in any supported format, with angles in
 /// `angle_unit` ("deg" | "rad", as the options bar): returns `{ rows, format }`, or throws
 /// `{ field: "paste", message }`.

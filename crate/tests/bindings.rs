@@ -90,14 +90,3 @@ fn boundary_reports_a_malformed_request() {
     let e: Error = serde_wasm_bindgen::from_value(e).unwrap();
     assert_eq!(e.field, "request");
 }
-
-#[wasm_bindgen_test]
-fn the_page_reads_the_core_s_limits_instead_of_declaring_its_own() {
-    let l: serde_json::Value = serde_wasm_bindgen::from_value(xform3d::bindings::limits()).unwrap();
-    assert_eq!(l["points"], xform3d::operation::MAX_POINTS);
-    assert_eq!(l["chain_items"], xform3d::transformations::chain::MAX_ITEMS);
-    assert_eq!(l["keyframes"], xform3d::rotations::interpolation::MAX_KEYS);
-    assert_eq!(l["expression_chars"], xform3d::text::expression::MAX_LEN);
-    assert_eq!(l["paste_bytes"], xform3d::text::paste::MAX_BYTES);
-    assert_eq!(l["precision_max"], xform3d::text::format::MAX_PRECISION);
-}

@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { Calculator, conventionsBar } from './pages/calculator.js';
 import { PANELS } from '../../web/src/operations.js';
-import { PRESETS } from '../../web/src/presets.js';
+import { EXAMPLES as PRESETS } from '../../web/src/operations.js';
 
 const require = createRequire(import.meta.url);
 const AXE = readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');

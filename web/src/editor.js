@@ -2,7 +2,7 @@
 // `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
-import { OPERATIONS, ITEM_OPS, ROTATION_OPERATIONS, KEY_OPERATIONS } from './operations.js';
+import { OPERATIONS, ITEM_OPS, formOf, holds, labelOf } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';
 import { store, unitText } from './conventions.js';
 
@@ -73,7 +73,7 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
 // Every renderer writes the typed text back into the values and tells the editor.
 
 function textField(ed, f, field, v) {
-  const angle = f.kind === 'angle' || (f.angleWhen && f.angleWhen(v));
+  const angle = f.kind === 'angle' || holds(f.angle_when, v);
   const node = inputField(field, f.label, v[f.id], { angle, base: ed.base, hint: f.hint });
   const input = node.querySelector('input');
   input.addEventListener('input', () => { v[f.id] = input.value; ed.changed(f); });
@@ -196,9 +196,10 @@ const FIELD_KINDS = {
 
 /** One operation's fields. `prefix` is put before every field id (`items.2`, `of`). */
 export class OperationEditor {
-  constructor({ op, prefix = '', base, values = {}, onChange }) {
-    this.op = op;
-    this.def = OPERATIONS[op] || ROTATION_OPERATIONS[op] || KEY_OPERATIONS[op];
+  /** `form` the schema's form (or `op` its tag, for the forms of the two halves). */
+  constructor({ op, form = formOf(op), prefix = '', base, values = {}, onChange }) {
+    this.op = form.tag;
+    this.def = form;
     this.prefix = prefix;
     this.base = base;
     this.onChange = onChange;
@@ -217,7 +218,7 @@ export class OperationEditor {
 
   /** Replaces the values (validated; throws on anything malformed). */
   setState(values) {
-    const clean = cleanValues(this.op, values);
+    const clean = cleanValues(this.def, values);
     this.values = { ...Object.fromEntries(this.def.fields.map((f) => [f.id, structuredClone(f.value)])), ...clean };
     this.render();
   }
@@ -226,8 +227,8 @@ export class OperationEditor {
     const v = this.values;
     const parts = [];
     for (const def of this.def.fields) {
-      if (def.when && !def.when(v)) continue;
-      const f = typeof def.label === 'function' ? { ...def, label: def.label(v, store.ui) } : def;
+      if (!holds(def.when, v)) continue;
+      const f = def.labels ? { ...def, label: labelOf(def, v, store.ui) } : def;
       parts.push(FIELD_KINDS[f.kind](this, f, this.fid(f.id), v));
     }
     this.element.replaceChildren(...parts);
@@ -258,11 +259,12 @@ export class OperationEditor {
     this.onChange();
   }
 
-  /** The operation as the core reads it. */
+  /** The operation as the core reads it: its tag (`op`, or `kind` for a keyframe), then every
+   * field shown. */
   operation() {
     const v = this.values;
-    const body = this.def.request ? this.def.request(v) : Object.fromEntries(this.def.fields.map((f) => [f.id, v[f.id]]));
-    return { op: this.op, ...body };
+    const tag = this.def.half === 'interpolation' ? 'kind' : 'op';
+    return { [tag]: this.op, ...Object.fromEntries(this.def.fields.filter((f) => holds(f.when, v)).map((f) => [f.id, v[f.id]])) };
   }
 }
 

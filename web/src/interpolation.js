@@ -4,6 +4,7 @@
 import { el } from './render.js';
 import { OperationEditor } from './editor.js';
 import { cleanValues, limit } from './state.js';
+import { INTERPOLATION, KEYFRAMES } from './operations.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const COLORS = { lerp: '#c0392b', slerp: '#1f5fbf', squad: '#2e8b57' };
@@ -50,12 +51,8 @@ export function legend(curves) {
   return ul;
 }
 
-const KEY_DEFAULTS = [
-  { kind: 'euler', values: { angles: ['0', '0', '0'] } },
-  { kind: 'euler', values: { angles: ['90', '0', '0'] } },
-  { kind: 'euler', values: { angles: ['90', '60', '0'] } },
-  { kind: 'euler', values: { angles: ['0', '30', '45'] } },
-];
+// The keyframes the panel opens with (the schema's: Euler angles).
+const KEY_DEFAULTS = INTERPOLATION.keys.map(([kind, angles]) => ({ kind, values: { angles: [...angles] } }));
 
 /** The keyframe list, the slider and the switches; `operation()` is the core's request body. */
 export class InterpolationEditor {
@@ -66,10 +63,10 @@ export class InterpolationEditor {
     this.keys = KEY_DEFAULTS.map((k) => ({ ...k }));
     this.list = el('ol', { class: 'keys' });
     const add = el('button', { type: 'button', class: 'add' }, 'Add a keyframe');
-    add.addEventListener('click', () => { this.capture(); this.keys.push({ kind: 'quaternion' }); this.rebuild(); onChange(); });
+    add.addEventListener('click', () => { this.capture(); this.keys.push({ kind: Object.keys(KEYFRAMES)[0] }); this.rebuild(); onChange(); });
     const tId = `${base}-t`;
-    this.t = el('input', { id: tId, 'data-field': 't', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: '0.4' });
-    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: '0.4', 'aria-label': 't slider' });
+    this.t = el('input', { id: tId, 'data-field': 't', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: INTERPOLATION.t });
+    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: INTERPOLATION.t, 'aria-label': 't slider' });
     this.slider.addEventListener('input', () => { this.t.value = this.slider.value; onChange(); });
     // Arrow keys move t by 0.01 (the step); Page Up and Page Down by 0.1.
     this.slider.addEventListener('keydown', (e) => {
@@ -82,17 +79,18 @@ export class InterpolationEditor {
     });
     this.t.addEventListener('input', () => { const v = Number(this.t.value); if (v >= 0 && v <= 1) this.slider.value = String(v); onChange(); });
     const tField = el('div', { class: 'field' });
-    tField.append(el('label', { for: tId }, 't (0 = first keyframe, 1 = last)'), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
+    tField.append(el('label', { for: tId }, INTERPOLATION.t_label), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
     const seqId = `${base}-sequence`;
-    this.sequence = el('input', { id: seqId, 'data-field': 'sequence', value: 'ZYX' });
+    this.sequence = el('input', { id: seqId, 'data-field': 'sequence', value: INTERPOLATION.sequence });
     this.sequence.addEventListener('input', onChange);
     const seqField = el('div', { class: 'field' });
-    seqField.append(el('label', { for: seqId }, 'Euler sequence (keyframes and results)'), this.sequence, el('span', { class: 'field-error', 'data-error-for': 'sequence', role: 'alert' }));
+    seqField.append(el('label', { for: seqId }, INTERPOLATION.sequence_label), this.sequence, el('span', { class: 'field-error', 'data-error-for': 'sequence', role: 'alert' }));
     const shortId = `${base}-shortest`;
-    this.shortest = el('input', { id: shortId, type: 'checkbox', checked: '' });
+    this.shortest = el('input', { id: shortId, type: 'checkbox' });
+    this.shortest.checked = INTERPOLATION.shortest;
     this.shortest.addEventListener('change', onChange);
     const shortField = el('div', { class: 'field checkbox' });
-    shortField.append(this.shortest, el('label', { for: shortId }, 'Shortest path (negate a keyframe when qᵢ·qᵢ₊₁ < 0)'));
+    shortField.append(this.shortest, el('label', { for: shortId }, INTERPOLATION.shortest_label));
     const controls = el('div', { class: 'editor' });
     controls.append(tField, seqField, shortField);
     this.element.append(this.list, el('span', { class: 'field-error', 'data-error-for': 'keys', role: 'alert' }), add, controls);
@@ -104,14 +102,14 @@ export class InterpolationEditor {
       const wrap = el('li', { class: 'key' });
       const id = `${this.base}-keys-${i}-kind`;
       const select = el('select', { id });
-      for (const [v, text] of [['quaternion', 'quaternion'], ['axis_angle', 'axis–angle'], ['euler', 'Euler angles']]) select.append(el('option', { value: v }, text));
+      for (const f of Object.values(KEYFRAMES)) select.append(el('option', { value: f.tag }, f.title));
       select.value = k.kind;
       select.addEventListener('change', () => { this.capture(); this.keys[i] = { kind: select.value }; this.rebuild(); this.onChange(); });
       const remove = el('button', { type: 'button', 'aria-label': `Remove keyframe ${i + 1}` }, '✕');
       remove.addEventListener('click', () => { this.capture(); this.keys.splice(i, 1); this.rebuild(); this.onChange(); });
       const head = el('div', { class: 'choosable-head' });
       head.append(el('label', { for: id }, `Keyframe ${i + 1}`), select, remove);
-      const ed = new OperationEditor({ op: `key_${k.kind}`, prefix: `keys.${i}`, base: this.base, values: k.values, onChange: this.onChange });
+      const ed = new OperationEditor({ form: KEYFRAMES[k.kind], prefix: `keys.${i}`, base: this.base, values: k.values, onChange: this.onChange });
       wrap.append(head, el('span', { class: 'field-error', 'data-error-for': `keys.${i}`, role: 'alert' }), ed.element);
       return { wrap, ed, kind: () => this.keys[i].kind };
     });
@@ -124,11 +122,11 @@ export class InterpolationEditor {
 
   operation() {
     return {
-      keys: this.editors.map((e, i) => ({ kind: this.keys[i].kind, ...e.ed.operation(), op: undefined })),
+      keys: this.editors.map((e) => e.ed.operation()),
       t: this.t.value,
       shortest: this.shortest.checked,
       sequence: this.sequence.value,
-      samples: 121,
+      samples: INTERPOLATION.samples,
     };
   }
 
@@ -138,13 +136,12 @@ export class InterpolationEditor {
   }
 
   setState(st) {
-    const kinds = ['quaternion', 'axis_angle', 'euler'];
     if (!st || !Array.isArray(st.keys) || st.keys.length > limit('keyframes')) throw new Error('bad keys');
     const keys = st.keys.map((k) => {
-      if (!k || !kinds.includes(k.kind)) throw new Error('bad keyframe');
-      return { kind: k.kind, values: cleanValues(`key_${k.kind}`, k.values || {}) };
+      if (!k || !Object.hasOwn(KEYFRAMES, k.kind)) throw new Error('bad keyframe');
+      return { kind: k.kind, values: cleanValues(KEYFRAMES[k.kind], k.values || {}) };
     });
-    const text = (v) => typeof v === 'string' && v.length <= 1000;
+    const text = (v) => typeof v === 'string' && v.length <= limit('expression_chars');
     if (!text(st.t) || !text(st.sequence) || typeof st.shortest !== 'boolean') throw new Error('bad settings');
     this.keys = keys;
     this.t.value = st.t;

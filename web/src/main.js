@@ -3,13 +3,12 @@
 // The first load is the lean build (compute, computeRotation, parsePaste); everything else comes
 // from the second module, fetched when idle after the first result or on first use (loadExtra).
 import init, * as core from '../pkg-lite/xform3d.js';
-import { el, showDerivation, exportRows } from './render.js';
-import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor, setPasteReader } from './editor.js';
+import { el, exportRows } from './render.js';
+import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { OPERATIONS, ROTATION_OPERATIONS, PANELS, GROUPS } from './operations.js';
-import { InterpolationEditor, chart, legend } from './interpolation.js';
-import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, setLimits } from './state.js';
-import { PRESETS } from './presets.js';
+import { PANELS, GROUPS } from './operations.js';
+import { Panel } from './panel.js';
+import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, limit } from './state.js';
 
 // The conventions bar's store (conventions.js): read here, written only through store.set.
 const { options, ui } = store;
@@ -73,111 +72,30 @@ async function copyResult(r, button) {
   await writeCopy(text, button);
 }
 
-/** The panel's inputs as shown: each field's label and what was typed (for the copied
- * derivation's "Given"; the core escapes them). */
-function givens(panel) {
-  const out = [];
-  for (const input of panel.section.querySelectorAll('form [data-field]')) {
-    if (input.closest('[hidden]') || input.type === 'checkbox' || input.type === 'radio') continue;
-    const text = String(input.value ?? '');
-    if (!text.trim() || input.localName === 'textarea') continue;
-    const named = input.labels && input.labels[0] ? input.labels[0].textContent : input.getAttribute('aria-label');
-    out.push({ label: (named || input.dataset.field).replace(/\s+/g, ' ').trim(), text, field: input.dataset.field });
-  }
-  return out;
-}
-
 /** The derivation on the page, copied as LaTeX (a document pdflatex compiles) or, where Copy as
  * is Markdown, as Markdown; `step` copies that step alone. One call into the core, on click. */
 async function copyDerivation(panel, button, step) {
-  if (!panel.lastCopy) return;
+  const last = computed.get(panel);
+  if (!last) return;
   const kind = copy.format === 'markdown' ? 'markdown' : 'latex';
   try {
-    const { half, request } = panel.lastCopy;
     const m = await loadExtra().catch((err) => { throw extraFailed(err); });
-    const text = m.copyDerivation(half, request, kind, panelTitle(panel.spec), givens(panel), step);
+    const text = m.copyDerivation(last.half, last.request, kind, panel.title, panel.givens(), step);
     await writeCopy(text, button);
   } catch (err) {
-    showError(panel, err);
+    panel.renderError(err);
   }
 }
 
-function copyActions(panel) {
-  return {
-    onCopy: copyResult,
-    onCopyStep: (k, button) => copyDerivation(panel, button, k),
-    onCopyDerivation: (button) => copyDerivation(panel, button),
-  };
-}
+/** The panels, by id; what each last computed (its half and request, for copying and the
+ * answer checker). */
 const panels = new Map();
-
-function panelTitle(p) {
-  return p.title || (p.op ? OPERATIONS[p.op] : ROTATION_OPERATIONS[p.rotation]).title;
-}
-
-function showError(panel, err) {
-  const field = err && typeof err === 'object' && 'field' in err ? String(err.field) : 'request';
-  const message = err && typeof err === 'object' && 'message' in err ? String(err.message) : String(err);
-  const root = panel.section;
-  for (const input of root.querySelectorAll('[aria-invalid]')) input.removeAttribute('aria-invalid');
-  for (const span of root.querySelectorAll('[data-error-for]')) span.textContent = '';
-  // The field itself, else the nearest enclosing box (items.2, of), else the panel.
-  let target = null;
-  for (let f = field; f && !target; f = f.includes('.') ? f.slice(0, f.lastIndexOf('.')) : '') {
-    target = root.querySelector(`[data-error-for="${CSS.escape(f)}"]`);
-  }
-  (target || panel.panelError).textContent = message;
-  const input = root.querySelector(`[data-field="${CSS.escape(field)}"]`);
-  if (input) input.setAttribute('aria-invalid', 'true');
-  panel.output.classList.add('stale');
-  showReadings(panel, []);
-}
-
-/** Beside each field that holds an expression, the value the core read it as (`asin(0.5)` → = 30°),
- * so that a unit slip shows before it costs an answer. */
-function showReadings(panel, readings) {
-  const root = panel.section;
-  for (const span of root.querySelectorAll('.reading')) span.remove();
-  for (const r of readings || []) {
-    const input = root.querySelector(`[data-field="${CSS.escape(r.field)}"]`);
-    if (!input) continue;
-    const span = el('span', { class: 'reading', 'data-reading-for': r.field, 'data-testid': 'reading' });
-    const field = input.closest('.field');
-    if (field) {
-      span.textContent = r.shown;
-      field.append(span);
-    } else {
-      const box = input.closest('fieldset');
-      if (!box) continue;
-      span.textContent = `${input.getAttribute('aria-label') || r.field}: ${input.value.trim()} ${r.shown}`;
-      box.append(span);
-    }
-  }
-}
-
-function clearErrors(panel) {
-  for (const input of panel.section.querySelectorAll('[aria-invalid]')) input.removeAttribute('aria-invalid');
-  for (const span of panel.section.querySelectorAll('[data-error-for]')) span.textContent = '';
-  panel.output.classList.remove('stale');
-}
-
-function panelState(panel) {
-  const st = { editor: panel.editor.getState() };
-  if (panel.points) st.points = panel.points.getState();
-  return st;
-}
-
-function applyPanelState(panel, st) {
-  if (!st || typeof st !== 'object') throw new Error('bad panel state');
-  panel.editor.setState(st.editor);
-  if (panel.points && st.points !== undefined) panel.points.setState(st.points);
-  panel.computed = false;
-}
+const computed = new WeakMap();
 
 /** Saves a panel's inputs (when given) with the options and the conventions bar. */
 function remember(panel) {
   const all = loadLocal() || {};
-  if (panel) all[panel.id] = panelState(panel);
+  if (panel) all[panel.id] = panel.getState();
   all.options = options;
   all.ui = ui;
   saveLocal(all);
@@ -191,244 +109,71 @@ function withProduct(operation) {
   return operation;
 }
 
+/** One edit, one call into the core: the panel's operation computed and drawn, or its error
+ * shown next to the field that caused it (the last good result kept, dimmed). */
 function update(panel) {
   try {
-    const operation = withProduct(panel.editor.operation());
-    if (panel.interpolation) {
+    const operation = withProduct(panel.operation());
+    if (panel.half === 'interpolation') {
       if (!extra) {
         // The interpolation lives in the second module: computed as soon as it is here.
-        panel.output.classList.add('stale');
-        loadExtra().then(() => update(panel), (err) => showError(panel, extraFailed(err)));
+        panel.renderPending();
+        loadExtra().then(() => update(panel), (err) => panel.renderError(extraFailed(err)));
         return;
       }
+      const request = { operation, options };
       const t0 = performance.now();
-      const r = extra.interpolate({ operation, options });
+      const r = extra.interpolate(request);
       performance.measure('xform3d:compute', { start: t0 });
-      clearErrors(panel);
-      showReadings(panel, r.derivation.readings);
+      computed.set(panel, { half: 'interpolation', request });
       remember(panel);
-      const t = panel.editor.tValue();
-      panel.lastCurves = r.curves;
-      if (panel.view) panel.view.updatePaths(r.curves, t);
-      const charts = el('div', { class: 'charts' });
-      charts.append(chart(r.curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(r.curves, 'speed', 'Angular speed', '°/unit t', t), legend(r.curves));
-      panel.lastCopy = { half: 'interpolation', request: { operation, options } };
-      showDerivation(panel.output, r.derivation, copyActions(panel), { before: [charts] });
+      panel.render(r.derivation, { curves: r.curves });
       return;
     }
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
     const t0 = performance.now();
-    const d = panel.points ? core.compute(request) : core.computeRotation(request);
+    const d = panel.half === 'transform' ? core.compute(request) : core.computeRotation(request);
     // The one call into the core per edit, timed for the speed spec.
     performance.measure('xform3d:compute', { start: t0 });
-    clearErrors(panel);
-    showReadings(panel, d.readings);
-    panel.lastRequest = request;
-    panel.lastCopy = { half: panel.points ? 'transform' : 'rotation', request };
+    computed.set(panel, { half: panel.half, request });
     remember(panel);
-    panel.lastDerivation = d;
-    if (panel.view) panel.view.update(viewData(d));
-    showDerivation(panel.output, d, copyActions(panel), { after: extras(panel, d, operation) });
-    // The verdict follows the inputs: an answer checked before an edit is checked again.
-    if (panel.runCheck) panel.runCheck();
+    panel.render(d, { operation });
   } catch (err) {
-    showError(panel, err);
+    panel.renderError(err);
   }
 }
 
-/** The inputs as one line, for paper (the print stylesheet shows it instead of the form): written
- * when the page is about to be printed, not on every edit. */
-function statement(panel) {
-  const text = `Given: ${givens(panel).map((g) => `${g.label} = ${g.text}`).join(', ')}`;
-  if (panel.statement.textContent !== text) panel.statement.textContent = text;
-}
-
-/** Under the steps: reproduce-in-code snippets for rotations, made only when opened (so an edit
- * stays one call into the core). */
-function extras(panel, d, operation) {
-  let request = null;
-  if (operation.op === 'euler' && d.steps[0] && d.steps[0].values[0]) {
-    const degrees = d.steps[0].values[0].value.values.map((r) => (r * 180) / Math.PI);
-    request = { euler: { sequence: operation.sequence, degrees } };
-  } else if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
-    request = { quaternion: d.results[0].value.xyzw };
+/** The answer checker (second module) against the panel's last computed request. */
+function check(panel, answer) {
+  const last = computed.get(panel);
+  if (!last) return;
+  if (!extra) {
+    panel.renderVerdict({ pending: 'Loading the answer checker…' });
+    loadExtra().then(() => panel.runCheck(), (err) => panel.renderVerdict(extraFailed(err)));
+    return;
   }
-  if (!request) return [];
-  const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
-  box.append(el('summary', {}, 'Reproduce in scipy, glam or three.js'));
-  box.addEventListener('toggle', () => {
-    if (!box.open || box.dataset.filled) return;
-    box.dataset.filled = 'true';
-    loadExtra().then((m) => {
-      const snip = m.snippets(request);
-      for (const [name, code] of [['scipy', snip.scipy], ['glam (Rust)', snip.glam], ['three.js', snip.threejs]]) {
-        box.append(el('h4', {}, name), el('pre', {}, code));
-      }
-    }).catch((err) => {
-      box.append(el('p', { class: 'field-error' }, err && err.message ? err.message : String(err)));
-    });
-  });
-  return [box];
-}
-
-/** What the 3D view shows for a transformation's derivation. */
-function viewData(d) {
-  // Values found by the core's stable keys, never by their (display-only) labels.
-  const value = (key) => {
-    for (const s of d.steps) for (const n of s.values) if (n.key === key) return n.value.values;
-    return undefined;
-  };
-  const rows = d.results[0].value.rows;
-  const points = d.results.filter((r) => (r.key || '').startsWith('point.')).map((r) => r.value.values.slice(0, 3));
-  const p0 = value('p0');
-  const u = value('axis');
-  const line = p0 && u ? [p0, p0.map((c, i) => c + u[i])] : undefined;
-  return { rows, points, line, pivot: value('pivot') };
-}
-
-/** The "Show in 3D" control: three.js is fetched only when it is first opened. */
-function viewControl(panel) {
-  const box = el('div', { class: 'view3d', 'data-testid': 'view3d' });
-  const button = el('button', { type: 'button' }, 'Show in 3D');
-  const status = el('p', { class: 'hint', role: 'status' });
-  const holder = el('div', { class: 'view3d-canvas' });
-  button.addEventListener('click', async () => {
-    if (panel.view) {
-      holder.hidden = !holder.hidden;
-      button.textContent = holder.hidden ? 'Show in 3D' : 'Hide the 3D view';
-      return;
-    }
-    button.disabled = true;
-    status.textContent = 'Loading the 3D view…';
-    try {
-      const { View3D } = await import('./view3d.js');
-      panel.view = new View3D(holder);
-      if (panel.interpolation && panel.lastCurves) panel.view.updatePaths(panel.lastCurves, panel.editor.tValue());
-      else if (panel.lastDerivation) panel.view.update(viewData(panel.lastDerivation));
-      status.textContent = panel.interpolation
-        ? 'The paths of the z axis tip under LERP (red), SLERP (blue) and SQUAD (green); the F turns with SLERP as t moves. Drag to orbit.'
-        : 'Grey: before; blue: after. Drag to orbit, scroll to zoom.';
-      button.textContent = 'Hide the 3D view';
-    } catch (err) {
-      status.textContent = `The 3D view could not start here (it needs WebGL): ${err && err.message ? err.message : err}`;
-    } finally {
-      button.disabled = false;
-    }
-  });
-  box.append(button, status, holder);
-  return box;
-}
-
-/** The "check my answer" box of a panel. */
-function checker(panel, half) {
-  const box = el('div', { class: 'checker' });
-  const id = `${panel.id}-answer`;
-  const area = el('textarea', { id, rows: '3', spellcheck: 'false', 'data-testid': 'answer', placeholder: 'Paste your matrix, quaternion or angles: [a b; c d], [[a, b], [c, d]], \\begin{bmatrix}…, 1 0 0 …' });
-  const verdict = el('p', { class: 'verdict', role: 'status', 'data-testid': 'verdict' });
-  const run = () => {
-    if (!area.value.trim() || !panel.lastRequest) { verdict.textContent = ''; verdict.className = 'verdict'; return; }
-    if (!extra) {
-      verdict.textContent = 'Loading the answer checker…';
-      loadExtra().then(run, (err) => { verdict.textContent = extraFailed(err).message; verdict.className = 'verdict error'; });
-      return;
-    }
-    try {
-      const v = extra.checkAnswer({ half, request: panel.lastRequest, answer: area.value });
-      verdict.textContent = `${v.message} (read as ${v.format})`;
-      verdict.className = `verdict ${v.kind}`;
-    } catch (err) {
-      verdict.textContent = err && err.message ? err.message : String(err);
-      verdict.className = 'verdict error';
-    }
-  };
-  area.addEventListener('input', run);
-  box.append(el('label', { for: id }, 'Check my answer (against the first result)'), area, verdict);
-  panel.runCheck = run;
-  return box;
-}
-
-function buildPanel(p) {
-  const section = el('section', { class: 'panel', id: `panel-${p.id}`, 'aria-labelledby': `title-${p.id}`, hidden: '' });
-  section.append(el('h2', { id: `title-${p.id}` }, panelTitle(p)));
-  const presets = PRESETS[p.id] || [];
-  // Which lecture example is on the page (named until the inputs are edited).
-  const loaded = el('span', { class: 'hint', role: 'status', 'data-testid': 'example-loaded' });
-  if (presets.length) {
-    const id = `${p.id}-preset`;
-    const select = el('select', { id, 'data-testid': 'preset' });
-    select.append(el('option', { value: '' }, 'Choose a worked example…'));
-    presets.forEach(([name], i) => select.append(el('option', { value: String(i) }, name)));
-    // A click or a tap applies the example at once; arrow keys on the closed list only move the
-    // choice (Chromium would fire change on each), applied with Enter or on leaving the list.
-    let moved = false;
-    select.addEventListener('keydown', (e) => {
-      if (['ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown'].includes(e.key)) moved = true;
-      if (e.key === 'Enter' && moved) {
-        moved = false;
-        select.dispatchEvent(new Event('change'));
-      }
-    });
-    select.addEventListener('blur', () => {
-      if (moved) {
-        moved = false;
-        select.dispatchEvent(new Event('change'));
-      }
-    });
-    select.addEventListener('change', () => {
-      if (moved) return;
-      const chosen = presets[Number(select.value)];
-      if (!chosen) return;
-      applyPanelState(panel, chosen[1]);
-      update(panel);
-      select.value = '';
-      // Which example is on the page, until the inputs are edited.
-      loaded.textContent = `Showing the lecture example: ${chosen[0]}`;
-    });
-    const wrap = el('div', { class: 'presets' });
-    wrap.append(el('label', { for: id }, 'Lecture examples'), select, loaded);
-    section.append(wrap);
+  try {
+    panel.renderVerdict(extra.checkAnswer({ half: last.half, request: last.request, answer }));
+  } catch (err) {
+    panel.renderVerdict(err && err.message ? err : { message: String(err) });
   }
-  const form = el('form', { class: 'inputs', autocomplete: 'off', novalidate: '' });
-  form.addEventListener('submit', (e) => e.preventDefault());
-  const panel = { id: p.id, spec: p, section, exampleLoaded: loaded };
-  const changed = () => {
-    if (panel.exampleLoaded) panel.exampleLoaded.textContent = '';
+}
+
+const HANDLERS = {
+  edit: (panel) => update(panel),
+  example: (panel, state) => {
+    panel.setState(state);
     update(panel);
-  };
-  if (p.interpolation) {
-    panel.interpolation = true;
-    panel.editor = new InterpolationEditor({ base: p.id, onChange: changed });
-  } else if (p.composite === 'chain') {
-    panel.editor = new ChainEditor({ base: p.id, onChange: changed });
-  } else if (p.composite) {
-    const inner = new ChoosableEditor({ prefix: 'of', base: p.id, op: p.composite === 'inverse' ? 'pivot' : 'matrix', label: p.composite === 'inverse' ? 'Invert' : 'Decompose', onChange: changed, chain: true });
-    if (p.composite === 'decompose') {
-      inner.build('matrix', {
-        rows: [['2', '-1', '0', '4'], ['1', '2', '0.5', '-1'], ['0', '0', '3', '2'], ['0', '0', '0', '1']],
-      });
-    }
-    panel.editor = {
-      element: inner.element,
-      operation: () => ({ op: p.composite, of: inner.operation() }),
-      getState: () => inner.getState(),
-      setState: (st) => inner.setState(st),
-    };
-  } else {
-    panel.editor = new OperationEditor({ op: p.op || p.rotation, base: p.id, onChange: changed });
-  }
-  if (!p.rotation && !p.interpolation) panel.points = new PointsEditor({ base: p.id, onChange: changed });
-  panel.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
-  form.append(panel.editor.element);
-  if (panel.points) form.append(panel.points.element);
-  if (!p.interpolation) panel.checkBox = checker(panel, p.rotation ? 'rotation' : 'transform');
-  panel.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
-  panel.statement = el('p', { class: 'print-statement', 'data-testid': 'print-statement' });
-  section.append(form, panel.statement, panel.panelError, panel.output);
-  if (panel.points || panel.interpolation) section.append(viewControl(panel));
-  if (panel.checkBox) section.append(panel.checkBox);
-  panel.update = () => update(panel);
-  return panel;
-}
+  },
+  check,
+  copyResult,
+  copyStep: (panel, k, button) => copyDerivation(panel, button, k),
+  copyDerivation: (panel, button) => copyDerivation(panel, button),
+  snippets: (request) => loadExtra().then((m) => m.snippets(request)),
+};
+
+/** Whether a panel has been computed since its inputs or the conventions last changed. */
+const fresh = new WeakSet();
 
 function show(id) {
   const target = panels.has(id) ? id : PANELS[0].id;
@@ -436,9 +181,9 @@ function show(id) {
     const active = pid === target;
     panel.section.hidden = !active;
     panel.tab.setAttribute('aria-current', active ? 'page' : 'false');
-    if (active && !panel.computed) {
-      panel.update();
-      panel.computed = true;
+    if (active && !fresh.has(panel)) {
+      update(panel);
+      fresh.add(panel);
     }
   }
 }
@@ -460,7 +205,7 @@ function buildOptions() {
     const id = panels.has(currentPanel()) ? currentPanel() : PANELS[0].id;
     // The link is copied, not left in the address bar: a link there would win over later edits
     // at the next reload.
-    const url = new URL(permalink(id, { ...panelState(panels.get(id)), options, ui }), location.href).href;
+    const url = new URL(permalink(id, { ...panels.get(id).getState(), options, ui }), location.href).href;
     document.getElementById('copied').textContent = url;
     let said = 'Link copied';
     try {
@@ -486,7 +231,7 @@ function buildOptions() {
   });
   const sequence = document.getElementById('opt-sequence');
   sequence.addEventListener('change', () => {
-    const value = sequence.value.trim().slice(0, 16);
+    const value = sequence.value.trim().slice(0, limit('sequence_chars'));
     // The Euler sequence of every panel that has one follows the bar (a restored state keeps
     // each panel's own), before the store's change computes the panel shown.
     followSequence(value);
@@ -518,7 +263,7 @@ function followConventions() {
       const algebra = panels.get('algebra');
       if (algebra) algebra.editor.render();
     }
-    for (const p of panels.values()) p.computed = false;
+    for (const p of panels.values()) fresh.delete(p);
     summarise();
     if (document.body.dataset.ready) show(currentPanel());
   });
@@ -532,11 +277,11 @@ function followSequence(sequence) {
     if (field in target) {
       target[field] = value;
       try { panel.editor.setState(st.values ? st : target); } catch { /* keep the panel as it was */ }
-      panel.computed = false;
+      fresh.delete(panel);
     }
   };
   for (const panel of panels.values()) {
-    if (panel.interpolation) {
+    if (panel.half === 'interpolation') {
       const st = panel.editor.getState();
       st.sequence = sequence;
       try { panel.editor.setState(st); } catch { /* keep it */ }
@@ -597,7 +342,8 @@ function applyHash() {
     if (!panel) throw new Error(`there is no panel “${String(parsed.panel).slice(0, 40)}”`);
     setOptions(parsed.state.options || {});
     setUi(parsed.state.ui || {});
-    applyPanelState(panel, parsed.state);
+    panel.setState(parsed.state);
+    fresh.delete(panel);
     notice('');
     // Applied: the inputs are now the page's own (saved as they are edited), so the link leaves
     // the address bar; a reload after an edit keeps the edit.
@@ -617,7 +363,8 @@ function restore() {
     for (const [id, panel] of panels) {
       if (all[id]) {
         try {
-          applyPanelState(panel, all[id]);
+          panel.setState(all[id]);
+          fresh.delete(panel);
         } catch {
           // A stale or damaged entry: that panel keeps its defaults.
         }
@@ -695,7 +442,6 @@ async function start() {
   }
   status.remove();
   setPasteReader((text) => core.parsePaste(text, options.angle_unit));
-  setLimits(core.limits());
   const nav = document.getElementById('panels-nav');
   const main = document.getElementById('panels');
   // The menu, grouped as the lecture groups its topics (each group named for screen readers);
@@ -707,16 +453,15 @@ async function start() {
     return [id, g];
   }));
   for (const p of PANELS) {
-    const panel = buildPanel(p);
-    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: panelTitle(p) }, p.short || panelTitle(p));
-    panel.tab = tab;
-    groups.get(p.group).append(tab);
+    const panel = new Panel(p);
+    panel.bind(HANDLERS);
+    groups.get(p.group).append(panel.tab);
     main.append(panel.section);
     panels.set(p.id, panel);
   }
   buildOptions();
   followConventions();
-  const forPaper = () => { for (const p of panels.values()) if (!p.section.hidden) statement(p); };
+  const forPaper = () => { for (const p of panels.values()) if (!p.section.hidden) p.writeStatement(); };
   window.addEventListener('beforeprint', forPaper);
   matchMedia('print').addEventListener('change', (e) => { if (e.matches) forPaper(); });
   keysRow();

@@ -1,22 +1,14 @@
 // The page's state in the URL (a permalink) and in localStorage. Everything read back is
 // validated against the forms' own definitions: unknown names, wrong shapes and over-long
 // strings are dropped, and a malformed or hostile URL falls back to the defaults with a message.
-import { OPERATIONS, ROTATION_OPERATIONS, KEY_OPERATIONS, ITEM_OPS } from './operations.js';
+import { ITEM_OPS, LIMITS, formOf } from './operations.js';
 
 const STORE_KEY = 'xform3d.state';
 
-// The core's limits (bindings.rs, `limits()`), set once the core is loaded: the page declares none
-// of its own. Until then nothing saved is read.
-let LIMITS = null;
-export function setLimits(limits) {
-  LIMITS = limits;
-}
+/** One of the core's limits (the schema's): the page declares none of its own. */
 export function limit(name) {
-  if (!LIMITS) throw new Error('the core is not loaded');
   return LIMITS[name];
 }
-
-const DEFS = { ...OPERATIONS, ...ROTATION_OPERATIONS, ...KEY_OPERATIONS };
 
 /** A field's text: an expression, or a pasted matrix (a textarea) up to the paste limit. */
 function isText(v, pasted = false) {
@@ -30,12 +22,11 @@ function shapeOk(def, v) {
   return f.every((x, i) => (Array.isArray(x) ? Array.isArray(v[i]) && v[i].length === x.length && v[i].every((t) => isText(t)) : isText(v[i])));
 }
 
-/** The values of one form, keeping only known fields of the right shape. */
-export function cleanValues(op, values) {
-  const def = DEFS[op];
-  if (!def || typeof values !== 'object' || values === null) throw new Error('unknown form');
+/** The values of one form (the schema's), keeping only known fields of the right shape. */
+export function cleanValues(form, values) {
+  if (!form || typeof values !== 'object' || values === null) throw new Error('unknown form');
   const out = {};
-  for (const f of def.fields) {
+  for (const f of form.fields) {
     if (f.id in values) {
       if (!shapeOk(f, values[f.id])) throw new Error(`bad field ${f.id}`);
       if (f.kind === 'select' && !f.options.some(([o]) => o === values[f.id])) throw new Error(`bad choice ${f.id}`);
@@ -49,7 +40,7 @@ export function cleanItems(items) {
   if (!Array.isArray(items) || items.length > limit('chain_items')) throw new Error('bad items');
   return items.map((it) => {
     if (!it || !ITEM_OPS.includes(it.op)) throw new Error('bad item');
-    return { op: it.op, values: cleanValues(it.op, it.values || {}) };
+    return { op: it.op, values: cleanValues(formOf(it.op), it.values || {}) };
   });
 }
 
@@ -75,7 +66,7 @@ export function cleanUi(u) {
   const out = {};
   if (!u || typeof u !== 'object') return out;
   if (u.product === 'hamilton' || u.product === 'lecture') out.product = u.product;
-  if (typeof u.sequence === 'string' && u.sequence.length <= 16) out.sequence = u.sequence;
+  if (typeof u.sequence === 'string' && u.sequence.length <= limit('sequence_chars')) out.sequence = u.sequence;
   return out;
 }
 

@@ -15,9 +15,20 @@ use crate::transformations::translation::translation_rows;
 pub struct ScaleRequest {
     /// sx, sy, sz as typed.
     pub s: [String; 3],
+    /// About the origin or about `fixed` (when absent: about `fixed` if it is given).
+    #[serde(default)]
+    pub about: Option<About>,
     /// The fixed point pf, if the scaling is not about the origin.
     #[serde(default)]
     pub fixed: Option<[String; 3]>,
+}
+
+/// What a scale is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum About {
+    Origin,
+    Fixed,
 }
 
 struct Read {
@@ -35,8 +46,15 @@ fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
             ));
         }
     }
-    let fixed = match &req.fixed {
-        Some(f) => Some(input::vec3(
+    let fixed = match (&req.fixed, req.about) {
+        (_, Some(About::Origin)) => None,
+        (None, Some(About::Fixed)) => {
+            return Err(FieldError::new(
+                "fixed.x",
+                "Scaling about a fixed point needs the point pf",
+            ))
+        }
+        (Some(f), _) => Some(input::vec3(
             "fixed",
             [
                 "The fixed point x",
@@ -46,7 +64,7 @@ fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
             f,
             settings.unit,
         )?),
-        None => None,
+        (None, _) => None,
     };
     Ok(Read { s, fixed })
 }

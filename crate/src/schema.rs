@@ -1,0 +1,835 @@
+//! The page's forms, stated once: every operation's fields (the ids the core reads, their kinds,
+//! the values of every choice, the lecture's defaults), the panels and their groups, the lecture's
+//! worked examples and the core's limits. The page draws its forms from this and declares none
+//! of its own: `cargo run -p xform3d --example schema` writes it to `web/src/schema.json`
+//! (web/build does, and `tests/schema.rs` fails while the committed copy differs).
+//!
+//! `tests/schema.rs` also holds the schema to the core: every form computes with its defaults,
+//! every choice's value is read, every field id is the one the core names in its errors, and
+//! every worked example computes.
+//!
+//! Labels and titles are English sentences of the core's own, for a catalogue to translate;
+//! nothing typed by a user is ever part of it. (It is not compiled into the page's wasm: the
+//! page reads the JSON at build time, so it costs no first-load wasm bytes.)
+
+use serde::Serialize;
+
+/// How a field is drawn and what shape its value has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// One number or expression.
+    Number,
+    /// One angle, in the conventions bar's unit.
+    Angle,
+    /// Free text (an Euler sequence).
+    Text,
+    /// A paste box that fills another field (`fills`).
+    Textarea,
+    /// A choice among `options`.
+    Select,
+    /// Three numbers, ids `.x .y .z`.
+    Vec3,
+    /// Three Euler angles in the order of the sequence's letters, ids `.0 .1 .2`.
+    Angles3,
+    /// A quaternion, ids `.x .y .z .w`, drawn in the bar's order.
+    Quat4,
+    /// A 3×3 grid row by row, ids `.i.j`.
+    Matrix3,
+    /// A 4×4 grid row by row, ids `.i.j`.
+    Matrix4,
+}
+
+/// A field's default as typed: one text, a list (vector, quaternion) or rows (a grid).
+#[derive(Clone, Copy, Debug, Serialize)]
+#[serde(untagged)]
+pub enum Value {
+    Text(&'static str),
+    List(&'static [&'static str]),
+    Rows(&'static [&'static [&'static str]]),
+}
+
+/// A condition on the form's own values (and, for a label, on the bar's product): the field
+/// `field` has one of the values `is`.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct When {
+    pub field: &'static str,
+    pub is: &'static [&'static str],
+    /// The conventions bar's product must be this one ("hamilton" | "lecture").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub product: Option<&'static str>,
+}
+
+const fn when(field: &'static str, is: &'static [&'static str]) -> Option<When> {
+    Some(When {
+        field,
+        is,
+        product: None,
+    })
+}
+
+/// One field of a form. The page sends a field exactly when its `when` holds (or it has none).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Field {
+    /// The id the core reads and names in its errors (`d`, its parts `d.x` …).
+    pub id: &'static str,
+    pub kind: Kind,
+    pub label: &'static str,
+    /// Another label while a condition holds (the first that holds wins).
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub labels: &'static [(When, &'static str)],
+    /// The names of a vector's three parts (errors and screen readers use them).
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub names: &'static [&'static str],
+    /// A choice's values (as the core reads them) and their labels.
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub options: &'static [(&'static str, &'static str)],
+    pub value: Value,
+    /// Shown (and sent) only while this holds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub when: Option<When>,
+    /// A number field that is an angle while this holds (the shear's θ or k).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub angle_when: Option<When>,
+    /// A vector whose length is an angle (the rotation vector): its first part shows the unit.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub angle: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hint: Option<&'static str>,
+    /// The field a paste box fills.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fills: Option<&'static str>,
+}
+
+const FIELD: Field = Field {
+    id: "",
+    kind: Kind::Number,
+    label: "",
+    labels: &[],
+    names: &[],
+    options: &[],
+    value: Value::Text(""),
+    when: None,
+    angle_when: None,
+    angle: false,
+    hint: None,
+    fills: None,
+};
+
+const fn vec3(
+    id: &'static str,
+    label: &'static str,
+    names: &'static [&'static str],
+    value: &'static [&'static str],
+) -> Field {
+    Field {
+        id,
+        kind: Kind::Vec3,
+        label,
+        names,
+        value: Value::List(value),
+        ..FIELD
+    }
+}
+
+const fn angle(id: &'static str, label: &'static str, value: &'static str) -> Field {
+    Field {
+        id,
+        kind: Kind::Angle,
+        label,
+        value: Value::Text(value),
+        ..FIELD
+    }
+}
+
+const fn quat(id: &'static str, label: &'static str, value: &'static [&'static str]) -> Field {
+    Field {
+        id,
+        kind: Kind::Quat4,
+        label,
+        value: Value::List(value),
+        ..FIELD
+    }
+}
+
+const fn select(
+    id: &'static str,
+    label: &'static str,
+    options: &'static [(&'static str, &'static str)],
+    value: &'static str,
+) -> Field {
+    Field {
+        id,
+        kind: Kind::Select,
+        label,
+        options,
+        value: Value::Text(value),
+        ..FIELD
+    }
+}
+
+const fn text(id: &'static str, label: &'static str, value: &'static str) -> Field {
+    Field {
+        id,
+        kind: Kind::Text,
+        label,
+        value: Value::Text(value),
+        ..FIELD
+    }
+}
+
+const fn paste(id: &'static str, label: &'static str, fills: &'static str) -> Field {
+    Field {
+        id,
+        kind: Kind::Textarea,
+        label,
+        fills: Some(fills),
+        ..FIELD
+    }
+}
+
+/// Which half of the core computes a form: `compute` (a transformation, with points),
+/// `computeRotation` (a quaternion panel) or `interpolate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Half {
+    Transform,
+    Rotation,
+    Interpolation,
+}
+
+/// An operation's form: the tag the core reads (`op`, or `kind` for a keyframe) and its fields.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Form {
+    pub tag: &'static str,
+    pub half: Half,
+    pub title: &'static str,
+    pub fields: &'static [Field],
+}
+
+const XYZ_D: &[&str] = &["dx", "dy", "dz"];
+const XYZ_F: &[&str] = &["xf", "yf", "zf"];
+const XYZ_A: &[&str] = &["ax", "ay", "az"];
+const IDENTITY4: &[&[&str]] = &[
+    &["1", "0", "0", "0"],
+    &["0", "1", "0", "0"],
+    &["0", "0", "1", "0"],
+    &["0", "0", "0", "1"],
+];
+const SEQUENCE_LABEL: &str = "Sequence (ZYX = intrinsic, xyz = extrinsic)";
+
+/// The forms of the transformation half, in the menu's order (each can stand in a chain).
+pub const TRANSFORMS: &[Form] = &[
+    Form {
+        tag: "translate",
+        half: Half::Transform,
+        title: "Translation T(d)",
+        fields: &[vec3("d", "d", XYZ_D, &["2", "-1", "3"])],
+    },
+    Form {
+        tag: "scale",
+        half: Half::Transform,
+        title: "Scale S(sx, sy, sz)",
+        fields: &[
+            vec3("s", "s", &["sx", "sy", "sz"], &["2", "0.5", "1"]),
+            select(
+                "about",
+                "About",
+                &[("origin", "the origin"), ("fixed", "a fixed point pf")],
+                "origin",
+            ),
+            Field {
+                when: when("about", &["fixed"]),
+                ..vec3("fixed", "Fixed point pf", XYZ_F, &["1", "1", "0"])
+            },
+        ],
+    },
+    Form {
+        tag: "shear",
+        half: Half::Transform,
+        title: "Shear H(θ)",
+        fields: &[
+            select(
+                "plane",
+                "Plane",
+                &[
+                    ("xy", "Hxy: x′ = x + y·k"),
+                    ("xz", "Hxz: x′ = x + z·k"),
+                    ("yx", "Hyx: y′ = y + x·k"),
+                    ("yz", "Hyz: y′ = y + z·k"),
+                    ("zx", "Hzx: z′ = z + x·k"),
+                    ("zy", "Hzy: z′ = z + y·k"),
+                ],
+                "xy",
+            ),
+            select(
+                "by",
+                "Given as",
+                &[
+                    ("angle", "the angle θ (k = cot θ)"),
+                    ("factor", "the factor k"),
+                ],
+                "angle",
+            ),
+            Field {
+                id: "value",
+                label: "θ or k",
+                value: Value::Text("60"),
+                angle_when: when("by", &["angle"]),
+                ..FIELD
+            },
+        ],
+    },
+    Form {
+        tag: "rotate",
+        half: Half::Transform,
+        title: "Rotation Rx, Ry, Rz",
+        fields: &[
+            select("axis", "Axis", &[("x", "x"), ("y", "y"), ("z", "z")], "z"),
+            angle("angle", "Angle θ", "30"),
+        ],
+    },
+    Form {
+        tag: "euler",
+        half: Half::Transform,
+        title: "Euler angles",
+        fields: &[
+            Field {
+                hint: Some("The lecture: R = Rz(θz)·Ry(θy)·Rx(θx) is ZYX with (θz, θy, θx)."),
+                ..text("sequence", SEQUENCE_LABEL, "ZYX")
+            },
+            Field {
+                id: "angles",
+                kind: Kind::Angles3,
+                label: "θ₁, θ₂, θ₃ (in the order of the letters)",
+                value: Value::List(&["30", "45", "60"]),
+                ..FIELD
+            },
+        ],
+    },
+    Form {
+        tag: "pivot",
+        half: Half::Transform,
+        title: "Rotation about a pivot",
+        fields: &[
+            vec3("pivot", "Pivot pf", XYZ_F, &["1", "1", "0"]),
+            vec3("axis", "Axis direction", XYZ_A, &["0", "0", "1"]),
+            angle("angle", "Angle θ", "90"),
+        ],
+    },
+    Form {
+        tag: "arbitrary_axis",
+        half: Half::Transform,
+        title: "Axis through P1 and P2 (7 matrices)",
+        fields: &[
+            vec3("p1", "P1", &["x1", "y1", "z1"], &["1", "2", "3"]),
+            vec3("p2", "P2", &["x2", "y2", "z2"], &["2", "4", "5"]),
+            angle("angle", "Angle θ", "60"),
+        ],
+    },
+    Form {
+        tag: "rodrigues",
+        half: Half::Transform,
+        title: "Rodrigues (axis and angle)",
+        fields: &[
+            vec3("axis", "Axis a", XYZ_A, &["1", "1", "1"]),
+            angle("angle", "Angle θ", "120"),
+        ],
+    },
+    Form {
+        tag: "matrix",
+        half: Half::Transform,
+        title: "A 4×4 matrix",
+        fields: &[
+            Field {
+                id: "rows",
+                kind: Kind::Matrix4,
+                label: "M (row by row)",
+                value: Value::Rows(IDENTITY4),
+                ..FIELD
+            },
+            paste(
+                "paste",
+                "or paste it (MATLAB, NumPy, sympy, PyTorch, LaTeX, Mathematica, Markdown, plain): it fills the grid",
+                "rows",
+            ),
+        ],
+    },
+];
+
+/// The composite operations of the transformation half: their fields are other operations
+/// (drawn by the page's chain and choosable editors), so they have none of their own here.
+pub const COMPOSITES: &[Form] = &[
+    Form {
+        tag: "chain",
+        half: Half::Transform,
+        title: "Chain of transformations",
+        fields: &[],
+    },
+    Form {
+        tag: "inverse",
+        half: Half::Transform,
+        title: "Inverse and determinant",
+        fields: &[],
+    },
+    Form {
+        tag: "decompose",
+        half: Half::Transform,
+        title: "Decompose T·R·H·S",
+        fields: &[],
+    },
+];
+
+const FROM_Q: Option<When> = when("from", &["quaternion"]);
+const FROM_AA: Option<When> = when("from", &["axis_angle"]);
+const FROM_M: Option<When> = when("from", &["matrix"]);
+const FROM_E: Option<When> = when("from", &["euler"]);
+const TWO_OPERANDS: &[&str] = &["product", "lecture_product", "dot", "angle", "add"];
+
+/// The labels of the algebra panel's operands: laid out in the order of the formula, the first
+/// factor (id p) above the second (id q); in the lecture's qq′ the first is its q and the
+/// second its q′.
+const fn lecture(product: Option<&'static str>, kinds: &'static [&'static str]) -> When {
+    When {
+        field: "kind",
+        is: kinds,
+        product,
+    }
+}
+
+/// The forms of the quaternion half.
+pub const ROTATIONS: &[Form] = &[
+    Form {
+        tag: "convert",
+        half: Half::Rotation,
+        title: "Convert a rotation",
+        fields: &[
+            select(
+                "from",
+                "From",
+                &[
+                    ("quaternion", "a quaternion q"),
+                    ("axis_angle", "an axis and angle"),
+                    ("rotation_vector", "a rotation vector θ·a"),
+                    ("matrix", "a 3×3 rotation matrix"),
+                    ("euler", "Euler angles"),
+                ],
+                "quaternion",
+            ),
+            Field {
+                when: FROM_Q,
+                ..quat("q", "q", &["0.1", "0.2", "0.3", "0.9"])
+            },
+            Field {
+                when: FROM_Q,
+                ..paste(
+                    "q_paste",
+                    "or paste q (x, y, z, w in any format, e.g. scipy as_quat()): it fills q",
+                    "q",
+                )
+            },
+            Field {
+                when: FROM_AA,
+                ..vec3("axis", "Axis a", XYZ_A, &["1", "1", "0"])
+            },
+            Field {
+                when: FROM_AA,
+                ..angle("angle", "Angle θ", "90")
+            },
+            Field {
+                when: when("from", &["rotation_vector"]),
+                angle: true,
+                ..vec3(
+                    "rotvec",
+                    "Rotation vector (length = angle)",
+                    &["rx", "ry", "rz"],
+                    &["0", "0", "90"],
+                )
+            },
+            Field {
+                id: "rows",
+                kind: Kind::Matrix3,
+                label: "R (row by row)",
+                value: Value::Rows(&[&["0", "-1", "0"], &["1", "0", "0"], &["0", "0", "1"]]),
+                when: FROM_M,
+                ..FIELD
+            },
+            Field {
+                when: FROM_M,
+                ..paste(
+                    "paste",
+                    "or paste R (any format): it fills the grid",
+                    "rows",
+                )
+            },
+            Field {
+                when: FROM_E,
+                ..text("sequence", SEQUENCE_LABEL, "ZYX")
+            },
+            Field {
+                id: "angles",
+                kind: Kind::Angles3,
+                label: "θ₁, θ₂, θ₃",
+                value: Value::List(&["30", "45", "60"]),
+                when: FROM_E,
+                ..FIELD
+            },
+            Field {
+                hint: Some("The lecture: ZYX, R = Rz·Ry·Rx."),
+                ..text("to_sequence", "Euler angles out, in sequence", "ZYX")
+            },
+        ],
+    },
+    Form {
+        tag: "algebra",
+        half: Half::Rotation,
+        title: "Quaternion algebra",
+        fields: &[
+            select(
+                "kind",
+                "Operation",
+                &[
+                    (
+                        "product",
+                        "product (as the bar: Hamilton p·q or the lecture qq′)",
+                    ),
+                    (
+                        "lecture_product",
+                        "the lecture's product qq′ (= Hamilton's q′·q)",
+                    ),
+                    ("dot", "dot product p·q"),
+                    ("angle", "angle between orientations"),
+                    ("add", "sum p + q"),
+                    ("negate", "negation −q"),
+                    ("magnitude", "magnitude |q|"),
+                    ("normalise", "unit form, identities, q ≡ −q"),
+                    ("conjugate", "conjugate q*"),
+                    ("inverse", "inverse q⁻¹"),
+                    ("exp", "exponential exp q"),
+                    ("log", "logarithm log q"),
+                    ("power", "power q^t"),
+                    ("rotate", "rotate a vector by q"),
+                ],
+                "product",
+            ),
+            Field {
+                labels: &[
+                    (
+                        lecture(None, &["lecture_product"]),
+                        "q (first factor of qq′)",
+                    ),
+                    (
+                        lecture(Some("lecture"), &["product"]),
+                        "q (first factor of qq′)",
+                    ),
+                    (lecture(None, &["product"]), "p (left factor of p·q)"),
+                ],
+                when: when("kind", TWO_OPERANDS),
+                ..quat("p", "p", &["0.5", "0.5", "0.5", "0.5"])
+            },
+            Field {
+                labels: &[
+                    (
+                        lecture(None, &["lecture_product"]),
+                        "q′ (second factor of qq′)",
+                    ),
+                    (
+                        lecture(Some("lecture"), &["product"]),
+                        "q′ (second factor of qq′)",
+                    ),
+                    (lecture(None, &["product"]), "q (right factor of p·q)"),
+                ],
+                ..quat("q", "q", &["0", "0", "0.382683", "0.92388"])
+            },
+            Field {
+                id: "t",
+                label: "Exponent t",
+                value: Value::Text("0.5"),
+                when: when("kind", &["power"]),
+                ..FIELD
+            },
+            Field {
+                when: when("kind", &["rotate"]),
+                ..vec3("v", "Vector v", &["vx", "vy", "vz"], &["1", "0", "0"])
+            },
+        ],
+    },
+];
+
+/// The keyframe forms of the interpolation panel (tag `kind`; ids under `keys.i`).
+pub const KEYFRAMES: &[Form] = &[
+    Form {
+        tag: "quaternion",
+        half: Half::Interpolation,
+        title: "quaternion",
+        fields: &[quat("q", "q", &["0", "0", "0", "1"])],
+    },
+    Form {
+        tag: "axis_angle",
+        half: Half::Interpolation,
+        title: "axis–angle",
+        fields: &[
+            vec3("axis", "Axis", XYZ_A, &["0", "0", "1"]),
+            angle("angle", "Angle", "90"),
+        ],
+    },
+    Form {
+        tag: "euler",
+        half: Half::Interpolation,
+        title: "Euler angles",
+        fields: &[Field {
+            id: "angles",
+            kind: Kind::Angles3,
+            label: "θ₁, θ₂, θ₃",
+            value: Value::List(&["0", "0", "0"]),
+            ..FIELD
+        }],
+    },
+];
+
+/// The interpolation panel's own fields (beside its keyframes), and how many samples its
+/// curves are drawn with.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Interpolation {
+    pub title: &'static str,
+    /// The keyframes it opens with: (kind, Euler angles).
+    pub keys: &'static [(&'static str, &'static [&'static str])],
+    pub t: &'static str,
+    pub t_label: &'static str,
+    pub sequence: &'static str,
+    pub sequence_label: &'static str,
+    pub shortest: bool,
+    pub shortest_label: &'static str,
+    pub samples: usize,
+}
+
+pub const INTERPOLATION: Interpolation = Interpolation {
+    title: "Interpolation: LERP, SLERP, SQUAD",
+    keys: &[
+        ("euler", &["0", "0", "0"]),
+        ("euler", &["90", "0", "0"]),
+        ("euler", &["90", "60", "0"]),
+        ("euler", &["0", "30", "45"]),
+    ],
+    t: "0.4",
+    t_label: "t (0 = first keyframe, 1 = last)",
+    sequence: "ZYX",
+    sequence_label: "Euler sequence (keyframes and results)",
+    shortest: true,
+    shortest_label: "Shortest path (negate a keyframe when qᵢ·qᵢ₊₁ < 0)",
+    samples: 121,
+};
+
+/// One panel of the page: which form it edits, where the menu lists it.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Panel {
+    pub id: &'static str,
+    /// The operation's tag (`convert`, `chain`, `interpolate` …).
+    pub op: &'static str,
+    pub half: Half,
+    pub group: &'static str,
+    /// Its name in the menu.
+    pub short: &'static str,
+    /// Whether points are transformed with its result (the transformation half).
+    pub points: bool,
+}
+
+const fn panel(id: &'static str, half: Half, group: &'static str, short: &'static str) -> Panel {
+    Panel {
+        id,
+        op: id,
+        half,
+        group,
+        short,
+        points: matches!(half, Half::Transform),
+    }
+}
+
+/// The panels in the menu's order.
+pub const PANELS: &[Panel] = &[
+    panel("translate", Half::Transform, "basic", "Translate"),
+    panel("scale", Half::Transform, "basic", "Scale"),
+    panel("shear", Half::Transform, "basic", "Shear"),
+    panel("rotate", Half::Transform, "rotations", "Rx, Ry, Rz"),
+    panel("euler", Half::Transform, "rotations", "Euler angles"),
+    panel("pivot", Half::Transform, "rotations", "About a pivot"),
+    panel(
+        "arbitrary_axis",
+        Half::Transform,
+        "rotations",
+        "Axis P1P2 (7 matrices)",
+    ),
+    panel("rodrigues", Half::Transform, "rotations", "Rodrigues"),
+    panel("chain", Half::Transform, "composing", "Chain"),
+    panel("inverse", Half::Transform, "composing", "Inverse"),
+    panel("decompose", Half::Transform, "composing", "Decompose"),
+    panel("convert", Half::Rotation, "quaternions", "Convert"),
+    panel("algebra", Half::Rotation, "quaternions", "Algebra"),
+    panel(
+        "interpolate",
+        Half::Interpolation,
+        "interpolation",
+        "LERP · SLERP · SQUAD",
+    ),
+];
+
+/// The menu's groups, as the lecture groups its topics.
+pub const GROUPS: &[(&str, &str)] = &[
+    ("basic", "Basic"),
+    ("rotations", "Rotations"),
+    ("composing", "Composing"),
+    ("quaternions", "Quaternions"),
+    ("interpolation", "Interpolation"),
+];
+
+/// A lecture example: its name and the panel state it loads (the shape of a permalink's state:
+/// `editor` the form's values, `points` the points to transform), as JSON.
+pub type Example = (&'static str, &'static str);
+
+/// The lecture's worked examples, per panel.
+pub const EXAMPLES: &[(&str, &[Example])] = &[
+    ("translate", &[
+        ("T(d) with d = (2, −1, 3) (slide “3D Translation”)", r#"{"editor":{"d":["2","-1","3"]},"points":[["1","2","3"]]}"#),
+        ("Undo it: T⁻¹ = T(−d)", r#"{"editor":{"d":["-2","1","-3"]},"points":[["3","1","6"]]}"#),
+    ]),
+    ("scale", &[
+        ("S(2, 0.5, 1) about the origin (slide “3D Scale”)", r#"{"editor":{"s":["2","0.5","1"],"about":"origin"},"points":[["1","2","3"]]}"#),
+        ("S(2, 2, 2) about the fixed point (1, 1, 0)", r#"{"editor":{"s":["2","2","2"],"about":"fixed","fixed":["1","1","0"]},"points":[["1","1","0"],["2","1","0"]]}"#),
+    ]),
+    ("shear", &[
+        ("H_xy(θ) with θ = 60°: x′ = x + y·cot θ (slide “3D Shear”)", r#"{"editor":{"plane":"xy","by":"angle","value":"60"},"points":[["0","1","0"]]}"#),
+        ("θ = 45°: cot θ = 1, x′ = x + y", r#"{"editor":{"plane":"xy","by":"angle","value":"45"},"points":[["0","1","0"]]}"#),
+        ("θ = 90°: no shear (the identity)", r#"{"editor":{"plane":"xy","by":"angle","value":"90"},"points":[["0","1","0"]]}"#),
+    ]),
+    ("rotate", &[
+        ("Rz(30°) (slide “3D rotation in Z-axis”)", r#"{"editor":{"axis":"z","angle":"30"},"points":[["1","0","0"]]}"#),
+        ("Rx(90°): y′ = y cos θ − z sin θ", r#"{"editor":{"axis":"x","angle":"90"},"points":[["0","1","0"]]}"#),
+        ("Ry(θ) with θ = −45°", r#"{"editor":{"axis":"y","angle":"-45"},"points":[["1","0","0"]]}"#),
+    ]),
+    ("euler", &[
+        ("R = Rz(θz)·Ry(θy)·Rx(θx) with (30°, 45°, 60°) (slide “Euler angles”)", r#"{"editor":{"sequence":"ZYX","angles":["30","45","60"]},"points":[["1","0","0"]]}"#),
+        ("The same rotation as extrinsic xyz (angles reversed)", r#"{"editor":{"sequence":"xyz","angles":["60","45","30"]},"points":[["1","0","0"]]}"#),
+        ("Proper Euler ZXZ", r#"{"editor":{"sequence":"ZXZ","angles":["30","45","60"]},"points":[["1","0","0"]]}"#),
+    ]),
+    ("pivot", &[
+        ("M = T(pf)·Rz(θ)·T(−pf), pf = (1, 1), θ = 90° (slide “Rotation about a pivot”)", r#"{"editor":{"pivot":["1","1","0"],"axis":["0","0","1"],"angle":"90"},"points":[["2","1","0"]]}"#),
+        ("Any axis: (1, 1, 1) through (1, 0, 0), 120°", r#"{"editor":{"pivot":["1","0","0"],"axis":["1","1","1"],"angle":"120"},"points":[["1","1","0"]]}"#),
+    ]),
+    ("arbitrary_axis", &[
+        ("P1 = (1, 2, 3), P2 = (2, 4, 5), θ = 60° (the 7-matrix method)", r#"{"editor":{"p1":["1","2","3"],"p2":["2","4","5"],"angle":"60"},"points":[["1","2","3"]]}"#),
+        ("An axis parallel to x: d = 0, Rx is the identity", r#"{"editor":{"p1":["0","1","1"],"p2":["5","1","1"],"angle":"90"},"points":[["0","2","1"]]}"#),
+    ]),
+    ("rodrigues", &[
+        ("Rotate about the x axis (slide: Rotate([1, 0, 0], θ))", r#"{"editor":{"axis":["1","0","0"],"angle":"30"},"points":[["0","1","0"]]}"#),
+        ("Rotate about the y axis", r#"{"editor":{"axis":["0","1","0"],"angle":"30"},"points":[["1","0","0"]]}"#),
+        ("Rotate about the z axis", r#"{"editor":{"axis":["0","0","1"],"angle":"30"},"points":[["1","0","0"]]}"#),
+        ("120° about (1, 1, 1): the axes are permuted", r#"{"editor":{"axis":["1","1","1"],"angle":"120"},"points":[["1","2","3"]]}"#),
+    ]),
+    ("chain", &[
+        ("Translate, then rotate, then scale", r#"{"editor":{"items":[{"op":"translate","values":{"d":["2","-1","3"]}},{"op":"rotate","values":{"axis":"z","angle":"30"}},{"op":"scale","values":{"s":["2","0.5","1"]}}]}}"#),
+        ("The pivot slide as a chain: T(−pf), Rz(90°), T(pf)", r#"{"editor":{"items":[{"op":"translate","values":{"d":["-1","-1","0"]}},{"op":"rotate","values":{"axis":"z","angle":"90"}},{"op":"translate","values":{"d":["1","1","0"]}}]}}"#),
+    ]),
+    ("inverse", &[
+        ("A rigid motion: Rᵀ and −Rᵀt", r#"{"editor":{"op":"pivot","values":{"pivot":["1","1","0"],"axis":["0","0","1"],"angle":"90"}}}"#),
+        ("A scale about a point: the general inverse", r#"{"editor":{"op":"scale","values":{"s":["2","4","-8"],"about":"fixed","fixed":["1","1","1"]}}}"#),
+    ]),
+    ("decompose", &[
+        ("An affine matrix with shear", r#"{"editor":{"op":"matrix","values":{"rows":[["2","-1","0","4"],["1","2","0.5","-1"],["0","0","3","2"],["0","0","0","1"]]}}}"#),
+    ]),
+    ("convert", &[
+        ("q = [a·sin(θ/2), cos(θ/2)] from an axis and angle (slide “Quaternion as rotations”)", r#"{"editor":{"from":"axis_angle","axis":["0","0","1"],"angle":"90","to_sequence":"ZYX"}}"#),
+        ("A non-unit quaternion: both matrix forms", r#"{"editor":{"from":"quaternion","q":["0","0","2","2"],"to_sequence":"ZYX"}}"#),
+        ("Euler → quaternion → Euler at gimbal lock", r#"{"editor":{"from":"euler","sequence":"ZYX","angles":["40","90","25"],"to_sequence":"ZYX"}}"#),
+        ("Matrix → quaternion (Rz(90°))", r#"{"editor":{"from":"matrix","rows":[["0","-1","0"],["1","0","0"],["0","0","1"]],"to_sequence":"ZYX"}}"#),
+    ]),
+    ("algebra", &[
+        ("The inverse q⁻¹ = q*/|q|² (the slide's q*/|q| is a slip)", r#"{"editor":{"kind":"inverse","q":["1","2","0","2"]}}"#),
+        ("The lecture's product qq′ = Hamilton's q′·q", r#"{"editor":{"kind":"lecture_product","p":["0","0","0.382683","0.92388"],"q":["0.5","0.5","0.5","0.5"]}}"#),
+        ("exp(vθ) = v sin θ + cos θ", r#"{"editor":{"kind":"exp","q":["0","0","0.5","0"]}}"#),
+        ("The angle between two orientations (half-angle remark)", r#"{"editor":{"kind":"angle","q":["0","0","0.382683","0.92388"],"p":["0","0","0","1"]}}"#),
+    ]),
+    ("interpolate", &[
+        ("Euler keyframes through the lecture pipeline", r#"{"editor":{"keys":[{"kind":"euler","values":{"angles":["0","0","0"]}},{"kind":"euler","values":{"angles":["90","0","0"]}},{"kind":"euler","values":{"angles":["90","60","0"]}},{"kind":"euler","values":{"angles":["0","30","45"]}}],"t":"0.4","sequence":"ZYX","shortest":true}}"#),
+        ("Two keyframes: SLERP = SQUAD", r#"{"editor":{"keys":[{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"0"}},{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"120"}}],"t":"0.5","sequence":"ZYX","shortest":true}}"#),
+        ("The long way round (shortest path off)", r#"{"editor":{"keys":[{"kind":"quaternion","values":{"q":["0","0","0","1"]}},{"kind":"quaternion","values":{"q":["0","0","-0.707107","-0.707107"]}}],"t":"0.5","sequence":"ZYX","shortest":false}}"#),
+        ("A full turn the long way: z 0° → z 360° (q₂ = −q₁)", r#"{"editor":{"keys":[{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"0"}},{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"360"}}],"t":"0.25","sequence":"ZYX","shortest":false}}"#),
+    ]),
+];
+
+/// The core's limits, which the page holds its inputs to.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Limits {
+    pub points: usize,
+    pub chain_items: usize,
+    pub keyframes: usize,
+    pub samples: usize,
+    pub expression_chars: usize,
+    pub paste_bytes: usize,
+    pub precision_max: u32,
+    /// The longest Euler sequence text kept (the bar's and a panel's).
+    pub sequence_chars: usize,
+}
+
+pub const LIMITS: Limits = Limits {
+    points: crate::operation::MAX_POINTS,
+    chain_items: crate::transformations::chain::MAX_ITEMS,
+    keyframes: crate::rotations::interpolation::MAX_KEYS,
+    samples: crate::rotations::interpolation::MAX_SAMPLES,
+    expression_chars: crate::text::expression::MAX_LEN,
+    paste_bytes: crate::text::paste::MAX_BYTES,
+    precision_max: crate::text::format::MAX_PRECISION,
+    sequence_chars: 16,
+};
+
+/// Everything the page's forms are drawn from.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Schema {
+    /// The transformation forms that can stand inside a chain (and be inverted, decomposed).
+    pub transforms: &'static [Form],
+    pub composites: &'static [Form],
+    pub rotations: &'static [Form],
+    pub keyframes: &'static [Form],
+    pub interpolation: Interpolation,
+    pub panels: &'static [Panel],
+    pub groups: &'static [(&'static str, &'static str)],
+    pub examples: &'static [(&'static str, &'static [Example])],
+    pub limits: Limits,
+}
+
+pub const SCHEMA: Schema = Schema {
+    transforms: TRANSFORMS,
+    composites: COMPOSITES,
+    rotations: ROTATIONS,
+    keyframes: KEYFRAMES,
+    interpolation: INTERPOLATION,
+    panels: PANELS,
+    groups: GROUPS,
+    examples: EXAMPLES,
+    limits: LIMITS,
+};
+
+/// The schema as the page reads it (web/src/schema.json): the worked examples' states as JSON
+/// objects, two-space indented, ending in a newline.
+///
+/// # Errors
+/// A worked example whose state is not valid JSON (a test holds every one to compute).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn json() -> Result<String, String> {
+    let mut v = serde_json::to_value(SCHEMA).map_err(|e| e.to_string())?;
+    if let Some(serde_json::Value::Array(panels)) = v.get_mut("examples") {
+        for panel in panels {
+            if let Some(serde_json::Value::Array(list)) = panel.get_mut(1) {
+                for example in list {
+                    if let Some(state) = example.get_mut(1) {
+                        let text = state.as_str().unwrap_or_default().to_owned();
+                        *state = serde_json::from_str(&text)
+                            .map_err(|e| format!("example {text}: {e}"))?;
+                    }
+                }
+            }
+        }
+    }
+    let mut out = serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?;
+    out.push('\n');
+    Ok(out)
+}

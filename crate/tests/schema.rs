@@ -1,0 +1,298 @@
+//! The page's schema (crate/src/schema.rs) held to the core: the committed web/src/schema.json is
+//! the one the core writes; every form computes with its defaults; every field id is the one
+//! the core reads (a bad value there is named by that id); every choice's value is read; every
+//! lecture example computes. (Native only: the schema is read by the page at build time.)
+#![cfg(not(target_arch = "wasm32"))]
+
+use serde_json::{json, Map, Value};
+use xform3d::operation::{
+    compute, compute_interpolation, compute_rotation, InterpolationRequest, Request,
+    RotationRequest,
+};
+use xform3d::schema::{self, Field, Form, Half, Kind, When, SCHEMA};
+
+fn holds(w: &Option<When>, values: &Map<String, Value>) -> bool {
+    match w {
+        None => true,
+        Some(w) => values
+            .get(w.field)
+            .and_then(Value::as_str)
+            .is_some_and(|v| w.is.contains(&v)),
+    }
+}
+
+fn default(f: &Field) -> Value {
+    serde_json::to_value(f.value).unwrap()
+}
+
+/// The form's values: its defaults with `over` on top, as the page's editor keeps them.
+fn values(form: &Form, over: &Map<String, Value>) -> Map<String, Value> {
+    let mut v: Map<String, Value> = form
+        .fields
+        .iter()
+        .map(|f| (f.id.to_owned(), default(f)))
+        .collect();
+    for (k, x) in over {
+        v.insert(k.clone(), x.clone());
+    }
+    v
+}
+
+/// The operation as the page sends it: the tag, then every field whose condition holds.
+fn operation(form: &Form, v: &Map<String, Value>) -> Value {
+    let mut op = Map::new();
+    let key = if form.half == Half::Interpolation {
+        "kind"
+    } else {
+        "op"
+    };
+    op.insert(key.into(), json!(form.tag));
+    for f in form.fields {
+        if holds(&f.when, v) {
+            op.insert(f.id.into(), v[f.id].clone());
+        }
+    }
+    Value::Object(op)
+}
+
+fn form(tag: &str) -> &'static Form {
+    SCHEMA
+        .transforms
+        .iter()
+        .chain(SCHEMA.rotations)
+        .find(|f| f.tag == tag)
+        .unwrap_or_else(|| panic!("no form {tag}"))
+}
+
+fn keyframe(kind: &str) -> &'static Form {
+    SCHEMA.keyframes.iter().find(|f| f.tag == kind).unwrap()
+}
+
+/// Computes an operation of either half: Ok, or the id of the field the core named (or
+/// "request" when the request itself could not be read).
+fn run(half: Half, operation: Value, points: Value) -> Result<(), String> {
+    let options = json!({ "angle_unit": "deg", "exact": true });
+    match half {
+        Half::Transform => {
+            let r: Request = serde_json::from_value(
+                json!({ "operation": operation, "options": options, "points": points }),
+            )
+            .map_err(|e| format!("request: {e}"))?;
+            compute(&r).map(|_| ()).map_err(|e| e.field)
+        }
+        Half::Rotation => {
+            let r: RotationRequest =
+                serde_json::from_value(json!({ "operation": operation, "options": options }))
+                    .map_err(|e| format!("request: {e}"))?;
+            compute_rotation(&r).map(|_| ()).map_err(|e| e.field)
+        }
+        Half::Interpolation => {
+            let r: InterpolationRequest =
+                serde_json::from_value(json!({ "operation": operation, "options": options }))
+                    .map_err(|e| format!("request: {e}"))?;
+            compute_interpolation(&r).map(|_| ()).map_err(|e| e.field)
+        }
+    }
+}
+
+fn one_point() -> Value {
+    json!([["1", "2", "3"]])
+}
+
+#[test]
+fn the_committed_schema_is_the_one_the_core_writes() {
+    let written = schema::json().expect("schema");
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../web/src/schema.json"
+    ))
+    .unwrap_or_default();
+    assert!(
+        committed == written,
+        "web/src/schema.json is not the core's schema: run\n  cargo run -p xform3d --example schema > web/src/schema.json"
+    );
+}
+
+#[test]
+fn every_form_computes_with_its_defaults_under_every_choice() {
+    let forms = SCHEMA.transforms.iter().chain(SCHEMA.rotations);
+    for form in forms {
+        let mut tried = 0;
+        // Each choice of each select, the others at their defaults.
+        let choices: Vec<(Option<&str>, &str)> = std::iter::once((None, ""))
+            .chain(
+                form.fields
+                    .iter()
+                    .filter(|f| f.kind == Kind::Select)
+                    .flat_map(|f| f.options.iter().map(move |(value, _)| (Some(f.id), *value))),
+            )
+            .collect();
+        for (id, value) in choices {
+            let mut over = Map::new();
+            if let Some(id) = id {
+                over.insert(id.into(), json!(value));
+            }
+            let v = values(form, &over);
+            let r = run(form.half, operation(form, &v), one_point());
+            assert!(r.is_ok(), "{} with {:?} = {value}: {r:?}", form.tag, id);
+            tried += 1;
+        }
+        assert!(tried >= 1);
+    }
+    for k in SCHEMA.keyframes {
+        let keys: Vec<Value> = [k, k]
+            .iter()
+            .map(|f| operation(f, &values(f, &Map::new())))
+            .collect();
+        let op =
+            json!({ "keys": keys, "t": SCHEMA.interpolation.t, "sequence": "ZYX", "samples": 11 });
+        let r = run(Half::Interpolation, op, Value::Null);
+        assert!(r.is_ok(), "keyframes {}: {r:?}", k.tag);
+    }
+}
+
+/// The leaves of a value, by their ids under `id` (`d.x`, `rows.1.2`, `angles.0`, `q.w`).
+fn leaves(f: &Field, v: &Value) -> Vec<(String, Vec<usize>)> {
+    let xyz = |i: usize| ["x", "y", "z", "w"][i].to_owned();
+    match (f.kind, v) {
+        (Kind::Vec3 | Kind::Quat4, Value::Array(a)) => (0..a.len())
+            .map(|i| (format!("{}.{}", f.id, xyz(i)), vec![i]))
+            .collect(),
+        (Kind::Angles3, Value::Array(a)) => (0..a.len())
+            .map(|i| (format!("{}.{i}", f.id), vec![i]))
+            .collect(),
+        (Kind::Matrix3 | Kind::Matrix4, Value::Array(rows)) => rows
+            .iter()
+            .enumerate()
+            .flat_map(|(i, r)| {
+                (0..r.as_array().map_or(0, Vec::len))
+                    .map(move |j| (format!("{}.{i}.{j}", f.id), vec![i, j]))
+            })
+            .collect(),
+        _ => vec![(f.id.to_owned(), vec![])],
+    }
+}
+
+fn set(v: &mut Value, path: &[usize], to: &str) {
+    match path.split_first() {
+        None => *v = json!(to),
+        Some((i, rest)) => set(&mut v[*i], rest, to),
+    }
+}
+
+#[test]
+fn every_field_id_is_the_one_the_core_reads_and_names() {
+    for form in SCHEMA.transforms.iter().chain(SCHEMA.rotations) {
+        // Every condition that shows the field, so that it is sent.
+        for f in form.fields {
+            let mut over = Map::new();
+            if let Some(w) = &f.when {
+                over.insert(w.field.into(), json!(w.is[0]));
+            }
+            let mut v = values(form, &over);
+            if f.kind == Kind::Select {
+                v.insert(f.id.into(), json!("no_such_choice"));
+                let r = run(form.half, operation(form, &v), one_point());
+                assert!(
+                    matches!(&r, Err(e) if e.starts_with("request")),
+                    "{}.{}: an unknown choice must not be accepted: {r:?}",
+                    form.tag,
+                    f.id
+                );
+                // …and every value the core reads is offered (serde lists them in its error).
+                let said = r.unwrap_err();
+                let expected = said.split(", expected").nth(1).unwrap_or("");
+                let mut read: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+                let mut offered: Vec<&str> = f.options.iter().map(|(o, _)| *o).collect();
+                read.sort_unstable();
+                offered.sort_unstable();
+                assert_eq!(offered, read, "{}.{}: the choices offered", form.tag, f.id);
+                continue;
+            }
+            for (leaf, path) in leaves(f, &v[f.id].clone()) {
+                let mut w = v.clone();
+                set(w.get_mut(f.id).unwrap(), &path, "2*/");
+                let r = run(form.half, operation(form, &w), one_point());
+                // A paste box names itself; every other leaf is named by its own id.
+                let named = r.as_ref().err().map(String::as_str);
+                assert!(
+                    named == Some(leaf.as_str()) || named == Some(f.id),
+                    "{}: {leaf} set to “2*/” was named {named:?}",
+                    form.tag
+                );
+            }
+        }
+    }
+}
+
+/// A lecture example's state as the page's editor sends it.
+fn example_operation(panel: &schema::Panel, editor: &Value) -> Value {
+    let e = editor.as_object().unwrap();
+    let item = |it: &Value| {
+        let f = form(it["op"].as_str().unwrap());
+        let empty = Map::new();
+        operation(f, &values(f, it["values"].as_object().unwrap_or(&empty)))
+    };
+    match panel.op {
+        "chain" => {
+            json!({ "op": "chain", "items": e["items"].as_array().unwrap().iter().map(item).collect::<Vec<_>>() })
+        }
+        "inverse" | "decompose" => json!({ "op": panel.op, "of": item(editor) }),
+        "interpolate" => {
+            let keys: Vec<Value> = e["keys"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|k| {
+                    let f = keyframe(k["kind"].as_str().unwrap());
+                    operation(f, &values(f, k["values"].as_object().unwrap()))
+                })
+                .collect();
+            json!({ "keys": keys, "t": e["t"], "sequence": e["sequence"], "shortest": e["shortest"], "samples": SCHEMA.interpolation.samples })
+        }
+        tag => operation(form(tag), &values(form(tag), e)),
+    }
+}
+
+#[test]
+fn every_panel_is_in_a_group_and_every_lecture_example_computes() {
+    let mut examples = 0;
+    for p in SCHEMA.panels {
+        assert!(SCHEMA.groups.iter().any(|(g, _)| *g == p.group), "{}", p.id);
+        let (_, list) = SCHEMA
+            .examples
+            .iter()
+            .find(|(id, _)| *id == p.id)
+            .unwrap_or_else(|| panic!("panel {} has no lecture example", p.id));
+        for (name, state) in *list {
+            let state: Value = serde_json::from_str(state).expect(name);
+            let points = state.get("points").cloned().unwrap_or_else(one_point);
+            let r = run(p.half, example_operation(p, &state["editor"]), points);
+            assert!(r.is_ok(), "{}: “{name}”: {r:?}", p.id);
+            examples += 1;
+        }
+    }
+    for (id, _) in SCHEMA.examples {
+        assert!(
+            SCHEMA.panels.iter().any(|p| p.id == *id),
+            "examples for no panel {id}"
+        );
+    }
+    assert_eq!(examples, 38);
+}
+
+#[test]
+fn a_scale_about_the_origin_ignores_the_fixed_point_and_about_a_point_needs_one() {
+    let origin = run(
+        Half::Transform,
+        json!({ "op": "scale", "s": ["2", "2", "2"], "about": "origin", "fixed": ["x", "y", "z"] }),
+        one_point(),
+    );
+    assert_eq!(origin, Ok(()));
+    let fixed = run(
+        Half::Transform,
+        json!({ "op": "scale", "s": ["2", "2", "2"], "about": "fixed" }),
+        one_point(),
+    );
+    assert_eq!(fixed, Err("fixed.x".to_owned()));
+}

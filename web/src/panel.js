@@ -1,0 +1,345 @@
+// One panel of the page, as a view: its section with the lecture examples, the form (the
+// editors of its schema form), the output, the answer checker and the 3D view. It does not call
+// the core: the controller (main.js) binds to its events (`bind`) and gives it what to draw
+// (`render`, `renderError`, `renderVerdict`). Nothing typed is ever inserted as HTML.
+import { el, showDerivation } from './render.js';
+import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor } from './editor.js';
+import { InterpolationEditor, chart, legend } from './interpolation.js';
+import { EXAMPLES, panelTitle } from './operations.js';
+
+/** The editor of a panel's form: one operation, a chain, an operation to invert or decompose,
+ * or the interpolation's keyframes. */
+function editorFor(spec, onChange) {
+  if (spec.half === 'interpolation') return new InterpolationEditor({ base: spec.id, onChange });
+  if (spec.op === 'chain') return new ChainEditor({ base: spec.id, onChange });
+  if (spec.op === 'inverse' || spec.op === 'decompose') {
+    const inverse = spec.op === 'inverse';
+    const inner = new ChoosableEditor({ prefix: 'of', base: spec.id, op: inverse ? 'pivot' : 'matrix', label: inverse ? 'Invert' : 'Decompose', onChange, chain: true });
+    // Decompose opens with its lecture example (an identity has nothing to decompose).
+    const [first] = EXAMPLES[spec.id] || [];
+    if (!inverse && first) inner.setState(first[1].editor);
+    return {
+      element: inner.element,
+      operation: () => ({ op: spec.op, of: inner.operation() }),
+      getState: () => inner.getState(),
+      setState: (st) => inner.setState(st),
+    };
+  }
+  return new OperationEditor({ op: spec.op, base: spec.id, onChange });
+}
+
+/** What the 3D view shows for a transformation's derivation: values found by the core's stable
+ * keys, never by their (display-only) labels. */
+function viewData(d) {
+  const value = (key) => {
+    for (const s of d.steps) for (const n of s.values) if (n.key === key) return n.value.values;
+    return undefined;
+  };
+  const rows = d.results[0].value.rows;
+  const points = d.results.filter((r) => (r.key || '').startsWith('point.')).map((r) => r.value.values.slice(0, 3));
+  const p0 = value('p0');
+  const u = value('axis');
+  const line = p0 && u ? [p0, p0.map((c, i) => c + u[i])] : undefined;
+  return { rows, points, line, pivot: value('pivot') };
+}
+
+/** What the "reproduce in code" box asks the core for, if the result is a rotation. */
+function snippetRequest(d, operation) {
+  if (operation.op === 'euler' && d.steps[0] && d.steps[0].values[0]) {
+    const degrees = d.steps[0].values[0].value.values.map((r) => (r * 180) / Math.PI);
+    return { euler: { sequence: operation.sequence, degrees } };
+  }
+  if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
+    return { quaternion: d.results[0].value.xyzw };
+  }
+  return null;
+}
+
+const NO_HANDLERS = {
+  edit() {}, example() {}, check() {}, copyResult() {}, copyStep() {}, copyDerivation() {}, snippets: () => Promise.reject(new Error('not bound')),
+};
+
+export class Panel {
+  /** `spec` is the schema's panel: its id, the tag of its operation, its half and group. */
+  constructor(spec) {
+    this.spec = spec;
+    this.id = spec.id;
+    this.half = spec.half;
+    this.title = panelTitle(spec);
+    this.handlers = NO_HANDLERS;
+    this.section = el('section', { class: 'panel', id: `panel-${spec.id}`, 'aria-labelledby': `title-${spec.id}`, hidden: '' });
+    this.section.append(el('h2', { id: `title-${spec.id}` }, this.title));
+    // Which lecture example is on the page (named until the inputs are edited).
+    this.exampleLoaded = el('span', { class: 'hint', role: 'status', 'data-testid': 'example-loaded' });
+    const examples = EXAMPLES[spec.id] || [];
+    if (examples.length) this.section.append(this.examplesMenu(examples));
+    const form = el('form', { class: 'inputs', autocomplete: 'off', novalidate: '' });
+    form.addEventListener('submit', (e) => e.preventDefault());
+    const changed = () => {
+      this.exampleLoaded.textContent = '';
+      this.handlers.edit(this);
+    };
+    this.editor = editorFor(spec, changed);
+    form.append(this.editor.element);
+    if (spec.points) {
+      this.points = new PointsEditor({ base: spec.id, onChange: changed });
+      form.append(this.points.element);
+    }
+    this.panelError = el('p', { class: 'field-error panel-error', role: 'alert', 'data-error-for': 'result' });
+    this.output = el('div', { class: 'output', 'aria-live': 'polite', 'data-testid': 'output' });
+    this.statement = el('p', { class: 'print-statement', 'data-testid': 'print-statement' });
+    this.section.append(form, this.statement, this.panelError, this.output);
+    if (spec.points || this.half === 'interpolation') this.section.append(this.viewControl());
+    if (this.half !== 'interpolation') this.section.append(this.checker());
+    this.tab = el('a', { href: `#${spec.id}`, class: 'tab', 'data-panel': spec.id, title: this.title }, spec.short);
+  }
+
+  /** The controller's handlers: edit(panel), example(panel, state), check(panel, answer) →
+   * verdict, copyResult(result, button), copyStep(panel, k, button), copyDerivation(panel,
+   * button), snippets(request) → Promise of { scipy, glam, threejs }. */
+  bind(handlers) {
+    this.handlers = { ...NO_HANDLERS, ...handlers };
+  }
+
+  /** The operation as the core reads it. */
+  operation() {
+    return this.editor.operation();
+  }
+
+  /** The inputs, as saved and in a permalink: { editor, points? }. */
+  getState() {
+    const st = { editor: this.editor.getState() };
+    if (this.points) st.points = this.points.getState();
+    return st;
+  }
+
+  /** Applies a saved state (validated; throws on anything malformed). */
+  setState(st) {
+    if (!st || typeof st !== 'object') throw new Error('bad panel state');
+    this.editor.setState(st.editor);
+    if (this.points && st.points !== undefined) this.points.setState(st.points);
+  }
+
+  /** The t of the interpolation panel's slider. */
+  tValue() {
+    return this.editor.tValue ? this.editor.tValue() : 0;
+  }
+
+  examplesMenu(examples) {
+    const id = `${this.id}-preset`;
+    const select = el('select', { id, 'data-testid': 'preset' });
+    select.append(el('option', { value: '' }, 'Choose a worked example…'));
+    examples.forEach(([name], i) => select.append(el('option', { value: String(i) }, name)));
+    // A click or a tap applies the example at once; arrow keys on the closed list only move the
+    // choice (Chromium would fire change on each), applied with Enter or on leaving the list.
+    let moved = false;
+    const apply = () => { moved = false; select.dispatchEvent(new Event('change')); };
+    select.addEventListener('keydown', (e) => {
+      if (['ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown'].includes(e.key)) moved = true;
+      if (e.key === 'Enter' && moved) apply();
+    });
+    select.addEventListener('blur', () => { if (moved) apply(); });
+    select.addEventListener('change', () => {
+      if (moved) return;
+      const chosen = examples[Number(select.value)];
+      if (!chosen) return;
+      select.value = '';
+      this.handlers.example(this, chosen[1]);
+      // Which example is on the page, until the inputs are edited.
+      this.exampleLoaded.textContent = `Showing the lecture example: ${chosen[0]}`;
+    });
+    const wrap = el('div', { class: 'presets' });
+    wrap.append(el('label', { for: id }, 'Lecture examples'), select, this.exampleLoaded);
+    return wrap;
+  }
+
+  copyActions() {
+    return {
+      onCopy: (r, button) => this.handlers.copyResult(r, button),
+      onCopyStep: (k, button) => this.handlers.copyStep(this, k, button),
+      onCopyDerivation: (button) => this.handlers.copyDerivation(this, button),
+    };
+  }
+
+  /** A computed derivation (and, for the interpolation, its curves), drawn in place. */
+  render(d, { operation, curves } = {}) {
+    this.clearErrors();
+    this.showReadings(d.readings);
+    this.lastDerivation = d;
+    if (curves) {
+      const t = this.tValue();
+      this.lastCurves = curves;
+      if (this.view) this.view.updatePaths(curves, t);
+      const charts = el('div', { class: 'charts' });
+      charts.append(chart(curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(curves, 'speed', 'Angular speed', '°/unit t', t), legend(curves));
+      showDerivation(this.output, d, this.copyActions(), { before: [charts] });
+      return;
+    }
+    if (this.view) this.view.update(viewData(d));
+    showDerivation(this.output, d, this.copyActions(), { after: this.snippets(d, operation) });
+    // The verdict follows the inputs: an answer checked before an edit is checked again.
+    this.runCheck();
+  }
+
+  /** A field's error next to it (else next to the nearest enclosing box, else the panel's); the
+   * last good result stays, dimmed. */
+  renderError(err) {
+    const field = err && typeof err === 'object' && 'field' in err ? String(err.field) : 'request';
+    const message = err && typeof err === 'object' && 'message' in err ? String(err.message) : String(err);
+    const root = this.section;
+    this.clearErrors();
+    let target = null;
+    for (let f = field; f && !target; f = f.includes('.') ? f.slice(0, f.lastIndexOf('.')) : '') {
+      target = root.querySelector(`[data-error-for="${CSS.escape(f)}"]`);
+    }
+    (target || this.panelError).textContent = message;
+    const input = root.querySelector(`[data-field="${CSS.escape(field)}"]`);
+    if (input) input.setAttribute('aria-invalid', 'true');
+    this.output.classList.add('stale');
+    this.showReadings([]);
+  }
+
+  /** The result kept but dimmed while it is being computed again (the second module loads). */
+  renderPending() {
+    this.output.classList.add('stale');
+  }
+
+  clearErrors() {
+    for (const input of this.section.querySelectorAll('[aria-invalid]')) input.removeAttribute('aria-invalid');
+    for (const span of this.section.querySelectorAll('[data-error-for]')) span.textContent = '';
+    this.output.classList.remove('stale');
+  }
+
+  /** Beside each field that holds an expression, the value the core read it as (`asin(0.5)` →
+   * = 30°), so that a unit slip shows before it costs an answer. */
+  showReadings(readings) {
+    const root = this.section;
+    for (const span of root.querySelectorAll('.reading')) span.remove();
+    for (const r of readings || []) {
+      const input = root.querySelector(`[data-field="${CSS.escape(r.field)}"]`);
+      if (!input) continue;
+      const span = el('span', { class: 'reading', 'data-reading-for': r.field, 'data-testid': 'reading' });
+      const field = input.closest('.field');
+      if (field) {
+        span.textContent = r.shown;
+        field.append(span);
+      } else {
+        const box = input.closest('fieldset');
+        if (!box) continue;
+        span.textContent = `${input.getAttribute('aria-label') || r.field}: ${input.value.trim()} ${r.shown}`;
+        box.append(span);
+      }
+    }
+  }
+
+  /** The inputs as shown: each field's label and what was typed (for the copied derivation's
+   * "Given" and the printed statement; the core escapes them). */
+  givens() {
+    const out = [];
+    for (const input of this.section.querySelectorAll('form [data-field]')) {
+      if (input.closest('[hidden]') || input.type === 'checkbox' || input.type === 'radio') continue;
+      const text = String(input.value ?? '');
+      if (!text.trim() || input.localName === 'textarea') continue;
+      const named = input.labels && input.labels[0] ? input.labels[0].textContent : input.getAttribute('aria-label');
+      out.push({ label: (named || input.dataset.field).replace(/\s+/g, ' ').trim(), text, field: input.dataset.field });
+    }
+    return out;
+  }
+
+  /** The inputs as one line, for paper (the print stylesheet shows it instead of the form). */
+  writeStatement() {
+    const text = `Given: ${this.givens().map((g) => `${g.label} = ${g.text}`).join(', ')}`;
+    if (this.statement.textContent !== text) this.statement.textContent = text;
+  }
+
+  /** Under the steps: reproduce-in-code snippets for rotations, asked for only when opened (so
+   * an edit stays one call into the core). */
+  snippets(d, operation) {
+    const request = operation ? snippetRequest(d, operation) : null;
+    if (!request) return [];
+    const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
+    box.append(el('summary', {}, 'Reproduce in scipy, glam or three.js'));
+    box.addEventListener('toggle', () => {
+      if (!box.open || box.dataset.filled) return;
+      box.dataset.filled = 'true';
+      this.handlers.snippets(request).then((snip) => {
+        for (const [name, code] of [['scipy', snip.scipy], ['glam (Rust)', snip.glam], ['three.js', snip.threejs]]) {
+          box.append(el('h4', {}, name), el('pre', {}, code));
+        }
+      }).catch((err) => {
+        box.append(el('p', { class: 'field-error' }, err && err.message ? err.message : String(err)));
+      });
+    });
+    return [box];
+  }
+
+  /** The "check my answer" box (against the first result). */
+  checker() {
+    const box = el('div', { class: 'checker' });
+    const id = `${this.id}-answer`;
+    this.answer = el('textarea', { id, rows: '3', spellcheck: 'false', 'data-testid': 'answer', placeholder: 'Paste your matrix, quaternion or angles: [a b; c d], [[a, b], [c, d]], \\begin{bmatrix}…, 1 0 0 …' });
+    this.verdict = el('p', { class: 'verdict', role: 'status', 'data-testid': 'verdict' });
+    this.answer.addEventListener('input', () => this.runCheck());
+    box.append(el('label', { for: id }, 'Check my answer (against the first result)'), this.answer, this.verdict);
+    return box;
+  }
+
+  runCheck() {
+    if (!this.answer) return;
+    if (!this.answer.value.trim() || !this.lastDerivation) {
+      this.renderVerdict(null);
+      return;
+    }
+    this.handlers.check(this, this.answer.value);
+  }
+
+  /** A verdict { kind, message, format }, `{ pending: text }` or an error; null clears it. */
+  renderVerdict(v) {
+    if (!v) {
+      this.verdict.textContent = '';
+      this.verdict.className = 'verdict';
+    } else if (v.pending) {
+      this.verdict.textContent = v.pending;
+    } else if (v.kind) {
+      this.verdict.textContent = `${v.message} (read as ${v.format})`;
+      this.verdict.className = `verdict ${v.kind}`;
+    } else {
+      this.verdict.textContent = v.message ? v.message : String(v);
+      this.verdict.className = 'verdict error';
+    }
+  }
+
+  /** The "Show in 3D" control: three.js is fetched only when it is first opened. */
+  viewControl() {
+    const box = el('div', { class: 'view3d', 'data-testid': 'view3d' });
+    const button = el('button', { type: 'button' }, 'Show in 3D');
+    const status = el('p', { class: 'hint', role: 'status' });
+    const holder = el('div', { class: 'view3d-canvas' });
+    const paths = this.half === 'interpolation';
+    button.addEventListener('click', async () => {
+      if (this.view) {
+        holder.hidden = !holder.hidden;
+        button.textContent = holder.hidden ? 'Show in 3D' : 'Hide the 3D view';
+        return;
+      }
+      button.disabled = true;
+      status.textContent = 'Loading the 3D view…';
+      try {
+        const { View3D } = await import('./view3d.js');
+        this.view = new View3D(holder);
+        if (paths && this.lastCurves) this.view.updatePaths(this.lastCurves, this.tValue());
+        else if (!paths && this.lastDerivation) this.view.update(viewData(this.lastDerivation));
+        status.textContent = paths
+          ? 'The paths of the z axis tip under LERP (red), SLERP (blue) and SQUAD (green); the F turns with SLERP as t moves. Drag to orbit.'
+          : 'Grey: before; blue: after. Drag to orbit, scroll to zoom.';
+        button.textContent = 'Hide the 3D view';
+      } catch (err) {
+        status.textContent = `The 3D view could not start here (it needs WebGL): ${err && err.message ? err.message : err}`;
+      } finally {
+        button.disabled = false;
+      }
+    });
+    box.append(button, status, holder);
+    return box;
+  }
+}
