@@ -38,6 +38,12 @@ pub enum Kind {
     Matrix3,
     /// A 4×4 grid row by row, ids `.i.j`.
     Matrix4,
+    /// A list of operations of the transformation half, applied in order (a chain's items,
+    /// ids `.i`).
+    Items,
+    /// One operation of the transformation half, chosen (what to invert or decompose); a chain
+    /// too where `chain` is set.
+    Item,
 }
 
 /// A field's default as typed: one text, a list (vector, quaternion) or rows (a grid).
@@ -99,6 +105,9 @@ pub struct Field {
     /// The field a paste box fills.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fills: Option<&'static str>,
+    /// An `item` that may be a whole chain.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub chain: bool,
 }
 
 const FIELD: Field = Field {
@@ -114,6 +123,7 @@ const FIELD: Field = Field {
     angle: false,
     hint: None,
     fills: None,
+    chain: false,
 };
 
 const fn vec3(
@@ -357,26 +367,44 @@ pub const TRANSFORMS: &[Form] = &[
     },
 ];
 
-/// The composite operations of the transformation half: their fields are other operations
-/// (drawn by the page's chain and choosable editors), so they have none of their own here.
+/// The composite operations of the transformation half: their fields are other operations (a
+/// chain's items, the operand to invert or decompose). Their panels open with their first
+/// lecture example.
 pub const COMPOSITES: &[Form] = &[
     Form {
         tag: "chain",
         half: Half::Transform,
         title: "Chain of transformations",
-        fields: &[],
+        fields: &[Field {
+            id: "items",
+            kind: Kind::Items,
+            label: "M",
+            hint: Some("In the order they act: item 1 first. The product is written right to left, M = Mₙ ⋯ M₂·M₁."),
+            ..FIELD
+        }],
     },
     Form {
         tag: "inverse",
         half: Half::Transform,
         title: "Inverse and determinant",
-        fields: &[],
+        fields: &[Field {
+            id: "of",
+            kind: Kind::Item,
+            label: "Invert",
+            chain: true,
+            ..FIELD
+        }],
     },
     Form {
         tag: "decompose",
         half: Half::Transform,
         title: "Decompose T·R·H·S",
-        fields: &[],
+        fields: &[Field {
+            id: "of",
+            kind: Kind::Item,
+            label: "Decompose",
+            ..FIELD
+        }],
     },
 ];
 

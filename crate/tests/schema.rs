@@ -225,33 +225,47 @@ fn every_field_id_is_the_one_the_core_reads_and_names() {
     }
 }
 
-/// A lecture example's state as the page's editor sends it.
+/// A lecture example's state as the page's editor sends it: a composite's field by its kind (a
+/// chain's items, or one operation to invert or decompose), any other form's fields as they are.
 fn example_operation(panel: &schema::Panel, editor: &Value) -> Value {
-    let e = editor.as_object().unwrap();
-    let item = |it: &Value| {
-        let f = form(it["op"].as_str().unwrap());
+    fn item(it: &Value) -> Value {
+        let tag = it["op"].as_str().unwrap();
+        if let Some(c) = SCHEMA.composites.iter().find(|c| c.tag == tag) {
+            return composite(c, &it["values"]);
+        }
+        let f = form(tag);
         let empty = Map::new();
         operation(f, &values(f, it["values"].as_object().unwrap_or(&empty)))
-    };
-    match panel.op {
-        "chain" => {
-            json!({ "op": "chain", "items": e["items"].as_array().unwrap().iter().map(item).collect::<Vec<_>>() })
-        }
-        "inverse" | "decompose" => json!({ "op": panel.op, "of": item(editor) }),
-        "interpolate" => {
-            let keys: Vec<Value> = e["keys"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|k| {
-                    let f = keyframe(k["kind"].as_str().unwrap());
-                    operation(f, &values(f, k["values"].as_object().unwrap()))
-                })
-                .collect();
-            json!({ "keys": keys, "t": e["t"], "sequence": e["sequence"], "shortest": e["shortest"], "samples": SCHEMA.interpolation.samples })
-        }
-        tag => operation(form(tag), &values(form(tag), e)),
     }
+    fn composite(c: &Form, editor: &Value) -> Value {
+        let f = &c.fields[0];
+        let body = match f.kind {
+            Kind::Items => {
+                Value::Array(editor[f.id].as_array().unwrap().iter().map(item).collect())
+            }
+            Kind::Item => item(editor),
+            other => panic!("{}: a composite's field is {other:?}", c.tag),
+        };
+        json!({ "op": c.tag, f.id: body })
+    }
+    if let Some(c) = SCHEMA.composites.iter().find(|c| c.tag == panel.op) {
+        return composite(c, editor);
+    }
+    if panel.half == Half::Interpolation {
+        let e = editor.as_object().unwrap();
+        let keys: Vec<Value> = e["keys"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|k| {
+                let f = keyframe(k["kind"].as_str().unwrap());
+                operation(f, &values(f, k["values"].as_object().unwrap()))
+            })
+            .collect();
+        return json!({ "keys": keys, "t": e["t"], "sequence": e["sequence"], "shortest": e["shortest"], "samples": SCHEMA.interpolation.samples });
+    }
+    let f = form(panel.op);
+    operation(f, &values(f, editor.as_object().unwrap()))
 }
 
 #[test]

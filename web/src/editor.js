@@ -2,7 +2,7 @@
 // `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
-import { OPERATIONS, ITEM_OPS, formOf, holds, labelOf } from './operations.js';
+import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, formOf, holds, labelOf } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';
 import { store, unitText } from './conventions.js';
 
@@ -270,7 +270,7 @@ export class OperationEditor {
 
 /** An operation whose kind can be chosen (an item of a chain, or what to invert). */
 export class ChoosableEditor {
-  constructor({ prefix, base, op = 'matrix', label, onChange, extra, chain = false }) {
+  constructor({ prefix, base, op = ITEM_OPS[0], label, onChange, extra, chain = false }) {
     this.prefix = prefix;
     this.base = base;
     this.onChange = onChange;
@@ -279,7 +279,7 @@ export class ChoosableEditor {
     this.select = el('select', { id, 'data-op-select': prefix });
     for (const o of ITEM_OPS) this.select.append(el('option', { value: o }, OPERATIONS[o].title));
     // What to invert may be a whole chain (a chain's items cannot be chains themselves).
-    if (chain) this.select.append(el('option', { value: 'chain' }, 'A chain of transformations'));
+    if (chain) this.select.append(el('option', { value: CHAIN.tag }, CHAIN.title));
     this.select.value = op;
     this.select.addEventListener('change', () => { this.build(this.select.value); this.onChange(); });
     const head = el('div', { class: 'choosable-head' });
@@ -291,10 +291,9 @@ export class ChoosableEditor {
   }
 
   build(op, values) {
-    if (op === 'chain') {
+    if (op === CHAIN.tag) {
       this.editor = new ChainEditor({ base: this.base, prefix: this.prefix, onChange: this.onChange });
-      this.editor.op = 'chain';
-      if (values && values.items) this.editor.setState(values);
+      if (values && values[CHAIN.fields[0].id]) this.editor.setState(values);
     } else {
       this.editor = new OperationEditor({ op, prefix: this.prefix, base: this.base, values, onChange: this.onChange });
     }
@@ -310,9 +309,10 @@ export class ChoosableEditor {
   }
 
   setState(st) {
-    if (st && st.op === 'chain' && [...this.select.options].some((o) => o.value === 'chain')) {
-      this.select.value = 'chain';
-      this.build('chain', { items: cleanItems(st.values && st.values.items) });
+    const items = CHAIN.fields[0].id;
+    if (st && st.op === CHAIN.tag && [...this.select.options].some((o) => o.value === CHAIN.tag)) {
+      this.select.value = CHAIN.tag;
+      this.build(CHAIN.tag, { [items]: cleanItems(st.values && st.values[items]) });
       return;
     }
     const [item] = cleanItems([st]);
@@ -321,23 +321,27 @@ export class ChoosableEditor {
   }
 }
 
-/** A list of operations, applied in order (the first acts first). */
+/** A list of operations, applied in order (the first acts first); it opens with the chain's
+ * first lecture example. */
 export class ChainEditor {
-  constructor({ base, onChange, prefix = '', items = [['translate'], ['rotate'], ['scale']] }) {
+  constructor({ base, onChange, prefix = '' }) {
+    this.op = CHAIN.tag;
+    this.field = CHAIN.fields[0];
     this.base = base;
     this.prefix = prefix;
     this.onChange = onChange;
     this.element = el('div', { class: 'chain' });
     this.list = el('ol', { class: 'chain-items' });
     const add = el('button', { type: 'button', class: 'add' }, 'Add a transformation');
-    add.addEventListener('click', () => { this.items.push({ op: 'translate', values: undefined }); this.rebuild(); this.onChange(); });
+    add.addEventListener('click', () => { this.items.push({ op: ITEM_OPS[0], values: undefined }); this.rebuild(); this.onChange(); });
     this.element.append(
-      el('p', { class: 'hint' }, 'In the order they act: item 1 first. The product is written right to left, M = Mₙ ⋯ M₂·M₁.'),
+      el('p', { class: 'hint' }, this.field.hint),
       this.list,
-      errorSpan(this.prefix ? `${this.prefix}.items` : 'items'),
+      errorSpan(this.fid()),
       add,
     );
-    this.items = items.map(([op, values]) => ({ op, values }));
+    const [first] = EXAMPLES[CHAIN.tag] || [];
+    this.items = first ? cleanItems(first[1].editor[this.field.id]) : [];
     this.rebuild();
   }
 
@@ -346,7 +350,7 @@ export class ChainEditor {
       const up = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} up` }, '↑');
       const down = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} down` }, '↓');
       const remove = el('button', { type: 'button', 'aria-label': `Remove item ${k + 1}` }, '✕');
-      const ed = new ChoosableEditor({ prefix: this.prefix ? `${this.prefix}.items.${k}` : `items.${k}`, base: this.base, op: item.op, label: `M${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
+      const ed = new ChoosableEditor({ prefix: `${this.fid()}.${k}`, base: this.base, op: item.op, label: `${this.field.label}${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
       if (item.values) ed.build(item.op, item.values);
       const swap = (a, b) => {
         this.capture();
@@ -367,18 +371,23 @@ export class ChainEditor {
     this.items = this.editors.map((e) => ({ op: e.editor.op, values: e.editor.values }));
   }
 
+  /** The items' field id (`items`, or under a prefix: `of.items`). */
+  fid() {
+    return this.prefix ? `${this.prefix}.${this.field.id}` : this.field.id;
+  }
+
   getState() {
     this.capture();
-    return { items: structuredClone(this.items) };
+    return { [this.field.id]: structuredClone(this.items) };
   }
 
   setState(st) {
-    this.items = cleanItems(st && st.items);
+    this.items = cleanItems(st && st[this.field.id]);
     this.rebuild();
   }
 
   operation() {
-    return { op: 'chain', items: this.editors.map((e) => e.operation()) };
+    return { op: this.op, [this.field.id]: this.editors.map((e) => e.operation()) };
   }
 }
 

@@ -28,6 +28,8 @@ export const PANELS = schema.panels;
 export const GROUPS = schema.groups;
 /** The lecture's worked examples per panel: [name, panel state]. */
 export const EXAMPLES = Object.fromEntries(schema.examples);
+/** The composite whose field is a list of operations (the chain): a choosable item may be one. */
+export const CHAIN = schema.composites.find((f) => f.fields[0].kind === 'items');
 /** The core's limits. */
 export const LIMITS = schema.limits;
 

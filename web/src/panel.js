@@ -5,27 +5,28 @@
 import { el, showDerivation } from './render.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor } from './editor.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
-import { EXAMPLES, panelTitle } from './operations.js';
+import { EXAMPLES, formOf, panelTitle } from './operations.js';
 
-/** The editor of a panel's form: one operation, a chain, an operation to invert or decompose,
- * or the interpolation's keyframes. */
+/** The editor of a panel's form, by the kind of its field: a list of operations (the chain),
+ * one chosen operation (what to invert or decompose), the interpolation's keyframes, or the
+ * form's own fields. A composite opens with its first lecture example. */
 function editorFor(spec, onChange) {
   if (spec.half === 'interpolation') return new InterpolationEditor({ base: spec.id, onChange });
-  if (spec.op === 'chain') return new ChainEditor({ base: spec.id, onChange });
-  if (spec.op === 'inverse' || spec.op === 'decompose') {
-    const inverse = spec.op === 'inverse';
-    const inner = new ChoosableEditor({ prefix: 'of', base: spec.id, op: inverse ? 'pivot' : 'matrix', label: inverse ? 'Invert' : 'Decompose', onChange, chain: true });
-    // Decompose opens with its lecture example (an identity has nothing to decompose).
-    const [first] = EXAMPLES[spec.id] || [];
-    if (!inverse && first) inner.setState(first[1].editor);
+  const form = formOf(spec.op);
+  const [field] = form.fields;
+  const [first] = EXAMPLES[spec.id] || [];
+  if (field && field.kind === 'items') return new ChainEditor({ base: spec.id, onChange });
+  if (field && field.kind === 'item') {
+    const inner = new ChoosableEditor({ prefix: field.id, base: spec.id, label: field.label, onChange, chain: Boolean(field.chain) });
+    if (first) inner.setState(first[1].editor);
     return {
       element: inner.element,
-      operation: () => ({ op: spec.op, of: inner.operation() }),
+      operation: () => ({ op: form.tag, [field.id]: inner.operation() }),
       getState: () => inner.getState(),
       setState: (st) => inner.setState(st),
     };
   }
-  return new OperationEditor({ op: spec.op, base: spec.id, onChange });
+  return new OperationEditor({ form, base: spec.id, onChange });
 }
 
 /** What the 3D view shows for a transformation's derivation: values found by the core's stable
