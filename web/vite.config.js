@@ -7,9 +7,34 @@ import { viteSingleFile } from 'vite-plugin-singlefile';
 // `vite build --mode single` writes dist-single/index.html instead: one self-contained file (the
 // JavaScript, the CSS and the wasm inlined) that works when opened from disk; scripts/single-csp.mjs
 // then pins its CSP to the sha256 of the inlined script and style, and the wasm as a data: URL.
+// The first load's wasm and the math font are found by the browser only once the script has
+// run (the wasm) or the first formula is styled (the font): preloaded from the HTML instead, they
+// are fetched beside the script. The wasm is the one the entry chunk imports (web/pkg-lite).
+function preloadFirstLoad() {
+  return {
+    name: 'xform3d-preload-first-load',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(html, { bundle }) {
+        if (!bundle) return html;
+        const entry = Object.values(bundle).find((c) => c.type === 'chunk' && c.isEntry);
+        const assets = [...(entry?.viteMetadata?.importedAssets || [])];
+        const wasm = assets.filter((a) => a.endsWith('.wasm'));
+        const fonts = Object.keys(bundle).filter((f) => f.endsWith('.woff2'));
+        const tags = [
+          ...wasm.map((href) => ({ tag: 'link', attrs: { rel: 'preload', href: `./${href}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head' })),
+          ...fonts.map((href) => ({ tag: 'link', attrs: { rel: 'preload', href: `./${href}`, as: 'font', type: 'font/woff2', crossorigin: '' }, injectTo: 'head' })),
+        ];
+        return { html, tags };
+      },
+    },
+  };
+}
+
 export default defineConfig(({ mode }) => ({
   base: './',
-  plugins: mode === 'single' ? [viteSingleFile()] : [],
+  plugins: mode === 'single' ? [viteSingleFile()] : [preloadFirstLoad()],
   build: {
     outDir: mode === 'single' ? 'dist-single' : 'dist',
     emptyOutDir: true,

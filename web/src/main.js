@@ -6,7 +6,7 @@ import init, * as core from '../pkg-lite/xform3d.js';
 import { el, exportRows } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { PANELS, GROUPS } from './operations.js';
+import { PANELS, GROUPS, panelTitle } from './operations.js';
 import { Panel } from './panel.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, limit } from './state.js';
 
@@ -87,10 +87,36 @@ async function copyDerivation(panel, button, step) {
   }
 }
 
-/** The panels, by id; what each last computed (its half and request, for copying and the
- * answer checker). */
+/** The panels, by id, each built when it is first shown (the first result waits for one panel,
+ * not fourteen); their menu links; what each last computed (its half and request, for copying
+ * and the answer checker). */
+const SPECS = new Map(PANELS.map((p) => [p.id, p]));
 const panels = new Map();
+const tabs = new Map();
 const computed = new WeakMap();
+/** The saved inputs of every panel (localStorage), applied to each as it is built. */
+let saved = null;
+/** The bar's Euler sequence, once it has been pushed into the panels this visit. */
+let followed = null;
+
+/** The panel `id`, built (with its saved inputs) on first use; undefined for no such panel. */
+function panelFor(id) {
+  let panel = panels.get(id);
+  if (panel || !SPECS.has(id)) return panel;
+  panel = new Panel(SPECS.get(id));
+  panel.bind(HANDLERS);
+  document.getElementById('panels').append(panel.section);
+  panels.set(id, panel);
+  if (saved && saved[id]) {
+    try {
+      panel.setState(saved[id]);
+    } catch {
+      // A stale or damaged entry: that panel keeps its defaults.
+    }
+  }
+  if (followed !== null) followSequenceIn(panel, followed);
+  return panel;
+}
 
 /** Saves a panel's inputs (when given) with the options and the conventions bar. */
 function remember(panel) {
@@ -176,15 +202,13 @@ const HANDLERS = {
 const fresh = new WeakSet();
 
 function show(id) {
-  const target = panels.has(id) ? id : PANELS[0].id;
-  for (const [pid, panel] of panels) {
-    const active = pid === target;
-    panel.section.hidden = !active;
-    panel.tab.setAttribute('aria-current', active ? 'page' : 'false');
-    if (active && !fresh.has(panel)) {
-      update(panel);
-      fresh.add(panel);
-    }
+  const target = SPECS.has(id) ? id : PANELS[0].id;
+  const panel = panelFor(target);
+  for (const [pid, tab] of tabs) tab.setAttribute('aria-current', pid === target ? 'page' : 'false');
+  for (const [pid, p] of panels) p.section.hidden = pid !== target;
+  if (!fresh.has(panel)) {
+    update(panel);
+    fresh.add(panel);
   }
 }
 
@@ -202,10 +226,10 @@ function buildOptions() {
   });
   const linkButton = document.getElementById('permalink');
   linkButton.addEventListener('click', async () => {
-    const id = panels.has(currentPanel()) ? currentPanel() : PANELS[0].id;
+    const id = SPECS.has(currentPanel()) ? currentPanel() : PANELS[0].id;
     // The link is copied, not left in the address bar: a link there would win over later edits
     // at the next reload.
-    const url = new URL(permalink(id, { ...panels.get(id).getState(), options, ui }), location.href).href;
+    const url = new URL(permalink(id, { ...panelFor(id).getState(), options, ui }), location.href).href;
     document.getElementById('copied').textContent = url;
     let said = 'Link copied';
     try {
@@ -221,7 +245,7 @@ function buildOptions() {
     const all = loadLocal();
     if (all) localStorage.setItem(UNDO_KEY, JSON.stringify(all));
     localStorage.removeItem('xform3d.state');
-    history.replaceState(null, '', `#${panels.has(currentPanel()) ? currentPanel() : PANELS[0].id}`);
+    history.replaceState(null, '', `#${SPECS.has(currentPanel()) ? currentPanel() : PANELS[0].id}`);
     location.reload();
   });
   const product = document.getElementById('opt-product');
@@ -269,9 +293,15 @@ function followConventions() {
   });
 }
 
+/** The Euler sequence of every panel that has one follows the bar (each can still be edited);
+ * a panel built later follows it too. */
 function followSequence(sequence) {
-  // The Euler sequence of every panel that has one follows the bar (each can still be edited).
-  const set = (panel, field, value) => {
+  followed = sequence;
+  for (const panel of panels.values()) followSequenceIn(panel, sequence);
+}
+
+function followSequenceIn(panel, sequence) {
+  const set = (field, value) => {
     const st = panel.editor.getState();
     const target = st.values ? st.values : st;
     if (field in target) {
@@ -280,15 +310,14 @@ function followSequence(sequence) {
       fresh.delete(panel);
     }
   };
-  for (const panel of panels.values()) {
-    if (panel.half === 'interpolation') {
-      const st = panel.editor.getState();
-      st.sequence = sequence;
-      try { panel.editor.setState(st); } catch { /* keep it */ }
-    } else if (panel.editor.getState) {
-      set(panel, 'sequence', sequence);
-      set(panel, 'to_sequence', sequence);
-    }
+  if (panel.half === 'interpolation') {
+    const st = panel.editor.getState();
+    st.sequence = sequence;
+    try { panel.editor.setState(st); } catch { /* keep it */ }
+    fresh.delete(panel);
+  } else if (panel.editor.getState) {
+    set('sequence', sequence);
+    set('to_sequence', sequence);
   }
 }
 
@@ -337,7 +366,7 @@ function applyHash() {
     return;
   }
   if (!parsed.state) return;
-  const panel = panels.get(parsed.panel);
+  const panel = panelFor(parsed.panel);
   try {
     if (!panel) throw new Error(`there is no panel “${String(parsed.panel).slice(0, 40)}”`);
     setOptions(parsed.state.options || {});
@@ -360,16 +389,8 @@ function restore() {
   if (all) {
     setOptions(all.options || {});
     setUi(all.ui || {});
-    for (const [id, panel] of panels) {
-      if (all[id]) {
-        try {
-          panel.setState(all[id]);
-          fresh.delete(panel);
-        } catch {
-          // A stale or damaged entry: that panel keeps its defaults.
-        }
-      }
-    }
+    // Each panel's own inputs, applied when it is built (panelFor).
+    saved = all;
   }
   applyHash();
   offerUndo();
@@ -434,16 +455,9 @@ async function start() {
   // The math font (style.css) is fetched while the core loads, not at the first formula: the
   // page then makes no request after it is ready. Failing to load it leaves the font stack.
   document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
-  try {
-    await init();
-  } catch (err) {
-    status.textContent = `The calculator could not start: ${err}`;
-    return;
-  }
-  status.remove();
-  setPasteReader((text) => core.parsePaste(text, options.angle_unit));
+  // The core is fetched (preloaded by the HTML) and compiled while the menu is drawn.
+  const ready = init();
   const nav = document.getElementById('panels-nav');
-  const main = document.getElementById('panels');
   // The menu, grouped as the lecture groups its topics (each group named for screen readers);
   // each link's full name on hover.
   const groups = new Map(GROUPS.map(([id, name]) => {
@@ -453,12 +467,19 @@ async function start() {
     return [id, g];
   }));
   for (const p of PANELS) {
-    const panel = new Panel(p);
-    panel.bind(HANDLERS);
-    groups.get(p.group).append(panel.tab);
-    main.append(panel.section);
-    panels.set(p.id, panel);
+    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: panelTitle(p) }, p.short);
+    tabs.set(p.id, tab);
+    groups.get(p.group).append(tab);
   }
+  try {
+    await ready;
+  } catch (err) {
+    status.textContent = `The calculator could not start: ${err}`;
+    return;
+  }
+  status.remove();
+  performance.mark('xform3d:core-ready');
+  setPasteReader((text) => core.parsePaste(text, options.angle_unit));
   buildOptions();
   followConventions();
   const forPaper = () => { for (const p of panels.values()) if (!p.section.hidden) p.writeStatement(); };
@@ -475,6 +496,7 @@ async function start() {
   restore();
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
   show(currentPanel());
+  performance.mark('xform3d:shown');
   document.body.dataset.ready = 'true';
   // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page. Then,
   // when the page is idle, the second module.

@@ -92,7 +92,6 @@ export class Panel {
     this.section.append(form, this.statement, this.panelError, this.output);
     if (spec.points || this.half === 'interpolation') this.section.append(this.viewControl());
     if (this.half !== 'interpolation') this.section.append(this.checker());
-    this.tab = el('a', { href: `#${spec.id}`, class: 'tab', 'data-panel': spec.id, title: this.title }, spec.short);
   }
 
   /** The controller's handlers: edit(panel), example(panel, state), check(panel, answer) →
