@@ -2,7 +2,9 @@
 //   - first load: every file fetched until the first result is on screen, gzipped as served by a
 //     static host (sizes from web/dist), and when that first result was painted;
 //   - keystroke → everything painted (formulas included) on the 7-matrix and rotate panels over
-//     60 edits, and the one call into the core per edit (the page's `xform3d:compute` measure).
+//     60 edits, and the one call into the core per edit (the page's `xform3d:compute` measure);
+//   - the floor of that measurement: the same wait when an edit changes one text node of the
+//     output and calls nothing (the next frame, ~16.7 ms away at 60 Hz, is in every figure).
 import { test, expect } from '@playwright/test';
 import { gzipSync } from 'node:zlib';
 import { readFileSync, existsSync } from 'node:fs';
@@ -39,7 +41,7 @@ test('first load: bytes until the first result, and when it is painted (printed)
   expect(wasm).toBeGreaterThan(0);
 });
 
-for (const [panel, name] of [['arbitrary_axis', '7-matrix'], ['rotate', 'rotate']]) {
+for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rotate', 'rotate', false], ['rotate', 'floor', true]]) {
   test(`keystroke → everything painted on the ${name} panel (printed)`, async ({ page }) => {
     await page.goto(`./#${panel}`);
     await page.locator('body[data-ready="true"]').waitFor();
@@ -47,7 +49,7 @@ for (const [panel, name] of [['arbitrary_axis', '7-matrix'], ['rotate', 'rotate'
     const paint = [];
     const compute = [];
     for (let k = 0; k < 60; k++) {
-      const r = await page.evaluate((k) => new Promise((resolve) => {
+      const r = await page.evaluate(([k, floor]) => new Promise((resolve) => {
         const input = document.querySelector('section.panel:not([hidden]) [data-field="angle"]');
         const out = document.querySelector('section.panel:not([hidden]) [data-testid="output"]');
         const before = performance.getEntriesByName('xform3d:compute').length;
@@ -73,13 +75,23 @@ for (const [panel, name] of [['arbitrary_axis', '7-matrix'], ['rotate', 'rotate'
         }, 0));
         frame();
         obs.observe(out, { childList: true, subtree: true, characterData: true, attributes: true });
+        if (floor) {
+          // The least an edit can do: one text node of the output changes, nothing is called.
+          out.querySelector('td').textContent = String(k);
+          return;
+        }
         input.value = String(11 + ((k * 37) % 300) + 0.5);
         input.dispatchEvent(new Event('input', { bubbles: true }));
-      }), k);
+      }), [k, floor]);
       paint.push(r.ms);
       compute.push(r.compute);
     }
     const f = (xs, q) => quantile(xs, q).toFixed(2);
+    if (floor) {
+      console.log(`speed: floor of the measurement (one text node of the output changed, no call), 60 edits: median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms`);
+      expect(paint.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
+      return;
+    }
     console.log(`speed: ${name} panel, 60 edits: keystroke → painted median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms; core call median ${f(compute, 0.5)} ms, p95 ${f(compute, 0.95)} ms`);
     expect(paint.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
     expect(compute.every((ms) => Number.isFinite(ms))).toBe(true);

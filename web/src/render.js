@@ -81,14 +81,43 @@ function fitPieces() {
 }
 
 /** A piece of a formula: one <math>, remembering its markup. */
-function piece(markup) {
-  const node = mathNode(markup);
+function piece(markup, node = mathNode(markup)) {
   node.markup = markup;
   if (narrow.matches) {
     if (!drawn.length) requestAnimationFrame(fitPieces);
     drawn.push(node);
   }
   return node;
+}
+
+/** The text nodes of `a` paired with those of `b` if the two trees have the same elements with
+ * the same attributes (a new number in the same formula); null if they differ in shape. */
+function sameMathShape(a, b, pairs = []) {
+  if (a.nodeType !== b.nodeType) return null;
+  if (a.nodeType === Node.TEXT_NODE) {
+    pairs.push([a, b.data]);
+    return pairs;
+  }
+  if (a.localName !== b.localName || a.attributes.length !== b.attributes.length) return null;
+  for (const attr of a.attributes) if (b.getAttribute(attr.name) !== attr.value) return null;
+  const [ca, cb] = [a.childNodes, b.childNodes];
+  if (ca.length !== cb.length) return null;
+  for (let i = 0; i < ca.length; i++) if (!sameMathShape(ca[i], cb[i], pairs)) return null;
+  return pairs;
+}
+
+/** A piece whose markup changed: where only its numbers changed, their text nodes are set in
+ * place (the elements stay, so only what changed is restyled and laid out again); else the piece
+ * is swapped for a new one. */
+function repiece(node, markup) {
+  const next = mathNode(markup);
+  const pairs = sameMathShape(node, next);
+  if (!pairs) {
+    node.replaceWith(piece(markup, next));
+    return;
+  }
+  for (const [text, data] of pairs) if (text.data !== data) text.data = data;
+  piece(markup, node);
 }
 
 function line(pieces) {
@@ -109,7 +138,7 @@ function setFormula(holder, formula) {
     formula.forEach((l, i) => {
       const nodes = holder.children[i].children;
       l.forEach((m, j) => {
-        if (nodes[j].markup !== m) nodes[j].replaceWith(piece(m));
+        if (nodes[j].markup !== m) repiece(nodes[j], m);
       });
     });
   } else {
