@@ -44,12 +44,16 @@ pub enum Kind {
     /// One operation of the transformation half, chosen (what to invert or decompose); a chain
     /// too where `chain` is set.
     Item,
+    /// On or off (the conventions bar's exact values).
+    Checkbox,
 }
 
 /// A field's default as typed: one text, a list (vector, quaternion) or rows (a grid).
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(untagged)]
 pub enum Value {
+    Flag(bool),
+    Whole(u32),
     Text(&'static str),
     List(&'static [&'static str]),
     Rows(&'static [&'static [&'static str]]),
@@ -784,6 +788,80 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
     ]),
 ];
 
+/// The conventions bar: what every request's `options` carries (the core reads each), how the
+/// page writes requests (the product p·q stands for, the Euler sequence panels follow), and the
+/// format results are copied in.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Conventions {
+    pub options: &'static [Field],
+    pub ui: &'static [Field],
+    pub copy: Field,
+}
+
+pub const CONVENTIONS: Conventions = Conventions {
+    options: &[
+        select(
+            "angle_unit",
+            "Angles",
+            &[("deg", "degrees"), ("rad", "radians")],
+            "deg",
+        ),
+        select(
+            "quat_order",
+            "Quaternions",
+            &[
+                ("xyzw", "x, y, z, w (lecture, glam)"),
+                ("wxyz", "w, x, y, z (scalar first)"),
+            ],
+            "xyzw",
+        ),
+        Field {
+            id: "exact",
+            kind: Kind::Checkbox,
+            label: "exact values (√3/2)",
+            value: Value::Flag(true),
+            ..FIELD
+        },
+        Field {
+            id: "precision",
+            label: "Decimals",
+            value: Value::Whole(crate::text::format::DEFAULT_PRECISION),
+            ..FIELD
+        },
+    ],
+    ui: &[
+        select(
+            "product",
+            "Product",
+            &[
+                ("hamilton", "Hamilton p·q"),
+                ("lecture", "the lecture's qq′ (= q′·q)"),
+            ],
+            "hamilton",
+        ),
+        Field {
+            hint: Some("ZYX = the lecture's Rz·Ry·Rx; xyz = extrinsic"),
+            ..text("sequence", "Euler", "ZYX")
+        },
+    ],
+    copy: select(
+        "format",
+        "Copy as",
+        &[
+            ("latex_bmatrix", "LaTeX bmatrix"),
+            ("latex_pmatrix", "LaTeX pmatrix"),
+            ("plain", "plain text"),
+            ("markdown", "Markdown table"),
+            ("numpy", "NumPy"),
+            ("matlab", "MATLAB"),
+            ("mathematica", "Mathematica"),
+            ("csv", "CSV"),
+            ("json", "JSON"),
+        ],
+        "latex_bmatrix",
+    ),
+};
+
 /// The core's limits, which the page holds its inputs to.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct Limits {
@@ -819,6 +897,7 @@ pub struct Schema {
     pub keyframes: &'static [Form],
     pub interpolation: Interpolation,
     pub panels: &'static [Panel],
+    pub conventions: Conventions,
     pub groups: &'static [(&'static str, &'static str)],
     pub examples: &'static [(&'static str, &'static [Example])],
     pub limits: Limits,
@@ -831,6 +910,7 @@ pub const SCHEMA: Schema = Schema {
     keyframes: KEYFRAMES,
     interpolation: INTERPOLATION,
     panels: PANELS,
+    conventions: CONVENTIONS,
     groups: GROUPS,
     examples: EXAMPLES,
     limits: LIMITS,

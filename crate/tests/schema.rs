@@ -201,12 +201,13 @@ fn every_field_id_is_the_one_the_core_reads_and_names() {
                 );
                 // …and every value the core reads is offered (serde lists them in its error).
                 let said = r.unwrap_err();
-                let expected = said.split(", expected").nth(1).unwrap_or("");
-                let mut read: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-                let mut offered: Vec<&str> = f.options.iter().map(|(o, _)| *o).collect();
-                read.sort_unstable();
-                offered.sort_unstable();
-                assert_eq!(offered, read, "{}.{}: the choices offered", form.tag, f.id);
+                assert_eq!(
+                    offered(f),
+                    choices_read(&said),
+                    "{}.{}: the choices offered",
+                    form.tag,
+                    f.id
+                );
                 continue;
             }
             for (leaf, path) in leaves(f, &v[f.id].clone()) {
@@ -309,4 +310,77 @@ fn a_scale_about_the_origin_ignores_the_fixed_point_and_about_a_point_needs_one(
         one_point(),
     );
     assert_eq!(fixed, Err("fixed.x".to_owned()));
+}
+
+/// The values a serde enum accepts, from its error for an unknown one ("…, expected `a` or `b`").
+fn choices_read(said: &str) -> Vec<&str> {
+    let expected = said.split(", expected").nth(1).unwrap_or("");
+    let mut read: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+    read.sort_unstable();
+    read
+}
+
+fn offered(f: &Field) -> Vec<&'static str> {
+    let mut v: Vec<&str> = f.options.iter().map(|(o, _)| *o).collect();
+    v.sort_unstable();
+    v
+}
+
+#[test]
+fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
+    use xform3d::operation::Options;
+    use xform3d::text::export::Format;
+    let c = &SCHEMA.conventions;
+    for f in c.options {
+        match f.kind {
+            Kind::Select => {
+                let e = serde_json::from_value::<Options>(json!({ f.id: "no_such_choice" }))
+                    .unwrap_err()
+                    .to_string();
+                assert_eq!(offered(f), choices_read(&e), "options.{}", f.id);
+                // The default is what the core assumes when the page sends nothing.
+                let read = serde_json::from_value::<Options>(json!({ f.id: default(f) })).unwrap();
+                assert_eq!(
+                    format!("{read:?}"),
+                    format!("{:?}", Options::default()),
+                    "options.{}",
+                    f.id
+                );
+            }
+            Kind::Checkbox => {
+                assert!(serde_json::from_value::<Options>(json!({ f.id: default(f) })).is_ok());
+            }
+            Kind::Number => {
+                let v = default(f).as_u64().unwrap();
+                assert!(
+                    (1..=SCHEMA.limits.precision_max as u64).contains(&v),
+                    "options.{}",
+                    f.id
+                );
+                let o: Options = serde_json::from_value(json!({ f.id: v })).unwrap();
+                assert_eq!(o.display().precision as u64, v);
+            }
+            other => panic!("options.{} is a {other:?}", f.id),
+        }
+    }
+    let e = serde_json::from_value::<Format>(json!("no_such_format"))
+        .unwrap_err()
+        .to_string();
+    assert_eq!(offered(&c.copy), choices_read(&e), "the copy formats");
+    // The bar's product: Hamilton's p·q, or the lecture's qq′ (the algebra panel's two products).
+    let algebra = form("algebra");
+    let kinds = offered(&algebra.fields[0]);
+    assert!(kinds.contains(&"product") && kinds.contains(&"lecture_product"));
+    let product = c.ui.iter().find(|f| f.id == "product").unwrap();
+    assert_eq!(offered(product), ["hamilton", "lecture"]);
+    // The bar's Euler sequence is one the core reads.
+    let sequence = c.ui.iter().find(|f| f.id == "sequence").unwrap();
+    let v = values(
+        form("euler"),
+        &Map::from_iter([("sequence".to_owned(), default(sequence))]),
+    );
+    assert_eq!(
+        run(Half::Transform, operation(form("euler"), &v), one_point()),
+        Ok(())
+    );
 }

@@ -4,11 +4,15 @@
 //   options: what the core is asked for (angle unit, decimals, quaternion order, exact forms)
 //   ui:      how the page writes requests (the product p·q means, the Euler sequence panels start with)
 
+import { CONVENTIONS } from './operations.js';
+
 const listeners = new Set();
+const defaults = (fields) => Object.fromEntries(fields.map((f) => [f.id, f.value]));
 
 export const store = {
-  options: { angle_unit: 'deg', precision: 6, quat_order: 'xyzw', exact: true },
-  ui: { product: 'hamilton', sequence: 'ZYX' },
+  // The schema's defaults (crate/src/schema.rs).
+  options: defaults(CONVENTIONS.options),
+  ui: defaults(CONVENTIONS.ui),
 
   /** Changes `part` ("options" or "ui") and tells every subscriber which keys changed. */
   set(part, patch) {

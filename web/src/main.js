@@ -6,9 +6,9 @@ import init, * as core from '../pkg-lite/xform3d.js';
 import { el, exportRows } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { PANELS, GROUPS, panelTitle } from './operations.js';
+import { PANELS, GROUPS, CONVENTIONS, panelTitle } from './operations.js';
 import { Panel } from './panel.js';
-import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, limit } from './state.js';
+import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
 
 // The conventions bar's store (conventions.js): read here, written only through store.set.
 const { options, ui } = store;
@@ -20,7 +20,28 @@ function setUi(u) {
   document.getElementById('opt-product').value = ui.product;
   document.getElementById('opt-sequence').value = ui.sequence;
 }
-const copy = { format: localStorage.getItem(COPY_KEY) || 'latex_bmatrix' };
+const copy = { format: CONVENTIONS.copy.value };
+try {
+  const saved = localStorage.getItem(COPY_KEY);
+  if (conventionOk(CONVENTIONS.copy, saved)) copy.format = saved;
+} catch {
+  // Storage disabled: the default format.
+}
+
+/** The bar's labels and choices, as the schema states them (the HTML has the controls only). */
+function fillChoices() {
+  const ids = { angle_unit: 'opt-unit', quat_order: 'opt-order', exact: 'opt-exact', precision: 'opt-precision', product: 'opt-product', sequence: 'opt-sequence', format: 'opt-copy' };
+  for (const f of [...CONVENTIONS.options, ...CONVENTIONS.ui, CONVENTIONS.copy]) {
+    const id = ids[f.id];
+    const label = f.kind === 'checkbox' ? document.getElementById(`${id}-text`) : document.querySelector(`label[for="${id}"]`);
+    label.textContent = f.label;
+    if (f.hint) document.getElementById(`${id}-hint`).textContent = f.hint;
+    if (f.kind !== 'select') continue;
+    document.getElementById(id).replaceChildren(...f.options.map(([value, text]) => el('option', { value }, text)));
+  }
+  const precision = document.getElementById('opt-precision');
+  precision.max = String(limit('precision_max'));
+}
 
 // The second module: interpolation, the answer checker, copying and code snippets.
 let extra = null;
@@ -269,7 +290,7 @@ function buildOptions() {
   order.addEventListener('change', () => store.set('options', { quat_order: order.value }));
   precision.addEventListener('input', () => {
     const n = Number.parseInt(precision.value, 10);
-    if (Number.isInteger(n) && n >= 1 && n <= 15) store.set('options', { precision: n });
+    if (conventionOk(CONVENTIONS.options.find((f) => f.id === 'precision'), n)) store.set('options', { precision: n });
   });
 }
 
@@ -455,8 +476,11 @@ async function start() {
   // The math font (style.css) is fetched while the core loads, not at the first formula: the
   // page then makes no request after it is ready. Failing to load it leaves the font stack.
   document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
-  // The core is fetched (preloaded by the HTML) and compiled while the menu is drawn.
+  // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
   const ready = init();
+  fillChoices();
+  setOptions({});
+  setUi({});
   const nav = document.getElementById('panels-nav');
   // The menu, grouped as the lecture groups its topics (each group named for screen readers);
   // each link's full name on hover.

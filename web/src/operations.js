@@ -30,6 +30,9 @@ export const GROUPS = schema.groups;
 export const EXAMPLES = Object.fromEntries(schema.examples);
 /** The composite whose field is a list of operations (the chain): a choosable item may be one. */
 export const CHAIN = schema.composites.find((f) => f.fields[0].kind === 'items');
+/** The conventions bar's fields: `options` (what the core reads), `ui` (the product, the Euler
+ * sequence) and `copy` (the format results are copied in). */
+export const CONVENTIONS = schema.conventions;
 /** The core's limits. */
 export const LIMITS = schema.limits;
 

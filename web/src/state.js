@@ -1,7 +1,7 @@
 // The page's state in the URL (a permalink) and in localStorage. Everything read back is
 // validated against the forms' own definitions: unknown names, wrong shapes and over-long
 // strings are dropped, and a malformed or hostile URL falls back to the defaults with a message.
-import { ITEM_OPS, LIMITS, formOf } from './operations.js';
+import { ITEM_OPS, LIMITS, CONVENTIONS, formOf } from './operations.js';
 
 const STORE_KEY = 'xform3d.state';
 
@@ -51,24 +51,28 @@ export function cleanPoints(points) {
   return points.map((p) => [...p]);
 }
 
-export function cleanOptions(o) {
+/** Whether `v` is a value the conventions bar's field `f` can hold. */
+export function conventionOk(f, v) {
+  switch (f.kind) {
+    case 'select': return f.options.some(([o]) => o === v);
+    case 'checkbox': return typeof v === 'boolean';
+    case 'number': return Number.isInteger(v) && v >= 1 && v <= limit('precision_max');
+    default: return typeof v === 'string' && v.length <= limit('sequence_chars');
+  }
+}
+
+/** The known conventions of `fields` in `o`, each of a value it can hold. */
+function cleanConventions(fields, o) {
   const out = {};
   if (!o || typeof o !== 'object') return out;
-  if (o.angle_unit === 'deg' || o.angle_unit === 'rad') out.angle_unit = o.angle_unit;
-  if (o.quat_order === 'xyzw' || o.quat_order === 'wxyz') out.quat_order = o.quat_order;
-  if (Number.isInteger(o.precision) && o.precision >= 1 && o.precision <= limit('precision_max')) out.precision = o.precision;
-  if (typeof o.exact === 'boolean') out.exact = o.exact;
+  for (const f of fields) if (f.id in o && conventionOk(f, o[f.id])) out[f.id] = o[f.id];
   return out;
 }
 
+/** The conventions bar's options (what the core reads). */
+export const cleanOptions = (o) => cleanConventions(CONVENTIONS.options, o);
 /** The conventions bar's product and Euler sequence. */
-export function cleanUi(u) {
-  const out = {};
-  if (!u || typeof u !== 'object') return out;
-  if (u.product === 'hamilton' || u.product === 'lecture') out.product = u.product;
-  if (typeof u.sequence === 'string' && u.sequence.length <= limit('sequence_chars')) out.sequence = u.sequence;
-  return out;
-}
+export const cleanUi = (u) => cleanConventions(CONVENTIONS.ui, u);
 
 function toBase64Url(text) {
   const bytes = new TextEncoder().encode(text);
