@@ -221,6 +221,35 @@ pub struct Form {
     pub fields: &'static [Field],
 }
 
+const fn form(
+    tag: &'static str,
+    half: Half,
+    title: &'static str,
+    fields: &'static [Field],
+) -> Form {
+    Form {
+        tag,
+        half,
+        title,
+        fields,
+    }
+}
+
+/// A form of the transformation half.
+const fn transform(tag: &'static str, title: &'static str, fields: &'static [Field]) -> Form {
+    form(tag, Half::Transform, title, fields)
+}
+
+/// A form of the quaternion half.
+const fn rotation(tag: &'static str, title: &'static str, fields: &'static [Field]) -> Form {
+    form(tag, Half::Rotation, title, fields)
+}
+
+/// A keyframe form of the interpolation panel.
+const fn keyframe(tag: &'static str, title: &'static str, fields: &'static [Field]) -> Form {
+    form(tag, Half::Interpolation, title, fields)
+}
+
 const XYZ_D: &[&str] = &["dx", "dy", "dz"];
 const XYZ_F: &[&str] = &["xf", "yf", "zf"];
 const XYZ_A: &[&str] = &["ax", "ay", "az"];
@@ -234,17 +263,8 @@ const SEQUENCE_LABEL: &str = "Sequence (ZYX = intrinsic, xyz = extrinsic)";
 
 /// The forms of the transformation half, in the menu's order (each can stand in a chain).
 pub const TRANSFORMS: &[Form] = &[
-    Form {
-        tag: "translate",
-        half: Half::Transform,
-        title: "Translation T(d)",
-        fields: &[vec3("d", "d", XYZ_D, &["2", "-1", "3"])],
-    },
-    Form {
-        tag: "scale",
-        half: Half::Transform,
-        title: "Scale S(sx, sy, sz)",
-        fields: &[
+    transform("translate", "Translation T(d)", &[vec3("d", "d", XYZ_D, &["2", "-1", "3"])]),
+    transform("scale", "Scale S(sx, sy, sz)", &[
             vec3("s", "s", &["sx", "sy", "sz"], &["2", "0.5", "1"]),
             select(
                 "about",
@@ -256,13 +276,8 @@ pub const TRANSFORMS: &[Form] = &[
                 when: when("about", &["fixed"]),
                 ..vec3("fixed", "Fixed point pf", XYZ_F, &["1", "1", "0"])
             },
-        ],
-    },
-    Form {
-        tag: "shear",
-        half: Half::Transform,
-        title: "Shear H(θ)",
-        fields: &[
+        ]),
+    transform("shear", "Shear H(θ)", &[
             select(
                 "plane",
                 "Plane",
@@ -292,22 +307,12 @@ pub const TRANSFORMS: &[Form] = &[
                 angle_when: when("by", &["angle"]),
                 ..FIELD
             },
-        ],
-    },
-    Form {
-        tag: "rotate",
-        half: Half::Transform,
-        title: "Rotation Rx, Ry, Rz",
-        fields: &[
+        ]),
+    transform("rotate", "Rotation Rx, Ry, Rz", &[
             select("axis", "Axis", &[("x", "x"), ("y", "y"), ("z", "z")], "z"),
             angle("angle", "Angle θ", "30"),
-        ],
-    },
-    Form {
-        tag: "euler",
-        half: Half::Transform,
-        title: "Euler angles",
-        fields: &[
+        ]),
+    transform("euler", "Euler angles", &[
             Field {
                 hint: Some("The lecture: R = Rz(θz)·Ry(θy)·Rx(θx) is ZYX with (θz, θy, θx)."),
                 ..text("sequence", SEQUENCE_LABEL, "ZYX")
@@ -319,42 +324,22 @@ pub const TRANSFORMS: &[Form] = &[
                 value: Value::List(&["30", "45", "60"]),
                 ..FIELD
             },
-        ],
-    },
-    Form {
-        tag: "pivot",
-        half: Half::Transform,
-        title: "Rotation about a pivot",
-        fields: &[
+        ]),
+    transform("pivot", "Rotation about a pivot", &[
             vec3("pivot", "Pivot pf", XYZ_F, &["1", "1", "0"]),
             vec3("axis", "Axis direction", XYZ_A, &["0", "0", "1"]),
             angle("angle", "Angle θ", "90"),
-        ],
-    },
-    Form {
-        tag: "arbitrary_axis",
-        half: Half::Transform,
-        title: "Axis through P1 and P2 (7 matrices)",
-        fields: &[
+        ]),
+    transform("arbitrary_axis", "Axis through P1 and P2 (7 matrices)", &[
             vec3("p1", "P1", &["x1", "y1", "z1"], &["1", "2", "3"]),
             vec3("p2", "P2", &["x2", "y2", "z2"], &["2", "4", "5"]),
             angle("angle", "Angle θ", "60"),
-        ],
-    },
-    Form {
-        tag: "rodrigues",
-        half: Half::Transform,
-        title: "Rodrigues (axis and angle)",
-        fields: &[
+        ]),
+    transform("rodrigues", "Rodrigues (axis and angle)", &[
             vec3("axis", "Axis a", XYZ_A, &["1", "1", "1"]),
             angle("angle", "Angle θ", "120"),
-        ],
-    },
-    Form {
-        tag: "matrix",
-        half: Half::Transform,
-        title: "A 4×4 matrix",
-        fields: &[
+        ]),
+    transform("matrix", "A 4×4 matrix", &[
             Field {
                 id: "rows",
                 kind: Kind::Matrix4,
@@ -367,49 +352,33 @@ pub const TRANSFORMS: &[Form] = &[
                 "or paste it (MATLAB, NumPy, sympy, PyTorch, LaTeX, Mathematica, Markdown, plain): it fills the grid",
                 "rows",
             ),
-        ],
-    },
+        ]),
 ];
 
 /// The composite operations of the transformation half: their fields are other operations (a
 /// chain's items, the operand to invert or decompose). Their panels open with their first
 /// lecture example.
 pub const COMPOSITES: &[Form] = &[
-    Form {
-        tag: "chain",
-        half: Half::Transform,
-        title: "Chain of transformations",
-        fields: &[Field {
+    transform("chain", "Chain of transformations", &[Field {
             id: "items",
             kind: Kind::Items,
             label: "M",
             hint: Some("In the order they act: item 1 first. The product is written right to left, M = Mₙ ⋯ M₂·M₁."),
             ..FIELD
-        }],
-    },
-    Form {
-        tag: "inverse",
-        half: Half::Transform,
-        title: "Inverse and determinant",
-        fields: &[Field {
+        }]),
+    transform("inverse", "Inverse and determinant", &[Field {
             id: "of",
             kind: Kind::Item,
             label: "Invert",
             chain: true,
             ..FIELD
-        }],
-    },
-    Form {
-        tag: "decompose",
-        half: Half::Transform,
-        title: "Decompose T·R·H·S",
-        fields: &[Field {
+        }]),
+    transform("decompose", "Decompose T·R·H·S", &[Field {
             id: "of",
             kind: Kind::Item,
             label: "Decompose",
             ..FIELD
-        }],
-    },
+        }]),
 ];
 
 const FROM_Q: Option<When> = when("from", &["quaternion"]);
@@ -418,24 +387,39 @@ const FROM_M: Option<When> = when("from", &["matrix"]);
 const FROM_E: Option<When> = when("from", &["euler"]);
 const TWO_OPERANDS: &[&str] = &["product", "lecture_product", "dot", "angle", "add"];
 
-/// The labels of the algebra panel's operands: laid out in the order of the formula, the first
-/// factor (id p) above the second (id q); in the lecture's qq′ the first is its q and the
-/// second its q′.
-const fn lecture(product: Option<&'static str>, kinds: &'static [&'static str]) -> When {
-    When {
-        field: "kind",
-        is: kinds,
-        product,
+/// The labels of an algebra operand, laid out in the order of the formula (the first factor, id
+/// p, above the second, id q): in the lecture's qq′ (chosen as such, or "product" with the bar's
+/// product set to the lecture's) the first is its q and the second its q′; in Hamilton's p·q
+/// they are p and q.
+const fn operand_labels(
+    in_lecture: &'static str,
+    in_hamilton: &'static str,
+) -> [(When, &'static str); 3] {
+    const fn kind(product: Option<&'static str>, is: &'static [&'static str]) -> When {
+        When {
+            field: "kind",
+            is,
+            product,
+        }
     }
+    [
+        (kind(None, &["lecture_product"]), in_lecture),
+        (kind(Some("lecture"), &["product"]), in_lecture),
+        (kind(None, &["product"]), in_hamilton),
+    ]
 }
+
+const FIRST_OPERAND: [(When, &str); 3] =
+    operand_labels("q (first factor of qq′)", "p (left factor of p·q)");
+const SECOND_OPERAND: [(When, &str); 3] =
+    operand_labels("q′ (second factor of qq′)", "q (right factor of p·q)");
 
 /// The forms of the quaternion half.
 pub const ROTATIONS: &[Form] = &[
-    Form {
-        tag: "convert",
-        half: Half::Rotation,
-        title: "Convert a rotation",
-        fields: &[
+    rotation(
+        "convert",
+        "Convert a rotation",
+        &[
             select(
                 "from",
                 "From",
@@ -511,12 +495,11 @@ pub const ROTATIONS: &[Form] = &[
                 ..text("to_sequence", "Euler angles out, in sequence", "ZYX")
             },
         ],
-    },
-    Form {
-        tag: "algebra",
-        half: Half::Rotation,
-        title: "Quaternion algebra",
-        fields: &[
+    ),
+    rotation(
+        "algebra",
+        "Quaternion algebra",
+        &[
             select(
                 "kind",
                 "Operation",
@@ -545,32 +528,12 @@ pub const ROTATIONS: &[Form] = &[
                 "product",
             ),
             Field {
-                labels: &[
-                    (
-                        lecture(None, &["lecture_product"]),
-                        "q (first factor of qq′)",
-                    ),
-                    (
-                        lecture(Some("lecture"), &["product"]),
-                        "q (first factor of qq′)",
-                    ),
-                    (lecture(None, &["product"]), "p (left factor of p·q)"),
-                ],
+                labels: &FIRST_OPERAND,
                 when: when("kind", TWO_OPERANDS),
                 ..quat("p", "p", &["0.5", "0.5", "0.5", "0.5"])
             },
             Field {
-                labels: &[
-                    (
-                        lecture(None, &["lecture_product"]),
-                        "q′ (second factor of qq′)",
-                    ),
-                    (
-                        lecture(Some("lecture"), &["product"]),
-                        "q′ (second factor of qq′)",
-                    ),
-                    (lecture(None, &["product"]), "q (right factor of p·q)"),
-                ],
+                labels: &SECOND_OPERAND,
                 ..quat("q", "q", &["0", "0", "0.382683", "0.92388"])
             },
             Field {
@@ -585,38 +548,35 @@ pub const ROTATIONS: &[Form] = &[
                 ..vec3("v", "Vector v", &["vx", "vy", "vz"], &["1", "0", "0"])
             },
         ],
-    },
+    ),
 ];
 
 /// The keyframe forms of the interpolation panel (tag `kind`; ids under `keys.i`).
 pub const KEYFRAMES: &[Form] = &[
-    Form {
-        tag: "quaternion",
-        half: Half::Interpolation,
-        title: "quaternion",
-        fields: &[quat("q", "q", &["0", "0", "0", "1"])],
-    },
-    Form {
-        tag: "axis_angle",
-        half: Half::Interpolation,
-        title: "axis–angle",
-        fields: &[
+    keyframe(
+        "quaternion",
+        "quaternion",
+        &[quat("q", "q", &["0", "0", "0", "1"])],
+    ),
+    keyframe(
+        "axis_angle",
+        "axis–angle",
+        &[
             vec3("axis", "Axis", XYZ_A, &["0", "0", "1"]),
             angle("angle", "Angle", "90"),
         ],
-    },
-    Form {
-        tag: "euler",
-        half: Half::Interpolation,
-        title: "Euler angles",
-        fields: &[Field {
+    ),
+    keyframe(
+        "euler",
+        "Euler angles",
+        &[Field {
             id: "angles",
             kind: Kind::Angles3,
             label: "θ₁, θ₂, θ₃",
             value: Value::List(&["0", "0", "0"]),
             ..FIELD
         }],
-    },
+    ),
 ];
 
 /// The interpolation panel's own fields (beside its keyframes), and how many samples its
