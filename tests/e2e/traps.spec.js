@@ -219,3 +219,19 @@ test('steps a student can follow: Euler angles read off R first, and the checker
   await answer.fill('0 0 1 0');
   await expect(verdict).toContainText('half angle');
 });
+
+test('the unit (degrees) stands beside angle fields only, never beside a sequence or an exponent', async ({ page }) => {
+  const calc = new Calculator(page);
+  const unitOf = (field) => calc.panel.locator(`label[for$="-${field}"] [data-angle-unit]`);
+  await calc.open('convert');
+  await expect(unitOf('to_sequence')).toHaveCount(0);
+  await calc.select('from', 'axis_angle');
+  await expect(unitOf('angle')).toHaveText('(degrees)');
+  await calc.open('algebra');
+  await calc.select('kind', 'power');
+  await expect(unitOf('t')).toHaveCount(0);
+  await calc.open('shear');
+  await expect(unitOf('value')).toHaveText('(degrees)');
+  await calc.select('by', 'factor');
+  await expect(unitOf('value')).toHaveCount(0);
+});

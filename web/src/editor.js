@@ -73,7 +73,8 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
 // Every renderer writes the typed text back into the values and tells the editor.
 
 function textField(ed, f, field, v) {
-  const angle = f.kind === 'angle' || holds(f.angle_when, v);
+  // An angle, or a number that is one while its `angle_when` holds (no condition: not an angle).
+  const angle = f.kind === 'angle' || (Boolean(f.angle_when) && holds(f.angle_when, v));
   const node = inputField(field, f.label, v[f.id], { angle, base: ed.base, hint: f.hint });
   const input = node.querySelector('input');
   input.addEventListener('input', () => { v[f.id] = input.value; ed.changed(f); });
