@@ -19,7 +19,7 @@ fn request<T: DeserializeOwned>(value: JsValue) -> Result<T, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(|e| {
         to_js(&FieldError::new(
             "request",
-            format!("The page sent a malformed request: {e}"),
+            crate::say!("The page sent a malformed request: {0}", e.to_string()),
         ))
     })
 }

@@ -317,7 +317,12 @@ fn transform_mistakes(
             let s = req.options;
             if let (Ok(axis), Ok(pf), Ok((theta, _))) = (
                 crate::text::input::direction("axis", "", &p.axis, s.angle_unit),
-                crate::text::input::vec3("pivot", ["", "", ""], &p.pivot, s.angle_unit),
+                crate::text::input::vec3(
+                    "pivot",
+                    crate::text::input::symbols(["", "", ""]),
+                    &p.pivot,
+                    s.angle_unit,
+                ),
                 crate::text::input::angle("angle", "", &p.angle, s.angle_unit),
             ) {
                 let wrong = DMat4::from_translation(-pf)

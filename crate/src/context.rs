@@ -49,7 +49,12 @@ impl Settings {
     }
 
     /// Reads an angle field in this request's unit; returns (radians, as typed).
-    pub fn angle(&self, field: &str, name: &str, text: &str) -> Result<(f64, f64), FieldError> {
+    pub fn angle(
+        &self,
+        field: &str,
+        name: impl Into<crate::steps::sentence::Sentence>,
+        text: &str,
+    ) -> Result<(f64, f64), FieldError> {
         input::angle(field, name, text, self.unit)
     }
 }

@@ -283,10 +283,10 @@ fn with_readings(mut d: Derivation, s: &Settings) -> Derivation {
 }
 
 /// The panel-level error for a result that overflowed: no single field is to blame.
-fn overflow(what: &str) -> FieldError {
+fn overflow(what: &'static str) -> FieldError {
     FieldError::new(
         "result",
-        format!("{what} is too large for a 64-bit number (a value overflowed to infinity): use smaller values"),
+        crate::say!("{0} is too large for a 64-bit number (a value overflowed to infinity): use smaller values", crate::steps::sentence::Sentence::from(what)),
     )
 }
 
@@ -381,9 +381,10 @@ fn read_points(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, Fie
     if texts.len() > MAX_POINTS {
         return Err(FieldError::new(
             "points",
-            format!(
-                "There are {} points; at most {MAX_POINTS} can be transformed at once",
-                texts.len()
+            crate::say!(
+                "There are {0} points; at most {1} can be transformed at once",
+                texts.len(),
+                MAX_POINTS
             ),
         ));
     }
@@ -394,11 +395,7 @@ fn read_points(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, Fie
             let n = i + 1;
             input::vec3(
                 &format!("points.{}", i),
-                [
-                    &format!("Point {} x", n),
-                    &format!("Point {} y", n),
-                    &format!("Point {} z", n),
-                ],
+                input::components(&crate::say!("Point {0}", n)),
                 t,
                 unit,
             )

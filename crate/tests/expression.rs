@@ -18,7 +18,7 @@ fn value_in(s: &str, unit: AngleUnit) -> f64 {
 
 fn error(s: &str) -> (String, usize) {
     let e = evaluate(s, AngleUnit::Rad).expect_err(s);
-    (e.message, e.column)
+    (e.message.to_string(), e.column)
 }
 
 test_everywhere! {

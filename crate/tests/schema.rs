@@ -4,100 +4,11 @@
 //! lecture example computes. (Native only: the schema is read by the page at build time.)
 #![cfg(not(target_arch = "wasm32"))]
 
+mod forms;
+
+use forms::{default, example_operation, form, one_point, operation, run, values};
 use serde_json::{json, Map, Value};
-use xform3d::operation::{
-    compute, compute_interpolation, compute_rotation, InterpolationRequest, Request,
-    RotationRequest,
-};
-use xform3d::schema::{self, Field, Form, Half, Kind, When, SCHEMA};
-
-fn holds(w: &Option<When>, values: &Map<String, Value>) -> bool {
-    match w {
-        None => true,
-        Some(w) => values
-            .get(w.field)
-            .and_then(Value::as_str)
-            .is_some_and(|v| w.is.contains(&v)),
-    }
-}
-
-fn default(f: &Field) -> Value {
-    serde_json::to_value(f.value).unwrap()
-}
-
-/// The form's values: its defaults with `over` on top, as the page's editor keeps them.
-fn values(form: &Form, over: &Map<String, Value>) -> Map<String, Value> {
-    let mut v: Map<String, Value> = form
-        .fields
-        .iter()
-        .map(|f| (f.id.to_owned(), default(f)))
-        .collect();
-    for (k, x) in over {
-        v.insert(k.clone(), x.clone());
-    }
-    v
-}
-
-/// The operation as the page sends it: the tag, then every field whose condition holds.
-fn operation(form: &Form, v: &Map<String, Value>) -> Value {
-    let mut op = Map::new();
-    let key = if form.half == Half::Interpolation {
-        "kind"
-    } else {
-        "op"
-    };
-    op.insert(key.into(), json!(form.tag));
-    for f in form.fields {
-        if holds(&f.when, v) {
-            op.insert(f.id.into(), v[f.id].clone());
-        }
-    }
-    Value::Object(op)
-}
-
-fn form(tag: &str) -> &'static Form {
-    SCHEMA
-        .transforms
-        .iter()
-        .chain(SCHEMA.rotations)
-        .find(|f| f.tag == tag)
-        .unwrap_or_else(|| panic!("no form {tag}"))
-}
-
-fn keyframe(kind: &str) -> &'static Form {
-    SCHEMA.keyframes.iter().find(|f| f.tag == kind).unwrap()
-}
-
-/// Computes an operation of either half: Ok, or the id of the field the core named (or
-/// "request" when the request itself could not be read).
-fn run(half: Half, operation: Value, points: Value) -> Result<(), String> {
-    let options = json!({ "angle_unit": "deg", "exact": true });
-    match half {
-        Half::Transform => {
-            let r: Request = serde_json::from_value(
-                json!({ "operation": operation, "options": options, "points": points }),
-            )
-            .map_err(|e| format!("request: {e}"))?;
-            compute(&r).map(|_| ()).map_err(|e| e.field)
-        }
-        Half::Rotation => {
-            let r: RotationRequest =
-                serde_json::from_value(json!({ "operation": operation, "options": options }))
-                    .map_err(|e| format!("request: {e}"))?;
-            compute_rotation(&r).map(|_| ()).map_err(|e| e.field)
-        }
-        Half::Interpolation => {
-            let r: InterpolationRequest =
-                serde_json::from_value(json!({ "operation": operation, "options": options }))
-                    .map_err(|e| format!("request: {e}"))?;
-            compute_interpolation(&r).map(|_| ()).map_err(|e| e.field)
-        }
-    }
-}
-
-fn one_point() -> Value {
-    json!([["1", "2", "3"]])
-}
+use xform3d::schema::{self, Field, Half, Kind, SCHEMA};
 
 #[test]
 fn the_committed_schema_is_the_one_the_core_writes() {
@@ -224,49 +135,6 @@ fn every_field_id_is_the_one_the_core_reads_and_names() {
             }
         }
     }
-}
-
-/// A lecture example's state as the page's editor sends it: a composite's field by its kind (a
-/// chain's items, or one operation to invert or decompose), any other form's fields as they are.
-fn example_operation(panel: &schema::Panel, editor: &Value) -> Value {
-    fn item(it: &Value) -> Value {
-        let tag = it["op"].as_str().unwrap();
-        if let Some(c) = SCHEMA.composites.iter().find(|c| c.tag == tag) {
-            return composite(c, &it["values"]);
-        }
-        let f = form(tag);
-        let empty = Map::new();
-        operation(f, &values(f, it["values"].as_object().unwrap_or(&empty)))
-    }
-    fn composite(c: &Form, editor: &Value) -> Value {
-        let f = &c.fields[0];
-        let body = match f.kind {
-            Kind::Items => {
-                Value::Array(editor[f.id].as_array().unwrap().iter().map(item).collect())
-            }
-            Kind::Item => item(editor),
-            other => panic!("{}: a composite's field is {other:?}", c.tag),
-        };
-        json!({ "op": c.tag, f.id: body })
-    }
-    if let Some(c) = SCHEMA.composites.iter().find(|c| c.tag == panel.op) {
-        return composite(c, editor);
-    }
-    if panel.half == Half::Interpolation {
-        let e = editor.as_object().unwrap();
-        let keys: Vec<Value> = e["keys"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|k| {
-                let f = keyframe(k["kind"].as_str().unwrap());
-                operation(f, &values(f, k["values"].as_object().unwrap()))
-            })
-            .collect();
-        return json!({ "keys": keys, "t": e["t"], "sequence": e["sequence"], "shortest": e["shortest"], "samples": SCHEMA.interpolation.samples });
-    }
-    let f = form(panel.op);
-    operation(f, &values(f, editor.as_object().unwrap()))
 }
 
 #[test]

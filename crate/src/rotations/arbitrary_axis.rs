@@ -114,8 +114,18 @@ impl SevenMatrices {
 }
 
 fn read(req: &ArbitraryAxisRequest, s: &Settings) -> Result<(SevenMatrices, f64), FieldError> {
-    let p1 = input::vec3("p1", ["P1 x", "P1 y", "P1 z"], &req.p1, s.unit)?;
-    let p2 = input::vec3("p2", ["P2 x", "P2 y", "P2 z"], &req.p2, s.unit)?;
+    let p1 = input::vec3(
+        "p1",
+        input::symbols(["P1 x", "P1 y", "P1 z"]),
+        &req.p1,
+        s.unit,
+    )?;
+    let p2 = input::vec3(
+        "p2",
+        input::symbols(["P2 x", "P2 y", "P2 z"]),
+        &req.p2,
+        s.unit,
+    )?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     Ok((SevenMatrices::new(p1, p2, theta)?, typed))
 }

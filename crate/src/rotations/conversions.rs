@@ -19,6 +19,7 @@ use crate::context::Settings;
 use crate::rotations::euler::{Extraction, Gimbal, Sequence};
 use crate::rotations::quaternion::{self, canonical, norm};
 use crate::steps::math::Node;
+use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
 use crate::transformations::matrix::{rows3, Rows3};
@@ -233,11 +234,11 @@ pub fn check_rotation(
     let unit = if big > 0.0 { *m * (1.0 / big) } else { *m };
     let det = unit.determinant();
     if det <= 0.0 {
-        let what = if det == 0.0 {
+        let what = Sentence::from(if det == 0.0 {
             "flattens space"
         } else {
             "mirrors space (a reflection)"
-        };
+        });
         let shown = m.determinant();
         let shown = if shown.is_finite() {
             format!("det R = {}", d.text(shown))
@@ -246,8 +247,10 @@ pub fn check_rotation(
         };
         return Err(FieldError::new(
             field,
-            format!(
-                "{shown} but a rotation has det = +1: this matrix {what}, so it is no rotation"
+            crate::say!(
+                "{0} but a rotation has det = +1: this matrix {1}, so it is no rotation",
+                shown,
+                what
             ),
         ));
     }
@@ -256,9 +259,8 @@ pub fn check_rotation(
     if (c - 1.0).abs() > ROUNDED_TOL && orthogonality_gap(&(*m * (1.0 / c))) <= ROUNDED_TOL {
         return Err(FieldError::new(
             field,
-            format!(
-                "This matrix is {} times a rotation: it scales space by that factor as well as turning it, so it is no rotation. Divide it by {} to get the rotation.",
-                d.text(c),
+            crate::say!(
+                "This matrix is {0} times a rotation: it scales space by that factor as well as turning it, so it is no rotation. Divide it by {0} to get the rotation.",
                 d.text(c)
             ),
         ));
@@ -285,23 +287,20 @@ pub fn check_rotation(
                         .join(", ")
                 })
                 .collect();
-            format!(" The nearest rotation is [{}]", shown.join("; "))
+            crate::say!("The nearest rotation is [{0}]", shown.join("; "))
         }
-        None => String::new(),
+        None => Sentence::none(),
     };
-    let gap_text = if gap.is_finite() {
-        format!(
-            " (RᵀR differs from I by up to {}, more than {})",
+    let message = if gap.is_finite() {
+        crate::say!(
+            "This matrix is not orthogonal (RᵀR differs from I by up to {0}, more than {1}), so it is no rotation.",
             crate::text::format::number_nonzero(gap, 2),
             crate::text::format::number_nonzero(ROUNDED_TOL, 2)
         )
     } else {
-        String::new()
+        Sentence::from("This matrix is not orthogonal, so it is no rotation.")
     };
-    Err(FieldError::new(
-        field,
-        format!("This matrix is not orthogonal{gap_text}, so it is no rotation.{offer}"),
-    ))
+    Err(FieldError::new(field, message.and(offer)))
 }
 
 /// Where the rotation comes from.
@@ -345,9 +344,13 @@ pub struct ConvertRequest {
     pub to_sequence: Option<String>,
 }
 
-fn need<'a, T>(v: &'a Option<T>, field: &str, what: &str) -> Result<&'a T, FieldError> {
-    v.as_ref()
-        .ok_or_else(|| FieldError::new(field, format!("Type {what} to convert from")))
+fn need<'a, T>(v: &'a Option<T>, field: &str, what: &'static str) -> Result<&'a T, FieldError> {
+    v.as_ref().ok_or_else(|| {
+        FieldError::new(
+            field,
+            crate::say!("Type {0} to convert from", Sentence::from(what)),
+        )
+    })
 }
 
 /// A pasted quaternion: four numbers, x, y, z, w, in any format of [`crate::text::paste`].
@@ -358,8 +361,8 @@ fn pasted_quaternion(text: &str, unit: input::AngleUnit) -> Result<DQuat, FieldE
     if f.len() != 4 {
         return Err(FieldError::new(
             "q_paste",
-            format!(
-                "A quaternion has four numbers (x, y, z, w); the paste has {}",
+            crate::say!(
+                "A quaternion has four numbers (x, y, z, w); the paste has {0}",
                 f.len()
             ),
         ));
@@ -446,7 +449,7 @@ fn input_quaternion(
         From::RotationVector => {
             let r = input::vec3(
                 "rotvec",
-                ["r x", "r y", "r z"],
+                input::symbols(["r x", "r y", "r z"]),
                 need(&req.rotvec, "rotvec.x", "a rotation vector")?,
                 s.unit,
             )?;
@@ -532,7 +535,7 @@ fn input_quaternion(
             for i in 0..3 {
                 (rad[i], typed[i]) = s.angle(
                     &format!("angles.{}", i),
-                    &format!("The angle θ{}", ["₁", "₂", "₃"][i]),
+                    crate::say!("The angle θ{0}", ["₁", "₂", "₃"][i]),
                     &texts[i],
                 )?;
             }

@@ -71,12 +71,13 @@ impl Sequence {
 
     fn read(field: &str, text: &str) -> Result<Sequence, FieldError> {
         let t = text.trim();
-        let bad = |why: &str| {
+        let bad = |why: &'static str| {
             FieldError::new(
                 field,
-                format!(
-                    "The Euler sequence “{}” {why}",
-                    t.chars().take(12).collect::<String>()
+                crate::say!(
+                    "The Euler sequence “{0}” {1}",
+                    t.chars().take(12).collect::<String>(),
+                    crate::steps::sentence::Sentence::from(why)
                 ),
             )
         };
@@ -543,12 +544,12 @@ fn read(req: &EulerRequest, s: &Settings) -> Result<(Sequence, [f64; 3], [f64; 3
     let mut rad = [0.0; 3];
     let mut typed = [0.0; 3];
     for i in 0..3 {
-        let name = format!(
-            "The angle θ{} (about {})",
+        let name = crate::say!(
+            "The angle θ{0} (about {1})",
             ["₁", "₂", "₃"][i],
             seq.axes[i].letter()
         );
-        (rad[i], typed[i]) = s.angle(&format!("angles.{}", i), &name, &req.angles[i])?;
+        (rad[i], typed[i]) = s.angle(&format!("angles.{}", i), name, &req.angles[i])?;
     }
     Ok((seq, rad, typed))
 }

@@ -574,7 +574,7 @@ impl Path {
         if keys.len() > MAX_KEYS {
             return Err(FieldError::new(
                 "keys",
-                format!("At most {MAX_KEYS} keyframes are allowed"),
+                crate::say!("At most {0} keyframes are allowed", MAX_KEYS),
             ));
         }
         let mut out: Vec<DQuat> = Vec::with_capacity(keys.len());
@@ -583,7 +583,7 @@ impl Path {
             if !k.is_finite() || n == 0.0 || !n.is_finite() {
                 return Err(FieldError::new(
                     &format!("keys.{}", i),
-                    format!("Keyframe {} is not a rotation (zero or too large)", i + 1),
+                    crate::say!("Keyframe {0} is not a rotation (zero or too large)", i + 1),
                 ));
             }
             let u = quaternion::unit(k);
@@ -775,12 +775,12 @@ fn read_keys(
     let mut axes = Vec::new();
     for (i, k) in req.keys.iter().enumerate() {
         let pre = format!("keys.{i}");
-        let name = format!("Keyframe {}", i + 1);
+        let name = crate::say!("Keyframe {0}", i + 1);
         axes.push(None);
         let q = match k {
             Keyframe::Quaternion { q } => quaternion::read_nonzero(
                 &format!("{}.q", pre),
-                &name,
+                name.clone(),
                 q,
                 "which is no rotation",
                 s.unit,
@@ -788,13 +788,13 @@ fn read_keys(
             Keyframe::AxisAngle { axis, angle } => {
                 let a = input::direction(
                     &format!("{}.axis", pre),
-                    &format!("{}'s axis", name),
+                    crate::say!("{0}'s axis", name),
                     axis,
                     s.unit,
                 )?;
                 let (theta, _) = s.angle(
                     &format!("{}.angle", pre),
-                    &format!("{}'s angle", name),
+                    crate::say!("{0}'s angle", name),
                     angle,
                 )?;
                 axes[i] = Some(a.unit);
@@ -805,7 +805,7 @@ fn read_keys(
                 for j in 0..3 {
                     (rad[j], _) = s.angle(
                         &format!("{}.angles.{}", pre, j),
-                        &format!("{}'s θ{}", name, ["₁", "₂", "₃"][j]),
+                        crate::say!("{0}'s θ{1}", name, ["₁", "₂", "₃"][j]),
                         &angles[j],
                     )?;
                 }
@@ -845,7 +845,7 @@ pub fn interpolate(
     if !(0.0..=1.0).contains(&t) {
         return Err(FieldError::new(
             "t",
-            format!("t = {t} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them"),
+            crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text(t)),
         ));
     }
     let samples = req.samples.unwrap_or(101);
@@ -1032,8 +1032,8 @@ fn axis_name(u: glam::DVec3, d: crate::text::format::Display) -> String {
 fn lerp_refusal(i: usize) -> FieldError {
     FieldError::new(
         &format!("keys.{}", i + 1),
-        format!(
-            "Keyframes {} and {} are opposite quaternions (q₂ = −q₁, the same rotation): LERP's straight line between them passes through the zero quaternion, which is no rotation. Turn the shortest path on, or use SLERP.",
+        crate::say!(
+            "Keyframes {0} and {1} are opposite quaternions (q₂ = −q₁, the same rotation): LERP's straight line between them passes through the zero quaternion, which is no rotation. Turn the shortest path on, or use SLERP.",
             i + 1,
             i + 2
         ),
@@ -1084,7 +1084,10 @@ impl Samples {
         if n == 0 || n > MAX_SAMPLES {
             return Err(FieldError::new(
                 "n",
-                format!("The number of samples must be between 1 and {MAX_SAMPLES}"),
+                crate::say!(
+                    "The number of samples must be between 1 and {0}",
+                    MAX_SAMPLES
+                ),
             ));
         }
         let qs: Vec<DQuat> = keys.chunks_exact(4).map(DQuat::from_slice).collect();

@@ -13,6 +13,7 @@ use serde::Deserialize;
 
 use crate::context::Settings;
 use crate::steps::math::Node;
+use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
 
@@ -154,15 +155,16 @@ pub fn canonical(q: DQuat) -> DQuat {
 /// Reads a quaternion from fields `{prefix}.x`, `.y`, `.z`, `.w`.
 pub fn read(
     prefix: &str,
-    name: &str,
+    name: impl Into<Sentence>,
     texts: &[String; 4],
     unit: input::AngleUnit,
 ) -> Result<DQuat, FieldError> {
+    let name: Sentence = name.into();
     let mut c = [0.0; 4];
     for (i, part) in ["x", "y", "z", "w"].iter().enumerate() {
         c[i] = input::number(
             &format!("{}.{}", prefix, part),
-            &format!("{} {}", name, part),
+            crate::say!("{0} {1}", name, *part),
             &texts[i],
             unit,
         )?;
@@ -173,22 +175,23 @@ pub fn read(
 /// Reads a quaternion that must not be zero (its field error points at `{prefix}.w`).
 pub fn read_nonzero(
     prefix: &str,
-    name: &str,
+    name: impl Into<Sentence>,
     texts: &[String; 4],
-    why: &str,
+    why: &'static str,
     unit: input::AngleUnit,
 ) -> Result<DQuat, FieldError> {
-    let q = read(prefix, name, texts, unit)?;
+    let name: Sentence = name.into();
+    let q = read(prefix, name.clone(), texts, unit)?;
     if norm(q) == 0.0 {
         return Err(FieldError::new(
             &format!("{}.w", prefix),
-            format!("{name} is the zero quaternion, {why}"),
+            crate::say!("{0} is the zero quaternion, {1}", name, Sentence::from(why)),
         ));
     }
     if !norm(q).is_finite() {
         return Err(FieldError::new(
             &format!("{}.w", prefix),
-            format!("{name} is too large: |q| overflows a 64-bit number"),
+            crate::say!("{0} is too large: |q| overflows a 64-bit number", name),
         ));
     }
     Ok(q)
@@ -542,7 +545,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             let q = read_nonzero("q", "q", &req.q, "so it is no rotation", s.unit)?;
             let v = input::vec3(
                 "v",
-                ["v x", "v y", "v z"],
+                input::symbols(["v x", "v y", "v z"]),
                 req.v
                     .as_ref()
                     .ok_or_else(|| FieldError::new("v.x", "This operation needs a vector v"))?,

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 /// One sentence: its template (also its id) and the slots' arguments, then the sentences that
 /// follow it in the same paragraph.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Sentence {
     pub id: &'static str,
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -26,7 +26,7 @@ pub struct Sentence {
 
 /// A slot's argument: text the core made (a number, a letter, a name), or a phrase that is
 /// itself translated.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 #[serde(untagged)]
 pub enum Part {
     Text(String),

@@ -387,7 +387,10 @@ pub fn copy(
     };
     match step {
         Some(k) => self::step(&d, k, kind).ok_or_else(|| {
-            crate::FieldError::new("step", format!("This derivation has no step {}", k + 1))
+            crate::FieldError::new(
+                "step",
+                crate::say!("This derivation has no step {0}", k + 1),
+            )
         }),
         None => Ok(document(&d, title, given, numbering, kind)),
     }

@@ -95,7 +95,7 @@ pub struct Evaluated {
 /// Why an expression could not be read: the message and the column (from 1) where it went wrong.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ExprError {
-    pub message: String,
+    pub message: crate::steps::sentence::Sentence,
     pub column: usize,
 }
 
@@ -154,8 +154,8 @@ impl<'a> Lexer<'a> {
                 let end_byte = chars.get(i).map_or(src.len(), |(b, _)| *b);
                 let text = src[chars[start].0..end_byte].replace('−', "-");
                 let v: f64 = text.parse().map_err(|_| ExprError {
-                    message: format!(
-                        "“{}” is not a number",
+                    message: crate::say!(
+                        "“{0}” is not a number",
                         text.chars().take(24).collect::<String>()
                     ),
                     column: start + 1,
@@ -184,7 +184,7 @@ impl<'a> Lexer<'a> {
                 }
                 _ => {
                     return Err(ExprError {
-                        message: format!("unexpected “{c}”"),
+                        message: crate::say!("unexpected “{0}”", c),
                         column: col,
                     });
                 }
@@ -229,14 +229,14 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn describe(&self, t: Tok) -> String {
+    fn describe(&self, t: Tok) -> crate::steps::sentence::Sentence {
         match t {
-            Tok::Num(v) => format!("the number {v}"),
-            Tok::Ident(..) => format!("“{}”", self.ident(t)),
-            Tok::Op(c) => format!("“{c}”"),
-            Tok::LParen => "“(”".into(),
-            Tok::RParen => "“)”".into(),
-            Tok::Comma => "“,”".into(),
+            Tok::Num(v) => crate::say!("the number {0}", v.to_string()),
+            Tok::Ident(..) => crate::say!("“{0}”", self.ident(t)),
+            Tok::Op(c) => crate::say!("“{0}”", c),
+            Tok::LParen => crate::say!("“{0}”", "("),
+            Tok::RParen => crate::say!("“{0}”", ")"),
+            Tok::Comma => crate::say!("“{0}”", ","),
             Tok::End => "the end".into(),
         }
     }
@@ -244,8 +244,8 @@ impl<'a> Parser<'a> {
     fn unexpected(&self) -> ExprError {
         let t = self.peek();
         let message = match t {
-            Tok::End => "the expression ends too soon".to_string(),
-            _ => format!("unexpected {}", self.describe(t)),
+            Tok::End => "the expression ends too soon".into(),
+            _ => crate::say!("unexpected {0}", self.describe(t)),
         };
         ExprError {
             message,
@@ -257,7 +257,7 @@ impl<'a> Parser<'a> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
             return Err(ExprError {
-                message: format!("more than {MAX_DEPTH} nested levels"),
+                message: crate::say!("more than {0} nested levels", MAX_DEPTH),
                 column: self.col(),
             });
         }
@@ -387,14 +387,18 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn consume(&mut self, want: Tok, what: &str) -> Result<(), ExprError> {
+    fn consume(
+        &mut self,
+        want: Tok,
+        what: crate::steps::sentence::Sentence,
+    ) -> Result<(), ExprError> {
         if self.peek() == want {
             self.pos += 1;
             Ok(())
         } else {
             let found = self.describe(self.peek());
             Err(ExprError {
-                message: format!("expected {what} but found {found}"),
+                message: crate::say!("expected {0} but found {1}", what, found),
                 column: self.col(),
             })
         }
@@ -423,7 +427,7 @@ impl<'a> Parser<'a> {
             Tok::LParen => {
                 self.pos += 1;
                 let v = self.sum()?;
-                self.consume(Tok::RParen, "“)”")?;
+                self.consume(Tok::RParen, crate::say!("“{0}”", ")"))?;
                 Ok(v)
             }
             Tok::Ident(..) => {
@@ -439,7 +443,7 @@ impl<'a> Parser<'a> {
                 }
                 if !FUNCTIONS.contains(&name.as_str()) {
                     return Err(ExprError {
-                        message: format!("“{}” is not a known name (pi, e, sqrt, sin, cos, tan, cot, sec, csc, asin, acos, atan, atan2, abs, ln, exp)", self.ident(t).chars().take(16).collect::<String>()),
+                        message: crate::say!("“{0}” is not a known name (pi, e, sqrt, sin, cos, tan, cot, sec, csc, asin, acos, atan, atan2, abs, ln, exp)", self.ident(t).chars().take(16).collect::<String>()),
                         column: col,
                     });
                 }
@@ -453,16 +457,16 @@ impl<'a> Parser<'a> {
                     self.unambiguous(&name, mark, col)?;
                     return apply(&name, a, None, col, self.unit);
                 }
-                self.consume(Tok::LParen, &format!("“(” after {name}"))?;
+                self.consume(Tok::LParen, crate::say!("“(” after {0}", name.as_str()))?;
                 self.enter()?;
                 let a = self.sum()?;
                 let b = if name == "atan2" {
-                    self.consume(Tok::Comma, "“,” between atan2's two arguments")?;
+                    self.consume(Tok::Comma, "“,” between atan2's two arguments".into())?;
                     Some(self.sum()?)
                 } else {
                     None
                 };
-                self.consume(Tok::RParen, "“)”")?;
+                self.consume(Tok::RParen, crate::say!("“{0}”", ")"))?;
                 self.depth -= 1;
                 self.unambiguous(&name, mark, col)?;
                 apply(&name, a, b, col, self.unit)
@@ -485,8 +489,9 @@ impl Parser<'_> {
         let forward = matches!(name, "sin" | "cos" | "tan" | "cot" | "sec" | "csc");
         if forward && self.unit == AngleUnit::Deg && self.pis > mark.0 && self.units == mark.1 {
             return Err(ExprError {
-                message: format!(
-                    "{name} takes degrees in degree mode, but its argument holds π, which belongs to radians: write {name}(pi/6 rad) for radians or {name}(30) for degrees"
+                message: crate::say!(
+                    "{0} takes degrees in degree mode, but its argument holds π, which belongs to radians: write {0}(pi/6 rad) for radians or {0}(30) for degrees",
+                    name
                 ),
                 column,
             });
@@ -538,7 +543,7 @@ fn apply(
     column: usize,
     unit: AngleUnit,
 ) -> Result<f64, ExprError> {
-    let domain = |ok: bool, what: &str| {
+    let domain = |ok: bool, what: &'static str| {
         if ok {
             Ok(())
         } else {
@@ -605,7 +610,7 @@ fn apply(
 pub fn evaluate(text: &str, unit: AngleUnit) -> Result<Evaluated, ExprError> {
     if text.chars().count() > MAX_LEN {
         return Err(ExprError {
-            message: format!("longer than {MAX_LEN} characters"),
+            message: crate::say!("longer than {0} characters", MAX_LEN),
             column: MAX_LEN + 1,
         });
     }

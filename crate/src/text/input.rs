@@ -5,19 +5,35 @@
 //! own parser would accept, are refused, and so is anything that overflows `f64` (`1e999`).
 
 use glam::DVec3;
+use serde::ser::SerializeStruct;
 use serde::Serialize;
 
+use crate::say;
+use crate::steps::sentence::Sentence;
+
 /// An input error: which field, and what is wrong with it, in a student's words.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FieldError {
     /// The field's id as the page knows it (for example `angle` or `point.x`).
     pub field: String,
-    /// One sentence for the student; it names the field.
-    pub message: String,
+    /// One sentence for the student; it names the field. A [`Sentence`], so that the page says
+    /// it in the student's language.
+    pub message: Sentence,
+}
+
+impl Serialize for FieldError {
+    /// `{ field, message, say }`: the English text, and the sentence to translate.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_struct("FieldError", 3)?;
+        m.serialize_field("field", &self.field)?;
+        m.serialize_field("message", self.message.text())?;
+        m.serialize_field("say", &self.message)?;
+        m.end()
+    }
 }
 
 impl FieldError {
-    pub fn new(field: &str, message: impl Into<String>) -> Self {
+    pub fn new(field: &str, message: impl Into<Sentence>) -> Self {
         FieldError {
             field: field.to_string(),
             message: message.into(),
@@ -28,10 +44,13 @@ impl FieldError {
 impl FieldError {
     /// The same error for a field nested under `prefix` (for example the third item of a chain:
     /// `items.2.angle`), with `context` put before the message.
-    pub fn within(self, prefix: &str, context: &str) -> Self {
+    pub fn within(self, prefix: &str, context: Option<Sentence>) -> Self {
         FieldError {
             field: format!("{prefix}.{}", self.field),
-            message: format!("{context}{}", self.message),
+            message: match context {
+                Some(c) => say!("{0}: {1}", c, self.message),
+                None => self.message,
+            },
         }
     }
 }
@@ -143,7 +162,12 @@ fn store(field: &str, read: Read) {
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
 /// The text may be an expression (see [`crate::text::expression`]): `2cos(30)`, `pi/6`, `sqrt(3)/2`;
 /// its trigonometric functions read angles in `unit`, as a calculator in that mode does.
-pub fn number(field: &str, name: &str, text: &str, unit: AngleUnit) -> Result<f64, FieldError> {
+pub fn number(
+    field: &str,
+    name: impl Into<Sentence>,
+    text: &str,
+    unit: AngleUnit,
+) -> Result<f64, FieldError> {
     let e = evaluate(field, name, text, unit)?;
     if !e.plain {
         store(field, Read::Number(e.value, None));
@@ -153,26 +177,28 @@ pub fn number(field: &str, name: &str, text: &str, unit: AngleUnit) -> Result<f6
 
 fn evaluate(
     field: &str,
-    name: &str,
+    name: impl Into<Sentence>,
     text: &str,
     unit: AngleUnit,
 ) -> Result<crate::text::expression::Evaluated, FieldError> {
     use crate::text::expression::{evaluate, MAX_LEN};
+    let name: Sentence = name.into();
     let t = text.trim();
     if t.is_empty() {
         return Err(FieldError::new(
             field,
-            format!("{name} is empty: type a number"),
+            say!("{0} is empty: type a number", name),
         ));
     }
     evaluate(t, unit).map_err(|e| {
-        let message = if e.message.starts_with("the result is too large") {
-            format!("{name}: “{}” is too large for a 64-bit number (the limit is about 1.8e308)", quote(t))
-        } else if e.message.starts_with("longer than") {
-            format!("{name} is longer than {MAX_LEN} characters: type a number or a short expression")
+        let message = if e.message.id.starts_with("the result is too large") {
+            say!("{0}: “{1}” is too large for a 64-bit number (the limit is about 1.8e308)", name, quote(t))
+        } else if e.message.id.starts_with("longer than") {
+            say!("{0} is longer than {1} characters: type a number or a short expression", name, MAX_LEN)
         } else {
-            format!(
-                "{name}: “{}” is not a number (for example 30, -1.5, 2e-3, pi/6 or sqrt(3)/2): {} at column {}",
+            say!(
+                "{0}: “{1}” is not a number (for example 30, -1.5, 2e-3, pi/6 or sqrt(3)/2): {2} at column {3}",
+                name,
                 quote(t),
                 e.message,
                 e.column
@@ -186,7 +212,7 @@ fn evaluate(
 /// returns it in radians, with its value in the field's unit (for display).
 pub fn angle(
     field: &str,
-    name: &str,
+    name: impl Into<Sentence>,
     text: &str,
     unit: AngleUnit,
 ) -> Result<(f64, f64), FieldError> {
@@ -201,15 +227,25 @@ pub fn angle(
 /// `names`, for example `["dx", "dy", "dz"]`).
 pub fn vec3(
     prefix: &str,
-    names: [&str; 3],
+    names: [Sentence; 3],
     texts: &[String; 3],
     unit: AngleUnit,
 ) -> Result<DVec3, FieldError> {
     let mut p = [0.0; 3];
-    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-        p[i] = number(&format!("{prefix}.{axis}"), names[i], &texts[i], unit)?;
+    for (i, (axis, name)) in ["x", "y", "z"].iter().zip(names).enumerate() {
+        p[i] = number(&format!("{prefix}.{axis}"), name, &texts[i], unit)?;
     }
     Ok(DVec3::from_array(p))
+}
+
+/// The names of a vector's three components: "the axis a x", "… y", "… z".
+pub fn components(name: &Sentence) -> [Sentence; 3] {
+    ["x", "y", "z"].map(|c| say!("{0} {1}", name, c))
+}
+
+/// Names that are symbols, not words (`dx`, `P1 x`): said as they are in every language.
+pub fn symbols(names: [&str; 3]) -> [Sentence; 3] {
+    names.map(|n| say!("{0}", n))
 }
 
 /// A direction as typed and normalised.
@@ -228,27 +264,22 @@ pub struct Direction {
 /// large that its length overflows is refused too.
 pub fn direction(
     prefix: &str,
-    name: &str,
+    name: impl Into<Sentence>,
     texts: &[String; 3],
     unit: AngleUnit,
 ) -> Result<Direction, FieldError> {
-    let a = vec3(
-        prefix,
-        [
-            &format!("{name} x"),
-            &format!("{name} y"),
-            &format!("{name} z"),
-        ],
-        texts,
-        unit,
-    )?;
+    let name: Sentence = name.into();
+    let a = vec3(prefix, components(&name), texts, unit)?;
     // Scale by the largest component first, so that neither tiny nor huge components lose
     // the direction to underflow or overflow.
     let m = a.abs().max_element();
     if m == 0.0 {
         return Err(FieldError::new(
             &format!("{prefix}.x"),
-            format!("{name} is the zero vector, so it points nowhere and defines no axis"),
+            say!(
+                "{0} is the zero vector, so it points nowhere and defines no axis",
+                name
+            ),
         ));
     }
     let s = a / m;
@@ -271,7 +302,7 @@ pub fn grid<const N: usize>(
         for j in 0..N {
             r[i][j] = number(
                 &format!("{prefix}.{i}.{j}"),
-                &format!("The entry in row {}, column {}", i + 1, j + 1),
+                say!("The entry in row {0}, column {1}", i + 1, j + 1),
                 &texts[i][j],
                 unit,
             )?;

@@ -13,6 +13,8 @@
 //! The detected format is reported back. The work is bounded: at most [`MAX_BYTES`] of text and
 //! [`MAX_ENTRIES`] entries.
 
+use crate::say;
+use crate::steps::sentence::Sentence;
 use serde::Serialize;
 
 use crate::text::expression::{self, AngleUnit};
@@ -193,14 +195,21 @@ fn bracketed(s: &str, at: usize, open: char, close: char) -> Option<(&str, usize
 
 /// Splits "[[a, b], [c, d]]" (or with braces) into rows of entry texts. Rows may be separated by
 /// commas or only by white space (NumPy's print), entries by commas or white space.
-fn nested(s: &str, open: char, close: char, what: &str) -> Result<Vec<Vec<String>>, PasteError> {
+fn nested(
+    s: &str,
+    open: char,
+    close: char,
+    what: &'static str,
+) -> Result<Vec<Vec<String>>, PasteError> {
     let t = s.trim();
     let start = t
         .find(open)
-        .ok_or_else(|| err(format!("The {what} has no “{open}”")))?;
+        .ok_or_else(|| err(say!("The {0} has no “{1}”", Sentence::from(what), open)))?;
     let (inner, _) = bracketed(t, start, open, close).ok_or_else(|| {
-        err(format!(
-            "The {what} is not well formed: the “{open}” at character {} is never closed",
+        err(say!(
+            "The {0} is not well formed: the “{1}” at character {2} is never closed",
+            Sentence::from(what),
+            open,
             t[..start].chars().count() + 1
         ))
     })?;
@@ -214,21 +223,25 @@ fn nested(s: &str, open: char, close: char, what: &str) -> Result<Vec<Vec<String
     while let Some(off) = inner[at..].find(open) {
         let between = inner[at..at + off].trim().trim_matches(',').trim();
         if !between.is_empty() {
-            return Err(err(format!(
-                "The {what} is not well formed: “{}” stands between two rows (row {})",
+            return Err(err(say!(
+                "The {0} is not well formed: “{1}” stands between two rows (row {2})",
+                Sentence::from(what),
                 between.chars().take(24).collect::<String>(),
                 rows.len() + 1
             )));
         }
         let (row, next) = bracketed(inner, at + off, open, close).ok_or_else(|| {
-            err(format!(
-                "The {what} is not well formed: row {} is never closed with “{close}”",
-                rows.len() + 1
+            err(say!(
+                "The {0} is not well formed: row {1} is never closed with “{2}”",
+                Sentence::from(what),
+                rows.len() + 1,
+                close
             ))
         })?;
         if row.contains(open) {
-            return Err(err(format!(
-                "The {what} is nested deeper than a matrix (row {} holds a list)",
+            return Err(err(say!(
+                "The {0} is nested deeper than a matrix (row {1} holds a list)",
+                Sentence::from(what),
                 rows.len() + 1
             )));
         }
@@ -251,10 +264,10 @@ fn split_entries(row: &str) -> Vec<String> {
 /// Why a paste could not be read.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct PasteError {
-    pub message: String,
+    pub message: crate::steps::sentence::Sentence,
 }
 
-fn err(message: impl Into<String>) -> PasteError {
+fn err(message: impl Into<crate::steps::sentence::Sentence>) -> PasteError {
     PasteError {
         message: message.into(),
     }
@@ -267,9 +280,10 @@ fn err(message: impl Into<String>) -> PasteError {
 /// expression (with its row, column and the position inside it).
 pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
     if text.len() > MAX_BYTES {
-        return Err(err(format!(
-            "The paste is {} bytes; at most {MAX_BYTES} are read",
-            text.len()
+        return Err(err(say!(
+            "The paste is {0} bytes; at most {1} are read",
+            text.len(),
+            MAX_BYTES
         )));
     }
     let t = text.trim();
@@ -382,20 +396,26 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
     };
     let count: usize = cells.iter().map(Vec::len).sum();
     if count > MAX_ENTRIES {
-        return Err(err(format!(
-            "The paste has {count} entries; at most {MAX_ENTRIES} are read"
+        return Err(err(say!(
+            "The paste has {0} entries; at most {1} are read",
+            count,
+            MAX_ENTRIES
         )));
     }
     if cells.is_empty() || count == 0 {
-        return Err(err(format!("No numbers found in the {}", format.name())));
+        return Err(err(say!(
+            "No numbers found in the {0}",
+            Sentence::from(format.name())
+        )));
     }
     let width = cells[0].len();
     if let Some((i, r)) = cells.iter().enumerate().find(|(_, r)| r.len() != width) {
-        return Err(err(format!(
-            "Row {} has {} entries but row 1 has {width}: every row of a matrix needs the same number of entries ({})",
+        return Err(err(say!(
+            "Row {0} has {1} entries but row 1 has {2}: every row of a matrix needs the same number of entries ({3})",
             i + 1,
             r.len(),
-            format.name()
+            width,
+            Sentence::from(format.name())
         )));
     }
     let mut rows = Vec::with_capacity(cells.len());
@@ -403,14 +423,14 @@ pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
         let mut row = Vec::with_capacity(width);
         for (j, c) in r.iter().enumerate() {
             let v = expression::evaluate(c.trim(), unit).map_err(|e| {
-                err(format!(
-                    "The entry in row {}, column {} (“{}”) is not a number: {} at column {} ({})",
+                err(say!(
+                    "The entry in row {0}, column {1} (“{2}”) is not a number: {3} at column {4} ({5})",
                     i + 1,
                     j + 1,
                     c.trim().chars().take(24).collect::<String>(),
                     e.message,
                     e.column,
-                    format.name()
+                    Sentence::from(format.name())
                 ))
             })?;
             row.push(v.value);
@@ -461,7 +481,7 @@ pub fn matrix4(
         (a, b) => {
             return Err(FieldError::new(
                 "paste",
-                format!("The pasted {} is {a}×{b}; a transformation needs a 4×4 matrix (or a 3×3 one, used as its upper-left block)", p.format.name()),
+                say!("The pasted {0} is {1}×{2}; a transformation needs a 4×4 matrix (or a 3×3 one, used as its upper-left block)", Sentence::from(p.format.name()), a, b),
             ))
         }
     }

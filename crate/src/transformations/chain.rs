@@ -98,9 +98,10 @@ fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldErro
     if req.items.len() > MAX_ITEMS {
         return Err(FieldError::new(
             "items",
-            format!(
-                "The chain has {} transformations; at most {MAX_ITEMS} are allowed",
-                req.items.len()
+            crate::say!(
+                "The chain has {0} transformations; at most {1} are allowed",
+                req.items.len(),
+                MAX_ITEMS
             ),
         ));
     }
@@ -111,12 +112,12 @@ fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldErro
             if matches!(item, Operation::Chain(_)) {
                 return Err(FieldError::new(
                     &format!("items.{}", k),
-                    format!("Transformation {}: a chain cannot contain another chain; paste its matrix instead", k + 1),
+                    crate::say!("Transformation {0}: a chain cannot contain another chain; paste its matrix instead", k + 1),
                 ));
             }
             let prefix = format!("items.{k}");
             input::readings_within(&prefix, || item.build(s))
-                .map_err(|e| e.within(&prefix, &format!("Transformation {}: ", k + 1)))
+                .map_err(|e| e.within(&prefix, Some(crate::say!("Transformation {0}", k + 1))))
         })
         .collect()
 }

@@ -49,8 +49,8 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
     if (bottom - glam::DVec4::W).abs().max_element() > AFFINE_TOL {
         return Err(FieldError::new(
             field,
-            format!(
-                "The bottom row is ({}, {}, {}, {}), not (0, 0, 0, 1): the matrix is projective, not affine, so it has no translation–rotation–scale–shear form",
+            crate::say!(
+                "The bottom row is ({0}, {1}, {2}, {3}), not (0, 0, 0, 1): the matrix is projective, not affine, so it has no translation–rotation–scale–shear form",
                 crate::text::format::number(bottom.x, crate::text::format::DEFAULT_PRECISION),
                 crate::text::format::number(bottom.y, crate::text::format::DEFAULT_PRECISION),
                 crate::text::format::number(bottom.z, crate::text::format::DEFAULT_PRECISION),
@@ -110,7 +110,7 @@ pub struct Decompose {
 impl Decompose {
     pub fn parse(req: &DecomposeRequest, s: &Settings) -> Result<Self, FieldError> {
         let m = crate::text::input::readings_within("of", || req.of.build(s))
-            .map_err(|e| e.within("of", ""))?
+            .map_err(|e| e.within("of", None))?
             .matrix;
         Ok(Decompose {
             m,

@@ -77,8 +77,8 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
     if is_singular(m) {
         return Err(FieldError::new(
             field,
-            format!(
-                "The matrix is singular (det M = {}): it flattens space onto a plane, a line or a point, so no inverse exists",
+            crate::say!(
+                "The matrix is singular (det M = {0}): it flattens space onto a plane, a line or a point, so no inverse exists",
                 crate::text::format::number_nonzero(m.determinant(), crate::text::format::DEFAULT_PRECISION)
             ),
         ));
@@ -101,7 +101,7 @@ pub struct Inverse<'a> {
 impl<'a> Inverse<'a> {
     pub fn parse(req: &'a InverseRequest, s: &Settings) -> Result<Self, FieldError> {
         let of = crate::text::input::readings_within("of", || req.of.parse(s))
-            .map_err(|e| e.within("of", ""))?;
+            .map_err(|e| e.within("of", None))?;
         let inv = invert(&of.matrix(), "of")?;
         Ok(Inverse { of, inv })
     }
@@ -124,7 +124,7 @@ impl Transformation for Inverse<'_> {
         let mut inner = b.sibling("of");
         self.of
             .explain(&mut inner)
-            .map_err(|e| e.within("of", ""))?;
+            .map_err(|e| e.within("of", None))?;
         for step in inner.finish().steps {
             b.push(step);
         }

@@ -39,7 +39,7 @@ fn read(req: &PivotRequest, s: &Settings) -> Result<Read, FieldError> {
     let axis = input::direction("axis", "The axis direction", &req.axis, s.unit)?;
     let pf = input::vec3(
         "pivot",
-        ["The pivot x", "The pivot y", "The pivot z"],
+        input::components(&"The pivot".into()),
         &req.pivot,
         s.unit,
     )?;

@@ -22,10 +22,10 @@ pub fn is_affine(m: &DMat4) -> bool {
     m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
 }
 
-fn projective_refusal(what: &str) -> FieldError {
+fn projective_refusal(what: &'static str) -> FieldError {
     FieldError::new(
         "m",
-        format!("M is projective (its bottom row is not 0 0 0 1), so {what}: use transform, which divides by w"),
+        crate::say!("M is projective (its bottom row is not 0 0 0 1), so {0}: use transform, which divides by w", crate::steps::sentence::Sentence::from(what)),
     )
 }
 

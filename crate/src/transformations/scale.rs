@@ -37,12 +37,17 @@ struct Read {
 }
 
 fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
-    let s = input::vec3("s", ["sx", "sy", "sz"], &req.s, settings.unit)?;
+    let s = input::vec3(
+        "s",
+        input::symbols(["sx", "sy", "sz"]),
+        &req.s,
+        settings.unit,
+    )?;
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         if s[i] == 0.0 {
             return Err(FieldError::new(
                 &format!("s.{}", axis),
-                format!("s{axis} is 0: scaling by 0 flattens every point onto a plane, so nothing can undo it (S has no inverse)"),
+                crate::say!("s{0} is 0: scaling by 0 flattens every point onto a plane, so nothing can undo it (S has no inverse)", *axis),
             ));
         }
     }
@@ -56,11 +61,7 @@ fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
         }
         (Some(f), _) => Some(input::vec3(
             "fixed",
-            [
-                "The fixed point x",
-                "The fixed point y",
-                "The fixed point z",
-            ],
+            input::components(&"The fixed point".into()),
             f,
             settings.unit,
         )?),

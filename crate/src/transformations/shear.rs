@@ -107,8 +107,8 @@ fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), Fie
             if flat {
                 return Err(FieldError::new(
                     "value",
-                    format!(
-                        "The shear angle θ is {}{}: cot θ is undefined there, because the sheared axis would lie flat on the other one (use 90° for no shear)",
+                    crate::say!(
+                        "The shear angle θ is {0}{1}: cot θ is undefined there, because the sheared axis would lie flat on the other one (use 90° for no shear)",
                         s.display.text(typed),
                         s.unit.text()
                     ),

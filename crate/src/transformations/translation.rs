@@ -35,7 +35,7 @@ pub struct Translation {
 
 impl Translation {
     pub fn parse(req: &TranslateRequest, s: &Settings) -> Result<Self, FieldError> {
-        let d = input::vec3("d", ["dx", "dy", "dz"], &req.d, s.unit)?;
+        let d = input::vec3("d", input::symbols(["dx", "dy", "dz"]), &req.d, s.unit)?;
         Ok(Translation {
             d,
             label: crate::formula!("T(#)", s.list(&d.to_array())),
