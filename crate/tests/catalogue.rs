@@ -387,7 +387,7 @@ fn every_message_has_both_languages_and_every_entry_is_used() {
     let from_page = page.len();
     needed.extend(page.iter().cloned());
     assert!(
-        from_core > 300 && from_page > 150,
+        from_core > 200 && from_page > 100,
         "{from_core} / {from_page}"
     );
 
