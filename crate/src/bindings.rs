@@ -306,6 +306,7 @@ pub fn copy_derivation(
     title: &str,
     given: JsValue,
     step: Option<u32>,
+    catalogue: JsValue,
 ) -> Result<String, JsValue> {
     use crate::text::document::{self, Computation};
     let c = match half {
@@ -321,5 +322,15 @@ pub fn copy_derivation(
     };
     let kind = document::Kind::parse(kind).map_err(|e| to_js(&e))?;
     let given: Vec<document::Given> = request(given)?;
-    document::copy(&c, kind, title, &given, step.map(|k| k as usize)).map_err(|e| to_js(&e))
+    // The language's templates (the page's Korean catalogue), or null for English.
+    let catalogue: Option<crate::steps::sentence::Catalogue> = request(catalogue)?;
+    document::copy(
+        &c,
+        kind,
+        title,
+        &given,
+        step.map(|k| k as usize),
+        catalogue.as_ref(),
+    )
+    .map_err(|e| to_js(&e))
 }

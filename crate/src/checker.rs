@@ -5,6 +5,8 @@
 //! reversed, degrees read as radians (or the reverse), the sign of the angle, another Euler
 //! order, a missing normalisation; a quaternion may also be the conjugate or written w first.
 
+use crate::say;
+use crate::steps::sentence::Sentence;
 use glam::{DMat4, DQuat};
 use serde::{Deserialize, Serialize};
 
@@ -84,12 +86,25 @@ pub enum Kind {
     Wrong,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
     pub kind: Kind,
-    pub message: String,
+    pub message: Sentence,
     /// The format the answer was read in.
     pub format: String,
+}
+
+impl Serialize for Verdict {
+    /// `{ kind, message, say, format }`: the English text and the sentence to translate.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut m = s.serialize_struct("Verdict", 4)?;
+        m.serialize_field("kind", &self.kind)?;
+        m.serialize_field("message", self.message.text())?;
+        m.serialize_field("say", &self.message)?;
+        m.serialize_field("format", &self.format)?;
+        m.end()
+    }
 }
 
 /// The numbers of a result, in reading order, and its shape.
@@ -184,16 +199,16 @@ fn negate_angles(op: &Operation) -> Operation {
     op
 }
 
-fn flipped_unit(o: &Options) -> (Options, &'static str) {
+fn flipped_unit(o: &Options) -> (Options, Sentence) {
     let mut f = *o;
     let text = match o.angle_unit {
         AngleUnit::Deg => {
             f.angle_unit = AngleUnit::Rad;
-            "the angles (in degrees) were read as radians"
+            Sentence::from("the angles (in degrees) were read as radians")
         }
         AngleUnit::Rad => {
             f.angle_unit = AngleUnit::Deg;
-            "the angles (in radians) were read as degrees"
+            Sentence::from("the angles (in radians) were read as degrees")
         }
     };
     (f, text)
@@ -204,7 +219,7 @@ fn transform_mistakes(
     req: &Request,
     want: &[f64],
     shape: (usize, usize),
-) -> Vec<(String, Vec<f64>)> {
+) -> Vec<(Sentence, Vec<f64>)> {
     let mut out = Vec::new();
     let main = |r: &Request| {
         operation::compute(r)
@@ -235,7 +250,7 @@ fn transform_mistakes(
         options: o,
         ..req.clone()
     }) {
-        out.push((format!("It looks as if {text}"), v));
+        out.push((say!("It looks as if {0}", text), v));
     }
     if let Some(v) = main(&Request {
         operation: negate_angles(&req.operation),
@@ -278,14 +293,14 @@ fn transform_mistakes(
                     ..req.clone()
                 }) {
                     out.push((
-                        format!(
-                            "The multiplication order is reversed: that is {} ({}), not {}",
+                        say!(
+                            "The multiplication order is reversed: that is {0} ({1}), not {2}",
                             rev.name(),
-                            if rev.intrinsic {
+                            Sentence::from(if rev.intrinsic {
                                 "intrinsic"
                             } else {
                                 "extrinsic"
-                            },
+                            }),
                             seq.name()
                         ),
                         v,
@@ -302,8 +317,8 @@ fn transform_mistakes(
                         ..req.clone()
                     }) {
                         out.push((
-                            format!(
-                                "That is another Euler order: {} rather than {}",
+                            say!(
+                                "That is another Euler order: {0} rather than {1}",
                                 other.name(),
                                 seq.name()
                             ),
@@ -367,7 +382,7 @@ fn transform_mistakes(
 }
 
 /// Candidate results of likely mistakes for a quaternion-half request.
-fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(String, Vec<f64>)> {
+fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec<f64>)> {
     let mut out = Vec::new();
     let (want, shape) = numbers(value);
     match value {
@@ -424,13 +439,13 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(String, Vec<f
             std::mem::discriminant(&n.value) == std::mem::discriminant(value)
                 && numbers(&n.value).1 == shape
         }) {
-            out.push((format!("It looks as if {text}"), numbers(&n.value).0));
+            out.push((say!("It looks as if {0}", text), numbers(&n.value).0));
         }
     }
     out
 }
 
-fn verdict(kind: Kind, message: impl Into<String>, format: Detected) -> Verdict {
+fn verdict(kind: Kind, message: impl Into<Sentence>, format: Detected) -> Verdict {
     Verdict {
         kind,
         message: message.into(),
@@ -482,7 +497,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
             })
             .collect();
         let named = |r: &crate::steps::Named, v: Verdict| Verdict {
-            message: format!("{} (compared with {})", v.message, result_name(&r.label)),
+            message: say!("{0} (compared with {1})", v.message, result_name(&r.label)),
             ..v
         };
         let mut first_wrong = None;
@@ -520,7 +535,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
 }
 
 /// A result's name for the student.
-fn result_name(label: &str) -> String {
+fn result_name(label: &str) -> Sentence {
     match label {
         "q" => "the quaternion q".into(),
         "R" => "the rotation matrix R".into(),
@@ -532,7 +547,7 @@ fn result_name(label: &str) -> String {
         "\\theta" => "the angle θ".into(),
         "\\mathbf{r}" => "the rotation vector r".into(),
         l if l.starts_with("(\\theta") => "the Euler angles".into(),
-        l => format!("the result {l}"),
+        l => say!("the result {0}", l),
     }
 }
 
@@ -569,7 +584,7 @@ fn judge(
     if got.len() != want.len() {
         return Ok(verdict(
             Kind::Wrong,
-            format!("The answer has {} numbers but the result has {} ({}×{}): check that the whole result is pasted", got.len(), want.len(), shape.0, shape.1),
+            say!("The answer has {0} numbers but the result has {1} ({2}×{3}): check that the whole result is pasted", got.len(), want.len(), shape.0, shape.1),
             f,
         ));
     }
@@ -580,7 +595,7 @@ fn judge(
         if matches(&got, &want, Some(dd)) {
             return Ok(verdict(
                 Kind::Rounded,
-                format!("Correct up to rounding to {dd} decimals."),
+                say!("Correct up to rounding to {0} decimals.", dd as usize),
                 f,
             ));
         }
@@ -633,7 +648,7 @@ fn judge(
             v
         };
         if matches(&got, &v, dec) {
-            return Ok(verdict(Kind::Mistake, format!("Not quite. {why}."), f));
+            return Ok(verdict(Kind::Mistake, say!("Not quite. {0}.", why), f));
         }
     }
     let c = compare(&got, &want).unwrap_or(Compare {
@@ -641,16 +656,21 @@ fn judge(
         at: 0,
     });
     let place = if shape.1 > 1 {
-        format!("row {}, column {}", c.at / shape.1 + 1, c.at % shape.1 + 1)
+        say!(
+            "row {0}, column {1}",
+            c.at / shape.1 + 1,
+            c.at % shape.1 + 1
+        )
     } else {
-        format!("entry {}", c.at + 1)
+        say!("entry {0}", c.at + 1)
     };
     Ok(verdict(
         Kind::Wrong,
-        format!(
-            "Not correct: the largest difference is {} at {place} (expected {}, got {}), and it matches none of the usual mistakes.",
+        say!(
+            "Not correct: the largest difference is {0} at {1} (expected {2}, got {3}), and it matches none of the usual mistakes.",
             // At the request's precision (and exact where the expected value is).
             req.options().display().text(c.worst),
+            place,
             req.options().display().text(want[c.at]),
             req.options().display().text(got[c.at])
         ),

@@ -135,6 +135,14 @@ fn set_all(v: &mut Value, to: &str) {
 
 /// The string literals of Rust source: their values (escapes read), comments skipped.
 fn rust_literals(src: &str) -> Vec<String> {
+    placed_literals(src)
+        .into_iter()
+        .map(|(_, _, v)| v)
+        .collect()
+}
+
+/// The string literals of Rust source with where each starts and ends (in chars).
+fn placed_literals(src: &str) -> Vec<(usize, usize, String)> {
     let mut out = Vec::new();
     let b: Vec<char> = src.chars().collect();
     let mut i = 0;
@@ -173,10 +181,12 @@ fn rust_literals(src: &str) -> Vec<String> {
                 .collect();
             let rest: String = b[j + 1..].iter().collect();
             let end = rest.find(&close).unwrap_or(rest.len());
-            out.push(rest[..end].to_owned());
+            let start = i;
             i = j + 1 + rest[..end].chars().count() + close.chars().count();
+            out.push((start, i, rest[..end].to_owned()));
         } else if c == '"' {
             let mut s = String::new();
+            let start = i;
             i += 1;
             while i < b.len() && b[i] != '"' {
                 if b[i] == '\\' {
@@ -203,8 +213,8 @@ fn rust_literals(src: &str) -> Vec<String> {
                 }
                 i += 1;
             }
-            out.push(s);
             i += 1;
+            out.push((start, i, s));
         } else {
             i += 1;
         }
@@ -244,6 +254,43 @@ fn say_templates(sources: &[(String, String)]) -> BTreeSet<String> {
     ids
 }
 
+/// The sentences of the core's source that no run above reaches (a diagnosis of the answer
+/// checker, a rare error): a prose literal made into a sentence (`"…".into()`,
+/// `Sentence::from("…")`, either phrase of `Sentence::from(if … { "…" } else { "…" })`) or given
+/// to `FieldError::new(field, "…")`. The tests of a file (after `#[cfg(test)]`) are not read.
+fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
+    let mut ids = BTreeSet::new();
+    for (_, src) in sources {
+        let src = src.split("#[cfg(test)]").next().unwrap_or("");
+        let chars: Vec<char> = src.chars().collect();
+        let text = |a: usize, b: usize| chars[a..b].iter().collect::<String>();
+        for (start, end, value) in placed_literals(src) {
+            let prose = value.contains(' ')
+                && !value.contains('\\')
+                && !value.contains('#')
+                && value.chars().any(|c| c.is_lowercase());
+            if !prose {
+                continue;
+            }
+            let after = text(end, chars.len().min(end + 8));
+            let before = text(start.saturating_sub(400), start);
+            let opened = |call: &str| before.rfind(call).map(|k| &before[k + call.len()..]);
+            let into = after.trim_start().starts_with(".into()");
+            let from = before.trim_end().ends_with("Sentence::from(")
+                || opened("Sentence::from(").is_some_and(|between| {
+                    let b = between.trim_start();
+                    (b.starts_with("if ") || b.starts_with("match ")) && !b.contains(';')
+                });
+            let field_error = opened("FieldError::new(")
+                .is_some_and(|between| between.len() < 160 && !between.contains(';'));
+            if into || from || field_error {
+                ids.insert(value);
+            }
+        }
+    }
+    ids
+}
+
 /// The page's own texts: `t('…')` / `t("…")` in its scripts, `data-i18n` elements of its HTML
 /// and the schema's labels, hints and titles.
 fn said_by_the_page() -> BTreeSet<String> {
@@ -256,18 +303,31 @@ fn said_by_the_page() -> BTreeSet<String> {
     }
     let html = read("web/index.html");
     for (k, _) in html.match_indices("data-i18n") {
-        let rest = &html[k..];
-        let (Some(open), Some(close)) = (rest.find('>'), rest.find('<')) else {
-            continue;
-        };
-        let rest2 = &rest[open + 1..];
-        let end = rest2.find('<').unwrap_or(0);
-        let _ = close;
-        let text = unescape_html(rest2[..end].trim());
-        if !text.is_empty() {
+        let tag_start = html[..k].rfind('<').unwrap();
+        let tag_end = k + html[k..].find('>').unwrap();
+        if html[k..].starts_with("data-i18n-label") {
+            // The element's aria-label.
+            let tag = &html[tag_start..tag_end];
+            let label = tag
+                .split("aria-label=\"")
+                .nth(1)
+                .and_then(|r| r.split('"').next());
+            ids.insert(unescape_html(
+                label.expect("data-i18n-label without an aria-label"),
+            ));
+        } else {
+            // The element's text (it holds nothing else).
+            let rest = &html[tag_end + 1..];
+            let text = unescape_html(rest[..rest.find('<').unwrap()].trim());
+            assert!(!text.is_empty(), "an empty data-i18n element");
             ids.insert(text);
         }
     }
+    let title = html
+        .split("<title>")
+        .nth(1)
+        .and_then(|r| r.split("</title>").next());
+    ids.insert(unescape_html(title.unwrap()));
     let schema: Value = serde_json::from_str(&read("web/src/schema.json")).unwrap();
     schema_texts(&schema, None, &mut ids);
     ids
@@ -285,20 +345,32 @@ fn unescape_html(s: &str) -> String {
 /// The schema's words: every `label`, `hint`, `title`, `name` and `t_label`, the second
 /// element of every `options` pair, and group names. Ids, tags and values are not words.
 fn schema_texts(v: &Value, key: Option<&str>, into: &mut BTreeSet<String>) {
-    const WORDS: [&str; 8] = [
-        "label", "hint", "title", "t_label", "name", "text", "labels", "note",
+    const WORDS: [&str; 10] = [
+        "label",
+        "hint",
+        "title",
+        "t_label",
+        "name",
+        "text",
+        "labels",
+        "note",
+        "short",
+        "shortest_label",
     ];
     match v {
         Value::Object(m) => {
             for (k, x) in m {
                 if k == "examples" {
-                    // Example names are words; their states are not.
-                    if let Value::Object(per_panel) = x {
-                        for list in per_panel.values() {
-                            for e in list.as_array().into_iter().flatten() {
-                                if let Some(n) = e.get(0).and_then(Value::as_str) {
-                                    into.insert(n.to_owned());
-                                }
+                    // [[panel, [[name, state], …]], …]: the names are words, the states not.
+                    for per_panel in x.as_array().into_iter().flatten() {
+                        for e in per_panel
+                            .get(1)
+                            .and_then(Value::as_array)
+                            .into_iter()
+                            .flatten()
+                        {
+                            if let Some(n) = e.get(0).and_then(Value::as_str) {
+                                into.insert(n.to_owned());
                             }
                         }
                     }
@@ -322,7 +394,10 @@ fn schema_texts(v: &Value, key: Option<&str>, into: &mut BTreeSet<String>) {
                 }
             }
         }
-        Value::String(s) if key.is_some_and(|k| WORDS.contains(&k)) && !s.is_empty() => {
+        Value::String(s)
+            if key.is_some_and(|k| WORDS.contains(&k) || k.ends_with("_label"))
+                && !s.is_empty() =>
+        {
             into.insert(s.clone());
         }
         _ => {}
@@ -330,6 +405,15 @@ fn schema_texts(v: &Value, key: Option<&str>, into: &mut BTreeSet<String>) {
 }
 
 fn js_t_calls(src: &str, into: &mut BTreeSet<String>) {
+    let code: String = src
+        .lines()
+        .filter(|l| {
+            let l = l.trim_start();
+            !(l.starts_with("//") || l.starts_with('*') || l.starts_with("/*"))
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let src = code.as_str();
     for (k, _) in src.match_indices("t(") {
         let before = src[..k].chars().last();
         if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == '.' || c == '$') {
@@ -383,6 +467,7 @@ fn every_message_has_both_languages_and_every_entry_is_used() {
     let mut needed = said_by_the_core();
     let from_core = needed.len();
     needed.extend(say_templates(&sources));
+    needed.extend(sentence_literals(&sources));
     let page = said_by_the_page();
     let from_page = page.len();
     needed.extend(page.iter().cloned());

@@ -10,7 +10,7 @@ use xform3d::transformations::matrix::rows;
 fn verdict(v: serde_json::Value) -> (Kind, String) {
     let r: CheckRequest = serde_json::from_value(v).expect("check request");
     let v = check(&r).unwrap();
-    (v.kind, v.message)
+    (v.kind, v.message.to_string())
 }
 
 fn text(m: &DMat4, numbers: Numbers, precision: u32) -> String {

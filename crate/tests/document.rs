@@ -39,7 +39,37 @@ fn copy(p: &Problem, kind: Kind, step: Option<usize>) -> Result<String, xform3d:
         &format!("{} — {}", p.panel, p.id),
         &given(),
         step,
+        None,
     )
+}
+
+/// The page's Korean catalogue (web/src/i18n/ko.json).
+fn korean() -> xform3d::steps::sentence::Catalogue {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../web/src/i18n/ko.json"
+    ))
+    .unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+/// Problem `p`'s derivation copied in Korean, as the page copies it in Korean (its title and
+/// the labels of its fields in Korean too).
+fn copy_korean(p: &Problem, kind: Kind, ko: &xform3d::steps::sentence::Catalogue) -> String {
+    let given: Vec<Given> = serde_json::from_value(serde_json::json!([
+        { "label": "각 θ", "text": "asin(0.5)", "field": "angle" },
+        { "label": "메모", "text": NASTY },
+    ]))
+    .unwrap();
+    document::copy(
+        &computation(p),
+        kind,
+        &format!("풀이 — {}", p.id),
+        &given,
+        None,
+        Some(ko),
+    )
+    .unwrap_or_else(|e| panic!("{}: {e}", p.id))
 }
 
 fn problems() -> Vec<Problem> {
@@ -101,6 +131,91 @@ fn the_reading_of_an_expression_is_copied_beside_what_was_typed() {
         doc.contains("- Angle θ: ` asin(0.5) ` (read as 30°)"),
         "{doc}"
     );
+}
+
+/// Every panel's derivation copied in Korean: every sentence in Korean (no sentence left in
+/// English), each course term glossed once, Hangul kept as it is, and the LaTeX document loads
+/// ko.TeX; the English copy loads no Korean package.
+#[test]
+fn every_panel_copies_its_derivation_in_korean() {
+    let ko = korean();
+    let hangul = |t: &str| t.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c));
+    for p in problems() {
+        for kind in [Kind::Latex, Kind::Markdown] {
+            let doc = copy_korean(&p, kind, &ko);
+            assert!(!doc.contains("[U+"), "{}: {doc}", p.id);
+            assert!(!doc.contains("[["), "{}: a term's markup left: {doc}", p.id);
+            for heading in ["풀이 과정", "결과"] {
+                assert!(doc.contains(heading), "{}: no {heading}: {doc}", p.id);
+            }
+            // Each step's sentence line (Markdown: "**title.** explanation") is Korean.
+            if kind == Kind::Markdown {
+                for line in doc
+                    .lines()
+                    .filter(|l| l.starts_with("**") || l.starts_with("1. **"))
+                {
+                    assert!(hangul(line), "{}: a step in English: {line}", p.id);
+                }
+            }
+            assert_eq!(
+                kind == Kind::Latex,
+                doc.contains("\\usepackage{kotex}"),
+                "{}",
+                p.id
+            );
+        }
+        let english = copy(&p, Kind::Latex, None).unwrap();
+        assert!(!english.contains("kotex") && !hangul(&english), "{}", p.id);
+    }
+    let seven = problems()
+        .into_iter()
+        .find(|p| p.id.starts_with("seven-matrix"))
+        .unwrap();
+    let doc = copy_korean(&seven, Kind::Markdown, &ko);
+    assert_eq!(doc.matches("(direction cosines)").count(), 1, "{doc}");
+}
+
+/// Compiles the 7-matrix and SQUAD derivations copied in Korean with pdflatex and ko.TeX (when
+/// XFORM3D_KOTEX=1: TeX Live's texlive-lang-korean is installed).
+#[test]
+fn pdflatex_compiles_the_korean_documents_with_kotex() {
+    if std::env::var("XFORM3D_KOTEX").as_deref() != Ok("1") {
+        println!(
+            "pdflatex with kotex: not run (set XFORM3D_KOTEX=1 with texlive-lang-korean installed)"
+        );
+        return;
+    }
+    let ko = korean();
+    let dir = std::env::temp_dir().join(format!("xform3d-kotex-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut compiled = 0;
+    for p in problems()
+        .iter()
+        .filter(|p| p.id.starts_with("seven-matrix") || p.panel == "interpolate")
+    {
+        let name = format!("{}-ko.tex", p.id);
+        std::fs::write(dir.join(&name), copy_korean(p, Kind::Latex, &ko)).unwrap();
+        let out = Command::new("pdflatex")
+            .args([
+                "-interaction=nonstopmode",
+                "-halt-on-error",
+                "-no-shell-escape",
+                &name,
+            ])
+            .current_dir(&dir)
+            .output()
+            .expect("pdflatex runs");
+        let log = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success() && !log.contains("! "),
+            "{}:\n{log}",
+            p.id
+        );
+        compiled += 1;
+    }
+    assert!(compiled >= 2);
+    println!("pdflatex with kotex: {compiled} Korean documents compiled");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -5,6 +5,7 @@
 //   ui:      how the page writes requests (the product p·q means, the Euler sequence panels start with)
 
 import { CONVENTIONS } from './operations.js';
+import { t } from './i18n.js';
 
 const listeners = new Set();
 const defaults = (fields) => Object.fromEntries(fields.map((f) => [f.id, f.value]));
@@ -32,5 +33,5 @@ export const store = {
 
 /** The text after an angle field's label. */
 export function unitText() {
-  return store.options.angle_unit === 'deg' ? '(degrees)' : '(radians)';
+  return store.options.angle_unit === 'deg' ? t('(degrees)') : t('(radians)');
 }

@@ -2,6 +2,7 @@
 // `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
+import { t, sayError } from './i18n.js';
 import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, formOf, holds, labelOf } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';
 import { store, unitText } from './conventions.js';
@@ -30,7 +31,7 @@ function fillFromPaste(kind, pasted) {
   const size = kind === 'matrix4' ? 4 : kind === 'matrix3' ? 3 : 0;
   if (kind === 'quat4') {
     const flat = p.cells.flat();
-    return flat.length === 4 && (n === 1 || m === 1) ? { value: flat } : { why: `q needs four numbers x, y, z, w; the ${p.format} has ${n}×${m}` };
+    return flat.length === 4 && (n === 1 || m === 1) ? { value: flat } : { why: t('q needs four numbers x, y, z, w; the {0} has {1}×{2}', t(p.format), String(n), String(m)) };
   }
   if (n === size && m === size) return { value: p.cells.map((r) => [...r]) };
   if (size === 4 && n === 3 && m === 3) {
@@ -75,7 +76,7 @@ function inputField(field, labelText, value, { angle = false, base, hint } = {})
 function textField(ed, f, field, v) {
   // An angle, or a number that is one while its `angle_when` holds (no condition: not an angle).
   const angle = f.kind === 'angle' || (Boolean(f.angle_when) && holds(f.angle_when, v));
-  const node = inputField(field, f.label, v[f.id], { angle, base: ed.base, hint: f.hint });
+  const node = inputField(field, t(f.label), v[f.id], { angle, base: ed.base, hint: f.hint && t(f.hint) });
   const input = node.querySelector('input');
   input.addEventListener('input', () => { v[f.id] = input.value; ed.changed(f); });
   return node;
@@ -99,7 +100,7 @@ function pasteBox(ed, f, field, v) {
         if (filled && filled.value) {
           v[target.id] = filled.value;
           v[f.id] = '';
-          ed.pasteNotes = { ...ed.pasteNotes, [f.id]: `Read as a ${p.format} (${p.cells.length}×${p.cells[0].length}) and filled in above.` };
+          ed.pasteNotes = { ...ed.pasteNotes, [f.id]: t('Read as a {0} ({1}×{2}) and filled in above.', t(p.format), String(p.cells.length), String(p.cells[0].length)) };
           ed.render();
           ed.changed(f);
           return;
@@ -111,7 +112,7 @@ function pasteBox(ed, f, field, v) {
     }
     ed.changed(f);
   });
-  wrap.append(el('label', { for: id }, f.label), area, note, errorSpan(field));
+  wrap.append(el('label', { for: id }, t(f.label)), area, note, errorSpan(field));
   return wrap;
 }
 
@@ -119,7 +120,7 @@ function pasteBox(ed, f, field, v) {
 function quaternion(ed, f, field, v) {
   const set = el('fieldset', { class: 'vec3 quat4' });
   const wxyz = store.options.quat_order === 'wxyz';
-  set.append(el('legend', {}, `${f.label} (${wxyz ? 'w, x, y, z' : 'x, y, z, w'})`));
+  set.append(el('legend', {}, `${t(f.label)} (${wxyz ? 'w, x, y, z' : 'x, y, z, w'})`));
   for (const i of wxyz ? [3, 0, 1, 2] : [0, 1, 2, 3]) {
     const part = 'xyzw'[i];
     const node = inputField(`${field}.${part}`, `${f.label.split(' ')[0]} ${part}`, v[f.id][i], { base: ed.base });
@@ -133,7 +134,7 @@ function quaternion(ed, f, field, v) {
 /** Three inputs: a vector (ids .x .y .z) or three Euler angles (ids .0 .1 .2, named by axis). */
 function triple(ed, f, field, v) {
   const set = el('fieldset', { class: 'vec3' });
-  set.append(el('legend', {}, f.label));
+  set.append(el('legend', {}, t(f.label)));
   const names = f.kind === 'vec3' ? f.names : ed.angleNames();
   ['x', 'y', 'z'].forEach((axis, i) => {
     const sub = f.kind === 'vec3' ? `${field}.${axis}` : `${field}.${i}`;
@@ -149,10 +150,10 @@ function choice(ed, f, field, v) {
   const id = domId(`${ed.base}-${field}`);
   const wrap = el('div', { class: 'field' });
   const select = el('select', { id, 'data-field': field });
-  for (const [value, text] of f.options) select.append(el('option', { value }, text));
+  for (const [value, text] of f.options) select.append(el('option', { value }, t(text)));
   select.value = v[f.id];
   select.addEventListener('change', () => { v[f.id] = select.value; ed.render(); ed.changed(f); });
-  wrap.append(el('label', { for: id }, f.label), select, errorSpan(field));
+  wrap.append(el('label', { for: id }, t(f.label)), select, errorSpan(field));
   return wrap;
 }
 
@@ -161,14 +162,14 @@ function choice(ed, f, field, v) {
 function grid(n) {
   return (ed, f, field, v) => {
     const set = el('fieldset', { class: 'matrix4' });
-    set.append(el('legend', {}, f.label));
+    set.append(el('legend', {}, t(f.label)));
     const cells = el('div', { class: `grid${n}` });
     for (let i = 0; i < n; i++) {
       for (let j = 0; j < n; j++) {
         const sub = `${field}.${i}.${j}`;
         const input = el('input', {
           id: domId(`${ed.base}-${sub}`), 'data-field': sub, autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false',
-          'aria-label': `row ${i + 1}, column ${j + 1}`,
+          'aria-label': t('row {0}, column {1}', String(i + 1), String(j + 1)),
         });
         input.value = v[f.id][i][j];
         input.addEventListener('input', () => { v[f.id][i][j] = input.value; ed.changed(f); });
@@ -245,7 +246,7 @@ export class OperationEditor {
     return [0, 1, 2].map((i) => {
       const l = seq[i].toLowerCase();
       const again = seq.slice(0, i).toLowerCase().includes(l);
-      return `θ${l}${again ? '′' : ''} (${['1st', '2nd', '3rd'][i]}, about ${seq[i]})`;
+      return t('θ{0} ({1}, about {2})', `${l}${again ? '′' : ''}`, [t('1st'), t('2nd'), t('3rd')][i], seq[i]);
     });
   }
 
@@ -278,13 +279,13 @@ export class ChoosableEditor {
     this.element = el('div', { class: 'choosable', 'data-error-for-box': prefix });
     const id = domId(`${base}-${prefix}-op`);
     this.select = el('select', { id, 'data-op-select': prefix });
-    for (const o of ITEM_OPS) this.select.append(el('option', { value: o }, OPERATIONS[o].title));
+    for (const o of ITEM_OPS) this.select.append(el('option', { value: o }, t(OPERATIONS[o].title)));
     // What to invert may be a whole chain (a chain's items cannot be chains themselves).
-    if (chain) this.select.append(el('option', { value: CHAIN.tag }, CHAIN.title));
+    if (chain) this.select.append(el('option', { value: CHAIN.tag }, t(CHAIN.title)));
     this.select.value = op;
     this.select.addEventListener('change', () => { this.build(this.select.value); this.onChange(); });
     const head = el('div', { class: 'choosable-head' });
-    head.append(el('label', { for: id }, label), this.select);
+    head.append(el('label', { for: id }, t(label)), this.select);
     if (extra) head.append(...extra);
     this.body = el('div', { class: 'choosable-body' });
     this.element.append(head, errorSpan(prefix), this.body);
@@ -333,10 +334,10 @@ export class ChainEditor {
     this.onChange = onChange;
     this.element = el('div', { class: 'chain' });
     this.list = el('ol', { class: 'chain-items' });
-    const add = el('button', { type: 'button', class: 'add' }, 'Add a transformation');
+    const add = el('button', { type: 'button', class: 'add' }, t('Add a transformation'));
     add.addEventListener('click', () => { this.items.push({ op: ITEM_OPS[0], values: undefined }); this.rebuild(); this.onChange(); });
     this.element.append(
-      el('p', { class: 'hint' }, this.field.hint),
+      el('p', { class: 'hint' }, t(this.field.hint)),
       this.list,
       errorSpan(this.fid()),
       add,
@@ -348,10 +349,10 @@ export class ChainEditor {
 
   rebuild() {
     this.editors = this.items.map((item, k) => {
-      const up = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} up` }, '↑');
-      const down = el('button', { type: 'button', 'aria-label': `Move item ${k + 1} down` }, '↓');
-      const remove = el('button', { type: 'button', 'aria-label': `Remove item ${k + 1}` }, '✕');
-      const ed = new ChoosableEditor({ prefix: `${this.fid()}.${k}`, base: this.base, op: item.op, label: `${this.field.label}${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
+      const up = el('button', { type: 'button', 'aria-label': t('Move item {0} up', String(k + 1)) }, '↑');
+      const down = el('button', { type: 'button', 'aria-label': t('Move item {0} down', String(k + 1)) }, '↓');
+      const remove = el('button', { type: 'button', 'aria-label': t('Remove item {0}', String(k + 1)) }, '✕');
+      const ed = new ChoosableEditor({ prefix: `${this.fid()}.${k}`, base: this.base, op: item.op, label: `${t(this.field.label)}${k + 1}`, onChange: () => { this.capture(); this.onChange(); }, extra: [up, down, remove] });
       if (item.values) ed.build(item.op, item.values);
       const swap = (a, b) => {
         this.capture();
@@ -412,7 +413,7 @@ export class PointsEditor {
   }
 
   render() {
-    const legend = el('legend', {}, 'Points p to transform (p′ = M·p)');
+    const legend = el('legend', {}, t('Points p to transform (p′ = M·p)'));
     const rows = this.points.map((p, i) => {
       const row = el('div', { class: 'point-row' });
       ['x', 'y', 'z'].forEach((axis, j) => {
@@ -422,15 +423,15 @@ export class PointsEditor {
         input.addEventListener('input', () => { this.points[i][j] = input.value; this.onChange(); });
         row.append(node);
       });
-      const remove = el('button', { type: 'button', 'aria-label': `Remove point ${i + 1}` }, '✕');
+      const remove = el('button', { type: 'button', 'aria-label': t('Remove point {0}', String(i + 1)) }, '✕');
       remove.addEventListener('click', () => { this.points.splice(i, 1); this.render(); this.onChange(); });
       row.append(remove);
       return row;
     });
-    const add = el('button', { type: 'button', class: 'add' }, 'Add a point');
+    const add = el('button', { type: 'button', class: 'add' }, t('Add a point'));
     add.addEventListener('click', () => { this.points.push(['0', '0', '0']); this.render(); this.onChange(); });
     const pasteId = `${this.base}-points-paste`;
-    const paste = el('textarea', { id: pasteId, rows: '2', spellcheck: 'false', 'data-testid': 'points-paste', placeholder: '1 2 3\n4 5 6   or   [[1, 2, 3], [4, 5, 6]]' });
+    const paste = el('textarea', { id: pasteId, rows: '2', spellcheck: 'false', 'data-testid': 'points-paste', placeholder: t('1 2 3\n4 5 6   or   [[1, 2, 3], [4, 5, 6]]') });
     const note = el('span', { class: 'hint', role: 'status' });
     paste.addEventListener('input', () => {
       if (!paste.value.trim() || !readPaste) return;
@@ -438,17 +439,17 @@ export class PointsEditor {
         const p = readPaste(paste.value);
         const c = p.cells.map((r, i) => r.map((t, j) => cellText(t, p.rows[i][j])));
         const rows = c[0].length === 3 ? c : c.length === 3 ? c[0].map((_, j) => c.map((r) => r[j])) : null;
-        if (!rows) { note.textContent = 'Points need three coordinates each (one point per row).'; return; }
+        if (!rows) { note.textContent = t('Points need three coordinates each (one point per row).'); return; }
         this.points = rows.map((r) => [...r]);
-        note.textContent = `Read ${rows.length} point(s) as a ${p.format}.`;
+        note.textContent = t('Read {0} point(s) as a {1}.', String(rows.length), t(p.format));
         this.render();
         this.onChange();
       } catch (err) {
-        note.textContent = err && err.message ? err.message : String(err);
+        note.textContent = sayError(err);
       }
     });
     const pasteField = el('div', { class: 'field wide' });
-    pasteField.append(el('label', { for: pasteId }, 'or paste points (any format)'), paste, note);
+    pasteField.append(el('label', { for: pasteId }, t('or paste points (any format)')), paste, note);
     this.pasteField = this.pasteField || pasteField;
     this.element.replaceChildren(legend, ...rows, errorSpan('points'), add, this.pasteField);
   }

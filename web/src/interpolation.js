@@ -2,6 +2,7 @@
 // the steps at t, and the LERP / SLERP / SQUAD curves (angle turned and angular speed against t)
 // drawn as SVG from the core's numbers. One wasm call per edit.
 import { el } from './render.js';
+import { t } from './i18n.js';
 import { OperationEditor } from './editor.js';
 import { cleanValues, limit } from './state.js';
 import { INTERPOLATION, KEYFRAMES } from './operations.js';
@@ -17,7 +18,7 @@ function svg(tag, attrs = {}, text) {
 }
 
 /** A line chart of one quantity of the three curves, with a marker at t. */
-export function chart(curves, key, title, unit, t) {
+export function chart(curves, key, title, unit, now) {
   const W = 320, H = 180, L = 44, R = 8, T = 22, B = 26;
   const all = curves.flatMap((c) => c[key]);
   let lo = Math.min(0, ...all), hi = Math.max(...all);
@@ -26,7 +27,7 @@ export function chart(curves, key, title, unit, t) {
   lo -= pad; hi += pad;
   const x = (v) => L + v * (W - L - R);
   const y = (v) => T + (1 - (v - lo) / (hi - lo)) * (H - T - B);
-  const root = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'chart', role: 'img', 'aria-label': `${title} against t for LERP, SLERP and SQUAD`, 'data-testid': `chart-${key}` });
+  const root = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'chart', role: 'img', 'aria-label': t('{0} against t for LERP, SLERP and SQUAD', title), 'data-testid': `chart-${key}` });
   root.append(svg('text', { x: L, y: 14, class: 'chart-title' }, `${title} (${unit})`));
   root.append(svg('line', { x1: L, y1: y(lo), x2: W - R, y2: y(lo), class: 'axis' }));
   root.append(svg('line', { x1: L, y1: T, x2: L, y2: H - B, class: 'axis' }));
@@ -36,7 +37,7 @@ export function chart(curves, key, title, unit, t) {
     const d = c.t.map((tv, i) => `${i ? 'L' : 'M'}${x(tv).toFixed(2)},${y(c[key][i]).toFixed(2)}`).join('');
     root.append(svg('path', { d, class: `curve ${c.method}`, stroke: COLORS[c.method], fill: 'none', 'data-method': c.method }));
   }
-  root.append(svg('line', { x1: x(t), y1: T, x2: x(t), y2: H - B, class: 'marker' }));
+  root.append(svg('line', { x1: x(now), y1: T, x2: x(now), y2: H - B, class: 'marker' }));
   return root;
 }
 
@@ -44,8 +45,8 @@ export function chart(curves, key, title, unit, t) {
 export function legend(curves) {
   const ul = el('ul', { class: 'legend' });
   const drawn = new Set(curves.map((c) => c.method));
-  for (const [m, label] of [['lerp', 'LERP (normalised)'], ['slerp', 'SLERP'], ['squad', 'SQUAD']]) {
-    const li = el('li', { class: `legend-${m}` }, drawn.has(m) ? label : `${label}: not drawn (see the warning)`);
+  for (const [m, label] of [['lerp', t('LERP (normalised)')], ['slerp', t('SLERP')], ['squad', t('SQUAD')]]) {
+    const li = el('li', { class: `legend-${m}` }, drawn.has(m) ? label : t('{0}: not drawn (see the warning)', label));
     ul.append(li);
   }
   return ul;
@@ -62,11 +63,11 @@ export class InterpolationEditor {
     this.element = el('div', { class: 'interpolation' });
     this.keys = KEY_DEFAULTS.map((k) => ({ ...k }));
     this.list = el('ol', { class: 'keys' });
-    const add = el('button', { type: 'button', class: 'add' }, 'Add a keyframe');
+    const add = el('button', { type: 'button', class: 'add' }, t('Add a keyframe'));
     add.addEventListener('click', () => { this.capture(); this.keys.push({ kind: Object.keys(KEYFRAMES)[0] }); this.rebuild(); onChange(); });
     const tId = `${base}-t`;
     this.t = el('input', { id: tId, 'data-field': 't', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: INTERPOLATION.t });
-    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: INTERPOLATION.t, 'aria-label': 't slider' });
+    this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: INTERPOLATION.t, 'aria-label': t('t slider') });
     this.slider.addEventListener('input', () => { this.t.value = this.slider.value; onChange(); });
     // Arrow keys move t by 0.01 (the step); Page Up and Page Down by 0.1.
     this.slider.addEventListener('keydown', (e) => {
@@ -79,18 +80,18 @@ export class InterpolationEditor {
     });
     this.t.addEventListener('input', () => { const v = Number(this.t.value); if (v >= 0 && v <= 1) this.slider.value = String(v); onChange(); });
     const tField = el('div', { class: 'field' });
-    tField.append(el('label', { for: tId }, INTERPOLATION.t_label), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
+    tField.append(el('label', { for: tId }, t(INTERPOLATION.t_label)), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
     const seqId = `${base}-sequence`;
     this.sequence = el('input', { id: seqId, 'data-field': 'sequence', value: INTERPOLATION.sequence });
     this.sequence.addEventListener('input', onChange);
     const seqField = el('div', { class: 'field' });
-    seqField.append(el('label', { for: seqId }, INTERPOLATION.sequence_label), this.sequence, el('span', { class: 'field-error', 'data-error-for': 'sequence', role: 'alert' }));
+    seqField.append(el('label', { for: seqId }, t(INTERPOLATION.sequence_label)), this.sequence, el('span', { class: 'field-error', 'data-error-for': 'sequence', role: 'alert' }));
     const shortId = `${base}-shortest`;
     this.shortest = el('input', { id: shortId, type: 'checkbox' });
     this.shortest.checked = INTERPOLATION.shortest;
     this.shortest.addEventListener('change', onChange);
     const shortField = el('div', { class: 'field checkbox' });
-    shortField.append(this.shortest, el('label', { for: shortId }, INTERPOLATION.shortest_label));
+    shortField.append(this.shortest, el('label', { for: shortId }, t(INTERPOLATION.shortest_label)));
     const controls = el('div', { class: 'editor' });
     controls.append(tField, seqField, shortField);
     this.element.append(this.list, el('span', { class: 'field-error', 'data-error-for': 'keys', role: 'alert' }), add, controls);
@@ -102,13 +103,13 @@ export class InterpolationEditor {
       const wrap = el('li', { class: 'key' });
       const id = `${this.base}-keys-${i}-kind`;
       const select = el('select', { id });
-      for (const f of Object.values(KEYFRAMES)) select.append(el('option', { value: f.tag }, f.title));
+      for (const f of Object.values(KEYFRAMES)) select.append(el('option', { value: f.tag }, t(f.title)));
       select.value = k.kind;
       select.addEventListener('change', () => { this.capture(); this.keys[i] = { kind: select.value }; this.rebuild(); this.onChange(); });
-      const remove = el('button', { type: 'button', 'aria-label': `Remove keyframe ${i + 1}` }, '✕');
+      const remove = el('button', { type: 'button', 'aria-label': t('Remove keyframe {0}', String(i + 1)) }, '✕');
       remove.addEventListener('click', () => { this.capture(); this.keys.splice(i, 1); this.rebuild(); this.onChange(); });
       const head = el('div', { class: 'choosable-head' });
-      head.append(el('label', { for: id }, `Keyframe ${i + 1}`), select, remove);
+      head.append(el('label', { for: id }, t('Keyframe {0}', String(i + 1))), select, remove);
       const ed = new OperationEditor({ form: KEYFRAMES[k.kind], prefix: `keys.${i}`, base: this.base, values: k.values, onChange: this.onChange });
       wrap.append(head, el('span', { class: 'field-error', 'data-error-for': `keys.${i}`, role: 'alert' }), ed.element);
       return { wrap, ed, kind: () => this.keys[i].kind };

@@ -9,6 +9,7 @@ import { store } from './conventions.js';
 import { PANELS, GROUPS, CONVENTIONS, panelTitle } from './operations.js';
 import { Panel } from './panel.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
+import { t, initialLanguage, setLanguage, onLanguage, language, LANGUAGES, glossary, loadCatalogue } from './i18n.js';
 
 // The conventions bar's store (conventions.js): read here, written only through store.set.
 const { options, ui } = store;
@@ -34,10 +35,13 @@ function fillChoices() {
   for (const f of [...CONVENTIONS.options, ...CONVENTIONS.ui, CONVENTIONS.copy]) {
     const id = ids[f.id];
     const label = f.kind === 'checkbox' ? document.getElementById(`${id}-text`) : document.querySelector(`label[for="${id}"]`);
-    label.textContent = f.label;
-    if (f.hint) document.getElementById(`${id}-hint`).textContent = f.hint;
+    label.textContent = t(f.label);
+    if (f.hint) document.getElementById(`${id}-hint`).textContent = t(f.hint);
     if (f.kind !== 'select') continue;
-    document.getElementById(id).replaceChildren(...f.options.map(([value, text]) => el('option', { value }, text)));
+    const select = document.getElementById(id);
+    const chosen = select.value;
+    select.replaceChildren(...f.options.map(([value, text]) => el('option', { value }, t(text))));
+    if (chosen) select.value = chosen;
   }
   const precision = document.getElementById('opt-precision');
   precision.max = String(limit('precision_max'));
@@ -61,7 +65,7 @@ function loadExtra() {
 }
 
 function extraFailed(err) {
-  return { field: 'request', message: `This part of the calculator could not be loaded (${err && err.message ? err.message : err}); check the connection and try again.` };
+  return { field: 'request', message: t('This part of the calculator could not be loaded ({0}); check the connection and try again.', err && err.message ? err.message : String(err)) };
 }
 
 /** Puts `text` on the clipboard (and in the copied box, to see it), and says so on the button. */
@@ -71,9 +75,9 @@ async function writeCopy(text, button) {
   out.textContent = text;
   try {
     await navigator.clipboard.writeText(text);
-    button.textContent = 'Copied';
+    button.textContent = t('Copied');
   } catch {
-    button.textContent = 'Copy failed: the text is shown below';
+    button.textContent = t('Copy failed: the text is shown below');
   }
   setTimeout(() => { button.textContent = idle; }, 1500);
 }
@@ -101,7 +105,10 @@ async function copyDerivation(panel, button, step) {
   const kind = copy.format === 'markdown' ? 'markdown' : 'latex';
   try {
     const m = await loadExtra().catch((err) => { throw extraFailed(err); });
-    const text = m.copyDerivation(last.half, last.request, kind, panel.title, panel.givens(), step);
+    // In Korean, the core writes the sentences from the page's catalogue (and a LaTeX document
+    // loads ko.TeX); the title and the givens' labels are the panel's, as shown.
+    const catalogue = language() === 'en' ? null : await loadCatalogue();
+    const text = m.copyDerivation(last.half, last.request, kind, panel.title, panel.givens(), step, catalogue);
     await writeCopy(text, button);
   } catch (err) {
     panel.renderError(err);
@@ -195,7 +202,7 @@ function check(panel, answer) {
   const last = computed.get(panel);
   if (!last) return;
   if (!extra) {
-    panel.renderVerdict({ pending: 'Loading the answer checker…' });
+    panel.renderVerdict({ pending: t('Loading the answer checker…') });
     loadExtra().then(() => panel.runCheck(), (err) => panel.renderVerdict(extraFailed(err)));
     return;
   }
@@ -250,16 +257,16 @@ function buildOptions() {
     const id = SPECS.has(currentPanel()) ? currentPanel() : PANELS[0].id;
     // The link is copied, not left in the address bar: a link there would win over later edits
     // at the next reload.
-    const url = new URL(permalink(id, { ...panelFor(id).getState(), options, ui }), location.href).href;
+    const url = new URL(permalink(id, { ...panelFor(id).getState(), options, ui, lang: language() }), location.href).href;
     document.getElementById('copied').textContent = url;
-    let said = 'Link copied';
+    let said = t('Link copied');
     try {
       await navigator.clipboard.writeText(url);
     } catch {
-      said = 'Link shown below (copying was refused)';
+      said = t('Link shown below (copying was refused)');
     }
     linkButton.textContent = said;
-    setTimeout(() => { linkButton.textContent = 'Permalink'; }, 2000);
+    setTimeout(() => { linkButton.textContent = t('Permalink'); }, 2000);
   });
   document.getElementById('reset').addEventListener('click', () => {
     // Undoable: the inputs are kept aside until the page has been reloaded once.
@@ -353,12 +360,12 @@ function currentPanel() {
 /** The conventions bar, closed, as one line: what every panel currently assumes. */
 function summarise() {
   const parts = [
-    options.angle_unit === 'deg' ? 'degrees' : 'radians',
+    options.angle_unit === 'deg' ? t('degrees') : t('radians'),
     options.quat_order === 'xyzw' ? 'x y z w' : 'w x y z',
-    ui.product === 'hamilton' ? 'Hamilton' : "the lecture's qq′",
+    ui.product === 'hamilton' ? t('Hamilton') : t("the lecture's qq′"),
     ui.sequence,
-    options.exact ? 'exact' : 'decimals only',
-    `${options.precision} decimals`,
+    options.exact ? t('exact') : t('decimals only'),
+    t('{0} decimals', String(options.precision)),
   ];
   document.getElementById('conventions-summary').textContent = parts.join(' · ');
 }
@@ -383,13 +390,13 @@ function applyHash() {
   try {
     parsed = readHash(location.hash);
   } catch (err) {
-    notice(`This link could not be read (${err.message}), so the defaults are shown.`);
+    notice(t('This link could not be read ({0}), so the defaults are shown.', err.message));
     return;
   }
   if (!parsed.state) return;
   const panel = panelFor(parsed.panel);
   try {
-    if (!panel) throw new Error(`there is no panel “${String(parsed.panel).slice(0, 40)}”`);
+    if (!panel) throw new Error(t('there is no panel “{0}”', String(parsed.panel).slice(0, 40)));
     setOptions(parsed.state.options || {});
     setUi(parsed.state.ui || {});
     panel.setState(parsed.state);
@@ -400,7 +407,7 @@ function applyHash() {
     history.replaceState(null, '', `#${parsed.panel}`);
     remember(panel);
   } catch (err) {
-    notice(`This link could not be read (${err.message}), so the defaults are shown.`);
+    notice(t('This link could not be read ({0}), so the defaults are shown.', err.message));
   }
 }
 
@@ -428,7 +435,7 @@ function offerUndo() {
   }
   if (!before) return;
   const box = document.getElementById('notice');
-  const undo = el('button', { type: 'button', 'data-testid': 'undo-reset' }, 'Undo the reset');
+  const undo = el('button', { type: 'button', 'data-testid': 'undo-reset' }, t('Undo the reset'));
   undo.addEventListener('click', () => {
     try {
       saveLocal(JSON.parse(before));
@@ -437,7 +444,7 @@ function offerUndo() {
     }
     location.reload();
   });
-  box.replaceChildren("Every panel was reset to the lecture's examples. ", undo);
+  box.replaceChildren(`${t("Every panel was reset to the lecture's examples.")} `, undo);
   box.hidden = false;
 }
 
@@ -471,6 +478,105 @@ function keysRow() {
   });
 }
 
+/** The menu, grouped as the lecture groups its topics (each group named for screen readers);
+ * each link's full name on hover. Drawn again in a new language. */
+function buildNav() {
+  const nav = document.getElementById('panels-nav');
+  const groups = new Map(GROUPS.map(([id, name]) => {
+    const g = el('div', { class: 'group', role: 'group', 'aria-label': t(name) });
+    g.append(el('span', { class: 'group-name', 'aria-hidden': 'true' }, t(name)));
+    return [id, g];
+  }));
+  const current = tabs.size ? currentPanel() : null;
+  tabs.clear();
+  for (const p of PANELS) {
+    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: t(panelTitle(p)) }, t(p.short));
+    if (current !== null) tab.setAttribute('aria-current', p.id === current ? 'page' : 'false');
+    tabs.set(p.id, tab);
+    groups.get(p.group).append(tab);
+  }
+  nav.replaceChildren(...groups.values());
+}
+
+/** The page's own texts in index.html (marked data-i18n; aria-labels marked data-i18n-label),
+ * from their English. */
+function translateStatic() {
+  for (const node of document.querySelectorAll('[data-i18n]')) {
+    if (node.dataset.en === undefined) node.dataset.en = node.textContent.replace(/\s+/g, ' ').trim();
+    node.textContent = t(node.dataset.en);
+  }
+  for (const node of document.querySelectorAll('[data-i18n-label]')) {
+    if (node.dataset.enLabel === undefined) node.dataset.enLabel = node.getAttribute('aria-label');
+    node.setAttribute('aria-label', t(node.dataset.enLabel));
+  }
+  if (document.documentElement.dataset.enTitle === undefined) document.documentElement.dataset.enTitle = document.title;
+  document.title = t(document.documentElement.dataset.enTitle);
+}
+
+/** The glossary (English ↔ Korean), filled when it is first opened (Korean's catalogue is
+ * fetched then, in English too). */
+function glossaryBox() {
+  const box = document.getElementById('glossary');
+  const fill = async () => {
+    await loadCatalogue();
+    const head = el('tr');
+    head.append(el('th', { scope: 'col' }, 'English'), el('th', { scope: 'col' }, '한국어'));
+    const rows = glossary().map(([ko, en]) => {
+      const tr = el('tr');
+      tr.append(el('td', { lang: 'en' }, en), el('td', { lang: 'ko' }, ko));
+      return tr;
+    });
+    const table = el('table', { 'data-testid': 'glossary-table' });
+    const thead = el('thead');
+    thead.append(head);
+    const tbody = el('tbody');
+    tbody.append(...rows);
+    table.append(thead, tbody);
+    document.getElementById('glossary-body').replaceChildren(table);
+  };
+  box.addEventListener('toggle', () => { if (box.open) fill().catch(() => {}); });
+  document.getElementById('glossary-open').addEventListener('click', () => {
+    box.open = true;
+    box.scrollIntoView({ block: 'start' });
+  });
+}
+
+/** The language switch in the header: every text changes in place, the inputs stay. */
+function languageSwitch() {
+  const select = document.getElementById('lang');
+  select.replaceChildren(...LANGUAGES.map(([id, name]) => el('option', { value: id, lang: id }, name)));
+  select.value = language();
+  select.addEventListener('change', () => {
+    setLanguage(select.value).catch((err) => notice(String(err)));
+  });
+  onLanguage(() => {
+    select.value = language();
+    translateStatic();
+    fillChoices();
+    summarise();
+    buildNav();
+    rebuildPanels();
+  });
+}
+
+/** Every panel built so far, built again in the language now in use, with its inputs (and the
+ * answer being checked); the one shown is computed again, the others when next shown. */
+function rebuildPanels() {
+  const kept = [...panels].map(([id, p]) => [id, p.getState(), p.answer ? p.answer.value : '']);
+  for (const p of panels.values()) p.section.remove();
+  panels.clear();
+  for (const [id, state, answer] of kept) {
+    const p = panelFor(id);
+    try {
+      p.setState(state);
+    } catch {
+      // Cannot happen (the state is the panel's own); the panel keeps its defaults.
+    }
+    if (p.answer) p.answer.value = answer;
+  }
+  if (document.body.dataset.ready) show(currentPanel());
+}
+
 async function start() {
   const status = document.getElementById('status');
   // The math font (style.css) is fetched while the core loads, not at the first formula: the
@@ -478,27 +584,26 @@ async function start() {
   document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
   // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
   const ready = init();
+  // The language: a permalink's, else the one chosen before, else the browser's (Korean's
+  // catalogue is fetched beside the core).
+  let linked;
+  try {
+    linked = (readHash(location.hash).state || {}).lang;
+  } catch {
+    linked = undefined;
+  }
+  await setLanguage(initialLanguage(linked), { keep: false }).catch(() => setLanguage('en', { keep: false }));
+  translateStatic();
   fillChoices();
   setOptions({});
   setUi({});
-  const nav = document.getElementById('panels-nav');
-  // The menu, grouped as the lecture groups its topics (each group named for screen readers);
-  // each link's full name on hover.
-  const groups = new Map(GROUPS.map(([id, name]) => {
-    const g = el('div', { class: 'group', role: 'group', 'aria-label': name });
-    g.append(el('span', { class: 'group-name', 'aria-hidden': 'true' }, name));
-    nav.append(g);
-    return [id, g];
-  }));
-  for (const p of PANELS) {
-    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: panelTitle(p) }, p.short);
-    tabs.set(p.id, tab);
-    groups.get(p.group).append(tab);
-  }
+  buildNav();
+  languageSwitch();
+  glossaryBox();
   try {
     await ready;
   } catch (err) {
-    status.textContent = `The calculator could not start: ${err}`;
+    status.textContent = t('The calculator could not start: {0}', String(err));
     return;
   }
   status.remove();

@@ -3,6 +3,7 @@
 // the core: the controller (main.js) binds to its events (`bind`) and gives it what to draw
 // (`render`, `renderError`, `renderVerdict`). Nothing typed is ever inserted as HTML.
 import { el, showDerivation } from './render.js';
+import { t, say, sayError, withTerms } from './i18n.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor } from './editor.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 import { EXAMPLES, formOf, panelTitle } from './operations.js';
@@ -63,10 +64,16 @@ const NO_HANDLERS = {
 export class Panel {
   /** `spec` is the schema's panel: its id, the tag of its operation, its half and group. */
   constructor(spec) {
+    // The course's terms glossed by the panel's form (the derivation glosses the rest, once).
+    this.terms = new Set();
+    withTerms(this.terms, () => this.build(spec));
+  }
+
+  build(spec) {
     this.spec = spec;
     this.id = spec.id;
     this.half = spec.half;
-    this.title = panelTitle(spec);
+    this.title = t(panelTitle(spec));
     this.handlers = NO_HANDLERS;
     this.section = el('section', { class: 'panel', id: `panel-${spec.id}`, 'aria-labelledby': `title-${spec.id}`, hidden: '' });
     this.section.append(el('h2', { id: `title-${spec.id}` }, this.title));
@@ -128,8 +135,8 @@ export class Panel {
   examplesMenu(examples) {
     const id = `${this.id}-preset`;
     const select = el('select', { id, 'data-testid': 'preset' });
-    select.append(el('option', { value: '' }, 'Choose a worked example…'));
-    examples.forEach(([name], i) => select.append(el('option', { value: String(i) }, name)));
+    select.append(el('option', { value: '' }, t('Choose a worked example…')));
+    examples.forEach(([name], i) => select.append(el('option', { value: String(i) }, t(name))));
     // A click or a tap applies the example at once; arrow keys on the closed list only move the
     // choice (Chromium would fire change on each), applied with Enter or on leaving the list.
     let moved = false;
@@ -146,10 +153,10 @@ export class Panel {
       select.value = '';
       this.handlers.example(this, chosen[1]);
       // Which example is on the page, until the inputs are edited.
-      this.exampleLoaded.textContent = `Showing the lecture example: ${chosen[0]}`;
+      this.exampleLoaded.textContent = t('Showing the lecture example: {0}', t(chosen[0]));
     });
     const wrap = el('div', { class: 'presets' });
-    wrap.append(el('label', { for: id }, 'Lecture examples'), select, this.exampleLoaded);
+    wrap.append(el('label', { for: id }, t('Lecture examples')), select, this.exampleLoaded);
     return wrap;
   }
 
@@ -162,16 +169,20 @@ export class Panel {
   }
 
   /** A computed derivation (and, for the interpolation, its curves), drawn in place. */
-  render(d, { operation, curves } = {}) {
+  render(d, extras = {}) {
+    withTerms(new Set(this.terms), () => this.draw(d, extras));
+  }
+
+  draw(d, { operation, curves } = {}) {
     this.clearErrors();
     this.showReadings(d.readings);
     this.lastDerivation = d;
     if (curves) {
-      const t = this.tValue();
+      const now = this.tValue();
       this.lastCurves = curves;
-      if (this.view) this.view.updatePaths(curves, t);
+      if (this.view) this.view.updatePaths(curves, now);
       const charts = el('div', { class: 'charts' });
-      charts.append(chart(curves, 'angle', 'Angle turned from keyframe 1', '°', t), chart(curves, 'speed', 'Angular speed', '°/unit t', t), legend(curves));
+      charts.append(chart(curves, 'angle', t('Angle turned from keyframe 1'), '°', now), chart(curves, 'speed', t('Angular speed'), t('°/unit t'), now), legend(curves));
       showDerivation(this.output, d, this.copyActions(), { before: [charts] });
       return;
     }
@@ -185,7 +196,7 @@ export class Panel {
    * last good result stays, dimmed. */
   renderError(err) {
     const field = err && typeof err === 'object' && 'field' in err ? String(err.field) : 'request';
-    const message = err && typeof err === 'object' && 'message' in err ? String(err.message) : String(err);
+    const message = sayError(err);
     const root = this.section;
     this.clearErrors();
     let target = null;
@@ -221,7 +232,7 @@ export class Panel {
       const span = el('span', { class: 'reading', 'data-reading-for': r.field, 'data-testid': 'reading' });
       const field = input.closest('.field');
       if (field) {
-        span.textContent = r.shown;
+        span.textContent = r.say ? say(r.say) : r.shown;
         field.append(span);
       } else {
         const box = input.closest('fieldset');
@@ -248,7 +259,7 @@ export class Panel {
 
   /** The inputs as one line, for paper (the print stylesheet shows it instead of the form). */
   writeStatement() {
-    const text = `Given: ${this.givens().map((g) => `${g.label} = ${g.text}`).join(', ')}`;
+    const text = t('Given: {0}', this.givens().map((g) => `${g.label} = ${g.text}`).join(', '));
     if (this.statement.textContent !== text) this.statement.textContent = text;
   }
 
@@ -258,7 +269,7 @@ export class Panel {
     const request = operation ? snippetRequest(d, operation) : null;
     if (!request) return [];
     const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
-    box.append(el('summary', {}, 'Reproduce in scipy, glam or three.js'));
+    box.append(el('summary', {}, t('Reproduce in scipy, glam or three.js')));
     box.addEventListener('toggle', () => {
       if (!box.open || box.dataset.filled) return;
       box.dataset.filled = 'true';
@@ -267,7 +278,7 @@ export class Panel {
           box.append(el('h4', {}, name), el('pre', {}, code));
         }
       }).catch((err) => {
-        box.append(el('p', { class: 'field-error' }, err && err.message ? err.message : String(err)));
+        box.append(el('p', { class: 'field-error' }, sayError(err)));
       });
     });
     return [box];
@@ -277,10 +288,10 @@ export class Panel {
   checker() {
     const box = el('div', { class: 'checker' });
     const id = `${this.id}-answer`;
-    this.answer = el('textarea', { id, rows: '3', spellcheck: 'false', 'data-testid': 'answer', placeholder: 'Paste your matrix, quaternion or angles: [a b; c d], [[a, b], [c, d]], \\begin{bmatrix}…, 1 0 0 …' });
+    this.answer = el('textarea', { id, rows: '3', spellcheck: 'false', 'data-testid': 'answer', placeholder: t('Paste your matrix, quaternion or angles: [a b; c d], [[a, b], [c, d]], \\begin{bmatrix}…, 1 0 0 …') });
     this.verdict = el('p', { class: 'verdict', role: 'status', 'data-testid': 'verdict' });
     this.answer.addEventListener('input', () => this.runCheck());
-    box.append(el('label', { for: id }, 'Check my answer (against the first result)'), this.answer, this.verdict);
+    box.append(el('label', { for: id }, t('Check my answer (against the first result)')), this.answer, this.verdict);
     return box;
   }
 
@@ -301,10 +312,10 @@ export class Panel {
     } else if (v.pending) {
       this.verdict.textContent = v.pending;
     } else if (v.kind) {
-      this.verdict.textContent = `${v.message} (read as ${v.format})`;
+      this.verdict.textContent = t('{0} (read as {1})', sayError(v), t(v.format));
       this.verdict.className = `verdict ${v.kind}`;
     } else {
-      this.verdict.textContent = v.message ? v.message : String(v);
+      this.verdict.textContent = sayError(v);
       this.verdict.className = 'verdict error';
     }
   }
@@ -312,29 +323,29 @@ export class Panel {
   /** The "Show in 3D" control: three.js is fetched only when it is first opened. */
   viewControl() {
     const box = el('div', { class: 'view3d', 'data-testid': 'view3d' });
-    const button = el('button', { type: 'button' }, 'Show in 3D');
+    const button = el('button', { type: 'button' }, t('Show in 3D'));
     const status = el('p', { class: 'hint', role: 'status' });
     const holder = el('div', { class: 'view3d-canvas' });
     const paths = this.half === 'interpolation';
     button.addEventListener('click', async () => {
       if (this.view) {
         holder.hidden = !holder.hidden;
-        button.textContent = holder.hidden ? 'Show in 3D' : 'Hide the 3D view';
+        button.textContent = holder.hidden ? t('Show in 3D') : t('Hide the 3D view');
         return;
       }
       button.disabled = true;
-      status.textContent = 'Loading the 3D view…';
+      status.textContent = t('Loading the 3D view…');
       try {
         const { View3D } = await import('./view3d.js');
         this.view = new View3D(holder);
         if (paths && this.lastCurves) this.view.updatePaths(this.lastCurves, this.tValue());
         else if (!paths && this.lastDerivation) this.view.update(viewData(this.lastDerivation));
         status.textContent = paths
-          ? 'The paths of the z axis tip under LERP (red), SLERP (blue) and SQUAD (green); the F turns with SLERP as t moves. Drag to orbit.'
-          : 'Grey: before; blue: after. Drag to orbit, scroll to zoom.';
-        button.textContent = 'Hide the 3D view';
+          ? t('The paths of the z axis tip under LERP (red), SLERP (blue) and SQUAD (green); the F turns with SLERP as t moves. Drag to orbit.')
+          : t('Grey: before; blue: after. Drag to orbit, scroll to zoom.');
+        button.textContent = t('Hide the 3D view');
       } catch (err) {
-        status.textContent = `The 3D view could not start here (it needs WebGL): ${err && err.message ? err.message : err}`;
+        status.textContent = t('The 3D view could not start here (it needs WebGL): {0}', err && err.message ? err.message : String(err));
       } finally {
         button.disabled = false;
       }

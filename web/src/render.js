@@ -4,37 +4,15 @@
 // escaped). The page only turns that markup into nodes with an XML parser (no HTML parsing, no
 // script, no inline style: the strict CSP holds); the browser lays out MathML itself.
 
+import { say, t } from './i18n.js';
+
+export { say };
+
 export function el(tag, attrs = {}, text) {
   const node = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);
   if (text !== undefined) node.textContent = text;
   return node;
-}
-
-/**
- * A sentence of the core's ({ id, args?, more? }, crate/src/steps/sentence.rs) as text: its template
- * from the language's catalogue (the id itself, which is the English template, when the
- * catalogue has none), the {0}, {1}, … slots filled with the arguments (a nested sentence is
- * said the same way), then the sentences that follow it.
- */
-let catalogue = null;
-export function setCatalogue(c) {
-  catalogue = c;
-}
-
-export function say(sentence) {
-  if (typeof sentence === 'string') return sentence;
-  if (!sentence || !sentence.id) return '';
-  const template = (catalogue && catalogue[sentence.id]) || sentence.id;
-  const args = sentence.args || [];
-  let text = args.length
-    ? template.replace(/\{(\d+)\}/g, (slot, k) => (k < args.length ? say(args[k]) : slot))
-    : template;
-  for (const next of sentence.more || []) {
-    const t = say(next);
-    if (t) text = text ? `${text} ${t}` : t;
-  }
-  return text;
 }
 
 const xml = new DOMParser();
@@ -50,7 +28,7 @@ function mathNode(markup) {
     const root = doc.documentElement;
     node = root.localName === 'math' && !doc.getElementsByTagName('parsererror').length
       ? document.importNode(root, true)
-      : el('span', { class: 'math-error' }, 'This formula could not be drawn.');
+      : el('span', { class: 'math-error' }, t('This formula could not be drawn.'));
     if (cache.size >= CACHE_SIZE) cache.delete(cache.keys().next().value);
     cache.set(markup, node);
   }
@@ -186,7 +164,7 @@ export function valueTable(value, testid) {
 }
 
 /** A small Copy button that runs `action(button)`. */
-function copyButton(label, action, { text = 'Copy', ...attrs } = {}) {
+function copyButton(label, action, { text = t('Copy'), ...attrs } = {}) {
   const button = el('button', { type: 'button', class: 'copy', 'aria-label': label, ...attrs }, text);
   button.addEventListener('click', () => action(button));
   return button;
@@ -199,7 +177,7 @@ export function steps(derivation, { onCopyStep } = {}) {
     const li = el('li', { class: 'step' });
     const details = el('details', { open: '' });
     details.append(el('summary', {}, say(step.title)));
-    if (onCopyStep) details.append(copyButton(`Copy step ${k + 1}`, (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
+    if (onCopyStep) details.append(copyButton(t('Copy step {0}', String(k + 1)), (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
     details.append(el('p', { class: 'explanation' }, say(step.explanation)));
     for (const f of step.mathml) details.append(formula(f));
     li.append(details);
@@ -270,7 +248,7 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
     label.markup = r.mathml;
     const table = valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`);
     fig.append(label, table);
-    if (onCopy) fig.append(copyButton('Copy this result', (b) => onCopy(view.d.results[i], b)));
+    if (onCopy) fig.append(copyButton(t('Copy this result'), (b) => onCopy(view.d.results[i], b)));
     view.result.append(fig);
     return { fig, label, table };
   });
@@ -279,7 +257,7 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
   view.top = [view.result, view.warnings, view.conventions];
   if (onCopyDerivation) {
     const bar = el('div', { class: 'derivation-copy' });
-    bar.append(copyButton('Copy the derivation', onCopyDerivation, { text: 'Copy the derivation', 'data-testid': 'copy-derivation' }));
+    bar.append(copyButton(t('Copy the derivation'), onCopyDerivation, { text: t('Copy the derivation'), 'data-testid': 'copy-derivation' }));
     view.top.push(bar);
   }
   view.steps = steps(d, { onCopyStep });
@@ -305,7 +283,7 @@ function patch(view, next) {
     view.warnings.replaceWith(w);
     view.warnings = w;
   }
-  if (next.conventions.map(say).join('\n') !== view.d.conventions.map(say).join('\n')) {
+  if (JSON.stringify(next.conventions) !== JSON.stringify(view.d.conventions)) {
     const c = conventions(next);
     view.conventions.replaceWith(c);
     view.conventions = c;
@@ -343,7 +321,7 @@ export function showDerivation(output, d, actions = {}, { before = [], after = [
 }
 
 export function conventions(derivation) {
-  const ul = el('ul', { class: 'result-conventions', 'aria-label': 'Conventions used' });
+  const ul = el('ul', { class: 'result-conventions', 'aria-label': t('Conventions used') });
   for (const c of derivation.conventions) ul.append(el('li', {}, say(c)));
   return ul;
 }

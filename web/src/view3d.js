@@ -3,6 +3,7 @@
 // axis through P1 and P2 or the pivot when the panel has one. Orbit with the mouse.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { t } from './i18n.js';
 
 function letterF() {
   // An F in the xy-plane, made of three boxes, so that any turn or mirror is visible.
@@ -47,7 +48,7 @@ export class View3D {
   constructor(container) {
     this.container = container;
     const canvas = document.createElement('canvas');
-    canvas.setAttribute('aria-label', '3D view of the transformation: grey before, blue after; arrow keys turn it');
+    canvas.setAttribute('aria-label', t('3D view of the transformation: grey before, blue after; arrow keys turn it'));
     canvas.setAttribute('role', 'img');
     canvas.tabIndex = 0;
     container.append(canvas);

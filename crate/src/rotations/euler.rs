@@ -125,44 +125,49 @@ impl Sequence {
 
     /// The sequence in words, with its twin: “intrinsic Z, then the new Y, then the newest X
     /// (= extrinsic x, y, z: the same rotation with the angles in reverse order)”.
-    pub fn describe(self) -> String {
+    pub fn describe(self) -> crate::steps::sentence::Sentence {
+        use crate::say;
+        use crate::steps::sentence::Sentence;
         let l = |k: usize| self.axes[k].letter();
         let u = |k: usize| self.axes[k].letter().to_ascii_uppercase();
         let (this, twin) = if self.intrinsic {
             (
-                format!(
-                    "intrinsic {}, then the new {}, then the newest {} (moving axes)",
+                say!(
+                    "intrinsic {0}, then the new {1}, then the newest {2} (moving axes)",
                     u(0),
                     u(1),
                     u(2)
                 ),
-                format!("extrinsic {}, {}, {}", l(2), l(1), l(0)),
+                say!("extrinsic {0}, {1}, {2}", l(2), l(1), l(0)),
             )
         } else {
             (
-                format!(
-                    "extrinsic {}, then {}, then {} (fixed axes)",
+                say!(
+                    "extrinsic {0}, then {1}, then {2} (fixed axes)",
                     l(0),
                     l(1),
                     l(2)
                 ),
-                format!(
-                    "intrinsic {}, then the new {}, then the newest {}",
+                say!(
+                    "intrinsic {0}, then the new {1}, then the newest {2}",
                     u(2),
                     u(1),
                     u(0)
                 ),
             )
         };
-        let ypr = match (self.intrinsic, self.axes) {
-            (true, [Axis::Z, Axis::Y, Axis::X]) => " The angles are yaw (θz), pitch (θy), roll (θx); R = Rz·Ry·Rx, the lecture's.",
-            (false, [Axis::X, Axis::Y, Axis::Z]) => " The angles are roll (θx), pitch (θy), yaw (θz) (ROS's rpy); R = Rz·Ry·Rx, the lecture's.",
+        let ypr = Sentence::from(match (self.intrinsic, self.axes) {
+            (true, [Axis::Z, Axis::Y, Axis::X]) => "The angles are yaw (θz), pitch (θy), roll (θx); R = Rz·Ry·Rx, the lecture's.",
+            (false, [Axis::X, Axis::Y, Axis::Z]) => "The angles are roll (θx), pitch (θy), yaw (θz) (ROS's rpy); R = Rz·Ry·Rx, the lecture's.",
             _ => "",
-        };
-        format!(
-            "{} = {this} = {twin}, the same rotation with the angles in reverse order.{ypr}",
-            self.name()
+        });
+        say!(
+            "{0} = {1} = {2}, the same rotation with the angles in reverse order.",
+            self.name(),
+            this,
+            twin
         )
+        .and(ypr)
     }
 
     /// The angles' names in the order of the letters, as LaTeX: θ_z, θ_y, θ_x; a letter that

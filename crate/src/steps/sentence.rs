@@ -150,6 +150,76 @@ impl Arg for Sentence {
     }
 }
 
+/// A language's templates by message id (the page's web/src/i18n/ko.json), for the text the
+/// core writes itself (a copied derivation).
+pub type Catalogue = std::collections::HashMap<String, String>;
+
+/// Says sentences in a language: its catalogue (none: English, the ids themselves), and the
+/// course terms already glossed. A Korean template marks a term as `[[켤레 사원수|conjugate]]`:
+/// its first use reads “켤레 사원수 (conjugate)”, later ones “켤레 사원수” (as the page does).
+pub struct Speaker<'a> {
+    catalogue: Option<&'a Catalogue>,
+    glossed: std::cell::RefCell<std::collections::HashSet<String>>,
+}
+
+impl<'a> Speaker<'a> {
+    pub fn new(catalogue: Option<&'a Catalogue>) -> Self {
+        Speaker {
+            catalogue,
+            glossed: Default::default(),
+        }
+    }
+
+    /// The sentence in this language, with the sentences that follow it.
+    pub fn say(&self, s: &Sentence) -> String {
+        let Some(c) = self.catalogue else {
+            return s.text.clone();
+        };
+        let template = c.get(s.id).map_or(s.id, String::as_str);
+        let args: Vec<Part> = s
+            .args
+            .iter()
+            .map(|a| match a {
+                Part::Say(inner) => Part::Text(self.say(inner)),
+                Part::Text(t) => Part::Text(t.clone()),
+            })
+            .collect();
+        let mut text = self.terms(&fill(template, &args));
+        for next in &s.more {
+            let t = self.say(next);
+            if !t.is_empty() {
+                if !text.is_empty() {
+                    text.push(' ');
+                }
+                text.push_str(&t);
+            }
+        }
+        text
+    }
+
+    fn terms(&self, text: &str) -> String {
+        let mut out = String::with_capacity(text.len());
+        let mut rest = text;
+        while let Some(open) = rest.find("[[") {
+            let Some(close) = rest[open..].find("]]").map(|k| open + k) else {
+                break;
+            };
+            out.push_str(&rest[..open]);
+            let inner = &rest[open + 2..close];
+            let (local, english) = inner.split_once('|').unwrap_or((inner, ""));
+            out.push_str(local);
+            if !english.is_empty() && self.glossed.borrow_mut().insert(english.to_owned()) {
+                out.push_str(" (");
+                out.push_str(english);
+                out.push(')');
+            }
+            rest = &rest[close + 2..];
+        }
+        out.push_str(rest);
+        out
+    }
+}
+
 /// `{0}`, `{1}`, … in `template` replaced by the arguments; a slot without its argument is
 /// left as it is (a bug the tests look for).
 pub fn fill(template: &str, args: &[Part]) -> String {

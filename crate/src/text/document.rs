@@ -8,7 +8,9 @@
 //! own text; what the student typed appears only in the list of givens, escaped character by
 //! character, so no text can become a command.
 
+use crate::say;
 use crate::steps::math;
+use crate::steps::sentence::{Catalogue, Sentence, Speaker};
 use crate::steps::{Derivation, Step, Value};
 use crate::text::export::{self, Format, Numbers};
 
@@ -36,25 +38,22 @@ pub struct Numbering {
     pub precision: u32,
 }
 
-/// The whole derivation as a document.
+/// The whole derivation as a document, its sentences in the language of `catalogue` (none:
+/// English). A Korean LaTeX document loads ko.TeX (`kotex`), which pdfLaTeX and XeLaTeX
+/// installations with Korean support (TeX Live's texlive-lang-korean, Overleaf) have.
 pub fn document(
     d: &Derivation,
     title: &str,
     given: &[Given],
     numbering: Numbering,
     kind: Kind,
+    catalogue: Option<&Catalogue>,
 ) -> String {
     let mut out = String::new();
-    let w = Writer { kind };
-    match kind {
-        Kind::Latex => out.push_str(
-            "\\documentclass{article}\n\\usepackage[utf8]{inputenc}\n\\usepackage[T1]{fontenc}\n\\usepackage{amsmath,amssymb}\n\\allowdisplaybreaks\n\\begin{document}\n",
-        ),
-        Kind::Markdown => {}
-    }
+    let w = Writer::new(kind, catalogue);
     w.heading(&mut out, 1, title);
     if !given.is_empty() {
-        w.heading(&mut out, 2, "Given");
+        w.heading(&mut out, 2, &w.say(&say!("Given")));
         let items: Vec<String> = given
             .iter()
             .map(|g| {
@@ -63,47 +62,62 @@ pub fn document(
                     .iter()
                     .find(|r| g.field.as_deref() == Some(r.field.as_str()));
                 match reading {
-                    Some(r) => format!(
-                        "{}: {} (read as {})",
-                        w.text(&g.label),
-                        w.typed(&g.text),
-                        w.text(r.shown.trim_start_matches("= "))
-                    ),
+                    Some(r) => {
+                        let shown = match &r.say {
+                            Some(s) => w.say(s),
+                            None => r.shown.trim_start_matches("= ").to_owned(),
+                        };
+                        format!(
+                            "{}: {} ({})",
+                            w.text(&g.label),
+                            w.typed(&g.text),
+                            w.text(&w.say(&say!("read as {0}", shown)))
+                        )
+                    }
                     None => format!("{}: {}", w.text(&g.label), w.typed(&g.text)),
                 }
             })
             .collect();
         w.list(&mut out, &items, false);
     }
-    w.heading(&mut out, 2, "Steps");
+    w.heading(&mut out, 2, &w.say(&say!("Steps")));
     let steps: Vec<String> = d.steps.iter().map(|s| w.step_body(s)).collect();
     w.list(&mut out, &steps, true);
-    w.heading(&mut out, 2, "Result");
+    w.heading(&mut out, 2, &w.say(&say!("Result")));
     for r in &d.results {
         let value = value_latex(&r.value, numbering);
         // The result as Copy writes it (full precision or exact forms), read as a formula.
         out.push_str(&w.display(&math::read(&format!("{} = {}", r.label, value))));
     }
     if !d.warnings.is_empty() {
-        w.heading(&mut out, 2, "Warnings");
-        let items: Vec<String> = d.warnings.iter().map(|t| w.text(t)).collect();
+        w.heading(&mut out, 2, &w.say(&say!("Warnings")));
+        let items: Vec<String> = d.warnings.iter().map(|t| w.text(&w.say(t))).collect();
         w.list(&mut out, &items, false);
     }
     if !d.conventions.is_empty() {
-        w.heading(&mut out, 2, "Conventions");
-        let items: Vec<String> = d.conventions.iter().map(|t| w.text(t)).collect();
+        w.heading(&mut out, 2, &w.say(&say!("Conventions")));
+        let items: Vec<String> = d.conventions.iter().map(|t| w.text(&w.say(t))).collect();
         w.list(&mut out, &items, false);
     }
     if kind == Kind::Latex {
-        out.push_str("\\end{document}\n");
+        let korean = out.chars().any(is_hangul);
+        out = format!(
+            "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage[T1]{{fontenc}}\n\\usepackage{{amsmath,amssymb}}\n{}\\allowdisplaybreaks\n\\begin{{document}}\n{out}\\end{{document}}\n",
+            if korean { "\\usepackage{kotex}\n" } else { "" }
+        );
     }
     out
 }
 
 /// Step `k` (from 0) alone: its title, sentence and formulas.
-pub fn step(d: &Derivation, k: usize, kind: Kind) -> Option<String> {
-    let w = Writer { kind };
+pub fn step(d: &Derivation, k: usize, kind: Kind, catalogue: Option<&Catalogue>) -> Option<String> {
+    let w = Writer::new(kind, catalogue);
     d.steps.get(k).map(|s| w.step_body(s))
+}
+
+/// A Hangul syllable or letter (written as it is in a Korean document).
+fn is_hangul(c: char) -> bool {
+    matches!(c, '\u{AC00}'..='\u{D7A3}' | '\u{1100}'..='\u{11FF}' | '\u{3130}'..='\u{318F}')
 }
 
 /// A result value in LaTeX, in the derivation's number mode (exact forms where it shows them).
@@ -123,11 +137,24 @@ fn value_latex(v: &Value, n: Numbering) -> String {
     export::grid(&rows, Format::LatexBmatrix, n.numbers, n.precision)
 }
 
-struct Writer {
+struct Writer<'a> {
     kind: Kind,
+    speaker: Speaker<'a>,
 }
 
-impl Writer {
+impl<'a> Writer<'a> {
+    fn new(kind: Kind, catalogue: Option<&'a Catalogue>) -> Self {
+        Writer {
+            kind,
+            speaker: Speaker::new(catalogue),
+        }
+    }
+
+    /// A sentence of the core's in the document's language (not yet escaped).
+    fn say(&self, s: &Sentence) -> String {
+        self.speaker.say(s)
+    }
+
     fn heading(&self, out: &mut String, level: u8, title: &str) {
         match (self.kind, level) {
             (Kind::Latex, 1) => out.push_str(&format!("\\section*{{{}}}\n", self.text(title))),
@@ -194,13 +221,13 @@ impl Writer {
         let mut body = match self.kind {
             Kind::Latex => format!(
                 "\\textbf{{{}.}} {}\n",
-                self.text(&s.title),
-                self.text(&s.explanation)
+                self.text(&self.say(&s.title)),
+                self.text(&self.say(&s.explanation))
             ),
             Kind::Markdown => format!(
                 "**{}.** {}\n",
-                self.text(&s.title),
-                self.text(&s.explanation)
+                self.text(&self.say(&s.title)),
+                self.text(&self.say(&s.explanation))
             ),
         };
         for f in [&s.symbolic, &s.numeric] {
@@ -304,7 +331,7 @@ fn latex_text(t: &str) -> String {
             '>' => out.push_str("$>$"),
             '|' => out.push_str("$|$"),
             '\n' | '\r' | '\t' => out.push(' '),
-            c if c.is_ascii() => out.push(c),
+            c if c.is_ascii() || is_hangul(c) => out.push(c),
             c => match latex_char(c) {
                 Some(s) => out.push_str(&s),
                 // Not in the core's sentences (the tests check every one): its code point, so
@@ -366,6 +393,7 @@ pub fn copy(
     title: &str,
     given: &[Given],
     step: Option<usize>,
+    catalogue: Option<&Catalogue>,
 ) -> Result<String, crate::FieldError> {
     use crate::operation;
     let (d, options) = match c {
@@ -386,12 +414,12 @@ pub fn copy(
             .unwrap_or(crate::text::format::DEFAULT_PRECISION),
     };
     match step {
-        Some(k) => self::step(&d, k, kind).ok_or_else(|| {
+        Some(k) => self::step(&d, k, kind, catalogue).ok_or_else(|| {
             crate::FieldError::new(
                 "step",
                 crate::say!("This derivation has no step {0}", k + 1),
             )
         }),
-        None => Ok(document(&d, title, given, numbering, kind)),
+        None => Ok(document(&d, title, given, numbering, kind, catalogue)),
     }
 }

@@ -85,6 +85,9 @@ pub struct Reading {
     /// What it was read as: `= 30°` (formatted, with the angle unit where it is an angle), or a
     /// sentence (an Euler sequence in words).
     pub shown: String,
+    /// The sentence, where it was read as words (for the page to say in its language).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub say: Option<Sentence>,
 }
 
 /// The most readings one request records (a pasted 1000-point list need not echo every one).
@@ -108,15 +111,20 @@ pub fn take_readings(precision: u32) -> Vec<Reading> {
     READINGS.with(|r| {
         r.borrow_mut()
             .drain(..)
-            .map(|(field, read)| Reading {
-                field,
-                shown: match read {
-                    Read::Number(value, unit) => format!(
+            .map(|(field, read)| match read {
+                Read::Number(value, unit) => Reading {
+                    field,
+                    shown: format!(
                         "= {}{}",
                         crate::text::format::number(value, precision),
                         unit.map_or("", |u| u.text())
                     ),
-                    Read::Text(text) => text,
+                    say: None,
+                },
+                Read::Text(text) => Reading {
+                    field,
+                    shown: text.text().to_owned(),
+                    say: Some(text),
                 },
             })
             .collect()
@@ -137,14 +145,14 @@ pub fn readings_within<T>(prefix: &str, read: impl FnOnce() -> T) -> T {
 }
 
 /// Records how a field that is not a number was read (an Euler sequence, in words).
-pub fn note(field: &str, text: String) {
+pub fn note(field: &str, text: Sentence) {
     store(field, Read::Text(text));
 }
 
 /// What a field was read as: a number (an angle where it has a unit), or words.
 enum Read {
     Number(f64, Option<AngleUnit>),
-    Text(String),
+    Text(Sentence),
 }
 
 fn store(field: &str, read: Read) {

@@ -1,0 +1,147 @@
+// The page's two languages, English and Korean. Every text the page shows is a message whose id
+// is its English template (as in gettext): the page's own texts through `t('…')`, the schema's
+// labels through `t(label)`, and the core's sentences and errors ({ id, args, more }, see
+// crate/src/steps/sentence.rs) through `say`. Korean comes from web/src/i18n/ko.json, fetched
+// only when Korean is chosen; English is the ids themselves. crate/tests/catalogue.rs fails when
+// a message has no Korean entry or an entry is used by nothing.
+//
+// A Korean template marks a course term as [[켤레 사원수|conjugate]]: the first time a panel uses
+// it, it reads “켤레 사원수 (conjugate)”, after that “켤레 사원수”. The glossary is those terms.
+
+export const LANGUAGES = [['en', 'English'], ['ko', '한국어']];
+const KEY = 'xform3d.lang';
+const TERM = /\[\[([^|\]]+)\|([^\]]+)\]\]/g;
+
+let lang = 'en';
+let catalogue = null;
+/** The terms already glossed in the panel being drawn (null outside a panel: no glosses). */
+let seen = null;
+const listeners = new Set();
+
+/** The language in use: 'en' or 'ko'. */
+export function language() {
+  return lang;
+}
+
+const known = (l) => LANGUAGES.some(([id]) => id === l);
+
+/** The language to open in: the permalink's, else the one chosen before, else the browser's
+ * (`navigator.languages`: Korean where Korean comes first, else English). */
+export function initialLanguage(fromLink) {
+  if (known(fromLink)) return fromLink;
+  try {
+    const saved = localStorage.getItem(KEY);
+    if (known(saved)) return saved;
+  } catch {
+    // Storage disabled: the browser's language.
+  }
+  const prefs = navigator.languages && navigator.languages.length ? navigator.languages : [navigator.language || 'en'];
+  for (const p of prefs) {
+    const base = String(p).toLowerCase().split('-')[0];
+    if (base === 'ko') return 'ko';
+    if (base === 'en') return 'en';
+  }
+  return 'en';
+}
+
+/** Switches the language (fetching its catalogue once), sets `<html lang>`, keeps the choice,
+ * and tells every listener. */
+export async function setLanguage(next, { keep = true } = {}) {
+  const target = known(next) ? next : 'en';
+  if (target === 'ko') await loadCatalogue();
+  const changed = target !== lang;
+  lang = target;
+  document.documentElement.lang = lang;
+  if (keep) {
+    try {
+      localStorage.setItem(KEY, lang);
+    } catch {
+      // Storage disabled: this visit only.
+    }
+  }
+  if (changed) for (const f of listeners) f(lang);
+}
+
+/** The Korean catalogue, fetched once (a chunk of its own: English pages never fetch it). */
+export async function loadCatalogue() {
+  if (!catalogue) catalogue = (await import('./i18n/ko.json')).default;
+  return catalogue;
+}
+
+/** Calls `f(lang)` after every change of language. */
+export function onLanguage(f) {
+  listeners.add(f);
+}
+
+/** Runs `draw` with `terms` as the set of terms already glossed (a panel's), so that each term
+ * is glossed once per panel; returns what `draw` returns. */
+export function withTerms(terms, draw) {
+  const before = seen;
+  seen = terms;
+  try {
+    return draw();
+  } finally {
+    seen = before;
+  }
+}
+
+function terms(text) {
+  if (!text.includes('[[')) return text;
+  return text.replace(TERM, (m, local, english) => {
+    if (seen && !seen.has(english)) {
+      seen.add(english);
+      return `${local} (${english})`;
+    }
+    return local;
+  });
+}
+
+function fill(template, args) {
+  return args.length
+    ? template.replace(/\{(\d+)\}/g, (slot, k) => (k < args.length ? say(args[k]) : slot))
+    : template;
+}
+
+function template(id) {
+  return (lang !== 'en' && catalogue && catalogue[id]) || id;
+}
+
+/** The page's own message `id` (its English template) in the language in use, its {0}, {1}, …
+ * filled with `args` (texts, or the core's sentences). */
+export function t(id, ...args) {
+  return terms(fill(template(id), args));
+}
+
+/**
+ * A sentence of the core's ({ id, args?, more? }) as text: its template in the language in use,
+ * the slots filled with the arguments (a nested sentence is said the same way), then the
+ * sentences that follow it. A plain string is the core's own text (a number, a name).
+ */
+export function say(sentence) {
+  if (typeof sentence === 'string') return sentence;
+  if (!sentence || !sentence.id) return '';
+  let text = terms(fill(template(sentence.id), sentence.args || []));
+  for (const next of sentence.more || []) {
+    const s = say(next);
+    if (s) text = text ? `${text} ${s}` : s;
+  }
+  return text;
+}
+
+/** An error or verdict from the core ({ message, say? }) in the language in use. */
+export function sayError(err) {
+  if (err && typeof err === 'object') {
+    if (err.say) return say(err.say);
+    if ('message' in err) return String(err.message);
+  }
+  return String(err);
+}
+
+/** The course's terms in the catalogue: [Korean, English] pairs, in English alphabetical order. */
+export function glossary() {
+  const pairs = new Map();
+  for (const v of Object.values(catalogue || {})) {
+    for (const m of v.matchAll(TERM)) if (!pairs.has(m[2])) pairs.set(m[2], m[1]);
+  }
+  return [...pairs].map(([en, ko]) => [ko, en]).sort((a, b) => a[1].localeCompare(b[1], 'en', { sensitivity: 'base' }));
+}
