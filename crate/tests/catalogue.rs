@@ -514,3 +514,28 @@ fn every_message_has_both_languages_and_every_entry_is_used() {
     assert!(bad_slots.is_empty(), "slots differ: {bad_slots:?}");
     assert!(untranslated.is_empty(), "empty: {untranslated:?}");
 }
+
+/// Korean particles after a slot follow how the word before them is read: a final consonant
+/// takes 을, 이, 은, 과, 으로 (ㄹ takes 로); numbers and letters as Korean reads them.
+#[test]
+fn korean_particles_follow_the_word_before_them() {
+    use xform3d::steps::sentence::particles;
+    for (written, said) in [
+        ("z을(를) 그대로", "z를 그대로"),
+        ("P1과(와) P2", "P1과 P2"),
+        ("θ₂이(가) 90°", "θ₂가 90°"),
+        ("ZYX은(는)", "ZYX는"),
+        ("3×3(으)로", "3×3으로"),
+        ("7(으)로", "7로"),
+        ("2(으)로", "2로"),
+        ("“sqrt”은(는)", "“sqrt”는"),
+        ("각이(가) 비어", "각이 비어"),
+        ("사원수을(를)", "사원수를"),
+        ("x′은(는)", "x′은"),
+        ("행렬(으)로", "행렬로"),
+        ("NumPy 배열(3×3)(으)로", "NumPy 배열(3×3)으로"),
+        ("no particle (here)", "no particle (here)"),
+    ] {
+        assert_eq!(particles(written), said, "{written}");
+    }
+}

@@ -77,6 +77,23 @@ test.describe('in Korean', () => {
     }
   });
 
+  test('errors are in Korean, their particles chosen by the word before them', async ({ page }) => {
+    await page.goto('./#interpolate');
+    const panel = page.locator('#panel-interpolate:not([hidden])');
+    await panel.getByTestId('result-main').waitFor();
+    // θ₁ is read 세타 일: a final consonant, so 이 (not 가).
+    await panel.locator('[data-field="keys.0.angles.0"]').fill('');
+    await expect(panel.locator('[data-error-for="keys.0.angles.0"]')).toHaveText('키프레임 1의 θ₁이 비어 있습니다: 수를 입력하세요');
+    await page.goto('./#euler');
+    const euler = page.locator('#panel-euler:not([hidden])');
+    await euler.getByTestId('result-main').waitFor();
+    // ZYX ends in X, read 엑스: a vowel, so 는 (not 은).
+    await expect(euler.getByTestId('output')).toContainText('ZYX는 움직이는 축에 대한 내재적 (intrinsic) 회전입니다');
+    await euler.locator('[data-field="angles.1"]').fill('2*/');
+    await expect(euler.locator('[data-error-for="angles.1"]')).toContainText('수가 아닙니다');
+    await expect(euler.locator('[data-error-for="angles.1"]')).not.toContainText('(는)');
+  });
+
   test('a term is glossed in English on its first use in a panel, and the glossary lists the terms', async ({ page }) => {
     await page.goto('./#algebra');
     const panel = page.locator('#panel-algebra:not([hidden])');

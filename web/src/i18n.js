@@ -96,6 +96,43 @@ function terms(text) {
   });
 }
 
+// Korean particles after a slot are written with both forms, 을(를), 이(가), 은(는), 과(와),
+// (으)로, and chosen by how the word before them ends when read aloud: a final consonant (받침)
+// takes the first form. A number or letter is read as Korean reads it (3 삼, 7 칠, x 엑스, l 엘);
+// closing quotes and brackets are passed over.
+const JOSA = /(을\(를\)|이\(가\)|은\(는\)|과\(와\)|\(으\)로)/g;
+const SKIP = new Set([...'”’"\')]}>»】 ']);
+const CONSONANT_DIGITS = { 0: 'ㅇ', 1: 'ㄹ', 3: 'ㅁ', 6: 'ㄱ', 7: 'ㄹ', 8: 'ㄹ' };
+const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
+
+/** How the text before `end` ends when read aloud: null (a vowel), 'ㄹ', or another consonant. */
+function finalSound(text, end) {
+  let i = end - 1;
+  while (i >= 0 && SKIP.has(text[i])) i--;
+  if (i < 0) return null;
+  const c = text[i];
+  const code = c.charCodeAt(0);
+  if (code >= 0xac00 && code <= 0xd7a3) {
+    const jong = (code - 0xac00) % 28;
+    return jong === 0 ? null : jong === 8 ? 'ㄹ' : 'C';
+  }
+  const digit = /[0-9]/.test(c) ? Number(c) : SUBSCRIPTS.indexOf(c);
+  if (digit >= 0) return CONSONANT_DIGITS[digit] === 'ㄹ' ? 'ㄹ' : CONSONANT_DIGITS[digit] ? 'C' : null;
+  const l = c.toLowerCase();
+  if (l === 'l' || l === 'r') return 'ㄹ';
+  if (l === 'm' || l === 'n' || c === '′') return 'C';
+  return null;
+}
+
+function particles(text) {
+  if (!text.includes('(')) return text;
+  return text.replace(JOSA, (m, josa, at, all) => {
+    const end = finalSound(all, at);
+    if (josa === '(으)로') return end && end !== 'ㄹ' ? '으로' : '로';
+    return end ? josa[0] : josa[2];
+  });
+}
+
 function fill(template, args) {
   return args.length
     ? template.replace(/\{(\d+)\}/g, (slot, k) => (k < args.length ? say(args[k]) : slot))
@@ -106,10 +143,16 @@ function template(id) {
   return (lang !== 'en' && catalogue && catalogue[id]) || id;
 }
 
+/** A template of the language in use, filled: its particles chosen, its terms glossed. */
+function speak(id, args) {
+  const filled = fill(template(id), args);
+  return terms(lang === 'ko' ? particles(filled) : filled);
+}
+
 /** The page's own message `id` (its English template) in the language in use, its {0}, {1}, …
  * filled with `args` (texts, or the core's sentences). */
 export function t(id, ...args) {
-  return terms(fill(template(id), args));
+  return speak(id, args);
 }
 
 /**
@@ -120,7 +163,7 @@ export function t(id, ...args) {
 export function say(sentence) {
   if (typeof sentence === 'string') return sentence;
   if (!sentence || !sentence.id) return '';
-  let text = terms(fill(template(sentence.id), sentence.args || []));
+  let text = speak(sentence.id, sentence.args || []);
   for (const next of sentence.more || []) {
     const s = say(next);
     if (s) text = text ? `${text} ${s}` : s;

@@ -184,7 +184,7 @@ impl<'a> Speaker<'a> {
                 Part::Text(t) => Part::Text(t.clone()),
             })
             .collect();
-        let mut text = self.terms(&fill(template, &args));
+        let mut text = self.terms(&particles(&fill(template, &args)));
         for next in &s.more {
             let t = self.say(next);
             if !t.is_empty() {
@@ -218,6 +218,76 @@ impl<'a> Speaker<'a> {
         out.push_str(rest);
         out
     }
+}
+
+/// How a text ends when read aloud in Korean: a vowel (`None`), ㄹ, or another consonant (받침).
+/// A number or letter is read as Korean reads it (3 삼, 7 칠, x 엑스, l 엘); closing quotes
+/// and brackets are passed over.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Final {
+    Rieul,
+    Consonant,
+}
+
+fn final_sound(before: &str) -> Option<Final> {
+    let c = before
+        .chars()
+        .rev()
+        .find(|c| !"”’\"')]}>»】 ".contains(*c))?;
+    if ('\u{AC00}'..='\u{D7A3}').contains(&c) {
+        return match (c as u32 - 0xAC00) % 28 {
+            0 => None,
+            8 => Some(Final::Rieul),
+            _ => Some(Final::Consonant),
+        };
+    }
+    let digit = c
+        .to_digit(10)
+        .or_else(|| "₀₁₂₃₄₅₆₇₈₉".chars().position(|d| d == c).map(|k| k as u32));
+    match (digit, c.to_ascii_lowercase()) {
+        (Some(1 | 7 | 8), _) => Some(Final::Rieul),
+        (Some(0 | 3 | 6), _) => Some(Final::Consonant),
+        (Some(_), _) => None,
+        (None, 'l' | 'r') => Some(Final::Rieul),
+        (None, 'm' | 'n' | '′') => Some(Final::Consonant),
+        _ => None,
+    }
+}
+
+/// Korean particles written with both forms after a slot — 을(를), 이(가), 은(는), 과(와),
+/// (으)로 — chosen by how the word before them ends (as the page does, web/src/i18n.js).
+pub fn particles(text: &str) -> String {
+    const JOSA: [(&str, &str, &str); 5] = [
+        ("을(를)", "을", "를"),
+        ("이(가)", "이", "가"),
+        ("은(는)", "은", "는"),
+        ("과(와)", "과", "와"),
+        ("(으)로", "으로", "로"),
+    ];
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    'scan: while !rest.is_empty() {
+        for (marker, after_consonant, after_vowel) in JOSA {
+            if rest.starts_with(marker) {
+                let end = final_sound(&out);
+                let consonant = match (marker, end) {
+                    ("(으)로", Some(Final::Rieul)) => false,
+                    (_, e) => e.is_some(),
+                };
+                out.push_str(if consonant {
+                    after_consonant
+                } else {
+                    after_vowel
+                });
+                rest = &rest[marker.len()..];
+                continue 'scan;
+            }
+        }
+        let c = rest.chars().next().unwrap_or_default();
+        out.push(c);
+        rest = &rest[c.len_utf8()..];
+    }
+    out
 }
 
 /// `{0}`, `{1}`, … in `template` replaced by the arguments; a slot without its argument is
