@@ -137,13 +137,13 @@ export class InterpolationEditor {
   }
 
   setState(st) {
-    if (!st || !Array.isArray(st.keys) || st.keys.length > limit('keyframes')) throw new Error('bad keys');
+    if (!st || !Array.isArray(st.keys) || st.keys.length > limit('keyframes')) throw new Error(t('the keyframes are malformed or too many'));
     const keys = st.keys.map((k) => {
-      if (!k || !Object.hasOwn(KEYFRAMES, k.kind)) throw new Error('bad keyframe');
+      if (!k || !Object.hasOwn(KEYFRAMES, k.kind)) throw new Error(t('a keyframe is of no kind the calculator knows'));
       return { kind: k.kind, values: cleanValues(KEYFRAMES[k.kind], k.values || {}) };
     });
     const text = (v) => typeof v === 'string' && v.length <= limit('expression_chars');
-    if (!text(st.t) || !text(st.sequence) || typeof st.shortest !== 'boolean') throw new Error('bad settings');
+    if (!text(st.t) || !text(st.sequence) || typeof st.shortest !== 'boolean') throw new Error(t('the interpolation settings are malformed'));
     this.keys = keys;
     this.t.value = st.t;
     this.slider.value = String(this.tValue());

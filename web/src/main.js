@@ -509,6 +509,10 @@ function translateStatic() {
     if (node.dataset.enLabel === undefined) node.dataset.enLabel = node.getAttribute('aria-label');
     node.setAttribute('aria-label', t(node.dataset.enLabel));
   }
+  for (const node of document.querySelectorAll('[data-i18n-empty]')) {
+    if (node.dataset.enEmpty === undefined) node.dataset.enEmpty = node.dataset.empty;
+    node.dataset.empty = t(node.dataset.enEmpty);
+  }
   if (document.documentElement.dataset.enTitle === undefined) document.documentElement.dataset.enTitle = document.title;
   document.title = t(document.documentElement.dataset.enTitle);
 }

@@ -122,7 +122,7 @@ export class Panel {
 
   /** Applies a saved state (validated; throws on anything malformed). */
   setState(st) {
-    if (!st || typeof st !== 'object') throw new Error('bad panel state');
+    if (!st || typeof st !== 'object') throw new Error(t('the panel state is malformed'));
     this.editor.setState(st.editor);
     if (this.points && st.points !== undefined) this.points.setState(st.points);
   }

@@ -2,6 +2,7 @@
 // validated against the forms' own definitions: unknown names, wrong shapes and over-long
 // strings are dropped, and a malformed or hostile URL falls back to the defaults with a message.
 import { ITEM_OPS, LIMITS, CONVENTIONS, formOf } from './operations.js';
+import { t } from './i18n.js';
 
 const STORE_KEY = 'xform3d.state';
 
@@ -24,12 +25,12 @@ function shapeOk(def, v) {
 
 /** The values of one form (the schema's), keeping only known fields of the right shape. */
 export function cleanValues(form, values) {
-  if (!form || typeof values !== 'object' || values === null) throw new Error('unknown form');
+  if (!form || typeof values !== 'object' || values === null) throw new Error(t('it names no form of the calculator'));
   const out = {};
   for (const f of form.fields) {
     if (f.id in values) {
-      if (!shapeOk(f, values[f.id])) throw new Error(`bad field ${f.id}`);
-      if (f.kind === 'select' && !f.options.some(([o]) => o === values[f.id])) throw new Error(`bad choice ${f.id}`);
+      if (!shapeOk(f, values[f.id])) throw new Error(t('the field {0} holds something it cannot hold', f.id));
+      if (f.kind === 'select' && !f.options.some(([o]) => o === values[f.id])) throw new Error(t('the choice of {0} is not one the field offers', f.id));
       out[f.id] = structuredClone(values[f.id]);
     }
   }
@@ -37,16 +38,16 @@ export function cleanValues(form, values) {
 }
 
 export function cleanItems(items) {
-  if (!Array.isArray(items) || items.length > limit('chain_items')) throw new Error('bad items');
+  if (!Array.isArray(items) || items.length > limit('chain_items')) throw new Error(t('the chain is malformed or too long'));
   return items.map((it) => {
-    if (!it || !ITEM_OPS.includes(it.op)) throw new Error('bad item');
+    if (!it || !ITEM_OPS.includes(it.op)) throw new Error(t('an item of the chain is no operation of the calculator'));
     return { op: it.op, values: cleanValues(formOf(it.op), it.values || {}) };
   });
 }
 
 export function cleanPoints(points) {
   if (!Array.isArray(points) || points.length > limit('points') || !points.every((p) => Array.isArray(p) && p.length === 3 && p.every((t) => isText(t)))) {
-    throw new Error('bad points');
+    throw new Error(t('the points are malformed'));
   }
   return points.map((p) => [...p]);
 }
@@ -82,7 +83,7 @@ function toBase64Url(text) {
 }
 
 function fromBase64Url(s) {
-  if (!/^[A-Za-z0-9_-]{0,20000}$/.test(s)) throw new Error('not base64url');
+  if (!/^[A-Za-z0-9_-]{0,20000}$/.test(s)) throw new Error(t('its data is damaged'));
   const bin = atob(s.replace(/-/g, '+').replace(/_/g, '/'));
   return new TextDecoder('utf-8', { fatal: true }).decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
 }
@@ -93,7 +94,7 @@ export function readHash(hash) {
   const [panel, query] = h.split('?', 2);
   if (!query) return { panel };
   const m = /^s=(.*)$/.exec(query);
-  if (!m) throw new Error('unknown parameters');
+  if (!m) throw new Error(t('it has parameters the calculator does not know'));
   return { panel, state: JSON.parse(fromBase64Url(m[1])) };
 }
 
