@@ -308,8 +308,13 @@ fn said_by_the_page() -> BTreeSet<String> {
         if html[k..].starts_with("data-i18n-empty") {
             // The element's data-empty (what it says while it is empty).
             let tag = &html[tag_start..tag_end];
-            let text = tag.split("data-empty=\"").nth(1).and_then(|r| r.split('"').next());
-            ids.insert(unescape_html(text.expect("data-i18n-empty without a data-empty")));
+            let text = tag
+                .split("data-empty=\"")
+                .nth(1)
+                .and_then(|r| r.split('"').next());
+            ids.insert(unescape_html(
+                text.expect("data-i18n-empty without a data-empty"),
+            ));
         } else if html[k..].starts_with("data-i18n-label") {
             // The element's aria-label.
             let tag = &html[tag_start..tag_end];

@@ -175,6 +175,30 @@ fn every_panel_copies_its_derivation_in_korean() {
     assert_eq!(doc.matches("(direction cosines)").count(), 1, "{doc}");
 }
 
+/// Writes `latex` to `dir/name.tex` and compiles it with pdflatex: no error, and a PDF.
+fn pdflatex(dir: &std::path::Path, name: &str, latex: &str) {
+    let file = format!("{name}.tex");
+    std::fs::write(dir.join(&file), latex).unwrap();
+    let out = Command::new("pdflatex")
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            &file,
+        ])
+        .current_dir(dir)
+        .output()
+        .expect("pdflatex runs (the variable that asked for it says it is installed)");
+    let log = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{name}: pdflatex failed:\n{}",
+        &log[log.len().saturating_sub(3000)..]
+    );
+    assert!(!log.contains("! "), "{name}: a LaTeX error:\n{log}");
+    assert!(dir.join(format!("{name}.pdf")).exists());
+}
+
 /// Compiles the 7-matrix and SQUAD derivations copied in Korean with pdflatex and ko.TeX (when
 /// XFORM3D_KOTEX=1: TeX Live's texlive-lang-korean is installed).
 #[test]
@@ -193,23 +217,10 @@ fn pdflatex_compiles_the_korean_documents_with_kotex() {
         .iter()
         .filter(|p| p.id.starts_with("seven-matrix") || p.panel == "interpolate")
     {
-        let name = format!("{}-ko.tex", p.id);
-        std::fs::write(dir.join(&name), copy_korean(p, Kind::Latex, &ko)).unwrap();
-        let out = Command::new("pdflatex")
-            .args([
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                "-no-shell-escape",
-                &name,
-            ])
-            .current_dir(&dir)
-            .output()
-            .expect("pdflatex runs");
-        let log = String::from_utf8_lossy(&out.stdout);
-        assert!(
-            out.status.success() && !log.contains("! "),
-            "{}:\n{log}",
-            p.id
+        pdflatex(
+            &dir,
+            &format!("{}-ko", p.id),
+            &copy_korean(p, Kind::Latex, &ko),
         );
         compiled += 1;
     }
@@ -249,27 +260,7 @@ fn pdflatex_compiles_every_panels_document() {
         if latex.contains("\\textbf{SQUAD.}") {
             squad = true;
         }
-        let name = format!("{}.tex", p.id);
-        std::fs::write(dir.join(&name), &latex).unwrap();
-        let out = Command::new("pdflatex")
-            .args([
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                "-no-shell-escape",
-                &name,
-            ])
-            .current_dir(&dir)
-            .output()
-            .expect("pdflatex runs (XFORM3D_PDFLATEX=1 says it is installed)");
-        let log = String::from_utf8_lossy(&out.stdout);
-        assert!(
-            out.status.success(),
-            "{}: pdflatex failed:\n{}",
-            p.id,
-            &log[log.len().saturating_sub(3000)..]
-        );
-        assert!(!log.contains("! "), "{}: a LaTeX error:\n{log}", p.id);
-        assert!(dir.join(format!("{}.pdf", p.id)).exists());
+        pdflatex(&dir, &p.id, &latex);
         compiled.push(p.id.clone());
     }
     assert!(
