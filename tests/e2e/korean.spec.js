@@ -144,6 +144,18 @@ test('switching the language changes every text in place and keeps the inputs; a
   await expect(english.locator('h2')).toHaveText('Rotation Rx, Ry, Rz');
   await expect(english.locator('[data-field="angle"]')).toHaveValue('37');
   await expect(english.getByTestId('steps')).not.toContainText('축');
+  // Every text of the page changed: no Hangul is left anywhere (the menu, the bar, the panel,
+  // the footer).
+  const inEnglish = await words(page.locator('body'));
+  expect(inEnglish.hangul, JSON.stringify(inEnglish)).toBe(0);
+  expect(await page.evaluate(() => window.notReloaded)).toBe(true);
+  // …and back: the whole page in Korean again, the input still there.
+  await page.locator('#lang').selectOption('ko');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
+  await expect(page.locator('section.panel:not([hidden]) [data-field="angle"]')).toHaveValue('37');
+  await expect(page.locator('section.panel:not([hidden]) h2')).toHaveText('회전 Rx, Ry, Rz');
+  const inKorean = await words(page.locator('body'));
+  expect(inKorean.hangul / inKorean.units, JSON.stringify(inKorean.english)).toBeGreaterThanOrEqual(0.9);
   expect(await page.evaluate(() => window.notReloaded)).toBe(true);
 
   const other = await browser.newContext({ locale: 'en-US' });
