@@ -385,6 +385,7 @@ const FROM_Q: Option<When> = when("from", &["quaternion"]);
 const FROM_AA: Option<When> = when("from", &["axis_angle"]);
 const FROM_M: Option<When> = when("from", &["matrix"]);
 const FROM_E: Option<When> = when("from", &["euler"]);
+const FROM_V: Option<When> = when("from", &["vectors"]);
 const TWO_OPERANDS: &[&str] = &["product", "lecture_product", "dot", "angle", "add"];
 
 /// The labels of an algebra operand, laid out in the order of the formula (the first factor, id
@@ -429,6 +430,7 @@ pub const ROTATIONS: &[Form] = &[
                     ("rotation_vector", "a rotation vector θ·a"),
                     ("matrix", "a 3×3 rotation matrix"),
                     ("euler", "Euler angles"),
+                    ("vectors", "two vectors: turn u onto v"),
                 ],
                 "quaternion",
             ),
@@ -489,6 +491,24 @@ pub const ROTATIONS: &[Form] = &[
                 value: Value::List(&["30", "45", "60"]),
                 when: FROM_E,
                 ..FIELD
+            },
+            Field {
+                when: FROM_V,
+                ..vec3(
+                    "u",
+                    "Vector u (to turn)",
+                    &["ux", "uy", "uz"],
+                    &["1", "0", "0"],
+                )
+            },
+            Field {
+                when: FROM_V,
+                ..vec3(
+                    "v",
+                    "Vector v (its direction is the target)",
+                    &["vx", "vy", "vz"],
+                    &["0", "1", "0"],
+                )
             },
             Field {
                 hint: Some("The lecture: ZYX, R = Rz·Ry·Rx."),
@@ -733,6 +753,8 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("A non-unit quaternion: both matrix forms", r#"{"editor":{"from":"quaternion","q":["0","0","2","2"],"to_sequence":"ZYX"}}"#),
         ("Euler → quaternion → Euler at gimbal lock", r#"{"editor":{"from":"euler","sequence":"ZYX","angles":["40","90","25"],"to_sequence":"ZYX"}}"#),
         ("Matrix → quaternion (Rz(90°))", r#"{"editor":{"from":"matrix","rows":[["0","-1","0"],["1","0","0"],["0","0","1"]],"to_sequence":"ZYX"}}"#),
+        ("x onto (1, 1, 0): 45° about z (three.js setFromUnitVectors)", r#"{"editor":{"from":"vectors","u":["1","0","0"],"v":["1","1","0"],"to_sequence":"ZYX"}}"#),
+        ("Opposite vectors: a half turn about a perpendicular axis", r#"{"editor":{"from":"vectors","u":["0","0","1"],"v":["0","0","-2"],"to_sequence":"ZYX"}}"#),
     ]),
     ("algebra", &[
         ("The inverse q⁻¹ = q*/|q|² (the slide's q*/|q| is a slip)", r#"{"editor":{"kind":"inverse","q":["1","2","0","2"]}}"#),

@@ -76,3 +76,19 @@ test('the lecture product qq′ equals Hamilton q′·q', async ({ page }) => {
   // qq′ = Hamilton's q′·q = ½(c − s, c + s, c + s, c − s).
   await expect(calc.result("qq'")).toHaveText(['0.270599', '0.653282', '0.653282', '0.270599']);
 });
+
+test('vector onto vector: x onto (1, 1, 0) is 45° about z; opposite vectors are a half turn, said so; a zero vector is refused by name', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'vectors');
+  await calc.typeVector('u', ['1', '0', '0']);
+  await calc.typeVector('v', ['1', '1', '0']);
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.382683', '0.92388']);
+  await expect(calc.result('R')).toHaveText(['0.707107', '-0.707107', '0', '0.707107', '0.707107', '0', '0', '0', '1']);
+  await expect(calc.stepTitles()).toContainText(['Normalise u and v', 'The axis and the angle between u and v', 'Axis–angle → quaternion', 'Check: R·û = v̂']);
+  await calc.typeVector('v', ['-3', '0', '0']);
+  await expect(calc.output).toContainText('point in opposite directions');
+  await expect(calc.result('q')).toHaveText(['0', '1', '0', '0']);
+  await calc.typeVector('u', ['0', '0', '0']);
+  await expect(calc.panel.locator('[data-error-for="u"], [data-error-for="u.x"]').first()).toContainText('The vector u is the zero vector');
+});

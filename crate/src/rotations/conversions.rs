@@ -312,6 +312,9 @@ pub enum From {
     RotationVector,
     Matrix,
     Euler,
+    /// The shortest rotation that takes the direction of `u` onto that of `v` (three.js
+    /// `Quaternion.setFromUnitVectors`, scipy `align_vectors` with one pair).
+    Vectors,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -342,6 +345,54 @@ pub struct ConvertRequest {
     /// The Euler convention to convert to (default: the input's, else the lecture's ZYX).
     #[serde(default)]
     pub to_sequence: Option<String>,
+    /// The vector to turn, and the one whose direction it is turned onto (`from: vectors`).
+    #[serde(default)]
+    pub u: Option<[String; 3]>,
+    #[serde(default)]
+    pub v: Option<[String; 3]>,
+}
+
+/// Below this |û × v̂| the two directions are taken as parallel or opposite (the axis u × v is then
+/// rounding noise): the rotation is the identity, or a half turn about an axis perpendicular to
+/// u. Turning û onto v̂ is then off by at most this much.
+const PARALLEL_TOL: f64 = 1e-12;
+
+/// An axis perpendicular to the unit vector `u` (three.js's choice in setFromUnitVectors: from
+/// the two components that are not the smallest).
+fn perpendicular(u: DVec3) -> DVec3 {
+    let p = if u.x.abs() > u.z.abs() {
+        DVec3::new(-u.y, u.x, 0.0)
+    } else {
+        DVec3::new(0.0, -u.z, u.y)
+    };
+    p.normalize()
+}
+
+/// The shortest rotation taking the direction of `u` onto that of `v` (both unit): the axis
+/// u × v, the angle atan2(|u × v|, u·v); for opposite directions a half turn about an axis
+/// perpendicular to u. Returned with the axis and the angle used.
+pub fn vector_onto_vector(u: DVec3, v: DVec3) -> (DQuat, DVec3, f64) {
+    let w = u.cross(v);
+    let c = u.dot(v);
+    let s = w.length();
+    if s <= PARALLEL_TOL {
+        if c > 0.0 {
+            return (DQuat::IDENTITY, DVec3::Z, 0.0);
+        }
+        let a = perpendicular(u);
+        return (
+            axis_angle_to_quat(a, std::f64::consts::PI),
+            a,
+            std::f64::consts::PI,
+        );
+    }
+    let theta = s.atan2(c);
+    // u × v is off by rounding in every direction, also along u; for nearly opposite vectors
+    // (|u × v| small) that tilt of the axis out of u's perpendicular plane would move R·u off v
+    // by ε/|u × v|. Removed, R·u = v to a few ε for every pair (tests/onto.rs).
+    let a = w / s;
+    let a = (a - a.dot(u) * u).normalize();
+    (axis_angle_to_quat(a, theta), a, theta)
 }
 
 fn need<'a, T>(v: &'a Option<T>, field: &str, what: &'static str) -> Result<&'a T, FieldError> {
@@ -521,6 +572,77 @@ fn input_quaternion(
                 "4w^2 = 1 + \\operatorname{tr} R,\\quad 4x^2 = 1 + r_{11} - r_{22} - r_{33},\\ \\ldots,\\quad 4wx = r_{32} - r_{23},\\ 4xy = r_{12} + r_{21},\\ \\ldots",
                 crate::formula!("\\text{largest: } #,\\quad q = #", largest, b.quat_vec(q)),
                 vec![b.quat("q", q)],
+            );
+            Ok(q)
+        }
+        From::Vectors => {
+            let u = input::direction(
+                "u",
+                "The vector u",
+                need(&req.u, "u.x", "a vector u")?,
+                s.unit,
+            )?;
+            let v = input::direction(
+                "v",
+                "The vector v",
+                need(&req.v, "v.x", "a vector v")?,
+                s.unit,
+            )?;
+            b.step(
+                "Normalise u and v",
+                "Only the directions matter: each vector is divided by its length.",
+                "\\hat u = \\frac{\\mathbf{u}}{|\\mathbf{u}|},\\quad \\hat v = \\frac{\\mathbf{v}}{|\\mathbf{v}|}",
+                crate::formula!(
+                    "|\\mathbf{u}| = #,\\ \\hat u = #,\\quad |\\mathbf{v}| = #,\\ \\hat v = #",
+                    b.num(u.length),
+                    b.column(&u.unit.to_array()),
+                    b.num(v.length),
+                    b.column(&v.unit.to_array())
+                ),
+                vec![b.vector("\\hat u", &u.unit.to_array()), b.vector("\\hat v", &v.unit.to_array())],
+            );
+            let (u, v) = (u.unit, v.unit);
+            let (q, axis, theta) = vector_onto_vector(u, v);
+            let w = u.cross(v);
+            let c = u.dot(v);
+            let explanation = if w.length() > PARALLEL_TOL {
+                crate::steps::sentence::Sentence::from("The axis is perpendicular to both vectors, û × v̂ normalised (with its rounding along û removed, so that û turns exactly in the plane of û and v̂); the angle is atan2(|û × v̂|, û·v̂), which stays accurate when the vectors are nearly parallel or nearly opposite (where acos(û·v̂) loses half the digits).")
+            } else if c > 0.0 {
+                "û and v̂ point the same way: no turn is needed, and the rotation is the identity (about any axis).".into()
+            } else {
+                "û and v̂ point in opposite directions, so û × v̂ = 0 gives no axis: every axis perpendicular to û turns it onto v̂ by 180°. This one is taken (as three.js does: from the two larger components of û); any other perpendicular axis is just as right.".into()
+            };
+            b.step(
+                "The axis and the angle between u and v",
+                explanation,
+                "\\mathbf{a} = \\frac{\\hat u \\times \\hat v}{|\\hat u \\times \\hat v|},\\quad \\theta = \\operatorname{atan2}(|\\hat u \\times \\hat v|,\\ \\hat u \\cdot \\hat v)",
+                crate::formula!(
+                    "\\hat u \\times \\hat v = #,\\quad \\hat u \\cdot \\hat v = #,\\quad \\mathbf{a} = #,\\quad \\theta = #",
+                    b.column(&w.to_array()),
+                    b.num(c),
+                    b.column(&axis.to_array()),
+                    s.typed_angle(s.unit.from_radians(theta))
+                ),
+                vec![b.vector("\\mathbf{a}", &axis.to_array()), b.scalar("\\theta", theta)],
+            );
+            b.step(
+                "Axis–angle → quaternion",
+                "As for any axis and angle: vector part a·sin(θ/2), scalar part cos(θ/2). Away from opposite vectors it is also [û × v̂, 1 + û·v̂] normalised (three.js's setFromUnitVectors), which needs no sine or cosine.",
+                "q = \\left[\\mathbf{a}\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right] = \\frac{[\\hat u \\times \\hat v,\\ 1 + \\hat u \\cdot \\hat v]}{|[\\hat u \\times \\hat v,\\ 1 + \\hat u \\cdot \\hat v]|}",
+                crate::formula!("q = #", b.quat_vec(q)),
+                vec![b.quat("q", q)],
+            );
+            let turned = quat_to_matrix(q).transform_vector3(u);
+            b.step(
+                "Check: R·û = v̂",
+                "The rotation turns û onto v̂, up to rounding.",
+                "R(q)\\,\\hat u = \\hat v",
+                crate::formula!(
+                    "R(q)\\,\\hat u = #,\\quad \\max|R(q)\\,\\hat u - \\hat v| = #",
+                    b.column(&turned.to_array()),
+                    b.num((turned - v).abs().max_element())
+                ),
+                vec![b.vector("R(q)\\hat u", &turned.to_array())],
             );
             Ok(q)
         }
