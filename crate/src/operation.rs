@@ -16,7 +16,7 @@ use crate::steps::{Builder, Derivation};
 use crate::text::format::DEFAULT_PRECISION;
 use crate::text::input::{self, AngleUnit, FieldError};
 use crate::transformations::matrix::rows;
-use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation};
+use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
 /// The most points one request may transform.
 pub const MAX_POINTS: usize = 1000;
@@ -37,6 +37,7 @@ pub enum Operation {
     Chain(chain::ChainRequest),
     Inverse(inverse::InverseRequest),
     Decompose(decompose::DecomposeRequest),
+    LookAt(view::LookAtRequest),
 }
 
 impl Operation {
@@ -54,6 +55,7 @@ impl Operation {
             Operation::Chain(_) => "chain",
             Operation::Inverse(_) => "inverse",
             Operation::Decompose(_) => "decompose",
+            Operation::LookAt(_) => "look_at",
         }
     }
 
@@ -73,6 +75,7 @@ impl Operation {
             Operation::Chain(r) => Box::new(chain::Chain::parse(r, s)?),
             Operation::Inverse(r) => Box::new(inverse::Inverse::parse(r, s)?),
             Operation::Decompose(r) => Box::new(decompose::Decompose::parse(r, s)?),
+            Operation::LookAt(r) => Box::new(view::LookAt::parse(r, s)?),
         })
     }
 
@@ -143,6 +146,7 @@ impl Tagged for Operation {
         "chain",
         "inverse",
         "decompose",
+        "look_at",
     ];
 
     fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
@@ -159,6 +163,7 @@ impl Tagged for Operation {
             "chain" => Operation::Chain(fields(m)?),
             "inverse" => Operation::Inverse(fields(m)?),
             "decompose" => Operation::Decompose(fields(m)?),
+            "look_at" => Operation::LookAt(fields(m)?),
             other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
         })
     }

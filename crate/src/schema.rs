@@ -339,6 +339,11 @@ pub const TRANSFORMS: &[Form] = &[
             vec3("axis", "Axis a", XYZ_A, &["1", "1", "1"]),
             angle("angle", "Angle θ", "120"),
         ]),
+    transform("look_at", "Look-at view matrix V (gluLookAt)", &[
+            vec3("eye", "Eye (the camera's position)", &["ex", "ey", "ez"], &["3", "3", "3"]),
+            vec3("target", "Target (the point looked at)", &["tx", "ty", "tz"], &["0", "0", "0"]),
+            vec3("up", "Up (fixes the camera's roll)", &["ux", "uy", "uz"], &["0", "1", "0"]),
+        ]),
     transform("matrix", "A 4×4 matrix", &[
             Field {
                 id: "rows",
@@ -683,6 +688,7 @@ pub const PANELS: &[Panel] = &[
         "interpolation",
         "LERP · SLERP · SQUAD",
     ),
+    panel("look_at", Half::Transform, "viewing", "Look-at"),
 ];
 
 /// The menu's groups, as the lecture groups its topics.
@@ -692,6 +698,7 @@ pub const GROUPS: &[(&str, &str)] = &[
     ("composing", "Composing"),
     ("quaternions", "Quaternions"),
     ("interpolation", "Interpolation"),
+    ("viewing", "Viewing"),
 ];
 
 /// A lecture example: its name and the panel state it loads (the shape of a permalink's state:
@@ -761,6 +768,11 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("The lecture's product qq′ = Hamilton's q′·q", r#"{"editor":{"kind":"lecture_product","p":["0","0","0.382683","0.92388"],"q":["0.5","0.5","0.5","0.5"]}}"#),
         ("exp(vθ) = v sin θ + cos θ", r#"{"editor":{"kind":"exp","q":["0","0","0.5","0"]}}"#),
         ("The angle between two orientations (half-angle remark)", r#"{"editor":{"kind":"angle","q":["0","0","0.382683","0.92388"],"p":["0","0","0","1"]}}"#),
+    ]),
+    ("look_at", &[
+        ("Eye (0, 0, 5) looking at the origin: V = T(0, 0, −5)", r#"{"editor":{"eye":["0","0","5"],"target":["0","0","0"],"up":["0","1","0"]},"points":[["1","2","3"]]}"#),
+        ("Eye (3, 3, 3) looking at the origin, up y", r#"{"editor":{"eye":["3","3","3"],"target":["0","0","0"],"up":["0","1","0"]},"points":[["0","0","0"]]}"#),
+        ("Looking straight down: eye (0, 5, 0), up along −z", r#"{"editor":{"eye":["0","5","0"],"target":["0","0","0"],"up":["0","0","-1"]},"points":[["1","0","0"]]}"#),
     ]),
     ("interpolate", &[
         ("Euler keyframes through the lecture pipeline", r#"{"editor":{"keys":[{"kind":"euler","values":{"angles":["0","0","0"]}},{"kind":"euler","values":{"angles":["90","0","0"]}},{"kind":"euler","values":{"angles":["90","60","0"]}},{"kind":"euler","values":{"angles":["0","30","45"]}}],"t":"0.4","sequence":"ZYX","shortest":true}}"#),

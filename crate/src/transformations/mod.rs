@@ -9,3 +9,4 @@ pub mod points;
 pub mod scale;
 pub mod shear;
 pub mod translation;
+pub mod view;

@@ -1,0 +1,17 @@
+// Viewing, right after the lecture: the look-at view matrix (gluLookAt), step by step.
+import { test, expect } from '@playwright/test';
+import { Calculator } from './pages/calculator.js';
+
+test('look-at: the camera on +z looking at the origin is T(0, 0, −5); an up along the view is refused by name, and the last result stays', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('look_at');
+  await calc.typeVector('eye', ['0', '0', '5']);
+  await expect(calc.matrix.locator('td')).toHaveText(['1', '0', '0', '0', '0', '1', '0', '0', '0', '0', '1', '-5', '0', '0', '0', '1']);
+  await expect(calc.stepTitles()).toContainText(['Forward: from the eye to the target', 'Right: f × up', 'True up: s × f', 'The view matrix V']);
+  // The point (1, 2, 3) in camera coordinates.
+  await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '-2', '1']);
+  await calc.typeVector('up', ['0', '0', '1']);
+  await expect(calc.panel.locator('[data-error-for="up.x"]')).toContainText('parallel to the direction of view');
+  await expect(calc.output).toHaveClass(/stale/);
+  await expect(calc.matrix.locator('td').nth(11)).toHaveText('-5');
+});
