@@ -38,6 +38,7 @@ pub enum Operation {
     Inverse(inverse::InverseRequest),
     Decompose(decompose::DecomposeRequest),
     LookAt(view::LookAtRequest),
+    Projection(view::ProjectionRequest),
 }
 
 impl Operation {
@@ -56,6 +57,7 @@ impl Operation {
             Operation::Inverse(_) => "inverse",
             Operation::Decompose(_) => "decompose",
             Operation::LookAt(_) => "look_at",
+            Operation::Projection(_) => "projection",
         }
     }
 
@@ -76,6 +78,7 @@ impl Operation {
             Operation::Inverse(r) => Box::new(inverse::Inverse::parse(r, s)?),
             Operation::Decompose(r) => Box::new(decompose::Decompose::parse(r, s)?),
             Operation::LookAt(r) => Box::new(view::LookAt::parse(r, s)?),
+            Operation::Projection(r) => Box::new(view::Projection::parse(r, s)?),
         })
     }
 
@@ -147,6 +150,7 @@ impl Tagged for Operation {
         "inverse",
         "decompose",
         "look_at",
+        "projection",
     ];
 
     fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
@@ -164,6 +168,7 @@ impl Tagged for Operation {
             "inverse" => Operation::Inverse(fields(m)?),
             "decompose" => Operation::Decompose(fields(m)?),
             "look_at" => Operation::LookAt(fields(m)?),
+            "projection" => Operation::Projection(fields(m)?),
             other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
         })
     }

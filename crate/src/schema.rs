@@ -182,6 +182,16 @@ const fn select(
     }
 }
 
+const fn number(id: &'static str, label: &'static str, value: &'static str) -> Field {
+    Field {
+        id,
+        kind: Kind::Number,
+        label,
+        value: Value::Text(value),
+        ..FIELD
+    }
+}
+
 const fn text(id: &'static str, label: &'static str, value: &'static str) -> Field {
     Field {
         id,
@@ -343,6 +353,53 @@ pub const TRANSFORMS: &[Form] = &[
             vec3("eye", "Eye (the camera's position)", &["ex", "ey", "ez"], &["3", "3", "3"]),
             vec3("target", "Target (the point looked at)", &["tx", "ty", "tz"], &["0", "0", "0"]),
             vec3("up", "Up (fixes the camera's roll)", &["ux", "uy", "uz"], &["0", "1", "0"]),
+        ]),
+    transform("projection", "Projection matrix (perspective or orthographic)", &[
+            select(
+                "kind",
+                "From",
+                &[
+                    ("perspective", "perspective: field of view and aspect (gluPerspective)"),
+                    ("frustum", "perspective: the near plane's edges (glFrustum)"),
+                    ("orthographic", "orthographic: a box (glOrtho)"),
+                ],
+                "perspective",
+            ),
+            Field {
+                when: when("kind", &["perspective"]),
+                ..angle("fov", "Vertical field of view θ", "90")
+            },
+            Field {
+                when: when("kind", &["perspective"]),
+                ..number("aspect", "Aspect ratio (width / height)", "1")
+            },
+            Field {
+                when: when("kind", &["frustum", "orthographic"]),
+                ..number("left", "left (l)", "-1")
+            },
+            Field {
+                when: when("kind", &["frustum", "orthographic"]),
+                ..number("right", "right (r)", "1")
+            },
+            Field {
+                when: when("kind", &["frustum", "orthographic"]),
+                ..number("bottom", "bottom (b)", "-1")
+            },
+            Field {
+                when: when("kind", &["frustum", "orthographic"]),
+                ..number("top", "top (t)", "1")
+            },
+            number("near", "near (n)", "1"),
+            number("far", "far (f)", "10"),
+            select(
+                "depth",
+                "Clip-space depth",
+                &[
+                    ("minus_one", "z in [−1, 1] (OpenGL, three.js)"),
+                    ("zero", "z in [0, 1] (WebGPU, Direct3D)"),
+                ],
+                "minus_one",
+            ),
         ]),
     transform("matrix", "A 4×4 matrix", &[
             Field {
@@ -689,6 +746,7 @@ pub const PANELS: &[Panel] = &[
         "LERP · SLERP · SQUAD",
     ),
     panel("look_at", Half::Transform, "viewing", "Look-at"),
+    panel("projection", Half::Transform, "viewing", "Projection"),
 ];
 
 /// The menu's groups, as the lecture groups its topics.
@@ -773,6 +831,11 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("Eye (0, 0, 5) looking at the origin: V = T(0, 0, −5)", r#"{"editor":{"eye":["0","0","5"],"target":["0","0","0"],"up":["0","1","0"]},"points":[["1","2","3"]]}"#),
         ("Eye (3, 3, 3) looking at the origin, up y", r#"{"editor":{"eye":["3","3","3"],"target":["0","0","0"],"up":["0","1","0"]},"points":[["0","0","0"]]}"#),
         ("Looking straight down: eye (0, 5, 0), up along −z", r#"{"editor":{"eye":["0","5","0"],"target":["0","0","0"],"up":["0","0","-1"]},"points":[["1","0","0"]]}"#),
+    ]),
+    ("projection", &[
+        ("Perspective, 90° and aspect 1, near 1, far 10: a point on the near plane's corner", r#"{"editor":{"kind":"perspective","fov":"90","aspect":"1","near":"1","far":"10","depth":"minus_one"},"points":[["1","1","-1"]]}"#),
+        ("The same frustum from its planes, depth in [0, 1] (WebGPU)", r#"{"editor":{"kind":"frustum","left":"-1","right":"1","bottom":"-1","top":"1","near":"1","far":"10","depth":"zero"},"points":[["0","0","-10"]]}"#),
+        ("Orthographic box [−2, 2] × [−1, 1] × [1, 5]", r#"{"editor":{"kind":"orthographic","left":"-2","right":"2","bottom":"-1","top":"1","near":"1","far":"5","depth":"minus_one"},"points":[["2","1","-5"]]}"#),
     ]),
     ("interpolate", &[
         ("Euler keyframes through the lecture pipeline", r#"{"editor":{"keys":[{"kind":"euler","values":{"angles":["0","0","0"]}},{"kind":"euler","values":{"angles":["90","0","0"]}},{"kind":"euler","values":{"angles":["90","60","0"]}},{"kind":"euler","values":{"angles":["0","30","45"]}}],"t":"0.4","sequence":"ZYX","shortest":true}}"#),

@@ -15,3 +15,16 @@ test('look-at: the camera on +z looking at the origin is T(0, 0, −5); an up al
   await expect(calc.output).toHaveClass(/stale/);
   await expect(calc.matrix.locator('td').nth(11)).toHaveText('-5');
 });
+
+test('projection: 90° perspective, near 1, far 10, as OpenGL and with depth in [0, 1]; the point is divided by w; near 0 is refused by name', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('projection');
+  await expect(calc.matrix.locator('td')).toHaveText(['1', '0', '0', '0', '0', '1', '0', '0', '0', '0', '-1.222222', '-2.222222', '0', '0', '-1', '0']);
+  await expect(calc.stepTitles()).toContainText(['The near plane from the field of view', 'The perspective matrix P (glFrustum)', 'Check: the near and far planes, divided by w']);
+  await calc.select('depth', 'zero');
+  await expect(calc.matrix.locator('td').nth(10)).toHaveText('-1.111111');
+  await expect(calc.matrix.locator('td').nth(11)).toHaveText('-1.111111');
+  await expect(calc.panel.locator('.result-conventions')).toContainText('z lies in [0, 1]');
+  await calc.type('near', '0');
+  await expect(calc.panel.locator('[data-error-for="near"]')).toContainText('near must be positive');
+});

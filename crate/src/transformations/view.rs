@@ -206,3 +206,324 @@ impl Transformation for LookAt {
         Ok(())
     }
 }
+
+/// Which projection, and from what.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ProjectionKind {
+    /// From the vertical field of view and the aspect ratio (gluPerspective, three.js
+    /// PerspectiveCamera).
+    Perspective,
+    /// From the near plane's edges (glFrustum, three.js makePerspective).
+    Frustum,
+    /// A box (glOrtho, three.js makeOrthographic).
+    Orthographic,
+}
+
+/// Where clip space puts depth: OpenGL's z in [−1, 1], or WebGPU's and Direct3D's [0, 1].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Depth {
+    #[default]
+    MinusOne,
+    Zero,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct ProjectionRequest {
+    pub kind: ProjectionKind,
+    #[serde(default)]
+    pub fov: Option<String>,
+    #[serde(default)]
+    pub aspect: Option<String>,
+    #[serde(default)]
+    pub left: Option<String>,
+    #[serde(default)]
+    pub right: Option<String>,
+    #[serde(default)]
+    pub bottom: Option<String>,
+    #[serde(default)]
+    pub top: Option<String>,
+    pub near: String,
+    pub far: String,
+    #[serde(default)]
+    pub depth: Depth,
+}
+
+/// The six planes of the view volume (right-handed, the camera at the origin looking down −z:
+/// the near and far planes at z = −near and z = −far).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Planes {
+    pub left: f64,
+    pub right: f64,
+    pub bottom: f64,
+    pub top: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+/// The projection matrix (rows as on paper) of the view volume `p`: perspective (glFrustum) or
+/// orthographic (glOrtho), with depth in [−1, 1] or [0, 1].
+pub fn projection_rows(p: Planes, perspective: bool, depth: Depth) -> Rows4 {
+    let Planes {
+        left: l,
+        right: r,
+        bottom: b,
+        top: t,
+        near: n,
+        far: f,
+    } = p;
+    let (w, h, d) = (r - l, t - b, f - n);
+    if perspective {
+        let (z, zw) = match depth {
+            Depth::MinusOne => (-(f + n) / d, -2.0 * f * n / d),
+            Depth::Zero => (-f / d, -f * n / d),
+        };
+        [
+            [2.0 * n / w, 0.0, (r + l) / w, 0.0],
+            [0.0, 2.0 * n / h, (t + b) / h, 0.0],
+            [0.0, 0.0, z, zw],
+            [0.0, 0.0, -1.0, 0.0],
+        ]
+    } else {
+        let (z, zw) = match depth {
+            Depth::MinusOne => (-2.0 / d, -(f + n) / d),
+            Depth::Zero => (-1.0 / d, -n / d),
+        };
+        [
+            [2.0 / w, 0.0, 0.0, -(r + l) / w],
+            [0.0, 2.0 / h, 0.0, -(t + b) / h],
+            [0.0, 0.0, z, zw],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    }
+}
+
+/// A projection matrix, read from its request.
+pub struct Projection {
+    kind: ProjectionKind,
+    depth: Depth,
+    planes: Planes,
+    /// The field of view (as typed, drawn in the request's unit) and the aspect ratio, where the
+    /// perspective comes from them.
+    fov: Option<(Node, f64)>,
+    matrix: DMat4,
+    label: Node,
+}
+
+fn need_number(
+    v: &Option<String>,
+    field: &str,
+    name: &'static str,
+    s: &Settings,
+) -> Result<f64, FieldError> {
+    let text = v.as_deref().unwrap_or("");
+    input::number(field, name, text, s.unit)
+}
+
+impl Projection {
+    pub fn parse(req: &ProjectionRequest, s: &Settings) -> Result<Self, FieldError> {
+        let near = input::number("near", "near", &req.near, s.unit)?;
+        let far = input::number("far", "far", &req.far, s.unit)?;
+        let perspective = req.kind != ProjectionKind::Orthographic;
+        if perspective && near <= 0.0 {
+            return Err(FieldError::new(
+                "near",
+                "near must be positive: the camera is at the origin, and a perspective divides by the distance in front of it",
+            ));
+        }
+        if far == near || (perspective && far < near) {
+            return Err(FieldError::new(
+                "far",
+                "far must lie beyond near: the view volume between them would be empty",
+            ));
+        }
+        let mut fov = None;
+        let planes = match req.kind {
+            ProjectionKind::Perspective => {
+                let (theta, typed) =
+                    s.angle("fov", "The field of view", req.fov.as_deref().unwrap_or(""))?;
+                if !(theta > 0.0 && theta < std::f64::consts::PI) {
+                    return Err(FieldError::new(
+                        "fov",
+                        "The field of view must lie strictly between 0° and 180°",
+                    ));
+                }
+                let aspect = need_number(&req.aspect, "aspect", "The aspect ratio", s)?;
+                if aspect <= 0.0 {
+                    return Err(FieldError::new(
+                        "aspect",
+                        "The aspect ratio (width / height) must be positive",
+                    ));
+                }
+                fov = Some((s.typed_angle(typed), aspect));
+                let top = near * (theta / 2.0).tan();
+                let right = top * aspect;
+                Planes {
+                    left: -right,
+                    right,
+                    bottom: -top,
+                    top,
+                    near,
+                    far,
+                }
+            }
+            _ => {
+                let left = need_number(&req.left, "left", "left", s)?;
+                let right = need_number(&req.right, "right", "right", s)?;
+                let bottom = need_number(&req.bottom, "bottom", "bottom", s)?;
+                let top = need_number(&req.top, "top", "top", s)?;
+                if right == left {
+                    return Err(FieldError::new(
+                        "right",
+                        "right equals left: the view volume has no width",
+                    ));
+                }
+                if top == bottom {
+                    return Err(FieldError::new(
+                        "top",
+                        "top equals bottom: the view volume has no height",
+                    ));
+                }
+                Planes {
+                    left,
+                    right,
+                    bottom,
+                    top,
+                    near,
+                    far,
+                }
+            }
+        };
+        let r = projection_rows(planes, perspective, req.depth);
+        if r.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(FieldError::new(
+                "far",
+                "The projection's entries are too large for 64-bit numbers: bring near and far, or the planes, closer together in scale",
+            ));
+        }
+        let label = if perspective {
+            crate::formula!("P(#)", s.list(&[near, far]))
+        } else {
+            crate::formula!("O(#)", s.list(&[near, far]))
+        };
+        Ok(Projection {
+            kind: req.kind,
+            depth: req.depth,
+            planes,
+            fov,
+            matrix: crate::transformations::matrix::from_rows(&r),
+            label,
+        })
+    }
+}
+
+impl Transformation for Projection {
+    fn matrix(&self) -> DMat4 {
+        self.matrix
+    }
+
+    fn symbol(&self) -> String {
+        if self.kind == ProjectionKind::Orthographic {
+            "O".into()
+        } else {
+            "P".into()
+        }
+    }
+
+    fn label(&self) -> Node {
+        self.label.clone()
+    }
+
+    fn explain(&self, b: &mut Builder) -> Result<(), FieldError> {
+        let p = self.planes;
+        let perspective = self.kind != ProjectionKind::Orthographic;
+        b.convention(match self.depth {
+            Depth::MinusOne => "Clip space as OpenGL's: after the divide by w, x, y and z each lie in [−1, 1] inside the view volume (z = −1 on the near plane).",
+            Depth::Zero => "Clip space as WebGPU's and Direct3D's: after the divide by w, z lies in [0, 1] inside the view volume (z = 0 on the near plane); x and y in [−1, 1].",
+        });
+        b.convention("Right-handed, the camera at the origin looking down −z: the near and far planes are at z = −near and z = −far.");
+        if let Some((theta, aspect)) = &self.fov {
+            b.step(
+                "The near plane from the field of view",
+                "The vertical field of view θ and the aspect ratio (width / height) fix the near plane's edges: top = near·tan(θ/2), right = top·aspect, and the frustum is symmetric.",
+                "t = n\\tan\\tfrac{\\theta}{2},\\quad b = -t,\\quad r = t\\cdot\\text{aspect},\\quad l = -r",
+                crate::formula!(
+                    "\\theta = #,\\quad \\text{aspect} = #,\\quad t = #,\\quad r = #",
+                    theta,
+                    b.num(*aspect),
+                    b.num(p.top),
+                    b.num(p.right)
+                ),
+                vec![b.scalar("t", p.top), b.scalar("r", p.right)],
+            );
+        }
+        let rows = rows(&self.matrix);
+        let (title, why, symbolic) = match (perspective, self.depth) {
+            (true, Depth::MinusOne) => (
+                "The perspective matrix P (glFrustum)",
+                "x and y are scaled by 2n over the near plane's width and height, z is mapped so that the near plane goes to −1 and the far plane to +1, and the last row puts −z into w: dividing by w is what makes far things small.",
+                "P = \\begin{bmatrix} \\frac{2n}{r-l} & 0 & \\frac{r+l}{r-l} & 0 \\\\ 0 & \\frac{2n}{t-b} & \\frac{t+b}{t-b} & 0 \\\\ 0 & 0 & -\\frac{f+n}{f-n} & -\\frac{2fn}{f-n} \\\\ 0 & 0 & -1 & 0 \\end{bmatrix}",
+            ),
+            (true, Depth::Zero) => (
+                "The perspective matrix P (depth in [0, 1])",
+                "x and y are scaled by 2n over the near plane's width and height, z is mapped so that the near plane goes to 0 and the far plane to 1, and the last row puts −z into w: dividing by w is what makes far things small.",
+                "P = \\begin{bmatrix} \\frac{2n}{r-l} & 0 & \\frac{r+l}{r-l} & 0 \\\\ 0 & \\frac{2n}{t-b} & \\frac{t+b}{t-b} & 0 \\\\ 0 & 0 & -\\frac{f}{f-n} & -\\frac{fn}{f-n} \\\\ 0 & 0 & -1 & 0 \\end{bmatrix}",
+            ),
+            (false, Depth::MinusOne) => (
+                "The orthographic matrix O (glOrtho)",
+                "An orthographic projection only moves the box's centre to the origin and scales it to the cube [−1, 1]³ (z flipped, so that the near plane goes to −1); w stays 1, so nothing shrinks with distance.",
+                "O = \\begin{bmatrix} \\frac{2}{r-l} & 0 & 0 & -\\frac{r+l}{r-l} \\\\ 0 & \\frac{2}{t-b} & 0 & -\\frac{t+b}{t-b} \\\\ 0 & 0 & -\\frac{2}{f-n} & -\\frac{f+n}{f-n} \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+            ),
+            (false, Depth::Zero) => (
+                "The orthographic matrix O (depth in [0, 1])",
+                "An orthographic projection only moves the box's centre to the origin and scales it, x and y to [−1, 1] and z to [0, 1] (flipped, so that the near plane goes to 0); w stays 1, so nothing shrinks with distance.",
+                "O = \\begin{bmatrix} \\frac{2}{r-l} & 0 & 0 & -\\frac{r+l}{r-l} \\\\ 0 & \\frac{2}{t-b} & 0 & -\\frac{t+b}{t-b} \\\\ 0 & 0 & -\\frac{1}{f-n} & -\\frac{n}{f-n} \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+            ),
+        };
+        let sym = self.symbol();
+        b.step(
+            title,
+            why,
+            symbolic,
+            crate::formula!(
+                "l = #,\\ r = #,\\ b = #,\\ t = #,\\ n = #,\\ f = #,\\quad # = #",
+                b.num(p.left),
+                b.num(p.right),
+                b.num(p.bottom),
+                b.num(p.top),
+                b.num(p.near),
+                b.num(p.far),
+                Node::label(&sym),
+                b.mat(&rows)
+            ),
+            vec![b.matrix(&sym, &rows)],
+        );
+        // The centres of the near and far planes, through the matrix and the divide by w.
+        let clip = |z: f64| {
+            let c = self.matrix * DVec4::new(0.0, 0.0, z, 1.0);
+            (c, c.truncate() / c.w)
+        };
+        let (near_clip, near_ndc) = clip(-p.near);
+        let (far_clip, far_ndc) = clip(-p.far);
+        b.step(
+            "Check: the near and far planes, divided by w",
+            "The centre of the near plane, (0, 0, −n), and of the far plane, (0, 0, −f), go through the matrix and are divided by their w: they land on the ends of the depth range.",
+            "\\mathbf{p}_{\\text{ndc}} = \\frac{(x', y', z')}{w'}",
+            crate::formula!(
+                "# (0, 0, -n, 1) = #,\\ \\frac{z'}{w'} = #;\\quad # (0, 0, -f, 1) = #,\\ \\frac{z'}{w'} = #",
+                Node::label(&sym),
+                b.list_sep(&near_clip.to_array(), ", "),
+                b.num(near_ndc.z),
+                Node::label(&sym),
+                b.list_sep(&far_clip.to_array(), ", "),
+                b.num(far_ndc.z)
+            ),
+            vec![
+                b.scalar("z_{\\text{near}}", near_ndc.z),
+                b.scalar("z_{\\text{far}}", far_ndc.z),
+            ],
+        );
+        Ok(())
+    }
+}
