@@ -112,7 +112,8 @@ fn numbers(v: &Value) -> (Vec<f64>, (usize, usize)) {
     match v {
         Value::Scalar { value, .. } => (vec![*value], (1, 1)),
         Value::Vector { values, .. } => (values.clone(), (values.len(), 1)),
-        Value::Quaternion { xyzw, .. } => (xyzw.to_vec(), (1, 4)),
+        // In the order shown (the conventions bar's), which is the order the student reads.
+        Value::Quaternion { values, .. } => (values.clone(), (1, 4)),
         Value::Matrix { rows, .. } => (
             rows.iter().flatten().copied().collect(),
             (rows.len(), rows.first().map_or(0, Vec::len)),
@@ -381,6 +382,15 @@ fn transform_mistakes(
     out
 }
 
+/// A quaternion's numbers in the order a result shows them (`order` of [`Value::Quaternion`]).
+fn in_order(q: DQuat, order: &str) -> Vec<f64> {
+    if order == "wxyz" {
+        vec![q.w, q.x, q.y, q.z]
+    } else {
+        q.to_array().to_vec()
+    }
+}
+
 /// Candidate results of likely mistakes for a quaternion-half request.
 fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec<f64>)> {
     let mut out = Vec::new();
@@ -392,16 +402,16 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
                 transpose(&want, shape),
             ));
         }
-        Value::Quaternion { xyzw, .. } => {
+        Value::Quaternion { xyzw, order, .. } => {
             let q = DQuat::from_array(*xyzw);
             let c = quaternion::conjugate(q);
             out.push((
                 "That is the conjugate q*: the inverse rotation".into(),
-                c.to_array().to_vec(),
+                in_order(c, order),
             ));
             out.push((
                 "That is −q*: the inverse rotation".into(),
-                (-c).to_array().to_vec(),
+                in_order(-c, order),
             ));
             // The full angle where the half angle belongs: (a·sin θ, cos θ) instead of
             // (a·sin θ/2, cos θ/2), that is, the quaternion of twice the turn.
@@ -409,7 +419,7 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
             for v in [full, -full] {
                 out.push((
                     "That uses the full angle θ where the half angle θ/2 belongs: q = [a·sin(θ/2), cos(θ/2)]".into(),
-                    v.to_array().to_vec(),
+                    in_order(v, order),
                 ));
             }
         }
@@ -421,10 +431,10 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
                 if shape == (3, 3) {
                     out.push(("The quaternion was not normalised before the reduced matrix form (which assumes |q| = 1)".into(), quat_to_rows_reduced(raw).iter().flatten().copied().collect()));
                 }
-                if shape == (1, 4) {
+                if let Value::Quaternion { order, .. } = value {
                     out.push((
                         "The quaternion was not normalised: a rotation needs |q| = 1".into(),
-                        raw.to_array().to_vec(),
+                        in_order(raw, order),
                     ));
                 }
             }
@@ -600,8 +610,8 @@ fn judge(
             ));
         }
     }
-    if let Value::Quaternion { xyzw, .. } = value {
-        let neg: Vec<f64> = xyzw.iter().map(|c| -c).collect();
+    if let Value::Quaternion { xyzw, order, .. } = value {
+        let neg: Vec<f64> = want.iter().map(|c| -c).collect();
         if matches(&got, &neg, dec) {
             return Ok(verdict(
                 Kind::Equivalent,
@@ -609,9 +619,17 @@ fn judge(
                 f,
             ));
         }
-        let wfirst = [xyzw[3], xyzw[0], xyzw[1], xyzw[2]];
-        if matches(&got, &wfirst, dec) || matches(&got, &wfirst.map(|c| -c), dec) {
-            return Ok(verdict(Kind::Equivalent, "Correct, written w first (w, x, y, z); here quaternions are x, y, z, w unless the order switch says otherwise.", f));
+        // The other order: the one scipy (scalar last by default) or a textbook (w first) uses.
+        let (other, message): ([f64; 4], Sentence) = if order == "wxyz" {
+            (*xyzw, "Correct, written w last (x, y, z, w); the order switch says w, x, y, z here, so write w first.".into())
+        } else {
+            (
+                [xyzw[3], xyzw[0], xyzw[1], xyzw[2]],
+                "Correct, written w first (w, x, y, z); here quaternions are x, y, z, w unless the order switch says otherwise.".into(),
+            )
+        };
+        if matches(&got, &other, dec) || matches(&got, &other.map(|c| -c), dec) {
+            return Ok(verdict(Kind::Equivalent, message, f));
         }
     }
     if let (Value::Vector { .. }, CheckRequest::Rotation { request, .. }) = (value, req) {

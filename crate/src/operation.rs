@@ -414,6 +414,59 @@ fn read_points(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, Fie
         .collect()
 }
 
+/// A projective matrix's points back in space: each p′ divided by its w′ (the perspective
+/// divide), said for a point behind the camera (w′ < 0) and refused for one at infinity (w′ = 0).
+fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {
+    let mut lines = Vec::new();
+    let mut values = Vec::new();
+    let mut notes = Vec::new();
+    for (i, p) in points.iter().enumerate() {
+        let q = built.matrix * *p;
+        let label = format!("p'_{{{}}}/w'", i + 1);
+        if q.w == 0.0 {
+            notes.push(crate::say!(
+                "Point {0} has w′ = 0: it goes to infinity (it lies in the plane of the eye), so it cannot be divided by w′.",
+                i + 1
+            ));
+            continue;
+        }
+        let d = q.truncate() / q.w;
+        if q.w < 0.0 {
+            notes.push(crate::say!(
+                "Point {0} has w′ < 0: it is behind the camera, and the divide flips it through the centre, so it must be clipped away before it is drawn.",
+                i + 1
+            ));
+        }
+        lines.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
+            b.column(&d.to_array())
+        ));
+        values.push(b.vector(&label, &d.to_array()));
+        b.result(
+            b.vector(&label, &d.to_array())
+                .keyed(&format!("divided.{}", i + 1)),
+        );
+    }
+    if lines.is_empty() {
+        for n in notes {
+            b.warning(n);
+        }
+        return;
+    }
+    let explanation = notes.into_iter().fold(
+        crate::steps::sentence::Sentence::from("A projective matrix leaves w′ ≠ 1: the point in space it stands for is (x′/w′, y′/w′, z′/w′). For a projection these are the normalised device coordinates, where the view volume is the cube of clip space."),
+        crate::steps::sentence::Sentence::and,
+    );
+    b.step(
+        "Divide by w′: the points in space",
+        explanation,
+        "p'/w' = \\left(\\frac{x'}{w'},\\ \\frac{y'}{w'},\\ \\frac{z'}{w'}\\right)",
+        Node::join(lines, ",\\quad "),
+        values,
+    );
+}
+
 fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
     let m_rows = rows(&built.matrix);
     let mut values = Vec::new();
@@ -451,6 +504,9 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
         ),
         values,
     );
+    if projective {
+        divide_by_w(built, points, b);
+    }
     // Each coordinate of the first points as the row-times-column sum it is, with the numbers.
     const WRITTEN_OUT: usize = 3;
     for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {

@@ -504,7 +504,7 @@ pub const ROTATIONS: &[Form] = &[
                 when: FROM_Q,
                 ..paste(
                     "q_paste",
-                    "or paste q (x, y, z, w in any format, e.g. scipy as_quat()): it fills q",
+                    "or paste q (four numbers in the order of the conventions bar, in any format, e.g. scipy as_quat()): it fills q",
                     "q",
                 )
             },

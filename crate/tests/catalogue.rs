@@ -257,7 +257,7 @@ fn say_templates(sources: &[(String, String)]) -> BTreeSet<String> {
 /// The sentences of the core's source that no run above reaches (a diagnosis of the answer
 /// checker, a rare error): a prose literal made into a sentence (`"…".into()`,
 /// `Sentence::from("…")`, either phrase of `Sentence::from(if … { "…" } else { "…" })`) or given
-/// to `FieldError::new(field, "…")`. The tests of a file (after `#[cfg(test)]`) are not read.
+/// to `FieldError::new(field, "…")` or to the checker's `verdict(kind, "…", format)`. The tests of a file (after `#[cfg(test)]`) are not read.
 fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
     let mut ids = BTreeSet::new();
     for (_, src) in sources {
@@ -265,7 +265,12 @@ fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
         let chars: Vec<char> = src.chars().collect();
         let text = |a: usize, b: usize| chars[a..b].iter().collect::<String>();
         for (start, end, value) in placed_literals(src) {
-            let prose = value.contains(' ')
+            let before = text(start.saturating_sub(400), start);
+            let opened = |call: &str| before.rfind(call).map(|k| &before[k + call.len()..]);
+            // A verdict of the answer checker (`verdict(kind, "…", format)`), "Correct." too.
+            let verdict = opened("verdict(")
+                .is_some_and(|between| between.len() < 40 && !between.contains(';'));
+            let prose = (value.contains(' ') || verdict)
                 && !value.contains('\\')
                 && !value.contains('#')
                 && value.chars().any(|c| c.is_lowercase());
@@ -273,8 +278,6 @@ fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
                 continue;
             }
             let after = text(end, chars.len().min(end + 8));
-            let before = text(start.saturating_sub(400), start);
-            let opened = |call: &str| before.rfind(call).map(|k| &before[k + call.len()..]);
             let into = after.trim_start().starts_with(".into()");
             let from = before.trim_end().ends_with("Sentence::from(")
                 || opened("Sentence::from(").is_some_and(|between| {
@@ -283,7 +286,7 @@ fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
                 });
             let field_error = opened("FieldError::new(")
                 .is_some_and(|between| between.len() < 160 && !between.contains(';'));
-            if into || from || field_error {
+            if into || from || field_error || verdict {
                 ids.insert(value);
             }
         }

@@ -131,6 +131,28 @@ test_everywhere! {
 }
 
 test_everywhere! {
+    /// With the order switch on w, x, y, z the answer is read scalar first, as it is shown: w
+    /// first is right, x, y, z, w is the other order (said so), and the conjugate is still found.
+    fn quaternion_answers_follow_the_order_switch() {
+        let req = json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "90" }, "options": { "quat_order": "wxyz" } });
+        let rot = |answer: &str| verdict(json!({ "half": "rotation", "request": req, "label": "q", "answer": answer }));
+        assert_eq!(rot("0.70710678, 0, 0, 0.70710678").0, Kind::Rounded);
+        assert_eq!(rot("-0.70710678, 0, 0, -0.70710678").0, Kind::Equivalent);
+        let (k, m) = rot("0 0 0.70710678 0.70710678");
+        assert_eq!(k, Kind::Equivalent);
+        assert!(m.contains("written w last"), "{m}");
+        let (k, m) = rot("0.70710678 0 0 -0.70710678");
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("conjugate"), "{m}");
+        // A non-unit q typed in: its unnormalised form, w first, is the named mistake.
+        let req = json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0", "0", "1", "1"] }, "options": { "quat_order": "wxyz" } });
+        let (k, m) = verdict(json!({ "half": "rotation", "request": req, "label": "q", "answer": "1 0 0 1" }));
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("not normalised"), "{m}");
+    }
+}
+
+test_everywhere! {
     fn unreadable_answers_are_field_errors() {
         let r: CheckRequest = serde_json::from_value(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "30" } }, "answer": "[[1, 2], [3" })).unwrap();
         assert_eq!(check(&r).unwrap_err().field, "answer");

@@ -174,6 +174,11 @@ test_everywhere! {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "[0, 0, 0.6, 0.8]" }))).unwrap();
         assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted q");
         assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "1 2 3" })), "q_paste", "four numbers");
+        // Scalar first when the order switch says w, x, y, z (scipy's as_quat(scalar_first=True)).
+        let wxyz = |paste: &str| json!({ "operation": { "op": "convert", "from": "quaternion", "q_paste": paste }, "options": { "quat_order": "wxyz" } });
+        let d = compute_rotation(wxyz("[0.8, 0, 0, 0.6]")).unwrap();
+        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted w first");
+        assert_rotation_error(wxyz("1 2 3"), "q_paste", "(w, x, y, z)");
     }
 }
 

@@ -3,6 +3,7 @@
 //! digits, and again with every number in the request replaced by an extreme one (1e-7, 3.6e17,
 //! 1e-300, −0, 1e15) — parses strictly, renders as well-formed MathML Core (elements of MathML
 //! Core only, no `merror`), and its LaTeX rendering reads back as the same tree.
+mod forms;
 mod support;
 
 use support::*;
@@ -244,6 +245,34 @@ fn every_formula_of_every_panel_parses_and_renders_as_mathml_core() {
         derivations > 700 && formulas > 9_000,
         "too few checked: {derivations}, {formulas}"
     );
+}
+
+/// The same for every lecture example of the page's schema (the panels the homework set does not
+/// cover, the viewing ones among them), in decimals and exact forms.
+#[test]
+fn every_formula_of_every_lecture_example_parses_and_renders_as_mathml_core() {
+    use xform3d::schema::SCHEMA;
+    let mut checked = 0;
+    for p in SCHEMA.panels {
+        let (_, list) = SCHEMA.examples.iter().find(|(id, _)| *id == p.id).unwrap();
+        for (name, state) in *list {
+            let state: serde_json::Value = serde_json::from_str(state).unwrap();
+            let points = state
+                .get("points")
+                .cloned()
+                .unwrap_or_else(forms::one_point);
+            for exact in [true, false] {
+                let op = forms::example_operation(p, &state["editor"]);
+                let options = serde_json::json!({ "angle_unit": "deg", "exact": exact });
+                let d = forms::derive(p.half, op, points.clone(), options)
+                    .unwrap_or_else(|e| panic!("{}: “{name}”: {e:?}", p.id))
+                    .draw();
+                check_derivation(&d).unwrap_or_else(|e| panic!("{}: “{name}”: {e}", p.id));
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 2 * 46, "{checked}");
 }
 
 #[test]

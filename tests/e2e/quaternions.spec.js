@@ -28,6 +28,27 @@ test('w-first display order on request', async ({ page }) => {
   await expect(calc.result('q')).toHaveText(['0.923381', '0.102598', '0.205196', '0.307794']);
 });
 
+test('w first on input too: a paste and an answer are read in the order of the switch', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await (await conventionsBar(page)).locator('#opt-order').selectOption('wxyz');
+  // scipy's as_quat(scalar_first=True) for 45° about z: w first.
+  await calc.paste('q_paste', 'array([0.92387953, 0.        , 0.        , 0.38268343])');
+  await expect(calc.field('q.w')).toHaveValue('0.92387953');
+  await expect(calc.field('q.z')).toHaveValue('0.38268343');
+  await expect(calc.result('q')).toHaveText(['0.92388', '0', '0', '0.382683']);
+  const answer = calc.panel.getByTestId('answer');
+  const verdict = calc.panel.getByTestId('verdict');
+  await answer.fill('0.92388 0 0 0.382683');
+  await expect(verdict).toContainText('Correct up to rounding');
+  await answer.fill('0 0 0.382683 0.92388');
+  await expect(verdict).toContainText('written w last');
+  await answer.fill('0.92388 0 0 -0.382683');
+  await expect(verdict).toContainText('conjugate');
+  await calc.paste('q_paste', '1 2 3');
+  await expect(calc.panel.getByTestId('paste-note')).toContainText('four numbers w, x, y, z');
+});
+
 test('gimbal lock is flagged and explained', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('convert');

@@ -24,14 +24,18 @@ function cellText(text, value) {
 
 /** The grid `kind` (matrix4, matrix3, quat4) filled from a paste's entries, or a reason it cannot
  * be: a 3×3 matrix fills the upper-left block of a 4×4 (the rest as the identity), a 4×4 with no
- * translation or projection fills a 3×3, four numbers in a row or column fill a quaternion. */
+ * translation or projection fills a 3×3, four numbers in a row or column fill a quaternion (in the
+ * order of the conventions bar). */
 function fillFromPaste(kind, pasted) {
   const p = { ...pasted, cells: pasted.cells.map((r, i) => r.map((c, j) => cellText(c, pasted.rows[i][j]))) };
   const [n, m] = [p.cells.length, p.cells[0].length];
   const size = kind === 'matrix4' ? 4 : kind === 'matrix3' ? 3 : 0;
   if (kind === 'quat4') {
+    // Read in the conventions bar's order; the grid's values are kept x, y, z, w.
     const flat = p.cells.flat();
-    return flat.length === 4 && (n === 1 || m === 1) ? { value: flat } : { why: t('q needs four numbers x, y, z, w; the {0} has {1}×{2}', t(p.format), String(n), String(m)) };
+    const wxyz = store.options.quat_order === 'wxyz';
+    if (flat.length === 4 && (n === 1 || m === 1)) return { value: wxyz ? [flat[1], flat[2], flat[3], flat[0]] : flat };
+    return { why: wxyz ? t('q needs four numbers w, x, y, z; the {0} has {1}×{2}', t(p.format), String(n), String(m)) : t('q needs four numbers x, y, z, w; the {0} has {1}×{2}', t(p.format), String(n), String(m)) };
   }
   if (n === size && m === size) return { value: p.cells.map((r) => [...r]) };
   if (size === 4 && n === 3 && m === 3) {

@@ -322,7 +322,7 @@ pub struct ConvertRequest {
     pub from: From,
     #[serde(default)]
     pub q: Option<[String; 4]>,
-    /// A pasted quaternion (four numbers x, y, z, w in any format); replaces `q` when present.
+    /// A pasted quaternion (four numbers in the conventions bar's order, any format); replaces `q` when present.
     #[serde(default)]
     pub q_paste: Option<String>,
     #[serde(default)]
@@ -404,21 +404,33 @@ fn need<'a, T>(v: &'a Option<T>, field: &str, what: &'static str) -> Result<&'a 
     })
 }
 
-/// A pasted quaternion: four numbers, x, y, z, w, in any format of [`crate::text::paste`].
-fn pasted_quaternion(text: &str, unit: input::AngleUnit) -> Result<DQuat, FieldError> {
+/// A pasted quaternion: four numbers in any format of [`crate::text::paste`], in the order of the
+/// conventions bar (x, y, z, w, or w, x, y, z when `wxyz`: scipy's `scalar_first=True`).
+fn pasted_quaternion(text: &str, unit: input::AngleUnit, wxyz: bool) -> Result<DQuat, FieldError> {
     let p =
         crate::text::paste::parse(text, unit).map_err(|e| FieldError::new("q_paste", e.message))?;
     let f = p.flat();
     if f.len() != 4 {
         return Err(FieldError::new(
             "q_paste",
-            crate::say!(
-                "A quaternion has four numbers (x, y, z, w); the paste has {0}",
-                f.len()
-            ),
+            if wxyz {
+                crate::say!(
+                    "A quaternion has four numbers (w, x, y, z); the paste has {0}",
+                    f.len()
+                )
+            } else {
+                crate::say!(
+                    "A quaternion has four numbers (x, y, z, w); the paste has {0}",
+                    f.len()
+                )
+            },
         ));
     }
-    let q = DQuat::from_xyzw(f[0], f[1], f[2], f[3]);
+    let q = if wxyz {
+        DQuat::from_xyzw(f[1], f[2], f[3], f[0])
+    } else {
+        DQuat::from_xyzw(f[0], f[1], f[2], f[3])
+    };
     if norm(q) == 0.0 || !norm(q).is_finite() {
         return Err(FieldError::new(
             "q_paste",
@@ -437,7 +449,7 @@ fn input_quaternion(
     match req.from {
         From::Quaternion => {
             let q = match req.q_paste.as_deref().map(str::trim) {
-                Some(t) if !t.is_empty() => pasted_quaternion(t, s.unit)?,
+                Some(t) if !t.is_empty() => pasted_quaternion(t, s.unit, b.wxyz())?,
                 _ => quaternion::read_nonzero(
                     "q",
                     "q",
