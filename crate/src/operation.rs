@@ -181,12 +181,13 @@ impl<'de> Deserialize<'de> for Operation {
 }
 
 impl Tagged for RotationOperation {
-    const VARIANTS: &'static [&'static str] = &["convert", "algebra"];
+    const VARIANTS: &'static [&'static str] = &["convert", "algebra", "mean"];
 
     fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
         Ok(match tag {
             "convert" => RotationOperation::Convert(fields(m)?),
             "algebra" => RotationOperation::Algebra(fields(m)?),
+            "mean" => RotationOperation::Mean(fields(m)?),
             other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
         })
     }
@@ -250,6 +251,7 @@ impl Options {
 pub enum RotationOperation {
     Convert(conversions::ConvertRequest),
     Algebra(quaternion::AlgebraRequest),
+    Mean(crate::rotations::mean::MeanRequest),
 }
 
 /// What the quaternion panels send on every edit.
@@ -332,11 +334,13 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
     let mut b = req.options.builder(match &req.operation {
         RotationOperation::Convert(_) => "convert",
         RotationOperation::Algebra(_) => "algebra",
+        RotationOperation::Mean(_) => "mean",
     });
     input::start_readings();
     match &req.operation {
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
+        RotationOperation::Mean(r) => crate::rotations::mean::derive(r, &s, &mut b)?,
     }
     rotation_conventions(&mut b, &req.options);
     finite(b.finish()).map(|d| with_readings(d, &s))

@@ -504,7 +504,7 @@ pub const ROTATIONS: &[Form] = &[
                 when: FROM_Q,
                 ..paste(
                     "q_paste",
-                    "or paste q (four numbers in the order of the conventions bar, in any format, e.g. scipy as_quat()): it fills q",
+                    "or paste q in that order (any format, e.g. scipy as_quat()): it fills q",
                     "q",
                 )
             },
@@ -631,6 +631,23 @@ pub const ROTATIONS: &[Form] = &[
             },
         ],
     ),
+    rotation(
+        "mean",
+        "Mean of rotations (scipy Rotation.mean)",
+        &[
+            Field {
+                id: "quats",
+                kind: Kind::Textarea,
+                label: "Rotations qᵢ, one quaternion per row, in the order of the conventions bar (any format)",
+                value: Value::Text("0 0 0.0871557 0.9961947\n0 0 0.1736482 0.9848078\n0 0 -0.3420201 -0.9396926"),
+                ..FIELD
+            },
+            Field {
+                hint: Some("One per rotation, e.g. 1 2 1; empty: every weight 1."),
+                ..text("weights", "Weights wᵢ", "")
+            },
+        ],
+    ),
 ];
 
 /// The keyframe forms of the interpolation panel (tag `kind`; ids under `keys.i`).
@@ -739,6 +756,7 @@ pub const PANELS: &[Panel] = &[
     panel("decompose", Half::Transform, "composing", "Decompose"),
     panel("convert", Half::Rotation, "quaternions", "Convert"),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
+    panel("mean", Half::Rotation, "quaternions", "Mean"),
     panel(
         "interpolate",
         Half::Interpolation,
@@ -826,6 +844,13 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("The lecture's product qq′ = Hamilton's q′·q", r#"{"editor":{"kind":"lecture_product","p":["0","0","0.382683","0.92388"],"q":["0.5","0.5","0.5","0.5"]}}"#),
         ("exp(vθ) = v sin θ + cos θ", r#"{"editor":{"kind":"exp","q":["0","0","0.5","0"]}}"#),
         ("The angle between two orientations (half-angle remark)", r#"{"editor":{"kind":"angle","q":["0","0","0.382683","0.92388"],"p":["0","0","0","1"]}}"#),
+    ]),
+    ("mean", &[
+        ("Two rotations: the mean is the SLERP half-way point (0° and 90° about z → 45°)", r#"{"editor":{"quats":"0 0 0 1\n0 0 0.7071068 0.7071068","weights":""}}"#),
+        ("10°, 20°, 40° about z, the last typed as −q: the sign does not matter", r#"{"editor":{"quats":"0 0 0.0871557 0.9961947\n0 0 0.1736482 0.9848078\n0 0 -0.3420201 -0.9396926","weights":""}}"#),
+        ("Weighted 3 : 1: x 0° and x 60°", r#"{"editor":{"quats":"0 0 0 1\n0.5 0 0 0.8660254","weights":"3 1"}}"#),
+        ("The identity and a half turn about x: no single mean", r#"{"editor":{"quats":"0 0 0 1\n1 0 0 0","weights":""}}"#),
+        ("±90° about x and about y: the turns cancel, the mean is the identity", r#"{"editor":{"quats":"0.7071068 0 0 0.7071068\n-0.7071068 0 0 0.7071068\n0 0.7071068 0 0.7071068\n0 -0.7071068 0 0.7071068","weights":""}}"#),
     ]),
     ("look_at", &[
         ("Eye (0, 0, 5) looking at the origin: V = T(0, 0, −5)", r#"{"editor":{"eye":["0","0","5"],"target":["0","0","0"],"up":["0","1","0"]},"points":[["1","2","3"]]}"#),

@@ -518,7 +518,7 @@ fn every_message_has_both_languages_and_every_entry_is_used() {
         missing.is_empty(),
         "{} messages have no Korean entry in web/src/i18n/ko.json, for example {:?}",
         missing.len(),
-        &missing[..missing.len().min(5)]
+        &missing[..missing.len().min(50)]
     );
     assert!(
         unused.is_empty(),

@@ -74,9 +74,15 @@ for (const { id } of PANELS) {
     await calc.open(id, { exact: true });
     const afterLoad = [];
     page.on('request', (r) => afterLoad.push(r.url()));
-    // An edit after load: the first field of the panel gets a new value, computed without a request.
-    const first = calc.panel.locator('input[data-field]:not([data-field*="sequence"])').first();
-    await first.fill('2');
+    // An edit after load: the first field of the panel gets a new value, computed without a request
+    // (a list of rows, as the mean's rotations, gets its last row once more).
+    const first = calc.panel.locator('input[data-field]:not([data-field*="sequence"]), textarea[data-field]').first();
+    if ((await first.evaluate((e) => e.tagName)) === 'TEXTAREA') {
+      const rows = await first.inputValue();
+      await first.fill(`${rows}\n${rows.trim().split('\n').pop()}`);
+    } else {
+      await first.fill('2');
+    }
     await expect(calc.output).not.toHaveClass(/stale/);
     await expect(calc.panel.getByTestId('result-main')).toContainText(/\d/);
     expect(await page.evaluate(() => window.__csp)).toEqual(violations);

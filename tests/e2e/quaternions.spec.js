@@ -113,3 +113,26 @@ test('vector onto vector: x onto (1, 1, 0) is 45° about z; opposite vectors are
   await calc.typeVector('u', ['0', '0', '0']);
   await expect(calc.panel.locator('[data-error-for="u"], [data-error-for="u.x"]').first()).toContainText('The vector u is the zero vector');
 });
+
+test('the mean of rotations: the sign each is typed with does not matter; bad rows and weights are refused by name and the last result stays', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('mean');
+  // 0° and 90° about z, the second typed as −q: the mean is 45° about z, as SLERP's half-way point.
+  await calc.paste('quats', '0 0 0 1\n0 0 -0.7071068 -0.7071068');
+  await expect(calc.result('\\bar q')).toHaveText(['0', '0', '0.382683', '0.92388']);
+  await expect(calc.stepTitles()).toContainText(['The rotations as unit quaternions', 'Why the quaternions are not simply averaged', 'The matrix K = Σ wᵢ qᵢ qᵢᵀ', "The mean: K's eigenvector of the largest eigenvalue", 'Check: how far each rotation is from the mean']);
+  await expect(calc.output).toContainText('point away from the first one');
+  // Weighted 3 : 1 the mean leans to the first.
+  await calc.type('weights', '3 1');
+  await expect(calc.result('\\bar q')).not.toHaveText(['0', '0', '0.382683', '0.92388']);
+  await calc.type('weights', '3');
+  await expect(calc.errorFor('weights')).toContainText('1 weights for 2 rotations');
+  await expect(calc.output).toHaveClass(/stale/);
+  await calc.type('weights', '');
+  await calc.paste('quats', '0 0 0 1\n0 0 1');
+  await expect(calc.errorFor('quats')).toContainText('Row 2 has 3 entries but row 1 has 4');
+  await calc.paste('quats', '0 0 1\n0 1 0');
+  await expect(calc.errorFor('quats')).toContainText('Row 1 has 3 numbers; a quaternion has four (x, y, z, w)');
+  await calc.paste('quats', '0 0 0 1\n1 0 0 0');
+  await expect(calc.panel.getByTestId('warnings')).toContainText('no single mean');
+});

@@ -19,7 +19,7 @@ otf="$work/x/usr/share/texmf/fonts/opentype/public/lm-math/latinmodern-math.otf"
 python3 -m venv "$work/venv"
 "$work/venv/bin/pip" install --quiet fonttools==4.68.0 brotli==1.2.0
 unicodes=(
-  U+0020-007E U+00B0 U+00B1 U+00B7 U+00D7 U+00F7         # Basic Latin, ° ± · × ÷
+  U+0020-007E U+00AF U+00B0 U+00B1 U+00B7 U+00D7 U+00F7  # Basic Latin, ¯ (\bar) ° ± · × ÷
   U+0393 U+0394 U+0398 U+03A3 U+03A6 U+03A8 U+03A9        # Γ Δ Θ Σ Φ Ψ Ω
   U+03B1-03C9 U+03D1 U+03D5 U+03F5                       # α…ω, ϑ ϕ ϵ
   U+2016 U+2026 U+2032 U+2033 U+2061 U+2062              # ‖ … ′ ″, function application, times

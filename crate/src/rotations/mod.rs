@@ -1,9 +1,10 @@
-//! The lecture's rotations: about the coordinate axes, Euler angles, Rodrigues, the 7-matrix method about an arbitrary axis, quaternions and their algebra, the conversions between them, and LERP/SLERP/SQUAD.
+//! The lecture's rotations: about the coordinate axes, Euler angles, Rodrigues, the 7-matrix method about an arbitrary axis, quaternions and their algebra, the conversions between them, LERP/SLERP/SQUAD, and the mean of several rotations.
 
 pub mod arbitrary_axis;
 pub mod conversions;
 pub mod euler;
 pub mod interpolation;
+pub mod mean;
 pub mod quaternion;
 pub mod rodrigues;
 pub mod rotation;

@@ -888,6 +888,11 @@ impl<'a> Parser<'a> {
                 base: Box::new(self.argument()?),
                 accent: "^".into(),
             }),
+            // The mean's bar (q̄, R̄): U+00AF, as MathML Core's accents are written.
+            "bar" => Ok(Node::Accent {
+                base: Box::new(self.argument()?),
+                accent: "¯".into(),
+            }),
             "textstyle" => Ok(Node::TextStyle),
             "sum" => Ok(Node::Large("∑".into())),
             "big" => {
@@ -1329,8 +1334,8 @@ impl Node {
                     }
                 }
             }
-            Node::Accent { base, .. } => {
-                out.push_str("\\hat");
+            Node::Accent { base, accent } => {
+                out.push_str(if &**accent == "¯" { "\\bar" } else { "\\hat" });
                 base.latex_arg_braced(out);
             }
             Node::Fenced { open, close, body } => {
@@ -1477,9 +1482,13 @@ impl Node {
                     }
                 }
             }
-            Node::Accent { base, .. } => {
+            Node::Accent { base, accent } => {
                 base.text_into(out);
-                out.push('\u{0302}');
+                out.push(if &**accent == "¯" {
+                    '\u{0304}'
+                } else {
+                    '\u{0302}'
+                });
             }
             Node::Fenced { open, close, body } => {
                 out.push_str(open);

@@ -76,3 +76,72 @@ pub fn max_abs_difference(a: &Rows4, b: &Rows4) -> f64 {
     }
     worst
 }
+
+/// The eigenvalues and unit eigenvectors of a symmetric 4×4 matrix (Jacobi's method: plane
+/// rotations that zero one off-diagonal entry at a time until none is left), the largest first;
+/// `vectors[k]` belongs to `values[k]`. Every rotation is orthogonal, so the vectors are
+/// orthonormal to rounding and the values are accurate to ε·‖A‖ whatever the eigengap.
+pub fn symmetric_eigen(a: &Rows4) -> ([f64; 4], [[f64; 4]; 4]) {
+    let mut a = *a;
+    // v's columns gather the rotations: A = V·diag(λ)·Vᵀ at the end.
+    let mut v = [[0.0; 4]; 4];
+    for (i, row) in v.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    // Quadratic convergence: a 4×4 takes five or six sweeps; the cap only bounds the loop.
+    for _sweep in 0..64 {
+        let off: f64 = (0..4)
+            .flat_map(|p| (p + 1..4).map(move |q| (p, q)))
+            .map(|(p, q)| a[p][q].abs())
+            .fold(0.0, f64::max);
+        if off == 0.0 {
+            break;
+        }
+        for p in 0..4 {
+            for q in p + 1..4 {
+                let apq = a[p][q];
+                if apq == 0.0 {
+                    continue;
+                }
+                // Below rounding of both diagonal entries the entry changes nothing: drop it.
+                if apq.abs() <= f64::EPSILON * 1e-3 * (a[p][p].abs() + a[q][q].abs()) {
+                    a[p][q] = 0.0;
+                    a[q][p] = 0.0;
+                    continue;
+                }
+                // t = tan φ, the smaller root of t² + 2θt − 1 = 0 (|φ| ≤ 45°, the stable choice).
+                let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
+                let t = if theta.abs() > 1e150 {
+                    0.5 / theta
+                } else {
+                    theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+                };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for row in a.iter_mut() {
+                    let (kp, kq) = (row[p], row[q]);
+                    row[p] = c * kp - s * kq;
+                    row[q] = s * kp + c * kq;
+                }
+                for k in 0..4 {
+                    let (pk, qk) = (a[p][k], a[q][k]);
+                    a[p][k] = c * pk - s * qk;
+                    a[q][k] = s * pk + c * qk;
+                }
+                a[p][q] = 0.0;
+                a[q][p] = 0.0;
+                for row in v.iter_mut() {
+                    let (kp, kq) = (row[p], row[q]);
+                    row[p] = c * kp - s * kq;
+                    row[q] = s * kp + c * kq;
+                }
+            }
+        }
+    }
+    let mut order = [0, 1, 2, 3];
+    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
+    (
+        order.map(|k| a[k][k]),
+        order.map(|k| [v[0][k], v[1][k], v[2][k], v[3][k]]),
+    )
+}

@@ -1,0 +1,254 @@
+//! The mean of several rotations (scipy's `Rotation.mean`): the chordal L2 mean, the rotation
+//! R(q̄) that makes Σ wᵢ‖Rᵢ − R(q̄)‖²_F smallest. With ‖R(p) − R(q)‖²_F = 8(1 − (p·q)²) for unit
+//! quaternions, that is the unit q̄ with the largest q̄ᵀKq̄, K = Σ wᵢ qᵢqᵢᵀ: the eigenvector of K's
+//! largest eigenvalue λ₁ (and the smallest sum is 8(Σwᵢ − λ₁)). K is the same for qᵢ and −qᵢ, so
+//! the sign each rotation is typed with does not matter, which a plain average of the
+//! components gets wrong.
+
+use glam::DQuat;
+use serde::Deserialize;
+
+use crate::context::Settings;
+use crate::rotations::conversions::{quat_to_matrix, quat_to_rows_general};
+use crate::rotations::quaternion::{self, canonical, conjugate, hamilton, norm};
+use crate::steps::math::Node;
+use crate::steps::sentence::Sentence;
+use crate::steps::Builder;
+use crate::text::input::FieldError;
+use crate::transformations::matrix::{symmetric_eigen, Rows4};
+
+/// Below this gap λ₁ − λ₂ (relative to Σwᵢ) the largest eigenvalue is taken as repeated: the
+/// rotations are spread so evenly that no single mean exists.
+const REPEATED: f64 = 1e-9;
+
+#[derive(Clone, Debug, Deserialize)]
+pub struct MeanRequest {
+    /// The rotations as quaternions, one per row, in the conventions bar's order (any format of
+    /// [`crate::text::paste`]).
+    pub quats: String,
+    /// One weight per rotation; empty: every weight 1.
+    #[serde(default)]
+    pub weights: String,
+}
+
+/// The mean of the unit quaternions `qs` with weights `w` (≥ 0, not all zero): q̄ with w ≥ 0
+/// (canonical), and K's eigenvalues, the largest first.
+pub fn mean(qs: &[DQuat], w: &[f64]) -> (DQuat, [f64; 4], Rows4) {
+    let mut k = [[0.0; 4]; 4];
+    for (q, &wi) in qs.iter().zip(w) {
+        let a = q.to_array();
+        for i in 0..4 {
+            for j in 0..4 {
+                k[i][j] += wi * a[i] * a[j];
+            }
+        }
+    }
+    let (values, vectors) = symmetric_eigen(&k);
+    (
+        canonical(quaternion::unit(DQuat::from_array(vectors[0]))),
+        values,
+        k,
+    )
+}
+
+/// The rotations of the paste, each normalised, with the errors named by row (a paste holds at
+/// most 256 numbers, so at most 64 rotations).
+fn read_rotations(text: &str, s: &Settings, wxyz: bool) -> Result<Vec<DQuat>, FieldError> {
+    if text.trim().is_empty() {
+        return Err(FieldError::new(
+            "quats",
+            "Type the rotations to average, one quaternion per row",
+        ));
+    }
+    let p =
+        crate::text::paste::parse(text, s.unit).map_err(|e| FieldError::new("quats", e.message))?;
+    // Four numbers in one row or one column are one rotation.
+    let rows: Vec<Vec<f64>> = if p.rows.len() == 4 && p.rows.iter().all(|r| r.len() == 1) {
+        vec![p.flat()]
+    } else {
+        p.rows.clone()
+    };
+    let mut qs = Vec::with_capacity(rows.len());
+    for (i, r) in rows.iter().enumerate() {
+        if r.len() != 4 {
+            return Err(FieldError::new(
+                "quats",
+                if wxyz {
+                    crate::say!(
+                        "Row {0} has {1} numbers; a quaternion has four (w, x, y, z)",
+                        i + 1,
+                        r.len()
+                    )
+                } else {
+                    crate::say!(
+                        "Row {0} has {1} numbers; a quaternion has four (x, y, z, w)",
+                        i + 1,
+                        r.len()
+                    )
+                },
+            ));
+        }
+        let q = if wxyz {
+            DQuat::from_xyzw(r[1], r[2], r[3], r[0])
+        } else {
+            DQuat::from_xyzw(r[0], r[1], r[2], r[3])
+        };
+        let n = norm(q);
+        if n == 0.0 || !n.is_finite() {
+            return Err(FieldError::new(
+                "quats",
+                crate::say!(
+                    "Rotation {0} is the zero quaternion (or too large), which is no rotation",
+                    i + 1
+                ),
+            ));
+        }
+        qs.push(quaternion::unit(q));
+    }
+    Ok(qs)
+}
+
+/// The weights, one per rotation (all 1 when none are typed): finite, ≥ 0, not all 0.
+fn read_weights(text: &str, n: usize, s: &Settings) -> Result<Vec<f64>, FieldError> {
+    if text.trim().is_empty() {
+        return Ok(vec![1.0; n]);
+    }
+    let w = crate::text::paste::parse(text, s.unit)
+        .map_err(|e| FieldError::new("weights", e.message))?
+        .flat();
+    if w.len() != n {
+        return Err(FieldError::new(
+            "weights",
+            crate::say!(
+                "There are {0} weights for {1} rotations: give one weight per rotation (or none)",
+                w.len(),
+                n
+            ),
+        ));
+    }
+    if let Some(i) = w.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
+        return Err(FieldError::new(
+            "weights",
+            crate::say!("Weight {0} is negative or too large: a weight says how much a rotation counts, from 0 up", i + 1),
+        ));
+    }
+    let total: f64 = w.iter().sum();
+    if total == 0.0 || !total.is_finite() {
+        return Err(FieldError::new(
+            "weights",
+            "The weights add up to 0 (or overflow): at least one rotation must count",
+        ));
+    }
+    Ok(w)
+}
+
+/// `q`'s components in the order of the conventions bar.
+fn shown(q: DQuat, wxyz: bool) -> [f64; 4] {
+    if wxyz {
+        [q.w, q.x, q.y, q.z]
+    } else {
+        q.to_array()
+    }
+}
+
+pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
+    let wxyz = b.wxyz();
+    let qs = read_rotations(&req.quats, s, wxyz)?;
+    let w = read_weights(&req.weights, qs.len(), s)?;
+    let total: f64 = w.iter().sum();
+    let table: Vec<[f64; 4]> = qs.iter().map(|&q| shown(q, wxyz)).collect();
+    b.step(
+        "The rotations as unit quaternions",
+        "Each row is one rotation qᵢ, divided by its length; a weight wᵢ says how much it counts (every weight is 1 when none is given).",
+        "q_i = \\frac{q_i}{|q_i|},\\quad w_i \\ge 0",
+        crate::formula!(
+            "q_i = #,\\quad w = (#)",
+            b.display().grid(table.iter().map(|r| &r[..])),
+            b.list_sep(&w, ",\\ ")
+        ),
+        vec![],
+    );
+    // The plain average of the components, as typed: what goes wrong without qqᵀ.
+    let naive = qs
+        .iter()
+        .zip(&w)
+        .fold(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), |acc, (&q, &wi)| {
+            acc + q * wi
+        });
+    let naive_len = norm(naive) / total;
+    let flipped = qs.iter().any(|q| q.dot(qs[0]) < 0.0);
+    let why = if flipped {
+        Sentence::from("Here some rotations point away from the first one in 4D (qᵢ·q₁ < 0): the same rotations typed with the other sign would average to something else, and q + (−q) = 0 is no rotation at all.")
+    } else {
+        Sentence::from("Here every qᵢ is on the same side as q₁ (qᵢ·q₁ ≥ 0), so the plain average happens to be close; typing any of them as −qᵢ, the same rotation, would change it.")
+    };
+    b.step(
+        "Why the quaternions are not simply averaged",
+        Sentence::from("q and −q are the same rotation, so an average of the components depends on the sign each rotation was written with. The product q qᵀ is the same for q and −q: the mean is built from those.").and(why),
+        "\\frac{\\sum_i w_i q_i}{\\sum_i w_i}\\ \\text{depends on the signs};\\quad (-q)(-q)^{T} = q\\,q^{T}",
+        crate::formula!(
+            "\\frac{\\sum_i w_i q_i}{\\sum_i w_i} = #,\\quad \\left|\\frac{\\sum_i w_i q_i}{\\sum_i w_i}\\right| = #",
+            b.quat_vec(naive * (1.0 / total)),
+            b.num(naive_len)
+        ),
+        vec![],
+    );
+    let (q_bar, values, k) = mean(&qs, &w);
+    // K in the order the quaternions are shown.
+    let ix: [usize; 4] = if wxyz { [3, 0, 1, 2] } else { [0, 1, 2, 3] };
+    let k_shown: Rows4 = ix.map(|i| ix.map(|j| k[i][j]));
+    b.step(
+        "The matrix K = Σ wᵢ qᵢ qᵢᵀ",
+        "K is symmetric and 4×4, and the same whichever sign each qᵢ has. For unit quaternions ‖R(p) − R(q)‖²_F = 8(1 − (p·q)²), so the rotation R(q̄) closest to all of them, with the smallest Σ wᵢ‖Rᵢ − R(q̄)‖²_F (the chordal L2 mean, scipy's Rotation.mean), is the unit q̄ that makes q̄ᵀ K q̄ largest.",
+        "K = \\sum_i w_i\\, q_i q_i^{T},\\quad \\sum_i w_i \\lVert R_i - R(\\bar q)\\rVert_F^2 = 8\\left(\\sum_i w_i - \\bar q^{T} K \\bar q\\right)",
+        crate::formula!("K = #", b.mat(&k_shown)),
+        vec![b.matrix("K", &k_shown)],
+    );
+    b.step(
+        "The mean: K's eigenvector of the largest eigenvalue",
+        "The largest value of q̄ᵀ K q̄ over unit vectors is K's largest eigenvalue λ₁, reached at its eigenvector. Jacobi's method finds them: plane rotations that zero one off-diagonal entry of K at a time. λ₁/Σwᵢ is 1 when all rotations agree and falls as they spread; the eigenvector's sign is free, and the one with w ≥ 0 is taken.",
+        "K\\,\\bar q = \\lambda_1 \\bar q,\\quad \\lambda_1 \\ge \\lambda_2 \\ge \\lambda_3 \\ge \\lambda_4",
+        crate::formula!(
+            "\\lambda = (#),\\quad \\frac{\\lambda_1}{\\sum_i w_i} = #,\\quad \\bar q = #",
+            b.list_sep(&values, ",\\ "),
+            b.num(values[0] / total),
+            b.quat_vec(q_bar)
+        ),
+        vec![b.quat("\\bar q", q_bar)],
+    );
+    if values[0] - values[1] <= REPEATED * total {
+        b.warning("K's two largest eigenvalues are equal: the rotations are spread so evenly that no single mean exists (any unit vector in their eigenplane is as close to all of them). The one shown is one of many.");
+    }
+    // The check by the other path: the sum of squared distances from the matrices themselves.
+    let r_bar = quat_to_matrix(q_bar);
+    let cost: f64 = qs
+        .iter()
+        .zip(&w)
+        .map(|(&q, &wi)| {
+            let d = quat_to_matrix(q) - r_bar;
+            wi * (d.x_axis.length_squared() + d.y_axis.length_squared() + d.z_axis.length_squared())
+        })
+        .sum();
+    let angles: Vec<f64> = qs
+        .iter()
+        .map(|&q| {
+            let d = hamilton(conjugate(q_bar), q);
+            s.unit.from_radians(2.0 * d.xyz().length().atan2(d.w.abs()))
+        })
+        .collect();
+    b.step(
+        "Check: how far each rotation is from the mean",
+        "Each rotation's angle from q̄ (of q̄*·qᵢ, the shorter way), and the sum of squared distances computed from the matrices themselves, which matches 8(Σwᵢ − λ₁).",
+        "\\theta_i = 2\\operatorname{atan2}(|\\mathbf{v}|, |w|)\\ \\text{of}\\ \\bar q^{*} q_i,\\quad \\sum_i w_i \\lVert R_i - R(\\bar q)\\rVert_F^2 = 8\\left(\\sum_i w_i - \\lambda_1\\right)",
+        crate::formula!(
+            "\\theta = (#),\\quad \\sum_i w_i \\lVert R_i - R(\\bar q)\\rVert_F^2 = #,\\quad 8\\left(\\sum_i w_i - \\lambda_1\\right) = #",
+            Node::join(angles.iter().map(|&a| s.typed_angle(a)), ",\\ "),
+            b.num(cost),
+            b.num(8.0 * (total - values[0]))
+        ),
+        vec![],
+    );
+    b.result(b.quat("\\bar q", q_bar).keyed("mean"));
+    b.result(b.matrix3("R(\\bar q)", &quat_to_rows_general(q_bar)));
+    Ok(())
+}
