@@ -181,13 +181,14 @@ impl<'de> Deserialize<'de> for Operation {
 }
 
 impl Tagged for RotationOperation {
-    const VARIANTS: &'static [&'static str] = &["convert", "algebra", "mean"];
+    const VARIANTS: &'static [&'static str] = &["convert", "algebra", "mean", "align"];
 
     fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
         Ok(match tag {
             "convert" => RotationOperation::Convert(fields(m)?),
             "algebra" => RotationOperation::Algebra(fields(m)?),
             "mean" => RotationOperation::Mean(fields(m)?),
+            "align" => RotationOperation::Align(fields(m)?),
             other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
         })
     }
@@ -252,6 +253,7 @@ pub enum RotationOperation {
     Convert(conversions::ConvertRequest),
     Algebra(quaternion::AlgebraRequest),
     Mean(crate::rotations::mean::MeanRequest),
+    Align(crate::rotations::align::AlignRequest),
 }
 
 /// What the quaternion panels send on every edit.
@@ -335,12 +337,14 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         RotationOperation::Convert(_) => "convert",
         RotationOperation::Algebra(_) => "algebra",
         RotationOperation::Mean(_) => "mean",
+        RotationOperation::Align(_) => "align",
     });
     input::start_readings();
     match &req.operation {
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
         RotationOperation::Mean(r) => crate::rotations::mean::derive(r, &s, &mut b)?,
+        RotationOperation::Align(r) => crate::rotations::align::derive(r, &s, &mut b)?,
     }
     rotation_conventions(&mut b, &req.options);
     finite(b.finish()).map(|d| with_readings(d, &s))

@@ -648,6 +648,30 @@ pub const ROTATIONS: &[Form] = &[
             },
         ],
     ),
+    rotation(
+        "align",
+        "Align two sets of vectors: aᵢ ≈ R bᵢ (scipy align_vectors, Kabsch)",
+        &[
+            Field {
+                id: "a",
+                kind: Kind::Textarea,
+                label: "Vectors aᵢ in frame A, one per row (x y z)",
+                value: Value::Text("0.01 1 0\n-1 0.02 0\n0 0 1\n-1 1 1.02"),
+                ..FIELD
+            },
+            Field {
+                id: "b",
+                kind: Kind::Textarea,
+                label: "The same vectors bᵢ seen in frame B, row by row",
+                value: Value::Text("1 0 0\n0 1 0\n0 0 1\n1 1 1"),
+                ..FIELD
+            },
+            Field {
+                hint: Some("One per pair, e.g. 1 1 1 2; empty: every weight 1."),
+                ..text("weights", "Weights wᵢ", "")
+            },
+        ],
+    ),
 ];
 
 /// The keyframe forms of the interpolation panel (tag `kind`; ids under `keys.i`).
@@ -757,6 +781,7 @@ pub const PANELS: &[Panel] = &[
     panel("convert", Half::Rotation, "quaternions", "Convert"),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
     panel("mean", Half::Rotation, "quaternions", "Mean"),
+    panel("align", Half::Rotation, "quaternions", "Align"),
     panel(
         "interpolate",
         Half::Interpolation,
@@ -851,6 +876,13 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("Weighted 3 : 1: x 0° and x 60°", r#"{"editor":{"quats":"0 0 0 1\n0.5 0 0 0.8660254","weights":"3 1"}}"#),
         ("The identity and a half turn about x: no single mean", r#"{"editor":{"quats":"0 0 0 1\n1 0 0 0","weights":""}}"#),
         ("±90° about x and about y: the turns cancel, the mean is the identity", r#"{"editor":{"quats":"0.7071068 0 0 0.7071068\n-0.7071068 0 0 0.7071068\n0 0.7071068 0 0.7071068\n0 -0.7071068 0 0.7071068","weights":""}}"#),
+    ]),
+    ("align", &[
+        ("Rz(90°) from the three axes and (1, 1, 1), exactly: RSSD 0", r#"{"editor":{"a":"0 1 0\n-1 0 0\n0 0 1\n-1 1 1","b":"1 0 0\n0 1 0\n0 0 1\n1 1 1","weights":""}}"#),
+        ("Noisy measurements, the last one trusted twice as much", r#"{"editor":{"a":"0.01 1 0\n-1 0.02 0\n0 0 1\n-1 1 1.02","b":"1 0 0\n0 1 0\n0 0 1\n1 1 1","weights":"1 1 1 2"}}"#),
+        ("One pair: the shortest rotation, as vector onto vector", r#"{"editor":{"a":"0 0 2","b":"1 0 0","weights":""}}"#),
+        ("A mirror image (z flipped): the best rotation, never the reflection", r#"{"editor":{"a":"1 0 0\n0 1 0\n0 0 -1\n1 1 -1","b":"1 0 0\n0 1 0\n0 0 1\n1 1 1","weights":""}}"#),
+        ("Vectors all along x: the turn about x is not fixed", r#"{"editor":{"a":"0 1 0\n0 -2 0","b":"1 0 0\n-2 0 0","weights":""}}"#),
     ]),
     ("look_at", &[
         ("Eye (0, 0, 5) looking at the origin: V = T(0, 0, −5)", r#"{"editor":{"eye":["0","0","5"],"target":["0","0","0"],"up":["0","1","0"]},"points":[["1","2","3"]]}"#),

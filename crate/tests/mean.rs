@@ -186,7 +186,7 @@ test_everywhere! {
         assert_rotation_error(rot("", ""), "quats", "one quaternion per row");
         assert_rotation_error(rot("0 0 1\n0 1 0", ""), "quats", "Row 1 has 3 numbers");
         assert_rotation_error(rot("0 0 0 1\n0 0 0 0", ""), "quats", "Rotation 2 is the zero quaternion");
-        assert_rotation_error(rot("0 0 0 1\n0 0 1 0", "1"), "weights", "1 weights for 2 rotations");
+        assert_rotation_error(rot("0 0 0 1\n0 0 1 0", "1"), "weights", "1 weights for 2 rows");
         assert_rotation_error(rot("0 0 0 1\n0 0 1 0", "1 -1"), "weights", "Weight 2 is negative");
         assert_rotation_error(rot("0 0 0 1\n0 0 1 0", "0 0"), "weights", "add up to 0");
         assert_rotation_error(rot("0 0 0 1\n0 0 1 x", ""), "quats", "");

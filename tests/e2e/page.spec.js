@@ -75,11 +75,10 @@ for (const { id } of PANELS) {
     const afterLoad = [];
     page.on('request', (r) => afterLoad.push(r.url()));
     // An edit after load: the first field of the panel gets a new value, computed without a request
-    // (a list of rows, as the mean's rotations, gets its last row once more).
+    // (a list of rows, as the mean's rotations, gets a blank line, which leaves it the same list).
     const first = calc.panel.locator('input[data-field]:not([data-field*="sequence"]), textarea[data-field]').first();
     if ((await first.evaluate((e) => e.tagName)) === 'TEXTAREA') {
-      const rows = await first.inputValue();
-      await first.fill(`${rows}\n${rows.trim().split('\n').pop()}`);
+      await first.fill(`${await first.inputValue()}\n`);
     } else {
       await first.fill('2');
     }

@@ -126,7 +126,7 @@ test('the mean of rotations: the sign each is typed with does not matter; bad ro
   await calc.type('weights', '3 1');
   await expect(calc.result('\\bar q')).not.toHaveText(['0', '0', '0.382683', '0.92388']);
   await calc.type('weights', '3');
-  await expect(calc.errorFor('weights')).toContainText('1 weights for 2 rotations');
+  await expect(calc.errorFor('weights')).toContainText('1 weights for 2 rows');
   await expect(calc.output).toHaveClass(/stale/);
   await calc.type('weights', '');
   await calc.paste('quats', '0 0 0 1\n0 0 1');
@@ -135,4 +135,23 @@ test('the mean of rotations: the sign each is typed with does not matter; bad ro
   await expect(calc.errorFor('quats')).toContainText('Row 1 has 3 numbers; a quaternion has four (x, y, z, w)');
   await calc.paste('quats', '0 0 0 1\n1 0 0 0');
   await expect(calc.panel.getByTestId('warnings')).toContainText('no single mean');
+});
+
+test('align two sets of vectors: Rz(90°) recovered exactly, a mirror image gets the best rotation, one pair the shortest; mismatched rows are refused by name', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('align');
+  await calc.paste('a', '0 1 0\n-1 0 0\n0 0 1\n-1 1 1');
+  await calc.paste('b', '1 0 0\n0 1 0\n0 0 1\n1 1 1');
+  await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await expect(calc.result('\\text{RSSD}')).toHaveText('0');
+  await expect(calc.stepTitles()).toContainText(['The pairs: aᵢ ≈ R bᵢ', 'The matrix B = Σ wᵢ aᵢ bᵢᵀ', "Davenport's matrix K", "The best rotation: K's eigenvector of the largest eigenvalue", 'How well it fits: the singular values and the RSSD', 'The sensitivity matrix']);
+  // z mirrored: det B < 0, and the step says the reflection is not what is given.
+  await calc.paste('a', '1 0 0\n0 1 0\n0 0 -1\n1 1 -1');
+  await expect(calc.output).toContainText('det B < 0');
+  await calc.paste('a', '0 0 2');
+  await expect(calc.errorFor('b')).toContainText('1 vectors a but 4 vectors b');
+  await expect(calc.output).toHaveClass(/stale/);
+  await calc.paste('b', '1 0 0');
+  await expect(calc.stepTitles()).toContainText(['One pair: the shortest rotation']);
+  await expect(calc.result('q')).toHaveText(['0', '-0.707107', '0', '0.707107']);
 });

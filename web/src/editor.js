@@ -91,7 +91,9 @@ function textField(ed, f, field, v) {
 function pasteBox(ed, f, field, v) {
   const id = domId(`${ed.base}-${field}`);
   const wrap = el('div', { class: 'field wide' });
-  const area = el('textarea', { id, 'data-field': field, rows: '3', spellcheck: 'false' });
+  // As tall as its rows (a list of rotations or vectors shows all of them), from 3 to 6 lines.
+  const lines = String(v[f.id] || '').split('\n').length;
+  const area = el('textarea', { id, 'data-field': field, rows: String(Math.min(Math.max(lines, 3), 6)), spellcheck: 'false' });
   area.value = v[f.id];
   const note = el('span', { class: 'hint', role: 'status', 'data-testid': 'paste-note' }, ed.pasteNotes?.[f.id] || '');
   area.addEventListener('input', () => {

@@ -54,20 +54,13 @@ pub fn mean(qs: &[DQuat], w: &[f64]) -> (DQuat, [f64; 4], Rows4) {
 /// The rotations of the paste, each normalised, with the errors named by row (a paste holds at
 /// most 256 numbers, so at most 64 rotations).
 fn read_rotations(text: &str, s: &Settings, wxyz: bool) -> Result<Vec<DQuat>, FieldError> {
-    if text.trim().is_empty() {
-        return Err(FieldError::new(
-            "quats",
-            "Type the rotations to average, one quaternion per row",
-        ));
-    }
-    let p =
-        crate::text::paste::parse(text, s.unit).map_err(|e| FieldError::new("quats", e.message))?;
-    // Four numbers in one row or one column are one rotation.
-    let rows: Vec<Vec<f64>> = if p.rows.len() == 4 && p.rows.iter().all(|r| r.len() == 1) {
-        vec![p.flat()]
-    } else {
-        p.rows.clone()
-    };
+    let rows = crate::text::paste::rows_of(
+        "quats",
+        text,
+        4,
+        s.unit,
+        Sentence::from("Type the rotations to average, one quaternion per row"),
+    )?;
     let mut qs = Vec::with_capacity(rows.len());
     for (i, r) in rows.iter().enumerate() {
         if r.len() != 4 {
@@ -108,40 +101,6 @@ fn read_rotations(text: &str, s: &Settings, wxyz: bool) -> Result<Vec<DQuat>, Fi
     Ok(qs)
 }
 
-/// The weights, one per rotation (all 1 when none are typed): finite, ≥ 0, not all 0.
-fn read_weights(text: &str, n: usize, s: &Settings) -> Result<Vec<f64>, FieldError> {
-    if text.trim().is_empty() {
-        return Ok(vec![1.0; n]);
-    }
-    let w = crate::text::paste::parse(text, s.unit)
-        .map_err(|e| FieldError::new("weights", e.message))?
-        .flat();
-    if w.len() != n {
-        return Err(FieldError::new(
-            "weights",
-            crate::say!(
-                "There are {0} weights for {1} rotations: give one weight per rotation (or none)",
-                w.len(),
-                n
-            ),
-        ));
-    }
-    if let Some(i) = w.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
-        return Err(FieldError::new(
-            "weights",
-            crate::say!("Weight {0} is negative or too large: a weight says how much a rotation counts, from 0 up", i + 1),
-        ));
-    }
-    let total: f64 = w.iter().sum();
-    if total == 0.0 || !total.is_finite() {
-        return Err(FieldError::new(
-            "weights",
-            "The weights add up to 0 (or overflow): at least one rotation must count",
-        ));
-    }
-    Ok(w)
-}
-
 /// `q`'s components in the order of the conventions bar.
 fn shown(q: DQuat, wxyz: bool) -> [f64; 4] {
     if wxyz {
@@ -154,7 +113,7 @@ fn shown(q: DQuat, wxyz: bool) -> [f64; 4] {
 pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
     let wxyz = b.wxyz();
     let qs = read_rotations(&req.quats, s, wxyz)?;
-    let w = read_weights(&req.weights, qs.len(), s)?;
+    let w = crate::text::paste::weights("weights", &req.weights, qs.len(), s.unit)?;
     let total: f64 = w.iter().sum();
     let table: Vec<[f64; 4]> = qs.iter().map(|&q| shown(q, wxyz)).collect();
     b.step(

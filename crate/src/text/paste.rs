@@ -273,6 +273,75 @@ fn err(message: impl Into<crate::steps::sentence::Sentence>) -> PasteError {
     }
 }
 
+/// A list typed one item per row (rotations, vectors): its rows of numbers, a single row or
+/// column of exactly `width` numbers being one item (the caller checks each row's width, in its
+/// own words). Errors name `field`.
+///
+/// # Errors
+/// Empty text (`empty`, in the student's words), or anything [`parse`] refuses.
+pub fn rows_of(
+    field: &str,
+    text: &str,
+    width: usize,
+    unit: AngleUnit,
+    empty: Sentence,
+) -> Result<Vec<Vec<f64>>, crate::FieldError> {
+    if text.trim().is_empty() {
+        return Err(crate::FieldError::new(field, empty));
+    }
+    let p = parse(text, unit).map_err(|e| crate::FieldError::new(field, e.message))?;
+    Ok(
+        if p.rows.len() == width && p.rows.iter().all(|r| r.len() == 1) {
+            vec![p.flat()]
+        } else {
+            p.rows
+        },
+    )
+}
+
+/// The weights of a list of `n` rows, one per row (every weight 1 when `text` is empty): finite,
+/// at least 0, not all 0.
+///
+/// # Errors
+/// Another count than `n`, a negative or non-finite weight, or weights that add up to 0.
+pub fn weights(
+    field: &str,
+    text: &str,
+    n: usize,
+    unit: AngleUnit,
+) -> Result<Vec<f64>, crate::FieldError> {
+    if text.trim().is_empty() {
+        return Ok(vec![1.0; n]);
+    }
+    let w = parse(text, unit)
+        .map_err(|e| crate::FieldError::new(field, e.message))?
+        .flat();
+    if w.len() != n {
+        return Err(crate::FieldError::new(
+            field,
+            say!(
+                "There are {0} weights for {1} rows: give one weight per row (or none)",
+                w.len(),
+                n
+            ),
+        ));
+    }
+    if let Some(i) = w.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
+        return Err(crate::FieldError::new(
+            field,
+            say!("Weight {0} is negative or too large: a weight says how much a row counts, from 0 up", i + 1),
+        ));
+    }
+    let total: f64 = w.iter().sum();
+    if total == 0.0 || !total.is_finite() {
+        return Err(crate::FieldError::new(
+            field,
+            "The weights add up to 0 (or overflow): at least one row must count",
+        ));
+    }
+    Ok(w)
+}
+
 /// Reads a pasted matrix or vector.
 ///
 /// # Errors
