@@ -448,6 +448,7 @@ const FROM_AA: Option<When> = when("from", &["axis_angle"]);
 const FROM_M: Option<When> = when("from", &["matrix"]);
 const FROM_E: Option<When> = when("from", &["euler"]);
 const FROM_V: Option<When> = when("from", &["vectors"]);
+const FROM_R: Option<When> = when("from", &["random"]);
 const TWO_OPERANDS: &[&str] = &["product", "lecture_product", "dot", "angle", "add"];
 
 /// The labels of an algebra operand, laid out in the order of the formula (the first factor, id
@@ -493,6 +494,7 @@ pub const ROTATIONS: &[Form] = &[
                     ("matrix", "a 3×3 rotation matrix"),
                     ("euler", "Euler angles"),
                     ("vectors", "two vectors: turn u onto v"),
+                    ("random", "a random rotation (seeded, uniform)"),
                 ],
                 "quaternion",
             ),
@@ -571,6 +573,11 @@ pub const ROTATIONS: &[Form] = &[
                     &["vx", "vy", "vz"],
                     &["0", "1", "0"],
                 )
+            },
+            Field {
+                when: FROM_R,
+                hint: Some("Any whole number; the same seed gives the same rotation (SplitMix64, then Shoemake's method)."),
+                ..text("seed", "Seed", "2026")
             },
             Field {
                 hint: Some("The lecture: ZYX, R = Rz·Ry·Rx."),
@@ -863,6 +870,7 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("Matrix → quaternion (Rz(90°))", r#"{"editor":{"from":"matrix","rows":[["0","-1","0"],["1","0","0"],["0","0","1"]],"to_sequence":"ZYX"}}"#),
         ("x onto (1, 1, 0): 45° about z (three.js setFromUnitVectors)", r#"{"editor":{"from":"vectors","u":["1","0","0"],"v":["1","1","0"],"to_sequence":"ZYX"}}"#),
         ("Opposite vectors: a half turn about a perpendicular axis", r#"{"editor":{"from":"vectors","u":["0","0","1"],"v":["0","0","-2"],"to_sequence":"ZYX"}}"#),
+        ("A random rotation from seed 2026 (uniform: Shoemake's method)", r#"{"editor":{"from":"random","seed":"2026","to_sequence":"ZYX"}}"#),
     ]),
     ("algebra", &[
         ("The inverse q⁻¹ = q*/|q|² (the slide's q*/|q| is a slip)", r#"{"editor":{"kind":"inverse","q":["1","2","0","2"]}}"#),

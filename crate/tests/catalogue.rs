@@ -257,7 +257,8 @@ fn say_templates(sources: &[(String, String)]) -> BTreeSet<String> {
 /// The sentences of the core's source that no run above reaches (a diagnosis of the answer
 /// checker, a rare error): a prose literal made into a sentence (`"…".into()`,
 /// `Sentence::from("…")`, either phrase of `Sentence::from(if … { "…" } else { "…" })`) or given
-/// to `FieldError::new(field, "…")` or to the checker's `verdict(kind, "…", format)`. The tests of a file (after `#[cfg(test)]`) are not read.
+/// to `FieldError::new(field, "…")`, to the checker's `verdict(kind, "…", format)` or to the
+/// convert panel's `need(field, id, "…")`. The tests of a file (after `#[cfg(test)]`) are not read.
 fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
     let mut ids = BTreeSet::new();
     for (_, src) in sources {
@@ -286,7 +287,10 @@ fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
                 });
             let field_error = opened("FieldError::new(")
                 .is_some_and(|between| between.len() < 160 && !between.contains(';'));
-            if into || from || field_error || verdict {
+            // What a missing field is, for "Type {0} to convert from" (`need(field, id, "…")`).
+            let need = opened("need(")
+                .is_some_and(|between| between.len() < 80 && !between.contains(';'));
+            if into || from || field_error || verdict || need {
                 ids.insert(value);
             }
         }

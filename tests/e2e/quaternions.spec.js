@@ -155,3 +155,17 @@ test('align two sets of vectors: Rz(90°) recovered exactly, a mirror image gets
   await expect(calc.stepTitles()).toContainText(['One pair: the shortest rotation']);
   await expect(calc.result('q')).toHaveText(['0', '-0.707107', '0', '0.707107']);
 });
+
+test('a random rotation from a seed: the same seed gives the same rotation, a bad seed is refused by name', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('convert');
+  await calc.select('from', 'random');
+  await calc.type('seed', '2026');
+  await expect(calc.stepTitles()).toContainText(['Three uniform numbers from the seed', "Shoemake's uniform quaternion"]);
+  await expect(calc.result('q')).toHaveText(['-0.066856', '0.371047', '0.804083', '0.459679']);
+  await calc.type('seed', '1.5');
+  await expect(calc.errorFor('seed')).toContainText('whole number from 0 to 2⁵³');
+  await expect(calc.output).toHaveClass(/stale/);
+  await calc.type('seed', '2026');
+  await expect(calc.result('q')).toHaveText(['-0.066856', '0.371047', '0.804083', '0.459679']);
+});

@@ -315,6 +315,8 @@ pub enum From {
     /// The shortest rotation that takes the direction of `u` onto that of `v` (three.js
     /// `Quaternion.setFromUnitVectors`, scipy `align_vectors` with one pair).
     Vectors,
+    /// A rotation uniform over all rotations, from a seed (SplitMix64, then Shoemake's method).
+    Random,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -350,6 +352,9 @@ pub struct ConvertRequest {
     pub u: Option<[String; 3]>,
     #[serde(default)]
     pub v: Option<[String; 3]>,
+    /// The seed of a random rotation (`from: random`): a whole number from 0 to 2⁵³.
+    #[serde(default)]
+    pub seed: Option<String>,
 }
 
 /// Below this |û × v̂| the two directions are taken as parallel or opposite (the axis u × v is then
@@ -655,6 +660,32 @@ fn input_quaternion(
                     b.num((turned - v).abs().max_element())
                 ),
                 vec![b.vector("R(q)\\hat u", &turned.to_array())],
+            );
+            Ok(q)
+        }
+        From::Random => {
+            let text = need(&req.seed, "seed", "a seed")?;
+            let x = input::number("seed", "The seed", text, s.unit)?;
+            if !(x >= 0.0 && x <= 9_007_199_254_740_992.0 && x.fract() == 0.0) {
+                return Err(FieldError::new(
+                    "seed",
+                    "The seed must be a whole number from 0 to 2⁵³ = 9007199254740992",
+                ));
+            }
+            let (u, q) = crate::rotations::random::random_rotation(x as u64);
+            b.step(
+                "Three uniform numbers from the seed",
+                "SplitMix64, started at the seed, gives u₁, u₂, u₃, each uniform in [0, 1) (its top 53 bits). It is integer arithmetic only, so the same seed gives the same rotation on every machine: a teacher can hand out a seed instead of a rotation.",
+                "u_1, u_2, u_3 \\in [0, 1)",
+                crate::formula!("u = (#)", b.list_sep(&u, ",\\ ")),
+                vec![b.vector("u", &u)],
+            );
+            b.step(
+                "Shoemake's uniform quaternion",
+                "A unit quaternion uniform on the 4D sphere is a rotation uniform over all rotations. Shoemake's method draws one from two circles: (x, y) with radius √(1 − u₁) and (z, w) with radius √u₁, each at a uniform angle. Drawing three Euler angles uniformly instead would crowd the rotations near gimbal lock.",
+                "q = \\left(\\sqrt{1 - u_1} \\sin 2\\pi u_2,\\ \\sqrt{1 - u_1} \\cos 2\\pi u_2,\\ \\sqrt{u_1} \\sin 2\\pi u_3,\\ \\sqrt{u_1} \\cos 2\\pi u_3\\right)",
+                crate::formula!("q = #", b.quat_vec(q)),
+                vec![b.quat("q", q)],
             );
             Ok(q)
         }

@@ -1,4 +1,4 @@
-//! The lecture's rotations: about the coordinate axes, Euler angles, Rodrigues, the 7-matrix method about an arbitrary axis, quaternions and their algebra, the conversions between them, LERP/SLERP/SQUAD, the mean of several rotations, and the best rotation between two sets of vectors.
+//! The lecture's rotations: about the coordinate axes, Euler angles, Rodrigues, the 7-matrix method about an arbitrary axis, quaternions and their algebra, the conversions between them, LERP/SLERP/SQUAD, the mean of several rotations, the best rotation between two sets of vectors, and seeded uniform random rotations.
 
 pub mod align;
 pub mod arbitrary_axis;
@@ -7,5 +7,6 @@ pub mod euler;
 pub mod interpolation;
 pub mod mean;
 pub mod quaternion;
+pub mod random;
 pub mod rodrigues;
 pub mod rotation;
