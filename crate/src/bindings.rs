@@ -103,6 +103,24 @@ impl Sampler {
             .map_err(|e| to_js(&e))
     }
 
+    /// As `sample`, with keyframe i at `times[i]` (increasing, one per keyframe; scipy's
+    /// `Slerp(times, rotations)`): n samples evenly spaced in time from the first key time to
+    /// the last; the speed is in radians per unit time.
+    #[wasm_bindgen(js_name = sampleAtTimes)]
+    pub fn sample_at_times(
+        &mut self,
+        keys: &[f64],
+        times: &[f64],
+        method: &str,
+        n: usize,
+        shortest: bool,
+        speed: bool,
+    ) -> Result<(), JsValue> {
+        self.inner
+            .sample_at_times(keys, times, method, n, shortest, speed)
+            .map_err(|e| to_js(&e))
+    }
+
     #[wasm_bindgen(getter, js_name = quatsPtr)]
     pub fn quats_ptr(&self) -> *const f64 {
         self.inner.quats.as_ptr()

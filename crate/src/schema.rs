@@ -494,7 +494,7 @@ pub const ROTATIONS: &[Form] = &[
                     ("matrix", "a 3×3 rotation matrix"),
                     ("euler", "Euler angles"),
                     ("vectors", "two vectors: turn u onto v"),
-                    ("random", "a random rotation (seeded, uniform)"),
+                    ("random", "random (seeded, uniform)"),
                 ],
                 "quaternion",
             ),
@@ -718,6 +718,10 @@ pub struct Interpolation {
     pub keys: &'static [(&'static str, &'static [&'static str])],
     pub t: &'static str,
     pub t_label: &'static str,
+    /// The label of t when key times are given (t is then a time).
+    pub time_label: &'static str,
+    pub times_label: &'static str,
+    pub times_hint: &'static str,
     pub sequence: &'static str,
     pub sequence_label: &'static str,
     pub shortest: bool,
@@ -735,6 +739,9 @@ pub const INTERPOLATION: Interpolation = Interpolation {
     ],
     t: "0.4",
     t_label: "t (0 = first keyframe, 1 = last)",
+    time_label: "t (a time, from the first key time to the last)",
+    times_label: "Key times t₀, t₁, … (optional)",
+    times_hint: "One per keyframe, increasing, e.g. 0 1 3 4 (scipy's Slerp(times, rotations)); empty: evenly spaced.",
     sequence: "ZYX",
     sequence_label: "Euler sequence (keyframes and results)",
     shortest: true,
@@ -907,6 +914,7 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
         ("Two keyframes: SLERP = SQUAD", r#"{"editor":{"keys":[{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"0"}},{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"120"}}],"t":"0.5","sequence":"ZYX","shortest":true}}"#),
         ("The long way round (shortest path off)", r#"{"editor":{"keys":[{"kind":"quaternion","values":{"q":["0","0","0","1"]}},{"kind":"quaternion","values":{"q":["0","0","-0.707107","-0.707107"]}}],"t":"0.5","sequence":"ZYX","shortest":false}}"#),
         ("A full turn the long way: z 0° → z 360° (q₂ = −q₁)", r#"{"editor":{"keys":[{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"0"}},{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"360"}}],"t":"0.25","sequence":"ZYX","shortest":false}}"#),
+        ("Key times 0, 1, 4 s (scipy Slerp): z 0° → 90° in 1 s, → 180° in 3 s", r#"{"editor":{"keys":[{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"0"}},{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"90"}},{"kind":"axis_angle","values":{"axis":["0","0","1"],"angle":"180"}}],"t":"2.5","times":"0, 1, 4","sequence":"ZYX","shortest":true}}"#),
     ]),
 ];
 

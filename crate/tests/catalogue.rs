@@ -288,8 +288,8 @@ fn sentence_literals(sources: &[(String, String)]) -> BTreeSet<String> {
             let field_error = opened("FieldError::new(")
                 .is_some_and(|between| between.len() < 160 && !between.contains(';'));
             // What a missing field is, for "Type {0} to convert from" (`need(field, id, "…")`).
-            let need = opened("need(")
-                .is_some_and(|between| between.len() < 80 && !between.contains(';'));
+            let need =
+                opened("need(").is_some_and(|between| between.len() < 80 && !between.contains(';'));
             if into || from || field_error || verdict || need {
                 ids.insert(value);
             }
@@ -359,7 +359,7 @@ fn unescape_html(s: &str) -> String {
         .join(" ")
 }
 
-/// The schema's words: every `label`, `hint`, `title`, `name` and `t_label`, the second
+/// The schema's words: every `label`, `hint`, `title`, `name`, `…_label` and `…_hint`, the second
 /// element of every `options` pair, and group names. Ids, tags and values are not words.
 fn schema_texts(v: &Value, key: Option<&str>, into: &mut BTreeSet<String>) {
     const WORDS: [&str; 10] = [
@@ -412,8 +412,9 @@ fn schema_texts(v: &Value, key: Option<&str>, into: &mut BTreeSet<String>) {
             }
         }
         Value::String(s)
-            if key.is_some_and(|k| WORDS.contains(&k) || k.ends_with("_label"))
-                && !s.is_empty() =>
+            if key.is_some_and(|k| {
+                WORDS.contains(&k) || k.ends_with("_label") || k.ends_with("_hint")
+            }) && !s.is_empty() =>
         {
             into.insert(s.clone());
         }

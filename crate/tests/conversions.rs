@@ -249,3 +249,66 @@ test_everywhere! {
         assert!(general.explanation.contains("a = w = "), "{}", general.explanation);
     }
 }
+
+const SCALAR_FIRST: &str = include_str!("../../tests/reference/scalar_first.json");
+
+#[derive(serde::Deserialize)]
+struct ScalarFirst {
+    cases: Vec<ScalarFirstCase>,
+}
+#[derive(serde::Deserialize)]
+struct ScalarFirstCase {
+    paste: String,
+    wxyz: [f64; 4],
+    xyzw: [f64; 4],
+    matrix: [[f64; 3]; 3],
+}
+
+test_everywhere! {
+    /// With the bar on w, x, y, z, scipy's `as_quat(scalar_first=True)` pasted as NumPy prints it
+    /// (tests/reference/scalar_first.json, make_scalar_first_vectors.py) is read w first: the
+    /// quaternion is scipy's, its matrix scipy's `as_matrix()` within 4 ε, and the checker
+    /// judges scipy's w-first numbers right (and the same numbers with the bar on x, y, z, w
+    /// right only as the other order).
+    fn scipy_scalar_first_pastes_give_scipys_rotation() {
+        let v: ScalarFirst = serde_json::from_str(SCALAR_FIRST).unwrap();
+        assert!(v.cases.len() >= 100);
+        let mut worst = 0.0_f64;
+        for c in &v.cases {
+            let req = json!({ "operation": { "op": "convert", "from": "quaternion", "q_paste": c.paste }, "options": { "quat_order": "wxyz" } });
+            let d = compute_rotation(req.clone()).unwrap();
+            let q = result_quat(&d, "q");
+            // Canonical (w ≥ 0) as scipy's random rotations are not necessarily: up to sign.
+            let same = q.iter().zip(&c.xyzw).all(|(a, b)| (a - b).abs() <= 2.0 * EPS) || q.iter().zip(&c.xyzw).all(|(a, b)| (a + b).abs() <= 2.0 * EPS);
+            assert!(same, "{}: {q:?} vs scipy {:?}", c.paste, c.xyzw);
+            let r = match d.result("R") {
+                Some(xform3d::steps::Value::Matrix { rows, .. }) => rows.clone(),
+                other => panic!("{other:?}"),
+            };
+            for i in 0..3 {
+                for j in 0..3 {
+                    let off = (r[i][j] - c.matrix[i][j]).abs();
+                    assert!(off <= 4.0 * EPS, "{}: R[{i}][{j}] {} vs scipy {}", c.paste, r[i][j], c.matrix[i][j]);
+                    worst = worst.max(off / EPS);
+                }
+            }
+            // scipy's w-first numbers as the answer to the rotation typed scalar last.
+            let answer = c.wxyz.map(|x| format!("{x:.17}")).join(" ");
+            let typed = c.xyzw.map(|x| format!("{x:.17}"));
+            let check = |order: &str| {
+                let r: xform3d::checker::CheckRequest = serde_json::from_value(json!({ "half": "rotation", "request": { "operation": { "op": "convert", "from": "quaternion", "q": typed }, "options": { "quat_order": order } }, "label": "q", "answer": answer })).unwrap();
+                xform3d::checker::check(&r).unwrap()
+            };
+            use xform3d::checker::Kind;
+            // Right (or right as −q) with the bar on w, x, y, z …
+            let v = check("wxyz");
+            assert!(matches!(v.kind, Kind::Correct | Kind::Equivalent), "{}: {:?} {}", c.paste, v.kind, v.message);
+            assert!(!v.message.to_string().contains("w first"), "{}", v.message);
+            // … and only as the other order with the bar on x, y, z, w.
+            let v = check("xyzw");
+            assert_eq!(v.kind, Kind::Equivalent, "{}: {}", c.paste, v.message);
+            assert!(v.message.to_string().contains("written w first"), "{}", v.message);
+        }
+        println!("scalar first: {} scipy quaternions, worst R {worst:.2} ε", v.cases.len());
+    }
+}

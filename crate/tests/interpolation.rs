@@ -359,3 +359,88 @@ test_everywhere! {
         }
     }
 }
+
+const KEY_TIMES: &str = include_str!("../../tests/reference/keytimes.json");
+
+#[derive(serde::Deserialize)]
+struct KeyTimes {
+    cases: Vec<KeyTimesCase>,
+}
+#[derive(serde::Deserialize)]
+struct KeyTimesCase {
+    keys: Vec<[f64; 4]>,
+    times: Vec<f64>,
+    query: Vec<f64>,
+    q: Vec<[f64; 4]>,
+}
+
+test_everywhere! {
+    /// Interpolation at key times against scipy's Slerp(times, rotations) (tests/reference/
+    /// keytimes.json, make_keytimes_vectors.py): 60 paths, 1,196 query times, the key times among
+    /// them. The local parameter s = (t − tᵢ)/(tᵢ₊₁ − tᵢ) is computed as scipy computes it; the
+    /// rest is SLERP (ours by weights, scipy's as q₁·exp(s·log(q₁⁻¹q₂))), a few ε each: 8 ε.
+    fn slerp_at_key_times_matches_scipy() {
+        let v: KeyTimes = serde_json::from_str(KEY_TIMES).unwrap();
+        let mut worst = 0.0_f64;
+        let mut count = 0;
+        for c in &v.cases {
+            let keys: Vec<DQuat> = c.keys.iter().map(|k| DQuat::from_array(*k)).collect();
+            let times = xform3d::rotations::interpolation::key_times(&c.times, keys.len()).unwrap();
+            let path = Path::new(&keys, true).unwrap().with_times(times);
+            for (t, want) in c.query.iter().zip(&c.q) {
+                let got = path.at(Method::Slerp, *t);
+                let want = DQuat::from_array(*want);
+                let d = |a: DQuat, b: DQuat| (a - b).to_array().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+                let off = d(got, want).min(d(got, -want));
+                assert!(off <= 8.0 * EPS, "t = {t} in {:?}: {got:?} vs scipy {want:?} ({off:e})", c.times);
+                worst = worst.max(off / EPS);
+                count += 1;
+            }
+        }
+        println!("key times: {count} samples, worst {worst:.2} ε");
+    }
+}
+
+test_everywhere! {
+    /// The panel with key times: t is a time, the step names the segment and s, the curves run
+    /// over the times and SLERP's speed in each segment is Ωᵢ/(tᵢ₊₁ − tᵢ) per unit time; the
+    /// batch sampler gives the same samples; bad times are refused by name.
+    fn key_times_on_the_panel_and_in_the_batch() {
+        let keys = json!([
+            { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": "0" },
+            { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": "90" },
+            { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": "180" }
+        ]);
+        // 0 → 90° in 1 s, 90° → 180° in 3 s: at t = 2.5 the turn is 90° + 90°·1.5/3 = 135°.
+        let r = compute_interpolation(json!({ "operation": { "keys": keys, "t": "2.5", "times": "0, 1, 4" } })).unwrap();
+        let q = match r.derivation.result("q_{\\text{slerp}}") {
+            Some(xform3d::steps::Value::Quaternion { xyzw, .. }) => *xyzw,
+            other => panic!("{other:?}"),
+        };
+        assert!(((2.0 * q[2].atan2(q[3])).to_degrees() - 135.0).abs() < 1e-9, "{q:?}");
+        assert!(r.derivation.steps.iter().any(|s| s.title.to_string() == "Key times: which segment, and how far into it"));
+        let slerp = r.curves.iter().find(|c| c.method == Method::Slerp).unwrap();
+        assert_eq!((slerp.t[0], *slerp.t.last().unwrap()), (0.0, 4.0));
+        // 90°/s in the first second, 30°/s after (away from the keyframe the differences straddle).
+        assert!((slerp.speed[5] - 90.0).abs() < 1e-6, "{}", slerp.speed[5]);
+        assert!((slerp.speed[90] - 30.0).abs() < 1e-6, "{}", slerp.speed[90]);
+        // The batch: the same path at linspace(0, 4, n).
+        let flat: Vec<f64> = [0.0_f64, 90.0, 180.0].iter().flat_map(|a| DQuat::from_rotation_z(a.to_radians()).to_array()).collect();
+        let mut s = Samples::default();
+        s.sample_at_times(&flat, &[0.0, 1.0, 4.0], "slerp", 9, true, true).unwrap();
+        let at = |k: usize| DQuat::from_slice(&s.quats[4 * k..4 * k + 4]);
+        // Sample 5 is t = 2.5: 135°.
+        assert!(((2.0 * at(5).z.atan2(at(5).w)).to_degrees() - 135.0).abs() < 1e-9);
+        assert!((s.speed[7] - 30f64.to_radians()).abs() < 1e-9, "{}", s.speed[7]);
+        // Bad times, by name.
+        for (times, cause) in [("0, 1", "2 key times for 3 keyframes"), ("0, 2, 1", "Key time 3 is not after key time 2"), ("0, 1, 1", "Key time 3 is not after key time 2"), ("0, 1, x", "")] {
+            let e = compute_interpolation(json!({ "operation": { "keys": keys, "t": "0.5", "times": times } })).unwrap_err();
+            assert_eq!(e.field, "times", "{times}");
+            assert!(e.message.to_string().contains(cause), "{times}: {}", e.message);
+        }
+        let e = compute_interpolation(json!({ "operation": { "keys": keys, "t": "5", "times": "0, 1, 4" } })).unwrap_err();
+        assert_eq!(e.field, "t");
+        assert!(e.message.to_string().contains("outside the key times [0, 4]"), "{}", e.message);
+        assert_eq!(s.sample_at_times(&flat, &[0.0, 1.0], "slerp", 9, true, false).unwrap_err().field, "times");
+    }
+}

@@ -272,7 +272,7 @@ fn every_formula_of_every_lecture_example_parses_and_renders_as_mathml_core() {
             }
         }
     }
-    assert!(checked >= 2 * 57, "{checked}");
+    assert!(checked >= 2 * 58, "{checked}");
 }
 
 #[test]

@@ -161,7 +161,7 @@ fn every_panel_is_in_a_group_and_every_lecture_example_computes() {
             "examples for no panel {id}"
         );
     }
-    assert_eq!(examples, 57);
+    assert_eq!(examples, 58);
 }
 
 #[test]

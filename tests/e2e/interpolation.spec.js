@@ -65,3 +65,26 @@ test('the long way from z 0° to z 360° turns about z: 90° at t = ¼, LERP ref
   await expect(calc.panel.getByTestId('warnings')).toContainText('opposite quaternions');
   await expect(calc.panel).not.toContainText('NaN');
 });
+
+test('key times (scipy Slerp): t is a time, the slider spans the key times, the speed jumps where the spacing changes; bad times are refused by name', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  await calc.panel.getByTestId('preset').selectOption({ label: 'Key times 0, 1, 4 s (scipy Slerp): z 0° → 90° in 1 s, → 180° in 3 s' });
+  await expect(calc.field('times')).toHaveValue('0, 1, 4');
+  // t = 2.5 s: 90° + 90°·1.5/3 = 135° about z.
+  await expect(calc.result('\\theta_{\\text{slerp}}')).toHaveText(['135', '0', '0']);
+  await expect(calc.stepTitles()).toContainText(['Key times: which segment, and how far into it']);
+  const slider = calc.panel.getByLabel('t slider');
+  await expect(slider).toHaveAttribute('max', '4');
+  await slider.fill('1');
+  await expect(calc.field('t')).toHaveValue('1');
+  await expect(calc.result('\\theta_{\\text{slerp}}')).toHaveText(['90', '0', '0']);
+  // The chart's time axis ends at 4 s.
+  await expect(calc.panel.getByTestId('chart-speed').locator('text.tick').last()).toHaveText('4');
+  await calc.type('times', '0, 2, 1');
+  await expect(calc.errorFor('times')).toContainText('Key time 3 is not after key time 2');
+  await expect(calc.output).toHaveClass(/stale/);
+  await calc.type('times', '0, 1, 4');
+  await calc.type('t', '5');
+  await expect(calc.errorFor('t')).toContainText('outside the key times [0, 4]');
+});

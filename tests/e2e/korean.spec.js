@@ -94,6 +94,28 @@ test.describe('in Korean', () => {
     await expect(euler.locator('[data-error-for="angles.1"]')).not.toContainText('(는)');
   });
 
+  test("the answer checker's verdicts are in Korean: right, rounded, the other quaternion order, a named mistake", async ({ page }) => {
+    await page.goto('./#rotate');
+    const panel = page.locator('#panel-rotate:not([hidden])');
+    await panel.getByTestId('result-main').waitFor();
+    const answer = panel.getByTestId('answer');
+    const verdict = panel.getByTestId('verdict');
+    await answer.fill('[√3/2 -1/2 0; 1/2 √3/2 0; 0 0 1]');
+    await expect(verdict).toContainText('맞습니다.');
+    await answer.fill('0.866 -0.5 0\n0.5 0.866 0\n0 0 1');
+    await expect(verdict).toContainText('소수 3자리까지 반올림하면 맞습니다');
+    await answer.fill('[[0.866, 0.5, 0], [-0.5, 0.866, 0], [0, 0, 1]]');
+    await expect(verdict).toContainText('전치');
+    await page.goto('./#convert');
+    const convert = page.locator('#panel-convert:not([hidden])');
+    await convert.getByTestId('result-main').waitFor();
+    // q of the panel as it opens, written w first while the bar says x, y, z, w.
+    const q = await convert.getByTestId('result-main').locator('td').allTextContents();
+    await convert.getByTestId('answer').fill([q[3], q[0], q[1], q[2]].join(' '));
+    await expect(convert.getByTestId('verdict')).toContainText('w를 먼저');
+    for (const text of [await convert.getByTestId('verdict').textContent()]) expect(text).toMatch(/[\uac00-\ud7a3]/);
+  });
+
   test('a term is glossed in English on its first use in a panel, and the glossary lists the terms', async ({ page }) => {
     await page.goto('./#algebra');
     const panel = page.locator('#panel-algebra:not([hidden])');

@@ -25,19 +25,22 @@ export function chart(curves, key, title, unit, now) {
   if (!(hi > lo)) hi = lo + 1;
   const pad = 0.05 * (hi - lo);
   lo -= pad; hi += pad;
-  const x = (v) => L + v * (W - L - R);
+  // t runs over [0, 1], or over the key times; `now` is where t is in that range, from 0 to 1.
+  const [t0, t1] = [curves[0].t[0], curves[0].t[curves[0].t.length - 1]];
+  const x = (v) => L + ((v - t0) / (t1 - t0)) * (W - L - R);
   const y = (v) => T + (1 - (v - lo) / (hi - lo)) * (H - T - B);
   const root = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'chart', role: 'img', 'aria-label': t('{0} against t for LERP, SLERP and SQUAD', title), 'data-testid': `chart-${key}` });
   root.append(svg('text', { x: L, y: 14, class: 'chart-title' }, `${title} (${unit})`));
   root.append(svg('line', { x1: L, y1: y(lo), x2: W - R, y2: y(lo), class: 'axis' }));
   root.append(svg('line', { x1: L, y1: T, x2: L, y2: H - B, class: 'axis' }));
   for (const v of [lo + pad, hi - pad]) root.append(svg('text', { x: L - 4, y: y(v) + 4, class: 'tick', 'text-anchor': 'end' }, v.toFixed(0)));
-  for (const v of [0, 0.5, 1]) root.append(svg('text', { x: x(v), y: H - 8, class: 'tick', 'text-anchor': 'middle' }, String(v)));
+  for (const v of [t0, (t0 + t1) / 2, t1]) root.append(svg('text', { x: x(v), y: H - 8, class: 'tick', 'text-anchor': 'middle' }, String(Number(v.toPrecision(3)))));
   for (const c of curves) {
     const d = c.t.map((tv, i) => `${i ? 'L' : 'M'}${x(tv).toFixed(2)},${y(c[key][i]).toFixed(2)}`).join('');
     root.append(svg('path', { d, class: `curve ${c.method}`, stroke: COLORS[c.method], fill: 'none', 'data-method': c.method }));
   }
-  root.append(svg('line', { x1: x(now), y1: T, x2: x(now), y2: H - B, class: 'marker' }));
+  const at = x(t0 + now * (t1 - t0));
+  root.append(svg('line', { x1: at, y1: T, x2: at, y2: H - B, class: 'marker' }));
   return root;
 }
 
@@ -69,18 +72,26 @@ export class InterpolationEditor {
     this.t = el('input', { id: tId, 'data-field': 't', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: INTERPOLATION.t });
     this.slider = el('input', { type: 'range', min: '0', max: '1', step: '0.01', value: INTERPOLATION.t, 'aria-label': t('t slider') });
     this.slider.addEventListener('input', () => { this.t.value = this.slider.value; onChange(); });
-    // Arrow keys move t by 0.01 (the step); Page Up and Page Down by 0.1.
+    // Arrow keys move t by a hundredth of its range (the step); Page Up and Page Down by a tenth.
     this.slider.addEventListener('keydown', (e) => {
       const by = { PageUp: 0.1, PageDown: -0.1 }[e.key];
       if (by === undefined) return;
       e.preventDefault();
-      const v = Math.min(1, Math.max(0, Math.round((Number(this.slider.value) + by) * 100) / 100));
-      this.slider.value = String(v);
+      const [a, b] = this.range();
+      const v = Math.min(b, Math.max(a, Number(this.slider.value) + by * (b - a)));
+      this.slider.value = String(Math.round(v * 1e9) / 1e9);
       this.slider.dispatchEvent(new Event('input', { bubbles: true }));
     });
-    this.t.addEventListener('input', () => { const v = Number(this.t.value); if (v >= 0 && v <= 1) this.slider.value = String(v); onChange(); });
+    this.t.addEventListener('input', () => { const [a, b] = this.range(); const v = Number(this.t.value); if (v >= a && v <= b) this.slider.value = String(v); onChange(); });
+    this.tLabel = el('label', { for: tId }, t(INTERPOLATION.t_label));
     const tField = el('div', { class: 'field' });
-    tField.append(el('label', { for: tId }, t(INTERPOLATION.t_label)), this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
+    tField.append(this.tLabel, this.t, this.slider, el('span', { class: 'field-error', 'data-error-for': 't', role: 'alert' }));
+    // Key times (scipy's Slerp(times, rotations)): given, t is a time and the slider spans them.
+    const timesId = `${base}-times`;
+    this.times = el('input', { id: timesId, 'data-field': 'times', autocomplete: 'off', autocapitalize: 'off', spellcheck: 'false', value: '' });
+    this.times.addEventListener('input', () => { this.followTimes(); onChange(); });
+    const timesField = el('div', { class: 'field' });
+    timesField.append(el('label', { for: timesId }, t(INTERPOLATION.times_label)), this.times, el('span', { class: 'hint' }, t(INTERPOLATION.times_hint)), el('span', { class: 'field-error', 'data-error-for': 'times', role: 'alert' }));
     const seqId = `${base}-sequence`;
     this.sequence = el('input', { id: seqId, 'data-field': 'sequence', value: INTERPOLATION.sequence });
     this.sequence.addEventListener('input', onChange);
@@ -94,7 +105,9 @@ export class InterpolationEditor {
     shortField.append(this.shortest, el('label', { for: shortId }, t(INTERPOLATION.shortest_label)));
     const controls = el('div', { class: 'editor' });
     controls.append(tField, seqField, shortField);
-    this.element.append(this.list, el('span', { class: 'field-error', 'data-error-for': 'keys', role: 'alert' }), add, controls);
+    // The key times stand with the keyframes they time (on a phone, below the results).
+    timesField.classList.add('times');
+    this.element.append(this.list, el('span', { class: 'field-error', 'data-error-for': 'keys', role: 'alert' }), add, timesField, controls);
     this.rebuild();
   }
 
@@ -125,6 +138,7 @@ export class InterpolationEditor {
     return {
       keys: this.editors.map((e) => e.ed.operation()),
       t: this.t.value,
+      times: this.times.value,
       shortest: this.shortest.checked,
       sequence: this.sequence.value,
       samples: INTERPOLATION.samples,
@@ -133,7 +147,27 @@ export class InterpolationEditor {
 
   getState() {
     this.capture();
-    return { keys: structuredClone(this.keys), t: this.t.value, sequence: this.sequence.value, shortest: this.shortest.checked };
+    return { keys: structuredClone(this.keys), t: this.t.value, times: this.times.value, sequence: this.sequence.value, shortest: this.shortest.checked };
+  }
+
+  /** The range of t: [0, 1], or from the first key time to the last when they read as increasing
+   * numbers (the core checks them and says what is wrong otherwise). */
+  range() {
+    const ts = this.times.value.trim().split(/[\s,;]+/).filter(Boolean).map(Number);
+    const ok = ts.length >= 2 && ts.every(Number.isFinite) && ts.every((v, i) => i === 0 || v > ts[i - 1]);
+    return ok ? [ts[0], ts[ts.length - 1]] : [0, 1];
+  }
+
+  /** The slider and t's label follow the key times. */
+  followTimes() {
+    const [a, b] = this.range();
+    const timed = this.times.value.trim() !== '';
+    this.slider.min = String(a);
+    this.slider.max = String(b);
+    this.slider.step = String((b - a) / 100);
+    this.tLabel.textContent = t(timed ? INTERPOLATION.time_label : INTERPOLATION.t_label);
+    const v = Number(this.t.value);
+    if (v >= a && v <= b) this.slider.value = String(v);
   }
 
   setState(st) {
@@ -143,17 +177,20 @@ export class InterpolationEditor {
       return { kind: k.kind, values: cleanValues(KEYFRAMES[k.kind], k.values || {}) };
     });
     const text = (v) => typeof v === 'string' && v.length <= limit('expression_chars');
-    if (!text(st.t) || !text(st.sequence) || typeof st.shortest !== 'boolean') throw new Error(t('the interpolation settings are malformed'));
+    if (!text(st.t) || !text(st.sequence) || typeof st.shortest !== 'boolean' || (st.times !== undefined && !text(st.times))) throw new Error(t('the interpolation settings are malformed'));
     this.keys = keys;
     this.t.value = st.t;
-    this.slider.value = String(this.tValue());
+    this.times.value = st.times || '';
+    this.followTimes();
     this.sequence.value = st.sequence;
     this.shortest.checked = st.shortest;
     this.rebuild();
   }
 
+  /** Where t is in its range, from 0 to 1 (the charts' marker and the 3D view's dots). */
   tValue() {
+    const [a, b] = this.range();
     const v = Number(this.t.value);
-    return v >= 0 && v <= 1 ? v : 0;
+    return v >= a && v <= b ? (v - a) / (b - a) : 0;
   }
 }

@@ -531,6 +531,50 @@ pub struct Path {
     /// The axis each keyframe was typed with (empty when none), for the inner segments.
     axes: Vec<Option<glam::DVec3>>,
     squad: std::cell::OnceCell<SquadInner>,
+    /// The time each keyframe is reached at (increasing, see [`key_times`]): the path's
+    /// parameter then runs over [t₀, tₙ]. None: over [0, 1], keyframe i at i/n.
+    times: Option<Vec<f64>>,
+}
+
+/// Key times t₀ < t₁ < …, one per keyframe, checked.
+///
+/// # Errors
+/// Another count than `keys`, a time that is not finite, or times that do not increase.
+pub fn key_times(times: &[f64], keys: usize) -> Result<Vec<f64>, FieldError> {
+    if times.len() != keys {
+        return Err(FieldError::new(
+            "times",
+            crate::say!(
+                "There are {0} key times for {1} keyframes: give one time per keyframe (or none)",
+                times.len(),
+                keys
+            ),
+        ));
+    }
+    if let Some(i) = times.iter().position(|t| !t.is_finite()) {
+        return Err(FieldError::new(
+            "times",
+            crate::say!("Key time {0} is too large", i + 1),
+        ));
+    }
+    if let Some(i) = (1..times.len()).find(|&i| times[i] <= times[i - 1]) {
+        return Err(FieldError::new(
+            "times",
+            crate::say!(
+                "Key time {0} is not after key time {1}: the times must increase, one keyframe after another",
+                i + 1,
+                i
+            ),
+        ));
+    }
+    let span = times[times.len() - 1] - times[0];
+    if !span.is_finite() {
+        return Err(FieldError::new(
+            "times",
+            "The key times span too wide a range for 64-bit numbers",
+        ));
+    }
+    Ok(times.to_vec())
 }
 
 /// SQUAD's inner points sᵢ and the segments between neighbouring ones.
@@ -603,7 +647,24 @@ impl Path {
             segments,
             axes: axes.to_vec(),
             squad: std::cell::OnceCell::new(),
+            times: None,
         })
+    }
+
+    /// The same path with keyframe i reached at time `times[i]` (from [`key_times`]): its
+    /// parameter is then the time, from the first key time to the last.
+    pub fn with_times(mut self, times: Vec<f64>) -> Path {
+        debug_assert_eq!(times.len(), self.keys.len());
+        self.times = Some(times);
+        self
+    }
+
+    /// The range of the path's parameter: [0, 1], or [t₀, tₙ] with key times.
+    pub fn domain(&self) -> (f64, f64) {
+        match &self.times {
+            Some(t) => (t[0], t[t.len() - 1]),
+            None => (0.0, 1.0),
+        }
     }
 
     fn squad(&self) -> &SquadInner {
@@ -644,16 +705,22 @@ impl Path {
             .position(|s| !matches!(s.circle, Circle::Defined))
     }
 
-    /// The segment and local parameter for global t ∈ [0, 1].
+    /// The segment and local parameter for t in the path's [`domain`](Path::domain): evenly
+    /// spaced keyframes on [0, 1], or with key times the segment [tᵢ, tᵢ₊₁] holding t and
+    /// s = (t − tᵢ)/(tᵢ₊₁ − tᵢ), as scipy's Slerp(times) computes it.
     #[inline]
     pub fn locate(&self, t: f64) -> (usize, f64) {
         let n = self.segments.len();
+        if let Some(k) = &self.times {
+            let i = k.partition_point(|&x| x <= t).saturating_sub(1).min(n - 1);
+            return (i, ((t - k[i]) / (k[i + 1] - k[i])).clamp(0.0, 1.0));
+        }
         let u = t * n as f64;
         let i = (u.floor() as usize).min(n - 1);
         (i, u - i as f64)
     }
 
-    /// The interpolated rotation at global t (LERP is normalised here).
+    /// The interpolated rotation at t in the path's domain (LERP is normalised here).
     #[inline]
     pub fn at(&self, method: Method, t: f64) -> DQuat {
         let (i, s) = self.locate(t);
@@ -671,19 +738,22 @@ impl Path {
         }
     }
 
-    /// n = quats.len()/4 samples at t = k/(n − 1), written as x, y, z, w into `quats`, and, if
-    /// asked, the angular speed |dθ/dt| (radians per unit t, central differences) into `speed`.
+    /// n = quats.len()/4 samples evenly spread over the domain (t = k/(n − 1), or with key
+    /// times t₀ + (tₙ − t₀)·k/(n − 1)), written as x, y, z, w into `quats`, and, if asked, the
+    /// angular speed |dθ/dt| (radians per unit t, central differences) into `speed`.
     pub fn sample_into(&self, method: Method, quats: &mut [f64], speed: Option<&mut [f64]>) {
         let n = quats.len() / 4;
         if n == 0 {
             return;
         }
         let step = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
+        let (a, b) = self.domain();
+        let timed = self.times.is_some();
         // One loop per method, so that each inner loop is the method alone (the same operations
         // as `at`, hence bit for bit the same results).
-        match method {
-            Method::Lerp => fill(quats, step, |t| self.at(Method::Lerp, t)),
-            Method::Slerp => {
+        match (method, timed) {
+            (Method::Lerp, false) => fill(quats, step, |t| self.at(Method::Lerp, t)),
+            (Method::Slerp, false) => {
                 if let [seg] = self.segments[..] {
                     // A single segment: no search for it per sample (locate gives i = 0 and
                     // s = t·1 − 0 = t, exactly), and a loop of its own.
@@ -692,7 +762,8 @@ impl Path {
                     fill(quats, step, |t| self.at(Method::Slerp, t));
                 }
             }
-            Method::Squad => fill(quats, step, |t| self.at(Method::Squad, t)),
+            (Method::Squad, false) => fill(quats, step, |t| self.at(Method::Squad, t)),
+            (m, true) => fill(quats, step, |u| self.at(m, a + (b - a) * u)),
         }
         let Some(speed) = speed else { return };
         if n == 1 {
@@ -700,9 +771,10 @@ impl Path {
             return;
         }
         let get = |k: usize| DQuat::from_slice(&quats[4 * k..4 * k + 4]);
+        let width = b - a;
         for k in 0..n {
-            let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
-            speed[k] = angle_between(get(a), get(b)) / ((b - a) as f64 * step);
+            let (lo, hi) = (k.saturating_sub(1), (k + 1).min(n - 1));
+            speed[k] = angle_between(get(lo), get(hi)) / ((hi - lo) as f64 * step * width);
         }
     }
 }
@@ -737,6 +809,10 @@ pub struct InterpolateRequest {
     /// How many samples each plotted curve has (default 101, at most 2001).
     #[serde(default)]
     pub samples: Option<usize>,
+    /// The time of each keyframe, increasing (scipy's `Slerp(times, rotations)`); empty: evenly
+    /// spaced, and t runs over [0, 1]. Given, t is a time in [t₀, tₙ].
+    #[serde(default)]
+    pub times: Option<String>,
 }
 
 fn yes() -> bool {
@@ -841,13 +917,6 @@ pub fn interpolate(
         Some(t) if !t.trim().is_empty() => Sequence::parse("sequence", t)?,
         _ => Sequence::LECTURE,
     };
-    let t = input::number("t", "t", &req.t, s.unit)?;
-    if !(0.0..=1.0).contains(&t) {
-        return Err(FieldError::new(
-            "t",
-            crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text(t)),
-        ));
-    }
     let samples = req.samples.unwrap_or(101);
     if !(2..=2001).contains(&samples) {
         return Err(FieldError::new(
@@ -856,7 +925,42 @@ pub fn interpolate(
         ));
     }
     let (raw, axes) = read_keys(req, s, seq, b)?;
+    let times = match req.times.as_deref().map(str::trim) {
+        Some(text) if !text.is_empty() => Some(
+            crate::text::paste::parse(text, s.unit)
+                .map_err(|e| FieldError::new("times", e.message))?
+                .flat(),
+        ),
+        _ => None,
+    };
+    let times = times.map(|ts| key_times(&ts, raw.len())).transpose()?;
+    let t_typed = input::number("t", "t", &req.t, s.unit)?;
+    // t in the path's domain: [0, 1], or the key times' [t₀, tₙ].
+    match &times {
+        None => {
+            if !(0.0..=1.0).contains(&t_typed) {
+                return Err(FieldError::new(
+                    "t",
+                    crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text(t_typed)),
+                ));
+            }
+        }
+        Some(ts) => {
+            let (t0, tn) = (ts[0], ts[ts.len() - 1]);
+            if !(t0..=tn).contains(&t_typed) {
+                return Err(FieldError::new(
+                    "t",
+                    crate::say!("t = {0} is outside the key times [{1}, {2}]: the first keyframe is at {1} and the last at {2}, and there is nothing to interpolate beyond them", s.display.text(t_typed), s.display.text(t0), s.display.text(tn)),
+                ));
+            }
+        }
+    }
+    let t = t_typed;
     let path = Path::with_axes(&raw, &axes, req.shortest)?;
+    let path = match &times {
+        Some(ts) => path.with_times(ts.clone()),
+        None => path,
+    };
     let flipped: Vec<usize> = (1..raw.len())
         .filter(|&i| v4(path.keys[i]) != v4(raw[i]))
         .map(|i| i + 1)
@@ -875,6 +979,23 @@ pub fn interpolate(
         vec![],
     );
     let (i, local) = path.locate(t);
+    if let Some(ts) = &times {
+        b.step(
+            "Key times: which segment, and how far into it",
+            "Keyframe i is reached at time tᵢ (scipy's Slerp(times, rotations)). The time t falls in one segment [tᵢ, tᵢ₊₁], and every method runs through that segment with the local parameter s = (t − tᵢ)/(tᵢ₊₁ − tᵢ). A segment short in time is run through fast: SLERP's angular speed there is Ωᵢ/(tᵢ₊₁ − tᵢ), so it jumps at a keyframe where the spacing changes, and SQUAD's inner points, made for evenly spaced keys, keep its direction smooth but not its speed.",
+            "t_i \\le t \\le t_{i+1},\\quad s = \\frac{t - t_i}{t_{i+1} - t_i}",
+            crate::formula!(
+                "t = #,\\quad [t_{#}, t_{#}] = [#, #],\\quad s = #",
+                b.num(t_typed),
+                i + 1,
+                i + 2,
+                b.num(ts[i]),
+                b.num(ts[i + 1]),
+                b.num(local)
+            ),
+            vec![b.scalar("s", local)],
+        );
+    }
     let (qa, qb) = (path.keys[i], path.keys[i + 1]);
     let seg = crate::say!(
         "segment {0} (from keyframe {0} to {1}), local t = {2}",
@@ -995,10 +1116,12 @@ pub fn interpolate(
         let angle = (0..samples)
             .map(|k| angle_between(q0, DQuat::from_slice(&quats[4 * k..4 * k + 4])).to_degrees())
             .collect();
+        // Over the path's domain: t from t₀ to tₙ with key times (and speed per unit time).
+        let (a, z) = path.domain();
         curves.push(Curve {
             method: m,
             t: (0..samples)
-                .map(|k| k as f64 / (samples - 1) as f64)
+                .map(|k| a + (z - a) * (k as f64 / (samples - 1) as f64))
                 .collect(),
             angle,
             speed: speed.iter().map(|v| v.to_degrees()).collect(),
@@ -1064,6 +1187,25 @@ impl Samples {
         shortest_path: bool,
         with_speed: bool,
     ) -> Result<(), FieldError> {
+        self.sample_at_times(keys, &[], method, n, shortest_path, with_speed)
+    }
+
+    /// As [`Samples::sample`], with keyframe i reached at `times[i]` (increasing; empty: evenly
+    /// spaced, as `sample`): the n samples are evenly spaced in time from the first key time to
+    /// the last (scipy's `Slerp(times, rotations)` at `linspace(t₀, tₙ, n)`), the speed is per
+    /// unit time.
+    ///
+    /// # Errors
+    /// As [`Samples::sample`], and times that are not one per keyframe, finite and increasing.
+    pub fn sample_at_times(
+        &mut self,
+        keys: &[f64],
+        times: &[f64],
+        method: &str,
+        n: usize,
+        shortest_path: bool,
+        with_speed: bool,
+    ) -> Result<(), FieldError> {
         let method = match method {
             "lerp" => Method::Lerp,
             "slerp" => Method::Slerp,
@@ -1092,6 +1234,11 @@ impl Samples {
         }
         let qs: Vec<DQuat> = keys.chunks_exact(4).map(DQuat::from_slice).collect();
         let path = Path::new(&qs, shortest_path)?;
+        let path = if times.is_empty() {
+            path
+        } else {
+            path.with_times(key_times(times, qs.len())?)
+        };
         if method == Method::Lerp {
             if let Some(i) = path.opposite_segment() {
                 return Err(lerp_refusal(i));

@@ -164,7 +164,8 @@ pub fn example_operation(panel: &schema::Panel, editor: &Value) -> Value {
                 operation(f, &values(f, k["values"].as_object().unwrap()))
             })
             .collect();
-        return json!({ "keys": keys, "t": e["t"], "sequence": e["sequence"], "shortest": e["shortest"], "samples": SCHEMA.interpolation.samples });
+        let times = e.get("times").cloned().unwrap_or_else(|| json!(""));
+        return json!({ "keys": keys, "t": e["t"], "times": times, "sequence": e["sequence"], "shortest": e["shortest"], "samples": SCHEMA.interpolation.samples });
     }
     let f = form(panel.op);
     operation(f, &values(f, editor.as_object().unwrap()))
