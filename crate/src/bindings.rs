@@ -5,7 +5,9 @@
 //! Two builds: with the default feature `extra`, everything (the batch API, tests, and the page's
 //! second module); without it (`--no-default-features`), the page's first load: `compute`,
 //! `computeRotation` and `parsePaste` only, so link-time optimisation leaves out the
-//! interpolation, the checker, the exporter, the copied derivation and the batch loops.
+//! interpolation, the checker, the exporter, the copied derivation and the batch loops (and the
+//! mean and align operations, which the lean build does not know: the page computes those panels
+//! in the second module).
 
 use serde::de::DeserializeOwned;
 use serde::Serialize;

@@ -181,13 +181,18 @@ impl<'de> Deserialize<'de> for Operation {
 }
 
 impl Tagged for RotationOperation {
+    #[cfg(feature = "extra")]
     const VARIANTS: &'static [&'static str] = &["convert", "algebra", "mean", "align"];
+    #[cfg(not(feature = "extra"))]
+    const VARIANTS: &'static [&'static str] = &["convert", "algebra"];
 
     fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
         Ok(match tag {
             "convert" => RotationOperation::Convert(fields(m)?),
             "algebra" => RotationOperation::Algebra(fields(m)?),
+            #[cfg(feature = "extra")]
             "mean" => RotationOperation::Mean(fields(m)?),
+            #[cfg(feature = "extra")]
             "align" => RotationOperation::Align(fields(m)?),
             other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
         })
@@ -252,7 +257,10 @@ impl Options {
 pub enum RotationOperation {
     Convert(conversions::ConvertRequest),
     Algebra(quaternion::AlgebraRequest),
+    /// In the second module only (`extra`): the page computes these panels there.
+    #[cfg(feature = "extra")]
     Mean(crate::rotations::mean::MeanRequest),
+    #[cfg(feature = "extra")]
     Align(crate::rotations::align::AlignRequest),
 }
 
@@ -336,14 +344,18 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
     let mut b = req.options.builder(match &req.operation {
         RotationOperation::Convert(_) => "convert",
         RotationOperation::Algebra(_) => "algebra",
+        #[cfg(feature = "extra")]
         RotationOperation::Mean(_) => "mean",
+        #[cfg(feature = "extra")]
         RotationOperation::Align(_) => "align",
     });
     input::start_readings();
     match &req.operation {
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
+        #[cfg(feature = "extra")]
         RotationOperation::Mean(r) => crate::rotations::mean::derive(r, &s, &mut b)?,
+        #[cfg(feature = "extra")]
         RotationOperation::Align(r) => crate::rotations::align::derive(r, &s, &mut b)?,
     }
     rotation_conventions(&mut b, &req.options);

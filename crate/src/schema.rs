@@ -761,6 +761,8 @@ pub struct Panel {
     pub short: &'static str,
     /// Whether points are transformed with its result (the transformation half).
     pub points: bool,
+    /// Computed by the second module (fetched on first use), not the first-load one.
+    pub extra: bool,
 }
 
 const fn panel(id: &'static str, half: Half, group: &'static str, short: &'static str) -> Panel {
@@ -771,6 +773,20 @@ const fn panel(id: &'static str, half: Half, group: &'static str, short: &'stati
         group,
         short,
         points: matches!(half, Half::Transform),
+        extra: matches!(half, Half::Interpolation),
+    }
+}
+
+/// A panel computed by the second module: its code stays out of the first load.
+const fn extra_panel(
+    id: &'static str,
+    half: Half,
+    group: &'static str,
+    short: &'static str,
+) -> Panel {
+    Panel {
+        extra: true,
+        ..panel(id, half, group, short)
     }
 }
 
@@ -794,8 +810,8 @@ pub const PANELS: &[Panel] = &[
     panel("decompose", Half::Transform, "composing", "Decompose"),
     panel("convert", Half::Rotation, "quaternions", "Convert"),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
-    panel("mean", Half::Rotation, "quaternions", "Mean"),
-    panel("align", Half::Rotation, "quaternions", "Align"),
+    extra_panel("mean", Half::Rotation, "quaternions", "Mean"),
+    extra_panel("align", Half::Rotation, "quaternions", "Align"),
     panel(
         "interpolate",
         Half::Interpolation,

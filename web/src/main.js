@@ -47,7 +47,8 @@ function fillChoices() {
   precision.max = String(limit('precision_max'));
 }
 
-// The second module: interpolation, the answer checker, copying and code snippets.
+// The second module: interpolation, the mean and align panels, the answer checker, copying and
+// code snippets.
 let extra = null;
 let extraLoading = null;
 function loadExtra() {
@@ -184,9 +185,17 @@ function update(panel) {
       panel.render(r.derivation, { curves: r.curves });
       return;
     }
+    const spec = SPECS.get(panel.id);
+    if (spec && spec.extra && !extra) {
+      // A panel of the second module (the mean, the alignment): computed as soon as it is here.
+      panel.renderPending();
+      loadExtra().then(() => update(panel), (err) => panel.renderError(extraFailed(err)));
+      return;
+    }
+    const m = spec && spec.extra ? extra : core;
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
     const t0 = performance.now();
-    const d = panel.half === 'transform' ? core.compute(request) : core.computeRotation(request);
+    const d = panel.half === 'transform' ? m.compute(request) : m.computeRotation(request);
     // The one call into the core per edit, timed for the speed spec.
     performance.measure('xform3d:compute', { start: t0 });
     computed.set(panel, { half: panel.half, request });

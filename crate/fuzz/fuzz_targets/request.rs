@@ -1,5 +1,6 @@
 //! Whole requests as the page sends them (JSON): any of them computes or gives a field error;
-//! interpolation (the panel's request and the batch sampler) gives unit quaternions only.
+//! interpolation (the panel's request and the batch sampler, evenly spaced or at key times) gives
+//! unit quaternions only.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
@@ -41,6 +42,22 @@ fuzz_target!(|data: &[u8]| {
                     (n - 1.0).abs() < 1e-12,
                     "{method}: not unit: {q:?} from {keys:?}"
                 );
+            }
+        }
+        // The same keyframes at key times (the next 16 bytes: two times).
+        if data.len() >= 81 {
+            let times: Vec<f64> = data[65..81]
+                .chunks_exact(8)
+                .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+                .collect();
+            if s.sample_at_times(&keys, &times, method, 17, data[0] & 4 == 0, true).is_ok() {
+                for q in s.quats.chunks_exact(4) {
+                    let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    assert!(
+                        (n - 1.0).abs() < 1e-12,
+                        "{method} at {times:?}: not unit: {q:?} from {keys:?}"
+                    );
+                }
             }
         }
     }
