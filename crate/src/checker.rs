@@ -384,11 +384,7 @@ fn transform_mistakes(
 
 /// A quaternion's numbers in the order a result shows them (`order` of [`Value::Quaternion`]).
 fn in_order(q: DQuat, order: &str) -> Vec<f64> {
-    if order == "wxyz" {
-        vec![q.w, q.x, q.y, q.z]
-    } else {
-        q.to_array().to_vec()
-    }
+    crate::steps::in_order(q, order == "wxyz").to_vec()
 }
 
 /// Candidate results of likely mistakes for a quaternion-half request.
@@ -620,13 +616,12 @@ fn judge(
             ));
         }
         // The other order: the one scipy (scalar last by default) or a textbook (w first) uses.
-        let (other, message): ([f64; 4], Sentence) = if order == "wxyz" {
-            (*xyzw, "Correct, written w last (x, y, z, w); the order switch says w, x, y, z here, so write w first.".into())
+        let wxyz = order == "wxyz";
+        let other = crate::steps::in_order(DQuat::from_array(*xyzw), !wxyz);
+        let message: Sentence = if wxyz {
+            "Correct, written w last (x, y, z, w); the order switch says w, x, y, z here, so write w first.".into()
         } else {
-            (
-                [xyzw[3], xyzw[0], xyzw[1], xyzw[2]],
-                "Correct, written w first (w, x, y, z); here quaternions are x, y, z, w unless the order switch says otherwise.".into(),
-            )
+            "Correct, written w first (w, x, y, z); here quaternions are x, y, z, w unless the order switch says otherwise.".into()
         };
         if matches(&got, &other, dec) || matches(&got, &other.map(|c| -c), dec) {
             return Ok(verdict(Kind::Equivalent, message, f));

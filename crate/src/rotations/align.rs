@@ -206,7 +206,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
         crate::formula!("B = #,\\quad \\det B = #", b.mat3(&al.b), b.num(det_b)),
         vec![b.matrix3("B", &al.b)],
     );
-    let ix: [usize; 4] = if wxyz { [3, 0, 1, 2] } else { [0, 1, 2, 3] };
+    let ix = crate::steps::quat_order(wxyz);
     let k_shown: Rows4 = ix.map(|i| ix.map(|j| al.k[i][j]));
     let sigma = al.b[0][0] + al.b[1][1] + al.b[2][2];
     let z = [al.k[0][3], al.k[1][3], al.k[2][3]];

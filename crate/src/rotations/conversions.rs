@@ -431,11 +431,7 @@ fn pasted_quaternion(text: &str, unit: input::AngleUnit, wxyz: bool) -> Result<D
             },
         ));
     }
-    let q = if wxyz {
-        DQuat::from_xyzw(f[1], f[2], f[3], f[0])
-    } else {
-        DQuat::from_xyzw(f[0], f[1], f[2], f[3])
-    };
+    let q = crate::steps::from_order([f[0], f[1], f[2], f[3]], wxyz);
     if norm(q) == 0.0 || !norm(q).is_finite() {
         return Err(FieldError::new(
             "q_paste",

@@ -934,28 +934,27 @@ pub fn interpolate(
         _ => None,
     };
     let times = times.map(|ts| key_times(&ts, raw.len())).transpose()?;
-    let t_typed = input::number("t", "t", &req.t, s.unit)?;
+    let t = input::number("t", "t", &req.t, s.unit)?;
     // t in the path's domain: [0, 1], or the key times' [t₀, tₙ].
     match &times {
         None => {
-            if !(0.0..=1.0).contains(&t_typed) {
+            if !(0.0..=1.0).contains(&t) {
                 return Err(FieldError::new(
                     "t",
-                    crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text(t_typed)),
+                    crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text(t)),
                 ));
             }
         }
         Some(ts) => {
             let (t0, tn) = (ts[0], ts[ts.len() - 1]);
-            if !(t0..=tn).contains(&t_typed) {
+            if !(t0..=tn).contains(&t) {
                 return Err(FieldError::new(
                     "t",
-                    crate::say!("t = {0} is outside the key times [{1}, {2}]: the first keyframe is at {1} and the last at {2}, and there is nothing to interpolate beyond them", s.display.text(t_typed), s.display.text(t0), s.display.text(tn)),
+                    crate::say!("t = {0} is outside the key times [{1}, {2}]: the first keyframe is at {1} and the last at {2}, and there is nothing to interpolate beyond them", s.display.text(t), s.display.text(t0), s.display.text(tn)),
                 ));
             }
         }
     }
-    let t = t_typed;
     let path = Path::with_axes(&raw, &axes, req.shortest)?;
     let path = match &times {
         Some(ts) => path.with_times(ts.clone()),
@@ -986,7 +985,7 @@ pub fn interpolate(
             "t_i \\le t \\le t_{i+1},\\quad s = \\frac{t - t_i}{t_{i+1} - t_i}",
             crate::formula!(
                 "t = #,\\quad [t_{#}, t_{#}] = [#, #],\\quad s = #",
-                b.num(t_typed),
+                b.num(t),
                 i + 1,
                 i + 2,
                 b.num(ts[i]),

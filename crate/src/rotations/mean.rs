@@ -81,11 +81,7 @@ fn read_rotations(text: &str, s: &Settings, wxyz: bool) -> Result<Vec<DQuat>, Fi
                 },
             ));
         }
-        let q = if wxyz {
-            DQuat::from_xyzw(r[1], r[2], r[3], r[0])
-        } else {
-            DQuat::from_xyzw(r[0], r[1], r[2], r[3])
-        };
+        let q = crate::steps::from_order([r[0], r[1], r[2], r[3]], wxyz);
         let n = norm(q);
         if n == 0.0 || !n.is_finite() {
             return Err(FieldError::new(
@@ -101,21 +97,15 @@ fn read_rotations(text: &str, s: &Settings, wxyz: bool) -> Result<Vec<DQuat>, Fi
     Ok(qs)
 }
 
-/// `q`'s components in the order of the conventions bar.
-fn shown(q: DQuat, wxyz: bool) -> [f64; 4] {
-    if wxyz {
-        [q.w, q.x, q.y, q.z]
-    } else {
-        q.to_array()
-    }
-}
-
 pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
     let wxyz = b.wxyz();
     let qs = read_rotations(&req.quats, s, wxyz)?;
     let w = crate::text::paste::weights("weights", &req.weights, qs.len(), s.unit)?;
     let total: f64 = w.iter().sum();
-    let table: Vec<[f64; 4]> = qs.iter().map(|&q| shown(q, wxyz)).collect();
+    let table: Vec<[f64; 4]> = qs
+        .iter()
+        .map(|&q| crate::steps::in_order(q, wxyz))
+        .collect();
     b.step(
         "The rotations as unit quaternions",
         "Each row is one rotation qᵢ, divided by its length; a weight wᵢ says how much it counts (every weight is 1 when none is given).",
@@ -154,7 +144,7 @@ pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), Fi
     );
     let (q_bar, values, k) = mean(&qs, &w);
     // K in the order the quaternions are shown.
-    let ix: [usize; 4] = if wxyz { [3, 0, 1, 2] } else { [0, 1, 2, 3] };
+    let ix = crate::steps::quat_order(wxyz);
     let k_shown: Rows4 = ix.map(|i| ix.map(|j| k[i][j]));
     b.step(
         "The matrix K = Σ wᵢ qᵢ qᵢᵀ",

@@ -44,6 +44,31 @@ pub enum Value {
     },
 }
 
+/// Where x, y, z, w stand in the order the conventions bar shows (and reads) a quaternion:
+/// x, y, z, w, or w, x, y, z (`wxyz`). The one place that order is decided.
+pub const fn quat_order(wxyz: bool) -> [usize; 4] {
+    if wxyz {
+        [3, 0, 1, 2]
+    } else {
+        [0, 1, 2, 3]
+    }
+}
+
+/// q's components in the bar's order.
+pub fn in_order(q: glam::DQuat, wxyz: bool) -> [f64; 4] {
+    let a = q.to_array();
+    quat_order(wxyz).map(|i| a[i])
+}
+
+/// The quaternion of four numbers typed in the bar's order.
+pub fn from_order(typed: [f64; 4], wxyz: bool) -> glam::DQuat {
+    let mut a = [0.0; 4];
+    for (k, i) in quat_order(wxyz).into_iter().enumerate() {
+        a[i] = typed[k];
+    }
+    glam::DQuat::from_array(a)
+}
+
 impl Value {
     pub fn scalar(value: f64, d: Display) -> Self {
         Value::Scalar {
@@ -61,11 +86,7 @@ impl Value {
 
     pub fn quaternion(q: glam::DQuat, wxyz: bool, d: Display) -> Self {
         let xyzw = q.to_array();
-        let values: Vec<f64> = if wxyz {
-            vec![q.w, q.x, q.y, q.z]
-        } else {
-            xyzw.to_vec()
-        };
+        let values = in_order(q, wxyz).to_vec();
         Value::Quaternion {
             xyzw,
             order: if wxyz { "wxyz".into() } else { "xyzw".into() },
@@ -243,12 +264,10 @@ impl Builder {
 
     /// A quaternion ⟨x, y, z, w⟩ (or ⟨w, x, y, z⟩ in that display order).
     pub fn quat_vec(&self, q: glam::DQuat) -> Node {
-        let c = if self.wxyz {
-            [q.w, q.x, q.y, q.z]
-        } else {
-            [q.x, q.y, q.z, q.w]
-        };
-        crate::formula!("\\langle # \\rangle", self.list_sep(&c, ",\\ "))
+        crate::formula!(
+            "\\langle # \\rangle",
+            self.list_sep(&in_order(q, self.wxyz), ",\\ ")
+        )
     }
 
     pub fn quat(&self, label: &str, q: glam::DQuat) -> Named {
