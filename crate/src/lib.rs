@@ -33,6 +33,7 @@ pub mod transformations;
 pub mod checker;
 pub mod context;
 pub mod operation;
+pub mod practice;
 pub mod schema;
 
 pub mod bindings;

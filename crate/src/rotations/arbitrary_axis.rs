@@ -199,7 +199,7 @@ impl Transformation for ArbitraryAxis {
                 b.num_nonzero(v.z),
                 b.num_nonzero(sm.d)
             ),
-            vec![b.scalar("d", sm.d)],
+            vec![b.scalar("d", sm.d).keyed("d")],
         );
         let (cx, sx) = sm.x_turn;
         let theta_x = sx.atan2(cx);
@@ -290,4 +290,52 @@ impl Transformation for ArbitraryAxis {
     );
         Ok(())
     }
+}
+
+/// Exercises: 1 the axis through the origin and a point of whole distance, such as (1, 2, 2); 2 a
+/// general P1, P2 (P2 − P1 of whole length); 3 an axis parallel to x, where d = 0 and Rx(α) is the
+/// identity. The answer is T(P1)·R(θ)·T(−P1) with R written out from u = (P2 − P1)/|P2 − P1|
+/// (Rodrigues' form, not the seven matrices).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{
+        about, translation, tuple, whole_direction, Angle, Practice, State, FIRST,
+    };
+    let p1 = match level {
+        1 => [0.0; 3],
+        _ => dice.ints3(-4, 4).map(|k| k as f64),
+    };
+    let (dir, length) = match level {
+        3 => {
+            let k = dice.nonzero(-4, 4) as f64;
+            ([k, 0.0, 0.0], k.abs())
+        }
+        // Not parallel to x: that is level 3's case.
+        _ => loop {
+            let (v, n) = whole_direction(dice);
+            if v[1] != 0.0 || v[2] != 0.0 {
+                break (v, n);
+            }
+        },
+    };
+    let theta = Angle(match level {
+        1 => dice.pick(FIRST),
+        _ => dice.standard(),
+    });
+    let p2 = [p1[0] + dir[0], p1[1] + dir[1], p1[2] + dir[2]];
+    let (c, s) = theta.cos_sin();
+    let u = dir.map(|x| x / length);
+    let m = translation(p1) * about(u, c, s) * translation(p1.map(|x| -x));
+    Practice::matrix(
+        State::editor(vec![
+            ("p1", State::vec3(p1)),
+            ("p2", State::vec3(p2)),
+            ("angle", State::text(theta.field(unit))),
+        ]),
+        crate::say!("Write the 4×4 matrix of the rotation by θ = {0} about the axis through P1 = {1} and P2 = {2} (from P1 towards P2).", theta.shown(unit), tuple(&p1), tuple(&p2)),
+        m,
+    )
 }

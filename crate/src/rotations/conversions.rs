@@ -925,3 +925,88 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
         );
     }
 }
+
+/// Exercises: 1 the quaternion of a turn about a coordinate axis, q = [a·sin(θ/2), cos(θ/2)];
+/// 2 about a direction of whole length, such as (1, 2, 2), to be normalised first; 3 the
+/// quaternion of the lecture's ZYX Euler angles in quarter turns, q = q_z·q_y·q_x. θ/2 is always
+/// a multiple of 30° or 45°, so the answer is written from the exact table.
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{hamilton, tuple, whole_direction, Angle, Practice, State};
+    let statement;
+    let (state, q) = if level < 3 {
+        let (axis, length) = if level == 1 {
+            let mut a = [0.0; 3];
+            a[dice.below(3) as usize] = if dice.coin() { -1.0 } else { 1.0 };
+            (a, 1.0)
+        } else {
+            whole_direction(dice)
+        };
+        let half = Angle(dice.pick(&[30, 45, 60, -30, -45, -60]));
+        let theta = Angle(2 * half.0);
+        let (c, s) = half.cos_sin();
+        statement = crate::say!("Write the unit quaternion q = [x, y, z, w] of the rotation by θ = {0} about the axis a = {1}.", theta.shown(unit), tuple(&axis));
+        (
+            State::editor(vec![
+                ("from", State::text("axis_angle")),
+                ("axis", State::vec3(axis)),
+                ("angle", State::text(theta.field(unit))),
+                ("to_sequence", State::text("ZYX")),
+            ]),
+            [
+                s * axis[0] / length,
+                s * axis[1] / length,
+                s * axis[2] / length,
+                c,
+            ],
+        )
+    } else {
+        let elementary = |k: usize, a: Angle| {
+            let (c, s) = Angle(a.0 / 2).cos_sin();
+            let mut q = [0.0, 0.0, 0.0, c];
+            q[k] = s;
+            q
+        };
+        // ZYX: θ₁ about z, θ₂ about the new y, θ₃ about the newest x. Drawn again while the
+        // middle angle is ±90° (gimbal lock) or w = 0 (a half turn, whose sign is a tie); then
+        // w > 0, as the panel shows it (the canonical q).
+        let (angles, q) = loop {
+            let angles = [0, 1, 2].map(|_| Angle(dice.pick(&[0, 90, 180, -90])));
+            let q = hamilton(
+                hamilton(elementary(2, angles[0]), elementary(1, angles[1])),
+                elementary(0, angles[2]),
+            );
+            if angles[1].0 % 180 != 0 || q[3] == 0.0 {
+                continue;
+            }
+            break (angles, if q[3] < 0.0 { q.map(|x| -x) } else { q });
+        };
+        let shown: Vec<String> = angles.iter().map(|a| a.shown(unit)).collect();
+        statement = crate::say!(
+            "Write the unit quaternion q = [x, y, z, w] of the ZYX Euler angles ({0}, {1}, {2}).",
+            shown[0].clone(),
+            shown[1].clone(),
+            shown[2].clone()
+        );
+        (
+            State::editor(vec![
+                ("from", State::text("euler")),
+                ("sequence", State::text("ZYX")),
+                (
+                    "angles",
+                    State::List(angles.iter().map(|a| State::text(a.field(unit))).collect()),
+                ),
+                ("to_sequence", State::text("ZYX")),
+            ]),
+            q,
+        )
+    };
+    Practice {
+        state,
+        statement,
+        answer: vec![q.to_vec()],
+    }
+}

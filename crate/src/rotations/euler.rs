@@ -671,3 +671,73 @@ impl Transformation for EulerRotation {
         Ok(())
     }
 }
+
+/// Exercises: 1 the lecture's ZYX with angles among 0°, 30°, 60°, 90°; 2 any intrinsic Tait–Bryan
+/// order, the angles all multiples of 30° or all of 45°; 3 an extrinsic order or a proper Euler
+/// order (the same letter twice). The answer is the product of the three elementary rotations,
+/// written out: intrinsic ABC is R_A(θ₁)·R_B(θ₂)·R_C(θ₃), extrinsic abc is R_c(θ₃)·R_b(θ₂)·R_a(θ₁).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: crate::text::input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{elementary, Angle, Practice, State, FORTY_FIVES, THIRTIES};
+    let name: &str = match level {
+        1 => "ZYX",
+        2 => dice.pick(&["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"]),
+        _ => dice.pick(&["xyz", "zyx", "xzy", "yxz", "ZXZ", "ZYZ", "XYX", "zxz"]),
+    };
+    let family: &[i64] = match level {
+        1 => &[0, 30, 60, 90],
+        _ if dice.coin() => THIRTIES,
+        _ => FORTY_FIVES,
+    };
+    let axis = |c: char| match c.to_ascii_lowercase() {
+        'x' => 0,
+        'y' => 1,
+        _ => 2,
+    };
+    let letters: Vec<char> = name.chars().collect();
+    let proper = letters[0].eq_ignore_ascii_case(&letters[2]);
+    // Not a gimbal lock (the middle angle ±90° in Tait–Bryan, 0° or 180° in proper Euler) and
+    // not the identity: drawn again until neither.
+    let (angles, m) = loop {
+        let angles = [
+            Angle(dice.pick(family)),
+            Angle(dice.pick(family)),
+            Angle(dice.pick(family)),
+        ];
+        let r = |k: usize| {
+            let (c, s) = angles[k].cos_sin();
+            elementary(axis(letters[k]), c, s)
+        };
+        let m = if name.chars().all(|c| c.is_ascii_uppercase()) {
+            r(0) * r(1) * r(2)
+        } else {
+            r(2) * r(1) * r(0)
+        };
+        let (c, _) = angles[1].cos_sin();
+        let locked = if proper { c.abs() == 1.0 } else { c == 0.0 };
+        if !locked && !m.abs_diff_eq(glam::DMat4::IDENTITY, 1e-9) {
+            break (angles, m);
+        }
+    };
+    let shown: Vec<String> = angles.iter().map(|a| a.shown(unit)).collect();
+    Practice::matrix(
+        State::editor(vec![
+            ("sequence", State::text(name)),
+            (
+                "angles",
+                State::List(angles.iter().map(|a| State::text(a.field(unit))).collect()),
+            ),
+        ]),
+        crate::say!(
+            "Write the 4×4 rotation matrix of the Euler angles {0} = ({1}, {2}, {3}).",
+            name,
+            shown[0].clone(),
+            shown[1].clone(),
+            shown[2].clone()
+        ),
+        m,
+    )
+}

@@ -578,3 +578,69 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
     }
     Ok(())
 }
+
+/// Exercises: 1 Hamilton's product p·q of small whole quaternions; 2 the inverse
+/// q⁻¹ = q*/|q|² (the slide's q*/|q| is a slip); 3 the lecture's product qq′, which is Hamilton's
+/// q′·q. The answers are written from the product's components, not from glam.
+pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
+    use crate::practice::{hamilton, quaternion, Practice, State};
+    let whole = |dice: &mut crate::practice::Dice| loop {
+        let q = [0, 1, 2, 3].map(|_| dice.int(-2, 2) as f64);
+        if q.iter().filter(|x| **x != 0.0).count() >= 2 {
+            return q;
+        }
+    };
+    let list = |q: [f64; 4]| {
+        State::List(
+            q.iter()
+                .map(|&x| State::text(crate::practice::typed(x)))
+                .collect(),
+        )
+    };
+    let (q, p) = (whole(dice), whole(dice));
+    let (state, statement, answer) = match level {
+        1 => (
+            State::editor(vec![
+                ("kind", State::text("product")),
+                ("q", list(q)),
+                ("p", list(p)),
+            ]),
+            crate::say!(
+                "Write Hamilton's product p·q of p = {0} and q = {1} (x, y, z, w).",
+                quaternion(p),
+                quaternion(q)
+            ),
+            hamilton(p, q),
+        ),
+        2 => {
+            let n2: f64 = q.iter().map(|x| x * x).sum();
+            (
+                State::editor(vec![("kind", State::text("inverse")), ("q", list(q))]),
+                crate::say!(
+                    "Write the inverse q⁻¹ of q = {0} (x, y, z, w).",
+                    quaternion(q)
+                ),
+                [-q[0] / n2, -q[1] / n2, -q[2] / n2, q[3] / n2],
+            )
+        }
+        // The first field (p) is the lecture's q, the second (q) its q′.
+        _ => (
+            State::editor(vec![
+                ("kind", State::text("lecture_product")),
+                ("q", list(q)),
+                ("p", list(p)),
+            ]),
+            crate::say!(
+                "Write the lecture's product qq′ of q = {0} and q′ = {1} (x, y, z, w).",
+                quaternion(p),
+                quaternion(q)
+            ),
+            hamilton(q, p),
+        ),
+    };
+    Practice {
+        state,
+        statement,
+        answer: vec![answer.to_vec()],
+    }
+}

@@ -188,3 +188,39 @@ fn vector_forms(r: &Read, m: &DMat4, points: &[glam::DVec4], b: &mut Builder) {
         );
     }
 }
+
+/// Exercises: 1 about a coordinate axis by one of the slide's angles; 2 about a direction of
+/// whole length, such as (1, 2, 2), to be normalised first; 3 about a diagonal (±1, ±1, ±1), whose
+/// unit vector has √3 in it, by a multiple of 30°. The answer is R = c·I + s·[u]× + (1 − c)·u uᵀ
+/// written out entry by entry from the exact cos θ and sin θ.
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{about, tuple, whole_direction, Angle, Practice, State, FIRST, THIRTIES};
+    let (axis, length, theta) = match level {
+        1 => {
+            let mut a = [0.0; 3];
+            a[dice.below(3) as usize] = 1.0;
+            (a, 1.0, Angle(dice.pick(FIRST)))
+        }
+        2 => {
+            let (a, n) = whole_direction(dice);
+            (a, n, Angle(dice.standard()))
+        }
+        _ => {
+            let a = [0, 1, 2].map(|_| if dice.coin() { -1.0 } else { 1.0 });
+            (a, 3f64.sqrt(), Angle(dice.pick(THIRTIES)))
+        }
+    };
+    let (c, s) = theta.cos_sin();
+    Practice::matrix(
+        State::editor(vec![
+            ("axis", State::vec3(axis)),
+            ("angle", State::text(theta.field(unit))),
+        ]),
+        crate::say!("Write the 4×4 matrix of the rotation by θ = {0} about the axis a = {1} (Rodrigues' formula).", theta.shown(unit), tuple(&axis)),
+        about(axis.map(|x| x / length), c, s),
+    )
+}

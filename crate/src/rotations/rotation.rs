@@ -200,3 +200,42 @@ fn axis_equations_plain(axis: Axis) -> &'static str {
         Axis::Z => "x′ = x cos θ − y sin θ, y′ = x sin θ + y cos θ, z′ = z",
     }
 }
+
+/// Exercises: 1 Rx, Ry or Rz by one of the slide's angles; 2 any multiple of 30° or 45°, either
+/// sign; 3 the rotation that undoes one (R(−θ) = R(θ)ᵀ).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: crate::text::input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{elementary, Angle, Practice, State, FIRST};
+    let k = dice.below(3) as usize;
+    let axis = Axis::ALL[k].letter();
+    let mut theta = Angle(match level {
+        1 => dice.pick(FIRST),
+        _ => dice.standard(),
+    });
+    if level == 2 && dice.coin() {
+        theta = Angle(-theta.0);
+    }
+    let typed = if level == 3 { Angle(-theta.0) } else { theta };
+    let (c, s) = typed.cos_sin();
+    let state = State::editor(vec![
+        ("axis", State::text(axis)),
+        ("angle", State::text(typed.field(unit))),
+    ]);
+    let statement = if level == 3 {
+        crate::say!(
+            "Write the 4×4 matrix that undoes the rotation R{0}(θ) with θ = {1}.",
+            axis,
+            theta.shown(unit)
+        )
+    } else {
+        crate::say!(
+            "Write the 4×4 rotation matrix R{0}(θ) for θ = {1}.",
+            axis,
+            theta.shown(unit)
+        )
+    };
+    Practice::matrix(state, statement, elementary(k, c, s))
+}

@@ -198,3 +198,74 @@ impl Transformation for Chain {
         Ok(())
     }
 }
+
+/// Exercises: 1 a translation, then a quarter turn; 2 a translation, a rotation by a multiple of
+/// 30° or 45°, then a scale; 3 the pivot slide as a chain, T(−pf), Rz(θ), T(pf). The answer is
+/// the product Mₙ⋯M₁ (item 1 acts first) of the items' closed forms.
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{elementary, translation, tuple, Angle, Practice, State};
+    let letters = ["x", "y", "z"];
+    let translate = |d: [f64; 3]| {
+        State::Object(vec![
+            ("op", State::text("translate")),
+            ("values", State::Object(vec![("d", State::vec3(d))])),
+        ])
+    };
+    let rotate = |k: usize, a: Angle| {
+        State::Object(vec![
+            ("op", State::text("rotate")),
+            (
+                "values",
+                State::Object(vec![
+                    ("axis", State::text(letters[k])),
+                    ("angle", State::text(a.field(unit))),
+                ]),
+            ),
+        ])
+    };
+    let d = dice.ints3(-3, 3).map(|k| k as f64);
+    let k = if level == 3 {
+        2
+    } else {
+        dice.below(3) as usize
+    };
+    let theta = Angle(match level {
+        1 => dice.pick(&[90, 180, -90]),
+        _ => dice.standard(),
+    });
+    let (c, s) = theta.cos_sin();
+    let r = elementary(k, c, s);
+    let items = |xs: Vec<State>| State::editor(vec![("items", State::List(xs))]);
+    match level {
+        1 => Practice::matrix(
+            items(vec![translate(d), rotate(k, theta)]),
+            crate::say!("Write the 4×4 matrix of the chain: first translate by d = {0}, then rotate by R{1}({2}).", tuple(&d), letters[k], theta.shown(unit)),
+            r * translation(d),
+        ),
+        2 => {
+            let sc = [dice.pick(&[0.5, 2.0, 3.0, 1.0]), dice.pick(&[0.5, 2.0, 1.0]), dice.pick(&[2.0, 1.0, 0.5])];
+            let scale = State::Object(vec![
+                ("op", State::text("scale")),
+                ("values", State::Object(vec![("s", State::vec3(sc)), ("about", State::text("origin"))])),
+            ]);
+            Practice::matrix(
+                items(vec![translate(d), rotate(k, theta), scale]),
+                crate::say!("Write the 4×4 matrix of the chain: first translate by d = {0}, then rotate by R{1}({2}), then scale by s = {3} about the origin.", tuple(&d), letters[k], theta.shown(unit), tuple(&sc)),
+                glam::DMat4::from_scale(glam::DVec3::from_array(sc)) * r * translation(d),
+            )
+        }
+        _ => {
+            let pf = [d[0], d[1], 0.0];
+            let back = pf.map(|x| -x);
+            Practice::matrix(
+                items(vec![translate(back), rotate(2, theta), translate(pf)]),
+                crate::say!("Write the 4×4 matrix of the chain that rotates by {0} about the z axis through pf = {1}: T(−pf), then Rz(θ), then T(pf).", theta.shown(unit), tuple(&pf)),
+                translation(pf) * r * translation(back),
+            )
+        }
+    }
+}

@@ -170,3 +170,92 @@ impl Transformation for Inverse<'_> {
         Ok(())
     }
 }
+
+/// Exercises: 1 the inverse of a translation, T(−d); 2 of Rx, Ry or Rz, Rᵀ; 3 of a rotation
+/// about a pivot, [Rᵀ | −Rᵀt], or of a scale about a fixed point. The answers are written from
+/// the inverse's closed form (T(−d), R(−θ), T(pf)·R(−θ)·T(−pf), T(pf)·S(1/s)·T(−pf)).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: crate::text::input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{about, elementary, translation, tuple, Angle, Practice, State};
+    let of = |op: &'static str, values: Vec<(&'static str, State)>| {
+        State::editor(vec![
+            ("op", State::text(op)),
+            ("values", State::Object(values)),
+        ])
+    };
+    let theta = Angle(dice.standard());
+    let (c, s) = theta.cos_sin();
+    match level {
+        1 => {
+            let d = dice.ints3(-5, 5).map(|k| k as f64);
+            Practice::matrix(
+                of("translate", vec![("d", State::vec3(d))]),
+                crate::say!(
+                    "Write the inverse of the translation T(d) with d = {0}.",
+                    tuple(&d)
+                ),
+                translation(d.map(|x| -x)),
+            )
+        }
+        2 => {
+            let k = dice.below(3) as usize;
+            let letter = ["x", "y", "z"][k];
+            Practice::matrix(
+                of(
+                    "rotate",
+                    vec![
+                        ("axis", State::text(letter)),
+                        ("angle", State::text(theta.field(unit))),
+                    ],
+                ),
+                crate::say!(
+                    "Write the inverse of the rotation R{0}(θ) with θ = {1}.",
+                    letter,
+                    theta.shown(unit)
+                ),
+                elementary(k, c, -s),
+            )
+        }
+        _ if dice.coin() => {
+            let pf = [dice.int(-3, 3) as f64, dice.int(-3, 3) as f64, 0.0];
+            Practice::matrix(
+                of("pivot", vec![
+                    ("pivot", State::vec3(pf)),
+                    ("axis", State::vec3([0.0, 0.0, 1.0])),
+                    ("angle", State::text(theta.field(unit))),
+                ]),
+                crate::say!("Write the inverse of the rotation by θ = {0} about the z axis through the pivot pf = {1}.", theta.shown(unit), tuple(&pf)),
+                translation(pf) * about([0.0, 0.0, 1.0], c, -s) * translation(pf.map(|x| -x)),
+            )
+        }
+        _ => {
+            let sc = [
+                dice.pick(&[2.0, 4.0, -2.0, 0.5]),
+                dice.pick(&[2.0, 4.0, -1.0]),
+                dice.pick(&[2.0, 0.5, -4.0]),
+            ];
+            let f = dice.ints3(-3, 3).map(|k| k as f64);
+            Practice::matrix(
+                of(
+                    "scale",
+                    vec![
+                        ("s", State::vec3(sc)),
+                        ("about", State::text("fixed")),
+                        ("fixed", State::vec3(f)),
+                    ],
+                ),
+                crate::say!(
+                    "Write the inverse of the scale by s = {0} about the fixed point pf = {1}.",
+                    tuple(&sc),
+                    tuple(&f)
+                ),
+                translation(f)
+                    * glam::DMat4::from_scale(glam::DVec3::from_array(sc.map(|x| 1.0 / x)))
+                    * translation(f.map(|x| -x)),
+            )
+        }
+    }
+}

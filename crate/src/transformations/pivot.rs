@@ -152,3 +152,44 @@ impl Transformation for Pivot {
         Ok(())
     }
 }
+
+/// Exercises: 1 about z through a pivot in the xy plane by a multiple of 90°; 2 about x, y or z
+/// through any pivot by a multiple of 30° or 45°; 3 about a direction of whole length such as
+/// (1, 2, 2). The answer is T(pf)·R(θ)·T(−pf) with R written out entry by entry.
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{
+        about, translation, tuple, whole_direction, Angle, Practice, State, THIRTIES,
+    };
+    let (axis, length, theta) = match level {
+        1 => ([0.0, 0.0, 1.0], 1.0, Angle(dice.pick(&[90, 180, 270, -90]))),
+        2 => {
+            let mut a = [0.0; 3];
+            a[dice.below(3) as usize] = 1.0;
+            (a, 1.0, Angle(dice.standard()))
+        }
+        _ => {
+            let (a, n) = whole_direction(dice);
+            (a, n, Angle(dice.pick(THIRTIES)))
+        }
+    };
+    let pf = match level {
+        1 => [dice.int(-4, 4) as f64, dice.int(-4, 4) as f64, 0.0],
+        _ => dice.ints3(-4, 4).map(|k| k as f64),
+    };
+    let (c, s) = theta.cos_sin();
+    let u = axis.map(|x| x / length);
+    let m = translation(pf) * about(u, c, s) * translation(pf.map(|x| -x));
+    Practice::matrix(
+        State::editor(vec![
+            ("pivot", State::vec3(pf)),
+            ("axis", State::vec3(axis)),
+            ("angle", State::text(theta.field(unit))),
+        ]),
+        crate::say!("Write the 4×4 matrix of the rotation by θ = {0} about the axis {1} through the pivot pf = {2}.", theta.shown(unit), tuple(&axis), tuple(&pf)),
+        m,
+    )
+}

@@ -152,3 +152,53 @@ impl Transformation for Scale {
         Ok(())
     }
 }
+
+/// Exercises: 1 S(s) about the origin; 2 about a fixed point pf, T(pf)·S·T(−pf); 3 a mirror (a
+/// negative factor) about a fixed point.
+pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
+    use crate::practice::{translation, tuple, Practice, State};
+    let factor =
+        |dice: &mut crate::practice::Dice| dice.pick(&[0.5, 2.0, 3.0, 1.5, 4.0, 0.25, 1.0]);
+    let mut s = [factor(dice), factor(dice), factor(dice)];
+    if s == [1.0, 1.0, 1.0] {
+        s[dice.below(3) as usize] = 2.0;
+    }
+    let scale = glam::DMat4::from_scale(glam::DVec3::from_array(s));
+    if level == 1 {
+        return Practice::matrix(
+            State::editor(vec![
+                ("s", State::vec3(s)),
+                ("about", State::text("origin")),
+            ]),
+            crate::say!(
+                "Write the 4×4 scale matrix S(s) about the origin for s = {0}.",
+                tuple(&s)
+            ),
+            scale,
+        );
+    }
+    if level == 3 {
+        s[dice.below(3) as usize] = -dice.pick(&[1.0, 2.0, 0.5]);
+    }
+    let f = dice.ints3(-4, 4).map(|k| k as f64);
+    let m = translation(f)
+        * glam::DMat4::from_scale(glam::DVec3::from_array(s))
+        * translation(f.map(|x| -x));
+    Practice::matrix(
+        State::editor(vec![
+            ("s", State::vec3(s)),
+            ("about", State::text("fixed")),
+            ("fixed", State::vec3(f)),
+        ]),
+        if level == 3 {
+            crate::say!("Write the 4×4 matrix that scales by s = {0} about the fixed point pf = {1} (a negative factor mirrors).", tuple(&s), tuple(&f))
+        } else {
+            crate::say!(
+                "Write the 4×4 matrix that scales by s = {0} about the fixed point pf = {1}.",
+                tuple(&s),
+                tuple(&f)
+            )
+        },
+        m,
+    )
+}

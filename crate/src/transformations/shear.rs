@@ -221,3 +221,62 @@ impl Transformation for Shear<'_> {
         Ok(())
     }
 }
+
+/// Exercises: 1 a shear by a factor k; 2 by the lecture's angle θ (k = cot θ); 3 the shear that
+/// undoes one given by θ (k = −cot θ, that is 180° − θ).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{shown, typed, Angle, Practice, State};
+    let plane = dice.pick(&ShearPlane::ALL);
+    let (a, b) = plane.letters();
+    let name = format!("{a}{b}");
+    let mut m = DMat4::IDENTITY;
+    let (i, j) = plane.indices();
+    if level == 1 {
+        let k = dice.pick(&[-3.0, -2.0, -1.5, -1.0, -0.5, 0.5, 1.0, 1.5, 2.0, 3.0]);
+        m.col_mut(j)[i] = k;
+        return Practice::matrix(
+            State::editor(vec![
+                ("plane", State::text(name.clone())),
+                ("by", State::text("factor")),
+                ("value", State::text(typed(k))),
+            ]),
+            crate::say!(
+                "Write the 4×4 shear matrix in which {0}′ = {0} + k·{1}, with k = {2}.",
+                a,
+                b,
+                shown(k)
+            ),
+            m,
+        );
+    }
+    // cot θ from the exact table: θ in (0°, 180°) without 90° (no shear there).
+    let theta = Angle(dice.pick(&[30, 45, 60, 120, 135, 150]));
+    let (c, s) = theta.cos_sin();
+    if level == 2 {
+        m.col_mut(j)[i] = c / s;
+        return Practice::matrix(
+            State::editor(vec![
+                ("plane", State::text(name.clone())),
+                ("by", State::text("angle")),
+                ("value", State::text(theta.field(unit))),
+            ]),
+            crate::say!("Write the 4×4 shear matrix H_{0}(θ) of the lecture, {1}′ = {1} + {2}·cot θ, with θ = {3}.", name, a, b, theta.shown(unit)),
+            m,
+        );
+    }
+    let undo = Angle(180 - theta.0);
+    m.col_mut(j)[i] = -c / s;
+    Practice::matrix(
+        State::editor(vec![
+            ("plane", State::text(name.clone())),
+            ("by", State::text("angle")),
+            ("value", State::text(undo.field(unit))),
+        ]),
+        crate::say!("Write the 4×4 matrix that undoes the shear H_{0}(θ), {1}′ = {1} + {2}·cot θ, with θ = {3}.", name, a, b, theta.shown(unit)),
+        m,
+    )
+}

@@ -79,3 +79,31 @@ impl Transformation for Translation {
         Ok(())
     }
 }
+
+/// Exercises: 1 T(d) for whole d; 2 d with halves; 3 the translation that undoes T(d), T(−d).
+pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
+    use crate::practice::{translation, tuple, Practice, State};
+    let d = match level {
+        1 => dice.ints3(-5, 5).map(|k| k as f64),
+        _ => dice.ints3(-9, 9).map(|k| k as f64 / 2.0),
+    };
+    if level == 3 {
+        let undo = d.map(|x| -x);
+        return Practice::matrix(
+            State::editor(vec![("d", State::vec3(undo))]),
+            crate::say!(
+                "Write the 4×4 matrix that undoes the translation by d = {0}.",
+                tuple(&d)
+            ),
+            translation(undo),
+        );
+    }
+    Practice::matrix(
+        State::editor(vec![("d", State::vec3(d))]),
+        crate::say!(
+            "Write the 4×4 translation matrix T(d) for d = {0}.",
+            tuple(&d)
+        ),
+        translation(d),
+    )
+}

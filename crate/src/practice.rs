@@ -1,0 +1,475 @@
+//! Practice: fresh exercises in the lecture's style, reproducible from a seed. Each operation's
+//! module holds its own generator (`practice(level, dice, unit)`, next to the code that computes
+//! it); this module holds what they share: the dice, the standard angles with their exact cosines
+//! and sines, the directions whose length is whole, the closed forms the answers are written
+//! with, and the panel state an exercise loads (the shape of a lecture example's).
+//!
+//! An exercise states its inputs in words, loads them into the panel, and carries its answer
+//! computed here from exact values (cos 60° = 1/2 from the table, not from `cos`), so that a test
+//! can hold the panel's own computation to it (crate/tests/practice.rs, 1,000 seeds per panel and
+//! level). Numbers are chosen so that every entry of the answer has an exact form: angles from one
+//! family only (multiples of 30°, whose cosines and sines lie in ℚ(√3), or of 45°, in ℚ(√2)),
+//! small integers, and directions such as (1, 2, 2) of length 3.
+
+use glam::{DMat4, DVec3, DVec4};
+use serde::Serialize;
+
+use crate::rotations::random::SplitMix64;
+use crate::say;
+use crate::steps::sentence::Sentence;
+use crate::text::input::{AngleUnit, FieldError};
+use crate::transformations::matrix::rows;
+
+/// The levels of every panel: 1 the slide's own case, 2 the general case, 3 the case the slide
+/// warns about (an inverse, d = 0, a mirror, the lecture's product order …).
+pub const LEVELS: u8 = 3;
+
+/// The panels that have exercises, in the menu's order.
+pub const PANELS: &[&str] = &[
+    "translate",
+    "scale",
+    "shear",
+    "rotate",
+    "euler",
+    "pivot",
+    "arbitrary_axis",
+    "rodrigues",
+    "chain",
+    "inverse",
+    "convert",
+    "algebra",
+];
+
+/// The dice of one exercise: SplitMix64 from its seed (the same numbers on every machine).
+pub struct Dice(SplitMix64);
+
+impl Dice {
+    pub fn new(seed: u32) -> Dice {
+        Dice(SplitMix64(u64::from(seed)))
+    }
+
+    /// Uniform in 0..n (n ≥ 1), by rejection (no modulo bias).
+    pub fn below(&mut self, n: u64) -> u64 {
+        let n = n.max(1);
+        let zone = u64::MAX - u64::MAX % n;
+        loop {
+            let x = self.0.next_u64();
+            if x < zone {
+                return x % n;
+            }
+        }
+    }
+
+    /// Uniform in lo..=hi.
+    pub fn int(&mut self, lo: i64, hi: i64) -> i64 {
+        lo + self.below((hi - lo + 1) as u64) as i64
+    }
+
+    /// Uniform in lo..=hi without 0.
+    pub fn nonzero(&mut self, lo: i64, hi: i64) -> i64 {
+        loop {
+            let k = self.int(lo, hi);
+            if k != 0 {
+                return k;
+            }
+        }
+    }
+
+    pub fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
+        xs[self.below(xs.len() as u64) as usize]
+    }
+
+    pub fn coin(&mut self) -> bool {
+        self.below(2) == 1
+    }
+
+    /// A multiple of 30° or of 45° (one family, so that every entry keeps one radical), in degrees.
+    pub fn standard(&mut self) -> i64 {
+        let family = if self.coin() { THIRTIES } else { FORTY_FIVES };
+        self.pick(family)
+    }
+
+    /// Three small integers in lo..=hi, not all 0.
+    pub fn ints3(&mut self, lo: i64, hi: i64) -> [i64; 3] {
+        loop {
+            let v = [self.int(lo, hi), self.int(lo, hi), self.int(lo, hi)];
+            if v != [0, 0, 0] {
+                return v;
+            }
+        }
+    }
+}
+
+/// A standard angle in whole degrees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Angle(pub i64);
+
+/// Multiples of 30° and of 90°: cosines and sines in ℚ(√3).
+pub const THIRTIES: &[i64] = &[30, 60, 90, 120, 150, 180, 210, 240, 270, 300, 330];
+/// Multiples of 45°: cosines and sines in ℚ(√2).
+pub const FORTY_FIVES: &[i64] = &[45, 90, 135, 180, 225, 270, 315];
+/// The slide's angles.
+pub const FIRST: &[i64] = &[30, 45, 60, 90];
+
+impl Angle {
+    /// cos θ and sin θ from their exact values (√2/2, √3/2, 1/2), not from `cos` and `sin`.
+    pub fn cos_sin(self) -> (f64, f64) {
+        let d = self.0.rem_euclid(360);
+        let (r2, r3) = (2f64.sqrt() / 2.0, 3f64.sqrt() / 2.0);
+        // The first quadrant, then its reflections.
+        let first = |a: i64| match a {
+            0 => (1.0, 0.0),
+            30 => (r3, 0.5),
+            45 => (r2, r2),
+            60 => (0.5, r3),
+            _ => (0.0, 1.0),
+        };
+        match d {
+            0..=90 => first(d),
+            91..=180 => {
+                let (c, s) = first(180 - d);
+                (-c, s)
+            }
+            181..=270 => {
+                let (c, s) = first(d - 180);
+                (-c, -s)
+            }
+            _ => {
+                let (c, s) = first(360 - d);
+                (c, -s)
+            }
+        }
+    }
+
+    /// As typed into a field in `unit`: `60`, or `pi/3` in radians.
+    pub fn field(self, unit: AngleUnit) -> String {
+        match unit {
+            AngleUnit::Deg => self.0.to_string(),
+            AngleUnit::Rad => {
+                let (p, q) = pi_fraction(self.0);
+                match (p, q) {
+                    (0, _) => "0".into(),
+                    (1, 1) => "pi".into(),
+                    (-1, 1) => "-pi".into(),
+                    (p, 1) => format!("{p}*pi"),
+                    (1, q) => format!("pi/{q}"),
+                    (-1, q) => format!("-pi/{q}"),
+                    (p, q) => format!("{p}*pi/{q}"),
+                }
+            }
+        }
+    }
+
+    /// As a statement shows it: `60°`, or `π/3` in radians.
+    pub fn shown(self, unit: AngleUnit) -> String {
+        match unit {
+            AngleUnit::Deg => format!("{}°", minus(self.0)),
+            AngleUnit::Rad => self
+                .field(unit)
+                .replace("*pi", "π")
+                .replace("pi", "π")
+                .replace('-', "−"),
+        }
+    }
+}
+
+/// degrees/180 as a reduced fraction p/q.
+fn pi_fraction(degrees: i64) -> (i64, i64) {
+    let g = gcd(degrees.abs(), 180).max(1);
+    (degrees / g, 180 / g)
+}
+
+fn gcd(a: i64, b: i64) -> i64 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+/// An integer with a true minus sign.
+fn minus(k: i64) -> String {
+    if k < 0 {
+        format!("−{}", -k)
+    } else {
+        k.to_string()
+    }
+}
+
+/// A number as a statement shows it (halves and quarters as decimals, a true minus).
+pub fn shown(x: f64) -> String {
+    crate::text::format::number(x, 6).replace('-', "−")
+}
+
+/// A number as typed into a field.
+pub fn typed(x: f64) -> String {
+    crate::text::format::number(x, 6)
+}
+
+/// (x, y, z) as a statement shows it.
+pub fn tuple(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(|&x| shown(x)).collect();
+    format!("({})", parts.join(", "))
+}
+
+/// Directions whose length is whole: a² + b² + c² = n². Only n ≤ 5: the entries of a rotation
+/// about v/n have n² (times 2) in their denominators, and the exact forms go to 100.
+const WHOLE: &[([i64; 3], i64)] = &[([1, 2, 2], 3), ([0, 3, 4], 5), ([0, 0, 1], 1)];
+
+/// A direction of whole length (components permuted, signs at random) and that length.
+pub fn whole_direction(dice: &mut Dice) -> ([f64; 3], f64) {
+    let (v, n) = dice.pick(WHOLE);
+    let perm = dice.pick(&[
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ]);
+    let mut out = [0.0; 3];
+    for (k, &i) in perm.iter().enumerate() {
+        let sign = if dice.coin() { -1.0 } else { 1.0 };
+        out[k] = sign * v[i] as f64;
+    }
+    (out, n as f64)
+}
+
+/// Rx(θ), Ry(θ), Rz(θ) written out from cos θ and sin θ (axis 0, 1, 2).
+pub fn elementary(axis: usize, c: f64, s: f64) -> DMat4 {
+    let r = match axis {
+        0 => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        1 => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    };
+    from3(r)
+}
+
+/// The rotation by θ about the unit axis u, entry by entry: R = c·I + s·[u]× + (1 − c)·u uᵀ.
+pub fn about(u: [f64; 3], c: f64, s: f64) -> DMat4 {
+    let [x, y, z] = u;
+    let k = 1.0 - c;
+    from3([
+        [c + k * x * x, k * x * y - s * z, k * x * z + s * y],
+        [k * x * y + s * z, c + k * y * y, k * y * z - s * x],
+        [k * x * z - s * y, k * y * z + s * x, c + k * z * z],
+    ])
+}
+
+fn from3(r: [[f64; 3]; 3]) -> DMat4 {
+    DMat4::from_cols(
+        DVec4::new(r[0][0], r[1][0], r[2][0], 0.0),
+        DVec4::new(r[0][1], r[1][1], r[2][1], 0.0),
+        DVec4::new(r[0][2], r[1][2], r[2][2], 0.0),
+        DVec4::W,
+    )
+}
+
+pub fn translation(d: [f64; 3]) -> DMat4 {
+    DMat4::from_translation(DVec3::from_array(d))
+}
+
+/// A panel state, built from the core's own numbers and names (never from typed text): strings,
+/// lists and objects, written as JSON.
+#[derive(Clone, Debug, PartialEq)]
+pub enum State {
+    Text(String),
+    List(Vec<State>),
+    Object(Vec<(&'static str, State)>),
+}
+
+impl State {
+    pub fn text(s: impl Into<String>) -> State {
+        State::Text(s.into())
+    }
+
+    /// Three numbers as typed.
+    pub fn vec3(v: [f64; 3]) -> State {
+        State::List(v.iter().map(|&x| State::text(typed(x))).collect())
+    }
+
+    /// `{ "editor": …, "points": [] }`, as a lecture example's state.
+    pub fn editor(fields: Vec<(&'static str, State)>) -> State {
+        State::Object(vec![
+            ("editor", State::Object(fields)),
+            ("points", State::List(Vec::new())),
+        ])
+    }
+
+    pub fn json(&self) -> String {
+        let mut out = String::new();
+        self.write(&mut out);
+        out
+    }
+
+    fn write(&self, out: &mut String) {
+        match self {
+            State::Text(s) => {
+                out.push('"');
+                for c in s.chars() {
+                    match c {
+                        '"' => out.push_str("\\\""),
+                        '\\' => out.push_str("\\\\"),
+                        '\n' => out.push_str("\\n"),
+                        c => out.push(c),
+                    }
+                }
+                out.push('"');
+            }
+            State::List(xs) => {
+                out.push('[');
+                for (k, x) in xs.iter().enumerate() {
+                    if k > 0 {
+                        out.push(',');
+                    }
+                    x.write(out);
+                }
+                out.push(']');
+            }
+            State::Object(fields) => {
+                out.push('{');
+                for (k, (name, x)) in fields.iter().enumerate() {
+                    if k > 0 {
+                        out.push(',');
+                    }
+                    State::text(*name).write(out);
+                    out.push(':');
+                    x.write(out);
+                }
+                out.push('}');
+            }
+        }
+    }
+}
+
+/// What an operation's generator makes: the state to load, what is asked, and the answer (the
+/// panel's first result, row by row; a quaternion as one row x, y, z, w).
+pub struct Practice {
+    pub state: State,
+    pub statement: Sentence,
+    pub answer: Vec<Vec<f64>>,
+}
+
+impl Practice {
+    /// A 4×4 answer.
+    pub fn matrix(state: State, statement: Sentence, m: DMat4) -> Practice {
+        Practice {
+            state,
+            statement,
+            answer: rows(&m).iter().map(|r| r.to_vec()).collect(),
+        }
+    }
+}
+
+/// One exercise, as the page gets it.
+#[derive(Clone, Debug, Serialize)]
+pub struct Exercise {
+    pub panel: String,
+    pub level: u8,
+    pub seed: u32,
+    /// The panel state (`{ editor, points }`) as JSON.
+    pub state: String,
+    pub statement: Sentence,
+    pub answer: Vec<Vec<f64>>,
+}
+
+/// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit`.
+///
+/// # Errors
+/// A level outside 1 to 3, or a panel without exercises.
+pub fn exercise(
+    panel: &str,
+    level: u8,
+    seed: u32,
+    unit: AngleUnit,
+) -> Result<Exercise, FieldError> {
+    if !(1..=LEVELS).contains(&level) {
+        return Err(FieldError::new("level", "The level is 1, 2 or 3"));
+    }
+    let mut dice = Dice::new(seed);
+    // Drawn again (from the same dice, so the seed still decides) until every entry of the answer
+    // has an exact form the page shows and the answer is not the identity.
+    let mut p = draw(panel, level, &mut dice, unit)?;
+    for _ in 0..64 {
+        if clean(&p.answer) {
+            break;
+        }
+        p = draw(panel, level, &mut dice, unit)?;
+    }
+    Ok(Exercise {
+        panel: panel.to_string(),
+        level,
+        seed,
+        state: p.state.json(),
+        statement: p.statement,
+        answer: p.answer,
+    })
+}
+
+/// Whether every entry is whole or has an exact form ([`crate::text::exact`]), and the answer is
+/// not the identity (nothing to compute).
+pub fn clean(answer: &[Vec<f64>]) -> bool {
+    let whole = |x: f64| (x - x.round()).abs() <= crate::text::exact::TOLERANCE;
+    let identity = answer.len() == 4
+        && answer.iter().enumerate().all(|(i, r)| {
+            r.iter()
+                .enumerate()
+                .all(|(j, &x)| x == if i == j { 1.0 } else { 0.0 })
+        });
+    !identity
+        && answer
+            .iter()
+            .flatten()
+            .all(|&x| whole(x) || crate::text::exact::exact(x).is_some())
+}
+
+fn draw(panel: &str, level: u8, d: &mut Dice, unit: AngleUnit) -> Result<Practice, FieldError> {
+    use crate::rotations::{arbitrary_axis, conversions, euler, quaternion, rodrigues, rotation};
+    use crate::transformations::{chain, inverse, pivot, scale, shear, translation};
+    Ok(match panel {
+        "translate" => translation::practice(level, d),
+        "scale" => scale::practice(level, d),
+        "shear" => shear::practice(level, d, unit),
+        "rotate" => rotation::practice(level, d, unit),
+        "euler" => euler::practice(level, d, unit),
+        "pivot" => pivot::practice(level, d, unit),
+        "arbitrary_axis" => arbitrary_axis::practice(level, d, unit),
+        "rodrigues" => rodrigues::practice(level, d, unit),
+        "chain" => chain::practice(level, d, unit),
+        "inverse" => inverse::practice(level, d, unit),
+        "convert" => conversions::practice(level, d, unit),
+        "algebra" => quaternion::practice(level, d),
+        _ => {
+            return Err(FieldError::new(
+                "panel",
+                say!(
+                    "There are no exercises for this panel yet ({0})",
+                    panel.to_string()
+                ),
+            ))
+        }
+    })
+}
+
+/// Hamilton's product a·b of quaternions (x, y, z, w), written out (ij = k).
+pub fn hamilton(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    let [ax, ay, az, aw] = a;
+    let [bx, by, bz, bw] = b;
+    [
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ]
+}
+
+/// (x, y, z, w) as a statement shows it.
+pub fn quaternion(q: [f64; 4]) -> String {
+    format!(
+        "[{}, {}, {}, {}]",
+        shown(q[0]),
+        shown(q[1]),
+        shown(q[2]),
+        shown(q[3])
+    )
+}

@@ -1,0 +1,166 @@
+//! Practice exercises held to the panels: for every panel with exercises and every level, 1,000
+//! seeds each give an exercise whose state, read as the page's editor reads it and computed by
+//! the panel, gives the exercise's answer (written by the generator from exact cosines and
+//! closed forms, an independent path); every entry of the answer has an exact form; no exercise
+//! is degenerate unless its level asks for it (the identity, a gimbal lock, d = 0 outside the
+//! 7-matrix method's level 3); the same seed gives the same exercise, in either angle unit.
+//! (Native only, as the schema tests.)
+#![cfg(not(target_arch = "wasm32"))]
+
+mod forms;
+
+use forms::{derive, example_operation};
+use serde_json::{json, Value};
+use xform3d::practice::{exercise, LEVELS, PANELS};
+use xform3d::schema::SCHEMA;
+use xform3d::steps::{Derivation, Value as Shown};
+use xform3d::text::exact::exact;
+use xform3d::text::input::AngleUnit;
+
+const SEEDS: u32 = 1000;
+
+/// The panel's first result, row by row (a quaternion as x, y, z, w).
+fn first(d: &Derivation) -> Vec<Vec<f64>> {
+    match &d.results[0].value {
+        Shown::Matrix { rows, .. } => rows.clone(),
+        Shown::Quaternion { xyzw, .. } => vec![xyzw.to_vec()],
+        Shown::Vector { values, .. } => values.iter().map(|&v| vec![v]).collect(),
+        Shown::Scalar { value, .. } => vec![vec![*value]],
+    }
+}
+
+fn computed(panel: &str, state: &Value, unit: &str) -> Derivation {
+    let p = SCHEMA.panels.iter().find(|p| p.id == panel).unwrap();
+    let op = example_operation(p, &state["editor"]);
+    derive(
+        p.half,
+        op.clone(),
+        state["points"].clone(),
+        json!({ "angle_unit": unit, "exact": true }),
+    )
+    .unwrap_or_else(|e| panic!("{panel}: {op} does not compute: {e:?}"))
+}
+
+/// The step values of a derivation by key (`d` of the 7-matrix method).
+fn value(d: &Derivation, key: &str) -> Option<Vec<f64>> {
+    d.steps
+        .iter()
+        .flat_map(|s| s.values.iter())
+        .find(|n| n.key == key)
+        .map(|n| match &n.value {
+            Shown::Scalar { value, .. } => vec![*value],
+            Shown::Vector { values, .. } | Shown::Quaternion { values, .. } => values.clone(),
+            Shown::Matrix { rows, .. } => rows.iter().flatten().copied().collect(),
+        })
+}
+
+fn is_identity(rows: &[Vec<f64>]) -> bool {
+    rows.iter().enumerate().all(|(i, r)| {
+        r.iter()
+            .enumerate()
+            .all(|(j, &x)| x == f64::from(u8::from(i == j)))
+    })
+}
+
+#[test]
+fn every_exercise_computes_to_its_answer_with_an_exact_form() {
+    // The generator's answer and the panel's result are two computations of the same exact
+    // value: each entry is a sum of at most 7 products of entries ≤ 5 in size, every operation
+    // rounding once, so they differ by far less than 64 ε·max(1, |x|).
+    let tol = |x: f64| 64.0 * f64::EPSILON * x.abs().max(1.0);
+    let mut checked = 0;
+    let mut worst = 0.0f64;
+    for panel in PANELS {
+        for level in 1..=LEVELS {
+            for seed in 0..SEEDS {
+                let e = exercise(panel, level, seed, AngleUnit::Deg).unwrap();
+                let state: Value = serde_json::from_str(&e.state).unwrap();
+                let d = computed(panel, &state, "deg");
+                let got = first(&d);
+                let want = &e.answer;
+                let said = e.statement.text();
+                assert_eq!(got.len(), want.len(), "{panel} {level} {seed}: {said}");
+                for (g, w) in got.iter().flatten().zip(want.iter().flatten()) {
+                    assert!((g - w).abs() <= tol(*w), "{panel} level {level} seed {seed}: {said}\n panel {got:?}\n answer {want:?}");
+                    worst = worst.max((g - w).abs() / (f64::EPSILON * w.abs().max(1.0)));
+                    let whole = (w - w.round()).abs() <= 1e-12;
+                    assert!(whole || exact(*w).is_some(), "{panel} level {level} seed {seed}: {said}: {w} has no exact form ({want:?})");
+                }
+                assert!(
+                    !is_identity(want),
+                    "{panel} level {level} seed {seed}: the identity ({said})"
+                );
+                assert!(
+                    !d.warnings.iter().any(|w| w.text().contains("gimbal")),
+                    "{panel} level {level} seed {seed}: gimbal lock ({said})"
+                );
+                if *panel == "arbitrary_axis" {
+                    let zero = value(&d, "d").is_some_and(|v| v[0].abs() < 1e-12);
+                    assert_eq!(
+                        zero,
+                        level == 3,
+                        "{panel} level {level} seed {seed}: d = 0 is level 3's case ({said})"
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    println!("practice: {checked} exercises of {} panels computed to their answers; worst {worst:.2} ε (tolerance 64 ε)", PANELS.len());
+    assert_eq!(checked, PANELS.len() * usize::from(LEVELS) * SEEDS as usize);
+}
+
+#[test]
+fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
+    for panel in PANELS {
+        for level in 1..=LEVELS {
+            let mut states = std::collections::BTreeSet::new();
+            for seed in 0..50 {
+                let a = exercise(panel, level, seed, AngleUnit::Deg).unwrap();
+                let b = exercise(panel, level, seed, AngleUnit::Deg).unwrap();
+                assert_eq!(
+                    (&a.state, a.statement.text(), &a.answer),
+                    (&b.state, b.statement.text(), &b.answer)
+                );
+                states.insert(a.state.clone());
+                // In radians: pi/3 where degrees have 60; the same answer.
+                let r = exercise(panel, level, seed, AngleUnit::Rad).unwrap();
+                assert_eq!(r.answer, a.answer, "{panel} {level} {seed}");
+                let d = computed(panel, &serde_json::from_str(&r.state).unwrap(), "rad");
+                for (g, w) in first(&d).iter().flatten().zip(r.answer.iter().flatten()) {
+                    assert!(
+                        (g - w).abs() <= 64.0 * f64::EPSILON * w.abs().max(1.0),
+                        "{panel} {level} {seed} in radians: {}: {:?} vs {:?}",
+                        r.state,
+                        first(&d),
+                        r.answer
+                    );
+                }
+            }
+            // Fresh exercises: 50 seeds give many different ones.
+            assert!(
+                states.len() >= 10,
+                "{panel} level {level}: only {} different exercises in 50 seeds",
+                states.len()
+            );
+        }
+    }
+}
+
+#[test]
+fn a_bad_level_or_panel_is_refused_by_name() {
+    for level in [0, 4, 255] {
+        let e = exercise("rotate", level, 1, AngleUnit::Deg).unwrap_err();
+        assert_eq!(e.field, "level");
+    }
+    let e = exercise("mean", 1, 1, AngleUnit::Deg).unwrap_err();
+    assert_eq!(e.field, "panel");
+    assert!(
+        SCHEMA
+            .panels
+            .iter()
+            .filter(|p| PANELS.contains(&p.id))
+            .count()
+            == PANELS.len()
+    );
+}
