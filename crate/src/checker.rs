@@ -421,6 +421,29 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
         }
         _ => {}
     }
+    // The factors of a product in the other order: quaternions do not commute.
+    if let (RotationOperation::Algebra(a), Value::Quaternion { order, .. }) =
+        (&req.operation, value)
+    {
+        let unit = req.options.angle_unit;
+        if let (Ok(q), Some(Ok(p))) = (
+            quaternion::read("q", "q", &a.q, unit),
+            a.p.as_ref().map(|p| quaternion::read("p", "p", p, unit)),
+        ) {
+            match a.kind {
+                quaternion::AlgebraKind::Product => out.push((
+                    "The factors are in the other order: that is q·p, not p·q (the quaternion product does not commute)".into(),
+                    in_order(quaternion::hamilton(q, p), order),
+                )),
+                // The first field (p) is the lecture's q, the second (q) its q′.
+                quaternion::AlgebraKind::LectureProduct => out.push((
+                    "That is Hamilton's q·q′ in the order the slide writes it; the lecture's qq′ is Hamilton's q′·q".into(),
+                    in_order(quaternion::hamilton(p, q), order),
+                )),
+                _ => {}
+            }
+        }
+    }
     if let RotationOperation::Convert(c) = &req.operation {
         if let (conversions::From::Quaternion, Some(qt)) = (c.from, &c.q) {
             if let Ok(raw) = quaternion::read("q", "q", qt, req.options.angle_unit) {

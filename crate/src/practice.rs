@@ -371,6 +371,8 @@ pub struct Exercise {
     pub state: String,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
+    /// The answer as the page shows it with exact forms (`√3/2`), for the answer sheet.
+    pub shown: Vec<Vec<String>>,
 }
 
 /// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit`.
@@ -402,9 +404,20 @@ pub fn exercise(
         seed,
         state: p.state.json(),
         statement: p.statement,
+        shown: p
+            .answer
+            .iter()
+            .map(|r| r.iter().map(|&x| EXACT.text(x)).collect())
+            .collect(),
         answer: p.answer,
     })
 }
+
+/// How the answer sheet shows numbers: exact forms, else 6 decimals.
+const EXACT: crate::text::format::Display = crate::text::format::Display {
+    precision: crate::text::format::DEFAULT_PRECISION,
+    exact: true,
+};
 
 /// Whether every entry is whole or has an exact form ([`crate::text::exact`]), and the answer is
 /// not the identity (nothing to compute).

@@ -1046,6 +1046,9 @@ pub struct Schema {
     pub conventions: Conventions,
     pub groups: &'static [(&'static str, &'static str)],
     pub examples: &'static [(&'static str, &'static [Example])],
+    /// The panels with practice exercises (crate/src/practice.rs), and how many levels.
+    pub practice: &'static [&'static str],
+    pub practice_levels: u8,
     pub limits: Limits,
 }
 
@@ -1059,6 +1062,8 @@ pub const SCHEMA: Schema = Schema {
     conventions: CONVENTIONS,
     groups: GROUPS,
     examples: EXAMPLES,
+    practice: crate::practice::PANELS,
+    practice_levels: crate::practice::LEVELS,
     limits: LIMITS,
 };
 

@@ -195,3 +195,26 @@ test_everywhere! {
         assert!(m.contains("wrong sign"), "{m}");
     }
 }
+
+test_everywhere! {
+    /// A product's factors in the other order are named: p·q asked, q·p typed; the lecture's qq′
+    /// asked, Hamilton's q·q′ in the slide's order typed.
+    fn quaternion_products_in_the_other_order_are_named() {
+        // p·q = (1, 1, 1, 1) and q·p = (1, 1, −1, 1): not ±p·q, as the scalar part is not 0.
+        let p = ["1", "0", "0", "1"];
+        let q = ["0", "1", "0", "1"];
+        let product = json!({ "operation": { "op": "algebra", "kind": "product", "p": p, "q": q } });
+        let check = |req: &serde_json::Value, answer: &str| verdict(json!({ "half": "rotation", "request": req, "answer": answer }));
+        assert_eq!(check(&product, "1 1 1 1").0, Kind::Correct);
+        let (k, m) = check(&product, "1 1 -1 1");
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("other order"), "{m}");
+        // The lecture's qq′ with q = (1, 0, 0, 1) (the first field, p) and q′ = (0, 1, 0, 1):
+        // Hamilton's q′·q = (1, 1, −1, 1); in the slide's written order, (1, 1, 1, 1).
+        let lecture = json!({ "operation": { "op": "algebra", "kind": "lecture_product", "p": p, "q": q } });
+        assert_eq!(check(&lecture, "1 1 -1 1").0, Kind::Correct);
+        let (k, m) = check(&lecture, "1 1 1 1");
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("Hamilton's q·q′"), "{m}");
+    }
+}

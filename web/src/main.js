@@ -6,7 +6,8 @@ import init, * as core from '../pkg-lite/xform3d.js';
 import { el, exportRows } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { PANELS, GROUPS, CONVENTIONS, panelTitle } from './operations.js';
+import { PANELS, GROUPS, CONVENTIONS, PRACTICE_LEVELS, panelTitle } from './operations.js';
+import { newSeed, readPracticeParam } from './practice.js';
 import { Panel } from './panel.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
 import { t, initialLanguage, setLanguage, onLanguage, language, LANGUAGES, glossary, loadCatalogue } from './i18n.js';
@@ -150,7 +151,8 @@ function panelFor(id) {
 /** Saves a panel's inputs (when given) with the options and the conventions bar. */
 function remember(panel) {
   const all = loadLocal() || {};
-  if (panel) all[panel.id] = panel.getState();
+  // An exercise's inputs are not the panel's own: what was there before comes back after it.
+  if (panel && !panel.practising) all[panel.id] = panel.getState();
   all.options = options;
   all.ui = ui;
   saveLocal(all);
@@ -168,7 +170,8 @@ function withProduct(operation) {
  * shown next to the field that caused it (the last good result kept, dimmed). */
 function update(panel) {
   try {
-    const operation = withProduct(panel.operation());
+    // An exercise says which product it asks for; the bar's switch does not change it.
+    const operation = panel.practising ? panel.operation() : withProduct(panel.operation());
     if (panel.half === 'interpolation') {
       if (!extra) {
         // The interpolation lives in the second module: computed as soon as it is here.
@@ -222,8 +225,52 @@ function check(panel, answer) {
   }
 }
 
+/** An exercise of the core's for `panel` (the second module), in the bar's angle unit. */
+async function exerciseFor(panel, level, seed) {
+  const m = await loadExtra().catch((err) => { throw extraFailed(err); });
+  return m.practice(panel.id, level, seed, options.angle_unit);
+}
+
+/** Practice mode on or off: on, a new exercise (or `open`'s) loaded into the panel's inputs,
+ * which are kept aside until practice ends. */
+function practiceMode(panel, on, open) {
+  if (on) {
+    if (!panel.practising) {
+      panel.beforePractice = panel.getState();
+      panel.practising = true;
+    }
+    panel.practice.open();
+    const { level, seed } = open || { level: Number(panel.practice.level.value) || 1, seed: newSeed() };
+    return panel.practice.start(level, seed);
+  }
+  panel.practising = false;
+  panel.practice.close();
+  if (panel.beforePractice) {
+    try {
+      panel.setState(panel.beforePractice);
+    } catch {
+      // Cannot happen (the state is the panel's own).
+    }
+  }
+  panel.beforePractice = null;
+  panel.answer.value = '';
+  update(panel);
+  return Promise.resolve();
+}
+
 const HANDLERS = {
   edit: (panel) => update(panel),
+  practise: async (panel, level, seed) => {
+    const e = await exerciseFor(panel, level, seed);
+    panel.setState(JSON.parse(e.state));
+    panel.answer.value = '';
+    panel.renderVerdict(null);
+    update(panel);
+    return e;
+  },
+  exercise: exerciseFor,
+  practiceLink: (panel, level, seed) => new URL(`#${panel.id}?practice=${level}-${seed}`, location.href).href,
+  practiceMode,
   example: (panel, state) => {
     panel.setState(state);
     update(panel);
@@ -325,6 +372,10 @@ function followConventions() {
       if (algebra) algebra.editor.render();
     }
     for (const p of panels.values()) fresh.delete(p);
+    if (changed.includes('angle_unit')) {
+      // An exercise's angles were typed in the old unit: the same exercise again, in the new one.
+      for (const p of panels.values()) if (p.practising && p.practice.exercise) p.practice.start(p.practice.exercise.level, p.practice.exercise.seed);
+    }
     summarise();
     if (document.body.dataset.ready) show(currentPanel());
   });
@@ -400,6 +451,24 @@ function applyHash() {
     parsed = readHash(location.hash);
   } catch (err) {
     notice(t('This link could not be read ({0}), so the defaults are shown.', err.message));
+    return;
+  }
+  if (parsed.practice !== undefined) {
+    const panel = panelFor(parsed.panel);
+    if (!panel || !panel.practice) {
+      notice(t('This link could not be read ({0}), so the defaults are shown.', t('there is no practice on “{0}”', String(parsed.panel).slice(0, 40))));
+      return;
+    }
+    history.replaceState(null, '', `#${parsed.panel}`);
+    let open;
+    try {
+      open = readPracticeParam(parsed.practice, PRACTICE_LEVELS);
+      notice('');
+    } catch (err) {
+      // A damaged exercise link: a new exercise instead, and why.
+      notice(t('This exercise link could not be read ({0}), so a new exercise is shown.', err.message));
+    }
+    practiceMode(panel, true, open);
     return;
   }
   if (!parsed.state) return;

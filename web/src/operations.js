@@ -35,6 +35,9 @@ export const CHAIN = schema.composites.find((f) => f.fields[0].kind === 'items')
 export const CONVENTIONS = schema.conventions;
 /** The core's limits. */
 export const LIMITS = schema.limits;
+/** The panels with practice exercises, and their number of levels. */
+export const PRACTICE = new Set(schema.practice);
+export const PRACTICE_LEVELS = schema.practice_levels;
 
 /** The form a panel or an item edits. */
 export function formOf(tag) {

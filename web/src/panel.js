@@ -6,7 +6,8 @@ import { el, showDerivation } from './render.js';
 import { t, say, sayError, withTerms } from './i18n.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor } from './editor.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
-import { EXAMPLES, formOf, panelTitle } from './operations.js';
+import { EXAMPLES, PRACTICE, PRACTICE_LEVELS, formOf, panelTitle } from './operations.js';
+import { PracticeView } from './practice.js';
 
 /** The editor of a panel's form, by the kind of its field: a list of operations (the chain),
  * one chosen operation (what to invert or decompose), the interpolation's keyframes, or the
@@ -59,6 +60,7 @@ function snippetRequest(d, operation) {
 
 const NO_HANDLERS = {
   edit() {}, example() {}, check() {}, copyResult() {}, copyStep() {}, copyDerivation() {}, snippets: () => Promise.reject(new Error('not bound')),
+  practise: () => Promise.reject(new Error('not bound')), exercise: () => Promise.reject(new Error('not bound')), practiceLink: () => '', practiceMode() {},
 };
 
 export class Panel {
@@ -77,6 +79,16 @@ export class Panel {
     this.handlers = NO_HANDLERS;
     this.section = el('section', { class: 'panel', id: `panel-${spec.id}`, 'aria-labelledby': `title-${spec.id}`, hidden: '' });
     this.section.append(el('h2', { id: `title-${spec.id}` }, this.title));
+    if (PRACTICE.has(spec.id)) {
+      // Practice: an exercise of the core's, the inputs hidden, hints step by step (practice.js).
+      this.practice = new PracticeView(this, PRACTICE_LEVELS, {
+        generate: (level, seed) => this.handlers.practise(this, level, seed),
+        exercise: (level, seed) => this.handlers.exercise(this, level, seed),
+        link: (level, seed) => this.handlers.practiceLink(this, level, seed),
+        exit: () => this.handlers.practiceMode(this, false),
+      });
+      this.section.append(this.practice.box);
+    }
     // Which lecture example is on the page (named until the inputs are edited).
     this.exampleLoaded = el('span', { class: 'hint', role: 'status', 'data-testid': 'example-loaded' });
     const examples = EXAMPLES[spec.id] || [];
@@ -157,6 +169,11 @@ export class Panel {
     });
     const wrap = el('div', { class: 'presets' });
     wrap.append(el('label', { for: id }, t('Lecture examples')), select, this.exampleLoaded);
+    if (PRACTICE.has(this.id)) {
+      const practise = el('button', { type: 'button', 'data-testid': 'practice' }, t('Practice'));
+      practise.addEventListener('click', () => this.handlers.practiceMode(this, true));
+      wrap.append(practise);
+    }
     return wrap;
   }
 
@@ -188,6 +205,7 @@ export class Panel {
     }
     if (this.view) this.view.update(viewData(d));
     showDerivation(this.output, d, this.copyActions(), { after: this.snippets(d, operation) });
+    if (this.practice) this.practice.apply();
     // The verdict follows the inputs: an answer checked before an edit is checked again.
     this.runCheck();
   }
@@ -314,6 +332,9 @@ export class Panel {
     } else if (v.kind) {
       this.verdict.textContent = t('{0} (read as {1})', sayError(v), t(v.format));
       this.verdict.className = `verdict ${v.kind}`;
+      // Practising: how many hints the answer came after.
+      const used = this.practising ? this.practice.verdict(v) : '';
+      if (used) this.verdict.textContent += ` · ${used}`;
     } else {
       this.verdict.textContent = sayError(v);
       this.verdict.className = 'verdict error';

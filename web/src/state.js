@@ -88,11 +88,13 @@ function fromBase64Url(s) {
   return new TextDecoder('utf-8', { fatal: true }).decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
 }
 
-/** `#panel` or `#panel?s=…` → { panel, state } (state undefined when absent). */
+/** `#panel`, `#panel?s=…` or `#panel?practice=L-SEED` → { panel, state?, practice? }. */
 export function readHash(hash) {
   const h = hash.startsWith('#') ? hash.slice(1) : hash;
   const [panel, query] = h.split('?', 2);
   if (!query) return { panel };
+  const practice = /^practice=(.*)$/.exec(query);
+  if (practice) return { panel, practice: practice[1].slice(0, 40) };
   const m = /^s=(.*)$/.exec(query);
   if (!m) throw new Error(t('it has parameters the calculator does not know'));
   return { panel, state: JSON.parse(fromBase64Url(m[1])) };

@@ -597,7 +597,19 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
                 .collect(),
         )
     };
-    let (q, p) = (whole(dice), whole(dice));
+    // Factors that do not commute, and whose product in the other order is not ±p·q (its
+    // scalar part is not 0), so that the order matters and shows.
+    let (q, p) = loop {
+        let (q, p) = (whole(dice), whole(dice));
+        let cross = [
+            q[1] * p[2] - q[2] * p[1],
+            q[2] * p[0] - q[0] * p[2],
+            q[0] * p[1] - q[1] * p[0],
+        ];
+        if cross != [0.0; 3] && hamilton(p, q)[3] != 0.0 {
+            break (q, p);
+        }
+    };
     let (state, statement, answer) = match level {
         1 => (
             State::editor(vec![
