@@ -164,3 +164,37 @@ fn a_bad_level_or_panel_is_refused_by_name() {
             == PANELS.len()
     );
 }
+
+#[test]
+fn where_order_is_the_lesson_the_other_order_gives_another_answer() {
+    // The chain with its items reversed, Euler angles composed the other way (intrinsic ↔
+    // extrinsic), a quaternion product's factors swapped: computed by the panels, never the
+    // exercise's answer (nor −q), so that the checker can name the mistake.
+    let differs = |a: &[Vec<f64>], b: &[Vec<f64>]| a.iter().flatten().zip(b.iter().flatten()).any(|(x, y)| (x - y).abs() > 1e-9);
+    for seed in 0..300 {
+        for level in 1..=LEVELS {
+            let e = exercise("chain", level, seed, AngleUnit::Deg).unwrap();
+            let mut state: Value = serde_json::from_str(&e.state).unwrap();
+            state["editor"]["items"].as_array_mut().unwrap().reverse();
+            assert!(differs(&first(&computed("chain", &state, "deg")), &e.answer), "chain {level} {seed}");
+            if level > 1 {
+                let e = exercise("euler", level, seed, AngleUnit::Deg).unwrap();
+                let mut state: Value = serde_json::from_str(&e.state).unwrap();
+                let seq = state["editor"]["sequence"].as_str().unwrap().to_string();
+                let other: String = seq.chars().map(|c| if c.is_ascii_uppercase() { c.to_ascii_lowercase() } else { c.to_ascii_uppercase() }).collect();
+                state["editor"]["sequence"] = json!(other);
+                assert!(differs(&first(&computed("euler", &state, "deg")), &e.answer), "euler {level} {seed}");
+            }
+        }
+        for level in [1, 3] {
+            let e = exercise("algebra", level, seed, AngleUnit::Deg).unwrap();
+            let mut state: Value = serde_json::from_str(&e.state).unwrap();
+            let (p, q) = (state["editor"]["p"].clone(), state["editor"]["q"].clone());
+            state["editor"]["p"] = q;
+            state["editor"]["q"] = p;
+            let swapped = first(&computed("algebra", &state, "deg"));
+            let negated: Vec<Vec<f64>> = swapped.iter().map(|r| r.iter().map(|x| -x).collect()).collect();
+            assert!(differs(&swapped, &e.answer) && differs(&negated, &e.answer), "algebra {level} {seed}");
+        }
+    }
+}

@@ -674,7 +674,7 @@ impl Transformation for EulerRotation {
 
 /// Exercises: 1 the lecture's ZYX with angles among 0°, 30°, 60°, 90°; 2 any intrinsic Tait–Bryan
 /// order, the angles all multiples of 30° or all of 45°; 3 an extrinsic order or a proper Euler
-/// order (the same letter twice). The answer is the product of the three elementary rotations,
+/// order (the same letter twice); beyond level 1 every angle turns and their order matters. The answer is the product of the three elementary rotations,
 /// written out: intrinsic ABC is R_A(θ₁)·R_B(θ₂)·R_C(θ₃), extrinsic abc is R_c(θ₃)·R_b(θ₂)·R_a(θ₁).
 pub fn practice(
     level: u8,
@@ -711,14 +711,18 @@ pub fn practice(
             let (c, s) = angles[k].cos_sin();
             elementary(axis(letters[k]), c, s)
         };
-        let m = if name.chars().all(|c| c.is_ascii_uppercase()) {
-            r(0) * r(1) * r(2)
+        let (m, reversed) = if name.chars().all(|c| c.is_ascii_uppercase()) {
+            (r(0) * r(1) * r(2), r(2) * r(1) * r(0))
         } else {
-            r(2) * r(1) * r(0)
+            (r(2) * r(1) * r(0), r(0) * r(1) * r(2))
         };
         let (c, _) = angles[1].cos_sin();
         let locked = if proper { c.abs() == 1.0 } else { c == 0.0 };
-        if !locked && !m.abs_diff_eq(glam::DMat4::IDENTITY, 1e-9) {
+        // Beyond level 1 every angle turns and the order of the turns matters (the product in
+        // the other order is another rotation: not so for two half turns, which commute).
+        let matters = level == 1
+            || (angles.iter().all(|a| a.0.rem_euclid(360) != 0) && !m.abs_diff_eq(reversed, 1e-9));
+        if !locked && matters && !m.abs_diff_eq(glam::DMat4::IDENTITY, 1e-9) {
             break (angles, m);
         }
     };

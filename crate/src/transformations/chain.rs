@@ -227,45 +227,71 @@ pub fn practice(
             ),
         ])
     };
-    let d = dice.ints3(-3, 3).map(|k| k as f64);
-    let k = if level == 3 {
-        2
-    } else {
-        dice.below(3) as usize
-    };
-    let theta = Angle(match level {
-        1 => dice.pick(&[90, 180, -90]),
-        _ => dice.standard(),
-    });
-    let (c, s) = theta.cos_sin();
-    let r = elementary(k, c, s);
-    let items = |xs: Vec<State>| State::editor(vec![("items", State::List(xs))]);
-    match level {
-        1 => Practice::matrix(
-            items(vec![translate(d), rotate(k, theta)]),
-            crate::say!("Write the 4×4 matrix of the chain: first translate by d = {0}, then rotate by R{1}({2}).", tuple(&d), letters[k], theta.shown(unit)),
-            r * translation(d),
-        ),
-        2 => {
-            let sc = [dice.pick(&[0.5, 2.0, 3.0, 1.0]), dice.pick(&[0.5, 2.0, 1.0]), dice.pick(&[2.0, 1.0, 0.5])];
-            let scale = State::Object(vec![
-                ("op", State::text("scale")),
-                ("values", State::Object(vec![("s", State::vec3(sc)), ("about", State::text("origin"))])),
-            ]);
-            Practice::matrix(
-                items(vec![translate(d), rotate(k, theta), scale]),
-                crate::say!("Write the 4×4 matrix of the chain: first translate by d = {0}, then rotate by R{1}({2}), then scale by s = {3} about the origin.", tuple(&d), letters[k], theta.shown(unit), tuple(&sc)),
-                glam::DMat4::from_scale(glam::DVec3::from_array(sc)) * r * translation(d),
-            )
-        }
-        _ => {
-            let pf = [d[0], d[1], 0.0];
-            let back = pf.map(|x| -x);
-            Practice::matrix(
-                items(vec![translate(back), rotate(2, theta), translate(pf)]),
-                crate::say!("Write the 4×4 matrix of the chain that rotates by {0} about the z axis through pf = {1}: T(−pf), then Rz(θ), then T(pf).", theta.shown(unit), tuple(&pf)),
-                translation(pf) * r * translation(back),
-            )
+    // Drawn again until the order matters: the product in the other order is another matrix
+    // (a translation along the rotation's axis commutes with it; a pivot at the origin is none).
+    loop {
+        let d = dice.ints3(-3, 3).map(|k| k as f64);
+        let k = if level == 3 {
+            2
+        } else {
+            dice.below(3) as usize
+        };
+        let theta = Angle(match level {
+            1 => dice.pick(&[90, 180, -90]),
+            _ => dice.standard(),
+        });
+        let (c, s) = theta.cos_sin();
+        let r = elementary(k, c, s);
+        let items = |xs: Vec<State>| State::editor(vec![("items", State::List(xs))]);
+        let (p, other) = match level {
+            1 => (
+                Practice::matrix(
+                    items(vec![translate(d), rotate(k, theta)]),
+                    crate::say!("Write the 4×4 matrix of the chain: first translate by d = {0}, then rotate by R{1}({2}).", tuple(&d), letters[k], theta.shown(unit)),
+                    r * translation(d),
+                ),
+                translation(d) * r,
+            ),
+            2 => {
+                let sc = [dice.pick(&[0.5, 2.0, 3.0, 1.0]), dice.pick(&[0.5, 2.0, 1.0]), dice.pick(&[2.0, 1.0, 0.5])];
+                let scale = State::Object(vec![
+                    ("op", State::text("scale")),
+                    ("values", State::Object(vec![("s", State::vec3(sc)), ("about", State::text("origin"))])),
+                ]);
+                let sm = glam::DMat4::from_scale(glam::DVec3::from_array(sc));
+                (
+                    Practice::matrix(
+                        items(vec![translate(d), rotate(k, theta), scale]),
+                        crate::say!("Write the 4×4 matrix of the chain: first translate by d = {0}, then rotate by R{1}({2}), then scale by s = {3} about the origin.", tuple(&d), letters[k], theta.shown(unit), tuple(&sc)),
+                        sm * r * translation(d),
+                    ),
+                    translation(d) * r * sm,
+                )
+            }
+            _ => {
+                let pf = [d[0], d[1], 0.0];
+                let back = pf.map(|x| -x);
+                (
+                    Practice::matrix(
+                        items(vec![translate(back), rotate(2, theta), translate(pf)]),
+                        crate::say!("Write the 4×4 matrix of the chain that rotates by {0} about the z axis through pf = {1}: T(−pf), then Rz(θ), then T(pf).", theta.shown(unit), tuple(&pf)),
+                        translation(pf) * r * translation(back),
+                    ),
+                    translation(back) * r * translation(pf),
+                )
+            }
+        };
+        let other: Vec<Vec<f64>> = crate::transformations::matrix::rows(&other)
+            .iter()
+            .map(|r| r.to_vec())
+            .collect();
+        let differ = other
+            .iter()
+            .flatten()
+            .zip(p.answer.iter().flatten())
+            .any(|(a, b)| (a - b).abs() > 1e-9);
+        if differ {
+            return p;
         }
     }
 }
