@@ -301,16 +301,29 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
 
 #[cfg(feature = "extra")]
 /// A practice exercise: `panel` (an id of `practice::PANELS`), `level` 1 to 3, `seed` (a 32-bit
-/// whole number), angles in `angle_unit` ("deg" | "rad"). Returns `{ panel, level, seed, state,
-/// statement, answer }` (`state` the panel state as JSON), or throws `{ field, message }`.
+/// whole number), angles in `angle_unit` ("deg" | "rad"), quaternion rows in `quat_order`
+/// ("xyzw" | "wxyz"). Returns `{ panel, level, seed, state, statement, answer, shown }` (`state`
+/// the panel state as JSON), or throws `{ field, message }`.
 #[wasm_bindgen]
-pub fn practice(panel: &str, level: u8, seed: u32, angle_unit: &str) -> Result<JsValue, JsValue> {
+pub fn practice(
+    panel: &str,
+    level: u8,
+    seed: u32,
+    angle_unit: &str,
+    quat_order: &str,
+) -> Result<JsValue, JsValue> {
     let unit = if angle_unit == "rad" {
         crate::text::input::AngleUnit::Rad
     } else {
         crate::text::input::AngleUnit::Deg
     };
-    respond(crate::practice::exercise(panel, level, seed, unit))
+    respond(crate::practice::exercise(
+        panel,
+        level,
+        seed,
+        unit,
+        quat_order == "wxyz",
+    ))
 }
 
 /// Reads a pasted matrix, vector or quaternion in any supported format, with angles in

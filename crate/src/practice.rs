@@ -38,6 +38,10 @@ pub const PANELS: &[&str] = &[
     "inverse",
     "convert",
     "algebra",
+    "mean",
+    "align",
+    "look_at",
+    "projection",
 ];
 
 /// The dice of one exercise: SplitMix64 from its seed (the same numbers on every machine).
@@ -375,7 +379,8 @@ pub struct Exercise {
     pub shown: Vec<Vec<String>>,
 }
 
-/// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit`.
+/// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit` and its
+/// quaternion rows w first where `wxyz` (the conventions bar's order).
 ///
 /// # Errors
 /// A level outside 1 to 3, or a panel without exercises.
@@ -384,6 +389,7 @@ pub fn exercise(
     level: u8,
     seed: u32,
     unit: AngleUnit,
+    wxyz: bool,
 ) -> Result<Exercise, FieldError> {
     if !(1..=LEVELS).contains(&level) {
         return Err(FieldError::new("level", "The level is 1, 2 or 3"));
@@ -391,12 +397,12 @@ pub fn exercise(
     let mut dice = Dice::new(seed);
     // Drawn again (from the same dice, so the seed still decides) until every entry of the answer
     // has an exact form the page shows and the answer is not the identity.
-    let mut p = draw(panel, level, &mut dice, unit)?;
+    let mut p = draw(panel, level, &mut dice, unit, wxyz)?;
     for _ in 0..64 {
         if clean(&p.answer) {
             break;
         }
-        p = draw(panel, level, &mut dice, unit)?;
+        p = draw(panel, level, &mut dice, unit, wxyz)?;
     }
     Ok(Exercise {
         panel: panel.to_string(),
@@ -436,7 +442,14 @@ pub fn clean(answer: &[Vec<f64>]) -> bool {
             .all(|&x| whole(x) || crate::text::exact::exact(x).is_some())
 }
 
-fn draw(panel: &str, level: u8, d: &mut Dice, unit: AngleUnit) -> Result<Practice, FieldError> {
+#[cfg_attr(not(feature = "extra"), allow(unused_variables))]
+fn draw(
+    panel: &str,
+    level: u8,
+    d: &mut Dice,
+    unit: AngleUnit,
+    wxyz: bool,
+) -> Result<Practice, FieldError> {
     use crate::rotations::{arbitrary_axis, conversions, euler, quaternion, rodrigues, rotation};
     use crate::transformations::{chain, inverse, pivot, scale, shear, translation};
     Ok(match panel {
@@ -452,6 +465,12 @@ fn draw(panel: &str, level: u8, d: &mut Dice, unit: AngleUnit) -> Result<Practic
         "inverse" => inverse::practice(level, d, unit),
         "convert" => conversions::practice(level, d, unit),
         "algebra" => quaternion::practice(level, d),
+        #[cfg(feature = "extra")]
+        "mean" => crate::rotations::mean::practice(level, d, wxyz),
+        #[cfg(feature = "extra")]
+        "align" => crate::rotations::align::practice(level, d),
+        "look_at" => crate::transformations::view::practice_look_at(level, d),
+        "projection" => crate::transformations::view::practice_projection(level, d, unit),
         _ => {
             return Err(FieldError::new(
                 "panel",
@@ -485,4 +504,40 @@ pub fn quaternion(q: [f64; 4]) -> String {
         shown(q[2]),
         shown(q[3])
     )
+}
+
+/// A number as typed where its exact form reads back (a paste box of rows): `√3/2`, `-1/2`,
+/// `(1+√3)/2`, `2` (no spaces inside, so that a row's entries stay apart).
+pub fn typed_exact(x: f64) -> String {
+    if (x - x.round()).abs() <= crate::text::exact::TOLERANCE {
+        return typed(x.round());
+    }
+    EXACT.text(x).replace(' ', "")
+}
+
+/// Rows of numbers as a paste box holds them: one row per line, entries by commas.
+pub fn rows_text(rows: &[Vec<f64>]) -> String {
+    rows.iter()
+        .map(|r| {
+            r.iter()
+                .map(|&x| typed_exact(x))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// A quaternion (x, y, z, w) as a statement shows it, exact, in the bar's order.
+pub fn quaternion_exact(q: [f64; 4], wxyz: bool) -> String {
+    let o = if wxyz { [q[3], q[0], q[1], q[2]] } else { q };
+    let parts: Vec<String> = o.iter().map(|&x| EXACT.text(x).replace('-', "−")).collect();
+    format!("[{}]", parts.join(", "))
+}
+
+/// The quaternion (x, y, z, w) of a turn by `degrees` about the unit axis `u`, from the table
+/// (half the angle must be a standard angle).
+pub fn turn(u: [f64; 3], degrees: i64) -> [f64; 4] {
+    let (c, s) = Angle(degrees / 2).cos_sin();
+    [u[0] * s, u[1] * s, u[2] * s, c]
 }

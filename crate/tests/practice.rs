@@ -73,7 +73,7 @@ fn every_exercise_computes_to_its_answer_with_an_exact_form() {
     for panel in PANELS {
         for level in 1..=LEVELS {
             for seed in 0..SEEDS {
-                let e = exercise(panel, level, seed, AngleUnit::Deg).unwrap();
+                let e = exercise(panel, level, seed, AngleUnit::Deg, false).unwrap();
                 let state: Value = serde_json::from_str(&e.state).unwrap();
                 let d = computed(panel, &state, "deg");
                 let got = first(&d);
@@ -116,15 +116,15 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
         for level in 1..=LEVELS {
             let mut states = std::collections::BTreeSet::new();
             for seed in 0..50 {
-                let a = exercise(panel, level, seed, AngleUnit::Deg).unwrap();
-                let b = exercise(panel, level, seed, AngleUnit::Deg).unwrap();
+                let a = exercise(panel, level, seed, AngleUnit::Deg, false).unwrap();
+                let b = exercise(panel, level, seed, AngleUnit::Deg, false).unwrap();
                 assert_eq!(
                     (&a.state, a.statement.text(), &a.answer),
                     (&b.state, b.statement.text(), &b.answer)
                 );
                 states.insert(a.state.clone());
                 // In radians: pi/3 where degrees have 60; the same answer.
-                let r = exercise(panel, level, seed, AngleUnit::Rad).unwrap();
+                let r = exercise(panel, level, seed, AngleUnit::Rad, false).unwrap();
                 assert_eq!(r.answer, a.answer, "{panel} {level} {seed}");
                 let d = computed(panel, &serde_json::from_str(&r.state).unwrap(), "rad");
                 for (g, w) in first(&d).iter().flatten().zip(r.answer.iter().flatten()) {
@@ -150,10 +150,10 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
 #[test]
 fn a_bad_level_or_panel_is_refused_by_name() {
     for level in [0, 4, 255] {
-        let e = exercise("rotate", level, 1, AngleUnit::Deg).unwrap_err();
+        let e = exercise("rotate", level, 1, AngleUnit::Deg, false).unwrap_err();
         assert_eq!(e.field, "level");
     }
-    let e = exercise("mean", 1, 1, AngleUnit::Deg).unwrap_err();
+    let e = exercise("decompose", 1, 1, AngleUnit::Deg, false).unwrap_err();
     assert_eq!(e.field, "panel");
     assert!(
         SCHEMA
@@ -170,31 +170,57 @@ fn where_order_is_the_lesson_the_other_order_gives_another_answer() {
     // The chain with its items reversed, Euler angles composed the other way (intrinsic ↔
     // extrinsic), a quaternion product's factors swapped: computed by the panels, never the
     // exercise's answer (nor −q), so that the checker can name the mistake.
-    let differs = |a: &[Vec<f64>], b: &[Vec<f64>]| a.iter().flatten().zip(b.iter().flatten()).any(|(x, y)| (x - y).abs() > 1e-9);
+    let differs = |a: &[Vec<f64>], b: &[Vec<f64>]| {
+        a.iter()
+            .flatten()
+            .zip(b.iter().flatten())
+            .any(|(x, y)| (x - y).abs() > 1e-9)
+    };
     for seed in 0..300 {
         for level in 1..=LEVELS {
-            let e = exercise("chain", level, seed, AngleUnit::Deg).unwrap();
+            let e = exercise("chain", level, seed, AngleUnit::Deg, false).unwrap();
             let mut state: Value = serde_json::from_str(&e.state).unwrap();
             state["editor"]["items"].as_array_mut().unwrap().reverse();
-            assert!(differs(&first(&computed("chain", &state, "deg")), &e.answer), "chain {level} {seed}");
+            assert!(
+                differs(&first(&computed("chain", &state, "deg")), &e.answer),
+                "chain {level} {seed}"
+            );
             if level > 1 {
-                let e = exercise("euler", level, seed, AngleUnit::Deg).unwrap();
+                let e = exercise("euler", level, seed, AngleUnit::Deg, false).unwrap();
                 let mut state: Value = serde_json::from_str(&e.state).unwrap();
                 let seq = state["editor"]["sequence"].as_str().unwrap().to_string();
-                let other: String = seq.chars().map(|c| if c.is_ascii_uppercase() { c.to_ascii_lowercase() } else { c.to_ascii_uppercase() }).collect();
+                let other: String = seq
+                    .chars()
+                    .map(|c| {
+                        if c.is_ascii_uppercase() {
+                            c.to_ascii_lowercase()
+                        } else {
+                            c.to_ascii_uppercase()
+                        }
+                    })
+                    .collect();
                 state["editor"]["sequence"] = json!(other);
-                assert!(differs(&first(&computed("euler", &state, "deg")), &e.answer), "euler {level} {seed}");
+                assert!(
+                    differs(&first(&computed("euler", &state, "deg")), &e.answer),
+                    "euler {level} {seed}"
+                );
             }
         }
         for level in [1, 3] {
-            let e = exercise("algebra", level, seed, AngleUnit::Deg).unwrap();
+            let e = exercise("algebra", level, seed, AngleUnit::Deg, false).unwrap();
             let mut state: Value = serde_json::from_str(&e.state).unwrap();
             let (p, q) = (state["editor"]["p"].clone(), state["editor"]["q"].clone());
             state["editor"]["p"] = q;
             state["editor"]["q"] = p;
             let swapped = first(&computed("algebra", &state, "deg"));
-            let negated: Vec<Vec<f64>> = swapped.iter().map(|r| r.iter().map(|x| -x).collect()).collect();
-            assert!(differs(&swapped, &e.answer) && differs(&negated, &e.answer), "algebra {level} {seed}");
+            let negated: Vec<Vec<f64>> = swapped
+                .iter()
+                .map(|r| r.iter().map(|x| -x).collect())
+                .collect();
+            assert!(
+                differs(&swapped, &e.answer) && differs(&negated, &e.answer),
+                "algebra {level} {seed}"
+            );
         }
     }
 }

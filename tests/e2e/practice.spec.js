@@ -33,6 +33,10 @@ const PANELS = {
   chain: [2, 'order reversed', (e, s) => first(compute({ operation: { op: 'chain', items: [...s.editor.items].reverse().map((it) => ({ op: it.op, ...it.values })) }, options, points: [] })), /order is reversed/],
   inverse: [1, 'transposed', (e) => transpose(e.answer), /transposed/],
   convert: [1, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
+  mean: [3, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
+  align: [2, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
+  look_at: [2, 'transposed', (e) => transpose(e.answer), /transposed/],
+  projection: [2, 'transposed', (e) => transpose(e.answer), /transposed/],
   algebra: [1, 'order reversed', (e, s) => first(computeRotation({ operation: { op: 'algebra', kind: 'product', p: s.editor.q, q: s.editor.p }, options })), /other order/],
 };
 
@@ -58,7 +62,7 @@ for (const [panel, [level, mistake, wrong, named]] of Object.entries(PANELS)) {
     await expect(shown(page).locator('form.inputs')).toBeHidden();
     await expect(shown(page).getByTestId('result-main')).toBeHidden();
     const seed = Number(await box.getAttribute('data-seed'));
-    const e = practice(panel, 1, seed, 'deg');
+    const e = practice(panel, 1, seed, 'deg', 'xyzw');
     await expect(shown(page).getByTestId('practice-statement')).toHaveText(said(e.statement));
     // Right, typed in reading order: judged right, with no hint used.
     let verdict = await answer(page, e.answer);
@@ -70,7 +74,7 @@ for (const [panel, [level, mistake, wrong, named]] of Object.entries(PANELS)) {
     await page.goto(`./#${panel}?practice=${level}-${s}`);
     await expect(box).toHaveAttribute('data-seed', String(s));
     await expect(box).toHaveAttribute('data-level', String(level));
-    const ex = practice(panel, level, s, 'deg');
+    const ex = practice(panel, level, s, 'deg', 'xyzw');
     const state = JSON.parse(ex.state);
     verdict = await answer(page, ex.answer);
     await expect(verdict).toHaveClass(/correct/);

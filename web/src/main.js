@@ -225,10 +225,11 @@ function check(panel, answer) {
   }
 }
 
-/** An exercise of the core's for `panel` (the second module), in the bar's angle unit. */
+/** An exercise of the core's for `panel` (the second module), in the bar's angle unit and
+ * quaternion order. */
 async function exerciseFor(panel, level, seed) {
   const m = await loadExtra().catch((err) => { throw extraFailed(err); });
-  return m.practice(panel.id, level, seed, options.angle_unit);
+  return m.practice(panel.id, level, seed, options.angle_unit, options.quat_order);
 }
 
 /** Practice mode on or off: on, a new exercise (or `open`'s) loaded into the panel's inputs,
@@ -372,8 +373,9 @@ function followConventions() {
       if (algebra) algebra.editor.render();
     }
     for (const p of panels.values()) fresh.delete(p);
-    if (changed.includes('angle_unit')) {
-      // An exercise's angles were typed in the old unit: the same exercise again, in the new one.
+    if (changed.includes('angle_unit') || changed.includes('quat_order')) {
+      // An exercise's angles (and quaternion rows) were typed in the old unit (order): the same
+      // exercise again, in the new one.
       for (const p of panels.values()) if (p.practising && p.practice.exercise) p.practice.start(p.practice.exercise.level, p.practice.exercise.seed);
     }
     summarise();

@@ -287,3 +287,59 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
     }
     Ok(())
 }
+
+/// Exercises: 1 the rotation about a coordinate axis that turns x and y onto the given aᵢ; 2
+/// three pairs of whole vectors; 3 the columns of a rotation about a direction of whole length
+/// such as (1, 2, 2), turned from x, y and z. The answer is the turn's quaternion from the table
+/// (canonical, w > 0); the aᵢ are R bᵢ written out exactly.
+pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
+    use crate::practice::{about, rows_text, turn, whole_direction, Angle, Practice, State};
+    let (u, degrees) = match level {
+        3 => {
+            let (v, n) = whole_direction(dice);
+            (v.map(|x| x / n), dice.pick(&[90, -90]))
+        }
+        _ => {
+            let mut a = [0.0; 3];
+            a[dice.below(3) as usize] = 1.0;
+            (a, dice.pick(&[60, 90, 120, -60, -90, -120]))
+        }
+    };
+    let (c, s) = Angle(degrees).cos_sin();
+    let r = about(u, c, s);
+    let b: Vec<[f64; 3]> = match level {
+        1 => vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        2 => loop {
+            let v: Vec<[f64; 3]> = (0..3)
+                .map(|_| dice.ints3(-2, 2).map(|k| k as f64))
+                .collect();
+            let (p, q) = (DVec3::from_array(v[0]), DVec3::from_array(v[1]));
+            if p.cross(q).length() > 0.5 {
+                break v;
+            }
+        },
+        _ => vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    };
+    let a: Vec<Vec<f64>> = b
+        .iter()
+        .map(|v| {
+            r.transform_vector3(DVec3::from_array(*v))
+                .to_array()
+                .to_vec()
+        })
+        .collect();
+    let bs: Vec<Vec<f64>> = b.iter().map(|v| v.to_vec()).collect();
+    let mut q = turn(u, degrees);
+    if q[3] < 0.0 {
+        q = q.map(|x| -x);
+    }
+    Practice {
+        state: State::editor(vec![
+            ("a", State::text(rows_text(&a))),
+            ("b", State::text(rows_text(&bs))),
+            ("weights", State::text("")),
+        ]),
+        statement: crate::say!("Write the unit quaternion q (w ≥ 0) of the rotation R with aᵢ = R bᵢ, for the pairs a = {0} and b = {1}.", rows_text(&a).replace('\n', "; "), rows_text(&bs).replace('\n', "; ")),
+        answer: vec![q.to_vec()],
+    }
+}

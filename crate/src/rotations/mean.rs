@@ -201,3 +201,58 @@ pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), Fi
     b.result(b.matrix3("R(\\bar q)", &quat_to_rows_general(q_bar)));
     Ok(())
 }
+
+/// Exercises: 1 the mean of two turns about one coordinate axis (the turn halfway); 2 of three
+/// turns spread evenly about the middle one; 3 as 1 with one quaternion written as −q, the same
+/// rotation, which must not change the mean. Written from the table: the mean of turns by
+/// m − δ, (m,) m + δ about one axis is the turn by m (q̄ canonical, w > 0).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    wxyz: bool,
+) -> crate::practice::Practice {
+    use crate::practice::{quaternion_exact, rows_text, turn, Practice, State};
+    let k = dice.below(3) as usize;
+    let mut axis = [0.0; 3];
+    axis[k] = if dice.coin() { -1.0 } else { 1.0 };
+    // (m, δ): the turns' and the mean's half angles all in the table, δ < 180°.
+    let (m, delta) = match level {
+        2 => dice.pick(&[(90, 30), (120, 60), (60, 60), (90, 90)]),
+        _ => dice.pick(&[(60, 60), (120, 60), (-60, 60), (-120, 60)]),
+    };
+    let mut turns = vec![turn(axis, m - delta), turn(axis, m + delta)];
+    if level == 2 {
+        turns.insert(1, turn(axis, m));
+    }
+    if level == 3 {
+        let i = dice.below(2) as usize;
+        turns[i] = turns[i].map(|x| -x);
+    }
+    if dice.coin() {
+        turns.reverse();
+    }
+    let ordered: Vec<Vec<f64>> = turns
+        .iter()
+        .map(|q| {
+            if wxyz {
+                vec![q[3], q[0], q[1], q[2]]
+            } else {
+                q.to_vec()
+            }
+        })
+        .collect();
+    let mut mean = turn(axis, m);
+    if mean[3] < 0.0 {
+        mean = mean.map(|x| -x);
+    }
+    let list: Vec<String> = turns.iter().map(|&q| quaternion_exact(q, wxyz)).collect();
+    let order = if wxyz { "w, x, y, z" } else { "x, y, z, w" };
+    Practice {
+        state: State::editor(vec![
+            ("quats", State::text(rows_text(&ordered))),
+            ("weights", State::text("")),
+        ]),
+        statement: crate::say!("Write the mean rotation q̄ (the chordal L2 mean, w ≥ 0) of the unit quaternions {0} ({1}).", list.join(", "), order),
+        answer: vec![mean.to_vec()],
+    }
+}

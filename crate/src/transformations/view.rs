@@ -527,3 +527,146 @@ impl Transformation for Projection {
         Ok(())
     }
 }
+
+/// Exercises: 1 a camera on the x or z axis looking at the origin with up y; 2 a camera at a whole
+/// distance such as (1, 2, 2) from any target; 3 an up vector that is not perpendicular to the
+/// view (Gram–Schmidt gives the true up). The answer is V = [s; u; −f]·T(−eye) from f, s = f × up
+/// normalised, u = s × f.
+pub fn practice_look_at(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
+    use crate::practice::{tuple, whole_direction, Practice, State};
+    let (eye, target, up) = loop {
+        let (dir, target) = match level {
+            1 => {
+                let mut d = [0.0; 3];
+                d[dice.pick(&[0usize, 2])] = dice.nonzero(-6, 6) as f64;
+                (d, [0.0; 3])
+            }
+            _ => {
+                let (v, _) = whole_direction(dice);
+                let k = dice.pick(&[1.0, 2.0]);
+                (v.map(|x| k * x), dice.ints3(-3, 3).map(|k| k as f64))
+            }
+        };
+        let up = match level {
+            3 => dice.pick(&[
+                [0.0, 1.0, 1.0],
+                [1.0, 1.0, 0.0],
+                [0.0, 2.0, 1.0],
+                [1.0, 2.0, 0.0],
+            ]),
+            _ => [0.0, 1.0, 0.0],
+        };
+        let eye = [target[0] + dir[0], target[1] + dir[1], target[2] + dir[2]];
+        let f = DVec3::from_array(target) - DVec3::from_array(eye);
+        if f.normalize()
+            .cross(DVec3::from_array(up).normalize())
+            .length()
+            > 1e-6
+        {
+            break (eye, target, up);
+        }
+    };
+    let (e, t, u0) = (
+        DVec3::from_array(eye),
+        DVec3::from_array(target),
+        DVec3::from_array(up),
+    );
+    let f = (t - e).normalize();
+    let s = f.cross(u0).normalize();
+    let u = s.cross(f);
+    let m = DMat4::from_cols(
+        DVec4::new(s.x, u.x, -f.x, 0.0),
+        DVec4::new(s.y, u.y, -f.y, 0.0),
+        DVec4::new(s.z, u.z, -f.z, 0.0),
+        DVec4::new(-s.dot(e), -u.dot(e), f.dot(e), 1.0),
+    );
+    Practice::matrix(
+        State::editor(vec![
+            ("eye", State::vec3(eye)),
+            ("target", State::vec3(target)),
+            ("up", State::vec3(up)),
+        ]),
+        crate::say!("Write the 4×4 view matrix V of a camera at eye = {0} looking at target = {1} with up = {2}.", tuple(&eye), tuple(&target), tuple(&up)),
+        m,
+    )
+}
+
+/// Exercises: 1 gluPerspective with a 90° field of view (cot 45° = 1); 2 any standard field of view,
+/// aspect and depth range; 3 an off-centre orthographic box. The answer is the projection's
+/// closed form (cot(fov/2)/aspect, cot(fov/2), the depth row of OpenGL's [−1, 1] or [0, 1]).
+pub fn practice_projection(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{shown, typed, Angle, Practice, State};
+    let zero = level > 1 && dice.coin();
+    let depth = if zero { "zero" } else { "minus_one" };
+    let range = if zero { "[0, 1]" } else { "[−1, 1]" };
+    let near = dice.pick(&[0.5, 1.0, 2.0]);
+    let far = dice.pick(&[5.0, 10.0, 20.0, 50.0, 100.0]);
+    let (zz, zw) = if zero {
+        (far / (near - far), far * near / (near - far))
+    } else {
+        ((far + near) / (near - far), 2.0 * far * near / (near - far))
+    };
+    if level < 3 {
+        let fov = Angle(if level == 1 {
+            90
+        } else {
+            dice.pick(&[60, 90, 120])
+        });
+        let aspect = if level == 1 {
+            dice.pick(&[1.0, 2.0])
+        } else {
+            dice.pick(&[1.0, 2.0, 1.5, 0.5])
+        };
+        let (c, s) = Angle(fov.0 / 2).cos_sin();
+        let cot = c / s;
+        let m = DMat4::from_cols(
+            DVec4::new(cot / aspect, 0.0, 0.0, 0.0),
+            DVec4::new(0.0, cot, 0.0, 0.0),
+            DVec4::new(0.0, 0.0, zz, -1.0),
+            DVec4::new(0.0, 0.0, zw, 0.0),
+        );
+        return Practice::matrix(
+            State::editor(vec![
+                ("kind", State::text("perspective")),
+                ("fov", State::text(fov.field(unit))),
+                ("aspect", State::text(typed(aspect))),
+                ("near", State::text(typed(near))),
+                ("far", State::text(typed(far))),
+                ("depth", State::text(depth)),
+            ]),
+            crate::say!("Write the 4×4 perspective projection matrix for a vertical field of view {0}, aspect {1}, near {2} and far {3}, with depth in {4}.", fov.shown(unit), shown(aspect), shown(near), shown(far), range),
+            m,
+        );
+    }
+    let (l, r) = (dice.int(-4, 0) as f64, dice.int(1, 4) as f64);
+    let (b, t) = (dice.int(-3, 0) as f64, dice.int(1, 3) as f64);
+    let (ozz, ozw) = if zero {
+        (-1.0 / (far - near), -near / (far - near))
+    } else {
+        (-2.0 / (far - near), -(far + near) / (far - near))
+    };
+    let m = DMat4::from_cols(
+        DVec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
+        DVec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
+        DVec4::new(0.0, 0.0, ozz, 0.0),
+        DVec4::new(-(r + l) / (r - l), -(t + b) / (t - b), ozw, 1.0),
+    );
+    Practice::matrix(
+        State::editor(vec![
+            ("kind", State::text("orthographic")),
+            ("left", State::text(typed(l))),
+            ("right", State::text(typed(r))),
+            ("bottom", State::text(typed(b))),
+            ("top", State::text(typed(t))),
+            ("near", State::text(typed(near))),
+            ("far", State::text(typed(far))),
+            ("depth", State::text(depth)),
+        ]),
+        crate::say!("Write the 4×4 orthographic projection matrix of the box left {0}, right {1}, bottom {2}, top {3}, near {4}, far {5}, with depth in {6}.", shown(l), shown(r), shown(b), shown(t), shown(near), shown(far), range),
+        m,
+    )
+}
