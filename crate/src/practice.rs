@@ -36,6 +36,7 @@ pub const PANELS: &[&str] = &[
     "rodrigues",
     "chain",
     "inverse",
+    "decompose",
     "convert",
     "algebra",
     "mean",
@@ -352,6 +353,9 @@ pub struct Practice {
     pub state: State,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
+    /// The result the answer is checked against, when it is not the panel's first (the label
+    /// of a decomposition's factor).
+    pub label: Option<&'static str>,
 }
 
 impl Practice {
@@ -361,7 +365,14 @@ impl Practice {
             state,
             statement,
             answer: rows(&m).iter().map(|r| r.to_vec()).collect(),
+            label: None,
         }
+    }
+
+    /// Checked against the result labelled `label`.
+    pub fn of(mut self, label: &'static str) -> Practice {
+        self.label = Some(label);
+        self
     }
 }
 
@@ -375,6 +386,9 @@ pub struct Exercise {
     pub state: String,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
+    /// The result the answer is checked against (the checker's `label`); none: the first.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
     /// The answer as the page shows it with exact forms (`√3/2`), for the answer sheet.
     pub shown: Vec<Vec<String>>,
 }
@@ -416,6 +430,7 @@ pub fn exercise(
             .map(|r| r.iter().map(|&x| EXACT.text(x)).collect())
             .collect(),
         answer: p.answer,
+        label: p.label.map(String::from),
     })
 }
 
@@ -465,6 +480,7 @@ fn draw(
         "inverse" => inverse::practice(level, d, unit),
         "convert" => conversions::practice(level, d, unit),
         "algebra" => quaternion::practice(level, d),
+        "decompose" => crate::transformations::decompose::practice(level, d, unit),
         #[cfg(feature = "extra")]
         "mean" => crate::rotations::mean::practice(level, d, wxyz),
         #[cfg(feature = "extra")]

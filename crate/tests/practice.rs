@@ -21,7 +21,19 @@ const SEEDS: u32 = 1000;
 
 /// The panel's first result, row by row (a quaternion as x, y, z, w).
 fn first(d: &Derivation) -> Vec<Vec<f64>> {
-    match &d.results[0].value {
+    rows_of(&d.results[0].value)
+}
+
+/// The result an exercise is checked against: its label's, else the first.
+fn asked(d: &Derivation, label: &Option<String>) -> Vec<Vec<f64>> {
+    match label {
+        Some(l) => rows_of(d.result(l).unwrap_or_else(|| panic!("no result {l}"))),
+        None => first(d),
+    }
+}
+
+fn rows_of(v: &Shown) -> Vec<Vec<f64>> {
+    match v {
         Shown::Matrix { rows, .. } => rows.clone(),
         Shown::Quaternion { xyzw, .. } => vec![xyzw.to_vec()],
         Shown::Vector { values, .. } => values.iter().map(|&v| vec![v]).collect(),
@@ -76,7 +88,7 @@ fn every_exercise_computes_to_its_answer_with_an_exact_form() {
                 let e = exercise(panel, level, seed, AngleUnit::Deg, false).unwrap();
                 let state: Value = serde_json::from_str(&e.state).unwrap();
                 let d = computed(panel, &state, "deg");
-                let got = first(&d);
+                let got = asked(&d, &e.label);
                 let want = &e.answer;
                 let said = e.statement.text();
                 assert_eq!(got.len(), want.len(), "{panel} {level} {seed}: {said}");
@@ -127,7 +139,11 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
                 let r = exercise(panel, level, seed, AngleUnit::Rad, false).unwrap();
                 assert_eq!(r.answer, a.answer, "{panel} {level} {seed}");
                 let d = computed(panel, &serde_json::from_str(&r.state).unwrap(), "rad");
-                for (g, w) in first(&d).iter().flatten().zip(r.answer.iter().flatten()) {
+                for (g, w) in asked(&d, &r.label)
+                    .iter()
+                    .flatten()
+                    .zip(r.answer.iter().flatten())
+                {
                     assert!(
                         (g - w).abs() <= 64.0 * f64::EPSILON * w.abs().max(1.0),
                         "{panel} {level} {seed} in radians: {}: {:?} vs {:?}",
@@ -153,7 +169,7 @@ fn a_bad_level_or_panel_is_refused_by_name() {
         let e = exercise("rotate", level, 1, AngleUnit::Deg, false).unwrap_err();
         assert_eq!(e.field, "level");
     }
-    let e = exercise("decompose", 1, 1, AngleUnit::Deg, false).unwrap_err();
+    let e = exercise("interpolate", 1, 1, AngleUnit::Deg, false).unwrap_err();
     assert_eq!(e.field, "panel");
     assert!(
         SCHEMA

@@ -14,6 +14,7 @@ const transpose = (rows) => rows[0].map((_, j) => rows.map((r) => r[j]));
 const typed = (rows) => rows.map((r) => r.map((x) => String(x)).join(' ')).join('\n');
 const first = (d) => {
   const v = d.results[0].value;
+  if (v.kind === 'vector') return v.values.map((x) => [x]);
   return v.kind === 'matrix' ? v.rows : [v.xyzw];
 };
 const options = { angle_unit: 'deg', exact: true };
@@ -31,6 +32,7 @@ const PANELS = {
   arbitrary_axis: [2, 'degrees as radians', (e, s) => inRadians('arbitrary_axis', s.editor), /read as radians/],
   rodrigues: [1, 'degrees as radians', (e, s) => inRadians('rodrigues', s.editor), /read as radians/],
   chain: [2, 'order reversed', (e, s) => first(compute({ operation: { op: 'chain', items: [...s.editor.items].reverse().map((it) => ({ op: it.op, ...it.values })) }, options, points: [] })), /order is reversed/],
+  decompose: [2, 'transposed', (e) => transpose(e.answer), /transposed/],
   inverse: [1, 'transposed', (e) => transpose(e.answer), /transposed/],
   convert: [1, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
   mean: [3, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
@@ -58,7 +60,7 @@ for (const [panel, [level, mistake, wrong, named]] of Object.entries(PANELS)) {
     await shown(page).getByTestId('practice').click();
     const box = shown(page).getByTestId('practice-box');
     await expect(box).toHaveAttribute('data-seed', /^\d+$/);
-    await expect(shown(page).getByTestId('practice-statement')).toContainText('Write');
+    await expect(shown(page).getByTestId('practice-statement')).toContainText(/write/i);
     await expect(shown(page).locator('form.inputs')).toBeHidden();
     await expect(shown(page).getByTestId('result-main')).toBeHidden();
     const seed = Number(await box.getAttribute('data-seed'));

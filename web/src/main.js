@@ -219,7 +219,9 @@ function check(panel, answer) {
     return;
   }
   try {
-    panel.renderVerdict(extra.checkAnswer({ half: last.half, request: last.request, answer }));
+    // An exercise may ask for another result than the first (a decomposition's factor).
+    const label = panel.practising && panel.practice.exercise ? panel.practice.exercise.label : undefined;
+    panel.renderVerdict(extra.checkAnswer({ half: last.half, request: last.request, answer, ...(label ? { label } : {}) }));
   } catch (err) {
     panel.renderVerdict(err && err.message ? err : { message: String(err) });
   }

@@ -334,6 +334,7 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
         q = q.map(|x| -x);
     }
     Practice {
+        label: None,
         state: State::editor(vec![
             ("a", State::text(rows_text(&a))),
             ("b", State::text(rows_text(&bs))),

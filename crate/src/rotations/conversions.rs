@@ -1005,6 +1005,7 @@ pub fn practice(
         )
     };
     Practice {
+        label: None,
         state,
         statement,
         answer: vec![q.to_vec()],

@@ -248,6 +248,7 @@ pub fn practice(
     let list: Vec<String> = turns.iter().map(|&q| quaternion_exact(q, wxyz)).collect();
     let order = if wxyz { "w, x, y, z" } else { "x, y, z, w" };
     Practice {
+        label: None,
         state: State::editor(vec![
             ("quats", State::text(rows_text(&ordered))),
             ("weights", State::text("")),

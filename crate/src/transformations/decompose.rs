@@ -199,3 +199,88 @@ impl Transformation for Decompose {
         Ok(())
     }
 }
+
+/// Exercises on M = T·R·H·S: 1 M = T(d)·S(s), asked for s; 2 M = T(d)·R(θ)·S(s) about a
+/// coordinate axis, asked for R; 3 with a shear, M = T(d)·Rz(θ)·H·S(s), asked for H. The matrix
+/// is written from the factors' closed forms; the answer is the factor asked for (the result of
+/// that label).
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: crate::text::input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{elementary, translation, Angle, Practice, State};
+    let _ = unit;
+    let d = dice.ints3(-4, 4).map(|k| k as f64);
+    let s = [0, 1, 2].map(|_| dice.pick(&[0.5, 1.0, 2.0, 3.0, 4.0]));
+    let k = dice.below(3) as usize;
+    let theta = Angle(dice.standard());
+    let (c, sn) = theta.cos_sin();
+    let r = if level == 1 {
+        DMat4::IDENTITY
+    } else {
+        elementary(if level == 3 { 2 } else { k }, c, sn)
+    };
+    let h = if level == 3 {
+        let mut h = DMat4::IDENTITY;
+        h.col_mut(1)[0] = dice.pick(&[0.5, 1.0, 2.0, -1.0, -0.5]);
+        if dice.coin() {
+            h.col_mut(2)[1] = dice.pick(&[1.0, -1.0, 0.5]);
+        }
+        h
+    } else {
+        DMat4::IDENTITY
+    };
+    let m = translation(d) * r * h * DMat4::from_scale(DVec3::from_array(s));
+    let entries: Vec<State> = rows(&m)
+        .iter()
+        .map(|row| {
+            State::List(
+                row.iter()
+                    .map(|&x| State::text(crate::practice::typed_exact(x)))
+                    .collect(),
+            )
+        })
+        .collect();
+    let state = State::editor(vec![
+        ("op", State::text("matrix")),
+        (
+            "values",
+            State::Object(vec![("rows", State::List(entries))]),
+        ),
+    ]);
+    let shown =
+        crate::practice::rows_text(&rows(&m).iter().map(|r| r.to_vec()).collect::<Vec<_>>())
+            .replace('\n', "; ");
+    let three = |m: &DMat4| rows3(m).iter().map(|r| r.to_vec()).collect::<Vec<_>>();
+    let (statement, label, answer) = match level {
+        1 => (
+            crate::say!("M = T·S with M = [{0}]: write the scale factors s.", shown),
+            "s",
+            s.iter().map(|&x| vec![x]).collect(),
+        ),
+        2 => (
+            crate::say!(
+                "M = T·R·S with M = [{0}]: write the rotation R (3×3).",
+                shown
+            ),
+            "R",
+            three(&r),
+        ),
+        _ => (
+            crate::say!(
+                "M = T·R·H·S with M = [{0}]: write the shear H (3×3, unit upper triangular).",
+                shown
+            ),
+            "H",
+            three(&h),
+        ),
+    };
+    Practice {
+        label: None,
+        state,
+        statement,
+        answer,
+    }
+    .of(label)
+}

@@ -171,9 +171,10 @@ impl Transformation for Inverse<'_> {
     }
 }
 
-/// Exercises: 1 the inverse of a translation, T(−d); 2 of Rx, Ry or Rz, Rᵀ; 3 of a rotation
-/// about a pivot, [Rᵀ | −Rᵀt], or of a scale about a fixed point. The answers are written from
-/// the inverse's closed form (T(−d), R(−θ), T(pf)·R(−θ)·T(−pf), T(pf)·S(1/s)·T(−pf)).
+/// Exercises: 1 the inverse of a translation, T(−d); 2 of Rx, Ry or Rz, Rᵀ; 3 of a chain
+/// (compose, then invert: the factors reversed), of a rotation about a pivot, [Rᵀ | −Rᵀt], or of a
+/// scale about a fixed point. The answers are written from the inverse's closed form (T(−d),
+/// R(−θ), T(−d)·R(−θ), T(pf)·R(−θ)·T(−pf), T(pf)·S(1/s)·T(−pf)).
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
@@ -217,6 +218,36 @@ pub fn practice(
                     theta.shown(unit)
                 ),
                 elementary(k, c, -s),
+            )
+        }
+        // Compose, then invert: (Rk(θ)·T(d))⁻¹ = T(−d)·Rk(−θ), the factors reversed.
+        _ if dice.below(3) == 0 => {
+            let d = dice.ints3(-3, 3).map(|k| k as f64);
+            let k = dice.below(3) as usize;
+            let letter = ["x", "y", "z"][k];
+            let chain = State::Object(vec![(
+                "items",
+                State::List(vec![
+                    State::Object(vec![
+                        ("op", State::text("translate")),
+                        ("values", State::Object(vec![("d", State::vec3(d))])),
+                    ]),
+                    State::Object(vec![
+                        ("op", State::text("rotate")),
+                        (
+                            "values",
+                            State::Object(vec![
+                                ("axis", State::text(letter)),
+                                ("angle", State::text(theta.field(unit))),
+                            ]),
+                        ),
+                    ]),
+                ]),
+            )]);
+            Practice::matrix(
+                State::editor(vec![("op", State::text("chain")), ("values", chain)]),
+                crate::say!("Write the inverse of the chain: first translate by d = {0}, then rotate by R{1}({2}).", tuple(&d), letter, theta.shown(unit)),
+                translation(d.map(|x| -x)) * elementary(k, c, -s),
             )
         }
         _ if dice.coin() => {
