@@ -32,6 +32,13 @@ pub enum CheckRequest {
         label: Option<String>,
         answer: String,
     },
+    /// The interpolation panel: checked against one of its results (LERP's, SLERP's or SQUAD's
+    /// q, or their Euler angles).
+    Interpolation {
+        request: operation::InterpolationRequest,
+        label: Option<String>,
+        answer: String,
+    },
 }
 
 /// The fields of a check, for either half's request.
@@ -45,7 +52,7 @@ struct Fields<R> {
 
 impl operation::Tagged for CheckRequest {
     const TAG: &'static str = "half";
-    const VARIANTS: &'static [&'static str] = &["transform", "rotation"];
+    const VARIANTS: &'static [&'static str] = &["transform", "rotation", "interpolation"];
 
     fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
         Ok(match tag {
@@ -60,6 +67,14 @@ impl operation::Tagged for CheckRequest {
             "rotation" => {
                 let f: Fields<RotationRequest> = operation::fields(m)?;
                 CheckRequest::Rotation {
+                    request: f.request,
+                    label: f.label,
+                    answer: f.answer,
+                }
+            }
+            "interpolation" => {
+                let f: Fields<operation::InterpolationRequest> = operation::fields(m)?;
+                CheckRequest::Interpolation {
                     request: f.request,
                     label: f.label,
                     answer: f.answer,
@@ -474,6 +489,39 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
     out
 }
 
+/// Candidate results of likely mistakes at the interpolation panel: the conjugate of a
+/// quaternion, and another method's result than the one asked for (LERP's for SLERP's …).
+fn interpolation_mistakes(
+    req: &operation::InterpolationRequest,
+    label: &Option<String>,
+    value: &Value,
+) -> Vec<(Sentence, Vec<f64>)> {
+    let mut out = Vec::new();
+    if let Value::Quaternion { xyzw, order, .. } = value {
+        let c = quaternion::conjugate(DQuat::from_array(*xyzw));
+        out.push((
+            "That is the conjugate q*: the inverse rotation".into(),
+            in_order(c, order),
+        ));
+    }
+    if let Ok(i) = operation::compute_interpolation(req) {
+        let (_, shape) = numbers(value);
+        for r in &i.derivation.results {
+            if Some(&r.label) == label.as_ref() || numbers(&r.value).1 != shape {
+                continue;
+            }
+            out.push((
+                say!(
+                    "That is {0}, another method than the one asked for",
+                    result_name(&r.label)
+                ),
+                numbers(&r.value).0,
+            ));
+        }
+    }
+    out
+}
+
 fn verdict(kind: Kind, message: impl Into<Sentence>, format: Detected) -> Verdict {
     Verdict {
         kind,
@@ -505,6 +553,16 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
             answer,
         } => (
             operation::compute_rotation(request)?,
+            label,
+            answer,
+            request.options.angle_unit,
+        ),
+        CheckRequest::Interpolation {
+            request,
+            label,
+            answer,
+        } => (
+            operation::compute_interpolation(request)?.derivation,
             label,
             answer,
             request.options.angle_unit,
@@ -575,6 +633,12 @@ fn result_name(label: &str) -> Sentence {
         "M" => "the matrix M".into(),
         "\\theta" => "the angle θ".into(),
         "\\mathbf{r}" => "the rotation vector r".into(),
+        "q_{\\text{lerp}}" => "LERP's q".into(),
+        "q_{\\text{slerp}}" => "SLERP's q".into(),
+        "q_{\\text{squad}}" => "SQUAD's q".into(),
+        "\\theta_{\\text{lerp}}" => "LERP's Euler angles".into(),
+        "\\theta_{\\text{slerp}}" => "SLERP's Euler angles".into(),
+        "\\theta_{\\text{squad}}" => "SQUAD's Euler angles".into(),
         l if l.starts_with("(\\theta") => "the Euler angles".into(),
         l => say!("the result {0}", l),
     }
@@ -587,6 +651,7 @@ impl CheckRequest {
         match self {
             CheckRequest::Transform { request, .. } => &request.options,
             CheckRequest::Rotation { request, .. } => &request.options,
+            CheckRequest::Interpolation { request, .. } => &request.options,
         }
     }
 }
@@ -650,13 +715,17 @@ fn judge(
             return Ok(verdict(Kind::Equivalent, message, f));
         }
     }
-    if let (Value::Vector { .. }, CheckRequest::Rotation { request, .. }) = (value, req) {
+    if let (
+        Value::Vector { .. },
+        CheckRequest::Rotation { .. } | CheckRequest::Interpolation { .. },
+    ) = (value, req)
+    {
         // Euler angles may differ by whole turns.
         let wrapped: Vec<f64> = got
             .iter()
             .zip(&want)
             .map(|(g, w)| {
-                let turn = if request.options.angle_unit == AngleUnit::Deg {
+                let turn = if req.options().angle_unit == AngleUnit::Deg {
                     360.0
                 } else {
                     std::f64::consts::TAU
@@ -676,6 +745,9 @@ fn judge(
         _ if !mistakes => Vec::new(),
         CheckRequest::Transform { request, .. } => transform_mistakes(request, &want, shape),
         CheckRequest::Rotation { request, .. } => rotation_mistakes(request, value),
+        CheckRequest::Interpolation { request, label, .. } => {
+            interpolation_mistakes(request, label, value)
+        }
     };
     for (why, v) in candidates {
         let v = if v.len() == 16 && want.len() == 9 {

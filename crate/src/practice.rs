@@ -41,6 +41,7 @@ pub const PANELS: &[&str] = &[
     "algebra",
     "mean",
     "align",
+    "interpolate",
     "look_at",
     "projection",
 ];
@@ -279,6 +280,7 @@ pub fn translation(d: [f64; 3]) -> DMat4 {
 #[derive(Clone, Debug, PartialEq)]
 pub enum State {
     Text(String),
+    Bool(bool),
     List(Vec<State>),
     Object(Vec<(&'static str, State)>),
 }
@@ -321,6 +323,7 @@ impl State {
                 }
                 out.push('"');
             }
+            State::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
             State::List(xs) => {
                 out.push('[');
                 for (k, x) in xs.iter().enumerate() {
@@ -481,6 +484,7 @@ fn draw(
         "convert" => conversions::practice(level, d, unit),
         "algebra" => quaternion::practice(level, d),
         "decompose" => crate::transformations::decompose::practice(level, d, unit),
+        "interpolate" => crate::rotations::interpolation::practice(level, d, unit),
         #[cfg(feature = "extra")]
         "mean" => crate::rotations::mean::practice(level, d, wxyz),
         #[cfg(feature = "extra")]

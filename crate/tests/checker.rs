@@ -218,3 +218,27 @@ test_everywhere! {
         assert!(m.contains("Hamilton's q·q′"), "{m}");
     }
 }
+
+test_everywhere! {
+    /// The interpolation panel's results can be checked: SLERP halfway from no turn to 120°
+    /// about z is the turn by 60°; its conjugate and LERP's q at t = 1/4 (not SLERP's) are named.
+    fn interpolation_answers_are_checked_against_the_result_asked_for() {
+        let key = |deg: &str| json!({ "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": deg });
+        let req = |t: &str| json!({ "operation": { "keys": [key("0"), key("120")], "t": t } });
+        let check = |t: &str, label: &str, answer: &str| verdict(json!({ "half": "interpolation", "request": req(t), "label": label, "answer": answer }));
+        assert_eq!(check("0.5", "q_{\\text{slerp}}", "0 0 1/2 sqrt(3)/2").0, Kind::Correct);
+        let (k, m) = check("0.5", "q_{\\text{slerp}}", "0 0 -1/2 sqrt(3)/2");
+        assert_eq!(k, Kind::Mistake);
+        assert!(m.contains("conjugate"), "{m}");
+        // At t = 1/4 LERP's q is not SLERP's (LERP does not turn at constant speed).
+        let lerp = {
+            let (s, c) = (0.25f64 * 3f64.sqrt() / 2.0, 0.75 + 0.25 * 0.5);
+            let n = (s * s + c * c).sqrt();
+            format!("0 0 {} {}", s / n, c / n)
+        };
+        let (k, m) = check("0.25", "q_{\\text{slerp}}", &lerp);
+        assert_eq!(k, Kind::Mistake, "{m}");
+        assert!(m.contains("LERP's q"), "{m}");
+        assert_eq!(check("0.5", "\\theta_{\\text{slerp}}", "60 0 0").0, Kind::Correct);
+    }
+}

@@ -137,7 +137,18 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
                 states.insert(a.state.clone());
                 // In radians: pi/3 where degrees have 60; the same answer.
                 let r = exercise(panel, level, seed, AngleUnit::Rad, false).unwrap();
-                assert_eq!(r.answer, a.answer, "{panel} {level} {seed}");
+                // The same answer, except angles asked for, which are in the unit.
+                if r.label.as_deref().is_some_and(|l| l.starts_with("\\theta")) {
+                    let deg: Vec<f64> = r.answer.iter().flatten().map(|x| x.to_degrees()).collect();
+                    assert!(
+                        deg.iter()
+                            .zip(a.answer.iter().flatten())
+                            .all(|(x, y)| (x - y).abs() < 1e-9),
+                        "{panel} {level} {seed}"
+                    );
+                } else {
+                    assert_eq!(r.answer, a.answer, "{panel} {level} {seed}");
+                }
                 let d = computed(panel, &serde_json::from_str(&r.state).unwrap(), "rad");
                 for (g, w) in asked(&d, &r.label)
                     .iter()
@@ -169,7 +180,7 @@ fn a_bad_level_or_panel_is_refused_by_name() {
         let e = exercise("rotate", level, 1, AngleUnit::Deg, false).unwrap_err();
         assert_eq!(e.field, "level");
     }
-    let e = exercise("interpolate", 1, 1, AngleUnit::Deg, false).unwrap_err();
+    let e = exercise("nowhere", 1, 1, AngleUnit::Deg, false).unwrap_err();
     assert_eq!(e.field, "panel");
     assert!(
         SCHEMA

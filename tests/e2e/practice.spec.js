@@ -37,6 +37,7 @@ const PANELS = {
   convert: [1, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
   mean: [3, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
   align: [2, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
+  interpolate: [1, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
   look_at: [2, 'transposed', (e) => transpose(e.answer), /transposed/],
   projection: [2, 'transposed', (e) => transpose(e.answer), /transposed/],
   algebra: [1, 'order reversed', (e, s) => first(computeRotation({ operation: { op: 'algebra', kind: 'product', p: s.editor.q, q: s.editor.p }, options })), /other order/],

@@ -110,7 +110,7 @@ export class Panel {
     this.statement = el('p', { class: 'print-statement', 'data-testid': 'print-statement' });
     this.section.append(form, this.statement, this.panelError, this.output);
     if (spec.points || this.half === 'interpolation') this.section.append(this.viewControl());
-    if (this.half !== 'interpolation') this.section.append(this.checker());
+    this.section.append(this.checker());
   }
 
   /** The controller's handlers: edit(panel), example(panel, state), check(panel, answer) →
@@ -201,6 +201,8 @@ export class Panel {
       const charts = el('div', { class: 'charts' });
       charts.append(chart(curves, 'angle', t('Angle turned from keyframe 1'), '°', now), chart(curves, 'speed', t('Angular speed'), t('°/unit t'), now), legend(curves));
       showDerivation(this.output, d, this.copyActions(), { before: [charts] });
+      if (this.practice) this.practice.apply();
+      this.runCheck();
       return;
     }
     if (this.view) this.view.update(viewData(d));

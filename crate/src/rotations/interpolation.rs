@@ -1257,3 +1257,136 @@ impl Samples {
         Ok(())
     }
 }
+
+/// Exercises: 1 SLERP between no turn and a turn about a coordinate axis, at t = 1/3, 1/2, 2/3 or
+/// 3/4; 2 the same between quaternion keyframes about a direction of whole length such as
+/// (1, 2, 2)/3; 3 the lecture's pipeline, Euler → quaternion → SLERP → Euler, asked for the
+/// ZYX angles at t. Between two turns about one axis SLERP turns at constant speed, so q(t) is
+/// the turn by t·θ: written from the table.
+pub fn practice(
+    level: u8,
+    dice: &mut crate::practice::Dice,
+    unit: input::AngleUnit,
+) -> crate::practice::Practice {
+    use crate::practice::{
+        quaternion_exact, tuple, turn, typed_exact, whole_direction, Angle, Practice, State,
+    };
+    // (θ, t as typed, t·θ): t·θ/2 in the table, θ ≤ 180° (the shortest way is this one).
+    let (theta, t_text, turned) = dice.pick(&[
+        (120, "0.5", 60),
+        (180, "0.5", 90),
+        (180, "1/3", 60),
+        (180, "2/3", 120),
+        (90, "2/3", 60),
+        (120, "0.75", 90),
+    ]);
+    let keys = |a: State, b: State| State::List(vec![a, b]);
+    let state = |keys: State| {
+        State::editor(vec![
+            ("keys", keys),
+            ("t", State::text(t_text)),
+            ("sequence", State::text("ZYX")),
+            ("shortest", State::Bool(true)),
+        ])
+    };
+    match level {
+        1 | 2 => {
+            let (axis, n) = if level == 1 {
+                let mut a = [0.0; 3];
+                a[dice.below(3) as usize] = if dice.coin() { -1.0 } else { 1.0 };
+                (a, 1.0)
+            } else {
+                whole_direction(dice)
+            };
+            let u = axis.map(|x| x / n);
+            let q = turn(u, turned);
+            let (st, said) = if level == 1 {
+                let key = |deg: i64| {
+                    State::Object(vec![
+                        ("kind", State::text("axis_angle")),
+                        (
+                            "values",
+                            State::Object(vec![
+                                ("axis", State::vec3(axis)),
+                                ("angle", State::text(Angle(deg).field(unit))),
+                            ]),
+                        ),
+                    ])
+                };
+                (
+                    state(keys(key(0), key(theta))),
+                    crate::say!("Write the SLERP q(t) at t = {0} between the keyframes: no turn, and a turn by {1} about the axis {2} (x, y, z, w).", t_text, Angle(theta).shown(unit), tuple(&axis)),
+                )
+            } else {
+                let q2 = turn(u, theta);
+                let key = |q: [f64; 4]| {
+                    State::Object(vec![
+                        ("kind", State::text("quaternion")),
+                        (
+                            "values",
+                            State::Object(vec![(
+                                "q",
+                                State::List(
+                                    q.iter().map(|&x| State::text(typed_exact(x))).collect(),
+                                ),
+                            )]),
+                        ),
+                    ])
+                };
+                (
+                    state(keys(key([0.0, 0.0, 0.0, 1.0]), key(q2))),
+                    crate::say!("Write the SLERP q(t) at t = {0} between q₁ = [0, 0, 0, 1] and q₂ = {1} (x, y, z, w).", t_text, quaternion_exact(q2, false)),
+                )
+            };
+            Practice {
+                label: None,
+                state: st,
+                statement: said,
+                answer: vec![q.to_vec()],
+            }
+            .of("q_{\\text{slerp}}")
+        }
+        _ => {
+            // ZYX: the first angle turns about z, the second about y, the third about x; a turn
+            // about y stays below 90° (no gimbal lock).
+            let k = if turned == 60 {
+                dice.below(3) as usize
+            } else {
+                dice.pick(&[0usize, 2])
+            };
+            let mut end = [0i64; 3];
+            end[k] = theta;
+            let mut mid = [0i64; 3];
+            mid[k] = turned;
+            let key = |a: [i64; 3]| {
+                State::Object(vec![
+                    ("kind", State::text("euler")),
+                    (
+                        "values",
+                        State::Object(vec![(
+                            "angles",
+                            State::List(
+                                a.iter()
+                                    .map(|&d| State::text(Angle(d).field(unit)))
+                                    .collect(),
+                            ),
+                        )]),
+                    ),
+                ])
+            };
+            let shown = |a: [i64; 3]| {
+                let parts: Vec<String> = a.iter().map(|&d| Angle(d).shown(unit)).collect();
+                format!("({})", parts.join(", "))
+            };
+            let answer = mid.map(|d| unit.from_radians((d as f64).to_radians()));
+            let exact_deg = mid.map(|d| d as f64);
+            Practice {
+                label: None,
+                state: state(keys(key([0, 0, 0]), key(end))),
+                statement: crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text),
+                answer: if unit == input::AngleUnit::Deg { exact_deg.iter().map(|&x| vec![x]).collect() } else { answer.iter().map(|&x| vec![x]).collect() },
+            }
+            .of("\\theta_{\\text{slerp}}")
+        }
+    }
+}
