@@ -6,8 +6,7 @@ import init, * as core from '../pkg-lite/xform3d.js';
 import { el, exportRows } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { PANELS, GROUPS, CONVENTIONS, PRACTICE_LEVELS, panelTitle } from './operations.js';
-import { newSeed, readPracticeParam } from './practice.js';
+import { PANELS, GROUPS, CONVENTIONS, PRACTICE, PRACTICE_LEVELS, panelTitle } from './operations.js';
 import { Panel } from './panel.js';
 import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
 import { t, initialLanguage, setLanguage, onLanguage, language, LANGUAGES, glossary, loadCatalogue } from './i18n.js';
@@ -236,16 +235,19 @@ async function exerciseFor(panel, level, seed) {
 
 /** Practice mode on or off: on, a new exercise (or `open`'s) loaded into the panel's inputs,
  * which are kept aside until practice ends. */
-function practiceMode(panel, on, open) {
+async function practiceMode(panel, on, open) {
   if (on) {
+    const view = await panel.practiceView();
     if (!panel.practising) {
       panel.beforePractice = panel.getState();
       panel.practising = true;
     }
-    panel.practice.open();
-    const { level, seed } = open || { level: Number(panel.practice.level.value) || 1, seed: newSeed() };
-    return panel.practice.start(level, seed);
+    view.open();
+    const { newSeed } = await import('./practice.js');
+    const { level, seed } = open || { level: Number(view.level.value) || 1, seed: newSeed() };
+    return view.start(level, seed);
   }
+  if (!panel.practice) return undefined;
   panel.practising = false;
   panel.practice.close();
   if (panel.beforePractice) {
@@ -258,7 +260,20 @@ function practiceMode(panel, on, open) {
   panel.beforePractice = null;
   panel.answer.value = '';
   update(panel);
-  return Promise.resolve();
+  return undefined;
+}
+
+/** A practice link's exercise (`level-seed`), or a new one with a notice when it is damaged. */
+async function openPractice(panel, param) {
+  const { readPracticeParam } = await import('./practice.js');
+  let open;
+  try {
+    open = readPracticeParam(param, PRACTICE_LEVELS);
+    notice('');
+  } catch (err) {
+    notice(t('This exercise link could not be read ({0}), so a new exercise is shown.', err.message));
+  }
+  return practiceMode(panel, true, open);
 }
 
 const HANDLERS = {
@@ -273,7 +288,7 @@ const HANDLERS = {
   },
   exercise: exerciseFor,
   practiceLink: (panel, level, seed) => new URL(`#${panel.id}?practice=${level}-${seed}`, location.href).href,
-  practiceMode,
+  practiceMode: (panel, on) => practiceMode(panel, on).catch((err) => panel.renderError(extraFailed(err))),
   example: (panel, state) => {
     panel.setState(state);
     update(panel);
@@ -459,20 +474,12 @@ function applyHash() {
   }
   if (parsed.practice !== undefined) {
     const panel = panelFor(parsed.panel);
-    if (!panel || !panel.practice) {
+    if (!panel || !PRACTICE.has(panel.id)) {
       notice(t('This link could not be read ({0}), so the defaults are shown.', t('there is no practice on “{0}”', String(parsed.panel).slice(0, 40))));
       return;
     }
     history.replaceState(null, '', `#${parsed.panel}`);
-    let open;
-    try {
-      open = readPracticeParam(parsed.practice, PRACTICE_LEVELS);
-      notice('');
-    } catch (err) {
-      // A damaged exercise link: a new exercise instead, and why.
-      notice(t('This exercise link could not be read ({0}), so a new exercise is shown.', err.message));
-    }
-    practiceMode(panel, true, open);
+    openPractice(panel, parsed.practice).catch((err) => notice(String(err)));
     return;
   }
   if (!parsed.state) return;

@@ -7,7 +7,6 @@ import { t, say, sayError, withTerms } from './i18n.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor } from './editor.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
 import { EXAMPLES, PRACTICE, PRACTICE_LEVELS, formOf, panelTitle } from './operations.js';
-import { PracticeView } from './practice.js';
 
 /** The editor of a panel's form, by the kind of its field: a list of operations (the chain),
  * one chosen operation (what to invert or decompose), the interpolation's keyframes, or the
@@ -79,16 +78,8 @@ export class Panel {
     this.handlers = NO_HANDLERS;
     this.section = el('section', { class: 'panel', id: `panel-${spec.id}`, 'aria-labelledby': `title-${spec.id}`, hidden: '' });
     this.section.append(el('h2', { id: `title-${spec.id}` }, this.title));
-    if (PRACTICE.has(spec.id)) {
-      // Practice: an exercise of the core's, the inputs hidden, hints step by step (practice.js).
-      this.practice = new PracticeView(this, PRACTICE_LEVELS, {
-        generate: (level, seed) => this.handlers.practise(this, level, seed),
-        exercise: (level, seed) => this.handlers.exercise(this, level, seed),
-        link: (level, seed) => this.handlers.practiceLink(this, level, seed),
-        exit: () => this.handlers.practiceMode(this, false),
-      });
-      this.section.append(this.practice.box);
-    }
+    // Practice (practice.js): built on first use, so that it is not in the first load.
+    this.practice = null;
     // Which lecture example is on the page (named until the inputs are edited).
     this.exampleLoaded = el('span', { class: 'hint', role: 'status', 'data-testid': 'example-loaded' });
     const examples = EXAMPLES[spec.id] || [];
@@ -111,6 +102,22 @@ export class Panel {
     this.section.append(form, this.statement, this.panelError, this.output);
     if (spec.points || this.half === 'interpolation') this.section.append(this.viewControl());
     this.section.append(this.checker());
+  }
+
+  /** The practice box (an exercise of the core's, the inputs hidden, hints step by step), made
+   * and put under the title on first use. */
+  async practiceView() {
+    if (!this.practice) {
+      const { PracticeView } = await import('./practice.js');
+      this.practice = new PracticeView(this, PRACTICE_LEVELS, {
+        generate: (level, seed) => this.handlers.practise(this, level, seed),
+        exercise: (level, seed) => this.handlers.exercise(this, level, seed),
+        link: (level, seed) => this.handlers.practiceLink(this, level, seed),
+        exit: () => this.handlers.practiceMode(this, false),
+      });
+      this.section.querySelector(':scope > h2').after(this.practice.box);
+    }
+    return this.practice;
   }
 
   /** The controller's handlers: edit(panel), example(panel, state), check(panel, answer) →
