@@ -359,6 +359,8 @@ pub struct Practice {
     /// The result the answer is checked against, when it is not the panel's first (the label
     /// of a decomposition's factor).
     pub label: Option<&'static str>,
+    /// A formula of the givens, shown under the statement (a matrix to decompose).
+    pub given: Option<crate::steps::math::Node>,
 }
 
 impl Practice {
@@ -369,7 +371,14 @@ impl Practice {
             statement,
             answer: rows(&m).iter().map(|r| r.to_vec()).collect(),
             label: None,
+            given: None,
         }
+    }
+
+    /// With the formula `given` under the statement.
+    pub fn with_given(mut self, given: crate::steps::math::Node) -> Practice {
+        self.given = Some(given);
+        self
     }
 
     /// Checked against the result labelled `label`.
@@ -392,6 +401,10 @@ pub struct Exercise {
     /// The result the answer is checked against (the checker's `label`); none: the first.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
+    /// The givens as a formula (lines of MathML pieces, as a step's), when the words alone
+    /// would not do (a 4×4 matrix).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub formula: Vec<Vec<String>>,
     /// The answer as the page shows it with exact forms (`√3/2`), for the answer sheet.
     pub shown: Vec<Vec<String>>,
 }
@@ -434,11 +447,15 @@ pub fn exercise(
             .collect(),
         answer: p.answer,
         label: p.label.map(String::from),
+        formula: p
+            .given
+            .map(|g| vec![vec![g.mathml(true)]])
+            .unwrap_or_default(),
     })
 }
 
-/// How the answer sheet shows numbers: exact forms, else 6 decimals.
-const EXACT: crate::text::format::Display = crate::text::format::Display {
+/// How the answer sheet and the givens show numbers: exact forms, else 6 decimals.
+pub const EXACT: crate::text::format::Display = crate::text::format::Display {
     precision: crate::text::format::DEFAULT_PRECISION,
     exact: true,
 };

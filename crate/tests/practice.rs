@@ -102,6 +102,12 @@ fn every_exercise_computes_to_its_answer_with_an_exact_form() {
                     !is_identity(want),
                     "{panel} level {level} seed {seed}: the identity ({said})"
                 );
+                for piece in e.formula.iter().flatten() {
+                    let doc = roxmltree::Document::parse(piece).unwrap_or_else(|err| {
+                        panic!("{panel} {level} {seed}: the givens' MathML: {err}")
+                    });
+                    assert_eq!(doc.root_element().tag_name().name(), "math");
+                }
                 assert!(
                     !d.warnings.iter().any(|w| w.text().contains("gimbal")),
                     "{panel} level {level} seed {seed}: gimbal lock ({said})"

@@ -136,3 +136,28 @@ test('practice in Korean: the exercise is stated in Korean', async ({ browser })
   await expect(shown(page).getByTestId('practice-statement')).toContainText('회전 행렬');
   await context.close();
 });
+
+test('a sheet of 10: the exercises from this one on, the answers on a page of their own', async ({ page }) => {
+  await page.goto('./#decompose?practice=2-40');
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(shown(page).getByTestId('practice-box')).toHaveAttribute('data-seed', '40');
+  // The matrix to decompose is a formula under the statement.
+  await expect(shown(page).locator('[data-testid="practice-given"] math')).toHaveCount(1);
+  await page.evaluate(() => { window.print = () => {}; });
+  await shown(page).getByTestId('practice-sheet').click();
+  const sheet = page.getByTestId('sheet');
+  await expect(sheet.locator('.sheet-questions > li')).toHaveCount(10);
+  await expect(sheet.locator('.sheet-answers > li')).toHaveCount(10);
+  for (let k = 0; k < 10; k++) {
+    const e = practice('decompose', 2, 40 + k, 'deg', 'xyzw');
+    await expect(sheet.locator('.sheet-questions > li').nth(k)).toContainText(`exercise 2-${40 + k}`);
+    await expect(sheet.locator('.sheet-answers > li').nth(k).locator('td')).toHaveText(e.shown.flat());
+  }
+  // On paper: the sheet alone, the answers on the second page.
+  await page.emulateMedia({ media: 'print' });
+  await expect(page.locator('main#panels')).toBeHidden();
+  const pdf = await page.pdf({ format: 'A4' });
+  const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) || []).length;
+  console.log(`practice: the sheet of 10 prints on ${pages} pages`);
+  expect(pages).toBeGreaterThanOrEqual(2);
+});

@@ -2,7 +2,7 @@
 // the panel's own inputs loaded but hidden, the answer checked by the answer checker, the
 // derivation revealed a step at a time, a permalink for the same exercise, a printable sheet of
 // ten with the answers on a separate page, and progress kept in this browser only.
-import { el } from './render.js';
+import { el, formula } from './render.js';
 import { t, say, sayError } from './i18n.js';
 
 const PROGRESS_KEY = 'xform3d.practice';
@@ -72,6 +72,8 @@ export class PracticeView {
     this.label = el('span', { class: 'hint', 'data-testid': 'practice-id' });
     head.append(el('label', { for: id }, t('Practice')), this.level, this.label);
     this.statement = el('p', { class: 'practice-statement', 'data-testid': 'practice-statement', role: 'status' });
+    // The givens as a formula, where the words alone would not do (a matrix to decompose).
+    this.given = el('div', { class: 'practice-given', 'data-testid': 'practice-given' });
     const buttons = el('div', { class: 'practice-buttons' });
     const button = (text, testid, onClick) => {
       const b = el('button', { type: 'button', 'data-testid': testid }, text);
@@ -86,7 +88,7 @@ export class PracticeView {
     button(t('Print a sheet of 10'), 'practice-sheet', () => this.printSheet());
     button(t('Back to the calculator'), 'practice-exit', () => this.actions.exit());
     this.progress = el('p', { class: 'hint', 'data-testid': 'practice-progress' });
-    this.box.append(head, this.statement, buttons, this.progress);
+    this.box.append(head, this.statement, this.given, buttons, this.progress);
     this.showProgress();
   }
 
@@ -104,6 +106,7 @@ export class PracticeView {
       this.box.dataset.level = String(e.level);
       this.box.dataset.seed = String(e.seed);
       this.statement.textContent = say(e.statement);
+      this.given.replaceChildren(...(e.formula && e.formula.length ? [formula(e.formula)] : []));
       this.apply();
     } catch (err) {
       this.statement.textContent = sayError(err);
@@ -204,7 +207,9 @@ export class PracticeView {
     const answers = el('ol', { class: 'sheet-answers' });
     for (const e of list) {
       const q = el('li', {});
-      q.append(el('p', {}, say(e.statement)), el('p', { class: 'hint' }, t('exercise {0}', `${e.level}-${e.seed}`)));
+      q.append(el('p', {}, say(e.statement)));
+      if (e.formula && e.formula.length) q.append(formula(e.formula));
+      q.append(el('p', { class: 'hint' }, t('exercise {0}', `${e.level}-${e.seed}`)));
       questions.append(q);
       const a = el('li', {});
       const table = el('table', { class: 'value' });

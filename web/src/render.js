@@ -125,7 +125,7 @@ function setFormula(holder, formula) {
   }
 }
 
-function formula(f) {
+export function formula(f) {
   // Focusable: a piece wider than a phone scrolls sideways, by keyboard too.
   const holder = el('div', { class: 'math display', tabindex: '0' });
   setFormula(holder, f);

@@ -335,6 +335,7 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
     }
     Practice {
         label: None,
+        given: None,
         state: State::editor(vec![
             ("a", State::text(rows_text(&a))),
             ("b", State::text(rows_text(&bs))),

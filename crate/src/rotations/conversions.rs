@@ -1006,6 +1006,7 @@ pub fn practice(
     };
     Practice {
         label: None,
+        given: None,
         state,
         statement,
         answer: vec![q.to_vec()],

@@ -1340,6 +1340,7 @@ pub fn practice(
             };
             Practice {
                 label: None,
+                given: None,
                 state: st,
                 statement: said,
                 answer: vec![q.to_vec()],
@@ -1382,6 +1383,7 @@ pub fn practice(
             let exact_deg = mid.map(|d| d as f64);
             Practice {
                 label: None,
+                given: None,
                 state: state(keys(key([0, 0, 0]), key(end))),
                 statement: crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text),
                 answer: if unit == input::AngleUnit::Deg { exact_deg.iter().map(|&x| vec![x]).collect() } else { answer.iter().map(|&x| vec![x]).collect() },

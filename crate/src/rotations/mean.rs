@@ -249,6 +249,7 @@ pub fn practice(
     let order = if wxyz { "w, x, y, z" } else { "x, y, z, w" };
     Practice {
         label: None,
+        given: None,
         state: State::editor(vec![
             ("quats", State::text(rows_text(&ordered))),
             ("weights", State::text("")),

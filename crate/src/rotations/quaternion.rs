@@ -652,6 +652,7 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
     };
     Practice {
         label: None,
+        given: None,
         state,
         statement,
         answer: vec![answer.to_vec()],

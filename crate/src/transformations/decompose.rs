@@ -249,28 +249,25 @@ pub fn practice(
             State::Object(vec![("rows", State::List(entries))]),
         ),
     ]);
-    let shown =
-        crate::practice::rows_text(&rows(&m).iter().map(|r| r.to_vec()).collect::<Vec<_>>())
-            .replace('\n', "; ");
+    let given = crate::formula!(
+        "M = #",
+        crate::practice::EXACT.grid(rows(&m).iter().map(|r| &r[..]))
+    );
     let three = |m: &DMat4| rows3(m).iter().map(|r| r.to_vec()).collect::<Vec<_>>();
     let (statement, label, answer) = match level {
         1 => (
-            crate::say!("M = T·S with M = [{0}]: write the scale factors s.", shown),
+            crate::say!("M = T·S, with M below: write the scale factors s."),
             "s",
             s.iter().map(|&x| vec![x]).collect(),
         ),
         2 => (
-            crate::say!(
-                "M = T·R·S with M = [{0}]: write the rotation R (3×3).",
-                shown
-            ),
+            crate::say!("M = T·R·S, with M below: write the rotation R (3×3)."),
             "R",
             three(&r),
         ),
         _ => (
             crate::say!(
-                "M = T·R·H·S with M = [{0}]: write the shear H (3×3, unit upper triangular).",
-                shown
+                "M = T·R·H·S, with M below: write the shear H (3×3, unit upper triangular)."
             ),
             "H",
             three(&h),
@@ -278,9 +275,11 @@ pub fn practice(
     };
     Practice {
         label: None,
+        given: None,
         state,
         statement,
         answer,
     }
     .of(label)
+    .with_given(given)
 }
