@@ -242,3 +242,42 @@ test_everywhere! {
         assert_eq!(check("0.5", "\\theta_{\\text{slerp}}", "60 0 0").0, Kind::Correct);
     }
 }
+
+test_everywhere! {
+    /// A practice exercise's answer, typed in reading order, is judged right by the checker, in
+    /// the wasm build too (the panels whose form is the request's fields as they are).
+    fn practice_answers_are_judged_right() {
+        use xform3d::practice::{exercise, LEVELS};
+        use xform3d::text::input::AngleUnit;
+        let halves = [
+            ("transform", &["translate", "scale", "shear", "rotate", "euler", "pivot", "arbitrary_axis", "rodrigues", "look_at", "projection"][..]),
+            ("rotation", &["convert", "algebra", "mean", "align"][..]),
+        ];
+        let mut judged = 0;
+        for (half, panels) in halves {
+            for panel in panels {
+                for level in 1..=LEVELS {
+                    for seed in [1, 77, 2026] {
+                        let e = exercise(panel, level, seed, AngleUnit::Deg, false).unwrap();
+                        let state: serde_json::Value = serde_json::from_str(&e.state).unwrap();
+                        let mut op = state["editor"].clone();
+                        op.as_object_mut().unwrap().insert("op".into(), json!(panel));
+                        // `op` first, as the page sends it.
+                        let mut first = serde_json::Map::new();
+                        first.insert("op".into(), json!(panel));
+                        for (k, v) in op.as_object().unwrap() {
+                            if k != "op" {
+                                first.insert(k.clone(), v.clone());
+                            }
+                        }
+                        let answer: Vec<String> = e.answer.iter().map(|r| r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(" ")).collect();
+                        let (k, m) = verdict(json!({ "half": half, "request": { "operation": first, "options": { "angle_unit": "deg" } }, "answer": answer.join("\n") }));
+                        assert_eq!(k, Kind::Correct, "{panel} {level} {seed}: {m}");
+                        judged += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(judged, 14 * 3 * 3);
+    }
+}
