@@ -95,6 +95,15 @@ impl Dice {
         self.pick(family)
     }
 
+    /// A coordinate axis as a direction, (1, 0, 0), (0, 1, 0) or (0, 0, 1), negated at random
+    /// where `signed`.
+    pub fn coordinate_axis(&mut self, signed: bool) -> [f64; 3] {
+        let mut a = [0.0; 3];
+        let k = self.below(3) as usize;
+        a[k] = if signed && self.coin() { -1.0 } else { 1.0 };
+        a
+    }
+
     /// Three small integers in lo..=hi, not all 0.
     pub fn ints3(&mut self, lo: i64, hi: i64) -> [i64; 3] {
         loop {

@@ -92,6 +92,8 @@ for (const { id } of PANELS) {
   test(`${id}: axe-core finds no accessibility violation`, async ({ page }) => {
     const calc = new Calculator(page);
     await calc.open(id, { exact: true });
+    // Settled: not dimmed while a computation is pending (a dimmed result has less contrast).
+    await expect(calc.output).not.toHaveClass(/stale/);
     // axe-core is injected through the test harness, not the page, so the CSP stays strict.
     const found = await page.evaluate(async (src) => {
       (0, eval)(src);

@@ -8,7 +8,7 @@ import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
 import { PANELS, GROUPS, CONVENTIONS, PRACTICE, PRACTICE_LEVELS, panelTitle } from './operations.js';
 import { Panel } from './panel.js';
-import { readHash, permalink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
+import { readHash, permalink, shareLink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
 import { t, initialLanguage, setLanguage, onLanguage, language, LANGUAGES, glossary, loadCatalogue } from './i18n.js';
 
 // The conventions bar's store (conventions.js): read here, written only through store.set.
@@ -332,15 +332,7 @@ function buildOptions() {
     // The link is copied, not left in the address bar: a link there would win over later edits
     // at the next reload.
     const url = new URL(permalink(id, { ...panelFor(id).getState(), options, ui, lang: language() }), location.href).href;
-    document.getElementById('copied').textContent = url;
-    let said = t('Link copied');
-    try {
-      await navigator.clipboard.writeText(url);
-    } catch {
-      said = t('Link shown below (copying was refused)');
-    }
-    linkButton.textContent = said;
-    setTimeout(() => { linkButton.textContent = t('Permalink'); }, 2000);
+    await shareLink(url, linkButton, t('Permalink'));
   });
   document.getElementById('reset').addEventListener('click', () => {
     // Undoable: the inputs are kept aside until the page has been reloaded once.

@@ -4,6 +4,7 @@
 // ten with the answers on a separate page, and progress kept in this browser only.
 import { el, formula } from './render.js';
 import { t, say, sayError } from './i18n.js';
+import { shareLink } from './state.js';
 
 const PROGRESS_KEY = 'xform3d.practice';
 const SEED_MAX = 2 ** 32;
@@ -181,16 +182,7 @@ export class PracticeView {
 
   async copyLink() {
     if (!this.exercise) return;
-    const url = this.actions.link(this.exercise.level, this.exercise.seed);
-    document.getElementById('copied').textContent = url;
-    let said = t('Link copied');
-    try {
-      await navigator.clipboard.writeText(url);
-    } catch {
-      said = t('Link shown below (copying was refused)');
-    }
-    this.linkButton.textContent = said;
-    setTimeout(() => { this.linkButton.textContent = t('Copy the link to this exercise'); }, 2000);
+    await shareLink(this.actions.link(this.exercise.level, this.exercise.seed), this.linkButton, t('Copy the link to this exercise'));
   }
 
   /** Ten exercises of this level from this exercise's seed on, then the answers on their own

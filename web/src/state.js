@@ -100,6 +100,20 @@ export function readHash(hash) {
   return { panel, state: JSON.parse(fromBase64Url(m[1])) };
 }
 
+/** Puts a link on the clipboard (and in the "last copied" box, to see it) and says so on the
+ * button for two seconds, then `idle` again. */
+export async function shareLink(url, button, idle) {
+  document.getElementById('copied').textContent = url;
+  let said = t('Link copied');
+  try {
+    await navigator.clipboard.writeText(url);
+  } catch {
+    said = t('Link shown below (copying was refused)');
+  }
+  button.textContent = said;
+  setTimeout(() => { button.textContent = idle; }, 2000);
+}
+
 export function permalink(panel, state) {
   return `#${panel}?s=${toBase64Url(JSON.stringify(state))}`;
 }

@@ -300,8 +300,7 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
             (v.map(|x| x / n), dice.pick(&[90, -90]))
         }
         _ => {
-            let mut a = [0.0; 3];
-            a[dice.below(3) as usize] = 1.0;
+            let a = dice.coordinate_axis(false);
             (a, dice.pick(&[60, 90, 120, -60, -90, -120]))
         }
     };

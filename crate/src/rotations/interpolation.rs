@@ -1292,8 +1292,7 @@ pub fn practice(
     match level {
         1 | 2 => {
             let (axis, n) = if level == 1 {
-                let mut a = [0.0; 3];
-                a[dice.below(3) as usize] = if dice.coin() { -1.0 } else { 1.0 };
+                let a = dice.coordinate_axis(true);
                 (a, 1.0)
             } else {
                 whole_direction(dice)

@@ -212,9 +212,7 @@ pub fn practice(
     wxyz: bool,
 ) -> crate::practice::Practice {
     use crate::practice::{quaternion_exact, rows_text, turn, Practice, State};
-    let k = dice.below(3) as usize;
-    let mut axis = [0.0; 3];
-    axis[k] = if dice.coin() { -1.0 } else { 1.0 };
+    let axis = dice.coordinate_axis(true);
     // (m, δ): the turns' and the mean's half angles all in the table, δ < 180°.
     let (m, delta) = match level {
         2 => dice.pick(&[(90, 30), (120, 60), (60, 60), (90, 90)]),

@@ -201,8 +201,7 @@ pub fn practice(
     use crate::practice::{about, tuple, whole_direction, Angle, Practice, State, FIRST, THIRTIES};
     let (axis, length, theta) = match level {
         1 => {
-            let mut a = [0.0; 3];
-            a[dice.below(3) as usize] = 1.0;
+            let a = dice.coordinate_axis(false);
             (a, 1.0, Angle(dice.pick(FIRST)))
         }
         2 => {

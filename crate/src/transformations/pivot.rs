@@ -167,8 +167,7 @@ pub fn practice(
     let (axis, length, theta) = match level {
         1 => ([0.0, 0.0, 1.0], 1.0, Angle(dice.pick(&[90, 180, 270, -90]))),
         2 => {
-            let mut a = [0.0; 3];
-            a[dice.below(3) as usize] = 1.0;
+            let a = dice.coordinate_axis(false);
             (a, 1.0, Angle(dice.standard()))
         }
         _ => {
