@@ -1,6 +1,6 @@
 //! Whole requests as the page sends them (JSON): any of them computes or gives a field error;
 //! interpolation (the panel's request and the batch sampler, evenly spaced or at key times) gives
-//! unit quaternions only.
+//! unit quaternions only; a practice exercise is made from any seed, its answer exact.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
@@ -25,6 +25,21 @@ fuzz_target!(|data: &[u8]| {
                     );
                 }
             }
+        }
+    }
+    // Practice from raw bytes: a panel, a level (0 and 4 refused), a seed, a unit and an order;
+    // an exercise is always made (no endless redraw) and its answer has exact forms.
+    if data.len() >= 6 {
+        use xform3d::practice::{clean, exercise, PANELS};
+        let panel = PANELS[data[0] as usize % PANELS.len()];
+        let seed = u32::from_le_bytes(data[2..6].try_into().unwrap());
+        let unit = if data[1] & 8 == 0 {
+            xform3d::text::input::AngleUnit::Deg
+        } else {
+            xform3d::text::input::AngleUnit::Rad
+        };
+        if let Ok(e) = exercise(panel, data[1] % 5, seed, unit, data[1] & 16 != 0) {
+            assert!(clean(&e.answer), "{panel} {seed}: {:?}", e.answer);
         }
     }
     // The batch sampler on raw numbers: the first 8·k bytes as keyframes.
