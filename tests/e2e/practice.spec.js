@@ -34,7 +34,7 @@ const PANELS = {
   chain: [2, 'order reversed', (e, s) => first(compute({ operation: { op: 'chain', items: [...s.editor.items].reverse().map((it) => ({ op: it.op, ...it.values })) }, options, points: [] })), /order is reversed/],
   decompose: [2, 'transposed', (e) => transpose(e.answer), /transposed/],
   inverse: [1, 'transposed', (e) => transpose(e.answer), /transposed/],
-  convert: [1, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
+  convert: [1, 'degrees as radians', (e, s) => first(computeRotation({ operation: { op: 'convert', ...s.editor }, options: { ...options, angle_unit: 'rad' } })), /read as radians/],
   mean: [3, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
   align: [2, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
   interpolate: [1, 'conjugate', (e) => [[-e.answer[0][0], -e.answer[0][1], -e.answer[0][2], e.answer[0][3]]], /conjugate/],
