@@ -490,9 +490,10 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
 }
 
 /// Candidate results of likely mistakes at the interpolation panel: the conjugate of a
-/// quaternion, and another method's result than the one asked for (LERP's for SLERP's …).
+/// quaternion, and another method's result than the one asked for (LERP's for SLERP's …), read
+/// from the derivation already computed.
 fn interpolation_mistakes(
-    req: &operation::InterpolationRequest,
+    d: &Derivation,
     label: &Option<String>,
     value: &Value,
 ) -> Vec<(Sentence, Vec<f64>)> {
@@ -504,20 +505,18 @@ fn interpolation_mistakes(
             in_order(c, order),
         ));
     }
-    if let Ok(i) = operation::compute_interpolation(req) {
-        let (_, shape) = numbers(value);
-        for r in &i.derivation.results {
-            if Some(&r.label) == label.as_ref() || numbers(&r.value).1 != shape {
-                continue;
-            }
-            out.push((
-                say!(
-                    "That is {0}, another method than the one asked for",
-                    result_name(&r.label)
-                ),
-                numbers(&r.value).0,
-            ));
+    let (_, shape) = numbers(value);
+    for r in &d.results {
+        if Some(&r.label) == label.as_ref() || numbers(&r.value).1 != shape {
+            continue;
         }
+        out.push((
+            say!(
+                "That is {0}, another method than the one asked for",
+                result_name(&r.label)
+            ),
+            numbers(&r.value).0,
+        ));
     }
     out
 }
@@ -590,7 +589,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
         let mut first_wrong = None;
         let mut best: Option<(u8, Verdict)> = None;
         for r in &sized {
-            let v = named(r, judge(req, &r.value, &pasted, answer, false)?);
+            let v = named(r, judge(req, &d, &r.value, &pasted, answer, false)?);
             let rank = match v.kind {
                 Kind::Correct => 0,
                 Kind::Rounded => 1,
@@ -608,7 +607,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
             return Ok(v);
         }
         for r in &sized {
-            let v = judge(req, &r.value, &pasted, answer, true)?;
+            let v = judge(req, &d, &r.value, &pasted, answer, true)?;
             if v.kind == Kind::Mistake {
                 return Ok(named(r, v));
             }
@@ -618,7 +617,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
         }
     }
     let value = result_of(&d, label)?;
-    judge(req, &value, &pasted, answer, true)
+    judge(req, &d, &value, &pasted, answer, true)
 }
 
 /// A result's name for the student.
@@ -658,6 +657,7 @@ impl CheckRequest {
 
 fn judge(
     req: &CheckRequest,
+    d: &Derivation,
     value: &Value,
     pasted: &paste::Pasted,
     answer: &str,
@@ -745,9 +745,7 @@ fn judge(
         _ if !mistakes => Vec::new(),
         CheckRequest::Transform { request, .. } => transform_mistakes(request, &want, shape),
         CheckRequest::Rotation { request, .. } => rotation_mistakes(request, value),
-        CheckRequest::Interpolation { request, label, .. } => {
-            interpolation_mistakes(request, label, value)
-        }
+        CheckRequest::Interpolation { label, .. } => interpolation_mistakes(d, label, value),
     };
     for (why, v) in candidates {
         let v = if v.len() == 16 && want.len() == 9 {

@@ -373,15 +373,24 @@ pub struct Practice {
 }
 
 impl Practice {
-    /// A 4×4 answer.
-    pub fn matrix(state: State, statement: Sentence, m: DMat4) -> Practice {
+    /// An answer row by row (a quaternion as one row x, y, z, w; a vector as a column).
+    pub fn rows(state: State, statement: Sentence, answer: Vec<Vec<f64>>) -> Practice {
         Practice {
             state,
             statement,
-            answer: rows(&m).iter().map(|r| r.to_vec()).collect(),
+            answer,
             label: None,
             given: None,
         }
+    }
+
+    /// A 4×4 answer.
+    pub fn matrix(state: State, statement: Sentence, m: DMat4) -> Practice {
+        Practice::rows(
+            state,
+            statement,
+            rows(&m).iter().map(|r| r.to_vec()).collect(),
+        )
     }
 
     /// With the formula `given` under the statement.
@@ -509,7 +518,7 @@ fn draw(
         "inverse" => inverse::practice(level, d, unit),
         "convert" => conversions::practice(level, d, unit),
         "algebra" => quaternion::practice(level, d),
-        "decompose" => crate::transformations::decompose::practice(level, d, unit),
+        "decompose" => crate::transformations::decompose::practice(level, d),
         "interpolate" => crate::rotations::interpolation::practice(level, d, unit),
         #[cfg(feature = "extra")]
         "mean" => crate::rotations::mean::practice(level, d, wxyz),
@@ -539,17 +548,6 @@ pub fn hamilton(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
         aw * bz + ax * by - ay * bx + az * bw,
         aw * bw - ax * bx - ay * by - az * bz,
     ]
-}
-
-/// (x, y, z, w) as a statement shows it.
-pub fn quaternion(q: [f64; 4]) -> String {
-    format!(
-        "[{}, {}, {}, {}]",
-        shown(q[0]),
-        shown(q[1]),
-        shown(q[2]),
-        shown(q[3])
-    )
 }
 
 /// A number as typed where its exact form reads back (a paste box of rows): `√3/2`, `-1/2`,

@@ -208,13 +208,15 @@ export class Panel {
       const charts = el('div', { class: 'charts' });
       charts.append(chart(curves, 'angle', t('Angle turned from keyframe 1'), '°', now), chart(curves, 'speed', t('Angular speed'), t('°/unit t'), now), legend(curves));
       showDerivation(this.output, d, this.copyActions(), { before: [charts] });
-      if (this.practice) this.practice.apply();
+      // Practising: only the steps revealed so far (nothing to do on a plain edit).
+      if (this.practising) this.practice.apply();
       this.runCheck();
       return;
     }
     if (this.view) this.view.update(viewData(d));
     showDerivation(this.output, d, this.copyActions(), { after: this.snippets(d, operation) });
-    if (this.practice) this.practice.apply();
+    // Practising: only the steps revealed so far (nothing to do on a plain edit).
+    if (this.practising) this.practice.apply();
     // The verdict follows the inputs: an answer checked before an edit is checked again.
     this.runCheck();
   }

@@ -332,15 +332,9 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
     if q[3] < 0.0 {
         q = q.map(|x| -x);
     }
-    Practice {
-        label: None,
-        given: None,
-        state: State::editor(vec![
+    Practice::rows(State::editor(vec![
             ("a", State::text(rows_text(&a))),
             ("b", State::text(rows_text(&bs))),
             ("weights", State::text("")),
-        ]),
-        statement: crate::say!("Write the unit quaternion q (w ≥ 0) of the rotation R with aᵢ = R bᵢ, for the pairs a = {0} and b = {1}.", rows_text(&a).replace('\n', "; "), rows_text(&bs).replace('\n', "; ")),
-        answer: vec![q.to_vec()],
-    }
+        ]), crate::say!("Write the unit quaternion q (w ≥ 0) of the rotation R with aᵢ = R bᵢ, for the pairs a = {0} and b = {1}.", rows_text(&a).replace('\n', "; "), rows_text(&bs).replace('\n', "; ")), vec![q.to_vec()])
 }

@@ -1003,11 +1003,5 @@ pub fn practice(
             q,
         )
     };
-    Practice {
-        label: None,
-        given: None,
-        state,
-        statement,
-        answer: vec![q.to_vec()],
-    }
+    Practice::rows(state, statement, vec![q.to_vec()])
 }

@@ -1337,14 +1337,7 @@ pub fn practice(
                     crate::say!("Write the SLERP q(t) at t = {0} between q₁ = [0, 0, 0, 1] and q₂ = {1} (x, y, z, w).", t_text, quaternion_exact(q2, false)),
                 )
             };
-            Practice {
-                label: None,
-                given: None,
-                state: st,
-                statement: said,
-                answer: vec![q.to_vec()],
-            }
-            .of("q_{\\text{slerp}}")
+            Practice::rows(st, said, vec![q.to_vec()]).of("q_{\\text{slerp}}")
         }
         _ => {
             // ZYX: the first angle turns about z, the second about y, the third about x; a turn
@@ -1378,15 +1371,15 @@ pub fn practice(
                 let parts: Vec<String> = a.iter().map(|&d| Angle(d).shown(unit)).collect();
                 format!("({})", parts.join(", "))
             };
-            let answer = mid.map(|d| unit.from_radians((d as f64).to_radians()));
-            let exact_deg = mid.map(|d| d as f64);
-            Practice {
-                label: None,
-                given: None,
-                state: state(keys(key([0, 0, 0]), key(end))),
-                statement: crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text),
-                answer: if unit == input::AngleUnit::Deg { exact_deg.iter().map(|&x| vec![x]).collect() } else { answer.iter().map(|&x| vec![x]).collect() },
-            }
+            // The angles in the unit, as the panel shows them (whole degrees exactly).
+            let answer = mid
+                .iter()
+                .map(|&d| match unit {
+                    input::AngleUnit::Deg => vec![d as f64],
+                    input::AngleUnit::Rad => vec![(d as f64).to_radians()],
+                })
+                .collect();
+            Practice::rows(state(keys(key([0, 0, 0]), key(end))), crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text), answer)
             .of("\\theta_{\\text{slerp}}")
         }
     }

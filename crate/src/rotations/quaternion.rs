@@ -583,7 +583,8 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
 /// q⁻¹ = q*/|q|² (the slide's q*/|q| is a slip); 3 the lecture's product qq′, which is Hamilton's
 /// q′·q. The answers are written from the product's components, not from glam.
 pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
-    use crate::practice::{hamilton, quaternion, Practice, State};
+    use crate::practice::{hamilton, quaternion_exact, Practice, State};
+    let quaternion = |q: [f64; 4]| quaternion_exact(q, false);
     let whole = |dice: &mut crate::practice::Dice| loop {
         let q = [0, 1, 2, 3].map(|_| dice.int(-2, 2) as f64);
         if q.iter().filter(|x| **x != 0.0).count() >= 2 {
@@ -650,11 +651,5 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
             hamilton(q, p),
         ),
     };
-    Practice {
-        label: None,
-        given: None,
-        state,
-        statement,
-        answer: vec![answer.to_vec()],
-    }
+    Practice::rows(state, statement, vec![answer.to_vec()])
 }

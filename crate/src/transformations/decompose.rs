@@ -204,13 +204,8 @@ impl Transformation for Decompose {
 /// coordinate axis, asked for R; 3 with a shear, M = T(d)·Rz(θ)·H·S(s), asked for H. The matrix
 /// is written from the factors' closed forms; the answer is the factor asked for (the result of
 /// that label).
-pub fn practice(
-    level: u8,
-    dice: &mut crate::practice::Dice,
-    unit: crate::text::input::AngleUnit,
-) -> crate::practice::Practice {
+pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice::Practice {
     use crate::practice::{elementary, translation, Angle, Practice, State};
-    let _ = unit;
     let d = dice.ints3(-4, 4).map(|k| k as f64);
     let s = [0, 1, 2].map(|_| dice.pick(&[0.5, 1.0, 2.0, 3.0, 4.0]));
     let k = dice.below(3) as usize;
@@ -273,13 +268,7 @@ pub fn practice(
             three(&h),
         ),
     };
-    Practice {
-        label: None,
-        given: None,
-        state,
-        statement,
-        answer,
-    }
-    .of(label)
-    .with_given(given)
+    Practice::rows(state, statement, answer)
+        .of(label)
+        .with_given(given)
 }
