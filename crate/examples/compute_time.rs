@@ -4,7 +4,7 @@
 //! figure, in wasm, is the core call printed by tests/e2e/speed.spec.js.
 use std::time::Instant;
 fn req(angle: f64, exact: bool) -> xform3d::operation::Request {
-    serde_json::from_str(&format!(r#"{{"operation":{{"op":"arbitrary_axis","p1":["1","2","3"],"p2":["2","4","5"],"angle":"{angle}"}},"options":{{"angle_unit":"deg","precision":6,"exact":{exact}}},"points":[["1","1","1"]]}}"#)).unwrap()
+    xform3d::text::json::read(&format!(r#"{{"operation":{{"op":"arbitrary_axis","p1":["1","2","3"],"p2":["2","4","5"],"angle":"{angle}"}},"options":{{"angle_unit":"deg","precision":6,"exact":{exact}}},"points":[["1","1","1"]]}}"#)).unwrap()
 }
 fn main() {
     let n = 3000;

@@ -9,24 +9,26 @@
 //! mean and align operations, which the lean build does not know: the page computes those panels
 //! in the second module).
 
-use serde::de::DeserializeOwned;
 use serde::Serialize;
+
+use crate::text::json::FromJson;
 use wasm_bindgen::prelude::*;
 
 use crate::operation;
 use crate::steps::Derivation;
 use crate::text::input::FieldError;
 
-fn request<T: DeserializeOwned>(value: JsValue) -> Result<T, JsValue> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| {
-        to_js(&FieldError::new(
-            "request",
-            crate::say!("The page sent a malformed request: {0}", e.to_string()),
-        ))
-    })
+/// A request from the page's object: stringified by the engine (`JSON.stringify`, one call) and
+/// read by the core's own reader (text::json), with no deserialiser per request type.
+fn request<T: FromJson>(value: JsValue) -> Result<T, JsValue> {
+    let text = js_sys::JSON::stringify(&value)
+        .ok()
+        .and_then(|s| s.as_string())
+        .unwrap_or_default();
+    crate::text::json::read(&text).map_err(|e| to_js(&e))
 }
 
-fn to_js<T: Serialize>(value: &T) -> JsValue {
+fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
     // Serialising the core's own plain structs cannot fail; if it ever did, the page gets the
     // error text instead of a panic.
     serde_wasm_bindgen::to_value(value).unwrap_or_else(|e| JsValue::from_str(&e.to_string()))
@@ -249,14 +251,22 @@ pub fn check_answer(req: JsValue) -> Result<JsValue, JsValue> {
 /// "exact", precision? }` (a vector as rows of one entry, a quaternion as one row).
 #[wasm_bindgen(js_name = exportValue)]
 pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
-    #[derive(serde::Deserialize)]
     struct Export {
         rows: Vec<Vec<f64>>,
         format: crate::text::export::Format,
-        #[serde(default)]
         numbers: crate::text::export::Numbers,
-        #[serde(default)]
         precision: Option<u32>,
+    }
+    impl FromJson for Export {
+        fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+            let o = v.object()?;
+            Ok(Export {
+                rows: o.get("rows")?,
+                format: o.get("format")?,
+                numbers: o.or_default("numbers")?,
+                precision: o.opt("precision")?,
+            })
+        }
     }
     let e: Export = request(req)?;
     if e.rows.is_empty()
@@ -284,11 +294,25 @@ pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
 /// degrees: [θ₁, θ₂, θ₃] } }`. Returns `{ scipy, glam, threejs }`.
 #[wasm_bindgen]
 pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
-    #[derive(serde::Deserialize)]
-    #[serde(rename_all = "snake_case")]
     enum From {
         Quaternion([f64; 4]),
         Euler { sequence: String, degrees: [f64; 3] },
+    }
+    /// `{ quaternion: [x, y, z, w] }` or `{ euler: { sequence, degrees } }`.
+    impl FromJson for From {
+        fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+            let o = v.object()?;
+            if let Some(q) = o.opt("quaternion")? {
+                return Ok(From::Quaternion(q));
+            }
+            match o.field("euler") {
+                Some(e) => Ok(From::Euler {
+                    sequence: e.get("sequence")?,
+                    degrees: e.get("degrees")?,
+                }),
+                None => Err(String::from("expected `quaternion` or `euler`")),
+            }
+        }
     }
     match request::<From>(req)? {
         From::Quaternion(q) => respond(Ok(crate::text::export::quaternion_snippets(q))),

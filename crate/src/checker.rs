@@ -7,8 +7,9 @@
 
 use crate::say;
 use crate::steps::sentence::Sentence;
+use crate::text::json::{FromJson, Json};
 use glam::{DMat4, DQuat};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::operation::{self, Operation, Options, Request, RotationOperation, RotationRequest};
 use crate::rotations::conversions::{self, quat_to_rows_reduced};
@@ -19,7 +20,7 @@ use crate::text::input::{AngleUnit, FieldError};
 use crate::text::paste::{self, Detected};
 
 /// What the page sends: the computation (either half), which result, and the answer; read from
-/// `{ half, ...fields }` with `half` first, as requests are (see [`operation::Tagged`]).
+/// `{ half, ...fields }`.
 #[derive(Clone, Debug)]
 pub enum CheckRequest {
     Transform {
@@ -41,53 +42,35 @@ pub enum CheckRequest {
     },
 }
 
-/// The fields of a check, for either half's request.
-#[derive(Deserialize)]
-struct Fields<R> {
-    request: R,
-    #[serde(default)]
-    label: Option<String>,
-    answer: String,
-}
-
-impl operation::Tagged for CheckRequest {
-    const TAG: &'static str = "half";
-    const VARIANTS: &'static [&'static str] = &["transform", "rotation", "interpolation"];
-
-    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
-        Ok(match tag {
-            "transform" => {
-                let f: Fields<Request> = operation::fields(m)?;
-                CheckRequest::Transform {
-                    request: f.request,
-                    label: f.label,
-                    answer: f.answer,
-                }
+/// `{ half, request, label?, answer }`, the request of that half.
+impl FromJson for CheckRequest {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let o = v.object()?;
+        let half: String = o.get("half")?;
+        let (label, answer) = (o.opt("label")?, o.get("answer")?);
+        Ok(match half.as_str() {
+            "transform" => CheckRequest::Transform {
+                request: o.get("request")?,
+                label,
+                answer,
+            },
+            "rotation" => CheckRequest::Rotation {
+                request: o.get("request")?,
+                label,
+                answer,
+            },
+            "interpolation" => CheckRequest::Interpolation {
+                request: o.get("request")?,
+                label,
+                answer,
+            },
+            other => {
+                return Err(crate::text::json::unknown_variant(
+                    other,
+                    &["transform", "rotation", "interpolation"],
+                ))
             }
-            "rotation" => {
-                let f: Fields<RotationRequest> = operation::fields(m)?;
-                CheckRequest::Rotation {
-                    request: f.request,
-                    label: f.label,
-                    answer: f.answer,
-                }
-            }
-            "interpolation" => {
-                let f: Fields<operation::InterpolationRequest> = operation::fields(m)?;
-                CheckRequest::Interpolation {
-                    request: f.request,
-                    label: f.label,
-                    answer: f.answer,
-                }
-            }
-            other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
         })
-    }
-}
-
-impl<'de> Deserialize<'de> for CheckRequest {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        operation::tagged(d)
     }
 }
 

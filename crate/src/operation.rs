@@ -5,7 +5,6 @@
 //! inverted or be decomposed.
 
 use glam::DVec4;
-use serde::Deserialize;
 
 pub use crate::context::{Built, Settings, Transformation};
 use crate::rotations::{
@@ -15,14 +14,14 @@ use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
 use crate::text::format::DEFAULT_PRECISION;
 use crate::text::input::{self, AngleUnit, FieldError};
+use crate::text::json::{unknown_variant, FromJson, Json};
 use crate::transformations::matrix::rows;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
 /// The most points one request may transform.
 pub const MAX_POINTS: usize = 1000;
 
-/// Every operation of the lecture's transformation half. Read from `{ op, ...fields }` with `op`
-/// first (see [`Tagged`]).
+/// Every operation of the lecture's transformation half, read from `{ op, ...fields }`.
 #[derive(Clone, Debug)]
 pub enum Operation {
     Translate(translation::TranslateRequest),
@@ -89,125 +88,71 @@ impl Operation {
     }
 }
 
-/// A request enum read from `{ op: "name", ...fields }` whose `op` comes first, as the page
-/// writes it: the tag picks the variant and its fields are read straight from the same map.
-/// (serde's internally tagged enums buffer the whole map before reading it, which compiled every
-/// request reader twice: 16 KB of the first-load wasm, gzipped.)
-pub trait Tagged: Sized {
-    /// The tag's key: `op` unless said otherwise.
-    const TAG: &'static str = "op";
-    const VARIANTS: &'static [&'static str];
-    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, fields: A) -> Result<Self, A::Error>;
-}
-
-struct TaggedVisitor<T>(std::marker::PhantomData<T>);
-
-impl<'de, T: Tagged> serde::de::Visitor<'de> for TaggedVisitor<T> {
-    type Value = T;
-
-    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        write!(f, "an object whose first key is {}", T::TAG)
-    }
-
-    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<T, A::Error> {
-        use serde::de::Error;
-        match map.next_key::<String>()? {
-            Some(key) if key == T::TAG => {
-                let tag: String = map.next_value()?;
-                T::read(&tag, map)
-            }
-            _ => Err(A::Error::custom(format!(
-                "the request's first key must be {}",
-                T::TAG
-            ))),
-        }
-    }
-}
-
-pub fn tagged<'de, T: Tagged, D: serde::Deserializer<'de>>(d: D) -> Result<T, D::Error> {
-    d.deserialize_map(TaggedVisitor(std::marker::PhantomData))
-}
-
-/// The variant `tag`'s fields from the rest of the map.
-pub fn fields<'de, T: Deserialize<'de>, A: serde::de::MapAccess<'de>>(
-    map: A,
-) -> Result<T, A::Error> {
-    T::deserialize(serde::de::value::MapAccessDeserializer::new(map))
-}
-
-impl Tagged for Operation {
-    const VARIANTS: &'static [&'static str] = &[
-        "translate",
-        "scale",
-        "shear",
-        "rotate",
-        "euler",
-        "pivot",
-        "arbitrary_axis",
-        "rodrigues",
-        "matrix",
-        "chain",
-        "inverse",
-        "decompose",
-        "look_at",
-        "projection",
-    ];
-
-    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
-        Ok(match tag {
-            "translate" => Operation::Translate(fields(m)?),
-            "scale" => Operation::Scale(fields(m)?),
-            "shear" => Operation::Shear(fields(m)?),
-            "rotate" => Operation::Rotate(fields(m)?),
-            "euler" => Operation::Euler(fields(m)?),
-            "pivot" => Operation::Pivot(fields(m)?),
-            "arbitrary_axis" => Operation::ArbitraryAxis(fields(m)?),
-            "rodrigues" => Operation::Rodrigues(fields(m)?),
-            "matrix" => Operation::Matrix(fields(m)?),
-            "chain" => Operation::Chain(fields(m)?),
-            "inverse" => Operation::Inverse(fields(m)?),
-            "decompose" => Operation::Decompose(fields(m)?),
-            "look_at" => Operation::LookAt(fields(m)?),
-            "projection" => Operation::Projection(fields(m)?),
-            other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
+/// `{ op: "name", ...fields }`: the tag picks the variant and its fields are read from the same
+/// object.
+impl FromJson for Operation {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        const VARIANTS: &[&str] = &[
+            "translate",
+            "scale",
+            "shear",
+            "rotate",
+            "euler",
+            "pivot",
+            "arbitrary_axis",
+            "rodrigues",
+            "matrix",
+            "chain",
+            "inverse",
+            "decompose",
+            "look_at",
+            "projection",
+        ];
+        let op: String = v.object()?.get("op")?;
+        let m = |e: String| format!("{op}: {e}");
+        Ok(match op.as_str() {
+            "translate" => Operation::Translate(FromJson::from_json(v).map_err(m)?),
+            "scale" => Operation::Scale(FromJson::from_json(v).map_err(m)?),
+            "shear" => Operation::Shear(FromJson::from_json(v).map_err(m)?),
+            "rotate" => Operation::Rotate(FromJson::from_json(v).map_err(m)?),
+            "euler" => Operation::Euler(FromJson::from_json(v).map_err(m)?),
+            "pivot" => Operation::Pivot(FromJson::from_json(v).map_err(m)?),
+            "arbitrary_axis" => Operation::ArbitraryAxis(FromJson::from_json(v).map_err(m)?),
+            "rodrigues" => Operation::Rodrigues(FromJson::from_json(v).map_err(m)?),
+            "matrix" => Operation::Matrix(FromJson::from_json(v).map_err(m)?),
+            "chain" => Operation::Chain(FromJson::from_json(v).map_err(m)?),
+            "inverse" => Operation::Inverse(FromJson::from_json(v).map_err(m)?),
+            "decompose" => Operation::Decompose(FromJson::from_json(v).map_err(m)?),
+            "look_at" => Operation::LookAt(FromJson::from_json(v).map_err(m)?),
+            "projection" => Operation::Projection(FromJson::from_json(v).map_err(m)?),
+            other => return Err(unknown_variant(other, VARIANTS)),
         })
     }
 }
 
-impl<'de> Deserialize<'de> for Operation {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        tagged(d)
-    }
-}
-
-impl Tagged for RotationOperation {
-    #[cfg(feature = "extra")]
-    const VARIANTS: &'static [&'static str] = &["convert", "algebra", "mean", "align"];
-    #[cfg(not(feature = "extra"))]
-    const VARIANTS: &'static [&'static str] = &["convert", "algebra"];
-
-    fn read<'de, A: serde::de::MapAccess<'de>>(tag: &str, m: A) -> Result<Self, A::Error> {
-        Ok(match tag {
-            "convert" => RotationOperation::Convert(fields(m)?),
-            "algebra" => RotationOperation::Algebra(fields(m)?),
+/// `{ op: "convert" | "algebra" | …, ...fields }`, read as [`Operation`] is.
+impl FromJson for RotationOperation {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        #[cfg(feature = "extra")]
+        const VARIANTS: &[&str] = &["convert", "algebra", "mean", "align"];
+        #[cfg(not(feature = "extra"))]
+        const VARIANTS: &[&str] = &["convert", "algebra"];
+        let op: String = v.object()?.get("op")?;
+        let m = |e: String| format!("{op}: {e}");
+        Ok(match op.as_str() {
+            "convert" => RotationOperation::Convert(FromJson::from_json(v).map_err(m)?),
+            "algebra" => RotationOperation::Algebra(FromJson::from_json(v).map_err(m)?),
             #[cfg(feature = "extra")]
-            "mean" => RotationOperation::Mean(fields(m)?),
+            "mean" => RotationOperation::Mean(FromJson::from_json(v).map_err(m)?),
             #[cfg(feature = "extra")]
-            "align" => RotationOperation::Align(fields(m)?),
-            other => return Err(serde::de::Error::unknown_variant(other, Self::VARIANTS)),
+            "align" => RotationOperation::Align(FromJson::from_json(v).map_err(m)?),
+            other => return Err(unknown_variant(other, VARIANTS)),
         })
-    }
-}
-
-impl<'de> Deserialize<'de> for RotationOperation {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        tagged(d)
     }
 }
 
 /// The order quaternions are shown in.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum QuatOrder {
     /// The lecture's and glam's x, y, z, w.
     #[default]
@@ -216,18 +161,28 @@ pub enum QuatOrder {
     Wxyz,
 }
 
+crate::json_names!(QuatOrder { "xyzw" => QuatOrder::Xyzw, "wxyz" => QuatOrder::Wxyz });
+
 /// Display options.
-#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Options {
-    #[serde(default)]
     pub precision: Option<u32>,
-    #[serde(default)]
     pub angle_unit: AngleUnit,
-    #[serde(default)]
     pub quat_order: QuatOrder,
     /// Show exact forms (√3/2) where a value is exact to within 1e-12.
-    #[serde(default)]
     pub exact: bool,
+}
+
+impl FromJson for Options {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(Options {
+            precision: o.opt("precision")?,
+            angle_unit: o.or_default("angle_unit")?,
+            quat_order: o.or_default("quat_order")?,
+            exact: o.or_default("exact")?,
+        })
+    }
 }
 
 impl Options {
@@ -265,19 +220,37 @@ pub enum RotationOperation {
 }
 
 /// What the quaternion panels send on every edit.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct RotationRequest {
     pub operation: RotationOperation,
-    #[serde(default)]
     pub options: Options,
 }
 
+impl FromJson for RotationRequest {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(RotationRequest {
+            operation: o.get("operation")?,
+            options: o.or_default("options")?,
+        })
+    }
+}
+
 /// What the interpolation panel sends on every edit.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct InterpolationRequest {
     pub operation: interpolation::InterpolateRequest,
-    #[serde(default)]
     pub options: Options,
+}
+
+impl FromJson for InterpolationRequest {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(InterpolationRequest {
+            operation: o.get("operation")?,
+            options: o.or_default("options")?,
+        })
+    }
 }
 
 /// The interpolation at the chosen t with its steps, and the plotted curves.
@@ -363,14 +336,23 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
 }
 
 /// What the page sends on every edit.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct Request {
     pub operation: Operation,
-    #[serde(default)]
     pub options: Options,
     /// Points to transform with the result, as typed (`points.0.x`, …).
-    #[serde(default)]
     pub points: Vec<[String; 3]>,
+}
+
+impl FromJson for Request {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(Request {
+            operation: o.get("operation")?,
+            options: o.or_default("options")?,
+            points: o.or_default("points")?,
+        })
+    }
 }
 
 /// Computes a request: the operation's steps, then the points transformed, then the results.

@@ -125,9 +125,9 @@ test_everywhere! {
 }
 
 test_everywhere! {
-    fn requests_are_read_tag_first_and_nested_operations_too() {
+    fn requests_are_read_by_their_tag_and_nested_operations_too() {
         // The page writes { op, ...fields }; nested operations (chain items, an inverse's
-        // operand) are read the same way, straight from the map.
+        // operand) are read the same way, from the same object.
         let d = compute(json!({
             "operation": { "op": "inverse", "of": { "op": "chain", "items": [
                 { "op": "translate", "d": ["1", "2", "3"] },
@@ -136,18 +136,34 @@ test_everywhere! {
         }))
         .unwrap();
         assert!(!d.results.is_empty());
-        // op not first, or unknown: refused with a message, never a panic.
-        let later: Result<xform3d::operation::Request, _> = serde_json::from_value(json!({
-            "operation": { "d": ["1", "2", "3"], "op": "translate" }
-        }));
-        assert!(later.unwrap_err().to_string().contains("first key must be op"));
-        let unknown: Result<xform3d::operation::Request, _> = serde_json::from_value(json!({
+        // The tag need not come first (the core's reader looks it up; serde's needed it first).
+        let first = compute(json!({ "operation": { "op": "translate", "d": ["1", "2", "3"] } })).unwrap();
+        let later = compute(json!({ "operation": { "d": ["1", "2", "3"], "op": "translate" } })).unwrap();
+        assert_eq!(first, later);
+        // Unknown or missing: refused with a message that names what is wrong, never a panic.
+        let unknown: Result<xform3d::operation::Request, _> = support::read(json!({
             "operation": { "op": "teleport" }
         }));
-        assert!(unknown.unwrap_err().to_string().contains("unknown variant `teleport`"));
-        let check: Result<xform3d::checker::CheckRequest, _> = serde_json::from_value(json!({
+        let e = unknown.unwrap_err();
+        assert_eq!(e.field, "request");
+        assert!(e.to_string().contains("unknown variant `teleport`, expected one of `translate`"), "{e}");
+        let missing: Result<xform3d::operation::Request, _> = support::read(json!({
+            "operation": { "op": "rotate", "axis": "z" }
+        }));
+        let e = missing.unwrap_err().to_string();
+        assert!(e.contains("operation: rotate: missing field `angle`"), "{e}");
+        let nested: Result<xform3d::operation::Request, _> = support::read(json!({
+            "operation": { "op": "chain", "items": [{ "op": "translate", "d": ["1", "2"] }] }
+        }));
+        let e = nested.unwrap_err().to_string();
+        assert!(e.contains("items: 0: translate: d: invalid length 2, expected 3 entries"), "{e}");
+        let check: Result<xform3d::checker::CheckRequest, _> = support::read(json!({
             "answer": "1", "half": "transform"
         }));
-        assert!(check.unwrap_err().to_string().contains("first key must be half"));
+        assert!(check.unwrap_err().to_string().contains("missing field `request`"));
+        let check: Result<xform3d::checker::CheckRequest, _> = support::read(json!({
+            "answer": "1", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "30" } }, "half": "transform"
+        }));
+        assert!(check.is_ok());
     }
 }

@@ -8,7 +8,7 @@ use xform3d::text::export::{grid, Format, Numbers};
 use xform3d::transformations::matrix::rows;
 
 fn verdict(v: serde_json::Value) -> (Kind, String) {
-    let r: CheckRequest = serde_json::from_value(v).expect("check request");
+    let r: CheckRequest = support::read(v).expect("check request");
     let v = check(&r).unwrap();
     (v.kind, v.message.to_string())
 }
@@ -154,9 +154,9 @@ test_everywhere! {
 
 test_everywhere! {
     fn unreadable_answers_are_field_errors() {
-        let r: CheckRequest = serde_json::from_value(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "30" } }, "answer": "[[1, 2], [3" })).unwrap();
+        let r: CheckRequest = support::read(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "30" } }, "answer": "[[1, 2], [3" })).unwrap();
         assert_eq!(check(&r).unwrap_err().field, "answer");
-        let r: CheckRequest = serde_json::from_value(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "x" } }, "answer": "1" })).unwrap();
+        let r: CheckRequest = support::read(json!({ "half": "transform", "request": { "operation": { "op": "rotate", "axis": "z", "angle": "x" } }, "answer": "1" })).unwrap();
         assert_eq!(check(&r).unwrap_err().field, "angle");
     }
 }

@@ -296,7 +296,7 @@ test_everywhere! {
             let answer = c.wxyz.map(|x| format!("{x:.17}")).join(" ");
             let typed = c.xyzw.map(|x| format!("{x:.17}"));
             let check = |order: &str| {
-                let r: xform3d::checker::CheckRequest = serde_json::from_value(json!({ "half": "rotation", "request": { "operation": { "op": "convert", "from": "quaternion", "q": typed }, "options": { "quat_order": order } }, "label": "q", "answer": answer })).unwrap();
+                let r: xform3d::checker::CheckRequest = support::read(json!({ "half": "rotation", "request": { "operation": { "op": "convert", "from": "quaternion", "q": typed }, "options": { "quat_order": order } }, "label": "q", "answer": answer })).unwrap();
                 xform3d::checker::check(&r).unwrap()
             };
             use xform3d::checker::Kind;

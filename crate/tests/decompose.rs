@@ -66,7 +66,7 @@ test_everywhere! {
         let rad = compute(json!({ "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "x", "angle": "0.5" } }, "options": { "angle_unit": "rad" } })).unwrap();
         assert!((result_scalar(&rad, "\\theta") - 0.5).abs() <= 8.0 * EPS);
         // The answer checker finds the factor an answer is for.
-        let r: xform3d::checker::CheckRequest = serde_json::from_value(json!({ "half": "transform",
+        let r: xform3d::checker::CheckRequest = support::read(json!({ "half": "transform",
             "request": { "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "z", "angle": "-30" } } }, "answer": "-30" })).unwrap();
         let v = xform3d::checker::check(&r).unwrap();
         assert_eq!(v.kind, xform3d::checker::Kind::Correct, "{}", v.message);

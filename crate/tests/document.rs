@@ -18,14 +18,14 @@ const NASTY: &str = "\\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ";
 fn computation(p: &Problem) -> Computation {
     let r = p.request.clone();
     match p.half.as_str() {
-        "transform" => Computation::Transform(serde_json::from_value(r).unwrap()),
-        "rotation" => Computation::Rotation(serde_json::from_value(r).unwrap()),
-        _ => Computation::Interpolation(serde_json::from_value(r).unwrap()),
+        "transform" => Computation::Transform(support::read(r).unwrap()),
+        "rotation" => Computation::Rotation(support::read(r).unwrap()),
+        _ => Computation::Interpolation(support::read(r).unwrap()),
     }
 }
 
 fn given() -> Vec<Given> {
-    serde_json::from_value(serde_json::json!([
+    support::read(serde_json::json!([
         { "label": "Angle θ", "text": "asin(0.5)", "field": "angle" },
         { "label": "A note", "text": NASTY },
     ]))
@@ -56,7 +56,7 @@ fn korean() -> xform3d::steps::sentence::Catalogue {
 /// Problem `p`'s derivation copied in Korean, as the page copies it in Korean (its title and
 /// the labels of its fields in Korean too).
 fn copy_korean(p: &Problem, kind: Kind, ko: &xform3d::steps::sentence::Catalogue) -> String {
-    let given: Vec<Given> = serde_json::from_value(serde_json::json!([
+    let given: Vec<Given> = support::read(serde_json::json!([
         { "label": "각 θ", "text": "asin(0.5)", "field": "angle" },
         { "label": "메모", "text": NASTY },
     ]))

@@ -180,7 +180,7 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_checker_reads_the_answer_in_the_same_mode() {
-        let r: xform3d::checker::CheckRequest = serde_json::from_value(json!({
+        let r: xform3d::checker::CheckRequest = support::read(json!({
             "half": "transform",
             "request": { "operation": { "op": "rotate", "axis": "z", "angle": "45" } },
             "answer": "[cos(45), -sin(45), 0, 0; sin(45), cos(45), 0, 0; 0, 0, 1, 0; 0, 0, 0, 1]"

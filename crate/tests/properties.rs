@@ -230,7 +230,7 @@ fn assert_sound(req: &Request) {
         ),
         Request::Check(j) => {
             let r: xform3d::checker::CheckRequest =
-                serde_json::from_value(j.clone()).expect("the checker's shape");
+                support::read(j.clone()).expect("the checker's shape");
             (
                 j.clone(),
                 xform3d::checker::check(&r).map(|v| serde_json::to_string(&v).unwrap()),

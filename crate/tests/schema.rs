@@ -202,12 +202,12 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
     for f in c.options {
         match f.kind {
             Kind::Select => {
-                let e = serde_json::from_value::<Options>(json!({ f.id: "no_such_choice" }))
+                let e = read_json::<Options>(json!({ f.id: "no_such_choice" }))
                     .unwrap_err()
                     .to_string();
                 assert_eq!(offered(f), choices_read(&e), "options.{}", f.id);
                 // The default is what the core assumes when the page sends nothing.
-                let read = serde_json::from_value::<Options>(json!({ f.id: default(f) })).unwrap();
+                let read = read_json::<Options>(json!({ f.id: default(f) })).unwrap();
                 assert_eq!(
                     format!("{read:?}"),
                     format!("{:?}", Options::default()),
@@ -216,7 +216,7 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
                 );
             }
             Kind::Checkbox => {
-                assert!(serde_json::from_value::<Options>(json!({ f.id: default(f) })).is_ok());
+                assert!(read_json::<Options>(json!({ f.id: default(f) })).is_ok());
             }
             Kind::Number => {
                 let v = default(f).as_u64().unwrap();
@@ -225,13 +225,13 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
                     "options.{}",
                     f.id
                 );
-                let o: Options = serde_json::from_value(json!({ f.id: v })).unwrap();
+                let o: Options = read_json(json!({ f.id: v })).unwrap();
                 assert_eq!(o.display().precision as u64, v);
             }
             other => panic!("options.{} is a {other:?}", f.id),
         }
     }
-    let e = serde_json::from_value::<Format>(json!("no_such_format"))
+    let e = read_json::<Format>(json!("no_such_format"))
         .unwrap_err()
         .to_string();
     assert_eq!(offered(&c.copy), choices_read(&e), "the copy formats");
@@ -251,4 +251,11 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
         run(Half::Transform, operation(form("euler"), &v), one_point()),
         Ok(())
     );
+}
+
+/// What the page sends, read by the core's own reader.
+fn read_json<T: xform3d::text::json::FromJson>(
+    v: serde_json::Value,
+) -> Result<T, xform3d::FieldError> {
+    xform3d::text::json::read(&v.to_string())
 }

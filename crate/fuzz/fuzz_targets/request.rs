@@ -5,16 +5,19 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    if let Ok(req) = serde_json::from_slice::<xform3d::operation::Request>(data) {
+    // The core's own JSON reader (text::json) on any text, then each request shape.
+    let text = std::str::from_utf8(data).unwrap_or("");
+    let _ = xform3d::text::json::Json::parse(text);
+    if let Ok(req) = xform3d::text::json::read::<xform3d::operation::Request>(text) {
         let _ = xform3d::operation::compute(&req);
     }
-    if let Ok(req) = serde_json::from_slice::<xform3d::operation::RotationRequest>(data) {
+    if let Ok(req) = xform3d::text::json::read::<xform3d::operation::RotationRequest>(text) {
         let _ = xform3d::operation::compute_rotation(&req);
     }
-    if let Ok(req) = serde_json::from_slice::<xform3d::checker::CheckRequest>(data) {
+    if let Ok(req) = xform3d::text::json::read::<xform3d::checker::CheckRequest>(text) {
         let _ = xform3d::checker::check(&req);
     }
-    if let Ok(req) = serde_json::from_slice::<xform3d::operation::InterpolationRequest>(data) {
+    if let Ok(req) = xform3d::text::json::read::<xform3d::operation::InterpolationRequest>(text) {
         if let Ok(r) = xform3d::operation::compute_interpolation(&req) {
             for c in &r.curves {
                 for q in &c.quats {

@@ -9,7 +9,6 @@
 //! sensitivity matrix from the same eigenvalues.
 
 use glam::{DMat3, DQuat, DVec3};
-use serde::Deserialize;
 
 use crate::context::Settings;
 use crate::rotations::conversions::{quat_to_rows_general, vector_onto_vector};
@@ -23,15 +22,25 @@ use crate::transformations::matrix::{symmetric_eigen, Rows3, Rows4};
 /// leave a turn undetermined (all vectors along one line).
 const REPEATED: f64 = 1e-9;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct AlignRequest {
     /// The vectors aᵢ (frame A, where they are turned to), one per row.
     pub a: String,
     /// The same vectors bᵢ as seen in frame B, one per row.
     pub b: String,
     /// One weight per pair; empty: every weight 1.
-    #[serde(default)]
     pub weights: String,
+}
+
+impl crate::text::json::FromJson for AlignRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(AlignRequest {
+            a: o.get("a")?,
+            b: o.get("b")?,
+            weights: o.or_default("weights")?,
+        })
+    }
 }
 
 /// What the quaternion method gives for a set of pairs.

@@ -7,7 +7,6 @@
 //! angle when αx > 0. When d = 0 the axis is the x axis itself: no x-turn is needed (Rx = I).
 
 use glam::{DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Built, Settings, Transformation};
 use crate::rotations::rodrigues;
@@ -19,11 +18,22 @@ use crate::transformations::matrix::max_abs_difference;
 use crate::transformations::matrix::{from_rows, rows, Rows4};
 use crate::transformations::translation::translation_rows;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct ArbitraryAxisRequest {
     pub p1: [String; 3],
     pub p2: [String; 3],
     pub angle: String,
+}
+
+impl crate::text::json::FromJson for ArbitraryAxisRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(ArbitraryAxisRequest {
+            p1: o.get("p1")?,
+            p2: o.get("p2")?,
+            angle: o.get("angle")?,
+        })
+    }
 }
 
 /// Everything the method computes, in the lecture's names.

@@ -13,7 +13,6 @@
 //!   gimbal lock is detected, flagged and explained.
 
 use glam::{DMat3, DMat4, DQuat, DVec3};
-use serde::Deserialize;
 
 use crate::context::Settings;
 use crate::rotations::euler::{Extraction, Gimbal, Sequence};
@@ -304,8 +303,7 @@ pub fn check_rotation(
 }
 
 /// Where the rotation comes from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum From {
     Quaternion,
     AxisAngle,
@@ -319,42 +317,61 @@ pub enum From {
     Random,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+crate::json_names!(From {
+    "quaternion" => From::Quaternion,
+    "axis_angle" => From::AxisAngle,
+    "rotation_vector" => From::RotationVector,
+    "matrix" => From::Matrix,
+    "euler" => From::Euler,
+    "vectors" => From::Vectors,
+    "random" => From::Random,
+});
+
+#[derive(Clone, Debug)]
 pub struct ConvertRequest {
     pub from: From,
-    #[serde(default)]
     pub q: Option<[String; 4]>,
     /// A pasted quaternion (four numbers in the conventions bar's order, any format); replaces `q` when present.
-    #[serde(default)]
     pub q_paste: Option<String>,
-    #[serde(default)]
     pub axis: Option<[String; 3]>,
-    #[serde(default)]
     pub angle: Option<String>,
     /// θ·a, its length in the request's angle unit.
-    #[serde(default)]
     pub rotvec: Option<[String; 3]>,
     /// A 3×3 rotation matrix, row by row.
-    #[serde(default)]
     pub rows: Option<[[String; 3]; 3]>,
     /// A pasted rotation matrix (any format of [`crate::text::paste`]); replaces `rows` when present.
-    #[serde(default)]
     pub paste: Option<String>,
-    #[serde(default)]
     pub sequence: Option<String>,
-    #[serde(default)]
     pub angles: Option<[String; 3]>,
     /// The Euler convention to convert to (default: the input's, else the lecture's ZYX).
-    #[serde(default)]
     pub to_sequence: Option<String>,
     /// The vector to turn, and the one whose direction it is turned onto (`from: vectors`).
-    #[serde(default)]
     pub u: Option<[String; 3]>,
-    #[serde(default)]
     pub v: Option<[String; 3]>,
     /// The seed of a random rotation (`from: random`): a whole number from 0 to 2⁵³.
-    #[serde(default)]
     pub seed: Option<String>,
+}
+
+impl crate::text::json::FromJson for ConvertRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(ConvertRequest {
+            from: o.get("from")?,
+            q: o.opt("q")?,
+            q_paste: o.opt("q_paste")?,
+            axis: o.opt("axis")?,
+            angle: o.opt("angle")?,
+            rotvec: o.opt("rotvec")?,
+            rows: o.opt("rows")?,
+            paste: o.opt("paste")?,
+            sequence: o.opt("sequence")?,
+            angles: o.opt("angles")?,
+            to_sequence: o.opt("to_sequence")?,
+            u: o.opt("u")?,
+            v: o.opt("v")?,
+            seed: o.opt("seed")?,
+        })
+    }
 }
 
 /// Below this |û × v̂| the two directions are taken as parallel or opposite (the axis u × v is then

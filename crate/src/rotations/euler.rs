@@ -12,7 +12,6 @@
 //!   `EulerRot::ZYX` = three.js order `'ZYX'`.
 
 use glam::{DMat4, DQuat, DVec3, EulerRot};
-use serde::Deserialize;
 
 use crate::context::{Built, Settings, Transformation};
 use crate::rotations::rotation::{axis_matrix, axis_symbolic, Axis};
@@ -531,13 +530,22 @@ impl Sequence {
     }
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct EulerRequest {
     /// `ZYX` (intrinsic) or `xyz` (extrinsic); the lecture's default is `ZYX`.
-    #[serde(default = "lecture_sequence")]
     pub sequence: String,
     /// θ₁, θ₂, θ₃ in the order of the sequence's letters, in the request's angle unit.
     pub angles: [String; 3],
+}
+
+impl crate::text::json::FromJson for EulerRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(EulerRequest {
+            sequence: o.opt("sequence")?.unwrap_or_else(lecture_sequence),
+            angles: o.get("angles")?,
+        })
+    }
 }
 
 fn lecture_sequence() -> String {

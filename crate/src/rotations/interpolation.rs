@@ -13,7 +13,8 @@
 //! Several keyframes share t ∈ [0, 1] evenly: segment i covers [i/(n−1), (i+1)/(n−1)].
 
 use glam::{DQuat, DVec4};
-use serde::{Deserialize, Serialize};
+
+use serde::Serialize;
 
 use crate::context::Settings;
 use crate::rotations::conversions::axis_angle_to_quat;
@@ -510,13 +511,15 @@ pub fn inner_point(prev: Option<DQuat>, q: DQuat, next: Option<DQuat>) -> DQuat 
 }
 
 /// How the keyframes are interpolated.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
     Lerp,
     Slerp,
     Squad,
 }
+
+crate::json_names!(Method { "lerp" => Method::Lerp, "slerp" => Method::Slerp, "squad" => Method::Squad });
 
 impl Method {
     pub const ALL: [Method; 3] = [Method::Lerp, Method::Slerp, Method::Squad];
@@ -788,31 +791,62 @@ fn fill(quats: &mut [f64], step: f64, f: impl Fn(f64) -> DQuat) {
 }
 
 /// A keyframe as typed.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+#[derive(Clone, Debug)]
 pub enum Keyframe {
     Quaternion { q: [String; 4] },
     AxisAngle { axis: [String; 3], angle: String },
     Euler { angles: [String; 3] },
 }
 
-#[derive(Clone, Debug, Deserialize)]
+/// `{ kind: "quaternion", q }`, `{ kind: "axis_angle", axis, angle }` or `{ kind: "euler", angles }`.
+impl crate::text::json::FromJson for Keyframe {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        let kind: String = o.get("kind")?;
+        match kind.as_str() {
+            "quaternion" => Ok(Keyframe::Quaternion { q: o.get("q")? }),
+            "axis_angle" => Ok(Keyframe::AxisAngle {
+                axis: o.get("axis")?,
+                angle: o.get("angle")?,
+            }),
+            "euler" => Ok(Keyframe::Euler {
+                angles: o.get("angles")?,
+            }),
+            other => Err(crate::text::json::unknown_variant(
+                other,
+                &["quaternion", "axis_angle", "euler"],
+            )),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
 pub struct InterpolateRequest {
     pub keys: Vec<Keyframe>,
     /// The t at which the steps are shown, in [0, 1].
     pub t: String,
-    #[serde(default = "yes")]
     pub shortest: bool,
     /// The Euler convention of Euler keyframes and of the Euler angles shown (default ZYX).
-    #[serde(default)]
     pub sequence: Option<String>,
     /// How many samples each plotted curve has (default 101, at most 2001).
-    #[serde(default)]
     pub samples: Option<usize>,
     /// The time of each keyframe, increasing (scipy's `Slerp(times, rotations)`); empty: evenly
     /// spaced, and t runs over [0, 1]. Given, t is a time in [t₀, tₙ].
-    #[serde(default)]
     pub times: Option<String>,
+}
+
+impl crate::text::json::FromJson for InterpolateRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(InterpolateRequest {
+            keys: o.get("keys")?,
+            t: o.get("t")?,
+            shortest: o.opt("shortest")?.unwrap_or_else(yes),
+            sequence: o.opt("sequence")?,
+            samples: o.opt("samples")?,
+            times: o.opt("times")?,
+        })
+    }
 }
 
 fn yes() -> bool {

@@ -6,7 +6,6 @@
 //! components gets wrong.
 
 use glam::DQuat;
-use serde::Deserialize;
 
 use crate::context::Settings;
 use crate::rotations::conversions::{quat_to_matrix, quat_to_rows_general};
@@ -21,14 +20,23 @@ use crate::transformations::matrix::{symmetric_eigen, Rows4};
 /// rotations are spread so evenly that no single mean exists.
 const REPEATED: f64 = 1e-9;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct MeanRequest {
     /// The rotations as quaternions, one per row, in the conventions bar's order (any format of
     /// [`crate::text::paste`]).
     pub quats: String,
     /// One weight per rotation; empty: every weight 1.
-    #[serde(default)]
     pub weights: String,
+}
+
+impl crate::text::json::FromJson for MeanRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(MeanRequest {
+            quats: o.get("quats")?,
+            weights: o.or_default("weights")?,
+        })
+    }
 }
 
 /// The mean of the unit quaternions `qs` with weights `w` (≥ 0, not all zero): q̄ with w ≥ 0

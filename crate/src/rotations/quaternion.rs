@@ -9,7 +9,6 @@
 //!   log(q) = ln|q| + v̂·atan2(|v|, w).
 
 use glam::{DQuat, DVec3};
-use serde::Deserialize;
 
 use crate::context::Settings;
 use crate::steps::math::Node;
@@ -218,8 +217,7 @@ pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
 }
 
 /// Which algebra operation to show.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AlgebraKind {
     Product,
     LectureProduct,
@@ -237,20 +235,47 @@ pub enum AlgebraKind {
     Normalise,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+crate::json_names!(AlgebraKind {
+    "product" => AlgebraKind::Product,
+    "lecture_product" => AlgebraKind::LectureProduct,
+    "dot" => AlgebraKind::Dot,
+    "angle" => AlgebraKind::Angle,
+    "add" => AlgebraKind::Add,
+    "negate" => AlgebraKind::Negate,
+    "magnitude" => AlgebraKind::Magnitude,
+    "conjugate" => AlgebraKind::Conjugate,
+    "inverse" => AlgebraKind::Inverse,
+    "exp" => AlgebraKind::Exp,
+    "log" => AlgebraKind::Log,
+    "power" => AlgebraKind::Power,
+    "rotate" => AlgebraKind::Rotate,
+    "normalise" => AlgebraKind::Normalise,
+});
+
+#[derive(Clone, Debug)]
 pub struct AlgebraRequest {
     pub kind: AlgebraKind,
     /// q (x, y, z, w as typed).
     pub q: [String; 4],
     /// The second operand p (q′ in the lecture's product), where the operation has one.
-    #[serde(default)]
     pub p: Option<[String; 4]>,
     /// The exponent t of q^t.
-    #[serde(default)]
     pub t: Option<String>,
     /// The vector to rotate.
-    #[serde(default)]
     pub v: Option<[String; 3]>,
+}
+
+impl crate::text::json::FromJson for AlgebraRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(AlgebraRequest {
+            kind: o.get("kind")?,
+            q: o.get("q")?,
+            p: o.opt("p")?,
+            t: o.opt("t")?,
+            v: o.opt("v")?,
+        })
+    }
 }
 
 /// The typed second operand p, or the error that says it is missing.

@@ -3,7 +3,6 @@
 //! R(x) = cos θ·x + (1 − cos θ)(a·x)a + sin θ·(a × x).
 
 use glam::{DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Built, Settings, Transformation};
 use crate::steps::math::Node;
@@ -53,11 +52,21 @@ pub fn matrix(a: DVec3, theta: f64) -> DMat4 {
     ]))
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct RodriguesRequest {
     /// The axis a (any length but zero), as typed.
     pub axis: [String; 3],
     pub angle: String,
+}
+
+impl crate::text::json::FromJson for RodriguesRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(RodriguesRequest {
+            axis: o.get("axis")?,
+            angle: o.get("angle")?,
+        })
+    }
 }
 
 #[derive(Clone)]

@@ -5,7 +5,6 @@
 //! toward the origin; column vectors (`p' = R·p`).
 
 use glam::DMat4;
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::steps::math::Node;
@@ -14,13 +13,14 @@ use crate::text::input::FieldError;
 use crate::transformations::matrix::{self, rows, Rows4};
 
 /// A coordinate axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {
     X,
     Y,
     Z,
 }
+
+crate::json_names!(Axis { "x" => Axis::X, "y" => Axis::Y, "z" => Axis::Z });
 
 impl Axis {
     pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
@@ -107,11 +107,21 @@ fn axis_equations(axis: Axis) -> &'static str {
 }
 
 /// A rotation about a coordinate axis, as typed.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct RotateRequest {
     pub axis: Axis,
     /// θ in the request's angle unit.
     pub angle: String,
+}
+
+impl crate::text::json::FromJson for RotateRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(RotateRequest {
+            axis: o.get("axis")?,
+            angle: o.get("angle")?,
+        })
+    }
 }
 
 /// Rx, Ry or Rz, read from its request.

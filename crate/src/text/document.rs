@@ -23,12 +23,22 @@ pub enum Kind {
 
 /// One input as the page shows it: the field's label, the text typed in it, and the field's id
 /// (to add how the core read it: `asin(0.5)` as 30°).
-#[derive(Clone, Debug, serde::Deserialize)]
+#[derive(Clone, Debug)]
 pub struct Given {
     pub label: String,
     pub text: String,
-    #[serde(default)]
     pub field: Option<String>,
+}
+
+impl crate::text::json::FromJson for Given {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(Given {
+            label: o.get("label")?,
+            text: o.get("text")?,
+            field: o.opt("field")?,
+        })
+    }
 }
 
 /// How result values are written: the derivation's number mode and precision.

@@ -5,15 +5,12 @@
 //! Decimal exports carry 17 significant digits (every f64 reads back exactly) unless the caller
 //! asks for the display precision; exact exports use the forms of [`crate::text::exact`].
 
-use serde::{Deserialize, Serialize};
-
 use crate::rotations::euler::Sequence;
 use crate::text::exact::exact;
 use crate::text::format;
 
 /// The formats a value can be copied in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     LatexBmatrix,
     LatexPmatrix,
@@ -25,6 +22,18 @@ pub enum Format {
     Csv,
     Json,
 }
+
+crate::json_names!(Format {
+    "latex_bmatrix" => Format::LatexBmatrix,
+    "latex_pmatrix" => Format::LatexPmatrix,
+    "plain" => Format::Plain,
+    "markdown" => Format::Markdown,
+    "numpy" => Format::Numpy,
+    "matlab" => Format::Matlab,
+    "mathematica" => Format::Mathematica,
+    "csv" => Format::Csv,
+    "json" => Format::Json,
+});
 
 impl Format {
     pub const ALL: [Format; 9] = [
@@ -41,8 +50,7 @@ impl Format {
 }
 
 /// How the numbers are written.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Numbers {
     /// Round-trip decimals (17 significant digits, noise below 1e-12 as 0, −0 as 0).
     #[default]
@@ -53,6 +61,8 @@ pub enum Numbers {
     /// decimal); other entries at the display precision, as [`Numbers::Rounded`].
     Exact,
 }
+
+crate::json_names!(Numbers { "full" => Numbers::Full, "rounded" => Numbers::Rounded, "exact" => Numbers::Exact });
 
 /// A number for export. Noise (within 1e-12 of an integer) is written as that integer, so
 /// 6.1e-17 never ends up in homework.
@@ -171,7 +181,7 @@ pub fn grid(rows: &[Vec<f64>], format: Format, numbers: Numbers, precision: u32)
 
 /// Code that reproduces a rotation given as a unit quaternion (x, y, z, w), and, when it came
 /// from Euler angles, the same rotation from those angles in each library's convention.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct Snippets {
     pub scipy: String,
     pub glam: String,

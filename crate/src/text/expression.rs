@@ -32,13 +32,14 @@ pub const MAX_LEN: usize = 1000;
 pub const MAX_DEPTH: usize = 64;
 
 /// The unit angles are typed and shown in (the page's angle mode); the core works in radians.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum AngleUnit {
     #[default]
     Deg,
     Rad,
 }
+
+crate::json_names!(AngleUnit { "deg" => AngleUnit::Deg, "rad" => AngleUnit::Rad });
 
 impl AngleUnit {
     /// A value in this unit, in radians.

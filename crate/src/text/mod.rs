@@ -6,4 +6,5 @@ pub mod export;
 pub mod expression;
 pub mod format;
 pub mod input;
+pub mod json;
 pub mod paste;

@@ -3,25 +3,34 @@
 //! rightmost, M = Mₙ ⋯ M₂·M₁.
 
 use glam::DMat4;
-use serde::Deserialize;
 
 use crate::context::{Built, Settings, Transformation};
 use crate::operation::Operation;
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
+use crate::text::json::{FromJson, Json};
 use crate::transformations::matrix::{from_rows, rows, Rows4};
 
 /// The most items one chain may have.
 pub const MAX_ITEMS: usize = 32;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct MatrixRequest {
     /// The 16 entries as typed, row by row as on paper.
     pub rows: [[String; 4]; 4],
     /// A pasted matrix (any format of [`crate::text::paste`]); when present it replaces `rows`.
-    #[serde(default)]
     pub paste: Option<String>,
+}
+
+impl FromJson for MatrixRequest {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(MatrixRequest {
+            rows: o.get("rows")?,
+            paste: o.opt("paste")?,
+        })
+    }
 }
 
 fn read_matrix(req: &MatrixRequest, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
@@ -81,10 +90,18 @@ impl Transformation for Matrix<'_> {
     }
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct ChainRequest {
     /// The items in the order they are applied: item 1 acts first.
     pub items: Vec<Operation>,
+}
+
+impl FromJson for ChainRequest {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        Ok(ChainRequest {
+            items: v.object()?.get("items")?,
+        })
+    }
 }
 
 /// Each item's matrix, with errors renamed to `items.N.field`.

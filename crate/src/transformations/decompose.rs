@@ -6,7 +6,6 @@
 //! diagonal of U and H unit upper triangular. A mirror (det A < 0) is carried by a negative sx.
 
 use glam::{DMat3, DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::operation::Operation;
@@ -19,9 +18,17 @@ use crate::transformations::matrix::{rows, rows3, Rows3};
 /// The bottom row may differ from 0 0 0 1 by this much and still count as affine.
 pub const AFFINE_TOL: f64 = 1e-12;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct DecomposeRequest {
     pub of: Box<Operation>,
+}
+
+impl crate::text::json::FromJson for DecomposeRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        Ok(DecomposeRequest {
+            of: v.object()?.get("of")?,
+        })
+    }
 }
 
 /// The four factors.

@@ -3,7 +3,6 @@
 //! general inverse, refused when it is singular.
 
 use glam::{DMat3, DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::operation::Operation;
@@ -20,9 +19,17 @@ pub const SINGULAR_RATIO: f64 = 1e-12;
 /// The tolerance for "RᵀR = I" that makes a matrix rigid (about 4500 ε).
 pub const ORTHONORMAL_TOL: f64 = 1e-12;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct InverseRequest {
     pub of: Box<Operation>,
+}
+
+impl crate::text::json::FromJson for InverseRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        Ok(InverseRequest {
+            of: v.object()?.get("of")?,
+        })
+    }
 }
 
 /// Whether `m` is affine: its bottom row is exactly 0 0 0 1.

@@ -3,7 +3,6 @@
 //! closed form for the z axis.
 
 use glam::{DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::rotations::rodrigues;
@@ -14,14 +13,24 @@ use crate::transformations::matrix::max_abs_difference;
 use crate::transformations::matrix::{rows, Rows4};
 use crate::transformations::translation::translation_rows;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct PivotRequest {
     /// The axis direction through the pivot (the lecture uses z: 0, 0, 1).
-    #[serde(default = "z_axis")]
     pub axis: [String; 3],
     /// The pivot (fixed point) pf.
     pub pivot: [String; 3],
     pub angle: String,
+}
+
+impl crate::text::json::FromJson for PivotRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(PivotRequest {
+            axis: o.opt("axis")?.unwrap_or_else(z_axis),
+            pivot: o.get("pivot")?,
+            angle: o.get("angle")?,
+        })
+    }
 }
 
 fn z_axis() -> [String; 3] {

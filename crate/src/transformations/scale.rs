@@ -2,7 +2,6 @@
 //! pf: M = T(pf)·S·T(−pf) (the lecture's "3D Scale").
 
 use glam::{DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::steps::math::Node;
@@ -11,25 +10,35 @@ use crate::text::input::{self, FieldError};
 use crate::transformations::matrix::rows;
 use crate::transformations::translation::translation_rows;
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct ScaleRequest {
     /// sx, sy, sz as typed.
     pub s: [String; 3],
     /// About the origin or about `fixed` (when absent: about `fixed` if it is given).
-    #[serde(default)]
     pub about: Option<About>,
     /// The fixed point pf, if the scaling is not about the origin.
-    #[serde(default)]
     pub fixed: Option<[String; 3]>,
 }
 
+impl crate::text::json::FromJson for ScaleRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(ScaleRequest {
+            s: o.get("s")?,
+            about: o.opt("about")?,
+            fixed: o.opt("fixed")?,
+        })
+    }
+}
+
 /// What a scale is about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum About {
     Origin,
     Fixed,
 }
+
+crate::json_names!(About { "origin" => About::Origin, "fixed" => About::Fixed });
 
 struct Read {
     s: DVec3,

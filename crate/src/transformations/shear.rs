@@ -7,7 +7,6 @@
 //! measured from the upright axis instead.
 
 use glam::DMat4;
-use serde::Deserialize;
 
 use crate::context::{Built, Settings, Transformation};
 use crate::steps::math::Node;
@@ -17,8 +16,7 @@ use crate::transformations::matrix::{self, rows, Rows4};
 
 /// A shear plane: the first letter is the coordinate that changes, the second the one it is
 /// proportional to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ShearPlane {
     Xy,
     Xz,
@@ -27,6 +25,15 @@ pub enum ShearPlane {
     Zx,
     Zy,
 }
+
+crate::json_names!(ShearPlane {
+    "xy" => ShearPlane::Xy,
+    "xz" => ShearPlane::Xz,
+    "yx" => ShearPlane::Yx,
+    "yz" => ShearPlane::Yz,
+    "zx" => ShearPlane::Zx,
+    "zy" => ShearPlane::Zy,
+});
 
 impl ShearPlane {
     pub const ALL: [ShearPlane; 6] = [
@@ -58,8 +65,7 @@ impl ShearPlane {
 }
 
 /// How the amount of shear is given.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ShearBy {
     /// The lecture's angle θ; the factor is cot θ.
     #[default]
@@ -68,13 +74,25 @@ pub enum ShearBy {
     Factor,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+crate::json_names!(ShearBy { "angle" => ShearBy::Angle, "factor" => ShearBy::Factor });
+
+#[derive(Clone, Debug)]
 pub struct ShearRequest {
     pub plane: ShearPlane,
-    #[serde(default)]
     pub by: ShearBy,
     /// θ (in the request's angle unit) or k, as typed.
     pub value: String,
+}
+
+impl crate::text::json::FromJson for ShearRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(ShearRequest {
+            plane: o.get("plane")?,
+            by: o.or_default("by")?,
+            value: o.get("value")?,
+        })
+    }
 }
 
 /// The shear matrix with factor `k` in `plane`, rows as on paper.

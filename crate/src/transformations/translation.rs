@@ -1,7 +1,6 @@
 //! Translation T(d) and its inverse T⁻¹ = T(−d) (the lecture's "3D Translation").
 
 use glam::{DMat4, DVec3};
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::steps::math::Node;
@@ -9,10 +8,18 @@ use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
 use crate::transformations::matrix::{rows, Rows4};
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct TranslateRequest {
     /// dx, dy, dz as typed.
     pub d: [String; 3],
+}
+
+impl crate::text::json::FromJson for TranslateRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        Ok(TranslateRequest {
+            d: v.object()?.get("d")?,
+        })
+    }
 }
 
 /// The lecture's T(d), rows as on paper.

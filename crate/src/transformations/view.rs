@@ -5,7 +5,6 @@
 //! is one of them (a rotation after a translation), so it can stand in a chain or be inverted.
 
 use glam::{DMat4, DVec3, DVec4};
-use serde::Deserialize;
 
 use crate::context::{Settings, Transformation};
 use crate::steps::math::Node;
@@ -13,11 +12,22 @@ use crate::steps::Builder;
 use crate::text::input::{self, FieldError};
 use crate::transformations::matrix::{rows, Rows4};
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct LookAtRequest {
     pub eye: [String; 3],
     pub target: [String; 3],
     pub up: [String; 3],
+}
+
+impl crate::text::json::FromJson for LookAtRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(LookAtRequest {
+            eye: o.get("eye")?,
+            target: o.get("target")?,
+            up: o.get("up")?,
+        })
+    }
 }
 
 /// Below this |f × û| (f and û unit) the up vector is taken as parallel to the direction of view:
@@ -208,8 +218,7 @@ impl Transformation for LookAt {
 }
 
 /// Which projection, and from what.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ProjectionKind {
     /// From the vertical field of view and the aspect ratio (gluPerspective, three.js
     /// PerspectiveCamera).
@@ -220,34 +229,52 @@ pub enum ProjectionKind {
     Orthographic,
 }
 
+crate::json_names!(ProjectionKind {
+    "perspective" => ProjectionKind::Perspective,
+    "frustum" => ProjectionKind::Frustum,
+    "orthographic" => ProjectionKind::Orthographic,
+});
+
 /// Where clip space puts depth: OpenGL's z in [−1, 1], or WebGPU's and Direct3D's [0, 1].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Depth {
     #[default]
     MinusOne,
     Zero,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+crate::json_names!(Depth { "minus_one" => Depth::MinusOne, "zero" => Depth::Zero });
+
+#[derive(Clone, Debug)]
 pub struct ProjectionRequest {
     pub kind: ProjectionKind,
-    #[serde(default)]
     pub fov: Option<String>,
-    #[serde(default)]
     pub aspect: Option<String>,
-    #[serde(default)]
     pub left: Option<String>,
-    #[serde(default)]
     pub right: Option<String>,
-    #[serde(default)]
     pub bottom: Option<String>,
-    #[serde(default)]
     pub top: Option<String>,
     pub near: String,
     pub far: String,
-    #[serde(default)]
     pub depth: Depth,
+}
+
+impl crate::text::json::FromJson for ProjectionRequest {
+    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        let o = v.object()?;
+        Ok(ProjectionRequest {
+            kind: o.get("kind")?,
+            fov: o.opt("fov")?,
+            aspect: o.opt("aspect")?,
+            left: o.opt("left")?,
+            right: o.opt("right")?,
+            bottom: o.opt("bottom")?,
+            top: o.opt("top")?,
+            near: o.get("near")?,
+            far: o.get("far")?,
+            depth: o.or_default("depth")?,
+        })
+    }
 }
 
 /// The six planes of the view volume (right-handed, the camera at the origin looking down −z:

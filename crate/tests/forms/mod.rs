@@ -87,7 +87,7 @@ pub fn run(half: Half, operation: Value, points: Value) -> Result<(), String> {
 /// Why a request gave no derivation: it could not be read, or the core named a field.
 #[derive(Debug)]
 pub enum Failed {
-    Request(serde_json::Error),
+    Request(xform3d::FieldError),
     Field(FieldError),
 }
 
@@ -100,21 +100,20 @@ pub fn derive(
 ) -> Result<Derivation, Failed> {
     match half {
         Half::Transform => {
-            let r: Request = serde_json::from_value(
-                json!({ "operation": operation, "options": options, "points": points }),
-            )
-            .map_err(Failed::Request)?;
+            let r: Request =
+                read_json(json!({ "operation": operation, "options": options, "points": points }))
+                    .map_err(Failed::Request)?;
             compute(&r).map_err(Failed::Field)
         }
         Half::Rotation => {
             let r: RotationRequest =
-                serde_json::from_value(json!({ "operation": operation, "options": options }))
+                read_json(json!({ "operation": operation, "options": options }))
                     .map_err(Failed::Request)?;
             compute_rotation(&r).map_err(Failed::Field)
         }
         Half::Interpolation => {
             let r: InterpolationRequest =
-                serde_json::from_value(json!({ "operation": operation, "options": options }))
+                read_json(json!({ "operation": operation, "options": options }))
                     .map_err(Failed::Request)?;
             compute_interpolation(&r)
                 .map(|i| i.derivation)
@@ -169,4 +168,11 @@ pub fn example_operation(panel: &schema::Panel, editor: &Value) -> Value {
     }
     let f = form(panel.op);
     operation(f, &values(f, editor.as_object().unwrap()))
+}
+
+/// What the page sends, read by the core's own reader.
+fn read_json<T: xform3d::text::json::FromJson>(
+    v: serde_json::Value,
+) -> Result<T, xform3d::FieldError> {
+    xform3d::text::json::read(&v.to_string())
 }

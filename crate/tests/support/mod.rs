@@ -6,6 +6,14 @@
 #[cfg(all(target_arch = "wasm32", wasm_browser_tests))]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
+/// A request (or any value the page sends) read by the core's own reader from the JSON the page
+/// would send.
+pub fn read<T: xform3d::text::json::FromJson>(
+    v: serde_json::Value,
+) -> Result<T, xform3d::FieldError> {
+    xform3d::text::json::read(&v.to_string())
+}
+
 /// f64 machine epsilon (2.22e-16), the unit every tolerance below is written in.
 pub const EPS: f64 = f64::EPSILON;
 
@@ -63,8 +71,7 @@ pub fn assert_slice_close(actual: &[f64], expected: &[f64], tol: f64, what: &str
 pub fn compute(
     request: serde_json::Value,
 ) -> Result<xform3d::steps::Derivation, xform3d::FieldError> {
-    let req: xform3d::operation::Request =
-        serde_json::from_value(request).expect("the request has the page's shape");
+    let req: xform3d::operation::Request = read(request).expect("the request has the page's shape");
     xform3d::operation::compute(&req)
 }
 
@@ -136,7 +143,7 @@ pub fn compute_rotation(
     request: serde_json::Value,
 ) -> Result<xform3d::steps::Derivation, xform3d::FieldError> {
     let req: xform3d::operation::RotationRequest =
-        serde_json::from_value(request).expect("the request has the page's shape");
+        read(request).expect("the request has the page's shape");
     xform3d::operation::compute_rotation(&req)
 }
 
@@ -175,7 +182,7 @@ pub fn compute_interpolation(
     request: serde_json::Value,
 ) -> Result<xform3d::rotations::interpolation::Interpolation, xform3d::FieldError> {
     let req: xform3d::operation::InterpolationRequest =
-        serde_json::from_value(request).expect("the request has the page's shape");
+        read(request).expect("the request has the page's shape");
     xform3d::operation::compute_interpolation(&req)
 }
 

@@ -1,0 +1,436 @@
+//! What the page sends, read by the core: a small JSON reader ([`Json::parse`]) and
+//! [`FromJson`], written out for each request type in a few lines next to the type.
+//!
+//! The page stringifies its request (`JSON.stringify`, one call) and the core reads the text.
+//! This replaced serde's derived deserialisers, which compiled a reader per request type (and
+//! serde-wasm-bindgen's, which asked JavaScript for each property): 46 KB of the first-load
+//! module (13.7 KB gzipped). Errors keep serde's wording (`missing field `angle``, `unknown
+//! variant `teleport`, expected one of …`) with the path to the field in front
+//! (`operation: rotate: angle: …`).
+
+/// A JSON value as the page sent it (the request, stringified by the engine's `JSON.stringify`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Json {
+    Null,
+    Bool(bool),
+    Number(f64),
+    Text(String),
+    List(Vec<Json>),
+    /// The keys in the order sent (a request has a handful: a linear search is fastest).
+    Object(Vec<(String, Json)>),
+}
+
+/// How deep a request may nest (a chain inside an inverse inside a decomposition is 6 deep): a
+/// deeper text is refused before it could exhaust the stack.
+pub const MAX_DEPTH: usize = 64;
+
+struct Parser<'a> {
+    text: &'a str,
+    at: usize,
+}
+
+impl Parser<'_> {
+    fn fail<T>(&self, what: &str) -> Result<T, String> {
+        Err(format!("{what} at byte {}", self.at))
+    }
+
+    fn space(&mut self) {
+        let rest = &self.text.as_bytes()[self.at..];
+        self.at += rest
+            .iter()
+            .take_while(|b| matches!(b, b' ' | b'\t' | b'\n' | b'\r'))
+            .count();
+    }
+
+    fn peek(&self) -> Option<u8> {
+        self.text.as_bytes().get(self.at).copied()
+    }
+
+    fn eat(&mut self, word: &str) -> bool {
+        if self.text[self.at..].starts_with(word) {
+            self.at += word.len();
+            true
+        } else {
+            false
+        }
+    }
+
+    fn value(&mut self, depth: usize) -> Result<Json, String> {
+        if depth > MAX_DEPTH {
+            return self.fail("nested too deeply");
+        }
+        self.space();
+        match self.peek() {
+            Some(b'{') => {
+                self.at += 1;
+                let mut fields = Vec::new();
+                self.space();
+                if self.eat("}") {
+                    return Ok(Json::Object(fields));
+                }
+                loop {
+                    self.space();
+                    if self.peek() != Some(b'"') {
+                        return self.fail("expected a key");
+                    }
+                    let key = self.string()?;
+                    self.space();
+                    if !self.eat(":") {
+                        return self.fail("expected :");
+                    }
+                    let v = self.value(depth + 1)?;
+                    fields.push((key, v));
+                    self.space();
+                    if self.eat("}") {
+                        return Ok(Json::Object(fields));
+                    }
+                    if !self.eat(",") {
+                        return self.fail("expected , or }");
+                    }
+                }
+            }
+            Some(b'[') => {
+                self.at += 1;
+                let mut items = Vec::new();
+                self.space();
+                if self.eat("]") {
+                    return Ok(Json::List(items));
+                }
+                loop {
+                    items.push(self.value(depth + 1)?);
+                    self.space();
+                    if self.eat("]") {
+                        return Ok(Json::List(items));
+                    }
+                    if !self.eat(",") {
+                        return self.fail("expected , or ]");
+                    }
+                }
+            }
+            Some(b'"') => self.string().map(Json::Text),
+            Some(b't') if self.eat("true") => Ok(Json::Bool(true)),
+            Some(b'f') if self.eat("false") => Ok(Json::Bool(false)),
+            Some(b'n') if self.eat("null") => Ok(Json::Null),
+            Some(b'-' | b'0'..=b'9') => self.number(),
+            _ => self.fail("expected a value"),
+        }
+    }
+
+    fn number(&mut self) -> Result<Json, String> {
+        let start = self.at;
+        let bytes = self.text.as_bytes();
+        while self.at < bytes.len()
+            && matches!(
+                bytes[self.at],
+                b'-' | b'+' | b'.' | b'e' | b'E' | b'0'..=b'9'
+            )
+        {
+            self.at += 1;
+        }
+        // Rust's own reader: correctly rounded, as the engine's.
+        match self.text[start..self.at].parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(Json::Number(x)),
+            _ => {
+                self.at = start;
+                self.fail("expected a number")
+            }
+        }
+    }
+
+    fn hex4(&mut self) -> Result<u32, String> {
+        let digits = self.text.get(self.at..self.at + 4).unwrap_or("");
+        match u32::from_str_radix(digits, 16) {
+            Ok(c) if digits.len() == 4 && digits.bytes().all(|b| b.is_ascii_hexdigit()) => {
+                self.at += 4;
+                Ok(c)
+            }
+            _ => self.fail("expected four hex digits"),
+        }
+    }
+
+    fn string(&mut self) -> Result<String, String> {
+        self.at += 1;
+        let mut out = String::new();
+        loop {
+            let rest = &self.text[self.at..];
+            let Some(stop) = rest.find(['"', '\\']) else {
+                return self.fail("unterminated string");
+            };
+            if rest[..stop].bytes().any(|b| b < 0x20) {
+                return self.fail("a control character in a string");
+            }
+            out.push_str(&rest[..stop]);
+            self.at += stop + 1;
+            if rest.as_bytes()[stop] == b'"' {
+                return Ok(out);
+            }
+            let escape = self.peek();
+            self.at += 1;
+            match escape {
+                Some(b'"') => out.push('"'),
+                Some(b'\\') => out.push('\\'),
+                Some(b'/') => out.push('/'),
+                Some(b'b') => out.push('\u{8}'),
+                Some(b'f') => out.push('\u{c}'),
+                Some(b'n') => out.push('\n'),
+                Some(b'r') => out.push('\r'),
+                Some(b't') => out.push('\t'),
+                Some(b'u') => {
+                    let hi = self.hex4()?;
+                    let c = if (0xd800..0xdc00).contains(&hi) && self.eat("\\u") {
+                        let lo = self.hex4()?;
+                        if !(0xdc00..0xe000).contains(&lo) {
+                            return self.fail("an unpaired surrogate");
+                        }
+                        0x10000 + ((hi - 0xd800) << 10) + (lo - 0xdc00)
+                    } else {
+                        hi
+                    };
+                    match char::from_u32(c) {
+                        Some(c) => out.push(c),
+                        None => return self.fail("an unpaired surrogate"),
+                    }
+                }
+                _ => {
+                    self.at -= 1;
+                    return self.fail("an unknown escape");
+                }
+            }
+        }
+    }
+}
+
+impl Json {
+    /// The JSON text read (RFC 8259; numbers finite).
+    ///
+    /// # Errors
+    /// Where and why the text is not JSON.
+    pub fn parse(text: &str) -> Result<Json, String> {
+        let mut p = Parser { text, at: 0 };
+        let v = p.value(0)?;
+        p.space();
+        if p.at != text.len() {
+            return p.fail("text after the value");
+        }
+        Ok(v)
+    }
+
+    fn kind(&self) -> &'static str {
+        match self {
+            Json::Null => "null",
+            Json::Bool(_) => "a boolean",
+            Json::Number(_) => "a number",
+            Json::Text(_) => "a string",
+            Json::List(_) => "a list",
+            Json::Object(_) => "an object",
+        }
+    }
+
+    fn expected<T>(&self, what: &str) -> Result<T, String> {
+        Err(format!("invalid type: {}, expected {what}", self.kind()))
+    }
+
+    /// The value of `key`, if this is an object that has it (null counts as absent).
+    pub fn field(&self, key: &str) -> Option<&Json> {
+        match self {
+            Json::Object(fields) => fields
+                .iter()
+                .find(|(k, _)| k == key)
+                .map(|(_, v)| v)
+                .filter(|v| **v != Json::Null),
+            _ => None,
+        }
+    }
+
+    /// This value, checked to be an object (a request's or an operation's fields).
+    ///
+    /// # Errors
+    /// Any other value.
+    pub fn object(&self) -> Result<&Json, String> {
+        match self {
+            Json::Object(_) => Ok(self),
+            _ => self.expected("an object"),
+        }
+    }
+
+    /// The required field `key`, read as a `T`.
+    ///
+    /// # Errors
+    /// A missing field, or one that is not a `T` (its key named first).
+    pub fn get<T: FromJson>(&self, key: &str) -> Result<T, String> {
+        match self.field(key) {
+            Some(v) => T::from_json(v).map_err(|e| format!("{key}: {e}")),
+            None => Err(format!("missing field `{key}`")),
+        }
+    }
+
+    /// The optional field `key`: None when it is absent or null.
+    ///
+    /// # Errors
+    /// A field that is there but is not a `T`.
+    pub fn opt<T: FromJson>(&self, key: &str) -> Result<Option<T>, String> {
+        self.field(key)
+            .map(|v| T::from_json(v).map_err(|e| format!("{key}: {e}")))
+            .transpose()
+    }
+
+    /// The optional field `key`, or `T`'s default when it is absent.
+    ///
+    /// # Errors
+    /// A field that is there but is not a `T`.
+    pub fn or_default<T: FromJson + Default>(&self, key: &str) -> Result<T, String> {
+        Ok(self.opt(key)?.unwrap_or_default())
+    }
+}
+
+/// A value read from what the page sent.
+pub trait FromJson: Sized {
+    /// # Errors
+    /// Why `v` is not one (in serde's words: `missing field `angle``, `invalid type: …`).
+    fn from_json(v: &Json) -> Result<Self, String>;
+}
+
+/// A request read from its JSON text, or the error the page shows for a malformed one (the
+/// page's own bug, never a student's: every field a student types is a string).
+///
+/// # Errors
+/// Text that is not JSON, or not this request's shape.
+pub fn read<T: FromJson>(text: &str) -> Result<T, crate::text::input::FieldError> {
+    Json::parse(text)
+        .and_then(|v| T::from_json(&v))
+        .map_err(|e| {
+            crate::text::input::FieldError::new(
+                "request",
+                crate::say!("The page sent a malformed request: {0}", e),
+            )
+        })
+}
+
+impl FromJson for Json {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        Ok(v.clone())
+    }
+}
+
+impl FromJson for String {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        match v {
+            Json::Text(s) => Ok(s.clone()),
+            _ => v.expected("a string"),
+        }
+    }
+}
+
+impl FromJson for bool {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        match v {
+            Json::Bool(b) => Ok(*b),
+            _ => v.expected("a boolean"),
+        }
+    }
+}
+
+impl FromJson for f64 {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        match v {
+            Json::Number(x) => Ok(*x),
+            _ => v.expected("a number"),
+        }
+    }
+}
+
+macro_rules! read_integers {
+    ($($t:ty),*) => {$(
+        impl FromJson for $t {
+            fn from_json(v: &Json) -> Result<Self, String> {
+                match v {
+                    Json::Number(x) if x.fract() == 0.0 && *x >= <$t>::MIN as f64 && *x <= <$t>::MAX as f64 => Ok(*x as $t),
+                    Json::Number(x) => Err(format!("invalid value: {x}, expected a whole number from {} to {}", <$t>::MIN, <$t>::MAX)),
+                    _ => v.expected("a whole number"),
+                }
+            }
+        }
+    )*};
+}
+read_integers!(u8, u32, usize);
+
+impl<T: FromJson> FromJson for Option<T> {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        match v {
+            Json::Null => Ok(None),
+            _ => T::from_json(v).map(Some),
+        }
+    }
+}
+
+impl<T: FromJson> FromJson for Box<T> {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        T::from_json(v).map(Box::new)
+    }
+}
+
+impl<T: FromJson> FromJson for Vec<T> {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        match v {
+            Json::List(items) => items
+                .iter()
+                .enumerate()
+                .map(|(i, x)| T::from_json(x).map_err(|e| format!("{i}: {e}")))
+                .collect(),
+            _ => v.expected("a list"),
+        }
+    }
+}
+
+impl<T: FromJson, const N: usize> FromJson for [T; N] {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        let items: Vec<T> = Vec::from_json(v)?;
+        let n = items.len();
+        items
+            .try_into()
+            .map_err(|_| format!("invalid length {n}, expected {N} entries"))
+    }
+}
+
+impl FromJson for std::collections::HashMap<String, String> {
+    fn from_json(v: &Json) -> Result<Self, String> {
+        match v {
+            Json::Object(fields) => fields
+                .iter()
+                .map(|(k, x)| {
+                    Ok((
+                        k.clone(),
+                        String::from_json(x).map_err(|e| format!("{k}: {e}"))?,
+                    ))
+                })
+                .collect(),
+            _ => v.expected("an object"),
+        }
+    }
+}
+
+/// `FromJson` for an enum of names (`"xy"`, `"minus_one"`): each variant's name as the page
+/// sends it, and serde's message for any other.
+#[macro_export]
+macro_rules! json_names {
+    ($t:ty { $($name:literal => $variant:expr),+ $(,)? }) => {
+        impl $crate::text::json::FromJson for $t {
+            fn from_json(v: &$crate::text::json::Json) -> Result<Self, String> {
+                let name: String = $crate::text::json::FromJson::from_json(v)?;
+                match name.as_str() {
+                    $($name => Ok($variant),)+
+                    other => Err($crate::text::json::unknown_variant(other, &[$($name),+])),
+                }
+            }
+        }
+    };
+}
+
+/// serde's words for a name that is no variant (the tests and the page's error line read them).
+pub fn unknown_variant(name: &str, expected: &[&str]) -> String {
+    let list: Vec<String> = expected.iter().map(|e| format!("`{e}`")).collect();
+    format!(
+        "unknown variant `{name}`, expected one of {}",
+        list.join(", ")
+    )
+}
