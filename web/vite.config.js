@@ -7,9 +7,10 @@ import { viteSingleFile } from 'vite-plugin-singlefile';
 // `vite build --mode single` writes dist-single/index.html instead: one self-contained file (the
 // JavaScript, the CSS and the wasm inlined) that works when opened from disk; scripts/single-csp.mjs
 // then pins its CSP to the sha256 of the inlined script and style, and the wasm as a data: URL.
-// The first load's wasm and the math font are found by the browser only once the script has
-// run (the wasm) or the first formula is styled (the font): preloaded from the HTML instead, they
-// are fetched beside the script. The wasm is the one the entry chunk imports (web/pkg-lite).
+// The first load's wasm is found by the browser only once the script has run: preloaded from the
+// HTML instead, it is fetched beside the script. The wasm is the one the entry chunk imports
+// (web/pkg-lite). The math font is not preloaded: the page fetches it at start only where the
+// system has no math font of its own (main.js, systemMathFont).
 function preloadFirstLoad() {
   return {
     name: 'xform3d-preload-first-load',
@@ -21,10 +22,8 @@ function preloadFirstLoad() {
         const entry = Object.values(bundle).find((c) => c.type === 'chunk' && c.isEntry);
         const assets = [...(entry?.viteMetadata?.importedAssets || [])];
         const wasm = assets.filter((a) => a.endsWith('.wasm'));
-        const fonts = Object.keys(bundle).filter((f) => f.endsWith('.woff2'));
         const tags = [
           ...wasm.map((href) => ({ tag: 'link', attrs: { rel: 'preload', href: `./${href}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head' })),
-          ...fonts.map((href) => ({ tag: 'link', attrs: { rel: 'preload', href: `./${href}`, as: 'font', type: 'font/woff2', crossorigin: '' }, injectTo: 'head' })),
         ];
         return { html, tags };
       },

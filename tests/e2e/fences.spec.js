@@ -86,3 +86,36 @@ for (const panel of ['rotate', 'arbitrary_axis', 'convert']) {
     }
   });
 }
+
+// The page's math font (36 KB) is for machines without one: fetched beside the core, before the
+// first result, where the system has no math font, and never where it has one (the font stack
+// then draws every formula with the system's).
+for (const hidden of [true, false]) {
+  test(`the page's math font is fetched ${hidden ? 'before the first result with no system math font' : 'only if the system has no math font'}`, async ({ playwright, baseURL }) => {
+    const env = hidden ? { ...process.env, FONTCONFIG_FILE: FONTCONFIG } : process.env;
+    const browser = await playwright.chromium.launch({ ...config.use.launchOptions, env });
+    try {
+      const page = await browser.newPage({ baseURL });
+      await page.goto('./#arbitrary_axis');
+      await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+      // Long enough for any late fetch a formula would cause (the derivation is drawn by then).
+      await page.waitForTimeout(1500);
+      const seen = await page.evaluate(() => {
+        const g = document.createElement('canvas').getContext('2d');
+        const width = (font) => { g.font = font; return g.measureText('mmmmmmiiiiiiWW∑∫').width; };
+        const mono = width('40px monospace');
+        const system = ['Latin Modern Math', 'STIX Two Math', 'Cambria Math', 'Libertinus Math', 'TeX Gyre Termes Math', 'DejaVu Math TeX Gyre']
+          .filter((f) => width(`40px "${f}", monospace`) !== mono);
+        const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
+        const font = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2'));
+        return { system, fetched: font.length, beforeFirst: font.every((e) => e.responseEnd <= first) };
+      });
+      if (hidden) expect(seen.system).toEqual([]);
+      expect(seen.fetched).toBe(seen.system.length ? 0 : 1);
+      expect(seen.beforeFirst).toBe(true);
+      console.log(`math font: system math fonts ${JSON.stringify(seen.system)}, the page's fetched ${seen.fetched}×`);
+    } finally {
+      await browser.close();
+    }
+  });
+}

@@ -662,11 +662,36 @@ function rebuildPanels() {
   if (document.body.dataset.ready) show(currentPanel());
 }
 
+/** The system math fonts of style.css's stack, in its order (before the page's own). */
+const SYSTEM_MATH_FONTS = ['Latin Modern Math', 'STIX Two Math', 'Cambria Math', 'Libertinus Math', 'TeX Gyre Termes Math', 'DejaVu Math TeX Gyre'];
+
+/** Whether one of them is installed, found as fonts are found: a text drawn in the font (with a
+ * generic fallback) is as wide as in the fallback alone only where the font is missing. Checked
+ * against two fallbacks, so that a font as wide as one of them is still found. */
+function systemMathFont() {
+  try {
+    const ctx = document.createElement('canvas').getContext('2d');
+    if (!ctx) return false;
+    const width = (family) => {
+      ctx.font = `48px ${family}`;
+      return ctx.measureText('mmmmmmmmmmlli∑∫√[]()=+−0123').width;
+    };
+    return ['serif', 'monospace'].some((generic) => {
+      const alone = width(generic);
+      return SYSTEM_MATH_FONTS.some((f) => width(`"${f}", ${generic}`) !== alone);
+    });
+  } catch {
+    return false;
+  }
+}
+
 async function start() {
   const status = document.getElementById('status');
-  // The math font (style.css) is fetched while the core loads, not at the first formula: the
-  // page then makes no request after it is ready. Failing to load it leaves the font stack.
-  document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
+  // The page's math font (style.css) only where the system has none of the math fonts the stack
+  // names before it (Windows, macOS and TeX installations do): fetched then while the core
+  // loads, not at the first formula, so the page makes no request after it is ready. Failing to
+  // load it leaves the font stack.
+  if (!systemMathFont()) document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
   // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
   const ready = init();
   // The language: a permalink's, else the one chosen before, else the browser's (Korean's
