@@ -3,8 +3,8 @@
 //!
 //! The page stringifies its request (`JSON.stringify`, one call) and the core reads the text.
 //! This replaced serde's derived deserialisers, which compiled a reader per request type (and
-//! serde-wasm-bindgen's, which asked JavaScript for each property): 46 KB of the first-load
-//! module (13.7 KB gzipped). Errors keep serde's wording (`missing field `angle``, `unknown
+//! serde-wasm-bindgen's, which asked JavaScript for each property): 43 KB of the first-load
+//! module (11.7 KB gzipped). Errors keep serde's wording (`missing field `angle``, `unknown
 //! variant `teleport`, expected one of …`) with the path to the field in front
 //! (`operation: rotate: angle: …`).
 
