@@ -59,3 +59,34 @@ test('formulas are the core\'s MathML: no KaTeX, no error, brackets around matri
   await expect(calc.panel.locator('[data-testid="steps"]')).toContainText('10');
   expect(await page.locator('merror, .math-error').count()).toBe(0);
 });
+
+// An edit that only changes numbers sets the new texts in the formulas' text nodes (no XML
+// parsing, elements kept); what is shown is still exactly the core's new markup.
+test('an edit updates the formulas in place, and they are the core\'s new markup exactly', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('arbitrary_axis', { exact: true });
+  const mark = () => calc.panel.locator('.math.display math').evaluateAll((ms) => ms.forEach((m) => { m.kept = true; }));
+  await mark();
+  const before = await calc.panel.locator('[data-testid="steps"]').textContent();
+  await calc.type('angle', '61');
+  await expect(calc.panel.locator('[data-testid="steps"]')).not.toHaveText(before);
+  await expect(calc.panel.locator('[data-testid="output"]')).not.toHaveClass(/stale/);
+  const seen = await calc.panel.locator('.math.display math').evaluateAll((ms) => {
+    const sig = (n) => (n.nodeType === 3 ? `"${n.data}"`
+      : `<${n.localName}${[...n.attributes].map((a) => ` ${a.name}=${a.value}`).sort().join('')}>${[...n.childNodes].map(sig).join('')}</>`);
+    const xml = new DOMParser();
+    let kept = 0;
+    const wrong = [];
+    for (const m of ms) {
+      if (m.kept) kept++;
+      const fresh = xml.parseFromString(m.markup, 'application/xml').documentElement;
+      if (sig(m) !== sig(fresh)) wrong.push(m.markup);
+    }
+    return { pieces: ms.length, kept, wrong };
+  });
+  expect(seen.wrong).toEqual([]);
+  // Most pieces kept their elements (the symbolic lines did not change; the numeric ones only in
+  // their numbers).
+  expect(seen.kept).toBeGreaterThan(seen.pieces / 2);
+  await expect(calc.panel.locator('[data-testid="steps"]')).toContainText('61');
+});

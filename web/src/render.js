@@ -84,10 +84,37 @@ function sameMathShape(a, b, pairs = []) {
   return pairs;
 }
 
+// A piece's markup with each text between two tags replaced by one mark: two markups with the
+// same skeleton differ only in their texts (a new number in the same formula).
+const TEXT = />([^<]+)</g;
+const skeleton = (markup) => markup.replace(TEXT, '>\u0001<');
+const ENTITY = /&(?:#x([0-9a-f]+)|#([0-9]+)|(amp|lt|gt|quot|apos));/gi;
+const NAMED = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'" };
+const unescapeXml = (s) => (s.includes('&')
+  ? s.replace(ENTITY, (_, hex, dec, name) => (name ? NAMED[name.toLowerCase()] : String.fromCodePoint(parseInt(hex || dec, hex ? 16 : 10))))
+  : s);
+
+/** The texts of a piece that only its numbers changed, set in its text nodes without parsing the
+ * new markup (the XML parser was most of an edit's time in the page): true if it was done. */
+function retext(node, markup) {
+  if (node.localName !== 'math' || !node.markup || skeleton(node.markup) !== skeleton(markup)) return false;
+  const next = Array.from(markup.matchAll(TEXT), (m) => unescapeXml(m[1]));
+  const walker = document.createTreeWalker(node, NodeFilter.SHOW_TEXT);
+  const nodes = [];
+  for (let t = walker.nextNode(); t; t = walker.nextNode()) nodes.push(t);
+  if (nodes.length !== next.length) return false;
+  nodes.forEach((t, i) => { if (t.data !== next[i]) t.data = next[i]; });
+  return true;
+}
+
 /** A piece whose markup changed: where only its numbers changed, their text nodes are set in
  * place (the elements stay, so only what changed is restyled and laid out again); else the piece
  * is swapped for a new one. */
 function repiece(node, markup) {
+  if (retext(node, markup)) {
+    piece(markup, node);
+    return;
+  }
   const next = mathNode(markup);
   const pairs = sameMathShape(node, next);
   if (!pairs) {
