@@ -687,13 +687,13 @@ function systemMathFont() {
 
 async function start() {
   const status = document.getElementById('status');
+  // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
+  const ready = init();
   // The page's math font (style.css) only where the system has none of the math fonts the stack
   // names before it (Windows, macOS and TeX installations do): fetched then while the core
   // loads, not at the first formula, so the page makes no request after it is ready. Failing to
   // load it leaves the font stack.
   if (!systemMathFont()) document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
-  // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
-  const ready = init();
   // The language: a permalink's, else the one chosen before, else the browser's (Korean's
   // catalogue is fetched beside the core).
   let linked;
