@@ -320,18 +320,7 @@ impl State {
 
     fn write(&self, out: &mut String) {
         match self {
-            State::Text(s) => {
-                out.push('"');
-                for c in s.chars() {
-                    match c {
-                        '"' => out.push_str("\\\""),
-                        '\\' => out.push_str("\\\\"),
-                        '\n' => out.push_str("\\n"),
-                        c => out.push(c),
-                    }
-                }
-                out.push('"');
-            }
+            State::Text(s) => crate::text::json::write_string(out, s),
             State::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
             State::List(xs) => {
                 out.push('[');
@@ -349,7 +338,7 @@ impl State {
                     if k > 0 {
                         out.push(',');
                     }
-                    State::text(*name).write(out);
+                    crate::text::json::write_string(out, name);
                     out.push(':');
                     x.write(out);
                 }

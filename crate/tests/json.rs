@@ -33,6 +33,20 @@ test_everywhere! {
 }
 
 test_everywhere! {
+    fn the_core_s_own_strings_read_back_in_both_readers() {
+        // write_string (a practice state's texts) against the core's reader and serde_json.
+        let mut tricky: Vec<String> = vec!["\"q\" \\ 한국어 √3/2 \u{2028}".into()];
+        tricky.extend((0u32..0x20).map(|c| format!("a{}b", char::from_u32(c).unwrap())));
+        for s in &tricky {
+            let mut text = String::new();
+            xform3d::text::json::write_string(&mut text, s);
+            assert_eq!(read(&text), Json::Text(s.clone()), "{s:?} written as {text}");
+            assert_eq!(serde_json::from_str::<String>(&text).unwrap(), *s, "{text}");
+        }
+    }
+}
+
+test_everywhere! {
     fn numbers_come_back_bit_for_bit() {
         let xs = [
             0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3.0, std::f64::consts::PI, 3.6e17, 1e-7, 1e-300,

@@ -7,6 +7,16 @@ import config from '../playwright.config.js';
 
 const FONTCONFIG = new URL('./fixtures/no-math-fonts.conf', import.meta.url).pathname;
 
+/** The system math fonts of style.css's stack that this browser finds (a font that is missing
+ * falls back to monospace, so its text is as wide as monospace's). */
+const systemMathFonts = (page) => page.evaluate(() => {
+  const g = document.createElement('canvas').getContext('2d');
+  const width = (font) => { g.font = font; return g.measureText('mmmmmmiiiiiiWW∑∫').width; };
+  const mono = width('40px monospace');
+  return ['Latin Modern Math', 'STIX Two Math', 'Cambria Math', 'Libertinus Math', 'TeX Gyre Termes Math', 'DejaVu Math TeX Gyre']
+    .filter((f) => width(`40px "${f}", monospace`) !== mono);
+});
+
 for (const panel of ['rotate', 'arbitrary_axis', 'convert']) {
   test(`${panel}: every matrix fence spans ≥ 85 % of its matrix with no system math font`, async ({ playwright, baseURL }) => {
     // Every fence is scrolled to and photographed: about 50 on the 7-matrix panel.
@@ -20,15 +30,7 @@ for (const panel of ['rotate', 'arbitrary_axis', 'convert']) {
       const p = page.locator('section.panel:not([hidden])');
       await p.getByTestId('result-main').waitFor();
       // The system math fonts are hidden indeed: none of them is found.
-      // (A font that is missing falls back to monospace, so its text is as wide as monospace's.)
-      const found = await page.evaluate(() => {
-        const g = document.createElement('canvas').getContext('2d');
-        const width = (font) => { g.font = font; return g.measureText('mmmmmmiiiiiiWW∑∫').width; };
-        const mono = width('40px monospace');
-        return ['Latin Modern Math', 'STIX Two Math', 'DejaVu Math TeX Gyre', 'TeX Gyre Termes Math', 'Cambria Math']
-          .filter((f) => width(`40px "${f}", monospace`) !== mono);
-      });
-      expect(found).toEqual([]);
+      expect(await systemMathFonts(page)).toEqual([]);
       await p.locator('details').evaluateAll((ds) => ds.forEach((d) => { d.open = true; }));
       // Typesetting runs in batches after the first paint: wait until the formulas stop coming.
       await expect.poll(async () => {
@@ -100,20 +102,16 @@ for (const hidden of [true, false]) {
       await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
       // Long enough for any late fetch a formula would cause (the derivation is drawn by then).
       await page.waitForTimeout(1500);
+      const system = await systemMathFonts(page);
       const seen = await page.evaluate(() => {
-        const g = document.createElement('canvas').getContext('2d');
-        const width = (font) => { g.font = font; return g.measureText('mmmmmmiiiiiiWW∑∫').width; };
-        const mono = width('40px monospace');
-        const system = ['Latin Modern Math', 'STIX Two Math', 'Cambria Math', 'Libertinus Math', 'TeX Gyre Termes Math', 'DejaVu Math TeX Gyre']
-          .filter((f) => width(`40px "${f}", monospace`) !== mono);
         const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
         const font = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2'));
-        return { system, fetched: font.length, beforeFirst: font.every((e) => e.responseEnd <= first) };
+        return { fetched: font.length, beforeFirst: font.every((e) => e.responseEnd <= first) };
       });
-      if (hidden) expect(seen.system).toEqual([]);
-      expect(seen.fetched).toBe(seen.system.length ? 0 : 1);
+      if (hidden) expect(system).toEqual([]);
+      expect(seen.fetched).toBe(system.length ? 0 : 1);
       expect(seen.beforeFirst).toBe(true);
-      console.log(`math font: system math fonts ${JSON.stringify(seen.system)}, the page's fetched ${seen.fetched}×`);
+      console.log(`math font: system math fonts ${JSON.stringify(system)}, the page's fetched ${seen.fetched}×`);
     } finally {
       await browser.close();
     }

@@ -1,5 +1,6 @@
-//! What the page sends, read by the core: a small JSON reader ([`Json::parse`]) and
-//! [`FromJson`], written out for each request type in a few lines next to the type.
+//! JSON text in the core: what the page sends, read by a small reader ([`Json::parse`]) and
+//! [`FromJson`], written out for each request type in a few lines next to the type; and the one
+//! string writer ([`write_string`]) for the JSON the core writes itself.
 //!
 //! The page stringifies its request (`JSON.stringify`, one call) and the core reads the text.
 //! This replaced serde's derived deserialisers, which compiled a reader per request type (and
@@ -7,6 +8,24 @@
 //! module (11.7 KB gzipped). Errors keep serde's wording (`missing field `angle``, `unknown
 //! variant `teleport`, expected one of …`) with the path to the field in front
 //! (`operation: rotate: angle: …`).
+
+/// `s` as a JSON string (RFC 8259): `"` and `\\` escaped, control characters as `\\n` or
+/// `\\u00XX`, everything else as it is. What the core writes as JSON text (a practice
+/// exercise's panel state) goes through here, so that [`Json::parse`] and the page's
+/// `JSON.parse` read it back.
+pub fn write_string(out: &mut String, s: &str) {
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+}
 
 /// A JSON value as the page sent it (the request, stringified by the engine's `JSON.stringify`).
 #[derive(Clone, Debug, PartialEq)]
