@@ -1,7 +1,7 @@
 // Layout for the desk, the phone and paper (issue "Layout"): on every panel, with its lecture
 // example, the headline result is on the first screen right after the panel opens, at
-// 1280×800 and at 375×812; on the phone no formula runs past the edge and the page never
-// scrolls sideways; the P1–P2 derivation prints on at most two A4 pages. Each panel's first
+// 1280×800 and at 375×812; on the phone no formula runs past the edge, every result is whole
+// in its box, and the page never scrolls sideways; the P1–P2 derivation prints on at most two A4 pages. Each panel's first
 // screen is saved, light and dark, as an artifact (tests/artifacts/screenshots/).
 import { test, expect } from '@playwright/test';
 import { Calculator } from './pages/calculator.js';
@@ -34,15 +34,19 @@ for (const screen of SCREENS) {
         expect(box.y).toBeGreaterThanOrEqual(0);
         expect(box.y + Math.min(box.height, 60)).toBeLessThanOrEqual(vh);
         if (screen.name === 'phone') {
-          const { past, width, vw } = await page.evaluate(() => {
+          const { past, cut, width, vw } = await page.evaluate(() => {
             const vw = document.documentElement.clientWidth;
             const maths = [...document.querySelectorAll('section.panel:not([hidden]) math')];
             const past = maths
               .map((m) => m.getBoundingClientRect())
               .filter((b) => b.width > 0 && (b.right > vw + 0.5 || b.left < -0.5)).length;
-            return { past, width: document.documentElement.scrollWidth, vw };
+            // The results whole in their boxes (a table too wide is set smaller, not scrolled).
+            const cut = [...document.querySelectorAll('section.panel:not([hidden]) .result-item')]
+              .filter((f) => f.scrollWidth > f.clientWidth + 1).map((f) => `${f.dataset.label}: ${f.scrollWidth} > ${f.clientWidth}`);
+            return { past, cut, width: document.documentElement.scrollWidth, vw };
           });
           expect(past, 'formulas past the edge').toBe(0);
+          expect(cut, 'results that scroll sideways').toEqual([]);
           expect(width, 'the page is no wider than the screen').toBeLessThanOrEqual(vw);
         }
         for (const scheme of ['light', 'dark']) {

@@ -42,29 +42,40 @@ function math(markup) {
   return holder;
 }
 
-// On a narrow screen a piece wider than its line (one big matrix) is set smaller, in steps,
-// before it would scroll: the pieces drawn since the last frame are measured once, together.
+// On a narrow screen a piece wider than its line (one big matrix), or a result's table wider
+// than its box (a 4×4 matrix of exact forms on a phone), is set smaller, in steps, before it
+// would scroll: what was drawn since the last frame is measured once, together, at its full size.
 const narrow = typeof matchMedia === 'function' ? matchMedia('(max-width: 600px)') : { matches: false };
 const SHRINK = [['', 1], ['shrink-1', 0.85], ['shrink-2', 0.72], ['shrink-3', 0.6]];
+// A table's numbers are the answer itself: they are set no smaller than 0.7 of their size
+// (style.css), and scroll beyond that.
+const TABLE_SHRINK = [['', 1], ['shrink-1', 0.9], ['shrink-2', 0.8], ['shrink-3', 0.7]];
+const SHRUNK = SHRINK.slice(1).map(([c]) => c);
 let drawn = [];
 function fitPieces() {
-  const pieces = drawn;
+  const pieces = [...new Set(drawn)].filter((p) => p.isConnected);
   drawn = [];
-  const widths = pieces.map((p) => [p, p.isConnected ? p.getBoundingClientRect().width : 0, p.parentElement ? p.parentElement.clientWidth : 0]);
+  for (const p of pieces) p.classList.remove(...SHRUNK);
+  const widths = pieces.map((p) => [p, p.getBoundingClientRect().width, p.parentElement ? p.parentElement.clientWidth : 0]);
   for (const [p, w, room] of widths) {
     if (!w || !room || w <= room) continue;
-    const fit = SHRINK.find(([, f]) => w * f <= room) || SHRINK[SHRINK.length - 1];
+    const steps = p.localName === 'table' ? TABLE_SHRINK : SHRINK;
+    const fit = steps.find(([, f]) => w * f <= room) || steps[steps.length - 1];
     p.classList.add(fit[0]);
   }
+}
+
+/** Fits `node` to its box on a narrow screen, at the next frame. */
+function fit(node) {
+  if (!narrow.matches) return;
+  if (!drawn.length) requestAnimationFrame(fitPieces);
+  drawn.push(node);
 }
 
 /** A piece of a formula: one <math>, remembering its markup. */
 function piece(markup, node = mathNode(markup)) {
   node.markup = markup;
-  if (narrow.matches) {
-    if (!drawn.length) requestAnimationFrame(fitPieces);
-    drawn.push(node);
-  }
+  fit(node);
   return node;
 }
 
@@ -275,6 +286,7 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
     label.markup = r.mathml;
     const table = valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`);
     fig.append(label, table);
+    fit(table);
     if (onCopy) fig.append(copyButton(t('Copy this result'), (b) => onCopy(view.d.results[i], b)));
     view.result.append(fig);
     return { fig, label, table };
@@ -300,10 +312,13 @@ function patch(view, next) {
     if (r.key) f.fig.dataset.key = r.key;
     setMath(f.label, r.mathml);
     const tds = f.table.querySelectorAll('td');
+    let changed = false;
     cells(r.value).forEach(([text, full], k) => {
+      if (tds[k].textContent !== text) changed = true;
       setText(tds[k], text);
       if (tds[k].title !== String(full)) tds[k].title = String(full);
     });
+    if (changed) fit(f.table);
   });
   const w = warningsBox(next);
   if (w.textContent !== view.warnings.textContent || w.hidden !== view.warnings.hidden) {
