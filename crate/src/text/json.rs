@@ -246,7 +246,12 @@ impl Json {
     }
 
     fn expected<T>(&self, what: &str) -> Result<T, String> {
-        Err(format!("invalid type: {}, expected {what}", self.kind()))
+        Err(self.invalid_type(what))
+    }
+
+    #[inline(never)]
+    fn invalid_type(&self, what: &str) -> String {
+        format!("invalid type: {}, expected {what}", self.kind())
     }
 
     /// The value of `key`, if this is an object that has it (null counts as absent).
@@ -278,8 +283,8 @@ impl Json {
     /// A missing field, or one that is not a `T` (its key named first).
     pub fn get<T: FromJson>(&self, key: &str) -> Result<T, String> {
         match self.field(key) {
-            Some(v) => T::from_json(v).map_err(|e| format!("{key}: {e}")),
-            None => Err(format!("missing field `{key}`")),
+            Some(v) => T::from_json(v).map_err(|e| at(key, e)),
+            None => Err(missing(key)),
         }
     }
 
@@ -289,7 +294,7 @@ impl Json {
     /// A field that is there but is not a `T`.
     pub fn opt<T: FromJson>(&self, key: &str) -> Result<Option<T>, String> {
         self.field(key)
-            .map(|v| T::from_json(v).map_err(|e| format!("{key}: {e}")))
+            .map(|v| T::from_json(v).map_err(|e| at(key, e)))
             .transpose()
     }
 
@@ -300,6 +305,24 @@ impl Json {
     pub fn or_default<T: FromJson + Default>(&self, key: &str) -> Result<T, String> {
         Ok(self.opt(key)?.unwrap_or_default())
     }
+}
+
+// The error texts, written once (not once per type read: a request reads some forty types).
+
+/// An error inside `key` (a field's name or a list's index), with the path in front.
+#[inline(never)]
+fn at(key: &str, e: String) -> String {
+    format!("{key}: {e}")
+}
+
+#[inline(never)]
+fn missing(key: &str) -> String {
+    format!("missing field `{key}`")
+}
+
+#[inline(never)]
+fn wrong_length(n: usize, expected: usize) -> String {
+    format!("invalid length {n}, expected {expected} entries")
 }
 
 /// A value read from what the page sent.
@@ -394,7 +417,7 @@ impl<T: FromJson> FromJson for Vec<T> {
             Json::List(items) => items
                 .iter()
                 .enumerate()
-                .map(|(i, x)| T::from_json(x).map_err(|e| format!("{i}: {e}")))
+                .map(|(i, x)| T::from_json(x).map_err(|e| at(&i.to_string(), e)))
                 .collect(),
             _ => v.expected("a list"),
         }
@@ -407,7 +430,7 @@ impl<T: FromJson, const N: usize> FromJson for [T; N] {
         let n = items.len();
         items
             .try_into()
-            .map_err(|_| format!("invalid length {n}, expected {N} entries"))
+            .map_err(|_| wrong_length(n, N))
     }
 }
 
