@@ -34,7 +34,7 @@ for (const screen of SCREENS) {
         expect(box.y).toBeGreaterThanOrEqual(0);
         expect(box.y + Math.min(box.height, 60)).toBeLessThanOrEqual(vh);
         if (screen.name === 'phone') {
-          const { past, cut, width, vw } = await page.evaluate(() => {
+          const { past, cut, covered, width, vw } = await page.evaluate(() => {
             const vw = document.documentElement.clientWidth;
             const maths = [...document.querySelectorAll('section.panel:not([hidden]) math')];
             const past = maths
@@ -43,10 +43,16 @@ for (const screen of SCREENS) {
             // The results whole in their boxes (a table too wide is set smaller, not scrolled).
             const cut = [...document.querySelectorAll('section.panel:not([hidden]) .result-item')]
               .filter((f) => f.scrollWidth > f.clientWidth + 1).map((f) => `${f.dataset.label}: ${f.scrollWidth} > ${f.clientWidth}`);
-            return { past, cut, width: document.documentElement.scrollWidth, vw };
+            // A step's Copy button covers none of its sentence (the steps laid out so far).
+            const meets = (a, b) => a.width && b.width && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+            const covered = [...document.querySelectorAll('section.panel:not([hidden]) .step')]
+              .filter((s) => meets(s.querySelector('.step-copy').getBoundingClientRect(), s.querySelector('.explanation').getBoundingClientRect()))
+              .map((s) => s.querySelector('summary').textContent);
+            return { past, cut, covered, width: document.documentElement.scrollWidth, vw };
           });
           expect(past, 'formulas past the edge').toBe(0);
           expect(cut, 'results that scroll sideways').toEqual([]);
+          expect(covered, 'steps whose Copy button covers their sentence').toEqual([]);
           expect(width, 'the page is no wider than the screen').toBeLessThanOrEqual(vw);
         }
         for (const scheme of ['light', 'dark']) {
