@@ -1,5 +1,7 @@
 import { defineConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
+import { readFileSync } from 'node:fs';
+import { messageKey } from './src/i18n/key.js';
 
 // The page is plain static files: `vite build` writes them to dist/, which any static server can
 // serve from any path (base './').
@@ -31,9 +33,31 @@ function preloadFirstLoad() {
   };
 }
 
+// The Korean catalogue as shipped: web/src/i18n/ko.json (English template → Korean) keyed by
+// each template's messageKey (web/src/i18n/key.js) instead of its English text.
+function keyedCatalogue() {
+  return {
+    name: 'xform3d-keyed-catalogue',
+    enforce: 'pre',
+    load(id) {
+      if (!/[\\/]src[\\/]i18n[\\/]ko\.json$/.test(id)) return null;
+      const source = JSON.parse(readFileSync(id, 'utf8'));
+      const keyed = {};
+      const by = {};
+      for (const [english, korean] of Object.entries(source)) {
+        const key = messageKey(english);
+        if (key in keyed) this.error(`ko.json: "${english}" and "${by[key]}" have the same key ${key}; change one`);
+        keyed[key] = korean;
+        by[key] = english;
+      }
+      return JSON.stringify(keyed);
+    },
+  };
+}
+
 export default defineConfig(({ mode }) => ({
   base: './',
-  plugins: mode === 'single' ? [viteSingleFile()] : [preloadFirstLoad()],
+  plugins: [keyedCatalogue(), ...(mode === 'single' ? [viteSingleFile()] : [preloadFirstLoad()])],
   build: {
     outDir: mode === 'single' ? 'dist-single' : 'dist',
     emptyOutDir: true,

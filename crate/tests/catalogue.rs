@@ -557,3 +557,25 @@ fn korean_particles_follow_the_word_before_them() {
         assert_eq!(particles(written), said, "{written}");
     }
 }
+
+/// The catalogue as the page ships it is keyed by `message_key` (the page's `messageKey`,
+/// web/src/i18n/key.js): the same key for the same id in both (the vectors are the page
+/// function's own results, including an id with a character outside the BMP), and no two
+/// entries of ko.json share one (the page's build refuses that too).
+#[test]
+fn message_keys_are_the_pages_and_no_two_entries_share_one() {
+    use xform3d::steps::sentence::message_key;
+    for (id, key) in [
+        ("", "ztntfp"),
+        ("a", "1r9wi7g"),
+        ("The angle", "120y2zz"),
+        ("각 θ (도)", "t7s11v"),
+        ("x₁ 𝑥 [[켤레 사원수|conjugate]]", "136au36"),
+    ] {
+        assert_eq!(message_key(id), key, "{id:?}");
+    }
+    let ko: BTreeMap<String, String> =
+        serde_json::from_str(&read("web/src/i18n/ko.json")).expect("ko.json");
+    let keys: BTreeSet<String> = ko.keys().map(|id| message_key(id)).collect();
+    assert_eq!(keys.len(), ko.len(), "two entries of ko.json share a key");
+}

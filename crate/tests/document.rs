@@ -43,14 +43,15 @@ fn copy(p: &Problem, kind: Kind, step: Option<usize>) -> Result<String, xform3d:
     )
 }
 
-/// The page's Korean catalogue (web/src/i18n/ko.json).
+/// The page's Korean catalogue (web/src/i18n/ko.json), keyed as the page ships it and hands it
+/// to the core.
 fn korean() -> xform3d::steps::sentence::Catalogue {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../web/src/i18n/ko.json"
     ))
     .unwrap();
-    serde_json::from_str(&text).unwrap()
+    xform3d::steps::sentence::keyed(&serde_json::from_str(&text).unwrap())
 }
 
 /// Problem `p`'s derivation copied in Korean, as the page copies it in Korean (its title and

@@ -46,6 +46,31 @@ test('with Copy as Markdown the derivation is Markdown with $$ formulas, and one
   expect(one).not.toContain('## Steps');
 });
 
+// In Korean the page hands the core its catalogue as shipped (keyed by web/src/i18n/key.js's
+// messageKey, which the core computes the same way): the copied derivation is in Korean, each
+// step's sentence as the page shows it.
+test.describe('in Korean', () => {
+  test.use({ locale: 'ko-KR' });
+  test('the copied derivation is in Korean, each step\'s title and sentence as the page shows them', async ({ page, context }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    const calc = new Calculator(page);
+    await calc.open('rotate', { exact: true });
+    await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
+    await (await conventionsBar(page)).locator('#opt-copy').selectOption('markdown');
+    await calc.panel.getByTestId('copy-derivation').click();
+    const md = await page.evaluate(() => navigator.clipboard.readText());
+    const steps = calc.panel.locator('[data-testid="steps"] > li');
+    expect(await steps.count()).toBeGreaterThan(1);
+    for (let k = 0; k < await steps.count(); k++) {
+      const title = (await steps.nth(k).locator('summary').textContent()).trim();
+      const sentence = (await steps.nth(k).locator('.explanation').textContent()).trim();
+      expect(title).toMatch(/[가-힣]/);
+      expect(md).toContain(`**${title}.**`);
+      expect(md).toContain(sentence.split(' ').slice(0, 4).join(' '));
+    }
+  });
+});
+
 test('formulas are the core\'s MathML: no KaTeX, no error, brackets around matrices', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate', { exact: true });

@@ -2,11 +2,14 @@
 // is its English template (as in gettext): the page's own texts through `t('…')`, the schema's
 // labels through `t(label)`, and the core's sentences and errors ({ id, args, more }, see
 // crate/src/steps/sentence.rs) through `say`. Korean comes from web/src/i18n/ko.json, fetched
-// only when Korean is chosen; English is the ids themselves. crate/tests/catalogue.rs fails when
-// a message has no Korean entry or an entry is used by nothing.
+// only when Korean is chosen, keyed by each id's messageKey (web/src/i18n/key.js); English is the
+// ids themselves. crate/tests/catalogue.rs fails when a message has no Korean entry or an entry
+// is used by nothing.
 //
 // A Korean template marks a course term as [[켤레 사원수|conjugate]]: the first time a panel uses
 // it, it reads “켤레 사원수 (conjugate)”, after that “켤레 사원수”. The glossary is those terms.
+
+import { messageKey } from './i18n/key.js';
 
 export const LANGUAGES = [['en', 'English'], ['ko', '한국어']];
 const KEY = 'xform3d.lang';
@@ -139,8 +142,16 @@ function fill(template, args) {
     : template;
 }
 
+// Each id's template once found (the catalogue is keyed by messageKey, not by the English).
+const templates = new Map();
 function template(id) {
-  return (lang !== 'en' && catalogue && catalogue[id]) || id;
+  if (lang === 'en' || !catalogue) return id;
+  let found = templates.get(id);
+  if (found === undefined) {
+    found = catalogue[messageKey(id)] || id;
+    templates.set(id, found);
+  }
+  return found;
 }
 
 /** A template of the language in use, filled: its particles chosen, its terms glossed. */

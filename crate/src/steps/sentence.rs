@@ -150,9 +150,38 @@ impl Arg for Sentence {
     }
 }
 
-/// A language's templates by message id (the page's web/src/i18n/ko.json), for the text the
-/// core writes itself (a copied derivation).
+/// A language's templates by [`message_key`] of their message id, as the page ships and hands
+/// over its catalogue (web/src/i18n/ko.json, keyed at build time), for the text the core writes
+/// itself (a copied derivation).
 pub type Catalogue = std::collections::HashMap<String, String>;
+
+/// A message's key in a [`Catalogue`]: its id (the English template) hashed with 32-bit FNV-1a
+/// over its UTF-16 code units, in base 36 — the page's `messageKey` (web/src/i18n/key.js).
+pub fn message_key(id: &str) -> String {
+    let mut h: u32 = 0x811c_9dc5;
+    for unit in id.encode_utf16() {
+        h ^= u32::from(unit);
+        h = h.wrapping_mul(0x0100_0193);
+    }
+    let mut digits = Vec::new();
+    loop {
+        digits.push(char::from_digit(h % 36, 36).unwrap_or('0'));
+        h /= 36;
+        if h == 0 {
+            break;
+        }
+    }
+    digits.iter().rev().collect()
+}
+
+/// A catalogue by English template (web/src/i18n/ko.json as translators write it), keyed as
+/// the page ships it.
+pub fn keyed(by_english: &std::collections::HashMap<String, String>) -> Catalogue {
+    by_english
+        .iter()
+        .map(|(id, text)| (message_key(id), text.clone()))
+        .collect()
+}
 
 /// Says sentences in a language: its catalogue (none: English, the ids themselves), and the
 /// course terms already glossed. A Korean template marks a term as `[[켤레 사원수|conjugate]]`:
@@ -175,7 +204,7 @@ impl<'a> Speaker<'a> {
         let Some(c) = self.catalogue else {
             return s.text.clone();
         };
-        let template = c.get(s.id).map_or(s.id, String::as_str);
+        let template = c.get(&message_key(s.id)).map_or(s.id, String::as_str);
         let args: Vec<Part> = s
             .args
             .iter()

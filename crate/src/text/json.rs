@@ -428,9 +428,7 @@ impl<T: FromJson, const N: usize> FromJson for [T; N] {
     fn from_json(v: &Json) -> Result<Self, String> {
         let items: Vec<T> = Vec::from_json(v)?;
         let n = items.len();
-        items
-            .try_into()
-            .map_err(|_| wrong_length(n, N))
+        items.try_into().map_err(|_| wrong_length(n, N))
     }
 }
 
