@@ -1,6 +1,7 @@
 // What the user waits for (measurements, printed, not asserted; see the README):
-//   - first load: every file fetched until the first result is on screen, gzipped as served by a
-//     static host (sizes from web/dist), and when that first result was painted;
+//   - first load, in English and in Korean: every file fetched until the first result is on
+//     screen, gzipped as served by a static host (sizes from web/dist), and when that first
+//     result was painted;
 //   - keystroke → everything painted (formulas included) on the 7-matrix and rotate panels over
 //     60 edits, and the one call into the core per edit (the page's `xform3d:compute` measure);
 //   - the floor of that measurement: the same wait when an edit changes one text node of the
@@ -13,32 +14,38 @@ const DIST = new URL('../../web/dist/', import.meta.url);
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 const quantile = (xs, q) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(q * xs.length))];
 
-test('first load: bytes until the first result, and when it is painted (printed)', async ({ page }) => {
-  await page.goto('./#arbitrary_axis');
-  await page.locator('body[data-ready="true"]').waitFor();
-  await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
-  const seen = await page.evaluate(() => {
-    const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
-    const files = performance.getEntriesByType('resource')
-      .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
-      .map((e) => new URL(e.name).pathname);
-    return { first, files };
+// In English and in Korean (the course's language: its catalogue is fetched before the first
+// result).
+for (const [language, locale] of [['English', 'en-US'], ['Korean', 'ko-KR']]) test.describe(language, () => {
+  test.use({ locale });
+  test(`first load in ${language}: bytes until the first result, and when it is painted (printed)`, async ({ page }) => {
+    await page.goto('./#arbitrary_axis');
+    await page.locator('body[data-ready="true"]').waitFor();
+    await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+    const seen = await page.evaluate(() => {
+      const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
+      const files = performance.getEntriesByType('resource')
+        .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
+        .map((e) => new URL(e.name).pathname);
+      return { first, files };
+    });
+    const files = ['/index.html', ...new Set(seen.files)];
+    let total = 0;
+    let wasm = 0;
+    const lines = [];
+    for (const f of files) {
+      const path = new URL(`.${f === '/' ? '/index.html' : f}`, DIST);
+      if (!existsSync(path)) continue;
+      const gz = gzipSync(readFileSync(path), { level: 9 }).length;
+      total += gz;
+      if (f.endsWith('.wasm')) wasm += gz;
+      lines.push(`    ${f.padEnd(52)} ${kb(gz).padStart(9)} gzip`);
+    }
+    console.log(`first load in ${language} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; first result painted ${seen.first.toFixed(0)} ms after navigation`);
+    expect(total).toBeGreaterThan(0);
+    expect(wasm).toBeGreaterThan(0);
+    expect(files.some((f) => /\/ko-[^/]*\.js$/.test(f))).toBe(locale === 'ko-KR');
   });
-  const files = ['/index.html', ...new Set(seen.files)];
-  let total = 0;
-  let wasm = 0;
-  const lines = [];
-  for (const f of files) {
-    const path = new URL(`.${f === '/' ? '/index.html' : f}`, DIST);
-    if (!existsSync(path)) continue;
-    const gz = gzipSync(readFileSync(path), { level: 9 }).length;
-    total += gz;
-    if (f.endsWith('.wasm')) wasm += gz;
-    lines.push(`    ${f.padEnd(52)} ${kb(gz).padStart(9)} gzip`);
-  }
-  console.log(`first load until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; first result painted ${seen.first.toFixed(0)} ms after navigation`);
-  expect(total).toBeGreaterThan(0);
-  expect(wasm).toBeGreaterThan(0);
 });
 
 for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rotate', 'rotate', false], ['rotate', 'floor', true]]) {
