@@ -14,7 +14,7 @@ use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
 use crate::text::format::DEFAULT_PRECISION;
 use crate::text::input::{self, AngleUnit, FieldError};
-use crate::text::json::{unknown_variant, FromJson, Json};
+use crate::text::json::{at, unknown_variant, FromJson, Json};
 use crate::transformations::matrix::rows;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
@@ -109,7 +109,7 @@ impl FromJson for Operation {
             "projection",
         ];
         let op: String = v.object()?.get("op")?;
-        let m = |e: String| format!("{op}: {e}");
+        let m = |e: String| at(&op, e);
         Ok(match op.as_str() {
             "translate" => Operation::Translate(FromJson::from_json(v).map_err(m)?),
             "scale" => Operation::Scale(FromJson::from_json(v).map_err(m)?),
@@ -138,7 +138,7 @@ impl FromJson for RotationOperation {
         #[cfg(not(feature = "extra"))]
         const VARIANTS: &[&str] = &["convert", "algebra"];
         let op: String = v.object()?.get("op")?;
-        let m = |e: String| format!("{op}: {e}");
+        let m = |e: String| at(&op, e);
         Ok(match op.as_str() {
             "convert" => RotationOperation::Convert(FromJson::from_json(v).map_err(m)?),
             "algebra" => RotationOperation::Algebra(FromJson::from_json(v).map_err(m)?),

@@ -565,6 +565,9 @@ fn korean_particles_follow_the_word_before_them() {
 #[test]
 fn message_keys_are_the_pages_and_no_two_entries_share_one() {
     use xform3d::steps::sentence::message_key;
+    // "" and "a" are FNV-1a's published 32-bit vectors (an ASCII id is one code unit a byte).
+    assert_eq!(u32::from_str_radix(&message_key(""), 36), Ok(0x811c_9dc5));
+    assert_eq!(u32::from_str_radix(&message_key("a"), 36), Ok(0xe40c_292c));
     for (id, key) in [
         ("", "ztntfp"),
         ("a", "1r9wi7g"),

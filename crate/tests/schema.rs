@@ -6,7 +6,7 @@
 
 mod forms;
 
-use forms::{default, example_operation, form, one_point, operation, run, values};
+use forms::{default, example_operation, form, one_point, operation, read_json, run, values};
 use serde_json::{json, Map, Value};
 use xform3d::schema::{self, Field, Half, Kind, SCHEMA};
 
@@ -251,11 +251,4 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
         run(Half::Transform, operation(form("euler"), &v), one_point()),
         Ok(())
     );
-}
-
-/// What the page sends, read by the core's own reader.
-fn read_json<T: xform3d::text::json::FromJson>(
-    v: serde_json::Value,
-) -> Result<T, xform3d::FieldError> {
-    xform3d::text::json::read(&v.to_string())
 }

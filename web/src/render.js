@@ -256,8 +256,11 @@ function samePlan(a, b) {
     && a.steps.every((s, i) => s.mathml.length === b.steps[i].mathml.length);
 }
 
+/** Sets `node`'s text if it differs: true if it did. */
 function setText(node, text) {
-  if (node.textContent !== text) node.textContent = text;
+  if (node.textContent === text) return false;
+  node.textContent = text;
+  return true;
 }
 
 /** A formula holder shows `markup` (parsed and swapped only when it changed). */
@@ -314,8 +317,7 @@ function patch(view, next) {
     const tds = f.table.querySelectorAll('td');
     let changed = false;
     cells(r.value).forEach(([text, full], k) => {
-      if (tds[k].textContent !== text) changed = true;
-      setText(tds[k], text);
+      if (setText(tds[k], text)) changed = true;
       if (tds[k].title !== String(full)) tds[k].title = String(full);
     });
     if (changed) fit(f.table);

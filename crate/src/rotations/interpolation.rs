@@ -841,16 +841,12 @@ impl crate::text::json::FromJson for InterpolateRequest {
         Ok(InterpolateRequest {
             keys: o.get("keys")?,
             t: o.get("t")?,
-            shortest: o.opt("shortest")?.unwrap_or_else(yes),
+            shortest: o.opt("shortest")?.unwrap_or(true),
             sequence: o.opt("sequence")?,
             samples: o.opt("samples")?,
             times: o.opt("times")?,
         })
     }
-}
-
-fn yes() -> bool {
-    true
 }
 
 /// One plotted curve: the angle turned from the first keyframe and the angular speed.

@@ -309,9 +309,10 @@ impl Json {
 
 // The error texts, written once (not once per type read: a request reads some forty types).
 
-/// An error inside `key` (a field's name or a list's index), with the path in front.
+/// An error inside `key` (a field's name, a list's index, an operation's tag), with the path in
+/// front.
 #[inline(never)]
-fn at(key: &str, e: String) -> String {
+pub fn at(key: &str, e: String) -> String {
     format!("{key}: {e}")
 }
 
@@ -437,12 +438,7 @@ impl FromJson for std::collections::HashMap<String, String> {
         match v {
             Json::Object(fields) => fields
                 .iter()
-                .map(|(k, x)| {
-                    Ok((
-                        k.clone(),
-                        String::from_json(x).map_err(|e| format!("{k}: {e}"))?,
-                    ))
-                })
+                .map(|(k, x)| Ok((k.clone(), String::from_json(x).map_err(|e| at(k, e))?)))
                 .collect(),
             _ => v.expected("an object"),
         }
