@@ -115,3 +115,29 @@ test('an edit updates the formulas in place, and they are the core\'s new markup
   expect(seen.kept).toBeGreaterThan(seen.pieces / 2);
   await expect(calc.panel.locator('[data-testid="steps"]')).toContainText('61');
 });
+
+// The steps below the first few are drawn just after the first frame that shows the result
+// (render.js): once the page has settled every step's formulas are there, on the panel first
+// shown and on one switched to, and an edit draws them all.
+test('every step of a derivation has its formulas once the page settles, the later steps included', async ({ page }) => {
+  const calc = new Calculator(page);
+  const empty = () => calc.panel.locator('[data-testid="steps"] .math.display').evaluateAll((hs) => hs.filter((h) => !h.querySelector('math')).length);
+  const holders = () => calc.panel.locator('[data-testid="steps"] .math.display').count();
+  await calc.open('arbitrary_axis');
+  expect(await calc.panel.locator('[data-testid="steps"] > li').count()).toBeGreaterThan(6);
+  expect(await holders()).toBeGreaterThan(10);
+  await expect.poll(empty).toBe(0);
+  // The product, the eighth step (drawn after the first frame): its seven matrices and M.
+  expect(await calc.panel.locator('[data-testid="steps"] > li').filter({ hasText: 'Multiply the seven matrices' }).locator('math mtable').count()).toBe(7);
+  await page.locator('nav .tab[data-panel="euler"]').click();
+  calc.panel = page.locator('section.panel:not([hidden])');
+  await expect(calc.panel.locator('h2')).toContainText('Euler');
+  expect(await holders()).toBeGreaterThan(4);
+  await expect.poll(empty).toBe(0);
+  // Back to the 7-matrix panel, and an edit: every formula drawn still.
+  await page.locator('nav .tab[data-panel="arbitrary_axis"]').click();
+  calc.panel = page.locator('section.panel:not([hidden])');
+  await calc.type('angle', '45');
+  await expect(calc.panel.getByTestId('steps')).toContainText('45');
+  await expect.poll(empty).toBe(0);
+});

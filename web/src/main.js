@@ -3,7 +3,7 @@
 // The first load is the lean build (compute, computeRotation, parsePaste); everything else comes
 // from the second module, fetched when idle after the first result or on first use (loadExtra).
 import init, * as core from '../pkg-lite/xform3d.js';
-import { el, exportRows } from './render.js';
+import { el, exportRows, drawPending } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
 import { PANELS, GROUPS, CONVENTIONS, PRACTICE, PRACTICE_LEVELS, panelTitle } from './operations.js';
@@ -721,7 +721,10 @@ async function start() {
   setPasteReader((text) => core.parsePaste(text, options.angle_unit));
   buildOptions();
   followConventions();
-  const forPaper = () => { for (const p of panels.values()) if (!p.section.hidden) p.writeStatement(); };
+  const forPaper = () => {
+    drawPending();
+    for (const p of panels.values()) if (!p.section.hidden) p.writeStatement();
+  };
   window.addEventListener('beforeprint', forPaper);
   matchMedia('print').addEventListener('change', (e) => { if (e.matches) forPaper(); });
   keysRow();
@@ -734,11 +737,10 @@ async function start() {
   summarise();
   restore();
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
-  show(currentPanel());
-  performance.mark('xform3d:shown');
-  document.body.dataset.ready = 'true';
-  // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page. Then,
-  // when the page is idle, the second module.
+  // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page (the
+  // first frame after it was drawn; asked for before it is drawn, so that this runs before the
+  // formulas of the steps below it are, render.js). Then, when the page is idle, the second
+  // module.
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('xform3d:first-result');
     (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(() => {
@@ -749,6 +751,9 @@ async function start() {
       loadExtra().catch(() => {});
     });
   }, 0));
+  show(currentPanel());
+  performance.mark('xform3d:shown');
+  document.body.dataset.ready = 'true';
 }
 
 start();

@@ -164,10 +164,30 @@ function setFormula(holder, formula) {
 }
 
 export function formula(f) {
-  // Focusable: a piece wider than a phone scrolls sideways, by keyboard too.
-  const holder = el('div', { class: 'math display', tabindex: '0' });
+  const holder = formulaHolder();
   setFormula(holder, f);
   return holder;
+}
+
+// Focusable: a piece wider than a phone scrolls sideways, by keyboard too.
+const formulaHolder = () => el('div', { class: 'math display', tabindex: '0' });
+
+// A new derivation's steps below the first few are off screen when it is drawn (the 7-matrix
+// panel's first step starts 730 px down on a desk, 1690 px on a phone): their formulas are
+// drawn right after the first frame that shows the result, so that frame waits for neither
+// their parsing nor their layout. Until then each keeps its place (content-visibility's
+// intrinsic size); an edit before then draws it at once (setFormula), and so does printing.
+const EAGER_STEPS = 2;
+let pending = [];
+/** Draws every formula still waiting (before the page is printed, or after the first frame). */
+export function drawPending() {
+  const waiting = pending;
+  pending = [];
+  for (const [holder, f] of waiting) if (holder.shape === undefined && holder.isConnected) setFormula(holder, f);
+}
+function later(holder, f) {
+  if (!pending.length) requestAnimationFrame(() => setTimeout(drawPending, 0));
+  pending.push([holder, f]);
 }
 
 /** A value of the step model as a table of the core's formatted numbers. */
@@ -217,7 +237,15 @@ export function steps(derivation, { onCopyStep } = {}) {
     details.append(el('summary', {}, say(step.title)));
     if (onCopyStep) details.append(copyButton(t('Copy step {0}', String(k + 1)), (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
     details.append(el('p', { class: 'explanation' }, say(step.explanation)));
-    for (const f of step.mathml) details.append(formula(f));
+    for (const f of step.mathml) {
+      if (k < EAGER_STEPS) {
+        details.append(formula(f));
+      } else {
+        const holder = formulaHolder();
+        later(holder, f);
+        details.append(holder);
+      }
+    }
     li.append(details);
     list.append(li);
   });
