@@ -9,9 +9,7 @@
 //! mean and align operations, which the lean build does not know: the page computes those panels
 //! in the second module).
 
-use serde::Serialize;
-
-use crate::text::json::FromJson;
+use crate::text::json::{FromJson, ToJson};
 use wasm_bindgen::prelude::*;
 
 use crate::operation;
@@ -28,13 +26,15 @@ fn request<T: FromJson>(value: JsValue) -> Result<T, JsValue> {
     crate::text::json::read(&text).map_err(|e| to_js(&e))
 }
 
-fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
-    // Serialising the core's own plain structs cannot fail; if it ever did, the page gets the
-    // error text instead of a panic.
-    serde_wasm_bindgen::to_value(value).unwrap_or_else(|e| JsValue::from_str(&e.to_string()))
+/// An answer as the page's object: written as JSON text by the core (text::json::ToJson) and
+/// parsed by the engine (`JSON.parse`, one call), instead of one call per property.
+fn to_js<T: ToJson + ?Sized>(value: &T) -> JsValue {
+    // The core writes valid JSON (crate/tests/json.rs reads every answer back); if the engine
+    // ever refused it, the page gets the engine's error instead of a panic.
+    js_sys::JSON::parse(&value.to_json()).unwrap_or_else(|e| e)
 }
 
-fn respond<T: Serialize>(result: Result<T, FieldError>) -> Result<JsValue, JsValue> {
+fn respond<T: ToJson>(result: Result<T, FieldError>) -> Result<JsValue, JsValue> {
     result.map(|v| to_js(&v)).map_err(|e| to_js(&e))
 }
 

@@ -7,9 +7,9 @@
 
 use crate::say;
 use crate::steps::sentence::Sentence;
+use crate::text::json::ToJson;
 use crate::text::json::{FromJson, Json};
 use glam::{DMat4, DQuat};
-use serde::Serialize;
 
 use crate::operation::{self, Operation, Options, Request, RotationOperation, RotationRequest};
 use crate::rotations::conversions::{self, quat_to_rows_reduced};
@@ -74,14 +74,26 @@ impl FromJson for CheckRequest {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     Correct,
     Rounded,
     Equivalent,
     Mistake,
     Wrong,
+}
+
+impl Kind {
+    /// The name the page knows the verdict by.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Correct => "correct",
+            Kind::Rounded => "rounded",
+            Kind::Equivalent => "equivalent",
+            Kind::Mistake => "mistake",
+            Kind::Wrong => "wrong",
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -92,16 +104,15 @@ pub struct Verdict {
     pub format: String,
 }
 
-impl Serialize for Verdict {
+impl ToJson for Verdict {
     /// `{ kind, message, say, format }`: the English text and the sentence to translate.
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeStruct;
-        let mut m = s.serialize_struct("Verdict", 4)?;
-        m.serialize_field("kind", &self.kind)?;
-        m.serialize_field("message", self.message.text())?;
-        m.serialize_field("say", &self.message)?;
-        m.serialize_field("format", &self.format)?;
-        m.end()
+    fn write_json(&self, out: &mut String) {
+        crate::text::json::object(out)
+            .field("kind", self.kind.name())
+            .field("message", self.message.text())
+            .field("say", &self.message)
+            .field("format", &self.format)
+            .end();
     }
 }
 

@@ -12,7 +12,6 @@
 //! small integers, and directions such as (1, 2, 2) of length 3.
 
 use glam::{DMat4, DVec3, DVec4};
-use serde::Serialize;
 
 use crate::rotations::random::SplitMix64;
 use crate::say;
@@ -396,7 +395,7 @@ impl Practice {
 }
 
 /// One exercise, as the page gets it.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug)]
 pub struct Exercise {
     pub panel: String,
     pub level: u8,
@@ -406,14 +405,29 @@ pub struct Exercise {
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
     /// The result the answer is checked against (the checker's `label`); none: the first.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
     /// The givens as a formula (lines of MathML pieces, as a step's), when the words alone
     /// would not do (a 4×4 matrix).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub formula: Vec<Vec<String>>,
     /// The answer as the page shows it with exact forms (`√3/2`), for the answer sheet.
     pub shown: Vec<Vec<String>>,
+}
+
+/// `{ panel, level, seed, state, statement, answer, label?, formula?, shown }`.
+impl crate::text::json::ToJson for Exercise {
+    fn write_json(&self, out: &mut String) {
+        crate::text::json::object(out)
+            .field("panel", &self.panel)
+            .field("level", &self.level)
+            .field("seed", &self.seed)
+            .field("state", &self.state)
+            .field("statement", &self.statement)
+            .field("answer", &self.answer)
+            .some("label", &self.label)
+            .some("formula", &self.formula)
+            .field("shown", &self.shown)
+            .end();
+    }
 }
 
 /// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit` and its

@@ -141,3 +141,219 @@ test_everywhere! {
         assert!(e.to_string().contains("angle: invalid type: a number, expected a string"), "{e}");
     }
 }
+
+// The writer (ToJson): what the page gets back, parsed by the engine's JSON.parse. Checked with
+// serde_json as the independent parser.
+
+test_everywhere! {
+    fn the_writer_s_numbers_read_back_bit_for_bit_and_non_finite_ones_are_null() {
+        use xform3d::text::json::ToJson;
+        let xs = [
+            0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3.0, std::f64::consts::PI, 3.6e17, 1e-7, 1e-300,
+            5e-324, f64::MIN_POSITIVE, f64::MAX, -f64::MAX, 123456789.125, 1e21, 2f64.powi(53) + 2.0,
+        ];
+        let mut bits = 0x2545_f491_4f6c_dd1du64;
+        let spread = (0..20_000).map(|_| {
+            bits ^= bits << 13;
+            bits ^= bits >> 7;
+            bits ^= bits << 17;
+            f64::from_bits(bits)
+        });
+        for x in xs.into_iter().chain(spread).filter(|x| x.is_finite()) {
+            let text = x.to_json();
+            let back: f64 = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{x:e} written as {text}: {e}"));
+            assert_eq!(back.to_bits(), x.to_bits(), "{x:e} written as {text}, read as {back:e}");
+            let Json::Number(again) = read(&text) else { panic!("{text} is not a number") };
+            assert_eq!(again.to_bits(), x.to_bits(), "{text} in the core's reader");
+        }
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(x.to_json(), "null");
+        }
+        // Lists, arrays, nesting, integers, booleans, options.
+        let v: Value = serde_json::from_str(&(vec![vec![1.5, -0.0], vec![]], [7u32, 8], 3usize, true, None::<f64>, Some(2u8)).to_json_tuple()).unwrap();
+        assert_eq!(v.to_string(), "[[[1.5,-0.0],[]],[7,8],3,true,null,2]");
+        // Whole numbers are written as integers (the same f64 to JSON.parse), −0 with its sign.
+        assert_eq!((3.0f64.to_json(), (-2.0f64).to_json(), (-0.0f64).to_json(), 1e15f64.to_json()), ("3".into(), "-2".into(), "-0.0".into(), "1000000000000000.0".into()));
+    }
+}
+
+/// The same JSON, numbers compared as f64 (serde_json tells `1` from `1.0`; JSON.parse does not).
+fn same(a: &Value, b: &Value) -> bool {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            x.as_f64().map(f64::to_bits) == y.as_f64().map(f64::to_bits)
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same(p, q))
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            x.len() == y.len() && x.iter().all(|(k, p)| y.get(k).is_some_and(|q| same(p, q)))
+        }
+        _ => a == b,
+    }
+}
+
+/// A tuple written as a JSON list, for the test above (the core writes no tuples).
+trait TupleJson {
+    fn to_json_tuple(&self) -> String;
+}
+
+impl TupleJson
+    for (
+        Vec<Vec<f64>>,
+        [u32; 2],
+        usize,
+        bool,
+        Option<f64>,
+        Option<u8>,
+    )
+{
+    fn to_json_tuple(&self) -> String {
+        use xform3d::text::json::ToJson;
+        format!(
+            "[{},{},{},{},{},{}]",
+            self.0.to_json(),
+            self.1.to_json(),
+            self.2.to_json(),
+            self.3.to_json(),
+            self.4.to_json(),
+            self.5.to_json()
+        )
+    }
+}
+
+test_everywhere! {
+    fn the_writer_s_objects_and_strings_read_back() {
+        use xform3d::text::json::ToJson;
+        let mut tricky: Vec<String> = vec![
+            String::new(),
+            "\"q\" \\ 한국어 √3/2 𝑥 \u{2028}\u{7f}".into(),
+            "<math><mo fence=\"true\">[</mo></math>".into(),
+        ];
+        tricky.extend((0u32..0x20).map(|c| format!("a{}b", char::from_u32(c).unwrap())));
+        let mut out = String::new();
+        let mut o = xform3d::text::json::object(&mut out);
+        for (i, s) in tricky.iter().enumerate() {
+            o.field(&format!("k{i}\"\n"), s);
+        }
+        o.some("absent", &Vec::<f64>::new()).some("none", &None::<String>).some("empty", &String::new());
+        o.some("present", &vec![1.0]).field("null", &None::<String>);
+        o.end();
+        let v: Value = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {out}"));
+        for (i, s) in tricky.iter().enumerate() {
+            assert_eq!(v[format!("k{i}\"\n")], json!(s), "{s:?}");
+        }
+        let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        assert!(!keys.contains(&"absent") && !keys.contains(&"none") && !keys.contains(&"empty"), "{keys:?}");
+        assert_eq!(v["present"][0].as_f64(), Some(1.0));
+        assert_eq!(v["null"], Value::Null);
+        // Also what the core's own reader makes of it.
+        assert!(same(&as_serde(&read(&out)), &v), "{out}");
+        assert_eq!(tricky[1].to_json(), serde_json::to_string(&tricky[1]).unwrap());
+    }
+}
+
+#[test]
+fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
+    // Each lecture example of every panel, as `compute`, `computeRotation` and `interpolate`
+    // answer it (drawn), with exact forms and without: JSON that serde_json reads, in the shape
+    // web/src reads (render.js, panel.js, main.js). Equality with serde's derived output (as
+    // JSON values, the sign of zero included) was checked when the writer replaced it: 95
+    // answers, two errors and a paste.
+    use xform3d::text::json::ToJson;
+    let mut answers = 0;
+    for p in support::homework() {
+        for exact in [false, true] {
+            let mut r = p.request.clone();
+            r["options"] =
+                json!({ "exact": exact, "quat_order": if exact { "wxyz" } else { "xyzw" } });
+            let (text, curves) = match p.half.as_str() {
+                "transform" => (support::compute(r).unwrap().draw().to_json(), None),
+                "rotation" => (support::compute_rotation(r).unwrap().draw().to_json(), None),
+                _ => {
+                    let mut i = support::compute_interpolation(r).unwrap();
+                    i.derivation = i.derivation.draw();
+                    let v: Value = serde_json::from_str(&i.to_json()).unwrap();
+                    (
+                        serde_json::to_string(&v["derivation"]).unwrap(),
+                        Some(v["curves"].clone()),
+                    )
+                }
+            };
+            let d: Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", p.id));
+            let what = format!("{} (exact {exact})", p.id);
+            for k in [
+                "operation",
+                "steps",
+                "warnings",
+                "results",
+                "conventions",
+                "readings",
+            ] {
+                assert!(d.get(k).is_some(), "{what}: no {k}");
+            }
+            assert!(
+                d["steps"].as_array().unwrap().iter().all(|s| {
+                    s["title"]["id"].is_string()
+                        && s["explanation"]["id"].is_string()
+                        && s["values"].is_array()
+                        && s["mathml"].as_array().is_some_and(|formulas| {
+                            formulas.iter().all(|lines| {
+                                lines.as_array().unwrap().iter().all(|line| {
+                                    line.as_array()
+                                        .unwrap()
+                                        .iter()
+                                        .all(|m| m.as_str().is_some_and(|m| m.starts_with("<math")))
+                                })
+                            })
+                        })
+                }),
+                "{what}: a step not in the page's shape"
+            );
+            let results = d["results"].as_array().unwrap();
+            assert!(!results.is_empty(), "{what}");
+            for r in results {
+                assert!(
+                    r["label"].is_string()
+                        && r["mathml"].as_str().is_some_and(|m| m.starts_with("<math")),
+                    "{what}: {r}"
+                );
+                let v = &r["value"];
+                let n = |k: &str| v[k].as_array().map_or(0, |a| a.len());
+                match v["kind"].as_str().unwrap() {
+                    "scalar" => assert!(
+                        v["value"].is_number() && v["shown"].is_string(),
+                        "{what}: {v}"
+                    ),
+                    "vector" => {
+                        assert!(n("values") > 0 && n("values") == n("shown"), "{what}: {v}")
+                    }
+                    "matrix" => assert!(n("rows") > 0 && n("rows") == n("shown"), "{what}: {v}"),
+                    "quaternion" => {
+                        assert_eq!(n("xyzw"), 4, "{what}");
+                        assert_eq!(v["order"], if exact { "wxyz" } else { "xyzw" }, "{what}");
+                        assert!(n("values") == 4 && n("shown") == 4, "{what}: {v}");
+                    }
+                    k => panic!("{what}: kind {k}"),
+                }
+            }
+            if let Some(c) = curves {
+                assert_eq!(c.as_array().unwrap().len(), 3, "{what}");
+                assert!(
+                    c.as_array().unwrap().iter().all(
+                        |c| ["lerp", "slerp", "squad"].contains(&c["method"].as_str().unwrap())
+                    ),
+                    "{what}"
+                );
+            }
+            answers += 1;
+        }
+    }
+    assert!(answers >= 90, "{answers} answers");
+    // An error: { field, message, say } with the sentence to translate.
+    let e = support::compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["1", "2", "3"], "p2": ["1", "2", "3"], "angle": "5" } })).unwrap_err();
+    let v: Value = serde_json::from_str(&e.to_json()).unwrap();
+    assert_eq!(v["field"], "p2.x");
+    assert!(v["message"].as_str().unwrap().contains("same point"), "{v}");
+    assert!(v["say"]["id"].is_string(), "{v}");
+}

@@ -14,6 +14,7 @@ use xform3d::rotations::euler::Sequence;
 use xform3d::rotations::quaternion::{angle_between, canonical};
 use xform3d::rotations::rodrigues;
 use xform3d::rotations::rotation::{axis_matrix, axis_rows, Axis};
+use xform3d::text::json::ToJson;
 use xform3d::transformations::decompose::decompose;
 use xform3d::transformations::matrix::rows;
 use xform3d::transformations::pivot::{closed_form_z, product};
@@ -208,33 +209,25 @@ fn keys(v: &serde_json::Value, out: &mut Vec<String>) {
 }
 
 /// Asserts what the two request properties promise: Ok → every number in the serialised
-/// result is finite (serde_json writes NaN and ∞ as null) and no text shows NaN or ∞;
+/// result is finite (the JSON writer writes NaN and ∞ as null) and no text shows NaN or ∞;
 /// Err → the error names a field of the request (its first segment is one of the request's
 /// keys) and says something.
 fn assert_sound(req: &Request) {
     let (json, result): (serde_json::Value, Result<String, xform3d::FieldError>) = match req {
-        Request::Transform(j) => (
-            j.clone(),
-            support::compute(j.clone()).map(|d| serde_json::to_string(&d).unwrap()),
-        ),
+        Request::Transform(j) => (j.clone(), support::compute(j.clone()).map(|d| d.to_json())),
         Request::Rotation(j) => (
             j.clone(),
-            support::compute_rotation(j.clone()).map(|d| serde_json::to_string(&d).unwrap()),
+            support::compute_rotation(j.clone()).map(|d| d.to_json()),
         ),
         Request::Interpolation(j) => (
             j.clone(),
-            support::compute_interpolation(j.clone()).map(|d| {
-                serde_json::to_string(&d.derivation).unwrap()
-                    + &serde_json::to_string(&d.curves).unwrap()
-            }),
+            support::compute_interpolation(j.clone())
+                .map(|d| d.derivation.to_json() + &d.curves.to_json()),
         ),
         Request::Check(j) => {
             let r: xform3d::checker::CheckRequest =
                 support::read(j.clone()).expect("the checker's shape");
-            (
-                j.clone(),
-                xform3d::checker::check(&r).map(|v| serde_json::to_string(&v).unwrap()),
-            )
+            (j.clone(), xform3d::checker::check(&r).map(|v| v.to_json()))
         }
         Request::Samples(keys, method, shortest) => {
             let mut s = xform3d::rotations::interpolation::Samples::default();

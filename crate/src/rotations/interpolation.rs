@@ -14,7 +14,7 @@
 
 use glam::{DQuat, DVec4};
 
-use serde::Serialize;
+use crate::text::json::{self, ToJson};
 
 use crate::context::Settings;
 use crate::rotations::conversions::axis_angle_to_quat;
@@ -511,8 +511,7 @@ pub fn inner_point(prev: Option<DQuat>, q: DQuat, next: Option<DQuat>) -> DQuat 
 }
 
 /// How the keyframes are interpolated.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
     Lerp,
     Slerp,
@@ -850,7 +849,7 @@ impl crate::text::json::FromJson for InterpolateRequest {
 }
 
 /// One plotted curve: the angle turned from the first keyframe and the angular speed.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug)]
 pub struct Curve {
     pub method: Method,
     pub t: Vec<f64>,
@@ -862,11 +861,39 @@ pub struct Curve {
     pub quats: Vec<[f64; 4]>,
 }
 
+/// `{ method, t, angle, speed, quats }`, the method by its name (`slerp`).
+impl ToJson for Curve {
+    fn write_json(&self, out: &mut String) {
+        let method = match self.method {
+            Method::Lerp => "lerp",
+            Method::Slerp => "slerp",
+            Method::Squad => "squad",
+        };
+        json::object(out)
+            .field("method", method)
+            .field("t", &self.t)
+            .field("angle", &self.angle)
+            .field("speed", &self.speed)
+            .field("quats", &self.quats)
+            .end();
+    }
+}
+
 /// The derivation at the chosen t, and the three curves for the plot.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug)]
 pub struct Interpolation {
     pub derivation: Derivation,
     pub curves: Vec<Curve>,
+}
+
+/// `{ derivation, curves }`.
+impl ToJson for Interpolation {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("derivation", &self.derivation)
+            .field("curves", &self.curves)
+            .end();
+    }
 }
 
 fn read_keys(

@@ -14,14 +14,12 @@
 //! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
 //! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
 
-use serde::Serialize;
-
 /// A node's text: borrowed from the core's templates and tables (most of them, and free to
 /// copy), or made for it (a number).
 pub type Str = std::borrow::Cow<'static, str>;
 
 /// One node of a formula.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Node {
     /// A number as shown (`0.707107`, `12`).
     Number(Str),
@@ -82,7 +80,7 @@ pub enum Node {
 }
 
 /// How an identifier is drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Style {
     /// Single letters (the MathML default for a one-character `mi`).
     Italic,

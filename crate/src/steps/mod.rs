@@ -7,20 +7,18 @@
 //! LaTeX is built only by the core, from its own numbers (through [`crate::text::format`]) and its own
 //! labels, never from user text.
 
-use serde::Serialize;
-
 pub mod math;
 pub mod sentence;
 
 use crate::steps::math::Node;
 use crate::steps::sentence::Sentence;
 use crate::text::format::Display;
+use crate::text::json::{self, ToJson};
 use crate::transformations::matrix::{Rows3, Rows4};
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
 /// and the formatted strings (for display), so the page never formats a number itself.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "lowercase")]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     Scalar {
         value: f64,
@@ -113,19 +111,63 @@ impl Value {
     }
 }
 
+/// `{ kind, … }`: `kind` is `scalar`, `vector`, `matrix` or `quaternion`, then the variant's
+/// fields.
+impl ToJson for Value {
+    fn write_json(&self, out: &mut String) {
+        let mut o = json::object(out);
+        match self {
+            Value::Scalar { value, shown } => o
+                .field("kind", "scalar")
+                .field("value", value)
+                .field("shown", shown),
+            Value::Vector { values, shown } => o
+                .field("kind", "vector")
+                .field("values", values)
+                .field("shown", shown),
+            Value::Matrix { rows, shown } => o
+                .field("kind", "matrix")
+                .field("rows", rows)
+                .field("shown", shown),
+            Value::Quaternion {
+                xyzw,
+                order,
+                values,
+                shown,
+            } => o
+                .field("kind", "quaternion")
+                .field("xyzw", xyzw)
+                .field("order", order)
+                .field("values", values)
+                .field("shown", shown),
+        }
+        .end();
+    }
+}
+
 /// A value with the label it has in the lecture's notation (for example `R_z(\theta)`).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Named {
     /// A LaTeX label chosen by the core.
     pub label: String,
     pub value: Value,
     /// For a result: `label =` as MathML, for the page (made by [`Derivation::draw`]).
-    #[serde(skip_serializing_if = "String::is_empty")]
     pub mathml: String,
     /// A stable name that the page and the tests use (`axis`, `p0`, `pivot`, `point.1`): the
     /// label is for display only and may change. Empty when nothing refers to the value.
-    #[serde(skip_serializing_if = "String::is_empty")]
     pub key: String,
+}
+
+/// `{ label, value, mathml?, key? }` (the last two only where not empty).
+impl ToJson for Named {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("label", &self.label)
+            .field("value", &self.value)
+            .some("mathml", &self.mathml)
+            .some("key", &self.key)
+            .end();
+    }
 }
 
 impl Named {
@@ -146,16 +188,14 @@ impl Named {
 }
 
 /// One step of a derivation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Step {
     pub title: Sentence,
     /// One sentence in plain words.
     pub explanation: Sentence,
     /// The formula in its symbolic form.
-    #[serde(skip)]
     pub symbolic: Node,
     /// The same formula with the numbers substituted; [`Node::none`] when there are none.
-    #[serde(skip)]
     pub numeric: Node,
     pub values: Vec<Named>,
     /// `symbolic` and (if any) `numeric` as MathML Core, for the page (made by
@@ -164,8 +204,21 @@ pub struct Step {
     pub mathml: Vec<Vec<Vec<String>>>,
 }
 
+/// `{ title, explanation, values, mathml }`: the formula trees stay in the core (the page gets
+/// their MathML).
+impl ToJson for Step {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("title", &self.title)
+            .field("explanation", &self.explanation)
+            .field("values", &self.values)
+            .field("mathml", &self.mathml)
+            .end();
+    }
+}
+
 /// A whole derivation: the steps, the final results and the conventions assumed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Derivation {
     pub operation: String,
     pub steps: Vec<Step>,
@@ -176,6 +229,21 @@ pub struct Derivation {
     /// How each field holding an expression was read (`asin(0.5)` → 30°), for the page to show
     /// beside it.
     pub readings: Vec<crate::text::input::Reading>,
+}
+
+/// What `compute` and `computeRotation` answer: `{ operation, steps, warnings, results,
+/// conventions, readings }`.
+impl ToJson for Derivation {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("operation", &self.operation)
+            .field("steps", &self.steps)
+            .field("warnings", &self.warnings)
+            .field("results", &self.results)
+            .field("conventions", &self.conventions)
+            .field("readings", &self.readings)
+            .end();
+    }
 }
 
 impl Value {

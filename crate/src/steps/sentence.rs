@@ -8,29 +8,46 @@
 //! slots. Arguments are never English words: a number (through [`crate::text::format`]), a letter, a
 //! label, a name such as `ZYX`, or another sentence's text chosen by the core.
 
-use serde::Serialize;
+use crate::text::json::{self, ToJson};
 
 /// One sentence: its template (also its id) and the slots' arguments, then the sentences that
 /// follow it in the same paragraph.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Sentence {
     pub id: &'static str,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub args: Vec<Part>,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub more: Vec<Sentence>,
     /// The English text, filled (for the core's own uses: a copied derivation, the tests).
-    #[serde(skip)]
     text: String,
+}
+
+/// `{ id, args?, more? }` (the page fills the template in its language).
+impl ToJson for Sentence {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("id", self.id)
+            .some("args", &self.args)
+            .some("more", &self.more)
+            .end();
+    }
 }
 
 /// A slot's argument: text the core made (a number, a letter, a name), or a phrase that is
 /// itself translated.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Part {
     Text(String),
     Say(Sentence),
+}
+
+/// A text as a string, a phrase as its sentence's object.
+impl ToJson for Part {
+    fn write_json(&self, out: &mut String) {
+        match self {
+            Part::Text(t) => t.write_json(out),
+            Part::Say(s) => s.write_json(out),
+        }
+    }
 }
 
 impl Part {

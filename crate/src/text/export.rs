@@ -181,11 +181,21 @@ pub fn grid(rows: &[Vec<f64>], format: Format, numbers: Numbers, precision: u32)
 
 /// Code that reproduces a rotation given as a unit quaternion (x, y, z, w), and, when it came
 /// from Euler angles, the same rotation from those angles in each library's convention.
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
 pub struct Snippets {
     pub scipy: String,
     pub glam: String,
     pub threejs: String,
+}
+
+impl crate::text::json::ToJson for Snippets {
+    fn write_json(&self, out: &mut String) {
+        crate::text::json::object(out)
+            .field("scipy", &self.scipy)
+            .field("glam", &self.glam)
+            .field("threejs", &self.threejs)
+            .end();
+    }
 }
 
 fn r(x: f64) -> String {

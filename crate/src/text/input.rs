@@ -4,9 +4,8 @@
 //! sign (ASCII `-`, `+` or the typographic minus `−`). Words such as `inf` or `NaN`, which Rust's
 //! own parser would accept, are refused, and so is anything that overflows `f64` (`1e999`).
 
+use crate::text::json::{self, ToJson};
 use glam::DVec3;
-use serde::ser::SerializeStruct;
-use serde::Serialize;
 
 use crate::say;
 use crate::steps::sentence::Sentence;
@@ -21,14 +20,14 @@ pub struct FieldError {
     pub message: Sentence,
 }
 
-impl Serialize for FieldError {
+impl ToJson for FieldError {
     /// `{ field, message, say }`: the English text, and the sentence to translate.
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_struct("FieldError", 3)?;
-        m.serialize_field("field", &self.field)?;
-        m.serialize_field("message", self.message.text())?;
-        m.serialize_field("say", &self.message)?;
-        m.end()
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("field", &self.field)
+            .field("message", self.message.text())
+            .field("say", &self.message)
+            .end();
     }
 }
 
@@ -78,7 +77,7 @@ pub use crate::text::expression::AngleUnit;
 
 /// How a field holding an expression was read (`asin(0.5)` → 30°), for the page to show beside
 /// the field; plain numbers are not recorded.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Reading {
     /// The field's id (`angle`, `d.x`, `items.1.angle`).
     pub field: String,
@@ -86,8 +85,18 @@ pub struct Reading {
     /// sentence (an Euler sequence in words).
     pub shown: String,
     /// The sentence, where it was read as words (for the page to say in its language).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub say: Option<Sentence>,
+}
+
+/// `{ field, shown, say? }`.
+impl ToJson for Reading {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("field", &self.field)
+            .field("shown", &self.shown)
+            .some("say", &self.say)
+            .end();
+    }
 }
 
 /// The most readings one request records (a pasted 1000-point list need not echo every one).

@@ -1,6 +1,7 @@
-//! JSON text in the core: what the page sends, read by a small reader ([`Json::parse`]) and
-//! [`FromJson`], written out for each request type in a few lines next to the type; and the one
-//! string writer ([`write_string`]) for the JSON the core writes itself.
+//! JSON text in the core, both ways across the wasm boundary: what the page sends, read by a
+//! small reader ([`Json::parse`]) and [`FromJson`], written out for each request type in a few
+//! lines next to the type; and what the core answers, written by [`ToJson`] (through
+//! [`object`] and the one string writer, [`write_string`]) next to each answer type.
 //!
 //! The page stringifies its request (`JSON.stringify`, one call) and the core reads the text.
 //! This replaced serde's derived deserialisers, which compiled a reader per request type (and
@@ -14,16 +15,28 @@
 /// exercise's panel state) goes through here, so that [`Json::parse`] and the page's
 /// `JSON.parse` read it back.
 pub fn write_string(out: &mut String, s: &str) {
+    out.reserve(s.len() + 2);
     out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
+    // The characters escaped are ASCII, which never occurs inside a longer UTF-8 sequence: the
+    // text between two of them is copied whole (a derivation's MathML is ~50 KB of it).
+    let mut from = 0;
+    for (i, b) in s.bytes().enumerate() {
+        let escape = match b {
+            b'"' => "\\\"",
+            b'\\' => "\\\\",
+            b'\n' => "\\n",
+            0..=0x1f => "",
+            _ => continue,
+        };
+        out.push_str(&s[from..i]);
+        if escape.is_empty() {
+            out.push_str(&format!("\\u{b:04x}"));
+        } else {
+            out.push_str(escape);
         }
+        from = i + 1;
     }
+    out.push_str(&s[from..]);
     out.push('"');
 }
 
@@ -469,4 +482,172 @@ pub fn unknown_variant(name: &str, expected: &[&str]) -> String {
         "unknown variant `{name}`, expected one of {}",
         list.join(", ")
     )
+}
+
+/// A value the core answers with, written as JSON text: the page gets one string per call and
+/// parses it with the engine's `JSON.parse`, instead of one JavaScript call per property (what
+/// serde-wasm-bindgen made, ~20 % of a 7-matrix call, and 5.4 KB gzipped of the first-load
+/// module). Each answer type writes itself next to its definition, in a few lines, through
+/// [`Object`]; the shapes are the page's (web/src), and `crate/tests/json.rs` reads every
+/// panel's answers back with serde_json.
+pub trait ToJson {
+    fn write_json(&self, out: &mut String);
+
+    fn to_json(&self) -> String {
+        let mut out = String::new();
+        self.write_json(&mut out);
+        out
+    }
+}
+
+/// The fields of one JSON object being written: `{`, then each `"name":value`, then `}`.
+pub struct Object<'a> {
+    out: &'a mut String,
+    empty: bool,
+}
+
+/// Starts an object in `out`; [`Object::end`] closes it.
+pub fn object(out: &mut String) -> Object<'_> {
+    out.push('{');
+    Object { out, empty: true }
+}
+
+impl Object<'_> {
+    pub fn field<T: ToJson + ?Sized>(&mut self, name: &str, value: &T) -> &mut Self {
+        if !self.empty {
+            self.out.push(',');
+        }
+        self.empty = false;
+        write_string(self.out, name);
+        self.out.push(':');
+        value.write_json(self.out);
+        self
+    }
+
+    /// The field only where it holds something (`Vec`s, `String`s and `Option`s the page reads
+    /// as absent when empty).
+    pub fn some<T: ToJson + ?Sized + Empty>(&mut self, name: &str, value: &T) -> &mut Self {
+        if !value.is_empty() {
+            self.field(name, value);
+        }
+        self
+    }
+
+    pub fn end(&mut self) {
+        self.out.push('}');
+    }
+}
+
+/// What [`Object::some`] leaves out.
+pub trait Empty {
+    fn is_empty(&self) -> bool;
+}
+
+impl<T> Empty for Vec<T> {
+    fn is_empty(&self) -> bool {
+        Vec::is_empty(self)
+    }
+}
+
+impl Empty for String {
+    fn is_empty(&self) -> bool {
+        String::is_empty(self)
+    }
+}
+
+impl<T> Empty for Option<T> {
+    fn is_empty(&self) -> bool {
+        self.is_none()
+    }
+}
+
+impl ToJson for str {
+    fn write_json(&self, out: &mut String) {
+        write_string(out, self);
+    }
+}
+
+impl ToJson for String {
+    fn write_json(&self, out: &mut String) {
+        write_string(out, self);
+    }
+}
+
+impl ToJson for bool {
+    fn write_json(&self, out: &mut String) {
+        out.push_str(if *self { "true" } else { "false" });
+    }
+}
+
+impl ToJson for f64 {
+    /// The shortest digits that read back as the same f64 (Rust's `{:?}`: `0.1`, `1.0`,
+    /// `1e-7`, `-0.0`), all valid JSON numbers; a value that is not finite, which JSON cannot
+    /// hold, as `null` (the core's answers have none: operation::finite checks them).
+    fn write_json(&self, out: &mut String) {
+        use std::fmt::Write;
+        if !self.is_finite() {
+            out.push_str("null");
+        } else if self.fract() == 0.0
+            && self.abs() < 1e15
+            && (*self != 0.0 || self.is_sign_positive())
+        {
+            // Whole numbers (most of a matrix's entries) as integers: the same f64, and no
+            // shortest-digits search. −0 keeps its sign below.
+            let _ = write!(out, "{}", *self as i64);
+        } else {
+            let _ = write!(out, "{self:?}");
+        }
+    }
+}
+
+macro_rules! write_integers {
+    ($($t:ty),*) => {$(
+        impl ToJson for $t {
+            fn write_json(&self, out: &mut String) {
+                use std::fmt::Write;
+                let _ = write!(out, "{self}");
+            }
+        }
+    )*};
+}
+write_integers!(u8, u32, usize);
+
+impl<T: ToJson + ?Sized> ToJson for &T {
+    fn write_json(&self, out: &mut String) {
+        (**self).write_json(out);
+    }
+}
+
+impl<T: ToJson> ToJson for Option<T> {
+    fn write_json(&self, out: &mut String) {
+        match self {
+            Some(v) => v.write_json(out),
+            None => out.push_str("null"),
+        }
+    }
+}
+
+impl<T: ToJson> ToJson for [T] {
+    fn write_json(&self, out: &mut String) {
+        out.push('[');
+        for (i, v) in self.iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            v.write_json(out);
+        }
+        out.push(']');
+    }
+}
+
+impl<T: ToJson> ToJson for Vec<T> {
+    fn write_json(&self, out: &mut String) {
+        self.as_slice().write_json(out);
+    }
+}
+
+impl<T: ToJson, const N: usize> ToJson for [T; N] {
+    fn write_json(&self, out: &mut String) {
+        self.as_slice().write_json(out);
+    }
 }

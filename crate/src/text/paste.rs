@@ -15,7 +15,7 @@
 
 use crate::say;
 use crate::steps::sentence::Sentence;
-use serde::Serialize;
+use crate::text::json::{self, ToJson};
 
 use crate::text::expression::{self, AngleUnit};
 
@@ -52,18 +52,23 @@ impl Detected {
     }
 }
 
-impl Serialize for Detected {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.name())
-    }
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pasted {
     pub rows: Vec<Vec<f64>>,
     /// Each entry as an expression the fields read (`sqrt(3)/2`, `0.5`), for filling a grid.
     pub cells: Vec<Vec<String>>,
     pub format: Detected,
+}
+
+/// `{ rows, cells, format }`, the format by its name (`NumPy array`).
+impl ToJson for Pasted {
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("rows", &self.rows)
+            .field("cells", &self.cells)
+            .field("format", self.format.name())
+            .end();
+    }
 }
 
 impl Pasted {
