@@ -312,36 +312,23 @@ impl State {
     }
 
     pub fn json(&self) -> String {
-        let mut out = String::new();
-        self.write(&mut out);
-        out
+        crate::text::json::ToJson::to_json(self)
     }
+}
 
-    fn write(&self, out: &mut String) {
+/// The state as JSON, through the writer of the core's answers.
+impl crate::text::json::ToJson for State {
+    fn write_json(&self, out: &mut String) {
         match self {
-            State::Text(s) => crate::text::json::write_string(out, s),
-            State::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
-            State::List(xs) => {
-                out.push('[');
-                for (k, x) in xs.iter().enumerate() {
-                    if k > 0 {
-                        out.push(',');
-                    }
-                    x.write(out);
-                }
-                out.push(']');
-            }
+            State::Text(s) => s.write_json(out),
+            State::Bool(b) => b.write_json(out),
+            State::List(xs) => xs.write_json(out),
             State::Object(fields) => {
-                out.push('{');
-                for (k, (name, x)) in fields.iter().enumerate() {
-                    if k > 0 {
-                        out.push(',');
-                    }
-                    crate::text::json::write_string(out, name);
-                    out.push(':');
-                    x.write(out);
+                let mut o = crate::text::json::object(out);
+                for (name, x) in fields {
+                    o.field(name, x);
                 }
-                out.push('}');
+                o.end();
             }
         }
     }

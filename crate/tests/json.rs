@@ -53,14 +53,7 @@ test_everywhere! {
             5e-324, f64::MIN_POSITIVE, f64::MAX, -f64::MAX, 123456789.125, 2f64.powi(53) + 2.0,
         ];
         // A spread of bit patterns besides (these cover every exponent).
-        let mut bits = 0x9e37_79b9_7f4a_7c15u64;
-        let spread = (0..20_000).map(|_| {
-            bits ^= bits << 13;
-            bits ^= bits >> 7;
-            bits ^= bits << 17;
-            f64::from_bits(bits)
-        });
-        for x in xs.into_iter().chain(spread).filter(|x| x.is_finite()) {
+        for x in xs.into_iter().chain(spread(0x9e37_79b9_7f4a_7c15)).filter(|x| x.is_finite()) {
             let text = serde_json::to_string(&x).unwrap();
             let Json::Number(back) = read(&text) else { panic!("{text} is not a number") };
             assert_eq!(back.to_bits(), x.to_bits(), "{x:e} written as {text}, read as {back:e}");
@@ -70,6 +63,17 @@ test_everywhere! {
         assert_eq!(read("1E-7"), Json::Number(1e-7));
         assert_eq!(read("9007199254740993"), Json::Number(9007199254740992.0));
     }
+}
+
+/// 20,000 f64 bit patterns from a xorshift generator seeded with `seed` (every exponent, NaNs and
+/// infinities among them).
+fn spread(mut bits: u64) -> impl Iterator<Item = f64> {
+    (0..20_000).map(move |_| {
+        bits ^= bits << 13;
+        bits ^= bits >> 7;
+        bits ^= bits << 17;
+        f64::from_bits(bits)
+    })
 }
 
 /// The core's reading of `text` in serde_json's terms (to compare the two parsers).
@@ -152,14 +156,7 @@ test_everywhere! {
             0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3.0, std::f64::consts::PI, 3.6e17, 1e-7, 1e-300,
             5e-324, f64::MIN_POSITIVE, f64::MAX, -f64::MAX, 123456789.125, 1e21, 2f64.powi(53) + 2.0,
         ];
-        let mut bits = 0x2545_f491_4f6c_dd1du64;
-        let spread = (0..20_000).map(|_| {
-            bits ^= bits << 13;
-            bits ^= bits >> 7;
-            bits ^= bits << 17;
-            f64::from_bits(bits)
-        });
-        for x in xs.into_iter().chain(spread).filter(|x| x.is_finite()) {
+        for x in xs.into_iter().chain(spread(0x2545_f491_4f6c_dd1d)).filter(|x| x.is_finite()) {
             let text = x.to_json();
             let back: f64 = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{x:e} written as {text}: {e}"));
             assert_eq!(back.to_bits(), x.to_bits(), "{x:e} written as {text}, read as {back:e}");
