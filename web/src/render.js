@@ -172,12 +172,14 @@ export function formula(f) {
 // Focusable: a piece wider than a phone scrolls sideways, by keyboard too.
 const formulaHolder = () => el('div', { class: 'math display', tabindex: '0' });
 
-// A new derivation's steps below the first few are off screen when it is drawn (the 7-matrix
-// panel's first step starts 730 px down on a desk, 1690 px on a phone): their formulas are
-// drawn right after the first frame that shows the result, so that frame waits for neither
+// A new derivation's steps below the first few are off screen when it is drawn: their formulas
+// are drawn right after the first frame that shows the result, so that frame waits for neither
 // their parsing nor their layout. Until then each keeps its place (content-visibility's
 // intrinsic size); an edit before then draws it at once (setFormula), and so does printing.
-const EAGER_STEPS = 2;
+// Drawn at once: on a phone none (every panel's first step starts 1100 px down or more at
+// 375×812); on a desk those that may be on screen (the first step starts 540 px down or more at
+// 1280 wide, and a step is 145 px tall or more): two at 800 px high, four at 1000.
+const eagerSteps = () => (narrow.matches ? 0 : Math.max(2, Math.ceil((innerHeight - 540) / 145)));
 let pending = [];
 /** Draws every formula still waiting (before the page is printed, or after the first frame). */
 export function drawPending() {
@@ -231,6 +233,7 @@ function copyButton(label, action, { text = t('Copy'), ...attrs } = {}) {
 /** The steps of a derivation as an ordered list (each with a Copy button when `onCopyStep`). */
 export function steps(derivation, { onCopyStep } = {}) {
   const list = el('ol', { class: 'steps', 'data-testid': 'steps' });
+  const eager = eagerSteps();
   derivation.steps.forEach((step, k) => {
     const li = el('li', { class: 'step' });
     const details = el('details', { open: '' });
@@ -238,7 +241,7 @@ export function steps(derivation, { onCopyStep } = {}) {
     if (onCopyStep) details.append(copyButton(t('Copy step {0}', String(k + 1)), (b) => onCopyStep(k, b), { class: 'copy step-copy', 'data-testid': 'copy-step' }));
     details.append(el('p', { class: 'explanation' }, say(step.explanation)));
     for (const f of step.mathml) {
-      if (k < EAGER_STEPS) {
+      if (k < eager) {
         details.append(formula(f));
       } else {
         const holder = formulaHolder();
