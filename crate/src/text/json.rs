@@ -486,8 +486,9 @@ pub fn unknown_variant(name: &str, expected: &[&str]) -> String {
 
 /// A value the core answers with, written as JSON text: the page gets one string per call and
 /// parses it with the engine's `JSON.parse`, instead of one JavaScript call per property (what
-/// serde-wasm-bindgen made, ~20 % of a 7-matrix call, and 5.4 KB gzipped of the first-load
-/// module). Each answer type writes itself next to its definition, in a few lines, through
+/// serde-wasm-bindgen made). Smaller (serde-wasm-bindgen was 5.4 KB gzipped of the first-load
+/// module), not faster: writing and parsing the JSON make a 7-matrix call ~8 % slower in
+/// Chromium than the property calls did. Each answer type writes itself next to its definition, in a few lines, through
 /// [`Object`]; the shapes are the page's (web/src), and `crate/tests/json.rs` reads every
 /// panel's answers back with serde_json.
 pub trait ToJson {
