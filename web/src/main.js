@@ -693,7 +693,11 @@ async function start() {
   // names before it (Windows, macOS and TeX installations do): fetched then while the core
   // loads, not at the first formula, so the page makes no request after it is ready. Failing to
   // load it leaves the font stack.
-  if (!systemMathFont()) document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
+  // The first result waits for it (bounded), so that its formulas are not drawn in the fallback
+  // font and then redrawn when it arrives.
+  const mathFont = systemMathFont()
+    ? Promise.resolve()
+    : document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
   // The language: a permalink's, else the one chosen before, else the browser's (Korean's
   // catalogue is fetched beside the core).
   let linked;
@@ -737,6 +741,9 @@ async function start() {
   summarise();
   restore();
   window.addEventListener('hashchange', () => { applyHash(); show(currentPanel()); });
+  // The math font, where it is being fetched: it comes beside the core and is there by now on
+  // most loads; a slow one is not waited for past 2 s (the stack's fallback draws until then).
+  await Promise.race([mathFont, new Promise((resolve) => setTimeout(resolve, 2000))]);
   // For the speed spec (tests/e2e/speed.spec.js): when the first result was on the page (the
   // first frame after it was drawn; asked for before it is drawn, so that this runs before the
   // formulas of the steps below it are, render.js). Then, when the page is idle, the second
