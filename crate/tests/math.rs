@@ -347,6 +347,64 @@ fn the_renderers_agree_on_a_lecture_formula() {
 }
 
 #[test]
+fn a_negative_number_is_one_mn_so_a_sign_flip_changes_only_text() {
+    let show = |x: f64| {
+        let number = xform3d::text::format::Display {
+            precision: 6,
+            exact: false,
+        }
+        .node(x);
+        xform3d::formula!("\\cos\\theta = #", number)
+    };
+    let (minus, plus) = (show(-0.5373), show(0.5373));
+    let (m, p) = (minus.mathml(true), plus.mathml(true));
+    assert!(m.contains("<mo>=</mo><mn>−0.5373</mn></math>"), "{m}");
+    assert!(p.contains("<mo>=</mo><mn>0.5373</mn></math>"), "{p}");
+    // The same elements: the page (render.js, retext) sets the new text in place.
+    fn skeleton(s: &str) -> Vec<&str> {
+        s.split('<')
+            .map(|t| t.split('>').next().unwrap_or(""))
+            .collect()
+    }
+    assert_eq!(skeleton(&m), skeleton(&p));
+    // Inside a matrix too, and in scientific notation; in the other renderers the tree is as
+    // before (LaTeX's minus is `-`, and it reads back as the same tree).
+    let tiny = xform3d::text::format::Display {
+        precision: 6,
+        exact: false,
+    }
+    .node(-3.2e-9);
+    let node = xform3d::formula!("\\begin{bmatrix} # & 1 \\end{bmatrix}", tiny);
+    let mm = node.mathml(true);
+    assert!(
+        mm.contains(
+            "<mtd><mn>−3.2</mn><mo>×</mo><msup><mn>10</mn><mrow><mn>−9</mn></mrow></msup></mtd>"
+        ) || mm.contains("<mtd><mn>−3.2</mn><mo>×</mo><msup><mn>10</mn><mn>−9</mn></msup></mtd>"),
+        "{mm}"
+    );
+    assert!(
+        !mm.contains("<mo lspace=\"0\" rspace=\"0\">−</mo><mn>"),
+        "{mm}"
+    );
+    check_node(&node).unwrap();
+    check_node(&minus).unwrap();
+    assert_eq!(minus.text(), "cos θ = −0.5373");
+    let latex = minus.latex();
+    assert!(
+        latex.ends_with("=-0.5373") && !latex.contains('−'),
+        "{latex}"
+    );
+    // A unary minus before anything but a number stays an operator.
+    let slerp = parse("\\operatorname{slerp}(q_1, -q_2, t)")
+        .unwrap()
+        .mathml(true);
+    assert!(
+        slerp.contains("<mo lspace=\"0\" rspace=\"0\">−</mo><msub>"),
+        "{slerp}"
+    );
+}
+
+#[test]
 fn a_tiny_angle_is_one_superscript_in_every_renderer() {
     // The scientific form is a node in a hole, so the degree sign is one script on all of it.
     let number = xform3d::text::format::Display {

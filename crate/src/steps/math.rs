@@ -1181,7 +1181,11 @@ impl Node {
     }
 
     fn row_mathml_into(items: &[Node], out: &mut String) {
+        let mut skip = false;
         for (k, item) in items.iter().enumerate() {
+            if std::mem::take(&mut skip) {
+                continue;
+            }
             match item {
                 Node::TextStyle => {
                     // The rest of the row in text style.
@@ -1189,6 +1193,21 @@ impl Node {
                     Node::row_mathml_into(&items[k + 1..], out);
                     out.push_str("</mstyle>");
                     break;
+                }
+                // A negative number is one <mn> (the sign drawn as the unary minus is, with no
+                // space): a number whose sign flips keeps its elements, so the page sets its text
+                // instead of drawing the formula anew (web/src/render.js, retext).
+                Node::Operator(o)
+                    if o.as_ref() == "−"
+                        && is_unary(items, k)
+                        && matches!(items.get(k + 1), Some(Node::Number(_))) =>
+                {
+                    if let Some(Node::Number(n)) = items.get(k + 1) {
+                        out.push_str("<mn>−");
+                        escape(n, out);
+                        out.push_str("</mn>");
+                        skip = true;
+                    }
                 }
                 Node::Operator(o) if is_unary(items, k) => {
                     Self::element(out, "mo", " lspace=\"0\" rspace=\"0\"", o)
