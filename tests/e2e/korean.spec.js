@@ -122,8 +122,10 @@ test.describe('in Korean', () => {
     await panel.getByTestId('result-main').waitFor();
     await panel.locator('[data-field="kind"]').selectOption('conjugate');
     await expect(panel.getByTestId('steps')).toContainText('켤레 사원수 (conjugate)');
-    // Once per panel: the second use is Korean only.
-    const text = await panel.getByTestId('output').innerText();
+    // Once per panel: the second use is Korean only. (textContent, not innerText: innerText
+    // leaves out a step that content-visibility skips while it is off screen, which made this
+    // count 0 once, when the step was out of view.)
+    const text = await panel.getByTestId('output').textContent();
     expect(text.split('(conjugate)').length - 1).toBe(1);
     await page.getByRole('button', { name: '용어집' }).click();
     const table = page.getByTestId('glossary-table');
