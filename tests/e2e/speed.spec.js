@@ -5,7 +5,9 @@
 //   - keystroke → everything painted (formulas included) on the 7-matrix and rotate panels over
 //     60 edits, and the one call into the core per edit (the page's `xform3d:compute` measure);
 //   - the floor of that measurement: the same wait when an edit changes one text node of the
-//     output and calls nothing (the next frame, ~16.7 ms away at 60 Hz, is in every figure).
+//     output and calls nothing (the next frame, ~16.7 ms away at 60 Hz, is in every figure);
+//   - the floor of the first result: when a fresh context paints a one-line page, and this
+//     page's shell with its scripts taken out; and the first call into the core, cold.
 import { test, expect } from '@playwright/test';
 import { gzipSync } from 'node:zlib';
 import { readFileSync, existsSync } from 'node:fs';
@@ -28,7 +30,9 @@ for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'],
       const files = performance.getEntriesByType('resource')
         .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
         .map((e) => new URL(e.name).pathname);
-      return { first, files };
+      // The first call into the core: cold (V8 compiles each wasm function on its first call).
+      const call = performance.getEntriesByName('xform3d:compute')[0];
+      return { first, files, call: call ? call.duration : NaN };
     });
     const files = ['/index.html', ...new Set(seen.files)];
     let total = 0;
@@ -42,11 +46,38 @@ for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'],
       if (f.endsWith('.wasm')) wasm += gz;
       lines.push(`    ${f.padEnd(52)} ${kb(gz).padStart(9)} gzip`);
     }
-    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; first result painted ${seen.first.toFixed(0)} ms after navigation`);
+    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; first result painted ${seen.first.toFixed(0)} ms after navigation; the first (cold) core call ${seen.call.toFixed(1)} ms`);
     expect(total).toBeGreaterThan(0);
     expect(wasm).toBeGreaterThan(0);
     expect(files.some((f) => /\/ko-[^/]*\.js$/.test(f))).toBe(locale === 'ko-KR');
   });
+});
+
+// The floor of the first result: when a fresh browser context paints a page at all, for a
+// one-line page and for this page's own shell (its HTML and stylesheet, every script taken out),
+// served from the same origin. The first result cannot come before the shell is painted.
+test('floor of the first result: first paint of a one-line page and of the shell without scripts (printed)', async ({ browser, baseURL }) => {
+  const html = readFileSync(new URL('index.html', DIST), 'utf8');
+  const shell = html.replace(/<script\b[^>]*>[\s\S]*?<\/script>/g, '').replace(/<link rel="modulepreload"[^>]*>/g, '');
+  expect(shell).not.toContain('<script');
+  expect(shell).toContain('rel="stylesheet"');
+  const pages = { 'one-line page': '<!doctype html><meta charset="utf-8"><title>floor</title><p>Hello</p>', 'shell without scripts': shell };
+  const lines = [];
+  for (const [name, body] of Object.entries(pages)) {
+    const paints = [];
+    for (let k = 0; k < 7; k++) {
+      const context = await browser.newContext();
+      const page = await context.newPage();
+      await page.route('**/first-result-floor.html', (route) => route.fulfill({ body, contentType: 'text/html' }));
+      await page.goto(new URL('first-result-floor.html', baseURL).href);
+      await page.waitForFunction(() => performance.getEntriesByType('paint').length > 0);
+      paints.push(await page.evaluate(() => performance.getEntriesByType('paint')[0].startTime));
+      await context.close();
+    }
+    lines.push(`${name} median ${quantile(paints, 0.5).toFixed(0)} ms (min ${Math.min(...paints).toFixed(0)})`);
+    expect(paints.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
+  }
+  console.log(`speed: floor of the first result, first paint after navigation in a fresh context, 7 loads each: ${lines.join('; ')}`);
 });
 
 for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rotate', 'rotate', false], ['rotate', 'floor', true]]) {
