@@ -85,8 +85,12 @@ test('formulas are the core\'s MathML: no KaTeX, no error, brackets around matri
   expect(await page.locator('merror, .math-error').count()).toBe(0);
 });
 
-// An edit that only changes numbers sets the new texts in the formulas' text nodes (no XML
-// parsing, elements kept); what is shown is still exactly the core's new markup.
+// An edit that only changes numbers sets the new texts in the formulas' text nodes (no
+// parsing, elements kept); what is shown is still exactly the core's new markup. Chromium draws
+// every formula with the HTML sanitizer (render.js), and each is the same tree as the XML parser
+// makes of its markup: the same elements in the MathML namespace, attributes and texts (the XML
+// parser's copy also has the xmlns declaration as an attribute; the sanitizer keeps none).
+
 test('an edit updates the formulas in place, and they are the core\'s new markup exactly', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('arbitrary_axis', { exact: true });
@@ -98,18 +102,21 @@ test('an edit updates the formulas in place, and they are the core\'s new markup
   await expect(calc.panel.locator('[data-testid="output"]')).not.toHaveClass(/stale/);
   const seen = await calc.panel.locator('.math.display math').evaluateAll((ms) => {
     const sig = (n) => (n.nodeType === 3 ? `"${n.data}"`
-      : `<${n.localName}${[...n.attributes].map((a) => ` ${a.name}=${a.value}`).sort().join('')}>${[...n.childNodes].map(sig).join('')}</>`);
+      : `<${n.namespaceURI} ${n.localName}${[...n.attributes].filter((a) => a.name !== 'xmlns').map((a) => ` ${a.name}=${a.value}`).sort().join('')}>${[...n.childNodes].map(sig).join('')}</>`);
     const xml = new DOMParser();
     let kept = 0;
+    let sanitized = 0;
     const wrong = [];
     for (const m of ms) {
       if (m.kept) kept++;
+      if (!m.hasAttribute('xmlns')) sanitized++;
       const fresh = xml.parseFromString(m.markup, 'application/xml').documentElement;
       if (sig(m) !== sig(fresh)) wrong.push(m.markup);
     }
-    return { pieces: ms.length, kept, wrong };
+    return { pieces: ms.length, kept, sanitized, wrong };
   });
   expect(seen.wrong).toEqual([]);
+  expect(seen.sanitized).toBe(seen.pieces);
   // Most pieces kept their elements (the symbolic lines did not change; the numeric ones only in
   // their numbers).
   expect(seen.kept).toBeGreaterThan(seen.pieces / 2);

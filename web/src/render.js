@@ -1,8 +1,9 @@
 // Rendering of the core's step model. User text never reaches the DOM as HTML: numbers and labels
 // come from the core, text goes through textContent, and formulas arrive as MathML Core that the
 // core drew from its own formula tree (crate/src/steps/math.rs: every element closed, every text
-// escaped). The page only turns that markup into nodes with an XML parser (no HTML parsing, no
-// script, no inline style: the strict CSP holds); the browser lays out MathML itself.
+// escaped). The page only turns that markup into nodes, with the browser's HTML sanitizer
+// (which keeps MathML Core elements and the core's attributes, nothing else) or an XML parser:
+// no script, no handler, no inline style (the strict CSP holds); the browser lays out MathML.
 
 import { say, t } from './i18n.js';
 
@@ -16,6 +17,52 @@ export function el(tag, attrs = {}, text) {
 }
 
 const xml = new DOMParser();
+const MATHML = 'http://www.w3.org/1998/Math/MathML';
+
+// What the core's MathML writer (crate/src/steps/math.rs) may write: MathML Core elements
+// (crate/tests/math.rs checks every formula against this list) and the attributes it sets.
+const ELEMENTS = ['math', 'mi', 'mn', 'mo', 'mtext', 'mspace', 'mrow', 'mfrac', 'msqrt', 'mroot',
+  'mstyle', 'msub', 'msup', 'msubsup', 'mover', 'munder', 'munderover', 'mtable', 'mtr', 'mtd',
+  'mpadded', 'mphantom', 'merror'];
+const ATTRIBUTES = ['display', 'displaystyle', 'mathvariant', 'fence', 'stretchy', 'largeop',
+  'lspace', 'rspace', 'minsize', 'maxsize', 'accent', 'width', 'class'];
+
+// Where the browser has the HTML Sanitizer API (Element.setHTML; Chromium does): the HTML
+// parser, which keeps only those elements and attributes (no script, no handler, no style can
+// come through, whatever the markup). It takes about half the time of the XML parser and the
+// import into the page, most of the first result's formulas. It is used for a formula only when
+// it kept every element of the markup; else, and in other browsers, the XML parser.
+const sanitizer = (() => {
+  try {
+    if (typeof Element.prototype.setHTML !== 'function' || typeof Sanitizer !== 'function') return null;
+    return new Sanitizer({ elements: ELEMENTS.map((name) => ({ name, namespace: MATHML })), attributes: ATTRIBUTES });
+  } catch {
+    return null;
+  }
+})();
+
+/** `markup` as a <math> element by the HTML parser and the sanitizer; null where that is not
+ * available or the result lost an element. */
+function sanitized(markup) {
+  if (!sanitizer) return null;
+  const holder = document.createElement('div');
+  holder.setHTML(markup, { sanitizer });
+  const root = holder.firstElementChild;
+  if (!root || holder.childNodes.length !== 1 || root.namespaceURI !== MATHML || root.localName !== 'math') return null;
+  // Text is escaped (&lt;), so each "<" followed by a letter opens an element.
+  const tags = (markup.match(/<[a-z]/g) || []).length;
+  return root.getElementsByTagName('*').length + 1 === tags ? root : null;
+}
+
+/** `markup` as a <math> element by the XML parser, imported into the page; an inline message
+ * where it is not well-formed MathML. */
+function parsed(markup) {
+  const doc = xml.parseFromString(markup, 'application/xml');
+  const root = doc.documentElement;
+  return root.localName === 'math' && root.namespaceURI === MATHML && !doc.getElementsByTagName('parsererror').length
+    ? document.importNode(root, true)
+    : el('span', { class: 'math-error' }, t('This formula could not be drawn.'));
+}
 
 // Symbolic formulas and labels repeat from one edit to the next: parse each once and clone it.
 const cache = new Map();
@@ -24,11 +71,7 @@ const CACHE_SIZE = 600;
 function mathNode(markup) {
   let node = cache.get(markup);
   if (!node) {
-    const doc = xml.parseFromString(markup, 'application/xml');
-    const root = doc.documentElement;
-    node = root.localName === 'math' && !doc.getElementsByTagName('parsererror').length
-      ? document.importNode(root, true)
-      : el('span', { class: 'math-error' }, t('This formula could not be drawn.'));
+    node = sanitized(markup) || parsed(markup);
     if (cache.size >= CACHE_SIZE) cache.delete(cache.keys().next().value);
     cache.set(markup, node);
   }
