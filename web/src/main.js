@@ -223,6 +223,7 @@ function update(panel) {
       computed.set(panel, { half: 'interpolation', request });
       remember(panel);
       panel.render(r.derivation, { curves: r.curves });
+      layoutNow(panel);
       return;
     }
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
@@ -233,9 +234,18 @@ function update(panel) {
     computed.set(panel, { half: panel.half, request });
     remember(panel);
     panel.render(d, { operation });
+    layoutNow(panel);
   } catch (err) {
     panel.renderError(err);
   }
+}
+
+/** Lays the page out at once, in the time left before the next frame, so that the frame which
+ * shows the new result only paints it: ~2–4 ms less from keystroke to painted on the 7-matrix
+ * and rotate panels (tests/e2e/speed.spec.js). The work is the same, done sooner; steps off
+ * screen are still not laid out (content-visibility, style.css). */
+function layoutNow(panel) {
+  panel.section.getBoundingClientRect();
 }
 
 /** The answer checker (second module) against the panel's last computed request. */
