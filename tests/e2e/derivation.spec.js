@@ -4,6 +4,7 @@
 // panel with pdflatex.)
 import { test, expect } from '@playwright/test';
 import { Calculator, conventionsBar } from './pages/calculator.js';
+import { PANELS } from '../../web/src/operations.js';
 
 test('the 7-matrix derivation copies as a LaTeX document with every step', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
@@ -147,4 +148,28 @@ test('every step of a derivation has its formulas once the page settles, the lat
   await calc.type('angle', '45');
   await expect(calc.panel.getByTestId('steps')).toContainText('45');
   await expect.poll(empty).toBe(0);
+});
+
+// The sanitizer's lists (render.js) hold every element and attribute the core writes: on every
+// panel, each formula of its first result is drawn by the sanitizer (none fell back to the XML
+// parser, whose copy keeps the xmlns declaration) and is the tree the XML parser makes of it.
+test('every panel\'s formulas are drawn by the sanitizer, each the tree its markup parses to', async ({ page }) => {
+  test.setTimeout(120_000);
+  for (const { id } of PANELS) {
+    await page.goto(`./#${id}`);
+    await page.locator('body[data-ready="true"]').waitFor();
+    const output = page.locator('section.panel:not([hidden]) [data-testid="output"]');
+    await output.locator('math').first().waitFor();
+    const seen = await output.locator('.math.display math').evaluateAll((ms) => {
+      const sig = (n) => (n.nodeType === 3 ? `"${n.data}"`
+        : `<${n.namespaceURI} ${n.localName}${[...n.attributes].filter((a) => a.name !== 'xmlns').map((a) => ` ${a.name}=${a.value}`).sort().join('')}>${[...n.childNodes].map(sig).join('')}</>`);
+      const xml = new DOMParser();
+      const viaXml = ms.filter((m) => m.hasAttribute('xmlns')).map((m) => m.markup);
+      const wrong = ms.filter((m) => sig(m) !== sig(xml.parseFromString(m.markup, 'application/xml').documentElement)).map((m) => m.markup);
+      return { pieces: ms.length, viaXml, wrong };
+    });
+    expect(seen.pieces, id).toBeGreaterThan(0);
+    expect(seen.viaXml, id).toEqual([]);
+    expect(seen.wrong, id).toEqual([]);
+  }
 });

@@ -42,16 +42,20 @@ const sanitizer = (() => {
 })();
 
 /** `markup` as a <math> element by the HTML parser and the sanitizer; null where that is not
- * available or the result lost an element. */
+ * available or the result lost an element or an attribute. */
 function sanitized(markup) {
   if (!sanitizer) return null;
   const holder = document.createElement('div');
   holder.setHTML(markup, { sanitizer });
   const root = holder.firstElementChild;
   if (!root || holder.childNodes.length !== 1 || root.namespaceURI !== MATHML || root.localName !== 'math') return null;
-  // Text is escaped (&lt;), so each "<" followed by a letter opens an element.
-  const tags = (markup.match(/<[a-z]/g) || []).length;
-  return root.getElementsByTagName('*').length + 1 === tags ? root : null;
+  // Text is escaped (&lt; and &quot;), so each "<" followed by a letter opens an element and
+  // each '="' starts an attribute's value; the xmlns declaration is not kept as an attribute.
+  const elements = root.getElementsByTagName('*');
+  let attributes = root.attributes.length;
+  for (const e of elements) attributes += e.attributes.length;
+  const count = (re) => (markup.match(re) || []).length;
+  return elements.length + 1 === count(/<[a-z]/g) && attributes === count(/="/g) - count(/ xmlns="/g) ? root : null;
 }
 
 /** `markup` as a <math> element by the XML parser, imported into the page; an inline message
