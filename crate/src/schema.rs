@@ -1050,6 +1050,15 @@ pub struct Schema {
     pub practice: &'static [&'static str],
     pub practice_levels: u8,
     pub limits: Limits,
+    pub mathml: Mathml,
+}
+
+/// What the core's MathML may hold (crate/src/steps/math.rs): the page's sanitizer keeps these
+/// elements and attributes and nothing else.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Mathml {
+    pub elements: &'static [&'static str],
+    pub attributes: &'static [&'static str],
 }
 
 pub const SCHEMA: Schema = Schema {
@@ -1065,6 +1074,10 @@ pub const SCHEMA: Schema = Schema {
     practice: crate::practice::PANELS,
     practice_levels: crate::practice::LEVELS,
     limits: LIMITS,
+    mathml: Mathml {
+        elements: crate::steps::math::MATHML_ELEMENTS,
+        attributes: crate::steps::math::MATHML_ATTRIBUTES,
+    },
 };
 
 /// The schema as the page reads it (web/src/schema.json): the worked examples' states as JSON

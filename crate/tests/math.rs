@@ -1,40 +1,14 @@
 //! The formula tree (`xform3d::steps::math`): every formula every panel builds — the homework set's
 //! 46 problems across the 14 panels, in exact and decimal mode, x y z w and w x y z, at 6 and 15
 //! digits, and again with every number in the request replaced by an extreme one (1e-7, 3.6e17,
-//! 1e-300, −0, 1e15) — parses strictly, renders as well-formed MathML Core (elements of MathML
-//! Core only, no `merror`), and its LaTeX rendering reads back as the same tree.
+//! 1e-300, −0, 1e15) — parses strictly, renders as well-formed MathML Core (the writer's elements
+//! and attributes only, those the page's sanitizer keeps; no `merror`), and its LaTeX rendering reads back as the same tree.
 mod forms;
 mod support;
 
 use support::*;
-use xform3d::steps::math::{mathml, parse, Node};
+use xform3d::steps::math::{mathml, parse, Node, MATHML_ATTRIBUTES, MATHML_ELEMENTS};
 use xform3d::steps::Derivation;
-
-/// The elements of MathML Core (https://w3c.github.io/mathml-core/) the renderer may use.
-const MATHML_CORE: &[&str] = &[
-    "math",
-    "mi",
-    "mn",
-    "mo",
-    "mtext",
-    "mspace",
-    "mrow",
-    "mfrac",
-    "msqrt",
-    "mroot",
-    "mstyle",
-    "msub",
-    "msup",
-    "msubsup",
-    "mover",
-    "munder",
-    "munderover",
-    "mtable",
-    "mtr",
-    "mtd",
-    "mpadded",
-    "mphantom",
-];
 
 const MATHML_NS: &str = "http://www.w3.org/1998/Math/MathML";
 
@@ -48,13 +22,27 @@ fn derive(half: &str, request: serde_json::Value) -> Option<Derivation> {
     .map(Derivation::draw)
 }
 
-/// Well-formed XML, MathML Core elements only, in the MathML namespace, no `merror`.
+/// Well-formed XML, in the MathML namespace, the writer's MathML Core elements and attributes
+/// only (those the page's sanitizer keeps), no `merror`.
 fn check_mathml(markup: &str) -> Result<(), String> {
     let doc = roxmltree::Document::parse(markup).map_err(|e| format!("not well formed: {e}"))?;
     for node in doc.descendants().filter(|n| n.is_element()) {
         let tag = node.tag_name();
-        if tag.namespace() != Some(MATHML_NS) || !MATHML_CORE.contains(&tag.name()) {
+        if tag.namespace() != Some(MATHML_NS)
+            || tag.name() == "merror"
+            || !MATHML_ELEMENTS.contains(&tag.name())
+        {
             return Err(format!("<{}> is not MathML Core", tag.name()));
+        }
+        if let Some(a) = node
+            .attributes()
+            .find(|a| a.namespace().is_some() || !MATHML_ATTRIBUTES.contains(&a.name()))
+        {
+            return Err(format!(
+                "<{}> has the attribute {}, which the sanitizer drops",
+                tag.name(),
+                a.name()
+            ));
         }
     }
     if doc.root_element().tag_name().name() != "math" {

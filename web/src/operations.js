@@ -26,6 +26,9 @@ export const ITEM_OPS = schema.transforms.map((f) => f.tag);
 export const PANELS = schema.panels;
 /** The menu's groups, as the lecture groups its topics. */
 export const GROUPS = schema.groups;
+/** What the core's MathML may hold ({ elements, attributes }): the sanitizer keeps only these
+ * (render.js). */
+export const MATHML_VOCABULARY = schema.mathml;
 /** The lecture's worked examples per panel: [name, panel state]. */
 export const EXAMPLES = Object.fromEntries(schema.examples);
 /** The composite whose field is a list of operations (the chain): a choosable item may be one. */

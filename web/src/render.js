@@ -6,6 +6,7 @@
 // no script, no handler, no inline style (the strict CSP holds); the browser lays out MathML.
 
 import { say, t } from './i18n.js';
+import { MATHML_VOCABULARY } from './operations.js';
 
 export { say };
 
@@ -19,23 +20,18 @@ export function el(tag, attrs = {}, text) {
 const xml = new DOMParser();
 const MATHML = 'http://www.w3.org/1998/Math/MathML';
 
-// What the core's MathML writer (crate/src/steps/math.rs) may write: MathML Core elements
-// (crate/tests/math.rs checks every formula against this list) and the attributes it sets.
-const ELEMENTS = ['math', 'mi', 'mn', 'mo', 'mtext', 'mspace', 'mrow', 'mfrac', 'msqrt', 'mroot',
-  'mstyle', 'msub', 'msup', 'msubsup', 'mover', 'munder', 'munderover', 'mtable', 'mtr', 'mtd',
-  'mpadded', 'mphantom', 'merror'];
-const ATTRIBUTES = ['display', 'displaystyle', 'mathvariant', 'fence', 'stretchy', 'largeop',
-  'lspace', 'rspace', 'minsize', 'maxsize', 'accent', 'width', 'class'];
-
 // Where the browser has the HTML Sanitizer API (Element.setHTML; Chromium does): the HTML
-// parser, which keeps only those elements and attributes (no script, no handler, no style can
-// come through, whatever the markup). It takes about half the time of the XML parser and the
-// import into the page, most of the first result's formulas. It is used for a formula only when
-// it kept every element of the markup; else, and in other browsers, the XML parser.
+// parser, which keeps only the elements and attributes the core's MathML writer may write (its
+// list, crate/src/steps/math.rs, through the schema; crate/tests/math.rs checks every formula
+// against it), so no script, handler or style can come through, whatever the markup. It takes
+// about half the time of the XML parser and the import into the page, most of the first result's
+// formulas. It is used for a formula only when it kept every element and attribute of the
+// markup; else, and in other browsers, the XML parser.
 const sanitizer = (() => {
   try {
     if (typeof Element.prototype.setHTML !== 'function' || typeof Sanitizer !== 'function') return null;
-    return new Sanitizer({ elements: ELEMENTS.map((name) => ({ name, namespace: MATHML })), attributes: ATTRIBUTES });
+    const { elements, attributes } = MATHML_VOCABULARY;
+    return new Sanitizer({ elements: elements.map((name) => ({ name, namespace: MATHML })), attributes });
   } catch {
     return null;
   }

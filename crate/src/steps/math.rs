@@ -14,6 +14,52 @@
 //! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
 //! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
 
+/// What the MathML writer ([`Node::mathml`]) may write: elements of MathML Core (`merror` only
+/// for a template that did not parse, which the tests look for) and the attributes it sets. The
+/// page's sanitizer keeps exactly these (web/src/render.js, from the schema); crate/tests/math.rs
+/// checks every formula of every panel against them.
+pub const MATHML_ELEMENTS: &[&str] = &[
+    "math",
+    "mi",
+    "mn",
+    "mo",
+    "mtext",
+    "mspace",
+    "mrow",
+    "mfrac",
+    "msqrt",
+    "mroot",
+    "mstyle",
+    "msub",
+    "msup",
+    "msubsup",
+    "mover",
+    "munder",
+    "munderover",
+    "mtable",
+    "mtr",
+    "mtd",
+    "mpadded",
+    "mphantom",
+    "merror",
+];
+/// The attributes the MathML writer sets (the `xmlns` declaration aside).
+pub const MATHML_ATTRIBUTES: &[&str] = &[
+    "display",
+    "displaystyle",
+    "mathvariant",
+    "fence",
+    "stretchy",
+    "largeop",
+    "lspace",
+    "rspace",
+    "minsize",
+    "maxsize",
+    "accent",
+    "width",
+    "class",
+];
+
 /// A node's text: borrowed from the core's templates and tables (most of them, and free to
 /// copy), or made for it (a number).
 pub type Str = std::borrow::Cow<'static, str>;
