@@ -14,8 +14,9 @@ import { firstLoad } from './src/first-load.js';
 // The first load's core is found by the browser only once the script has run: preloaded from the
 // HTML instead, it is fetched beside the script. Which one depends on the panel in the address
 // (first-load.js), so a small inline script, the first thing in the head after the CSP (before
-// the stylesheet, which would hold it back), adds the preloads of that build's glue chunk and
-// wasm; the CSP allows it by its sha256 and no other inline script. The math font is not
+// the stylesheet, which would hold it back), adds the preload of that build's glue chunk and
+// starts fetching and compiling its wasm; the CSP allows it by its sha256 and no other inline
+// script. The math font is not
 // preloaded: the page fetches it at start only where the system has no math font of its own
 // (main.js, systemMathFont).
 function preloadFirstLoad() {
@@ -39,7 +40,10 @@ function preloadFirstLoad() {
         // (''), which is shown for an empty or unknown hash.
         const fallback = firstLoad(schema.panels[0]);
         const by = { '': fallback, ...Object.fromEntries(schema.panels.map((p) => [p.id, firstLoad(p)]).filter(([, b]) => b !== fallback)) };
-        const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},[g,w]=f[b[location.hash.slice(1).split('?')[0]]||b['']],h=document.head,l=(r,u)=>{const e=document.createElement('link');e.rel=r;e.href=u;if(r==='preload'){e.as='fetch';e.type='application/wasm';e.crossOrigin=''}h.append(e)};l('modulepreload',g);l('preload',w)}`;
+        // The wasm is fetched and compiled from here (WebAssembly.compileStreaming: V8 decodes it
+        // off the main thread as it arrives), while the page's script is fetched and run; main.js
+        // instantiates that module (loadFirst), or, if it failed, fetches the wasm itself.
+        const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},k=b[location.hash.slice(1).split('?')[0]]||b[''],[g,w]=f[k],e=document.createElement('link');e.rel='modulepreload';e.href=g;document.head.append(e);if(self.WebAssembly&&WebAssembly.compileStreaming){const m=WebAssembly.compileStreaming(fetch(w));m.catch(()=>{});self.xform3dFirst={build:k,module:m}}}`;
         const hash = createHash('sha256').update(code, 'utf8').digest('base64');
         const csp = /(<meta\s+http-equiv="Content-Security-Policy"\s+content="[^"]*script-src 'self')([^"]*"\s*\/?>)/;
         if (!csp.test(html)) throw new Error('preloadFirstLoad: the CSP meta tag was not found');

@@ -16,7 +16,8 @@ const WASM = readdirSync(ASSETS).filter((f) => f.endsWith('.wasm'));
 const FULL = WASM.reduce((a, b) => (statSync(new URL(a, ASSETS)).size >= statSync(new URL(b, ASSETS)).size ? a : b));
 
 /** Opens `#panel` and returns the wasm files requested until its first result, each with how
- * often it was requested and whether the HTML's preload fetched it. */
+ * often it was requested, what fetched it and whether that was before the page's script was
+ * requested (the HTML's inline script fetches and compiles it, vite.config.js). */
 async function firstWasm(page, panel) {
   const asked = [];
   page.on('request', (r) => { if (r.url().endsWith('.wasm')) asked.push(r.url().replace(/.*\//, '')); });
@@ -27,19 +28,26 @@ async function firstWasm(page, panel) {
     const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
     return performance.getEntriesByType('resource')
       .filter((e) => e.name.endsWith('.wasm') && e.startTime <= first)
-      .map((e) => ({ file: e.name.replace(/.*\//, ''), by: e.initiatorType }));
+      .map((e) => {
+        const script = performance.getEntriesByType('resource').find((r) => /\/assets\/index-[^/]*\.js$/.test(r.name));
+        return { file: e.name.replace(/.*\//, ''), by: e.initiatorType, beforeScript: e.startTime <= script.startTime };
+      });
   });
   return { before, asked };
 }
 
-test('the first load fetches one wasm, the one the first panel needs, once, from the HTML\'s preload', async ({ page, context }) => {
+test('the first load fetches one wasm, the one the first panel needs, once, from the HTML\'s inline script', async ({ page, context }) => {
   expect(WASM).toHaveLength(3);
   const seen = {};
   for (const panel of ['arbitrary_axis', 'translate', 'convert', 'algebra', 'mean', 'interpolate']) {
     const p = await context.newPage();
     const { before, asked } = await firstWasm(p, panel);
     expect(before, panel).toHaveLength(1);
-    expect(before[0].by, `${panel}: fetched by the preload link`).toBe('link');
+    // By the head's script, before the page's own script was requested; and only once, so the
+    // page instantiated the module that script compiled (main.js, instantiate) and did not fetch
+    // the wasm again.
+    expect(before[0].by, `${panel}: fetched by the HTML's inline script`).toBe('fetch');
+    expect(before[0].beforeScript, `${panel}: fetched before the page's script was requested`).toBe(true);
     expect(asked.filter((f) => f === before[0].file), `${panel}: requested once`).toHaveLength(1);
     seen[panel] = before[0].file;
     await p.close();
@@ -99,10 +107,11 @@ test('the built page\'s CSP allows its one inline script by hash, and no other i
   const scriptSrc = csp.split(';').map((d) => d.trim()).find((d) => d.startsWith('script-src'));
   expect(scriptSrc).toBe(`script-src 'self' 'sha256-${hash}' 'wasm-unsafe-eval'`);
   expect(csp).not.toContain('unsafe-inline');
-  // And the browser runs it: its preloads are in the head.
+  // And the browser runs it: the glue's preload is in the head, and the wasm was compiled from
+  // there, the build the address asks for.
   await page.goto('./#convert');
-  await expect(page.locator('head link[rel="preload"][as="fetch"]')).toHaveCount(1);
   await expect(page.locator('head link[rel="modulepreload"]')).toHaveCount(1);
+  expect(await page.evaluate(async () => [self.xform3dFirst.build, (await self.xform3dFirst.module) instanceof WebAssembly.Module])).toEqual(['rotation', true]);
 });
 
 test('the lean builds and the second module give the same answer to every lecture example', () => {

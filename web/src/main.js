@@ -56,7 +56,7 @@ let extraLoading = null;
 function loadExtra() {
   if (!extraLoading) {
     extraLoading = import('../pkg/xform3d.js').then(async (m) => {
-      await m.default();
+      await instantiate(m, 'full');
       extra = m;
       document.body.dataset.extra = 'ready';
       return m;
@@ -87,8 +87,23 @@ async function loadFirst(spec) {
     }
   }
   const m = which === 'rotation' ? await import('../pkg-rotation/xform3d.js') : await import('../pkg-transform/xform3d.js');
-  await m.default();
+  await instantiate(m, which);
   first = { half: which, core: m };
+}
+
+/** Starts the glue `m` of build `which`: from the module the HTML began to compile, if it is that
+ * build's (vite.config.js, preloadFirstLoad) and compiled, else from a fetch of its wasm. */
+async function instantiate(m, which) {
+  const early = self.xform3dFirst;
+  if (early && early.build === which) {
+    try {
+      return await m.default({ module_or_path: await early.module });
+    } catch {
+      // Not compiled (a server that does not send the wasm as application/wasm, a failed
+      // fetch): the glue's own fetch, with its fallbacks.
+    }
+  }
+  return m.default();
 }
 
 /** The module that computes `panel`: the second module once it is here (the same core built for
