@@ -1,7 +1,7 @@
 // What the user waits for (measurements, printed, not asserted; see the README):
 //   - first load, in English and in Korean, of a transformation and a quaternion panel: every
 //     file fetched until the first result is on screen, gzipped as served by a static host
-//     (sizes from web/dist), and when that first result was painted;
+//     (sizes from web/dist), and when that first result was painted (median of 7 fresh loads);
 //   - keystroke → everything painted (formulas included) on the 7-matrix and rotate panels over
 //     60 edits, and the one call into the core per edit (the page's `xform3d:compute` measure);
 //   - the floor of that measurement: the same wait when an edit changes one text node of the
@@ -18,23 +18,38 @@ const quantile = (xs, q) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1
 
 // In English and in Korean (the course's language: its catalogue is fetched before the first
 // result), on the 7-matrix panel and, in English, on the convert panel (the first load is the
-// half of the core the panel needs: web/src/first-load.js).
-for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'], ['English', 'en-US', 'convert'], ['Korean', 'ko-KR', 'arbitrary_axis']]) test.describe(`${language}, #${panel}`, () => {
-  test.use({ locale });
-  test(`first load in ${language} of #${panel}: bytes until the first result, and when it is painted (printed)`, async ({ page }) => {
-    await page.goto(`./#${panel}`);
-    await page.locator('body[data-ready="true"]').waitFor();
-    await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
-    const seen = await page.evaluate(() => {
-      const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
-      const files = performance.getEntriesByType('resource')
-        .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
-        .map((e) => new URL(e.name).pathname);
-      // The first call into the core: cold (V8 compiles each wasm function on its first call).
-      const call = performance.getEntriesByName('xform3d:compute')[0];
-      return { first, files, call: call ? call.duration : NaN };
-    });
-    const files = ['/index.html', ...new Set(seen.files)];
+// half of the core the panel needs: web/src/first-load.js). Each load is a fresh browser context
+// (empty cache), left alone until its first result: Playwright's own script, which it puts into
+// the page when it first looks at it (~40 ms of the page's main thread here), would otherwise
+// run in the middle of the load and delay the result it is timing (by 49–66 ms in the median of
+// 12 loads).
+const LOADS = 7;
+async function firstLoad(browser, locale, panel) {
+  const context = await browser.newContext({ locale });
+  const page = await context.newPage();
+  await page.goto(`./#${panel}`, { waitUntil: 'commit' });
+  await page.waitForTimeout(1200);
+  await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+  const seen = await page.evaluate(() => {
+    const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
+    const files = performance.getEntriesByType('resource')
+      .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
+      .map((e) => new URL(e.name).pathname);
+    // The first call into the core: cold (V8 compiles each wasm function on its first call).
+    const call = performance.getEntriesByName('xform3d:compute')[0];
+    return { first, files, call: call ? call.duration : NaN };
+  });
+  await context.close();
+  return seen;
+}
+
+for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'], ['English', 'en-US', 'convert'], ['Korean', 'ko-KR', 'arbitrary_axis']]) {
+  test(`first load in ${language} of #${panel}: bytes until the first result, and when it is painted (printed)`, async ({ browser }) => {
+    const loads = [];
+    for (let k = 0; k < LOADS; k++) loads.push(await firstLoad(browser, locale, panel));
+    // Every file any of the loads fetched before its first result (the icon comes before it in
+    // some loads, after it in others).
+    const files = ['/index.html', ...new Set(loads.flatMap((l) => l.files))];
     let total = 0;
     let wasm = 0;
     const lines = [];
@@ -46,12 +61,17 @@ for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'],
       if (f.endsWith('.wasm')) wasm += gz;
       lines.push(`    ${f.padEnd(52)} ${kb(gz).padStart(9)} gzip`);
     }
-    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; first result painted ${seen.first.toFixed(0)} ms after navigation; the first (cold) core call ${seen.call.toFixed(1)} ms`);
+    const firsts = loads.map((l) => l.first);
+    const calls = loads.map((l) => l.call);
+    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; over ${LOADS} fresh contexts: first result painted ${quantile(firsts, 0.5).toFixed(0)} ms after navigation (median; min ${Math.min(...firsts).toFixed(0)}, max ${Math.max(...firsts).toFixed(0)}); the first (cold) core call ${quantile(calls, 0.5).toFixed(1)} ms (median)`);
     expect(total).toBeGreaterThan(0);
     expect(wasm).toBeGreaterThan(0);
+    // Every load fetched one wasm, the same: the half of the core the panel needs.
+    for (const l of loads) expect(l.files.filter((f) => f.endsWith('.wasm'))).toEqual(loads[0].files.filter((f) => f.endsWith('.wasm')).slice(0, 1));
     expect(files.some((f) => /\/ko-[^/]*\.js$/.test(f))).toBe(locale === 'ko-KR');
+    expect(firsts.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
   });
-});
+}
 
 // The floor of the first result: when a fresh browser context paints a page at all, for a
 // one-line page and for this page's own shell (its HTML and stylesheet, every script taken out),
@@ -69,7 +89,9 @@ test('floor of the first result: first paint of a one-line page and of the shell
       const context = await browser.newContext();
       const page = await context.newPage();
       await page.route('**/first-result-floor.html', (route) => route.fulfill({ body, contentType: 'text/html' }));
-      await page.goto(new URL('first-result-floor.html', baseURL).href);
+      // Left alone until it has painted, as the page's own loads above.
+      await page.goto(new URL('first-result-floor.html', baseURL).href, { waitUntil: 'commit' });
+      await page.waitForTimeout(800);
       await page.waitForFunction(() => performance.getEntriesByType('paint').length > 0);
       paints.push(await page.evaluate(() => performance.getEntriesByType('paint')[0].startTime));
       await context.close();
