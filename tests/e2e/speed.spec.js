@@ -37,7 +37,16 @@ async function firstLoad(browser, locale, panel) {
       .map((e) => new URL(e.name).pathname);
     // The first call into the core: cold (V8 compiles each wasm function on its first call).
     const call = performance.getEntriesByName('xform3d:compute')[0];
-    return { first, files, call: call ? call.duration : NaN };
+    // Where the time went: the page's script ran (DOMContentLoaded), the core was instantiated,
+    // the first result was computed and put on the page, then painted (main.js's marks).
+    const mark = (name) => { const m = performance.getEntriesByName(`xform3d:${name}`)[0]; return m ? m.startTime : NaN; };
+    const steps = {
+      script: performance.getEntriesByType('navigation')[0].domContentLoadedEventStart,
+      core: mark('core-ready'),
+      computed: call ? call.startTime + call.duration : NaN,
+      shown: mark('shown'),
+    };
+    return { first, files, call: call ? call.duration : NaN, steps };
   });
   await context.close();
   return seen;
@@ -63,7 +72,8 @@ for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'],
     }
     const firsts = loads.map((l) => l.first);
     const calls = loads.map((l) => l.call);
-    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; over ${LOADS} fresh contexts: first result painted ${quantile(firsts, 0.5).toFixed(0)} ms after navigation (median; min ${Math.min(...firsts).toFixed(0)}, max ${Math.max(...firsts).toFixed(0)}); the first (cold) core call ${quantile(calls, 0.5).toFixed(1)} ms (median)`);
+    const at = (k) => quantile(loads.map((l) => l.steps[k]), 0.5).toFixed(0);
+    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; over ${LOADS} fresh contexts: first result painted ${quantile(firsts, 0.5).toFixed(0)} ms after navigation (median; min ${Math.min(...firsts).toFixed(0)}, max ${Math.max(...firsts).toFixed(0)}); the first (cold) core call ${quantile(calls, 0.5).toFixed(1)} ms (median)\n    on the way (medians, ms after navigation): script run (DOMContentLoaded) ${at('script')}, core instantiated ${at('core')}, first result computed ${at('computed')}, on the page ${at('shown')}, painted ${quantile(firsts, 0.5).toFixed(0)}`);
     expect(total).toBeGreaterThan(0);
     expect(wasm).toBeGreaterThan(0);
     // Every load fetched one wasm, the same: the half of the core the panel needs.
