@@ -6,12 +6,16 @@
 use std::time::{Duration, Instant};
 use xform3d::text::json::ToJson;
 fn text(angle: f64, exact: bool) -> String {
-    format!(r#"{{"operation":{{"op":"arbitrary_axis","p1":["1","2","3"],"p2":["2","4","5"],"angle":"{angle}"}},"options":{{"angle_unit":"deg","precision":6,"exact":{exact}}},"points":[["1","1","1"]]}}"#)
+    format!(
+        r#"{{"operation":{{"op":"arbitrary_axis","p1":["1","2","3"],"p2":["2","4","5"],"angle":"{angle}"}},"options":{{"angle_unit":"deg","precision":6,"exact":{exact}}},"points":[["1","1","1"]]}}"#
+    )
 }
 fn main() {
     let n = 3000;
     let exact = std::env::args().nth(1).as_deref() == Some("exact");
-    let texts: Vec<_> = (0..n).map(|i| text(10.0 + i as f64 * 0.731, exact)).collect();
+    let texts: Vec<_> = (0..n)
+        .map(|i| text(10.0 + i as f64 * 0.731, exact))
+        .collect();
     let mut spent = [Duration::ZERO; 4];
     let mut bytes = 0;
     for t in &texts {
@@ -26,7 +30,10 @@ fn main() {
         let t4 = Instant::now();
         bytes = json.len();
         std::hint::black_box(json);
-        for (k, (a, b)) in [(t0, t1), (t1, t2), (t2, t3), (t3, t4)].into_iter().enumerate() {
+        for (k, (a, b)) in [(t0, t1), (t1, t2), (t2, t3), (t3, t4)]
+            .into_iter()
+            .enumerate()
+        {
             spent[k] += b - a;
         }
     }
