@@ -11,7 +11,8 @@ fuzz_target!(|data: &[u8]| {
                 Ok(e) => assert!(e.value.is_finite()),
                 Err(e) => assert!(
                     e.column >= 1
-                        && e.column <= text.chars().count().max(xform3d::text::expression::MAX_LEN) + 1
+                        && e.column
+                            <= text.chars().count().max(xform3d::text::expression::MAX_LEN) + 1
                 ),
             }
         }

@@ -68,7 +68,9 @@ fuzz_target!(|data: &[u8]| {
                 .chunks_exact(8)
                 .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
                 .collect();
-            if s.sample_at_times(&keys, &times, method, 17, data[0] & 4 == 0, true).is_ok() {
+            if s.sample_at_times(&keys, &times, method, 17, data[0] & 4 == 0, true)
+                .is_ok()
+            {
                 for q in s.quats.chunks_exact(4) {
                     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
                     assert!(
