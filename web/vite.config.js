@@ -16,9 +16,8 @@ import { firstLoad } from './src/first-load.js';
 // (first-load.js), so a small inline script, the first thing in the head after the CSP (before
 // the stylesheet, which would hold it back), adds the preload of that build's glue chunk and
 // starts fetching and compiling its wasm; the CSP allows it by its sha256 and no other inline
-// script. The math font is not
-// preloaded: the page fetches it at start only where the system has no math font of its own
-// (main.js, systemMathFont).
+// script. The math font is not preloaded: the page fetches it at start only where the system has
+// no math font of its own (main.js, systemMathFont).
 function preloadFirstLoad() {
   const schema = JSON.parse(readFileSync(new URL('./src/schema.json', import.meta.url), 'utf8'));
   const DIRS = { transform: 'pkg-transform', rotation: 'pkg-rotation', full: 'pkg' };

@@ -98,6 +98,28 @@ test('a first visit to a panel of the second module, when it cannot be loaded, s
   await expect(panel().getByTestId('result-main')).toBeVisible();
 });
 
+test('a server that sends the wasm under another type still starts the page: the glue fetches it itself', async ({ page }) => {
+  // compileStreaming refuses a response that is not application/wasm, so the module the HTML
+  // began to compile is not there; main.js (instantiate) falls back to the glue's own fetch, which
+  // reads the bytes whatever their type.
+  const asked = [];
+  await page.route('**/assets/*.wasm', async (route) => {
+    asked.push(route.request().url().replace(/.*\//, ''));
+    const response = await route.fetch();
+    await route.fulfill({ response, headers: { ...response.headers(), 'content-type': 'application/octet-stream' } });
+  });
+  await page.goto('./#arbitrary_axis');
+  const panel = page.locator('section.panel:not([hidden])');
+  await expect(panel.getByTestId('result-main')).toBeVisible();
+  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+  await expect(panel.getByTestId('steps')).toContainText('13');
+  expect(await page.evaluate(async () => self.xform3dFirst.module.then(() => 'compiled', () => 'refused'))).toBe('refused');
+  // The first load's wasm twice: the HTML's fetch, then the glue's.
+  expect(asked.filter((f) => f === asked[0])).toHaveLength(2);
+  // The second module may still be on its way (fetched when idle).
+  await page.unrouteAll({ behavior: 'ignoreErrors' });
+});
+
 test('the built page\'s CSP allows its one inline script by hash, and no other inline script', async ({ page }) => {
   const html = readFileSync(new URL('../index.html', ASSETS), 'utf8');
   const csp = /http-equiv="Content-Security-Policy"\s+content="([^"]*)"/.exec(html)[1];
