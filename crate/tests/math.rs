@@ -304,26 +304,31 @@ fn the_renderers_agree_on_a_lecture_formula() {
         "R_x(θ) = [[1, 0], [0, cos θ]], q^(−1) = (q^*)/(‖q‖^2)"
     );
     let m = node.mathml(true);
-    assert!(m.starts_with("<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"));
+    assert!(m.starts_with("<math xmlns='http://www.w3.org/1998/Math/MathML' display='block'>"));
     assert!(m.contains("<msub><mi>R</mi><mi>x</mi></msub>"), "{m}");
     assert!(
         m.contains(
-            "<mrow><mo fence=\"true\">[</mo><mtable class=\"matrix\"><mtr><mtd><mn>1</mn></mtd>"
+            "<mrow><mo fence='true'>[</mo><mtable class='matrix'><mtr><mtd><mn>1</mn></mtd>"
         ),
         "{m}"
     );
     // cos θ with TeX's thin space after the function name; none before a parenthesis.
     assert!(
-        m.contains("<mi>cos</mi><mo lspace=\"0\" rspace=\"0.1667em\">\u{2061}</mo><mi>θ</mi>"),
+        m.contains("<mi>cos</mi><mo lspace='0' rspace='0.1667em'>\u{2061}</mo><mi>θ</mi>"),
         "{m}"
     );
     let slerp = parse("\\operatorname{slerp}(q_1, -q_2, t) - 1")
         .unwrap()
         .mathml(true);
-    assert!(slerp.contains("<mi>slerp</mi><mo>\u{2061}</mo><mo stretchy=\"false\" lspace=\"0\" rspace=\"0\">(</mo>"), "{slerp}");
+    assert!(
+        slerp.contains(
+            "<mi>slerp</mi><mo>\u{2061}</mo><mo stretchy='false' lspace='0' rspace='0'>(</mo>"
+        ),
+        "{slerp}"
+    );
     // The unary minus is drawn close to its operand, the binary one spaced.
     assert!(
-        slerp.contains("<mo>,</mo><mo lspace=\"0\" rspace=\"0\">−</mo><msub>"),
+        slerp.contains("<mo>,</mo><mo lspace='0' rspace='0'>−</mo><msub>"),
         "{slerp}"
     );
     assert!(slerp.contains("<mo>−</mo><mn>1</mn>"), "{slerp}");
@@ -370,10 +375,7 @@ fn a_negative_number_is_one_mn_so_a_sign_flip_changes_only_text() {
         ) || mm.contains("<mtd><mn>−3.2</mn><mo>×</mo><msup><mn>10</mn><mn>−9</mn></msup></mtd>"),
         "{mm}"
     );
-    assert!(
-        !mm.contains("<mo lspace=\"0\" rspace=\"0\">−</mo><mn>"),
-        "{mm}"
-    );
+    assert!(!mm.contains("<mo lspace='0' rspace='0'>−</mo><mn>"), "{mm}");
     check_node(&node).unwrap();
     check_node(&minus).unwrap();
     assert_eq!(minus.text(), "cos θ = −0.5373");
@@ -387,7 +389,7 @@ fn a_negative_number_is_one_mn_so_a_sign_flip_changes_only_text() {
         .unwrap()
         .mathml(true);
     assert!(
-        slerp.contains("<mo lspace=\"0\" rspace=\"0\">−</mo><msub>"),
+        slerp.contains("<mo lspace='0' rspace='0'>−</mo><msub>"),
         "{slerp}"
     );
 }

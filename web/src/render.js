@@ -45,13 +45,14 @@ function sanitized(markup) {
   holder.setHTML(markup, { sanitizer });
   const root = holder.firstElementChild;
   if (!root || holder.childNodes.length !== 1 || root.namespaceURI !== MATHML || root.localName !== 'math') return null;
-  // Text is escaped (&lt; and &quot;), so each "<" followed by a letter opens an element and
-  // each '="' starts an attribute's value; the xmlns declaration is not kept as an attribute.
+  // Text is escaped (&lt;), and the core quotes every attribute's value with ' (never inside a
+  // value), so each "<" followed by a letter opens an element and each "='" starts an
+  // attribute's value; the xmlns declaration is not kept as an attribute.
   const elements = root.getElementsByTagName('*');
   let attributes = root.attributes.length;
   for (const e of elements) attributes += e.attributes.length;
   const count = (re) => (markup.match(re) || []).length;
-  return elements.length + 1 === count(/<[a-z]/g) && attributes === count(/="/g) - count(/ xmlns="/g) ? root : null;
+  return elements.length + 1 === count(/<[a-z]/g) && attributes === count(/='/g) - count(/ xmlns='/g) ? root : null;
 }
 
 /** `markup` as a <math> element by the XML parser, imported into the page; an inline message

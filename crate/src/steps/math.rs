@@ -292,31 +292,29 @@ pub fn read(latex: &str) -> Node {
 /// the kept tree, whose text is borrowed from the template, and puts the nodes in.
 pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
     thread_local! {
-        static TEMPLATES: std::cell::RefCell<std::collections::HashMap<(usize, usize), Option<(Node, usize)>>> =
-            std::cell::RefCell::new(std::collections::HashMap::new());
+        static TEMPLATES: std::cell::RefCell<crate::text::BitsMap<(usize, usize), Option<(Node, usize)>>> =
+            std::cell::RefCell::new(Default::default());
     }
     let key = (template.as_ptr() as usize, template.len());
-    let kept = TEMPLATES.with(|t| {
-        t.borrow_mut()
-            .entry(key)
-            .or_insert_with(|| {
-                let mut p = Parser {
-                    s: template,
-                    statik: Some(template),
-                    i: 0,
-                    marks: Some(0),
-                };
-                p.whole().ok().map(|n| (n, p.marks.unwrap_or(0)))
-            })
-            .clone()
-    });
-    match kept {
-        Some((tree, count)) if count == holes.len() => {
-            let mut holes: Vec<Option<Node>> = holes.into_iter().map(Some).collect();
-            tree.fill(&mut holes)
+    TEMPLATES.with(|t| {
+        let mut t = t.borrow_mut();
+        let kept = t.entry(key).or_insert_with(|| {
+            let mut p = Parser {
+                s: template,
+                statik: Some(template),
+                i: 0,
+                marks: Some(0),
+            };
+            p.whole().ok().map(|n| (n, p.marks.unwrap_or(0)))
+        });
+        match kept {
+            Some((tree, count)) if *count == holes.len() => {
+                let mut holes: Vec<Option<Node>> = holes.into_iter().map(Some).collect();
+                tree.filled(&mut holes)
+            }
+            _ => Node::Error(template.into()),
         }
-        _ => Node::Error(template.into()),
-    }
+    })
 }
 
 /// `formula!("T = #", a, b)`: [`formula_static`] with its holes converted by [`Node::from`].
@@ -348,41 +346,42 @@ impl From<&Node> for Node {
 }
 
 impl Node {
-    /// A kept template with its holes filled: a hole standing in a row takes its node's items
-    /// when the node is a row (as the reader splices it), anywhere else the node itself.
-    fn fill(self, holes: &mut [Option<Node>]) -> Node {
+    /// A copy of a kept template with its holes filled (one pass: the kept tree stays as it
+    /// is): a hole standing in a row takes its node's items when the node is a row (as the
+    /// reader splices it), anywhere else the node itself.
+    fn filled(&self, holes: &mut [Option<Node>]) -> Node {
         let take = |k: usize, holes: &mut [Option<Node>]| {
             holes
                 .get_mut(k)
                 .and_then(Option::take)
                 .unwrap_or_else(|| Node::Error("a hole filled twice".into()))
         };
-        let boxed = |b: Box<Node>, holes: &mut [Option<Node>]| Box::new(b.fill(holes));
+        let boxed = |b: &Node, holes: &mut [Option<Node>]| Box::new(b.filled(holes));
         match self {
-            Node::Hole(k) => take(k, holes),
+            Node::Hole(k) => take(*k, holes),
             Node::Row(items) => {
                 let mut out = Vec::with_capacity(items.len());
                 for item in items {
                     match item {
-                        Node::Hole(k) => match take(k, holes) {
+                        Node::Hole(k) => match take(*k, holes) {
                             Node::Row(inner) => out.extend(inner),
                             n => out.push(n),
                         },
-                        other => out.push(other.fill(holes)),
+                        other => out.push(other.filled(holes)),
                     }
                 }
                 Node::Row(out)
             }
-            Node::Lines(lines) => Node::Lines(lines.into_iter().map(|l| l.fill(holes)).collect()),
+            Node::Lines(lines) => Node::Lines(lines.iter().map(|l| l.filled(holes)).collect()),
             Node::Matrix(rows) => Node::Matrix(
-                rows.into_iter()
-                    .map(|r| r.into_iter().map(|c| c.fill(holes)).collect())
+                rows.iter()
+                    .map(|r| r.iter().map(|c| c.filled(holes)).collect())
                     .collect(),
             ),
             Node::Fraction { num, den, small } => Node::Fraction {
                 num: boxed(num, holes),
                 den: boxed(den, holes),
-                small,
+                small: *small,
             },
             Node::Sqrt(x) => Node::Sqrt(boxed(x, holes)),
             Node::Root { radicand, index } => Node::Root {
@@ -391,19 +390,19 @@ impl Node {
             },
             Node::Scripts { base, sub, sup } => Node::Scripts {
                 base: boxed(base, holes),
-                sub: sub.map(|b| boxed(b, holes)),
-                sup: sup.map(|b| boxed(b, holes)),
+                sub: sub.as_deref().map(|b| boxed(b, holes)),
+                sup: sup.as_deref().map(|b| boxed(b, holes)),
             },
             Node::Accent { base, accent } => Node::Accent {
                 base: boxed(base, holes),
-                accent,
+                accent: accent.clone(),
             },
             Node::Fenced { open, close, body } => Node::Fenced {
-                open,
-                close,
+                open: open.clone(),
+                close: close.clone(),
                 body: boxed(body, holes),
             },
-            leaf => leaf,
+            leaf => leaf.clone(),
         }
     }
 
@@ -484,9 +483,9 @@ impl Node {
     /// A run of nodes (a piece of [`Node::pieces`]) as one MathML Core formula.
     pub fn mathml_of(items: &[Node], display: bool) -> String {
         let mut out = String::from(if display {
-            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"
+            "<math xmlns='http://www.w3.org/1998/Math/MathML' display='block'>"
         } else {
-            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">"
+            "<math xmlns='http://www.w3.org/1998/Math/MathML'>"
         });
         match items {
             [one] => one.mathml_into(&mut out),
@@ -1068,16 +1067,25 @@ fn is_unary(items: &[Node], k: usize) -> bool {
         })
 }
 
+/// Text as XML character data. Attribute values are the core's own and quoted with `'`; a `"`
+/// in text is escaped all the same, so that the JSON answer needs no escapes in its MathML. The
+/// characters escaped are ASCII, never inside a longer UTF-8 sequence, so the text between them
+/// is copied whole.
 fn escape(s: &str, out: &mut String) {
-    for c in s.chars() {
-        match c {
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '&' => out.push_str("&amp;"),
-            '"' => out.push_str("&quot;"),
-            c => out.push(c),
-        }
+    let mut from = 0;
+    for (i, b) in s.bytes().enumerate() {
+        let entity = match b {
+            b'<' => "&lt;",
+            b'>' => "&gt;",
+            b'&' => "&amp;",
+            b'"' => "&quot;",
+            _ => continue,
+        };
+        out.push_str(&s[from..i]);
+        out.push_str(entity);
+        from = i + 1;
     }
+    out.push_str(&s[from..]);
 }
 
 /// Fences and separators, whose spacing MathML's operator dictionary would otherwise guess.
@@ -1089,9 +1097,9 @@ impl Node {
     /// The formula as MathML Core (`<math>` with `display="block"` when `display`).
     pub fn mathml(&self, display: bool) -> String {
         let mut out = String::from(if display {
-            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">"
+            "<math xmlns='http://www.w3.org/1998/Math/MathML' display='block'>"
         } else {
-            "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">"
+            "<math xmlns='http://www.w3.org/1998/Math/MathML'>"
         });
         self.mathml_into(&mut out);
         out.push_str("</math>");
@@ -1149,24 +1157,24 @@ impl Node {
                 // Fences as TeX spaces them (none), not as MathML's dictionary guesses for
                 // an operator in the middle of a row.
                 let attrs = if is_fence(o) {
-                    " stretchy=\"false\" lspace=\"0\" rspace=\"0\""
+                    " stretchy='false' lspace='0' rspace='0'"
                 } else {
                     ""
                 };
                 Self::element(out, "mo", attrs, o)
             }
-            Node::Large(o) => Self::element(out, "mo", " largeop=\"true\"", o),
+            Node::Large(o) => Self::element(out, "mo", " largeop='true'", o),
             Node::Text(t) => Self::element(out, "mtext", "", t),
             Node::Space(n) => {
                 out.push_str(&format!(
-                    "<mspace width=\"{}em\"></mspace>",
+                    "<mspace width='{}em'></mspace>",
                     crate::text::format::number(*n as f64 / 18.0, 4)
                 ));
             }
             Node::Row(items) => Node::row_mathml_into(items, out),
             Node::Fraction { num, den, small } => {
                 if *small {
-                    out.push_str("<mstyle displaystyle=\"false\">");
+                    out.push_str("<mstyle displaystyle='false'>");
                 }
                 Self::wrapped(out, "mfrac", "", &[num, den]);
                 if *small {
@@ -1186,7 +1194,7 @@ impl Node {
                 (None, None) => base.mathml_into(out),
             },
             Node::Accent { base, accent } => {
-                out.push_str("<mover accent=\"true\">");
+                out.push_str("<mover accent='true'>");
                 base.mathml_arg(out);
                 Self::element(out, "mo", "", accent);
                 out.push_str("</mover>");
@@ -1194,24 +1202,24 @@ impl Node {
             Node::Fenced { open, close, body } => {
                 out.push_str("<mrow>");
                 if !open.is_empty() {
-                    Self::element(out, "mo", " fence=\"true\"", open);
+                    Self::element(out, "mo", " fence='true'", open);
                 }
                 body.mathml_into(out);
                 if !close.is_empty() {
-                    Self::element(out, "mo", " fence=\"true\"", close);
+                    Self::element(out, "mo", " fence='true'", close);
                 }
                 out.push_str("</mrow>");
             }
             Node::Big(f) => Self::element(
                 out,
                 "mo",
-                " fence=\"true\" stretchy=\"true\" minsize=\"1.2em\" maxsize=\"1.2em\" lspace=\"0\" rspace=\"0\"",
+                " fence='true' stretchy='true' minsize='1.2em' maxsize='1.2em' lspace='0' rspace='0'",
                 f,
             ),
             Node::Matrix(rows) => {
-                out.push_str("<mrow><mo fence=\"true\">[</mo>");
+                out.push_str("<mrow><mo fence='true'>[</mo>");
                 Self::table(out, rows.iter().map(|r| r.as_slice()), "matrix");
-                out.push_str("<mo fence=\"true\">]</mo></mrow>");
+                out.push_str("<mo fence='true'>]</mo></mrow>");
             }
             Node::Lines(lines) => {
                 Self::table(out, lines.iter().map(std::slice::from_ref), "lines");
@@ -1235,7 +1243,7 @@ impl Node {
             match item {
                 Node::TextStyle => {
                     // The rest of the row in text style.
-                    out.push_str("<mstyle displaystyle=\"false\">");
+                    out.push_str("<mstyle displaystyle='false'>");
                     Node::row_mathml_into(&items[k + 1..], out);
                     out.push_str("</mstyle>");
                     break;
@@ -1256,7 +1264,7 @@ impl Node {
                     }
                 }
                 Node::Operator(o) if is_unary(items, k) => {
-                    Self::element(out, "mo", " lspace=\"0\" rspace=\"0\"", o)
+                    Self::element(out, "mo", " lspace='0' rspace='0'", o)
                 }
                 Node::Ident(t, style) => Self::ident(out, t, *style, items.get(k + 1)),
                 _ => item.mathml_into(out),
@@ -1268,9 +1276,9 @@ impl Node {
     /// thin space before an operand (`cos θ`, but `slerp(q₁, q₂, t)` and `Lerp =`).
     fn ident(out: &mut String, t: &str, style: Style, next: Option<&Node>) {
         let attrs = match (style, t.chars().count()) {
-            (Style::Bold, _) => " mathvariant=\"bold\"",
+            (Style::Bold, _) => " mathvariant='bold'",
             (Style::Italic, _) | (Style::Upright | Style::Operator, 2..) => "",
-            (Style::Upright | Style::Operator, _) => " mathvariant=\"normal\"",
+            (Style::Upright | Style::Operator, _) => " mathvariant='normal'",
         };
         Self::element(out, "mi", attrs, t);
         if style == Style::Operator {
@@ -1288,7 +1296,7 @@ impl Node {
                 )
             );
             out.push_str(if operand {
-                "<mo lspace=\"0\" rspace=\"0.1667em\">\u{2061}</mo>"
+                "<mo lspace='0' rspace='0.1667em'>\u{2061}</mo>"
             } else {
                 "<mo>\u{2061}</mo>"
             });
@@ -1296,9 +1304,9 @@ impl Node {
     }
 
     fn table<'a>(out: &mut String, rows: impl Iterator<Item = &'a [Node]>, class: &str) {
-        out.push_str("<mtable class=\"");
+        out.push_str("<mtable class='");
         out.push_str(class);
-        out.push_str("\">");
+        out.push_str("'>");
         for row in rows {
             out.push_str("<mtr>");
             for cell in row {

@@ -71,8 +71,8 @@ fn close(value: f64, x: f64) -> bool {
 thread_local! {
     /// A derivation shows the same numbers many times (in its values, its LaTeX and its
     /// results): remember the last few thousand answers.
-    static CACHE: std::cell::RefCell<std::collections::HashMap<u64, Option<Exact>>> =
-        std::cell::RefCell::new(std::collections::HashMap::new());
+    static CACHE: std::cell::RefCell<crate::text::BitsMap<u64, Option<Exact>>> =
+        std::cell::RefCell::new(Default::default());
 }
 
 /// The exact form of `x`, if there is one this module knows; None for integers (the formatter
@@ -181,16 +181,15 @@ const BUCKETS: usize = 4096;
 const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
 
 impl TwoTerms {
-    /// The entries whose fractional part lies in [lo, hi] (0 ≤ lo ≤ hi < 1).
-    fn between(&self, lo: f64, hi: f64) -> impl Iterator<Item = &(f64, u32, i64)> {
+    /// The entries of the slices that hold [lo, hi] (0 ≤ lo ≤ hi < 1): a superset of those whose
+    /// fractional part lies in it, almost always empty.
+    fn near(&self, lo: f64, hi: f64) -> &[(f64, u32, i64)] {
         let bucket = |x: f64| ((x * BUCKETS as f64) as usize).min(BUCKETS - 1);
         let (from, to) = (
             self.index[bucket(lo)] as usize,
             self.index[bucket(hi) + 1] as usize,
         );
-        self.table[from..to]
-            .iter()
-            .filter(move |e| e.0 >= lo && e.0 <= hi)
+        self.table.get(from..to).unwrap_or(&[])
     }
 }
 
@@ -244,26 +243,31 @@ fn two_terms(ax: f64) -> Option<(i64, u32, i64, u32, i64)> {
                 break;
             }
             let f = t - t.floor();
-            // [f − w, f + w], wrapped round at 0 and 1.
-            let (main, wrap) = if f < w {
-                ((0.0, f + w), Some((f + 1.0 - w, BELOW_ONE)))
+            // [f − w, f + w], wrapped round at 0 and 1 (the second range is empty otherwise).
+            let ranges = if f < w {
+                [(0.0, f + w), (f + 1.0 - w, BELOW_ONE)]
             } else if f > 1.0 - w {
-                ((f - w, BELOW_ONE), Some((0.0, f - 1.0 + w)))
+                [(f - w, BELOW_ONE), (0.0, f - 1.0 + w)]
             } else {
-                ((f - w, f + w), None)
+                [(f - w, f + w), (1.0, 0.0)]
             };
-            let near = fam
-                .between(main.0, main.1)
-                .chain(wrap.into_iter().flat_map(|(lo, hi)| fam.between(lo, hi)));
-            for &(_, n, b) in near {
-                let rn = (n as f64).sqrt();
-                let a = ((ax * q as f64 - b as f64 * rn) / rm).round() as i64;
-                if a != 0
-                    && a.abs() <= fam.max_a
-                    && gcd(gcd(a, b), q) == 1
-                    && close((a as f64 * rm + b as f64 * rn) / q as f64, ax)
-                {
-                    return Some((a, fam.m, b, n, q));
+            for (lo, hi) in ranges {
+                if lo > hi {
+                    continue;
+                }
+                for &(frac, n, b) in fam.near(lo, hi) {
+                    if frac < lo || frac > hi {
+                        continue;
+                    }
+                    let rn = (n as f64).sqrt();
+                    let a = ((ax * q as f64 - b as f64 * rn) / rm).round() as i64;
+                    if a != 0
+                        && a.abs() <= fam.max_a
+                        && gcd(gcd(a, b), q) == 1
+                        && close((a as f64 * rm + b as f64 * rn) / q as f64, ax)
+                    {
+                        return Some((a, fam.m, b, n, q));
+                    }
                 }
             }
         }

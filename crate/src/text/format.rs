@@ -123,11 +123,32 @@ impl Display {
     /// The number as a formula node: an exact form as its fraction and roots, a decimal as a
     /// number (m × 10^e in scientific notation).
     pub fn node(&self, x: f64) -> crate::steps::math::Node {
-        match self.exact_form(x) {
-            Some(e) => crate::steps::math::parse(&e.latex)
-                .unwrap_or_else(|_| crate::steps::math::Node::number(&e.text)),
-            None => crate::steps::math::Node::number(&number(x, self.precision)),
+        use crate::steps::math::Node;
+        thread_local! {
+            /// A derivation shows the same numbers many times (a 7-matrix edit asks for ~590
+            /// nodes, ~70 of them new): each node as it was made, by the number's bits and the
+            /// display (the node depends on nothing else).
+            static NODES: std::cell::RefCell<crate::text::BitsMap<(u64, u32, bool), Node>> =
+                std::cell::RefCell::new(Default::default());
         }
+        let key = (x.to_bits(), self.precision, self.exact);
+        if let Some(hit) = NODES.with(|c| c.borrow().get(&key).cloned()) {
+            return hit;
+        }
+        let made = match self.exact_form(x) {
+            Some(e) => {
+                crate::steps::math::parse(&e.latex).unwrap_or_else(|_| Node::number(&e.text))
+            }
+            None => Node::number(&number(x, self.precision)),
+        };
+        NODES.with(|c| {
+            let mut c = c.borrow_mut();
+            if c.len() > 4096 {
+                c.clear();
+            }
+            c.insert(key, made.clone());
+        });
+        made
     }
 
     /// Numbers with `separator` (LaTeX of the core's) between them.

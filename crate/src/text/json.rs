@@ -18,9 +18,31 @@ pub fn write_string(out: &mut String, s: &str) {
     out.reserve(s.len() + 2);
     out.push('"');
     // The characters escaped are ASCII, which never occurs inside a longer UTF-8 sequence: the
-    // text between two of them is copied whole (a derivation's MathML is ~50 KB of it).
+    // text between two of them is copied whole (a derivation's MathML is ~35 KB of it, with
+    // none: its attributes are quoted with ').
+    let bytes = s.as_bytes();
     let mut from = 0;
-    for (i, b) in s.bytes().enumerate() {
+    let mut i = 0;
+    while i < bytes.len() {
+        // Eight bytes at a time while none of them is escaped (SWAR: a byte below 0x20, or equal
+        // to '"' or '\\', sets its high bit in `hit`).
+        if let Some(word) = bytes.get(i..i + 8) {
+            let x = u64::from_le_bytes([
+                word[0], word[1], word[2], word[3], word[4], word[5], word[6], word[7],
+            ]);
+            const ONES: u64 = 0x0101_0101_0101_0101;
+            const HIGH: u64 = 0x8080_8080_8080_8080;
+            let zero_in = |v: u64| v.wrapping_sub(ONES) & !v & HIGH;
+            let hit = (x.wrapping_sub(ONES * 0x20) & !x & HIGH)
+                | zero_in(x ^ (ONES * b'"' as u64))
+                | zero_in(x ^ (ONES * b'\\' as u64));
+            if hit == 0 {
+                i += 8;
+                continue;
+            }
+        }
+        let b = bytes[i];
+        i += 1;
         let escape = match b {
             b'"' => "\\\"",
             b'\\' => "\\\\",
@@ -28,13 +50,13 @@ pub fn write_string(out: &mut String, s: &str) {
             0..=0x1f => "",
             _ => continue,
         };
-        out.push_str(&s[from..i]);
+        out.push_str(&s[from..i - 1]);
         if escape.is_empty() {
             out.push_str(&format!("\\u{b:04x}"));
         } else {
             out.push_str(escape);
         }
-        from = i + 1;
+        from = i;
     }
     out.push_str(&s[from..]);
     out.push('"');

@@ -8,3 +8,36 @@ pub mod format;
 pub mod input;
 pub mod json;
 pub mod paste;
+
+/// A hash map for the core's caches, whose keys are numbers it made (an f64's bits, a
+/// template's address): hashed by one multiply instead of SipHash, which guards against keys
+/// chosen by an attacker, and which these caches have none of.
+pub type BitsMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<BitsHasher>>;
+
+/// The hasher of [`BitsMap`]: each word mixed in by a multiply and a shift.
+#[derive(Clone, Copy, Default)]
+pub struct BitsHasher(u64);
+
+impl std::hash::Hasher for BitsHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u64(&mut self, n: u64) {
+        let x = (self.0.rotate_left(26) ^ n).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        self.0 = x ^ (x >> 32);
+    }
+    fn write_usize(&mut self, n: usize) {
+        self.write_u64(n as u64);
+    }
+    fn write_u32(&mut self, n: u32) {
+        self.write_u64(n as u64);
+    }
+    fn write_u8(&mut self, n: u8) {
+        self.write_u64(n as u64);
+    }
+}
