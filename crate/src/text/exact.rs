@@ -217,9 +217,17 @@ fn two_term_tables() -> &'static [TwoTerms] {
                     }
                 }
                 table.sort_by(|a, b| a.0.total_cmp(&b.0));
-                let index = (0..=BUCKETS)
-                    .map(|k| table.partition_point(|e| e.0 < k as f64 / BUCKETS as f64) as u32)
-                    .collect();
+                // One sweep of the sorted table (what `partition_point` would find at each
+                // edge, without a search per edge: this runs on the page's first call).
+                let mut index = Vec::with_capacity(BUCKETS + 1);
+                let mut below = 0;
+                for k in 0..=BUCKETS {
+                    let edge = k as f64 / BUCKETS as f64;
+                    while below < table.len() && table[below].0 < edge {
+                        below += 1;
+                    }
+                    index.push(below as u32);
+                }
                 TwoTerms {
                     m,
                     max_a,
