@@ -577,6 +577,34 @@ proptest! {
         }
     }
 
+    /// The JSON string writer (which skips 8 bytes at a time where none needs escaping) writes
+    /// what a character-by-character writer of its rules writes, and serde_json reads it back,
+    /// for any text: escapes at every offset of a word, quotes, backslashes, control characters
+    /// and multi-byte characters among them.
+    #[test]
+    fn json_strings_are_written_by_the_rules_and_read_back(
+        s in "[a-z<>='\"\\\u{0}-\u{1f}\u{7f}é√한𝑥\u{2028}]{0,40}",
+        any in any::<String>(),
+    ) {
+        for text in [&s, &any] {
+            let mut out = String::new();
+            xform3d::text::json::write_string(&mut out, text);
+            let mut rules = String::from('"');
+            for c in text.chars() {
+                match c {
+                    '"' => rules.push_str("\\\""),
+                    '\\' => rules.push_str("\\\\"),
+                    '\n' => rules.push_str("\\n"),
+                    c if (c as u32) < 0x20 => rules.push_str(&format!("\\u{:04x}", c as u32)),
+                    c => rules.push(c),
+                }
+            }
+            rules.push('"');
+            prop_assert_eq!(&out, &rules, "{:?}", text);
+            prop_assert_eq!(&serde_json::from_str::<String>(&out).unwrap(), text);
+        }
+    }
+
     /// An exact form is never wrong: for random numbers and for constructed exact ones, any form
     /// offered evaluates back (through the expression reader) to within 1e-12.
     #[test]
