@@ -15,6 +15,13 @@ const WASM = readdirSync(ASSETS).filter((f) => f.endsWith('.wasm'));
 // The second module is the whole core: it holds both halves, so it is the largest of the three.
 const FULL = WASM.reduce((a, b) => (statSync(new URL(a, ASSETS)).size >= statSync(new URL(b, ASSETS)).size ? a : b));
 
+// No service worker in these tests. The page registers one when it is idle (main.js, dist/sw.js),
+// and it fetches the second module into its cache itself: page.route does not see a service
+// worker's requests. So a test that makes the module fail to load could have the page's retry
+// on the next panel served from that cache, depending only on how fast the worker installed
+// (seen once, beside two CPU-heavy processes). Offline use is tested in layout.spec.js.
+test.use({ serviceWorkers: 'block' });
+
 /** Opens `#panel` and returns the wasm files requested until its first result, each with how
  * often it was requested, what fetched it and whether that was before the page's script was
  * requested (the HTML's inline script fetches and compiles it, vite.config.js). */
