@@ -305,6 +305,14 @@ fn the_renderers_agree_on_a_lecture_formula() {
     );
     let m = node.mathml(true);
     assert!(m.starts_with("<math xmlns='http://www.w3.org/1998/Math/MathML' display='block'>"));
+    // Quotes in text are escaped, so `='` only opens an attribute's value (the page counts them)
+    // and the JSON answer needs no escapes in its MathML.
+    let quoted = xform3d::steps::math::Node::Text("f='x' \"y\"".into()).mathml(false);
+    assert!(
+        quoted.contains("<mtext>f=&apos;x&apos; &quot;y&quot;</mtext>"),
+        "{quoted}"
+    );
+    check_mathml(&quoted).unwrap();
     assert!(m.contains("<msub><mi>R</mi><mi>x</mi></msub>"), "{m}");
     assert!(
         m.contains(

@@ -1067,8 +1067,10 @@ fn is_unary(items: &[Node], k: usize) -> bool {
         })
 }
 
-/// Text as XML character data. Attribute values are the core's own and quoted with `'`; a `"`
-/// in text is escaped all the same, so that the JSON answer needs no escapes in its MathML. The
+/// Text as XML character data. Attribute values are the core's own and quoted with `'`, and a
+/// `'` in text is escaped, so `='` only ever opens an attribute's value (the page counts them,
+/// web/src/render.js `sanitized`); a `"` in text is escaped too, so that the JSON answer needs
+/// no escapes in its MathML. The
 /// characters escaped are ASCII, never inside a longer UTF-8 sequence, so the text between them
 /// is copied whole.
 fn escape(s: &str, out: &mut String) {
@@ -1079,6 +1081,7 @@ fn escape(s: &str, out: &mut String) {
             b'>' => "&gt;",
             b'&' => "&amp;",
             b'"' => "&quot;",
+            b'\'' => "&apos;",
             _ => continue,
         };
         out.push_str(&s[from..i]);

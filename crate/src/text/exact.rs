@@ -82,13 +82,7 @@ pub fn exact(x: f64) -> Option<Exact> {
         return hit;
     }
     let found = search(x);
-    CACHE.with(|c| {
-        let mut c = c.borrow_mut();
-        if c.len() > 4096 {
-            c.clear();
-        }
-        c.insert(x.to_bits(), found.clone());
-    });
+    CACHE.with(|c| crate::text::remember(&mut c.borrow_mut(), x.to_bits(), found.clone()));
     found
 }
 

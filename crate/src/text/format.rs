@@ -141,13 +141,7 @@ impl Display {
             }
             None => Node::number(&number(x, self.precision)),
         };
-        NODES.with(|c| {
-            let mut c = c.borrow_mut();
-            if c.len() > 4096 {
-                c.clear();
-            }
-            c.insert(key, made.clone());
-        });
+        NODES.with(|c| crate::text::remember(&mut c.borrow_mut(), key, made.clone()));
         made
     }
 

@@ -14,6 +14,16 @@ pub mod paste;
 /// chosen by an attacker, and which these caches have none of.
 pub type BitsMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<BitsHasher>>;
 
+/// Puts `value` in a cache of the last few thousand answers, which is emptied when it holds more
+/// than 4,096 (a derivation asks for a few hundred; the oldest answers are the least likely to
+/// be asked for again).
+pub fn remember<K: std::hash::Hash + Eq, V>(cache: &mut BitsMap<K, V>, key: K, value: V) {
+    if cache.len() > 4096 {
+        cache.clear();
+    }
+    cache.insert(key, value);
+}
+
 /// The hasher of [`BitsMap`]: each word mixed in by a multiply and a shift.
 #[derive(Clone, Copy, Default)]
 pub struct BitsHasher(u64);
