@@ -4,6 +4,7 @@ import { readFileSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import { messageKey } from './src/i18n/key.js';
 import { firstLoad } from './src/first-load.js';
+import { ANSWERED, answerPath } from './src/first-answer.js';
 
 // The page is plain static files: `vite build` writes them to dist/, which any static server can
 // serve from any path (base './').
@@ -42,7 +43,12 @@ function preloadFirstLoad() {
         // The wasm is fetched and compiled from here (WebAssembly.compileStreaming: V8 decodes it
         // off the main thread as it arrives), while the page's script is fetched and run; main.js
         // instantiates that module (loadFirst), or, if it failed, fetches the wasm itself.
-        const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},k=b[location.hash.slice(1).split('?')[0]]||b[''],[g,w]=f[k],e=document.createElement('link');e.rel='modulepreload';e.href=g;document.head.append(e);if(self.WebAssembly&&WebAssembly.compileStreaming){const m=WebAssembly.compileStreaming(fetch(w));m.catch(()=>{});self.xform3dFirst={build:k,module:m}}}`;
+        // Before it, the first answer of the panel in the address, where the build computed one
+        // (first-answer.js): a few KB, which the first result needs instead of the core (main.js).
+        // (Read here as it arrives, it made the page draw its result before the shell's first
+        // frame, which then came later: 10–30 ms later first results, measured.)
+        const h = 'location.hash.slice(1)';
+        const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},a=${JSON.stringify(ANSWERED)},p=${h}||${JSON.stringify(schema.panels[0].id)},k=b[${h}.split('?')[0]]||b[''],[g,w]=f[k],x=self.xform3dFirst={build:k},e=document.createElement('link');if(a.includes(p)){x.panel=p;x.answer=fetch('${answerPath("'+p+'")}');x.answer.catch(()=>{})}e.rel='modulepreload';e.href=g;document.head.append(e);if(self.WebAssembly&&WebAssembly.compileStreaming){x.module=WebAssembly.compileStreaming(fetch(w));x.module.catch(()=>{})}}`;
         const hash = createHash('sha256').update(code, 'utf8').digest('base64');
         const csp = /(<meta\s+http-equiv="Content-Security-Policy"\s+content="[^"]*script-src 'self')([^"]*"\s*\/?>)/;
         if (!csp.test(html)) throw new Error('preloadFirstLoad: the CSP meta tag was not found');

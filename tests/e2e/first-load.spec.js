@@ -117,6 +117,9 @@ test('a server that sends the wasm under another type still starts the page: the
   });
   await page.goto('./#arbitrary_axis');
   const panel = page.locator('section.panel:not([hidden])');
+  // The first result needs no core (the build's answer, first-answer.js): the core is there
+  // when the page says it is ready.
+  await page.locator('body[data-ready="true"]').waitFor();
   await expect(panel.getByTestId('result-main')).toBeVisible();
   await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
   await expect(panel.getByTestId('steps')).toContainText('13');

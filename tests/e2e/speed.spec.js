@@ -7,7 +7,8 @@
 //   - the floor of that measurement: the same wait when an edit changes one text node of the
 //     output and calls nothing (the next frame, ~16.7 ms away at 60 Hz, is in every figure);
 //   - the floor of the first result: when a fresh context paints a one-line page, and this
-//     page's shell with its scripts taken out; and the first call into the core, cold.
+//     page's shell with its scripts taken out; and the first call into the core, cold, where the
+//     first result was the core's and not the build's answer (web/src/first-answer.js).
 import { test, expect } from '@playwright/test';
 import { gzipSync } from 'node:zlib';
 import { readFileSync, existsSync } from 'node:fs';
@@ -35,18 +36,20 @@ async function firstLoad(browser, locale, panel) {
     const files = performance.getEntriesByType('resource')
       .filter((e) => e.responseEnd <= first && new URL(e.name).origin === location.origin)
       .map((e) => new URL(e.name).pathname);
-    // The first call into the core: cold (V8 compiles each wasm function on its first call).
-    const call = performance.getEntriesByName('xform3d:compute')[0];
+    // The first call into the core: cold (V8 compiles each wasm function on its first call). None
+    // before the first result where that was the build's answer (web/src/first-answer.js).
+    const answered = performance.getEntriesByName('xform3d:first-answer').length > 0;
+    const call = answered ? null : performance.getEntriesByName('xform3d:compute')[0];
     // Where the time went: the page's script ran (DOMContentLoaded), the core was instantiated,
     // the first result was computed and put on the page, then painted (main.js's marks).
     const mark = (name) => { const m = performance.getEntriesByName(`xform3d:${name}`)[0]; return m ? m.startTime : NaN; };
     const steps = {
       script: performance.getEntriesByType('navigation')[0].domContentLoadedEventStart,
       core: mark('core-ready'),
-      computed: call ? call.startTime + call.duration : NaN,
+      computed: call ? call.startTime + call.duration : mark('first-answer'),
       shown: mark('shown'),
     };
-    return { first, files, call: call ? call.duration : NaN, steps };
+    return { first, files, call: call ? call.duration : NaN, answered, steps };
   });
   await context.close();
   return seen;
@@ -71,9 +74,11 @@ for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'],
       lines.push(`    ${f.padEnd(52)} ${kb(gz).padStart(9)} gzip`);
     }
     const firsts = loads.map((l) => l.first);
-    const calls = loads.map((l) => l.call);
+    const calls = loads.filter((l) => !l.answered).map((l) => l.call);
+    const answered = loads.filter((l) => l.answered).length;
+    const cold = calls.length ? `the first (cold) core call ${quantile(calls, 0.5).toFixed(1)} ms (median of ${calls.length})` : 'no core call before it';
     const at = (k) => quantile(loads.map((l) => l.steps[k]), 0.5).toFixed(0);
-    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; over ${LOADS} fresh contexts: first result painted ${quantile(firsts, 0.5).toFixed(0)} ms after navigation (median; min ${Math.min(...firsts).toFixed(0)}, max ${Math.max(...firsts).toFixed(0)}); the first (cold) core call ${quantile(calls, 0.5).toFixed(1)} ms (median)\n    on the way (medians, ms after navigation): script run (DOMContentLoaded) ${at('script')}, core instantiated ${at('core')}, first result computed ${at('computed')}, on the page ${at('shown')}, painted ${quantile(firsts, 0.5).toFixed(0)}`);
+    console.log(`first load in ${language} of #${panel} until the first result (${files.length} files):\n${lines.join('\n')}\n    total ${kb(total)} gzip, of it wasm ${kb(wasm)}; over ${LOADS} fresh contexts: first result painted ${quantile(firsts, 0.5).toFixed(0)} ms after navigation (median; min ${Math.min(...firsts).toFixed(0)}, max ${Math.max(...firsts).toFixed(0)}); the build's answer in ${answered} of ${LOADS} loads; ${cold}\n    on the way (medians, ms after navigation): script run (DOMContentLoaded) ${at('script')}, core instantiated ${at('core')}, first result computed (or the build's answer read) ${at('computed')}, on the page ${at('shown')}, painted ${quantile(firsts, 0.5).toFixed(0)}`);
     expect(total).toBeGreaterThan(0);
     expect(wasm).toBeGreaterThan(0);
     // Every load fetched one wasm, the same: the half of the core the panel needs.

@@ -16,7 +16,9 @@ const files = [];
     else files.push(relative(dist, path).split('\\').join('/'));
   }
 })(dist);
-const cached = files.filter((f) => f !== 'sw.js' && !f.endsWith('.html') || f === 'index.html').sort();
+// Not the first answers (dist/first/, first-answer.js): only a first visit needs one, and offline
+// the page computes its first result with the cached core.
+const cached = files.filter((f) => (f !== 'sw.js' && !f.endsWith('.html') && !f.startsWith('first/')) || f === 'index.html').sort();
 const version = createHash('sha256').update(cached.join('\n')).digest('hex').slice(0, 12);
 const urls = ['./', ...cached.map((f) => `./${f}`)];
 writeFileSync(join(dist, 'sw.js'), `// Made by web/scripts/make-sw.mjs from the build's files: do not edit.

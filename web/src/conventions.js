@@ -4,16 +4,15 @@
 //   options: what the core is asked for (angle unit, decimals, quaternion order, exact forms)
 //   ui:      how the page writes requests (the product p·q means, the Euler sequence panels start with)
 
-import { CONVENTIONS } from './operations.js';
+import { CONVENTIONS, conventionDefaults } from './operations.js';
 import { t } from './i18n.js';
 
 const listeners = new Set();
-const defaults = (fields) => Object.fromEntries(fields.map((f) => [f.id, f.value]));
 
 export const store = {
   // The schema's defaults (crate/src/schema.rs).
-  options: defaults(CONVENTIONS.options),
-  ui: defaults(CONVENTIONS.ui),
+  options: conventionDefaults(CONVENTIONS.options),
+  ui: conventionDefaults(CONVENTIONS.ui),
 
   /** Changes `part` ("options" or "ui") and tells every subscriber which keys changed. */
   set(part, patch) {

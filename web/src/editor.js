@@ -3,7 +3,7 @@
 // Nothing typed is ever inserted as HTML.
 import { el } from './render.js';
 import { t, sayError } from './i18n.js';
-import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, formOf, holds, labelOf } from './operations.js';
+import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, STARTING_POINTS, formOf, holds, labelOf, operationOf, startingValues } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';
 import { store, unitText } from './conventions.js';
 
@@ -212,7 +212,7 @@ export class OperationEditor {
     this.base = base;
     this.onChange = onChange;
     this.element = el('div', { class: `editor op-${op}` });
-    this.values = { ...Object.fromEntries(this.def.fields.map((f) => [f.id, structuredClone(f.value)])), ...values };
+    this.values = { ...startingValues(this.def), ...values };
     this.render();
   }
 
@@ -227,7 +227,7 @@ export class OperationEditor {
   /** Replaces the values (validated; throws on anything malformed). */
   setState(values) {
     const clean = cleanValues(this.def, values);
-    this.values = { ...Object.fromEntries(this.def.fields.map((f) => [f.id, structuredClone(f.value)])), ...clean };
+    this.values = { ...startingValues(this.def), ...clean };
     this.render();
   }
 
@@ -270,9 +270,7 @@ export class OperationEditor {
   /** The operation as the core reads it: its tag (`op`, or `kind` for a keyframe), then every
    * field shown. */
   operation() {
-    const v = this.values;
-    const tag = this.def.half === 'interpolation' ? 'kind' : 'op';
-    return { [tag]: this.op, ...Object.fromEntries(this.def.fields.filter((f) => holds(f.when, v)).map((f) => [f.id, v[f.id]])) };
+    return operationOf(this.def, this.values);
   }
 }
 
@@ -410,7 +408,7 @@ export class PointsEditor {
     this.render();
   }
 
-  constructor({ base, onChange, points = [['1', '2', '3']] }) {
+  constructor({ base, onChange, points = STARTING_POINTS }) {
     this.base = base;
     this.onChange = onChange;
     this.points = points.map((p) => [...p]);

@@ -6,7 +6,7 @@
 import { el, exportRows, drawPending } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { PANELS, GROUPS, CONVENTIONS, PRACTICE, PRACTICE_LEVELS, panelTitle } from './operations.js';
+import { PANELS, GROUPS, CONVENTIONS, PRACTICE, PRACTICE_LEVELS, panelTitle, withProduct } from './operations.js';
 import { Panel } from './panel.js';
 import { firstLoad, leanHalf } from './first-load.js';
 import { readHash, permalink, shareLink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
@@ -95,7 +95,7 @@ async function loadFirst(spec) {
  * build's (vite.config.js, preloadFirstLoad) and compiled, else from a fetch of its wasm. */
 async function instantiate(m, which) {
   const early = self.xform3dFirst;
-  if (early && early.build === which) {
+  if (early && early.build === which && early.module) {
     try {
       return await m.default({ module_or_path: await early.module });
     } catch {
@@ -104,6 +104,40 @@ async function instantiate(m, which) {
     }
   }
   return m.default();
+}
+
+// The first result of the panel in the address, where the build computed it (first-answer.js):
+// fetched by the HTML beside the core, and shown once, for exactly the request it answers.
+let firstAnswer = null;
+/** The core's start (loadFirst), for the edits made before it is there. */
+let starting = null;
+/** Whether the page has shown its first panel (the conventions and the language redraw it). */
+let started = false;
+
+/** The first answer the HTML fetched for panel `id`: { panel, request, answer }, or null (none
+ * for that panel, a failed fetch or a damaged file: the first result is then the core's). */
+async function fetchedAnswer(id) {
+  const early = self.xform3dFirst;
+  if (!early || !early.answer || early.panel !== id) return null;
+  try {
+    const r = await early.answer;
+    const file = r.ok ? await r.json() : null;
+    return file && typeof file.request === 'string' && file.answer && typeof file.answer === 'object' ? { panel: id, ...file } : null;
+  } catch {
+    return null;
+  }
+}
+
+/** The first answer, if it answers exactly `request` of `panel`; taken once. */
+function takeFirstAnswer(panel, request) {
+  const a = firstAnswer;
+  if (!a || a.panel !== panel.id) return null;
+  firstAnswer = null;
+  return JSON.stringify(request) === a.request ? a.answer : null;
+}
+
+function startFailed(err) {
+  return { field: 'request', message: t('The calculator could not start: {0}', String(err)) };
 }
 
 /** The module that computes `panel`: the second module once it is here (the same core built for
@@ -208,21 +242,34 @@ function remember(panel) {
   saveLocal(all);
 }
 
-/** The conventions bar's product switch applies to the algebra panel's product. */
-function withProduct(operation) {
-  if (operation.op === 'algebra' && operation.kind === 'product' && ui.product === 'lecture') {
-    return { ...operation, kind: 'lecture_product' };
-  }
-  return operation;
-}
-
 /** One edit, one call into the core: the panel's operation computed and drawn, or its error
  * shown next to the field that caused it (the last good result kept, dimmed). */
 function update(panel) {
   try {
     // An exercise says which product it asks for; the bar's switch does not change it.
-    const operation = panel.practising ? panel.operation() : withProduct(panel.operation());
+    const operation = panel.practising ? panel.operation() : withProduct(panel.operation(), ui);
     const m = coreFor(panel);
+    if (panel.half !== 'interpolation' && firstAnswer) {
+      const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
+      const answer = takeFirstAnswer(panel, request);
+      if (answer) {
+        // The core's own answer to this request, computed when the page was built: shown even
+        // where the core is here already, whose first call is its slowest (V8 compiles each of
+        // its functions on first use).
+        performance.mark('xform3d:first-answer');
+        computed.set(panel, { half: panel.half, request });
+        remember(panel);
+        panel.render(answer, { operation });
+        layoutNow(panel);
+        return;
+      }
+    }
+    if (!m && !first && starting) {
+      // The core is still starting (the first result came with the page): computed when it is.
+      panel.renderPending();
+      starting.then(() => update(panel), (err) => panel.renderError(startFailed(err)));
+      return;
+    }
     if (!m) {
       // The second module's panels (the interpolation, the mean, the alignment), and the other
       // half's until it is here: computed as soon as it is.
@@ -443,7 +490,7 @@ function followConventions() {
       for (const p of panels.values()) if (p.practising && p.practice.exercise) p.practice.start(p.practice.exercise.level, p.practice.exercise.seed);
     }
     summarise();
-    if (document.body.dataset.ready) show(currentPanel());
+    if (started) show(currentPanel());
   });
 }
 
@@ -714,7 +761,7 @@ function rebuildPanels() {
     }
     if (p.answer) p.answer.value = answer;
   }
-  if (document.body.dataset.ready) show(currentPanel());
+  if (started) show(currentPanel());
 }
 
 /** The system math fonts of style.css's stack, in its order (before the page's own). */
@@ -744,6 +791,10 @@ async function start() {
   const status = document.getElementById('status');
   // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
   const ready = loadFirst(SPECS.get(currentPanel()) || PANELS[0]);
+  starting = ready;
+  ready.then(() => performance.mark('xform3d:core-ready'), () => {});
+  // The first result, where the build computed it: it does not wait for the core.
+  const answer = fetchedAnswer(SPECS.has(currentPanel()) ? currentPanel() : PANELS[0].id);
   // The page's math font (style.css) only where the system has none of the math fonts the stack
   // names before it (Windows, macOS and TeX installations do): fetched then while the core
   // loads, not at the first formula, so the page makes no request after it is ready. Failing to
@@ -769,15 +820,21 @@ async function start() {
   buildNav();
   languageSwitch();
   glossaryBox();
-  try {
-    await ready;
-  } catch (err) {
-    status.textContent = t('The calculator could not start: {0}', String(err));
-    return;
+  firstAnswer = await answer;
+  if (!firstAnswer) {
+    try {
+      await ready;
+    } catch (err) {
+      status.textContent = startFailed(err).message;
+      return;
+    }
   }
   status.remove();
-  performance.mark('xform3d:core-ready');
-  setPasteReader((text) => (extra || first.core).parsePaste(text, options.angle_unit));
+  setPasteReader((text) => {
+    const core = extra || (first && first.core);
+    if (!core) throw { field: 'paste', message: t('The calculator is still starting; paste again in a moment.') };
+    return core.parsePaste(text, options.angle_unit);
+  });
   buildOptions();
   followConventions();
   const forPaper = () => {
@@ -815,7 +872,9 @@ async function start() {
   }, 0));
   show(currentPanel());
   performance.mark('xform3d:shown');
-  document.body.dataset.ready = 'true';
+  started = true;
+  // Ready for the tests (and for anyone who waits for it): shown, and the core here.
+  ready.then(() => { document.body.dataset.ready = 'true'; }, (err) => notice(startFailed(err).message));
 }
 
 start();

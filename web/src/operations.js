@@ -59,6 +59,35 @@ export function holds(when, values, ui) {
   return when.is.includes(values[when.field]);
 }
 
+/** The operation of a form as the core reads it: its tag (`op`, or `kind` for a keyframe), then
+ * every field shown for these values (editor.js sends it; first-answer.js forms the starting one). */
+export function operationOf(form, values) {
+  const tag = form.half === 'interpolation' ? 'kind' : 'op';
+  return { [tag]: form.tag, ...Object.fromEntries(form.fields.filter((f) => holds(f.when, values)).map((f) => [f.id, values[f.id]])) };
+}
+
+/** A form's starting values: each field's default (the schema's). */
+export function startingValues(form) {
+  return Object.fromEntries(form.fields.map((f) => [f.id, structuredClone(f.value)]));
+}
+
+/** The conventions bar's starting values: each field's default (the schema's). */
+export function conventionDefaults(fields) {
+  return Object.fromEntries(fields.map((f) => [f.id, f.value]));
+}
+
+/** The points a panel that transforms points starts with. */
+export const STARTING_POINTS = [['1', '2', '3']];
+
+/** The conventions bar's product switch applies to the algebra panel's product: with the
+ * lecture's qq′ chosen (`ui.product`), the core is asked for that product. */
+export function withProduct(operation, ui) {
+  if (operation.op === 'algebra' && operation.kind === 'product' && ui.product === 'lecture') {
+    return { ...operation, kind: 'lecture_product' };
+  }
+  return operation;
+}
+
 /** A field's label for these values: the first of its conditional labels that holds. */
 export function labelOf(field, values, ui) {
   for (const [when, label] of field.labels || []) if (holds(when, values, ui)) return label;

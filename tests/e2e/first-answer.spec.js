@@ -1,0 +1,119 @@
+// The first result without waiting for the core (web/src/first-answer.js): the build computes each
+// panel's starting request with the lean core the page loads first (web/scripts/first-answers.mjs),
+// and the page shows that answer once, for exactly that request. These tests check that the
+// answer is used where it should be, that what it draws is what the core draws, and that any
+// other request, or an edit made before the core is there, is the core's.
+import { test, expect } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { PANELS } from '../../web/src/operations.js';
+import { ANSWERED, startingRequest } from '../../web/src/first-answer.js';
+import * as transformHalf from '../../web/pkg-transform/xform3d.js';
+import * as rotationHalf from '../../web/pkg-rotation/xform3d.js';
+
+const FIRST = new URL('../../web/dist/first/', import.meta.url);
+// No service worker: the page registers one when idle; these tests count what the page fetches.
+test.use({ serviceWorkers: 'block' });
+
+const shown = (page) => page.locator('section.panel:not([hidden])');
+const usedAnswer = (page) => page.evaluate(() => performance.getEntriesByName('xform3d:first-answer').length);
+
+/** Opens `#panel` in a fresh page, left alone until the core is there; returns what the panel drew. */
+async function drawn(page, panel) {
+  await page.goto(`./#${panel}`);
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(shown(page).getByTestId('result-main')).toBeVisible();
+  return shown(page).getByTestId('output').evaluate((o) => o.innerHTML);
+}
+
+test('the build answers every panel that starts with one form, in the lean core of its half, for the request the page makes', () => {
+  // Each file is the core's answer to the page's starting request: computed here again by the
+  // same lean build, it is the same object.
+  transformHalf.initSync({ module: readFileSync(new URL('../../web/pkg-transform/xform3d_bg.wasm', import.meta.url)) });
+  rotationHalf.initSync({ module: readFileSync(new URL('../../web/pkg-rotation/xform3d_bg.wasm', import.meta.url)) });
+  expect(ANSWERED).toEqual(expect.arrayContaining(['translate', 'rotate', 'arbitrary_axis', 'convert', 'algebra']));
+  for (const spec of PANELS) {
+    const request = startingRequest(spec);
+    if (!request) {
+      // The chain, the inverse and the decomposition start from an example; the second module's
+      // panels wait for it anyway.
+      expect(['chain', 'inverse', 'decompose', 'mean', 'align', 'interpolate']).toContain(spec.id);
+      continue;
+    }
+    const file = JSON.parse(readFileSync(new URL(`${spec.id}.json`, FIRST), 'utf8'));
+    expect(file.request).toBe(JSON.stringify(request));
+    const answer = spec.half === 'rotation' ? rotationHalf.computeRotation(request) : transformHalf.compute(request);
+    expect(file.answer).toEqual(answer);
+    expect(file.answer.results.length).toBeGreaterThan(0);
+  }
+});
+
+for (const panel of ['arbitrary_axis', 'rotate', 'convert']) {
+  test(`#${panel}: the first result is the build's answer, drawn exactly as the core's own`, async ({ browser }) => {
+    const withAnswer = await browser.newPage();
+    const fetched = [];
+    withAnswer.on('request', (r) => fetched.push(new URL(r.url()).pathname));
+    const html = await drawn(withAnswer, panel);
+    expect(await usedAnswer(withAnswer)).toBe(1);
+    expect(fetched).toContain(`/first/${panel}.json`);
+    // The same panel where the file cannot be fetched: the core computes it.
+    const without = await browser.newPage();
+    await without.route('**/first/*.json', (route) => route.abort());
+    const core = await drawn(without, panel);
+    expect(await usedAnswer(without)).toBe(0);
+    expect(html).toBe(core);
+    // An edit after the first result is the core's.
+    const angle = shown(withAnswer).locator('[data-field="angle"]');
+    if (await angle.count()) {
+      await angle.fill('45');
+      await expect(shown(withAnswer).getByTestId('steps')).toContainText('45');
+    }
+    await withAnswer.close();
+    await without.close();
+  });
+}
+
+test('saved inputs or other conventions make another request: the first result is then the core\'s', async ({ page }) => {
+  // Decimals only, three instead of six, saved by an earlier visit.
+  await page.addInitScript(() => {
+    localStorage.setItem('xform3d.state', JSON.stringify({ options: { precision: 3, exact: false } }));
+  });
+  await page.goto('./#rotate');
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(shown(page).getByTestId('result-main')).toBeVisible();
+  expect(await usedAnswer(page)).toBe(0);
+  // Rz(30°) at three decimals: cos 30° = 0.866.
+  await expect(shown(page).getByTestId('result-main')).toContainText('0.866');
+  await expect(shown(page).getByTestId('result-main')).not.toContainText('0.866025');
+});
+
+test('an edit made before the core is there waits for it, then is computed', async ({ page }) => {
+  // The first load's wasm is held back until the edit has been made.
+  let release;
+  const held = new Promise((resolve) => { release = resolve; });
+  await page.route('**/assets/*.wasm', async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./#rotate');
+  await expect(shown(page).getByTestId('result-main')).toBeVisible();
+  expect(await usedAnswer(page)).toBe(1);
+  expect(await page.evaluate(() => document.body.dataset.ready)).toBeUndefined();
+  await shown(page).locator('[data-field="angle"]').fill('45');
+  // The last result stays, dimmed, until the core has computed the edit.
+  await expect(shown(page).getByTestId('output')).toHaveClass(/stale/);
+  release();
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(shown(page).getByTestId('output')).not.toHaveClass(/stale/);
+  // Rz(45°), in exact forms (the page's default): cos 45° = √2/2.
+  await expect(shown(page).getByTestId('result-main')).toContainText('√2/2');
+  await expect(shown(page).getByTestId('result-main')).not.toContainText('√3/2');
+});
+
+test('when the core cannot start after the first result, the page says so, and an edit says so inline', async ({ page }) => {
+  await page.route('**/assets/*.wasm', (route) => route.abort());
+  await page.goto('./#rotate');
+  await expect(shown(page).getByTestId('result-main')).toBeVisible();
+  await expect(page.locator('#notice')).toContainText('could not start');
+  await shown(page).locator('[data-field="angle"]').fill('45');
+  await expect(shown(page)).toContainText('could not start');
+});
