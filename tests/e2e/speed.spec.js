@@ -88,6 +88,40 @@ for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'],
   });
 }
 
+// The first result over a slow connection (1.6 Mbit/s down, 150 ms round trip: a mobile network
+// seen often), with the build's answer (web/src/first-answer.js) and with that file refused, as
+// a page without it would load: what the answer saves a user whose bytes are slow to come.
+test('first result of #arbitrary_axis over a slow connection, with and without the build\'s answer (printed)', async ({ browser }) => {
+  test.setTimeout(120_000);
+  const SLOW = { offline: false, latency: 150, downloadThroughput: 1.6e6 / 8, uploadThroughput: 0.75e6 / 8 };
+  const lines = [];
+  for (const [name, refuse] of [['with the answer', false], ['without it', true]]) {
+    const firsts = [];
+    const cores = [];
+    for (let k = 0; k < 5; k++) {
+      const context = await browser.newContext({ serviceWorkers: 'block' });
+      const page = await context.newPage();
+      if (refuse) await page.route('**/first/*.json', (route) => route.abort());
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Network.enable');
+      await cdp.send('Network.emulateNetworkConditions', SLOW);
+      await page.goto('./#arbitrary_axis', { waitUntil: 'commit' });
+      await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30_000 });
+      const [first, core, answered] = await page.evaluate(() => [
+        performance.getEntriesByName('xform3d:first-result')[0].startTime,
+        performance.getEntriesByName('xform3d:core-ready')[0].startTime,
+        performance.getEntriesByName('xform3d:first-answer').length,
+      ]);
+      expect(answered).toBe(refuse ? 0 : 1);
+      firsts.push(first);
+      cores.push(core);
+      await context.close();
+    }
+    lines.push(`${name}: first result ${quantile(firsts, 0.5).toFixed(0)} ms (median of 5; min ${Math.min(...firsts).toFixed(0)}), core ready ${quantile(cores, 0.5).toFixed(0)} ms`);
+  }
+  console.log(`speed: first result of #arbitrary_axis over 1.6 Mbit/s with 150 ms round trips, fresh contexts: ${lines.join('; ')}`);
+});
+
 // The floor of the first result: when a fresh browser context paints a page at all, for a
 // one-line page and for this page's own shell (its HTML and stylesheet, every script taken out),
 // served from the same origin. The first result cannot come before the shell is painted.
