@@ -98,6 +98,7 @@ test('first result of #arbitrary_axis over a slow connection, with and without t
   for (const [name, refuse] of [['with the answer', false], ['without it', true]]) {
     const firsts = [];
     const cores = [];
+    const received = [];
     for (let k = 0; k < 5; k++) {
       const context = await browser.newContext({ serviceWorkers: 'block' });
       const page = await context.newPage();
@@ -107,17 +108,27 @@ test('first result of #arbitrary_axis over a slow connection, with and without t
       await cdp.send('Network.emulateNetworkConditions', SLOW);
       await page.goto('./#arbitrary_axis', { waitUntil: 'commit' });
       await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30_000 });
-      const [first, core, answered] = await page.evaluate(() => [
-        performance.getEntriesByName('xform3d:first-result')[0].startTime,
-        performance.getEntriesByName('xform3d:core-ready')[0].startTime,
-        performance.getEntriesByName('xform3d:first-answer').length,
-      ]);
+      const [first, core, answered, files] = await page.evaluate(() => {
+        const at = performance.getEntriesByName('xform3d:first-result')[0].startTime;
+        return [
+          at,
+          performance.getEntriesByName('xform3d:core-ready')[0].startTime,
+          performance.getEntriesByName('xform3d:first-answer').length,
+          // (a refused request has a timing entry too, with status 0)
+          performance.getEntriesByType('resource').filter((e) => e.responseEnd <= at && e.responseStatus !== 0 && new URL(e.name).origin === location.origin).map((e) => new URL(e.name).pathname),
+        ];
+      });
       expect(answered).toBe(refuse ? 0 : 1);
       firsts.push(first);
       cores.push(core);
+      // The bytes that had come when the first result was painted (gzipped, from web/dist).
+      received.push(['/index.html', ...files].reduce((n, f) => {
+        const path = new URL(`.${f}`, DIST);
+        return n + (existsSync(path) ? gzipSync(readFileSync(path), { level: 9 }).length : 0);
+      }, 0));
       await context.close();
     }
-    lines.push(`${name}: first result ${quantile(firsts, 0.5).toFixed(0)} ms (median of 5; min ${Math.min(...firsts).toFixed(0)}), core ready ${quantile(cores, 0.5).toFixed(0)} ms`);
+    lines.push(`${name}: first result ${quantile(firsts, 0.5).toFixed(0)} ms (median of 5; min ${Math.min(...firsts).toFixed(0)}), ${kb(quantile(received, 0.5))} gzip fetched by then, core ready ${quantile(cores, 0.5).toFixed(0)} ms`);
   }
   console.log(`speed: first result of #arbitrary_axis over 1.6 Mbit/s with 150 ms round trips, fresh contexts: ${lines.join('; ')}`);
 });
