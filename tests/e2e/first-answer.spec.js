@@ -109,6 +109,20 @@ test('an edit made before the core is there waits for it, then is computed', asy
   await expect(shown(page).getByTestId('result-main')).not.toContainText('√3/2');
 });
 
+test('a first answer slower to come than the core is not waited for: the core computes the first result', async ({ page }) => {
+  let release;
+  const held = new Promise((resolve) => { release = resolve; });
+  await page.route('**/first/*.json', async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./#rotate');
+  await page.locator('body[data-ready="true"]').waitFor();
+  await expect(shown(page).getByTestId('result-main')).toContainText('√3/2');
+  expect(await usedAnswer(page)).toBe(0);
+  release();
+});
+
 test('when the core cannot start after the first result, the page says so, and an edit says so inline', async ({ page }) => {
   await page.route('**/assets/*.wasm', (route) => route.abort());
   await page.goto('./#rotate');

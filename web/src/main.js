@@ -116,12 +116,15 @@ let started = false;
 
 /** The first answer the HTML fetched for panel `id`: { panel, request, answer }, or null (none
  * for that panel, a failed fetch or a damaged file: the first result is then the core's). */
-async function fetchedAnswer(id) {
+async function fetchedAnswer(id, ready) {
   const early = self.xform3dFirst;
   if (!early || !early.answer || early.panel !== id) return null;
   try {
-    const r = await early.answer;
-    const file = r.ok ? await r.json() : null;
+    // Not waited for past the core: where the core is here before the file has begun to come
+    // (a slow server), the core computes the first result. Once it has begun, its body (a few KB)
+    // is read.
+    const r = await Promise.race([early.answer, ready.then(() => null, () => null)]);
+    const file = r && r.ok ? await r.json() : null;
     return file && typeof file.request === 'string' && file.answer && typeof file.answer === 'object' ? { panel: id, ...file } : null;
   } catch {
     return null;
@@ -794,7 +797,7 @@ async function start() {
   starting = ready;
   ready.then(() => performance.mark('xform3d:core-ready'), () => {});
   // The first result, where the build computed it: it does not wait for the core.
-  const answer = fetchedAnswer(SPECS.has(currentPanel()) ? currentPanel() : PANELS[0].id);
+  const answer = fetchedAnswer(SPECS.has(currentPanel()) ? currentPanel() : PANELS[0].id, ready);
   // The page's math font (style.css) only where the system has none of the math fonts the stack
   // names before it (Windows, macOS and TeX installations do): fetched then while the core
   // loads, not at the first formula, so the page makes no request after it is ready. Failing to
