@@ -59,12 +59,31 @@ function loadExtra() {
       await instantiate(m, 'full');
       extra = m;
       document.body.dataset.extra = 'ready';
+      warmUp(m);
       return m;
     });
     // A failed fetch is tried again on the next use.
     extraLoading.catch(() => { extraLoading = null; });
   }
   return extraLoading;
+}
+
+/** The second module's first call is its slowest (V8 compiles each of its functions on first
+ * use, and the exact-value tables are built then): made once when it arrives, in idle time, with
+ * the last request of the panel shown (its answer dropped), so that the student's next keystroke,
+ * which it computes, meets warm code. */
+function warmUp(m) {
+  (window.requestIdleCallback || ((f) => setTimeout(f, 0)))(() => {
+    const shown = [...panels.values()].find((p) => !p.section.hidden);
+    const last = shown && computed.get(shown);
+    if (!last) return;
+    try {
+      if (last.half === 'transform') m.compute(last.request);
+      else if (last.half === 'rotation') m.computeRotation(last.request);
+    } catch {
+      // An error is an answer too: the code it ran is as warm.
+    }
+  });
 }
 
 // The first load (first-load.js): the lean build of the half of the core that the first panel
