@@ -107,7 +107,9 @@ test('first result of #arbitrary_axis over a slow connection, with and without t
       await cdp.send('Network.enable');
       await cdp.send('Network.emulateNetworkConditions', SLOW);
       await page.goto('./#arbitrary_axis', { waitUntil: 'commit' });
-      await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30_000 });
+      // The first result and the core, whichever comes last (the core may come before the frame
+      // that marks the first result, main.js).
+      await page.waitForFunction(() => document.body.dataset.ready === 'true' && performance.getEntriesByName('xform3d:first-result').length > 0, null, { timeout: 30_000 });
       const [first, core, answered, files] = await page.evaluate(() => {
         const at = performance.getEntriesByName('xform3d:first-result')[0].startTime;
         return [
