@@ -15,6 +15,17 @@ const FIRST = new URL('../../web/dist/first/', import.meta.url);
 test.use({ serviceWorkers: 'block' });
 
 const shown = (page) => page.locator('section.panel:not([hidden])');
+
+/** Holds back the page's requests for `pattern` until the returned function is called. */
+async function holdBack(page, pattern) {
+  let release;
+  const held = new Promise((resolve) => { release = resolve; });
+  await page.route(pattern, async (route) => {
+    await held;
+    await route.continue();
+  });
+  return release;
+}
 const usedAnswer = (page) => page.evaluate(() => performance.getEntriesByName('xform3d:first-answer').length);
 
 /** Opens `#panel` in a fresh page, left alone until the core is there; returns what the panel drew. */
@@ -88,12 +99,7 @@ test('saved inputs or other conventions make another request: the first result i
 
 test('an edit made before the core is there waits for it, then is computed', async ({ page }) => {
   // The first load's wasm is held back until the edit has been made.
-  let release;
-  const held = new Promise((resolve) => { release = resolve; });
-  await page.route('**/assets/*.wasm', async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, '**/assets/*.wasm');
   await page.goto('./#rotate');
   await expect(shown(page).getByTestId('result-main')).toBeVisible();
   expect(await usedAnswer(page)).toBe(1);
@@ -110,12 +116,7 @@ test('an edit made before the core is there waits for it, then is computed', asy
 });
 
 test('a first answer slower to come than the core is not waited for: the core computes the first result', async ({ page }) => {
-  let release;
-  const held = new Promise((resolve) => { release = resolve; });
-  await page.route('**/first/*.json', async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, '**/first/*.json');
   await page.goto('./#rotate');
   await page.locator('body[data-ready="true"]').waitFor();
   await expect(shown(page).getByTestId('result-main')).toContainText('√3/2');

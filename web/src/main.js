@@ -270,21 +270,19 @@ function update(panel) {
   try {
     // An exercise says which product it asks for; the bar's switch does not change it.
     const operation = panel.practising ? panel.operation() : withProduct(panel.operation(), ui);
+    const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
     const m = coreFor(panel);
-    if (panel.half !== 'interpolation' && firstAnswer) {
-      const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
-      const answer = takeFirstAnswer(panel, request);
-      if (answer) {
-        // The core's own answer to this request, computed when the page was built: shown even
-        // where the core is here already, whose first call is its slowest (V8 compiles each of
-        // its functions on first use).
-        performance.mark('xform3d:first-answer');
-        computed.set(panel, { half: panel.half, request });
-        remember(panel);
-        panel.render(answer, { operation });
-        layoutNow(panel);
-        return;
-      }
+    const answer = takeFirstAnswer(panel, request);
+    if (answer) {
+      // The core's own answer to this request, computed when the page was built: shown even
+      // where the core is here already, whose first call is its slowest (V8 compiles each of
+      // its functions on first use).
+      performance.mark('xform3d:first-answer');
+      computed.set(panel, { half: panel.half, request });
+      remember(panel);
+      panel.render(answer, { operation });
+      layoutNow(panel);
+      return;
     }
     if (!m && !first && starting) {
       // The core is still starting (the first result came with the page): computed when it is.
@@ -300,7 +298,6 @@ function update(panel) {
       return;
     }
     if (panel.half === 'interpolation') {
-      const request = { operation, options };
       const t0 = performance.now();
       const r = m.interpolate(request);
       performance.measure('xform3d:compute', { start: t0 });
@@ -310,7 +307,6 @@ function update(panel) {
       layoutNow(panel);
       return;
     }
-    const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
     const t0 = performance.now();
     const d = panel.half === 'transform' ? m.compute(request) : m.computeRotation(request);
     // The one call into the core per edit, timed for the speed spec.
