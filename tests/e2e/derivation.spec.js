@@ -5,6 +5,7 @@
 import { test, expect } from '@playwright/test';
 import { Calculator, conventionsBar } from './pages/calculator.js';
 import { PANELS } from '../../web/src/operations.js';
+import { readFileSync } from 'node:fs';
 
 test('the 7-matrix derivation copies as a LaTeX document with every step', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
@@ -172,4 +173,37 @@ test('every panel\'s formulas are drawn by the sanitizer, each the tree its mark
     expect(seen.viaXml, id).toEqual([]);
     expect(seen.wrong, id).toEqual([]);
   }
+});
+
+// Whatever markup reaches the page, a formula is drawn only if its every element and attribute is
+// the core's MathML vocabulary (render.js: the sanitizer keeps nothing else, and the XML parser's
+// tree is checked against the same lists, vocabularyOnly). Here the page is served the build's first
+// answer of the 7-matrix panel with an HTML element, a handler, a script and an element outside
+// the vocabulary put into four of its formulas: those four are each an inline message, nothing
+// that was put in reaches the page, and every other formula is drawn.
+test('a formula holding anything but the core\'s MathML vocabulary is not drawn', async ({ page }) => {
+  const file = JSON.parse(readFileSync(new URL('../../web/dist/first/arbitrary_axis.json', import.meta.url), 'utf8'));
+  const open = "<math xmlns='http://www.w3.org/1998/Math/MathML' display='block'>";
+  const planted = [
+    `${open}<mi>u</mi><mtext><img src='planted.png' alt='planted'/></mtext></math>`,
+    `${open}<mi onclick='document.title=1'>u</mi></math>`,
+    `${open}<mi>u</mi><script>document.title = 'planted'</script></math>`,
+    `${open}<maction actiontype='toggle'><mi>u</mi><mi>v</mi></maction></math>`,
+  ];
+  const pieces = file.answer.steps.slice(0, 2).flatMap((s) => s.mathml.flatMap((f) => f.flatMap((l) => l.map((_, k) => [l, k]))));
+  expect(pieces.length).toBeGreaterThanOrEqual(planted.length);
+  planted.forEach((m, i) => { const [l, k] = pieces[i]; l[k] = m; });
+  await page.route('**/first/arbitrary_axis.json', (route) => route.fulfill({ contentType: 'application/json', body: JSON.stringify(file) }));
+  await page.goto('./#arbitrary_axis');
+  await page.locator('body[data-ready="true"]').waitFor();
+  const output = page.locator('section.panel:not([hidden]) [data-testid="output"]');
+  await expect(output.getByTestId('result-main')).toBeVisible();
+  expect(await page.evaluate(() => performance.getEntriesByName('xform3d:first-answer').length)).toBe(1);
+  await expect(output.locator('.math-error')).toHaveCount(planted.length);
+  await expect(output.locator('.math-error').first()).toHaveText('This formula could not be drawn.');
+  expect(await page.locator('img[src="planted.png"], [onclick]').count()).toBe(0);
+  expect(await output.locator('script, maction, img').count()).toBe(0);
+  expect(await page.title()).not.toMatch(/planted|^1$/);
+  // The rest of the answer is drawn as before.
+  expect(await output.locator('.math.display math').count()).toBeGreaterThan(20);
 });

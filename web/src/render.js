@@ -55,12 +55,33 @@ function sanitized(markup) {
   return elements.length + 1 === count(/<[a-z]/g) && attributes === count(/='/g) - count(/ xmlns='/g) ? root : null;
 }
 
+// The same lists hold for the XML parser, which keeps whatever the markup has: an element or an
+// attribute the core does not write makes the formula an inline message (a handler could not run
+// under the CSP anyway, and an element from another namespace would not be drawn as MathML).
+const ELEMENTS = new Set(MATHML_VOCABULARY.elements);
+const ATTRIBUTES = new Set(MATHML_VOCABULARY.attributes);
+const XMLNS = 'http://www.w3.org/2000/xmlns/';
+
+/** Whether every element under and including `root` (a <math>) is one of the core's MathML
+ * elements, and every attribute one of its attributes (or the root's xmlns declaration). */
+function vocabularyOnly(root) {
+  if (root.namespaceURI !== MATHML || root.localName !== 'math') return false;
+  for (const e of [root, ...root.getElementsByTagName('*')]) {
+    if (e.namespaceURI !== MATHML || !ELEMENTS.has(e.localName)) return false;
+    for (const a of e.attributes) {
+      const ok = a.namespaceURI === XMLNS ? e === root && a.localName === 'xmlns' && a.value === MATHML : a.namespaceURI === null && ATTRIBUTES.has(a.name);
+      if (!ok) return false;
+    }
+  }
+  return true;
+}
+
 /** `markup` as a <math> element by the XML parser, imported into the page; an inline message
- * where it is not well-formed MathML. */
+ * where it is not well-formed MathML of the core's vocabulary. */
 function parsed(markup) {
   const doc = xml.parseFromString(markup, 'application/xml');
   const root = doc.documentElement;
-  return root.localName === 'math' && root.namespaceURI === MATHML && !doc.getElementsByTagName('parsererror').length
+  return !doc.getElementsByTagName('parsererror').length && vocabularyOnly(root)
     ? document.importNode(root, true)
     : el('span', { class: 'math-error' }, t('This formula could not be drawn.'));
 }
