@@ -34,15 +34,25 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_core_s_own_strings_read_back_in_both_readers() {
-        // write_string (a practice state's texts) against the core's reader and serde_json.
-        let mut tricky: Vec<String> = vec!["\"q\" \\ 한국어 √3/2 \u{2028}".into()];
+        // write_string (every answer's texts) against the core's reader and serde_json; what it
+        // writes is ASCII (the engine then makes its string without decoding UTF-8).
+        let mut tricky: Vec<String> = vec![
+            "\"q\" \\ 한국어 √3/2 \u{2028}".into(),
+            "<math><mo>−</mo><mi>θ</mi><mo>′</mo></math> · 𝑥 𝄞 (astral) · é \u{7f} \u{80} \u{ffff}".into(),
+            // Characters outside ASCII at every offset of the eight bytes read at once.
+            (0..24).map(|k| format!("{}θ{}", "a".repeat(k), "b".repeat(k))).collect(),
+        ];
         tricky.extend((0u32..0x20).map(|c| format!("a{}b", char::from_u32(c).unwrap())));
         for s in &tricky {
             let mut text = String::new();
             xform3d::text::json::write_string(&mut text, s);
+            assert!(text.is_ascii(), "{s:?} written as {text}");
             assert_eq!(read(&text), Json::Text(s.clone()), "{s:?} written as {text}");
             assert_eq!(serde_json::from_str::<String>(&text).unwrap(), *s, "{text}");
         }
+        let mut text = String::new();
+        xform3d::text::json::write_string(&mut text, "θ𝑥");
+        assert_eq!(text, r#""\u03b8\ud835\udc65""#);
     }
 }
 
@@ -246,7 +256,10 @@ test_everywhere! {
         assert_eq!(v["null"], Value::Null);
         // Also what the core's own reader makes of it.
         assert!(same(&as_serde(&read(&out)), &v), "{out}");
-        assert_eq!(tricky[1].to_json(), serde_json::to_string(&tricky[1]).unwrap());
+        // serde_json's own text of the same string reads as the same value; the core's is ASCII.
+        let text = tricky[1].to_json();
+        assert!(text.is_ascii(), "{text}");
+        assert_eq!(serde_json::from_str::<Value>(&text).unwrap(), serde_json::from_str::<Value>(&serde_json::to_string(&tricky[1]).unwrap()).unwrap());
     }
 }
 

@@ -596,7 +596,13 @@ proptest! {
                     '\\' => rules.push_str("\\\\"),
                     '\n' => rules.push_str("\\n"),
                     c if (c as u32) < 0x20 => rules.push_str(&format!("\\u{:04x}", c as u32)),
-                    c => rules.push(c),
+                    c if c.is_ascii() => rules.push(c),
+                    // Outside ASCII: its UTF-16 code units, each as \uXXXX.
+                    c => {
+                        for u in c.encode_utf16(&mut [0; 2]) {
+                            rules.push_str(&format!("\\u{:04x}", u));
+                        }
+                    }
                 }
             }
             rules.push('"');

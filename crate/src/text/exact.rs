@@ -165,7 +165,15 @@ struct TwoTerms {
     /// `index[k]`: the first entry of the table at or above k / BUCKETS (and the table's length
     /// at k = BUCKETS).
     index: Vec<u32>,
+    /// Bit k: some entry lies in the k-th of [`SLICES`] equal slices of [0, 1). Almost every q
+    /// of almost every number finds its slices empty here, one load, before the index is read.
+    occupied: Vec<u64>,
 }
+
+/// Slices of [0, 1) in the bitmap of a [`TwoTerms`] table: 2¹⁶, so that about one in fifty is
+/// occupied for the largest table (1,200 entries); far wider than the window (2·10⁻⁹) that is
+/// looked up.
+const SLICES: usize = 1 << 16;
 
 /// Slices of [0, 1) in the index of a [`TwoTerms`] table: about four times its entries, so that
 /// a slice holds at most a few.
@@ -174,7 +182,18 @@ const BUCKETS: usize = 4096;
 /// The largest f64 below 1.
 const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
 
+fn slice(x: f64) -> usize {
+    ((x * SLICES as f64) as usize).min(SLICES - 1)
+}
+
 impl TwoTerms {
+    /// Whether some entry may lie in [lo, hi] (0 ≤ lo ≤ hi < 1, narrower than a slice): false
+    /// only if none does.
+    fn maybe(&self, lo: f64, hi: f64) -> bool {
+        let bit = |k: usize| self.occupied[k / 64] >> (k % 64) & 1 == 1;
+        bit(slice(lo)) || bit(slice(hi))
+    }
+
     /// The entries of the slices that hold [lo, hi] (0 ≤ lo ≤ hi < 1): a superset of those whose
     /// fractional part lies in it, almost always empty.
     fn near(&self, lo: f64, hi: f64) -> &[(f64, u32, i64)] {
@@ -222,12 +241,17 @@ fn two_term_tables() -> &'static [TwoTerms] {
                     }
                     index.push(below as u32);
                 }
+                let mut occupied = vec![0u64; SLICES / 64];
+                for &(frac, _, _) in &table {
+                    occupied[slice(frac) / 64] |= 1 << (slice(frac) % 64);
+                }
                 TwoTerms {
                     m,
                     max_a,
                     max_q,
                     table,
                     index,
+                    occupied,
                 }
             })
             .collect()
@@ -254,7 +278,7 @@ fn two_terms(ax: f64) -> Option<(i64, u32, i64, u32, i64)> {
                 [(f - w, f + w), (1.0, 0.0)]
             };
             for (lo, hi) in ranges {
-                if lo > hi {
+                if lo > hi || !fam.maybe(lo, hi) {
                     continue;
                 }
                 for &(frac, n, b) in fam.near(lo, hi) {
@@ -325,7 +349,15 @@ fn search(x: f64) -> Option<Exact> {
         for m in [2u32, 3, 5] {
             let rm = (m as f64).sqrt();
             for b in (-4i64..=4).filter(|&b| b != 0) {
-                let a = (ax * ax * (q * q) as f64 - b as f64 * rm).round() as i64;
+                let near_a = ax * ax * (q * q) as f64 - b as f64 * rm;
+                // A form found below has |√(a + b√m) − q·x| ≤ q·10⁻¹², so a + b√m is within
+                // q·10⁻¹²·(√(a + b√m) + q·x) ≤ 4·10⁻¹²·10 of (q·x)² (q ≤ 4, and a ≤ 16, |b| ≤ 4
+                // keep the root below 5): near_a is then within 10⁻⁹ of the integer a, so any
+                // other b is passed over without the root.
+                if (near_a - near_a.round_ties_even()).abs() > 1e-9 {
+                    continue;
+                }
+                let a = near_a.round() as i64;
                 let inner = a as f64 + b as f64 * rm;
                 // Standard angles give a ≤ 8 (cos 7.5° = √(8 + … )); a bound keeps huge values
                 // from getting forms like √(14797732863395 + √5)/4, which are no simpler.

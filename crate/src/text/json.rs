@@ -10,22 +10,26 @@
 //! variant `teleport`, expected one of …`) with the path to the field in front
 //! (`operation: rotate: angle: …`).
 
-/// `s` as a JSON string (RFC 8259): `"` and `\\` escaped, control characters as `\\n` or
-/// `\\u00XX`, everything else as it is. What the core writes as JSON text (a practice
+/// `s` as a JSON string (RFC 8259), in ASCII: `"` and `\\` escaped, control characters as `\\n`
+/// or `\\u00XX`, every character outside ASCII as `\\uXXXX` (a surrogate pair beyond U+FFFF),
+/// everything else as it is. What the core writes as JSON text (a practice
 /// exercise's panel state) goes through here, so that [`Json::parse`] and the page's
 /// `JSON.parse` read it back.
 pub fn write_string(out: &mut String, s: &str) {
     out.reserve(s.len() + 2);
     out.push('"');
-    // The characters escaped are ASCII, which never occurs inside a longer UTF-8 sequence: the
-    // text between two of them is copied whole (a derivation's MathML is ~35 KB of it, with
-    // none: its attributes are quoted with ').
+    // Every character outside ASCII is written as \uXXXX (two for one beyond U+FFFF), so that the
+    // answer is ASCII: the engine then makes its string without decoding UTF-8 (TextDecoder:
+    // 0.078 ms for the 7-matrix answer, 268 of its characters outside ASCII, against 0.008 ms
+    // ASCII; decoding and JSON.parse together 0.196 → 0.132 ms, Node 20). JSON.parse gives the
+    // same strings. The bytes escaped never occur inside a longer UTF-8 sequence except as its
+    // lead, so the text between two of them is copied whole.
     let bytes = s.as_bytes();
     let mut from = 0;
     let mut i = 0;
     while i < bytes.len() {
-        // Eight bytes at a time while none of them is escaped (SWAR: a byte below 0x20, or equal
-        // to '"' or '\\', sets its high bit in `hit`).
+        // Eight bytes at a time while none of them is escaped (SWAR: a byte below 0x20, equal to
+        // '"' or '\\', or at or above 0x80 sets its high bit in `hit`).
         if let Some(word) = bytes.get(i..i + 8) {
             let x = u64::from_le_bytes([
                 word[0], word[1], word[2], word[3], word[4], word[5], word[6], word[7],
@@ -35,31 +39,51 @@ pub fn write_string(out: &mut String, s: &str) {
             let zero_in = |v: u64| v.wrapping_sub(ONES) & !v & HIGH;
             let hit = (x.wrapping_sub(ONES * 0x20) & !x & HIGH)
                 | zero_in(x ^ (ONES * b'"' as u64))
-                | zero_in(x ^ (ONES * b'\\' as u64));
+                | zero_in(x ^ (ONES * b'\\' as u64))
+                | (x & HIGH);
             if hit == 0 {
                 i += 8;
                 continue;
             }
         }
         let b = bytes[i];
+        let at = i;
         i += 1;
         let escape = match b {
             b'"' => "\\\"",
             b'\\' => "\\\\",
             b'\n' => "\\n",
-            0..=0x1f => "",
+            0..=0x1f | 0x80.. => "",
             _ => continue,
         };
-        out.push_str(&s[from..i - 1]);
-        if escape.is_empty() {
-            out.push_str(&format!("\\u{b:04x}"));
-        } else {
+        out.push_str(&s[from..at]);
+        if !escape.is_empty() {
             out.push_str(escape);
+        } else if b < 0x80 {
+            push_unit(out, b as u16);
+        } else {
+            // `at` is a character's first byte: the bytes that continue one (10xxxxxx) are
+            // passed over below, never stopped at.
+            let c = s[at..].chars().next().unwrap_or('\u{fffd}');
+            let mut units = [0u16; 2];
+            for &u in c.encode_utf16(&mut units).iter() {
+                push_unit(out, u);
+            }
+            i = at + c.len_utf8();
         }
         from = i;
     }
     out.push_str(&s[from..]);
     out.push('"');
+}
+
+/// `\\u` and four hex digits.
+fn push_unit(out: &mut String, u: u16) {
+    const HEX: &[u8; 16] = b"0123456789abcdef";
+    out.push_str("\\u");
+    for shift in [12, 8, 4, 0] {
+        out.push(HEX[(u >> shift & 0xf) as usize] as char);
+    }
 }
 
 /// A JSON value as the page sent it (the request, stringified by the engine's `JSON.stringify`).
