@@ -170,8 +170,9 @@ for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rot
     await page.locator('body[data-ready="true"]').waitFor();
     await page.locator('section.panel:not([hidden]) [data-testid="result-main"]').waitFor();
     // The steady state: the second module (which computes every panel once it is here, main.js
-    // coreFor) has arrived, as it does when the page is idle after the first result.
-    await page.locator('body[data-extra="ready"]').waitFor();
+    // coreFor) has arrived and been warmed up (main.js warmUp), as it is when the page has been
+    // idle for a moment after the first result.
+    await page.locator('body[data-extra="ready"][data-warm="true"]').waitFor();
     const paint = [];
     const compute = [];
     for (let k = 0; k < 60; k++) {

@@ -68,23 +68,53 @@ function loadExtra() {
   return extraLoading;
 }
 
-/** The second module's first call is its slowest (V8 compiles each of its functions on first
- * use, and the exact-value tables are built then): made once when it arrives, in idle time, with
- * the last request of the panel shown (its answer dropped), so that the student's next keystroke,
- * which it computes, meets warm code. */
+/** A copy of `value` with each plain number in its texts moved by `k` thousandths (an edit's
+ * new numbers: the core's caches do not answer them). */
+function nudged(value, k) {
+  if (typeof value === 'string') return /^-?\d+(\.\d+)?$/.test(value) ? String(Number(value) + k / 1000) : value;
+  if (Array.isArray(value)) return value.map((v) => nudged(v, k));
+  if (value && typeof value === 'object') return Object.fromEntries(Object.entries(value).map(([key, v]) => [key, nudged(v, k)]));
+  return value;
+}
+
+// Calls in the warm-up: V8 runs a wasm function in its baseline code until it has run for a while,
+// then in optimised code: a 7-matrix call took 2.2–2.4 ms for its first 60 calls and 1.25 ms
+// after (Node 20, this machine), so a student's first edits were the slow ones.
+const WARM_UP_CALLS = 60;
+
+/** The second module's first calls are its slowest (V8 compiles each of its functions on first
+ * use and optimises them only once they have run for a while; the exact-value tables are built
+ * on the first): made when it arrives, in idle time and a few at a time, with the last request of
+ * the panel shown and its numbers nudged (the answers dropped), so that the student's next
+ * keystrokes, which it computes, meet optimised code. An edit ends it: the edits warm it too. */
 function warmUp(m) {
-  (window.requestIdleCallback || ((f) => setTimeout(f, 0)))(() => {
+  const idle = window.requestIdleCallback || ((f) => setTimeout(() => {
+    const end = performance.now() + 8;
+    f({ timeRemaining: () => end - performance.now() });
+  }, 50));
+  let made = 0;
+  const slice = (deadline) => {
     const shown = [...panels.values()].find((p) => !p.section.hidden);
     const last = shown && computed.get(shown);
-    if (!last) return;
-    try {
-      if (last.half === 'transform') m.compute(last.request);
-      else if (last.half === 'rotation') m.computeRotation(last.request);
-    } catch {
-      // An error is an answer too: the code it ran is as warm.
-    }
-  });
+    if (!last || edited) return;
+    do {
+      try {
+        const request = made === 0 ? last.request : nudged(last.request, made);
+        if (last.half === 'transform') m.compute(request);
+        else if (last.half === 'rotation') m.computeRotation(request);
+        else return;
+      } catch {
+        // An error is an answer too: the code it ran is as warm.
+      }
+      made++;
+    } while (made < WARM_UP_CALLS && deadline.timeRemaining() > 4);
+    if (made >= WARM_UP_CALLS) document.body.dataset.warm = 'true';
+    else if (!document.hidden) idle(slice);
+  };
+  idle(slice);
 }
+/** Whether the second module has computed an edit (the warm-up stops then). */
+let edited = false;
 
 // The first load (first-load.js): the lean build of the half of the core that the first panel
 // computes (web/pkg-transform: compute, the transformation panels; web/pkg-rotation:
@@ -307,6 +337,7 @@ function update(panel) {
       layoutNow(panel);
       return;
     }
+    if (m === extra) edited = true;
     const t0 = performance.now();
     const d = panel.half === 'transform' ? m.compute(request) : m.computeRotation(request);
     // The one call into the core per edit, timed for the speed spec.
