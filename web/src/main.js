@@ -81,11 +81,13 @@ function nudged(value, k) {
 // then in optimised code: a 7-matrix call took 2.2–2.4 ms for its first 60 calls and 1.25 ms
 // after (Node 20, this machine), so a student's first edits were the slow ones.
 const WARM_UP_CALLS = 60;
+/** Whether the second module has computed an edit (the warm-up stops then). */
+let edited = false;
 
 /** The second module's first calls are its slowest (V8 compiles each of its functions on first
  * use and optimises them only once they have run for a while; the exact-value tables are built
  * on the first): made when it arrives, in idle time and a few at a time, with the last request of
- * the panel shown and its numbers nudged (the answers dropped), so that the student's next
+ * the panel shown, its numbers nudged a little more each time (the answers dropped), so that the student's next
  * keystrokes, which it computes, meet optimised code. An edit ends it: the edits warm it too. */
 function warmUp(m) {
   const idle = window.requestIdleCallback || ((f) => setTimeout(() => {
@@ -99,7 +101,7 @@ function warmUp(m) {
     if (!last || edited) return;
     do {
       try {
-        const request = made === 0 ? last.request : nudged(last.request, made);
+        const request = nudged(last.request, made);
         if (last.half === 'transform') m.compute(request);
         else if (last.half === 'rotation') m.computeRotation(request);
         else return;
@@ -113,9 +115,6 @@ function warmUp(m) {
   };
   idle(slice);
 }
-/** Whether the second module has computed an edit (the warm-up stops then). */
-let edited = false;
-
 // The first load (first-load.js): the lean build of the half of the core that the first panel
 // computes (web/pkg-transform: compute, the transformation panels; web/pkg-rotation:
 // computeRotation, convert and algebra; both parsePaste), or the second module itself for a

@@ -354,10 +354,11 @@ fn search(x: f64) -> Option<Exact> {
                 // q·10⁻¹²·(√(a + b√m) + q·x) ≤ 4·10⁻¹²·10 of (q·x)² (q ≤ 4, and a ≤ 16, |b| ≤ 4
                 // keep the root below 5): near_a is then within 10⁻⁹ of the integer a, so any
                 // other b is passed over without the root.
-                if (near_a - near_a.round_ties_even()).abs() > 1e-9 {
+                let nearest = near_a.round_ties_even();
+                if (near_a - nearest).abs() > 1e-9 {
                     continue;
                 }
-                let a = near_a.round() as i64;
+                let a = nearest as i64;
                 let inner = a as f64 + b as f64 * rm;
                 // Standard angles give a ≤ 8 (cos 7.5° = √(8 + … )); a bound keeps huge values
                 // from getting forms like √(14797732863395 + √5)/4, which are no simpler.
