@@ -189,3 +189,69 @@ test_everywhere! {
         assert_eq!(v.kind, xform3d::checker::Kind::Correct, "{}", v.message);
     }
 }
+
+/// A literal of the decimal grammar: up to 25 digits around an optional point, an optional
+/// exponent from −345 to +325 (subnormals, the smallest and largest f64, overflow).
+fn literal(r: &mut xform3d::rotations::random::SplitMix64) -> String {
+    let mut s = String::new();
+    let pick = |r: &mut xform3d::rotations::random::SplitMix64, n: u64| (r.next_u64() % n) as usize;
+    s.push_str(["", "-", "+"][pick(r, 3)]);
+    let digits = 1 + pick(r, 25);
+    let point = pick(r, digits as u64 + 2);
+    for k in 0..digits {
+        if k == point {
+            s.push('.');
+        }
+        // Runs of 0 and 9 make the halfway and carry cases of the rounding.
+        s.push(b"0123456789000999"[pick(r, 16)] as char);
+    }
+    if pick(r, 3) > 0 {
+        s.push(['e', 'E'][pick(r, 2)]);
+        s.push_str(["", "-", "+"][pick(r, 3)]);
+        s.push_str(&(pick(r, 671) as i64 - 345).unsigned_abs().to_string());
+    }
+    s
+}
+
+test_everywhere! {
+    /// `input::decimal`, the one place where text becomes a float, reads exactly the texts Rust's
+    /// reader reads (words aside) and gives the same f64, bit for bit: in the wasm build it is the
+    /// engine's parseFloat, so this compares the engine (Node's, then Chromium's) with Rust.
+    fn decimal_literals_read_as_rust_reads_them() {
+        use xform3d::text::input::decimal;
+        let same = |s: &str| {
+            let ours = decimal(s).map(f64::to_bits);
+            let rust = s.parse::<f64>().ok().map(f64::to_bits);
+            assert_eq!(ours, rust, "“{s}”: decimal {:?}, Rust's reader {:?}", decimal(s), s.parse::<f64>().ok());
+        };
+        // Halfway and near-halfway cases, the ends of the range, the sign of zero.
+        for s in [
+            "0", "-0", "+0", "0.0", "-0.0", ".5", "5.", "-.5", "+5.", "1e0", "1E+0", "1e-0",
+            "0.1", "0.3", "1e23", "9007199254740993", "9007199254740992.5", "9007199254740993.0000000000001",
+            "2.2250738585072011e-308", "2.2250738585072014e-308", "4.9406564584124654e-324",
+            "2.4703282292062327e-324", "2.4703282292062328e-324", "1e-400", "-1e-400",
+            "1.7976931348623157e308", "1.7976931348623158e308", "1.7976931348623159e308", "1e999",
+            "8.98846567431158e307", "123456789012345678901234567890", "0.000000000000000000000000000001",
+            "7.038531e-26", "2.02402e-300", "3.14159265358979323846264338327950288",
+        ] {
+            same(s);
+        }
+        // Not literals: neither reader accepts them, or only Rust's does (its words).
+        for s in ["", ".", "+", "-", "e5", ".e5", "1e", "1e+", "1.2.3", "1e5.5", "--1", "1 ", " 1", "0x10", "1_0"] {
+            same(s);
+        }
+        for s in ["inf", "NaN", "infinity", "-inf"] {
+            assert_eq!(decimal(s), None, "{s}");
+        }
+        let mut r = xform3d::rotations::random::SplitMix64(0x5eed_dec1);
+        for _ in 0..100_000 {
+            same(&literal(&mut r));
+        }
+        // Any text of the literal's characters: the two grammars agree.
+        for _ in 0..100_000 {
+            let n = 1 + (r.next_u64() % 8) as usize;
+            let s: String = (0..n).map(|_| b"0123456789.eE+-"[(r.next_u64() % 15) as usize] as char).collect();
+            same(&s);
+        }
+    }
+}

@@ -154,7 +154,7 @@ impl<'a> Lexer<'a> {
                 }
                 let end_byte = chars.get(i).map_or(src.len(), |(b, _)| *b);
                 let text = src[chars[start].0..end_byte].replace('−', "-");
-                let v: f64 = text.parse().map_err(|_| ExprError {
+                let v = crate::text::input::decimal(&text).ok_or_else(|| ExprError {
                     message: crate::say!(
                         "“{0}” is not a number",
                         text.chars().take(24).collect::<String>()

@@ -176,6 +176,49 @@ fn store(field: &str, read: Read) {
     });
 }
 
+/// The nearest `f64` to a decimal literal, `[+-]? (d+ (. d*)? | . d+) ([eE] [+-]? d+)?` (the
+/// grammar of Rust's own reader, without its words `inf` and `NaN`), or `None` for any other text.
+/// The one place where text becomes a float: the expression reader's literals and the JSON
+/// reader's numbers. In the wasm build the engine reads it (`parseFloat`, correctly rounded, as
+/// Rust's reader is: crate/tests/expression.rs compares the two on 200,000 literals), so the
+/// module carries no float-reading code of its own, nor that code's 10 KB table of powers of
+/// five; natively, Rust's reader.
+pub fn decimal(text: &str) -> Option<f64> {
+    let b = text.as_bytes();
+    let digits = |i: &mut usize| {
+        let from = *i;
+        while b.get(*i).is_some_and(u8::is_ascii_digit) {
+            *i += 1;
+        }
+        *i - from
+    };
+    let mut i = usize::from(matches!(b.first(), Some(b'+' | b'-')));
+    let mut mantissa = digits(&mut i);
+    if b.get(i) == Some(&b'.') {
+        i += 1;
+        mantissa += digits(&mut i);
+    }
+    if mantissa == 0 {
+        return None;
+    }
+    if matches!(b.get(i), Some(b'e' | b'E')) {
+        i += 1;
+        if matches!(b.get(i), Some(b'+' | b'-')) {
+            i += 1;
+        }
+        if digits(&mut i) == 0 {
+            return None;
+        }
+    }
+    if i != b.len() {
+        return None;
+    }
+    #[cfg(target_arch = "wasm32")]
+    return Some(js_sys::parse_float(text));
+    #[cfg(not(target_arch = "wasm32"))]
+    text.parse().ok()
+}
+
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
 /// The text may be an expression (see [`crate::text::expression`]): `2cos(30)`, `pi/6`, `sqrt(3)/2`;
 /// its trigonometric functions read angles in `unit`, as a calculator in that mode does.

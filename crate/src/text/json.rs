@@ -205,9 +205,9 @@ impl Parser<'_> {
         {
             self.at += 1;
         }
-        // Rust's own reader: correctly rounded, as the engine's.
-        match self.text[start..self.at].parse::<f64>() {
-            Ok(x) if x.is_finite() => Ok(Json::Number(x)),
+        // Correctly rounded, as the engine's JSON.parse.
+        match crate::text::input::decimal(&self.text[start..self.at]) {
+            Some(x) if x.is_finite() => Ok(Json::Number(x)),
             _ => {
                 self.at = start;
                 self.fail("expected a number")
