@@ -117,3 +117,28 @@ for (const hidden of [true, false]) {
     }
   });
 }
+
+// The check for a system math font is on the way to the first result (6–65 ms here), so its
+// answer is kept for a week (main.js hasSystemMathFont): a later visit reads it, a week-old one
+// is checked again. Planted answers that contradict this machine show which one the page used.
+test('the system math font check is kept for a week: a later visit reads it, an older answer is checked again', async ({ page }) => {
+  await page.goto('./#arbitrary_axis');
+  await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+  const system = (await systemMathFonts(page)).length > 0;
+  const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem('xform3d.mathFont')));
+  const first = await kept();
+  expect(first.found).toBe(system);
+  expect(first.ua).toBe(await page.evaluate(() => navigator.userAgent));
+  const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2')).length);
+  for (const [age, used] of [[3600e3, true], [8 * 24 * 3600e3, false]]) {
+    const planted = { found: !system, at: Date.now() - age, ua: first.ua };
+    await page.evaluate((p) => localStorage.setItem('xform3d.mathFont', JSON.stringify(p)), planted);
+    await page.reload();
+    await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+    // An hour old: read as it is (not rewritten). Eight days old: checked again, the truth kept.
+    expect(await kept()).toEqual(used ? planted : { ...planted, found: system, at: expect.any(Number) });
+    if (!used) expect((await kept()).at).toBeGreaterThan(planted.at);
+    // Where this machine has a math font, the planted "none" made the page fetch its own.
+    if (system) expect(await fetched()).toBe(used ? 1 : 0);
+  }
+});

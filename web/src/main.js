@@ -835,6 +835,32 @@ function systemMathFont() {
   }
 }
 
+// systemMathFont's answer, kept in localStorage for a week with the browser it was found in: the
+// check is on the way to the first result and costs 6–27 ms where a math font is installed and
+// 11–65 ms where none is (fresh contexts, this 2-core machine), so a later visit reads it instead.
+// An answer gone stale costs little: a font installed since then is not used until the next
+// check (the page's own is fetched instead), and one removed since then is replaced by the page's
+// own when the stack reaches it.
+const MATH_FONT_KEY = 'xform3d.mathFont';
+const MATH_FONT_KEPT_MS = 7 * 24 * 3600 * 1000;
+
+function hasSystemMathFont() {
+  try {
+    const kept = JSON.parse(localStorage.getItem(MATH_FONT_KEY) || 'null');
+    const age = kept ? Date.now() - kept.at : NaN;
+    if (kept && kept.ua === navigator.userAgent && typeof kept.found === 'boolean' && age >= 0 && age < MATH_FONT_KEPT_MS) return kept.found;
+  } catch {
+    // Storage disabled or a damaged entry: checked again.
+  }
+  const found = systemMathFont();
+  try {
+    localStorage.setItem(MATH_FONT_KEY, JSON.stringify({ found, at: Date.now(), ua: navigator.userAgent }));
+  } catch {
+    // Storage disabled: checked at every visit.
+  }
+  return found;
+}
+
 async function start() {
   const status = document.getElementById('status');
   // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
@@ -849,7 +875,7 @@ async function start() {
   // load it leaves the font stack.
   // The first result waits for it (bounded), so that its formulas are not drawn in the fallback
   // font and then redrawn when it arrives.
-  const mathFont = systemMathFont()
+  const mathFont = hasSystemMathFont()
     ? Promise.resolve()
     : document.fonts.load('16px "XForm Latin Modern Math"', '[∑]').catch(() => {});
   // The language: a permalink's, else the one chosen before, else the browser's (Korean's
