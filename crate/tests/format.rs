@@ -84,3 +84,52 @@ test_everywhere! {
         assert!(!all.contains("}^{\\circ }^") && !all.contains("10^{-7}^"), "{all}");
     }
 }
+
+test_everywhere! {
+    /// `format::fixed`, the formatter's own rounding, writes exactly what Rust's `{:.*}` writes
+    /// (with the zeros trimmed): ties to even on the exact binary value, at every precision, for
+    /// ties built exactly, values one or two ulps from a tie, random bit patterns, subnormals and
+    /// the ends of its range. Under wasm-pack this checks the wasm build's integer arithmetic too.
+    fn fixed_rounds_as_rust_formats() {
+        use xform3d::text::format::fixed;
+        let rust = |x: f64, p: u32| {
+            let f = format!("{:.*}", p as usize, x);
+            let t = if f.contains('.') { f.trim_end_matches('0').trim_end_matches('.') } else { &f };
+            if t == "-0" { "0".to_string() } else { t.to_string() }
+        };
+        let mut checked = 0u32;
+        let mut same = |x: f64, p: u32| {
+            assert_eq!(fixed(x, p), rust(x, p), "x = {x:?} ({:#x}), precision {p}", x.to_bits());
+            checked += 1;
+        };
+        let mut r = xform3d::rotations::random::SplitMix64(0xf1ed_f1ed);
+        for p in 1..=15u32 {
+            for x in [
+                0.0, -0.0, 5e-324, -5e-324, 2.2250738585072014e-308, 1e-300, 0.5, 1.5, 2.5, -2.5,
+                0.125, 0.375, -0.125, 9.9999995, 0.9999999999999999, 999999999999999.9,
+                -999999999999999.9, 999999999999999.5, 1e15 - 0.125, 4503599627370495.5 / 8.0,
+            ] {
+                same(x, p);
+            }
+            for _ in 0..4000 {
+                // An exact tie at this precision: n + odd/2^(p+1) (its p+1-th decimal is the
+                // last, a 5), with n small enough that the sum is exact.
+                let n = (r.next_u64() % (1 << (51 - p.min(50)))) as f64;
+                let odd = (r.next_u64() % (1 << p) * 2 + 1) as f64;
+                let tie = n + odd / (1u64 << (p + 1)) as f64;
+                same(tie, p);
+                same(-tie, p);
+                // A decimal tie as the nearest f64 (rarely exact) and its neighbours.
+                let near = ((r.next_u64() % 2_000_000_000) as f64 + 0.5) / 10f64.powi(p as i32);
+                for d in [-2i64, -1, 0, 1, 2] {
+                    same(f64::from_bits((near.to_bits() as i64 + d) as u64), p);
+                }
+                // Any f64 below 1e15 in size: random bits with an exponent from 2^-1074 to 2^49.
+                let bits = r.next_u64();
+                let x = f64::from_bits(bits & !(0x7ff << 52) | ((bits >> 52) % 1073) << 52);
+                same(x, p);
+            }
+        }
+        assert!(checked > 400_000, "{checked}");
+    }
+}

@@ -174,6 +174,7 @@ for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rot
     // idle for a moment after the first result.
     await page.locator('body[data-extra="ready"][data-warm="true"]').waitFor();
     const paint = [];
+    const frames = [];
     const compute = [];
     for (let k = 0; k < 60; k++) {
       const r = await page.evaluate(([k, floor]) => new Promise((resolve) => {
@@ -186,16 +187,22 @@ for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rot
         let changed = false;
         let painted = NaN;
         let quiet = 0;
+        // Frames begun since the edit, and how many had begun when the last change was painted
+        // (1: the edit was painted in the first frame after it).
+        let frames = 0;
+        let framesToPaint = NaN;
         const obs = new MutationObserver(() => { changed = true; });
         const frame = () => requestAnimationFrame(() => setTimeout(() => {
+          frames += 1;
           if (changed) {
             changed = false;
             quiet = 0;
             painted = performance.now();
+            framesToPaint = frames;
           } else if (!Number.isNaN(painted) && ++quiet >= 2) {
             obs.disconnect();
             const m = performance.getEntriesByName('xform3d:compute');
-            resolve({ ms: painted - t0, compute: m.length > before ? m[m.length - 1].duration : NaN });
+            resolve({ ms: painted - t0, frames: framesToPaint, compute: m.length > before ? m[m.length - 1].duration : NaN });
             return;
           }
           frame();
@@ -211,16 +218,24 @@ for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rot
         input.dispatchEvent(new Event('input', { bubbles: true }));
       }), [k, floor]);
       paint.push(r.ms);
+      frames.push(r.frames);
       compute.push(r.compute);
     }
     const f = (xs, q) => quantile(xs, q).toFixed(2);
+    // The measurement starts just after a frame (each edit is made from the task after the last
+    // one's frame), so an edit whose work fits in one frame is painted one frame later: at 60 Hz
+    // ~16.7 ms, which no panel can beat. How many edits were painted in that first frame says
+    // whether the work fitted.
+    const first = `painted in the first frame after the edit in ${frames.filter((n) => n === 1).length} of ${frames.length}`;
     if (floor) {
-      console.log(`speed: floor of the measurement (one text node of the output changed, no call), 60 edits: median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms`);
+      console.log(`speed: floor of the measurement (one text node of the output changed, no call), 60 edits: median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms; ${first}`);
       expect(paint.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
+      expect(frames.every((n) => Number.isInteger(n) && n >= 1)).toBe(true);
       return;
     }
-    console.log(`speed: ${name} panel, 60 edits: keystroke → painted median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms; core call median ${f(compute, 0.5)} ms, p95 ${f(compute, 0.95)} ms`);
+    console.log(`speed: ${name} panel, 60 edits: keystroke → painted median ${f(paint, 0.5)} ms, p95 ${f(paint, 0.95)} ms, ${first}; core call median ${f(compute, 0.5)} ms, p95 ${f(compute, 0.95)} ms`);
     expect(paint.every((ms) => Number.isFinite(ms) && ms > 0)).toBe(true);
+    expect(frames.every((n) => Number.isInteger(n) && n >= 1)).toBe(true);
     expect(compute.every((ms) => Number.isFinite(ms))).toBe(true);
     // The last edit is what is shown, not a stale result.
     await expect(page.locator('section.panel:not([hidden]) [data-testid="output"]')).not.toHaveClass(/stale/);

@@ -482,7 +482,10 @@ impl Node {
 
     /// A run of nodes (a piece of [`Node::pieces`]) as one MathML Core formula.
     pub fn mathml_of(items: &[Node], display: bool) -> String {
-        let mut out = String::from(if display {
+        // Most pieces are a few hundred bytes to 2 KB (a 4×4 matrix of exact forms): room for
+        // them from the start instead of five or six doublings.
+        let mut out = String::with_capacity(1024);
+        out.push_str(if display {
             "<math xmlns='http://www.w3.org/1998/Math/MathML' display='block'>"
         } else {
             "<math xmlns='http://www.w3.org/1998/Math/MathML'>"

@@ -44,15 +44,15 @@ pub fn number(x: f64, precision: u32) -> String {
     let precision = precision.clamp(1, MAX_PRECISION);
     let nearest = x.round();
     if (x - nearest).abs() <= INTEGER_TOLERANCE && nearest.abs() < 1e15 {
-        // `+ 0.0` turns −0 into +0.
-        return format!("{}", nearest + 0.0);
+        // An integer below 1e15 is exact as an i64 (and shown as Rust shows the f64); `+ 0.0`
+        // turns −0 into +0.
+        return ((nearest + 0.0) as i64).to_string();
     }
     if x.abs() >= 1e15 {
         return scientific(x, precision);
     }
-    let fixed = format!("{:.*}", precision as usize, x);
-    let trimmed = trim_zeros(&fixed);
-    if trimmed == "0" || trimmed == "-0" {
+    let trimmed = fixed(x, precision);
+    if trimmed == "0" {
         // Not noise (rule 1 did not apply) but below the chosen precision: as many digits as
         // lie above the absolute noise (rule 3).
         let exponent = x.abs().log10().floor();
@@ -80,6 +80,77 @@ fn scientific(x: f64, decimals: u32) -> String {
         Some((mantissa, exponent)) => format!("{}e{}", trim_zeros(mantissa), exponent),
         None => s,
     }
+}
+
+/// `x` rounded to `precision` digits after the decimal point, with its trailing zeros (and a
+/// point left bare) dropped and no sign on a zero: exactly `trim_zeros(&format!("{:.*}", precision,
+/// x))` (tested bit for bit against it, crate/tests/format.rs), without the formatting machinery,
+/// for the formatter's common case (|x| < 1e15, precision ≤ 15; anything else goes through
+/// Rust's formatting). x = m·2^e exactly, so x·10^precision = m·10^precision·2^e, and
+/// m·10^precision < 2^53·2^50 is exact in 128 bits: the integer nearest to it, ties to even (as
+/// Rust rounds), is found exactly, with no floating-point step.
+pub fn fixed(x: f64, precision: u32) -> String {
+    if !(x.abs() < 1e15) || precision > MAX_PRECISION {
+        return trim_zeros(&format!("{:.*}", precision as usize, x));
+    }
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    let fraction = bits & ((1 << 52) - 1);
+    let (m, e) = if biased == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | 1 << 52, biased - 1075)
+    };
+    let scale = 10u64.pow(precision);
+    let scaled = m as u128 * scale as u128;
+    let rounded = if e >= 0 {
+        // |x| < 1e15 is then an integer m·2^e < 2^50: the product stays below 2^100.
+        scaled << e
+    } else if e <= -128 {
+        // Below 2^103·2^-128: less than half a unit of the last digit.
+        0
+    } else {
+        let shift = (-e) as u32;
+        let whole = scaled >> shift;
+        let rest = scaled & ((1u128 << shift) - 1);
+        let half = 1u128 << (shift - 1);
+        if rest > half || (rest == half && whole & 1 == 1) {
+            whole + 1
+        } else {
+            whole
+        }
+    };
+    // Below 1e15·10^15 + 1: the two parts fit u64.
+    let integer = (rounded / scale as u128) as u64;
+    let mut decimals = (rounded % scale as u128) as u64;
+    let mut digits = precision;
+    while digits > 0 && decimals % 10 == 0 {
+        decimals /= 10;
+        digits -= 1;
+    }
+    let mut out = String::with_capacity(24);
+    if x.is_sign_negative() && rounded != 0 {
+        out.push('-');
+    }
+    push_digits(&mut out, integer, 1);
+    if digits > 0 {
+        out.push('.');
+        push_digits(&mut out, decimals, digits);
+    }
+    out
+}
+
+/// `n` in decimal, with leading zeros up to `width` digits.
+fn push_digits(out: &mut String, mut n: u64, width: u32) {
+    let mut buffer = [b'0'; 20];
+    let mut at = buffer.len();
+    while n > 0 || buffer.len() - at < width as usize {
+        at -= 1;
+        buffer[at] = b'0' + (n % 10) as u8;
+        n /= 10;
+    }
+    // ASCII digits only.
+    out.extend(buffer[at..].iter().map(|&b| b as char));
 }
 
 fn trim_zeros(s: &str) -> String {
