@@ -306,7 +306,10 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
                 d["steps"].as_array().unwrap().iter().all(|s| {
                     s["title"]["id"].is_string()
                         && s["explanation"]["id"].is_string()
-                        && s["values"].is_array()
+                        // Only the values the page reads, by their keys (steps/mod.rs).
+                        && s["values"].as_array().is_some_and(|values| {
+                            values.iter().all(|v| v["key"].as_str().is_some_and(|k| !k.is_empty()))
+                        })
                         && s["mathml"].as_array().is_some_and(|formulas| {
                             formulas.iter().all(|lines| {
                                 lines.as_array().unwrap().iter().all(|line| {
@@ -320,6 +323,21 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
                 }),
                 "{what}: a step not in the page's shape"
             );
+            // The keys the page looks for (panel.js): the 3D view's axis and the snippet's angles.
+            let keys: Vec<&str> = d["steps"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|s| s["values"].as_array().unwrap())
+                .filter_map(|v| v["key"].as_str())
+                .collect();
+            let needed: &[&str] = match d["operation"].as_str().unwrap() {
+                "arbitrary_axis" => &["axis", "p0"],
+                "rodrigues" => &["axis"],
+                "euler" => &["angles"],
+                _ => &[],
+            };
+            assert!(needed.iter().all(|k| keys.contains(k)), "{what}: {keys:?}");
             let results = d["results"].as_array().unwrap();
             assert!(!results.is_empty(), "{what}");
             for r in results {

@@ -30,13 +30,17 @@ function editorFor(spec, onChange) {
   return new OperationEditor({ form, base: spec.id, onChange });
 }
 
+/** The numbers of the step value with this stable key (the page's answer carries only the
+ * step values with a key, crate/src/steps/mod.rs), never found by its (display-only) label. */
+function stepValue(d, key) {
+  for (const s of d.steps) for (const n of s.values) if (n.key === key) return n.value.values;
+  return undefined;
+}
+
 /** What the 3D view shows for a transformation's derivation: values found by the core's stable
- * keys, never by their (display-only) labels. */
+ * keys. */
 function viewData(d) {
-  const value = (key) => {
-    for (const s of d.steps) for (const n of s.values) if (n.key === key) return n.value.values;
-    return undefined;
-  };
+  const value = (key) => stepValue(d, key);
   const rows = d.results[0].value.rows;
   const points = d.results.filter((r) => (r.key || '').startsWith('point.')).map((r) => r.value.values.slice(0, 3));
   const p0 = value('p0');
@@ -47,8 +51,9 @@ function viewData(d) {
 
 /** What the "reproduce in code" box asks the core for, if the result is a rotation. */
 function snippetRequest(d, operation) {
-  if (operation.op === 'euler' && d.steps[0] && d.steps[0].values[0]) {
-    const degrees = d.steps[0].values[0].value.values.map((r) => (r * 180) / Math.PI);
+  const angles = operation.op === 'euler' ? stepValue(d, 'angles') : undefined;
+  if (angles) {
+    const degrees = angles.map((r) => (r * 180) / Math.PI);
     return { euler: { sequence: operation.sequence, degrees } };
   }
   if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
