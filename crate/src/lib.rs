@@ -41,9 +41,9 @@ pub mod bindings;
 pub use text::input::FieldError;
 
 // The allocator of the wasm builds: talc instead of the standard library's dlmalloc. Measured
-// 2026-12-24: each first-load half 2.3–3.0 KB gzip smaller, the 7-matrix call ~3 % faster
-// (interleaved A/B in Node; the core call allocates and frees a few thousand small blocks). The
-// page's wasm is single-threaded (no atomics), which talc's cell requires.
+// 2026-12-24: each first-load half 2.8–3.0 KB gzip smaller, the 7-matrix call ~3 % faster
+// (interleaved A/B in Node; allocation was 13 % of the call's profile with dlmalloc). The page's
+// wasm is single-threaded (no atomics), which talc's cell requires.
 #[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
 #[global_allocator]
 static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
