@@ -104,7 +104,8 @@ pub fn fixed(x: f64, precision: u32) -> String {
     let scale = 10u64.pow(precision);
     let scaled = m as u128 * scale as u128;
     let rounded = if e >= 0 {
-        // |x| < 1e15 is then an integer m·2^e < 2^50: the product stays below 2^100.
+        // Never below 1e15 (a normal x with e ≥ 0 is at least 2^52), kept so that the function
+        // is total: an integer, with nothing to round.
         scaled << e
     } else if e <= -128 {
         // Below 2^103·2^-128: less than half a unit of the last digit.
