@@ -323,7 +323,8 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
                 }),
                 "{what}: a step not in the page's shape"
             );
-            // The keys the page looks for (panel.js): the 3D view's axis and the snippet's angles.
+            // The keys the page looks for (panel.js): the 3D view's axis, P0 and pivot, and the
+            // snippet's angles.
             let keys: Vec<&str> = d["steps"]
                 .as_array()
                 .unwrap()
@@ -334,6 +335,7 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
             let needed: &[&str] = match d["operation"].as_str().unwrap() {
                 "arbitrary_axis" => &["axis", "p0"],
                 "rodrigues" => &["axis"],
+                "pivot" => &["pivot"],
                 "euler" => &["angles"],
                 _ => &[],
             };

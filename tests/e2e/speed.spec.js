@@ -189,16 +189,16 @@ for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rot
         let quiet = 0;
         // Frames begun since the edit, and how many had begun when the last change was painted
         // (1: the edit was painted in the first frame after it).
-        let frames = 0;
+        let begun = 0;
         let framesToPaint = NaN;
         const obs = new MutationObserver(() => { changed = true; });
         const frame = () => requestAnimationFrame(() => setTimeout(() => {
-          frames += 1;
+          begun += 1;
           if (changed) {
             changed = false;
             quiet = 0;
             painted = performance.now();
-            framesToPaint = frames;
+            framesToPaint = begun;
           } else if (!Number.isNaN(painted) && ++quiet >= 2) {
             obs.disconnect();
             const m = performance.getEntriesByName('xform3d:compute');

@@ -40,13 +40,12 @@ function stepValue(d, key) {
 /** What the 3D view shows for a transformation's derivation: values found by the core's stable
  * keys. */
 function viewData(d) {
-  const value = (key) => stepValue(d, key);
   const rows = d.results[0].value.rows;
   const points = d.results.filter((r) => (r.key || '').startsWith('point.')).map((r) => r.value.values.slice(0, 3));
-  const p0 = value('p0');
-  const u = value('axis');
+  const p0 = stepValue(d, 'p0');
+  const u = stepValue(d, 'axis');
   const line = p0 && u ? [p0, p0.map((c, i) => c + u[i])] : undefined;
-  return { rows, points, line, pivot: value('pivot') };
+  return { rows, points, line, pivot: stepValue(d, 'pivot') };
 }
 
 /** What the "reproduce in code" box asks the core for, if the result is a rotation. */
