@@ -3,7 +3,7 @@ import { viteSingleFile } from 'vite-plugin-singlefile';
 import { readFileSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import { messageKey } from './src/i18n/key.js';
-import { firstLoad } from './src/first-load.js';
+import { firstLoad, leanBuilds } from './src/first-load.js';
 import { ANSWERED, answerPath } from './src/first-answer.js';
 
 // The page is plain static files: `vite build` writes them to dist/, which any static server can
@@ -21,7 +21,7 @@ import { ANSWERED, answerPath } from './src/first-answer.js';
 // no math font of its own (main.js, systemMathFont).
 function preloadFirstLoad() {
   const schema = JSON.parse(readFileSync(new URL('./src/schema.json', import.meta.url), 'utf8'));
-  const DIRS = { transform: 'pkg-transform', rotation: 'pkg-rotation', full: 'pkg' };
+  const DIRS = { ...Object.fromEntries(leanBuilds(schema.panels).map((b) => [b, `pkg-lean/${b}`])), full: 'pkg' };
   return {
     name: 'xform3d-preload-first-load',
     apply: 'build',
@@ -36,10 +36,12 @@ function preloadFirstLoad() {
           if (!wasm) throw new Error(`preloadFirstLoad: no chunk with its wasm for web/${dir}`);
           files[which] = [`./${glue.fileName}`, `./${wasm}`];
         }
-        // Panel id → build, for the panels whose build is not that of the page's first panel
-        // (''), which is shown for an empty or unknown hash.
-        const fallback = firstLoad(schema.panels[0]);
-        const by = { '': fallback, ...Object.fromEntries(schema.panels.map((p) => [p.id, firstLoad(p)]).filter(([, b]) => b !== fallback)) };
+        // Panel id → build, for the panels whose build is not named by their id (the composites'
+        // 'transform', the second module's panels' 'full'), and '' → the build of the page's first
+        // panel, which is shown for an empty or unknown hash. A visit the service worker serves
+        // starts with the second module: the worker caches that one, not the lean builds
+        // (scripts/make-sw.mjs), so its bytes are on the machine already.
+        const by = { '': firstLoad(schema.panels[0]), ...Object.fromEntries(schema.panels.map((p) => [p.id, firstLoad(p)]).filter(([id, b]) => b !== id)) };
         // The wasm is fetched and compiled from here (WebAssembly.compileStreaming: V8 decodes it
         // off the main thread as it arrives), while the page's script is fetched and run; main.js
         // instantiates that module (loadFirst), or, if it failed, fetches the wasm itself.
@@ -48,7 +50,7 @@ function preloadFirstLoad() {
         // (Read here as it arrives, it made the page draw its result before the shell's first
         // frame, which then came later: 10–30 ms later first results, measured.)
         const h = 'location.hash.slice(1)';
-        const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},a=${JSON.stringify(ANSWERED)},p=${h}||${JSON.stringify(schema.panels[0].id)},k=b[${h}.split('?')[0]]||b[''],[g,w]=f[k],x=self.xform3dFirst={build:k},e=document.createElement('link');if(a.includes(p)){x.panel=p;x.answer=fetch('${answerPath("'+p+'")}');x.answer.catch(()=>{})}e.rel='modulepreload';e.href=g;document.head.append(e);if(self.WebAssembly&&WebAssembly.compileStreaming){x.module=WebAssembly.compileStreaming(fetch(w));x.module.catch(()=>{})}}`;
+        const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},a=${JSON.stringify(ANSWERED)},p=${h}||${JSON.stringify(schema.panels[0].id)},i=${h}.split('?')[0],k=navigator.serviceWorker&&navigator.serviceWorker.controller?'full':Object.hasOwn(b,i)?b[i]:Object.hasOwn(f,i)?i:b[''],[g,w]=f[k],x=self.xform3dFirst={build:k},e=document.createElement('link');if(a.includes(p)){x.panel=p;x.answer=fetch('${answerPath("'+p+'")}');x.answer.catch(()=>{})}e.rel='modulepreload';e.href=g;document.head.append(e);if(self.WebAssembly&&WebAssembly.compileStreaming){x.module=WebAssembly.compileStreaming(fetch(w));x.module.catch(()=>{})}}`;
         const hash = createHash('sha256').update(code, 'utf8').digest('base64');
         const csp = /(<meta\s+http-equiv="Content-Security-Policy"\s+content="[^"]*script-src 'self')([^"]*"\s*\/?>)/;
         if (!csp.test(html)) throw new Error('preloadFirstLoad: the CSP meta tag was not found');

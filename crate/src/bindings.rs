@@ -2,14 +2,15 @@
 //! core's types, nothing else. Every export returns a `Result`, so bad input reaches the page as a
 //! `{ field, message }` object and never as a panic.
 //!
-//! Three builds: with the default feature `extra`, everything (the batch API, tests, and the
-//! page's second module); without it, the page's first load, one half of the core:
-//! `--no-default-features --features transform` exports `compute` and `parsePaste` (the
-//! transformation panels), `--features rotation` exports `computeRotation` and `parsePaste` (the
-//! convert and algebra panels). Link-time optimisation leaves out of each what its exports do not
-//! reach: the other half, the interpolation, the checker, the exporter, the copied derivation and
-//! the batch loops (and the mean and align operations, which the lean builds do not know: the page
-//! computes those panels in the second module).
+//! Three kinds of build: with the default feature `extra`, everything (the batch API, tests, and
+//! the page's second module); without it, the page's first load, built with one panel's
+//! operation only (`--no-default-features --features rotate` exports `compute` and knows the
+//! rotate operation alone; `--features convert` exports `computeRotation`), or with one half of
+//! the core (`--features transform`: `compute` with every operation, for the chain, the inverse
+//! and the decomposition). Link-time optimisation leaves out of each what its exports do not
+//! reach: the other operations, the interpolation, the checker, the paste reader, the exporter,
+//! the copied derivation and the batch loops (and the mean and align operations, which the lean
+//! builds do not know: the page computes those panels in the second module).
 
 use crate::text::json::{FromJson, ToJson};
 use wasm_bindgen::prelude::*;
@@ -43,7 +44,7 @@ fn respond<T: ToJson>(result: Result<T, FieldError>) -> Result<JsValue, JsValue>
 /// Computes one request of the transformation half: `{ operation: { op, ...fields } (op first), options?,
 /// points? }` (see `operation::Request`; angles in `options.angle_unit`, degrees by default).
 /// Returns the whole derivation, or throws `{ field, message }`.
-#[cfg(feature = "transform")]
+#[cfg(feature = "compute")]
 #[wasm_bindgen]
 pub fn compute(req: JsValue) -> Result<JsValue, JsValue> {
     respond(operation::compute(&request::<operation::Request>(req)?).map(Derivation::draw))
@@ -52,7 +53,7 @@ pub fn compute(req: JsValue) -> Result<JsValue, JsValue> {
 /// Computes one request of the quaternion half: `{ operation: { op: "convert" | "algebra", … },
 /// options? }` (see `operation::RotationRequest`). Returns the derivation, or throws
 /// `{ field, message }`.
-#[cfg(feature = "rotation")]
+#[cfg(feature = "compute-rotation")]
 #[wasm_bindgen(js_name = computeRotation)]
 pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
     respond(
@@ -357,6 +358,9 @@ pub fn practice(
 /// Reads a pasted matrix, vector or quaternion in any supported format, with angles in
 /// `angle_unit` ("deg" | "rad", as the options bar): returns `{ rows, format }`, or throws
 /// `{ field: "paste", message }`.
+/// In the second module only: the page fetches it on a first paste, if it has not come yet
+/// (the paste reader is 7.9 KB gzip of a lean build).
+#[cfg(feature = "extra")]
 #[wasm_bindgen(js_name = parsePaste)]
 pub fn parse_paste(text: &str, angle_unit: &str) -> Result<JsValue, JsValue> {
     let unit = if angle_unit == "rad" {

@@ -62,22 +62,46 @@ impl Operation {
 
     /// The operation read from its request (the one dispatch): every field parsed and checked,
     /// once.
+    #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
     pub fn parse<'a>(&'a self, s: &Settings) -> Result<Box<dyn Transformation + 'a>, FieldError> {
         Ok(match self {
+            #[cfg(feature = "translate")]
             Operation::Translate(r) => Box::new(translation::Translation::parse(r, s)?),
+            #[cfg(feature = "scale")]
             Operation::Scale(r) => Box::new(scale::Scale::parse(r, s)?),
+            #[cfg(feature = "shear")]
             Operation::Shear(r) => Box::new(shear::Shear::parse(r, s)?),
+            #[cfg(feature = "rotate")]
             Operation::Rotate(r) => Box::new(rotation::Rotation::parse(r, s)?),
+            #[cfg(feature = "euler")]
             Operation::Euler(r) => Box::new(euler::EulerRotation::parse(r, s)?),
+            #[cfg(feature = "pivot")]
             Operation::Pivot(r) => Box::new(pivot::Pivot::parse(r, s)?),
+            #[cfg(feature = "arbitrary_axis")]
             Operation::ArbitraryAxis(r) => Box::new(arbitrary_axis::ArbitraryAxis::parse(r, s)?),
+            #[cfg(feature = "rodrigues")]
             Operation::Rodrigues(r) => Box::new(rodrigues::Rodrigues::parse(r, s)?),
+            #[cfg(feature = "transform")]
             Operation::Matrix(r) => Box::new(chain::Matrix::parse(r, s)?),
+            #[cfg(feature = "transform")]
             Operation::Chain(r) => Box::new(chain::Chain::parse(r, s)?),
+            #[cfg(feature = "transform")]
             Operation::Inverse(r) => Box::new(inverse::Inverse::parse(r, s)?),
+            #[cfg(feature = "transform")]
             Operation::Decompose(r) => Box::new(decompose::Decompose::parse(r, s)?),
+            #[cfg(feature = "look_at")]
             Operation::LookAt(r) => Box::new(view::LookAt::parse(r, s)?),
+            #[cfg(feature = "projection")]
             Operation::Projection(r) => Box::new(view::Projection::parse(r, s)?),
+            // A lean build holds only its panel's operation (Cargo.toml); the page never sends
+            // it another (web/src/first-load.js).
+            #[cfg(not(feature = "transform"))]
+            _ => {
+                return Err(FieldError::new(
+                    "op",
+                    "This build of the calculator does not compute this operation.",
+                ))
+            }
         })
     }
 
@@ -91,6 +115,7 @@ impl Operation {
 /// `{ op: "name", ...fields }`: the tag picks the variant and its fields are read from the same
 /// object.
 impl FromJson for Operation {
+    #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
     fn from_json(v: &Json) -> Result<Self, String> {
         const VARIANTS: &[&str] = &[
             "translate",
@@ -111,19 +136,33 @@ impl FromJson for Operation {
         let op: String = v.object()?.get("op")?;
         let m = |e: String| at(&op, e);
         Ok(match op.as_str() {
+            #[cfg(feature = "translate")]
             "translate" => Operation::Translate(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "scale")]
             "scale" => Operation::Scale(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "shear")]
             "shear" => Operation::Shear(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "rotate")]
             "rotate" => Operation::Rotate(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "euler")]
             "euler" => Operation::Euler(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "pivot")]
             "pivot" => Operation::Pivot(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "arbitrary_axis")]
             "arbitrary_axis" => Operation::ArbitraryAxis(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "rodrigues")]
             "rodrigues" => Operation::Rodrigues(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "transform")]
             "matrix" => Operation::Matrix(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "transform")]
             "chain" => Operation::Chain(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "transform")]
             "inverse" => Operation::Inverse(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "transform")]
             "decompose" => Operation::Decompose(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "look_at")]
             "look_at" => Operation::LookAt(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "projection")]
             "projection" => Operation::Projection(FromJson::from_json(v).map_err(m)?),
             other => return Err(unknown_variant(other, VARIANTS)),
         })
@@ -132,6 +171,7 @@ impl FromJson for Operation {
 
 /// `{ op: "convert" | "algebra" | …, ...fields }`, read as [`Operation`] is.
 impl FromJson for RotationOperation {
+    #[cfg_attr(not(feature = "rotation"), allow(unused_variables, unreachable_code))]
     fn from_json(v: &Json) -> Result<Self, String> {
         #[cfg(feature = "extra")]
         const VARIANTS: &[&str] = &["convert", "algebra", "mean", "align"];
@@ -140,7 +180,9 @@ impl FromJson for RotationOperation {
         let op: String = v.object()?.get("op")?;
         let m = |e: String| at(&op, e);
         Ok(match op.as_str() {
+            #[cfg(feature = "convert")]
             "convert" => RotationOperation::Convert(FromJson::from_json(v).map_err(m)?),
+            #[cfg(feature = "algebra")]
             "algebra" => RotationOperation::Algebra(FromJson::from_json(v).map_err(m)?),
             #[cfg(feature = "extra")]
             "mean" => RotationOperation::Mean(FromJson::from_json(v).map_err(m)?),
@@ -312,6 +354,10 @@ fn rotation_conventions(b: &mut Builder, o: &Options) {
 ///
 /// # Errors
 /// The first bad field (`q.w`, `axis.x`, `rows`, `to_sequence`, …).
+#[cfg_attr(
+    not(feature = "rotation"),
+    allow(unused_variables, unused_mut, unreachable_code)
+)]
 pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError> {
     let s = req.options.settings();
     let mut b = req.options.builder(match &req.operation {
@@ -324,12 +370,22 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
     });
     input::start_readings();
     match &req.operation {
+        #[cfg(feature = "convert")]
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
+        #[cfg(feature = "algebra")]
         RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
         #[cfg(feature = "extra")]
         RotationOperation::Mean(r) => crate::rotations::mean::derive(r, &s, &mut b)?,
         #[cfg(feature = "extra")]
         RotationOperation::Align(r) => crate::rotations::align::derive(r, &s, &mut b)?,
+        // A lean build holds only its panel's operation (Cargo.toml).
+        #[cfg(not(feature = "rotation"))]
+        _ => {
+            return Err(FieldError::new(
+                "op",
+                "This build of the calculator does not compute this operation.",
+            ))
+        }
     }
     rotation_conventions(&mut b, &req.options);
     finite(b.finish()).map(|d| with_readings(d, &s))

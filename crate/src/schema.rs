@@ -763,6 +763,11 @@ pub struct Panel {
     pub points: bool,
     /// Computed by the second module (fetched on first use), not the first-load one.
     pub extra: bool,
+    /// The build of the core that a visit starting on this panel loads first (web/build,
+    /// web/src/first-load.js): the lean build of its operation alone (the Cargo feature of that
+    /// name), `transform` (every operation of the transformation half) for a panel whose editor
+    /// holds other operations, or `full`, the second module, for a panel only it computes.
+    pub first_load: &'static str,
 }
 
 const fn panel(id: &'static str, half: Half, group: &'static str, short: &'static str) -> Panel {
@@ -774,6 +779,20 @@ const fn panel(id: &'static str, half: Half, group: &'static str, short: &'stati
         short,
         points: matches!(half, Half::Transform),
         extra: matches!(half, Half::Interpolation),
+        first_load: if matches!(half, Half::Interpolation) {
+            "full"
+        } else {
+            id
+        },
+    }
+}
+
+/// A panel whose editor holds other operations of the transformation half (a chain's items, the
+/// operation inverted or decomposed): its first load is that whole half.
+const fn composite_panel(id: &'static str, group: &'static str, short: &'static str) -> Panel {
+    Panel {
+        first_load: "transform",
+        ..panel(id, Half::Transform, group, short)
     }
 }
 
@@ -786,6 +805,7 @@ const fn extra_panel(
 ) -> Panel {
     Panel {
         extra: true,
+        first_load: "full",
         ..panel(id, half, group, short)
     }
 }
@@ -805,9 +825,9 @@ pub const PANELS: &[Panel] = &[
         "Axis P1P2 (7 matrices)",
     ),
     panel("rodrigues", Half::Transform, "rotations", "Rodrigues"),
-    panel("chain", Half::Transform, "composing", "Chain"),
-    panel("inverse", Half::Transform, "composing", "Inverse"),
-    panel("decompose", Half::Transform, "composing", "Decompose"),
+    composite_panel("chain", "composing", "Chain"),
+    composite_panel("inverse", "composing", "Inverse"),
+    composite_panel("decompose", "composing", "Decompose"),
     panel("convert", Half::Rotation, "quaternions", "Convert"),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
     extra_panel("mean", Half::Rotation, "quaternions", "Mean"),

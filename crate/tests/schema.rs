@@ -252,3 +252,70 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
         Ok(())
     );
 }
+
+/// Each panel's first load is a build web/build makes: the lean build of the panel's own
+/// operation (a Cargo feature of that name, which turns on its half's export), the whole
+/// transformation half for a composite, or the second module for a panel only it computes.
+#[test]
+fn every_panel_first_loads_a_build_that_computes_it() {
+    let manifest = include_str!("../Cargo.toml");
+    let features: Vec<(&str, &str)> = manifest
+        .split("[features]")
+        .nth(1)
+        .expect("[features]")
+        .split("\n[")
+        .next()
+        .unwrap_or("")
+        .lines()
+        .filter_map(|l| l.split_once(" = "))
+        .collect();
+    let feature = |name: &str| features.iter().find(|(n, _)| *n == name).map(|(_, v)| *v);
+    let composites = ["chain", "inverse", "decompose"];
+    for p in SCHEMA.panels {
+        match p.first_load {
+            "full" => assert!(
+                p.extra,
+                "{}: only the second module's panels load it first",
+                p.id
+            ),
+            "transform" => assert!(composites.contains(&p.op), "{}", p.id),
+            own => {
+                assert_eq!(own, p.op, "{}: a lean build is its operation's", p.id);
+                assert!(!p.extra, "{}", p.id);
+                let export = match p.half {
+                    Half::Transform => "\"compute\"",
+                    Half::Rotation => "\"compute-rotation\"",
+                    Half::Interpolation => {
+                        panic!("{}: the interpolation is in the second module", p.id)
+                    }
+                };
+                let enables =
+                    feature(own).unwrap_or_else(|| panic!("{}: no Cargo feature {own}", p.id));
+                assert!(
+                    enables.contains(export),
+                    "{}: feature {own} = {enables}",
+                    p.id
+                );
+                let half = feature(if p.half == Half::Transform {
+                    "transform"
+                } else {
+                    "rotation"
+                })
+                .unwrap();
+                assert!(
+                    half.contains(&format!("\"{own}\"")),
+                    "{}: its half's feature lacks {own}",
+                    p.id
+                );
+            }
+        }
+    }
+    // Every lean build but the composites' is some panel's.
+    let lean: Vec<&str> = SCHEMA
+        .panels
+        .iter()
+        .map(|p| p.first_load)
+        .filter(|b| *b != "full")
+        .collect();
+    assert_eq!(lean.len(), 15);
+}

@@ -7,8 +7,7 @@ import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { PANELS } from '../../web/src/operations.js';
 import { ANSWERED, startingRequest } from '../../web/src/first-answer.js';
-import * as transformHalf from '../../web/pkg-transform/xform3d.js';
-import * as rotationHalf from '../../web/pkg-rotation/xform3d.js';
+import { firstLoad } from '../../web/src/first-load.js';
 
 const FIRST = new URL('../../web/dist/first/', import.meta.url);
 // No service worker: the page registers one when idle; these tests count what the page fetches.
@@ -36,11 +35,9 @@ async function drawn(page, panel) {
   return shown(page).getByTestId('output').evaluate((o) => o.innerHTML);
 }
 
-test('the build answers every panel that starts with one form, in the lean core of its half, for the request the page makes', () => {
+test('the build answers every panel that starts with one form, in the lean core it loads first, for the request the page makes', async () => {
   // Each file is the core's answer to the page's starting request: computed here again by the
   // same lean build, it is the same object.
-  transformHalf.initSync({ module: readFileSync(new URL('../../web/pkg-transform/xform3d_bg.wasm', import.meta.url)) });
-  rotationHalf.initSync({ module: readFileSync(new URL('../../web/pkg-rotation/xform3d_bg.wasm', import.meta.url)) });
   expect(ANSWERED).toEqual(expect.arrayContaining(['translate', 'rotate', 'arbitrary_axis', 'convert', 'algebra']));
   for (const spec of PANELS) {
     const request = startingRequest(spec);
@@ -52,7 +49,10 @@ test('the build answers every panel that starts with one form, in the lean core 
     }
     const file = JSON.parse(readFileSync(new URL(`${spec.id}.json`, FIRST), 'utf8'));
     expect(file.request).toBe(JSON.stringify(request));
-    const answer = spec.half === 'rotation' ? rotationHalf.computeRotation(request) : transformHalf.compute(request);
+    const dir = new URL(`../../web/pkg-lean/${firstLoad(spec)}/`, import.meta.url);
+    const lean = await import(new URL('xform3d.js', dir).href);
+    lean.initSync({ module: readFileSync(new URL('xform3d_bg.wasm', dir)) });
+    const answer = spec.half === 'rotation' ? lean.computeRotation(request) : lean.compute(request);
     expect(file.answer).toEqual(answer);
     expect(file.answer.results.length).toBeGreaterThan(0);
   }

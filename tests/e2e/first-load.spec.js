@@ -1,18 +1,18 @@
-// The first load is one half of the core (web/src/first-load.js): the lean build of the first
-// panel's half, preloaded by the HTML before any script runs, or the whole core for a panel only
-// it computes. The other half and everything else come in the second module, fetched when the
-// page is idle; if that fails, the panels that need it say so inline and the others work.
+// The first load is the core of the first panel only (web/src/first-load.js): the lean build of
+// its operation (of the transformation half for a composite), fetched by the HTML before any
+// script runs, or the whole core for a panel only it computes. The other panels and everything
+// else come in the second module, fetched when the page is idle; if that fails, each panel with
+// a lean build loads its own, and the others say so inline.
 import { test, expect } from '@playwright/test';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { createHash } from 'node:crypto';
-import * as transformHalf from '../../web/pkg-transform/xform3d.js';
-import * as rotationHalf from '../../web/pkg-rotation/xform3d.js';
 import * as whole from '../../web/pkg/xform3d.js';
 import { PANELS, EXAMPLES, COMPOSITES } from '../../web/src/operations.js';
+import { firstLoad, leanBuilds } from '../../web/src/first-load.js';
 
 const ASSETS = new URL('../../web/dist/assets/', import.meta.url);
 const WASM = readdirSync(ASSETS).filter((f) => f.endsWith('.wasm'));
-// The second module is the whole core: it holds both halves, so it is the largest of the three.
+// The second module is the whole core: it holds every lean build's code, so it is the largest.
 const FULL = WASM.reduce((a, b) => (statSync(new URL(a, ASSETS)).size >= statSync(new URL(b, ASSETS)).size ? a : b));
 
 // No service worker in these tests. The page registers one when it is idle (main.js, dist/sw.js),
@@ -44,9 +44,9 @@ async function firstWasm(page, panel) {
 }
 
 test('the first load fetches one wasm, the one the first panel needs, once, from the HTML\'s inline script', async ({ page, context }) => {
-  expect(WASM).toHaveLength(3);
+  expect(WASM).toHaveLength(leanBuilds(PANELS).length + 1);
   const seen = {};
-  for (const panel of ['arbitrary_axis', 'translate', 'convert', 'algebra', 'mean', 'interpolate']) {
+  for (const panel of ['arbitrary_axis', 'translate', 'chain', 'inverse', 'convert', 'algebra', 'mean', 'interpolate']) {
     const p = await context.newPage();
     const { before, asked } = await firstWasm(p, panel);
     expect(before, panel).toHaveLength(1);
@@ -59,20 +59,28 @@ test('the first load fetches one wasm, the one the first panel needs, once, from
     seen[panel] = before[0].file;
     await p.close();
   }
-  // A transformation panel and a quaternion panel each load their own half, not the whole core.
-  expect(seen.arbitrary_axis).toBe(seen.translate);
-  expect(seen.convert).toBe(seen.algebra);
-  expect(seen.arbitrary_axis).not.toBe(seen.convert);
-  expect(seen.arbitrary_axis).not.toBe(FULL);
-  expect(seen.convert).not.toBe(FULL);
+  // Each panel of one operation loads its own lean build, not the whole core; the composites
+  // share the transformation half's.
+  const own = ['arbitrary_axis', 'translate', 'chain', 'convert', 'algebra'].map((p) => seen[p]);
+  expect(new Set(own).size).toBe(own.length);
+  expect(own).not.toContain(FULL);
+  expect(seen.inverse).toBe(seen.chain);
+  // Each is the smallest that computes its panel: the one-operation builds are smaller than the
+  // half the composites need.
+  const size = (f) => statSync(new URL(f, ASSETS)).size;
+  expect(size(seen.translate)).toBeLessThan(size(seen.chain));
+  expect(size(seen.arbitrary_axis)).toBeLessThan(size(seen.chain));
   // The panels only the second module computes load it first.
   expect(seen.mean).toBe(FULL);
   expect(seen.interpolate).toBe(FULL);
 });
 
-test('after a first load of one half, the other half\'s panels compute (from the second module)', async ({ page }) => {
+test('after a first load of one panel\'s build, the other panels compute (from the second module)', async ({ page }) => {
   await page.goto('./#rotate');
   await expect(page.locator('section.panel:not([hidden]) [data-testid="result-main"]')).toBeVisible();
+  await page.goto('./#translate');
+  await expect(page.locator('section.panel:not([hidden]) [data-testid="result-main"]')).toBeVisible();
+  await expect(page.locator('section.panel:not([hidden]) [data-testid="output"]')).not.toHaveClass(/stale/);
   await page.goto('./#algebra');
   const panel = page.locator('section.panel:not([hidden])');
   await expect(panel.getByTestId('result-main')).toBeVisible();
@@ -81,7 +89,7 @@ test('after a first load of one half, the other half\'s panels compute (from the
   await expect(page.locator('section.panel:not([hidden]) [data-testid="result-main"]')).toBeVisible();
 });
 
-test('when the second module cannot be loaded, the panels that need it say so inline; the first half works', async ({ page }) => {
+test('when the second module cannot be loaded, the panels that need it say so inline; the others load their own lean build', async ({ page }) => {
   await page.route(`**/assets/${FULL}`, (route) => route.abort());
   await page.goto('./#convert');
   const panel = () => page.locator('section.panel:not([hidden])');
@@ -91,6 +99,42 @@ test('when the second module cannot be loaded, the panels that need it say so in
   await expect(panel().getByTestId('pending')).toHaveCount(0);
   await page.goto('./#algebra');
   await expect(panel().getByTestId('result-main')).toBeVisible();
+  await page.goto('./#translate');
+  await expect(panel().getByTestId('result-main')).toBeVisible();
+  await expect(panel().getByTestId('output')).not.toHaveClass(/stale/);
+});
+
+test('a paste before the second module is here fetches its reader, says so, and is read when it comes', async ({ page }) => {
+  // The paste reader is in the second module only (crate/src/bindings.rs): held back here until
+  // the paste has been made.
+  let release;
+  const held = new Promise((resolve) => { release = resolve; });
+  await page.route(`**/assets/${FULL}`, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./#translate');
+  await page.locator('body[data-ready="true"]').waitFor();
+  const panel = page.locator('section.panel:not([hidden])');
+  const note = panel.locator('.points .hint[role="status"]');
+  await panel.getByTestId('points-paste').fill('[[0, 0, 0], [1, 1, 1]]');
+  await expect(note).toHaveText('Reading the paste…');
+  expect(await page.evaluate(() => document.body.dataset.extra)).toBeUndefined();
+  release();
+  await expect(note).toContainText('Read 2 point(s)');
+  await expect(panel.locator('[data-field="points.1.x"]')).toHaveValue('1');
+});
+
+test('a paste when the second module cannot be loaded says so next to the paste', async ({ page }) => {
+  await page.route(`**/assets/${FULL}`, (route) => route.abort());
+  await page.goto('./#translate');
+  await page.locator('body[data-ready="true"]').waitFor();
+  const panel = page.locator('section.panel:not([hidden])');
+  await panel.getByTestId('points-paste').fill('[[0, 0, 0], [1, 1, 1]]');
+  await expect(panel.locator('.points .hint[role="status"]')).toContainText('could not be loaded');
+  // The panel still computes, with its lean build.
+  await panel.locator('[data-field="d.x"]').fill('5');
+  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
 });
 
 test('a first visit to a panel of the second module, when it cannot be loaded, still starts the page', async ({ page }) => {
@@ -100,7 +144,7 @@ test('a first visit to a panel of the second module, when it cannot be loaded, s
   const panel = () => page.locator('section.panel:not([hidden])');
   await expect(panel()).toContainText('could not be loaded');
   await expect(page.locator('#status')).toHaveCount(0);
-  // The mean panel is a quaternion panel: the page started with that half, which works.
+  // The mean panel has no lean build; the convert panel loads its own.
   await page.goto('./#convert');
   await expect(panel().getByTestId('result-main')).toBeVisible();
 });
@@ -143,15 +187,19 @@ test('the built page\'s CSP allows its one inline script by hash, and no other i
   // there, the build the address asks for.
   await page.goto('./#convert');
   await expect(page.locator('head link[rel="modulepreload"]')).toHaveCount(1);
-  expect(await page.evaluate(async () => [self.xform3dFirst.build, (await self.xform3dFirst.module) instanceof WebAssembly.Module])).toEqual(['rotation', true]);
+  expect(await page.evaluate(async () => [self.xform3dFirst.build, (await self.xform3dFirst.module) instanceof WebAssembly.Module])).toEqual(['convert', true]);
 });
 
-test('the lean builds and the second module give the same answer to every lecture example', () => {
+test('the lean builds and the second module give the same answer to every lecture example', async () => {
   // The page computes with the lean build until the second module is here, then with the second
   // module (main.js, coreFor): the same Rust at another opt-level, so every answer (numbers,
   // exact forms, steps, MathML) must be the same, byte for byte. Run in Node.
-  for (const [m, dir] of [[transformHalf, 'pkg-transform'], [rotationHalf, 'pkg-rotation'], [whole, 'pkg']]) {
-    m.initSync({ module: readFileSync(new URL(`../../web/${dir}/xform3d_bg.wasm`, import.meta.url)) });
+  whole.initSync({ module: readFileSync(new URL('../../web/pkg/xform3d_bg.wasm', import.meta.url)) });
+  const builds = {};
+  for (const build of leanBuilds(PANELS)) {
+    const dir = new URL(`../../web/pkg-lean/${build}/`, import.meta.url);
+    builds[build] = await import(new URL('xform3d.js', dir).href);
+    builds[build].initSync({ module: readFileSync(new URL('xform3d_bg.wasm', dir)) });
   }
   // A composite's editor state as its request: a chain's items, or the one item inverted.
   const item = (it) => ({ op: it.op, ...(it.op === 'chain' ? { items: it.values.items.map(item) } : it.values) });
@@ -173,8 +221,8 @@ test('the lean builds and the second module give the same answer to every lectur
       for (const exact of [true, false]) {
         const options = { angle_unit: 'deg', exact, precision: 6, quat_order: 'xyzw' };
         const lean = p.half === 'transform'
-          ? answer(transformHalf.compute, { operation: operation(p.op, state.editor), options, points: state.points || [] })
-          : answer(rotationHalf.computeRotation, { operation: operation(p.op, state.editor), options });
+          ? answer(builds[firstLoad(p)].compute, { operation: operation(p.op, state.editor), options, points: state.points || [] })
+          : answer(builds[firstLoad(p)].computeRotation, { operation: operation(p.op, state.editor), options });
         const full = p.half === 'transform'
           ? answer(whole.compute, { operation: operation(p.op, state.editor), options, points: state.points || [] })
           : answer(whole.computeRotation, { operation: operation(p.op, state.editor), options });

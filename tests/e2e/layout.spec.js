@@ -94,6 +94,15 @@ test('offline: after one visit the page, both wasm modules and the 3D view work 
   await expect(calc.matrix.locator('tr').first().locator('td').first()).toHaveText('0');
   await calc.panel.getByRole('button', { name: 'Show in 3D' }).click();
   await expect(calc.panel.getByTestId('view3d').locator('canvas')).toBeVisible();
+  // Another panel, whose lean build the worker does not cache: a visit the worker serves starts
+  // with the second module, which it does.
+  await page.goto('./#arbitrary_axis');
+  await page.reload();
+  await page.locator('body[data-ready="true"]').waitFor();
+  expect(await page.evaluate(() => self.xform3dFirst.build)).toBe('full');
+  await calc.type('angle', '90');
+  await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
+  await expect(calc.panel.getByTestId('steps')).toContainText('13');
   await context.setOffline(false);
 });
 

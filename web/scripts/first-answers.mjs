@@ -1,7 +1,7 @@
 // After `vite build`: writes dist/first/<panel>.json, each panel's first result as the core gives
 // it (web/src/first-answer.js): the request the page makes as it starts, as text, and the answer
-// of the lean build of the core that the page loads first for that panel (web/pkg-transform or
-// web/pkg-rotation, the same bytes as dist/assets), as that build wrote it. Computed here in Node
+// of the lean build of the core that the page loads first for that panel (web/pkg-lean/<build>,
+// the same bytes as dist/assets), as that build wrote it. Computed here in Node
 // by the wasm itself, not by a native build: a native build uses the system's sin and cos, which
 // may differ from the wasm's in the last bit.
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -12,22 +12,26 @@ import { firstLoad } from '../src/first-load.js';
 
 const web = new URL('../', import.meta.url);
 const cores = {};
-for (const half of ['transform', 'rotation']) {
-  const m = await import(new URL(`pkg-${half}/xform3d.js`, web).href);
-  m.initSync({ module: readFileSync(new URL(`pkg-${half}/xform3d_bg.wasm`, web)) });
-  cores[half] = m;
+async function core(which) {
+  if (!cores[which]) {
+    const m = await import(new URL(`pkg-lean/${which}/xform3d.js`, web).href);
+    m.initSync({ module: readFileSync(new URL(`pkg-lean/${which}/xform3d_bg.wasm`, web)) });
+    cores[which] = m;
+  }
+  return cores[which];
 }
 
 /** The core's answer to `request` as the text it wrote: its boundary hands the page JSON text,
  * which the engine's JSON.parse reads (crate/src/bindings.rs), so that text is kept as it is
  * (a JSON.stringify of the object would write −0 as 0). */
-function answerText(half, request) {
+async function answerText(which, spec, request) {
+  const m = await core(which);
   const parse = JSON.parse;
   let text = null;
   JSON.parse = (s, ...rest) => { text = s; return parse(s, ...rest); };
   try {
-    if (half === 'transform') cores.transform.compute(request);
-    else cores.rotation.computeRotation(request);
+    if (spec.half === 'transform') m.compute(request);
+    else m.computeRotation(request);
   } finally {
     JSON.parse = parse;
   }
@@ -43,7 +47,7 @@ for (const spec of PANELS) {
   if (!request) continue;
   let text;
   try {
-    text = answerText(firstLoad(spec), request);
+    text = await answerText(firstLoad(spec), spec, request);
   } catch (err) {
     // The lecture's starting example must compute: a build that cannot is broken.
     throw new Error(`first-answers: the starting request of ${spec.id} failed: ${err && err.message ? err.message : JSON.stringify(err)}`);

@@ -1,6 +1,6 @@
 // After `vite build`: writes dist/sw.js, the service worker that keeps the page usable offline
 // once it has been opened (issue "Layout", item 5). It caches every file of the build — the page,
-// both wasm modules, the math font, the 3D chunk — under a name made from their hashed names, so
+// the second module, the math font, the 3D chunk — under a name made from their hashed names, so
 // a new build replaces the old cache; requests are answered from the cache first.
 import { createHash } from 'node:crypto';
 import { readdirSync, statSync, writeFileSync } from 'node:fs';
@@ -17,8 +17,13 @@ const files = [];
   }
 })(dist);
 // Not the first answers (dist/first/, first-answer.js): only a first visit needs one, and offline
-// the page computes its first result with the cached core.
-const cached = files.filter((f) => (f !== 'sw.js' && !f.endsWith('.html') && !f.startsWith('first/')) || f === 'index.html').sort();
+// the page computes its first result with the cached core. Not the lean builds' wasm either (every
+// wasm but the largest, the second module, which holds them all): a visit the worker serves
+// starts with the second module (vite.config.js), so caching the lean ones would only fetch
+// their ~1.4 MB gzipped in the background for nothing.
+const wasm = files.filter((f) => f.endsWith('.wasm'));
+const full = wasm.reduce((a, b) => (statSync(join(dist, a)).size >= statSync(join(dist, b)).size ? a : b));
+const cached = files.filter((f) => (f !== 'sw.js' && !f.endsWith('.html') && !f.startsWith('first/') && !(f.endsWith('.wasm') && f !== full)) || f === 'index.html').sort();
 const version = createHash('sha256').update(cached.join('\n')).digest('hex').slice(0, 12);
 const urls = ['./', ...cached.map((f) => `./${f}`)];
 writeFileSync(join(dist, 'sw.js'), `// Made by web/scripts/make-sw.mjs from the build's files: do not edit.

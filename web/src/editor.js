@@ -9,7 +9,8 @@ import { store, unitText } from './conventions.js';
 
 const domId = (s) => s.replace(/[^A-Za-z0-9_-]/g, '-');
 
-/** The core's paste reader (text → { rows, cells, format }), set once the core is loaded. */
+/** The core's paste reader ((text, again) → { rows, cells, format }), set once the page has
+ * started; where it must first be fetched it throws and calls `again` when it can read. */
 let readPaste = null;
 export function setPasteReader(read) {
   readPaste = read;
@@ -101,7 +102,7 @@ function pasteBox(ed, f, field, v) {
     const target = f.fills && ed.def.fields.find((g) => g.id === f.fills);
     if (target && readPaste && area.value.trim()) {
       try {
-        const p = readPaste(area.value);
+        const p = readPaste(area.value, () => area.dispatchEvent(new Event('input')));
         const filled = fillFromPaste(target.kind, p);
         if (filled && filled.value) {
           v[target.id] = filled.value;
@@ -112,8 +113,10 @@ function pasteBox(ed, f, field, v) {
           return;
         }
         if (filled && filled.why) note.textContent = filled.why;
-      } catch {
-        // Not readable yet (or at all): the core's error lands next to the box.
+      } catch (err) {
+        // Not readable yet (or at all): the core's error lands next to the box. Where the reader
+        // is still being fetched, the note says so until it reads it (again).
+        if (err && err.pending) note.textContent = sayError(err);
       }
     }
     ed.changed(f);
@@ -440,7 +443,7 @@ export class PointsEditor {
     paste.addEventListener('input', () => {
       if (!paste.value.trim() || !readPaste) return;
       try {
-        const p = readPaste(paste.value);
+        const p = readPaste(paste.value, () => paste.dispatchEvent(new Event('input')));
         const c = p.cells.map((r, i) => r.map((t, j) => cellText(t, p.rows[i][j])));
         const rows = c[0].length === 3 ? c : c.length === 3 ? c[0].map((_, j) => c.map((r) => r[j])) : null;
         if (!rows) { note.textContent = t('Points need three coordinates each (one point per row).'); return; }

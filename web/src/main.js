@@ -1,14 +1,14 @@
 // The page: one panel per operation, one wasm call per edit, errors next to their fields, and the
 // last good result kept (dimmed) while the input is bad.
-// The first load is one half of the core, the half the first panel needs (loadFirst); the other
-// half and everything else come from the second module, fetched when idle after the first result
-// or on first use (loadExtra).
+// The first load is the core of the first panel only, a lean build of its operation (loadFirst);
+// the other panels and everything else come from the second module, fetched when idle after the
+// first result or on first use (loadExtra).
 import { el, exportRows, drawPending } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
 import { PANELS, GROUPS, CONVENTIONS, PRACTICE, PRACTICE_LEVELS, panelTitle, withProduct } from './operations.js';
 import { Panel } from './panel.js';
-import { firstLoad, leanHalf } from './first-load.js';
+import { firstLoad, leanBuild, computes } from './first-load.js';
 import { readHash, permalink, shareLink, saveLocal, loadLocal, cleanOptions, cleanUi, conventionOk, limit } from './state.js';
 import { t, initialLanguage, setLanguage, onLanguage, language, LANGUAGES, glossary, loadCatalogue } from './i18n.js';
 
@@ -115,28 +115,55 @@ function warmUp(m) {
   };
   idle(slice);
 }
-// The first load (first-load.js): the lean build of the half of the core that the first panel
-// computes (web/pkg-transform: compute, the transformation panels; web/pkg-rotation:
-// computeRotation, convert and algebra; both parsePaste), or the second module itself for a
-// panel only it computes. The HTML preloads the same one (vite.config.js). The single file
+// The first load (first-load.js): the lean build of the first panel's operation
+// (web/pkg-lean/<op>: compute or computeRotation, knowing that operation alone; 'transform' for
+// the chain, the inverse and the decomposition), or the second module itself for a panel only it
+// computes. The HTML fetches the same one (vite.config.js), or the second module where the
+// service worker serves the page (its cache holds that one, not the lean builds). The single file
 // carries the second module only: its bytes are all on disk already.
+const LEAN = import.meta.glob('../pkg-lean/*/xform3d.js');
+/** The lean builds started (which → promise of its glue, instantiated). */
+const leans = new Map();
+/** The lean builds here (which → glue). */
+const leanReady = new Map();
+function loadLean(which) {
+  if (!leans.has(which)) {
+    const load = LEAN[`../pkg-lean/${which}/xform3d.js`];
+    const p = (load ? load() : Promise.reject(new Error(`no lean build ${which}`))).then(async (m) => {
+      await instantiate(m, which);
+      leanReady.set(which, m);
+      return m;
+    });
+    // A failed fetch is tried again on the next use.
+    p.catch(() => leans.delete(which));
+    leans.set(which, p);
+  }
+  return leans.get(which);
+}
+
+/** What the start loaded: { build, core }, null while it is loading; { build: null, core: null }
+ * where the second module was the first load and failed for a panel no lean build computes (the
+ * page starts anyway, and that panel says inline that its part could not be loaded). */
 let first = null;
 async function loadFirst(spec) {
-  let which = import.meta.env.MODE === 'single' ? 'full' : firstLoad(spec);
+  const early = self.xform3dFirst;
+  let which = import.meta.env.MODE === 'single' || (early && early.build === 'full') ? 'full' : firstLoad(spec);
   if (which === 'full') {
     try {
-      first = { half: null, core: await loadExtra() };
+      first = { build: 'full', core: await loadExtra() };
       return;
     } catch (err) {
-      // The page starts anyway, with a lean half: this panel then says inline that its part of
-      // the calculator could not be loaded, and the other panels of that half work.
+      // The page starts anyway, with the panel's lean build where it has one: other panels then
+      // load their own when the second module still fails (update).
       if (import.meta.env.MODE === 'single') throw err;
-      which = leanHalf(spec);
+      which = leanBuild(spec);
+      if (!which) {
+        first = { build: null, core: null };
+        return;
+      }
     }
   }
-  const m = which === 'rotation' ? await import('../pkg-rotation/xform3d.js') : await import('../pkg-transform/xform3d.js');
-  await instantiate(m, which);
-  first = { half: which, core: m };
+  first = { build: which, core: await loadLean(which) };
 }
 
 /** Starts the glue `m` of build `which`: from the module the HTML began to compile, if it is that
@@ -192,13 +219,14 @@ function startFailed(err) {
 }
 
 /** The module that computes `panel`: the second module once it is here (the same core built for
- * speed, opt-level 3: a 7-matrix call takes ~1.0 ms in it against ~1.6 ms in the lean builds,
- * `node tests/bench/core-call.mjs`), until then the first load where it holds the panel's half;
- * null while neither can. */
+ * speed, opt-level 3: a 7-matrix call takes ~0.25 ms in it against ~0.45 ms in the lean builds,
+ * `node tests/bench/core-call.mjs`), until then a lean build here that computes it; null while
+ * none can. */
 function coreFor(panel) {
   if (extra) return extra;
   const spec = SPECS.get(panel.id);
-  return first && first.half === panel.half && !(spec && spec.extra) ? first.core : null;
+  for (const [which, m] of leanReady) if (spec && computes(which, spec)) return m;
+  return null;
 }
 
 function extraFailed(err) {
@@ -323,7 +351,12 @@ function update(panel) {
       // The second module's panels (the interpolation, the mean, the alignment), and the other
       // half's until it is here: computed as soon as it is.
       panel.renderPending();
-      loadExtra().then(() => update(panel), (err) => panel.renderError(extraFailed(err)));
+      // Where the second module cannot be loaded, the panel's own lean build, if it has one.
+      const lean = leanBuild(SPECS.get(panel.id) || {});
+      loadExtra().then(() => update(panel), (err) => {
+        if (!lean) return panel.renderError(extraFailed(err));
+        return loadLean(lean).then(() => update(panel), () => panel.renderError(extraFailed(err)));
+      });
       return;
     }
     if (panel.half === 'interpolation') {
@@ -904,10 +937,21 @@ async function start() {
     }
   }
   status.remove();
-  setPasteReader((text) => {
-    const core = extra || (first && first.core);
-    if (!core) throw { field: 'paste', message: t('The calculator is still starting; paste again in a moment.') };
-    return core.parsePaste(text, options.angle_unit);
+  // The paste reader is in the second module only (crate/src/bindings.rs): a paste before it is
+  // here fetches it, and is read again (`again`) once it is, or says why it could not be.
+  let pasteFailure = null;
+  setPasteReader((text, again) => {
+    if (extra) return extra.parsePaste(text, options.angle_unit);
+    if (pasteFailure) {
+      const err = pasteFailure;
+      pasteFailure = null;
+      throw extraFailed(err);
+    }
+    loadExtra().then(again, (err) => {
+      pasteFailure = err;
+      again();
+    });
+    throw { field: 'paste', message: t('Reading the paste…'), pending: true };
   });
   buildOptions();
   followConventions();
