@@ -133,3 +133,62 @@ test_everywhere! {
         assert!(checked > 400_000, "{checked}");
     }
 }
+
+test_everywhere! {
+    /// `format::scientific` (the formatter's notation for the very large and the very small)
+    /// writes exactly what Rust's `{:.*e}` writes, its mantissa's zeros trimmed, at every number
+    /// of decimals it is asked for (0–6): for decimal ties read from text (the one case where
+    /// rounding the shortest digits needs the exact comparison), their neighbours, random bit
+    /// patterns over the whole range of f64, subnormals, the carry into a new power of ten and
+    /// the ends of the range. Under wasm-pack this checks the wasm build's big-integer steps too.
+    fn scientific_rounds_as_rust_formats() {
+        use xform3d::text::format::scientific;
+        let rust = |x: f64, d: u32| {
+            let f = format!("{:.*e}", d as usize, x);
+            let (mantissa, exponent) = f.split_once('e').unwrap();
+            let t = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
+            format!("{}e{exponent}", if t == "-0" { "0" } else { t })
+        };
+        let mut checked = 0u32;
+        let mut same = |x: f64, d: u32| {
+            assert_eq!(scientific(x, d), rust(x, d), "x = {x:?} ({:#x}), {d} decimals", x.to_bits());
+            checked += 1;
+        };
+        let mut r = xform3d::rotations::random::SplitMix64(0x5c1e_4717);
+        for d in 0..=6u32 {
+            for x in [
+                0.0, 5e-324, -5e-324, 1e-323, 2.2250738585072014e-308, 2.225073858507201e-308,
+                f64::MAX, -f64::MAX, 1e15, 3.6e17, 1e-300, 1e-7, 4.12716296e-9, 9.9999995e20,
+                9.99999949e20, 9.999999500000001e20, 1.2345675e20, 2.5e-7, 3.5e-7, 1.5, 2.5,
+                123456789.0, 0.1, 1e308, 1e-310,
+            ] {
+                same(x, d);
+                same(-x, d);
+            }
+            for _ in 0..3000 {
+                // A decimal tie at these many digits: d + 2 significant digits ending in 5,
+                // read from text as the nearest f64 (exact only rarely), and its neighbours.
+                let digits = d + 2;
+                let head = 10u64.pow(digits - 2) + r.next_u64() % (9 * 10u64.pow(digits - 2));
+                let exponent = (r.next_u64() % 630) as i32 - 320;
+                let x: f64 = format!("{head}5e{exponent}").parse().unwrap();
+                for k in [-2i64, -1, 0, 1, 2] {
+                    let y = f64::from_bits((x.to_bits() as i64 + k) as u64);
+                    if y.is_finite() && y != 0.0 {
+                        same(y, d);
+                    }
+                }
+                // A tie that is exact: an integer or a dyadic fraction ending in 5 at that digit.
+                let exact = (head * 10 + 5) as f64 * 2f64.powi((r.next_u64() % 40) as i32 - 20);
+                same(exact, d);
+                // Any finite f64: random bits; and a subnormal, whose few digits are found
+                // exactly.
+                let bits = r.next_u64();
+                let y = f64::from_bits(bits & !(0x7ff << 52) | ((bits >> 52) % 2047) << 52);
+                same(y, d);
+                same(f64::from_bits(bits >> (12 + bits % 52)), d);
+            }
+        }
+        assert!(checked > 100_000, "{checked}");
+    }
+}

@@ -1376,7 +1376,10 @@ impl Node {
                 Some((" ", _)) => out.push_str("\\ "),
                 Some((name, _)) if name.len() > 1 => word(out, &format!("\\{name}")),
                 Some((name, _)) => out.push_str(&format!("\\{name}")),
-                None => out.push_str(&format!("\\hspace{{{}em}}", *n as f64 / 18.0)),
+                None => out.push_str(&format!(
+                    "\\hspace{{{}em}}",
+                    crate::text::format::number(*n as f64 / 18.0, 4)
+                )),
             },
             // A row inside a row came from a braced group: braced again, the same tree.
             Node::Row(items) => items.iter().for_each(|i| match i {

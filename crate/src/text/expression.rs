@@ -102,8 +102,8 @@ pub struct ExprError {
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Tok {
-    Num(f64),
-    Ident(usize, usize), // byte range in the source
+    Num(f64, usize, usize), // its value, and its byte range in the source (as typed)
+    Ident(usize, usize),    // byte range in the source
     Op(char),
     LParen,
     RParen,
@@ -161,7 +161,7 @@ impl<'a> Lexer<'a> {
                     ),
                     column: start + 1,
                 })?;
-                toks.push((Tok::Num(v), start + 1));
+                toks.push((Tok::Num(v, chars[start].0, end_byte), start + 1));
                 continue;
             }
             if is_ident_char(c) && c != 'π' && c != '√' {
@@ -232,7 +232,11 @@ impl<'a> Parser<'a> {
 
     fn describe(&self, t: Tok) -> crate::steps::sentence::Sentence {
         match t {
-            Tok::Num(v) => crate::say!("the number {0}", v.to_string()),
+            // As typed: no number formatting in an error message.
+            Tok::Num(_, a, b) => crate::say!(
+                "the number {0}",
+                self.lex.src[a..b].chars().take(24).collect::<String>()
+            ),
             Tok::Ident(..) => crate::say!("“{0}”", self.ident(t)),
             Tok::Op(c) => crate::say!("“{0}”", c),
             Tok::LParen => crate::say!("“{0}”", "("),
@@ -288,7 +292,7 @@ impl<'a> Parser<'a> {
     fn starts_atom(&self) -> bool {
         matches!(
             self.peek(),
-            Tok::Num(_) | Tok::Ident(..) | Tok::LParen | Tok::Op('π') | Tok::Op('√')
+            Tok::Num(..) | Tok::Ident(..) | Tok::LParen | Tok::Op('π') | Tok::Op('√')
         )
     }
 
@@ -318,7 +322,7 @@ impl<'a> Parser<'a> {
                 // numbers side by side ("1 2") are a typo rather than a product.
                 _ if self.starts_atom()
                     && !self.is_unit()
-                    && !matches!(self.peek(), Tok::Num(_)) =>
+                    && !matches!(self.peek(), Tok::Num(..)) =>
                 {
                     v *= self.power()?;
                 }
@@ -409,7 +413,7 @@ impl<'a> Parser<'a> {
         let t = self.peek();
         let col = self.col();
         match t {
-            Tok::Num(v) => {
+            Tok::Num(v, ..) => {
                 self.pos += 1;
                 Ok(v)
             }
@@ -649,6 +653,6 @@ fn is_plain_number(lex: &Lexer) -> bool {
     let toks: Vec<Tok> = lex.toks.iter().map(|t| t.0).collect();
     matches!(
         toks.as_slice(),
-        [Tok::Num(_), Tok::End] | [Tok::Op('-' | '−' | '+'), Tok::Num(_), Tok::End]
+        [Tok::Num(..), Tok::End] | [Tok::Op('-' | '−' | '+'), Tok::Num(..), Tok::End]
     )
 }

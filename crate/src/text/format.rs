@@ -14,6 +14,8 @@
 //!    (4.1271625e-9 is shown 4.12716e-9, not 4.127163e-9 from a computed 4.12716296e-9).
 //! 4. Very large values (|x| ≥ 1e15) are shown in scientific notation.
 
+use std::cmp::Ordering;
+
 /// Values closer than this to an integer are shown as the integer (floating-point noise).
 pub const INTEGER_TOLERANCE: f64 = 1e-12;
 
@@ -73,25 +75,251 @@ pub fn number_nonzero(x: f64, precision: u32) -> String {
     }
 }
 
-/// `x` in scientific notation with `decimals` (at most 6) digits after the mantissa's point.
-fn scientific(x: f64, decimals: u32) -> String {
-    let s = format!("{:.*e}", decimals.min(6) as usize, x);
-    match s.split_once('e') {
-        Some((mantissa, exponent)) => format!("{}e{}", trim_zeros(mantissa), exponent),
-        None => s,
+/// `x` in scientific notation with `decimals` (at most 6) digits after the mantissa's point,
+/// trailing zeros (and a point left bare) dropped: exactly what Rust's `format!("{:.*e}",
+/// decimals, x)` writes, so trimmed (tested bit for bit against it, crate/tests/format.rs),
+/// without the standard library's float formatting. The digits are rounded from `x`'s shortest round-trip digits ([`shortest`]): a
+/// rounding of those can differ from a rounding of `x` itself only where they end exactly on the
+/// halfway point (a tie point strictly between the two would be a shorter round-trip form), and
+/// there `x` is compared with that point exactly ([`compare`]).
+pub fn scientific(x: f64, decimals: u32) -> String {
+    let wanted = decimals.min(6) as usize + 1;
+    if x == 0.0 || !x.is_finite() {
+        return if x.is_nan() {
+            "NaN".into()
+        } else if x.is_infinite() {
+            if x > 0.0 { "inf" } else { "-inf" }.into()
+        } else {
+            // No sign on a zero, as in fixed notation.
+            "0e0".into()
+        };
+    }
+    let (digits, q) = shortest(x.abs());
+    // x ≈ digits · 10^q; its first digit stands at 10^exponent.
+    let n = decimal_length(digits);
+    let mut exponent = q + n as i32 - 1;
+    let mut head = digits;
+    if n <= wanted && x.abs() < f64::MIN_POSITIVE {
+        // A subnormal carries fewer than `wanted` digits (5e-324 is 4.94…e-324): its digits
+        // exactly. A normal x lies within 2^-53 of `digits` (relatively), far inside the
+        // rounding interval of any 7-digit form, so `digits` is its rounding.
+        (head, exponent) = subnormal_digits(x.abs(), wanted, exponent);
+    } else if n > wanted {
+        let cut = 10u64.pow((n - wanted) as u32);
+        head = digits / cut;
+        let tail = digits % cut;
+        let half = cut / 2;
+        let up = match tail.cmp(&half) {
+            Ordering::Greater => true,
+            Ordering::Less => false,
+            // On the halfway point: which side x is on, exactly; on it, to even.
+            Ordering::Equal => match compare(x.abs(), digits, q) {
+                Ordering::Greater => true,
+                Ordering::Less => false,
+                Ordering::Equal => head % 2 == 1,
+            },
+        };
+        if up {
+            head += 1;
+            if head == 10u64.pow(wanted as u32) {
+                head /= 10;
+                exponent += 1;
+            }
+        }
+    }
+    let mut text = String::with_capacity(24);
+    if x < 0.0 {
+        text.push('-');
+    }
+    let mut body = String::with_capacity(20);
+    push_digits(&mut body, head, 1);
+    let (first, rest) = body.split_at(1);
+    text.push_str(first);
+    let rest = rest.trim_end_matches('0');
+    if !rest.is_empty() {
+        text.push('.');
+        text.push_str(rest);
+    }
+    text.push('e');
+    if exponent < 0 {
+        text.push('-');
+    }
+    push_digits(&mut text, exponent.unsigned_abs() as u64, 1);
+    text
+}
+
+/// The shortest decimal digits that read back as `x` (finite, > 0), as `(digits, q)` with
+/// x ≈ digits · 10^q and no trailing zero in `digits` (at most 17 digits): from ryu.
+pub(crate) fn shortest(x: f64) -> (u64, i32) {
+    let mut buffer = ryu::Buffer::new();
+    let text = buffer.format_finite(x);
+    let (mantissa, power) = match text.split_once('e') {
+        Some((m, p)) => (m, p.parse::<i32>().unwrap_or(0)),
+        None => (text, 0),
+    };
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let mut digits = 0u64;
+    let mut q = power - fraction.len() as i32;
+    for b in whole.bytes().chain(fraction.bytes()) {
+        digits = digits * 10 + u64::from(b - b'0');
+    }
+    while digits != 0 && digits % 10 == 0 {
+        digits /= 10;
+        q += 1;
+    }
+    (digits, q)
+}
+
+/// A subnormal x's first `wanted` significant digits, rounded exactly (ties to even), and the
+/// power of ten of the first, starting from a guess `k` one off at most: x = m·2^-1074, so
+/// x·10^s = m·5^s / 2^(1074−s), whose whole part and remainder are read off the big integer.
+fn subnormal_digits(x: f64, wanted: usize, mut k: i32) -> (u64, i32) {
+    let m = x.to_bits() & ((1 << 52) - 1);
+    let low = 10u64.pow(wanted as u32 - 1);
+    loop {
+        let s = wanted as i32 - 1 - k;
+        let mut n = Big::from(m);
+        n.times_five_to(s as u32);
+        let (head, rest) = n.split_at_bit((1074 - s) as u32);
+        if head < low {
+            k -= 1;
+        } else if head >= low * 10 {
+            k += 1;
+        } else {
+            let up = rest == Ordering::Greater || (rest == Ordering::Equal && head % 2 == 1);
+            return match head + u64::from(up) {
+                h if h == low * 10 => (low, k + 1),
+                h => (h, k),
+            };
+        }
+    }
+}
+
+fn decimal_length(mut n: u64) -> usize {
+    let mut length = 1;
+    while n >= 10 {
+        n /= 10;
+        length += 1;
+    }
+    length
+}
+
+/// `x` (finite, > 0) against digits · 10^q, exactly: x = m·2^e, and both sides are multiplied by
+/// 2^a·5^b until every power is whole, then compared as big integers (at most ~2,100 bits).
+fn compare(x: f64, digits: u64, q: i32) -> Ordering {
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    let fraction = bits & ((1 << 52) - 1);
+    let (m, e) = if biased == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | 1 << 52, biased - 1075)
+    };
+    // m·2^e against digits·2^q·5^q.
+    let a = 0.max(-e).max(-q);
+    let b = 0.max(-q);
+    let mut left = Big::from(m);
+    left.times_five_to(b as u32);
+    left.shift_left((e + a) as u32);
+    let mut right = Big::from(digits);
+    right.times_five_to((q + b) as u32);
+    right.shift_left((q + a) as u32);
+    left.cmp(&right)
+}
+
+/// A natural number in base 2^32, least significant limb first, for [`compare`] only.
+#[derive(PartialEq, Eq)]
+struct Big(Vec<u32>);
+
+impl Big {
+    fn from(n: u64) -> Big {
+        Big(vec![n as u32, (n >> 32) as u32])
+    }
+
+    fn times(&mut self, k: u32) {
+        let mut carry = 0u64;
+        for limb in &mut self.0 {
+            let t = u64::from(*limb) * u64::from(k) + carry;
+            *limb = t as u32;
+            carry = t >> 32;
+        }
+        if carry != 0 {
+            self.0.push(carry as u32);
+        }
+    }
+
+    fn times_five_to(&mut self, mut n: u32) {
+        // 5^13 < 2^32.
+        while n >= 13 {
+            self.times(1_220_703_125);
+            n -= 13;
+        }
+        self.times(5u32.pow(n));
+    }
+
+    fn shift_left(&mut self, n: u32) {
+        let (limbs, bits) = ((n / 32) as usize, n % 32);
+        if bits != 0 {
+            self.times(1 << bits);
+        }
+        self.0.splice(0..0, std::iter::repeat_n(0, limbs));
+    }
+
+    /// This number divided by 2^bit: its whole part (which must fit 64 bits), and its remainder
+    /// against one half.
+    fn split_at_bit(&self, bit: u32) -> (u64, Ordering) {
+        let limb = |i: usize| u64::from(self.0.get(i).copied().unwrap_or(0));
+        let (at, offset) = ((bit / 32) as usize, bit % 32);
+        // Bits bit .. bit + 64 of the 96 read from the three limbs there.
+        let window =
+            u128::from(limb(at)) | u128::from(limb(at + 1)) << 32 | u128::from(limb(at + 2)) << 64;
+        let whole = (window >> offset) as u64;
+        let bit_set = |b: u32| limb((b / 32) as usize) >> (b % 32) & 1 == 1;
+        let half = bit - 1;
+        let rest = if !bit_set(half) {
+            Ordering::Less
+        } else if (0..half).any(bit_set) {
+            Ordering::Greater
+        } else {
+            Ordering::Equal
+        };
+        (whole, rest)
+    }
+
+    fn trimmed(&self) -> &[u32] {
+        let end = self.0.iter().rposition(|&l| l != 0).map_or(0, |i| i + 1);
+        &self.0[..end]
+    }
+}
+
+impl PartialOrd for Big {
+    fn partial_cmp(&self, other: &Big) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Big {
+    fn cmp(&self, other: &Big) -> Ordering {
+        let (a, b) = (self.trimmed(), other.trimmed());
+        a.len()
+            .cmp(&b.len())
+            .then_with(|| a.iter().rev().cmp(b.iter().rev()))
     }
 }
 
 /// `x` rounded to `precision` digits after the decimal point, with its trailing zeros (and a
-/// point left bare) dropped and no sign on a zero: exactly `trim_zeros(&format!("{:.*}", precision,
-/// x))` (tested bit for bit against it, crate/tests/format.rs), without the formatting machinery,
-/// for the formatter's common case (|x| < 1e15, precision ≤ 15; anything else goes through
-/// Rust's formatting). x = m·2^e exactly, so x·10^precision = m·10^precision·2^e, and
-/// m·10^precision < 2^53·2^50 is exact in 128 bits: the integer nearest to it, ties to even (as
-/// Rust rounds), is found exactly, with no floating-point step.
+/// point left bare) dropped and no sign on a zero: exactly what `format!("{:.*}", precision, x)`
+/// writes, so trimmed (tested bit for bit against it, crate/tests/format.rs), without the
+/// standard library's float formatting,
+/// for |x| < 1e18 (the formatter asks for |x| < 1e15 only) and a precision of at most
+/// [`MAX_PRECISION`] (more is taken as that); a value outside that range is written in scientific
+/// notation ([`scientific`]). x = m·2^e exactly, so x·10^precision = m·10^precision·2^e, and
+/// m·10^precision < 2^53·2^50 (times 2^e ≤ 2^7 where e ≥ 0) is exact in 128 bits: the integer
+/// nearest to it, ties to even (as Rust rounds), is found exactly, with no floating-point step.
 pub fn fixed(x: f64, precision: u32) -> String {
-    if !(x.abs() < 1e15) || precision > MAX_PRECISION {
-        return trim_zeros(&format!("{:.*}", precision as usize, x));
+    let precision = precision.min(MAX_PRECISION);
+    if !(x.abs() < 1e18) {
+        return scientific(x, precision);
     }
     let bits = x.to_bits();
     let biased = ((bits >> 52) & 0x7ff) as i32;
@@ -104,8 +332,8 @@ pub fn fixed(x: f64, precision: u32) -> String {
     let scale = 10u64.pow(precision);
     let scaled = m as u128 * scale as u128;
     let rounded = if e >= 0 {
-        // Never below 1e15 (a normal x with e ≥ 0 is at least 2^52), kept so that the function
-        // is total: an integer, with nothing to round.
+        // x ≥ 2^52 (a normal x with e ≥ 0), below 1e18 < 2^60 so e ≤ 7: an integer, with
+        // nothing to round.
         scaled << e
     } else if e <= -128 {
         // Below 2^103·2^-128: less than half a unit of the last digit.
@@ -121,7 +349,7 @@ pub fn fixed(x: f64, precision: u32) -> String {
             whole
         }
     };
-    // Below 1e15·10^15 + 1: the two parts fit u64.
+    // Below 1e18·10^15 + 1: the integer part is below 2^60 and the decimals below 10^15.
     let integer = (rounded / scale as u128) as u64;
     let mut decimals = (rounded % scale as u128) as u64;
     let mut digits = precision;
@@ -152,18 +380,6 @@ fn push_digits(out: &mut String, mut n: u64, width: u32) {
     }
     // ASCII digits only.
     out.extend(buffer[at..].iter().map(|&b| b as char));
-}
-
-fn trim_zeros(s: &str) -> String {
-    if !s.contains('.') {
-        return s.to_string();
-    }
-    let t = s.trim_end_matches('0').trim_end_matches('.');
-    if t == "-0" {
-        "0".to_string()
-    } else {
-        t.to_string()
-    }
 }
 
 /// How numbers are shown: the precision, and whether exact forms (√3/2) replace decimals where a

@@ -447,7 +447,7 @@ macro_rules! read_integers {
             fn from_json(v: &Json) -> Result<Self, String> {
                 match v {
                     Json::Number(x) if x.fract() == 0.0 && *x >= <$t>::MIN as f64 && *x <= <$t>::MAX as f64 => Ok(*x as $t),
-                    Json::Number(x) => Err(format!("invalid value: {x}, expected a whole number from {} to {}", <$t>::MIN, <$t>::MAX)),
+                    Json::Number(x) => Err(format!("invalid value: {}, expected a whole number from {} to {}", crate::text::format::number(*x, 6), <$t>::MIN, <$t>::MAX)),
                     _ => v.expected("a whole number"),
                 }
             }
@@ -627,8 +627,8 @@ impl ToJson for bool {
 }
 
 impl ToJson for f64 {
-    /// The shortest digits that read back as the same f64 (Rust's `{:?}`: `0.1`, `1.0`,
-    /// `1e-7`, `-0.0`), all valid JSON numbers; a value that is not finite, which JSON cannot
+    /// The shortest digits that read back as the same f64 (ryu's: `0.1`, `1e-7`, `-0.0`,
+    /// `1.5e300`), all valid JSON numbers; a value that is not finite, which JSON cannot
     /// hold, as `null` (the core's answers have none: operation::finite checks them).
     fn write_json(&self, out: &mut String) {
         use std::fmt::Write;
@@ -642,7 +642,7 @@ impl ToJson for f64 {
             // shortest-digits search. −0 keeps its sign below.
             let _ = write!(out, "{}", *self as i64);
         } else {
-            let _ = write!(out, "{self:?}");
+            out.push_str(ryu::Buffer::new().format_finite(*self));
         }
     }
 }
