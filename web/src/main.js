@@ -515,7 +515,7 @@ function buildOptions() {
     // The link is copied, not left in the address bar: a link there would win over later edits
     // at the next reload.
     const url = new URL(permalink(id, { ...panelFor(id).getState(), options, ui, lang: language() }), location.href).href;
-    await shareLink(url, linkButton, t('Permalink'));
+    await shareLink(url, linkButton, () => t('Permalink'));
   });
   document.getElementById('reset').addEventListener('click', () => {
     // Undoable: the inputs are kept aside until the page has been reloaded once.

@@ -182,7 +182,7 @@ export class PracticeView {
 
   async copyLink() {
     if (!this.exercise) return;
-    await shareLink(this.actions.link(this.exercise.level, this.exercise.seed), this.linkButton, t('Copy the link to this exercise'));
+    await shareLink(this.actions.link(this.exercise.level, this.exercise.seed), this.linkButton, () => t('Copy the link to this exercise'));
   }
 
   /** Ten exercises of this level from this exercise's seed on, then the answers on their own

@@ -101,17 +101,19 @@ export function readHash(hash) {
 }
 
 /** Puts a link on the clipboard (and in the "last copied" box, to see it) and says so on the
- * button for two seconds, then `idle` again. */
+ * button for two seconds, then `idle()` again. */
 export async function shareLink(url, button, idle) {
   document.getElementById('copied').textContent = url;
-  let said = t('Link copied');
+  let copied = true;
   try {
     await navigator.clipboard.writeText(url);
   } catch {
-    said = t('Link shown below (copying was refused)');
+    copied = false;
   }
-  button.textContent = said;
-  setTimeout(() => { button.textContent = idle; }, 2000);
+  // Said in the page's language when the copy has finished, and back to `idle()` in the language
+  // of then: the language may be switched meanwhile.
+  button.textContent = copied ? t('Link copied') : t('Link shown below (copying was refused)');
+  setTimeout(() => { button.textContent = idle(); }, 2000);
 }
 
 export function permalink(panel, state) {
