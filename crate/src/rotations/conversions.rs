@@ -836,7 +836,12 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
             format!(
                 "R{}({})",
                 a.letter(),
-                n.replace("\\theta_{", "θ").replace('}', "")
+                // `\theta_{x'}` as θx' (by prefix: str's substring search would bring core's
+                // slicing panic into the lean build).
+                format!(
+                    "θ{}",
+                    n.strip_prefix("\\theta_{").unwrap_or(n).replace('}', "")
+                )
             )
         })
         .collect::<Vec<_>>()

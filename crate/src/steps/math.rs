@@ -621,8 +621,8 @@ impl<'a> Parser<'a> {
     /// The text from `a` to `b`, borrowed where the template is static.
     fn text(&self, a: usize, b: usize) -> Str {
         match self.statik {
-            Some(s) => Str::Borrowed(&s[a..b]),
-            None => Str::Owned(self.s[a..b].to_string()),
+            Some(s) => Str::Borrowed(crate::text::cut(s, a..b)),
+            None => Str::Owned(crate::text::cut(self.s, a..b).to_string()),
         }
     }
 
@@ -636,7 +636,7 @@ impl<'a> Parser<'a> {
     }
 
     fn peek(&self) -> Option<char> {
-        self.s[self.i..].chars().next()
+        crate::text::cut(self.s, self.i..).chars().next()
     }
 
     fn skip_space(&mut self) {
@@ -658,9 +658,11 @@ impl<'a> Parser<'a> {
             .find(|(_, c)| !c.is_ascii_alphabetic())
             .map_or(rest.len(), |(k, _)| k);
         if letters > 0 {
-            Some(&rest[..letters])
+            Some(crate::text::cut(rest, ..letters))
         } else {
-            rest.chars().next().map(|c| &rest[..c.len_utf8()])
+            rest.chars()
+                .next()
+                .map(|c| crate::text::cut(rest, ..c.len_utf8()))
         }
     }
 
@@ -765,7 +767,7 @@ impl<'a> Parser<'a> {
                     Style::Italic,
                 ))
             }
-            Some(c) if "+-*".contains(c) => {
+            Some(c) if matches!(c, '+' | '-' | '*') => {
                 self.i += 1;
                 Ok(Node::Operator(self.operator(c)))
             }
@@ -802,12 +804,12 @@ impl<'a> Parser<'a> {
         self.require('{')?;
         let start = self.i;
         let mut depth = 0usize;
-        for (k, c) in self.s[start..].char_indices() {
+        for (k, c) in crate::text::cut(self.s, start..).char_indices() {
             match c {
                 '{' => depth += 1,
                 '}' if depth == 0 => {
                     self.i = start + k + 1;
-                    return Ok(&self.s[start..start + k]);
+                    return Ok(crate::text::cut(self.s, start..start + k));
                 }
                 '}' => depth -= 1,
                 '\\' | '$' | '^' | '_' | '&' | '#' | '%' | '~' => {
@@ -857,7 +859,7 @@ impl<'a> Parser<'a> {
                     Style::Italic,
                 ))
             }
-            ':' if self.s[self.i..].starts_with(":=") => {
+            ':' if crate::text::cut(self.s, self.i..).starts_with(":=") => {
                 // One relation, as TeX spaces it (two would be spaced apart).
                 self.i += 2;
                 Ok(Node::Operator(":=".into()))
@@ -948,7 +950,7 @@ impl<'a> Parser<'a> {
                 let c = self
                     .peek()
                     .ok_or_else(|| self.error("\\big without a fence"))?;
-                if !"()[]|".contains(c) {
+                if !matches!(c, '(' | ')' | '[' | ']' | '|') {
                     return Err(self.error("\\big without a fence"));
                 }
                 self.i += 1;
@@ -1034,7 +1036,7 @@ impl<'a> Parser<'a> {
     fn delimiter(&mut self) -> Result<String, ParseError> {
         self.skip_space();
         match self.peek() {
-            Some(c) if "()[]|.".contains(c) => {
+            Some(c) if matches!(c, '(' | ')' | '[' | ']' | '|' | '.') => {
                 self.i += 1;
                 Ok(if c == '.' {
                     String::new()
@@ -1045,7 +1047,7 @@ impl<'a> Parser<'a> {
             Some('\\') => {
                 let name = self.command_at(self.i).unwrap_or("");
                 match symbol(name) {
-                    Some((c, false)) if "⟨⟩‖|{}".contains(c) => {
+                    Some((c, false)) if ["⟨", "⟩", "‖", "|", "{", "}"].contains(&c) => {
                         self.i += 1 + name.len();
                         Ok(c.to_string())
                     }
@@ -1087,11 +1089,11 @@ fn escape(s: &str, out: &mut String) {
             b'\'' => "&apos;",
             _ => continue,
         };
-        out.push_str(&s[from..i]);
+        out.push_str(crate::text::cut(s, from..i));
         out.push_str(entity);
         from = i + 1;
     }
-    out.push_str(&s[from..]);
+    out.push_str(crate::text::cut(s, from..));
 }
 
 /// Fences and separators, whose spacing MathML's operator dictionary would otherwise guess.

@@ -267,7 +267,14 @@ impl Derivation {
     /// Every number in every step and result is finite (no overflow to ∞, no NaN), also those
     /// that appear only in a formula (the formatter is the only source of `\\infty` and `NaN`).
     pub fn is_finite(&self) -> bool {
-        let text_ok = |t: &str| !t.contains("NaN") && !t.contains('∞');
+        // Looked for in the bytes: str's substring search (also for a char outside ASCII) brings
+        // core's slicing panic into the lean builds.
+        let has = |t: &str, what: &str| {
+            t.as_bytes()
+                .windows(what.len())
+                .any(|w| w == what.as_bytes())
+        };
+        let text_ok = |t: &str| !has(t, "NaN") && !has(t, "∞");
         self.steps
             .iter()
             .flat_map(|s| &s.values)

@@ -8,6 +8,7 @@
 //! slots. Arguments are never English words: a number (through [`crate::text::format`]), a letter, a
 //! label, a name such as `ZYX`, or another sentence's text chosen by the core.
 
+use crate::text::cut;
 use crate::text::json::{self, ToJson};
 
 /// One sentence: its template (also its id) and the slots' arguments, then the sentences that
@@ -247,11 +248,11 @@ impl<'a> Speaker<'a> {
         let mut out = String::with_capacity(text.len());
         let mut rest = text;
         while let Some(open) = rest.find("[[") {
-            let Some(close) = rest[open..].find("]]").map(|k| open + k) else {
+            let Some(close) = cut(rest, open..).find("]]").map(|k| open + k) else {
                 break;
             };
-            out.push_str(&rest[..open]);
-            let inner = &rest[open + 2..close];
+            out.push_str(cut(rest, ..open));
+            let inner = cut(rest, open + 2..close);
             let (local, english) = inner.split_once('|').unwrap_or((inner, ""));
             out.push_str(local);
             if !english.is_empty() && self.glossed.borrow_mut().insert(english.to_owned()) {
@@ -259,7 +260,7 @@ impl<'a> Speaker<'a> {
                 out.push_str(english);
                 out.push(')');
             }
-            rest = &rest[close + 2..];
+            rest = cut(rest, close + 2..);
         }
         out.push_str(rest);
         out
@@ -276,10 +277,12 @@ enum Final {
 }
 
 fn final_sound(before: &str) -> Option<Final> {
-    let c = before
-        .chars()
-        .rev()
-        .find(|c| !"”’\"')]}>»】 ".contains(*c))?;
+    let c = before.chars().rev().find(|c| {
+        !matches!(
+            c,
+            '”' | '’' | '"' | '\'' | ')' | ']' | '}' | '>' | '»' | '】' | ' '
+        )
+    })?;
     if ('\u{AC00}'..='\u{D7A3}').contains(&c) {
         return match (c as u32 - 0xAC00) % 28 {
             0 => None,
@@ -325,13 +328,13 @@ pub fn particles(text: &str) -> String {
                 } else {
                     after_vowel
                 });
-                rest = &rest[marker.len()..];
+                rest = cut(rest, marker.len()..);
                 continue 'scan;
             }
         }
         let c = rest.chars().next().unwrap_or_default();
         out.push(c);
-        rest = &rest[c.len_utf8()..];
+        rest = cut(rest, c.len_utf8()..);
     }
     out
 }
@@ -345,15 +348,15 @@ pub fn fill(template: &str, args: &[Part]) -> String {
     let mut out = String::with_capacity(template.len() + 16);
     let mut rest = template;
     while let Some(open) = rest.find('{') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
+        out.push_str(cut(rest, ..open));
+        let after = cut(rest, open + 1..);
         let slot = after
             .find('}')
-            .and_then(|close| Some((after[..close].parse::<usize>().ok()?, close)));
+            .and_then(|close| Some((cut(after, ..close).parse::<usize>().ok()?, close)));
         match slot.and_then(|(k, close)| Some((args.get(k)?, close))) {
             Some((arg, close)) => {
                 out.push_str(arg.text());
-                rest = &after[close + 1..];
+                rest = cut(after, close + 1..);
             }
             None => {
                 out.push('{');

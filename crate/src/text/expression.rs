@@ -26,6 +26,8 @@
 //! The work is bounded: at most [`MAX_LEN`] characters and [`MAX_DEPTH`] nested levels, so no
 //! input can make it hang or overflow the stack. Errors give the column (from 1).
 
+use crate::text::cut;
+
 /// Longer input is refused before it is read.
 pub const MAX_LEN: usize = 1000;
 /// Deeper nesting (parentheses, function calls, unary signs) is refused.
@@ -153,7 +155,7 @@ impl<'a> Lexer<'a> {
                     }
                 }
                 let end_byte = chars.get(i).map_or(src.len(), |(b, _)| *b);
-                let text = src[chars[start].0..end_byte].replace('−', "-");
+                let text = cut(src, chars[start].0..end_byte).replace('−', "-");
                 let v = crate::text::input::decimal(&text).ok_or_else(|| ExprError {
                     message: crate::say!(
                         "“{0}” is not a number",
@@ -225,7 +227,7 @@ impl<'a> Parser<'a> {
 
     fn ident(&self, t: Tok) -> &'a str {
         match t {
-            Tok::Ident(a, b) => &self.lex.src[a..b],
+            Tok::Ident(a, b) => cut(self.lex.src, a..b),
             _ => "",
         }
     }
@@ -235,7 +237,7 @@ impl<'a> Parser<'a> {
             // As typed: no number formatting in an error message.
             Tok::Num(_, a, b) => crate::say!(
                 "the number {0}",
-                self.lex.src[a..b].chars().take(24).collect::<String>()
+                cut(self.lex.src, a..b).chars().take(24).collect::<String>()
             ),
             Tok::Ident(..) => crate::say!("“{0}”", self.ident(t)),
             Tok::Op(c) => crate::say!("“{0}”", c),

@@ -133,7 +133,8 @@ pub fn scientific(x: f64, decimals: u32) -> String {
     }
     let mut body = String::with_capacity(20);
     push_digits(&mut body, head, 1);
-    let (first, rest) = body.split_at(1);
+    // ASCII digits: byte 1 is a character boundary.
+    let (first, rest) = (crate::text::cut(&body, ..1), crate::text::cut(&body, 1..));
     text.push_str(first);
     let rest = rest.trim_end_matches('0');
     if !rest.is_empty() {

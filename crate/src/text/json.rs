@@ -10,6 +10,8 @@
 //! variant `teleport`, expected one of …`) with the path to the field in front
 //! (`operation: rotate: angle: …`).
 
+use crate::text::cut;
+
 /// `s` as a JSON string (RFC 8259), in ASCII: `"` and `\\` escaped, control characters as `\\n`
 /// or `\\u00XX`, every character outside ASCII as `\\uXXXX` (a surrogate pair beyond U+FFFF),
 /// everything else as it is. What the core writes as JSON text (a practice
@@ -56,7 +58,7 @@ pub fn write_string(out: &mut String, s: &str) {
             0..=0x1f | 0x80.. => "",
             _ => continue,
         };
-        out.push_str(&s[from..at]);
+        out.push_str(cut(s, from..at));
         if !escape.is_empty() {
             out.push_str(escape);
         } else if b < 0x80 {
@@ -64,7 +66,7 @@ pub fn write_string(out: &mut String, s: &str) {
         } else {
             // `at` is a character's first byte: the bytes that continue one (10xxxxxx) are
             // passed over below, never stopped at.
-            let c = s[at..].chars().next().unwrap_or('\u{fffd}');
+            let c = cut(s, at..).chars().next().unwrap_or('\u{fffd}');
             let mut units = [0u16; 2];
             for &u in c.encode_utf16(&mut units).iter() {
                 push_unit(out, u);
@@ -73,7 +75,7 @@ pub fn write_string(out: &mut String, s: &str) {
         }
         from = i;
     }
-    out.push_str(&s[from..]);
+    out.push_str(cut(s, from..));
     out.push('"');
 }
 
@@ -125,7 +127,7 @@ impl Parser<'_> {
     }
 
     fn eat(&mut self, word: &str) -> bool {
-        if self.text[self.at..].starts_with(word) {
+        if cut(self.text, self.at..).starts_with(word) {
             self.at += word.len();
             true
         } else {
@@ -206,7 +208,7 @@ impl Parser<'_> {
             self.at += 1;
         }
         // Correctly rounded, as the engine's JSON.parse.
-        match crate::text::input::decimal(&self.text[start..self.at]) {
+        match crate::text::input::decimal(cut(self.text, start..self.at)) {
             Some(x) if x.is_finite() => Ok(Json::Number(x)),
             _ => {
                 self.at = start;
@@ -230,14 +232,14 @@ impl Parser<'_> {
         self.at += 1;
         let mut out = String::new();
         loop {
-            let rest = &self.text[self.at..];
+            let rest = cut(self.text, self.at..);
             let Some(stop) = rest.find(['"', '\\']) else {
                 return self.fail("unterminated string");
             };
-            if rest[..stop].bytes().any(|b| b < 0x20) {
+            if cut(rest, ..stop).bytes().any(|b| b < 0x20) {
                 return self.fail("a control character in a string");
             }
-            out.push_str(&rest[..stop]);
+            out.push_str(cut(rest, ..stop));
             self.at += stop + 1;
             if rest.as_bytes()[stop] == b'"' {
                 return Ok(out);

@@ -9,6 +9,15 @@ pub mod input;
 pub mod json;
 pub mod paste;
 
+/// `s[range]`, or `""` where `range` does not fall on character boundaries of `s` (every
+/// caller's range was found by reading `s`, so it always does): `str::get`, which has no panic
+/// path. Indexing a `str` can panic, and its message formats a `char` with `Debug`, which
+/// brings core's Unicode tables and its slicing message into every build: ~3 KB gzip of a lean
+/// one.
+pub fn cut<I: std::slice::SliceIndex<str, Output = str>>(s: &str, range: I) -> &str {
+    s.get(range).unwrap_or_default()
+}
+
 /// A hash map for the core's caches, whose keys are numbers it made (an f64's bits, a
 /// template's address): hashed by one multiply instead of SipHash, which guards against keys
 /// chosen by an attacker, and which these caches have none of.
