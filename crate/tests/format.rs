@@ -189,6 +189,6 @@ test_everywhere! {
                 same(f64::from_bits(bits >> (12 + bits % 52)), d);
             }
         }
-        assert!(checked > 100_000, "{checked}");
+        assert!(checked > 160_000, "{checked}");
     }
 }
