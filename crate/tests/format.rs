@@ -85,6 +85,21 @@ test_everywhere! {
     }
 }
 
+/// Rust's digits as the formatter shows them: trailing zeros (and a point left bare) dropped, no
+/// sign on a zero.
+fn trimmed(digits: &str) -> String {
+    let t = if digits.contains('.') {
+        digits.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        digits
+    };
+    if t == "-0" {
+        "0".to_string()
+    } else {
+        t.to_string()
+    }
+}
+
 test_everywhere! {
     /// `format::fixed`, the formatter's own rounding, writes exactly what Rust's `{:.*}` writes
     /// (with the zeros trimmed): ties to even on the exact binary value, at every precision, for
@@ -92,11 +107,7 @@ test_everywhere! {
     /// the ends of its range. Under wasm-pack this checks the wasm build's integer arithmetic too.
     fn fixed_rounds_as_rust_formats() {
         use xform3d::text::format::fixed;
-        let rust = |x: f64, p: u32| {
-            let f = format!("{:.*}", p as usize, x);
-            let t = if f.contains('.') { f.trim_end_matches('0').trim_end_matches('.') } else { &f };
-            if t == "-0" { "0".to_string() } else { t.to_string() }
-        };
+        let rust = |x: f64, p: u32| trimmed(&format!("{:.*}", p as usize, x));
         let mut checked = 0u32;
         let mut same = |x: f64, p: u32| {
             assert_eq!(fixed(x, p), rust(x, p), "x = {x:?} ({:#x}), precision {p}", x.to_bits());
@@ -146,8 +157,7 @@ test_everywhere! {
         let rust = |x: f64, d: u32| {
             let f = format!("{:.*e}", d as usize, x);
             let (mantissa, exponent) = f.split_once('e').unwrap();
-            let t = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
-            format!("{}e{exponent}", if t == "-0" { "0" } else { t })
+            format!("{}e{exponent}", trimmed(mantissa))
         };
         let mut checked = 0u32;
         let mut same = |x: f64, d: u32| {

@@ -205,17 +205,22 @@ fn decimal_length(mut n: u64) -> usize {
     length
 }
 
-/// `x` (finite, > 0) against digits · 10^q, exactly: x = m·2^e, and both sides are multiplied by
-/// 2^a·5^b until every power is whole, then compared as big integers (at most ~2,100 bits).
-fn compare(x: f64, digits: u64, q: i32) -> Ordering {
+/// `|x|` as m·2^e exactly (m < 2^53): the bits of a finite f64.
+fn parts(x: f64) -> (u64, i32) {
     let bits = x.to_bits();
     let biased = ((bits >> 52) & 0x7ff) as i32;
     let fraction = bits & ((1 << 52) - 1);
-    let (m, e) = if biased == 0 {
+    if biased == 0 {
         (fraction, -1074)
     } else {
         (fraction | 1 << 52, biased - 1075)
-    };
+    }
+}
+
+/// `x` (finite, > 0) against digits · 10^q, exactly: x = m·2^e, and both sides are multiplied by
+/// 2^a·5^b until every power is whole, then compared as big integers (at most ~2,100 bits).
+fn compare(x: f64, digits: u64, q: i32) -> Ordering {
+    let (m, e) = parts(x);
     // m·2^e against digits·2^q·5^q.
     let a = 0.max(-e).max(-q);
     let b = 0.max(-q);
@@ -322,14 +327,7 @@ pub fn fixed(x: f64, precision: u32) -> String {
     if !(x.abs() < 1e18) {
         return scientific(x, precision);
     }
-    let bits = x.to_bits();
-    let biased = ((bits >> 52) & 0x7ff) as i32;
-    let fraction = bits & ((1 << 52) - 1);
-    let (m, e) = if biased == 0 {
-        (fraction, -1074)
-    } else {
-        (fraction | 1 << 52, biased - 1075)
-    };
+    let (m, e) = parts(x);
     let scale = 10u64.pow(precision);
     let scaled = m as u128 * scale as u128;
     let rounded = if e >= 0 {
