@@ -125,6 +125,28 @@ test('a paste before the second module is here fetches its reader, says so, and 
   await expect(panel.locator('[data-field="points.1.x"]')).toHaveValue('1');
 });
 
+test('a lean build answers a request with pasted text by waiting for the second module, which computes it', async ({ page }) => {
+  // The convert panel's request carries its paste box's text until the page has read it into q
+  // (editor.js); the lean build has no paste reader (crate/src/text/paste.rs, NOT_HERE).
+  let release;
+  const held = new Promise((resolve) => { release = resolve; });
+  await page.route(`**/assets/${FULL}`, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./#convert');
+  await page.locator('body[data-ready="true"]').waitFor();
+  const panel = page.locator('section.panel:not([hidden])');
+  await panel.locator('[data-field="q_paste"]').fill('[0, 0, 0.38268343, 0.92387953]');
+  await expect(panel.getByTestId('paste-note')).toHaveText('Reading the paste…');
+  // The last result stays, dimmed; no error is shown for the paste.
+  await expect(panel.getByTestId('output')).toHaveClass(/stale/);
+  release();
+  await expect(panel.locator('[data-field="q.z"]')).toHaveValue('0.38268343');
+  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+  await expect(panel.getByTestId('result-main')).toContainText('0.382683');
+});
+
 test('a paste when the second module cannot be loaded says so next to the paste', async ({ page }) => {
   await page.route(`**/assets/${FULL}`, (route) => route.abort());
   await page.goto('./#translate');

@@ -379,8 +379,22 @@ function update(panel) {
     panel.render(d, { operation });
     layoutNow(panel);
   } catch (err) {
+    if (!extra && readsPaste(err)) {
+      // A lean build holds no paste reader (crate/src/text/paste.rs, NOT_HERE): the request is
+      // computed again by the second module, fetched now if it is not on its way.
+      panel.renderPending();
+      loadExtra().then(() => update(panel), (e) => panel.renderError(extraFailed(e)));
+      return;
+    }
     panel.renderError(err);
   }
+}
+
+/** Whether the core's error `err` is a lean build's "Reading the paste…" (as such, or inside a
+ * chain item's message). */
+function readsPaste(err) {
+  const said = (s) => !!s && typeof s === 'object' && (s.id === 'Reading the paste…' || [...(s.args || []), ...(s.more || [])].some(said));
+  return !!err && typeof err === 'object' && said(err.say);
 }
 
 /** Lays the page out at once, in the time left before the next frame, so that the frame which
