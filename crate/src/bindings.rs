@@ -358,6 +358,7 @@ pub fn practice(
 /// Reads a pasted matrix, vector or quaternion in any supported format, with angles in
 /// `angle_unit` ("deg" | "rad", as the options bar): returns `{ rows, format }`, or throws
 /// `{ field: "paste", message }`.
+///
 /// In the second module only: the page fetches it on a first paste, if it has not come yet
 /// (the paste reader is 7.9 KB gzip of a lean build).
 #[cfg(feature = "extra")]

@@ -18,6 +18,15 @@ use crate::text::json::{at, unknown_variant, FromJson, Json};
 use crate::transformations::matrix::rows;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
+/// What a lean build answers an operation it does not hold with (its features, Cargo.toml).
+#[cfg(not(all(feature = "transform", feature = "rotation")))]
+fn not_in_this_build() -> FieldError {
+    FieldError::new(
+        "op",
+        "This build of the calculator does not compute this operation.",
+    )
+}
+
 /// The most points one request may transform.
 pub const MAX_POINTS: usize = 1000;
 
@@ -96,12 +105,7 @@ impl Operation {
             // A lean build holds only its panel's operation (Cargo.toml); the page never sends
             // it another (web/src/first-load.js).
             #[cfg(not(feature = "transform"))]
-            _ => {
-                return Err(FieldError::new(
-                    "op",
-                    "This build of the calculator does not compute this operation.",
-                ))
-            }
+            _ => return Err(not_in_this_build()),
         })
     }
 
@@ -380,12 +384,7 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         RotationOperation::Align(r) => crate::rotations::align::derive(r, &s, &mut b)?,
         // A lean build holds only its panel's operation (Cargo.toml).
         #[cfg(not(feature = "rotation"))]
-        _ => {
-            return Err(FieldError::new(
-                "op",
-                "This build of the calculator does not compute this operation.",
-            ))
-        }
+        _ => return Err(not_in_this_build()),
     }
     rotation_conventions(&mut b, &req.options);
     finite(b.finish()).map(|d| with_readings(d, &s))

@@ -8,6 +8,7 @@ import { readFileSync } from 'node:fs';
 import { PANELS } from '../../web/src/operations.js';
 import { ANSWERED, startingRequest } from '../../web/src/first-answer.js';
 import { firstLoad } from '../../web/src/first-load.js';
+import { holdBack } from './pages/network.js';
 
 const FIRST = new URL('../../web/dist/first/', import.meta.url);
 // No service worker: the page registers one when idle; these tests count what the page fetches.
@@ -15,16 +16,6 @@ test.use({ serviceWorkers: 'block' });
 
 const shown = (page) => page.locator('section.panel:not([hidden])');
 
-/** Holds back the page's requests for `pattern` until the returned function is called. */
-async function holdBack(page, pattern) {
-  let release;
-  const held = new Promise((resolve) => { release = resolve; });
-  await page.route(pattern, async (route) => {
-    await held;
-    await route.continue();
-  });
-  return release;
-}
 const usedAnswer = (page) => page.evaluate(() => performance.getEntriesByName('xform3d:first-answer').length);
 
 /** Opens `#panel` in a fresh page, left alone until the core is there; returns what the panel drew. */

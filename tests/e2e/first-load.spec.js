@@ -9,6 +9,7 @@ import { createHash } from 'node:crypto';
 import * as whole from '../../web/pkg/xform3d.js';
 import { PANELS, EXAMPLES, COMPOSITES } from '../../web/src/operations.js';
 import { firstLoad, leanBuilds } from '../../web/src/first-load.js';
+import { holdBack } from './pages/network.js';
 
 const ASSETS = new URL('../../web/dist/assets/', import.meta.url);
 const WASM = readdirSync(ASSETS).filter((f) => f.endsWith('.wasm'));
@@ -107,12 +108,7 @@ test('when the second module cannot be loaded, the panels that need it say so in
 test('a paste before the second module is here fetches its reader, says so, and is read when it comes', async ({ page }) => {
   // The paste reader is in the second module only (crate/src/bindings.rs): held back here until
   // the paste has been made.
-  let release;
-  const held = new Promise((resolve) => { release = resolve; });
-  await page.route(`**/assets/${FULL}`, async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, `**/assets/${FULL}`);
   await page.goto('./#translate');
   await page.locator('body[data-ready="true"]').waitFor();
   const panel = page.locator('section.panel:not([hidden])');
@@ -128,12 +124,7 @@ test('a paste before the second module is here fetches its reader, says so, and 
 test('a lean build answers a request with pasted text by waiting for the second module, which computes it', async ({ page }) => {
   // The convert panel's request carries its paste box's text until the page has read it into q
   // (editor.js); the lean build has no paste reader (crate/src/text/paste.rs, NOT_HERE).
-  let release;
-  const held = new Promise((resolve) => { release = resolve; });
-  await page.route(`**/assets/${FULL}`, async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, `**/assets/${FULL}`);
   await page.goto('./#convert');
   await page.locator('body[data-ready="true"]').waitFor();
   const panel = page.locator('section.panel:not([hidden])');

@@ -20,7 +20,7 @@ const files = [];
 // the page computes its first result with the cached core. Not the lean builds' wasm either (every
 // wasm but the largest, the second module, which holds them all): a visit the worker serves
 // starts with the second module (vite.config.js), so caching the lean ones would only fetch
-// their ~1.4 MB gzipped in the background for nothing.
+// their ~1 MB gzipped in the background for nothing.
 const wasm = files.filter((f) => f.endsWith('.wasm'));
 const full = wasm.reduce((a, b) => (statSync(join(dist, a)).size >= statSync(join(dist, b)).size ? a : b));
 const cached = files.filter((f) => (f !== 'sw.js' && !f.endsWith('.html') && !f.startsWith('first/') && !(f.endsWith('.wasm') && f !== full)) || f === 'index.html').sort();

@@ -14,6 +14,8 @@
 //! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
 //! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
 
+use crate::text::cut;
+
 /// What the MathML writer ([`Node::mathml`]) may write: elements of MathML Core (`merror` only
 /// for a template that did not parse, which the tests look for) and the attributes it sets. The
 /// page's sanitizer keeps exactly these (web/src/render.js, from the schema); crate/tests/math.rs
@@ -621,8 +623,8 @@ impl<'a> Parser<'a> {
     /// The text from `a` to `b`, borrowed where the template is static.
     fn text(&self, a: usize, b: usize) -> Str {
         match self.statik {
-            Some(s) => Str::Borrowed(crate::text::cut(s, a..b)),
-            None => Str::Owned(crate::text::cut(self.s, a..b).to_string()),
+            Some(s) => Str::Borrowed(cut(s, a..b)),
+            None => Str::Owned(cut(self.s, a..b).to_string()),
         }
     }
 
@@ -636,7 +638,7 @@ impl<'a> Parser<'a> {
     }
 
     fn peek(&self) -> Option<char> {
-        crate::text::cut(self.s, self.i..).chars().next()
+        cut(self.s, self.i..).chars().next()
     }
 
     fn skip_space(&mut self) {
@@ -658,11 +660,9 @@ impl<'a> Parser<'a> {
             .find(|(_, c)| !c.is_ascii_alphabetic())
             .map_or(rest.len(), |(k, _)| k);
         if letters > 0 {
-            Some(crate::text::cut(rest, ..letters))
+            Some(cut(rest, ..letters))
         } else {
-            rest.chars()
-                .next()
-                .map(|c| crate::text::cut(rest, ..c.len_utf8()))
+            rest.chars().next().map(|c| cut(rest, ..c.len_utf8()))
         }
     }
 
@@ -804,12 +804,12 @@ impl<'a> Parser<'a> {
         self.require('{')?;
         let start = self.i;
         let mut depth = 0usize;
-        for (k, c) in crate::text::cut(self.s, start..).char_indices() {
+        for (k, c) in cut(self.s, start..).char_indices() {
             match c {
                 '{' => depth += 1,
                 '}' if depth == 0 => {
                     self.i = start + k + 1;
-                    return Ok(crate::text::cut(self.s, start..start + k));
+                    return Ok(cut(self.s, start..start + k));
                 }
                 '}' => depth -= 1,
                 '\\' | '$' | '^' | '_' | '&' | '#' | '%' | '~' => {
@@ -859,7 +859,7 @@ impl<'a> Parser<'a> {
                     Style::Italic,
                 ))
             }
-            ':' if crate::text::cut(self.s, self.i..).starts_with(":=") => {
+            ':' if cut(self.s, self.i..).starts_with(":=") => {
                 // One relation, as TeX spaces it (two would be spaced apart).
                 self.i += 2;
                 Ok(Node::Operator(":=".into()))
@@ -1089,11 +1089,11 @@ fn escape(s: &str, out: &mut String) {
             b'\'' => "&apos;",
             _ => continue,
         };
-        out.push_str(crate::text::cut(s, from..i));
+        out.push_str(cut(s, from..i));
         out.push_str(entity);
         from = i + 1;
     }
-    out.push_str(crate::text::cut(s, from..));
+    out.push_str(cut(s, from..));
 }
 
 /// Fences and separators, whose spacing MathML's operator dictionary would otherwise guess.

@@ -151,7 +151,7 @@ pub fn scientific(x: f64, decimals: u32) -> String {
 
 /// The shortest decimal digits that read back as `x` (finite, > 0), as `(digits, q)` with
 /// x ≈ digits · 10^q and no trailing zero in `digits` (at most 17 digits): from ryu.
-pub(crate) fn shortest(x: f64) -> (u64, i32) {
+fn shortest(x: f64) -> (u64, i32) {
     let mut buffer = ryu::Buffer::new();
     let text = buffer.format_finite(x);
     let (mantissa, power) = match text.split_once('e') {

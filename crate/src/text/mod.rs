@@ -12,8 +12,8 @@ pub mod paste;
 /// `s[range]`, or `""` where `range` does not fall on character boundaries of `s` (every
 /// caller's range was found by reading `s`, so it always does): `str::get`, which has no panic
 /// path. Indexing a `str` can panic, and its message formats a `char` with `Debug`, which
-/// brings core's Unicode tables and its slicing message into every build: ~3 KB gzip of a lean
-/// one.
+/// brings core's Unicode tables and its slicing message into every build: with the substring
+/// searcher (which slices too; hence `matches!` for sets of chars), ~5 KB gzip of a lean one.
 pub fn cut<I: std::slice::SliceIndex<str, Output = str>>(s: &str, range: I) -> &str {
     s.get(range).unwrap_or_default()
 }
