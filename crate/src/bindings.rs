@@ -2,15 +2,16 @@
 //! core's types, nothing else. Every export returns a `Result`, so bad input reaches the page as a
 //! `{ field, message }` object and never as a panic.
 //!
-//! Three kinds of build: with the default feature `extra`, everything (the batch API, tests, and
+//! Two kinds of build: with the default feature `extra`, everything (the batch API, tests, and
 //! the page's second module); without it, the page's first load, built with one panel's
 //! operation only (`--no-default-features --features rotate` exports `compute` and knows the
-//! rotate operation alone; `--features convert` exports `computeRotation`), or with one half of
-//! the core (`--features transform`: `compute` with every operation, for the chain, the inverse
-//! and the decomposition). Link-time optimisation leaves out of each what its exports do not
-//! reach: the other operations, the interpolation, the checker, the paste reader, the exporter,
-//! the copied derivation and the batch loops (and the mean and align operations, which the lean
-//! builds do not know: the page computes those panels in the second module).
+//! rotate operation alone; `--features convert` exports `computeRotation`, reading a
+//! quaternion), and for a composite the operations of the example it opens with
+//! (`--features chain,item-translate,item-rotate,item-scale`: their matrices, without their
+//! steps). Link-time optimisation leaves out of each what its exports do not reach: the other
+//! operations, the interpolation, the checker, the paste reader, the exporter, the copied
+//! derivation and the batch loops. What a lean build leaves out it answers with
+//! `text::input::NOT_HERE`, and the page computes that in the second module.
 
 use crate::text::json::{FromJson, ToJson};
 use wasm_bindgen::prelude::*;

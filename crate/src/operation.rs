@@ -18,15 +18,6 @@ use crate::text::json::{at, unknown_variant, FromJson, Json};
 use crate::transformations::matrix::rows;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
-/// What a lean build answers an operation it does not hold with (its features, Cargo.toml).
-#[cfg(not(all(feature = "transform", feature = "rotation")))]
-fn not_in_this_build() -> FieldError {
-    FieldError::new(
-        "op",
-        "This build of the calculator does not compute this operation.",
-    )
-}
-
 /// The most points one request may transform.
 pub const MAX_POINTS: usize = 1000;
 
@@ -47,6 +38,9 @@ pub enum Operation {
     Decompose(decompose::DecomposeRequest),
     LookAt(view::LookAtRequest),
     Projection(view::ProjectionRequest),
+    /// An operation of this name that a lean build does not hold (its features, Cargo.toml): it
+    /// answers [`FieldError::not_here`], and the page computes it in the second module.
+    NotHere(&'static str),
 }
 
 impl Operation {
@@ -66,6 +60,7 @@ impl Operation {
             Operation::Decompose(_) => "decompose",
             Operation::LookAt(_) => "look_at",
             Operation::Projection(_) => "projection",
+            Operation::NotHere(name) => name,
         }
     }
 
@@ -90,36 +85,68 @@ impl Operation {
             Operation::ArbitraryAxis(r) => Box::new(arbitrary_axis::ArbitraryAxis::parse(r, s)?),
             #[cfg(feature = "rodrigues")]
             Operation::Rodrigues(r) => Box::new(rodrigues::Rodrigues::parse(r, s)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "matrix")]
             Operation::Matrix(r) => Box::new(chain::Matrix::parse(r, s)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "chain")]
             Operation::Chain(r) => Box::new(chain::Chain::parse(r, s)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "inverse")]
             Operation::Inverse(r) => Box::new(inverse::Inverse::parse(r, s)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "decompose")]
             Operation::Decompose(r) => Box::new(decompose::Decompose::parse(r, s)?),
             #[cfg(feature = "look_at")]
             Operation::LookAt(r) => Box::new(view::LookAt::parse(r, s)?),
             #[cfg(feature = "projection")]
             Operation::Projection(r) => Box::new(view::Projection::parse(r, s)?),
-            // A lean build holds only its panel's operation (Cargo.toml); the page never sends
-            // it another (web/src/first-load.js).
-            #[cfg(not(feature = "transform"))]
-            _ => return Err(not_in_this_build()),
+            // A lean build holds only its panel's operations (Cargo.toml): the page computes
+            // another in the second module.
+            _ => return Err(FieldError::not_here("op")),
         })
     }
 
-    /// The matrix only, without steps (for the items of a chain, and the operand of an
-    /// inverse).
+    /// The matrix only, without steps (for the items of a chain, and the operand of a
+    /// decomposition). Each operation's own type, not a `dyn` [`Transformation`]: so a build
+    /// with the features `item-<op>` of some operations and not theirs (the chain's first
+    /// load, Cargo.toml) holds their reading and matrix, and none of their steps.
+    #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
     pub fn build(&self, s: &Settings) -> Result<Built, FieldError> {
-        Ok(self.parse(s)?.built())
+        Ok(match self {
+            #[cfg(feature = "item-translate")]
+            Operation::Translate(r) => translation::Translation::parse(r, s)?.built(),
+            #[cfg(feature = "item-scale")]
+            Operation::Scale(r) => scale::Scale::parse(r, s)?.built(),
+            #[cfg(feature = "item-shear")]
+            Operation::Shear(r) => shear::Shear::parse(r, s)?.built(),
+            #[cfg(feature = "item-rotate")]
+            Operation::Rotate(r) => rotation::Rotation::parse(r, s)?.built(),
+            #[cfg(feature = "item-euler")]
+            Operation::Euler(r) => euler::EulerRotation::parse(r, s)?.built(),
+            #[cfg(feature = "item-pivot")]
+            Operation::Pivot(r) => pivot::Pivot::parse(r, s)?.built(),
+            #[cfg(feature = "item-arbitrary_axis")]
+            Operation::ArbitraryAxis(r) => arbitrary_axis::ArbitraryAxis::parse(r, s)?.built(),
+            #[cfg(feature = "item-rodrigues")]
+            Operation::Rodrigues(r) => rodrigues::Rodrigues::parse(r, s)?.built(),
+            #[cfg(feature = "item-matrix")]
+            Operation::Matrix(r) => chain::Matrix::parse(r, s)?.built(),
+            #[cfg(feature = "item-look_at")]
+            Operation::LookAt(r) => view::LookAt::parse(r, s)?.built(),
+            #[cfg(feature = "item-projection")]
+            Operation::Projection(r) => view::Projection::parse(r, s)?.built(),
+            #[cfg(feature = "chain")]
+            Operation::Chain(r) => chain::Chain::parse(r, s)?.built(),
+            #[cfg(feature = "inverse")]
+            Operation::Inverse(r) => inverse::Inverse::parse(r, s)?.built(),
+            #[cfg(feature = "decompose")]
+            Operation::Decompose(r) => decompose::Decompose::parse(r, s)?.built(),
+            _ => return Err(FieldError::not_here("op")),
+        })
     }
 }
 
 /// `{ op: "name", ...fields }`: the tag picks the variant and its fields are read from the same
 /// object.
 impl FromJson for Operation {
-    #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
+    #[cfg_attr(not(feature = "transform"), allow(unused_variables))]
     fn from_json(v: &Json) -> Result<Self, String> {
         const VARIANTS: &[&str] = &[
             "translate",
@@ -140,35 +167,38 @@ impl FromJson for Operation {
         let op: String = v.object()?.get("op")?;
         let m = |e: String| at(&op, e);
         Ok(match op.as_str() {
-            #[cfg(feature = "translate")]
+            #[cfg(feature = "item-translate")]
             "translate" => Operation::Translate(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "scale")]
+            #[cfg(feature = "item-scale")]
             "scale" => Operation::Scale(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "shear")]
+            #[cfg(feature = "item-shear")]
             "shear" => Operation::Shear(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "rotate")]
+            #[cfg(feature = "item-rotate")]
             "rotate" => Operation::Rotate(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "euler")]
+            #[cfg(feature = "item-euler")]
             "euler" => Operation::Euler(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "pivot")]
+            #[cfg(feature = "item-pivot")]
             "pivot" => Operation::Pivot(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "arbitrary_axis")]
+            #[cfg(feature = "item-arbitrary_axis")]
             "arbitrary_axis" => Operation::ArbitraryAxis(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "rodrigues")]
+            #[cfg(feature = "item-rodrigues")]
             "rodrigues" => Operation::Rodrigues(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "item-matrix")]
             "matrix" => Operation::Matrix(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "chain")]
             "chain" => Operation::Chain(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "inverse")]
             "inverse" => Operation::Inverse(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "transform")]
+            #[cfg(feature = "decompose")]
             "decompose" => Operation::Decompose(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "look_at")]
+            #[cfg(feature = "item-look_at")]
             "look_at" => Operation::LookAt(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "projection")]
+            #[cfg(feature = "item-projection")]
             "projection" => Operation::Projection(FromJson::from_json(v).map_err(m)?),
-            other => return Err(unknown_variant(other, VARIANTS)),
+            other => match VARIANTS.iter().find(|&&name| name == other) {
+                Some(name) => Operation::NotHere(name),
+                None => return Err(unknown_variant(other, VARIANTS)),
+            },
         })
     }
 }
@@ -384,7 +414,7 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         RotationOperation::Align(r) => crate::rotations::align::derive(r, &s, &mut b)?,
         // A lean build holds only its panel's operation (Cargo.toml).
         #[cfg(not(feature = "rotation"))]
-        _ => return Err(not_in_this_build()),
+        _ => return Err(FieldError::not_here("op")),
     }
     rotation_conventions(&mut b, &req.options);
     finite(b.finish()).map(|d| with_readings(d, &s))

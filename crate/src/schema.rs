@@ -764,10 +764,15 @@ pub struct Panel {
     /// Computed by the second module (fetched on first use), not the first-load one.
     pub extra: bool,
     /// The build of the core that a visit starting on this panel loads first (web/build,
-    /// web/src/first-load.js): the lean build of its operation alone (the Cargo feature of that
-    /// name), `transform` (every operation of the transformation half) for a panel whose editor
-    /// holds other operations, or `full`, the second module, for a panel only it computes.
+    /// web/src/first-load.js): the lean build named after its operation, built with the Cargo
+    /// feature of that name and [`Panel::first_load_features`], or `full`, the second module,
+    /// for a panel only it computes. A lean build answers what it does not hold with
+    /// [`crate::text::input::NOT_HERE`], and the page computes that in the second module.
     pub first_load: &'static str,
+    /// The other Cargo features of that build: for a composite, the operations of the example
+    /// it opens with (`item-<op>`: a chain's item, its matrix without its steps; `<op>` for the
+    /// operand of an inverse, whose steps it shows).
+    pub first_load_features: &'static [&'static str],
 }
 
 const fn panel(id: &'static str, half: Half, group: &'static str, short: &'static str) -> Panel {
@@ -784,14 +789,21 @@ const fn panel(id: &'static str, half: Half, group: &'static str, short: &'stati
         } else {
             id
         },
+        first_load_features: &[],
     }
 }
 
 /// A panel whose editor holds other operations of the transformation half (a chain's items, the
-/// operation inverted or decomposed): its first load is that whole half.
-const fn composite_panel(id: &'static str, group: &'static str, short: &'static str) -> Panel {
+/// operation inverted or decomposed): its first load holds those of the example it opens with
+/// (`features`), and the second module computes any other.
+const fn composite_panel(
+    id: &'static str,
+    group: &'static str,
+    short: &'static str,
+    features: &'static [&'static str],
+) -> Panel {
     Panel {
-        first_load: "transform",
+        first_load_features: features,
         ..panel(id, Half::Transform, group, short)
     }
 }
@@ -825,9 +837,14 @@ pub const PANELS: &[Panel] = &[
         "Axis P1P2 (7 matrices)",
     ),
     panel("rodrigues", Half::Transform, "rotations", "Rodrigues"),
-    composite_panel("chain", "composing", "Chain"),
-    composite_panel("inverse", "composing", "Inverse"),
-    composite_panel("decompose", "composing", "Decompose"),
+    composite_panel(
+        "chain",
+        "composing",
+        "Chain",
+        &["item-translate", "item-rotate", "item-scale"],
+    ),
+    composite_panel("inverse", "composing", "Inverse", &["pivot"]),
+    composite_panel("decompose", "composing", "Decompose", &["item-matrix"]),
     panel("convert", Half::Rotation, "quaternions", "Convert"),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
     extra_panel("mean", Half::Rotation, "quaternions", "Mean"),

@@ -116,3 +116,33 @@ test_everywhere! {
         assert_eq!(text(72f64.to_radians().sin()), "√(10 + 2√5)/4");
     }
 }
+
+test_everywhere! {
+    fn the_two_term_tables_are_sorted_as_a_stable_sort_sorts() {
+        use xform3d::text::exact::{bucket, by_bucket, BUCKETS};
+        // Fractional parts with ties (the same value twice, in two orders of n), values on the
+        // buckets' edges and crowded buckets, and an LCG's spread.
+        let mut entries: Vec<(f64, u32, i64)> = Vec::new();
+        let mut x: u64 = 2026;
+        for i in 0..5_000i64 {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let f = match i % 5 {
+                0 => (x >> 11) as f64 / (1u64 << 53) as f64,
+                1 => ((x >> 40) % BUCKETS as u64) as f64 / BUCKETS as f64,
+                2 => 0.5 + ((x >> 50) % 8) as f64 * 1e-9,
+                3 => entries[(x >> 33) as usize % entries.len()].0,
+                _ => 1.0 - f64::EPSILON / 2.0,
+            };
+            entries.push((f, (x >> 60) as u32, i));
+        }
+        let (table, index) = by_bucket(&entries);
+        let mut sorted = entries.clone();
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert_eq!(table, sorted);
+        assert_eq!(index.len(), BUCKETS + 1);
+        for (k, &at) in index.iter().enumerate() {
+            let first = sorted.partition_point(|e| bucket(e.0) < k);
+            assert_eq!(at as usize, first, "bucket {k}");
+        }
+    }
+}

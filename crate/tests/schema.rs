@@ -253,9 +253,11 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
     );
 }
 
-/// Each panel's first load is a build web/build makes: the lean build of the panel's own
-/// operation (a Cargo feature of that name, which turns on its half's export), the whole
-/// transformation half for a composite, or the second module for a panel only it computes.
+/// Each panel's first load is a build web/build makes: the second module for a panel only it
+/// computes, else the lean build named after the panel's operation (a Cargo feature of that
+/// name, which turns on its half's export), with the features that hold every operation of the
+/// example a composite opens with. The halves hold every feature, so the second module
+/// computes whatever a lean build leaves to it.
 #[test]
 fn every_panel_first_loads_a_build_that_computes_it() {
     let manifest = include_str!("../Cargo.toml");
@@ -269,53 +271,103 @@ fn every_panel_first_loads_a_build_that_computes_it() {
         .lines()
         .filter_map(|l| l.split_once(" = "))
         .collect();
-    let feature = |name: &str| features.iter().find(|(n, _)| *n == name).map(|(_, v)| *v);
-    let composites = ["chain", "inverse", "decompose"];
+    let feature = |name: &str| {
+        features
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| *v)
+            .unwrap_or_else(|| panic!("no Cargo feature {name}"))
+    };
+    let quoted = |name: &str| format!("\"{name}\"");
+    let transform = feature("transform");
+    let rotation = feature("rotation");
     for p in SCHEMA.panels {
-        match p.first_load {
-            "full" => assert!(
+        if p.first_load == "full" {
+            assert!(
                 p.extra,
                 "{}: only the second module's panels load it first",
                 p.id
-            ),
-            "transform" => assert!(composites.contains(&p.op), "{}", p.id),
-            own => {
-                assert_eq!(own, p.op, "{}: a lean build is its operation's", p.id);
-                assert!(!p.extra, "{}", p.id);
-                let export = match p.half {
-                    Half::Transform => "\"compute\"",
-                    Half::Rotation => "\"compute-rotation\"",
-                    Half::Interpolation => {
-                        panic!("{}: the interpolation is in the second module", p.id)
+            );
+            assert!(p.first_load_features.is_empty(), "{}", p.id);
+            continue;
+        }
+        assert_eq!(
+            p.first_load, p.op,
+            "{}: a lean build is named after its operation",
+            p.id
+        );
+        assert!(!p.extra, "{}", p.id);
+        let (export, half) = match p.half {
+            Half::Transform => ("compute", transform),
+            Half::Rotation => ("compute-rotation", rotation),
+            Half::Interpolation => panic!("{}: the interpolation is in the second module", p.id),
+        };
+        let own = feature(p.op);
+        assert!(
+            own.contains(&quoted(export)),
+            "{}: feature {} = {own}",
+            p.id,
+            p.op
+        );
+        assert!(
+            half.contains(&quoted(p.op)),
+            "{}: its half's feature lacks {}",
+            p.id,
+            p.op
+        );
+        for f in p.first_load_features {
+            feature(f);
+            assert!(
+                half.contains(&quoted(f))
+                    || f.strip_prefix("item-")
+                        .is_some_and(|op| half.contains(&quoted(op))),
+                "{}: {f} is not in its half",
+                p.id
+            );
+        }
+        // A composite's first load holds every operation of the example it opens with: as an
+        // item (its matrix), or with its steps.
+        let Some((_, examples)) = SCHEMA.examples.iter().find(|(id, _)| *id == p.id) else {
+            continue;
+        };
+        let opening: Value = serde_json::from_str(examples[0].1).unwrap();
+        let mut ops = Vec::new();
+        fn collect(v: &Value, ops: &mut Vec<String>) {
+            match v {
+                Value::Object(o) => {
+                    if let Some(Value::String(op)) = o.get("op") {
+                        ops.push(op.clone());
                     }
-                };
-                let enables =
-                    feature(own).unwrap_or_else(|| panic!("{}: no Cargo feature {own}", p.id));
-                assert!(
-                    enables.contains(export),
-                    "{}: feature {own} = {enables}",
-                    p.id
-                );
-                let half = feature(if p.half == Half::Transform {
-                    "transform"
-                } else {
-                    "rotation"
-                })
-                .unwrap();
-                assert!(
-                    half.contains(&format!("\"{own}\"")),
-                    "{}: its half's feature lacks {own}",
-                    p.id
-                );
+                    o.values().for_each(|v| collect(v, ops));
+                }
+                Value::Array(a) => a.iter().for_each(|v| collect(v, ops)),
+                _ => {}
             }
         }
+        collect(&opening, &mut ops);
+        for op in ops {
+            let item = format!("item-{op}");
+            assert!(
+                p.first_load_features.contains(&op.as_str())
+                    || p.first_load_features.contains(&item.as_str()),
+                "{}: its first load lacks {op}, which the example it opens with holds",
+                p.id
+            );
+            // An operation's own feature holds it as an item too.
+            assert!(feature(&op).contains(&quoted(&item)), "{op}");
+        }
     }
-    // Every lean build but the composites' is some panel's.
-    let lean: Vec<&str> = SCHEMA
+    // Every item feature is some operation's, and in the transformation half through it.
+    for (name, _) in &features {
+        if let Some(op) = name.strip_prefix("item-") {
+            assert!(transform.contains(&quoted(op)), "{name}");
+        }
+    }
+    assert!(rotation.contains(&quoted("convert-inputs")));
+    let lean = SCHEMA
         .panels
         .iter()
-        .map(|p| p.first_load)
-        .filter(|b| *b != "full")
-        .collect();
-    assert_eq!(lean.len(), 15);
+        .filter(|p| p.first_load != "full")
+        .count();
+    assert_eq!(lean, 15);
 }

@@ -1,6 +1,8 @@
 // The first load is the core of the first panel only (web/src/first-load.js): the lean build of
-// its operation (of the transformation half for a composite), fetched by the HTML before any
-// script runs, or the whole core for a panel only it computes. The other panels and everything
+// its operation (for a composite, with the operations of the example it opens with), fetched by
+// the HTML before any script runs, or the whole core for a panel only it computes. What a lean
+// build leaves out it answers with "Loading the rest of the calculator…", and the page
+// computes that in the second module. The other panels and everything
 // else come in the second module, fetched when the page is idle; if that fails, each panel with
 // a lean build loads its own, and the others say so inline.
 import { test, expect } from '@playwright/test';
@@ -60,17 +62,12 @@ test('the first load fetches one wasm, the one the first panel needs, once, from
     seen[panel] = before[0].file;
     await p.close();
   }
-  // Each panel of one operation loads its own lean build, not the whole core; the composites
-  // share the transformation half's.
-  const own = ['arbitrary_axis', 'translate', 'chain', 'convert', 'algebra'].map((p) => seen[p]);
+  // Each panel loads its own lean build, not the whole core, and each is smaller than it.
+  const own = ['arbitrary_axis', 'translate', 'chain', 'inverse', 'convert', 'algebra'].map((p) => seen[p]);
   expect(new Set(own).size).toBe(own.length);
   expect(own).not.toContain(FULL);
-  expect(seen.inverse).toBe(seen.chain);
-  // Each is the smallest that computes its panel: the one-operation builds are smaller than the
-  // half the composites need.
   const size = (f) => statSync(new URL(f, ASSETS)).size;
-  expect(size(seen.translate)).toBeLessThan(size(seen.chain));
-  expect(size(seen.arbitrary_axis)).toBeLessThan(size(seen.chain));
+  for (const f of own) expect(size(f)).toBeLessThan(size(FULL) / 2);
   // The panels only the second module computes load it first.
   expect(seen.mean).toBe(FULL);
   expect(seen.interpolate).toBe(FULL);
@@ -123,7 +120,7 @@ test('a paste before the second module is here fetches its reader, says so, and 
 
 test('a lean build answers a request with pasted text by waiting for the second module, which computes it', async ({ page }) => {
   // The convert panel's request carries its paste box's text until the page has read it into q
-  // (editor.js); the lean build has no paste reader (crate/src/text/paste.rs, NOT_HERE).
+  // (editor.js); the lean build has no paste reader (crate/src/text/input.rs, NOT_HERE).
   const release = await holdBack(page, `**/assets/${FULL}`);
   await page.goto('./#convert');
   await page.locator('body[data-ready="true"]').waitFor();
@@ -136,6 +133,37 @@ test('a lean build answers a request with pasted text by waiting for the second 
   await expect(panel.locator('[data-field="q.z"]')).toHaveValue('0.38268343');
   await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
   await expect(panel.getByTestId('result-main')).toContainText('0.382683');
+});
+
+test('what a lean build leaves out waits for the second module, keeping the last result, and is computed when it comes', async ({ context }) => {
+  // The convert panel's first load reads a quaternion only, the chain's holds the items it
+  // opens with (translate, rotate, scale): another input, or another item, is computed by the
+  // second module (crate/src/text/input.rs, NOT_HERE), held back here until the edit is made.
+  const edits = [
+    // An axis (1, 1, 0) and 90°: q = (1/2, 1/2, 0, √2/2) (exact values are on).
+    ['convert', (panel) => panel.locator('[data-field="from"]').selectOption('axis_angle'), '1/21/20√2/2'],
+    // A shear as the first item: its matrix H in the steps.
+    ['chain', (panel) => panel.locator('[data-op-select="items.0"]').selectOption('shear'), 'H'],
+  ];
+  for (const [id, edit, shown] of edits) {
+    const page = await context.newPage();
+    const release = await holdBack(page, `**/assets/${FULL}`);
+    await page.goto(`./#${id}`);
+    await page.locator('body[data-ready="true"]').waitFor();
+    const panel = page.locator('section.panel:not([hidden])');
+    await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+    const before = await panel.getByTestId('result-main').textContent();
+    await edit(panel);
+    await expect(panel.getByTestId('output'), id).toHaveClass(/stale/);
+    // The result still shown is the last one, and no error is.
+    expect(await panel.getByTestId('result-main').textContent()).toBe(before);
+    await expect(panel.locator('[role="alert"]:not(:empty)')).toHaveCount(0);
+    expect(await page.evaluate(() => document.body.dataset.extra)).toBeUndefined();
+    release();
+    await expect(panel.getByTestId('output'), id).not.toHaveClass(/stale/);
+    await expect(panel.getByTestId(id === 'chain' ? 'steps' : 'result-main')).toContainText(shown);
+    await page.close();
+  }
 });
 
 test('a paste when the second module cannot be loaded says so next to the paste', async ({ page }) => {
@@ -203,10 +231,13 @@ test('the built page\'s CSP allows its one inline script by hash, and no other i
   expect(await page.evaluate(async () => [self.xform3dFirst.build, (await self.xform3dFirst.module) instanceof WebAssembly.Module])).toEqual(['convert', true]);
 });
 
-test('the lean builds and the second module give the same answer to every lecture example', async () => {
+test('the lean builds and the second module give the same answer to every lecture example a lean build holds', async () => {
   // The page computes with the lean build until the second module is here, then with the second
   // module (main.js, coreFor): the same Rust at another opt-level, so every answer (numbers,
-  // exact forms, steps, MathML) must be the same, byte for byte. Run in Node.
+  // exact forms, steps, MathML) must be the same, byte for byte. What a lean build leaves out (a
+  // conversion from another input than q, a chain's other items) it answers with "Loading the
+  // rest of the calculator…", never with another answer; the example a composite opens with it
+  // computes. Run in Node.
   whole.initSync({ module: readFileSync(new URL('../../web/pkg/xform3d_bg.wasm', import.meta.url)) });
   const builds = {};
   for (const build of leanBuilds(PANELS)) {
@@ -228,9 +259,11 @@ test('the lean builds and the second module give the same answer to every lectur
       return `error ${JSON.stringify(err)}`;
     }
   };
+  const NOT_HERE = 'Loading the rest of the calculator…';
   let compared = 0;
+  const left = [];
   for (const p of PANELS.filter((p) => !p.extra && p.half !== 'interpolation')) {
-    for (const [name, state] of EXAMPLES[p.id] || []) {
+    for (const [k, [name, state]] of (EXAMPLES[p.id] || []).entries()) {
       for (const exact of [true, false]) {
         const options = { angle_unit: 'deg', exact, precision: 6, quat_order: 'xyzw' };
         const lean = p.half === 'transform'
@@ -239,11 +272,22 @@ test('the lean builds and the second module give the same answer to every lectur
         const full = p.half === 'transform'
           ? answer(whole.compute, { operation: operation(p.op, state.editor), options, points: state.points || [] })
           : answer(whole.computeRotation, { operation: operation(p.op, state.editor), options });
-        expect(lean.startsWith('error'), `${p.id}: ${name}: ${lean.slice(0, 200)}`).toBe(false);
+        expect(full.startsWith('error'), `${p.id}: ${name}: ${full.slice(0, 200)}`).toBe(false);
+        if (lean.startsWith('error') && lean.includes(NOT_HERE)) {
+          expect(COMPOSITES[p.op] && k === 0, `${p.id}: the example it opens with is its first load's`).toBeFalsy();
+          if (exact) left.push(`${p.id}: ${name}`);
+          continue;
+        }
         expect(lean, `${p.id}: ${name} (exact ${exact})`).toBe(full);
         compared++;
       }
     }
   }
-  expect(compared).toBeGreaterThan(60);
+  console.log(`lean = full for ${compared / 2} lecture examples (×2 settings); left to the second module: ${left.join('; ')}`);
+  expect(compared).toBeGreaterThan(50);
+  // Left out: the conversions from another input than q, and the inverse of a scale (the
+  // inverse's first load holds the pivot it opens with); the chain's second example is of
+  // translations and a rotation, which its first load holds.
+  expect(left.filter((l) => !l.startsWith('convert: ')), left.join('; ')).toEqual(['inverse: A scale about a point: the general inverse']);
+  expect(left.length).toBe(EXAMPLES.convert.filter(([, s]) => s.editor.from !== 'quaternion').length + 1);
 });

@@ -1,12 +1,13 @@
 // Which build of the core a visit that starts on a panel loads first, as the schema states it
-// (crate/src/schema.rs, Panel::first_load): the lean build of the panel's own operation
-// (web/pkg-lean/<op>: `compute` or `computeRotation` knowing that operation alone), 'transform'
-// (web/pkg-lean/transform: every operation of the transformation half, for the chain, the
-// inverse and the decomposition), or 'full' (web/pkg, the second module) for a panel only it
-// computes. main.js loads it; the built HTML fetches the same one before any script runs
-// (vite.config.js), and web/build makes every lean build the schema names.
+// (crate/src/schema.rs, Panel::first_load): the lean build named after the panel's operation
+// (web/pkg-lean/<op>: `compute` or `computeRotation` knowing that operation, and for a
+// composite the operations of the example it opens with), or 'full' (web/pkg, the second
+// module) for a panel only it computes. A lean build answers what it leaves out with "Loading
+// the rest of the calculator…" (main.js computes that in the second module). main.js loads it;
+// the built HTML fetches the same one before any script runs (vite.config.js), and web/build
+// makes every lean build the schema names.
 
-/** `spec`: a panel of the schema (`first_load`, `half`, `extra`). */
+/** `spec`: a panel of the schema (`first_load`, `extra`). */
 export function firstLoad(spec) {
   return spec.first_load;
 }
@@ -16,11 +17,11 @@ export function leanBuild(spec) {
   return spec.first_load === 'full' ? null : spec.first_load;
 }
 
-/** Whether build `which` computes panel `spec`. */
+/** Whether build `which` computes panel `spec` (a lean build: as it opens; what it leaves out
+ * it answers with "Loading the rest of the calculator…"). */
 export function computes(which, spec) {
   if (which === 'full') return true;
-  if (spec.extra) return false;
-  return which === spec.first_load || (which === 'transform' && spec.half === 'transform');
+  return !spec.extra && which === spec.first_load;
 }
 
 /** The lean builds, one per name (web/build makes each). */

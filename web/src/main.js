@@ -116,8 +116,8 @@ function warmUp(m) {
   idle(slice);
 }
 // The first load (first-load.js): the lean build of the first panel's operation
-// (web/pkg-lean/<op>: compute or computeRotation, knowing that operation alone; 'transform' for
-// the chain, the inverse and the decomposition), or the second module itself for a panel only it
+// (web/pkg-lean/<op>: compute or computeRotation, knowing that operation, and for a composite
+// the operations of the example it opens with), or the second module itself for a panel only it
 // computes. The HTML fetches the same one (vite.config.js), or the second module where the
 // service worker serves the page (its cache holds that one, not the lean builds). The single file
 // carries the second module only: its bytes are all on disk already.
@@ -379,9 +379,10 @@ function update(panel) {
     panel.render(d, { operation });
     layoutNow(panel);
   } catch (err) {
-    if (!extra && readsPaste(err)) {
-      // A lean build holds no paste reader (crate/src/text/paste.rs, NOT_HERE): the request is
-      // computed again by the second module, fetched now if it is not on its way.
+    if (!extra && inSecondModule(err)) {
+      // What a lean build leaves out (another operation, a conversion's other input, a chain's
+      // other item, a paste: crate/src/text/input.rs, NOT_HERE): the request is computed again
+      // by the second module, fetched now if it is not on its way.
       panel.renderPending();
       loadExtra().then(() => update(panel), (e) => panel.renderError(extraFailed(e)));
       return;
@@ -390,10 +391,10 @@ function update(panel) {
   }
 }
 
-/** Whether the core's error `err` is a lean build's "Reading the paste…" (as such, or inside a
- * chain item's message). */
-function readsPaste(err) {
-  const said = (s) => !!s && typeof s === 'object' && (s.id === 'Reading the paste…' || [...(s.args || []), ...(s.more || [])].some(said));
+/** Whether the core's error `err` is a lean build's "Loading the rest of the calculator…" (as
+ * such, or inside a chain item's message). */
+function inSecondModule(err) {
+  const said = (s) => !!s && typeof s === 'object' && (s.id === 'Loading the rest of the calculator…' || [...(s.args || []), ...(s.more || [])].some(said));
   return !!err && typeof err === 'object' && said(err.say);
 }
 

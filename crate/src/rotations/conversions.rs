@@ -504,6 +504,7 @@ fn input_quaternion(
             }
             Ok(u)
         }
+        #[cfg(feature = "convert-inputs")]
         From::AxisAngle => {
             let axis = input::direction(
                 "axis",
@@ -527,6 +528,7 @@ fn input_quaternion(
             );
             Ok(q)
         }
+        #[cfg(feature = "convert-inputs")]
         From::RotationVector => {
             let r = input::vec3(
                 "rotvec",
@@ -551,6 +553,7 @@ fn input_quaternion(
             );
             Ok(q)
         }
+        #[cfg(feature = "convert-inputs")]
         From::Matrix => {
             let r = match req.paste.as_deref().map(str::trim) {
                 Some(t) if !t.is_empty() => {
@@ -605,6 +608,7 @@ fn input_quaternion(
             );
             Ok(q)
         }
+        #[cfg(feature = "convert-inputs")]
         From::Vectors => {
             let u = input::direction(
                 "u",
@@ -676,6 +680,7 @@ fn input_quaternion(
             );
             Ok(q)
         }
+        #[cfg(feature = "convert-inputs")]
         From::Random => {
             let text = need(&req.seed, "seed", "a seed")?;
             let x = input::number("seed", "The seed", text, s.unit)?;
@@ -702,6 +707,7 @@ fn input_quaternion(
             );
             Ok(q)
         }
+        #[cfg(feature = "convert-inputs")]
         From::Euler => {
             let seq = Sequence::parse(
                 "sequence",
@@ -727,6 +733,10 @@ fn input_quaternion(
             );
             Ok(q)
         }
+        // The convert panel opens on a quaternion; its first load reads nothing else
+        // (Cargo.toml, feature convert-inputs).
+        #[cfg(not(feature = "convert-inputs"))]
+        _ => Err(FieldError::not_here("from")),
     }
 }
 

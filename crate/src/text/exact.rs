@@ -177,7 +177,7 @@ const SLICES: usize = 1 << 16;
 
 /// Slices of [0, 1) in the index of a [`TwoTerms`] table: about four times its entries, so that
 /// a slice holds at most a few.
-const BUCKETS: usize = 4096;
+pub const BUCKETS: usize = 4096;
 
 /// The largest f64 below 1.
 const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
@@ -197,7 +197,6 @@ impl TwoTerms {
     /// The entries of the slices that hold [lo, hi] (0 ≤ lo ≤ hi < 1): a superset of those whose
     /// fractional part lies in it, almost always empty.
     fn near(&self, lo: f64, hi: f64) -> &[(f64, u32, i64)] {
-        let bucket = |x: f64| ((x * BUCKETS as f64) as usize).min(BUCKETS - 1);
         let (from, to) = (
             self.index[bucket(lo)] as usize,
             self.index[bucket(hi) + 1] as usize,
@@ -221,26 +220,15 @@ fn two_term_tables() -> &'static [TwoTerms] {
         families
             .iter()
             .map(|&(m, ns, max_b, max_a, max_q)| {
-                let mut table = Vec::new();
+                let mut entries = Vec::new();
                 for &n in ns {
                     let r = (n as f64 / m as f64).sqrt();
                     for b in (-max_b..=max_b).filter(|&b| b != 0) {
                         let v = b as f64 * r;
-                        table.push((v - v.floor(), n, b));
+                        entries.push((v - v.floor(), n, b));
                     }
                 }
-                table.sort_by(|a, b| a.0.total_cmp(&b.0));
-                // One sweep of the sorted table (what `partition_point` would find at each
-                // edge, without a search per edge: this runs on the page's first call).
-                let mut index = Vec::with_capacity(BUCKETS + 1);
-                let mut below = 0;
-                for k in 0..=BUCKETS {
-                    let edge = k as f64 / BUCKETS as f64;
-                    while below < table.len() && table[below].0 < edge {
-                        below += 1;
-                    }
-                    index.push(below as u32);
-                }
+                let (table, index) = by_bucket(&entries);
                 let mut occupied = vec![0u64; SLICES / 64];
                 for &(frac, _, _) in &table {
                     occupied[slice(frac) / 64] |= 1 << (slice(frac) % 64);
@@ -256,6 +244,45 @@ fn two_term_tables() -> &'static [TwoTerms] {
             })
             .collect()
     })
+}
+
+/// The bucket of [`BUCKETS`] that holds x (0 ≤ x < 1).
+pub fn bucket(x: f64) -> usize {
+    ((x * BUCKETS as f64) as usize).min(BUCKETS - 1)
+}
+
+/// `entries` sorted by their fractional part, as a stable sort would (ties in their order), and
+/// the index of the sorted table: `index[k]` is the first entry in bucket k or above. A counting
+/// sort by bucket, then each bucket (a few entries) by insertion: on the page's first call, and
+/// without the standard library's sort, ~1.3 KB gzip of every build.
+pub fn by_bucket(entries: &[(f64, u32, i64)]) -> (Vec<(f64, u32, i64)>, Vec<u32>) {
+    let mut index = vec![0u32; BUCKETS + 1];
+    for e in entries {
+        index[bucket(e.0) + 1] += 1;
+    }
+    for k in 0..BUCKETS {
+        index[k + 1] += index[k];
+    }
+    let mut next = index.clone();
+    let mut table = vec![(0.0, 0, 0); entries.len()];
+    for &e in entries {
+        let at = &mut next[bucket(e.0)];
+        table[*at as usize] = e;
+        *at += 1;
+    }
+    for k in 0..BUCKETS {
+        let Some(slice) = table.get_mut(index[k] as usize..index[k + 1] as usize) else {
+            continue;
+        };
+        for i in 1..slice.len() {
+            let mut j = i;
+            while j > 0 && slice[j - 1].0 > slice[j].0 {
+                slice.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+    }
+    (table, index)
 }
 
 /// (a, m, b, n, q) with x = (a√m + b√n)/q, a ≠ 0, b ≠ 0, within the bounds of its family.

@@ -31,12 +31,23 @@ impl ToJson for FieldError {
     }
 }
 
+/// What a lean build (Cargo.toml: a panel's first load, no feature `extra`) answers a request it
+/// holds no code for: another operation, a conversion's other input, a paste. The page computes
+/// such a request again in the second module, fetched then if it is not here yet
+/// (web/src/main.js, `inSecondModule`), and shows this while it waits.
+pub const NOT_HERE: &str = "Loading the rest of the calculator…";
+
 impl FieldError {
     pub fn new(field: &str, message: impl Into<Sentence>) -> Self {
         FieldError {
             field: field.to_string(),
             message: message.into(),
         }
+    }
+
+    /// [`NOT_HERE`], for `field`.
+    pub fn not_here(field: &str) -> Self {
+        FieldError::new(field, NOT_HERE)
     }
 }
 

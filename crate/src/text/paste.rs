@@ -348,21 +348,17 @@ pub fn weights(
     Ok(w)
 }
 
-/// What a lean build (no feature `extra`) answers a pasted text with: the reader is in the second
-/// module only (crate/src/bindings.rs; 8–14 KB gzip of a lean build), and the page computes the
-/// request again once that module is here (web/src/main.js, update).
-pub const NOT_HERE: &str = "Reading the paste…";
-
 /// Reads a pasted matrix or vector.
 ///
 /// # Errors
 /// Empty or over-long text, ragged rows, too many entries, or an entry that is not a number or
-/// expression (with its row, column and the position inside it); in a lean build, [`NOT_HERE`].
+/// expression (with its row, column and the position inside it); in a lean build (the reader is in
+/// the second module only: 8–14 KB gzip of a lean build), [`crate::text::input::NOT_HERE`].
 pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
     #[cfg(not(feature = "extra"))]
     {
         let _ = (text, unit);
-        Err(err(NOT_HERE))
+        Err(err(crate::text::input::NOT_HERE))
     }
     #[cfg(feature = "extra")]
     read(text, unit)
