@@ -155,12 +155,14 @@ test('what a lean build leaves out waits for the second module, keeping the last
     const before = await panel.getByTestId('result-main').textContent();
     await edit(panel);
     await expect(panel.getByTestId('output'), id).toHaveClass(/stale/);
+    await expect(panel.getByTestId('pending')).toHaveText('Loading the rest of the calculator…');
     // The result still shown is the last one, and no error is.
     expect(await panel.getByTestId('result-main').textContent()).toBe(before);
     await expect(panel.locator('[role="alert"]:not(:empty)')).toHaveCount(0);
     expect(await page.evaluate(() => document.body.dataset.extra)).toBeUndefined();
     release();
     await expect(panel.getByTestId('output'), id).not.toHaveClass(/stale/);
+    await expect(panel.getByTestId('pending')).toHaveCount(0);
     await expect(panel.getByTestId(id === 'chain' ? 'steps' : 'result-main')).toContainText(shown);
     await page.close();
   }

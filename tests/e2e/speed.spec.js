@@ -55,7 +55,7 @@ async function firstLoad(browser, locale, panel) {
   return seen;
 }
 
-for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'], ['English', 'en-US', 'convert'], ['Korean', 'ko-KR', 'arbitrary_axis']]) {
+for (const [language, locale, panel] of [['English', 'en-US', 'arbitrary_axis'], ['English', 'en-US', 'convert'], ['English', 'en-US', 'chain'], ['Korean', 'ko-KR', 'arbitrary_axis']]) {
   test(`first load in ${language} of #${panel}: bytes until the first result, and when it is painted (printed)`, async ({ browser }) => {
     const loads = [];
     for (let k = 0; k < LOADS; k++) loads.push(await firstLoad(browser, locale, panel));

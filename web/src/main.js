@@ -350,7 +350,7 @@ function update(panel) {
     if (!m) {
       // The second module's panels (the interpolation, the mean, the alignment), and the other
       // half's until it is here: computed as soon as it is.
-      panel.renderPending();
+      panel.renderPending('Loading the rest of the calculator…');
       // Where the second module cannot be loaded, the panel's own lean build, if it has one.
       const lean = leanBuild(SPECS.get(panel.id) || {});
       loadExtra().then(() => update(panel), (err) => {
@@ -383,7 +383,7 @@ function update(panel) {
       // What a lean build leaves out (another operation, a conversion's other input, a chain's
       // other item, a paste: crate/src/text/input.rs, NOT_HERE): the request is computed again
       // by the second module, fetched now if it is not on its way.
-      panel.renderPending();
+      panel.renderPending('Loading the rest of the calculator…');
       loadExtra().then(() => update(panel), (e) => panel.renderError(extraFailed(e)));
       return;
     }

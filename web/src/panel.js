@@ -237,23 +237,29 @@ export class Panel {
       target = root.querySelector(`[data-error-for="${CSS.escape(f)}"]`);
     }
     (target || this.panelError).textContent = message;
-    this.output.querySelector('[data-testid="pending"]')?.remove();
     const input = root.querySelector(`[data-field="${CSS.escape(field)}"]`);
     if (input) input.setAttribute('aria-invalid', 'true');
     this.output.classList.add('stale');
     this.showReadings([]);
   }
 
-  /** Waiting for the second module (this panel's part of the core): the last result dimmed, or,
-   * before the first, a line that says so. */
-  renderPending() {
+  /** Waiting for the core, or for the second module (this panel's part of it, or what its first
+   * load leaves out): a line that says so (`message`, English, said in the page's language),
+   * above the last result, which stays, dimmed, until the next one is drawn (clearErrors). */
+  renderPending(message = 'Loading the calculator…') {
     this.output.classList.add('stale');
-    if (!this.output.firstChild) this.output.append(el('p', { class: 'status', 'data-testid': 'pending' }, t('Loading the calculator…')));
+    let note = this.output.querySelector(':scope > [data-testid="pending"]');
+    if (!note) {
+      note = el('p', { class: 'status pending-note', role: 'status', 'data-testid': 'pending' });
+      this.output.prepend(note);
+    }
+    note.textContent = t(message);
   }
 
   clearErrors() {
     for (const input of this.section.querySelectorAll('[aria-invalid]')) input.removeAttribute('aria-invalid');
     for (const span of this.section.querySelectorAll('[data-error-for]')) span.textContent = '';
+    this.output.querySelector(':scope > [data-testid="pending"]')?.remove();
     this.output.classList.remove('stale');
   }
 
