@@ -36,8 +36,8 @@ function preloadFirstLoad() {
           if (!wasm) throw new Error(`preloadFirstLoad: no chunk with its wasm for web/${dir}`);
           files[which] = [`./${glue.fileName}`, `./${wasm}`];
         }
-        // Panel id → build, for the panels whose build is not named by their id (the composites'
-        // 'transform', the second module's panels' 'full'), and '' → the build of the page's first
+        // Panel id → build, for the panels whose build is not named by their id (the second
+        // module's panels' 'full'), and '' → the build of the page's first
         // panel, which is shown for an empty or unknown hash. A visit the service worker serves
         // starts with the second module: the worker caches that one, not the lean builds
         // (scripts/make-sw.mjs), so its bytes are on the machine already.

@@ -1,8 +1,8 @@
 // The page: one panel per operation, one wasm call per edit, errors next to their fields, and the
 // last good result kept (dimmed) while the input is bad.
 // The first load is the core of the first panel only, a lean build of its operation (loadFirst);
-// the other panels and everything else come from the second module, fetched when idle after the
-// first result or on first use (loadExtra).
+// the other panels and everything else, and what a lean build leaves out, come from the second
+// module, fetched when idle after the first result or on first use (loadExtra).
 import { el, exportRows, drawPending } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
