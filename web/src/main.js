@@ -349,14 +349,10 @@ function update(panel) {
     }
     if (!m) {
       // The second module's panels (the interpolation, the mean, the alignment), and the other
-      // half's until it is here: computed as soon as it is.
-      panel.renderPending('Loading the rest of the calculator…');
-      // Where the second module cannot be loaded, the panel's own lean build, if it has one.
+      // panels until it or their own lean build is here: computed as soon as one is. Where the
+      // second module cannot be loaded, the panel's own lean build, if it has one.
       const lean = leanBuild(SPECS.get(panel.id) || {});
-      loadExtra().then(() => update(panel), (err) => {
-        if (!lean) return panel.renderError(extraFailed(err));
-        return loadLean(lean).then(() => update(panel), () => panel.renderError(extraFailed(err)));
-      });
+      whenSecondModule(panel, lean && ((err) => loadLean(lean).then(() => update(panel), () => panel.renderError(extraFailed(err)))));
       return;
     }
     if (panel.half === 'interpolation') {
@@ -381,21 +377,31 @@ function update(panel) {
   } catch (err) {
     if (!extra && inSecondModule(err)) {
       // What a lean build leaves out (another operation, a conversion's other input, a chain's
-      // other item, a paste: crate/src/text/input.rs, NOT_HERE): the request is computed again
-      // by the second module, fetched now if it is not on its way.
-      panel.renderPending('Loading the rest of the calculator…');
-      loadExtra().then(() => update(panel), (e) => panel.renderError(extraFailed(e)));
+      // other item, a paste): the request is computed again by the second module.
+      whenSecondModule(panel);
       return;
     }
     panel.renderError(err);
   }
 }
 
-/** Whether the core's error `err` is a lean build's "Loading the rest of the calculator…" (as
- * such, or inside a chain item's message). */
+/** What a lean build answers a request it holds no code for with (crate/src/text/input.rs,
+ * NOT_HERE), and what a panel waiting for the second module says. */
+const NOT_HERE = 'Loading the rest of the calculator…';
+
+/** Whether the core's error `err` is a lean build's NOT_HERE (as such, or inside a chain item's
+ * message). */
 function inSecondModule(err) {
-  const said = (s) => !!s && typeof s === 'object' && (s.id === 'Loading the rest of the calculator…' || [...(s.args || []), ...(s.more || [])].some(said));
+  const said = (s) => !!s && typeof s === 'object' && (s.id === NOT_HERE || [...(s.args || []), ...(s.more || [])].some(said));
   return !!err && typeof err === 'object' && said(err.say);
+}
+
+/** Computes `panel` again once the second module is here (fetched now if it is not on its way),
+ * saying so meanwhile above its last result; `failed(err)` if it cannot be loaded (by default,
+ * the panel says so inline). */
+function whenSecondModule(panel, failed) {
+  panel.renderPending(NOT_HERE);
+  loadExtra().then(() => update(panel), failed || ((err) => panel.renderError(extraFailed(err))));
 }
 
 /** Lays the page out at once, in the time left before the next frame, so that the frame which
