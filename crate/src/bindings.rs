@@ -42,6 +42,44 @@ fn respond<T: ToJson>(result: Result<T, FieldError>) -> Result<JsValue, JsValue>
     result.map(|v| to_js(&v)).map_err(|e| to_js(&e))
 }
 
+/// An argument of an exported function as the core's reader sees a JSON value (a string, a
+/// number, NaN included, a boolean; undefined and null as missing), so that it is checked and
+/// named as a request's fields are.
+#[cfg(feature = "extra")]
+fn argument<T: FromJson>(name: &str, v: &JsValue) -> Result<T, JsValue> {
+    use crate::text::json::Json;
+    let json = if let Some(s) = v.as_string() {
+        Json::Text(s)
+    } else if let Some(x) = v.as_f64() {
+        Json::Number(x)
+    } else if let Some(b) = v.as_bool() {
+        Json::Bool(b)
+    } else if v.is_undefined() || v.is_null() {
+        Json::Null
+    } else if js_sys::Array::is_array(v) {
+        Json::List(Vec::new())
+    } else {
+        Json::Object(Vec::new(), Default::default())
+    };
+    crate::text::json::argument(name, &json).map_err(|e| to_js(&e))
+}
+
+/// A whole-number argument from `min` to `max`: NaN, fractions and numbers outside refused,
+/// never wrapped or truncated as a plain `u32` argument would be.
+#[cfg(feature = "extra")]
+fn whole_argument(name: &str, v: &JsValue, min: u64, max: u64) -> Result<u64, JsValue> {
+    let x: f64 = argument(name, v)?;
+    crate::text::json::whole_number(x, min, max).map_err(|e| {
+        to_js(&FieldError::new(
+            name,
+            crate::say!(
+                "The request does not fit the API: {0}",
+                crate::text::json::at(name, e)
+            ),
+        ))
+    })
+}
+
 /// Computes one request of the transformation half: `{ operation: { op, ...fields } (op first), options?,
 /// points? }` (see `operation::Request`; angles in `options.angle_unit`, degrees by default).
 /// Returns the whole derivation, or throws `{ field, message }`.
@@ -98,19 +136,18 @@ impl Sampler {
         }
     }
 
-    /// `keys`: x, y, z, w per keyframe; `method`: "lerp" | "slerp" | "squad"; `speed`: also
-    /// write the angular speed of each sample (radians per unit t) at `speedPtr`.
+    /// `keys`: x, y, z, w per keyframe; `method`: "lerp" | "slerp" | "squad"; `n`: a whole
+    /// number of samples; `shortest` and `speed` booleans (`speed`: also write the angular
+    /// speed of each sample, radians per unit t, at `speedPtr`).
     pub fn sample(
         &mut self,
         keys: &[f64],
         method: &str,
-        n: usize,
-        shortest: bool,
-        speed: bool,
+        n: JsValue,
+        shortest: JsValue,
+        speed: JsValue,
     ) -> Result<(), JsValue> {
-        self.inner
-            .sample(keys, method, n, shortest, speed)
-            .map_err(|e| to_js(&e))
+        self.sample_at_times(keys, &[], method, n, shortest, speed)
     }
 
     /// As `sample`, with keyframe i at `times[i]` (increasing, one per keyframe; scipy's
@@ -122,10 +159,14 @@ impl Sampler {
         keys: &[f64],
         times: &[f64],
         method: &str,
-        n: usize,
-        shortest: bool,
-        speed: bool,
+        n: JsValue,
+        shortest: JsValue,
+        speed: JsValue,
     ) -> Result<(), JsValue> {
+        use crate::rotations::interpolation::MAX_SAMPLES;
+        let n = whole_argument("n", &n, 1, MAX_SAMPLES as u64)? as usize;
+        let shortest: bool = argument("shortest", &shortest)?;
+        let speed: bool = argument("speed", &speed)?;
         self.inner
             .sample_at_times(keys, times, method, n, shortest, speed)
             .map_err(|e| to_js(&e))
@@ -183,14 +224,10 @@ impl PointBatch {
         }
     }
 
-    /// Makes room for n points (at most 2·10⁷); returns the pointer to their 3n numbers.
-    pub fn resize(&mut self, n: usize) -> Result<*mut f64, JsValue> {
-        if n > 20_000_000 {
-            return Err(to_js(&FieldError::new(
-                "n",
-                "At most 20 000 000 points can be transformed at once",
-            )));
-        }
+    /// Makes room for n points (a whole number, at most 2·10⁷); returns the pointer to their 3n
+    /// numbers.
+    pub fn resize(&mut self, n: JsValue) -> Result<*mut f64, JsValue> {
+        let n = whole_argument("n", &n, 0, 20_000_000)? as usize;
         self.xyz.resize(3 * n, 0.0);
         self.status.resize(n, 0);
         Ok(self.xyz.as_mut_ptr())
@@ -270,7 +307,7 @@ pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
                 rows: o.get("rows")?,
                 format: o.get("format")?,
                 numbers: o.or_default("numbers")?,
-                precision: o.opt("precision")?,
+                precision: operation::Options::read_precision(o)?,
             })
         }
     }
@@ -321,7 +358,7 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
         }
     }
     match request::<From>(req)? {
-        From::Quaternion(q) => respond(Ok(crate::text::export::quaternion_snippets(q))),
+        From::Quaternion(q) => respond(crate::text::export::quaternion_snippets(q)),
         From::Euler { sequence, degrees } => respond(
             crate::rotations::euler::Sequence::parse("sequence", &sequence)
                 .map(|s| crate::text::export::euler_snippets(s, degrees)),
@@ -330,29 +367,28 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
 }
 
 #[cfg(feature = "extra")]
-/// A practice exercise: `panel` (an id of `practice::PANELS`), `level` 1 to 3, `seed` (a 32-bit
-/// whole number), angles in `angle_unit` ("deg" | "rad"), quaternion rows in `quat_order`
-/// ("xyzw" | "wxyz"). Returns `{ panel, level, seed, state, statement, answer, shown }` (`state`
-/// the panel state as JSON), or throws `{ field, message }`.
+/// A practice exercise: `panel` (an id of `practice::PANELS`), `level` 1 to 3, `seed` (a whole
+/// number from 0 to 2³² − 1), angles in `angle_unit` ("deg" | "rad"), quaternion rows in
+/// `quat_order` ("xyzw" | "wxyz"). Returns `{ panel, level, seed, state, statement, answer,
+/// shown }` (`state` the panel state as JSON), or throws `{ field, message }`.
 #[wasm_bindgen]
 pub fn practice(
     panel: &str,
-    level: u8,
-    seed: u32,
-    angle_unit: &str,
-    quat_order: &str,
+    level: JsValue,
+    seed: JsValue,
+    angle_unit: JsValue,
+    quat_order: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let unit = if angle_unit == "rad" {
-        crate::text::input::AngleUnit::Rad
-    } else {
-        crate::text::input::AngleUnit::Deg
-    };
+    let level = whole_argument("level", &level, 1, crate::practice::LEVELS.into())? as u8;
+    let seed = whole_argument("seed", &seed, 0, u32::MAX.into())? as u32;
+    let unit = argument("angle_unit", &angle_unit)?;
+    let order: operation::QuatOrder = argument("quat_order", &quat_order)?;
     respond(crate::practice::exercise(
         panel,
         level,
         seed,
         unit,
-        quat_order == "wxyz",
+        order == operation::QuatOrder::Wxyz,
     ))
 }
 
@@ -364,12 +400,8 @@ pub fn practice(
 /// (the paste reader is 7.9 KB gzip of a lean build).
 #[cfg(feature = "extra")]
 #[wasm_bindgen(js_name = parsePaste)]
-pub fn parse_paste(text: &str, angle_unit: &str) -> Result<JsValue, JsValue> {
-    let unit = if angle_unit == "rad" {
-        crate::text::input::AngleUnit::Rad
-    } else {
-        crate::text::input::AngleUnit::Deg
-    };
+pub fn parse_paste(text: &str, angle_unit: JsValue) -> Result<JsValue, JsValue> {
+    let unit = argument("angle_unit", &angle_unit)?;
     respond(crate::text::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
 }
 
@@ -386,9 +418,13 @@ pub fn copy_derivation(
     kind: &str,
     title: &str,
     given: JsValue,
-    step: Option<u32>,
+    step: JsValue,
     catalogue: JsValue,
 ) -> Result<String, JsValue> {
+    let step = match step.is_undefined() || step.is_null() {
+        true => None,
+        false => Some(whole_argument("step", &step, 0, u32::MAX.into())? as usize),
+    };
     use crate::text::document::{self, Computation};
     let c = match half {
         "transform" => Computation::Transform(request(req)?),
@@ -405,13 +441,5 @@ pub fn copy_derivation(
     let given: Vec<document::Given> = request(given)?;
     // The language's templates (the page's Korean catalogue), or null for English.
     let catalogue: Option<crate::steps::sentence::Catalogue> = request(catalogue)?;
-    document::copy(
-        &c,
-        kind,
-        title,
-        &given,
-        step.map(|k| k as usize),
-        catalogue.as_ref(),
-    )
-    .map_err(|e| to_js(&e))
+    document::copy(&c, kind, title, &given, step, catalogue.as_ref()).map_err(|e| to_js(&e))
 }

@@ -14,7 +14,7 @@ use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
 use crate::text::format::DEFAULT_PRECISION;
 use crate::text::input::{self, AngleUnit, FieldError};
-use crate::text::json::{at, unknown_variant, FromJson, Json};
+use crate::text::json::{at, unknown_variant, whole_number, FromJson, Json};
 use crate::transformations::matrix::rows;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
@@ -196,7 +196,11 @@ impl FromJson for Operation {
             #[cfg(feature = "item-projection")]
             "projection" => Operation::Projection(FromJson::from_json(v).map_err(m)?),
             other => match VARIANTS.iter().find(|&&name| name == other) {
-                Some(name) => Operation::NotHere(name),
+                // Its fields are read in the second module.
+                Some(name) => {
+                    v.pass();
+                    Operation::NotHere(name)
+                }
                 None => return Err(unknown_variant(other, VARIANTS)),
             },
         })
@@ -253,7 +257,7 @@ impl FromJson for Options {
     fn from_json(v: &Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(Options {
-            precision: o.opt("precision")?,
+            precision: Options::read_precision(o)?,
             angle_unit: o.or_default("angle_unit")?,
             quat_order: o.or_default("quat_order")?,
             exact: o.or_default("exact")?,
@@ -262,6 +266,21 @@ impl FromJson for Options {
 }
 
 impl Options {
+    /// The optional field `precision` of `o`: a whole number of decimals from 1 to
+    /// [`MAX_PRECISION`](crate::text::format::MAX_PRECISION), refused outside (never clamped).
+    ///
+    /// # Errors
+    /// A precision that is not such a number.
+    pub fn read_precision(o: &Json) -> Result<Option<u32>, String> {
+        o.opt::<f64>("precision")?
+            .map(|x| {
+                whole_number(x, 1, crate::text::format::MAX_PRECISION.into())
+                    .map(|p| p as u32)
+                    .map_err(|e| at("precision", e))
+            })
+            .transpose()
+    }
+
     fn settings(&self) -> Settings {
         Settings {
             unit: self.angle_unit,

@@ -94,7 +94,7 @@ fn as_serde(v: &xform3d::text::json::Json) -> Value {
         Json::Number(x) => json!(x),
         Json::Text(s) => Value::String(s.clone()),
         Json::List(items) => Value::Array(items.iter().map(as_serde).collect()),
-        Json::Object(fields) => Value::Object(
+        Json::Object(fields, _) => Value::Object(
             fields
                 .iter()
                 .map(|(k, v)| (k.clone(), as_serde(v)))
@@ -152,7 +152,7 @@ test_everywhere! {
         assert_eq!(e.field, "request");
         assert!(e.to_string().contains("axis: unknown variant `w`, expected one of `x`, `y`, `z`"), "{e}");
         let e = xform3d::text::json::read::<xform3d::operation::Request>(r#"{"operation":{"op":"rotate","axis":"z","angle":30}}"#).unwrap_err();
-        assert!(e.to_string().contains("angle: invalid type: a number, expected a string"), "{e}");
+        assert!(e.to_string().contains("angle: invalid type: the number 30, expected a string"), "{e}");
     }
 }
 
@@ -386,4 +386,75 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
     assert_eq!(v["field"], "p2.x");
     assert!(v["message"].as_str().unwrap().contains("same point"), "{v}");
     assert!(v["say"]["id"].is_string(), "{v}");
+}
+
+// A strict reader: what a library caller gets wrong is refused with the path and the cause, never
+// read as something else.
+
+fn refused(v: Value) -> String {
+    let e = support::read::<xform3d::operation::Request>(v.clone()).err();
+    let e = e.unwrap_or_else(|| panic!("read: {v}"));
+    assert_eq!(e.field, "request", "{e}");
+    e.to_string()
+}
+
+test_everywhere! {
+    fn a_key_the_reader_does_not_know_is_refused_with_the_nearest_known_key() {
+        let rz = json!({ "op": "rotate", "axis": "z", "angle": "1" });
+        // A slip of `angle_unit` would have computed Rz(1°) instead of Rz(1 rad).
+        let e = refused(json!({ "operation": rz, "options": { "angle_units": "rad" } }));
+        assert!(e.contains("options: unknown key `angle_units`, did you mean `angle_unit`?"), "{e}");
+        let e = refused(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "1", "angel": "2" } }));
+        assert!(e.contains("operation: unknown key `angel`, did you mean `angle`?"), "{e}");
+        // A key that is no slip of a known one: the known keys are listed.
+        let e = refused(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "1"], "angle": "90", "point": ["1", "0", "0"] } }));
+        assert!(e.contains("operation: unknown key `point`, expected one of `op`, `axis`, `angle`"), "{e}");
+        // Deep inside: the path names the chain's item.
+        let e = refused(json!({ "operation": { "op": "chain", "items": [rz, { "op": "scale", "s": ["1", "2", "3"], "pivot": ["0", "0", "0"] }] } }));
+        assert!(e.contains("operation: items: 1: unknown key `pivot`"), "{e}");
+        let e = refused(json!({ "operation": rz, "pointz": [] }));
+        assert!(e.contains("unknown key `pointz`, did you mean `points`?"), "{e}");
+        // Every key known: read.
+        let ok = support::read::<xform3d::operation::Request>(json!({ "operation": rz, "options": { "angle_unit": "rad", "quat_order": "wxyz", "exact": true, "precision": 15 }, "points": [["1", "0", "0"]] }));
+        assert!(ok.is_ok(), "{ok:?}");
+        // The checker's request inside its own: the same reader, the same refusal.
+        let e = support::read::<xform3d::checker::CheckRequest>(json!({ "half": "transform", "request": { "operation": rz, "option": {} }, "answer": "1" })).unwrap_err();
+        assert!(e.to_string().contains("request: unknown key `option`, did you mean `options`?"), "{e}");
+    }
+}
+
+test_everywhere! {
+    fn names_and_numbers_outside_their_choices_are_refused_not_read_as_a_default() {
+        let rz = json!({ "op": "rotate", "axis": "z", "angle": "1" });
+        let e = refused(json!({ "operation": rz, "options": { "angle_unit": "RAD" } }));
+        assert!(e.contains("options: angle_unit: unknown variant `RAD`, expected one of `deg`, `rad`"), "{e}");
+        let e = refused(json!({ "operation": rz, "options": { "quat_order": "WXYZ" } }));
+        assert!(e.contains("quat_order: unknown variant `WXYZ`, expected one of `xyzw`, `wxyz`"), "{e}");
+        // The precision is refused outside 1..=15, never clamped; a fraction is not truncated.
+        for (p, came) in [(json!(100), "100"), (json!(0), "0"), (json!(1.5), "1.5"), (json!(-3), "-3")] {
+            let e = refused(json!({ "operation": rz, "options": { "precision": p } }));
+            assert!(e.contains(&format!("options: precision: invalid value: {came}, expected a whole number from 1 to 15")), "{e}");
+        }
+        // NaN and ±∞ come as null from JSON.stringify: the message says so.
+        let e = refused(json!({ "operation": rz, "options": { "exact": 1 } }));
+        assert!(e.contains("exact: invalid type: the number 1, expected a boolean"), "{e}");
+        let e = support::read::<xform3d::checker::CheckRequest>(json!({ "half": "transform", "request": { "operation": rz }, "answer": "1", "label": 5 })).unwrap_err();
+        assert!(e.to_string().contains("label: invalid type: the number 5, expected a string"), "{e}");
+        let e = xform3d::text::json::argument::<f64>("t", &Json::Null).unwrap_err();
+        assert!(e.to_string().contains("missing argument `t`"), "{e}");
+        let e = xform3d::text::json::argument::<f64>("t", &Json::Text("1".into())).unwrap_err();
+        assert_eq!(e.field, "t");
+        assert!(e.to_string().contains("t: invalid type: a string, expected a number"), "{e}");
+        // Whole numbers: no wrap, no truncation, NaN and ∞ named.
+        use xform3d::text::json::whole_number;
+        assert_eq!(whole_number(257.0, 1, 3).unwrap_err(), "invalid value: 257, expected a whole number from 1 to 3");
+        assert_eq!(whole_number(-1.0, 0, 4294967295).unwrap_err(), "invalid value: -1, expected a whole number from 0 to 4294967295");
+        assert!(whole_number(f64::NAN, 0, 9).unwrap_err().contains("NaN"));
+        assert!(whole_number(f64::INFINITY, 0, 9).unwrap_err().contains("Infinity"));
+        assert!(whole_number(4294967301.0, 0, 20_000_000).is_err());
+        assert!(whole_number(1.5, 0, 9).is_err());
+        assert_eq!(whole_number(3.0, 1, 3), Ok(3));
+        let e = support::read::<Vec<u8>>(json!([1e-20])).unwrap_err();
+        assert!(e.to_string().contains("invalid value: 1e-20"), "{e}");
+    }
 }

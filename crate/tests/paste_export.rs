@@ -138,8 +138,14 @@ test_everywhere! {
         let ex = euler_snippets(Sequence::parse("s", "xyz").unwrap(), [60.0, 45.0, 30.0]);
         assert!(ex.threejs.contains("'ZYX'"), "extrinsic xyz is three.js 'ZYX'");
         assert!(euler_snippets(Sequence::parse("s", "ZXZ").unwrap(), [1.0, 2.0, 3.0]).threejs.contains("no proper-Euler order"));
-        let q = quaternion_snippets([0.0, 0.0, 0.5, 0.8660254037844386]);
+        let q = quaternion_snippets([0.0, 0.0, 0.5, 0.8660254037844386]).unwrap();
         assert!(q.scipy.contains("from_quat([0, 0, 0.5, 0.8660254037844386])"));
         assert!(q.glam.contains("DQuat::from_xyzw(0, 0, 0.5, 0.8660254037844386)"));
+        // scipy refuses the zero quaternion (its norm is 0): no snippet is written for it; a
+        // tiny one is a rotation (each library normalises it).
+        let e = quaternion_snippets([0.0; 4]).unwrap_err();
+        assert_eq!(e.field, "quaternion");
+        assert!(e.to_string().contains("norm 0"), "{e}");
+        assert!(quaternion_snippets([0.0, 0.0, 0.0, 1e-300]).is_ok());
     }
 }

@@ -202,10 +202,19 @@ fn r(x: f64) -> String {
     num(x, Numbers::Full, 17, true, false)
 }
 
-/// Snippets from a quaternion.
-pub fn quaternion_snippets(q: [f64; 4]) -> Snippets {
+/// Snippets from a quaternion (any non-zero one: each library normalises it).
+///
+/// # Errors
+/// The zero quaternion, which is no rotation (scipy's `from_quat` refuses it).
+pub fn quaternion_snippets(q: [f64; 4]) -> Result<Snippets, crate::FieldError> {
+    if q.iter().all(|&c| c == 0.0) {
+        return Err(crate::FieldError::new(
+            "quaternion",
+            "The quaternion [0, 0, 0, 0] has norm 0, so it is no rotation",
+        ));
+    }
     let [x, y, z, w] = q.map(r);
-    Snippets {
+    Ok(Snippets {
         scipy: format!(
             "from scipy.spatial.transform import Rotation\nR = Rotation.from_quat([{x}, {y}, {z}, {w}])  # scalar last: x, y, z, w\nR.as_matrix()"
         ),
@@ -213,7 +222,7 @@ pub fn quaternion_snippets(q: [f64; 4]) -> Snippets {
         threejs: format!(
             "import * as THREE from 'three';\nconst q = new THREE.Quaternion({x}, {y}, {z}, {w}); // x, y, z, w\nconst m = new THREE.Matrix4().makeRotationFromQuaternion(q);"
         ),
-    }
+    })
 }
 
 /// Snippets from Euler angles (degrees, in the order of the sequence's letters).

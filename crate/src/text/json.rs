@@ -96,8 +96,34 @@ pub enum Json {
     Number(f64),
     Text(String),
     List(Vec<Json>),
-    /// The keys in the order sent (a request has a handful: a linear search is fastest).
-    Object(Vec<(String, Json)>),
+    /// The keys in the order sent (a request has a handful: a linear search is fastest), and
+    /// the keys its reader asked for.
+    Object(Vec<(String, Json)>, Asked),
+}
+
+/// The keys a reader asked an object for, present or not: after the reading, a key sent and
+/// never asked for is one the reader does not know ([`read`] refuses it, naming the nearest
+/// key asked for). Two objects compare equal whatever was asked of them.
+#[derive(Clone, Debug, Default)]
+pub struct Asked(std::cell::RefCell<Vec<String>>);
+
+impl PartialEq for Asked {
+    fn eq(&self, _: &Asked) -> bool {
+        true
+    }
+}
+
+impl Asked {
+    fn note(&self, key: &str) {
+        let mut keys = self.0.borrow_mut();
+        if !keys.iter().any(|k| k == key) {
+            keys.push(key.to_owned());
+        }
+    }
+
+    fn has(&self, key: &str) -> bool {
+        self.0.borrow().iter().any(|k| k == key)
+    }
 }
 
 /// How deep a request may nest (a chain inside an inverse inside a decomposition is 6 deep): a
@@ -146,7 +172,7 @@ impl Parser<'_> {
                 let mut fields = Vec::new();
                 self.space();
                 if self.eat("}") {
-                    return Ok(Json::Object(fields));
+                    return Ok(Json::Object(fields, Asked::default()));
                 }
                 loop {
                     self.space();
@@ -162,7 +188,7 @@ impl Parser<'_> {
                     fields.push((key, v));
                     self.space();
                     if self.eat("}") {
-                        return Ok(Json::Object(fields));
+                        return Ok(Json::Object(fields, Asked::default()));
                     }
                     if !self.eat(",") {
                         return self.fail("expected , or }");
@@ -302,7 +328,7 @@ impl Json {
             Json::Number(_) => "a number",
             Json::Text(_) => "a string",
             Json::List(_) => "a list",
-            Json::Object(_) => "an object",
+            Json::Object(..) => "an object",
         }
     }
 
@@ -310,20 +336,72 @@ impl Json {
         Err(self.invalid_type(what))
     }
 
+    /// What came, and what was expected. JSON has no NaN or ±∞: JSON.stringify writes them as
+    /// null, so a null is said to be possibly one of them.
     #[inline(never)]
     fn invalid_type(&self, what: &str) -> String {
-        format!("invalid type: {}, expected {what}", self.kind())
+        let came = match self {
+            Json::Null => "null (NaN, ±Infinity and undefined become null in JSON)",
+            Json::Bool(true) => "the boolean true",
+            Json::Bool(false) => "the boolean false",
+            _ => self.kind(),
+        };
+        match self {
+            Json::Number(x) => format!("invalid type: the number {}, expected {what}", x.to_json()),
+            _ => format!("invalid type: {came}, expected {what}"),
+        }
     }
 
-    /// The value of `key`, if this is an object that has it (null counts as absent).
+    /// The value of `key`, if this is an object that has it (null counts as absent). The key
+    /// is noted as one the reader knows.
     pub fn field(&self, key: &str) -> Option<&Json> {
         match self {
-            Json::Object(fields) => fields
-                .iter()
-                .find(|(k, _)| k == key)
-                .map(|(_, v)| v)
-                .filter(|v| **v != Json::Null),
+            Json::Object(fields, asked) => {
+                asked.note(key);
+                fields
+                    .iter()
+                    .find(|(k, _)| k == key)
+                    .map(|(_, v)| v)
+                    .filter(|v| **v != Json::Null)
+            }
             _ => None,
+        }
+    }
+
+    /// Takes this value as read whole, every key of every object in it: what a lean build
+    /// answers with [`crate::text::input::NOT_HERE`] is read again, key by key, in the second
+    /// module.
+    pub fn pass(&self) {
+        match self {
+            Json::Object(fields, asked) => {
+                for (k, v) in fields {
+                    asked.note(k);
+                    v.pass();
+                }
+            }
+            Json::List(items) => items.iter().for_each(Json::pass),
+            _ => {}
+        }
+    }
+
+    /// The first key sent that its reader never asked for, with the path to it
+    /// (`operation: items: 0: unknown key `angel`, did you mean `angle`?`).
+    fn unknown_key(&self) -> Result<(), String> {
+        match self {
+            Json::Object(fields, asked) => {
+                for (k, v) in fields {
+                    if !asked.has(k) {
+                        return Err(unknown_key(k, &asked.0.borrow()));
+                    }
+                    v.unknown_key().map_err(|e| at(k, e))?;
+                }
+                Ok(())
+            }
+            Json::List(items) => items
+                .iter()
+                .enumerate()
+                .try_for_each(|(i, x)| x.unknown_key().map_err(|e| at(&i.to_string(), e))),
+            _ => Ok(()),
         }
     }
 
@@ -333,7 +411,7 @@ impl Json {
     /// Any other value.
     pub fn object(&self) -> Result<&Json, String> {
         match self {
-            Json::Object(_) => Ok(self),
+            Json::Object(..) => Ok(self),
             _ => self.expected("an object"),
         }
     }
@@ -377,6 +455,41 @@ pub fn at(key: &str, e: String) -> String {
     format!("{key}: {e}")
 }
 
+/// A key no reader asked for, with the nearest of those asked for where one is a slip of it
+/// (at most a third of its letters, rounded up, changed), else every key asked for.
+#[inline(never)]
+fn unknown_key(key: &str, known: &[String]) -> String {
+    let near = known
+        .iter()
+        .map(|k| (edits(key, k), k))
+        .min_by_key(|&(d, _)| d)
+        .filter(|&(d, _)| d <= key.len().max(3).div_ceil(3));
+    let list: Vec<String> = known.iter().map(|k| format!("`{k}`")).collect();
+    match near {
+        Some((_, k)) => format!("unknown key `{key}`, did you mean `{k}`?"),
+        None if known.is_empty() => format!("unknown key `{key}`: this object has no keys"),
+        None => format!("unknown key `{key}`, expected one of {}", list.join(", ")),
+    }
+}
+
+/// The edit distance between two keys (insertions, deletions and substitutions of bytes).
+fn edits(a: &str, b: &str) -> usize {
+    let b = b.as_bytes();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, &x) in a.as_bytes().iter().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, &y) in b.iter().enumerate() {
+            let above = row[j + 1];
+            row[j + 1] = (diagonal + usize::from(x != y))
+                .min(above + 1)
+                .min(row[j] + 1);
+            diagonal = above;
+        }
+    }
+    row[b.len()]
+}
+
 #[inline(never)]
 fn missing(key: &str) -> String {
     format!("missing field `{key}`")
@@ -387,6 +500,46 @@ fn wrong_length(n: usize, expected: usize) -> String {
     format!("invalid length {n}, expected {expected} entries")
 }
 
+/// `x` as a whole number from `min` to `max` (both at most 2⁵³): NaN, ±∞, fractions and numbers
+/// outside the range are refused, never wrapped, truncated or clamped.
+///
+/// # Errors
+/// What came and the range expected.
+pub fn whole_number(x: f64, min: u64, max: u64) -> Result<u64, String> {
+    if x.fract() == 0.0 && x >= min as f64 && x <= max as f64 {
+        Ok(x as u64)
+    } else {
+        let came = if x.is_nan() {
+            String::from("NaN")
+        } else if x.is_infinite() {
+            String::from(if x > 0.0 { "Infinity" } else { "-Infinity" })
+        } else {
+            x.to_json()
+        };
+        Err(format!(
+            "invalid value: {came}, expected a whole number from {min} to {max}"
+        ))
+    }
+}
+
+/// An argument of an exported function (not a field of a request object), read as a field is:
+/// its name in front of the error, which speaks to the caller as [`read`]'s do.
+///
+/// # Errors
+/// A missing argument (undefined or null), or one that is not a `T`.
+pub fn argument<T: FromJson>(name: &str, v: &Json) -> Result<T, crate::text::input::FieldError> {
+    let read = match v {
+        Json::Null => Err(format!("missing argument `{name}`")),
+        _ => T::from_json(v).map_err(|e| at(name, e)),
+    };
+    read.map_err(|e| {
+        crate::text::input::FieldError::new(
+            name,
+            crate::say!("The request does not fit the API: {0}", e),
+        )
+    })
+}
+
 /// A value read from what the page sent.
 pub trait FromJson: Sized {
     /// # Errors
@@ -394,24 +547,30 @@ pub trait FromJson: Sized {
     fn from_json(v: &Json) -> Result<Self, String>;
 }
 
-/// A request read from its JSON text, or the error the page shows for a malformed one (the
-/// page's own bug, never a student's: every field a student types is a string).
+/// A request read from its JSON text: every key known, every value of its type, or the path
+/// to what is not and why, in the words of the API (the page sends only what the core reads, so
+/// a student never causes one; a library caller does).
 ///
 /// # Errors
-/// Text that is not JSON, or not this request's shape.
+/// Text that is not JSON, or not this request's shape, or a key its reader does not know.
 pub fn read<T: FromJson>(text: &str) -> Result<T, crate::text::input::FieldError> {
     Json::parse(text)
-        .and_then(|v| T::from_json(&v))
+        .and_then(|v| {
+            let t = T::from_json(&v)?;
+            v.unknown_key()?;
+            Ok(t)
+        })
         .map_err(|e| {
             crate::text::input::FieldError::new(
                 "request",
-                crate::say!("The page sent a malformed request: {0}", e),
+                crate::say!("The request does not fit the API: {0}", e),
             )
         })
 }
 
 impl FromJson for Json {
     fn from_json(v: &Json) -> Result<Self, String> {
+        v.pass();
         Ok(v.clone())
     }
 }
@@ -448,8 +607,7 @@ macro_rules! read_integers {
         impl FromJson for $t {
             fn from_json(v: &Json) -> Result<Self, String> {
                 match v {
-                    Json::Number(x) if x.fract() == 0.0 && *x >= <$t>::MIN as f64 && *x <= <$t>::MAX as f64 => Ok(*x as $t),
-                    Json::Number(x) => Err(format!("invalid value: {}, expected a whole number from {} to {}", crate::text::format::number(*x, 6), <$t>::MIN, <$t>::MAX)),
+                    Json::Number(x) => whole_number(*x, 0, <$t>::MAX as u64).map(|n| n as $t),
                     _ => v.expected("a whole number"),
                 }
             }
@@ -497,9 +655,12 @@ impl<T: FromJson, const N: usize> FromJson for [T; N] {
 impl FromJson for std::collections::HashMap<String, String> {
     fn from_json(v: &Json) -> Result<Self, String> {
         match v {
-            Json::Object(fields) => fields
+            Json::Object(fields, asked) => fields
                 .iter()
-                .map(|(k, x)| Ok((k.clone(), String::from_json(x).map_err(|e| at(k, e))?)))
+                .map(|(k, x)| {
+                    asked.note(k);
+                    Ok((k.clone(), String::from_json(x).map_err(|e| at(k, e))?))
+                })
                 .collect(),
             _ => v.expected("an object"),
         }
