@@ -157,6 +157,17 @@ test_everywhere! {
         let (q, _, _) = vector_onto_vector(DVec3::X, DVec3::Z);
         assert_slice_close(&result_quat(&d, "q"), &canonical(q).to_array(), 0.0, "one pair");
         assert!(d.steps.iter().any(|s| s.title.to_string() == "One pair: the shortest rotation"));
+        // Its RSSD, as scipy returns for one pair: R b lies along a, so ||a| − |b|| weighted.
+        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 1.0);
+        let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "4" } })).unwrap();
+        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 2.0);
+        // scipy's test_align_vectors_single_vector: unit vectors, RSSD 0.
+        let d = compute_rotation(json!({ "operation": { "op": "align", "a": "1 0 0", "b": "0 1 0", "weights": "" } })).unwrap();
+        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 0.0);
+        // Tiny vectors have directions too (as convert's two vectors): 1e-170 is no zero vector.
+        let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 1e-170", "b": "1e-170 0 0", "weights": "" } })).unwrap();
+        assert_slice_close(&result_quat(&d, "q"), &canonical(q).to_array(), 0.0, "one tiny pair");
+        assert!(compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 0", "b": "1 0 0", "weights": "" } })).is_err());
     }
 }
 

@@ -167,3 +167,48 @@ test_everywhere! {
         assert!(check.is_ok());
     }
 }
+
+test_everywhere! {
+    fn singular_or_not_is_judged_whatever_the_scale() {
+        // c·I inverts to I/c for every c whose inverse f64 holds: the verdict does not depend on
+        // det M, which overflows (1e600) or underflows (1e-330) here.
+        for c in [1e200, 1e-110, 1e-150, 3e100] {
+            let e = format!("{c:e}");
+            let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": [e, e, e] } } })).unwrap();
+            let inv = result_rows(&d, "M^{-1}");
+            let mut want = [[0.0_f64; 4]; 4];
+            for (i, row) in want.iter_mut().enumerate() {
+                row[i] = if i < 3 { 1.0 / c } else { 1.0 };
+            }
+            for i in 0..4 {
+                for j in 0..4 {
+                    let tol = 2.0 * EPS * want[i][j].abs();
+                    assert!((inv[i][j] - want[i][j]).abs() <= tol, "{c}: ({i}, {j}) = {} not {}", inv[i][j], want[i][j]);
+                }
+            }
+            // Its determinant beyond f64 is written as a power of ten, with its sign.
+            let det = d.steps.iter().find(|s| s.title == "The determinant").unwrap();
+            assert!(!det.explanation.contains("flattens"), "{c}: {}", det.explanation);
+        }
+        // A short row is no flat one (diag(1, 1, 1e-20) inverts to diag(1, 1, 1e20)); a row
+        // that nearly lies in the others' plane is, though det M = 1e-20 is no smaller.
+        let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": ["1", "1", "1e-20"] } } })).unwrap();
+        assert_eq!(result_rows(&d, "M^{-1}")[2][2], 1e20);
+        assert_field_error(
+            json!({ "operation": { "op": "inverse", "of": m([["1", "0", "0", "0"], ["0", "1", "0", "0"], ["1", "1", "1e-20", "0"], ["0", "0", "0", "1"]]) } }),
+            "of",
+            "singular (det M = 1e-20)",
+        );
+        assert_field_error(
+            json!({ "operation": { "op": "inverse", "of": m([["1e-200", "2e-200", "3e-200", "0"], ["2e-200", "4e-200", "6e-200", "0"], ["0", "0", "1e-200", "0"], ["0", "0", "0", "1"]]) } }),
+            "of",
+            "singular",
+        );
+        // A general matrix and its scaled copy: the same inverse, scaled back.
+        let general = [["2", "1", "0", "1"], ["0", "3", "1", "2"], ["1", "0", "4", "3"], ["0", "0", "0", "1"]];
+        let d = compute(json!({ "operation": { "op": "inverse", "of": m(general) } })).unwrap();
+        let inv = xform3d::transformations::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let m0 = glam::DMat4::from_cols_array_2d(&[[2.0, 0.0, 1.0, 0.0], [1.0, 3.0, 0.0, 0.0], [0.0, 1.0, 4.0, 0.0], [1.0, 2.0, 3.0, 1.0]]);
+        assert_rows_close(&rows(&(inv * m0)), &rows(&glam::DMat4::IDENTITY), 8.0 * EPS, "M⁻¹M");
+    }
+}

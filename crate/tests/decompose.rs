@@ -73,3 +73,19 @@ test_everywhere! {
         assert!(v.message.contains("the angle θ"), "{}", v.message);
     }
 }
+
+test_everywhere! {
+    fn a_scale_far_from_one_decomposes_whatever_its_size() {
+        for c in ["1e200", "1e-110", "1e-170"] {
+            let d = compute(json!({ "operation": { "op": "decompose", "of": { "op": "scale", "s": [c, c, c] } } }));
+            let d = d.unwrap_or_else(|e| panic!("{c}: {e:?}"));
+            let x: f64 = c.parse().unwrap();
+            assert_slice_close(&result_vector(&d, "s"), &[x, x, x], 0.0, c);
+        }
+        assert_field_error(
+            json!({ "operation": { "op": "decompose", "of": { "op": "matrix", "rows": [["1", "0", "0", "0"], ["0", "1", "0", "0"], ["1", "1", "1e-20", "0"], ["0", "0", "0", "1"]] } } }),
+            "of",
+            "singular",
+        );
+    }
+}

@@ -175,15 +175,20 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
     );
     if av.len() == 1 {
         // One pair fixes no turn about it: the shortest rotation, as scipy does.
-        let (au, bu) = (av[0].normalize_or_zero(), bv[0].normalize_or_zero());
-        if au == DVec3::ZERO || bu == DVec3::ZERO || !(au.is_finite() && bu.is_finite()) {
+        // Each divided by its length found without underflow: 1e-170 vectors have directions.
+        let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
+        let (la, lb) = (length(av[0]), length(bv[0]));
+        if !(la > 0.0 && lb > 0.0 && la.is_finite() && lb.is_finite()) {
             return Err(FieldError::new(
                 "a",
                 "One of the two vectors is zero (or too large), so it has no direction to turn",
             ));
         }
+        let (au, bu) = (av[0] / la, bv[0] / lb);
         let (q, axis, theta) = vector_onto_vector(bu, au);
         let q = canonical(q);
+        // R b lies along a, so what is left is the difference of the lengths: scipy's RSSD.
+        let rssd = w[0].sqrt() * (la - lb).abs();
         b.step(
             "One pair: the shortest rotation",
             "A single pair leaves the turn about its own direction free, so, as scipy does, the shortest rotation is taken: b̂ onto â about b̂ × â, by the angle between them (the convert panel's 'two vectors' shows it step by step). No sensitivity is defined for one pair.",
@@ -196,8 +201,21 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             ),
             vec![b.quat("q", q)],
         );
+        b.step(
+            "How well it fits: the RSSD",
+            "R b̂ = â, so R b lies along a and only the lengths can differ: the distance left is | |a| − |b| |, and its weighted root is scipy's RSSD.",
+            "\\text{RSSD} = \\sqrt{w_1}\\,\\left|\\,|a_1| - |b_1|\\,\\right|",
+            crate::formula!(
+                "|a_1| = #,\\quad |b_1| = #,\\quad \\text{RSSD} = #",
+                b.num(la),
+                b.num(lb),
+                b.num(rssd)
+            ),
+            vec![b.scalar("\\text{RSSD}", rssd)],
+        );
         b.result(b.quat("q", q).keyed("align"));
         b.result(b.matrix3("R", &quat_to_rows_general(q)));
+        b.result(b.scalar("\\text{RSSD}", rssd));
         return Ok(());
     }
     let al = align(&av, &bv, &w);

@@ -232,15 +232,20 @@ pub fn check_rotation(
     // Judged on m/big: its determinant cannot overflow, and only its sign matters here.
     let unit = if big > 0.0 { *m * (1.0 / big) } else { *m };
     let det = unit.determinant();
-    if det <= 0.0 {
-        let what = Sentence::from(if det == 0.0 {
+    // Flat or not is judged against the scale of each row (inverse::is_singular): diag(1, 1,
+    // −1e-20) flattens space, whatever the sign of its tiny determinant.
+    let flat = crate::transformations::inverse::is_singular(&glam::DMat4::from_mat3(unit));
+    if flat || det <= 0.0 {
+        let what = Sentence::from(if flat {
             "flattens space"
         } else {
             "mirrors space (a reflection)"
         });
         let shown = m.determinant();
-        let shown = if shown.is_finite() {
-            format!("det R = {}", d.text(shown))
+        let shown = if shown.is_finite() && (shown != 0.0 || flat) {
+            format!("det R = {}", d.text_nonzero(shown))
+        } else if flat {
+            "det R ≈ 0".to_string()
         } else {
             "det R < 0".to_string()
         };
@@ -260,7 +265,7 @@ pub fn check_rotation(
             field,
             crate::say!(
                 "This matrix is {0} times a rotation: it scales space by that factor as well as turning it, so it is no rotation. Divide it by {0} to get the rotation.",
-                d.text(c)
+                d.text_nonzero(c)
             ),
         ));
     }

@@ -407,6 +407,16 @@ impl Display {
         }
     }
 
+    /// As [`Display::text`], except that a non-zero value is never shown as `0` (a value a
+    /// message is about: 1e-200 times a rotation, det R = −1e-20).
+    pub fn text_nonzero(&self, x: f64) -> String {
+        if x != 0.0 && x.is_finite() && x.abs() <= INTEGER_TOLERANCE {
+            number_nonzero(x, self.precision)
+        } else {
+            self.text(x)
+        }
+    }
+
     /// The number as a formula node: an exact form as its fraction and roots, a decimal as a
     /// number (m × 10^e in scientific notation).
     pub fn node(&self, x: f64) -> crate::steps::math::Node {

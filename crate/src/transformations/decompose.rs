@@ -73,16 +73,18 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
     }
     let a = DMat3::from_mat4(*m);
     let (a1, a2, a3) = (a.x_axis, a.y_axis, a.z_axis);
-    let sx = a1.length();
+    // Lengths without overflow or underflow: 1e200·I and 1e-170·I decompose too.
+    let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
+    let sx = length(a1);
     let q1 = a1 / sx;
     let u12 = q1.dot(a2);
     let w2 = a2 - u12 * q1;
-    let sy = w2.length();
+    let sy = length(w2);
     let q2 = w2 / sy;
     let u13 = q1.dot(a3);
     let u23 = q2.dot(a3);
     let w3 = a3 - u13 * q1 - u23 * q2;
-    let sz = w3.length();
+    let sz = length(w3);
     let q3 = w3 / sz;
     let (mut q1, mut sx, mut u12, mut u13) = (q1, sx, u12, u13);
     if DMat3::from_cols(q1, q2, q3).determinant() < 0.0 {

@@ -10,7 +10,7 @@ use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
 use crate::transformations::matrix::max_abs_difference;
-use crate::transformations::matrix::{rows, rows3};
+use crate::transformations::matrix::{equilibrated, rows, rows3};
 
 /// A matrix is treated as singular when |det M| is below this fraction of the Hadamard bound
 /// (the product of its row lengths, the largest |det| rows of those lengths can have).
@@ -51,35 +51,80 @@ pub fn is_rigid(m: &DMat4) -> bool {
     is_affine(m) && gap <= ORTHONORMAL_TOL
 }
 
-/// Whether `m` is singular in the relative sense of [`SINGULAR_RATIO`].
+/// Whether `m` is singular in the relative sense of [`SINGULAR_RATIO`]: |det N| of its
+/// equilibrated form (rows of length 1, [`equilibrated`]), so that the verdict does not
+/// depend on the scale (1e200·I and 1e-110·I invert; diag(1, 1, 1e-20) does not).
 pub fn is_singular(m: &DMat4) -> bool {
-    let bound: f64 = (0..4).map(|i| m.row(i).length()).product();
-    let det = m.determinant();
-    !(det.is_finite() && bound.is_finite()) || bound == 0.0 || det.abs() <= SINGULAR_RATIO * bound
+    let (n, d) = equilibrated(m);
+    let det = n.determinant();
+    !(det.is_finite() && d.iter().all(|x| x.is_finite() && *x > 0.0)) || det.abs() <= SINGULAR_RATIO
+}
+
+/// det M as det N · ∏ dᵢ ([`equilibrated`]), or None where it lies outside f64's range
+/// (1e200·I: 1e600) though M is regular: then its power of ten ([`Determinant::Power`]).
+pub enum Determinant {
+    Value(f64),
+    /// ±m × 10^e, 1 ≤ m < 10.
+    Power {
+        mantissa: f64,
+        exponent: i32,
+    },
+}
+
+pub fn determinant(m: &DMat4) -> Determinant {
+    let plain = m.determinant();
+    if plain.is_normal() || plain == 0.0 && is_singular(m) {
+        return Determinant::Value(plain);
+    }
+    let (n, d) = equilibrated(m);
+    let det_n = n.determinant();
+    let log = det_n.abs().log10() + d.iter().map(|x| x.log10()).sum::<f64>();
+    if !log.is_finite() {
+        return Determinant::Value(plain);
+    }
+    let exponent = log.floor();
+    Determinant::Power {
+        mantissa: det_n.signum() * 10f64.powf(log - exponent),
+        exponent: exponent as i32,
+    }
 }
 
 /// The determinant, explained.
 pub fn determinant_step(b: &mut Builder, m: &DMat4) {
-    let det = m.determinant();
+    let det = determinant(m);
+    let sign = match det {
+        Determinant::Value(x) => x,
+        Determinant::Power { mantissa, .. } => mantissa,
+    };
     let meaning = if is_singular(m) {
         "det = 0: the matrix flattens space, so it has no inverse."
-    } else if det < 0.0 {
+    } else if sign < 0.0 {
         "det < 0: the matrix mirrors space (it turns a right-handed frame into a left-handed one)."
-    } else if (det - 1.0).abs() <= 1e-12 {
+    } else if (sign - 1.0).abs() <= 1e-12 && matches!(det, Determinant::Value(_)) {
         "det = 1: volumes and orientation are kept, as by every rotation and translation."
     } else {
         "|det| is the factor by which the matrix scales volumes."
     };
-    b.step(
-        "The determinant",
-        meaning,
-        "\\det M",
-        crate::formula!("\\det M = #", b.num(det)),
-        vec![b.scalar("\\det M", det)],
-    );
+    let (formula, values) = match det {
+        Determinant::Value(x) => (
+            crate::formula!("\\det M = #", b.num(x)),
+            vec![b.scalar("\\det M", x)],
+        ),
+        // Beyond f64: written as a power of ten, with no value to copy.
+        Determinant::Power { mantissa, exponent } => (
+            crate::formula!(
+                "\\det M \\approx # \\times 10^{#}",
+                b.num(mantissa),
+                b.num(f64::from(exponent))
+            ),
+            vec![],
+        ),
+    };
+    b.step("The determinant", meaning, "\\det M", formula, values);
 }
 
-/// M⁻¹, or an error naming `field` when M is singular.
+/// M⁻¹, or an error naming `field` when M is singular. A rigid motion is inverted as
+/// [Rᵀ | −Rᵀt]; any other M as N⁻¹·D⁻¹ ([`equilibrated`]), whatever its scale.
 pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
     if is_singular(m) {
         return Err(FieldError::new(
@@ -95,7 +140,8 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
         let t = -(r * m.w_axis.truncate());
         return Ok(DMat4::from_mat3_translation(r, t));
     }
-    Ok(m.inverse())
+    let (n, d) = equilibrated(m);
+    Ok(n.inverse() * DMat4::from_diagonal(glam::DVec4::from_array(d.map(|x| 1.0 / x))))
 }
 
 /// M⁻¹ of an operation, read from its request (the operand read once, with its fields named

@@ -66,6 +66,27 @@ pub fn rows_from_slice(m: &[f64]) -> Result<Rows4, crate::FieldError> {
     Ok(r)
 }
 
+/// The length of a vector of any size, without overflow or underflow (scaled by its largest
+/// entry first): 0 only for the zero vector.
+pub fn length(v: &[f64]) -> f64 {
+    let big = v.iter().fold(0.0_f64, |w, e| w.max(e.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return big;
+    }
+    big * v.iter().map(|e| (e / big) * (e / big)).sum::<f64>().sqrt()
+}
+
+/// `m` as D·N: N its rows divided by their lengths, D the diagonal of those lengths (`d`). Then
+/// det M = det N · ∏ dᵢ with |det N| ≤ 1 (Hadamard's bound), so |det N| says how near to
+/// singular M is whatever its scale, and M⁻¹ = N⁻¹·D⁻¹ is found without forming det M (which
+/// overflows for 1e200·I and underflows for 1e-110·I). A zero row leaves N's row zero.
+pub fn equilibrated(m: &DMat4) -> (DMat4, [f64; 4]) {
+    let r = rows(m);
+    let d = r.map(|row| length(&row));
+    let n = std::array::from_fn(|i| r[i].map(|e| if d[i] > 0.0 { e / d[i] } else { e }));
+    (from_rows(&n), d)
+}
+
 /// The largest entry-wise difference of two matrices (a check shown in steps).
 pub fn max_abs_difference(a: &Rows4, b: &Rows4) -> f64 {
     let mut worst = 0.0_f64;
