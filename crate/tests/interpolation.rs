@@ -444,3 +444,39 @@ test_everywhere! {
         assert_eq!(s.sample_at_times(&flat, &[0.0, 1.0], "slerp", 9, true, false).unwrap_err().field, "times");
     }
 }
+
+test_everywhere! {
+    fn slerp_returns_the_keyframes_bit_for_bit_at_its_ends() {
+        // three.js's Quaternion test "slerp": exactly the keys at t = 0 and t = 1. A unit key
+        // whose |q| rounds to 1 ± ε came back a last digit off after q/|q|.
+        let y = 0.4087830051091744_f64;
+        let a = DQuat::from_xyzw(0.0, y, 0.0, (1.0 - y * y).sqrt());
+        let b = DQuat::from_xyzw(0.5, 0.5, -0.5, 0.5);
+        let c = DQuat::from_xyzw(-0.2672612419124244, 0.5345224838248488, 0.8017837257372732, 0.0);
+        for q in [a, b, c] {
+            assert!((q.length_squared() - 1.0).abs() <= 8.0 * EPS);
+        }
+        let text = |q: DQuat| q.to_array().map(|x| format!("{x:?}"));
+        for (p, q) in [(a, b), (b, c), (c, a)] {
+            for (t, want) in [("0", p), ("1", q)] {
+                let d = compute_interpolation(json!({ "operation": { "keys": [
+                    { "kind": "quaternion", "q": text(p) }, { "kind": "quaternion", "q": text(q) }
+                ], "t": t, "shortest": false } })).unwrap();
+                assert_eq!(result_quat(&d.derivation, "q_{\\text{slerp}}"), want.to_array(), "t = {t}");
+            }
+            // The batch sampler: its first and last samples are the keys.
+            let flat: Vec<f64> = [p, q].iter().flat_map(|k| k.to_array()).collect();
+            let mut s = Samples::default();
+            for n in [2, 3, 1001] {
+                s.sample(&flat, "slerp", n, false, false).unwrap();
+                assert_eq!(&s.quats[..4], &p.to_array(), "first of {n}");
+                assert_eq!(&s.quats[4 * (n - 1)..], &q.to_array(), "last of {n}");
+            }
+        }
+        // A key that is not unit is still normalised.
+        let d = compute_interpolation(json!({ "operation": { "keys": [
+            { "kind": "quaternion", "q": ["0", "0", "0", "2"] }, { "kind": "quaternion", "q": ["0", "0", "1", "1"] }
+        ], "t": "0" } })).unwrap();
+        assert_eq!(result_quat(&d.derivation, "q_{\\text{slerp}}"), [0.0, 0.0, 0.0, 1.0]);
+    }
+}

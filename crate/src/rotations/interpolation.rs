@@ -632,7 +632,7 @@ impl Path {
                     crate::say!("Keyframe {0} is not a rotation (zero or too large)", i + 1),
                 ));
             }
-            let u = quaternion::unit(k);
+            let u = quaternion::unit_kept(k);
             let u = match out.last() {
                 Some(&prev) if shortest_path => shortest(prev, u),
                 _ => u,
@@ -945,7 +945,7 @@ fn read_keys(
                 seq.to_quat(rad)
             }
         };
-        let u = quaternion::unit(q);
+        let u = quaternion::unit_kept(q);
         lines.push(crate::formula!("q_{#} = #", i + 1, b.quat_vec(u)));
         values.push(b.quat(&format!("q_{{{}}}", i + 1), u));
         out.push(u);

@@ -73,6 +73,17 @@ pub fn unit(q: DQuat) -> DQuat {
     DQuat::from_vec4(s / s.length())
 }
 
+/// q as given where it is unit to rounding (|q|² within 8ε of 1), else q/|q| ([`unit`]): the
+/// keyframes of an interpolation, so that it returns them bit for bit at its ends (as three.js
+/// guarantees), where dividing by a |q| of 1 ± ε would change a last digit.
+pub fn unit_kept(q: DQuat) -> DQuat {
+    if (q.length_squared() - 1.0).abs() <= 8.0 * f64::EPSILON {
+        q
+    } else {
+        unit(q)
+    }
+}
+
 /// q⁻¹ = q*/|q|²; None for the zero quaternion.
 pub fn inverse(q: DQuat) -> Option<DQuat> {
     let n = norm(q);
