@@ -104,8 +104,20 @@ pub enum Json {
 /// The keys a reader asked an object for, present or not: after the reading, a key sent and
 /// never asked for is one the reader does not know ([`read`] refuses it, naming the nearest
 /// key asked for). Two objects compare equal whatever was asked of them.
-#[derive(Clone, Debug, Default)]
-pub struct Asked(std::cell::RefCell<Vec<String>>);
+#[derive(Default)]
+pub struct Asked(std::cell::Cell<Vec<String>>);
+
+impl std::fmt::Debug for Asked {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Asked")
+    }
+}
+
+impl Clone for Asked {
+    fn clone(&self) -> Asked {
+        Asked::default()
+    }
+}
 
 impl PartialEq for Asked {
     fn eq(&self, _: &Asked) -> bool {
@@ -115,14 +127,11 @@ impl PartialEq for Asked {
 
 impl Asked {
     fn note(&self, key: &str) {
-        let mut keys = self.0.borrow_mut();
+        let mut keys = self.0.take();
         if !keys.iter().any(|k| k == key) {
             keys.push(key.to_owned());
         }
-    }
-
-    fn has(&self, key: &str) -> bool {
-        self.0.borrow().iter().any(|k| k == key)
+        self.0.set(keys);
     }
 }
 
@@ -341,15 +350,11 @@ impl Json {
     #[inline(never)]
     fn invalid_type(&self, what: &str) -> String {
         let came = match self {
-            Json::Null => "null (NaN, ±Infinity and undefined become null in JSON)",
-            Json::Bool(true) => "the boolean true",
-            Json::Bool(false) => "the boolean false",
-            _ => self.kind(),
+            Json::Null => String::from("null (NaN, ±Infinity and undefined become null in JSON)"),
+            Json::Number(x) => format!("the number {}", x.to_json()),
+            _ => String::from(self.kind()),
         };
-        match self {
-            Json::Number(x) => format!("invalid type: the number {}, expected {what}", x.to_json()),
-            _ => format!("invalid type: {came}, expected {what}"),
-        }
+        format!("invalid type: {came}, expected {what}")
     }
 
     /// The value of `key`, if this is an object that has it (null counts as absent). The key
@@ -389,13 +394,16 @@ impl Json {
     fn unknown_key(&self) -> Result<(), String> {
         match self {
             Json::Object(fields, asked) => {
-                for (k, v) in fields {
-                    if !asked.has(k) {
-                        return Err(unknown_key(k, &asked.0.borrow()));
-                    }
-                    v.unknown_key().map_err(|e| at(k, e))?;
+                let known = asked.0.take();
+                let unknown = fields.iter().find(|(k, _)| !known.contains(k));
+                let e = unknown.map(|(k, _)| unknown_key(k, &known));
+                asked.0.set(known);
+                if let Some(e) = e {
+                    return Err(e);
                 }
-                Ok(())
+                fields
+                    .iter()
+                    .try_for_each(|(k, v)| v.unknown_key().map_err(|e| at(k, e)))
             }
             Json::List(items) => items
                 .iter()
@@ -456,23 +464,33 @@ pub fn at(key: &str, e: String) -> String {
 }
 
 /// A key no reader asked for, with the nearest of those asked for where one is a slip of it
-/// (at most a third of its letters, rounded up, changed), else every key asked for.
+/// (at most a third of its letters, rounded up, changed), else every key asked for. The lean
+/// builds (the page's first load, which sends only keys the core reads) name the key alone.
 #[inline(never)]
 fn unknown_key(key: &str, known: &[String]) -> String {
-    let near = known
-        .iter()
-        .map(|k| (edits(key, k), k))
-        .min_by_key(|&(d, _)| d)
-        .filter(|&(d, _)| d <= key.len().max(3).div_ceil(3));
-    let list: Vec<String> = known.iter().map(|k| format!("`{k}`")).collect();
-    match near {
-        Some((_, k)) => format!("unknown key `{key}`, did you mean `{k}`?"),
-        None if known.is_empty() => format!("unknown key `{key}`: this object has no keys"),
-        None => format!("unknown key `{key}`, expected one of {}", list.join(", ")),
+    #[cfg(feature = "extra")]
+    {
+        let near = known
+            .iter()
+            .map(|k| (edits(key, k), k))
+            .min_by_key(|&(d, _)| d)
+            .filter(|&(d, _)| d <= key.len().max(3).div_ceil(3));
+        let list: Vec<String> = known.iter().map(|k| format!("`{k}`")).collect();
+        match near {
+            Some((_, k)) => format!("unknown key `{key}`, did you mean `{k}`?"),
+            None if known.is_empty() => format!("unknown key `{key}`: this object has no keys"),
+            None => format!("unknown key `{key}`, expected one of {}", list.join(", ")),
+        }
+    }
+    #[cfg(not(feature = "extra"))]
+    {
+        let _ = known;
+        format!("unknown key `{key}`")
     }
 }
 
 /// The edit distance between two keys (insertions, deletions and substitutions of bytes).
+#[cfg(feature = "extra")]
 fn edits(a: &str, b: &str) -> usize {
     let b = b.as_bytes();
     let mut row: Vec<usize> = (0..=b.len()).collect();

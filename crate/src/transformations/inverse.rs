@@ -54,21 +54,18 @@ pub fn is_rigid(m: &DMat4) -> bool {
 /// Whether `m` is singular in the relative sense of [`SINGULAR_RATIO`]: |det N| of its
 /// equilibrated form (rows of length 1, [`equilibrated`]), so that the verdict does not
 /// depend on the scale (1e200·I and 1e-110·I invert; diag(1, 1, 1e-20) does not).
+#[inline(never)]
 pub fn is_singular(m: &DMat4) -> bool {
     let (n, d) = equilibrated(m);
     let det = n.determinant();
     !(det.is_finite() && d.iter().all(|x| x.is_finite() && *x > 0.0)) || det.abs() <= SINGULAR_RATIO
 }
 
-/// det M as det N · ∏ dᵢ ([`equilibrated`]), or None where it lies outside f64's range
-/// (1e200·I: 1e600) though M is regular: then its power of ten ([`Determinant::Power`]).
+/// det M, or where it lies outside f64's range though M is regular (1e200·I: 1e600) the
+/// factors of det N · ∏ dᵢ ([`equilibrated`]), each inside it.
 pub enum Determinant {
     Value(f64),
-    /// ±m × 10^e, 1 ≤ m < 10.
-    Power {
-        mantissa: f64,
-        exponent: i32,
-    },
+    Product { det_n: f64, lengths: [f64; 4] },
 }
 
 pub fn determinant(m: &DMat4) -> Determinant {
@@ -76,16 +73,10 @@ pub fn determinant(m: &DMat4) -> Determinant {
     if plain.is_normal() || plain == 0.0 && is_singular(m) {
         return Determinant::Value(plain);
     }
-    let (n, d) = equilibrated(m);
-    let det_n = n.determinant();
-    let log = det_n.abs().log10() + d.iter().map(|x| x.log10()).sum::<f64>();
-    if !log.is_finite() {
-        return Determinant::Value(plain);
-    }
-    let exponent = log.floor();
-    Determinant::Power {
-        mantissa: det_n.signum() * 10f64.powf(log - exponent),
-        exponent: exponent as i32,
+    let (n, lengths) = equilibrated(m);
+    Determinant::Product {
+        det_n: n.determinant(),
+        lengths,
     }
 }
 
@@ -94,7 +85,7 @@ pub fn determinant_step(b: &mut Builder, m: &DMat4) {
     let det = determinant(m);
     let sign = match det {
         Determinant::Value(x) => x,
-        Determinant::Power { mantissa, .. } => mantissa,
+        Determinant::Product { det_n, .. } => det_n,
     };
     let meaning = if is_singular(m) {
         "det = 0: the matrix flattens space, so it has no inverse."
@@ -105,22 +96,31 @@ pub fn determinant_step(b: &mut Builder, m: &DMat4) {
     } else {
         "|det| is the factor by which the matrix scales volumes."
     };
-    let (formula, values) = match det {
-        Determinant::Value(x) => (
+    match det {
+        Determinant::Value(x) => b.step(
+            "The determinant",
+            meaning,
+            "\\det M",
             crate::formula!("\\det M = #", b.num(x)),
             vec![b.scalar("\\det M", x)],
         ),
-        // Beyond f64: written as a power of ten, with no value to copy.
-        Determinant::Power { mantissa, exponent } => (
+        // Beyond f64: its factors, the lengths of M's rows and det N (N: each row of M divided
+        // by its length), with no value to copy.
+        Determinant::Product { det_n, lengths } => b.step(
+            "The determinant",
+            meaning,
+            "\\det M = |r_1|\\,|r_2|\\,|r_3|\\,|r_4| \\det N",
             crate::formula!(
-                "\\det M \\approx # \\times 10^{#}",
-                b.num(mantissa),
-                b.num(f64::from(exponent))
+                "\\det M = # \\cdot # \\cdot # \\cdot # \\cdot #",
+                b.num(lengths[0]),
+                b.num(lengths[1]),
+                b.num(lengths[2]),
+                b.num(lengths[3]),
+                b.num(det_n)
             ),
             vec![],
         ),
-    };
-    b.step("The determinant", meaning, "\\det M", formula, values);
+    }
 }
 
 /// M⁻¹, or an error naming `field` when M is singular. A rigid motion is inverted as

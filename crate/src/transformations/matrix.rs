@@ -80,6 +80,7 @@ pub fn length(v: &[f64]) -> f64 {
 /// det M = det N · ∏ dᵢ with |det N| ≤ 1 (Hadamard's bound), so |det N| says how near to
 /// singular M is whatever its scale, and M⁻¹ = N⁻¹·D⁻¹ is found without forming det M (which
 /// overflows for 1e200·I and underflows for 1e-110·I). A zero row leaves N's row zero.
+#[inline(never)]
 pub fn equilibrated(m: &DMat4) -> (DMat4, [f64; 4]) {
     let r = rows(m);
     let d = r.map(|row| length(&row));
