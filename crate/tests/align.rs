@@ -199,3 +199,63 @@ test_everywhere! {
         assert_rotation_error(al("0 0 0", "1 0 0", ""), "a", "zero");
     }
 }
+
+/// A small deterministic generator for the noise test (xorshift64*; normals by Box–Muller).
+struct Noise(u64);
+
+impl Noise {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        ((self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+
+    fn normal(&mut self) -> f64 {
+        let (u, v) = (self.uniform(), self.uniform());
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    }
+
+    fn vector(&mut self, scale: f64) -> DVec3 {
+        DVec3::new(self.normal(), self.normal(), self.normal()) * scale
+    }
+}
+
+fn rows_text(v: &[DVec3]) -> String {
+    v.iter()
+        .map(|x| format!("{:?} {:?} {:?}", x.x, x.y, x.z))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+test_everywhere! {
+    fn scipy_noise_test_on_the_panel_with_a_hundred_and_a_thousand_pairs() {
+        // scipy's test_align_vectors_noise: vectors turned by a random rotation, each then off by
+        // its own random rotation of σ = 1°; the estimate is within 1.5σ of the rotation, and
+        // the RSSD is the root of the squared distances left.
+        for n in [100, 1000] {
+            let mut g = Noise(0x9E37_79B9_7F4A_7C15 ^ n as u64);
+            let rot = xform3d::rotations::quaternion::unit(DQuat::from_xyzw(g.normal(), g.normal(), g.normal(), g.normal()));
+            let sigma = 1f64.to_radians();
+            let b: Vec<DVec3> = (0..n).map(|_| g.vector(1.0)).collect();
+            let a: Vec<DVec3> = b
+                .iter()
+                .map(|v| {
+                    // The rotation vector r as a quaternion: exp(r/2).
+                    let r = g.vector(sigma) * 0.5;
+                    let noise = xform3d::rotations::quaternion::exp(DQuat::from_xyzw(r.x, r.y, r.z, 0.0));
+                    quat_to_matrix(noise).transform_vector3(quat_to_matrix(rot).transform_vector3(*v))
+                })
+                .collect();
+            let d = compute_rotation(json!({ "operation": { "op": "align", "a": rows_text(&a), "b": rows_text(&b), "weights": "" } }))
+                .unwrap_or_else(|e| panic!("{n} pairs: {e:?}"));
+            let est = DQuat::from_array(result_quat(&d, "q"));
+            let error = xform3d::rotations::quaternion::angle_between(rot, est);
+            assert!(error <= 1.5 * sigma, "{n} pairs: off by {error:e} rad");
+            let r = quat_to_matrix(est);
+            let direct: f64 = a.iter().zip(&b).map(|(ai, bi)| (*ai - r.transform_vector3(*bi)).length_squared()).sum();
+            let rssd = result_scalar(&d, "\\text{RSSD}");
+            assert!((rssd - direct.sqrt()).abs() <= 1e-9 * direct.sqrt(), "{n} pairs: RSSD {rssd} vs {}", direct.sqrt());
+        }
+    }
+}

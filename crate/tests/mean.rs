@@ -190,9 +190,10 @@ test_everywhere! {
         assert_rotation_error(rot("0 0 0 1\n0 0 1 0", "1 -1"), "weights", "Weight 2 is negative");
         assert_rotation_error(rot("0 0 0 1\n0 0 1 0", "0 0"), "weights", "add up to 0");
         assert_rotation_error(rot("0 0 0 1\n0 0 1 x", ""), "quats", "");
-        let many = vec!["0 0 0 1"; 65].join("\n");
-        assert_rotation_error(rot(&many, ""), "quats", "at most 256");
-        assert!(mean_of(&vec!["0 0 0 1"; 64].join("\n"), "").is_ok());
+        // The paste cap, 4096 entries: 1024 rotations, named when passed.
+        let many = vec!["0 0 0 1"; 1025].join("\n");
+        assert_rotation_error(rot(&many, ""), "quats", "The paste has 4100 entries; at most 4096 are read");
+        assert!(mean_of(&vec!["0 0 0 1"; 1024].join("\n"), "").is_ok());
     }
 }
 
@@ -237,5 +238,22 @@ impl AbsDiff for DQuat {
                 .fold(0.0_f64, |m, x| m.max(x.abs()))
         };
         d(self, other).min(d(self, -other))
+    }
+}
+
+test_everywhere! {
+    fn a_thousand_rotations_are_read_from_one_paste() {
+        // Rz(θ) for θ from −10° to 10° in 1000 steps (and each typed with either sign): their
+        // mean is the identity, by symmetry, exactly to rounding.
+        let quats: Vec<String> = (0..1000)
+            .map(|k| {
+                let theta = (-10.0 + 20.0 * k as f64 / 999.0_f64).to_radians();
+                let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+                format!("{:?} {:?} {:?} {:?}", 0.0, 0.0, s * (theta / 2.0).sin(), s * (theta / 2.0).cos())
+            })
+            .collect();
+        let d = mean_of(&quats.join("\n"), "").unwrap_or_else(|e| panic!("{e:?}"));
+        let q = canonical(DQuat::from_array(result_quat(&d, "\\bar q")));
+        assert_slice_close(&q.to_array(), &[0.0, 0.0, 0.0, 1.0], 1e-13, "mean of 1000");
     }
 }

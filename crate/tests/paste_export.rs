@@ -54,8 +54,8 @@ test_everywhere! {
         assert!(e("1 2 3\n4 5").contains("Row 2 has 2 entries but row 1 has 3"));
         assert!(e("[[1, 2], [3, 4]").contains("not well formed"));
         assert!(e("1 2\n3 x").contains("row 2, column 2"));
-        assert!(e(&"1 ".repeat(300)).contains("at most 256"));
-        assert!(e(&"1".repeat(10_000_000)).contains("at most 100000"));
+        assert!(e(&"1 ".repeat(4097)).contains("at most 4096"));
+        assert!(e(&"1".repeat(10_000_000)).contains("at most 200000"));
         assert!(e("\\begin{bmatrix} 1 & 2").contains("\\end"));
         assert!(e("{{1, 2}, {3, 4}").contains("not well formed"));
     }

@@ -20,8 +20,8 @@ use crate::text::json::{self, ToJson};
 
 use crate::text::expression::{self, AngleUnit};
 
-pub const MAX_BYTES: usize = 100_000;
-pub const MAX_ENTRIES: usize = 256;
+pub const MAX_BYTES: usize = 200_000;
+pub const MAX_ENTRIES: usize = 4096;
 
 /// The format a paste was read as; the page gets its name for the student (`NumPy array`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
