@@ -259,3 +259,49 @@ test_everywhere! {
         }
     }
 }
+
+const PRIMARY: &str = include_str!("../../tests/reference/primary.json");
+
+#[derive(Deserialize)]
+struct Primaries {
+    cases: Vec<PrimaryCase>,
+}
+#[derive(Deserialize)]
+struct PrimaryCase {
+    a: Vec<[f64; 3]>,
+    b: Vec<[f64; 3]>,
+    primary: usize,
+    weights: Vec<Option<f64>>,
+    q: [f64; 4],
+    rssd: f64,
+}
+
+test_everywhere! {
+    fn an_infinite_weight_matches_its_pair_exactly_as_scipy() {
+        // 54 sets from scipy (tests/reference/make_primary_vectors.py): one weight `inf`, the
+        // rest 1 or random. The primary pair is turned exactly (to a few ε); q and the RSSD
+        // agree with scipy's to rounding of the angles (≤ 1e-12: atan2 of sums of products).
+        let v: Primaries = serde_json::from_str(PRIMARY).unwrap();
+        assert!(v.cases.len() >= 50);
+        for (k, c) in v.cases.iter().enumerate() {
+            let rows = |x: &[[f64; 3]]| x.iter().map(|r| format!("{:?} {:?} {:?}", r[0], r[1], r[2])).collect::<Vec<_>>().join("\n");
+            let weights: Vec<String> = c.weights.iter().map(|w| w.map_or("inf".into(), |x| format!("{x:?}"))).collect();
+            let d = compute_rotation(json!({ "operation": { "op": "align", "a": rows(&c.a), "b": rows(&c.b), "weights": weights.join(" ") } }))
+                .unwrap_or_else(|e| panic!("case {k}: {e:?}"));
+            let q = DQuat::from_array(result_quat(&d, "q"));
+            assert!(max_diff(q, DQuat::from_array(c.q)) <= 1e-12, "case {k}: {q:?} vs {:?}", c.q);
+            let rssd = result_scalar(&d, "\\text{RSSD}");
+            assert!((rssd - c.rssd).abs() <= 1e-12 * c.rssd.max(1.0), "case {k}: RSSD {rssd} vs {}", c.rssd);
+            // The primary pair: R b̂ₚ = âₚ.
+            let (a, b) = (DVec3::from_array(c.a[c.primary]), DVec3::from_array(c.b[c.primary]));
+            let turned = quat_to_matrix(q).transform_vector3(b.normalize());
+            assert!((turned - a.normalize()).abs().max_element() <= 8.0 * EPS, "case {k}: primary off");
+        }
+        // One infinite weight only; and an infinite weight in the mean is no weight.
+        assert_rotation_error(json!({ "operation": { "op": "align", "a": "1 0 0\n0 1 0", "b": "1 0 0\n0 1 0", "weights": "inf ∞" } }), "weights", "Weight 2 is infinite too");
+        assert_rotation_error(json!({ "operation": { "op": "mean", "quats": "0 0 0 1\n0 0 1 0", "weights": "inf 1" } }), "weights", "");
+        // A primary pair alone: matched exactly, nothing left (scipy's RSSD 0).
+        let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "inf" } })).unwrap();
+        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 0.0);
+    }
+}

@@ -9,6 +9,8 @@
 //   three.js    Quaternion.slerpQuaternions / Vector3.applyMatrix4 per sample, as documented
 //   gl-matrix   quat.slerp / vec3.forEach with vec3.transformMat4, as documented
 //   JS tuned    a plain loop over Float64Arrays with the same per-segment hoisting as ours
+//   JS plain    the same algorithm written straightforwardly (Ω from acos, t = k/(n − 1), one
+//               cos and one sin per sample); the goal is measured against the faster of the two
 //   native      the same Rust code, measured by criterion (crate/benches/batch.rs), if its
 //               estimates are there (make bench runs it first)
 //
@@ -75,6 +77,27 @@ function jsSlerp(a, b, n, out) {
   out[4 * (n - 1)] = b0; out[4 * (n - 1) + 1] = b1; out[4 * (n - 1) + 2] = b2; out[4 * (n - 1) + 3] = b3;
 }
 
+// The same algorithm as a user writes it straightforwardly: the arc's Ω from acos and its
+// direction e once, then one cos and one sin per sample, no extra normalisation.
+function jsPlain(a, b, n, out) {
+  let [bx, by, bz, bw] = b;
+  const [ax, ay, az, aw] = a;
+  let d = ax * bx + ay * by + az * bz + aw * bw;
+  if (d < 0) { bx = -bx; by = -by; bz = -bz; bw = -bw; d = -d; }
+  const om = Math.acos(Math.min(d, 1));
+  let ex = bx - d * ax, ey = by - d * ay, ez = bz - d * az, ew = bw - d * aw;
+  const l = Math.sqrt(ex * ex + ey * ey + ez * ez + ew * ew);
+  ex /= l; ey /= l; ez /= l; ew /= l;
+  for (let k = 0; k < n; k++) {
+    const th = (k / (n - 1)) * om;
+    const c = Math.cos(th), s = Math.sin(th);
+    out[4 * k] = ax * c + ex * s;
+    out[4 * k + 1] = ay * c + ey * s;
+    out[4 * k + 2] = az * c + ez * s;
+    out[4 * k + 3] = aw * c + ew * s;
+  }
+}
+
 function jsPoints(m, xyz) {
   const e = m.elements; // column-major
   const m00 = e[0], m01 = e[4], m02 = e[8], m03 = e[12], m10 = e[1], m11 = e[5], m12 = e[9], m13 = e[13];
@@ -129,6 +152,8 @@ function slerpPeers(n) {
   } });
   const jsOut = new Float64Array(4 * n);
   peers.push({ name: 'JS tuned', run: () => { jsSlerp(qa, qb, n, jsOut); return jsOut; } });
+  const plainOut = new Float64Array(4 * n);
+  peers.push({ name: 'JS plain', run: () => { jsPlain(qa, qb, n, plainOut); return plainOut; } });
   return peers;
 }
 
@@ -232,11 +257,13 @@ for (const [what, group, make, tol] of [
       const diff = r.worst === undefined ? '' : `${(r.worst / EPS).toFixed(1)} ε`;
       console.log(`  ${r.name.padEnd(10)} ${ms(r.warm).padStart(9)} ${ms(r.cold).padStart(9)}  ${per.padStart(9)}  ${ratio.padStart(11)}  ${diff.padStart(10)}`);
     }
-    const get = (name) => rows.find((r) => r.name === name).warm;
-    summary.push({ what, n, js: get('JS tuned') / base, native: nat === undefined ? undefined : base / nat, scalar: get('wasm') / base });
+    const get = (name) => rows.find((r) => r.name === name)?.warm ?? Infinity;
+    // Against the faster of the plain JavaScript loops.
+    const js = Math.min(get('JS tuned'), get('JS plain'));
+    summary.push({ what, n, js: js / base, native: nat === undefined ? undefined : base / nat, scalar: get('wasm') / base });
   }
 }
-console.log('\ngoals (warm medians): SLERP wasm SIMD ≥ 1.5× faster than JS tuned and ≤ 1.1× native; projective points wasm ≥ 2× faster than JS tuned');
+console.log('\ngoals (warm medians): SLERP wasm SIMD ≥ 1.5× faster than the faster plain JS loop (tuned or plain) and ≤ 1.1× native; projective points wasm ≥ 2× faster than JS tuned');
 for (const s of summary) {
-  console.log(`  ${s.what.padEnd(24)} n = ${String(s.n).padStart(8)}: JS tuned / wasm SIMD ${s.js.toFixed(2)}×, wasm SIMD / native ${s.native === undefined ? 'n/a' : s.native.toFixed(2) + '×'}, scalar wasm / SIMD ${s.scalar.toFixed(2)}×`);
+  console.log(`  ${s.what.padEnd(24)} n = ${String(s.n).padStart(8)}: fastest plain JS / wasm SIMD ${s.js.toFixed(2)}×, wasm SIMD / native ${s.native === undefined ? 'n/a' : s.native.toFixed(2) + '×'}, scalar wasm / SIMD ${s.scalar.toFixed(2)}×`);
 }

@@ -13,6 +13,7 @@ use glam::{DMat3, DQuat, DVec3};
 use crate::context::Settings;
 use crate::rotations::conversions::{quat_to_rows_general, vector_onto_vector};
 use crate::rotations::quaternion::{self, canonical};
+use crate::steps::math::Node;
 use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
@@ -158,7 +159,15 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             ),
         ));
     }
-    let w = crate::text::paste::weights("weights", &req.weights, av.len(), s.unit)?;
+    let w = crate::text::paste::weights("weights", &req.weights, av.len(), s.unit, true)?;
+    // The weights as shown: an infinite one (the primary vector) as a word, not as ∞.
+    let shown_weights = Node::join(
+        w.iter().map(|&x| match x.is_infinite() {
+            true => Node::from("\\text{primary}"),
+            false => b.num(x),
+        }),
+        ",\\ ",
+    );
     let table = |vs: &[DVec3]| -> Vec<[f64; 3]> { vs.iter().map(|v| v.to_array()).collect() };
     let (ta, tb) = (table(&av), table(&bv));
     b.step(
@@ -169,7 +178,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             "a = #,\\quad b = #,\\quad w = (#)",
             b.display().grid(ta.iter().map(|r| &r[..])),
             b.display().grid(tb.iter().map(|r| &r[..])),
-            b.list_sep(&w, ",\\ ")
+            shown_weights
         ),
         vec![],
     );
@@ -187,8 +196,12 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
         let (au, bu) = (av[0] / la, bv[0] / lb);
         let (q, axis, theta) = vector_onto_vector(bu, au);
         let q = canonical(q);
-        // R b lies along a, so what is left is the difference of the lengths: scipy's RSSD.
-        let rssd = w[0].sqrt() * (la - lb).abs();
+        // R b lies along a, so what is left is the difference of the lengths: scipy's RSSD (0
+        // for a primary vector, matched exactly by definition).
+        let rssd = match w[0].is_infinite() {
+            true => 0.0,
+            false => w[0].sqrt() * (la - lb).abs(),
+        };
         b.step(
             "One pair: the shortest rotation",
             "A single pair leaves the turn about its own direction free, so, as scipy does, the shortest rotation is taken: b̂ onto â about b̂ × â, by the angle between them (the convert panel's 'two vectors' shows it step by step). No sensitivity is defined for one pair.",
@@ -217,6 +230,9 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
         b.result(b.matrix3("R", &quat_to_rows_general(q)));
         b.result(b.scalar("\\text{RSSD}", rssd));
         return Ok(());
+    }
+    if let Some(p) = w.iter().position(|x| x.is_infinite()) {
+        return primary(b, s, &av, &bv, &w, p);
     }
     let al = align(&av, &bv, &w);
     if al.values[0] <= 0.0 {
@@ -312,6 +328,88 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
     if let Some(m) = al.sensitivity {
         b.result(b.matrix3("\\text{sensitivity}", &m));
     }
+    Ok(())
+}
+
+/// scipy's infinite weight: pair `p` (the primary vector) is matched exactly by the shortest
+/// rotation of b̂ₚ onto âₚ, then the turn φ about âₚ that best fits the other pairs is added
+/// (the "align-constrain" algorithm): with cᵢ = R₁bᵢ, φ = atan2(Σwᵢ(cᵢ × aᵢ)·âₚ,
+/// Σwᵢ(cᵢ·aᵢ − (cᵢ·âₚ)(aᵢ·âₚ))). The RSSD counts the other pairs only.
+fn primary(
+    b: &mut Builder,
+    s: &Settings,
+    av: &[DVec3],
+    bv: &[DVec3],
+    w: &[f64],
+    p: usize,
+) -> Result<(), FieldError> {
+    let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
+    let (la, lb) = (length(av[p]), length(bv[p]));
+    if !(la > 0.0 && lb > 0.0 && la.is_finite() && lb.is_finite()) {
+        return Err(FieldError::new(
+            "a",
+            crate::say!(
+                "The primary pair (row {0}) has a zero vector, so it has no direction to match",
+                p + 1
+            ),
+        ));
+    }
+    let (ap, bp) = (av[p] / la, bv[p] / lb);
+    let (q1, axis1, theta1) = vector_onto_vector(bp, ap);
+    let r1 = crate::rotations::conversions::quat_to_matrix(q1);
+    let (mut sin_sum, mut cos_sum) = (0.0, 0.0);
+    for (i, (ai, bi)) in av.iter().zip(bv).enumerate() {
+        if i == p {
+            continue;
+        }
+        let c = r1.transform_vector3(*bi);
+        sin_sum += w[i] * c.cross(*ai).dot(ap);
+        cos_sum += w[i] * (c.dot(*ai) - c.dot(ap) * ai.dot(ap));
+    }
+    let phi = sin_sum.atan2(cos_sum);
+    let q2 = crate::rotations::conversions::axis_angle_to_quat(ap, phi);
+    let q = canonical(quaternion::hamilton(q2, q1));
+    let r = crate::rotations::conversions::quat_to_matrix(q);
+    let ssd: f64 = av
+        .iter()
+        .zip(bv)
+        .zip(w)
+        .enumerate()
+        .filter(|(i, _)| *i != p)
+        .map(|(_, ((ai, bi), &wi))| wi * (*ai - r.transform_vector3(*bi)).length_squared())
+        .sum();
+    let rssd = ssd.sqrt();
+    b.step(
+        "The primary pair: matched exactly",
+        crate::say!("Pair {0} has an infinite weight, so it is matched exactly, as scipy does: first the shortest rotation R₁ of b̂ₚ onto âₚ, about b̂ₚ × âₚ.", p + 1),
+        "\\mathbf{n}_1 = \\frac{\\hat b_p \\times \\hat a_p}{|\\hat b_p \\times \\hat a_p|},\\quad \\theta_1 = \\operatorname{atan2}(|\\hat b_p \\times \\hat a_p|,\\ \\hat b_p \\cdot \\hat a_p)",
+        crate::formula!(
+            "\\mathbf{n}_1 = #,\\quad \\theta_1 = #,\\quad q_1 = #",
+            b.column(&axis1.to_array()),
+            s.typed_angle(s.unit.from_radians(theta1)),
+            b.quat_vec(q1)
+        ),
+        vec![b.quat("q_1", q1)],
+    );
+    b.step(
+        "The turn about âₚ that fits the other pairs",
+        "R₁ keeps the primary pair matched whatever turn φ about âₚ follows it; the φ that brings the other pairs cᵢ = R₁bᵢ closest to their aᵢ weighs their components in the plane ⟂ âₚ (the align-constrain algorithm). Then q = q₂·q₁: R₁ first.",
+        "\\varphi = \\operatorname{atan2}\\left(\\sum_{i \\ne p} w_i (c_i \\times a_i) \\cdot \\hat a_p,\\ \\sum_{i \\ne p} w_i \\left(c_i \\cdot a_i - (c_i \\cdot \\hat a_p)(a_i \\cdot \\hat a_p)\\right)\\right),\\quad q = q_2\\,q_1",
+        crate::formula!(
+            "\\varphi = #,\\quad q_2 = #,\\quad q = #,\\quad \\text{RSSD} = #",
+            s.typed_angle(s.unit.from_radians(phi)),
+            b.quat_vec(q2),
+            b.quat_vec(q),
+            b.num(rssd)
+        ),
+        vec![b.quat("q", q), b.scalar("\\text{RSSD}", rssd)],
+    );
+    if sin_sum == 0.0 && cos_sum == 0.0 {
+        b.warning("The other pairs lie along the primary vector (or weigh 0), so the turn about it is not fixed: φ = 0 is taken.");
+    }
+    b.result(b.quat("q", q).keyed("align"));
+    b.result(b.matrix3("R", &quat_to_rows_general(q)));
+    b.result(b.scalar("\\text{RSSD}", rssd));
     Ok(())
 }
 

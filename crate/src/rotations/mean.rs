@@ -108,7 +108,7 @@ fn read_rotations(text: &str, s: &Settings, wxyz: bool) -> Result<Vec<DQuat>, Fi
 pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
     let wxyz = b.wxyz();
     let qs = read_rotations(&req.quats, s, wxyz)?;
-    let w = crate::text::paste::weights("weights", &req.weights, qs.len(), s.unit)?;
+    let w = crate::text::paste::weights("weights", &req.weights, qs.len(), s.unit, false)?;
     let total: f64 = w.iter().sum();
     let table: Vec<[f64; 4]> = qs
         .iter()

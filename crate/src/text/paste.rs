@@ -305,23 +305,49 @@ pub fn rows_of(
     )
 }
 
-/// The weights of a list of `n` rows, one per row (every weight 1 when `text` is empty): finite,
-/// at least 0, not all 0.
+/// The weights of a list of `n` rows, one per row (every weight 1 when `text` is empty): finite
+/// and non-negative, adding up to more than 0. With `primary`, one weight may be infinite
+/// (`inf`, `∞`, `Infinity`: scipy's primary vector, matched exactly), the list then read entry
+/// by entry.
 ///
 /// # Errors
-/// Another count than `n`, a negative or non-finite weight, or weights that add up to 0.
+/// Another count than `n`, a negative or non-finite weight (more than one infinite one with
+/// `primary`), or weights that add up to 0.
 pub fn weights(
     field: &str,
     text: &str,
     n: usize,
     unit: AngleUnit,
+    primary: bool,
 ) -> Result<Vec<f64>, crate::FieldError> {
     if text.trim().is_empty() {
         return Ok(vec![1.0; n]);
     }
-    let w = parse(text, unit)
-        .map_err(|e| crate::FieldError::new(field, e.message))?
-        .flat();
+    let infinite = |t: &str| {
+        matches!(
+            t.trim_start_matches('+').to_ascii_lowercase().as_str(),
+            "inf" | "infinity" | "∞"
+        )
+    };
+    let tokens: Vec<&str> = text
+        .split(|c: char| c.is_whitespace() || c == ',' || c == ';')
+        .filter(|t| !t.is_empty())
+        .collect();
+    let w = if primary && tokens.iter().any(|t| infinite(t)) {
+        tokens
+            .iter()
+            .map(|t| match infinite(t) {
+                true => Ok(f64::INFINITY),
+                false => expression::evaluate(t, unit)
+                    .map(|e| e.value)
+                    .map_err(|e| crate::FieldError::new(field, e.message)),
+            })
+            .collect::<Result<Vec<f64>, _>>()?
+    } else {
+        parse(text, unit)
+            .map_err(|e| crate::FieldError::new(field, e.message))?
+            .flat()
+    };
     if w.len() != n {
         return Err(crate::FieldError::new(
             field,
@@ -332,14 +358,23 @@ pub fn weights(
             ),
         ));
     }
-    if let Some(i) = w.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
+    let allowed = |x: f64| x >= 0.0 && (x.is_finite() || primary && x == f64::INFINITY);
+    if let Some(i) = w.iter().position(|&x| !allowed(x)) {
         return Err(crate::FieldError::new(
             field,
             say!("Weight {0} is negative or too large: a weight says how much a row counts, from 0 up", i + 1),
         ));
     }
+    let mut infinite = w.iter().enumerate().filter(|(_, x)| x.is_infinite());
+    if let (Some(_), Some((j, _))) = (infinite.next(), infinite.next()) {
+        return Err(crate::FieldError::new(
+            field,
+            say!("Weight {0} is infinite too: only one vector can be matched exactly (the primary vector, as in scipy)", j + 1),
+        ));
+    }
     let total: f64 = w.iter().sum();
-    if total == 0.0 || !total.is_finite() {
+    let overflow = total.is_infinite() && !w.iter().any(|x| x.is_infinite());
+    if total == 0.0 || total.is_nan() || overflow {
         return Err(crate::FieldError::new(
             field,
             "The weights add up to 0 (or overflow): at least one row must count",
