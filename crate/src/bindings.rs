@@ -142,7 +142,7 @@ impl Sampler {
     pub fn sample(
         &mut self,
         keys: &[f64],
-        method: &str,
+        method: JsValue,
         n: JsValue,
         shortest: JsValue,
         speed: JsValue,
@@ -158,17 +158,18 @@ impl Sampler {
         &mut self,
         keys: &[f64],
         times: &[f64],
-        method: &str,
+        method: JsValue,
         n: JsValue,
         shortest: JsValue,
         speed: JsValue,
     ) -> Result<(), JsValue> {
         use crate::rotations::interpolation::MAX_SAMPLES;
+        let method: String = argument("method", &method)?;
         let n = whole_argument("n", &n, 1, MAX_SAMPLES as u64)? as usize;
         let shortest: bool = argument("shortest", &shortest)?;
         let speed: bool = argument("speed", &speed)?;
         self.inner
-            .sample_at_times(keys, times, method, n, shortest, speed)
+            .sample_at_times(keys, times, &method, n, shortest, speed)
             .map_err(|e| to_js(&e))
     }
 
@@ -373,18 +374,19 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
 /// shown }` (`state` the panel state as JSON), or throws `{ field, message }`.
 #[wasm_bindgen]
 pub fn practice(
-    panel: &str,
+    panel: JsValue,
     level: JsValue,
     seed: JsValue,
     angle_unit: JsValue,
     quat_order: JsValue,
 ) -> Result<JsValue, JsValue> {
+    let panel: String = argument("panel", &panel)?;
     let level = whole_argument("level", &level, 1, crate::practice::LEVELS.into())? as u8;
     let seed = whole_argument("seed", &seed, 0, u32::MAX.into())? as u32;
     let unit = argument("angle_unit", &angle_unit)?;
     let order: operation::QuatOrder = argument("quat_order", &quat_order)?;
     respond(crate::practice::exercise(
-        panel,
+        &panel,
         level,
         seed,
         unit,
@@ -400,9 +402,10 @@ pub fn practice(
 /// (the paste reader is 7.9 KB gzip of a lean build).
 #[cfg(feature = "extra")]
 #[wasm_bindgen(js_name = parsePaste)]
-pub fn parse_paste(text: &str, angle_unit: JsValue) -> Result<JsValue, JsValue> {
+pub fn parse_paste(text: JsValue, angle_unit: JsValue) -> Result<JsValue, JsValue> {
+    let text: String = argument("text", &text)?;
     let unit = argument("angle_unit", &angle_unit)?;
-    respond(crate::text::paste::parse(text, unit).map_err(|e| FieldError::new("paste", e.message)))
+    respond(crate::text::paste::parse(&text, unit).map_err(|e| FieldError::new("paste", e.message)))
 }
 
 #[cfg(feature = "extra")]
@@ -413,10 +416,10 @@ pub fn parse_paste(text: &str, angle_unit: JsValue) -> Result<JsValue, JsValue> 
 /// text, or throws `{ field, message }`.
 #[wasm_bindgen(js_name = copyDerivation)]
 pub fn copy_derivation(
-    half: &str,
+    half: JsValue,
     req: JsValue,
-    kind: &str,
-    title: &str,
+    kind: JsValue,
+    title: JsValue,
     given: JsValue,
     step: JsValue,
     catalogue: JsValue,
@@ -426,7 +429,10 @@ pub fn copy_derivation(
         false => Some(whole_argument("step", &step, 0, u32::MAX.into())? as usize),
     };
     use crate::text::document::{self, Computation};
-    let c = match half {
+    let half: String = argument("half", &half)?;
+    let kind: String = argument("kind", &kind)?;
+    let title: String = argument("title", &title)?;
+    let c = match half.as_str() {
         "transform" => Computation::Transform(request(req)?),
         "rotation" => Computation::Rotation(request(req)?),
         "interpolation" => Computation::Interpolation(request(req)?),
@@ -437,9 +443,9 @@ pub fn copy_derivation(
             )))
         }
     };
-    let kind = document::Kind::parse(kind).map_err(|e| to_js(&e))?;
+    let kind = document::Kind::parse(&kind).map_err(|e| to_js(&e))?;
     let given: Vec<document::Given> = request(given)?;
     // The language's templates (the page's Korean catalogue), or null for English.
     let catalogue: Option<crate::steps::sentence::Catalogue> = request(catalogue)?;
-    document::copy(&c, kind, title, &given, step, catalogue.as_ref()).map_err(|e| to_js(&e))
+    document::copy(&c, kind, &title, &given, step, catalogue.as_ref()).map_err(|e| to_js(&e))
 }

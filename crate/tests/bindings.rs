@@ -124,7 +124,14 @@ fn boundary_checks_every_argument_of_practice() {
     let deg = || JsValue::from_str("deg");
     let xyzw = || JsValue::from_str("xyzw");
     let num = JsValue::from_f64;
-    assert!(practice("rotate", num(1.0), num(7.0), deg(), xyzw()).is_ok());
+    assert!(practice(
+        JsValue::from_str("rotate"),
+        num(1.0),
+        num(7.0),
+        deg(),
+        xyzw()
+    )
+    .is_ok());
     for (level, seed, field, says) in [
         (
             257.0,
@@ -142,13 +149,22 @@ fn boundary_checks_every_argument_of_practice() {
         ),
         (1.0, 4294967296.0, "seed", "invalid value: 4294967296"),
     ] {
-        let e = thrown(practice("rotate", num(level), num(seed), deg(), xyzw()).unwrap_err());
+        let e = thrown(
+            practice(
+                JsValue::from_str("rotate"),
+                num(level),
+                num(seed),
+                deg(),
+                xyzw(),
+            )
+            .unwrap_err(),
+        );
         assert_eq!(e.field, field, "{}", e.message);
         assert!(e.message.contains(says), "{}", e.message);
     }
     let e = thrown(
         practice(
-            "rotate",
+            JsValue::from_str("rotate"),
             num(1.0),
             num(1.0),
             JsValue::from_str("radians"),
@@ -165,7 +181,7 @@ fn boundary_checks_every_argument_of_practice() {
     );
     let e = thrown(
         practice(
-            "rotate",
+            JsValue::from_str("rotate"),
             num(1.0),
             num(1.0),
             deg(),
@@ -179,14 +195,38 @@ fn boundary_checks_every_argument_of_practice() {
         "{}",
         e.message
     );
-    let e = thrown(practice("rotate", JsValue::UNDEFINED, num(1.0), deg(), xyzw()).unwrap_err());
+    let e = thrown(
+        practice(
+            JsValue::from_str("rotate"),
+            JsValue::UNDEFINED,
+            num(1.0),
+            deg(),
+            xyzw(),
+        )
+        .unwrap_err(),
+    );
     assert!(
         e.message.contains("missing argument `level`"),
         "{}",
         e.message
     );
-    let e =
-        thrown(practice("rotate", JsValue::from_str("1"), num(1.0), deg(), xyzw()).unwrap_err());
+    let e = thrown(practice(JsValue::UNDEFINED, num(1.0), num(1.0), deg(), xyzw()).unwrap_err());
+    assert_eq!(e.field, "panel");
+    assert!(
+        e.message.contains("missing argument `panel`"),
+        "{}",
+        e.message
+    );
+    let e = thrown(
+        practice(
+            JsValue::from_str("rotate"),
+            JsValue::from_str("1"),
+            num(1.0),
+            deg(),
+            xyzw(),
+        )
+        .unwrap_err(),
+    );
     assert!(
         e.message
             .contains("level: invalid type: a string, expected a number"),
@@ -199,23 +239,48 @@ fn boundary_checks_every_argument_of_practice() {
 fn boundary_names_the_paste_unit_and_checks_it() {
     use wasm_bindgen::JsValue;
     use xform3d::bindings::parse_paste;
-    assert!(parse_paste("cos(60) sin(60) 0", JsValue::from_str("rad")).is_ok());
-    let e = thrown(parse_paste("1 2 3", JsValue::UNDEFINED).unwrap_err());
+    assert!(parse_paste(
+        JsValue::from_str("cos(60) sin(60) 0"),
+        JsValue::from_str("rad")
+    )
+    .is_ok());
+    let e = thrown(parse_paste(JsValue::from_str("1 2 3"), JsValue::UNDEFINED).unwrap_err());
     assert_eq!(e.field, "angle_unit");
     assert!(
         e.message.contains("missing argument `angle_unit`"),
         "{}",
         e.message
     );
-    let e = thrown(parse_paste("cos(60) sin(60)", JsValue::from_str("radians")).unwrap_err());
+    let e = thrown(
+        parse_paste(
+            JsValue::from_str("cos(60) sin(60)"),
+            JsValue::from_str("radians"),
+        )
+        .unwrap_err(),
+    );
     assert_eq!(e.field, "angle_unit");
     assert!(
         e.message.contains("unknown variant `radians`"),
         "{}",
         e.message
     );
-    let e = thrown(parse_paste("1 2 3", JsValue::from_str("RAD")).unwrap_err());
+    let e = thrown(parse_paste(JsValue::from_str("1 2 3"), JsValue::from_str("RAD")).unwrap_err());
     assert!(e.message.contains("unknown variant `RAD`"), "{}", e.message);
+    // The text itself, missing or not a string, is named (not read as "undefined").
+    let e = thrown(parse_paste(JsValue::UNDEFINED, JsValue::from_str("deg")).unwrap_err());
+    assert_eq!(e.field, "text");
+    assert!(
+        e.message.contains("missing argument `text`"),
+        "{}",
+        e.message
+    );
+    let e = thrown(parse_paste(JsValue::from_f64(3.0), JsValue::from_str("deg")).unwrap_err());
+    assert!(
+        e.message
+            .contains("text: invalid type: the number 3, expected a string"),
+        "{}",
+        e.message
+    );
 }
 
 #[wasm_bindgen_test]
@@ -239,12 +304,24 @@ fn boundary_sizes_batches_by_whole_numbers_only() {
     let yes = || JsValue::from_bool(true);
     let no = || JsValue::from_bool(false);
     assert!(s
-        .sample(&keys, "slerp", JsValue::from_f64(3.0), yes(), no())
+        .sample(
+            &keys,
+            JsValue::from_str("slerp"),
+            JsValue::from_f64(3.0),
+            yes(),
+            no()
+        )
         .is_ok());
     assert_eq!(s.count(), 3);
     let e = thrown(
-        s.sample(&keys, "slerp", JsValue::from_f64(4294967299.0), yes(), no())
-            .unwrap_err(),
+        s.sample(
+            &keys,
+            JsValue::from_str("slerp"),
+            JsValue::from_f64(4294967299.0),
+            yes(),
+            no(),
+        )
+        .unwrap_err(),
     );
     assert_eq!(e.field, "n");
     assert!(
@@ -255,7 +332,22 @@ fn boundary_sizes_batches_by_whole_numbers_only() {
     let e = thrown(
         s.sample(
             &keys,
-            "slerp",
+            JsValue::UNDEFINED,
+            JsValue::from_f64(3.0),
+            yes(),
+            no(),
+        )
+        .unwrap_err(),
+    );
+    assert!(
+        e.message.contains("missing argument `method`"),
+        "{}",
+        e.message
+    );
+    let e = thrown(
+        s.sample(
+            &keys,
+            JsValue::from_str("slerp"),
             JsValue::from_f64(3.0),
             JsValue::UNDEFINED,
             no(),
@@ -270,7 +362,7 @@ fn boundary_sizes_batches_by_whole_numbers_only() {
     let e = thrown(
         s.sample(
             &keys,
-            "slerp",
+            JsValue::from_str("slerp"),
             JsValue::from_f64(3.0),
             yes(),
             JsValue::from_f64(1.0),
