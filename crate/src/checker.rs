@@ -769,7 +769,7 @@ fn judge(
         say!(
             "Not correct: the largest difference is {0} at {1} (expected {2}, got {3}), and it matches none of the usual mistakes.",
             // At the request's precision (and exact where the expected value is).
-            req.options().display().text(c.worst),
+            req.options().display().text_nonzero(c.worst),
             place,
             req.options().display().text(want[c.at]),
             req.options().display().text(got[c.at])

@@ -480,3 +480,14 @@ test_everywhere! {
         assert_eq!(result_quat(&d.derivation, "q_{\\text{slerp}}"), [0.0, 0.0, 0.0, 1.0]);
     }
 }
+
+test_everywhere! {
+    fn a_tiny_t_outside_the_keys_is_said_as_it_is() {
+        // −1e-20 lies outside [0, 1]; the message shows it, not 0 (which lies inside).
+        let e = compute_interpolation(json!({ "operation": { "keys": [
+            { "kind": "quaternion", "q": ["0", "0", "0", "1"] }, { "kind": "quaternion", "q": ["0", "0", "1", "1"] }
+        ], "t": "-1e-20" } })).unwrap_err();
+        assert_eq!(e.field, "t");
+        assert!(e.to_string().contains("t = -1e-20 is outside [0, 1]"), "{e}");
+    }
+}

@@ -998,7 +998,7 @@ pub fn interpolate(
             if !(0.0..=1.0).contains(&t) {
                 return Err(FieldError::new(
                     "t",
-                    crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text(t)),
+                    crate::say!("t = {0} is outside [0, 1]: t = 0 is the first keyframe and t = 1 the last, and there is nothing to interpolate beyond them", s.display.text_nonzero(t)),
                 ));
             }
         }
@@ -1007,7 +1007,7 @@ pub fn interpolate(
             if !(t0..=tn).contains(&t) {
                 return Err(FieldError::new(
                     "t",
-                    crate::say!("t = {0} is outside the key times [{1}, {2}]: the first keyframe is at {1} and the last at {2}, and there is nothing to interpolate beyond them", s.display.text(t), s.display.text(t0), s.display.text(tn)),
+                    crate::say!("t = {0} is outside the key times [{1}, {2}]: the first keyframe is at {1} and the last at {2}, and there is nothing to interpolate beyond them", s.display.text_nonzero(t), s.display.text(t0), s.display.text(tn)),
                 ));
             }
         }
