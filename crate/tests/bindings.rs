@@ -301,80 +301,50 @@ fn boundary_sizes_batches_by_whole_numbers_only() {
     }
     let keys = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5f64.sqrt(), 0.5f64.sqrt()];
     let mut s = Sampler::new();
-    let yes = || JsValue::from_bool(true);
-    let no = || JsValue::from_bool(false);
+    let (slerp, three) = (JsValue::from_str("slerp"), JsValue::from_f64(3.0));
+    let (yes, no) = (JsValue::from_bool(true), JsValue::from_bool(false));
     assert!(s
-        .sample(
-            &keys,
-            JsValue::from_str("slerp"),
-            JsValue::from_f64(3.0),
-            yes(),
-            no()
-        )
+        .sample(&keys, slerp.clone(), three.clone(), yes.clone(), no.clone())
         .is_ok());
     assert_eq!(s.count(), 3);
-    let e = thrown(
-        s.sample(
-            &keys,
-            JsValue::from_str("slerp"),
-            JsValue::from_f64(4294967299.0),
-            yes(),
-            no(),
-        )
-        .unwrap_err(),
-    );
-    assert_eq!(e.field, "n");
-    assert!(
-        e.message.contains("invalid value: 4294967299"),
-        "{}",
-        e.message
-    );
-    let e = thrown(
-        s.sample(
-            &keys,
-            JsValue::UNDEFINED,
-            JsValue::from_f64(3.0),
-            yes(),
-            no(),
-        )
-        .unwrap_err(),
-    );
-    assert!(
-        e.message.contains("missing argument `method`"),
-        "{}",
-        e.message
-    );
-    let e = thrown(
-        s.sample(
-            &keys,
-            JsValue::from_str("slerp"),
-            JsValue::from_f64(3.0),
-            JsValue::UNDEFINED,
-            no(),
-        )
-        .unwrap_err(),
-    );
-    assert!(
-        e.message.contains("missing argument `shortest`"),
-        "{}",
-        e.message
-    );
-    let e = thrown(
-        s.sample(
-            &keys,
-            JsValue::from_str("slerp"),
-            JsValue::from_f64(3.0),
-            yes(),
-            JsValue::from_f64(1.0),
-        )
-        .unwrap_err(),
-    );
-    assert!(
-        e.message
-            .contains("speed: invalid type: the number 1, expected a boolean"),
-        "{}",
-        e.message
-    );
+    // Each argument wrong in turn: (method, n, shortest, speed), the field and what is said.
+    let cases = [
+        (
+            [
+                slerp.clone(),
+                JsValue::from_f64(4294967299.0),
+                yes.clone(),
+                no.clone(),
+            ],
+            "n",
+            "invalid value: 4294967299",
+        ),
+        (
+            [JsValue::UNDEFINED, three.clone(), yes.clone(), no.clone()],
+            "method",
+            "missing argument `method`",
+        ),
+        (
+            [slerp.clone(), three.clone(), JsValue::UNDEFINED, no.clone()],
+            "shortest",
+            "missing argument `shortest`",
+        ),
+        (
+            [
+                slerp.clone(),
+                three.clone(),
+                yes.clone(),
+                JsValue::from_f64(1.0),
+            ],
+            "speed",
+            "speed: invalid type: the number 1, expected a boolean",
+        ),
+    ];
+    for ([method, n, shortest, speed], field, says) in cases {
+        let e = thrown(s.sample(&keys, method, n, shortest, speed).unwrap_err());
+        assert_eq!(e.field, field, "{}", e.message);
+        assert!(e.message.contains(says), "{}", e.message);
+    }
 }
 
 #[wasm_bindgen_test]

@@ -184,16 +184,12 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
     );
     if av.len() == 1 {
         // One pair fixes no turn about it: the shortest rotation, as scipy does.
-        // Each divided by its length found without underflow: 1e-170 vectors have directions.
-        let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
-        let (la, lb) = (length(av[0]), length(bv[0]));
-        if !(la > 0.0 && lb > 0.0 && la.is_finite() && lb.is_finite()) {
+        let Some((au, bu, la, lb)) = directions(av[0], bv[0]) else {
             return Err(FieldError::new(
                 "a",
                 "One of the two vectors is zero (or too large), so it has no direction to turn",
             ));
-        }
-        let (au, bu) = (av[0] / la, bv[0] / lb);
+        };
         let (q, axis, theta) = vector_onto_vector(bu, au);
         let q = canonical(q);
         // R b lies along a, so what is left is the difference of the lengths: scipy's RSSD (0
@@ -331,6 +327,14 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
     Ok(())
 }
 
+/// â, b̂ and |a|, |b| of a pair, the lengths found without underflow or overflow (1e-170 vectors
+/// have directions); None where either vector is zero or not finite.
+fn directions(a: DVec3, b: DVec3) -> Option<(DVec3, DVec3, f64, f64)> {
+    let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
+    let (la, lb) = (length(a), length(b));
+    (la > 0.0 && lb > 0.0 && la.is_finite() && lb.is_finite()).then(|| (a / la, b / lb, la, lb))
+}
+
 /// scipy's infinite weight: pair `p` (the primary vector) is matched exactly by the shortest
 /// rotation of b̂ₚ onto âₚ, then the turn φ about âₚ that best fits the other pairs is added
 /// (the "align-constrain" algorithm): with cᵢ = R₁bᵢ, φ = atan2(Σwᵢ(cᵢ × aᵢ)·âₚ,
@@ -343,9 +347,7 @@ fn primary(
     w: &[f64],
     p: usize,
 ) -> Result<(), FieldError> {
-    let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
-    let (la, lb) = (length(av[p]), length(bv[p]));
-    if !(la > 0.0 && lb > 0.0 && la.is_finite() && lb.is_finite()) {
+    let Some((ap, bp, _, _)) = directions(av[p], bv[p]) else {
         return Err(FieldError::new(
             "a",
             crate::say!(
@@ -353,8 +355,7 @@ fn primary(
                 p + 1
             ),
         ));
-    }
-    let (ap, bp) = (av[p] / la, bv[p] / lb);
+    };
     let (q1, axis1, theta1) = vector_onto_vector(bp, ap);
     let r1 = crate::rotations::conversions::quat_to_matrix(q1);
     let (mut sin_sum, mut cos_sum) = (0.0, 0.0);
