@@ -232,9 +232,9 @@ pub fn check_rotation(
     // Judged on m/big: its determinant cannot overflow, and only its sign matters here.
     let unit = if big > 0.0 { *m * (1.0 / big) } else { *m };
     let det = unit.determinant();
-    // Flat or not is judged against the scale of each row (inverse::is_singular): diag(1, 1,
+    // Flat or not is judged against the scale of each row (matrix::is_singular): diag(1, 1,
     // −1e-20) flattens space, whatever the sign of its tiny determinant.
-    let flat = crate::transformations::inverse::is_singular(&glam::DMat4::from_mat3(unit));
+    let flat = crate::transformations::matrix::is_singular(&glam::DMat4::from_mat3(unit));
     if flat || det <= 0.0 {
         let what = Sentence::from(if flat {
             "flattens space"

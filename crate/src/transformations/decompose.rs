@@ -11,7 +11,7 @@ use crate::context::{Settings, Transformation};
 use crate::operation::Operation;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
-use crate::transformations::inverse::is_singular;
+use crate::transformations::matrix::is_singular;
 use crate::transformations::matrix::max_abs_difference;
 use crate::transformations::matrix::{rows, rows3, Rows3};
 

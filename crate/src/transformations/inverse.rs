@@ -9,12 +9,9 @@ use crate::operation::Operation;
 use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input::FieldError;
+pub use crate::transformations::matrix::is_singular;
 use crate::transformations::matrix::max_abs_difference;
 use crate::transformations::matrix::{equilibrated, rows, rows3};
-
-/// A matrix is treated as singular when |det M| is below this fraction of the Hadamard bound
-/// (the product of its row lengths, the largest |det| rows of those lengths can have).
-pub const SINGULAR_RATIO: f64 = 1e-12;
 
 /// The tolerance for "RᵀR = I" that makes a matrix rigid (about 4500 ε).
 pub const ORTHONORMAL_TOL: f64 = 1e-12;
@@ -49,16 +46,6 @@ pub fn is_rigid(m: &DMat4) -> bool {
             })
         });
     is_affine(m) && gap <= ORTHONORMAL_TOL
-}
-
-/// Whether `m` is singular in the relative sense of [`SINGULAR_RATIO`]: |det N| of its
-/// equilibrated form (rows of length 1, [`equilibrated`]), so that the verdict does not
-/// depend on the scale (1e200·I and 1e-110·I invert; diag(1, 1, 1e-20) does not).
-#[inline(never)]
-pub fn is_singular(m: &DMat4) -> bool {
-    let (n, d) = equilibrated(m);
-    let det = n.determinant();
-    !(det.is_finite() && d.iter().all(|x| x.is_finite() && *x > 0.0)) || det.abs() <= SINGULAR_RATIO
 }
 
 /// det M, or where it lies outside f64's range though M is regular (1e200·I: 1e600) the

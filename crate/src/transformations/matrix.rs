@@ -88,6 +88,21 @@ pub fn equilibrated(m: &DMat4) -> (DMat4, [f64; 4]) {
     (from_rows(&n), d)
 }
 
+/// A matrix is treated as singular when |det M| is below this fraction of the Hadamard bound
+/// (the product of its row lengths, the largest |det| rows of those lengths can have).
+pub const SINGULAR_RATIO: f64 = 1e-12;
+
+/// Whether `m` is singular in the relative sense of [`SINGULAR_RATIO`]: |det N| of its
+/// equilibrated form (rows of length 1, [`equilibrated`]), so that the verdict does not depend
+/// on the scale: 1e200·I, 1e-110·I and diag(1, 1, 1e-20) are regular, a row that nearly lies in
+/// the plane of the others is not, whatever the size of det M.
+#[inline(never)]
+pub fn is_singular(m: &DMat4) -> bool {
+    let (n, d) = equilibrated(m);
+    let det = n.determinant();
+    !(det.is_finite() && d.iter().all(|x| x.is_finite() && *x > 0.0)) || det.abs() <= SINGULAR_RATIO
+}
+
 /// The largest entry-wise difference of two matrices (a check shown in steps).
 pub fn max_abs_difference(a: &Rows4, b: &Rows4) -> f64 {
     let mut worst = 0.0_f64;
