@@ -674,7 +674,7 @@ pub const ROTATIONS: &[Form] = &[
                 ..FIELD
             },
             Field {
-                hint: Some("One per pair, e.g. 1 1 1 2; empty: every weight 1."),
+                hint: Some("One per pair, e.g. 1 1 1 2; empty: every weight 1; inf: that pair matched exactly (scipy's primary vector)."),
                 ..text("weights", "Weights wᵢ", "")
             },
         ],
