@@ -4,6 +4,7 @@
 // permalink made in Korean opens in Korean. Screenshots of three panels in Korean go to
 // tests/artifacts/korean/.
 import { test, expect } from '@playwright/test';
+import { artifact } from './pages/artifacts.js';
 import schema from '../../web/src/schema.json' with { type: 'json' };
 
 const examples = Object.fromEntries(schema.examples);
@@ -73,7 +74,7 @@ test.describe('in Korean', () => {
       const panel = page.locator(`#panel-${id}:not([hidden])`);
       await panel.getByTestId('result-main').waitFor();
       await expect(panel.getByTestId('steps').locator('li').first()).toBeVisible();
-      await page.screenshot({ path: `artifacts/korean/${id}.png`, fullPage: true });
+      await page.screenshot({ path: artifact(`korean/${id}.png`), fullPage: true });
     }
   });
 

@@ -4,6 +4,7 @@
 // in its box, and the page never scrolls sideways; the P1–P2 derivation prints on at most two A4 pages. Each panel's first
 // screen is saved, light and dark, as an artifact (tests/artifacts/screenshots/).
 import { test, expect } from '@playwright/test';
+import { artifact } from './pages/artifacts.js';
 import { Calculator } from './pages/calculator.js';
 import { PANELS } from '../../web/src/operations.js';
 
@@ -57,7 +58,7 @@ for (const screen of SCREENS) {
         }
         for (const scheme of ['light', 'dark']) {
           await page.emulateMedia({ colorScheme: scheme });
-          await page.screenshot({ path: `artifacts/screenshots/${screen.name}-${scheme}-${id}.png` });
+          await page.screenshot({ path: artifact(`screenshots/${screen.name}-${scheme}-${id}.png`) });
         }
       });
     }

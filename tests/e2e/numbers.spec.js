@@ -1,6 +1,7 @@
 // Numbers in and out: expressions, exact values, pasted matrices, copying, checking answers.
 import { test, expect } from '@playwright/test';
 import { Calculator, conventionsBar } from './pages/calculator.js';
+import schema from '../../web/src/schema.json' with { type: 'json' };
 
 test('exact values are shown by default', async ({ page }) => {
   const calc = new Calculator(page);
@@ -74,7 +75,8 @@ test('a 1 MB paste is refused with a message, and the page stays alive', async (
   await calc.open('convert');
   await calc.select('from', 'matrix');
   await calc.paste('paste', '1 '.repeat(500_000));
-  await expect(calc.errorFor('paste')).toContainText('at most 100000 are read');
+  // The core's cap, as the schema states it (200,000 bytes).
+  await expect(calc.errorFor('paste')).toContainText(`at most ${schema.limits.paste_bytes} are read`);
   await calc.paste('paste', '');
   await expect(calc.output).not.toHaveClass(/stale/);
 });

@@ -1,6 +1,7 @@
 // The page as a product: permalinks, memory across reloads, hostile links, the CSP, no network
 // beyond the page's own files, accessibility, a narrow screen, and a screenshot of every panel.
 import { test, expect } from '@playwright/test';
+import { artifact } from './pages/artifacts.js';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { Calculator, conventionsBar } from './pages/calculator.js';
@@ -112,7 +113,7 @@ for (const { id } of PANELS) {
       // A value, not only a box: the headline result holds numbers, and no NaN or ∞.
       await expect(main).toContainText(/\d/);
       await expect(main).not.toContainText(/NaN|∞/);
-      await page.screenshot({ path: `artifacts/screenshots/${scheme}-${id}.png`, fullPage: true });
+      await page.screenshot({ path: artifact(`screenshots/${scheme}-${id}.png`), fullPage: true });
     });
   }
 
