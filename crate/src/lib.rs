@@ -40,10 +40,9 @@ pub mod bindings;
 
 pub use text::input::FieldError;
 
-// The allocator of the wasm builds: talc instead of the standard library's dlmalloc. Measured
-// 2026-12-24: each first-load half 2.8–3.0 KB gzip smaller, the 7-matrix call ~3 % faster
-// (interleaved A/B in Node; allocation was 13 % of the call's profile with dlmalloc). The page's
-// wasm is single-threaded (no atomics), which talc's cell requires.
+// The allocator of the wasm builds: talc instead of the standard library's dlmalloc, which
+// makes every build smaller and the core's call faster (allocation is a large part of a call's
+// profile). The page's wasm is single-threaded (no atomics), which talc's cell requires.
 #[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
 #[global_allocator]
 static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();

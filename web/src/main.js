@@ -78,8 +78,8 @@ function nudged(value, k) {
 }
 
 // Calls in the warm-up: V8 runs a wasm function in its baseline code until it has run for a while,
-// then in optimised code: a 7-matrix call took 2.2–2.4 ms for its first 60 calls and 1.25 ms
-// after (Node 20, this machine), so a student's first edits were the slow ones.
+// then in optimised code, nearly twice as fast: without the warm-up a student’s first edits are
+// the slow ones.
 const WARM_UP_CALLS = 60;
 /** Whether the second module has computed an edit (the warm-up stops then). */
 let edited = false;
@@ -890,8 +890,8 @@ function systemMathFont() {
 }
 
 // systemMathFont's answer, kept in localStorage for a week with the browser it was found in: the
-// check is on the way to the first result and costs 6–27 ms where a math font is installed and
-// 11–65 ms where none is (fresh contexts, this 2-core machine), so a later visit reads it instead.
+// check is on the way to the first result and costs milliseconds (more where no math font is
+// installed), so a later visit reads it instead.
 // An answer gone stale costs little: a font installed since then is not used until the next
 // check (the page's own is fetched instead), and one removed since then is replaced by the page's
 // own when the stack reaches it.

@@ -207,8 +207,8 @@ pub struct Step {
 /// `{ title, explanation, values, mathml }`: the formula trees stay in the core (the page gets
 /// their MathML), and so do the values without a key: the page reads a step's values only by key
 /// (the 3D view's axis and pivot, the snippet's angles), and copies are made by the core from
-/// the request. The 7-matrix lecture answer (one point) carries 4 of its 27 step values: its text
-/// 57 → 49 KB, its `JSON.parse` 66 → 35 µs (Node 20).
+/// the request, so an answer is smaller and parsed sooner (the 7-matrix lecture answer carries
+/// 4 of its 27 step values).
 impl ToJson for Step {
     fn write_json(&self, out: &mut String) {
         let keyed: Vec<&Named> = self.values.iter().filter(|v| !v.key.is_empty()).collect();

@@ -21,10 +21,8 @@ pub fn write_string(out: &mut String, s: &str) {
     out.reserve(s.len() + 2);
     out.push('"');
     // Every character outside ASCII is written as \uXXXX (two for one beyond U+FFFF), so that the
-    // answer is ASCII: the engine then makes its string without decoding UTF-8 (TextDecoder:
-    // 0.078 ms for the 7-matrix answer, 268 of its characters outside ASCII, against 0.008 ms
-    // ASCII; decoding and JSON.parse together 0.196 → 0.132 ms, Node 20). JSON.parse gives the
-    // same strings. The bytes escaped never occur inside a longer UTF-8 sequence except as its
+    // answer is ASCII: the engine then makes its string without decoding UTF-8, the slower part
+    // of reading an answer with characters outside ASCII. JSON.parse gives the same strings. The bytes escaped never occur inside a longer UTF-8 sequence except as its
     // lead, so the text between two of them is copied whole.
     let bytes = s.as_bytes();
     let mut from = 0;
