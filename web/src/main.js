@@ -78,7 +78,7 @@ function nudged(value, k) {
 }
 
 // Calls in the warm-up: V8 runs a wasm function in its baseline code until it has run for a while,
-// then in optimised code, nearly twice as fast: without the warm-up a student’s first edits are
+// then in optimised code, nearly twice as fast: without the warm-up a student's first edits are
 // the slow ones.
 const WARM_UP_CALLS = 60;
 /** Whether the second module has computed an edit (the warm-up stops then). */
