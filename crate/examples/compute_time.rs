@@ -4,7 +4,7 @@
 //! `cargo run --release --example compute_time [exact]`. The page's own figure, in wasm, is the
 //! core call printed by tests/e2e/speed.spec.js (and `node tests/bench/core-call.mjs`).
 use std::time::{Duration, Instant};
-use xform3d::text::json::ToJson;
+use xform3d::base::json::ToJson;
 fn text(angle: f64, exact: bool) -> String {
     format!(
         r#"{{"operation":{{"op":"arbitrary_axis","p1":["1","2","3"],"p2":["2","4","5"],"angle":"{angle}"}},"options":{{"angle_unit":"deg","precision":6,"exact":{exact}}},"points":[["1","1","1"]]}}"#
@@ -20,7 +20,7 @@ fn main() {
     let mut bytes = 0;
     for t in &texts {
         let t0 = Instant::now();
-        let r: xform3d::operation::Request = xform3d::text::json::read(t).unwrap();
+        let r: xform3d::operation::Request = xform3d::messages::errors::read(t).unwrap();
         let t1 = Instant::now();
         let d = xform3d::operation::compute(&r).unwrap();
         let t2 = Instant::now();

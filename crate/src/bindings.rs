@@ -11,26 +11,26 @@
 //! steps). Link-time optimisation leaves out of each what its exports do not reach: the other
 //! operations, the interpolation, the checker, the paste reader, the exporter, the copied
 //! derivation and the batch loops. What a lean build leaves out it answers with
-//! `text::input::NOT_HERE`, and the page computes that in the second module.
+//! `messages::errors::NOT_HERE`, and the page computes that in the second module.
 
-use crate::text::json::{FromJson, ToJson};
+use crate::base::json::{FromJson, ToJson};
 use wasm_bindgen::prelude::*;
 
+use crate::messages::errors::FieldError;
 use crate::operation;
 use crate::steps::Derivation;
-use crate::text::input::FieldError;
 
 /// A request from the page's object: stringified by the engine (`JSON.stringify`, one call) and
-/// read by the core's own reader (text::json), with no deserialiser per request type.
+/// read by the core's own reader (base::json), with no deserialiser per request type.
 fn request<T: FromJson>(value: JsValue) -> Result<T, JsValue> {
     let text = js_sys::JSON::stringify(&value)
         .ok()
         .and_then(|s| s.as_string())
         .unwrap_or_default();
-    crate::text::json::read(&text).map_err(|e| to_js(&e))
+    crate::messages::errors::read(&text).map_err(|e| to_js(&e))
 }
 
-/// An answer as the page's object: written as JSON text by the core (text::json::ToJson) and
+/// An answer as the page's object: written as JSON text by the core (base::json::ToJson) and
 /// parsed by the engine (`JSON.parse`, one call), instead of one call per property.
 fn to_js<T: ToJson + ?Sized>(value: &T) -> JsValue {
     // The core writes valid JSON (crate/tests/json.rs reads every answer back); if the engine
@@ -47,7 +47,7 @@ fn respond<T: ToJson>(result: Result<T, FieldError>) -> Result<JsValue, JsValue>
 /// named as a request's fields are.
 #[cfg(feature = "extra")]
 fn argument<T: FromJson>(name: &str, v: &JsValue) -> Result<T, JsValue> {
-    use crate::text::json::Json;
+    use crate::base::json::Json;
     let json = if let Some(s) = v.as_string() {
         Json::Text(s)
     } else if let Some(x) = v.as_f64() {
@@ -61,7 +61,7 @@ fn argument<T: FromJson>(name: &str, v: &JsValue) -> Result<T, JsValue> {
     } else {
         Json::Object(Vec::new(), Default::default())
     };
-    crate::text::json::argument(name, &json).map_err(|e| to_js(&e))
+    crate::messages::errors::argument(name, &json).map_err(|e| to_js(&e))
 }
 
 /// A whole-number argument from `min` to `max`: NaN, fractions and numbers outside refused,
@@ -69,12 +69,12 @@ fn argument<T: FromJson>(name: &str, v: &JsValue) -> Result<T, JsValue> {
 #[cfg(feature = "extra")]
 fn whole_argument(name: &str, v: &JsValue, min: u64, max: u64) -> Result<u64, JsValue> {
     let x: f64 = argument(name, v)?;
-    crate::text::json::whole_number(x, min, max).map_err(|e| {
+    crate::base::json::whole_number(x, min, max).map_err(|e| {
         to_js(&FieldError::new(
             name,
             crate::say!(
                 "The request does not fit the API: {0}",
-                crate::text::json::at(name, e)
+                crate::base::json::at(name, e)
             ),
         ))
     })
@@ -210,8 +210,8 @@ pub struct PointBatch {
 
 #[cfg(feature = "extra")]
 fn matrix_arg(m: &[f64]) -> Result<glam::DMat4, JsValue> {
-    let rows = crate::transformations::matrix::rows_from_slice(m).map_err(|e| to_js(&e))?;
-    Ok(crate::transformations::matrix::from_rows(&rows))
+    let rows = crate::text::input::rows_from_slice(m).map_err(|e| to_js(&e))?;
+    Ok(crate::base::matrix::from_rows(&rows))
 }
 
 #[cfg(feature = "extra")]
@@ -297,12 +297,12 @@ pub fn check_answer(req: JsValue) -> Result<JsValue, JsValue> {
 pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
     struct Export {
         rows: Vec<Vec<f64>>,
-        format: crate::text::export::Format,
-        numbers: crate::text::export::Numbers,
+        format: crate::export::Format,
+        numbers: crate::export::Numbers,
         precision: Option<u32>,
     }
     impl FromJson for Export {
-        fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
             let o = v.object()?;
             Ok(Export {
                 rows: o.get("rows")?,
@@ -324,12 +324,12 @@ pub fn export_value(req: JsValue) -> Result<JsValue, JsValue> {
             "A value to export is a non-empty rectangular grid of at most 64×64 numbers",
         )));
     }
-    Ok(JsValue::from_str(&crate::text::export::grid(
+    Ok(JsValue::from_str(&crate::export::grid(
         &e.rows,
         e.format,
         e.numbers,
         e.precision
-            .unwrap_or(crate::text::format::DEFAULT_PRECISION),
+            .unwrap_or(crate::base::format::DEFAULT_PRECISION),
     )))
 }
 
@@ -344,7 +344,7 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
     }
     /// `{ quaternion: [x, y, z, w] }` or `{ euler: { sequence, degrees } }`.
     impl FromJson for From {
-        fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+        fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
             let o = v.object()?;
             if let Some(q) = o.opt("quaternion")? {
                 return Ok(From::Quaternion(q));
@@ -359,16 +359,16 @@ pub fn snippets(req: JsValue) -> Result<JsValue, JsValue> {
         }
     }
     match request::<From>(req)? {
-        From::Quaternion(q) => respond(crate::text::export::quaternion_snippets(q)),
+        From::Quaternion(q) => respond(crate::export::quaternion_snippets(q)),
         From::Euler { sequence, degrees } => respond(
             crate::rotations::euler::Sequence::parse("sequence", &sequence)
-                .map(|s| crate::text::export::euler_snippets(s, degrees)),
+                .map(|s| crate::export::euler_snippets(s, degrees)),
         ),
     }
 }
 
 #[cfg(feature = "extra")]
-/// A practice exercise: `panel` (an id of `practice::PANELS`), `level` 1 to 3, `seed` (a whole
+/// A practice exercise: `panel` (an id of `exercises::PANELS`), `level` 1 to 3, `seed` (a whole
 /// number from 0 to 2³² − 1), angles in `angle_unit` ("deg" | "rad"), quaternion rows in
 /// `quat_order` ("xyzw" | "wxyz"). Returns `{ panel, level, seed, state, statement, answer,
 /// shown }` (`state` the panel state as JSON), or throws `{ field, message }`.
@@ -385,7 +385,7 @@ pub fn practice(
     let seed = whole_argument("seed", &seed, 0, u32::MAX.into())? as u32;
     let unit = argument("angle_unit", &angle_unit)?;
     let order: operation::QuatOrder = argument("quat_order", &quat_order)?;
-    respond(crate::practice::exercise(
+    respond(crate::exercises::exercise(
         &panel,
         level,
         seed,
@@ -428,7 +428,7 @@ pub fn copy_derivation(
         true => None,
         false => Some(whole_argument("step", &step, 0, u32::MAX.into())? as usize),
     };
-    use crate::text::document::{self, Computation};
+    use crate::document::{self, Computation};
     let half: String = argument("half", &half)?;
     let kind: String = argument("kind", &kind)?;
     let title: String = argument("title", &title)?;
@@ -446,6 +446,6 @@ pub fn copy_derivation(
     let kind = document::Kind::parse(&kind).map_err(|e| to_js(&e))?;
     let given: Vec<document::Given> = request(given)?;
     // The language's templates (the page's Korean catalogue), or null for English.
-    let catalogue: Option<crate::steps::sentence::Catalogue> = request(catalogue)?;
+    let catalogue: Option<crate::messages::sentence::Catalogue> = request(catalogue)?;
     document::copy(&c, kind, &title, &given, step, catalogue.as_ref()).map_err(|e| to_js(&e))
 }

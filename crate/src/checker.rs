@@ -5,18 +5,19 @@
 //! reversed, degrees read as radians (or the reverse), the sign of the angle, another Euler
 //! order, a missing normalisation; a quaternion may also be the conjugate or written w first.
 
+use crate::base::json::ToJson;
+use crate::base::json::{FromJson, Json};
+use crate::messages::sentence::Sentence;
 use crate::say;
-use crate::steps::sentence::Sentence;
-use crate::text::json::ToJson;
-use crate::text::json::{FromJson, Json};
 use glam::{DMat4, DQuat};
 
+use crate::base::units::AngleUnit;
+use crate::messages::errors::FieldError;
 use crate::operation::{self, Operation, Options, Request, RotationOperation, RotationRequest};
 use crate::rotations::conversions::{self, quat_to_rows_reduced};
 use crate::rotations::euler::Sequence;
 use crate::rotations::quaternion;
 use crate::steps::{Derivation, Value};
-use crate::text::input::{AngleUnit, FieldError};
 use crate::text::paste::{self, Detected};
 
 /// What the page sends: the computation (either half), which result, and the answer; read from
@@ -65,7 +66,7 @@ impl FromJson for CheckRequest {
                 answer,
             },
             other => {
-                return Err(crate::text::json::unknown_variant(
+                return Err(crate::base::json::unknown_variant(
                     other,
                     &["transform", "rotation", "interpolation"],
                 ))
@@ -107,7 +108,7 @@ pub struct Verdict {
 impl ToJson for Verdict {
     /// `{ kind, message, say, format }`: the English text and the sentence to translate.
     fn write_json(&self, out: &mut String) {
-        crate::text::json::object(out)
+        crate::base::json::object(out)
             .field("kind", self.kind.name())
             .field("message", self.message.text())
             .field("say", &self.message)
@@ -353,13 +354,13 @@ fn transform_mistakes(
                 let wrong = DMat4::from_translation(-pf)
                     * crate::rotations::rodrigues::matrix(axis.unit, theta)
                     * DMat4::from_translation(pf);
-                out.push(("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), crate::transformations::matrix::rows(&wrong).iter().flatten().copied().collect()));
+                out.push(("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), crate::base::matrix::rows(&wrong).iter().flatten().copied().collect()));
                 if (axis.length - 1.0).abs() > 1e-12 {
                     let raw = crate::rotations::rodrigues::matrix(axis.typed, theta);
                     let m = DMat4::from_translation(pf) * raw * DMat4::from_translation(-pf);
                     out.push((
                         "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
-                        crate::transformations::matrix::rows(&m)
+                        crate::base::matrix::rows(&m)
                             .iter()
                             .flatten()
                             .copied()
@@ -377,7 +378,7 @@ fn transform_mistakes(
                     let raw = crate::rotations::rodrigues::matrix(axis.typed, theta);
                     out.push((
                         "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
-                        crate::transformations::matrix::rows(&raw)
+                        crate::base::matrix::rows(&raw)
                             .iter()
                             .flatten()
                             .copied()

@@ -5,10 +5,12 @@
 
 use glam::{DMat4, DVec4};
 
+use crate::base::format::{Display, DEFAULT_PRECISION};
+use crate::base::units::AngleUnit;
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::format::{Display, DEFAULT_PRECISION};
-use crate::text::input::{self, AngleUnit, FieldError};
+use crate::text::input;
 
 /// How a request is read and shown: the unit of its angle fields and the one display context
 /// (precision, exact forms) that every number of its derivation goes through.
@@ -52,7 +54,7 @@ impl Settings {
     pub fn angle(
         &self,
         field: &str,
-        name: impl Into<crate::steps::sentence::Sentence>,
+        name: impl Into<crate::messages::sentence::Sentence>,
         text: &str,
     ) -> Result<(f64, f64), FieldError> {
         input::angle(field, name, text, self.unit)
@@ -99,6 +101,23 @@ pub trait Transformation {
             label: self.label(),
         }
     }
+}
+
+/// An operand of a composite (a chain's item, what is inverted or decomposed): any operation of
+/// the registry, which the composites hold without naming it.
+pub trait Operand {
+    /// The operand read from its request, with its steps.
+    ///
+    /// # Errors
+    /// Its first bad field.
+    fn parse<'a>(&'a self, s: &Settings) -> Result<Box<dyn Transformation + 'a>, FieldError>;
+    /// Its matrix only, without steps.
+    ///
+    /// # Errors
+    /// Its first bad field.
+    fn build(&self, s: &Settings) -> Result<Built, FieldError>;
+    /// Whether it is itself a chain (a chain's items may not be).
+    fn is_chain(&self) -> bool;
 }
 
 /// `matrix`, `symbol` and `label` of a [`Transformation`] that keeps its [`Built`] in a field

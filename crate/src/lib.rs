@@ -13,32 +13,47 @@
 //!   directions `w = 0`.
 //! * **Composition**: `M = Mₙ ⋯ M₂·M₁` applies `M₁` first (rightmost first).
 //! * **Display vs storage**: matrices are shown and serialised row by row, as on paper; glam stores
-//!   them column-major. The conversion happens in one place only: [`transformations::matrix`].
+//!   them column-major. The conversion happens in one place only: [`base::matrix`].
 //! * **Angles**: radians inside the core. The page takes degrees by default; a request says which
 //!   unit each angle field is in.
-//! * **Numbers**: `f64` everywhere; every number shown passes through [`text::format::number`].
+//! * **Numbers**: `f64` everywhere; every number shown passes through [`base::format::number`].
+//!
+//! ## Layers
+//!
+//! Each module names only modules of its own layer or of those below it, and no modules name
+//! each other in a circle (crate/tests/layers.rs reads every path and holds both), lowest first:
+//!
+//! 1. **base**: `base`, `base::json`, `base::format`, `base::exact`, `base::matrix`, `base::units`, `base::random` (JSON in and out, number digits and exact forms, the matrix layout, angle units, seeded random numbers)
+//! 2. **messages**: `messages`, `messages::sentence`, `messages::errors` (what the core says, and the error naming a field)
+//! 3. **input**: `text`, `text::expression`, `text::input`, `text::paste` (what a student types)
+//! 4. **step model**: `steps`, `steps::math`, `steps::numbers` (the formula tree, the steps, numbers as nodes)
+//! 5. **operation kit**: `context`, `practice` (what every operation is built with)
+//! 6. **operations**: `transformations`, `transformations::translation`, `transformations::scale`, `transformations::shear`, `transformations::pivot`, `transformations::points`, `transformations::chain`, `transformations::inverse`, `transformations::decompose`, `transformations::view`, `rotations`, `rotations::rotation`, `rotations::euler`, `rotations::rodrigues`, `rotations::arbitrary_axis`, `rotations::quaternion`, `rotations::conversions`, `rotations::interpolation`, `rotations::mean`, `rotations::align` (the lecture's concepts, one module each)
+//! 7. **registries**: `operation`, `exercises`, `checker` (every operation, exercise and mistake by name)
+//! 8. **output and API**: `document`, `export`, `schema`, `bindings` (what is copied out, the page's schema, the wasm boundary)
 //!
 //! ## Errors, never panics
 //!
 //! A panic would poison the WebAssembly instance, so every operation returns a
 //! `Result<_, FieldError>` whose message names the field and the cause in a student's words.
 
-// The layers, one folder each: text in and out, the step model, the lecture's rotations and its
-// transformations; the dispatcher, the answer checker and the wasm boundary stand above them.
+pub mod base;
+pub mod bindings;
+pub mod checker;
+pub mod context;
+pub mod document;
+pub mod exercises;
+pub mod export;
+pub mod messages;
+pub mod operation;
+pub mod practice;
 pub mod rotations;
+pub mod schema;
 pub mod steps;
 pub mod text;
 pub mod transformations;
 
-pub mod checker;
-pub mod context;
-pub mod operation;
-pub mod practice;
-pub mod schema;
-
-pub mod bindings;
-
-pub use text::input::FieldError;
+pub use messages::errors::FieldError;
 
 // The allocator of the wasm builds: talc instead of the standard library's dlmalloc, which
 // makes every build smaller and the core's call faster (allocation is a large part of a call's

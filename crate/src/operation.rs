@@ -6,16 +6,18 @@
 
 use glam::DVec4;
 
+use crate::base::format::DEFAULT_PRECISION;
+use crate::base::json::{at, unknown_variant, whole_number, FromJson, Json};
+use crate::base::matrix::rows;
+use crate::base::units::AngleUnit;
 pub use crate::context::{Built, Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::rotations::{
     arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
 };
 use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
-use crate::text::format::DEFAULT_PRECISION;
-use crate::text::input::{self, AngleUnit, FieldError};
-use crate::text::json::{at, unknown_variant, whole_number, FromJson, Json};
-use crate::transformations::matrix::rows;
+use crate::text::input;
 use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
 /// The most points one request may transform.
@@ -33,9 +35,9 @@ pub enum Operation {
     ArbitraryAxis(arbitrary_axis::ArbitraryAxisRequest),
     Rodrigues(rodrigues::RodriguesRequest),
     Matrix(chain::MatrixRequest),
-    Chain(chain::ChainRequest),
-    Inverse(inverse::InverseRequest),
-    Decompose(decompose::DecomposeRequest),
+    Chain(chain::ChainRequest<Operation>),
+    Inverse(inverse::InverseRequest<Operation>),
+    Decompose(decompose::DecomposeRequest<Operation>),
     LookAt(view::LookAtRequest),
     Projection(view::ProjectionRequest),
     /// An operation of this name that a lean build does not hold (its features, Cargo.toml): it
@@ -140,6 +142,18 @@ impl Operation {
             Operation::Decompose(r) => decompose::Decompose::parse(r, s)?.built(),
             _ => return Err(FieldError::not_here("op")),
         })
+    }
+}
+
+impl crate::context::Operand for Operation {
+    fn parse<'a>(&'a self, s: &Settings) -> Result<Box<dyn Transformation + 'a>, FieldError> {
+        Operation::parse(self, s)
+    }
+    fn build(&self, s: &Settings) -> Result<Built, FieldError> {
+        Operation::build(self, s)
+    }
+    fn is_chain(&self) -> bool {
+        matches!(self, Operation::Chain(_))
     }
 }
 
@@ -267,14 +281,14 @@ impl FromJson for Options {
 
 impl Options {
     /// The optional field `precision` of `o`: a whole number of decimals from 1 to
-    /// [`MAX_PRECISION`](crate::text::format::MAX_PRECISION), refused outside (never clamped).
+    /// [`MAX_PRECISION`](crate::base::format::MAX_PRECISION), refused outside (never clamped).
     ///
     /// # Errors
     /// A precision that is not such a number.
     pub fn read_precision(o: &Json) -> Result<Option<u32>, String> {
         o.opt::<f64>("precision")?
             .map(|x| {
-                whole_number(x, 1, crate::text::format::MAX_PRECISION.into())
+                whole_number(x, 1, crate::base::format::MAX_PRECISION.into())
                     .map(|p| p as u32)
                     .map_err(|e| at("precision", e))
             })
@@ -290,8 +304,8 @@ impl Options {
 
     /// How this request's numbers are shown (its precision and exact mode), for text built
     /// outside a derivation (the checker's verdicts).
-    pub fn display(&self) -> crate::text::format::Display {
-        crate::text::format::Display {
+    pub fn display(&self) -> crate::base::format::Display {
+        crate::base::format::Display {
             precision: self.precision.unwrap_or(DEFAULT_PRECISION),
             exact: self.exact,
         }
@@ -376,7 +390,7 @@ fn with_readings(mut d: Derivation, s: &Settings) -> Derivation {
 fn overflow(what: &'static str) -> FieldError {
     FieldError::new(
         "result",
-        crate::say!("{0} is too large for a 64-bit number (a value overflowed to infinity): use smaller values", crate::steps::sentence::Sentence::from(what)),
+        crate::say!("{0} is too large for a 64-bit number (a value overflowed to infinity): use smaller values", crate::messages::sentence::Sentence::from(what)),
     )
 }
 
@@ -561,8 +575,8 @@ fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {
         return;
     }
     let explanation = notes.into_iter().fold(
-        crate::steps::sentence::Sentence::from("A projective matrix leaves w′ ≠ 1: the point in space it stands for is (x′/w′, y′/w′, z′/w′). For a projection these are the normalised device coordinates, where the view volume is the cube of clip space."),
-        crate::steps::sentence::Sentence::and,
+        crate::messages::sentence::Sentence::from("A projective matrix leaves w′ ≠ 1: the point in space it stands for is (x′/w′, y′/w′, z′/w′). For a projection these are the normalised device coordinates, where the view volume is the cube of clip space."),
+        crate::messages::sentence::Sentence::and,
     );
     b.step(
         "Divide by w′: the points in space",
@@ -632,7 +646,7 @@ fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
                 points.len() - WRITTEN_OUT
             )
         } else {
-            crate::steps::sentence::Sentence::none()
+            crate::messages::sentence::Sentence::none()
         };
         b.step(
             crate::say!("Point {0}: each row times the column", n + 1),

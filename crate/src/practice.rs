@@ -13,37 +13,14 @@
 
 use glam::{DMat4, DVec3, DVec4};
 
-use crate::rotations::random::SplitMix64;
-use crate::say;
-use crate::steps::sentence::Sentence;
-use crate::text::input::{AngleUnit, FieldError};
-use crate::transformations::matrix::rows;
+use crate::base::matrix::rows;
+use crate::base::random::SplitMix64;
+use crate::base::units::AngleUnit;
+use crate::messages::sentence::Sentence;
 
 /// The levels of every panel: 1 the slide's own case, 2 the general case, 3 the case the slide
 /// warns about (an inverse, d = 0, a mirror, the lecture's product order …).
 pub const LEVELS: u8 = 3;
-
-/// The panels that have exercises, in the menu's order.
-pub const PANELS: &[&str] = &[
-    "translate",
-    "scale",
-    "shear",
-    "rotate",
-    "euler",
-    "pivot",
-    "arbitrary_axis",
-    "rodrigues",
-    "chain",
-    "inverse",
-    "decompose",
-    "convert",
-    "algebra",
-    "mean",
-    "align",
-    "interpolate",
-    "look_at",
-    "projection",
-];
 
 /// The dice of one exercise: SplitMix64 from its seed (the same numbers on every machine).
 pub struct Dice(SplitMix64);
@@ -212,12 +189,12 @@ fn minus(k: i64) -> String {
 
 /// A number as a statement shows it (halves and quarters as decimals, a true minus).
 pub fn shown(x: f64) -> String {
-    crate::text::format::number(x, 6).replace('-', "−")
+    crate::base::format::number(x, 6).replace('-', "−")
 }
 
 /// A number as typed into a field.
 pub fn typed(x: f64) -> String {
-    crate::text::format::number(x, 6)
+    crate::base::format::number(x, 6)
 }
 
 /// (x, y, z) as a statement shows it.
@@ -312,19 +289,19 @@ impl State {
     }
 
     pub fn json(&self) -> String {
-        crate::text::json::ToJson::to_json(self)
+        crate::base::json::ToJson::to_json(self)
     }
 }
 
 /// The state as JSON, through the writer of the core's answers.
-impl crate::text::json::ToJson for State {
+impl crate::base::json::ToJson for State {
     fn write_json(&self, out: &mut String) {
         match self {
             State::Text(s) => s.write_json(out),
             State::Bool(b) => b.write_json(out),
             State::List(xs) => xs.write_json(out),
             State::Object(fields) => {
-                let mut o = crate::text::json::object(out);
+                let mut o = crate::base::json::object(out);
                 for (name, x) in fields {
                     o.field(name, x);
                 }
@@ -381,97 +358,16 @@ impl Practice {
     }
 }
 
-/// One exercise, as the page gets it.
-#[derive(Clone, Debug)]
-pub struct Exercise {
-    pub panel: String,
-    pub level: u8,
-    pub seed: u32,
-    /// The panel state (`{ editor, points }`) as JSON.
-    pub state: String,
-    pub statement: Sentence,
-    pub answer: Vec<Vec<f64>>,
-    /// The result the answer is checked against (the checker's `label`); none: the first.
-    pub label: Option<String>,
-    /// The givens as a formula (lines of MathML pieces, as a step's), when the words alone
-    /// would not do (a 4×4 matrix).
-    pub formula: Vec<Vec<String>>,
-    /// The answer as the page shows it with exact forms (`√3/2`), for the answer sheet.
-    pub shown: Vec<Vec<String>>,
-}
-
-/// `{ panel, level, seed, state, statement, answer, label?, formula?, shown }`.
-impl crate::text::json::ToJson for Exercise {
-    fn write_json(&self, out: &mut String) {
-        crate::text::json::object(out)
-            .field("panel", &self.panel)
-            .field("level", &self.level)
-            .field("seed", &self.seed)
-            .field("state", &self.state)
-            .field("statement", &self.statement)
-            .field("answer", &self.answer)
-            .some("label", &self.label)
-            .some("formula", &self.formula)
-            .field("shown", &self.shown)
-            .end();
-    }
-}
-
-/// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit` and its
-/// quaternion rows w first where `wxyz` (the conventions bar's order).
-///
-/// # Errors
-/// A level outside 1 to 3, or a panel without exercises.
-pub fn exercise(
-    panel: &str,
-    level: u8,
-    seed: u32,
-    unit: AngleUnit,
-    wxyz: bool,
-) -> Result<Exercise, FieldError> {
-    if !(1..=LEVELS).contains(&level) {
-        return Err(FieldError::new("level", "The level is 1, 2 or 3"));
-    }
-    let mut dice = Dice::new(seed);
-    // Drawn again (from the same dice, so the seed still decides) until every entry of the answer
-    // has an exact form the page shows and the answer is not the identity.
-    let mut p = draw(panel, level, &mut dice, unit, wxyz)?;
-    for _ in 0..64 {
-        if clean(&p.answer) {
-            break;
-        }
-        p = draw(panel, level, &mut dice, unit, wxyz)?;
-    }
-    Ok(Exercise {
-        panel: panel.to_string(),
-        level,
-        seed,
-        state: p.state.json(),
-        statement: p.statement,
-        shown: p
-            .answer
-            .iter()
-            .map(|r| r.iter().map(|&x| EXACT.text(x)).collect())
-            .collect(),
-        answer: p.answer,
-        label: p.label.map(String::from),
-        formula: p
-            .given
-            .map(|g| vec![vec![g.mathml(true)]])
-            .unwrap_or_default(),
-    })
-}
-
 /// How the answer sheet and the givens show numbers: exact forms, else 6 decimals.
-pub const EXACT: crate::text::format::Display = crate::text::format::Display {
-    precision: crate::text::format::DEFAULT_PRECISION,
+pub const EXACT: crate::base::format::Display = crate::base::format::Display {
+    precision: crate::base::format::DEFAULT_PRECISION,
     exact: true,
 };
 
-/// Whether every entry is whole or has an exact form ([`crate::text::exact`]), and the answer is
+/// Whether every entry is whole or has an exact form ([`crate::base::exact`]), and the answer is
 /// not the identity (nothing to compute).
 pub fn clean(answer: &[Vec<f64>]) -> bool {
-    let whole = |x: f64| (x - x.round()).abs() <= crate::text::exact::TOLERANCE;
+    let whole = |x: f64| (x - x.round()).abs() <= crate::base::exact::TOLERANCE;
     let identity = answer.len() == 4
         && answer.iter().enumerate().all(|(i, r)| {
             r.iter()
@@ -482,50 +378,7 @@ pub fn clean(answer: &[Vec<f64>]) -> bool {
         && answer
             .iter()
             .flatten()
-            .all(|&x| whole(x) || crate::text::exact::exact(x).is_some())
-}
-
-#[cfg_attr(not(feature = "extra"), allow(unused_variables))]
-fn draw(
-    panel: &str,
-    level: u8,
-    d: &mut Dice,
-    unit: AngleUnit,
-    wxyz: bool,
-) -> Result<Practice, FieldError> {
-    use crate::rotations::{arbitrary_axis, conversions, euler, quaternion, rodrigues, rotation};
-    use crate::transformations::{chain, inverse, pivot, scale, shear, translation};
-    Ok(match panel {
-        "translate" => translation::practice(level, d),
-        "scale" => scale::practice(level, d),
-        "shear" => shear::practice(level, d, unit),
-        "rotate" => rotation::practice(level, d, unit),
-        "euler" => euler::practice(level, d, unit),
-        "pivot" => pivot::practice(level, d, unit),
-        "arbitrary_axis" => arbitrary_axis::practice(level, d, unit),
-        "rodrigues" => rodrigues::practice(level, d, unit),
-        "chain" => chain::practice(level, d, unit),
-        "inverse" => inverse::practice(level, d, unit),
-        "convert" => conversions::practice(level, d, unit),
-        "algebra" => quaternion::practice(level, d),
-        "decompose" => crate::transformations::decompose::practice(level, d),
-        "interpolate" => crate::rotations::interpolation::practice(level, d, unit),
-        #[cfg(feature = "extra")]
-        "mean" => crate::rotations::mean::practice(level, d, wxyz),
-        #[cfg(feature = "extra")]
-        "align" => crate::rotations::align::practice(level, d),
-        "look_at" => crate::transformations::view::practice_look_at(level, d),
-        "projection" => crate::transformations::view::practice_projection(level, d, unit),
-        _ => {
-            return Err(FieldError::new(
-                "panel",
-                say!(
-                    "There are no exercises for this panel yet ({0})",
-                    panel.to_string()
-                ),
-            ))
-        }
-    })
+            .all(|&x| whole(x) || crate::base::exact::exact(x).is_some())
 }
 
 /// Hamilton's product a·b of quaternions (x, y, z, w), written out (ij = k).
@@ -543,7 +396,7 @@ pub fn hamilton(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
 /// A number as typed where its exact form reads back (a paste box of rows): `√3/2`, `-1/2`,
 /// `(1+√3)/2`, `2` (no spaces inside, so that a row's entries stay apart).
 pub fn typed_exact(x: f64) -> String {
-    if (x - x.round()).abs() <= crate::text::exact::TOLERANCE {
+    if (x - x.round()).abs() <= crate::base::exact::TOLERANCE {
         return typed(x.round());
     }
     EXACT.text(x).replace(' ', "")

@@ -767,7 +767,7 @@ pub struct Panel {
     /// web/src/first-load.js): the lean build named after its operation, built with the Cargo
     /// feature of that name and [`Panel::first_load_features`], or `full`, the second module,
     /// for a panel only it computes. A lean build answers what it does not hold with
-    /// [`crate::text::input::NOT_HERE`], and the page computes that in the second module.
+    /// [`crate::messages::errors::NOT_HERE`], and the page computes that in the second module.
     pub first_load: &'static str,
     /// The other Cargo features of that build: for a composite, the operations of the example
     /// it opens with (`item-<op>`: a chain's item, its matrix without its steps; `<op>` for the
@@ -1008,7 +1008,7 @@ pub const CONVENTIONS: Conventions = Conventions {
         Field {
             id: "precision",
             label: "Decimals",
-            value: Value::Whole(crate::text::format::DEFAULT_PRECISION),
+            value: Value::Whole(crate::base::format::DEFAULT_PRECISION),
             ..FIELD
         },
     ],
@@ -1066,7 +1066,7 @@ pub const LIMITS: Limits = Limits {
     samples: crate::rotations::interpolation::MAX_SAMPLES,
     expression_chars: crate::text::expression::MAX_LEN,
     paste_bytes: crate::text::paste::MAX_BYTES,
-    precision_max: crate::text::format::MAX_PRECISION,
+    precision_max: crate::base::format::MAX_PRECISION,
     sequence_chars: 16,
 };
 
@@ -1083,7 +1083,7 @@ pub struct Schema {
     pub conventions: Conventions,
     pub groups: &'static [(&'static str, &'static str)],
     pub examples: &'static [(&'static str, &'static [Example])],
-    /// The panels with practice exercises (crate/src/practice.rs), and how many levels.
+    /// The panels with practice exercises (crate/src/exercises.rs), and how many levels.
     pub practice: &'static [&'static str],
     pub practice_levels: u8,
     pub limits: Limits,
@@ -1108,7 +1108,7 @@ pub const SCHEMA: Schema = Schema {
     conventions: CONVENTIONS,
     groups: GROUPS,
     examples: EXAMPLES,
-    practice: crate::practice::PANELS,
+    practice: crate::exercises::PANELS,
     practice_levels: crate::practice::LEVELS,
     limits: LIMITS,
     mathml: Mathml {

@@ -4,8 +4,8 @@ mod support;
 use glam::{DMat4, DQuat, DVec3};
 use serde_json::json;
 use support::*;
+use xform3d::base::matrix::{from_rows, rows};
 use xform3d::rotations::arbitrary_axis::SevenMatrices;
-use xform3d::transformations::matrix::{from_rows, rows};
 
 /// Seven 4×4 products of entries ≤ 1 with translations up to |P| ≤ 10 against one Rodrigues
 /// product: ~6 roundings per entry per factor; 64 ε·10 leaves margin (worst seen about 10 ε·10).

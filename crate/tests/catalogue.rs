@@ -22,8 +22,8 @@ use std::path::Path;
 
 use forms::{derive, example_operation, one_point, operation, values, Failed};
 use serde_json::{json, Map, Value};
+use xform3d::messages::sentence::{Part, Sentence};
 use xform3d::schema::{Kind, SCHEMA};
-use xform3d::steps::sentence::{Part, Sentence};
 use xform3d::steps::Derivation;
 
 fn root() -> &'static Path {
@@ -537,7 +537,7 @@ fn every_message_has_both_languages_and_every_entry_is_used() {
 /// takes 을, 이, 은, 과, 으로 (ㄹ takes 로); numbers and letters as Korean reads them.
 #[test]
 fn korean_particles_follow_the_word_before_them() {
-    use xform3d::steps::sentence::particles;
+    use xform3d::messages::sentence::particles;
     for (written, said) in [
         ("z을(를) 그대로", "z를 그대로"),
         ("P1과(와) P2", "P1과 P2"),
@@ -564,7 +564,7 @@ fn korean_particles_follow_the_word_before_them() {
 /// entries of ko.json share one (the page's build refuses that too).
 #[test]
 fn message_keys_are_the_pages_and_no_two_entries_share_one() {
-    use xform3d::steps::sentence::message_key;
+    use xform3d::messages::sentence::message_key;
     // "" and "a" are FNV-1a's published 32-bit vectors (an ASCII id is one code unit a byte).
     assert_eq!(u32::from_str_radix(&message_key(""), 36), Ok(0x811c_9dc5));
     assert_eq!(u32::from_str_radix(&message_key("a"), 36), Ok(0xe40c_292c));

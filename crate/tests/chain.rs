@@ -4,7 +4,7 @@ mod support;
 use glam::{DMat4, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::transformations::matrix::rows;
+use xform3d::base::matrix::rows;
 
 test_everywhere! {
     fn a_pasted_matrix_in_any_format() {
@@ -80,7 +80,7 @@ test_everywhere! {
         }))
         .unwrap();
         assert!(d.steps.iter().any(|s| s.title == "A rigid motion: invert in closed form"));
-        let inv = xform3d::transformations::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let inv = xform3d::base::matrix::from_rows(&result_rows(&d, "M^{-1}"));
         let fwd = xform3d::transformations::pivot::product(DVec3::new(1.0, 1.0, 0.0).normalize(), DVec3::new(1.0, 2.0, 3.0), 40f64.to_radians());
         assert_rows_close(&rows(&(inv * fwd)), &rows(&DMat4::IDENTITY), 16.0 * EPS * 3.0, "M⁻¹·M");
         assert_rows_close(&rows(&inv), &rows(&fwd.inverse()), 16.0 * EPS * 3.0, "closed form vs glam's general inverse");
@@ -207,7 +207,7 @@ test_everywhere! {
         // A general matrix and its scaled copy: the same inverse, scaled back.
         let general = [["2", "1", "0", "1"], ["0", "3", "1", "2"], ["1", "0", "4", "3"], ["0", "0", "0", "1"]];
         let d = compute(json!({ "operation": { "op": "inverse", "of": m(general) } })).unwrap();
-        let inv = xform3d::transformations::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let inv = xform3d::base::matrix::from_rows(&result_rows(&d, "M^{-1}"));
         let m0 = glam::DMat4::from_cols_array_2d(&[[2.0, 0.0, 1.0, 0.0], [1.0, 3.0, 0.0, 0.0], [0.0, 1.0, 4.0, 0.0], [1.0, 2.0, 3.0, 1.0]]);
         assert_rows_close(&rows(&(inv * m0)), &rows(&glam::DMat4::IDENTITY), 8.0 * EPS, "M⁻¹M");
     }

@@ -3,9 +3,9 @@ mod support;
 
 use glam::{DMat4, DVec3};
 use serde_json::json;
+use xform3d::base::matrix::rows;
 use xform3d::checker::{check, CheckRequest, Kind};
-use xform3d::text::export::{grid, Format, Numbers};
-use xform3d::transformations::matrix::rows;
+use xform3d::export::{grid, Format, Numbers};
 
 fn verdict(v: serde_json::Value) -> (Kind, String) {
     let r: CheckRequest = support::read(v).expect("check request");
@@ -247,8 +247,9 @@ test_everywhere! {
     /// A practice exercise's answer, typed in reading order, is judged right by the checker, in
     /// the wasm build too (the panels whose form is the request's fields as they are).
     fn practice_answers_are_judged_right() {
-        use xform3d::practice::{exercise, LEVELS};
-        use xform3d::text::input::AngleUnit;
+        use xform3d::exercises::exercise;
+        use xform3d::practice::LEVELS;
+        use xform3d::base::units::AngleUnit;
         let halves = [
             ("transform", &["translate", "scale", "shear", "rotate", "euler", "pivot", "arbitrary_axis", "rodrigues", "look_at", "projection"][..]),
             ("rotation", &["convert", "algebra", "mean", "align"][..]),

@@ -192,7 +192,7 @@ test_everywhere! {
                     assert!(!text.contains("NaN") && !text.contains("infty") && !text.contains('∞'), "{q:?}, {}: {text}", step.title);
                 }
             }
-            let json = xform3d::text::json::ToJson::to_json(&d);
+            let json = xform3d::base::json::ToJson::to_json(&d);
             assert!(!json.contains("null"), "{q:?}: a non-finite value was serialised: {json}");
             // The rotation itself is that of q/|q|: for the first, 120° about (1, 1, 0)… checked
             // against the quaternion route on the normalised input.

@@ -4,8 +4,8 @@ mod support;
 use glam::{DMat3, DMat4, DQuat, DVec3};
 use serde_json::json;
 use support::*;
+use xform3d::base::matrix::rows;
 use xform3d::transformations::decompose::decompose;
-use xform3d::transformations::matrix::rows;
 
 test_everywhere! {
     fn a_known_trs_comes_back() {

@@ -1,4 +1,4 @@
-//! Copying the derivation (`xform3d::text::document`): for every panel of the homework set, the whole
+//! Copying the derivation (`xform3d::document`): for every panel of the homework set, the whole
 //! worked solution as LaTeX and as Markdown — every sentence's characters mapped (none left as
 //! a code point), every formula one the strict reader accepts, the student's text escaped — and,
 //! where pdflatex is installed (`make test` installs it and sets XFORM3D_PDFLATEX=1), each LaTeX
@@ -9,7 +9,7 @@ use std::process::Command;
 
 use support::{homework, Problem};
 
-use xform3d::text::document::{self, Computation, Given, Kind};
+use xform3d::document::{self, Computation, Given, Kind};
 
 /// A student's text with every character LaTeX or Markdown could take as markup.
 const NASTY: &str = "\\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ";
@@ -45,18 +45,18 @@ fn copy(p: &Problem, kind: Kind, step: Option<usize>) -> Result<String, xform3d:
 
 /// The page's Korean catalogue (web/src/i18n/ko.json), keyed as the page ships it and hands it
 /// to the core.
-fn korean() -> xform3d::steps::sentence::Catalogue {
+fn korean() -> xform3d::messages::sentence::Catalogue {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../web/src/i18n/ko.json"
     ))
     .unwrap();
-    xform3d::steps::sentence::keyed(&serde_json::from_str(&text).unwrap())
+    xform3d::messages::sentence::keyed(&serde_json::from_str(&text).unwrap())
 }
 
 /// Problem `p`'s derivation copied in Korean, as the page copies it in Korean (its title and
 /// the labels of its fields in Korean too).
-fn copy_korean(p: &Problem, kind: Kind, ko: &xform3d::steps::sentence::Catalogue) -> String {
+fn copy_korean(p: &Problem, kind: Kind, ko: &xform3d::messages::sentence::Catalogue) -> String {
     let given: Vec<Given> = support::read(serde_json::json!([
         { "label": "각 θ", "text": "asin(0.5)", "field": "angle" },
         { "label": "메모", "text": NASTY },

@@ -5,9 +5,9 @@ mod support;
 use glam::{DMat4, DQuat};
 use serde_json::json;
 use support::*;
+use xform3d::base::matrix::rows;
 use xform3d::rotations::euler::Sequence;
 use xform3d::rotations::rotation::{axis_matrix, Axis};
-use xform3d::transformations::matrix::rows;
 
 /// Three products of rotation matrices with entries ≤ 1 (each entry a sum of 3 products twice
 /// over), against glam's quaternion route: 16 ε covers the two routes' rounding with margin.

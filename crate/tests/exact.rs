@@ -3,7 +3,7 @@ mod support;
 
 use serde_json::json;
 use support::*;
-use xform3d::text::exact::exact;
+use xform3d::base::exact::exact;
 use xform3d::text::expression::evaluate;
 
 fn text(x: f64) -> String {
@@ -53,7 +53,7 @@ test_everywhere! {
         assert_eq!(exact(0.722222), None);
         for x in [17.0 / 25.0, (4.0 - 3.0 * r3) / 18.0, 3.0 / 25.0 + 9.0 * r3 / 10.0, 2.0 / 30f64.sqrt(), 5.0 * std::f64::consts::PI / 6.0] {
             let e = exact(x).unwrap();
-            let back = evaluate(&e.text, xform3d::text::expression::AngleUnit::Rad).unwrap().value;
+            let back = evaluate(&e.text, xform3d::base::units::AngleUnit::Rad).unwrap().value;
             assert!((back - x).abs() <= 1e-12, "{x} shown as {} = {back}", e.text);
         }
     }
@@ -80,7 +80,7 @@ test_everywhere! {
         xs.extend((1..40).map(|k| (k as f64).sqrt() / 7.0));
         for x in xs {
             if let Some(e) = exact(x) {
-                let back = evaluate(&e.text, xform3d::text::expression::AngleUnit::Rad).unwrap().value;
+                let back = evaluate(&e.text, xform3d::base::units::AngleUnit::Rad).unwrap().value;
                 assert!((back - x).abs() <= 1e-12, "{x} shown as {} = {back}", e.text);
             }
         }
@@ -109,7 +109,7 @@ test_everywhere! {
                 let ints = e.text.split(|c: char| !c.is_ascii_digit()).filter(|t| !t.is_empty());
                 assert!(ints.map(|t| t.parse::<u64>().unwrap()).all(|n| n <= 10_000), "{v}: {}", e.text);
                 assert!(!e.text.contains('√'), "{v}: a 3-decimal value is rational: {}", e.text);
-                assert!((evaluate(&e.text, xform3d::text::expression::AngleUnit::Rad).unwrap().value - v).abs() <= 1e-12, "{v}: {}", e.text);
+                assert!((evaluate(&e.text, xform3d::base::units::AngleUnit::Rad).unwrap().value - v).abs() <= 1e-12, "{v}: {}", e.text);
             }
         }
         // The standard-angle forms with the largest integers are still found: sin 72°.
@@ -119,7 +119,7 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_two_term_tables_are_sorted_as_a_stable_sort_sorts() {
-        use xform3d::text::exact::{bucket, by_bucket, BUCKETS};
+        use xform3d::base::exact::{bucket, by_bucket, BUCKETS};
         // Fractional parts with ties (the same value twice, in two orders of n), values on the
         // buckets' edges and crowded buckets, and an LCG's spread.
         let mut entries: Vec<(f64, u32, i64)> = Vec::new();

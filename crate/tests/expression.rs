@@ -3,7 +3,8 @@ mod support;
 
 use serde_json::json;
 use support::*;
-use xform3d::text::expression::{evaluate, AngleUnit};
+use xform3d::base::units::AngleUnit;
+use xform3d::text::expression::evaluate;
 
 /// The value in radian mode (where trigonometric functions take and give radians).
 fn value(s: &str) -> f64 {
@@ -192,9 +193,9 @@ test_everywhere! {
 
 /// A literal of the decimal grammar: up to 25 digits around an optional point, an optional
 /// exponent from −345 to +325 (subnormals, the smallest and largest f64, overflow).
-fn literal(r: &mut xform3d::rotations::random::SplitMix64) -> String {
+fn literal(r: &mut xform3d::base::random::SplitMix64) -> String {
     let mut s = String::new();
-    let pick = |r: &mut xform3d::rotations::random::SplitMix64, n: u64| (r.next_u64() % n) as usize;
+    let pick = |r: &mut xform3d::base::random::SplitMix64, n: u64| (r.next_u64() % n) as usize;
     s.push_str(["", "-", "+"][pick(r, 3)]);
     let digits = 1 + pick(r, 25);
     let point = pick(r, digits as u64 + 2);
@@ -218,7 +219,7 @@ test_everywhere! {
     /// reader reads (words aside) and gives the same f64, bit for bit: in the wasm build it is the
     /// engine's parseFloat, so this compares the engine (Node's, then Chromium's) with Rust.
     fn decimal_literals_read_as_rust_reads_them() {
-        use xform3d::text::input::decimal;
+        use xform3d::base::format::decimal;
         let same = |s: &str| {
             let ours = decimal(s).map(f64::to_bits);
             let rust = s.parse::<f64>().ok().map(f64::to_bits);
@@ -243,7 +244,7 @@ test_everywhere! {
         for s in ["inf", "NaN", "infinity", "-inf"] {
             assert_eq!(decimal(s), None, "{s}");
         }
-        let mut r = xform3d::rotations::random::SplitMix64(0x5eed_dec1);
+        let mut r = xform3d::base::random::SplitMix64(0x5eed_dec1);
         for _ in 0..100_000 {
             same(&literal(&mut r));
         }

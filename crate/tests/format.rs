@@ -1,6 +1,6 @@
 mod support;
 
-use xform3d::text::format::{number, Display};
+use xform3d::base::format::{number, Display};
 
 test_everywhere! {
     fn noise_and_negative_zero_are_shown_as_integers() {
@@ -106,14 +106,14 @@ test_everywhere! {
     /// ties built exactly, values one or two ulps from a tie, random bit patterns, subnormals and
     /// the ends of its range. Under wasm-pack this checks the wasm build's integer arithmetic too.
     fn fixed_rounds_as_rust_formats() {
-        use xform3d::text::format::fixed;
+        use xform3d::base::format::fixed;
         let rust = |x: f64, p: u32| trimmed(&format!("{:.*}", p as usize, x));
         let mut checked = 0u32;
         let mut same = |x: f64, p: u32| {
             assert_eq!(fixed(x, p), rust(x, p), "x = {x:?} ({:#x}), precision {p}", x.to_bits());
             checked += 1;
         };
-        let mut r = xform3d::rotations::random::SplitMix64(0xf1ed_f1ed);
+        let mut r = xform3d::base::random::SplitMix64(0xf1ed_f1ed);
         for p in 1..=15u32 {
             for x in [
                 0.0, -0.0, 5e-324, -5e-324, 2.2250738585072014e-308, 1e-300, 0.5, 1.5, 2.5, -2.5,
@@ -153,7 +153,7 @@ test_everywhere! {
     /// patterns over the whole range of f64, subnormals, the carry into a new power of ten and
     /// the ends of the range. Under wasm-pack this checks the wasm build's big-integer steps too.
     fn scientific_rounds_as_rust_formats() {
-        use xform3d::text::format::scientific;
+        use xform3d::base::format::scientific;
         let rust = |x: f64, d: u32| {
             let f = format!("{:.*e}", d as usize, x);
             let (mantissa, exponent) = f.split_once('e').unwrap();
@@ -164,7 +164,7 @@ test_everywhere! {
             assert_eq!(scientific(x, d), rust(x, d), "x = {x:?} ({:#x}), {d} decimals", x.to_bits());
             checked += 1;
         };
-        let mut r = xform3d::rotations::random::SplitMix64(0x5c1e_4717);
+        let mut r = xform3d::base::random::SplitMix64(0x5c1e_4717);
         for d in 0..=6u32 {
             for x in [
                 0.0, 5e-324, -5e-324, 1e-323, 2.2250738585072014e-308, 2.225073858507201e-308,

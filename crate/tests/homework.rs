@@ -7,9 +7,10 @@
 mod support;
 
 use support::*;
+use xform3d::base::units::AngleUnit;
+use xform3d::export::{grid, Format, Numbers};
 use xform3d::steps::Value;
-use xform3d::text::export::{grid, Format, Numbers};
-use xform3d::text::expression::{evaluate, AngleUnit};
+use xform3d::text::expression::evaluate;
 use xform3d::text::paste::parse;
 
 /// The result as the page's Copy button sends it to the exporter: a matrix by rows, a vector as

@@ -1,10 +1,10 @@
-//! The core's JSON reader (text::json), against an independent writer and parser (serde_json with
+//! The core's JSON reader (base::json), against an independent writer and parser (serde_json with
 //! float_roundtrip): strings survive every escape, numbers come back bit for bit, malformed text
 //! is refused (never a panic), and a request of the wrong shape says where and why.
 mod support;
 
 use serde_json::{json, Value};
-use xform3d::text::json::Json;
+use xform3d::base::json::Json;
 
 fn read(text: &str) -> Json {
     Json::parse(text).unwrap_or_else(|e| panic!("not read ({e}): {text}"))
@@ -45,13 +45,13 @@ test_everywhere! {
         tricky.extend((0u32..0x20).map(|c| format!("a{}b", char::from_u32(c).unwrap())));
         for s in &tricky {
             let mut text = String::new();
-            xform3d::text::json::write_string(&mut text, s);
+            xform3d::base::json::write_string(&mut text, s);
             assert!(text.is_ascii(), "{s:?} written as {text}");
             assert_eq!(read(&text), Json::Text(s.clone()), "{s:?} written as {text}");
             assert_eq!(serde_json::from_str::<String>(&text).unwrap(), *s, "{text}");
         }
         let mut text = String::new();
-        xform3d::text::json::write_string(&mut text, "θ𝑥");
+        xform3d::base::json::write_string(&mut text, "θ𝑥");
         assert_eq!(text, r#""\u03b8\ud835\udc65""#);
     }
 }
@@ -87,7 +87,7 @@ fn spread(mut bits: u64) -> impl Iterator<Item = f64> {
 }
 
 /// The core's reading of `text` in serde_json's terms (to compare the two parsers).
-fn as_serde(v: &xform3d::text::json::Json) -> Value {
+fn as_serde(v: &xform3d::base::json::Json) -> Value {
     match v {
         Json::Null => Value::Null,
         Json::Bool(b) => Value::Bool(*b),
@@ -144,14 +144,14 @@ test_everywhere! {
         // Every prefix of a request is refused or read, never a panic; the whole is read.
         let request = r#"{"operation":{"op":"rotate","axis":"z","angle":"30"},"options":{"exact":true},"points":[["1","0","0"]]}"#;
         for end in 0..request.len() {
-            let _ = xform3d::text::json::read::<xform3d::operation::Request>(&request[..end]);
+            let _ = xform3d::messages::errors::read::<xform3d::operation::Request>(&request[..end]);
         }
-        assert!(xform3d::text::json::read::<xform3d::operation::Request>(request).is_ok());
+        assert!(xform3d::messages::errors::read::<xform3d::operation::Request>(request).is_ok());
         // A request of the wrong shape names the field and the cause, in serde's words.
-        let e = xform3d::text::json::read::<xform3d::operation::Request>(r#"{"operation":{"op":"rotate","axis":"w","angle":"30"}}"#).unwrap_err();
+        let e = xform3d::messages::errors::read::<xform3d::operation::Request>(r#"{"operation":{"op":"rotate","axis":"w","angle":"30"}}"#).unwrap_err();
         assert_eq!(e.field, "request");
         assert!(e.to_string().contains("axis: unknown variant `w`, expected one of `x`, `y`, `z`"), "{e}");
-        let e = xform3d::text::json::read::<xform3d::operation::Request>(r#"{"operation":{"op":"rotate","axis":"z","angle":30}}"#).unwrap_err();
+        let e = xform3d::messages::errors::read::<xform3d::operation::Request>(r#"{"operation":{"op":"rotate","axis":"z","angle":30}}"#).unwrap_err();
         assert!(e.to_string().contains("angle: invalid type: the number 30, expected a string"), "{e}");
     }
 }
@@ -161,7 +161,7 @@ test_everywhere! {
 
 test_everywhere! {
     fn the_writer_s_numbers_read_back_bit_for_bit_and_non_finite_ones_are_null() {
-        use xform3d::text::json::ToJson;
+        use xform3d::base::json::ToJson;
         let xs = [
             0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3.0, std::f64::consts::PI, 3.6e17, 1e-7, 1e-300,
             5e-324, f64::MIN_POSITIVE, f64::MAX, -f64::MAX, 123456789.125, 1e21, 2f64.powi(53) + 2.0,
@@ -216,7 +216,7 @@ impl TupleJson
     )
 {
     fn to_json_tuple(&self) -> String {
-        use xform3d::text::json::ToJson;
+        use xform3d::base::json::ToJson;
         format!(
             "[{},{},{},{},{},{}]",
             self.0.to_json(),
@@ -231,7 +231,7 @@ impl TupleJson
 
 test_everywhere! {
     fn the_writer_s_objects_and_strings_read_back() {
-        use xform3d::text::json::ToJson;
+        use xform3d::base::json::ToJson;
         let mut tricky: Vec<String> = vec![
             String::new(),
             "\"q\" \\ 한국어 √3/2 𝑥 \u{2028}\u{7f}".into(),
@@ -239,7 +239,7 @@ test_everywhere! {
         ];
         tricky.extend((0u32..0x20).map(|c| format!("a{}b", char::from_u32(c).unwrap())));
         let mut out = String::new();
-        let mut o = xform3d::text::json::object(&mut out);
+        let mut o = xform3d::base::json::object(&mut out);
         for (i, s) in tricky.iter().enumerate() {
             o.field(&format!("k{i}\"\n"), s);
         }
@@ -270,7 +270,7 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
     // web/src reads (render.js, panel.js, main.js). Equality with serde's derived output (as
     // JSON values, the sign of zero included) was checked when the writer replaced it: 95
     // answers, two errors and a paste.
-    use xform3d::text::json::ToJson;
+    use xform3d::base::json::ToJson;
     let mut answers = 0;
     for p in support::homework() {
         for exact in [false, true] {
@@ -440,13 +440,13 @@ test_everywhere! {
         assert!(e.contains("exact: invalid type: the number 1, expected a boolean"), "{e}");
         let e = support::read::<xform3d::checker::CheckRequest>(json!({ "half": "transform", "request": { "operation": rz }, "answer": "1", "label": 5 })).unwrap_err();
         assert!(e.to_string().contains("label: invalid type: the number 5, expected a string"), "{e}");
-        let e = xform3d::text::json::argument::<f64>("t", &Json::Null).unwrap_err();
+        let e = xform3d::messages::errors::argument::<f64>("t", &Json::Null).unwrap_err();
         assert!(e.to_string().contains("missing argument `t`"), "{e}");
-        let e = xform3d::text::json::argument::<f64>("t", &Json::Text("1".into())).unwrap_err();
+        let e = xform3d::messages::errors::argument::<f64>("t", &Json::Text("1".into())).unwrap_err();
         assert_eq!(e.field, "t");
         assert!(e.to_string().contains("t: invalid type: a string, expected a number"), "{e}");
         // Whole numbers: no wrap, no truncation, NaN and ∞ named.
-        use xform3d::text::json::whole_number;
+        use xform3d::base::json::whole_number;
         assert_eq!(whole_number(257.0, 1, 3).unwrap_err(), "invalid value: 257, expected a whole number from 1 to 3");
         assert_eq!(whole_number(-1.0, 0, 4294967295).unwrap_err(), "invalid value: -1, expected a whole number from 0 to 4294967295");
         assert!(whole_number(f64::NAN, 0, 9).unwrap_err().contains("NaN"));

@@ -87,7 +87,7 @@ fn check_node(node: &Node) -> Result<(), String> {
 }
 
 /// A sentence's every slot has its argument and every argument a slot (recursively).
-fn check_sentence(s: &xform3d::steps::sentence::Sentence) -> Result<(), String> {
+fn check_sentence(s: &xform3d::messages::sentence::Sentence) -> Result<(), String> {
     let slots: std::collections::BTreeSet<usize> = (0..10)
         .filter(|k| s.id.contains(&format!("{{{k}}}")))
         .collect();
@@ -99,7 +99,7 @@ fn check_sentence(s: &xform3d::steps::sentence::Sentence) -> Result<(), String> 
         ));
     }
     for a in &s.args {
-        if let xform3d::steps::sentence::Part::Say(inner) = a {
+        if let xform3d::messages::sentence::Part::Say(inner) = a {
             check_sentence(inner)?;
         }
     }
@@ -350,7 +350,7 @@ fn the_renderers_agree_on_a_lecture_formula() {
 #[test]
 fn a_negative_number_is_one_mn_so_a_sign_flip_changes_only_text() {
     let show = |x: f64| {
-        let number = xform3d::text::format::Display {
+        let number = xform3d::base::format::Display {
             precision: 6,
             exact: false,
         }
@@ -370,7 +370,7 @@ fn a_negative_number_is_one_mn_so_a_sign_flip_changes_only_text() {
     assert_eq!(skeleton(&m), skeleton(&p));
     // Inside a matrix too, and in scientific notation; in the other renderers the tree is as
     // before (LaTeX's minus is `-`, and it reads back as the same tree).
-    let tiny = xform3d::text::format::Display {
+    let tiny = xform3d::base::format::Display {
         precision: 6,
         exact: false,
     }
@@ -405,7 +405,7 @@ fn a_negative_number_is_one_mn_so_a_sign_flip_changes_only_text() {
 #[test]
 fn a_tiny_angle_is_one_superscript_in_every_renderer() {
     // The scientific form is a node in a hole, so the degree sign is one script on all of it.
-    let number = xform3d::text::format::Display {
+    let number = xform3d::base::format::Display {
         precision: 6,
         exact: false,
     }

@@ -2,7 +2,7 @@
 mod support;
 
 use glam::{DMat4, DVec3};
-use xform3d::transformations::matrix::{from_rows, rows};
+use xform3d::base::matrix::{from_rows, rows};
 
 test_everywhere! {
     fn translation_column_is_the_last_column_on_paper() {

@@ -9,11 +9,11 @@ use glam::{DQuat, DVec3};
 use serde::Deserialize;
 use serde_json::json;
 use support::*;
+use xform3d::base::matrix::symmetric_eigen;
 use xform3d::rotations::conversions::{axis_angle_to_quat, quat_to_matrix};
 use xform3d::rotations::interpolation::{shortest, slerp};
 use xform3d::rotations::mean::mean;
 use xform3d::rotations::quaternion::canonical;
-use xform3d::transformations::matrix::symmetric_eigen;
 
 const VECTORS: &str = include_str!("../../tests/reference/mean.json");
 

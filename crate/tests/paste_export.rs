@@ -2,9 +2,9 @@
 mod support;
 
 use support::*;
+use xform3d::base::units::AngleUnit;
+use xform3d::export::{euler_snippets, grid, quaternion_snippets, Format, Numbers};
 use xform3d::rotations::euler::Sequence;
-use xform3d::text::export::{euler_snippets, grid, quaternion_snippets, Format, Numbers};
-use xform3d::text::expression::AngleUnit;
 use xform3d::text::paste::{parse, Detected};
 
 const M: [[f64; 3]; 2] = [[1.0, -2.5, 0.0], [3.0, 4.0, 0.125]];

@@ -4,7 +4,7 @@ mod support;
 use glam::{DMat4, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::transformations::matrix::rows;
+use xform3d::base::matrix::rows;
 use xform3d::transformations::pivot::{closed_form_z, product};
 
 /// The closed form and the product differ in how the last column is summed (three products,

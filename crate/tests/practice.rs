@@ -11,11 +11,12 @@ mod forms;
 
 use forms::{derive, example_operation};
 use serde_json::{json, Value};
-use xform3d::practice::{exercise, LEVELS, PANELS};
+use xform3d::base::exact::exact;
+use xform3d::base::units::AngleUnit;
+use xform3d::exercises::{exercise, PANELS};
+use xform3d::practice::LEVELS;
 use xform3d::schema::SCHEMA;
 use xform3d::steps::{Derivation, Value as Shown};
-use xform3d::text::exact::exact;
-use xform3d::text::input::AngleUnit;
 
 const SEEDS: u32 = 1000;
 

@@ -78,7 +78,7 @@ test_everywhere! {
                 }
             }
             // Independent: the corners of the view volume go to the corners of clip space.
-            let m = xform3d::transformations::matrix::from_rows(&got);
+            let m = xform3d::base::matrix::from_rows(&got);
             let z_near = if c.depth == "zero" { 0.0 } else { -1.0 };
             for (k, z) in [(c.near, z_near), (c.far, 1.0)] {
                 // A perspective's far corners are the near ones scaled by far / near.

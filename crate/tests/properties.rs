@@ -6,6 +6,8 @@ mod support;
 use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 use proptest::prelude::*;
 use support::{assert_rows_close, EPS};
+use xform3d::base::json::ToJson;
+use xform3d::base::matrix::rows;
 use xform3d::rotations::arbitrary_axis::SevenMatrices;
 use xform3d::rotations::conversions::{
     axis_angle_to_quat, quat_to_axis_angle, quat_to_rows_general, rotation_vector, rows_to_quat,
@@ -14,9 +16,7 @@ use xform3d::rotations::euler::Sequence;
 use xform3d::rotations::quaternion::{angle_between, canonical};
 use xform3d::rotations::rodrigues;
 use xform3d::rotations::rotation::{axis_matrix, axis_rows, Axis};
-use xform3d::text::json::ToJson;
 use xform3d::transformations::decompose::decompose;
-use xform3d::transformations::matrix::rows;
 use xform3d::transformations::pivot::{closed_form_z, product};
 
 fn unit_quat() -> impl Strategy<Value = DQuat> {
@@ -469,7 +469,7 @@ proptest! {
     #[test]
     fn euler_matrix_equals_euler_quaternion(k in 0usize..24, a in -3.14f64..3.14, b in -3.14f64..3.14, c in -3.14f64..3.14) {
         let seq = Sequence::all()[k];
-        let from_q = xform3d::transformations::matrix::from_rows3(&quat_to_rows_general(seq.to_quat([a, b, c])));
+        let from_q = xform3d::base::matrix::from_rows3(&quat_to_rows_general(seq.to_quat([a, b, c])));
         assert_rows_close(&rows(&seq.matrix([a, b, c])), &rows(&from_q), 16.0 * EPS, &seq.name());
         let glam = DQuat::from_euler(seq.glam(), a, b, c);
         support::assert_slice_close(&canonical(seq.to_quat([a, b, c])).to_array(), &canonical(glam).to_array(), 8.0 * EPS, "vs glam from_euler");
@@ -521,7 +521,7 @@ proptest! {
     #[test]
     fn numbers_read_back_exactly(x in proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO) {
         for text in [format!("{x}"), format!("{x:e}"), format!("{x:E}")] {
-            let back = xform3d::text::expression::evaluate(&text, xform3d::text::expression::AngleUnit::Rad).unwrap().value;
+            let back = xform3d::text::expression::evaluate(&text, xform3d::base::units::AngleUnit::Rad).unwrap().value;
             prop_assert_eq!(back.to_bits(), x.to_bits(), "{}", text);
         }
     }
@@ -529,7 +529,7 @@ proptest! {
     /// Any text evaluates or fails with a column inside it (never a panic).
     #[test]
     fn any_text_evaluates_or_fails_cleanly(s in "[-+*/^()0-9.eEπ√°,a-z ]{0,40}") {
-        if let Err(e) = xform3d::text::expression::evaluate(&s, xform3d::text::expression::AngleUnit::Rad) {
+        if let Err(e) = xform3d::text::expression::evaluate(&s, xform3d::base::units::AngleUnit::Rad) {
             prop_assert!(e.column >= 1 && e.column <= s.chars().count() + 1, "{:?} column {}", s, e.column);
         }
     }
@@ -540,7 +540,7 @@ proptest! {
     /// ones. Entries are a mix of exact values (fractions, radicals, sums) and arbitrary ones.
     #[test]
     fn every_copy_format_pastes_back(raw in proptest::collection::vec((-1000.0f64..1000.0, 0usize..8, -20i64..20, 1i64..30), 1..16), cols in 1usize..5, precision in 1u32..10) {
-        use xform3d::text::export::{grid, Format, Numbers};
+        use xform3d::export::{grid, Format, Numbers};
         let r2 = 2f64.sqrt();
         let r3 = 3f64.sqrt();
         let values: Vec<f64> = raw.iter().map(|&(x, kind, p, q)| {
@@ -561,7 +561,7 @@ proptest! {
         for f in Format::ALL {
             for numbers in [Numbers::Full, Numbers::Rounded, Numbers::Exact] {
                 let text = grid(&rows, f, numbers, precision);
-                let back = xform3d::text::paste::parse(&text, xform3d::text::expression::AngleUnit::Deg)
+                let back = xform3d::text::paste::parse(&text, xform3d::base::units::AngleUnit::Deg)
                     .map_err(|e| TestCaseError::fail(format!("{f:?} {numbers:?}: {text}\n{}", e.message)))?;
                 prop_assert_eq!(back.shape(), (rows.len(), cols), "{:?} {:?}: {}", f, numbers, text);
                 for (a, w) in back.flat().iter().zip(rows.iter().flatten()) {
@@ -588,7 +588,7 @@ proptest! {
     ) {
         for text in [&s, &any] {
             let mut out = String::new();
-            xform3d::text::json::write_string(&mut out, text);
+            xform3d::base::json::write_string(&mut out, text);
             let mut rules = String::from('"');
             for c in text.chars() {
                 match c {
@@ -618,8 +618,8 @@ proptest! {
         let roots = [1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0, 11.0, 13.0, 14.0];
         let constructed = p as f64 / q as f64 * f64::sqrt(roots[k]);
         for v in [x, constructed, constructed.sin(), (p as f64 * 7.5).to_radians().cos()] {
-            if let Some(e) = xform3d::text::exact::exact(v) {
-                let back = xform3d::text::expression::evaluate(&e.text, xform3d::text::expression::AngleUnit::Rad).unwrap().value;
+            if let Some(e) = xform3d::base::exact::exact(v) {
+                let back = xform3d::text::expression::evaluate(&e.text, xform3d::base::units::AngleUnit::Rad).unwrap().value;
                 prop_assert!((back - v).abs() <= 1e-12, "{} shown as {} = {}", v, e.text, back);
             }
         }

@@ -9,7 +9,7 @@ mod support;
 use serde::Deserialize;
 use serde_json::json;
 use support::*;
-use xform3d::rotations::random::{random_rotation, SplitMix64};
+use xform3d::base::random::{random_rotation, SplitMix64};
 
 const VECTORS: &str = include_str!("../../tests/reference/random.json");
 

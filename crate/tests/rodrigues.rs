@@ -4,8 +4,8 @@ mod support;
 use glam::{DMat4, DVec3};
 use serde_json::json;
 use support::*;
+use xform3d::base::matrix::rows;
 use xform3d::rotations::rodrigues::{matrix, skew, sym};
-use xform3d::transformations::matrix::rows;
 
 test_everywhere! {
     fn rodrigues_matches_glam_and_the_lecture_special_cases() {

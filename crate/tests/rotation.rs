@@ -8,8 +8,8 @@ use support::{
     assert_field_error, assert_rows_close, assert_slice_close, compute, result_shown,
     result_vector, EPS,
 };
+use xform3d::base::matrix::rows;
 use xform3d::rotations::rotation::{axis_rows, Axis};
-use xform3d::transformations::matrix::rows;
 
 /// Each entry of a rotation matrix is ±sin θ, ±cos θ, 0 or 1, or (quaternion route) a sum of
 /// three products of half-angle sines and cosines, each correctly rounded: the routes can differ
@@ -54,7 +54,7 @@ test_everywhere! {
     fn inverse_is_the_transpose_and_the_negative_angle() {
         for axis in [Axis::X, Axis::Y, Axis::Z] {
             let theta = 0.7;
-            let m = xform3d::transformations::matrix::from_rows(&axis_rows(axis, theta));
+            let m = xform3d::base::matrix::from_rows(&axis_rows(axis, theta));
             assert_rows_close(&rows(&m.transpose()), &axis_rows(axis, -theta), 0.0, "Rᵀ = R(−θ)");
             assert_rows_close(&rows(&(m * m.transpose())), &rows(&DMat4::IDENTITY), 2.0 * EPS, "R·Rᵀ = I");
         }

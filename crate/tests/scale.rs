@@ -4,7 +4,7 @@ mod support;
 use glam::DVec3;
 use serde_json::json;
 use support::*;
-use xform3d::transformations::matrix::rows;
+use xform3d::base::matrix::rows;
 use xform3d::transformations::scale::about_point;
 
 test_everywhere! {

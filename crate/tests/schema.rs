@@ -196,8 +196,8 @@ fn offered(f: &Field) -> Vec<&'static str> {
 
 #[test]
 fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
+    use xform3d::export::Format;
     use xform3d::operation::Options;
-    use xform3d::text::export::Format;
     let c = &SCHEMA.conventions;
     for f in c.options {
         match f.kind {

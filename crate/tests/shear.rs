@@ -40,7 +40,7 @@ test_everywhere! {
     fn ninety_degrees_is_exactly_the_identity() {
         for v in ["90", "-90", "270"] {
             let d = compute(shear("zy", "angle", v)).unwrap();
-            assert_eq!(result_rows(&d, "H_{zy}"), xform3d::transformations::matrix::rows(&glam::DMat4::IDENTITY), "{v}°");
+            assert_eq!(result_rows(&d, "H_{zy}"), xform3d::base::matrix::rows(&glam::DMat4::IDENTITY), "{v}°");
         }
     }
 }
@@ -74,13 +74,13 @@ test_everywhere! {
 test_everywhere! {
     fn the_inverse_shears_back() {
         let d = compute(shear("xz", "angle", "30")).unwrap();
-        let h = xform3d::transformations::matrix::from_rows(&result_rows(&d, "H_{xz}"));
+        let h = xform3d::base::matrix::from_rows(&result_rows(&d, "H_{xz}"));
         let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "The inverse", "H_{xz}^{-1}") else { panic!() };
         let mut r = [[0.0; 4]; 4];
         for i in 0..4 {
             r[i].copy_from_slice(&rows[i]);
         }
-        let product = xform3d::transformations::matrix::rows(&(h * xform3d::transformations::matrix::from_rows(&r)));
-        assert_rows_close(&product, &xform3d::transformations::matrix::rows(&glam::DMat4::IDENTITY), 0.0, "H·H⁻¹");
+        let product = xform3d::base::matrix::rows(&(h * xform3d::base::matrix::from_rows(&r)));
+        assert_rows_close(&product, &xform3d::base::matrix::rows(&glam::DMat4::IDENTITY), 0.0, "H·H⁻¹");
     }
 }

@@ -4,7 +4,7 @@ mod support;
 use glam::{DMat4, DVec3};
 use serde_json::json;
 use support::*;
-use xform3d::transformations::matrix::rows;
+use xform3d::base::matrix::rows;
 
 test_everywhere! {
     fn translation_matches_the_lecture_and_glam() {

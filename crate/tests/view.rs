@@ -7,7 +7,7 @@ use glam::{DMat3, DVec3};
 use serde::Deserialize;
 use serde_json::json;
 use support::*;
-use xform3d::transformations::matrix::rows;
+use xform3d::base::matrix::rows;
 use xform3d::transformations::view::look_at;
 
 const VECTORS: &str = include_str!("../../tests/reference/lookat.json");

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Reference vectors for seeded random rotations: SplitMix64 written out here in Python (the same
-integer arithmetic as crate/src/rotations/random.rs), its three numbers u₁, u₂, u₃ in [0, 1) as
+integer arithmetic as crate/src/base/random.rs), its three numbers u₁, u₂, u₃ in [0, 1) as
 exact fractions, and Shoemake's quaternion (√(1−u₁) sin 2πu₂, √(1−u₁) cos 2πu₂, √u₁ sin 2πu₃,
 √u₁ cos 2πu₃) in mpmath at 50 digits, rounded to the nearest double. Seeds: 0, 1, 2026, 2⁵³ and
 500 seeds drawn at random below 2⁵³.

@@ -1,7 +1,7 @@
 // The page's two languages, English and Korean. Every text the page shows is a message whose id
 // is its English template (as in gettext): the page's own texts through `t('…')`, the schema's
 // labels through `t(label)`, and the core's sentences and errors ({ id, args, more }, see
-// crate/src/steps/sentence.rs) through `say`. Korean comes from web/src/i18n/ko.json, fetched
+// crate/src/messages/sentence.rs) through `say`. Korean comes from web/src/i18n/ko.json, fetched
 // only when Korean is chosen, keyed by each id's messageKey (web/src/i18n/key.js); English is the
 // ids themselves. crate/tests/catalogue.rs fails when a message has no Korean entry or an entry
 // is used by nothing.

@@ -5,7 +5,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        use xform3d::text::expression::AngleUnit;
+        use xform3d::base::units::AngleUnit;
         for unit in [AngleUnit::Deg, AngleUnit::Rad] {
             match xform3d::text::expression::evaluate(text, unit) {
                 Ok(e) => assert!(e.value.is_finite()),

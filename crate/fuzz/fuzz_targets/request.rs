@@ -5,19 +5,19 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    // The core's own JSON reader (text::json) on any text, then each request shape.
+    // The core's own JSON reader (base::json) on any text, then each request shape.
     let text = std::str::from_utf8(data).unwrap_or("");
-    let _ = xform3d::text::json::Json::parse(text);
-    if let Ok(req) = xform3d::text::json::read::<xform3d::operation::Request>(text) {
+    let _ = xform3d::base::json::Json::parse(text);
+    if let Ok(req) = xform3d::messages::errors::read::<xform3d::operation::Request>(text) {
         let _ = xform3d::operation::compute(&req);
     }
-    if let Ok(req) = xform3d::text::json::read::<xform3d::operation::RotationRequest>(text) {
+    if let Ok(req) = xform3d::messages::errors::read::<xform3d::operation::RotationRequest>(text) {
         let _ = xform3d::operation::compute_rotation(&req);
     }
-    if let Ok(req) = xform3d::text::json::read::<xform3d::checker::CheckRequest>(text) {
+    if let Ok(req) = xform3d::messages::errors::read::<xform3d::checker::CheckRequest>(text) {
         let _ = xform3d::checker::check(&req);
     }
-    if let Ok(req) = xform3d::text::json::read::<xform3d::operation::InterpolationRequest>(text) {
+    if let Ok(req) = xform3d::messages::errors::read::<xform3d::operation::InterpolationRequest>(text) {
         if let Ok(r) = xform3d::operation::compute_interpolation(&req) {
             for c in &r.curves {
                 for q in &c.quats {
@@ -37,9 +37,9 @@ fuzz_target!(|data: &[u8]| {
         let panel = PANELS[data[0] as usize % PANELS.len()];
         let seed = u32::from_le_bytes(data[2..6].try_into().unwrap());
         let unit = if data[1] & 8 == 0 {
-            xform3d::text::input::AngleUnit::Deg
+            xform3d::base::units::AngleUnit::Deg
         } else {
-            xform3d::text::input::AngleUnit::Rad
+            xform3d::base::units::AngleUnit::Rad
         };
         if let Ok(e) = exercise(panel, data[1] % 5, seed, unit, data[1] & 16 != 0) {
             assert!(clean(&e.answer), "{panel} {seed}: {:?}", e.answer);

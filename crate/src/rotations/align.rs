@@ -10,14 +10,14 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
+use crate::base::matrix::{symmetric_eigen, Rows3, Rows4};
 use crate::context::Settings;
+use crate::messages::errors::FieldError;
+use crate::messages::sentence::Sentence;
 use crate::rotations::conversions::{quat_to_rows_general, vector_onto_vector};
 use crate::rotations::quaternion::{self, canonical};
 use crate::steps::math::Node;
-use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
-use crate::text::input::FieldError;
-use crate::transformations::matrix::{symmetric_eigen, Rows3, Rows4};
 
 /// Below this λ₁ − λ₂ (relative to λ₁) the largest eigenvalue is taken as repeated: the pairs
 /// leave a turn undetermined (all vectors along one line).
@@ -33,8 +33,8 @@ pub struct AlignRequest {
     pub weights: String,
 }
 
-impl crate::text::json::FromJson for AlignRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for AlignRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(AlignRequest {
             a: o.get("a")?,
@@ -330,7 +330,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
 /// â, b̂ and |a|, |b| of a pair, the lengths found without underflow or overflow (1e-170 vectors
 /// have directions); None where either vector is zero or not finite.
 fn directions(a: DVec3, b: DVec3) -> Option<(DVec3, DVec3, f64, f64)> {
-    let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
+    let length = |v: DVec3| crate::base::matrix::length(&v.to_array());
     let (la, lb) = (length(a), length(b));
     (la > 0.0 && lb > 0.0 && la.is_finite() && lb.is_finite()).then(|| (a / la, b / lb, la, lb))
 }

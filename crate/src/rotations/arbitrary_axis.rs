@@ -8,14 +8,15 @@
 
 use glam::{DMat4, DVec3};
 
+use crate::base::matrix::max_abs_difference;
+use crate::base::matrix::{from_rows, rows, Rows4};
 use crate::context::{Built, Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::rotations::rodrigues;
 use crate::rotations::rotation::{axis_rows, axis_rows_cs, Axis};
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
-use crate::transformations::matrix::max_abs_difference;
-use crate::transformations::matrix::{from_rows, rows, Rows4};
+use crate::text::input;
 use crate::transformations::translation::translation_rows;
 
 #[derive(Clone, Debug)]
@@ -25,8 +26,8 @@ pub struct ArbitraryAxisRequest {
     pub angle: String,
 }
 
-impl crate::text::json::FromJson for ArbitraryAxisRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for ArbitraryAxisRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(ArbitraryAxisRequest {
             p1: o.get("p1")?,
@@ -217,10 +218,10 @@ impl Transformation for ArbitraryAxis {
         if sm.d > 0.0 {
             b.step(
             "Rx(θx): turn v about x into the xz-plane",
-            if sm.d <= crate::text::format::INTEGER_TOLERANCE {
-                crate::say!("d = {0} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made.", crate::text::format::number_nonzero(sm.d, b.precision()))
+            if sm.d <= crate::base::format::INTEGER_TOLERANCE {
+                crate::say!("d = {0} is tiny but not 0: the axis is not exactly the x axis, so the x-turn is made.", crate::base::format::number_nonzero(sm.d, b.precision()))
             } else {
-                crate::steps::sentence::Sentence::none()
+                crate::messages::sentence::Sentence::none()
             }
             .and(crate::say!("cos θx = αz/d and sin θx = αy/d, so θx = {0}°; afterwards v has no y component.", b.display().text(theta_x.to_degrees()))),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
@@ -309,7 +310,7 @@ impl Transformation for ArbitraryAxis {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{
         about, translation, tuple, whole_direction, Angle, Practice, State, FIRST,

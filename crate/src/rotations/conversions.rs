@@ -16,12 +16,14 @@ use glam::{DMat3, DMat4, DQuat, DVec3};
 
 use crate::context::Settings;
 use crate::rotations::euler::{Extraction, Gimbal, Sequence};
+// The general form is the quaternion algebra's (its rotation of v is checked against it).
+use crate::base::matrix::{rows3, Rows3};
+use crate::messages::errors::FieldError;
+use crate::messages::sentence::Sentence;
 use crate::rotations::quaternion::{self, canonical, norm};
+pub use crate::rotations::quaternion::{quat_to_matrix, quat_to_rows_general};
 use crate::steps::math::Node;
-use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
-use crate::transformations::matrix::{rows3, Rows3};
 
 /// Entries of RᵀR − I up to this size count as exactly orthogonal.
 pub const ORTHOGONAL_TOL: f64 = 1e-12;
@@ -56,28 +58,6 @@ pub fn rotation_vector(q: DQuat) -> DVec3 {
     }
 }
 
-/// The lecture's general quaternion → matrix form (correct for unit q; |q|²·R otherwise).
-pub fn quat_to_rows_general(q: DQuat) -> Rows3 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    [
-        [
-            x * x - y * y - z * z + w * w,
-            2.0 * x * y - 2.0 * w * z,
-            2.0 * x * z + 2.0 * w * y,
-        ],
-        [
-            2.0 * x * y + 2.0 * w * z,
-            -x * x + y * y - z * z + w * w,
-            2.0 * y * z - 2.0 * w * x,
-        ],
-        [
-            2.0 * x * z - 2.0 * w * y,
-            2.0 * y * z + 2.0 * w * x,
-            -x * x - y * y + z * z + w * w,
-        ],
-    ]
-}
-
 /// The lecture's reduced form, which assumes x² + y² + z² + w² = 1.
 pub fn quat_to_rows_reduced(q: DQuat) -> Rows3 {
     let (x, y, z, w) = (q.x, q.y, q.z, q.w);
@@ -98,13 +78,6 @@ pub fn quat_to_rows_reduced(q: DQuat) -> Rows3 {
             1.0 - 2.0 * x * x - 2.0 * y * y,
         ],
     ]
-}
-
-/// The rotation matrix of a unit quaternion. The general form is used: on unit quaternions it
-/// is the more accurate of the two (its diagonal is a sum of four squares rather than 1 minus
-/// two of them), which keeps quaternion → matrix → quaternion within 1 ε per component.
-pub fn quat_to_matrix(q: DQuat) -> DMat4 {
-    crate::transformations::matrix::from_rows3(&quat_to_rows_general(q))
 }
 
 /// Matrix → unit quaternion (Shepperd's method): the component of largest magnitude comes from
@@ -220,7 +193,7 @@ pub enum Accepted {
 pub fn check_rotation(
     m: &DMat3,
     field: &str,
-    d: crate::text::format::Display,
+    d: crate::base::format::Display,
 ) -> Result<(DMat3, Accepted), FieldError> {
     let big = m
         .to_cols_array()
@@ -234,7 +207,7 @@ pub fn check_rotation(
     let det = unit.determinant();
     // Flat or not is judged against the scale of each row (matrix::is_singular): diag(1, 1,
     // −1e-20) flattens space, whatever the sign of its tiny determinant.
-    let flat = crate::transformations::matrix::is_singular(&glam::DMat4::from_mat3(unit));
+    let flat = crate::base::matrix::is_singular(&glam::DMat4::from_mat3(unit));
     if flat || det <= 0.0 {
         let what = Sentence::from(if flat {
             "flattens space"
@@ -298,8 +271,8 @@ pub fn check_rotation(
     let message = if gap.is_finite() {
         crate::say!(
             "This matrix is not orthogonal (RᵀR differs from I by up to {0}, more than {1}), so it is no rotation.",
-            crate::text::format::number_nonzero(gap, 2),
-            crate::text::format::number_nonzero(ROUNDED_TOL, 2)
+            crate::base::format::number_nonzero(gap, 2),
+            crate::base::format::number_nonzero(ROUNDED_TOL, 2)
         )
     } else {
         Sentence::from("This matrix is not orthogonal, so it is no rotation.")
@@ -357,8 +330,8 @@ pub struct ConvertRequest {
     pub seed: Option<String>,
 }
 
-impl crate::text::json::FromJson for ConvertRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for ConvertRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(ConvertRequest {
             from: o.get("from")?,
@@ -433,7 +406,11 @@ fn need<'a, T>(v: &'a Option<T>, field: &str, what: &'static str) -> Result<&'a 
 
 /// A pasted quaternion: four numbers in any format of [`crate::text::paste`], in the order of the
 /// conventions bar (x, y, z, w, or w, x, y, z when `wxyz`: scipy's `scalar_first=True`).
-fn pasted_quaternion(text: &str, unit: input::AngleUnit, wxyz: bool) -> Result<DQuat, FieldError> {
+fn pasted_quaternion(
+    text: &str,
+    unit: crate::base::units::AngleUnit,
+    wxyz: bool,
+) -> Result<DQuat, FieldError> {
     let p =
         crate::text::paste::parse(text, unit).map_err(|e| FieldError::new("q_paste", e.message))?;
     let f = p.flat();
@@ -511,7 +488,7 @@ fn input_quaternion(
         }
         #[cfg(feature = "convert-inputs")]
         From::AxisAngle => {
-            let axis = input::direction(
+            let axis = crate::text::input::direction(
                 "axis",
                 "The axis a",
                 need(&req.axis, "axis.x", "an axis")?,
@@ -535,9 +512,9 @@ fn input_quaternion(
         }
         #[cfg(feature = "convert-inputs")]
         From::RotationVector => {
-            let r = input::vec3(
+            let r = crate::text::input::vec3(
                 "rotvec",
-                input::symbols(["r x", "r y", "r z"]),
+                crate::text::input::symbols(["r x", "r y", "r z"]),
                 need(&req.rotvec, "rotvec.x", "a rotation vector")?,
                 s.unit,
             )?;
@@ -569,7 +546,11 @@ fn input_quaternion(
                         [r4[2][0], r4[2][1], r4[2][2]],
                     ]
                 }
-                _ => input::grid("rows", need(&req.rows, "rows.0.0", "a 3×3 matrix")?, s.unit)?,
+                _ => crate::text::input::grid(
+                    "rows",
+                    need(&req.rows, "rows.0.0", "a 3×3 matrix")?,
+                    s.unit,
+                )?,
             };
             let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
             let m3 = DMat3::from_mat4(m);
@@ -586,7 +567,7 @@ fn input_quaternion(
                 Accepted::Rounded { gap } => {
                     let text = crate::say!(
                         "The matrix is orthogonal only to {0} (its entries look rounded), so the nearest rotation was used instead.",
-                        crate::text::format::number_nonzero(gap, 1)
+                        crate::base::format::number_nonzero(gap, 1)
                     );
                     b.warning(text.clone());
                     b.step(
@@ -615,13 +596,13 @@ fn input_quaternion(
         }
         #[cfg(feature = "convert-inputs")]
         From::Vectors => {
-            let u = input::direction(
+            let u = crate::text::input::direction(
                 "u",
                 "The vector u",
                 need(&req.u, "u.x", "a vector u")?,
                 s.unit,
             )?;
-            let v = input::direction(
+            let v = crate::text::input::direction(
                 "v",
                 "The vector v",
                 need(&req.v, "v.x", "a vector v")?,
@@ -645,7 +626,7 @@ fn input_quaternion(
             let w = u.cross(v);
             let c = u.dot(v);
             let explanation = if w.length() > PARALLEL_TOL {
-                crate::steps::sentence::Sentence::from("The axis is perpendicular to both vectors, û × v̂ normalised (with its rounding along û removed, so that û turns exactly in the plane of û and v̂); the angle is atan2(|û × v̂|, û·v̂), which stays accurate when the vectors are nearly parallel or nearly opposite (where acos(û·v̂) loses half the digits).")
+                crate::messages::sentence::Sentence::from("The axis is perpendicular to both vectors, û × v̂ normalised (with its rounding along û removed, so that û turns exactly in the plane of û and v̂); the angle is atan2(|û × v̂|, û·v̂), which stays accurate when the vectors are nearly parallel or nearly opposite (where acos(û·v̂) loses half the digits).")
             } else if c > 0.0 {
                 "û and v̂ point the same way: no turn is needed, and the rotation is the identity (about any axis).".into()
             } else {
@@ -688,14 +669,14 @@ fn input_quaternion(
         #[cfg(feature = "convert-inputs")]
         From::Random => {
             let text = need(&req.seed, "seed", "a seed")?;
-            let x = input::number("seed", "The seed", text, s.unit)?;
+            let x = crate::text::input::number("seed", "The seed", text, s.unit)?;
             if !(x >= 0.0 && x <= 9_007_199_254_740_992.0 && x.fract() == 0.0) {
                 return Err(FieldError::new(
                     "seed",
                     "The seed must be a whole number from 0 to 2⁵³ = 9007199254740992",
                 ));
             }
-            let (u, q) = crate::rotations::random::random_rotation(x as u64);
+            let (u, q) = crate::base::random::random_rotation(x as u64);
             b.step(
                 "Three uniform numbers from the seed",
                 "SplitMix64, started at the seed, gives u₁, u₂, u₃, each uniform in [0, 1) (its top 53 bits). It is integer arithmetic only, so the same seed gives the same rotation on every machine: a teacher can hand out a seed instead of a rotation.",
@@ -731,7 +712,7 @@ fn input_quaternion(
             let q = seq.to_quat(rad);
             b.step(
                 "Euler angles → quaternion",
-                crate::say!("Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({0}, {1}).", seq.name(), crate::steps::sentence::Sentence::from(if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" })),
+                crate::say!("Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({0}, {1}).", seq.name(), crate::messages::sentence::Sentence::from(if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" })),
                 crate::formula!("q = #", seq.quat_product()),
                 crate::formula!("\\theta = (#),\\quad q = #", Node::join(typed.iter().map(|&t| s.typed_angle(t)), ",\\ "), b.quat_vec(q)),
                 vec![b.quat("q", q)],
@@ -862,7 +843,7 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         .collect::<Vec<_>>()
         .join("·");
     let twin = if seq.intrinsic {
-        crate::steps::sentence::Sentence::none()
+        crate::messages::sentence::Sentence::none()
     } else {
         crate::say!("{0} is the intrinsic {1} with the angles in reverse order, so its angles are read off the same way.", seq.name(), intr.name())
     };
@@ -915,10 +896,10 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
                 .zip(&ex.angles)
                 .map(|(a, c)| (a - c).abs())
                 .fold(0.0, f64::max);
-            crate::say!("It agrees with the matrix route above to {0} rad.", crate::text::format::number_nonzero(gap, 2))
+            crate::say!("It agrees with the matrix route above to {0} rad.", crate::base::format::number_nonzero(gap, 2))
         }
         Some(_) => "At gimbal lock the matrix route cannot separate θ₁ from θ₃ (both atan2 arguments vanish); this method decides as below.".into(),
-        None => crate::steps::sentence::Sentence::none(),
+        None => crate::messages::sentence::Sentence::none(),
     };
     b.step(
         crate::say!("Quaternion → Euler angles ({0})", seq.name()),
@@ -934,7 +915,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
             (Gimbal::Zero, false) => ("−90°", "the first and third axes line up"),
             (Gimbal::Pi, false) => ("+90°", "the first and third axes line up"),
         };
-        let middle = crate::steps::sentence::Sentence::from(middle);
+        let middle = crate::messages::sentence::Sentence::from(middle);
         let text = if ex.snapped {
             crate::say!(
                 "Gimbal lock: θ₂ is {0}, so {1} and only the sum or difference of θ₁ and θ₃ is determined. θ₃ was set to 0 and θ₁ carries the whole turn; any pair with the same sum (or difference) is the same rotation.",
@@ -970,7 +951,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{hamilton, tuple, whole_direction, Angle, Practice, State};
     let statement;

@@ -13,12 +13,12 @@
 
 use glam::{DMat4, DQuat, DVec3, EulerRot};
 
+use crate::base::matrix::rows;
 use crate::context::{Built, Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::rotations::rotation::{axis_matrix, axis_symbolic, Axis};
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::FieldError;
-use crate::transformations::matrix::rows;
 
 /// One of the 24 Euler conventions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,7 +76,7 @@ impl Sequence {
                 crate::say!(
                     "The Euler sequence “{0}” {1}",
                     t.chars().take(12).collect::<String>(),
-                    crate::steps::sentence::Sentence::from(why)
+                    crate::messages::sentence::Sentence::from(why)
                 ),
             )
         };
@@ -130,9 +130,9 @@ impl Sequence {
 
     /// The sequence in words, with its twin: “intrinsic Z, then the new Y, then the newest X
     /// (= extrinsic x, y, z: the same rotation with the angles in reverse order)”.
-    pub fn describe(self) -> crate::steps::sentence::Sentence {
+    pub fn describe(self) -> crate::messages::sentence::Sentence {
+        use crate::messages::sentence::Sentence;
         use crate::say;
-        use crate::steps::sentence::Sentence;
         let l = |k: usize| self.axes[k].letter();
         let u = |k: usize| self.axes[k].letter().to_ascii_uppercase();
         let (this, twin) = if self.intrinsic {
@@ -544,8 +544,8 @@ pub struct EulerRequest {
     pub angles: [String; 3],
 }
 
-impl crate::text::json::FromJson for EulerRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for EulerRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(EulerRequest {
             sequence: o.opt("sequence")?.unwrap_or_else(lecture_sequence),
@@ -613,7 +613,7 @@ impl Transformation for EulerRotation {
         let (s, built) = (&self.s, self.built.clone());
         let (seq, rad, typed) = self.read;
         let eq = seq.equivalent();
-        let kind = crate::steps::sentence::Sentence::from(if seq.intrinsic {
+        let kind = crate::messages::sentence::Sentence::from(if seq.intrinsic {
             "intrinsic (about the moving axes)"
         } else {
             "extrinsic (about the fixed axes)"
@@ -628,8 +628,8 @@ impl Transformation for EulerRotation {
             None => "three.js has no proper-Euler orders".into(),
         };
         b.step(
-        crate::say!("The convention: {0} {1}", seq.name(), crate::steps::sentence::Sentence::from(if seq.intrinsic { "intrinsic" } else { "extrinsic" })),
-        crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::steps::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
+        crate::say!("The convention: {0} {1}", seq.name(), crate::messages::sentence::Sentence::from(if seq.intrinsic { "intrinsic" } else { "extrinsic" })),
+        crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::messages::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
         crate::formula!("R = #", Node::label(&symbolic_product)),
         crate::formula!("\\theta_1 = #,\\ \\theta_2 = #,\\ \\theta_3 = #", s.typed_angle(typed[0]), s.typed_angle(typed[1]), s.typed_angle(typed[2])),
         vec![b.vector("\\theta\\ (\\text{rad})", &rad).keyed("angles")],
@@ -693,7 +693,7 @@ impl Transformation for EulerRotation {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: crate::text::input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{elementary, Angle, Practice, State, FORTY_FIVES, THIRTIES};
     let name: &str = match level {

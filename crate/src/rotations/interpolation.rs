@@ -14,15 +14,16 @@
 
 use glam::{DQuat, DVec4};
 
-use crate::text::json::{self, ToJson};
+use crate::base::json::{self, ToJson};
 
 use crate::context::Settings;
+use crate::messages::errors::FieldError;
 use crate::rotations::conversions::axis_angle_to_quat;
 use crate::rotations::euler::Sequence;
 use crate::rotations::quaternion::{self, angle_between, conjugate, exp, hamilton, log, norm};
 use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
-use crate::text::input::{self, FieldError};
+use crate::text::input;
 
 /// The most keyframes one request may have.
 pub const MAX_KEYS: usize = 64;
@@ -798,8 +799,8 @@ pub enum Keyframe {
 }
 
 /// `{ kind: "quaternion", q }`, `{ kind: "axis_angle", axis, angle }` or `{ kind: "euler", angles }`.
-impl crate::text::json::FromJson for Keyframe {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for Keyframe {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         let kind: String = o.get("kind")?;
         match kind.as_str() {
@@ -811,7 +812,7 @@ impl crate::text::json::FromJson for Keyframe {
             "euler" => Ok(Keyframe::Euler {
                 angles: o.get("angles")?,
             }),
-            other => Err(crate::text::json::unknown_variant(
+            other => Err(crate::base::json::unknown_variant(
                 other,
                 &["quaternion", "axis_angle", "euler"],
             )),
@@ -834,8 +835,8 @@ pub struct InterpolateRequest {
     pub times: Option<String>,
 }
 
-impl crate::text::json::FromJson for InterpolateRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for InterpolateRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(InterpolateRequest {
             keys: o.get("keys")?,
@@ -1101,7 +1102,7 @@ pub fn interpolate(
     match (cur.weights(local), cur.circle) {
         (Some((wa, wb)), _) => b.step(
             "SLERP",
-            crate::say!("Along the great arc of the 4D sphere at constant angular speed ({0}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){1}.", seg, crate::steps::sentence::Sentence::from(if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" })),
+            crate::say!("Along the great arc of the 4D sphere at constant angular speed ({0}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){1}.", seg, crate::messages::sentence::Sentence::from(if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" })),
             "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
             crate::formula!("\\Omega = #^\\circ,\\ \\sin\\Omega = #,\\ w_1 = #,\\ w_2 = #,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.num(om.sin()), b.num(wa), b.num(wb), b.quat_vec(sl)),
             vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
@@ -1192,7 +1193,7 @@ pub fn interpolate(
 
 /// "x", "y", "z" for a coordinate axis, else the direction's components as the derivation
 /// shows numbers.
-fn axis_name(u: glam::DVec3, d: crate::text::format::Display) -> String {
+fn axis_name(u: glam::DVec3, d: crate::base::format::Display) -> String {
     for (name, a) in [
         ("x", glam::DVec3::X),
         ("y", glam::DVec3::Y),
@@ -1323,7 +1324,7 @@ impl Samples {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{
         quaternion_exact, tuple, turn, typed_exact, whole_direction, Angle, Practice, State,
@@ -1432,8 +1433,8 @@ pub fn practice(
             let answer = mid
                 .iter()
                 .map(|&d| match unit {
-                    input::AngleUnit::Deg => vec![d as f64],
-                    input::AngleUnit::Rad => vec![(d as f64).to_radians()],
+                    crate::base::units::AngleUnit::Deg => vec![d as f64],
+                    crate::base::units::AngleUnit::Rad => vec![(d as f64).to_radians()],
                 })
                 .collect();
             Practice::rows(state(keys(key([0, 0, 0]), key(end))), crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text), answer)

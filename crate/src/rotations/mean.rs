@@ -7,14 +7,14 @@
 
 use glam::DQuat;
 
+use crate::base::matrix::{symmetric_eigen, Rows4};
 use crate::context::Settings;
+use crate::messages::errors::FieldError;
+use crate::messages::sentence::Sentence;
 use crate::rotations::conversions::{quat_to_matrix, quat_to_rows_general};
 use crate::rotations::quaternion::{self, canonical, conjugate, hamilton, norm};
 use crate::steps::math::Node;
-use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
-use crate::text::input::FieldError;
-use crate::transformations::matrix::{symmetric_eigen, Rows4};
 
 /// Below this gap λ₁ − λ₂ (relative to Σwᵢ) the largest eigenvalue is taken as repeated: the
 /// rotations are spread so evenly that no single mean exists.
@@ -29,8 +29,8 @@ pub struct MeanRequest {
     pub weights: String,
 }
 
-impl crate::text::json::FromJson for MeanRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for MeanRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(MeanRequest {
             quats: o.get("quats")?,

@@ -9,6 +9,5 @@ pub mod interpolation;
 #[cfg(feature = "extra")]
 pub mod mean;
 pub mod quaternion;
-pub mod random;
 pub mod rodrigues;
 pub mod rotation;

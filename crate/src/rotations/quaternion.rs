@@ -11,12 +11,42 @@
 use glam::{DQuat, DVec3};
 
 use crate::context::Settings;
+use crate::messages::errors::FieldError;
+use crate::messages::sentence::Sentence;
 use crate::steps::math::Node;
-use crate::steps::sentence::Sentence;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
+use crate::text::input;
 
 /// Hamilton's product p·q, written out from its components.
+/// The lecture's general quaternion → matrix form (correct for unit q; |q|²·R otherwise).
+pub fn quat_to_rows_general(q: DQuat) -> crate::base::matrix::Rows3 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    [
+        [
+            x * x - y * y - z * z + w * w,
+            2.0 * x * y - 2.0 * w * z,
+            2.0 * x * z + 2.0 * w * y,
+        ],
+        [
+            2.0 * x * y + 2.0 * w * z,
+            -x * x + y * y - z * z + w * w,
+            2.0 * y * z - 2.0 * w * x,
+        ],
+        [
+            2.0 * x * z - 2.0 * w * y,
+            2.0 * y * z + 2.0 * w * x,
+            -x * x - y * y + z * z + w * w,
+        ],
+    ]
+}
+
+/// The rotation matrix of a unit quaternion. The general form is used: on unit quaternions it
+/// is the more accurate of the two (its diagonal is a sum of four squares rather than 1 minus
+/// two of them), which keeps quaternion → matrix → quaternion within 1 ε per component.
+pub fn quat_to_matrix(q: DQuat) -> glam::DMat4 {
+    crate::base::matrix::from_rows3(&quat_to_rows_general(q))
+}
+
 pub fn hamilton(p: DQuat, q: DQuat) -> DQuat {
     DQuat::from_xyzw(
         p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
@@ -167,7 +197,7 @@ pub fn read(
     prefix: &str,
     name: impl Into<Sentence>,
     texts: &[String; 4],
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> Result<DQuat, FieldError> {
     let name: Sentence = name.into();
     let mut c = [0.0; 4];
@@ -188,7 +218,7 @@ pub fn read_nonzero(
     name: impl Into<Sentence>,
     texts: &[String; 4],
     why: &'static str,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> Result<DQuat, FieldError> {
     let name: Sentence = name.into();
     let q = read(prefix, name.clone(), texts, unit)?;
@@ -276,8 +306,8 @@ pub struct AlgebraRequest {
     pub v: Option<[String; 3]>,
 }
 
-impl crate::text::json::FromJson for AlgebraRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for AlgebraRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(AlgebraRequest {
             kind: o.get("kind")?,
@@ -589,7 +619,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             )?;
             let u = normalise_step(b, "q", q);
             let r = rotate(u, v);
-            let m = crate::rotations::conversions::quat_to_matrix(u);
+            let m = quat_to_matrix(u);
             let via_matrix = m.transform_vector3(v);
             b.step(
                 "Rotate v: q·v·q*",

@@ -4,11 +4,12 @@
 
 use glam::{DMat4, DVec3};
 
+use crate::base::matrix::{from_rows3, rows3, Rows3};
 use crate::context::{Built, Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, Direction, FieldError};
-use crate::transformations::matrix::{from_rows3, rows3, Rows3};
+use crate::text::input::{self, Direction};
 
 /// Sym(a) = a·aᵀ, the outer product: Sym(a)·x = a(a·x).
 pub fn sym(a: DVec3) -> Rows3 {
@@ -59,8 +60,8 @@ pub struct RodriguesRequest {
     pub angle: String,
 }
 
-impl crate::text::json::FromJson for RodriguesRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for RodriguesRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(RodriguesRequest {
             axis: o.get("axis")?,
@@ -205,7 +206,7 @@ fn vector_forms(r: &Read, m: &DMat4, points: &[glam::DVec4], b: &mut Builder) {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{about, tuple, whole_direction, Angle, Practice, State, FIRST, THIRTIES};
     let (axis, length, theta) = match level {

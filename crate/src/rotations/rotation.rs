@@ -6,11 +6,11 @@
 
 use glam::DMat4;
 
+use crate::base::matrix::{self, rows, Rows4};
 use crate::context::{Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::FieldError;
-use crate::transformations::matrix::{self, rows, Rows4};
 
 /// A coordinate axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -114,8 +114,8 @@ pub struct RotateRequest {
     pub angle: String,
 }
 
-impl crate::text::json::FromJson for RotateRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for RotateRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(RotateRequest {
             axis: o.get("axis")?,
@@ -191,7 +191,7 @@ impl Transformation for Rotation {
     );
         let t = rows(&built.matrix.transpose());
         let neg = axis_rows(req.axis, -theta);
-        let gap = crate::transformations::matrix::max_abs_difference(&t, &neg);
+        let gap = crate::base::matrix::max_abs_difference(&t, &neg);
         b.step(
         "Check: R⁻¹(θ) = R(−θ) = Rᵀ(θ)",
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
@@ -216,7 +216,7 @@ fn axis_equations_plain(axis: Axis) -> &'static str {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: crate::text::input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{elementary, Angle, Practice, State, FIRST};
     let k = dice.below(3) as usize;

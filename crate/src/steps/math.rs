@@ -5,7 +5,7 @@
 //! The operations build their formulas through one small vocabulary: `formula!` /
 //! [`formula_static`] (a constant LaTeX template of the core's own, whose `#` holes take nodes in
 //! order), the numbers of
-//! [`crate::text::format::Display::node`] (built as nodes, never as text: a tiny angle is a number node
+//! [`crate::base::format::Display::node`] (built as nodes, never as text: a tiny angle is a number node
 //! under a degree sign, so `1×10⁻⁷°` cannot become a double superscript), and the matrices,
 //! vectors and lists below. The template is read by [`parse`], strictly: an unknown command, an
 //! unbalanced brace, a `\left` without its `\right`, a double superscript, or a template whose holes
@@ -14,7 +14,7 @@
 //! escaped. The vocabulary is the one the lecture's formulas need: numbers, identifiers with sub-
 //! and superscripts, operators, fractions, roots, fences, matrices, lines, text and spaces.
 
-use crate::text::cut;
+use crate::base::cut;
 
 /// What the MathML writer ([`Node::mathml`]) may write: elements of MathML Core (`merror` only
 /// for a template that did not parse, which the tests look for) and the attributes it sets. The
@@ -294,7 +294,7 @@ pub fn read(latex: &str) -> Node {
 /// the kept tree, whose text is borrowed from the template, and puts the nodes in.
 pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
     thread_local! {
-        static TEMPLATES: std::cell::RefCell<crate::text::BitsMap<(usize, usize), Option<(Node, usize)>>> =
+        static TEMPLATES: std::cell::RefCell<crate::base::BitsMap<(usize, usize), Option<(Node, usize)>>> =
             std::cell::RefCell::new(Default::default());
     }
     let key = (template.as_ptr() as usize, template.len());
@@ -1176,7 +1176,7 @@ impl Node {
             Node::Space(n) => {
                 out.push_str(&format!(
                     "<mspace width='{}em'></mspace>",
-                    crate::text::format::number(*n as f64 / 18.0, 4)
+                    crate::base::format::number(*n as f64 / 18.0, 4)
                 ));
             }
             Node::Row(items) => Node::row_mathml_into(items, out),
@@ -1380,7 +1380,7 @@ impl Node {
                 Some((name, _)) => out.push_str(&format!("\\{name}")),
                 None => out.push_str(&format!(
                     "\\hspace{{{}em}}",
-                    crate::text::format::number(*n as f64 / 18.0, 4)
+                    crate::base::format::number(*n as f64 / 18.0, 4)
                 )),
             },
             // A row inside a row came from a braced group: braced again, the same tree.

@@ -4,17 +4,17 @@
 //! result assumes. Each step has a title, one sentence of explanation, its formula in LaTeX (the
 //! symbolic form, then the numbers substituted) and the values it produced.
 //!
-//! LaTeX is built only by the core, from its own numbers (through [`crate::text::format`]) and its own
+//! LaTeX is built only by the core, from its own numbers (through [`crate::base::format`]) and its own
 //! labels, never from user text.
 
 pub mod math;
-pub mod sentence;
+pub mod numbers;
 
+use crate::base::format::Display;
+use crate::base::json::{self, ToJson};
+use crate::base::matrix::{Rows3, Rows4};
+use crate::messages::sentence::Sentence;
 use crate::steps::math::Node;
-use crate::steps::sentence::Sentence;
-use crate::text::format::Display;
-use crate::text::json::{self, ToJson};
-use crate::transformations::matrix::{Rows3, Rows4};
 
 /// A value a step produced. Every variant carries the raw `f64`s (for copying at full precision)
 /// and the formatted strings (for display), so the page never formats a number itself.
@@ -365,7 +365,7 @@ impl Builder {
     /// A number that is never shown as 0 unless it is 0 (tiny values in scientific notation),
     /// for values whose being zero decides a branch.
     pub fn num_nonzero(&self, x: f64) -> Node {
-        Node::number(&crate::text::format::number_nonzero(
+        Node::number(&crate::base::format::number_nonzero(
             x,
             self.display.precision,
         ))

@@ -26,64 +26,13 @@
 //! The work is bounded: at most [`MAX_LEN`] characters and [`MAX_DEPTH`] nested levels, so no
 //! input can make it hang or overflow the stack. Errors give the column (from 1).
 
-use crate::text::cut;
+use crate::base::cut;
+use crate::base::units::AngleUnit;
 
 /// Longer input is refused before it is read.
 pub const MAX_LEN: usize = 1000;
 /// Deeper nesting (parentheses, function calls, unary signs) is refused.
 pub const MAX_DEPTH: usize = 64;
-
-/// The unit angles are typed and shown in (the page's angle mode); the core works in radians.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum AngleUnit {
-    #[default]
-    Deg,
-    Rad,
-}
-
-crate::json_names!(AngleUnit { "deg" => AngleUnit::Deg, "rad" => AngleUnit::Rad });
-
-impl AngleUnit {
-    /// A value in this unit, in radians.
-    pub fn to_radians(self, x: f64) -> f64 {
-        match self {
-            AngleUnit::Deg => x.to_radians(),
-            AngleUnit::Rad => x,
-        }
-    }
-
-    /// A value in degrees, in this unit (exactly, in degrees).
-    pub fn from_degrees(self, x: f64) -> f64 {
-        match self {
-            AngleUnit::Deg => x,
-            AngleUnit::Rad => x.to_radians(),
-        }
-    }
-
-    /// A value in radians, in this unit.
-    pub fn from_radians(self, x: f64) -> f64 {
-        match self {
-            AngleUnit::Deg => x.to_degrees(),
-            AngleUnit::Rad => x,
-        }
-    }
-
-    /// The unit's symbol in LaTeX, after a number.
-    pub fn latex(self) -> &'static str {
-        match self {
-            AngleUnit::Deg => "^\\circ",
-            AngleUnit::Rad => "\\ \\text{rad}",
-        }
-    }
-
-    /// The unit's symbol in text, after a number (`30°`, `0.5 rad`).
-    pub fn text(self) -> &'static str {
-        match self {
-            AngleUnit::Deg => "°",
-            AngleUnit::Rad => " rad",
-        }
-    }
-}
 
 /// What an expression evaluated to.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -98,7 +47,7 @@ pub struct Evaluated {
 /// Why an expression could not be read: the message and the column (from 1) where it went wrong.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ExprError {
-    pub message: crate::steps::sentence::Sentence,
+    pub message: crate::messages::sentence::Sentence,
     pub column: usize,
 }
 
@@ -156,7 +105,7 @@ impl<'a> Lexer<'a> {
                 }
                 let end_byte = chars.get(i).map_or(src.len(), |(b, _)| *b);
                 let text = cut(src, chars[start].0..end_byte).replace('−', "-");
-                let v = crate::text::input::decimal(&text).ok_or_else(|| ExprError {
+                let v = crate::base::format::decimal(&text).ok_or_else(|| ExprError {
                     message: crate::say!(
                         "“{0}” is not a number",
                         text.chars().take(24).collect::<String>()
@@ -232,7 +181,7 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn describe(&self, t: Tok) -> crate::steps::sentence::Sentence {
+    fn describe(&self, t: Tok) -> crate::messages::sentence::Sentence {
         match t {
             // As typed: no number formatting in an error message.
             Tok::Num(_, a, b) => crate::say!(
@@ -397,7 +346,7 @@ impl<'a> Parser<'a> {
     fn consume(
         &mut self,
         want: Tok,
-        what: crate::steps::sentence::Sentence,
+        what: crate::messages::sentence::Sentence,
     ) -> Result<(), ExprError> {
         if self.peek() == want {
             self.pos += 1;

@@ -4,74 +4,11 @@
 //! sign (ASCII `-`, `+` or the typographic minus `−`). Words such as `inf` or `NaN`, which Rust's
 //! own parser would accept, are refused, and so is anything that overflows `f64` (`1e999`).
 
-use crate::text::json::{self, ToJson};
+use crate::base::json::{self, ToJson};
 use glam::DVec3;
 
+use crate::messages::sentence::Sentence;
 use crate::say;
-use crate::steps::sentence::Sentence;
-
-/// An input error: which field, and what is wrong with it, in a student's words.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct FieldError {
-    /// The field's id as the page knows it (for example `angle` or `point.x`).
-    pub field: String,
-    /// One sentence for the student; it names the field. A [`Sentence`], so that the page says
-    /// it in the student's language.
-    pub message: Sentence,
-}
-
-impl ToJson for FieldError {
-    /// `{ field, message, say }`: the English text, and the sentence to translate.
-    fn write_json(&self, out: &mut String) {
-        json::object(out)
-            .field("field", &self.field)
-            .field("message", self.message.text())
-            .field("say", &self.message)
-            .end();
-    }
-}
-
-/// What a lean build (Cargo.toml: a panel's first load, no feature `extra`) answers a request it
-/// holds no code for: another operation, a conversion's other input, a paste. The page computes
-/// such a request again in the second module, fetched then if it is not here yet
-/// (web/src/main.js, `inSecondModule`), and shows this while it waits.
-pub const NOT_HERE: &str = "Loading the rest of the calculator…";
-
-impl FieldError {
-    pub fn new(field: &str, message: impl Into<Sentence>) -> Self {
-        FieldError {
-            field: field.to_string(),
-            message: message.into(),
-        }
-    }
-
-    /// [`NOT_HERE`], for `field`.
-    pub fn not_here(field: &str) -> Self {
-        FieldError::new(field, NOT_HERE)
-    }
-}
-
-impl FieldError {
-    /// The same error for a field nested under `prefix` (for example the third item of a chain:
-    /// `items.2.angle`), with `context` put before the message.
-    pub fn within(self, prefix: &str, context: Option<Sentence>) -> Self {
-        FieldError {
-            field: format!("{prefix}.{}", self.field),
-            message: match context {
-                Some(c) => say!("{0}: {1}", c, self.message),
-                None => self.message,
-            },
-        }
-    }
-}
-
-impl std::fmt::Display for FieldError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.field, self.message)
-    }
-}
-
-impl std::error::Error for FieldError {}
 
 /// How much of a bad input is quoted back in a message.
 const QUOTE_LIMIT: usize = 24;
@@ -84,7 +21,8 @@ fn quote(text: &str) -> String {
     q
 }
 
-pub use crate::text::expression::AngleUnit;
+use crate::base::units::AngleUnit;
+use crate::messages::errors::FieldError;
 
 /// How a field holding an expression was read (`asin(0.5)` → 30°), for the page to show beside
 /// the field; plain numbers are not recorded.
@@ -136,7 +74,7 @@ pub fn take_readings(precision: u32) -> Vec<Reading> {
                     field,
                     shown: format!(
                         "= {}{}",
-                        crate::text::format::number(value, precision),
+                        crate::base::format::number(value, precision),
                         unit.map_or("", |u| u.text())
                     ),
                     say: None,
@@ -185,49 +123,6 @@ fn store(field: &str, read: Read) {
             r.push((field.to_string(), read));
         }
     });
-}
-
-/// The nearest `f64` to a decimal literal, `[+-]? (d+ (. d*)? | . d+) ([eE] [+-]? d+)?` (the
-/// grammar of Rust's own reader, without its words `inf` and `NaN`), or `None` for any other text.
-/// The one place where text becomes a float: the expression reader's literals and the JSON
-/// reader's numbers. In the wasm build the engine reads it (`parseFloat`, correctly rounded, as
-/// Rust's reader is: crate/tests/expression.rs compares the two on 200,000 literals), so the
-/// module carries no float-reading code of its own, nor that code's 10 KB table of powers of
-/// five; natively, Rust's reader.
-pub fn decimal(text: &str) -> Option<f64> {
-    let b = text.as_bytes();
-    let digits = |i: &mut usize| {
-        let from = *i;
-        while b.get(*i).is_some_and(u8::is_ascii_digit) {
-            *i += 1;
-        }
-        *i - from
-    };
-    let mut i = usize::from(matches!(b.first(), Some(b'+' | b'-')));
-    let mut mantissa = digits(&mut i);
-    if b.get(i) == Some(&b'.') {
-        i += 1;
-        mantissa += digits(&mut i);
-    }
-    if mantissa == 0 {
-        return None;
-    }
-    if matches!(b.get(i), Some(b'e' | b'E')) {
-        i += 1;
-        if matches!(b.get(i), Some(b'+' | b'-')) {
-            i += 1;
-        }
-        if digits(&mut i) == 0 {
-            return None;
-        }
-    }
-    if i != b.len() {
-        return None;
-    }
-    #[cfg(target_arch = "wasm32")]
-    return Some(js_sys::parse_float(text));
-    #[cfg(not(target_arch = "wasm32"))]
-    text.parse().ok()
 }
 
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
@@ -378,6 +273,21 @@ pub fn grid<const N: usize>(
                 unit,
             )?;
         }
+    }
+    Ok(r)
+}
+
+/// 16 numbers, row by row, as a matrix; refuses any other count and non-finite entries.
+pub fn rows_from_slice(m: &[f64]) -> Result<crate::base::matrix::Rows4, FieldError> {
+    if m.len() != 16 || m.iter().any(|e| !e.is_finite()) {
+        return Err(FieldError::new(
+            "m",
+            "The matrix must be 16 finite numbers, row by row",
+        ));
+    }
+    let mut r = [[0.0; 4]; 4];
+    for (k, e) in m.iter().enumerate() {
+        r[k / 4][k % 4] = *e;
     }
     Ok(r)
 }

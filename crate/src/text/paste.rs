@@ -14,11 +14,12 @@
 //! [`MAX_ENTRIES`] entries.
 #![cfg_attr(not(feature = "extra"), allow(dead_code))]
 
+use crate::base::json::{self, ToJson};
+use crate::messages::sentence::Sentence;
 use crate::say;
-use crate::steps::sentence::Sentence;
-use crate::text::json::{self, ToJson};
 
-use crate::text::expression::{self, AngleUnit};
+use crate::base::units::AngleUnit;
+use crate::text::expression;
 
 pub const MAX_BYTES: usize = 200_000;
 pub const MAX_ENTRIES: usize = 4096;
@@ -270,10 +271,10 @@ fn split_entries(row: &str) -> Vec<String> {
 /// Why a paste could not be read.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct PasteError {
-    pub message: crate::steps::sentence::Sentence,
+    pub message: crate::messages::sentence::Sentence,
 }
 
-fn err(message: impl Into<crate::steps::sentence::Sentence>) -> PasteError {
+fn err(message: impl Into<crate::messages::sentence::Sentence>) -> PasteError {
     PasteError {
         message: message.into(),
     }
@@ -388,12 +389,12 @@ pub fn weights(
 /// # Errors
 /// Empty or over-long text, ragged rows, too many entries, or an entry that is not a number or
 /// expression (with its row, column and the position inside it); in a lean build (the reader is in
-/// the second module only: 8–14 KB gzip of a lean build), [`crate::text::input::NOT_HERE`].
+/// the second module only: 8–14 KB gzip of a lean build), [`crate::messages::errors::NOT_HERE`].
 pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
     #[cfg(not(feature = "extra"))]
     {
         let _ = (text, unit);
-        Err(err(crate::text::input::NOT_HERE))
+        Err(err(crate::messages::errors::NOT_HERE))
     }
     #[cfg(feature = "extra")]
     read(text, unit)
@@ -583,11 +584,11 @@ fn python_wrapper(t: &str) -> Option<Detected> {
 /// A pasted 4×4 matrix, or a 3×3 one taken as the upper-left block (no translation).
 pub fn matrix4(
     text: &str,
-    unit: crate::text::input::AngleUnit,
-) -> Result<crate::transformations::matrix::Rows4, crate::FieldError> {
+    unit: crate::base::units::AngleUnit,
+) -> Result<crate::base::matrix::Rows4, crate::FieldError> {
     use crate::FieldError;
     let p = parse(text, unit).map_err(|e| FieldError::new("paste", e.message))?;
-    let mut r = crate::transformations::matrix::rows(&glam::DMat4::IDENTITY);
+    let mut r = crate::base::matrix::rows(&glam::DMat4::IDENTITY);
     match p.shape() {
         (4, 4) => {
             for i in 0..4 {

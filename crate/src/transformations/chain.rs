@@ -4,13 +4,13 @@
 
 use glam::DMat4;
 
-use crate::context::{Built, Settings, Transformation};
-use crate::operation::Operation;
+use crate::base::json::{FromJson, Json};
+use crate::base::matrix::{from_rows, rows, Rows4};
+use crate::context::{Built, Operand, Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
-use crate::text::json::{FromJson, Json};
-use crate::transformations::matrix::{from_rows, rows, Rows4};
+use crate::text::input;
 
 /// The most items one chain may have.
 pub const MAX_ITEMS: usize = 32;
@@ -33,7 +33,10 @@ impl FromJson for MatrixRequest {
     }
 }
 
-fn read_matrix(req: &MatrixRequest, unit: input::AngleUnit) -> Result<Rows4, FieldError> {
+fn read_matrix(
+    req: &MatrixRequest,
+    unit: crate::base::units::AngleUnit,
+) -> Result<Rows4, FieldError> {
     match req.paste.as_deref().map(str::trim) {
         Some(text) if !text.is_empty() => crate::text::paste::matrix4(text, unit),
         _ => input::grid("rows", &req.rows, unit),
@@ -91,12 +94,12 @@ impl Transformation for Matrix<'_> {
 }
 
 #[derive(Clone, Debug)]
-pub struct ChainRequest {
+pub struct ChainRequest<O> {
     /// The items in the order they are applied: item 1 acts first.
-    pub items: Vec<Operation>,
+    pub items: Vec<O>,
 }
 
-impl FromJson for ChainRequest {
+impl<O: FromJson> FromJson for ChainRequest<O> {
     fn from_json(v: &Json) -> Result<Self, String> {
         Ok(ChainRequest {
             items: v.object()?.get("items")?,
@@ -105,7 +108,7 @@ impl FromJson for ChainRequest {
 }
 
 /// Each item's matrix, with errors renamed to `items.N.field`.
-fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldError> {
+fn build_items<O: Operand>(req: &ChainRequest<O>, s: &Settings) -> Result<Vec<Built>, FieldError> {
     if req.items.is_empty() {
         return Err(FieldError::new(
             "items",
@@ -126,7 +129,7 @@ fn build_items(req: &ChainRequest, s: &Settings) -> Result<Vec<Built>, FieldErro
         .iter()
         .enumerate()
         .map(|(k, item)| {
-            if matches!(item, Operation::Chain(_)) {
+            if item.is_chain() {
                 return Err(FieldError::new(
                     &format!("items.{}", k),
                     crate::say!("Transformation {0}: a chain cannot contain another chain; paste its matrix instead", k + 1),
@@ -152,7 +155,7 @@ pub struct Chain {
 }
 
 impl Chain {
-    pub fn parse(req: &ChainRequest, s: &Settings) -> Result<Self, FieldError> {
+    pub fn parse<O: Operand>(req: &ChainRequest<O>, s: &Settings) -> Result<Self, FieldError> {
         Ok(Chain {
             items: build_items(req, s)?,
         })
@@ -222,7 +225,7 @@ impl Transformation for Chain {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{elementary, translation, tuple, Angle, Practice, State};
     let letters = ["x", "y", "z"];
@@ -298,7 +301,7 @@ pub fn practice(
                 )
             }
         };
-        let other: Vec<Vec<f64>> = crate::transformations::matrix::rows(&other)
+        let other: Vec<Vec<f64>> = crate::base::matrix::rows(&other)
             .iter()
             .map(|r| r.to_vec())
             .collect();

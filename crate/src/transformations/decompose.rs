@@ -7,24 +7,23 @@
 
 use glam::{DMat3, DMat4, DVec3};
 
+use crate::base::matrix::is_singular;
+use crate::base::matrix::max_abs_difference;
+use crate::base::matrix::{rows, rows3, Rows3};
 use crate::context::{Settings, Transformation};
-use crate::operation::Operation;
+use crate::messages::errors::FieldError;
 use crate::steps::Builder;
-use crate::text::input::FieldError;
-use crate::transformations::matrix::is_singular;
-use crate::transformations::matrix::max_abs_difference;
-use crate::transformations::matrix::{rows, rows3, Rows3};
 
 /// The bottom row may differ from 0 0 0 1 by this much and still count as affine.
 pub const AFFINE_TOL: f64 = 1e-12;
 
 #[derive(Clone, Debug)]
-pub struct DecomposeRequest {
-    pub of: Box<Operation>,
+pub struct DecomposeRequest<O> {
+    pub of: Box<O>,
 }
 
-impl crate::text::json::FromJson for DecomposeRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl<O: crate::base::json::FromJson> crate::base::json::FromJson for DecomposeRequest<O> {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         Ok(DecomposeRequest {
             of: v.object()?.get("of")?,
         })
@@ -58,10 +57,10 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
             field,
             crate::say!(
                 "The bottom row is ({0}, {1}, {2}, {3}), not (0, 0, 0, 1): the matrix is projective, not affine, so it has no translation–rotation–scale–shear form",
-                crate::text::format::number(bottom.x, crate::text::format::DEFAULT_PRECISION),
-                crate::text::format::number(bottom.y, crate::text::format::DEFAULT_PRECISION),
-                crate::text::format::number(bottom.z, crate::text::format::DEFAULT_PRECISION),
-                crate::text::format::number(bottom.w, crate::text::format::DEFAULT_PRECISION)
+                crate::base::format::number(bottom.x, crate::base::format::DEFAULT_PRECISION),
+                crate::base::format::number(bottom.y, crate::base::format::DEFAULT_PRECISION),
+                crate::base::format::number(bottom.z, crate::base::format::DEFAULT_PRECISION),
+                crate::base::format::number(bottom.w, crate::base::format::DEFAULT_PRECISION)
             ),
         ));
     }
@@ -74,7 +73,7 @@ pub fn decompose(m: &DMat4, field: &str) -> Result<Decomposition, FieldError> {
     let a = DMat3::from_mat4(*m);
     let (a1, a2, a3) = (a.x_axis, a.y_axis, a.z_axis);
     // Lengths without overflow or underflow: 1e200·I and 1e-170·I decompose too.
-    let length = |v: DVec3| crate::transformations::matrix::length(&v.to_array());
+    let length = |v: DVec3| crate::base::matrix::length(&v.to_array());
     let sx = length(a1);
     let q1 = a1 / sx;
     let u12 = q1.dot(a2);
@@ -117,7 +116,10 @@ pub struct Decompose {
 }
 
 impl Decompose {
-    pub fn parse(req: &DecomposeRequest, s: &Settings) -> Result<Self, FieldError> {
+    pub fn parse<O: crate::context::Operand>(
+        req: &DecomposeRequest<O>,
+        s: &Settings,
+    ) -> Result<Self, FieldError> {
         let m = crate::text::input::readings_within("of", || req.of.build(s))
             .map_err(|e| e.within("of", None))?
             .matrix;

@@ -4,25 +4,24 @@
 
 use glam::{DMat3, DMat4, DVec3};
 
+pub use crate::base::matrix::is_singular;
+use crate::base::matrix::max_abs_difference;
+use crate::base::matrix::{equilibrated, rows, rows3};
 use crate::context::{Settings, Transformation};
-use crate::operation::Operation;
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::FieldError;
-pub use crate::transformations::matrix::is_singular;
-use crate::transformations::matrix::max_abs_difference;
-use crate::transformations::matrix::{equilibrated, rows, rows3};
 
 /// The tolerance for "RᵀR = I" that makes a matrix rigid (about 4500 ε).
 pub const ORTHONORMAL_TOL: f64 = 1e-12;
 
 #[derive(Clone, Debug)]
-pub struct InverseRequest {
-    pub of: Box<Operation>,
+pub struct InverseRequest<O> {
+    pub of: Box<O>,
 }
 
-impl crate::text::json::FromJson for InverseRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl<O: crate::base::json::FromJson> crate::base::json::FromJson for InverseRequest<O> {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         Ok(InverseRequest {
             of: v.object()?.get("of")?,
         })
@@ -118,7 +117,7 @@ pub fn invert(m: &DMat4, field: &str) -> Result<DMat4, FieldError> {
             field,
             crate::say!(
                 "The matrix is singular (det M = {0}): it flattens space onto a plane, a line or a point, so no inverse exists",
-                crate::text::format::number_nonzero(m.determinant(), crate::text::format::DEFAULT_PRECISION)
+                crate::base::format::number_nonzero(m.determinant(), crate::base::format::DEFAULT_PRECISION)
             ),
         ));
     }
@@ -139,7 +138,10 @@ pub struct Inverse<'a> {
 }
 
 impl<'a> Inverse<'a> {
-    pub fn parse(req: &'a InverseRequest, s: &Settings) -> Result<Self, FieldError> {
+    pub fn parse<O: crate::context::Operand>(
+        req: &'a InverseRequest<O>,
+        s: &Settings,
+    ) -> Result<Self, FieldError> {
         let of = crate::text::input::readings_within("of", || req.of.parse(s))
             .map_err(|e| e.within("of", None))?;
         let inv = invert(&of.matrix(), "of")?;
@@ -218,7 +220,7 @@ impl Transformation for Inverse<'_> {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: crate::text::input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{about, elementary, translation, tuple, Angle, Practice, State};
     let of = |op: &'static str, values: Vec<(&'static str, State)>| {

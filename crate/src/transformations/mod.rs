@@ -3,7 +3,6 @@
 pub mod chain;
 pub mod decompose;
 pub mod inverse;
-pub mod matrix;
 pub mod pivot;
 pub mod points;
 pub mod scale;

@@ -4,13 +4,14 @@
 
 use glam::{DMat4, DVec3};
 
+use crate::base::matrix::max_abs_difference;
+use crate::base::matrix::{rows, Rows4};
 use crate::context::{Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::rotations::rodrigues;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, Direction, FieldError};
-use crate::transformations::matrix::max_abs_difference;
-use crate::transformations::matrix::{rows, Rows4};
+use crate::text::input::{self, Direction};
 use crate::transformations::translation::translation_rows;
 
 #[derive(Clone, Debug)]
@@ -22,8 +23,8 @@ pub struct PivotRequest {
     pub angle: String,
 }
 
-impl crate::text::json::FromJson for PivotRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for PivotRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(PivotRequest {
             axis: o.opt("axis")?.unwrap_or_else(z_axis),
@@ -168,7 +169,7 @@ impl Transformation for Pivot {
 pub fn practice(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{
         about, translation, tuple, whole_direction, Angle, Practice, State, THIRTIES,

@@ -15,7 +15,7 @@
 
 use glam::DMat4;
 
-use crate::text::input::FieldError;
+use crate::messages::errors::FieldError;
 
 /// The bottom row of M is exactly 0 0 0 1.
 pub fn is_affine(m: &DMat4) -> bool {
@@ -25,7 +25,7 @@ pub fn is_affine(m: &DMat4) -> bool {
 fn projective_refusal(what: &'static str) -> FieldError {
     FieldError::new(
         "m",
-        crate::say!("M is projective (its bottom row is not 0 0 0 1), so {0}: use transform, which divides by w", crate::steps::sentence::Sentence::from(what)),
+        crate::say!("M is projective (its bottom row is not 0 0 0 1), so {0}: use transform, which divides by w", crate::messages::sentence::Sentence::from(what)),
     )
 }
 

@@ -3,11 +3,12 @@
 
 use glam::{DMat4, DVec3};
 
+use crate::base::matrix::rows;
 use crate::context::{Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
-use crate::transformations::matrix::rows;
+use crate::text::input;
 use crate::transformations::translation::translation_rows;
 
 #[derive(Clone, Debug)]
@@ -20,8 +21,8 @@ pub struct ScaleRequest {
     pub fixed: Option<[String; 3]>,
 }
 
-impl crate::text::json::FromJson for ScaleRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for ScaleRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(ScaleRequest {
             s: o.get("s")?,

@@ -8,11 +8,13 @@
 
 use glam::DMat4;
 
+use crate::base::matrix::{self, rows, Rows4};
+use crate::base::units::AngleUnit;
 use crate::context::{Built, Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, AngleUnit, FieldError};
-use crate::transformations::matrix::{self, rows, Rows4};
+use crate::text::input;
 
 /// A shear plane: the first letter is the coordinate that changes, the second the one it is
 /// proportional to.
@@ -84,8 +86,8 @@ pub struct ShearRequest {
     pub value: String,
 }
 
-impl crate::text::json::FromJson for ShearRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for ShearRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(ShearRequest {
             plane: o.get("plane")?,

@@ -2,11 +2,12 @@
 
 use glam::{DMat4, DVec3};
 
+use crate::base::matrix::{rows, Rows4};
 use crate::context::{Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
-use crate::transformations::matrix::{rows, Rows4};
+use crate::text::input;
 
 #[derive(Clone, Debug)]
 pub struct TranslateRequest {
@@ -14,8 +15,8 @@ pub struct TranslateRequest {
     pub d: [String; 3],
 }
 
-impl crate::text::json::FromJson for TranslateRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for TranslateRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         Ok(TranslateRequest {
             d: v.object()?.get("d")?,
         })

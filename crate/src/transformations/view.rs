@@ -6,11 +6,12 @@
 
 use glam::{DMat4, DVec3, DVec4};
 
+use crate::base::matrix::{rows, Rows4};
 use crate::context::{Settings, Transformation};
+use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
 use crate::steps::Builder;
-use crate::text::input::{self, FieldError};
-use crate::transformations::matrix::{rows, Rows4};
+use crate::text::input;
 
 #[derive(Clone, Debug)]
 pub struct LookAtRequest {
@@ -19,8 +20,8 @@ pub struct LookAtRequest {
     pub up: [String; 3],
 }
 
-impl crate::text::json::FromJson for LookAtRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for LookAtRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(LookAtRequest {
             eye: o.get("eye")?,
@@ -259,8 +260,8 @@ pub struct ProjectionRequest {
     pub depth: Depth,
 }
 
-impl crate::text::json::FromJson for ProjectionRequest {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for ProjectionRequest {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(ProjectionRequest {
             kind: o.get("kind")?,
@@ -439,7 +440,7 @@ impl Projection {
             depth: req.depth,
             planes,
             fov,
-            matrix: crate::transformations::matrix::from_rows(&r),
+            matrix: crate::base::matrix::from_rows(&r),
             label,
         })
     }
@@ -624,7 +625,7 @@ pub fn practice_look_at(level: u8, dice: &mut crate::practice::Dice) -> crate::p
 pub fn practice_projection(
     level: u8,
     dice: &mut crate::practice::Dice,
-    unit: input::AngleUnit,
+    unit: crate::base::units::AngleUnit,
 ) -> crate::practice::Practice {
     use crate::practice::{shown, typed, Angle, Practice, State};
     let zero = level > 1 && dice.coin();

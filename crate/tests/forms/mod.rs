@@ -171,8 +171,8 @@ pub fn example_operation(panel: &schema::Panel, editor: &Value) -> Value {
 }
 
 /// What the page sends, read by the core's own reader.
-pub fn read_json<T: xform3d::text::json::FromJson>(
+pub fn read_json<T: xform3d::base::json::FromJson>(
     v: serde_json::Value,
 ) -> Result<T, xform3d::FieldError> {
-    xform3d::text::json::read(&v.to_string())
+    xform3d::messages::errors::read(&v.to_string())
 }

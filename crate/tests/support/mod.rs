@@ -8,10 +8,10 @@ wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 /// A request (or any value the page sends) read by the core's own reader from the JSON the page
 /// would send.
-pub fn read<T: xform3d::text::json::FromJson>(
+pub fn read<T: xform3d::base::json::FromJson>(
     v: serde_json::Value,
 ) -> Result<T, xform3d::FieldError> {
-    xform3d::text::json::read(&v.to_string())
+    xform3d::messages::errors::read(&v.to_string())
 }
 
 /// f64 machine epsilon (2.22e-16), the unit every tolerance below is written in.

@@ -2,7 +2,7 @@
 // with 32-bit FNV-1a over its UTF-16 code units, in base 36. The catalogue the page fetches is
 // keyed by it instead of by the English text, which was a third of the Korean download
 // (web/vite.config.js makes it from web/src/i18n/ko.json, which translators edit; the build fails
-// if two ids share a key). The core computes the same key (crate/src/steps/sentence.rs,
+// if two ids share a key). The core computes the same key (crate/src/messages/sentence.rs,
 // message_key) for the catalogue the page hands it to copy a derivation in Korean.
 export function messageKey(id) {
   let h = 0x811c9dc5;

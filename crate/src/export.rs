@@ -3,11 +3,11 @@
 //! that reproduces a rotation in scipy, glam and three.js with the conventions mapped.
 //!
 //! Decimal exports carry 17 significant digits (every f64 reads back exactly) unless the caller
-//! asks for the display precision; exact exports use the forms of [`crate::text::exact`].
+//! asks for the display precision; exact exports use the forms of [`crate::base::exact`].
 
+use crate::base::exact::exact;
+use crate::base::format;
 use crate::rotations::euler::Sequence;
-use crate::text::exact::exact;
-use crate::text::format;
 
 /// The formats a value can be copied in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -188,9 +188,9 @@ pub struct Snippets {
     pub threejs: String,
 }
 
-impl crate::text::json::ToJson for Snippets {
+impl crate::base::json::ToJson for Snippets {
     fn write_json(&self, out: &mut String) {
-        crate::text::json::object(out)
+        crate::base::json::object(out)
             .field("scipy", &self.scipy)
             .field("glam", &self.glam)
             .field("threejs", &self.threejs)

@@ -5,11 +5,11 @@
 //!
 //! The English template is the message's id (as in gettext): the page shows a sentence by
 //! looking the id up in the language's catalogue, falling back to the id itself, and filling the
-//! slots. Arguments are never English words: a number (through [`crate::text::format`]), a letter, a
+//! slots. Arguments are never English words: a number (through [`crate::base::format`]), a letter, a
 //! label, a name such as `ZYX`, or another sentence's text chosen by the core.
 
-use crate::text::cut;
-use crate::text::json::{self, ToJson};
+use crate::base::cut;
+use crate::base::json::{self, ToJson};
 
 /// One sentence: its template (also its id) and the slots' arguments, then the sentences that
 /// follow it in the same paragraph.
@@ -373,6 +373,6 @@ pub fn fill(template: &str, args: &[Part]) -> String {
 #[macro_export]
 macro_rules! say {
     ($template:expr $(, $arg:expr)* $(,)?) => {
-        $crate::steps::sentence::Sentence::new($template, vec![$($crate::steps::sentence::Arg::arg(&$arg)),*])
+        $crate::messages::sentence::Sentence::new($template, vec![$($crate::messages::sentence::Arg::arg(&$arg)),*])
     };
 }

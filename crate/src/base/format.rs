@@ -134,7 +134,7 @@ pub fn scientific(x: f64, decimals: u32) -> String {
     let mut body = String::with_capacity(20);
     push_digits(&mut body, head, 1);
     // ASCII digits: byte 1 is a character boundary.
-    let (first, rest) = (crate::text::cut(&body, ..1), crate::text::cut(&body, 1..));
+    let (first, rest) = (crate::base::cut(&body, ..1), crate::base::cut(&body, 1..));
     text.push_str(first);
     let rest = rest.trim_end_matches('0');
     if !rest.is_empty() {
@@ -382,7 +382,7 @@ fn push_digits(out: &mut String, mut n: u64, width: u32) {
 }
 
 /// How numbers are shown: the precision, and whether exact forms (√3/2) replace decimals where a
-/// value is exact to within 1e-12 ([`crate::text::exact`]).
+/// value is exact to within 1e-12 ([`crate::base::exact`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Display {
     pub precision: u32,
@@ -417,54 +417,55 @@ impl Display {
         }
     }
 
-    /// The number as a formula node: an exact form as its fraction and roots, a decimal as a
-    /// number (m × 10^e in scientific notation).
-    pub fn node(&self, x: f64) -> crate::steps::math::Node {
-        use crate::steps::math::Node;
-        thread_local! {
-            /// A derivation shows the same numbers many times (a 7-matrix edit asks for ~590
-            /// nodes, ~70 of them new): each node as it was made, by the number's bits and the
-            /// display (the node depends on nothing else).
-            static NODES: std::cell::RefCell<crate::text::BitsMap<(u64, u32, bool), Node>> =
-                std::cell::RefCell::new(Default::default());
-        }
-        let key = (x.to_bits(), self.precision, self.exact);
-        if let Some(hit) = NODES.with(|c| c.borrow().get(&key).cloned()) {
-            return hit;
-        }
-        let made = match self.exact_form(x) {
-            Some(e) => {
-                crate::steps::math::parse(&e.latex).unwrap_or_else(|_| Node::number(&e.text))
-            }
-            None => Node::number(&number(x, self.precision)),
-        };
-        NODES.with(|c| crate::text::remember(&mut c.borrow_mut(), key, made.clone()));
-        made
-    }
-
-    /// Numbers with `separator` (LaTeX of the core's) between them.
-    pub fn list(&self, xs: &[f64], separator: &'static str) -> crate::steps::math::Node {
-        crate::steps::math::Node::join(xs.iter().map(|&x| self.node(x)), separator)
-    }
-
-    /// A matrix of numbers, row by row.
-    pub fn grid<'a>(&self, rows: impl Iterator<Item = &'a [f64]>) -> crate::steps::math::Node {
-        crate::steps::math::Node::matrix(
-            rows.map(|r| r.iter().map(|&x| self.node(x)).collect())
-                .collect(),
-        )
-    }
-
-    /// A column vector.
-    pub fn column(&self, values: &[f64]) -> crate::steps::math::Node {
-        crate::steps::math::Node::matrix(values.iter().map(|&x| vec![self.node(x)]).collect())
-    }
-
-    fn exact_form(&self, x: f64) -> Option<crate::text::exact::Exact> {
+    /// The exact form `x` is shown in, if the display asks for exact forms and it has one.
+    pub fn exact_form(&self, x: f64) -> Option<crate::base::exact::Exact> {
         if self.exact {
-            crate::text::exact::exact(x)
+            crate::base::exact::exact(x)
         } else {
             None
         }
     }
+}
+
+/// The nearest `f64` to a decimal literal, `[+-]? (d+ (. d*)? | . d+) ([eE] [+-]? d+)?` (the
+/// grammar of Rust's own reader, without its words `inf` and `NaN`), or `None` for any other text.
+/// The one place where text becomes a float: the expression reader's literals and the JSON
+/// reader's numbers. In the wasm build the engine reads it (`parseFloat`, correctly rounded, as
+/// Rust's reader is: crate/tests/expression.rs compares the two on 200,000 literals), so the
+/// module carries no float-reading code of its own, nor that code's 10 KB table of powers of
+/// five; natively, Rust's reader.
+pub fn decimal(text: &str) -> Option<f64> {
+    let b = text.as_bytes();
+    let digits = |i: &mut usize| {
+        let from = *i;
+        while b.get(*i).is_some_and(u8::is_ascii_digit) {
+            *i += 1;
+        }
+        *i - from
+    };
+    let mut i = usize::from(matches!(b.first(), Some(b'+' | b'-')));
+    let mut mantissa = digits(&mut i);
+    if b.get(i) == Some(&b'.') {
+        i += 1;
+        mantissa += digits(&mut i);
+    }
+    if mantissa == 0 {
+        return None;
+    }
+    if matches!(b.get(i), Some(b'e' | b'E')) {
+        i += 1;
+        if matches!(b.get(i), Some(b'+' | b'-')) {
+            i += 1;
+        }
+        if digits(&mut i) == 0 {
+            return None;
+        }
+    }
+    if i != b.len() {
+        return None;
+    }
+    #[cfg(target_arch = "wasm32")]
+    return Some(js_sys::parse_float(text));
+    #[cfg(not(target_arch = "wasm32"))]
+    text.parse().ok()
 }

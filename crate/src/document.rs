@@ -8,11 +8,11 @@
 //! own text; what the student typed appears only in the list of givens, escaped character by
 //! character, so no text can become a command.
 
+use crate::export::{self, Format, Numbers};
+use crate::messages::sentence::{Catalogue, Sentence, Speaker};
 use crate::say;
 use crate::steps::math;
-use crate::steps::sentence::{Catalogue, Sentence, Speaker};
 use crate::steps::{Derivation, Step, Value};
-use crate::text::export::{self, Format, Numbers};
 
 /// The two forms of a copied derivation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,8 +30,8 @@ pub struct Given {
     pub field: Option<String>,
 }
 
-impl crate::text::json::FromJson for Given {
-    fn from_json(v: &crate::text::json::Json) -> Result<Self, String> {
+impl crate::base::json::FromJson for Given {
+    fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
         Ok(Given {
             label: o.get("label")?,
@@ -421,7 +421,7 @@ pub fn copy(
         },
         precision: options
             .precision
-            .unwrap_or(crate::text::format::DEFAULT_PRECISION),
+            .unwrap_or(crate::base::format::DEFAULT_PRECISION),
     };
     match step {
         Some(k) => self::step(&d, k, kind, catalogue).ok_or_else(|| {

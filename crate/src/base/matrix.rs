@@ -51,21 +51,6 @@ pub fn from_rows(r: &Rows4) -> DMat4 {
     )
 }
 
-/// 16 numbers, row by row, as a matrix; refuses any other count and non-finite entries.
-pub fn rows_from_slice(m: &[f64]) -> Result<Rows4, crate::FieldError> {
-    if m.len() != 16 || m.iter().any(|e| !e.is_finite()) {
-        return Err(crate::FieldError::new(
-            "m",
-            "The matrix must be 16 finite numbers, row by row",
-        ));
-    }
-    let mut r = [[0.0; 4]; 4];
-    for (k, e) in m.iter().enumerate() {
-        r[k / 4][k % 4] = *e;
-    }
-    Ok(r)
-}
-
 /// The length of a vector of any size, without overflow or underflow (scaled by its largest
 /// entry first): 0 only for the zero vector.
 pub fn length(v: &[f64]) -> f64 {

@@ -71,7 +71,7 @@ fn close(value: f64, x: f64) -> bool {
 thread_local! {
     /// A derivation shows the same numbers many times (in its values, its LaTeX and its
     /// results): remember the last few thousand answers.
-    static CACHE: std::cell::RefCell<crate::text::BitsMap<u64, Option<Exact>>> =
+    static CACHE: std::cell::RefCell<crate::base::BitsMap<u64, Option<Exact>>> =
         std::cell::RefCell::new(Default::default());
 }
 
@@ -82,7 +82,7 @@ pub fn exact(x: f64) -> Option<Exact> {
         return hit;
     }
     let found = search(x);
-    CACHE.with(|c| crate::text::remember(&mut c.borrow_mut(), x.to_bits(), found.clone()));
+    CACHE.with(|c| crate::base::remember(&mut c.borrow_mut(), x.to_bits(), found.clone()));
     found
 }
 

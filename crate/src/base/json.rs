@@ -10,7 +10,7 @@
 //! variant `teleport`, expected one of …`) with the path to the field in front
 //! (`operation: rotate: angle: …`).
 
-use crate::text::cut;
+use crate::base::cut;
 
 /// `s` as a JSON string (RFC 8259), in ASCII: `"` and `\\` escaped, control characters as `\\n`
 /// or `\\u00XX`, every character outside ASCII as `\\uXXXX` (a surrogate pair beyond U+FFFF),
@@ -241,7 +241,7 @@ impl Parser<'_> {
             self.at += 1;
         }
         // Correctly rounded, as the engine's JSON.parse.
-        match crate::text::input::decimal(cut(self.text, start..self.at)) {
+        match crate::base::format::decimal(cut(self.text, start..self.at)) {
             Some(x) if x.is_finite() => Ok(Json::Number(x)),
             _ => {
                 self.at = start;
@@ -372,7 +372,7 @@ impl Json {
     }
 
     /// Takes this value as read whole, every key of every object in it: what a lean build
-    /// answers with [`crate::text::input::NOT_HERE`] is read again, key by key, in the second
+    /// answers with [`crate::messages::errors::NOT_HERE`] is read again, key by key, in the second
     /// module.
     pub fn pass(&self) {
         match self {
@@ -389,7 +389,7 @@ impl Json {
 
     /// The first key sent that its reader never asked for, with the path to it
     /// (`operation: items: 0: unknown key `angel`, did you mean `angle`?`).
-    fn unknown_key(&self) -> Result<(), String> {
+    pub fn unknown_key(&self) -> Result<(), String> {
         match self {
             Json::Object(fields, asked) => {
                 let known = asked.0.take();
@@ -538,50 +538,11 @@ pub fn whole_number(x: f64, min: u64, max: u64) -> Result<u64, String> {
     }
 }
 
-/// An argument of an exported function (not a field of a request object), read as a field is:
-/// its name in front of the error, which speaks to the caller as [`read`]'s do.
-///
-/// # Errors
-/// A missing argument (undefined or null), or one that is not a `T`.
-pub fn argument<T: FromJson>(name: &str, v: &Json) -> Result<T, crate::text::input::FieldError> {
-    let read = match v {
-        Json::Null => Err(format!("missing argument `{name}`")),
-        _ => T::from_json(v).map_err(|e| at(name, e)),
-    };
-    read.map_err(|e| {
-        crate::text::input::FieldError::new(
-            name,
-            crate::say!("The request does not fit the API: {0}", e),
-        )
-    })
-}
-
 /// A value read from what the page sent.
 pub trait FromJson: Sized {
     /// # Errors
     /// Why `v` is not one (in serde's words: `missing field `angle``, `invalid type: …`).
     fn from_json(v: &Json) -> Result<Self, String>;
-}
-
-/// A request read from its JSON text: every key known, every value of its type, or the path
-/// to what is not and why, in the words of the API (the page sends only what the core reads, so
-/// a student never causes one; a library caller does).
-///
-/// # Errors
-/// Text that is not JSON, or not this request's shape, or a key its reader does not know.
-pub fn read<T: FromJson>(text: &str) -> Result<T, crate::text::input::FieldError> {
-    Json::parse(text)
-        .and_then(|v| {
-            let t = T::from_json(&v)?;
-            v.unknown_key()?;
-            Ok(t)
-        })
-        .map_err(|e| {
-            crate::text::input::FieldError::new(
-                "request",
-                crate::say!("The request does not fit the API: {0}", e),
-            )
-        })
 }
 
 impl FromJson for Json {
@@ -688,12 +649,12 @@ impl FromJson for std::collections::HashMap<String, String> {
 #[macro_export]
 macro_rules! json_names {
     ($t:ty { $($name:literal => $variant:expr),+ $(,)? }) => {
-        impl $crate::text::json::FromJson for $t {
-            fn from_json(v: &$crate::text::json::Json) -> Result<Self, String> {
-                let name: String = $crate::text::json::FromJson::from_json(v)?;
+        impl $crate::base::json::FromJson for $t {
+            fn from_json(v: &$crate::base::json::Json) -> Result<Self, String> {
+                let name: String = $crate::base::json::FromJson::from_json(v)?;
                 match name.as_str() {
                     $($name => Ok($variant),)+
-                    other => Err($crate::text::json::unknown_variant(other, &[$($name),+])),
+                    other => Err($crate::base::json::unknown_variant(other, &[$($name),+])),
                 }
             }
         }

@@ -1,0 +1,154 @@
+//! The exercises of every panel by name: the panel's generator (in its operation's module, next
+//! to the code that computes it) drawn with the dice of a seed until its answer is clean.
+
+use crate::base::units::AngleUnit;
+use crate::messages::errors::FieldError;
+use crate::messages::sentence::Sentence;
+use crate::practice::{clean, Dice, Practice, EXACT, LEVELS};
+use crate::say;
+
+/// The panels that have exercises, in the menu's order.
+pub const PANELS: &[&str] = &[
+    "translate",
+    "scale",
+    "shear",
+    "rotate",
+    "euler",
+    "pivot",
+    "arbitrary_axis",
+    "rodrigues",
+    "chain",
+    "inverse",
+    "decompose",
+    "convert",
+    "algebra",
+    "mean",
+    "align",
+    "interpolate",
+    "look_at",
+    "projection",
+];
+
+/// One exercise, as the page gets it.
+#[derive(Clone, Debug)]
+pub struct Exercise {
+    pub panel: String,
+    pub level: u8,
+    pub seed: u32,
+    /// The panel state (`{ editor, points }`) as JSON.
+    pub state: String,
+    pub statement: Sentence,
+    pub answer: Vec<Vec<f64>>,
+    /// The result the answer is checked against (the checker's `label`); none: the first.
+    pub label: Option<String>,
+    /// The givens as a formula (lines of MathML pieces, as a step's), when the words alone
+    /// would not do (a 4×4 matrix).
+    pub formula: Vec<Vec<String>>,
+    /// The answer as the page shows it with exact forms (`√3/2`), for the answer sheet.
+    pub shown: Vec<Vec<String>>,
+}
+
+/// `{ panel, level, seed, state, statement, answer, label?, formula?, shown }`.
+impl crate::base::json::ToJson for Exercise {
+    fn write_json(&self, out: &mut String) {
+        crate::base::json::object(out)
+            .field("panel", &self.panel)
+            .field("level", &self.level)
+            .field("seed", &self.seed)
+            .field("state", &self.state)
+            .field("statement", &self.statement)
+            .field("answer", &self.answer)
+            .some("label", &self.label)
+            .some("formula", &self.formula)
+            .field("shown", &self.shown)
+            .end();
+    }
+}
+
+/// The exercise of `panel` at `level` (1 to 3) from `seed`, with its angles in `unit` and its
+/// quaternion rows w first where `wxyz` (the conventions bar's order).
+///
+/// # Errors
+/// A level outside 1 to 3, or a panel without exercises.
+pub fn exercise(
+    panel: &str,
+    level: u8,
+    seed: u32,
+    unit: AngleUnit,
+    wxyz: bool,
+) -> Result<Exercise, FieldError> {
+    if !(1..=LEVELS).contains(&level) {
+        return Err(FieldError::new("level", "The level is 1, 2 or 3"));
+    }
+    let mut dice = Dice::new(seed);
+    // Drawn again (from the same dice, so the seed still decides) until every entry of the answer
+    // has an exact form the page shows and the answer is not the identity.
+    let mut p = draw(panel, level, &mut dice, unit, wxyz)?;
+    for _ in 0..64 {
+        if clean(&p.answer) {
+            break;
+        }
+        p = draw(panel, level, &mut dice, unit, wxyz)?;
+    }
+    Ok(Exercise {
+        panel: panel.to_string(),
+        level,
+        seed,
+        state: p.state.json(),
+        statement: p.statement,
+        shown: p
+            .answer
+            .iter()
+            .map(|r| r.iter().map(|&x| EXACT.text(x)).collect())
+            .collect(),
+        answer: p.answer,
+        label: p.label.map(String::from),
+        formula: p
+            .given
+            .map(|g| vec![vec![g.mathml(true)]])
+            .unwrap_or_default(),
+    })
+}
+
+#[cfg_attr(not(feature = "extra"), allow(unused_variables))]
+fn draw(
+    panel: &str,
+    level: u8,
+    d: &mut Dice,
+    unit: AngleUnit,
+    wxyz: bool,
+) -> Result<Practice, FieldError> {
+    use crate::rotations::{arbitrary_axis, conversions, euler, quaternion, rodrigues, rotation};
+    use crate::transformations::{chain, inverse, pivot, scale, shear, translation};
+    Ok(match panel {
+        "translate" => translation::practice(level, d),
+        "scale" => scale::practice(level, d),
+        "shear" => shear::practice(level, d, unit),
+        "rotate" => rotation::practice(level, d, unit),
+        "euler" => euler::practice(level, d, unit),
+        "pivot" => pivot::practice(level, d, unit),
+        "arbitrary_axis" => arbitrary_axis::practice(level, d, unit),
+        "rodrigues" => rodrigues::practice(level, d, unit),
+        "chain" => chain::practice(level, d, unit),
+        "inverse" => inverse::practice(level, d, unit),
+        "convert" => conversions::practice(level, d, unit),
+        "algebra" => quaternion::practice(level, d),
+        "decompose" => crate::transformations::decompose::practice(level, d),
+        "interpolate" => crate::rotations::interpolation::practice(level, d, unit),
+        #[cfg(feature = "extra")]
+        "mean" => crate::rotations::mean::practice(level, d, wxyz),
+        #[cfg(feature = "extra")]
+        "align" => crate::rotations::align::practice(level, d),
+        "look_at" => crate::transformations::view::practice_look_at(level, d),
+        "projection" => crate::transformations::view::practice_projection(level, d, unit),
+        _ => {
+            return Err(FieldError::new(
+                "panel",
+                say!(
+                    "There are no exercises for this panel yet ({0})",
+                    panel.to_string()
+                ),
+            ))
+        }
+    })
+}

@@ -1,0 +1,112 @@
+//! The error every reader and operation returns: which field, and what is wrong with it, in a
+//! student's words; and the two readers of what a caller sends (a request's JSON text, an
+//! exported function's argument), whose errors speak to the caller in the words of the API.
+
+use crate::base::json::{self, at, FromJson, Json, ToJson};
+use crate::messages::sentence::Sentence;
+use crate::say;
+
+/// An input error: which field, and what is wrong with it, in a student's words.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FieldError {
+    /// The field's id as the page knows it (for example `angle` or `point.x`).
+    pub field: String,
+    /// One sentence for the student; it names the field. A [`Sentence`], so that the page says
+    /// it in the student's language.
+    pub message: Sentence,
+}
+
+impl ToJson for FieldError {
+    /// `{ field, message, say }`: the English text, and the sentence to translate.
+    fn write_json(&self, out: &mut String) {
+        json::object(out)
+            .field("field", &self.field)
+            .field("message", self.message.text())
+            .field("say", &self.message)
+            .end();
+    }
+}
+
+/// What a lean build (Cargo.toml: a panel's first load, no feature `extra`) answers a request it
+/// holds no code for: another operation, a conversion's other input, a paste. The page computes
+/// such a request again in the second module, fetched then if it is not here yet
+/// (web/src/main.js, `inSecondModule`), and shows this while it waits.
+pub const NOT_HERE: &str = "Loading the rest of the calculator…";
+
+impl FieldError {
+    pub fn new(field: &str, message: impl Into<Sentence>) -> Self {
+        FieldError {
+            field: field.to_string(),
+            message: message.into(),
+        }
+    }
+
+    /// [`NOT_HERE`], for `field`.
+    pub fn not_here(field: &str) -> Self {
+        FieldError::new(field, NOT_HERE)
+    }
+}
+
+impl FieldError {
+    /// The same error for a field nested under `prefix` (for example the third item of a chain:
+    /// `items.2.angle`), with `context` put before the message.
+    pub fn within(self, prefix: &str, context: Option<Sentence>) -> Self {
+        FieldError {
+            field: format!("{prefix}.{}", self.field),
+            message: match context {
+                Some(c) => say!("{0}: {1}", c, self.message),
+                None => self.message,
+            },
+        }
+    }
+}
+
+impl std::fmt::Display for FieldError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for FieldError {}
+
+/// An argument of an exported function (not a field of a request object), read as a field is:
+/// its name in front of the error, which speaks to the caller as [`read`]'s do.
+///
+/// # Errors
+/// A missing argument (undefined or null), or one that is not a `T`.
+pub fn argument<T: FromJson>(
+    name: &str,
+    v: &Json,
+) -> Result<T, crate::messages::errors::FieldError> {
+    let read = match v {
+        Json::Null => Err(format!("missing argument `{name}`")),
+        _ => T::from_json(v).map_err(|e| at(name, e)),
+    };
+    read.map_err(|e| {
+        crate::messages::errors::FieldError::new(
+            name,
+            crate::say!("The request does not fit the API: {0}", e),
+        )
+    })
+}
+
+/// A request read from its JSON text: every key known, every value of its type, or the path
+/// to what is not and why, in the words of the API (the page sends only what the core reads, so
+/// a student never causes one; a library caller does).
+///
+/// # Errors
+/// Text that is not JSON, or not this request's shape, or a key its reader does not know.
+pub fn read<T: FromJson>(text: &str) -> Result<T, crate::messages::errors::FieldError> {
+    Json::parse(text)
+        .and_then(|v| {
+            let t = T::from_json(&v)?;
+            v.unknown_key()?;
+            Ok(t)
+        })
+        .map_err(|e| {
+            crate::messages::errors::FieldError::new(
+                "request",
+                crate::say!("The request does not fit the API: {0}", e),
+            )
+        })
+}

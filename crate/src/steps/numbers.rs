@@ -1,0 +1,47 @@
+//! Numbers as formula nodes: how [`Display`] writes a number, a list, a matrix or a column into a
+//! formula (an exact form as its fraction and roots, a decimal as a number node).
+
+use crate::base::format::{number, Display};
+use crate::steps::math::{self, Node};
+
+impl Display {
+    /// The number as a formula node: an exact form as its fraction and roots, a decimal as a
+    /// number (m × 10^e in scientific notation).
+    pub fn node(&self, x: f64) -> Node {
+        thread_local! {
+            /// A derivation shows the same numbers many times (a 7-matrix edit asks for ~590
+            /// nodes, ~70 of them new): each node as it was made, by the number's bits and the
+            /// display (the node depends on nothing else).
+            static NODES: std::cell::RefCell<crate::base::BitsMap<(u64, u32, bool), Node>> =
+                std::cell::RefCell::new(Default::default());
+        }
+        let key = (x.to_bits(), self.precision, self.exact);
+        if let Some(hit) = NODES.with(|c| c.borrow().get(&key).cloned()) {
+            return hit;
+        }
+        let made = match self.exact_form(x) {
+            Some(e) => math::parse(&e.latex).unwrap_or_else(|_| Node::number(&e.text)),
+            None => Node::number(&number(x, self.precision)),
+        };
+        NODES.with(|c| crate::base::remember(&mut c.borrow_mut(), key, made.clone()));
+        made
+    }
+
+    /// Numbers with `separator` (LaTeX of the core's) between them.
+    pub fn list(&self, xs: &[f64], separator: &'static str) -> Node {
+        Node::join(xs.iter().map(|&x| self.node(x)), separator)
+    }
+
+    /// A matrix of numbers, row by row.
+    pub fn grid<'a>(&self, rows: impl Iterator<Item = &'a [f64]>) -> Node {
+        Node::matrix(
+            rows.map(|r| r.iter().map(|&x| self.node(x)).collect())
+                .collect(),
+        )
+    }
+
+    /// A column vector.
+    pub fn column(&self, values: &[f64]) -> Node {
+        Node::matrix(values.iter().map(|&x| vec![self.node(x)]).collect())
+    }
+}
