@@ -203,9 +203,16 @@ fn negate_angles(op: &Operation) -> Operation {
         Operation::ArbitraryAxis(r) => r.angle = neg(&r.angle),
         Operation::Rodrigues(r) => r.angle = neg(&r.angle),
         Operation::Chain(c) => c.items = c.items.iter().map(negate_angles).collect(),
-        Operation::Inverse(i) => i.of = Box::new(negate_angles(&i.of)),
-        Operation::Decompose(i) => i.of = Box::new(negate_angles(&i.of)),
-        _ => {}
+        Operation::Inverse(i) => *i.of = negate_angles(&i.of),
+        Operation::Decompose(i) => *i.of = negate_angles(&i.of),
+        // No angle to negate (a shear's angle is a slope, whose sign is its own mistake below).
+        Operation::Translate(_)
+        | Operation::Scale(_)
+        | Operation::Shear(_)
+        | Operation::Matrix(_)
+        | Operation::LookAt(_)
+        | Operation::Projection(_)
+        | Operation::NotHere(_) => {}
     }
     op
 }
@@ -387,7 +394,17 @@ fn transform_mistakes(
                 }
             }
         }
-        _ => {}
+        // Only the mistakes above, which every operation has.
+        Operation::Translate(_)
+        | Operation::Scale(_)
+        | Operation::Rotate(_)
+        | Operation::ArbitraryAxis(_)
+        | Operation::Matrix(_)
+        | Operation::Inverse(_)
+        | Operation::Decompose(_)
+        | Operation::LookAt(_)
+        | Operation::Projection(_)
+        | Operation::NotHere(_) => {}
     }
     out
 }

@@ -5,29 +5,11 @@ use crate::base::units::AngleUnit;
 use crate::messages::errors::FieldError;
 use crate::messages::sentence::Sentence;
 use crate::practice::{clean, Dice, Practice, EXACT, LEVELS};
+use crate::rotations::{
+    arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
+};
 use crate::say;
-
-/// The panels that have exercises, in the menu's order.
-pub const PANELS: &[&str] = &[
-    "translate",
-    "scale",
-    "shear",
-    "rotate",
-    "euler",
-    "pivot",
-    "arbitrary_axis",
-    "rodrigues",
-    "chain",
-    "inverse",
-    "decompose",
-    "convert",
-    "algebra",
-    "mean",
-    "align",
-    "interpolate",
-    "look_at",
-    "projection",
-];
+use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
 
 /// One exercise, as the page gets it.
 #[derive(Clone, Debug)]
@@ -110,45 +92,60 @@ pub fn exercise(
     })
 }
 
-#[cfg_attr(not(feature = "extra"), allow(unused_variables))]
-fn draw(
-    panel: &str,
-    level: u8,
-    d: &mut Dice,
-    unit: AngleUnit,
-    wxyz: bool,
-) -> Result<Practice, FieldError> {
-    use crate::rotations::{arbitrary_axis, conversions, euler, quaternion, rodrigues, rotation};
-    use crate::transformations::{chain, inverse, pivot, scale, shear, translation};
-    Ok(match panel {
-        "translate" => translation::practice(level, d),
-        "scale" => scale::practice(level, d),
-        "shear" => shear::practice(level, d, unit),
-        "rotate" => rotation::practice(level, d, unit),
-        "euler" => euler::practice(level, d, unit),
-        "pivot" => pivot::practice(level, d, unit),
-        "arbitrary_axis" => arbitrary_axis::practice(level, d, unit),
-        "rodrigues" => rodrigues::practice(level, d, unit),
-        "chain" => chain::practice(level, d, unit),
-        "inverse" => inverse::practice(level, d, unit),
-        "convert" => conversions::practice(level, d, unit),
-        "algebra" => quaternion::practice(level, d),
-        "decompose" => crate::transformations::decompose::practice(level, d),
-        "interpolate" => crate::rotations::interpolation::practice(level, d, unit),
-        #[cfg(feature = "extra")]
-        "mean" => crate::rotations::mean::practice(level, d, wxyz),
-        #[cfg(feature = "extra")]
-        "align" => crate::rotations::align::practice(level, d),
-        "look_at" => crate::transformations::view::practice_look_at(level, d),
-        "projection" => crate::transformations::view::practice_projection(level, d, unit),
-        _ => {
-            return Err(FieldError::new(
-                "panel",
-                say!(
-                    "There are no exercises for this panel yet ({0})",
-                    panel.to_string()
-                ),
-            ))
+/// The registry of exercises: each panel that has them once, in the menu's order, with its
+/// generator (in its operation's module) called with the level, the dice, the angle unit and
+/// the quaternion order. It makes [`PANELS`] and the dispatch of an exercise by its panel.
+macro_rules! exercises {
+    ($($(#[$cfg:meta])? $panel:literal => |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr;)+) => {
+        /// The panels that have exercises, in the menu's order.
+        pub const PANELS: &[&str] = &[$($panel),+];
+
+        #[allow(unused_variables)]
+        fn draw(
+            panel: &str,
+            level: u8,
+            d: &mut Dice,
+            unit: AngleUnit,
+            wxyz: bool,
+        ) -> Result<Practice, FieldError> {
+            Ok(match panel {
+                $($(#[$cfg])? $panel => {
+                    let ($level, $d, $unit, $wxyz) = (level, &mut *d, unit, wxyz);
+                    $draw
+                })+
+                _ => {
+                    return Err(FieldError::new(
+                        "panel",
+                        say!(
+                            "There are no exercises for this panel yet ({0})",
+                            panel.to_string()
+                        ),
+                    ))
+                }
+            })
         }
-    })
+    };
+}
+
+exercises! {
+    "translate" => |level, d, unit, wxyz| translation::practice(level, d);
+    "scale" => |level, d, unit, wxyz| scale::practice(level, d);
+    "shear" => |level, d, unit, wxyz| shear::practice(level, d, unit);
+    "rotate" => |level, d, unit, wxyz| rotation::practice(level, d, unit);
+    "euler" => |level, d, unit, wxyz| euler::practice(level, d, unit);
+    "pivot" => |level, d, unit, wxyz| pivot::practice(level, d, unit);
+    "arbitrary_axis" => |level, d, unit, wxyz| arbitrary_axis::practice(level, d, unit);
+    "rodrigues" => |level, d, unit, wxyz| rodrigues::practice(level, d, unit);
+    "chain" => |level, d, unit, wxyz| chain::practice(level, d, unit);
+    "inverse" => |level, d, unit, wxyz| inverse::practice(level, d, unit);
+    "decompose" => |level, d, unit, wxyz| decompose::practice(level, d);
+    "convert" => |level, d, unit, wxyz| conversions::practice(level, d, unit);
+    "algebra" => |level, d, unit, wxyz| quaternion::practice(level, d);
+    #[cfg(feature = "extra")]
+    "mean" => |level, d, unit, wxyz| crate::rotations::mean::practice(level, d, wxyz);
+    #[cfg(feature = "extra")]
+    "align" => |level, d, unit, wxyz| crate::rotations::align::practice(level, d);
+    "interpolate" => |level, d, unit, wxyz| interpolation::practice(level, d, unit);
+    "look_at" => |level, d, unit, wxyz| view::practice_look_at(level, d);
+    "projection" => |level, d, unit, wxyz| view::practice_projection(level, d, unit);
 }

@@ -4,8 +4,6 @@
 //! Every operation yields a 4×4 matrix (a [`Built`]), so any of them can stand in a chain, be
 //! inverted or be decomposed.
 
-use glam::DVec4;
-
 use crate::base::format::DEFAULT_PRECISION;
 use crate::base::json::{at, unknown_variant, whole_number, FromJson, Json};
 use crate::base::matrix::rows;
@@ -15,134 +13,108 @@ use crate::messages::errors::FieldError;
 use crate::rotations::{
     arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
 };
-use crate::steps::math::Node;
 use crate::steps::{Builder, Derivation};
 use crate::text::input;
-use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
+use crate::transformations::{
+    chain, decompose, inverse, pivot, points, scale, shear, translation, view,
+};
 
-/// The most points one request may transform.
-pub const MAX_POINTS: usize = 1000;
+/// The registry of the transformation half: each operation once, as
+/// `Variant "name" (its feature with steps, its feature as an item) Request => Reader`. It makes
+/// the [`Operation`] enum, its names ([`VARIANTS`], [`Operation::name`]), its JSON reader and
+/// the one dispatch of [`Operation::parse`] (with steps) and [`Operation::build`] (the matrix
+/// only). A lean build (Cargo.toml) holds an operation's steps only with its first feature and
+/// its reading and matrix only with its second.
+macro_rules! transformations {
+    ($($variant:ident $name:literal ($steps:literal, $item:literal) $request:ty => $reader:ty;)+) => {
+        /// Every operation of the lecture's transformation half, read from `{ op, ...fields }`.
+        #[derive(Clone, Debug)]
+        pub enum Operation {
+            $($variant($request),)+
+            /// An operation of this name that a lean build does not hold (its features,
+            /// Cargo.toml): it answers [`FieldError::not_here`], and the page computes it in the
+            /// second module.
+            NotHere(&'static str),
+        }
 
-/// Every operation of the lecture's transformation half, read from `{ op, ...fields }`.
-#[derive(Clone, Debug)]
-pub enum Operation {
-    Translate(translation::TranslateRequest),
-    Scale(scale::ScaleRequest),
-    Shear(shear::ShearRequest),
-    Rotate(rotation::RotateRequest),
-    Euler(euler::EulerRequest),
-    Pivot(pivot::PivotRequest),
-    ArbitraryAxis(arbitrary_axis::ArbitraryAxisRequest),
-    Rodrigues(rodrigues::RodriguesRequest),
-    Matrix(chain::MatrixRequest),
-    Chain(chain::ChainRequest<Operation>),
-    Inverse(inverse::InverseRequest<Operation>),
-    Decompose(decompose::DecomposeRequest<Operation>),
-    LookAt(view::LookAtRequest),
-    Projection(view::ProjectionRequest),
-    /// An operation of this name that a lean build does not hold (its features, Cargo.toml): it
-    /// answers [`FieldError::not_here`], and the page computes it in the second module.
-    NotHere(&'static str),
+        /// The names of the transformation half's operations, in the registry's order.
+        pub const VARIANTS: &[&str] = &[$($name),+];
+
+        impl Operation {
+            pub fn name(&self) -> &'static str {
+                match self {
+                    $(Operation::$variant(_) => $name,)+
+                    Operation::NotHere(name) => name,
+                }
+            }
+
+            /// The operation read from its request (the one dispatch): every field parsed and
+            /// checked, once.
+            #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
+            pub fn parse<'a>(&'a self, s: &Settings) -> Result<Box<dyn Transformation + 'a>, FieldError> {
+                Ok(match self {
+                    $(#[cfg(feature = $steps)]
+                    Operation::$variant(r) => Box::new(<$reader>::parse(r, s)?),)+
+                    // A lean build holds only its panel's operations (Cargo.toml): the page
+                    // computes another in the second module.
+                    _ => return Err(FieldError::not_here("op")),
+                })
+            }
+
+            /// The matrix only, without steps (for the items of a chain, and the operand of a
+            /// decomposition). Each operation's own type, not a `dyn` [`Transformation`]: so a
+            /// build with the features `item-<op>` of some operations and not theirs (the
+            /// chain's first load, Cargo.toml) holds their reading and matrix, and none of their
+            /// steps.
+            #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
+            pub fn build(&self, s: &Settings) -> Result<Built, FieldError> {
+                Ok(match self {
+                    $(#[cfg(feature = $item)]
+                    Operation::$variant(r) => <$reader>::parse(r, s)?.built(),)+
+                    _ => return Err(FieldError::not_here("op")),
+                })
+            }
+        }
+
+        /// `{ op: "name", ...fields }`: the tag picks the variant and its fields are read from
+        /// the same object.
+        impl FromJson for Operation {
+            #[cfg_attr(not(feature = "transform"), allow(unused_variables))]
+            fn from_json(v: &Json) -> Result<Self, String> {
+                let op: String = v.object()?.get("op")?;
+                let m = |e: String| at(&op, e);
+                Ok(match op.as_str() {
+                    $(#[cfg(feature = $item)]
+                    $name => Operation::$variant(FromJson::from_json(v).map_err(m)?),)+
+                    other => match VARIANTS.iter().find(|&&name| name == other) {
+                        // Its fields are read in the second module.
+                        Some(name) => {
+                            v.pass();
+                            Operation::NotHere(name)
+                        }
+                        None => return Err(unknown_variant(other, VARIANTS)),
+                    },
+                })
+            }
+        }
+    };
 }
 
-impl Operation {
-    pub fn name(&self) -> &'static str {
-        match self {
-            Operation::Translate(_) => "translate",
-            Operation::Scale(_) => "scale",
-            Operation::Shear(_) => "shear",
-            Operation::Rotate(_) => "rotate",
-            Operation::Euler(_) => "euler",
-            Operation::Pivot(_) => "pivot",
-            Operation::ArbitraryAxis(_) => "arbitrary_axis",
-            Operation::Rodrigues(_) => "rodrigues",
-            Operation::Matrix(_) => "matrix",
-            Operation::Chain(_) => "chain",
-            Operation::Inverse(_) => "inverse",
-            Operation::Decompose(_) => "decompose",
-            Operation::LookAt(_) => "look_at",
-            Operation::Projection(_) => "projection",
-            Operation::NotHere(name) => name,
-        }
-    }
-
-    /// The operation read from its request (the one dispatch): every field parsed and checked,
-    /// once.
-    #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
-    pub fn parse<'a>(&'a self, s: &Settings) -> Result<Box<dyn Transformation + 'a>, FieldError> {
-        Ok(match self {
-            #[cfg(feature = "translate")]
-            Operation::Translate(r) => Box::new(translation::Translation::parse(r, s)?),
-            #[cfg(feature = "scale")]
-            Operation::Scale(r) => Box::new(scale::Scale::parse(r, s)?),
-            #[cfg(feature = "shear")]
-            Operation::Shear(r) => Box::new(shear::Shear::parse(r, s)?),
-            #[cfg(feature = "rotate")]
-            Operation::Rotate(r) => Box::new(rotation::Rotation::parse(r, s)?),
-            #[cfg(feature = "euler")]
-            Operation::Euler(r) => Box::new(euler::EulerRotation::parse(r, s)?),
-            #[cfg(feature = "pivot")]
-            Operation::Pivot(r) => Box::new(pivot::Pivot::parse(r, s)?),
-            #[cfg(feature = "arbitrary_axis")]
-            Operation::ArbitraryAxis(r) => Box::new(arbitrary_axis::ArbitraryAxis::parse(r, s)?),
-            #[cfg(feature = "rodrigues")]
-            Operation::Rodrigues(r) => Box::new(rodrigues::Rodrigues::parse(r, s)?),
-            #[cfg(feature = "matrix")]
-            Operation::Matrix(r) => Box::new(chain::Matrix::parse(r, s)?),
-            #[cfg(feature = "chain")]
-            Operation::Chain(r) => Box::new(chain::Chain::parse(r, s)?),
-            #[cfg(feature = "inverse")]
-            Operation::Inverse(r) => Box::new(inverse::Inverse::parse(r, s)?),
-            #[cfg(feature = "decompose")]
-            Operation::Decompose(r) => Box::new(decompose::Decompose::parse(r, s)?),
-            #[cfg(feature = "look_at")]
-            Operation::LookAt(r) => Box::new(view::LookAt::parse(r, s)?),
-            #[cfg(feature = "projection")]
-            Operation::Projection(r) => Box::new(view::Projection::parse(r, s)?),
-            // A lean build holds only its panel's operations (Cargo.toml): the page computes
-            // another in the second module.
-            _ => return Err(FieldError::not_here("op")),
-        })
-    }
-
-    /// The matrix only, without steps (for the items of a chain, and the operand of a
-    /// decomposition). Each operation's own type, not a `dyn` [`Transformation`]: so a build
-    /// with the features `item-<op>` of some operations and not theirs (the chain's first
-    /// load, Cargo.toml) holds their reading and matrix, and none of their steps.
-    #[cfg_attr(not(feature = "transform"), allow(unused_variables, unreachable_code))]
-    pub fn build(&self, s: &Settings) -> Result<Built, FieldError> {
-        Ok(match self {
-            #[cfg(feature = "item-translate")]
-            Operation::Translate(r) => translation::Translation::parse(r, s)?.built(),
-            #[cfg(feature = "item-scale")]
-            Operation::Scale(r) => scale::Scale::parse(r, s)?.built(),
-            #[cfg(feature = "item-shear")]
-            Operation::Shear(r) => shear::Shear::parse(r, s)?.built(),
-            #[cfg(feature = "item-rotate")]
-            Operation::Rotate(r) => rotation::Rotation::parse(r, s)?.built(),
-            #[cfg(feature = "item-euler")]
-            Operation::Euler(r) => euler::EulerRotation::parse(r, s)?.built(),
-            #[cfg(feature = "item-pivot")]
-            Operation::Pivot(r) => pivot::Pivot::parse(r, s)?.built(),
-            #[cfg(feature = "item-arbitrary_axis")]
-            Operation::ArbitraryAxis(r) => arbitrary_axis::ArbitraryAxis::parse(r, s)?.built(),
-            #[cfg(feature = "item-rodrigues")]
-            Operation::Rodrigues(r) => rodrigues::Rodrigues::parse(r, s)?.built(),
-            #[cfg(feature = "item-matrix")]
-            Operation::Matrix(r) => chain::Matrix::parse(r, s)?.built(),
-            #[cfg(feature = "item-look_at")]
-            Operation::LookAt(r) => view::LookAt::parse(r, s)?.built(),
-            #[cfg(feature = "item-projection")]
-            Operation::Projection(r) => view::Projection::parse(r, s)?.built(),
-            #[cfg(feature = "chain")]
-            Operation::Chain(r) => chain::Chain::parse(r, s)?.built(),
-            #[cfg(feature = "inverse")]
-            Operation::Inverse(r) => inverse::Inverse::parse(r, s)?.built(),
-            #[cfg(feature = "decompose")]
-            Operation::Decompose(r) => decompose::Decompose::parse(r, s)?.built(),
-            _ => return Err(FieldError::not_here("op")),
-        })
-    }
+transformations! {
+    Translate "translate" ("translate", "item-translate") translation::TranslateRequest => translation::Translation;
+    Scale "scale" ("scale", "item-scale") scale::ScaleRequest => scale::Scale;
+    Shear "shear" ("shear", "item-shear") shear::ShearRequest => shear::Shear;
+    Rotate "rotate" ("rotate", "item-rotate") rotation::RotateRequest => rotation::Rotation;
+    Euler "euler" ("euler", "item-euler") euler::EulerRequest => euler::EulerRotation;
+    Pivot "pivot" ("pivot", "item-pivot") pivot::PivotRequest => pivot::Pivot;
+    ArbitraryAxis "arbitrary_axis" ("arbitrary_axis", "item-arbitrary_axis") arbitrary_axis::ArbitraryAxisRequest => arbitrary_axis::ArbitraryAxis;
+    Rodrigues "rodrigues" ("rodrigues", "item-rodrigues") rodrigues::RodriguesRequest => rodrigues::Rodrigues;
+    Matrix "matrix" ("matrix", "item-matrix") chain::MatrixRequest => chain::Matrix;
+    Chain "chain" ("chain", "chain") chain::ChainRequest<Operation> => chain::Chain;
+    Inverse "inverse" ("inverse", "inverse") inverse::InverseRequest<Operation> => inverse::Inverse<'_>;
+    Decompose "decompose" ("decompose", "decompose") decompose::DecomposeRequest<Operation> => decompose::Decompose;
+    LookAt "look_at" ("look_at", "item-look_at") view::LookAtRequest => view::LookAt;
+    Projection "projection" ("projection", "item-projection") view::ProjectionRequest => view::Projection;
 }
 
 impl crate::context::Operand for Operation {
@@ -154,70 +126,6 @@ impl crate::context::Operand for Operation {
     }
     fn is_chain(&self) -> bool {
         matches!(self, Operation::Chain(_))
-    }
-}
-
-/// `{ op: "name", ...fields }`: the tag picks the variant and its fields are read from the same
-/// object.
-impl FromJson for Operation {
-    #[cfg_attr(not(feature = "transform"), allow(unused_variables))]
-    fn from_json(v: &Json) -> Result<Self, String> {
-        const VARIANTS: &[&str] = &[
-            "translate",
-            "scale",
-            "shear",
-            "rotate",
-            "euler",
-            "pivot",
-            "arbitrary_axis",
-            "rodrigues",
-            "matrix",
-            "chain",
-            "inverse",
-            "decompose",
-            "look_at",
-            "projection",
-        ];
-        let op: String = v.object()?.get("op")?;
-        let m = |e: String| at(&op, e);
-        Ok(match op.as_str() {
-            #[cfg(feature = "item-translate")]
-            "translate" => Operation::Translate(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-scale")]
-            "scale" => Operation::Scale(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-shear")]
-            "shear" => Operation::Shear(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-rotate")]
-            "rotate" => Operation::Rotate(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-euler")]
-            "euler" => Operation::Euler(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-pivot")]
-            "pivot" => Operation::Pivot(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-arbitrary_axis")]
-            "arbitrary_axis" => Operation::ArbitraryAxis(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-rodrigues")]
-            "rodrigues" => Operation::Rodrigues(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-matrix")]
-            "matrix" => Operation::Matrix(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "chain")]
-            "chain" => Operation::Chain(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "inverse")]
-            "inverse" => Operation::Inverse(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "decompose")]
-            "decompose" => Operation::Decompose(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-look_at")]
-            "look_at" => Operation::LookAt(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "item-projection")]
-            "projection" => Operation::Projection(FromJson::from_json(v).map_err(m)?),
-            other => match VARIANTS.iter().find(|&&name| name == other) {
-                // Its fields are read in the second module.
-                Some(name) => {
-                    v.pass();
-                    Operation::NotHere(name)
-                }
-                None => return Err(unknown_variant(other, VARIANTS)),
-            },
-        })
     }
 }
 
@@ -480,7 +388,7 @@ impl FromJson for Request {
 pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let s = req.options.settings();
     input::start_readings();
-    let points = read_points(&req.points, s.unit)?;
+    let points = points::read(&req.points, s.unit)?;
     let mut b = req.options.builder(req.operation.name());
     let t = req.operation.parse(&s)?;
     t.explain(&mut b)?;
@@ -494,7 +402,7 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let m_rows = rows(&built.matrix);
     b.main_result(b.matrix(&built.symbol, &m_rows));
     if !points.is_empty() {
-        apply_to_points(&built, &points, &mut b);
+        points::explain(&built, &points, &mut b);
         t.explain_points(&points, &mut b);
     }
     b.convention(match s.unit {
@@ -505,155 +413,4 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     b.convention("Column vectors: p′ = M·p; points have w = 1. A product applies its rightmost matrix first.");
     b.convention("Matrices are shown row by row, as on paper.");
     finite(b.finish()).map(|d| with_readings(d, &s))
-}
-
-fn read_points(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, FieldError> {
-    if texts.len() > MAX_POINTS {
-        return Err(FieldError::new(
-            "points",
-            crate::say!(
-                "There are {0} points; at most {1} can be transformed at once",
-                texts.len(),
-                MAX_POINTS
-            ),
-        ));
-    }
-    texts
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let n = i + 1;
-            input::vec3(
-                &format!("points.{}", i),
-                input::components(&crate::say!("Point {0}", n)),
-                t,
-                unit,
-            )
-            .map(|p| p.extend(1.0))
-        })
-        .collect()
-}
-
-/// A projective matrix's points back in space: each p′ divided by its w′ (the perspective
-/// divide), said for a point behind the camera (w′ < 0) and refused for one at infinity (w′ = 0).
-fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {
-    let mut lines = Vec::new();
-    let mut values = Vec::new();
-    let mut notes = Vec::new();
-    for (i, p) in points.iter().enumerate() {
-        let q = built.matrix * *p;
-        let label = format!("p'_{{{}}}/w'", i + 1);
-        if q.w == 0.0 {
-            notes.push(crate::say!(
-                "Point {0} has w′ = 0: it goes to infinity (it lies in the plane of the eye), so it cannot be divided by w′.",
-                i + 1
-            ));
-            continue;
-        }
-        let d = q.truncate() / q.w;
-        if q.w < 0.0 {
-            notes.push(crate::say!(
-                "Point {0} has w′ < 0: it is behind the camera, and the divide flips it through the centre, so it must be clipped away before it is drawn.",
-                i + 1
-            ));
-        }
-        lines.push(crate::formula!(
-            "# = #",
-            Node::label(&label),
-            b.column(&d.to_array())
-        ));
-        values.push(b.vector(&label, &d.to_array()));
-        b.result(
-            b.vector(&label, &d.to_array())
-                .keyed(&format!("divided.{}", i + 1)),
-        );
-    }
-    if lines.is_empty() {
-        for n in notes {
-            b.warning(n);
-        }
-        return;
-    }
-    let explanation = notes.into_iter().fold(
-        crate::messages::sentence::Sentence::from("A projective matrix leaves w′ ≠ 1: the point in space it stands for is (x′/w′, y′/w′, z′/w′). For a projection these are the normalised device coordinates, where the view volume is the cube of clip space."),
-        crate::messages::sentence::Sentence::and,
-    );
-    b.step(
-        "Divide by w′: the points in space",
-        explanation,
-        "p'/w' = \\left(\\frac{x'}{w'},\\ \\frac{y'}{w'},\\ \\frac{z'}{w'}\\right)",
-        Node::join(lines, ",\\quad "),
-        values,
-    );
-}
-
-fn apply_to_points(built: &Built, points: &[DVec4], b: &mut Builder) {
-    let m_rows = rows(&built.matrix);
-    let mut values = Vec::new();
-    let mut lines = Vec::new();
-    let mut projective = false;
-    for (i, p) in points.iter().enumerate() {
-        let q = built.matrix * *p;
-        let label = format!("p'_{{{}}}", i + 1);
-        if q.w != 1.0 {
-            projective = true;
-        }
-        lines.push(crate::formula!(
-            "# = #",
-            Node::label(&label),
-            b.column(&q.to_array())
-        ));
-        let key = format!("point.{}", i + 1);
-        values.push(b.vector(&label, &q.to_array()).keyed(&key));
-        b.result(b.vector(&label, &q.to_array()).keyed(&key));
-    }
-    let explanation = if projective {
-        "Each point is written as a column with w = 1 and multiplied by the matrix; where w′ ≠ 1 the matrix is projective and the point in space is (x′/w′, y′/w′, z′/w′)."
-    } else {
-        "Each point is written as a column with w = 1 and multiplied by the matrix."
-    };
-    b.step(
-        "Apply the matrix to the points",
-        explanation,
-        crate::formula!("p' = #\\,p", Node::label(&built.symbol)),
-        crate::formula!(
-            "# = # \\cdot p,\\quad #",
-            Node::label(&built.symbol),
-            b.mat(&m_rows),
-            Node::join(lines, ",\\quad ")
-        ),
-        values,
-    );
-    if projective {
-        divide_by_w(built, points, b);
-    }
-    // Each coordinate of the first points as the row-times-column sum it is, with the numbers.
-    const WRITTEN_OUT: usize = 3;
-    for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {
-        let q = built.matrix * *p;
-        let coords = if projective { 4 } else { 3 };
-        let name = ["x", "y", "z", "w"];
-        let lines: Vec<Node> = (0..coords)
-            .map(|i| {
-                let terms =
-                    (0..4).map(|j| crate::formula!("(#)(#)", b.num(m_rows[i][j]), b.num(p[j])));
-                crate::formula!("#' = # = #", name[i], Node::join(terms, " + "), b.num(q[i]))
-            })
-            .collect();
-        let more = if n + 1 == WRITTEN_OUT && points.len() > WRITTEN_OUT {
-            crate::say!(
-                "The other {0} points are multiplied the same way (their results are below).",
-                points.len() - WRITTEN_OUT
-            )
-        } else {
-            crate::messages::sentence::Sentence::none()
-        };
-        b.step(
-            crate::say!("Point {0}: each row times the column", n + 1),
-            crate::say!("Each coordinate of p′ is a row of the matrix times the column (x, y, z, 1): the sum of four products.").and(more),
-            "x' = m_{11}x + m_{12}y + m_{13}z + m_{14}\\cdot 1,\\quad y' = m_{21}x + \\dots,\\quad z' = m_{31}x + \\dots",
-            Node::join(lines, ",\\quad "),
-            vec![],
-        );
-    }
 }

@@ -1060,7 +1060,7 @@ pub struct Limits {
 }
 
 pub const LIMITS: Limits = Limits {
-    points: crate::operation::MAX_POINTS,
+    points: crate::transformations::points::MAX_POINTS,
     chain_items: crate::transformations::chain::MAX_ITEMS,
     keyframes: crate::rotations::interpolation::MAX_KEYS,
     samples: crate::rotations::interpolation::MAX_SAMPLES,

@@ -156,7 +156,7 @@ test_everywhere! {
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "" } })).unwrap();
         let (q, _, _) = vector_onto_vector(DVec3::X, DVec3::Z);
         assert_slice_close(&result_quat(&d, "q"), &canonical(q).to_array(), 0.0, "one pair");
-        assert!(d.steps.iter().any(|s| s.title.to_string() == "One pair: the shortest rotation"));
+        assert!(d.steps.iter().any(|s| s.title == "One pair: the shortest rotation"));
         // Its RSSD, as scipy returns for one pair: R b lies along a, so ||a| − |b|| weighted.
         assert_eq!(result_scalar(&d, "\\text{RSSD}"), 1.0);
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "4" } })).unwrap();

@@ -418,7 +418,7 @@ test_everywhere! {
             other => panic!("{other:?}"),
         };
         assert!(((2.0 * q[2].atan2(q[3])).to_degrees() - 135.0).abs() < 1e-9, "{q:?}");
-        assert!(r.derivation.steps.iter().any(|s| s.title.to_string() == "Key times: which segment, and how far into it"));
+        assert!(r.derivation.steps.iter().any(|s| s.title == "Key times: which segment, and how far into it"));
         let slerp = r.curves.iter().find(|c| c.method == Method::Slerp).unwrap();
         assert_eq!((slerp.t[0], *slerp.t.last().unwrap()), (0.0, 4.0));
         // 90°/s in the first second, 30°/s after (away from the keyframe the differences straddle).

@@ -89,7 +89,7 @@ test_everywhere! {
         // The full path agrees with the affine one where M is affine (w′ = 1: the divide is exact).
         let (mut a, mut b) = (grid(50), grid(50));
         transform_points_affine(&m, &mut a).unwrap();
-        transform_points(&m, &mut b, &mut vec![0; 50]);
+        transform_points(&m, &mut b, &mut [0; 50]);
         assert_eq!(a, b);
     }
 }

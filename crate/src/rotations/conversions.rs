@@ -670,7 +670,7 @@ fn input_quaternion(
         From::Random => {
             let text = need(&req.seed, "seed", "a seed")?;
             let x = crate::text::input::number("seed", "The seed", text, s.unit)?;
-            if !(x >= 0.0 && x <= 9_007_199_254_740_992.0 && x.fract() == 0.0) {
+            if !((0.0..=9_007_199_254_740_992.0).contains(&x) && x.fract() == 0.0) {
                 return Err(FieldError::new(
                     "seed",
                     "The seed must be a whole number from 0 to 2⁵³ = 9007199254740992",
@@ -830,14 +830,11 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         .zip(&name_texts)
         .map(|(a, n)| {
             format!(
-                "R{}({})",
+                "R{}(θ{})",
                 a.letter(),
                 // `\theta_{x'}` as θx' (by prefix: str's substring search would bring core's
                 // slicing panic into the lean build).
-                format!(
-                    "θ{}",
-                    n.strip_prefix("\\theta_{").unwrap_or(n).replace('}', "")
-                )
+                n.strip_prefix("\\theta_{").unwrap_or(n).replace('}', "")
             )
         })
         .collect::<Vec<_>>()

@@ -104,12 +104,12 @@ impl Sequence {
         }
         let upper = chars.iter().all(|c| matches!(c, 'X' | 'Y' | 'Z'));
         let lower = chars.iter().all(|c| matches!(c, 'x' | 'y' | 'z'));
-        if !upper
-            && !lower
-            && !(primed
+        if !(upper
+            || lower
+            || (primed
                 && chars
                     .iter()
-                    .all(|c| matches!(c, 'x' | 'y' | 'z' | 'X' | 'Y' | 'Z')))
+                    .all(|c| matches!(c, 'x' | 'y' | 'z' | 'X' | 'Y' | 'Z'))))
         {
             return Err(bad("must be all uppercase (intrinsic, moving axes) or all lowercase (extrinsic, fixed axes), using only x, y and z"));
         }

@@ -293,8 +293,10 @@ pub fn read(latex: &str) -> Node {
 /// Each template is read once and kept (with its holes marked, [`Node::Hole`]); a use copies
 /// the kept tree, whose text is borrowed from the template, and puts the nodes in.
 pub fn formula_static(template: &'static str, holes: Vec<Node>) -> Node {
+    /// Each template's tree (or its refusal) and its count of holes, by its address.
+    type Templates = crate::base::BitsMap<(usize, usize), Option<(Node, usize)>>;
     thread_local! {
-        static TEMPLATES: std::cell::RefCell<crate::base::BitsMap<(usize, usize), Option<(Node, usize)>>> =
+        static TEMPLATES: std::cell::RefCell<Templates> =
             std::cell::RefCell::new(Default::default());
     }
     let key = (template.as_ptr() as usize, template.len());

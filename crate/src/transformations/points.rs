@@ -13,9 +13,18 @@
 //! Cost per point: affine 9 multiplications and 9 additions; projective 12 of each and one
 //! division (three multiplications by 1/w′).
 
-use glam::DMat4;
+use glam::{DMat4, DVec4};
 
+use crate::base::matrix::rows;
+use crate::base::units::AngleUnit;
+use crate::context::Built;
 use crate::messages::errors::FieldError;
+use crate::steps::math::Node;
+use crate::steps::Builder;
+use crate::text::input;
+
+/// The most points one request may transform.
+pub const MAX_POINTS: usize = 1000;
 
 /// The bottom row of M is exactly 0 0 0 1.
 pub fn is_affine(m: &DMat4) -> bool {
@@ -160,4 +169,161 @@ pub fn transform_directions(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldError
         p[2] = c0.z * x + c1.z * y + c2.z * z;
     }
     Ok(())
+}
+
+/// The points a request transforms, as typed (`points.0.x`, …), read as points (w = 1).
+///
+/// # Errors
+/// More than [`MAX_POINTS`] points, or the first bad coordinate.
+pub fn read(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, FieldError> {
+    if texts.len() > MAX_POINTS {
+        return Err(FieldError::new(
+            "points",
+            crate::say!(
+                "There are {0} points; at most {1} can be transformed at once",
+                texts.len(),
+                MAX_POINTS
+            ),
+        ));
+    }
+    texts
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let n = i + 1;
+            input::vec3(
+                &format!("points.{}", i),
+                input::components(&crate::say!("Point {0}", n)),
+                t,
+                unit,
+            )
+            .map(|p| p.extend(1.0))
+        })
+        .collect()
+}
+
+/// A projective matrix's points back in space: each p′ divided by its w′ (the perspective
+/// divide), said for a point behind the camera (w′ < 0) and refused for one at infinity (w′ = 0).
+fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {
+    let mut lines = Vec::new();
+    let mut values = Vec::new();
+    let mut notes = Vec::new();
+    for (i, p) in points.iter().enumerate() {
+        let q = built.matrix * *p;
+        let label = format!("p'_{{{}}}/w'", i + 1);
+        if q.w == 0.0 {
+            notes.push(crate::say!(
+                "Point {0} has w′ = 0: it goes to infinity (it lies in the plane of the eye), so it cannot be divided by w′.",
+                i + 1
+            ));
+            continue;
+        }
+        let d = q.truncate() / q.w;
+        if q.w < 0.0 {
+            notes.push(crate::say!(
+                "Point {0} has w′ < 0: it is behind the camera, and the divide flips it through the centre, so it must be clipped away before it is drawn.",
+                i + 1
+            ));
+        }
+        lines.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
+            b.column(&d.to_array())
+        ));
+        values.push(b.vector(&label, &d.to_array()));
+        b.result(
+            b.vector(&label, &d.to_array())
+                .keyed(&format!("divided.{}", i + 1)),
+        );
+    }
+    if lines.is_empty() {
+        for n in notes {
+            b.warning(n);
+        }
+        return;
+    }
+    let explanation = notes.into_iter().fold(
+        crate::messages::sentence::Sentence::from("A projective matrix leaves w′ ≠ 1: the point in space it stands for is (x′/w′, y′/w′, z′/w′). For a projection these are the normalised device coordinates, where the view volume is the cube of clip space."),
+        crate::messages::sentence::Sentence::and,
+    );
+    b.step(
+        "Divide by w′: the points in space",
+        explanation,
+        "p'/w' = \\left(\\frac{x'}{w'},\\ \\frac{y'}{w'},\\ \\frac{z'}{w'}\\right)",
+        Node::join(lines, ",\\quad "),
+        values,
+    );
+}
+
+/// The steps of p′ = M·p for each point: the product, the divide by w′ where M is projective,
+/// and the first points' coordinates written out as row-times-column sums.
+pub fn explain(built: &Built, points: &[DVec4], b: &mut Builder) {
+    let m_rows = rows(&built.matrix);
+    let mut values = Vec::new();
+    let mut lines = Vec::new();
+    let mut projective = false;
+    for (i, p) in points.iter().enumerate() {
+        let q = built.matrix * *p;
+        let label = format!("p'_{{{}}}", i + 1);
+        if q.w != 1.0 {
+            projective = true;
+        }
+        lines.push(crate::formula!(
+            "# = #",
+            Node::label(&label),
+            b.column(&q.to_array())
+        ));
+        let key = format!("point.{}", i + 1);
+        values.push(b.vector(&label, &q.to_array()).keyed(&key));
+        b.result(b.vector(&label, &q.to_array()).keyed(&key));
+    }
+    let explanation = if projective {
+        "Each point is written as a column with w = 1 and multiplied by the matrix; where w′ ≠ 1 the matrix is projective and the point in space is (x′/w′, y′/w′, z′/w′)."
+    } else {
+        "Each point is written as a column with w = 1 and multiplied by the matrix."
+    };
+    b.step(
+        "Apply the matrix to the points",
+        explanation,
+        crate::formula!("p' = #\\,p", Node::label(&built.symbol)),
+        crate::formula!(
+            "# = # \\cdot p,\\quad #",
+            Node::label(&built.symbol),
+            b.mat(&m_rows),
+            Node::join(lines, ",\\quad ")
+        ),
+        values,
+    );
+    if projective {
+        divide_by_w(built, points, b);
+    }
+    // Each coordinate of the first points as the row-times-column sum it is, with the numbers.
+    const WRITTEN_OUT: usize = 3;
+    for (n, p) in points.iter().enumerate().take(WRITTEN_OUT) {
+        let q = built.matrix * *p;
+        let coords = if projective { 4 } else { 3 };
+        let name = ["x", "y", "z", "w"];
+        let lines: Vec<Node> = (0..coords)
+            .map(|i| {
+                let terms =
+                    (0..4).map(|j| crate::formula!("(#)(#)", b.num(m_rows[i][j]), b.num(p[j])));
+                crate::formula!("#' = # = #", name[i], Node::join(terms, " + "), b.num(q[i]))
+            })
+            .collect();
+        let more = if n + 1 == WRITTEN_OUT && points.len() > WRITTEN_OUT {
+            crate::say!(
+                "The other {0} points are multiplied the same way (their results are below).",
+                points.len() - WRITTEN_OUT
+            )
+        } else {
+            crate::messages::sentence::Sentence::none()
+        };
+        b.step(
+            crate::say!("Point {0}: each row times the column", n + 1),
+            crate::say!("Each coordinate of p′ is a row of the matrix times the column (x, y, z, 1): the sum of four products.").and(more),
+            "x' = m_{11}x + m_{12}y + m_{13}z + m_{14}\\cdot 1,\\quad y' = m_{21}x + \\dots,\\quad z' = m_{31}x + \\dots",
+            Node::join(lines, ",\\quad "),
+            vec![],
+        );
+    }
 }
