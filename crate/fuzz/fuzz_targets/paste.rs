@@ -5,8 +5,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        if let Ok(p) = xform3d::text::paste::parse(text, xform3d::base::units::AngleUnit::Deg)
-        {
+        if let Ok(p) = xform3d::text::paste::parse(text, xform3d::base::units::AngleUnit::Deg) {
             let (_, w) = p.shape();
             assert!(p
                 .rows

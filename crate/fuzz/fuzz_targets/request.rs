@@ -17,7 +17,9 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(req) = xform3d::messages::errors::read::<xform3d::checker::CheckRequest>(text) {
         let _ = xform3d::checker::check(&req);
     }
-    if let Ok(req) = xform3d::messages::errors::read::<xform3d::operation::InterpolationRequest>(text) {
+    if let Ok(req) =
+        xform3d::messages::errors::read::<xform3d::operation::InterpolationRequest>(text)
+    {
         if let Ok(r) = xform3d::operation::compute_interpolation(&req) {
             for c in &r.curves {
                 for q in &c.quats {
