@@ -18,7 +18,7 @@ import { ANSWERED, answerPath } from './src/first-answer.js';
 // the stylesheet, which would hold it back), adds the preload of that build's glue chunk and
 // starts fetching and compiling its wasm; the CSP allows it by its sha256 and no other inline
 // script. The math font is not preloaded: the page fetches it at start only where the system has
-// no math font of its own (main.js, systemMathFont).
+// no math font of its own (math-font.js, systemMathFont).
 function preloadFirstLoad() {
   const schema = JSON.parse(readFileSync(new URL('./src/schema.json', import.meta.url), 'utf8'));
   const DIRS = { ...Object.fromEntries(leanBuilds(schema.panels).map((b) => [b, `pkg-lean/${b}`])), full: 'pkg' };
@@ -43,12 +43,12 @@ function preloadFirstLoad() {
         // (scripts/make-sw.mjs), so its bytes are on the machine already.
         const by = { '': firstLoad(schema.panels[0]), ...Object.fromEntries(schema.panels.map((p) => [p.id, firstLoad(p)]).filter(([id, b]) => b !== id)) };
         // The wasm is fetched and compiled from here (WebAssembly.compileStreaming: V8 decodes it
-        // off the main thread as it arrives), while the page's script is fetched and run; main.js
+        // off the main thread as it arrives), while the page's script is fetched and run; core.js
         // instantiates that module (loadFirst), or, if it failed, fetches the wasm itself.
         // Before it, the first answer of the panel in the address, where the build computed one
-        // (first-answer.js): a few KB, which the first result needs instead of the core (main.js).
-        // (Read here as it arrives, it made the page draw its result before the shell's first
-        // frame, which then came later: 10–30 ms later first results, measured.)
+        // (first-answer.js): a few KB, which the first result needs instead of the core (core.js).
+        // (It is not read here as it arrives: the page would then draw its result before the
+        // shell's first frame, which would come later.)
         const h = 'location.hash.slice(1)';
         const code = `{const b=${JSON.stringify(by)},f=${JSON.stringify(files)},a=${JSON.stringify(ANSWERED)},p=${h}||${JSON.stringify(schema.panels[0].id)},i=${h}.split('?')[0],k=navigator.serviceWorker&&navigator.serviceWorker.controller?'full':Object.hasOwn(b,i)?b[i]:Object.hasOwn(f,i)?i:b[''],[g,w]=f[k],x=self.xform3dFirst={build:k},e=document.createElement('link');if(a.includes(p)){x.panel=p;x.answer=fetch('${answerPath("'+p+'")}');x.answer.catch(()=>{})}e.rel='modulepreload';e.href=g;document.head.append(e);if(self.WebAssembly&&WebAssembly.compileStreaming){x.module=WebAssembly.compileStreaming(fetch(w));x.module.catch(()=>{})}}`;
         const hash = createHash('sha256').update(code, 'utf8').digest('base64');

@@ -2,16 +2,9 @@
 //! core's types, nothing else. Every export returns a `Result`, so bad input reaches the page as a
 //! `{ field, message }` object and never as a panic.
 //!
-//! Two kinds of build: with the default feature `extra`, everything (the batch API, tests, and
-//! the page's second module); without it, the page's first load, built with one panel's
-//! operation only (`--no-default-features --features rotate` exports `compute` and knows the
-//! rotate operation alone; `--features convert` exports `computeRotation`, reading a
-//! quaternion), and for a composite the operations of the example it opens with
-//! (`--features chain,item-translate,item-rotate,item-scale`: their matrices, without their
-//! steps). Link-time optimisation leaves out of each what its exports do not reach: the other
-//! operations, the interpolation, the checker, the paste reader, the exporter, the copied
-//! derivation and the batch loops. What a lean build leaves out it answers with
-//! `messages::errors::NOT_HERE`, and the page computes that in the second module.
+//! With the default feature `extra` it exports everything (the batch API, tests, the page's
+//! second module); without it, it is a lean build, a panel's first load (crate/Cargo.toml's
+//! features tell the design once).
 
 use crate::base::json::{FromJson, ToJson};
 use wasm_bindgen::prelude::*;

@@ -763,11 +763,9 @@ pub struct Panel {
     pub points: bool,
     /// Computed by the second module (fetched on first use), not the first-load one.
     pub extra: bool,
-    /// The build of the core that a visit starting on this panel loads first (web/build,
-    /// web/src/first-load.js): the lean build named after its operation, built with the Cargo
-    /// feature of that name and [`Panel::first_load_features`], or `full`, the second module,
-    /// for a panel only it computes. A lean build answers what it does not hold with
-    /// [`crate::messages::errors::NOT_HERE`], and the page computes that in the second module.
+    /// The build of the core that a visit starting on this panel loads first: the lean build
+    /// (crate/Cargo.toml) named after its operation, built with the feature of that name and
+    /// [`Panel::first_load_features`], or `full`, the second module, for a panel only it computes.
     pub first_load: &'static str,
     /// The other Cargo features of that build: for a composite, the operations of the example
     /// it opens with (`item-<op>`: a chain's item, its matrix without its steps; `<op>` for the

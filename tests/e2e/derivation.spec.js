@@ -89,7 +89,7 @@ test('formulas are the core\'s MathML: no KaTeX, no error, brackets around matri
 
 // An edit that only changes numbers sets the new texts in the formulas' text nodes (no
 // parsing, elements kept); what is shown is still exactly the core's new markup. Chromium draws
-// every formula with the HTML sanitizer (render.js), and each is the same tree as the XML parser
+// every formula with the HTML sanitizer (mathml.js), and each is the same tree as the XML parser
 // makes of its markup: the same elements in the MathML namespace, attributes and texts (the XML
 // parser's copy also has the xmlns declaration as an attribute; the sanitizer keeps none).
 
@@ -126,7 +126,7 @@ test('an edit updates the formulas in place, and they are the core\'s new markup
 });
 
 // The steps below the first few are drawn just after the first frame that shows the result
-// (render.js): once the page has settled every step's formulas are there, on the panel first
+// (mathml.js): once the page has settled every step's formulas are there, on the panel first
 // shown and on one switched to, and an edit draws them all.
 test('every step of a derivation has its formulas once the page settles, the later steps included', async ({ page }) => {
   const calc = new Calculator(page);
@@ -151,7 +151,7 @@ test('every step of a derivation has its formulas once the page settles, the lat
   await expect.poll(empty).toBe(0);
 });
 
-// The sanitizer's lists (render.js) hold every element and attribute the core writes: on every
+// The sanitizer's lists (mathml.js) hold every element and attribute the core writes: on every
 // panel, each formula of its first result is drawn by the sanitizer (none fell back to the XML
 // parser, whose copy keeps the xmlns declaration) and is the tree the XML parser makes of it.
 test('every panel\'s formulas are drawn by the sanitizer, each the tree its markup parses to', async ({ page }) => {
@@ -176,7 +176,7 @@ test('every panel\'s formulas are drawn by the sanitizer, each the tree its mark
 });
 
 // Whatever markup reaches the page, a formula is drawn only if its every element and attribute is
-// the core's MathML vocabulary (render.js: the sanitizer keeps nothing else, and the XML parser's
+// the core's MathML vocabulary (mathml.js: the sanitizer keeps nothing else, and the XML parser's
 // tree is checked against the same lists, vocabularyOnly). Here the page is served the build's first
 // answer of the 7-matrix panel with an HTML element, a handler, a script and an element outside
 // the vocabulary put into four of its formulas: those four are each an inline message, nothing

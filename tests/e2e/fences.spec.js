@@ -119,7 +119,7 @@ for (const hidden of [true, false]) {
 }
 
 // The check for a system math font is on the way to the first result (6–65 ms here), so its
-// answer is kept for a week (main.js hasSystemMathFont): a later visit reads it, a week-old one
+// answer is kept for a week (math-font.js hasSystemMathFont): a later visit reads it, a week-old one
 // is checked again. Planted answers that contradict this machine show which one the page used.
 test('the system math font check is kept for a week: a later visit reads it, an older answer is checked again', async ({ page }) => {
   await page.goto('./#arbitrary_axis');

@@ -54,7 +54,7 @@ test('the first load fetches one wasm, the one the first panel needs, once, from
     const { before, asked } = await firstWasm(p, panel);
     expect(before, panel).toHaveLength(1);
     // By the head's script, before the page's own script was requested; and only once, so the
-    // page instantiated the module that script compiled (main.js, instantiate) and did not fetch
+    // page instantiated the module that script compiled (core.js, instantiate) and did not fetch
     // the wasm again.
     expect(before[0].by, `${panel}: fetched by the HTML's inline script`).toBe('fetch');
     expect(before[0].beforeScript, `${panel}: fetched before the page's script was requested`).toBe(true);
@@ -194,7 +194,7 @@ test('a first visit to a panel of the second module, when it cannot be loaded, s
 
 test('a server that sends the wasm under another type still starts the page: the glue fetches it itself', async ({ page }) => {
   // compileStreaming refuses a response that is not application/wasm, so the module the HTML
-  // began to compile is not there; main.js (instantiate) falls back to the glue's own fetch, which
+  // began to compile is not there; core.js (instantiate) falls back to the glue's own fetch, which
   // reads the bytes whatever their type.
   const asked = [];
   await page.route('**/assets/*.wasm', async (route) => {
@@ -235,7 +235,7 @@ test('the built page\'s CSP allows its one inline script by hash, and no other i
 
 test('the lean builds and the second module give the same answer to every lecture example a lean build holds', async () => {
   // The page computes with the lean build until the second module is here, then with the second
-  // module (main.js, coreFor): the same Rust at another opt-level, so every answer (numbers,
+  // module (core.js, coreFor): the same Rust at another opt-level, so every answer (numbers,
   // exact forms, steps, MathML) must be the same, byte for byte. What a lean build leaves out (a
   // conversion from another input than q, a chain's other items) it answers with "Loading the
   // rest of the calculator…", never with another answer; the example a composite opens with it

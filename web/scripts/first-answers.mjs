@@ -50,7 +50,7 @@ for (const spec of PANELS) {
     text = await answerText(firstLoad(spec), spec, request);
   } catch (err) {
     // The lecture's starting example must compute: a build that cannot is broken.
-    throw new Error(`first-answers: the starting request of ${spec.id} failed: ${err && err.message ? err.message : JSON.stringify(err)}`);
+    throw new Error(`first-answers: the starting request of ${spec.id} failed: ${err && err.message ? err.message : JSON.stringify(err)}`, { cause: err });
   }
   const file = `{"request":${JSON.stringify(JSON.stringify(request))},"answer":${text}}\n`;
   JSON.parse(file);

@@ -1,7 +1,7 @@
 // Form editors. Every input carries `data-field`, the core's id for it (`d.x`, `angle`,
 // `items.2.angle`, `points.0.y`), so an error from the core lands next to the field that caused it.
 // Nothing typed is ever inserted as HTML.
-import { el } from './render.js';
+import { el } from './dom.js';
 import { t, sayError } from './i18n.js';
 import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, STARTING_POINTS, formOf, holds, labelOf, operationOf, startingValues } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';

@@ -2,7 +2,7 @@
 // the lean build of the core that the page loads first computes each panel's starting request;
 // dist/first/<panel>.json holds that request as text and the core's answer as the core wrote it.
 // The HTML fetches the file of the panel in the address beside the core (vite.config.js), and the
-// page shows that answer once, for exactly that request (main.js, update): saved inputs, a
+// page shows that answer once, for exactly that request (controller.js, update): saved inputs, a
 // permalink or other conventions make another request, which waits for the core as before.
 import { PANELS, CONVENTIONS, STARTING_POINTS, conventionDefaults, formOf, operationOf, startingValues, withProduct } from './operations.js';
 import { firstLoad } from './first-load.js';

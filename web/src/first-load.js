@@ -1,11 +1,8 @@
 // Which build of the core a visit that starts on a panel loads first, as the schema states it
-// (crate/src/schema.rs, Panel::first_load): the lean build named after the panel's operation
-// (web/pkg-lean/<op>: `compute` or `computeRotation` knowing that operation, and for a
-// composite the operations of the example it opens with), or 'full' (web/pkg, the second
-// module) for a panel only it computes. A lean build answers what it leaves out with "Loading
-// the rest of the calculator…" (main.js computes that in the second module). main.js loads it;
-// the built HTML fetches the same one before any script runs (vite.config.js), and web/build
-// makes every lean build the schema names.
+// (Panel::first_load): the lean build named after the panel's operation (web/pkg-lean/<op>; the
+// design: crate/Cargo.toml's features), or 'full' (web/pkg, the second module) for a panel only
+// it computes. core.js loads it; the built HTML fetches the same one before any script runs
+// (vite.config.js).
 
 /** `spec`: a panel of the schema (`first_load`, `extra`). */
 export function firstLoad(spec) {

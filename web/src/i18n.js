@@ -10,9 +10,9 @@
 // it, it reads “켤레 사원수 (conjugate)”, after that “켤레 사원수”. The glossary is those terms.
 
 import { messageKey } from './i18n/key.js';
+import { KEYS, read, write } from './storage.js';
 
 export const LANGUAGES = [['en', 'English'], ['ko', '한국어']];
-const KEY = 'xform3d.lang';
 const TERM = /\[\[([^|\]]+)\|([^\]]+)\]\]/g;
 
 let lang = 'en';
@@ -32,12 +32,8 @@ const known = (l) => LANGUAGES.some(([id]) => id === l);
  * (`navigator.languages`: Korean where Korean comes first, else English). */
 export function initialLanguage(fromLink) {
   if (known(fromLink)) return fromLink;
-  try {
-    const saved = localStorage.getItem(KEY);
-    if (known(saved)) return saved;
-  } catch {
-    // Storage disabled: the browser's language.
-  }
+  const saved = read(KEYS.language);
+  if (known(saved)) return saved;
   const prefs = navigator.languages && navigator.languages.length ? navigator.languages : [navigator.language || 'en'];
   for (const p of prefs) {
     const base = String(p).toLowerCase().split('-')[0];
@@ -55,13 +51,7 @@ export async function setLanguage(next, { keep = true } = {}) {
   const changed = target !== lang;
   lang = target;
   document.documentElement.lang = lang;
-  if (keep) {
-    try {
-      localStorage.setItem(KEY, lang);
-    } catch {
-      // Storage disabled: this visit only.
-    }
-  }
+  if (keep) write(KEYS.language, lang);
   if (changed) for (const f of listeners) f(lang);
 }
 

@@ -1,7 +1,7 @@
 // The interpolation panel: keyframes (quaternion, axis–angle or Euler), t scrubbed by a slider,
 // the steps at t, and the LERP / SLERP / SQUAD curves (angle turned and angular speed against t)
 // drawn as SVG from the core's numbers. One wasm call per edit.
-import { el } from './render.js';
+import { el } from './dom.js';
 import { t } from './i18n.js';
 import { OperationEditor } from './editor.js';
 import { cleanValues, limit } from './state.js';

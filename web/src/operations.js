@@ -27,7 +27,7 @@ export const PANELS = schema.panels;
 /** The menu's groups, as the lecture groups its topics. */
 export const GROUPS = schema.groups;
 /** What the core's MathML may hold ({ elements, attributes }): the sanitizer keeps only these
- * (render.js). */
+ * (mathml.js). */
 export const MATHML_VOCABULARY = schema.mathml;
 /** The lecture's worked examples per panel: [name, panel state]. */
 export const EXAMPLES = Object.fromEntries(schema.examples);

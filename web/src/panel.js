@@ -1,8 +1,10 @@
 // One panel of the page, as a view: its section with the lecture examples, the form (the
 // editors of its schema form), the output, the answer checker and the 3D view. It does not call
-// the core: the controller (main.js) binds to its events (`bind`) and gives it what to draw
+// the core: the controller (controller.js) binds to its events (`bind`) and gives it what to draw
 // (`render`, `renderError`, `renderVerdict`). Nothing typed is ever inserted as HTML.
-import { el, showDerivation } from './render.js';
+import { el } from './dom.js';
+import { showDerivation } from './render.js';
+import { viewData, snippetRequest } from './derivation-data.js';
 import { t, say, sayError, withTerms } from './i18n.js';
 import { OperationEditor, ChoosableEditor, ChainEditor, PointsEditor } from './editor.js';
 import { InterpolationEditor, chart, legend } from './interpolation.js';
@@ -28,37 +30,6 @@ function editorFor(spec, onChange) {
     };
   }
   return new OperationEditor({ form, base: spec.id, onChange });
-}
-
-/** The numbers of the step value with this stable key (the page's answer carries only the
- * step values with a key, crate/src/steps/mod.rs), never found by its (display-only) label. */
-function stepValue(d, key) {
-  for (const s of d.steps) for (const n of s.values) if (n.key === key) return n.value.values;
-  return undefined;
-}
-
-/** What the 3D view shows for a transformation's derivation: values found by the core's stable
- * keys. */
-function viewData(d) {
-  const rows = d.results[0].value.rows;
-  const points = d.results.filter((r) => (r.key || '').startsWith('point.')).map((r) => r.value.values.slice(0, 3));
-  const p0 = stepValue(d, 'p0');
-  const u = stepValue(d, 'axis');
-  const line = p0 && u ? [p0, p0.map((c, i) => c + u[i])] : undefined;
-  return { rows, points, line, pivot: stepValue(d, 'pivot') };
-}
-
-/** What the "reproduce in code" box asks the core for, if the result is a rotation. */
-function snippetRequest(d, operation) {
-  const angles = operation.op === 'euler' ? stepValue(d, 'angles') : undefined;
-  if (angles) {
-    const degrees = angles.map((r) => (r * 180) / Math.PI);
-    return { euler: { sequence: operation.sequence, degrees } };
-  }
-  if (operation.op === 'convert' && d.results[0] && d.results[0].value.kind === 'quaternion') {
-    return { quaternion: d.results[0].value.xyzw };
-  }
-  return null;
 }
 
 const NO_HANDLERS = {
@@ -122,6 +93,85 @@ export class Panel {
       this.section.querySelector(':scope > h2').after(this.practice.box);
     }
     return this.practice;
+  }
+
+  /** Practice begins: the inputs are kept aside until it ends (a second exercise keeps the
+   * first one's). */
+  enterPractice() {
+    if (!this.practising) {
+      this.beforePractice = this.getState();
+      this.practising = true;
+    }
+  }
+
+  /** Practice ends: the box closes, the inputs from before it come back, the answer is
+   * cleared. */
+  leavePractice() {
+    this.practising = false;
+    this.practice.close();
+    if (this.beforePractice) {
+      try {
+        this.setState(this.beforePractice);
+      } catch {
+        // Cannot happen (the state is the panel's own).
+      }
+    }
+    this.beforePractice = null;
+    this.setAnswer('');
+  }
+
+  /** The result an exercise asks to check against (a decomposition's factor), else undefined
+   * (the first result). */
+  exerciseLabel() {
+    return this.practising && this.practice.exercise ? this.practice.exercise.label : undefined;
+  }
+
+  /** The exercise on the panel again (its angles and quaternion rows in the bar's new unit and
+   * order), if one is. */
+  restartExercise() {
+    if (this.practising && this.practice.exercise) this.practice.start(this.practice.exercise.level, this.practice.exercise.seed);
+  }
+
+  /** The inputs to keep as the panel's own: none while practising (an exercise's are not). */
+  ownState() {
+    return this.practising ? null : this.getState();
+  }
+
+  /** The answer typed into the checker. */
+  answerText() {
+    return this.answer ? this.answer.value : '';
+  }
+
+  setAnswer(text) {
+    if (this.answer) this.answer.value = text;
+  }
+
+  /** The editors drawn again (a new quaternion order or product changes their fields). */
+  redrawEditor() {
+    if (this.editor.render) this.editor.render();
+  }
+
+  /** The Euler sequence of the panel's fields (`sequence`, `to_sequence`, the keyframes') set to
+   * the bar's; true where the panel has one. */
+  followSequence(sequence) {
+    if (this.half === 'interpolation') {
+      const st = this.editor.getState();
+      st.sequence = sequence;
+      try { this.editor.setState(st); } catch { /* keep it */ }
+      return true;
+    }
+    if (!this.editor.getState) return false;
+    let followed = false;
+    for (const field of ['sequence', 'to_sequence']) {
+      const st = this.editor.getState();
+      const target = st.values ? st.values : st;
+      if (field in target) {
+        target[field] = sequence;
+        try { this.editor.setState(st.values ? st : target); } catch { /* keep the panel as it was */ }
+        followed = true;
+      }
+    }
+    return followed;
   }
 
   /** The controller's handlers: edit(panel), example(panel, state), check(panel, answer) →

@@ -2,11 +2,12 @@
 // the panel's own inputs loaded but hidden, the answer checked by the answer checker, the
 // derivation revealed a step at a time, a permalink for the same exercise, a printable sheet of
 // ten with the answers on a separate page, and progress kept in this browser only.
-import { el, formula } from './render.js';
+import { el } from './dom.js';
+import { formula } from './mathml.js';
 import { t, say, sayError } from './i18n.js';
 import { shareLink } from './state.js';
+import { KEYS, readJson, writeJson } from './storage.js';
 
-const PROGRESS_KEY = 'xform3d.practice';
 const SEED_MAX = 2 ** 32;
 
 /** A new seed (a 32-bit whole number). */
@@ -28,20 +29,13 @@ export function readPracticeParam(text, levels) {
 
 /** Per panel: { tried, right, hints }, in localStorage only (never sent anywhere). */
 export function loadProgress() {
-  try {
-    const v = JSON.parse(localStorage.getItem(PROGRESS_KEY) || '{}');
-    return v && typeof v === 'object' ? v : {};
-  } catch {
-    return {};
-  }
+  const v = readJson(KEYS.practice, {});
+  return v && typeof v === 'object' ? v : {};
 }
 
+/** Storage full or disabled: progress is not kept, practice still works. */
 function saveProgress(all) {
-  try {
-    localStorage.setItem(PROGRESS_KEY, JSON.stringify(all));
-  } catch {
-    // Storage full or disabled: progress is not kept, practice still works.
-  }
+  writeJson(KEYS.practice, all);
 }
 
 /** A level's name in the language in use. */

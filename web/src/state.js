@@ -3,8 +3,8 @@
 // strings are dropped, and a malformed or hostile URL falls back to the defaults with a message.
 import { ITEM_OPS, LIMITS, CONVENTIONS, formOf } from './operations.js';
 import { t } from './i18n.js';
+import { KEYS, readJson, writeJson } from './storage.js';
 
-const STORE_KEY = 'xform3d.state';
 
 /** One of the core's limits (the schema's): the page declares none of its own. */
 export function limit(name) {
@@ -120,19 +120,12 @@ export function permalink(panel, state) {
   return `#${panel}?s=${toBase64Url(JSON.stringify(state))}`;
 }
 
+/** Keeps every panel's inputs (storage full or disabled: the permalink still works). */
 export function saveLocal(all) {
-  try {
-    localStorage.setItem(STORE_KEY, JSON.stringify(all));
-  } catch {
-    // Storage may be full or disabled: the permalink still works.
-  }
+  writeJson(KEYS.state, all);
 }
 
 export function loadLocal() {
-  try {
-    const v = JSON.parse(localStorage.getItem(STORE_KEY) || 'null');
-    return v && typeof v === 'object' ? v : null;
-  } catch {
-    return null;
-  }
+  const v = readJson(KEYS.state, null);
+  return v && typeof v === 'object' ? v : null;
 }
