@@ -26,8 +26,11 @@ test: setup-tests
 	@bash tests/run-all
 
 # The benchmark (not a test): criterion on the native Rust, then our wasm builds (scalar and SIMD)
-# against three.js, gl-matrix and a tuned plain JS loop at 10³…10⁷ samples (tests/bench/bench.mjs).
+# against three.js, gl-matrix and a tuned plain JS loop at 10³…10⁷ samples (tests/bench/bench.mjs),
+# then the page's speed in Chromium (tests/bench/page.spec.js: bytes and time to the first result,
+# keystroke until painted).
 bench: setup-tests
 	@bash web/build
 	@cargo bench --quiet -p xform3d --bench batch
 	@node tests/bench/bench.mjs
+	@cd tests && npx playwright test --config bench.config.js

@@ -4,7 +4,7 @@
 // new angle on every call, so the exact-value cache never answers: what `compute` costs from the
 // page's object in to the page's object out. Printed: the first call after instantiation (cold:
 // V8 compiles wasm functions lazily), then the median and p95 of `calls` calls after 200 warm-up
-// calls. The page's own figure, in Chromium, is the core call tests/e2e/speed.spec.js prints.
+// calls. The page's own figure, in Chromium, is the core call tests/bench/page.spec.js prints (make bench).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';

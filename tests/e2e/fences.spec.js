@@ -120,25 +120,32 @@ for (const hidden of [true, false]) {
 
 // The check for a system math font is on the way to the first result (6–65 ms here), so its
 // answer is kept for a week (math-font.js hasSystemMathFont): a later visit reads it, a week-old one
-// is checked again. Planted answers that contradict this machine show which one the page used.
-test('the system math font check is kept for a week: a later visit reads it, an older answer is checked again', async ({ page }) => {
-  await page.goto('./#arbitrary_axis');
-  await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
-  const system = (await systemMathFonts(page)).length > 0;
-  const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem('xform3d.mathFont')));
-  const first = await kept();
-  expect(first.found).toBe(system);
-  expect(first.ua).toBe(await page.evaluate(() => navigator.userAgent));
-  const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2')).length);
-  for (const [age, used] of [[3600e3, true], [8 * 24 * 3600e3, false]]) {
-    const planted = { found: !system, at: Date.now() - age, ua: first.ua };
-    await page.evaluate((p) => localStorage.setItem('xform3d.mathFont', JSON.stringify(p)), planted);
-    await page.reload();
+// is checked again. The system's math fonts are hidden (so the truth is "none" on every machine),
+// and planted answers that contradict it show which one the page used.
+test('the system math font check is kept for a week: a later visit reads it, an older answer is checked again', async ({ playwright, baseURL }) => {
+  const browser = await playwright.chromium.launch({ ...config.use.launchOptions, env: { ...process.env, FONTCONFIG_FILE: FONTCONFIG } });
+  try {
+    const page = await browser.newPage({ baseURL });
+    await page.goto('./#arbitrary_axis');
     await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
-    // An hour old: read as it is (not rewritten). Eight days old: checked again, the truth kept.
-    expect(await kept()).toEqual(used ? planted : { ...planted, found: system, at: expect.any(Number) });
-    if (!used) expect((await kept()).at).toBeGreaterThan(planted.at);
-    // Where this machine has a math font, the planted "none" made the page fetch its own.
-    if (system) expect(await fetched()).toBe(used ? 1 : 0);
+    expect(await systemMathFonts(page)).toEqual([]);
+    const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem('xform3d.mathFont')));
+    const first = await kept();
+    expect(first.found).toBe(false);
+    expect(first.ua).toBe(await page.evaluate(() => navigator.userAgent));
+    const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2')).length);
+    for (const [age, used] of [[3600e3, true], [8 * 24 * 3600e3, false]]) {
+      const planted = { found: true, at: Date.now() - age, ua: first.ua };
+      await page.evaluate((p) => localStorage.setItem('xform3d.mathFont', JSON.stringify(p)), planted);
+      await page.reload();
+      await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+      // An hour old: read as it is (not rewritten). Eight days old: checked again, the truth kept.
+      expect(await kept()).toEqual(used ? planted : { ...planted, found: false, at: expect.any(Number) });
+      if (!used) expect((await kept()).at).toBeGreaterThan(planted.at);
+      // The planted "found" kept the page from fetching its own; the truth, checked again, made it.
+      expect(await fetched()).toBe(used ? 0 : 1);
+    }
+  } finally {
+    await browser.close();
   }
 });

@@ -142,7 +142,7 @@ test('usable at 375 px wide: no sideways scrolling of the page', async ({ page }
   expect(overflow).toBeLessThanOrEqual(0);
 });
 
-// Keystroke → everything painted is measured (and printed) by speed.spec.js.
+// Keystroke → everything painted is measured (and printed) by `make bench` (tests/bench/page.spec.js).
 
 test('the pivot example computes the lecture\'s point', async ({ page }) => {
   const calc = new Calculator(page);

@@ -120,7 +120,7 @@ export function update(panel) {
     }
     const t0 = performance.now();
     const d = core.call(m, panel.half, request);
-    // The one call into the core per edit, timed for the speed spec.
+    // The one call into the core per edit, timed for `make bench` (tests/bench/page.spec.js).
     performance.measure('xform3d:compute', { start: t0 });
     computed.set(panel, { half: panel.half, request });
     remember(panel);

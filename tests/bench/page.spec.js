@@ -1,4 +1,4 @@
-// What the user waits for (measurements, printed, not asserted; see the README):
+// What the user waits for (`make bench`; measurements, printed, not asserted; see the README):
 //   - first load, in English and in Korean, of a transformation and a quaternion panel: every
 //     file fetched until the first result is on screen, gzipped as served by a static host
 //     (sizes from web/dist), and when that first result was painted (median of 7 fresh loads);
