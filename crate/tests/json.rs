@@ -458,3 +458,22 @@ test_everywhere! {
         assert!(e.to_string().contains("invalid value: 1e-20"), "{e}");
     }
 }
+
+test_everywhere! {
+    fn an_error_says_not_here_by_its_code_also_inside_a_chain_item() {
+        use xform3d::base::json::ToJson;
+        use xform3d::messages::errors::FieldError;
+        let code = |e: &FieldError| {
+            let v: Value = serde_json::from_str(&e.to_json()).unwrap();
+            v.get("code").cloned()
+        };
+        let here = FieldError::not_here("op");
+        assert_eq!(code(&here), Some(json!("not_here")));
+        // A chain's item wraps its error in "Transformation 2: …": the code stays.
+        let item = here.within("items.1", Some(xform3d::say!("Transformation {0}", 2)));
+        assert_eq!(item.field, "items.1.op");
+        assert_eq!(code(&item), Some(json!("not_here")));
+        // Any other error has none.
+        assert_eq!(code(&FieldError::new("angle", "The angle is empty")), None);
+    }
+}

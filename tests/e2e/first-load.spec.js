@@ -120,7 +120,7 @@ test('a paste before the second module is here fetches its reader, says so, and 
 
 test('a lean build answers a request with pasted text by waiting for the second module, which computes it', async ({ page }) => {
   // The convert panel's request carries its paste box's text until the page has read it into q
-  // (editor.js); the lean build has no paste reader (crate/src/text/input.rs, NOT_HERE).
+  // (editor.js); the lean build has no paste reader (crate/src/messages/errors.rs, NOT_HERE).
   const release = await holdBack(page, `**/assets/${FULL}`);
   await page.goto('./#convert');
   await page.locator('body[data-ready="true"]').waitFor();
@@ -138,7 +138,7 @@ test('a lean build answers a request with pasted text by waiting for the second 
 test('what a lean build leaves out waits for the second module, keeping the last result, and is computed when it comes', async ({ context }) => {
   // The convert panel's first load reads a quaternion only, the chain's holds the items it
   // opens with (translate, rotate, scale): another input, or another item, is computed by the
-  // second module (crate/src/text/input.rs, NOT_HERE), held back here until the edit is made.
+  // second module (crate/src/messages/errors.rs, NOT_HERE), held back here until the edit is made.
   const edits = [
     // An axis (1, 1, 0) and 90°: q = (1/2, 1/2, 0, √2/2) (exact values are on).
     ['convert', (panel) => panel.locator('[data-field="from"]').selectOption('axis_angle'), '1/21/20√2/2'],
@@ -261,7 +261,6 @@ test('the lean builds and the second module give the same answer to every lectur
       return `error ${JSON.stringify(err)}`;
     }
   };
-  const NOT_HERE = 'Loading the rest of the calculator…';
   let compared = 0;
   const left = [];
   for (const p of PANELS.filter((p) => !p.extra && p.half !== 'interpolation')) {
@@ -275,7 +274,8 @@ test('the lean builds and the second module give the same answer to every lectur
           ? answer(whole.compute, { operation: operation(p.op, state.editor), options, points: state.points || [] })
           : answer(whole.computeRotation, { operation: operation(p.op, state.editor), options });
         expect(full.startsWith('error'), `${p.id}: ${name}: ${full.slice(0, 200)}`).toBe(false);
-        if (lean.startsWith('error') && lean.includes(NOT_HERE)) {
+        // What the lean build does not hold it answers with the code not_here.
+        if (lean.startsWith('error') && JSON.parse(lean.slice(6)).code === 'not_here') {
           expect(COMPOSITES[p.op] && k === 0, `${p.id}: the example it opens with is its first load's`).toBeFalsy();
           if (exact) left.push(`${p.id}: ${name}`);
           continue;

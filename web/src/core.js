@@ -233,9 +233,8 @@ export function call(m, half, request) {
   return half === 'transform' ? m.compute(request) : m.computeRotation(request);
 }
 
-/** Whether the core's error `err` is a lean build's NOT_HERE (as such, or inside a chain item's
- * message). */
+/** Whether the core's error `err` says a lean build does not hold what was asked (its code
+ * `not_here`, crate/src/messages/errors.rs). */
 export function inSecondModule(err) {
-  const said = (s) => !!s && typeof s === 'object' && (s.id === NOT_HERE || [...(s.args || []), ...(s.more || [])].some(said));
-  return !!err && typeof err === 'object' && said(err.say);
+  return !!err && typeof err === 'object' && err.code === 'not_here';
 }

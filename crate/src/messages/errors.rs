@@ -17,12 +17,16 @@ pub struct FieldError {
 }
 
 impl ToJson for FieldError {
-    /// `{ field, message, say }`: the English text, and the sentence to translate.
+    /// `{ field, message, say, code? }`: the English text, the sentence to translate, and
+    /// `code: "not_here"` where a lean build does not hold what was asked ([`NOT_HERE`], as such
+    /// or inside a chain item's message), for the page to read instead of the words.
     fn write_json(&self, out: &mut String) {
+        let code = self.message.says(NOT_HERE).then_some("not_here");
         json::object(out)
             .field("field", &self.field)
             .field("message", self.message.text())
             .field("say", &self.message)
+            .some("code", &code)
             .end();
     }
 }

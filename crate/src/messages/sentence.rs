@@ -61,6 +61,16 @@ impl Part {
 }
 
 impl Sentence {
+    /// Whether this sentence, one of its arguments or a sentence after it is `template`'s.
+    pub fn says(&self, template: &str) -> bool {
+        self.id == template
+            || self
+                .args
+                .iter()
+                .any(|a| matches!(a, Part::Say(s) if s.says(template)))
+            || self.more.iter().any(|s| s.says(template))
+    }
+
     pub fn new(id: &'static str, args: Vec<Part>) -> Sentence {
         let text = fill(id, &args);
         Sentence {
