@@ -9,13 +9,13 @@ use crate::base::json::ToJson;
 use crate::base::json::{FromJson, Json};
 use crate::messages::sentence::Sentence;
 use crate::say;
-use glam::{DMat4, DQuat};
+use glam::DQuat;
 
 use crate::base::units::AngleUnit;
+use crate::context::Mistake;
 use crate::messages::errors::FieldError;
-use crate::operation::{self, Operation, Options, Request, RotationOperation, RotationRequest};
+use crate::operation::{self, Options, Request, RotationOperation, RotationRequest};
 use crate::rotations::conversions::{self, quat_to_rows_reduced};
-use crate::rotations::euler::Sequence;
 use crate::rotations::quaternion;
 use crate::steps::{Derivation, Value};
 use crate::text::paste::{self, Detected};
@@ -192,31 +192,6 @@ fn result_of(d: &Derivation, label: &Option<String>) -> Result<Value, FieldError
     found.ok_or_else(|| FieldError::new("label", "There is no such result to check against"))
 }
 
-/// Negates every angle of an operation (the "sign of the angle" mistake).
-fn negate_angles(op: &Operation) -> Operation {
-    let neg = |s: &String| format!("-({s})");
-    let mut op = op.clone();
-    match &mut op {
-        Operation::Rotate(r) => r.angle = neg(&r.angle),
-        Operation::Euler(r) => r.angles = r.angles.clone().map(|a| neg(&a)),
-        Operation::Pivot(r) => r.angle = neg(&r.angle),
-        Operation::ArbitraryAxis(r) => r.angle = neg(&r.angle),
-        Operation::Rodrigues(r) => r.angle = neg(&r.angle),
-        Operation::Chain(c) => c.items = c.items.iter().map(negate_angles).collect(),
-        Operation::Inverse(i) => *i.of = negate_angles(&i.of),
-        Operation::Decompose(i) => *i.of = negate_angles(&i.of),
-        // No angle to negate (a shear's angle is a slope, whose sign is its own mistake below).
-        Operation::Translate(_)
-        | Operation::Scale(_)
-        | Operation::Shear(_)
-        | Operation::Matrix(_)
-        | Operation::LookAt(_)
-        | Operation::Projection(_)
-        | Operation::NotHere(_) => {}
-    }
-    op
-}
-
 fn flipped_unit(o: &Options) -> (Options, Sentence) {
     let mut f = *o;
     let text = match o.angle_unit {
@@ -271,140 +246,30 @@ fn transform_mistakes(
         out.push((say!("It looks as if {0}", text), v));
     }
     if let Some(v) = main(&Request {
-        operation: negate_angles(&req.operation),
+        operation: req.operation.negated(),
         ..req.clone()
     }) {
         out.push(("The sign of the angle is reversed (a clockwise turn): positive angles turn counter-clockwise seen from the tip of the axis".into(), v));
     }
-    match &req.operation {
-        Operation::Shear(h) => {
-            // A shear's sign: −k (or the angle measured the other way, cot(−θ) = −cot θ).
-            let mut neg = h.clone();
-            neg.value = format!("-({})", h.value);
-            if let Some(v) = main(&Request {
-                operation: Operation::Shear(neg),
-                ..req.clone()
-            }) {
-                out.push(("The shear has the wrong sign: x′ = x + k·y with k = cot θ, positive for θ below 90° (θ is measured from the x axis)".into(), v));
-            }
-        }
-        Operation::Chain(c) => {
-            let mut r = c.clone();
-            r.items.reverse();
-            if let Some(v) = main(&Request {
-                operation: Operation::Chain(r),
-                ..req.clone()
-            }) {
-                out.push(("The multiplication order is reversed: with column vectors the first transformation stands rightmost, M = Mₙ ⋯ M₁".into(), v));
-            }
-        }
-        Operation::Euler(e) => {
-            if let Ok(seq) = Sequence::parse("sequence", &e.sequence) {
-                let rev = Sequence {
-                    axes: seq.axes,
-                    intrinsic: !seq.intrinsic,
-                };
-                let mut er = e.clone();
-                er.sequence = rev.name();
+    for mistake in req.operation.mistakes(req.options.angle_unit) {
+        match mistake {
+            Mistake::Request(why, operation) => {
                 if let Some(v) = main(&Request {
-                    operation: Operation::Euler(er),
+                    operation,
                     ..req.clone()
                 }) {
-                    out.push((
-                        say!(
-                            "The multiplication order is reversed: that is {0} ({1}), not {2}",
-                            rev.name(),
-                            Sentence::from(if rev.intrinsic {
-                                "intrinsic"
-                            } else {
-                                "extrinsic"
-                            }),
-                            seq.name()
-                        ),
-                        v,
-                    ));
-                }
-                for other in Sequence::all() {
-                    if other == seq || other == rev {
-                        continue;
-                    }
-                    let mut er = e.clone();
-                    er.sequence = other.name();
-                    if let Some(v) = main(&Request {
-                        operation: Operation::Euler(er),
-                        ..req.clone()
-                    }) {
-                        out.push((
-                            say!(
-                                "That is another Euler order: {0} rather than {1}",
-                                other.name(),
-                                seq.name()
-                            ),
-                            v,
-                        ));
-                    }
+                    out.push((why, v));
                 }
             }
+            Mistake::Matrix(why, m) => out.push((
+                why,
+                crate::base::matrix::rows(&m)
+                    .iter()
+                    .flatten()
+                    .copied()
+                    .collect(),
+            )),
         }
-        Operation::Pivot(p) => {
-            let s = req.options;
-            if let (Ok(axis), Ok(pf), Ok((theta, _))) = (
-                crate::text::input::direction("axis", "", &p.axis, s.angle_unit),
-                crate::text::input::vec3(
-                    "pivot",
-                    crate::text::input::symbols(["", "", ""]),
-                    &p.pivot,
-                    s.angle_unit,
-                ),
-                crate::text::input::angle("angle", "", &p.angle, s.angle_unit),
-            ) {
-                let wrong = DMat4::from_translation(-pf)
-                    * crate::rotations::rodrigues::matrix(axis.unit, theta)
-                    * DMat4::from_translation(pf);
-                out.push(("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), crate::base::matrix::rows(&wrong).iter().flatten().copied().collect()));
-                if (axis.length - 1.0).abs() > 1e-12 {
-                    let raw = crate::rotations::rodrigues::matrix(axis.typed, theta);
-                    let m = DMat4::from_translation(pf) * raw * DMat4::from_translation(-pf);
-                    out.push((
-                        "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
-                        crate::base::matrix::rows(&m)
-                            .iter()
-                            .flatten()
-                            .copied()
-                            .collect(),
-                    ));
-                }
-            }
-        }
-        Operation::Rodrigues(r) => {
-            if let (Ok(axis), Ok((theta, _))) = (
-                crate::text::input::direction("axis", "", &r.axis, req.options.angle_unit),
-                crate::text::input::angle("angle", "", &r.angle, req.options.angle_unit),
-            ) {
-                if (axis.length - 1.0).abs() > 1e-12 {
-                    let raw = crate::rotations::rodrigues::matrix(axis.typed, theta);
-                    out.push((
-                        "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
-                        crate::base::matrix::rows(&raw)
-                            .iter()
-                            .flatten()
-                            .copied()
-                            .collect(),
-                    ));
-                }
-            }
-        }
-        // Only the mistakes above, which every operation has.
-        Operation::Translate(_)
-        | Operation::Scale(_)
-        | Operation::Rotate(_)
-        | Operation::ArbitraryAxis(_)
-        | Operation::Matrix(_)
-        | Operation::Inverse(_)
-        | Operation::Decompose(_)
-        | Operation::LookAt(_)
-        | Operation::Projection(_)
-        | Operation::NotHere(_) => {}
     }
     out
 }

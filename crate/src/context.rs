@@ -103,6 +103,39 @@ pub trait Transformation {
     }
 }
 
+/// A likely mistake on an operation's request, for the answer checker: the request as the
+/// mistake would have written it (the checker computes it), or the matrix it would give.
+pub enum Mistake<R> {
+    Request(crate::messages::sentence::Sentence, R),
+    Matrix(crate::messages::sentence::Sentence, DMat4),
+}
+
+impl<R> Mistake<R> {
+    /// The same mistake on the request of another type (`Operation::Pivot` of a pivot's).
+    pub fn map<S>(self, f: impl FnOnce(R) -> S) -> Mistake<S> {
+        match self {
+            Mistake::Request(why, r) => Mistake::Request(why, f(r)),
+            Mistake::Matrix(why, m) => Mistake::Matrix(why, m),
+        }
+    }
+}
+
+/// The mistakes an operation's request invites beyond those of every result (transposed,
+/// degrees read as radians), stated in the operation's own module.
+pub trait Mistakes: Sized {
+    /// The request with every angle negated (a clockwise turn for a counter-clockwise one);
+    /// itself where it has no angle.
+    fn negated(&self) -> Self;
+    /// The mistakes of this operation only, its fields read with angles in `unit` (none where a
+    /// field does not read).
+    fn mistakes(&self, unit: crate::base::units::AngleUnit) -> Vec<Mistake<Self>>;
+}
+
+/// `-(text)`: a typed value negated as typed.
+pub fn negated_text(text: &str) -> String {
+    format!("-({text})")
+}
+
 /// An operand of a composite (a chain's item, what is inverted or decomposed): any operation of
 /// the registry, which the composites hold without naming it.
 pub trait Operand {
@@ -118,6 +151,8 @@ pub trait Operand {
     fn build(&self, s: &Settings) -> Result<Built, FieldError>;
     /// Whether it is itself a chain (a chain's items may not be).
     fn is_chain(&self) -> bool;
+    /// The operand with every angle negated ([`Mistakes::negated`]).
+    fn negated(&self) -> Self;
 }
 
 /// `matrix`, `symbol` and `label` of a [`Transformation`] that keeps its [`Built`] in a field

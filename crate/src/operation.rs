@@ -9,6 +9,7 @@ use crate::base::json::{at, unknown_variant, whole_number, FromJson, Json};
 use crate::base::matrix::rows;
 use crate::base::units::AngleUnit;
 pub use crate::context::{Built, Settings, Transformation};
+use crate::context::{Mistake, Mistakes};
 use crate::messages::errors::FieldError;
 use crate::rotations::{
     arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
@@ -21,9 +22,9 @@ use crate::transformations::{
 
 /// The registry of the transformation half: each operation once, as
 /// `Variant "name" (its feature with steps, its feature as an item) Request => Reader`. It makes
-/// the [`Operation`] enum, its names ([`VARIANTS`], [`Operation::name`]), its JSON reader and
-/// the one dispatch of [`Operation::parse`] (with steps) and [`Operation::build`] (the matrix
-/// only). A lean build (Cargo.toml) holds an operation's steps only with its first feature and
+/// the [`Operation`] enum, its names ([`VARIANTS`], [`Operation::name`]), its JSON reader, the
+/// one dispatch of [`Operation::parse`] (with steps) and [`Operation::build`] (the matrix only),
+/// and of the checker's mistakes (each Request's [`Mistakes`]). A lean build (Cargo.toml) holds an operation's steps only with its first feature and
 /// its reading and matrix only with its second.
 macro_rules! transformations {
     ($($variant:ident $name:literal ($steps:literal, $item:literal) $request:ty => $reader:ty;)+) => {
@@ -73,6 +74,25 @@ macro_rules! transformations {
                     Operation::$variant(r) => <$reader>::parse(r, s)?.built(),)+
                     _ => return Err(FieldError::not_here("op")),
                 })
+            }
+        }
+
+        impl Operation {
+            /// The operation with every angle negated (each operation's [`Mistakes`]).
+            pub fn negated(&self) -> Operation {
+                match self {
+                    $(Operation::$variant(r) => Operation::$variant(r.negated()),)+
+                    Operation::NotHere(name) => Operation::NotHere(name),
+                }
+            }
+
+            /// The mistakes particular to the operation (each operation's [`Mistakes`]), its
+            /// angles read in `unit`.
+            pub fn mistakes(&self, unit: AngleUnit) -> Vec<Mistake<Operation>> {
+                match self {
+                    $(Operation::$variant(r) => r.mistakes(unit).into_iter().map(|m| m.map(Operation::$variant)).collect(),)+
+                    Operation::NotHere(_) => Vec::new(),
+                }
             }
         }
 
@@ -126,6 +146,9 @@ impl crate::context::Operand for Operation {
     }
     fn is_chain(&self) -> bool {
         matches!(self, Operation::Chain(_))
+    }
+    fn negated(&self) -> Self {
+        Operation::negated(self)
     }
 }
 

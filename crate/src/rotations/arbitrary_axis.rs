@@ -37,6 +37,18 @@ impl crate::base::json::FromJson for ArbitraryAxisRequest {
     }
 }
 
+impl crate::context::Mistakes for ArbitraryAxisRequest {
+    fn negated(&self) -> Self {
+        ArbitraryAxisRequest {
+            angle: crate::context::negated_text(&self.angle),
+            ..self.clone()
+        }
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// Everything the method computes, in the lecture's names.
 #[derive(Clone, Debug)]
 pub struct SevenMatrices {

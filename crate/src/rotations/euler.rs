@@ -554,6 +554,61 @@ impl crate::base::json::FromJson for EulerRequest {
     }
 }
 
+impl crate::context::Mistakes for EulerRequest {
+    fn negated(&self) -> Self {
+        EulerRequest {
+            angles: self
+                .angles
+                .clone()
+                .map(|a| crate::context::negated_text(&a)),
+            ..self.clone()
+        }
+    }
+    /// The product in the other order (the same axes, intrinsic for extrinsic), and every other
+    /// order.
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        use crate::context::Mistake;
+        let Ok(seq) = Sequence::parse("sequence", &self.sequence) else {
+            return Vec::new();
+        };
+        let rev = Sequence {
+            axes: seq.axes,
+            intrinsic: !seq.intrinsic,
+        };
+        let with = |s: Sequence| EulerRequest {
+            sequence: s.name(),
+            ..self.clone()
+        };
+        let mut out = vec![Mistake::Request(
+            crate::say!(
+                "The multiplication order is reversed: that is {0} ({1}), not {2}",
+                rev.name(),
+                crate::messages::sentence::Sentence::from(if rev.intrinsic {
+                    "intrinsic"
+                } else {
+                    "extrinsic"
+                }),
+                seq.name()
+            ),
+            with(rev),
+        )];
+        for other in Sequence::all() {
+            if other == seq || other == rev {
+                continue;
+            }
+            out.push(Mistake::Request(
+                crate::say!(
+                    "That is another Euler order: {0} rather than {1}",
+                    other.name(),
+                    seq.name()
+                ),
+                with(other),
+            ));
+        }
+        out
+    }
+}
+
 fn lecture_sequence() -> String {
     "ZYX".into()
 }

@@ -70,6 +70,30 @@ impl crate::base::json::FromJson for RodriguesRequest {
     }
 }
 
+impl crate::context::Mistakes for RodriguesRequest {
+    fn negated(&self) -> Self {
+        RodriguesRequest {
+            angle: crate::context::negated_text(&self.angle),
+            ..self.clone()
+        }
+    }
+    /// The axis not normalised.
+    fn mistakes(&self, unit: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        match (
+            input::direction("axis", "", &self.axis, unit),
+            input::angle("angle", "", &self.angle, unit),
+        ) {
+            (Ok(axis), Ok((theta, _))) if (axis.length - 1.0).abs() > 1e-12 => {
+                vec![crate::context::Mistake::Matrix(
+                    "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
+                    matrix(axis.typed, theta),
+                )]
+            }
+            _ => Vec::new(),
+        }
+    }
+}
+
 #[derive(Clone)]
 struct Read {
     axis: Direction,

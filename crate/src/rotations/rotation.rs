@@ -124,6 +124,18 @@ impl crate::base::json::FromJson for RotateRequest {
     }
 }
 
+impl crate::context::Mistakes for RotateRequest {
+    fn negated(&self) -> Self {
+        RotateRequest {
+            angle: crate::context::negated_text(&self.angle),
+            ..self.clone()
+        }
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// Rx, Ry or Rz, read from its request.
 pub struct Rotation {
     axis: Axis,

@@ -33,6 +33,15 @@ impl FromJson for MatrixRequest {
     }
 }
 
+impl crate::context::Mistakes for MatrixRequest {
+    fn negated(&self) -> Self {
+        self.clone()
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 fn read_matrix(
     req: &MatrixRequest,
     unit: crate::base::units::AngleUnit,
@@ -104,6 +113,20 @@ impl<O: FromJson> FromJson for ChainRequest<O> {
         Ok(ChainRequest {
             items: v.object()?.get("items")?,
         })
+    }
+}
+
+impl<O: Operand + Clone> crate::context::Mistakes for ChainRequest<O> {
+    fn negated(&self) -> Self {
+        ChainRequest {
+            items: self.items.iter().map(Operand::negated).collect(),
+        }
+    }
+    /// The product in the other order.
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        let mut items = self.items.clone();
+        items.reverse();
+        vec![crate::context::Mistake::Request("The multiplication order is reversed: with column vectors the first transformation stands rightmost, M = Mₙ ⋯ M₁".into(), ChainRequest { items })]
     }
 }
 

@@ -30,6 +30,17 @@ impl<O: crate::base::json::FromJson> crate::base::json::FromJson for DecomposeRe
     }
 }
 
+impl<O: crate::context::Operand + Clone> crate::context::Mistakes for DecomposeRequest<O> {
+    fn negated(&self) -> Self {
+        DecomposeRequest {
+            of: Box::new(self.of.negated()),
+        }
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// The four factors.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Decomposition {

@@ -28,6 +28,17 @@ impl<O: crate::base::json::FromJson> crate::base::json::FromJson for InverseRequ
     }
 }
 
+impl<O: crate::context::Operand + Clone> crate::context::Mistakes for InverseRequest<O> {
+    fn negated(&self) -> Self {
+        InverseRequest {
+            of: Box::new(self.of.negated()),
+        }
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// Whether `m` is affine: its bottom row is exactly 0 0 0 1.
 pub fn is_affine(m: &DMat4) -> bool {
     m.row(3).to_array() == [0.0, 0.0, 0.0, 1.0]

@@ -34,6 +34,35 @@ impl crate::base::json::FromJson for PivotRequest {
     }
 }
 
+impl crate::context::Mistakes for PivotRequest {
+    fn negated(&self) -> Self {
+        PivotRequest {
+            angle: crate::context::negated_text(&self.angle),
+            ..self.clone()
+        }
+    }
+    /// The translations swapped, and the axis not normalised.
+    fn mistakes(&self, unit: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        use crate::context::Mistake;
+        let (Ok(axis), Ok(pf), Ok((theta, _))) = (
+            input::direction("axis", "", &self.axis, unit),
+            input::vec3("pivot", input::symbols(["", "", ""]), &self.pivot, unit),
+            input::angle("angle", "", &self.angle, unit),
+        ) else {
+            return Vec::new();
+        };
+        let mut out = vec![Mistake::Matrix("The translations are swapped: T(−pf)·R·T(pf) instead of T(pf)·R·T(−pf) (the pivot must first go to the origin, so T(−pf) stands rightmost)".into(), DMat4::from_translation(-pf) * rodrigues::matrix(axis.unit, theta) * DMat4::from_translation(pf))];
+        if (axis.length - 1.0).abs() > 1e-12 {
+            let raw = rodrigues::matrix(axis.typed, theta);
+            out.push(Mistake::Matrix(
+                "The axis was not normalised: Rodrigues' formula needs a unit axis".into(),
+                DMat4::from_translation(pf) * raw * DMat4::from_translation(-pf),
+            ));
+        }
+        out
+    }
+}
+
 fn z_axis() -> [String; 3] {
     ["0".into(), "0".into(), "1".into()]
 }

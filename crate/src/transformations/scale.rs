@@ -32,6 +32,15 @@ impl crate::base::json::FromJson for ScaleRequest {
     }
 }
 
+impl crate::context::Mistakes for ScaleRequest {
+    fn negated(&self) -> Self {
+        self.clone()
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// What a scale is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum About {

@@ -97,6 +97,20 @@ impl crate::base::json::FromJson for ShearRequest {
     }
 }
 
+impl crate::context::Mistakes for ShearRequest {
+    fn negated(&self) -> Self {
+        self.clone()
+    }
+    /// A shear's sign: −k (or the angle measured the other way, cot(−θ) = −cot θ).
+    fn mistakes(&self, _: AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        let wrong = ShearRequest {
+            value: crate::context::negated_text(&self.value),
+            ..self.clone()
+        };
+        vec![crate::context::Mistake::Request("The shear has the wrong sign: x′ = x + k·y with k = cot θ, positive for θ below 90° (θ is measured from the x axis)".into(), wrong)]
+    }
+}
+
 /// The shear matrix with factor `k` in `plane`, rows as on paper.
 pub fn shear_rows(plane: ShearPlane, k: f64) -> Rows4 {
     let mut r = matrix::rows(&DMat4::IDENTITY);

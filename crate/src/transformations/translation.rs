@@ -23,6 +23,15 @@ impl crate::base::json::FromJson for TranslateRequest {
     }
 }
 
+impl crate::context::Mistakes for TranslateRequest {
+    fn negated(&self) -> Self {
+        self.clone()
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// The lecture's T(d), rows as on paper.
 pub fn translation_rows(d: DVec3) -> Rows4 {
     [

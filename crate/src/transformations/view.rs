@@ -31,6 +31,15 @@ impl crate::base::json::FromJson for LookAtRequest {
     }
 }
 
+impl crate::context::Mistakes for LookAtRequest {
+    fn negated(&self) -> Self {
+        self.clone()
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
+    }
+}
+
 /// Below this |f × û| (f and û unit) the up vector is taken as parallel to the direction of view:
 /// it then fixes no roll, and the right vector would be rounding noise.
 const PARALLEL_TOL: f64 = 1e-12;
@@ -275,6 +284,15 @@ impl crate::base::json::FromJson for ProjectionRequest {
             far: o.get("far")?,
             depth: o.or_default("depth")?,
         })
+    }
+}
+
+impl crate::context::Mistakes for ProjectionRequest {
+    fn negated(&self) -> Self {
+        self.clone()
+    }
+    fn mistakes(&self, _: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
+        Vec::new()
     }
 }
 
