@@ -6,6 +6,8 @@ import { test, expect } from '@playwright/test';
 import config from '../playwright.config.js';
 
 const FONTCONFIG = new URL('./fixtures/no-math-fonts.conf', import.meta.url).pathname;
+// The system's math fonts hidden and one put in their place (the page's subset as OpenType).
+const ONE_MATH_FONT = new URL('./fixtures/one-math-font.conf', import.meta.url).pathname;
 
 /** The system math fonts of style.css's stack that this browser finds (a font that is missing
  * falls back to monospace, so its text is as wide as monospace's). */
@@ -93,8 +95,9 @@ for (const panel of ['rotate', 'arbitrary_axis', 'convert']) {
 // first result, where the system has no math font, and never where it has one (the font stack
 // then draws every formula with the system's).
 for (const hidden of [true, false]) {
-  test(`the page's math font is fetched ${hidden ? 'before the first result with no system math font' : 'only if the system has no math font'}`, async ({ playwright, baseURL }) => {
-    const env = hidden ? { ...process.env, FONTCONFIG_FILE: FONTCONFIG } : process.env;
+  test(`the page's math font is fetched ${hidden ? 'before the first result with no system math font' : 'never where the system has one'}`, async ({ playwright, baseURL }) => {
+    // Whatever this machine has: no math font, or one (fixtures/one-math-font.conf).
+    const env = { ...process.env, FONTCONFIG_FILE: hidden ? FONTCONFIG : ONE_MATH_FONT };
     const browser = await playwright.chromium.launch({ ...config.use.launchOptions, env });
     try {
       const page = await browser.newPage({ baseURL });
@@ -108,8 +111,8 @@ for (const hidden of [true, false]) {
         const font = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2'));
         return { fetched: font.length, beforeFirst: font.every((e) => e.responseEnd <= first) };
       });
-      if (hidden) expect(system).toEqual([]);
-      expect(seen.fetched).toBe(system.length ? 0 : 1);
+      expect(system).toEqual(hidden ? [] : ['Latin Modern Math']);
+      expect(seen.fetched).toBe(hidden ? 1 : 0);
       expect(seen.beforeFirst).toBe(true);
       console.log(`math font: system math fonts ${JSON.stringify(system)}, the page's fetched ${seen.fetched}×`);
     } finally {
@@ -120,32 +123,37 @@ for (const hidden of [true, false]) {
 
 // The check for a system math font is on the way to the first result (6–65 ms here), so its
 // answer is kept for a week (math-font.js hasSystemMathFont): a later visit reads it, a week-old one
-// is checked again. The system's math fonts are hidden (so the truth is "none" on every machine),
-// and planted answers that contradict it show which one the page used.
-test('the system math font check is kept for a week: a later visit reads it, an older answer is checked again', async ({ playwright, baseURL }) => {
-  const browser = await playwright.chromium.launch({ ...config.use.launchOptions, env: { ...process.env, FONTCONFIG_FILE: FONTCONFIG } });
-  try {
-    const page = await browser.newPage({ baseURL });
-    await page.goto('./#arbitrary_axis');
-    await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
-    expect(await systemMathFonts(page)).toEqual([]);
-    const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem('xform3d.mathFont')));
-    const first = await kept();
-    expect(first.found).toBe(false);
-    expect(first.ua).toBe(await page.evaluate(() => navigator.userAgent));
-    const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2')).length);
-    for (const [age, used] of [[3600e3, true], [8 * 24 * 3600e3, false]]) {
-      const planted = { found: true, at: Date.now() - age, ua: first.ua };
-      await page.evaluate((p) => localStorage.setItem('xform3d.mathFont', JSON.stringify(p)), planted);
-      await page.reload();
+// is checked again. Run twice, whatever this machine has: with every system math font hidden, and
+// with them hidden and one put in their place (fixtures/one-math-font.conf: the page's own subset,
+// as if installed). Planted answers that contradict the truth show which one the page used; with
+// a math font there, the planted "none" makes the page fetch its own font (where there is none,
+// the browser fetches it anyway when it draws the formulas).
+for (const system of [false, true]) {
+  test(`the system math font check is kept for a week (${system ? 'a math font installed' : 'none installed'}): a later visit reads it, an older answer is checked again`, async ({ playwright, baseURL }) => {
+    const browser = await playwright.chromium.launch({ ...config.use.launchOptions, env: { ...process.env, FONTCONFIG_FILE: system ? ONE_MATH_FONT : FONTCONFIG } });
+    try {
+      const page = await browser.newPage({ baseURL });
+      await page.goto('./#arbitrary_axis');
       await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
-      // An hour old: read as it is (not rewritten). Eight days old: checked again, the truth kept.
-      expect(await kept()).toEqual(used ? planted : { ...planted, found: false, at: expect.any(Number) });
-      if (!used) expect((await kept()).at).toBeGreaterThan(planted.at);
-      // The planted "found" kept the page from fetching its own; the truth, checked again, made it.
-      expect(await fetched()).toBe(used ? 0 : 1);
+      expect(await systemMathFonts(page)).toEqual(system ? ['Latin Modern Math'] : []);
+      const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem('xform3d.mathFont')));
+      const first = await kept();
+      expect(first.found).toBe(system);
+      expect(first.ua).toBe(await page.evaluate(() => navigator.userAgent));
+      const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.woff2')).length);
+      for (const [age, used] of [[3600e3, true], [8 * 24 * 3600e3, false]]) {
+        const planted = { found: !system, at: Date.now() - age, ua: first.ua };
+        await page.evaluate((p) => localStorage.setItem('xform3d.mathFont', JSON.stringify(p)), planted);
+        await page.reload();
+        await page.waitForFunction(() => performance.getEntriesByName('xform3d:first-result').length > 0);
+        // An hour old: read as it is (not rewritten). Eight days old: checked again, the truth kept.
+        expect(await kept()).toEqual(used ? planted : { ...planted, found: system, at: expect.any(Number) });
+        if (!used) expect((await kept()).at).toBeGreaterThan(planted.at);
+        if (system) expect(await fetched()).toBe(used ? 1 : 0);
+        else expect(await fetched()).toBe(1);
+      }
+    } finally {
+      await browser.close();
     }
-  } finally {
-    await browser.close();
-  }
-});
+  });
+}
