@@ -35,7 +35,8 @@ fuzz_target!(|data: &[u8]| {
     // Practice from raw bytes: a panel, a level (0 and 4 refused), a seed, a unit and an order;
     // an exercise is always made (no endless redraw) and its answer has exact forms.
     if data.len() >= 6 {
-        use xform3d::practice::{clean, exercise, PANELS};
+        use xform3d::exercises::{exercise, PANELS};
+        use xform3d::practice::clean;
         let panel = PANELS[data[0] as usize % PANELS.len()];
         let seed = u32::from_le_bytes(data[2..6].try_into().unwrap());
         let unit = if data[1] & 8 == 0 {
