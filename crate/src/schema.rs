@@ -1086,6 +1086,9 @@ pub struct Schema {
     pub practice_levels: u8,
     pub limits: Limits,
     pub mathml: Mathml,
+    /// The Euler sequences typed as words and the letters each stands for
+    /// ([`crate::rotations::euler::ALIASES`]), for the page to name the angles.
+    pub euler_aliases: &'static [(&'static str, &'static str)],
 }
 
 /// What the core's MathML may hold (crate/src/steps/math.rs): the page's sanitizer keeps these
@@ -1113,6 +1116,7 @@ pub const SCHEMA: Schema = Schema {
         elements: crate::steps::math::MATHML_ELEMENTS,
         attributes: crate::steps::math::MATHML_ATTRIBUTES,
     },
+    euler_aliases: crate::rotations::euler::ALIASES,
 };
 
 /// The schema as the page reads it (web/src/schema.json): the worked examples' states as JSON

@@ -2,6 +2,7 @@
 // and reads the answer off the page.
 import { test, expect } from '@playwright/test';
 import { Calculator, conventionsBar } from './pages/calculator.js';
+import { EULER_ALIASES } from '../../web/src/operations.js';
 
 test('degree mode: asin(0.5) as an angle is 30°, and the field says how it was read', async ({ page }) => {
   const calc = new Calculator(page);
@@ -135,6 +136,19 @@ test('the Euler sequence says what it means as it is typed; spaces, dashes and y
   await expect(calc.panel.locator('fieldset.vec3 label').first()).toContainText('θz (1st, about Z)');
   await calc.type('sequence', 'Z Y X');
   await expect(calc.errorFor('sequence')).toHaveText('');
+});
+
+// The words for a sequence are the core's (rotations/euler.rs ALIASES, through the schema): the
+// page names the angles from the same table, for every word the core reads.
+test('every word the core reads as an Euler sequence names the angles by their axes', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('euler');
+  expect(EULER_ALIASES.size).toBeGreaterThanOrEqual(6);
+  for (const [word, letters] of EULER_ALIASES) {
+    await calc.type('sequence', word);
+    await expect(calc.errorFor('sequence')).toHaveText('');
+    await expect(calc.panel.locator('fieldset.vec3 label').first()).toContainText(`θ${letters[0].toLowerCase()} (1st, about ${letters[0]})`);
+  }
 });
 
 test('state that is kept: permalink leaves the bar once applied, settings saved, reset undoable', async ({ page, context }) => {

@@ -3,7 +3,7 @@
 // Nothing typed is ever inserted as HTML.
 import { el } from './dom.js';
 import { t, sayError } from './i18n.js';
-import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, STARTING_POINTS, formOf, holds, labelOf, operationOf, startingValues } from './operations.js';
+import { OPERATIONS, ITEM_OPS, CHAIN, EXAMPLES, STARTING_POINTS, EULER_ALIASES, formOf, holds, labelOf, operationOf, startingValues } from './operations.js';
 import { cleanValues, cleanItems, cleanPoints } from './state.js';
 import { store, unitText } from './conventions.js';
 
@@ -248,8 +248,7 @@ export class OperationEditor {
   /** Labels of the three Euler angles from the sequence's letters. */
   angleNames() {
     const typed = String(this.values.sequence ?? '').trim();
-    const word = typed.toLowerCase();
-    const seq = word === 'ypr' ? 'ZYX' : word === 'rpy' ? 'xyz' : typed.replace(/[^xyzXYZ]/g, '');
+    const seq = EULER_ALIASES.get(typed.toLowerCase()) ?? typed.replace(/[^xyzXYZ]/g, '');
     if (seq.length !== 3) return [0, 1, 2].map((i) => `θ${'₁₂₃'[i]}`);
     // θz, θy, θx by axis (a letter that comes back is primed: ZXZ gives θz, θx, θz′).
     return [0, 1, 2].map((i) => {

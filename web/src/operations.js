@@ -41,6 +41,8 @@ export const LIMITS = schema.limits;
 /** The panels with practice exercises, and their number of levels. */
 export const PRACTICE = new Set(schema.practice);
 export const PRACTICE_LEVELS = schema.practice_levels;
+/** The Euler sequences typed as words → the letters each stands for (the core's table). */
+export const EULER_ALIASES = new Map(schema.euler_aliases);
 
 /** The form a panel or an item edits. */
 export function formOf(tag) {

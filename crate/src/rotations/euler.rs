@@ -28,6 +28,18 @@ pub struct Sequence {
     pub intrinsic: bool,
 }
 
+/// The Euler sequences typed as words, and the letters each stands for: yaw, pitch, roll is the
+/// lecture's intrinsic ZYX; roll, pitch, yaw about the fixed axes (ROS's rpy) is extrinsic xyz,
+/// the same rotation. The page names the angles from the same table (the schema).
+pub const ALIASES: &[(&str, &str)] = &[
+    ("ypr", "ZYX"),
+    ("yaw-pitch-roll", "ZYX"),
+    ("yaw pitch roll", "ZYX"),
+    ("rpy", "xyz"),
+    ("roll-pitch-yaw", "xyz"),
+    ("roll pitch yaw", "xyz"),
+];
+
 impl Sequence {
     /// The lecture's default: intrinsic ZYX, R = Rz(θz)·Ry(θy)·Rx(θx).
     pub const LECTURE: Sequence = Sequence {
@@ -80,12 +92,9 @@ impl Sequence {
                 ),
             )
         };
-        match t.to_ascii_lowercase().as_str() {
-            "ypr" | "yaw-pitch-roll" | "yaw pitch roll" => return Ok(Sequence::LECTURE),
-            "rpy" | "roll-pitch-yaw" | "roll pitch yaw" => {
-                return Ok(Sequence::LECTURE.equivalent())
-            }
-            _ => {}
+        let lower = t.to_ascii_lowercase();
+        if let Some((_, letters)) = ALIASES.iter().find(|(word, _)| *word == lower) {
+            return Sequence::parse(field, letters);
         }
         let primed = t.chars().any(|c| matches!(c, '\'' | '′' | '″' | '"'));
         let chars: Vec<char> = t
