@@ -771,6 +771,11 @@ pub struct Panel {
     /// it opens with (`item-<op>`: a chain's item, its matrix without its steps; `<op>` for the
     /// operand of an inverse, whose steps it shows).
     pub first_load_features: &'static [&'static str],
+    /// What the "reproduce in code" box writes snippets for: `euler` (the Euler angles step, with
+    /// the panel's sequence) or `quaternion` (a quaternion result); none where the result is not
+    /// a rotation the snippets name.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub snippets: Option<&'static str>,
 }
 
 const fn panel(id: &'static str, half: Half, group: &'static str, short: &'static str) -> Panel {
@@ -788,6 +793,15 @@ const fn panel(id: &'static str, half: Half, group: &'static str, short: &'stati
             id
         },
         first_load_features: &[],
+        snippets: None,
+    }
+}
+
+/// `p`, with the "reproduce in code" box for its `kind` of rotation.
+const fn with_snippets(p: Panel, kind: &'static str) -> Panel {
+    Panel {
+        snippets: Some(kind),
+        ..p
     }
 }
 
@@ -826,7 +840,10 @@ pub const PANELS: &[Panel] = &[
     panel("scale", Half::Transform, "basic", "Scale"),
     panel("shear", Half::Transform, "basic", "Shear"),
     panel("rotate", Half::Transform, "rotations", "Rx, Ry, Rz"),
-    panel("euler", Half::Transform, "rotations", "Euler angles"),
+    with_snippets(
+        panel("euler", Half::Transform, "rotations", "Euler angles"),
+        "euler",
+    ),
     panel("pivot", Half::Transform, "rotations", "About a pivot"),
     panel(
         "arbitrary_axis",
@@ -843,7 +860,10 @@ pub const PANELS: &[Panel] = &[
     ),
     composite_panel("inverse", "composing", "Inverse", &["pivot"]),
     composite_panel("decompose", "composing", "Decompose", &["item-matrix"]),
-    panel("convert", Half::Rotation, "quaternions", "Convert"),
+    with_snippets(
+        panel("convert", Half::Rotation, "quaternions", "Convert"),
+        "quaternion",
+    ),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
     extra_panel("mean", Half::Rotation, "quaternions", "Mean"),
     extra_panel("align", Half::Rotation, "quaternions", "Align"),
@@ -1089,6 +1109,18 @@ pub struct Schema {
     /// The Euler sequences typed as words and the letters each stands for
     /// ([`crate::rotations::euler::ALIASES`]), for the page to name the angles.
     pub euler_aliases: &'static [(&'static str, &'static str)],
+    /// The stable keys of the values the page reads off a derivation ([`crate::steps::keys`]).
+    pub keys: Keys,
+}
+
+/// [`crate::steps::keys`], by name.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Keys {
+    pub axis: &'static str,
+    pub p0: &'static str,
+    pub pivot: &'static str,
+    pub euler_angles: &'static str,
+    pub point: &'static str,
 }
 
 /// What the core's MathML may hold (crate/src/steps/math.rs): the page's sanitizer keeps these
@@ -1117,6 +1149,13 @@ pub const SCHEMA: Schema = Schema {
         attributes: crate::steps::math::MATHML_ATTRIBUTES,
     },
     euler_aliases: crate::rotations::euler::ALIASES,
+    keys: Keys {
+        axis: crate::steps::keys::AXIS,
+        p0: crate::steps::keys::P0,
+        pivot: crate::steps::keys::PIVOT,
+        euler_angles: crate::steps::keys::EULER_ANGLES,
+        point: crate::steps::keys::POINT,
+    },
 };
 
 /// The schema as the page reads it (web/src/schema.json): the worked examples' states as JSON

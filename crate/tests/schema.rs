@@ -371,3 +371,57 @@ fn every_panel_first_loads_a_build_that_computes_it() {
         .count();
     assert_eq!(lean, 15);
 }
+
+/// The keys the page reads off a derivation (the schema's `keys`) are on the values it reads on
+/// the panels' first examples: the 3D view's axis, P0, pivot and points, and the Euler angles of
+/// the snippets; a panel with snippets has what they are written from.
+#[test]
+fn the_keys_the_page_reads_are_on_the_derivations() {
+    let first = |id: &str| {
+        let p = SCHEMA.panels.iter().find(|p| p.id == id).unwrap();
+        let (_, list) = SCHEMA.examples.iter().find(|(i, _)| *i == id).unwrap();
+        let state: Value = serde_json::from_str(list[0].1).unwrap();
+        let points = state.get("points").cloned().unwrap_or_else(one_point);
+        forms::derive(
+            p.half,
+            example_operation(p, &state["editor"]),
+            points,
+            json!({ "angle_unit": "deg" }),
+        )
+        .unwrap_or_else(|_| panic!("{id}"))
+    };
+    let step_keys = |d: &xform3d::steps::Derivation| -> Vec<String> {
+        d.steps
+            .iter()
+            .flat_map(|s| s.values.iter().map(|n| n.key.clone()))
+            .filter(|k| !k.is_empty())
+            .collect()
+    };
+    let k = SCHEMA.keys;
+    for (panel, keys) in [
+        ("arbitrary_axis", vec![k.axis, k.p0]),
+        ("rodrigues", vec![k.axis]),
+        ("pivot", vec![k.pivot]),
+        ("euler", vec![k.euler_angles]),
+    ] {
+        let d = first(panel);
+        for key in keys {
+            assert!(step_keys(&d).iter().any(|s| s == key), "{panel}: {key}");
+        }
+        assert!(
+            d.results.iter().any(|r| r.key.starts_with(k.point)),
+            "{panel}: its points"
+        );
+    }
+    for p in SCHEMA.panels.iter().filter(|p| p.snippets.is_some()) {
+        let d = first(p.id);
+        match p.snippets {
+            Some("euler") => assert!(step_keys(&d).iter().any(|s| s == k.euler_angles)),
+            Some("quaternion") => assert!(matches!(
+                d.results[0].value,
+                xform3d::steps::Value::Quaternion { .. }
+            )),
+            other => panic!("{}: snippets {other:?}", p.id),
+        }
+    }
+}

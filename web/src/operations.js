@@ -43,6 +43,8 @@ export const PRACTICE = new Set(schema.practice);
 export const PRACTICE_LEVELS = schema.practice_levels;
 /** The Euler sequences typed as words → the letters each stands for (the core's table). */
 export const EULER_ALIASES = new Map(schema.euler_aliases);
+/** The stable keys of the values the page reads off a derivation (crate/src/steps/mod.rs). */
+export const STEP_KEYS = schema.keys;
 
 /** The form a panel or an item edits. */
 export function formOf(tag) {

@@ -358,7 +358,7 @@ export class Panel {
   /** Under the steps: reproduce-in-code snippets for rotations, asked for only when opened (so
    * an edit stays one call into the core). */
   snippets(d, operation) {
-    const request = operation ? snippetRequest(d, operation) : null;
+    const request = operation ? snippetRequest(d, operation, this.spec.snippets) : null;
     if (!request) return [];
     const box = el('details', { class: 'snippets', 'data-testid': 'snippets' });
     box.append(el('summary', {}, t('Reproduce in scipy, glam or three.js')));

@@ -200,8 +200,10 @@ impl Transformation for ArbitraryAxis {
                 b.column(&sm.p0.to_array())
             ),
             vec![
-                b.vector("u", &sm.u.to_array()).keyed("axis"),
-                b.vector("P_0", &sm.p0.to_array()).keyed("p0"),
+                b.vector("u", &sm.u.to_array())
+                    .keyed(crate::steps::keys::AXIS),
+                b.vector("P_0", &sm.p0.to_array())
+                    .keyed(crate::steps::keys::P0),
             ],
         );
         let phi = [v.x.acos(), v.y.acos(), v.z.acos()].map(f64::to_degrees);

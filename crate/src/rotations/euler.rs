@@ -696,7 +696,7 @@ impl Transformation for EulerRotation {
         crate::say!("{0} is {1}: θ₁ about {2}, then θ₂ about {3}, then θ₃ about {4}. It equals {5} {6} with the angles in reverse order. scipy from_euler('{0}', [θ₁, θ₂, θ₃]); glam EulerRot::{7}; {8}.", seq.name(), kind, seq.axes[0].letter(), seq.axes[1].letter(), seq.axes[2].letter(), crate::messages::sentence::Sentence::from(if eq.intrinsic { "intrinsic" } else { "extrinsic" }), eq.name(), &format!("{:?}", seq.glam()), three),
         crate::formula!("R = #", Node::label(&symbolic_product)),
         crate::formula!("\\theta_1 = #,\\ \\theta_2 = #,\\ \\theta_3 = #", s.typed_angle(typed[0]), s.typed_angle(typed[1]), s.typed_angle(typed[2])),
-        vec![b.vector("\\theta\\ (\\text{rad})", &rad).keyed("angles")],
+        vec![b.vector("\\theta\\ (\\text{rad})", &rad).keyed(crate::steps::keys::EULER_ANGLES)],
     );
         let mut values = Vec::new();
         let mut numeric = Vec::new();

@@ -141,7 +141,7 @@ pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
         crate::formula!("# = \\frac{u}{\\lVert u \\rVert}", &name),
         crate::formula!("\\lVert u \\rVert = #,\\quad # = #", b.num(d.length), &name, b.column(&d.unit.to_array())),
         vec![
-            b.vector("u", &d.typed.to_array()).keyed("axis"),
+            b.vector("u", &d.typed.to_array()).keyed(crate::steps::keys::AXIS),
             b.scalar("\\lVert u \\rVert", d.length),
             b.vector(label, &d.unit.to_array()),
         ],

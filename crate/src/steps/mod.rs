@@ -7,6 +7,21 @@
 //! LaTeX is built only by the core, from its own numbers (through [`crate::base::format`]) and its own
 //! labels, never from user text.
 
+/// The stable keys of the step values and results the page reads (the 3D view, the code
+/// snippets), exported in the schema: a key is never a label, which is for display only.
+pub mod keys {
+    /// The axis of a rotation (a unit vector, or as typed).
+    pub const AXIS: &str = "axis";
+    /// The point P0 the 7-matrix method moves to the origin.
+    pub const P0: &str = "p0";
+    /// The fixed point of a pivot or a scale about a point.
+    pub const PIVOT: &str = "pivot";
+    /// The Euler angles in radians.
+    pub const EULER_ANGLES: &str = "angles";
+    /// A transformed point's result: this, then its number from 1 (`point.1`).
+    pub const POINT: &str = "point.";
+}
+
 pub mod math;
 pub mod numbers;
 

@@ -158,7 +158,7 @@ impl Transformation for Pivot {
         "T(−pf) takes the pivot to the origin, R turns about the axis there, and T(pf) takes the pivot back; the rightmost matrix acts first.",
         if is_z { "M = T(p_f)\\,R_z(\\theta)\\,T(-p_f)" } else { "M = T(p_f)\\,R\\,T(-p_f)" },
         crate::formula!("M = # # #", b.mat(&t_back), b.mat(&rot), b.mat(&t_to)),
-        vec![b.vector("p_f", &r.pf.to_array()).keyed("pivot"), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
+        vec![b.vector("p_f", &r.pf.to_array()).keyed(crate::steps::keys::PIVOT), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
     );
         let m = rows(&built.matrix);
         let t = r.pf - rodrigues::matrix(r.axis.unit, r.theta).transform_vector3(r.pf);

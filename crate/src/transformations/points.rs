@@ -273,7 +273,7 @@ pub fn explain(built: &Built, points: &[DVec4], b: &mut Builder) {
             Node::label(&label),
             b.column(&q.to_array())
         ));
-        let key = format!("point.{}", i + 1);
+        let key = format!("{}{}", crate::steps::keys::POINT, i + 1);
         values.push(b.vector(&label, &q.to_array()).keyed(&key));
         b.result(b.vector(&label, &q.to_array()).keyed(&key));
     }

@@ -156,7 +156,7 @@ impl Transformation for Scale {
             "Scaling about a point other than the origin: T(−pf) moves pf to the origin, S scales there, and T(pf) moves it back; the rightmost matrix acts first.",
             "M = T(p_f)\\,S\\,T(-p_f)",
             crate::formula!("M = # # #", b.mat(&t_back), b.mat(&s_rows), b.mat(&t_to)),
-            vec![b.vector("p_f", &pf.to_array()).keyed("pivot")],
+            vec![b.vector("p_f", &pf.to_array()).keyed(crate::steps::keys::PIVOT)],
         );
             let m = about_point(r.s, pf);
             let closed = (DVec3::ONE - r.s) * pf;
