@@ -26,43 +26,64 @@ use crate::text::paste::{self, Detected};
 pub enum CheckRequest {
     Transform {
         request: Request,
-        label: Option<String>,
+        which: Option<Which>,
         answer: String,
     },
     Rotation {
         request: RotationRequest,
-        label: Option<String>,
+        which: Option<Which>,
         answer: String,
     },
     /// The interpolation panel: checked against one of its results (LERP's, SLERP's or SQUAD's
     /// q, or their Euler angles).
     Interpolation {
         request: operation::InterpolationRequest,
-        label: Option<String>,
+        which: Option<Which>,
         answer: String,
     },
 }
 
-/// `{ half, request, label?, answer }`, the request of that half.
+/// The result an answer is checked against: by its stable key (what the page and practice
+/// send), or by its label (as before keys were; a library caller may still send one).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Which {
+    Key(String),
+    Label(String),
+}
+
+impl Which {
+    fn is(&self, r: &crate::steps::Named) -> bool {
+        match self {
+            Which::Key(k) => r.key == *k,
+            Which::Label(l) => r.label == *l,
+        }
+    }
+}
+
+/// `{ half, request, key?, label?, answer }`, the request of that half (a key wins over a
+/// label).
 impl FromJson for CheckRequest {
     fn from_json(v: &Json) -> Result<Self, String> {
         let o = v.object()?;
         let half: String = o.get("half")?;
-        let (label, answer) = (o.opt("label")?, o.get("answer")?);
+        let key: Option<String> = o.opt("key")?;
+        let label: Option<String> = o.opt("label")?;
+        let which = key.map(Which::Key).or(label.map(Which::Label));
+        let answer = o.get("answer")?;
         Ok(match half.as_str() {
             "transform" => CheckRequest::Transform {
                 request: o.get("request")?,
-                label,
+                which,
                 answer,
             },
             "rotation" => CheckRequest::Rotation {
                 request: o.get("request")?,
-                label,
+                which,
                 answer,
             },
             "interpolation" => CheckRequest::Interpolation {
                 request: o.get("request")?,
-                label,
+                which,
                 answer,
             },
             other => {
@@ -184,12 +205,18 @@ fn block3(v: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-fn result_of(d: &Derivation, label: &Option<String>) -> Result<Value, FieldError> {
-    let found = match label {
-        Some(l) => d.result(l).cloned(),
-        None => d.results.first().map(|n| n.value.clone()),
+fn result_of(d: &Derivation, which: &Option<Which>) -> Result<Value, FieldError> {
+    let found = match which {
+        Some(w) => d.results.iter().find(|r| w.is(r)),
+        None => d.results.first(),
     };
-    found.ok_or_else(|| FieldError::new("label", "There is no such result to check against"))
+    let field = match which {
+        Some(Which::Label(_)) => "label",
+        _ => "key",
+    };
+    found
+        .map(|n| n.value.clone())
+        .ok_or_else(|| FieldError::new(field, "There is no such result to check against"))
 }
 
 fn flipped_unit(o: &Options) -> (Options, Sentence) {
@@ -371,7 +398,7 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
 /// from the derivation already computed.
 fn interpolation_mistakes(
     d: &Derivation,
-    label: &Option<String>,
+    which: &Option<Which>,
     value: &Value,
 ) -> Vec<(Sentence, Vec<f64>)> {
     let mut out = Vec::new();
@@ -384,13 +411,13 @@ fn interpolation_mistakes(
     }
     let (_, shape) = numbers(value);
     for r in &d.results {
-        if Some(&r.label) == label.as_ref() || numbers(&r.value).1 != shape {
+        if which.as_ref().is_some_and(|w| w.is(r)) || numbers(&r.value).1 != shape {
             continue;
         }
         out.push((
             say!(
                 "That is {0}, another method than the one asked for",
-                result_name(&r.label)
+                result_name(r)
             ),
             numbers(&r.value).0,
         ));
@@ -412,34 +439,34 @@ fn verdict(kind: Kind, message: impl Into<Sentence>, format: Detected) -> Verdic
 /// The computation itself fails (its own field error), the answer cannot be read (field
 /// `answer`), or the label names no result.
 pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
-    let (d, label, answer, unit) = match req {
+    let (d, which, answer, unit) = match req {
         CheckRequest::Transform {
             request,
-            label,
+            which,
             answer,
         } => (
             operation::compute(request)?,
-            label,
+            which,
             answer,
             request.options.angle_unit,
         ),
         CheckRequest::Rotation {
             request,
-            label,
+            which,
             answer,
         } => (
             operation::compute_rotation(request)?,
-            label,
+            which,
             answer,
             request.options.angle_unit,
         ),
         CheckRequest::Interpolation {
             request,
-            label,
+            which,
             answer,
         } => (
             operation::compute_interpolation(request)?.derivation,
-            label,
+            which,
             answer,
             request.options.angle_unit,
         ),
@@ -449,7 +476,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
     // decompose: M, t, R, a, θ, H, s): with no label, the answer is checked against each result
     // of its size and the best verdict wins. The usual mistakes (each a recomputation of the
     // request) are only tried once no result is right.
-    if label.is_none() && d.results.len() > 1 {
+    if which.is_none() && d.results.len() > 1 {
         let n = pasted.flat().len();
         let sized: Vec<_> = d
             .results
@@ -460,7 +487,7 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
             })
             .collect();
         let named = |r: &crate::steps::Named, v: Verdict| Verdict {
-            message: say!("{0} (compared with {1})", v.message, result_name(&r.label)),
+            message: say!("{0} (compared with {1})", v.message, result_name(r)),
             ..v
         };
         let mut first_wrong = None;
@@ -493,30 +520,30 @@ pub fn check(req: &CheckRequest) -> Result<Verdict, FieldError> {
             return Ok(v);
         }
     }
-    let value = result_of(&d, label)?;
+    let value = result_of(&d, which)?;
     judge(req, &d, &value, &pasted, answer, true)
 }
 
-/// A result's name for the student.
-fn result_name(label: &str) -> Sentence {
-    match label {
-        "q" => "the quaternion q".into(),
-        "R" => "the rotation matrix R".into(),
-        "a" | "\\mathbf{a}" => "the axis a".into(),
-        "t" => "the translation t".into(),
-        "H" => "the shear H".into(),
-        "s" => "the scale factors s".into(),
-        "M" => "the matrix M".into(),
-        "\\theta" => "the angle θ".into(),
-        "\\mathbf{r}" => "the rotation vector r".into(),
-        "q_{\\text{lerp}}" => "LERP's q".into(),
-        "q_{\\text{slerp}}" => "SLERP's q".into(),
-        "q_{\\text{squad}}" => "SQUAD's q".into(),
-        "\\theta_{\\text{lerp}}" => "LERP's Euler angles".into(),
-        "\\theta_{\\text{slerp}}" => "SLERP's Euler angles".into(),
-        "\\theta_{\\text{squad}}" => "SQUAD's Euler angles".into(),
-        l if l.starts_with("(\\theta") => "the Euler angles".into(),
-        l => say!("the result {0}", l),
+/// A result's name for the student, by its key.
+fn result_name(r: &crate::steps::Named) -> Sentence {
+    match r.key.as_str() {
+        "quaternion" | "align" => "the quaternion q".into(),
+        "rotation" if r.label == "R" => "the rotation matrix R".into(),
+        "axis" => "the axis a".into(),
+        "translation" => "the translation t".into(),
+        "shear" => "the shear H".into(),
+        "scale" => "the scale factors s".into(),
+        "matrix" if r.label == "M" => "the matrix M".into(),
+        "angle" => "the angle θ".into(),
+        "rotation_vector" => "the rotation vector r".into(),
+        "q.lerp" => "LERP's q".into(),
+        "q.slerp" => "SLERP's q".into(),
+        "q.squad" => "SQUAD's q".into(),
+        "euler.lerp" => "LERP's Euler angles".into(),
+        "euler.slerp" => "SLERP's Euler angles".into(),
+        "euler.squad" => "SQUAD's Euler angles".into(),
+        "euler" => "the Euler angles".into(),
+        _ => say!("the result {0}", r.label.as_str()),
     }
 }
 
@@ -622,7 +649,7 @@ fn judge(
         _ if !mistakes => Vec::new(),
         CheckRequest::Transform { request, .. } => transform_mistakes(request, &want, shape),
         CheckRequest::Rotation { request, .. } => rotation_mistakes(request, value),
-        CheckRequest::Interpolation { label, .. } => interpolation_mistakes(d, label, value),
+        CheckRequest::Interpolation { which, .. } => interpolation_mistakes(d, which, value),
     };
     for (why, v) in candidates {
         let v = if v.len() == 16 && want.len() == 9 {

@@ -21,7 +21,9 @@ pub struct Exercise {
     pub state: String,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
-    /// The result the answer is checked against (the checker's `label`); none: the first.
+    /// The result the answer is checked against (the checker's `key`); none: the first.
+    pub key: Option<String>,
+    /// Its label, as shown (a library caller may check by it, as before keys were).
     pub label: Option<String>,
     /// The givens as a formula (lines of MathML pieces, as a step's), when the words alone
     /// would not do (a 4×4 matrix).
@@ -30,7 +32,7 @@ pub struct Exercise {
     pub shown: Vec<Vec<String>>,
 }
 
-/// `{ panel, level, seed, state, statement, answer, label?, formula?, shown }`.
+/// `{ panel, level, seed, state, statement, answer, key?, label?, formula?, shown }`.
 impl crate::base::json::ToJson for Exercise {
     fn write_json(&self, out: &mut String) {
         crate::base::json::object(out)
@@ -40,6 +42,7 @@ impl crate::base::json::ToJson for Exercise {
             .field("state", &self.state)
             .field("statement", &self.statement)
             .field("answer", &self.answer)
+            .some("key", &self.key)
             .some("label", &self.label)
             .some("formula", &self.formula)
             .field("shown", &self.shown)
@@ -84,7 +87,8 @@ pub fn exercise(
             .map(|r| r.iter().map(|&x| EXACT.text(x)).collect())
             .collect(),
         answer: p.answer,
-        label: p.label.map(String::from),
+        key: p.of.map(|(k, _)| k.to_string()),
+        label: p.of.map(|(_, l)| l.to_string()),
         formula: p
             .given
             .map(|g| vec![vec![g.mathml(true)]])

@@ -317,9 +317,9 @@ pub struct Practice {
     pub state: State,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
-    /// The result the answer is checked against, when it is not the panel's first (the label
-    /// of a decomposition's factor).
-    pub label: Option<&'static str>,
+    /// The result the answer is checked against, when it is not the panel's first: its key and
+    /// its label (SLERP's q: `q.slerp`, `q_{\text{slerp}}`).
+    pub of: Option<(&'static str, &'static str)>,
     /// A formula of the givens, shown under the statement (a matrix to decompose).
     pub given: Option<crate::steps::math::Node>,
 }
@@ -331,7 +331,7 @@ impl Practice {
             state,
             statement,
             answer,
-            label: None,
+            of: None,
             given: None,
         }
     }
@@ -351,9 +351,9 @@ impl Practice {
         self
     }
 
-    /// Checked against the result labelled `label`.
-    pub fn of(mut self, label: &'static str) -> Practice {
-        self.label = Some(label);
+    /// Checked against the result with this key (and label).
+    pub fn of(mut self, key: &'static str, label: &'static str) -> Practice {
+        self.of = Some((key, label));
         self
     }
 }

@@ -155,18 +155,18 @@ test_everywhere! {
         // One pair on the panel: the shortest rotation of b̂ onto â.
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "" } })).unwrap();
         let (q, _, _) = vector_onto_vector(DVec3::X, DVec3::Z);
-        assert_slice_close(&result_quat(&d, "q"), &canonical(q).to_array(), 0.0, "one pair");
+        assert_slice_close(&result_quat(&d, "align"), &canonical(q).to_array(), 0.0, "one pair");
         assert!(d.steps.iter().any(|s| s.title == "One pair: the shortest rotation"));
         // Its RSSD, as scipy returns for one pair: R b lies along a, so ||a| − |b|| weighted.
-        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 1.0);
+        assert_eq!(result_scalar(&d, "rssd"), 1.0);
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "4" } })).unwrap();
-        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 2.0);
+        assert_eq!(result_scalar(&d, "rssd"), 2.0);
         // scipy's test_align_vectors_single_vector: unit vectors, RSSD 0.
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "1 0 0", "b": "0 1 0", "weights": "" } })).unwrap();
-        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 0.0);
+        assert_eq!(result_scalar(&d, "rssd"), 0.0);
         // Tiny vectors have directions too (as convert's two vectors): 1e-170 is no zero vector.
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 1e-170", "b": "1e-170 0 0", "weights": "" } })).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &canonical(q).to_array(), 0.0, "one tiny pair");
+        assert_slice_close(&result_quat(&d, "align"), &canonical(q).to_array(), 0.0, "one tiny pair");
         assert!(compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 0", "b": "1 0 0", "weights": "" } })).is_err());
     }
 }
@@ -176,8 +176,8 @@ test_everywhere! {
         // Rz(90°) from the axes and (1, 1, 1), exactly.
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 1 0\n-1 0 0\n0 0 1\n-1 1 1", "b": "1 0 0\n0 1 0\n0 0 1\n1 1 1", "weights": "" } })).unwrap();
         let h = std::f64::consts::FRAC_1_SQRT_2;
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, h, h], 4.0 * EPS, "Rz(90°)");
-        assert!(result_scalar(&d, "\\text{RSSD}") <= 1e-7);
+        assert_slice_close(&result_quat(&d, "align"), &[0.0, 0.0, h, h], 4.0 * EPS, "Rz(90°)");
+        assert!(result_scalar(&d, "rssd") <= 1e-7);
         assert!(d.warnings.is_empty(), "{:?}", d.warnings);
         // The mirror image: the best rotation, said to be found where the reflection would be.
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "1 0 0\n0 1 0\n0 0 -1\n1 1 -1", "b": "1 0 0\n0 1 0\n0 0 1\n1 1 1", "weights": "" } })).unwrap();
@@ -249,12 +249,12 @@ test_everywhere! {
                 .collect();
             let d = compute_rotation(json!({ "operation": { "op": "align", "a": rows_text(&a), "b": rows_text(&b), "weights": "" } }))
                 .unwrap_or_else(|e| panic!("{n} pairs: {e:?}"));
-            let est = DQuat::from_array(result_quat(&d, "q"));
+            let est = DQuat::from_array(result_quat(&d, "align"));
             let error = xform3d::rotations::quaternion::angle_between(rot, est);
             assert!(error <= 1.5 * sigma, "{n} pairs: off by {error:e} rad");
             let r = quat_to_matrix(est);
             let direct: f64 = a.iter().zip(&b).map(|(ai, bi)| (*ai - r.transform_vector3(*bi)).length_squared()).sum();
-            let rssd = result_scalar(&d, "\\text{RSSD}");
+            let rssd = result_scalar(&d, "rssd");
             assert!((rssd - direct.sqrt()).abs() <= 1e-9 * direct.sqrt(), "{n} pairs: RSSD {rssd} vs {}", direct.sqrt());
         }
     }
@@ -288,9 +288,9 @@ test_everywhere! {
             let weights: Vec<String> = c.weights.iter().map(|w| w.map_or("inf".into(), |x| format!("{x:?}"))).collect();
             let d = compute_rotation(json!({ "operation": { "op": "align", "a": rows(&c.a), "b": rows(&c.b), "weights": weights.join(" ") } }))
                 .unwrap_or_else(|e| panic!("case {k}: {e:?}"));
-            let q = DQuat::from_array(result_quat(&d, "q"));
+            let q = DQuat::from_array(result_quat(&d, "align"));
             assert!(max_diff(q, DQuat::from_array(c.q)) <= 1e-12, "case {k}: {q:?} vs {:?}", c.q);
-            let rssd = result_scalar(&d, "\\text{RSSD}");
+            let rssd = result_scalar(&d, "rssd");
             assert!((rssd - c.rssd).abs() <= 1e-12 * c.rssd.max(1.0), "case {k}: RSSD {rssd} vs {}", c.rssd);
             // The primary pair: R b̂ₚ = âₚ.
             let (a, b) = (DVec3::from_array(c.a[c.primary]), DVec3::from_array(c.b[c.primary]));
@@ -302,6 +302,6 @@ test_everywhere! {
         assert_rotation_error(json!({ "operation": { "op": "mean", "quats": "0 0 0 1\n0 0 1 0", "weights": "inf 1" } }), "weights", "");
         // A primary pair alone: matched exactly, nothing left (scipy's RSSD 0).
         let d = compute_rotation(json!({ "operation": { "op": "align", "a": "0 0 2", "b": "1 0 0", "weights": "inf" } })).unwrap();
-        assert_eq!(result_scalar(&d, "\\text{RSSD}"), 0.0);
+        assert_eq!(result_scalar(&d, "rssd"), 0.0);
     }
 }

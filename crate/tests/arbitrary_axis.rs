@@ -82,8 +82,8 @@ test_everywhere! {
         assert_eq!(d.steps[3].title, "Rx(θx): not needed, the axis is the x axis");
         assert!(d.steps[3].explanation.contains("identity"));
         // Rotating (0, 2, 1) by 90° about the line y = 1, z = 1 (direction +x): (0, 1, 2).
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 2.0, 1.0], 8.0 * EPS, "p'");
-        assert!(result_rows(&d, "M").iter().flatten().all(|e| e.is_finite()));
+        assert_slice_close(&result_vector(&d, "point.1"), &[0.0, 1.0, 2.0, 1.0], 8.0 * EPS, "p'");
+        assert!(result_rows(&d, "matrix").iter().flatten().all(|e| e.is_finite()));
     }
 }
 

@@ -10,7 +10,7 @@ test_everywhere! {
     fn a_pasted_matrix_in_any_format() {
         let d = compute(json!({ "operation": { "op": "matrix", "rows": [["1","0","0","0"],["0","1","0","0"],["0","0","1","0"],["0","0","0","1"]],
             "paste": "[0 -1 0; 1 0 0; 0 0 1]" }, "points": [["1", "0", "0"]] })).unwrap();
-        assert_eq!(result_vector(&d, "p'_{1}"), [0.0, 1.0, 0.0, 1.0]);
+        assert_eq!(result_vector(&d, "point.1"), [0.0, 1.0, 0.0, 1.0]);
         assert!(d.steps[0].explanation.contains("MATLAB matrix (3×3)"), "{}", d.steps[0].explanation);
         assert_field_error(json!({ "operation": { "op": "matrix", "rows": [["1","0","0","0"],["0","1","0","0"],["0","0","1","0"],["0","0","0","1"]], "paste": "1 2\n3 4" } }), "paste", "2×2");
     }
@@ -32,9 +32,9 @@ test_everywhere! {
         }))
         .unwrap();
         // Translate (1,0,0), then turn it to (0,1,0), then double: (0,2,0).
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 2.0, 0.0, 1.0], 4.0 * EPS, "S·Rz·T·0");
+        assert_slice_close(&result_vector(&d, "point.1"), &[0.0, 2.0, 0.0, 1.0], 4.0 * EPS, "S·Rz·T·0");
         let want = DMat4::from_scale(DVec3::splat(2.0)) * DMat4::from_rotation_z(90f64.to_radians()) * DMat4::from_translation(DVec3::X);
-        assert_rows_close(&result_rows(&d, "M"), &rows(&want), 4.0 * EPS, "M");
+        assert_rows_close(&result_rows(&d, "matrix"), &rows(&want), 4.0 * EPS, "M");
         assert_eq!(d.steps[0].symbolic.latex(), support::tex("M = M_{3}\\,M_{2}\\,M_{1}"));
         let partial_labels: Vec<&str> = d.steps[1].values.iter().map(|n| n.label.as_str()).collect();
         assert_eq!(partial_labels, ["M_{1}", "M_{2}M_{1}", "M_{3}M_{2}M_{1}"]);
@@ -53,7 +53,7 @@ test_everywhere! {
             "points": [["1", "0", "0"]]
         }))
         .unwrap();
-        assert_eq!(result_vector(&d, "p'_{1}"), [0.0, 1.0, 5.0, 1.0]);
+        assert_eq!(result_vector(&d, "point.1"), [0.0, 1.0, 5.0, 1.0]);
     }
 }
 
@@ -80,7 +80,7 @@ test_everywhere! {
         }))
         .unwrap();
         assert!(d.steps.iter().any(|s| s.title == "A rigid motion: invert in closed form"));
-        let inv = xform3d::base::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let inv = xform3d::base::matrix::from_rows(&result_rows(&d, "matrix"));
         let fwd = xform3d::transformations::pivot::product(DVec3::new(1.0, 1.0, 0.0).normalize(), DVec3::new(1.0, 2.0, 3.0), 40f64.to_radians());
         assert_rows_close(&rows(&(inv * fwd)), &rows(&DMat4::IDENTITY), 16.0 * EPS * 3.0, "M⁻¹·M");
         assert_rows_close(&rows(&inv), &rows(&fwd.inverse()), 16.0 * EPS * 3.0, "closed form vs glam's general inverse");
@@ -91,7 +91,7 @@ test_everywhere! {
     fn a_general_inverse_and_a_singular_one() {
         let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": ["2", "4", "-8"], "fixed": ["1", "1", "1"] } } })).unwrap();
         assert!(d.steps.iter().any(|s| s.title == "The general inverse"));
-        let inv = result_rows(&d, "M^{-1}");
+        let inv = result_rows(&d, "matrix");
         assert_rows_close(&inv, &rows(&xform3d::transformations::scale::about_point(DVec3::new(0.5, 0.25, -0.125), DVec3::ONE)), 4.0 * EPS, "S⁻¹ about pf");
         assert_field_error(
             json!({ "operation": { "op": "inverse", "of": m([["1", "2", "3", "0"], ["2", "4", "6", "0"], ["0", "0", "1", "0"], ["0", "0", "0", "1"]]) } }),
@@ -175,7 +175,7 @@ test_everywhere! {
         for c in [1e200, 1e-110, 1e-150, 3e100] {
             let e = format!("{c:e}");
             let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": [e, e, e] } } })).unwrap();
-            let inv = result_rows(&d, "M^{-1}");
+            let inv = result_rows(&d, "matrix");
             let mut want = [[0.0_f64; 4]; 4];
             for (i, row) in want.iter_mut().enumerate() {
                 row[i] = if i < 3 { 1.0 / c } else { 1.0 };
@@ -193,7 +193,7 @@ test_everywhere! {
         // A short row is no flat one (diag(1, 1, 1e-20) inverts to diag(1, 1, 1e20)); a row
         // that nearly lies in the others' plane is, though det M = 1e-20 is no smaller.
         let d = compute(json!({ "operation": { "op": "inverse", "of": { "op": "scale", "s": ["1", "1", "1e-20"] } } })).unwrap();
-        assert_eq!(result_rows(&d, "M^{-1}")[2][2], 1e20);
+        assert_eq!(result_rows(&d, "matrix")[2][2], 1e20);
         assert_field_error(
             json!({ "operation": { "op": "inverse", "of": m([["1", "0", "0", "0"], ["0", "1", "0", "0"], ["1", "1", "1e-20", "0"], ["0", "0", "0", "1"]]) } }),
             "of",
@@ -207,7 +207,7 @@ test_everywhere! {
         // A general matrix and its scaled copy: the same inverse, scaled back.
         let general = [["2", "1", "0", "1"], ["0", "3", "1", "2"], ["1", "0", "4", "3"], ["0", "0", "0", "1"]];
         let d = compute(json!({ "operation": { "op": "inverse", "of": m(general) } })).unwrap();
-        let inv = xform3d::base::matrix::from_rows(&result_rows(&d, "M^{-1}"));
+        let inv = xform3d::base::matrix::from_rows(&result_rows(&d, "matrix"));
         let m0 = glam::DMat4::from_cols_array_2d(&[[2.0, 0.0, 1.0, 0.0], [1.0, 3.0, 0.0, 0.0], [0.0, 1.0, 4.0, 0.0], [1.0, 2.0, 3.0, 1.0]]);
         assert_rows_close(&rows(&(inv * m0)), &rows(&glam::DMat4::IDENTITY), 8.0 * EPS, "M⁻¹M");
     }

@@ -113,7 +113,7 @@ test_everywhere! {
 test_everywhere! {
     fn quaternion_answers() {
         let req = json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "90" } });
-        let rot = |answer: &str| verdict(json!({ "half": "rotation", "request": req, "label": "q", "answer": answer }));
+        let rot = |answer: &str| verdict(json!({ "half": "rotation", "request": req, "key": "quaternion", "answer": answer }));
         assert_eq!(rot("[0, 0, 0.7071068, 0.7071068]").0, Kind::Rounded);
         assert_eq!(rot("0 0 -0.70710678 -0.70710678").0, Kind::Equivalent);
         assert!(rot("0 0 -0.70710678 -0.70710678").1.contains("−q"));
@@ -135,7 +135,7 @@ test_everywhere! {
     /// first is right, x, y, z, w is the other order (said so), and the conjugate is still found.
     fn quaternion_answers_follow_the_order_switch() {
         let req = json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "90" }, "options": { "quat_order": "wxyz" } });
-        let rot = |answer: &str| verdict(json!({ "half": "rotation", "request": req, "label": "q", "answer": answer }));
+        let rot = |answer: &str| verdict(json!({ "half": "rotation", "request": req, "key": "quaternion", "answer": answer }));
         assert_eq!(rot("0.70710678, 0, 0, 0.70710678").0, Kind::Rounded);
         assert_eq!(rot("-0.70710678, 0, 0, -0.70710678").0, Kind::Equivalent);
         let (k, m) = rot("0 0 0.70710678 0.70710678");
@@ -146,7 +146,7 @@ test_everywhere! {
         assert!(m.contains("conjugate"), "{m}");
         // A non-unit q typed in: its unnormalised form, w first, is the named mistake.
         let req = json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0", "0", "1", "1"] }, "options": { "quat_order": "wxyz" } });
-        let (k, m) = verdict(json!({ "half": "rotation", "request": req, "label": "q", "answer": "1 0 0 1" }));
+        let (k, m) = verdict(json!({ "half": "rotation", "request": req, "key": "quaternion", "answer": "1 0 0 1" }));
         assert_eq!(k, Kind::Mistake);
         assert!(m.contains("not normalised"), "{m}");
     }
@@ -225,9 +225,9 @@ test_everywhere! {
     fn interpolation_answers_are_checked_against_the_result_asked_for() {
         let key = |deg: &str| json!({ "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": deg });
         let req = |t: &str| json!({ "operation": { "keys": [key("0"), key("120")], "t": t } });
-        let check = |t: &str, label: &str, answer: &str| verdict(json!({ "half": "interpolation", "request": req(t), "label": label, "answer": answer }));
-        assert_eq!(check("0.5", "q_{\\text{slerp}}", "0 0 1/2 sqrt(3)/2").0, Kind::Correct);
-        let (k, m) = check("0.5", "q_{\\text{slerp}}", "0 0 -1/2 sqrt(3)/2");
+        let check = |t: &str, key: &str, answer: &str| verdict(json!({ "half": "interpolation", "request": req(t), "key": key, "answer": answer }));
+        assert_eq!(check("0.5", "q.slerp", "0 0 1/2 sqrt(3)/2").0, Kind::Correct);
+        let (k, m) = check("0.5", "q.slerp", "0 0 -1/2 sqrt(3)/2");
         assert_eq!(k, Kind::Mistake);
         assert!(m.contains("conjugate"), "{m}");
         // At t = 1/4 LERP's q is not SLERP's (LERP does not turn at constant speed).
@@ -236,10 +236,10 @@ test_everywhere! {
             let n = (s * s + c * c).sqrt();
             format!("0 0 {} {}", s / n, c / n)
         };
-        let (k, m) = check("0.25", "q_{\\text{slerp}}", &lerp);
+        let (k, m) = check("0.25", "q.slerp", &lerp);
         assert_eq!(k, Kind::Mistake, "{m}");
         assert!(m.contains("LERP's q"), "{m}");
-        assert_eq!(check("0.5", "\\theta_{\\text{slerp}}", "60 0 0").0, Kind::Correct);
+        assert_eq!(check("0.5", "euler.slerp", "60 0 0").0, Kind::Correct);
     }
 }
 
@@ -280,5 +280,29 @@ test_everywhere! {
             }
         }
         assert_eq!(judged, 14 * 3 * 3);
+    }
+}
+
+test_everywhere! {
+    /// A result is asked for by its key; a label, as library callers sent before keys, still
+    /// asks for the same result, and a key wins over a label. A key or label of no result says so.
+    fn a_result_is_asked_for_by_key_and_still_by_label() {
+        let req = json!({ "operation": { "op": "convert", "from": "axis_angle", "axis": ["0", "0", "1"], "angle": "90" } });
+        let q = "0 0 sqrt(2)/2 sqrt(2)/2";
+        let by = |which: serde_json::Value| {
+            let mut r = json!({ "half": "rotation", "request": req, "answer": q });
+            r.as_object_mut().unwrap().extend(which.as_object().unwrap().clone());
+            verdict(r).0
+        };
+        assert_eq!(by(json!({ "key": "quaternion" })), Kind::Correct);
+        assert_eq!(by(json!({ "label": "q" })), Kind::Correct);
+        assert_eq!(by(json!({ "key": "quaternion", "label": "R" })), Kind::Correct);
+        for which in [json!({ "key": "q" }), json!({ "label": "quaternion" })] {
+            let mut r = json!({ "half": "rotation", "request": req, "answer": q });
+            r.as_object_mut().unwrap().extend(which.as_object().unwrap().clone());
+            let read: xform3d::checker::CheckRequest = xform3d::messages::errors::read(&r.to_string()).unwrap();
+            let e = xform3d::checker::check(&read).unwrap_err();
+            assert!(e.message.text().contains("no such result"), "{which}: {e}");
+        }
     }
 }

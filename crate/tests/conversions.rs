@@ -19,11 +19,11 @@ test_everywhere! {
     fn axis_angle_to_quaternion_is_the_lectures_half_angle_form() {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "axis_angle", "axis": ["0", "0", "2"], "angle": "90" }))).unwrap();
         let h = std::f64::consts::FRAC_1_SQRT_2;
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, h, h], EPS, "q");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, h, h], EPS, "q");
         assert!(d.steps[0].explanation.contains("divided by its length"), "the axis (0, 0, 2) is normalised");
         // cos 90° is not 0 in f64 arithmetic: a rounding of 1 ε is left on the diagonal.
-        assert_slice_close(&result_rows3(&d, "R")[0], &[0.0, -1.0, 0.0], EPS, "first row");
-        assert!((result_scalar(&d, "\\theta") - 90.0).abs() <= 90.0 * 2.0 * EPS, "results are in degrees");
+        assert_slice_close(&result_rows3(&d, "rotation")[0], &[0.0, -1.0, 0.0], EPS, "first row");
+        assert!((result_scalar(&d, "angle") - 90.0).abs() <= 90.0 * 2.0 * EPS, "results are in degrees");
     }
 }
 
@@ -37,7 +37,7 @@ test_everywhere! {
         assert_eq!(quat_to_rows_general(raw)[0], [0.0, -8.0, 0.0]);
         assert_eq!(quat_to_rows_reduced(raw)[0], [-7.0, -8.0, 0.0]);
         let h = std::f64::consts::FRAC_1_SQRT_2;
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, h, h], EPS, "q̂");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, h, h], EPS, "q̂");
     }
 }
 
@@ -51,7 +51,7 @@ test_everywhere! {
         assert_eq!(2.0 * tiny.w.acos(), 0.0, "the slide's formula loses it entirely");
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": ["0", "0", "0", "1"] }))).unwrap();
         assert!(d.steps.iter().any(|s| s.title == "Quaternion → axis and angle: the identity"));
-        assert!(d.result("a").is_none(), "no axis for the identity");
+        assert!(d.by_key("axis").is_none(), "no axis for the identity");
     }
 }
 
@@ -80,9 +80,9 @@ test_everywhere! {
         // Typed to 6 decimals: accepted, projected, and said so.
         let d = compute_rotation(m([["0.866025", "-0.5", "0"], ["0.5", "0.866025", "0"], ["0", "0", "1"]])).unwrap();
         assert!(d.warnings.iter().any(|w| w.contains("nearest rotation was used")), "{:?}", d.warnings);
-        let theta = result_scalar(&d, "\\theta");
+        let theta = result_scalar(&d, "angle");
         assert!((theta - 30.0).abs() < 1e-4, "{theta}");
-        let r = result_rows3(&d, "R");
+        let r = result_rows3(&d, "rotation");
         let rm = DMat3::from_cols_array_2d(&r);
         assert!((rm.determinant() - 1.0).abs() < 1e-14);
         assert_rotation_error(m([["1", "0", "0"], ["0", "1", "0"], ["0", "0", "x"]]), "rows.2.2", "not a number");
@@ -92,11 +92,11 @@ test_everywhere! {
 test_everywhere! {
     fn euler_conversion_round_trips_and_names_the_convention() {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["30", "45", "60"], "to_sequence": "xyz" }))).unwrap();
-        let xform3d::steps::Value::Vector { values, .. } = d.result("(\\theta_{x}, \\theta_{y}, \\theta_{z})_{\\text{xyz}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = d.by_key("euler").unwrap() else { panic!() };
         // Extrinsic xyz is intrinsic ZYX with the angles reversed.
         assert_slice_close(values, &[60.0, 45.0, 30.0], 1e-12, "xyz angles");
         let same = compute_rotation(convert(json!({ "op": "convert", "from": "euler", "sequence": "zxz", "angles": ["10", "20", "30"] }))).unwrap();
-        let xform3d::steps::Value::Vector { values, .. } = same.result("(\\theta_{z}, \\theta_{x}, \\theta_{z'})_{\\text{zxz}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = same.by_key("euler").unwrap() else { panic!() };
         assert_slice_close(values, &[10.0, 20.0, 30.0], 1e-12, "zxz back to itself");
         assert_rotation_error(convert(json!({ "op": "convert", "from": "euler", "sequence": "ZYX", "angles": ["1", "2", "3"], "to_sequence": "XXY" })), "to_sequence", "same axis");
     }
@@ -108,7 +108,7 @@ test_everywhere! {
         assert_eq!(d.warnings.len(), 1, "{:?}", d.warnings);
         assert!(d.warnings[0].starts_with("Gimbal lock: θ₂ is +90°"), "{}", d.warnings[0]);
         assert!(d.warnings[0].contains("θ₃ was set to 0"));
-        let xform3d::steps::Value::Vector { values, .. } = d.result("(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = d.by_key("euler").unwrap() else { panic!() };
         // Only θ₁ − θ₃ is determined at +90° for ZYX: 40° − 25° = 15°.
         assert_slice_close(values, &[15.0, 90.0, 0.0], 1e-9, "snapped angles");
     }
@@ -143,7 +143,7 @@ test_everywhere! {
 test_everywhere! {
     fn display_order_wxyz_on_request() {
         let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0.1", "0.2", "0.3", "0.927362"] }, "options": { "quat_order": "wxyz" } })).unwrap();
-        let Some(xform3d::steps::Value::Quaternion { order, shown, .. }) = d.result("q") else { panic!() };
+        let Some(xform3d::steps::Value::Quaternion { order, shown, .. }) = d.by_key("quaternion") else { panic!() };
         assert_eq!(order, "wxyz");
         assert_eq!(shown[1], "0.1");
         assert!(d.conventions.iter().any(|c| c.contains("w, x, y, z")));
@@ -163,21 +163,21 @@ test_everywhere! {
 test_everywhere! {
     fn rotation_vector_zero_is_the_identity() {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "rotation_vector", "rotvec": ["0", "0", "0"] }))).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.0, 1.0], 0.0, "identity");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, 0.0, 1.0], 0.0, "identity");
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "rotation_vector", "rotvec": ["0", "180", "0"] }))).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 1.0, 0.0, 0.0], 2.0 * EPS, "180° about y");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 1.0, 0.0, 0.0], 2.0 * EPS, "180° about y");
     }
 }
 
 test_everywhere! {
     fn a_pasted_quaternion() {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "[0, 0, 0.6, 0.8]" }))).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted q");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted q");
         assert_rotation_error(convert(json!({ "op": "convert", "from": "quaternion", "q_paste": "1 2 3" })), "q_paste", "four numbers");
         // Scalar first when the order switch says w, x, y, z (scipy's as_quat(scalar_first=True)).
         let wxyz = |paste: &str| json!({ "operation": { "op": "convert", "from": "quaternion", "q_paste": paste }, "options": { "quat_order": "wxyz" } });
         let d = compute_rotation(wxyz("[0.8, 0, 0, 0.6]")).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted w first");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, 0.6, 0.8], EPS, "pasted w first");
         assert_rotation_error(wxyz("1 2 3"), "q_paste", "(w, x, y, z)");
     }
 }
@@ -200,7 +200,7 @@ test_everywhere! {
         let d = compute_rotation(convert(json!({ "op": "convert", "from": "quaternion", "q": ["1e308", "0", "0", "1e308"] }))).unwrap();
         let h = std::f64::consts::FRAC_1_SQRT_2;
         // q/|q| = (√2/2, 0, 0, √2/2): 90° about x; the scaled norm is within 2 ε.
-        assert_slice_close(&result_quat(&d, "q"), &[h, 0.0, 0.0, h], 2.0 * EPS, "normalised");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[h, 0.0, 0.0, h], 2.0 * EPS, "normalised");
     }
 }
 
@@ -284,11 +284,11 @@ test_everywhere! {
         for c in &v.cases {
             let req = json!({ "operation": { "op": "convert", "from": "quaternion", "q_paste": c.paste }, "options": { "quat_order": "wxyz" } });
             let d = compute_rotation(req.clone()).unwrap();
-            let q = result_quat(&d, "q");
+            let q = result_quat(&d, "quaternion");
             // Canonical (w ≥ 0) as scipy's random rotations are not necessarily: up to sign.
             let same = q.iter().zip(&c.xyzw).all(|(a, b)| (a - b).abs() <= 2.0 * EPS) || q.iter().zip(&c.xyzw).all(|(a, b)| (a + b).abs() <= 2.0 * EPS);
             assert!(same, "{}: {q:?} vs scipy {:?}", c.paste, c.xyzw);
-            let r = match d.result("R") {
+            let r = match d.by_key("rotation") {
                 Some(xform3d::steps::Value::Matrix { rows, .. }) => rows.clone(),
                 other => panic!("{other:?}"),
             };

@@ -57,14 +57,14 @@ test_everywhere! {
 test_everywhere! {
     fn every_factor_is_a_result_and_r_has_an_axis_and_a_signed_angle() {
         let d = compute(json!({ "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "z", "angle": "-30" } } })).unwrap();
-        for label in ["t", "R", "\\mathbf{a}", "\\theta", "H", "s"] {
-            assert!(d.result(label).is_some(), "{label}");
+        for key in ["translation", "rotation", "axis", "angle", "shear", "scale"] {
+            assert!(d.by_key(key).is_some(), "{key}");
         }
         // −30° about +z (the axis's largest component positive), in the bar's unit (degrees).
-        assert_slice_close(&result_vector(&d, "\\mathbf{a}"), &[0.0, 0.0, 1.0], EPS, "axis");
-        assert!((result_scalar(&d, "\\theta") + 30.0).abs() <= 64.0 * EPS * 30.0, "{}", result_scalar(&d, "\\theta"));
+        assert_slice_close(&result_vector(&d, "axis"), &[0.0, 0.0, 1.0], EPS, "axis");
+        assert!((result_scalar(&d, "angle") + 30.0).abs() <= 64.0 * EPS * 30.0, "{}", result_scalar(&d, "angle"));
         let rad = compute(json!({ "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "x", "angle": "0.5" } }, "options": { "angle_unit": "rad" } })).unwrap();
-        assert!((result_scalar(&rad, "\\theta") - 0.5).abs() <= 8.0 * EPS);
+        assert!((result_scalar(&rad, "angle") - 0.5).abs() <= 8.0 * EPS);
         // The answer checker finds the factor an answer is for.
         let r: xform3d::checker::CheckRequest = support::read(json!({ "half": "transform",
             "request": { "operation": { "op": "decompose", "of": { "op": "rotate", "axis": "z", "angle": "-30" } } }, "answer": "-30" })).unwrap();
@@ -80,7 +80,7 @@ test_everywhere! {
             let d = compute(json!({ "operation": { "op": "decompose", "of": { "op": "scale", "s": [c, c, c] } } }));
             let d = d.unwrap_or_else(|e| panic!("{c}: {e:?}"));
             let x: f64 = c.parse().unwrap();
-            assert_slice_close(&result_vector(&d, "s"), &[x, x, x], 0.0, c);
+            assert_slice_close(&result_vector(&d, "scale"), &[x, x, x], 0.0, c);
         }
         assert_field_error(
             json!({ "operation": { "op": "decompose", "of": { "op": "matrix", "rows": [["1", "0", "0", "0"], ["0", "1", "0", "0"], ["1", "1", "1e-20", "0"], ["0", "0", "0", "1"]] } } }),

@@ -62,10 +62,10 @@ test_everywhere! {
 test_everywhere! {
     fn exact_display_on_request() {
         let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" }, "options": { "exact": true } })).unwrap();
-        assert_eq!(result_shown(&d, "R_z(\\theta)")[0], ["√3/2", "-1/2", "0", "0"]);
+        assert_eq!(result_shown(&d, "matrix")[0], ["√3/2", "-1/2", "0", "0"]);
         assert!(d.steps[1].numeric.latex().contains("\\frac{\\sqrt{3}}{2}"), "{}", d.steps[1].numeric.latex());
         let off = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" } })).unwrap();
-        assert_eq!(result_shown(&off, "R_z(\\theta)")[0], ["0.866025", "-0.5", "0", "0"]);
+        assert_eq!(result_shown(&off, "matrix")[0], ["0.866025", "-0.5", "0", "0"]);
     }
 }
 
@@ -93,7 +93,7 @@ test_everywhere! {
         // about 5 % of 3-decimal values in [1e5, 1e6) got such forms.
         assert_eq!(exact(961695.536), None);
         let d = compute(json!({ "operation": { "op": "translate", "d": ["961695.536", "0", "0"] }, "options": { "exact": true } })).unwrap();
-        assert_eq!(result_shown(&d, "T")[0][3], "961695.536");
+        assert_eq!(result_shown(&d, "matrix")[0][3], "961695.536");
         // A deterministic sweep of 3-decimal values (an LCG over [1e5, 1e6)): none gets a form.
         let mut x: u64 = 12345;
         for _ in 0..4_000 {

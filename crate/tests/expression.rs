@@ -50,11 +50,11 @@ test_everywhere! {
         assert!(!evaluate("2 + 1", AngleUnit::Deg).unwrap().plain);
         // In a degree field, an explicit unit overrides the default.
         let deg = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "pi/2 rad" }, "points": [["1", "0", "0"]] })).unwrap();
-        assert_slice_close(&result_vector(&deg, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "π/2 rad in a degree field");
+        assert_slice_close(&result_vector(&deg, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "π/2 rad in a degree field");
         let rad = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "90°" }, "options": { "angle_unit": "rad" }, "points": [["1", "0", "0"]] })).unwrap();
-        assert_slice_close(&result_vector(&rad, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "90° in a radian field");
+        assert_slice_close(&result_vector(&rad, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "90° in a radian field");
         let plain = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "45 + 45" }, "points": [["1", "0", "0"]] })).unwrap();
-        assert_slice_close(&result_vector(&plain, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "45 + 45 degrees");
+        assert_slice_close(&result_vector(&plain, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "45 + 45 degrees");
     }
 }
 
@@ -138,7 +138,7 @@ test_everywhere! {
     fn degree_mode_holds_wherever_an_expression_is_read() {
         // An angle field: asin(0.5) is 30°, so Rz(asin(0.5)) turns x to (cos 30°, sin 30°).
         let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "asin(0.5)" }, "points": [["1", "0", "0"]] })).unwrap();
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[3f64.sqrt() / 2.0, 0.5, 0.0, 1.0], 2.0 * EPS, "θ = asin(0.5)");
+        assert_slice_close(&result_vector(&d, "point.1"), &[3f64.sqrt() / 2.0, 0.5, 0.0, 1.0], 2.0 * EPS, "θ = asin(0.5)");
         assert_eq!(d.readings.len(), 1);
         assert_eq!(d.readings[0].field, "angle");
         assert_eq!(d.readings[0].shown, "= 30°");
@@ -155,15 +155,15 @@ test_everywhere! {
         rows[0][0] = "cos(30)".into();
         rows[0][1] = "-sin(30)".into();
         let d = compute(json!({ "operation": { "op": "matrix", "rows": rows } })).unwrap();
-        let m = result_rows(&d, "M");
+        let m = result_rows(&d, "matrix");
         assert!((m[0][0] - 3f64.sqrt() / 2.0).abs() <= EPS && (m[0][1] + 0.5).abs() <= EPS, "{m:?}");
         assert_eq!(d.readings.iter().map(|r| r.field.as_str()).collect::<Vec<_>>(), ["rows.0.0", "rows.0.1"]);
         // In radian mode the same cell is cos(30 rad).
         let d = compute(json!({ "operation": { "op": "matrix", "rows": rows }, "options": { "angle_unit": "rad" } })).unwrap();
-        assert!((result_rows(&d, "M")[0][0] - 30f64.cos()).abs() <= EPS);
+        assert!((result_rows(&d, "matrix")[0][0] - 30f64.cos()).abs() <= EPS);
         // Pasted text.
         let d = compute(json!({ "operation": { "op": "matrix", "rows": rows, "paste": "[[cos(90), -sin(90), 0], [sin(90), cos(90), 0], [0, 0, 1]]" } })).unwrap();
-        assert_eq!(result_rows(&d, "M")[0][1], -1.0);
+        assert_eq!(result_rows(&d, "matrix")[0][1], -1.0);
         // The items of a chain name their own fields.
         let d = compute(json!({ "operation": { "op": "chain", "items": [
             { "op": "translate", "d": ["1", "0", "0"] },
@@ -175,7 +175,7 @@ test_everywhere! {
         assert!(d.readings.is_empty());
         // A quaternion typed with trigonometric functions (the rotation half).
         let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "quaternion", "q": ["0", "0", "sin(45)", "cos(45)"] } })).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.5f64.sqrt(), 0.5f64.sqrt()], 2.0 * EPS, "q = (0, 0, sin 45°, cos 45°)");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, 0.5f64.sqrt(), 0.5f64.sqrt()], 2.0 * EPS, "q = (0, 0, sin 45°, cos 45°)");
     }
 }
 

@@ -74,7 +74,7 @@ test_everywhere! {
         let n = scalar(&step.values[1].value);
         // |½(q₁ + q₂)| = cos(Ω/2) with Ω = 60°: 0.866.
         assert!((n - 30f64.to_radians().cos()).abs() <= 4.0 * EPS, "{n}");
-        assert_slice_close(&result_quat(&d.derivation, "q_{\\text{lerp}}"), &result_quat(&d.derivation, "q_{\\text{slerp}}"), 4.0 * EPS, "symmetric case: same direction");
+        assert_slice_close(&result_quat(&d.derivation, "q.lerp"), &result_quat(&d.derivation, "q.slerp"), 4.0 * EPS, "symmetric case: same direction");
     }
 }
 
@@ -206,7 +206,7 @@ test_everywhere! {
         let titles: Vec<&str> = d.derivation.steps.iter().map(|s| s.title.text()).collect();
         assert_eq!(titles, ["Keyframes → quaternions", "The shortest path", "LERP", "SLERP", "SQUAD", "Back to Euler angles"]);
         // Half way between yaw 0° and 90° (ZYX): yaw 45°.
-        let xform3d::steps::Value::Vector { values, .. } = d.derivation.result("\\theta_{\\text{slerp}}").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = d.derivation.by_key("euler.slerp").unwrap() else { panic!() };
         assert_slice_close(values, &[45.0, 0.0, 0.0], 1e-12, "Euler out");
         assert_eq!(d.curves.len(), 3);
         assert_eq!(d.curves[1].t.len(), 101);
@@ -236,7 +236,7 @@ test_everywhere! {
         // (0, 0, √2/2, 1), |q| = 1.22 and 70.53°. The keyframes' own axis decides the circle:
         // a quarter of a 360° turn about z is 90° about z, q = (0, 0, sin 45°, cos 45°).
         let d = compute_interpolation(axis_angle_keys(("z", "0"), ("z", "360"), "0.25", false)).unwrap();
-        let q = result_quat(&d.derivation, "q_{\\text{slerp}}");
+        let q = result_quat(&d.derivation, "q.slerp");
         let h = std::f64::consts::FRAC_1_SQRT_2;
         // Closed form; the circle's e is exact and cos/sin of tΩ = π/4 are within 1 ulp: 2 ε.
         assert_slice_close(&q, &[0.0, 0.0, h, h], 2.0 * EPS, "SLERP at t = 1/4");
@@ -244,10 +244,10 @@ test_everywhere! {
         let step = d.derivation.steps.iter().find(|s| s.title == "SLERP").unwrap();
         assert!(step.explanation.contains("own axis, the z axis"), "{}", step.explanation);
         // SQUAD with two keys is SLERP.
-        assert_slice_close(&result_quat(&d.derivation, "q_{\\text{squad}}"), &q, 2.0 * EPS, "SQUAD");
+        assert_slice_close(&result_quat(&d.derivation, "q.squad"), &q, 2.0 * EPS, "SQUAD");
         // LERP is refused by name, not NaN, and its curve is left out.
         assert!(d.derivation.warnings.iter().any(|w| w.contains("opposite quaternions")), "{:?}", d.derivation.warnings);
-        assert!(d.derivation.result("q_{\\text{lerp}}").is_none());
+        assert!(d.derivation.by_key("q.lerp").is_none());
         assert!(d.curves.iter().all(|c| c.method != Method::Lerp));
         // Every plotted sample is a unit quaternion, and the SLERP angle grows linearly to 360°:
         // the 3D angle turned from keyframe 1 is 360°·t folded into [0, 180].
@@ -262,7 +262,7 @@ test_everywhere! {
         }
         // The reverse direction turns back: z 360° → z 0° at t = ¼ is 270° about z.
         let d = compute_interpolation(axis_angle_keys(("z", "360"), ("z", "0"), "0.25", false)).unwrap();
-        let q = result_quat(&d.derivation, "q_{\\text{slerp}}");
+        let q = result_quat(&d.derivation, "q.slerp");
         assert_slice_close(&q, &[0.0, 0.0, h, -h], 2.0 * EPS, "z 360° → z 0° at t = 1/4");
     }
 }
@@ -273,7 +273,7 @@ test_everywhere! {
         let d = compute_interpolation(json!({ "operation": { "keys": [
             { "kind": "quaternion", "q": ["0", "0", "0", "1"] }, { "kind": "quaternion", "q": ["0", "0", "0", "-1"] }
         ], "t": "0.5", "shortest": false } })).unwrap();
-        let q = result_quat(&d.derivation, "q_{\\text{slerp}}");
+        let q = result_quat(&d.derivation, "q.slerp");
         // Half way round the circle through the identity and (z, 0): exactly the 180° turn about z.
         assert_slice_close(&q, &[0.0, 0.0, 1.0, 0.0], 2.0 * EPS, "SLERP at t = 1/2");
         assert!(d.derivation.warnings.iter().any(|w| w.contains("ambiguous") || w.contains("no single great circle")), "{:?}", d.derivation.warnings);
@@ -413,7 +413,7 @@ test_everywhere! {
         ]);
         // 0 → 90° in 1 s, 90° → 180° in 3 s: at t = 2.5 the turn is 90° + 90°·1.5/3 = 135°.
         let r = compute_interpolation(json!({ "operation": { "keys": keys, "t": "2.5", "times": "0, 1, 4" } })).unwrap();
-        let q = match r.derivation.result("q_{\\text{slerp}}") {
+        let q = match r.derivation.by_key("q.slerp") {
             Some(xform3d::steps::Value::Quaternion { xyzw, .. }) => *xyzw,
             other => panic!("{other:?}"),
         };
@@ -462,7 +462,7 @@ test_everywhere! {
                 let d = compute_interpolation(json!({ "operation": { "keys": [
                     { "kind": "quaternion", "q": text(p) }, { "kind": "quaternion", "q": text(q) }
                 ], "t": t, "shortest": false } })).unwrap();
-                assert_eq!(result_quat(&d.derivation, "q_{\\text{slerp}}"), want.to_array(), "t = {t}");
+                assert_eq!(result_quat(&d.derivation, "q.slerp"), want.to_array(), "t = {t}");
             }
             // The batch sampler: its first and last samples are the keys.
             let flat: Vec<f64> = [p, q].iter().flat_map(|k| k.to_array()).collect();
@@ -477,7 +477,7 @@ test_everywhere! {
         let d = compute_interpolation(json!({ "operation": { "keys": [
             { "kind": "quaternion", "q": ["0", "0", "0", "2"] }, { "kind": "quaternion", "q": ["0", "0", "1", "1"] }
         ], "t": "0" } })).unwrap();
-        assert_eq!(result_quat(&d.derivation, "q_{\\text{slerp}}"), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(result_quat(&d.derivation, "q.slerp"), [0.0, 0.0, 0.0, 1.0]);
     }
 }
 

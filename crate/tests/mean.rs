@@ -153,7 +153,7 @@ test_everywhere! {
     fn the_panel_shows_the_mean_with_its_steps() {
         // 10°, 20° and 40° about z, the last typed as −q: about 23.3° about z.
         let d = mean_of("0 0 0.0871557 0.9961947\n0 0 0.1736482 0.9848078\n0 0 -0.3420201 -0.9396926", "").unwrap();
-        let q = result_quat(&d, "\\bar q");
+        let q = result_quat(&d, "mean");
         let angle = 2.0 * q[2].atan2(q[3]);
         assert!(q[0].abs() < 1e-15 && q[1].abs() < 1e-15 && q[3] > 0.0, "{q:?}");
         assert!((angle.to_degrees() - 23.3).abs() < 0.1, "{}", angle.to_degrees());
@@ -162,12 +162,12 @@ test_everywhere! {
         assert!(d.warnings.is_empty());
         // Weights 3 : 1 between x 0° and x 60°: the panel gives the eigenvector of K itself.
         let d = mean_of("0 0 0 1\n0.5 0 0 0.8660254", "3 1").unwrap();
-        let q = result_quat(&d, "\\bar q");
+        let q = result_quat(&d, "mean");
         let (m, _, _) = mean(&[DQuat::IDENTITY, DQuat::from_xyzw(0.5, 0.0, 0.0, 0.8660254).normalize()], &[3.0, 1.0]);
         assert_slice_close(&q, &m.to_array(), 0.0, "weighted");
         // Scalar first when the bar says so.
         let d = compute_rotation(json!({ "operation": { "op": "mean", "quats": "1 0 0 0\n0.7071068 0.7071068 0 0", "weights": "" }, "options": { "quat_order": "wxyz" } })).unwrap();
-        let q = result_quat(&d, "\\bar q");
+        let q = result_quat(&d, "mean");
         assert!(((2.0 * q[0].atan2(q[3])).to_degrees() - 45.0).abs() < 1e-5, "{q:?}");
         assert!(q[1].abs() < 1e-15 && q[2].abs() < 1e-15, "about x: {q:?}");
     }
@@ -253,7 +253,7 @@ test_everywhere! {
             })
             .collect();
         let d = mean_of(&quats.join("\n"), "").unwrap_or_else(|e| panic!("{e:?}"));
-        let q = canonical(DQuat::from_array(result_quat(&d, "\\bar q")));
+        let q = canonical(DQuat::from_array(result_quat(&d, "mean")));
         assert_slice_close(&q.to_array(), &[0.0, 0.0, 0.0, 1.0], 1e-13, "mean of 1000");
     }
 }

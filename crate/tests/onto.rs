@@ -67,14 +67,14 @@ test_everywhere! {
         let d = onto(["0", "0", "1"], ["0", "0", "-2"]).unwrap();
         assert!(d.steps.iter().any(|s| s.explanation.contains("opposite directions")), "the case is explained");
         // u = z: three.js's perpendicular axis is (0, −u.z, u.y) = −y.
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, -1.0, 0.0, 0.0], 2.0 * EPS, "a half turn about −y");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, -1.0, 0.0, 0.0], 2.0 * EPS, "a half turn about −y");
     }
 }
 
 test_everywhere! {
     fn parallel_vectors_give_the_identity_and_zero_vectors_are_refused_by_name() {
         let d = onto(["2", "0", "0"], ["5", "0", "0"]).unwrap();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, 0.0, 1.0], 0.0, "identity");
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, 0.0, 1.0], 0.0, "identity");
         assert!(d.steps.iter().any(|s| s.explanation.contains("point the same way")));
         let e = onto(["0", "0", "0"], ["1", "0", "0"]).unwrap_err();
         assert_eq!(e.field, "u.x");
@@ -85,8 +85,8 @@ test_everywhere! {
         let d = onto(["1", "0", "0"], ["1", "1", "0"]).unwrap();
         let h = (std::f64::consts::PI / 8.0).sin();
         let c = (std::f64::consts::PI / 8.0).cos();
-        assert_slice_close(&result_quat(&d, "q"), &[0.0, 0.0, h, c], 2.0 * EPS, "q");
-        assert!((result_scalar(&d, "\\theta") - 45.0).abs() <= 45.0 * 4.0 * EPS);
+        assert_slice_close(&result_quat(&d, "quaternion"), &[0.0, 0.0, h, c], 2.0 * EPS, "q");
+        assert!((result_scalar(&d, "angle") - 45.0).abs() <= 45.0 * 4.0 * EPS);
         let _ = DQuat::IDENTITY;
     }
 }

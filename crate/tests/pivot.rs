@@ -25,9 +25,9 @@ test_everywhere! {
     fn lecture_example_rotate_90_about_1_1() {
         let d = compute(json!({ "operation": { "op": "pivot", "pivot": ["1", "1", "0"], "angle": "90" }, "points": [["2", "1", "0"]] })).unwrap();
         // (2, 1) is one unit right of the pivot (1, 1); a quarter turn puts it one unit above.
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[1.0, 2.0, 0.0, 1.0], 4.0 * EPS, "p'");
-        assert_eq!(result_shown(&d, "M")[0], ["0", "-1", "0", "2"]);
-        assert_eq!(result_shown(&d, "M")[1], ["1", "0", "0", "0"]);
+        assert_slice_close(&result_vector(&d, "point.1"), &[1.0, 2.0, 0.0, 1.0], 4.0 * EPS, "p'");
+        assert_eq!(result_shown(&d, "matrix")[0], ["0", "-1", "0", "2"]);
+        assert_eq!(result_shown(&d, "matrix")[1], ["1", "0", "0", "0"]);
     }
 }
 
@@ -55,10 +55,10 @@ test_everywhere! {
         let d = compute(json!({ "operation": { "op": "pivot", "axis": ["1", "2", "2"], "pivot": ["1", "0", "-1"], "angle": "77" },
                                 "points": [["1", "0", "-1"], ["1.5", "1", "0"]] })).unwrap();
         // Both points are on the axis line pf + t·(1, 2, 2) (t = 0 and t = 0.5).
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[1.0, 0.0, -1.0, 1.0], 16.0 * EPS, "pf");
-        assert_slice_close(&result_vector(&d, "p'_{2}"), &[1.5, 1.0, 0.0, 1.0], 16.0 * EPS, "on the axis");
+        assert_slice_close(&result_vector(&d, "point.1"), &[1.0, 0.0, -1.0, 1.0], 16.0 * EPS, "pf");
+        assert_slice_close(&result_vector(&d, "point.2"), &[1.5, 1.0, 0.0, 1.0], 16.0 * EPS, "on the axis");
         assert!(d.steps.iter().all(|s| !s.title.contains("closed form")), "the z closed form is only for the z axis");
-        let m = result_rows(&d, "M");
+        let m = result_rows(&d, "matrix");
         let want = DMat4::from_translation(DVec3::new(1.0, 0.0, -1.0))
             * DMat4::from_axis_angle(DVec3::new(1.0, 2.0, 2.0) / 3.0, 77f64.to_radians())
             * DMat4::from_translation(DVec3::new(-1.0, 0.0, 1.0));

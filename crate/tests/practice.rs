@@ -25,10 +25,10 @@ fn first(d: &Derivation) -> Vec<Vec<f64>> {
     rows_of(&d.results[0].value)
 }
 
-/// The result an exercise is checked against: its label's, else the first.
-fn asked(d: &Derivation, label: &Option<String>) -> Vec<Vec<f64>> {
-    match label {
-        Some(l) => rows_of(d.result(l).unwrap_or_else(|| panic!("no result {l}"))),
+/// The result an exercise is checked against: its key's, else the first.
+fn asked(d: &Derivation, key: &Option<String>) -> Vec<Vec<f64>> {
+    match key {
+        Some(k) => rows_of(d.by_key(k).unwrap_or_else(|| panic!("no result {k}"))),
         None => first(d),
     }
 }
@@ -89,7 +89,7 @@ fn every_exercise_computes_to_its_answer_with_an_exact_form() {
                 let e = exercise(panel, level, seed, AngleUnit::Deg, false).unwrap();
                 let state: Value = serde_json::from_str(&e.state).unwrap();
                 let d = computed(panel, &state, "deg");
-                let got = asked(&d, &e.label);
+                let got = asked(&d, &e.key);
                 let want = &e.answer;
                 let said = e.statement.text();
                 assert_eq!(got.len(), want.len(), "{panel} {level} {seed}: {said}");
@@ -145,7 +145,7 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
                 // In radians: pi/3 where degrees have 60; the same answer.
                 let r = exercise(panel, level, seed, AngleUnit::Rad, false).unwrap();
                 // The same answer, except angles asked for, which are in the unit.
-                if r.label.as_deref().is_some_and(|l| l.starts_with("\\theta")) {
+                if r.key.as_deref().is_some_and(|k| k.starts_with("euler.")) {
                     let deg: Vec<f64> = r.answer.iter().flatten().map(|x| x.to_degrees()).collect();
                     assert!(
                         deg.iter()
@@ -157,7 +157,7 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
                     assert_eq!(r.answer, a.answer, "{panel} {level} {seed}");
                 }
                 let d = computed(panel, &serde_json::from_str(&r.state).unwrap(), "rad");
-                for (g, w) in asked(&d, &r.label)
+                for (g, w) in asked(&d, &r.key)
                     .iter()
                     .flatten()
                     .zip(r.answer.iter().flatten())

@@ -54,8 +54,7 @@ test_everywhere! {
         let mut worst = 0.0_f64;
         for c in &v.cases {
             let d = compute(request(c)).unwrap_or_else(|e| panic!("{}: {e}", c.kind));
-            let symbol = if c.kind == "orthographic" { "O" } else { "P" };
-            let got = result_rows(&d, symbol);
+            let got = result_rows(&d, "matrix");
             // The inputs are exact; the differences r − l, t − b, f − n lose digits by the
             // ratio of their terms to their result, and tan(θ/2) by θ/sin θ: 16 ε of that, on
             // each entry's size.
@@ -101,7 +100,7 @@ test_everywhere! {
     fn the_projection_panel_divides_by_w_and_refuses_what_is_no_view_volume() {
         let req = |op: serde_json::Value| compute(json!({ "operation": op, "points": [["1", "1", "-1"]] }));
         let d = req(json!({ "op": "projection", "kind": "perspective", "fov": "90", "aspect": "1", "near": "1", "far": "10", "depth": "minus_one" })).unwrap();
-        let p = result_rows(&d, "P");
+        let p = result_rows(&d, "matrix");
         assert_eq!(p[3], [0.0, 0.0, -1.0, 0.0]);
         assert!((p[2][2] + 11.0 / 9.0).abs() <= 2.0 * EPS && (p[2][3] + 20.0 / 9.0).abs() <= 4.0 * EPS);
         assert!(d.steps.iter().any(|s| s.title.contains("divided by w")));

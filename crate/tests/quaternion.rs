@@ -39,11 +39,11 @@ test_everywhere! {
         // second (id q) is q′ = b; the page gives qq′ = b·a.
         let d = compute_rotation(algebra("lecture_product", ["-0.4", "0.2", "0.9", "-0.1"], Some(["0.1", "-0.7", "0.3", "0.5"]))).unwrap();
         assert_eq!(d.steps[1].title, "It is Hamilton's q′·q");
-        assert_slice_close(&result_quat(&d, "qq'"), &hamilton(b, a).to_array(), 2.0 * EPS, "page");
+        assert_slice_close(&result_quat(&d, "lecture_product"), &hamilton(b, a).to_array(), 2.0 * EPS, "page");
         // Hamilton's p·q with the same two fields: first field p = a, second q = b gives a·b —
         // the product switch changes the computation, not only its label.
         let h = compute_rotation(algebra("product", ["-0.4", "0.2", "0.9", "-0.1"], Some(["0.1", "-0.7", "0.3", "0.5"]))).unwrap();
-        assert_slice_close(&result_quat(&h, "pq"), &hamilton(a, b).to_array(), 2.0 * EPS, "p·q");
+        assert_slice_close(&result_quat(&h, "product"), &hamilton(a, b).to_array(), 2.0 * EPS, "p·q");
     }
 }
 
@@ -93,7 +93,7 @@ test_everywhere! {
         let d = compute_rotation(json!({ "operation": { "op": "algebra", "kind": "rotate", "q": ["0", "0", "1", "1"], "v": ["1", "0", "0"] } })).unwrap();
         // (0, 0, 1, 1) normalised is 90° about z.
         assert!(d.steps[0].explanation.contains("divided by its length"));
-        let xform3d::steps::Value::Vector { values, .. } = d.result("v'").unwrap() else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = d.by_key("rotated").unwrap() else { panic!() };
         assert_slice_close(values, &[0.0, 1.0, 0.0], 4.0 * EPS, "v'");
         let a = DQuat::from_axis_angle(DVec3::new(-0.48, 0.6, 0.64), 2.5);
         let v = DVec3::new(3.0, -1.0, 2.0);
@@ -112,7 +112,7 @@ test_everywhere! {
         let c = DQuat::from_rotation_z(0.3 + 1e-9);
         assert!((angle_between(a, c) - 1e-9).abs() <= 1e-9 * 1e-6, "{}", angle_between(a, c));
         let d = compute_rotation(algebra("angle", ["0", "0", "0.2955202066613396", "0.955336489125606"], Some(["0", "0", "0", "1"]))).unwrap();
-        assert!((result_scalar(&d, "\\theta") - 0.6f64.to_degrees()).abs() <= 40.0 * 4.0 * EPS, "in degrees");
+        assert!((result_scalar(&d, "angle") - 0.6f64.to_degrees()).abs() <= 40.0 * 4.0 * EPS, "in degrees");
     }
 }
 
@@ -127,7 +127,7 @@ test_everywhere! {
         }
         assert_eq!(canonical(q(0.0, 0.0, 0.0, -1.0)), DQuat::IDENTITY);
         let n = compute_rotation(algebra("normalise", ["0", "0", "-3", "-4"], None)).unwrap();
-        assert_slice_close(&result_quat(&n, "\\hat q"), &[0.0, 0.0, -0.6, -0.8], EPS, "q/|q|");
+        assert_slice_close(&result_quat(&n, "unit"), &[0.0, 0.0, -0.6, -0.8], EPS, "q/|q|");
         assert!(n.steps[0].explanation.contains("multiplicative identity"));
         assert_rotation_error(algebra("normalise", ["0", "0", "0", "0"], None), "q.w", "length is 0");
         assert_rotation_error(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "0", "1"], "t": "x" } }), "t", "not a number");
@@ -161,9 +161,9 @@ test_everywhere! {
         assert!((e.length() - std::f64::consts::E).abs() <= 8.0 * EPS, "{}", e.length());
         // On the page: exp reports no overflow, log shows the closed form.
         let d = compute_rotation(algebra("exp", ["1e160", "1e160", "1e160", "1"], None)).unwrap();
-        assert!(result_quat(&d, "\\exp(q)").iter().all(|c| c.is_finite()));
+        assert!(result_quat(&d, "exp").iter().all(|c| c.is_finite()));
         let d = compute_rotation(algebra("log", ["1e-200", "1e-200", "1e-200", "-1"], None)).unwrap();
-        assert_slice_close(&result_quat(&d, "\\log(q)"), &[pi_root3, pi_root3, pi_root3, 0.0], 4.0 * EPS, "page log");
+        assert_slice_close(&result_quat(&d, "log"), &[pi_root3, pi_root3, pi_root3, 0.0], 4.0 * EPS, "page log");
         // A vector part beyond f64 is refused by name, on the vector, not on w.
         assert_rotation_error(algebra("exp", ["1.5e308", "1.5e308", "1.5e308", "1"], None), "q.x", "too long");
     }
@@ -178,13 +178,13 @@ test_everywhere! {
         let d = compute_rotation(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "sin(150°)", "cos(150°)"], "t": "0.5" } })).unwrap();
         let (s75, c75) = 75f64.to_radians().sin_cos();
         let (s15, c15) = 15f64.to_radians().sin_cos();
-        assert_slice_close(&result_quat(&d, "q^t"), &[0.0, 0.0, s75, c75], 4.0 * EPS, "q^½");
-        assert_slice_close(&result_quat(&d, "(-q)^t"), &[0.0, 0.0, -s15, c15], 4.0 * EPS, "(−q)^½");
+        assert_slice_close(&result_quat(&d, "power"), &[0.0, 0.0, s75, c75], 4.0 * EPS, "q^½");
+        assert_slice_close(&result_quat(&d, "power_of_minus_q"), &[0.0, 0.0, -s15, c15], 4.0 * EPS, "(−q)^½");
         assert_eq!(d.results[0].label, "q^t", "the algebraic power stays the headline");
         let step = d.steps.iter().find(|s| s.title.starts_with("The rotation power")).unwrap();
         assert!(step.explanation.contains("scipy"));
         // w ≥ 0: the two agree, and only q^t is shown.
         let d = compute_rotation(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "sin(30°)", "cos(30°)"], "t": "0.5" } })).unwrap();
-        assert!(d.result("(-q)^t").is_none());
+        assert!(d.by_key("power_of_minus_q").is_none());
     }
 }

@@ -84,7 +84,7 @@ test_everywhere! {
         let titles: Vec<String> = d.steps.iter().map(|s| s.title.to_string()).collect();
         assert_eq!(titles[..2], ["Three uniform numbers from the seed", "Shoemake's uniform quaternion"]);
         let (_, q) = random_rotation(2026);
-        assert_slice_close(&result_quat(&d, "q"), &xform3d::rotations::quaternion::canonical(q).to_array(), 0.0, "seed 2026");
+        assert_slice_close(&result_quat(&d, "quaternion"), &xform3d::rotations::quaternion::canonical(q).to_array(), 0.0, "seed 2026");
         for bad in ["-1", "1.5", "1e17"] {
             assert_rotation_error(json!({ "operation": { "op": "convert", "from": "random", "seed": bad } }), "seed", "whole number from 0 to 2⁵³");
         }

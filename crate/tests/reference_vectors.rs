@@ -58,7 +58,7 @@ test_everywhere! {
             let d = compute(json!({ "operation": { "op": "euler", "sequence": case.sequence, "angles": case.angles_deg } })).unwrap();
             // scipy goes through a quaternion, we multiply three matrices: each entry has a few
             // ulps of error on either side; 8 ε covers both.
-            assert_rows_close(&result_rows(&d, "R"), &case.matrix, 8.0 * EPS, &format!("{} {:?}", case.sequence, case.angles_deg));
+            assert_rows_close(&result_rows(&d, "matrix"), &case.matrix, 8.0 * EPS, &format!("{} {:?}", case.sequence, case.angles_deg));
         }
     }
 }
@@ -69,7 +69,7 @@ test_everywhere! {
             let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": case.p1, "p2": case.p2, "angle": case.angle_deg } })).unwrap();
             // Seven factors against a correctly rounded value; translations up to |P| ≤ 10 carry
             // ~10× the absolute error of the rotation part: 32 ε·10.
-            assert_rows_close(&result_rows(&d, "M"), &case.matrix, 32.0 * EPS * 10.0, &format!("{:?} {:?} {}", case.p1, case.p2, case.angle_deg));
+            assert_rows_close(&result_rows(&d, "matrix"), &case.matrix, 32.0 * EPS * 10.0, &format!("{:?} {:?} {}", case.p1, case.p2, case.angle_deg));
         }
     }
 }
@@ -78,7 +78,7 @@ test_everywhere! {
     fn pivot_matches_mpmath() {
         for case in &vectors().pivot {
             let d = compute(json!({ "operation": { "op": "pivot", "pivot": case.pivot, "axis": case.axis, "angle": case.angle_deg } })).unwrap();
-            assert_rows_close(&result_rows(&d, "M"), &case.matrix, 16.0 * EPS * 10.0, &format!("{:?} {:?}", case.pivot, case.axis));
+            assert_rows_close(&result_rows(&d, "matrix"), &case.matrix, 16.0 * EPS * 10.0, &format!("{:?} {:?}", case.pivot, case.axis));
         }
     }
 }
@@ -87,7 +87,7 @@ test_everywhere! {
     fn shear_cot_matches_mpmath() {
         for case in &vectors().shear {
             let d = compute(json!({ "operation": { "op": "shear", "plane": "xy", "value": case.angle_deg } })).unwrap();
-            let k = result_rows(&d, "H_{xy}")[0][1];
+            let k = result_rows(&d, "matrix")[0][1];
             // cos/sin: two correctly rounded values and one division, plus the degree→radian
             // rounding amplified by 1/sin²θ (≤ 3300 at 1°): relative 4 ε·(1 + 1/sin²θ).
             let sin = case.angle_deg.parse::<f64>().unwrap().to_radians().sin();

@@ -31,7 +31,7 @@ test_everywhere! {
     fn a_non_unit_axis_is_normalised_and_the_step_says_so() {
         let d = compute(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "2"], "angle": "90" }, "points": [["1", "0", "0"]] })).unwrap();
         assert!(d.steps[0].explanation.contains("divided by its length"));
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "R(x)");
+        assert_slice_close(&result_vector(&d, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "R(x)");
         let unit = compute(json!({ "operation": { "op": "rodrigues", "axis": ["0", "0", "1"], "angle": "90" } })).unwrap();
         assert!(unit.steps[0].explanation.contains("already is"));
     }
@@ -42,7 +42,7 @@ test_everywhere! {
         // One list of points, both forms shown for each (the first three written out).
         let d = compute(json!({ "operation": { "op": "rodrigues", "axis": ["1", "1", "1"], "angle": "120" }, "points": [["1", "2", "3"], ["0", "0", "1"]] })).unwrap();
         // 120° about (1, 1, 1) permutes the axes: (x, y, z) → (z, x, y).
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[3.0, 1.0, 2.0, 1.0], 16.0 * EPS, "R·p");
+        assert_slice_close(&result_vector(&d, "point.1"), &[3.0, 1.0, 2.0, 1.0], 16.0 * EPS, "R·p");
         assert!(d.steps.iter().any(|s| s.title == "The vector-component form (point 2)"));
         let step = d.steps.iter().find(|s| s.title == "The vector-component form (point 1)").unwrap();
         let get = |l: &str| match &step.values.iter().find(|n| n.label == l).unwrap().value {

@@ -64,9 +64,9 @@ test_everywhere! {
 test_everywhere! {
     fn rz_90_takes_x_to_y_and_shows_clean_numbers() {
         let d = compute(request("z", "90", ["1", "0", "0"])).unwrap();
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(90°)·x");
-        assert_eq!(result_shown(&d, "p'_{1}"), [["0", "1", "0", "1"]]);
-        let shown = result_shown(&d, "R_z(\\theta)");
+        assert_slice_close(&result_vector(&d, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(90°)·x");
+        assert_eq!(result_shown(&d, "point.1"), [["0", "1", "0", "1"]]);
+        let shown = result_shown(&d, "matrix");
         assert_eq!(shown[0], ["0", "-1", "0", "0"]);
         assert_eq!(shown[1], ["1", "0", "0", "0"]);
     }
@@ -77,8 +77,8 @@ test_everywhere! {
         let d = compute(request("z", "30", ["2", "1", "5"])).unwrap();
         let (s, c) = 30f64.to_radians().sin_cos();
         // x' = x cos θ − y sin θ, y' = x sin θ + y cos θ, z' = z
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[2.0 * c - s, 2.0 * s + c, 5.0, 1.0], 2.0 * EPS, "p'");
-        assert_eq!(result_shown(&d, "p'_{1}"), [["1.232051", "1.866025", "5", "1"]]);
+        assert_slice_close(&result_vector(&d, "point.1"), &[2.0 * c - s, 2.0 * s + c, 5.0, 1.0], 2.0 * EPS, "p'");
+        assert_eq!(result_shown(&d, "point.1"), [["1.232051", "1.866025", "5", "1"]]);
     }
 }
 
@@ -123,7 +123,7 @@ test_everywhere! {
 test_everywhere! {
     fn typographic_minus_and_exponents_are_accepted() {
         let d = compute(request("z", "−90", ["1e0", "+0", "0"])).unwrap();
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, -1.0, 0.0, 1.0], 2.0 * EPS, "Rz(−90°)·x");
+        assert_slice_close(&result_vector(&d, "point.1"), &[0.0, -1.0, 0.0, 1.0], 2.0 * EPS, "Rz(−90°)·x");
     }
 }
 
@@ -143,7 +143,7 @@ test_everywhere! {
             "points": [["1", "0", "0"]]
         }))
         .unwrap();
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(π/2 rad)·x");
+        assert_slice_close(&result_vector(&d, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(π/2 rad)·x");
         assert!(d.conventions.iter().any(|c| c.contains("radians")));
     }
 }

@@ -10,8 +10,8 @@ use xform3d::transformations::scale::about_point;
 test_everywhere! {
     fn scale_and_its_inverse() {
         let d = compute(json!({ "operation": { "op": "scale", "s": ["2", "0.5", "-1"] }, "points": [["1", "2", "3"]] })).unwrap();
-        assert_eq!(result_rows(&d, "S"), [[2.0, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
-        assert_eq!(result_vector(&d, "p'_{1}"), [2.0, 1.0, -3.0, 1.0]);
+        assert_eq!(result_rows(&d, "matrix"), [[2.0, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
+        assert_eq!(result_vector(&d, "point.1"), [2.0, 1.0, -3.0, 1.0]);
         let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "The inverse", "S^{-1}") else { panic!() };
         assert_eq!([rows[0][0], rows[1][1], rows[2][2]], [0.5, 2.0, -1.0]);
     }
@@ -20,7 +20,7 @@ test_everywhere! {
 test_everywhere! {
     fn scaling_about_a_fixed_point_keeps_it_and_matches_the_closed_form() {
         let d = compute(json!({ "operation": { "op": "scale", "s": ["2", "3", "4"], "fixed": ["1", "-1", "2"] } })).unwrap();
-        let m = result_rows(&d, "M");
+        let m = result_rows(&d, "matrix");
         // Closed form: last column (1 − s)·pf.
         assert_eq!(m, [[2.0, 0.0, 0.0, -1.0], [0.0, 3.0, 0.0, 2.0], [0.0, 0.0, 4.0, -6.0], [0.0, 0.0, 0.0, 1.0]]);
         let pf = DVec3::new(1.0, -1.0, 2.0);

@@ -12,10 +12,10 @@ fn shear(plane: &str, by: &str, value: &str) -> serde_json::Value {
 test_everywhere! {
     fn the_lecture_hxy_is_x_plus_y_cot_theta() {
         let d = compute(shear("xy", "angle", "45")).unwrap();
-        let h = result_rows(&d, "H_{xy}");
+        let h = result_rows(&d, "matrix");
         assert_rows_close(&h, &[[1.0, 1.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]], 2.0 * EPS, "H_xy(45°)");
         // x' = x + y cot θ = 1 + 2·1
-        assert_slice_close(&result_vector(&d, "p'_{1}"), &[3.0, 2.0, 3.0, 1.0], 4.0 * EPS, "H_xy(45°)·p");
+        assert_slice_close(&result_vector(&d, "point.1"), &[3.0, 2.0, 3.0, 1.0], 4.0 * EPS, "H_xy(45°)·p");
         assert!(d.steps[0].symbolic.latex().contains(&support::tex("\\tan\\theta = \\frac{y}{x' - x}")));
     }
 }
@@ -24,7 +24,7 @@ test_everywhere! {
     fn every_plane_puts_the_factor_in_its_row_and_column() {
         for (name, plane) in ["xy", "xz", "yx", "yz", "zx", "zy"].iter().zip(ShearPlane::ALL) {
             let d = compute(shear(name, "factor", "0.25")).unwrap();
-            let h = result_rows(&d, &format!("H_{{{name}}}"));
+            let h = result_rows(&d, "matrix");
             let (i, j) = plane.indices();
             for r in 0..4 {
                 for c in 0..4 {
@@ -40,7 +40,7 @@ test_everywhere! {
     fn ninety_degrees_is_exactly_the_identity() {
         for v in ["90", "-90", "270"] {
             let d = compute(shear("zy", "angle", v)).unwrap();
-            assert_eq!(result_rows(&d, "H_{zy}"), xform3d::base::matrix::rows(&glam::DMat4::IDENTITY), "{v}°");
+            assert_eq!(result_rows(&d, "matrix"), xform3d::base::matrix::rows(&glam::DMat4::IDENTITY), "{v}°");
         }
     }
 }
@@ -52,7 +52,7 @@ test_everywhere! {
             let k = 1.0 / deg.to_radians().tan();
             let by_factor = compute(shear("yz", "factor", &k.to_string())).unwrap();
             // cot computed as cos/sin vs 1/tan: 2 roundings each, relative to |k| ≤ 5.7.
-            assert_rows_close(&result_rows(&by_angle, "H_{yz}"), &result_rows(&by_factor, "H_{yz}"), 4.0 * EPS * k.abs().max(1.0), "angle vs factor");
+            assert_rows_close(&result_rows(&by_angle, "matrix"), &result_rows(&by_factor, "matrix"), 4.0 * EPS * k.abs().max(1.0), "angle vs factor");
         }
     }
 }
@@ -74,7 +74,7 @@ test_everywhere! {
 test_everywhere! {
     fn the_inverse_shears_back() {
         let d = compute(shear("xz", "angle", "30")).unwrap();
-        let h = xform3d::base::matrix::from_rows(&result_rows(&d, "H_{xz}"));
+        let h = xform3d::base::matrix::from_rows(&result_rows(&d, "matrix"));
         let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "The inverse", "H_{xz}^{-1}") else { panic!() };
         let mut r = [[0.0; 4]; 4];
         for i in 0..4 {

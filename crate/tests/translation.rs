@@ -9,10 +9,10 @@ use xform3d::base::matrix::rows;
 test_everywhere! {
     fn translation_matches_the_lecture_and_glam() {
         let d = compute(json!({ "operation": { "op": "translate", "d": ["2", "-3", "0.5"] }, "points": [["1", "1", "1"]] })).unwrap();
-        let t = result_rows(&d, "T");
+        let t = result_rows(&d, "matrix");
         assert_eq!(t, [[1.0, 0.0, 0.0, 2.0], [0.0, 1.0, 0.0, -3.0], [0.0, 0.0, 1.0, 0.5], [0.0, 0.0, 0.0, 1.0]]);
         assert_eq!(t, rows(&DMat4::from_translation(DVec3::new(2.0, -3.0, 0.5))));
-        assert_eq!(result_vector(&d, "p'_{1}"), [3.0, -2.0, 1.5, 1.0]);
+        assert_eq!(result_vector(&d, "point.1"), [3.0, -2.0, 1.5, 1.0]);
     }
 }
 

@@ -67,7 +67,7 @@ test_everywhere! {
         };
         // The lecture-style case: the camera on +z looking at the origin is T(0, 0, −5).
         let d = req(["0", "0", "5"], ["0", "0", "0"], ["0", "1", "0"]).unwrap();
-        assert_eq!(result_rows(&d, "V"), [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, -5.0], [0.0, 0.0, 0.0, 1.0]]);
+        assert_eq!(result_rows(&d, "matrix"), [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, -5.0], [0.0, 0.0, 0.0, 1.0]]);
         let titles: Vec<String> = d.steps.iter().map(|s| s.title.to_string()).collect();
         for t in ["Forward: from the eye to the target", "Right: f × up", "True up: s × f", "The view matrix V", "Check: the eye goes to the origin, the target onto −z"] {
             assert!(titles.iter().any(|x| x == t), "{t} in {titles:?}");

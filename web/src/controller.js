@@ -165,8 +165,8 @@ function check(panel, answer) {
   }
   try {
     // An exercise may ask for another result than the first (a decomposition's factor).
-    const label = panel.exerciseLabel();
-    panel.renderVerdict(m.checkAnswer({ half: last.half, request: last.request, answer, ...(label ? { label } : {}) }));
+    const key = panel.exerciseKey();
+    panel.renderVerdict(m.checkAnswer({ half: last.half, request: last.request, answer, ...(key ? { key } : {}) }));
   } catch (err) {
     panel.renderVerdict(err && err.message ? err : { message: String(err) });
   }

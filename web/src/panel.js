@@ -120,10 +120,10 @@ export class Panel {
     this.setAnswer('');
   }
 
-  /** The result an exercise asks to check against (a decomposition's factor), else undefined
-   * (the first result). */
-  exerciseLabel() {
-    return this.practising && this.practice.exercise ? this.practice.exercise.label : undefined;
+  /** The key of the result an exercise asks to check against (SLERP's q), else undefined (the
+   * first result). */
+  exerciseKey() {
+    return this.practising && this.practice.exercise ? this.practice.exercise.key : undefined;
   }
 
   /** The exercise on the panel again (its angles and quaternion rows in the bar's new unit and

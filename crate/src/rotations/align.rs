@@ -222,9 +222,9 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             ),
             vec![b.scalar("\\text{RSSD}", rssd)],
         );
-        b.result(b.quat("q", q).keyed("align"));
-        b.result(b.matrix3("R", &quat_to_rows_general(q)));
-        b.result(b.scalar("\\text{RSSD}", rssd));
+        b.result("align", b.quat("q", q));
+        b.result("rotation", b.matrix3("R", &quat_to_rows_general(q)));
+        b.result("rssd", b.scalar("\\text{RSSD}", rssd));
         return Ok(());
     }
     if let Some(p) = w.iter().position(|x| x.is_infinite()) {
@@ -318,11 +318,11 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
         ),
         None => b.warning("ζ = 0, so the sensitivity is not defined: the pairs do not fix the rotation in every direction."),
     }
-    b.result(b.quat("q", al.q).keyed("align"));
-    b.result(b.matrix3("R", &quat_to_rows_general(al.q)));
-    b.result(b.scalar("\\text{RSSD}", al.ssd.sqrt()));
+    b.result("align", b.quat("q", al.q));
+    b.result("rotation", b.matrix3("R", &quat_to_rows_general(al.q)));
+    b.result("rssd", b.scalar("\\text{RSSD}", al.ssd.sqrt()));
     if let Some(m) = al.sensitivity {
-        b.result(b.matrix3("\\text{sensitivity}", &m));
+        b.result("sensitivity", b.matrix3("\\text{sensitivity}", &m));
     }
     Ok(())
 }
@@ -408,9 +408,9 @@ fn primary(
     if sin_sum == 0.0 && cos_sum == 0.0 {
         b.warning("The other pairs lie along the primary vector (or weigh 0), so the turn about it is not fixed: φ = 0 is taken.");
     }
-    b.result(b.quat("q", q).keyed("align"));
-    b.result(b.matrix3("R", &quat_to_rows_general(q)));
-    b.result(b.scalar("\\text{RSSD}", rssd));
+    b.result("align", b.quat("q", q));
+    b.result("rotation", b.matrix3("R", &quat_to_rows_general(q)));
+    b.result("rssd", b.scalar("\\text{RSSD}", rssd));
     Ok(())
 }
 

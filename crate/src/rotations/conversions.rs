@@ -782,20 +782,26 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
     let ex = to.from_quat(q);
     euler_step(b, s, to, &ex, q, &general);
 
-    b.result(b.quat("q", c));
-    b.result(b.matrix3("R", &general));
+    b.result("quaternion", b.quat("q", c));
+    b.result("rotation", b.matrix3("R", &general));
     if let Some(a) = axis {
-        b.result(b.vector("a", &a.to_array()));
+        b.result("axis", b.vector("a", &a.to_array()));
     }
-    b.result(b.scalar("\\theta", s.unit.from_radians(theta)));
-    b.result(b.vector(
-        "\\mathbf{r}",
-        &rv.to_array().map(|c| s.unit.from_radians(c)),
-    ));
-    b.result(b.vector(
-        &to.angles_label(),
-        &ex.angles.map(|a| s.unit.from_radians(a)),
-    ));
+    b.result("angle", b.scalar("\\theta", s.unit.from_radians(theta)));
+    b.result(
+        "rotation_vector",
+        b.vector(
+            "\\mathbf{r}",
+            &rv.to_array().map(|c| s.unit.from_radians(c)),
+        ),
+    );
+    b.result(
+        "euler",
+        b.vector(
+            &to.angles_label(),
+            &ex.angles.map(|a| s.unit.from_radians(a)),
+        ),
+    );
     Ok(())
 }
 

@@ -1148,11 +1148,18 @@ pub fn interpolate(
                 ",\\ "
             )
         ));
-        b.result(b.quat(&format!("q_{{\\text{{{}}}}}", m.to_lowercase()), q));
-        b.result(b.vector(
-            &format!("\\theta_{{\\text{{{}}}}}", m.to_lowercase()),
-            &ex.angles.map(|a| s.unit.from_radians(a)),
-        ));
+        let method = m.to_lowercase();
+        b.result(
+            &format!("q.{method}"),
+            b.quat(&format!("q_{{\\text{{{method}}}}}"), q),
+        );
+        b.result(
+            &format!("euler.{method}"),
+            b.vector(
+                &format!("\\theta_{{\\text{{{method}}}}}"),
+                &ex.angles.map(|a| s.unit.from_radians(a)),
+            ),
+        );
     }
     b.step(
         "Back to Euler angles",
@@ -1395,7 +1402,7 @@ pub fn practice(
                     crate::say!("Write the SLERP q(t) at t = {0} between q₁ = [0, 0, 0, 1] and q₂ = {1} (x, y, z, w).", t_text, quaternion_exact(q2, false)),
                 )
             };
-            Practice::rows(st, said, vec![q.to_vec()]).of("q_{\\text{slerp}}")
+            Practice::rows(st, said, vec![q.to_vec()]).of("q.slerp", "q_{\\text{slerp}}")
         }
         _ => {
             // ZYX: the first angle turns about z, the second about y, the third about x; a turn
@@ -1438,7 +1445,7 @@ pub fn practice(
                 })
                 .collect();
             Practice::rows(state(keys(key([0, 0, 0]), key(end))), crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text), answer)
-            .of("\\theta_{\\text{slerp}}")
+            .of("euler.slerp", "\\theta_{\\text{slerp}}")
         }
     }
 }

@@ -205,8 +205,11 @@ pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), Fi
         ),
         vec![],
     );
-    b.result(b.quat("\\bar q", q_bar).keyed("mean"));
-    b.result(b.matrix3("R(\\bar q)", &quat_to_rows_general(q_bar)));
+    b.result("mean", b.quat("\\bar q", q_bar));
+    b.result(
+        "rotation",
+        b.matrix3("R(\\bar q)", &quat_to_rows_general(q_bar)),
+    );
     Ok(())
 }
 

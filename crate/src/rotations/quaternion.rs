@@ -353,7 +353,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::formula!("p\\,q - q\\,p = #", b.quat_vec(DQuat::from_vec4(commutator))),
                 vec![],
             );
-            b.result(b.quat("pq", pq));
+            b.result("product", b.quat("pq", pq));
         }
         AlgebraKind::LectureProduct => {
             // The factors in the order the slide writes them: the first field (id `p`, shown
@@ -376,7 +376,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::formula!("q' \\cdot q = #", b.quat_vec(ham)),
                 vec![b.quat("q' \\cdot q", ham)],
             );
-            b.result(b.quat("qq'", lec));
+            b.result("lecture_product", b.quat("qq'", lec));
         }
         AlgebraKind::Dot => {
             let p = second(req, s)?;
@@ -388,6 +388,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 f64::NAN
             };
             b.step_and_result(
+                "dot",
                 "The dot product",
                 "As for vectors: the sum of the products of the components, equal to |p||q| cos φ where φ is the angle between them in 4D.",
                 "p \\cdot q = x_p x_q + y_p y_q + z_p z_q + w_p w_q = |p||q|\\cos\\varphi",
@@ -416,12 +417,13 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::formula!("|\\hat p\\cdot\\hat q| = #,\\quad \\varphi = #^\\circ,\\quad \\theta = #^\\circ", b.num(dot.abs()), b.num(phi.to_degrees()), b.num(theta.to_degrees())),
                 vec![b.scalar("\\varphi", phi), b.scalar("\\theta", theta)],
             );
-            b.result(b.scalar("\\theta", s.unit.from_radians(theta)));
+            b.result("angle", b.scalar("\\theta", s.unit.from_radians(theta)));
         }
         AlgebraKind::Add => {
             let p = second(req, s)?;
             let sum = DQuat::from_vec4(glam::DVec4::from(p) + glam::DVec4::from(q));
             b.step_and_result(
+                "sum",
                 "The sum",
                 "Component by component; the sum of two unit quaternions is in general not a unit quaternion.",
                 "p + q = [\\mathbf{v}_p + \\mathbf{v}_q,\\ s_p + s_q]",
@@ -432,6 +434,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
         AlgebraKind::Negate => {
             let n = -q;
             b.step_and_result(
+                "negated",
                 "The negation",
                 "Every component changes sign. As a rotation −q is the same as q: the axis flips and the angle becomes 360° − θ, which is the same turn.",
                 "-q = [-\\mathbf{v},\\ -s] = [-x, -y, -z, -w]",
@@ -442,6 +445,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
         AlgebraKind::Magnitude => {
             let n = norm(q);
             b.step_and_result(
+                "norm",
                 "The magnitude",
                 "The length of q as a 4-vector; unit quaternions (|q| = 1) are the rotations.",
                 "|q| = \\sqrt{x^2 + y^2 + z^2 + w^2}",
@@ -452,6 +456,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
         AlgebraKind::Conjugate => {
             let c = conjugate(q);
             b.step_and_result(
+                "conjugate",
                 "The conjugate",
                 "The vector part changes sign; for a unit quaternion the conjugate is the inverse rotation.",
                 "q^* = [\\mathbf{v}\\ s]^* = [-\\mathbf{v}\\ s] = [-x, -y, -z, w]",
@@ -489,7 +494,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     vec![b.quat("q^*/|q|", slide)],
                 );
             }
-            b.result(b.quat("q^{-1}", inv));
+            b.result("inverse", b.quat("q^{-1}", inv));
         }
         AlgebraKind::Exp => {
             let e = exp(q);
@@ -514,7 +519,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     )
                 });
             }
-            b.result(b.quat("\\exp(q)", e));
+            b.result("exp", b.quat("\\exp(q)", e));
         }
         AlgebraKind::Log => {
             let l = log(q).ok_or_else(|| {
@@ -534,7 +539,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::formula!("\\ln|q| = #,\\quad \\log(q) = #,\\quad \\exp(\\log q) = #", b.num(norm(q).ln()), b.quat_vec(l), b.quat_vec(exp(l))),
                 vec![b.quat("\\log(q)", l)],
             );
-            b.result(b.quat("\\log(q)", l));
+            b.result("log", b.quat("\\log(q)", l));
         }
         AlgebraKind::Power => {
             let t = input::number(
@@ -564,7 +569,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::formula!("t = #,\\quad \\theta = #^\\circ,\\quad q^t = #", b.num(t), b.num((2.0 * half).to_degrees()), b.quat_vec(r)),
                 vec![b.scalar("t", t), b.scalar("\\theta", 2.0 * half), b.quat("q^t", r)],
             );
-            b.result(b.quat("q^t", r));
+            b.result("power", b.quat("q^t", r));
             if q.w < 0.0 && n.is_finite() {
                 // −q is the same rotation with θ′ = 360° − θ ≤ 180°; its power is scipy's
                 // Rotation ** t (which canonicalises first).
@@ -577,7 +582,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                         crate::formula!("(-q)^t = #", b.quat_vec(c)),
                         vec![b.quat("(-q)^t", c)],
                     );
-                    b.result(b.quat("(-q)^t", c));
+                    b.result("power_of_minus_q", b.quat("(-q)^t", c));
                 }
             }
         }
@@ -605,7 +610,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::formula!("\\hat q_{\\text{canonical}} = #", b.quat_vec(c)),
                 vec![b.quat("\\hat q_{\\text{canonical}}", c)],
             );
-            b.result(b.quat("\\hat q", u));
+            b.result("unit", b.quat("\\hat q", u));
         }
         AlgebraKind::Rotate => {
             let q = read_nonzero("q", "q", &req.q, "so it is no rotation", s.unit)?;
@@ -639,7 +644,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 ),
                 vec![b.vector("R(q)v", &via_matrix.to_array())],
             );
-            b.result(b.vector("v'", &r.to_array()));
+            b.result("rotated", b.vector("v'", &r.to_array()));
         }
     }
     Ok(())

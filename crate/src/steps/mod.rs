@@ -20,6 +20,8 @@ pub mod keys {
     pub const EULER_ANGLES: &str = "angles";
     /// A transformed point's result: this, then its number from 1 (`point.1`).
     pub const POINT: &str = "point.";
+    /// The main result of the transformation half (the matrix M).
+    pub const MATRIX: &str = "matrix";
 }
 
 pub mod math;
@@ -302,6 +304,11 @@ impl Derivation {
     }
 
     /// The result with this label, if any.
+    /// The result with this stable key.
+    pub fn by_key(&self, key: &str) -> Option<&Value> {
+        self.results.iter().find(|n| n.key == key).map(|n| &n.value)
+    }
+
     pub fn result(&self, label: &str) -> Option<&Value> {
         self.results
             .iter()
@@ -447,9 +454,10 @@ impl Builder {
         self.derivation.steps.push(step);
     }
 
-    /// A step whose one value is also a result of the derivation.
+    /// A step whose one value is also a result of the derivation, with its stable `key`.
     pub fn step_and_result(
         &mut self,
+        key: &str,
         title: impl Into<Sentence>,
         explanation: impl Into<Sentence>,
         symbolic: impl Into<Node>,
@@ -457,16 +465,18 @@ impl Builder {
         named: Named,
     ) {
         self.step(title, explanation, symbolic, numeric, vec![named.clone()]);
-        self.result(named);
+        self.result(key, named);
     }
 
-    /// Puts the main result first (the operation's matrix, ahead of what its steps added).
+    /// Puts the main result first (the operation's matrix, ahead of what its steps added), with
+    /// the key `matrix`.
     pub fn main_result(&mut self, named: Named) {
-        self.derivation.results.insert(0, named);
+        self.derivation.results.insert(0, named.keyed(keys::MATRIX));
     }
 
-    pub fn result(&mut self, named: Named) {
-        self.derivation.results.push(named);
+    /// A result, with its stable `key` (what the checker, practice and the tests find it by).
+    pub fn result(&mut self, key: &str, named: Named) {
+        self.derivation.results.push(named.keyed(key));
     }
 
     pub fn convention(&mut self, text: impl Into<Sentence>) {

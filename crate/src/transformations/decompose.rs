@@ -212,12 +212,12 @@ impl Transformation for Decompose {
         vec![b.matrix("TRHS", &rows(&back)), b.scalar("\\max|TRHS - M|", gap)],
     );
         // Each factor is an answer of its own (copied and checked like the main result).
-        b.result(b.vector("t", &d.translation.to_array()));
-        b.result(b.matrix3("R", &r3(&d.rotation)));
-        b.result(b.vector("\\mathbf{a}", &axis.to_array()));
-        b.result(b.scalar("\\theta", shown_angle));
-        b.result(b.matrix3("H", &r3(&d.shear)));
-        b.result(b.vector("s", &d.scale.to_array()));
+        b.result("translation", b.vector("t", &d.translation.to_array()));
+        b.result("rotation", b.matrix3("R", &r3(&d.rotation)));
+        b.result("axis", b.vector("\\mathbf{a}", &axis.to_array()));
+        b.result("angle", b.scalar("\\theta", shown_angle));
+        b.result("shear", b.matrix3("H", &r3(&d.shear)));
+        b.result("scale", b.vector("s", &d.scale.to_array()));
         Ok(())
     }
 }
@@ -271,26 +271,26 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
         crate::practice::EXACT.grid(rows(&m).iter().map(|r| &r[..]))
     );
     let three = |m: &DMat4| rows3(m).iter().map(|r| r.to_vec()).collect::<Vec<_>>();
-    let (statement, label, answer) = match level {
+    let (statement, (key, label), answer) = match level {
         1 => (
             crate::say!("M = T·S, with M below: write the scale factors s."),
-            "s",
+            ("scale", "s"),
             s.iter().map(|&x| vec![x]).collect(),
         ),
         2 => (
             crate::say!("M = T·R·S, with M below: write the rotation R (3×3)."),
-            "R",
+            ("rotation", "R"),
             three(&r),
         ),
         _ => (
             crate::say!(
                 "M = T·R·H·S, with M below: write the shear H (3×3, unit upper triangular)."
             ),
-            "H",
+            ("shear", "H"),
             three(&h),
         ),
     };
     Practice::rows(state, statement, answer)
-        .of(label)
+        .of(key, label)
         .with_given(given)
 }

@@ -232,8 +232,8 @@ fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {
         ));
         values.push(b.vector(&label, &d.to_array()));
         b.result(
-            b.vector(&label, &d.to_array())
-                .keyed(&format!("divided.{}", i + 1)),
+            &format!("divided.{}", i + 1),
+            b.vector(&label, &d.to_array()),
         );
     }
     if lines.is_empty() {
@@ -275,7 +275,7 @@ pub fn explain(built: &Built, points: &[DVec4], b: &mut Builder) {
         ));
         let key = format!("{}{}", crate::steps::keys::POINT, i + 1);
         values.push(b.vector(&label, &q.to_array()).keyed(&key));
-        b.result(b.vector(&label, &q.to_array()).keyed(&key));
+        b.result(&key, b.vector(&label, &q.to_array()));
     }
     let explanation = if projective {
         "Each point is written as a column with w = 1 and multiplied by the matrix; where w′ ≠ 1 the matrix is projective and the point in space is (x′/w′, y′/w′, z′/w′)."

@@ -75,9 +75,9 @@ pub fn compute(
     xform3d::operation::compute(&req)
 }
 
-/// The matrix result labelled `label`, rows as on paper.
-pub fn result_rows(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 4]; 4] {
-    match d.result(label) {
+/// The matrix result with the key `key`, rows as on paper.
+pub fn result_rows(d: &xform3d::steps::Derivation, key: &str) -> [[f64; 4]; 4] {
+    match d.by_key(key) {
         Some(xform3d::steps::Value::Matrix { rows, .. }) => {
             let mut r = [[0.0; 4]; 4];
             for i in 0..4 {
@@ -85,24 +85,24 @@ pub fn result_rows(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 4]; 4]
             }
             r
         }
-        other => panic!("no 4×4 matrix result {label}: {other:?}"),
+        other => panic!("no 4×4 matrix result {key}: {other:?}"),
     }
 }
 
-/// The shown (formatted) entries of the matrix result `label`.
-pub fn result_shown(d: &xform3d::steps::Derivation, label: &str) -> Vec<Vec<String>> {
-    match d.result(label) {
+/// The shown (formatted) entries of the matrix result `key`.
+pub fn result_shown(d: &xform3d::steps::Derivation, key: &str) -> Vec<Vec<String>> {
+    match d.by_key(key) {
         Some(xform3d::steps::Value::Matrix { shown, .. }) => shown.clone(),
         Some(xform3d::steps::Value::Vector { shown, .. }) => vec![shown.clone()],
-        other => panic!("no result {label}: {other:?}"),
+        other => panic!("no result {key}: {other:?}"),
     }
 }
 
-/// The vector result labelled `label`.
-pub fn result_vector(d: &xform3d::steps::Derivation, label: &str) -> Vec<f64> {
-    match d.result(label) {
+/// The vector result with the key `key`.
+pub fn result_vector(d: &xform3d::steps::Derivation, key: &str) -> Vec<f64> {
+    match d.by_key(key) {
         Some(xform3d::steps::Value::Vector { values, .. }) => values.clone(),
-        other => panic!("no vector result {label}: {other:?}"),
+        other => panic!("no vector result {key}: {other:?}"),
     }
 }
 
@@ -147,25 +147,25 @@ pub fn compute_rotation(
     xform3d::operation::compute_rotation(&req)
 }
 
-/// The x, y, z, w of the quaternion result `label`.
-pub fn result_quat(d: &xform3d::steps::Derivation, label: &str) -> [f64; 4] {
-    match d.result(label) {
+/// The x, y, z, w of the quaternion result `key`.
+pub fn result_quat(d: &xform3d::steps::Derivation, key: &str) -> [f64; 4] {
+    match d.by_key(key) {
         Some(xform3d::steps::Value::Quaternion { xyzw, .. }) => *xyzw,
-        other => panic!("no quaternion result {label}: {other:?}"),
+        other => panic!("no quaternion result {key}: {other:?}"),
     }
 }
 
-/// The scalar result `label`.
-pub fn result_scalar(d: &xform3d::steps::Derivation, label: &str) -> f64 {
-    match d.result(label) {
+/// The scalar result `key`.
+pub fn result_scalar(d: &xform3d::steps::Derivation, key: &str) -> f64 {
+    match d.by_key(key) {
         Some(v) => scalar(v),
-        None => panic!("no scalar result {label}"),
+        None => panic!("no scalar result {key}"),
     }
 }
 
-/// The 3×3 matrix result `label`.
-pub fn result_rows3(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 3]; 3] {
-    match d.result(label) {
+/// The 3×3 matrix result `key`.
+pub fn result_rows3(d: &xform3d::steps::Derivation, key: &str) -> [[f64; 3]; 3] {
+    match d.by_key(key) {
         Some(xform3d::steps::Value::Matrix { rows, .. }) if rows.len() == 3 => {
             let mut r = [[0.0; 3]; 3];
             for i in 0..3 {
@@ -173,7 +173,7 @@ pub fn result_rows3(d: &xform3d::steps::Derivation, label: &str) -> [[f64; 3]; 3
             }
             r
         }
-        other => panic!("no 3×3 matrix result {label}: {other:?}"),
+        other => panic!("no 3×3 matrix result {key}: {other:?}"),
     }
 }
 
