@@ -21,14 +21,15 @@
 //! ## Layers
 //!
 //! Each module names only modules of its own layer or of those below it, and no modules name
-//! each other in a circle (crate/tests/layers.rs reads every path and holds both), lowest first:
+//! each other in a circle (crate/tests/layers.rs reads every path and holds both), lowest first
+//! (`folder::*` is every module in that folder):
 //!
 //! 1. **base**: `base`, `base::json`, `base::format`, `base::exact`, `base::matrix`, `base::units`, `base::random` (JSON in and out, number digits and exact forms, the matrix layout, angle units, seeded random numbers)
 //! 2. **messages**: `messages`, `messages::sentence`, `messages::errors` (what the core says, and the error naming a field)
 //! 3. **input**: `text`, `text::expression`, `text::input`, `text::paste` (what a student types)
 //! 4. **step model**: `steps`, `steps::math`, `steps::numbers` (the formula tree, the steps, numbers as nodes)
 //! 5. **operation kit**: `context`, `practice` (what every operation is built with)
-//! 6. **operations**: `transformations`, `transformations::translation`, `transformations::scale`, `transformations::shear`, `transformations::pivot`, `transformations::points`, `transformations::chain`, `transformations::inverse`, `transformations::decompose`, `transformations::view`, `rotations`, `rotations::rotation`, `rotations::euler`, `rotations::rodrigues`, `rotations::arbitrary_axis`, `rotations::quaternion`, `rotations::conversions`, `rotations::interpolation`, `rotations::mean`, `rotations::align` (the lecture's concepts, one module each)
+//! 6. **operations**: `transformations`, `transformations::*`, `rotations`, `rotations::*` (the lecture's concepts, one module each)
 //! 7. **registries**: `operation`, `exercises`, `checker` (every operation, exercise and mistake by name)
 //! 8. **output and API**: `document`, `export`, `schema`, `bindings` (what is copied out, the page's schema, the wasm boundary)
 //!

@@ -411,10 +411,27 @@ fn every_module_names_only_its_layer_or_those_below() {
     let mut layer_of = BTreeMap::new();
     for (i, (_, modules)) in layers.iter().enumerate() {
         for m in modules {
-            assert!(
-                layer_of.insert(m.clone(), i).is_none(),
-                "`{m}` is declared in two layers"
-            );
+            // `folder::*`: every module directly in that folder.
+            let matched: Vec<String> = match m.strip_suffix("::*") {
+                Some(folder) => g
+                    .edges
+                    .keys()
+                    .filter(|k| {
+                        k.strip_prefix(folder)
+                            .and_then(|r| r.strip_prefix("::"))
+                            .is_some_and(|r| !r.contains("::"))
+                    })
+                    .cloned()
+                    .collect(),
+                None => vec![m.clone()],
+            };
+            assert!(!matched.is_empty(), "`{m}` names no module of crate/src");
+            for n in matched {
+                assert!(
+                    layer_of.insert(n.clone(), i).is_none(),
+                    "`{n}` is declared in two layers"
+                );
+            }
         }
     }
     let mut wrong = Vec::new();
