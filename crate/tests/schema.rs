@@ -425,3 +425,20 @@ fn the_keys_the_page_reads_are_on_the_derivations() {
         }
     }
 }
+
+/// The schema's forms of the transformation half are the registry's operations, name for name
+/// (operation.rs `transformations!`), and its practice panels the exercise registry's.
+#[test]
+fn the_schema_names_the_registry_s_operations() {
+    let mut forms: Vec<&str> = SCHEMA
+        .transforms
+        .iter()
+        .chain(SCHEMA.composites)
+        .map(|f| f.tag)
+        .collect();
+    let mut registry: Vec<&str> = xform3d::operation::VARIANTS.to_vec();
+    forms.sort_unstable();
+    registry.sort_unstable();
+    assert_eq!(forms, registry);
+    assert_eq!(SCHEMA.practice, xform3d::exercises::PANELS);
+}
