@@ -346,8 +346,9 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
     {
         let unit = req.options.angle_unit;
         if let (Ok(q), Some(Ok(p))) = (
-            quaternion::read("q", "q", &a.q, unit),
-            a.p.as_ref().map(|p| quaternion::read("p", "p", p, unit)),
+            quaternion::read("q", "q", &a.q, unit.into()),
+            a.p.as_ref()
+                .map(|p| quaternion::read("p", "p", p, unit.into())),
         ) {
             match a.kind {
                 quaternion::AlgebraKind::Product => out.push((
@@ -365,7 +366,7 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
     }
     if let RotationOperation::Convert(c) = &req.operation {
         if let (conversions::From::Quaternion, Some(qt)) = (c.from, &c.q) {
-            if let Ok(raw) = quaternion::read("q", "q", qt, req.options.angle_unit) {
+            if let Ok(raw) = quaternion::read("q", "q", qt, req.options.angle_unit.into()) {
                 if shape == (3, 3) {
                     out.push(("The quaternion was not normalised before the reduced matrix form (which assumes |q| = 1)".into(), quat_to_rows_reduced(raw).iter().flatten().copied().collect()));
                 }

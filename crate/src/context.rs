@@ -12,12 +12,14 @@ use crate::steps::math::Node;
 use crate::steps::Builder;
 use crate::text::input;
 
-/// How a request is read and shown: the unit of its angle fields and the one display context
-/// (precision, exact forms) that every number of its derivation goes through.
-#[derive(Clone, Copy, Debug)]
+/// How a request is read and shown: the unit of its angle fields, the one display context
+/// (precision, exact forms) that every number of its derivation goes through, and the readings
+/// of its fields (returned with its derivation).
+#[derive(Clone, Debug)]
 pub struct Settings {
     pub unit: AngleUnit,
     pub display: Display,
+    pub readings: std::rc::Rc<input::Readings>,
 }
 
 impl Default for Settings {
@@ -28,11 +30,17 @@ impl Default for Settings {
                 precision: DEFAULT_PRECISION,
                 exact: false,
             },
+            readings: Default::default(),
         }
     }
 }
 
 impl Settings {
+    /// How this request's fields are read: in its unit, recorded in its readings.
+    pub fn reader(&self) -> input::Reader<'_> {
+        input::Reader::new(self.unit, &self.readings)
+    }
+
     pub fn num(&self, x: f64) -> Node {
         self.display.node(x)
     }
@@ -57,7 +65,7 @@ impl Settings {
         name: impl Into<crate::messages::sentence::Sentence>,
         text: &str,
     ) -> Result<(f64, f64), FieldError> {
-        input::angle(field, name, text, self.unit)
+        input::angle(field, name, text, self.reader())
     }
 }
 

@@ -15,7 +15,6 @@ use crate::rotations::{
     arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
 };
 use crate::steps::{Builder, Derivation};
-use crate::text::input;
 use crate::transformations::{
     chain, decompose, inverse, pivot, points, scale, shear, translation, view,
 };
@@ -226,10 +225,12 @@ impl Options {
             .transpose()
     }
 
+    /// The request's settings, with fresh readings (one per request).
     fn settings(&self) -> Settings {
         Settings {
             unit: self.angle_unit,
             display: self.display(),
+            readings: Default::default(),
         }
     }
 
@@ -302,7 +303,6 @@ pub fn compute_interpolation(
 ) -> Result<interpolation::Interpolation, FieldError> {
     let s = req.options.settings();
     let mut b = req.options.builder("interpolate");
-    input::start_readings();
     let curves = interpolation::interpolate(&req.operation, &s, &mut b)?;
     rotation_conventions(&mut b, &req.options);
     Ok(interpolation::Interpolation {
@@ -311,9 +311,9 @@ pub fn compute_interpolation(
     })
 }
 
-/// The derivation with the readings of its fields' expressions (see [`input::Reading`]).
+/// The derivation with the readings of its fields' expressions (see [`crate::text::input::Reading`]).
 fn with_readings(mut d: Derivation, s: &Settings) -> Derivation {
-    d.readings = input::take_readings(s.display.precision);
+    d.readings = s.readings.take(s.display.precision);
     d
 }
 
@@ -366,7 +366,6 @@ pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError>
         #[cfg(feature = "extra")]
         RotationOperation::Align(_) => "align",
     });
-    input::start_readings();
     match &req.operation {
         #[cfg(feature = "convert")]
         RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
@@ -410,8 +409,7 @@ impl FromJson for Request {
 /// The first bad field, named by its id (`d.x`, `angle`, `points.2.y`, `items.1.angle`, …).
 pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let s = req.options.settings();
-    input::start_readings();
-    let points = points::read(&req.points, s.unit)?;
+    let points = points::read(&req.points, s.reader())?;
     let mut b = req.options.builder(req.operation.name());
     let t = req.operation.parse(&s)?;
     t.explain(&mut b)?;

@@ -141,13 +141,13 @@ fn read(req: &ArbitraryAxisRequest, s: &Settings) -> Result<(SevenMatrices, f64)
         "p1",
         input::symbols(["P1 x", "P1 y", "P1 z"]),
         &req.p1,
-        s.unit,
+        s.reader(),
     )?;
     let p2 = input::vec3(
         "p2",
         input::symbols(["P2 x", "P2 y", "P2 z"]),
         &req.p2,
-        s.unit,
+        s.reader(),
     )?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     Ok((SevenMatrices::new(p1, p2, theta)?, typed))
@@ -169,7 +169,11 @@ impl ArbitraryAxis {
             symbol: "M".into(),
             label: crate::formula!("R_{P_1P_2}(#)", s.typed_angle(*typed)),
         };
-        Ok(ArbitraryAxis { s: *s, read, built })
+        Ok(ArbitraryAxis {
+            s: s.clone(),
+            read,
+            built,
+        })
     }
 }
 

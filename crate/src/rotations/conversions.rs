@@ -455,7 +455,7 @@ fn input_quaternion(
                     "q",
                     need(&req.q, "q.x", "a quaternion")?,
                     "which is no rotation (every rotation has |q| = 1)",
-                    s.unit,
+                    s.reader(),
                 )?,
             };
             let u = quaternion::normalise_step(b, "q", q);
@@ -492,7 +492,7 @@ fn input_quaternion(
                 "axis",
                 "The axis a",
                 need(&req.axis, "axis.x", "an axis")?,
-                s.unit,
+                s.reader(),
             )?;
             let (theta, typed) = s.angle(
                 "angle",
@@ -516,7 +516,7 @@ fn input_quaternion(
                 "rotvec",
                 crate::text::input::symbols(["r x", "r y", "r z"]),
                 need(&req.rotvec, "rotvec.x", "a rotation vector")?,
-                s.unit,
+                s.reader(),
             )?;
             let len = r.length();
             let theta = s.unit.to_radians(len);
@@ -549,7 +549,7 @@ fn input_quaternion(
                 _ => crate::text::input::grid(
                     "rows",
                     need(&req.rows, "rows.0.0", "a 3×3 matrix")?,
-                    s.unit,
+                    s.reader(),
                 )?,
             };
             let m = DMat4::from_mat3(DMat3::from_cols_array_2d(&r).transpose());
@@ -600,13 +600,13 @@ fn input_quaternion(
                 "u",
                 "The vector u",
                 need(&req.u, "u.x", "a vector u")?,
-                s.unit,
+                s.reader(),
             )?;
             let v = crate::text::input::direction(
                 "v",
                 "The vector v",
                 need(&req.v, "v.x", "a vector v")?,
-                s.unit,
+                s.reader(),
             )?;
             b.step(
                 "Normalise u and v",
@@ -669,7 +669,7 @@ fn input_quaternion(
         #[cfg(feature = "convert-inputs")]
         From::Random => {
             let text = need(&req.seed, "seed", "a seed")?;
-            let x = crate::text::input::number("seed", "The seed", text, s.unit)?;
+            let x = crate::text::input::number("seed", "The seed", text, s.reader())?;
             if !((0.0..=9_007_199_254_740_992.0).contains(&x) && x.fract() == 0.0) {
                 return Err(FieldError::new(
                     "seed",
@@ -695,9 +695,10 @@ fn input_quaternion(
         }
         #[cfg(feature = "convert-inputs")]
         From::Euler => {
-            let seq = Sequence::parse(
+            let seq = Sequence::parse_noted(
                 "sequence",
                 need(&req.sequence, "sequence", "an Euler sequence")?,
+                s.reader(),
             )?;
             let texts = need(&req.angles, "angles.0", "three Euler angles")?;
             let mut rad = [0.0; 3];
@@ -775,8 +776,12 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         vec![b.vector("\\mathbf{r}\\ (\\text{rad})", &rv.to_array())],
     );
     let to = match (&req.to_sequence, &req.sequence) {
-        (Some(t), _) if !t.trim().is_empty() => Sequence::parse("to_sequence", t)?,
-        (_, Some(t)) if req.from == From::Euler => Sequence::parse("sequence", t)?,
+        (Some(t), _) if !t.trim().is_empty() => {
+            Sequence::parse_noted("to_sequence", t, s.reader())?
+        }
+        (_, Some(t)) if req.from == From::Euler => {
+            Sequence::parse_noted("sequence", t, s.reader())?
+        }
         _ => Sequence::LECTURE,
     };
     let ex = to.from_quat(q);

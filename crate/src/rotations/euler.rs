@@ -67,16 +67,26 @@ impl Sequence {
         v
     }
 
-    /// Reads `ZYX` (intrinsic) or `xyz` (extrinsic) from the field `field`, and records how it was
-    /// read, in words, for the page to show as it is typed ([`Sequence::describe`]).
+    /// Reads `ZYX` (intrinsic) or `xyz` (extrinsic) from the field `field` (see
+    /// [`Sequence::parse_noted`] for a request's field, whose reading the page shows).
     ///
     /// Also read: spaces, dashes, commas and dots between the letters (`Z Y X`, `Z-Y-X`); primes
     /// marking the moving axes (`Z-Y′-X″`, `z-y'-x''`: intrinsic whatever the case); `ypr`
     /// (yaw, pitch, roll: intrinsic ZYX) and `rpy` (roll, pitch, yaw about the fixed axes:
     /// extrinsic xyz, the same rotation), the aerospace and ROS meanings.
     pub fn parse(field: &str, text: &str) -> Result<Sequence, FieldError> {
+        Self::read(field, text)
+    }
+
+    /// [`Sequence::parse`], and records how it was read, in words, for the page to show as it
+    /// is typed ([`Sequence::describe`]).
+    pub fn parse_noted(
+        field: &str,
+        text: &str,
+        read: crate::text::input::Reader<'_>,
+    ) -> Result<Sequence, FieldError> {
         let seq = Self::read(field, text)?;
-        crate::text::input::note(field, seq.describe());
+        read.note(field, seq.describe());
         Ok(seq)
     }
 
@@ -94,7 +104,7 @@ impl Sequence {
         };
         let lower = t.to_ascii_lowercase();
         if let Some((_, letters)) = ALIASES.iter().find(|(word, _)| *word == lower) {
-            return Sequence::parse(field, letters);
+            return Self::read(field, letters);
         }
         let primed = t.chars().any(|c| matches!(c, '\'' | '′' | '″' | '"'));
         let chars: Vec<char> = t
@@ -623,7 +633,7 @@ fn lecture_sequence() -> String {
 }
 
 fn read(req: &EulerRequest, s: &Settings) -> Result<(Sequence, [f64; 3], [f64; 3]), FieldError> {
-    let seq = Sequence::parse("sequence", &req.sequence)?;
+    let seq = Sequence::parse_noted("sequence", &req.sequence, s.reader())?;
     let mut rad = [0.0; 3];
     let mut typed = [0.0; 3];
     for i in 0..3 {
@@ -666,7 +676,11 @@ impl EulerRotation {
                 Node::join(typed.iter().map(|&t| s.typed_angle(t)), ", ")
             ),
         };
-        Ok(EulerRotation { s: *s, read, built })
+        Ok(EulerRotation {
+            s: s.clone(),
+            read,
+            built,
+        })
     }
 }
 

@@ -917,14 +917,14 @@ fn read_keys(
                 name.clone(),
                 q,
                 "which is no rotation",
-                s.unit,
+                s.reader(),
             )?,
             Keyframe::AxisAngle { axis, angle } => {
                 let a = input::direction(
                     &format!("{}.axis", pre),
                     crate::say!("{0}'s axis", name),
                     axis,
-                    s.unit,
+                    s.reader(),
                 )?;
                 let (theta, _) = s.angle(
                     &format!("{}.angle", pre),
@@ -972,7 +972,7 @@ pub fn interpolate(
     b: &mut Builder,
 ) -> Result<Vec<Curve>, FieldError> {
     let seq = match &req.sequence {
-        Some(t) if !t.trim().is_empty() => Sequence::parse("sequence", t)?,
+        Some(t) if !t.trim().is_empty() => Sequence::parse_noted("sequence", t, s.reader())?,
         _ => Sequence::LECTURE,
     };
     let samples = req.samples.unwrap_or(101);
@@ -992,7 +992,7 @@ pub fn interpolate(
         _ => None,
     };
     let times = times.map(|ts| key_times(&ts, raw.len())).transpose()?;
-    let t = input::number("t", "t", &req.t, s.unit)?;
+    let t = input::number("t", "t", &req.t, s.reader())?;
     // t in the path's domain: [0, 1], or the key times' [t₀, tₙ].
     match &times {
         None => {

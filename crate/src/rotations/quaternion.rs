@@ -197,7 +197,7 @@ pub fn read(
     prefix: &str,
     name: impl Into<Sentence>,
     texts: &[String; 4],
-    unit: crate::base::units::AngleUnit,
+    read: crate::text::input::Reader<'_>,
 ) -> Result<DQuat, FieldError> {
     let name: Sentence = name.into();
     let mut c = [0.0; 4];
@@ -206,7 +206,7 @@ pub fn read(
             &format!("{}.{}", prefix, part),
             crate::say!("{0} {1}", name, *part),
             &texts[i],
-            unit,
+            read,
         )?;
     }
     Ok(DQuat::from_array(c))
@@ -218,10 +218,10 @@ pub fn read_nonzero(
     name: impl Into<Sentence>,
     texts: &[String; 4],
     why: &'static str,
-    unit: crate::base::units::AngleUnit,
+    reader: crate::text::input::Reader<'_>,
 ) -> Result<DQuat, FieldError> {
     let name: Sentence = name.into();
-    let q = read(prefix, name.clone(), texts, unit)?;
+    let q = read(prefix, name.clone(), texts, reader)?;
     if norm(q) == 0.0 {
         return Err(FieldError::new(
             &format!("{}.w", prefix),
@@ -327,12 +327,12 @@ fn second_text(req: &AlgebraRequest) -> Result<&[String; 4], FieldError> {
 }
 
 fn second(req: &AlgebraRequest, s: &Settings) -> Result<DQuat, FieldError> {
-    read("p", "p", second_text(req)?, s.unit)
+    read("p", "p", second_text(req)?, s.reader())
 }
 
 /// The algebra operations, each with its steps. Returns nothing: results go into `b`.
 pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
-    let q = read("q", "q", &req.q, s.unit)?;
+    let q = read("q", "q", &req.q, s.reader())?;
     match req.kind {
         AlgebraKind::Product => {
             let p = second(req, s)?;
@@ -358,7 +358,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
         AlgebraKind::LectureProduct => {
             // The factors in the order the slide writes them: the first field (id `p`, shown
             // above) is the lecture's q, the second (id `q`) is q′.
-            let first = read("p", "q (the first factor)", second_text(req)?, s.unit)?;
+            let first = read("p", "q (the first factor)", second_text(req)?, s.reader())?;
             let (q, q2) = (first, q);
             let lec = lecture_product(q, q2);
             let ham = hamilton(q2, q);
@@ -402,9 +402,9 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "p",
                 second_text(req)?,
                 "so it is no orientation",
-                s.unit,
+                s.reader(),
             )?;
-            let q = read_nonzero("q", "q", &req.q, "so it is no orientation", s.unit)?;
+            let q = read_nonzero("q", "q", &req.q, "so it is no orientation", s.reader())?;
             let pu = normalise_step(b, "p", p);
             let qu = normalise_step(b, "q", q);
             let dot = pu.dot(qu);
@@ -546,7 +546,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "t",
                 "The exponent t",
                 req.t.as_deref().unwrap_or(""),
-                s.unit,
+                s.reader(),
             )?;
             let r = power(q, t).ok_or_else(|| {
                 FieldError::new(
@@ -592,7 +592,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "q",
                 &req.q,
                 "which has no direction to keep (its length is 0)",
-                s.unit,
+                s.reader(),
             )?;
             b.step(
                 "The form of q",
@@ -613,14 +613,14 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
             b.result("unit", b.quat("\\hat q", u));
         }
         AlgebraKind::Rotate => {
-            let q = read_nonzero("q", "q", &req.q, "so it is no rotation", s.unit)?;
+            let q = read_nonzero("q", "q", &req.q, "so it is no rotation", s.reader())?;
             let v = input::vec3(
                 "v",
                 input::symbols(["v x", "v y", "v z"]),
                 req.v
                     .as_ref()
                     .ok_or_else(|| FieldError::new("v.x", "This operation needs a vector v"))?,
-                s.unit,
+                s.reader(),
             )?;
             let u = normalise_step(b, "q", q);
             let r = rotate(u, v);

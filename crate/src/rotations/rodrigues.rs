@@ -80,8 +80,8 @@ impl crate::context::Mistakes for RodriguesRequest {
     /// The axis not normalised.
     fn mistakes(&self, unit: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
         match (
-            input::direction("axis", "", &self.axis, unit),
-            input::angle("angle", "", &self.angle, unit),
+            input::direction("axis", "", &self.axis, unit.into()),
+            input::angle("angle", "", &self.angle, unit.into()),
         ) {
             (Ok(axis), Ok((theta, _))) if (axis.length - 1.0).abs() > 1e-12 => {
                 vec![crate::context::Mistake::Matrix(
@@ -102,7 +102,7 @@ struct Read {
 }
 
 fn read(req: &RodriguesRequest, s: &Settings) -> Result<Read, FieldError> {
-    let axis = input::direction("axis", "The axis a", &req.axis, s.unit)?;
+    let axis = input::direction("axis", "The axis a", &req.axis, s.reader())?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     Ok(Read { axis, theta, typed })
 }
@@ -123,7 +123,11 @@ impl Rodrigues {
             symbol: "R".into(),
             label: crate::formula!("R_{a}(#)", s.typed_angle(r.typed)),
         };
-        Ok(Rodrigues { s: *s, read, built })
+        Ok(Rodrigues {
+            s: s.clone(),
+            read,
+            built,
+        })
     }
 }
 

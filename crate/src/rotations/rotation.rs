@@ -152,7 +152,7 @@ impl Rotation {
             axis: req.axis,
             theta,
             typed,
-            s: *s,
+            s: s.clone(),
         })
     }
 }

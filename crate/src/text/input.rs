@@ -51,23 +51,17 @@ impl ToJson for Reading {
 /// The most readings one request records (a pasted 1000-point list need not echo every one).
 const MAX_READINGS: usize = 64;
 
-thread_local! {
-    /// The readings of the request being computed: each entry point starts with
-    /// [`start_readings`] and ends with [`take_readings`] (wasm is single-threaded; natively
-    /// each thread has its own list, so parallel tests do not mix).
-    static READINGS: std::cell::RefCell<Vec<(String, Read)>> =
-        const { std::cell::RefCell::new(Vec::new()) };
-}
+/// The readings of one request, recorded as its fields are read and returned with its
+/// derivation: each entry point makes one ([`Readings::default`]), the request's settings lend it
+/// to every reader ([`Reader`]), and [`Readings::take`] ends it.
+#[derive(Debug, Default)]
+pub struct Readings(std::cell::RefCell<Vec<(String, Read)>>);
 
-/// Forgets the readings of an earlier request.
-pub fn start_readings() {
-    READINGS.with(|r| r.borrow_mut().clear());
-}
-
-/// The readings recorded since [`start_readings`], formatted to `precision` decimals.
-pub fn take_readings(precision: u32) -> Vec<Reading> {
-    READINGS.with(|r| {
-        r.borrow_mut()
+impl Readings {
+    /// The readings recorded, formatted to `precision` decimals.
+    pub fn take(&self, precision: u32) -> Vec<Reading> {
+        self.0
+            .borrow_mut()
             .drain(..)
             .map(|(field, read)| match read {
                 Read::Number(value, unit) => Reading {
@@ -86,43 +80,75 @@ pub fn take_readings(precision: u32) -> Vec<Reading> {
                 },
             })
             .collect()
-    })
-}
+    }
 
-/// Runs `read` and puts `prefix.` before the fields of the readings it recorded (as
-/// [`FieldError::within`] does for its errors): the items of a chain are `items.2.angle`.
-pub fn readings_within<T>(prefix: &str, read: impl FnOnce() -> T) -> T {
-    let mark = READINGS.with(|r| r.borrow().len());
-    let out = read();
-    READINGS.with(|r| {
-        for entry in r.borrow_mut().iter_mut().skip(mark) {
+    /// Runs `read` and puts `prefix.` before the fields of the readings it recorded (as
+    /// [`FieldError::within`] does for its errors): the items of a chain are `items.2.angle`.
+    pub fn within<T>(&self, prefix: &str, read: impl FnOnce() -> T) -> T {
+        let mark = self.0.borrow().len();
+        let out = read();
+        for entry in self.0.borrow_mut().iter_mut().skip(mark) {
             entry.0 = format!("{prefix}.{}", entry.0);
         }
-    });
-    out
-}
+        out
+    }
 
-/// Records how a field that is not a number was read (an Euler sequence, in words).
-pub fn note(field: &str, text: Sentence) {
-    store(field, Read::Text(text));
-}
-
-/// What a field was read as: a number (an angle where it has a unit), or words.
-enum Read {
-    Number(f64, Option<AngleUnit>),
-    Text(Sentence),
-}
-
-fn store(field: &str, read: Read) {
-    READINGS.with(|r| {
-        let mut r = r.borrow_mut();
+    fn store(&self, field: &str, read: Read) {
+        let mut r = self.0.borrow_mut();
         // A field read twice (an operation's matrix, then its steps) is recorded once.
         if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
             old.1 = read;
         } else if r.len() < MAX_READINGS {
             r.push((field.to_string(), read));
         }
-    });
+    }
+}
+
+/// How fields are read: the unit their angles are typed in, and the readings they are recorded
+/// in (none for a field read again outside the request: a mistake the checker tries).
+#[derive(Clone, Copy, Debug)]
+pub struct Reader<'r> {
+    pub unit: AngleUnit,
+    readings: Option<&'r Readings>,
+}
+
+impl<'r> Reader<'r> {
+    pub fn new(unit: AngleUnit, readings: &'r Readings) -> Self {
+        Reader {
+            unit,
+            readings: Some(readings),
+        }
+    }
+
+    /// Records how a field that is not a number was read (an Euler sequence, in words).
+    pub fn note(&self, field: &str, text: Sentence) {
+        if let Some(r) = self.readings {
+            r.store(field, Read::Text(text));
+        }
+    }
+
+    fn record(&self, field: &str, value: f64, unit: Option<AngleUnit>) {
+        if let Some(r) = self.readings {
+            r.store(field, Read::Number(value, unit));
+        }
+    }
+}
+
+/// Fields read in `unit`, recorded nowhere.
+impl From<AngleUnit> for Reader<'static> {
+    fn from(unit: AngleUnit) -> Self {
+        Reader {
+            unit,
+            readings: None,
+        }
+    }
+}
+
+/// What a field was read as: a number (an angle where it has a unit), or words.
+#[derive(Debug)]
+enum Read {
+    Number(f64, Option<AngleUnit>),
+    Text(Sentence),
 }
 
 /// Reads one finite number from the field `field` (its id), described to the student as `name`.
@@ -132,11 +158,11 @@ pub fn number(
     field: &str,
     name: impl Into<Sentence>,
     text: &str,
-    unit: AngleUnit,
+    read: Reader<'_>,
 ) -> Result<f64, FieldError> {
-    let e = evaluate(field, name, text, unit)?;
+    let e = evaluate(field, name, text, read.unit)?;
     if !e.plain {
-        store(field, Read::Number(e.value, None));
+        read.record(field, e.value, None);
     }
     Ok(e.value)
 }
@@ -180,13 +206,13 @@ pub fn angle(
     field: &str,
     name: impl Into<Sentence>,
     text: &str,
-    unit: AngleUnit,
+    read: Reader<'_>,
 ) -> Result<(f64, f64), FieldError> {
-    let e = evaluate(field, name, text, unit)?;
+    let e = evaluate(field, name, text, read.unit)?;
     if !e.plain {
-        store(field, Read::Number(e.value, Some(unit)));
+        read.record(field, e.value, Some(read.unit));
     }
-    Ok((unit.to_radians(e.value), e.value))
+    Ok((read.unit.to_radians(e.value), e.value))
 }
 
 /// Reads a 3-vector from fields `{prefix}.x`, `{prefix}.y`, `{prefix}.z` (components named by
@@ -195,11 +221,11 @@ pub fn vec3(
     prefix: &str,
     names: [Sentence; 3],
     texts: &[String; 3],
-    unit: AngleUnit,
+    read: Reader<'_>,
 ) -> Result<DVec3, FieldError> {
     let mut p = [0.0; 3];
     for (i, (axis, name)) in ["x", "y", "z"].iter().zip(names).enumerate() {
-        p[i] = number(&format!("{prefix}.{axis}"), name, &texts[i], unit)?;
+        p[i] = number(&format!("{prefix}.{axis}"), name, &texts[i], read)?;
     }
     Ok(DVec3::from_array(p))
 }
@@ -232,10 +258,10 @@ pub fn direction(
     prefix: &str,
     name: impl Into<Sentence>,
     texts: &[String; 3],
-    unit: AngleUnit,
+    read: Reader<'_>,
 ) -> Result<Direction, FieldError> {
     let name: Sentence = name.into();
-    let a = vec3(prefix, components(&name), texts, unit)?;
+    let a = vec3(prefix, components(&name), texts, read)?;
     // Scale by the largest component first, so that neither tiny nor huge components lose
     // the direction to underflow or overflow.
     let m = a.abs().max_element();
@@ -261,7 +287,7 @@ pub fn direction(
 pub fn grid<const N: usize>(
     prefix: &str,
     texts: &[[String; N]; N],
-    unit: AngleUnit,
+    read: Reader<'_>,
 ) -> Result<[[f64; N]; N], FieldError> {
     let mut r = [[0.0; N]; N];
     for i in 0..N {
@@ -270,7 +296,7 @@ pub fn grid<const N: usize>(
                 &format!("{prefix}.{i}.{j}"),
                 say!("The entry in row {0}, column {1}", i + 1, j + 1),
                 &texts[i][j],
-                unit,
+                read,
             )?;
         }
     }

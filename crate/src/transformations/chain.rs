@@ -42,13 +42,10 @@ impl crate::context::Mistakes for MatrixRequest {
     }
 }
 
-fn read_matrix(
-    req: &MatrixRequest,
-    unit: crate::base::units::AngleUnit,
-) -> Result<Rows4, FieldError> {
+fn read_matrix(req: &MatrixRequest, read: input::Reader<'_>) -> Result<Rows4, FieldError> {
     match req.paste.as_deref().map(str::trim) {
-        Some(text) if !text.is_empty() => crate::text::paste::matrix4(text, unit),
-        _ => input::grid("rows", &req.rows, unit),
+        Some(text) if !text.is_empty() => crate::text::paste::matrix4(text, read.unit),
+        _ => input::grid("rows", &req.rows, read),
     }
 }
 
@@ -63,8 +60,8 @@ impl<'a> Matrix<'a> {
     pub fn parse(req: &'a MatrixRequest, s: &Settings) -> Result<Self, FieldError> {
         Ok(Matrix {
             req,
-            s: *s,
-            matrix: from_rows(&read_matrix(req, s.unit)?),
+            s: s.clone(),
+            matrix: from_rows(&read_matrix(req, s.reader())?),
         })
     }
 }
@@ -159,7 +156,7 @@ fn build_items<O: Operand>(req: &ChainRequest<O>, s: &Settings) -> Result<Vec<Bu
                 ));
             }
             let prefix = format!("items.{k}");
-            input::readings_within(&prefix, || item.build(s))
+            s.readings.within(&prefix, || item.build(s))
                 .map_err(|e| e.within(&prefix, Some(crate::say!("Transformation {0}", k + 1))))
         })
         .collect()

@@ -131,13 +131,15 @@ impl Decompose {
         req: &DecomposeRequest<O>,
         s: &Settings,
     ) -> Result<Self, FieldError> {
-        let m = crate::text::input::readings_within("of", || req.of.build(s))
+        let m = s
+            .readings
+            .within("of", || req.of.build(s))
             .map_err(|e| e.within("of", None))?
             .matrix;
         Ok(Decompose {
             m,
             d: decompose(&m, "of")?,
-            s: *s,
+            s: s.clone(),
         })
     }
 }

@@ -153,7 +153,9 @@ impl<'a> Inverse<'a> {
         req: &'a InverseRequest<O>,
         s: &Settings,
     ) -> Result<Self, FieldError> {
-        let of = crate::text::input::readings_within("of", || req.of.parse(s))
+        let of = s
+            .readings
+            .within("of", || req.of.parse(s))
             .map_err(|e| e.within("of", None))?;
         let inv = invert(&of.matrix(), "of")?;
         Ok(Inverse { of, inv })

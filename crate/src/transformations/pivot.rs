@@ -45,9 +45,14 @@ impl crate::context::Mistakes for PivotRequest {
     fn mistakes(&self, unit: crate::base::units::AngleUnit) -> Vec<crate::context::Mistake<Self>> {
         use crate::context::Mistake;
         let (Ok(axis), Ok(pf), Ok((theta, _))) = (
-            input::direction("axis", "", &self.axis, unit),
-            input::vec3("pivot", input::symbols(["", "", ""]), &self.pivot, unit),
-            input::angle("angle", "", &self.angle, unit),
+            input::direction("axis", "", &self.axis, unit.into()),
+            input::vec3(
+                "pivot",
+                input::symbols(["", "", ""]),
+                &self.pivot,
+                unit.into(),
+            ),
+            input::angle("angle", "", &self.angle, unit.into()),
         ) else {
             return Vec::new();
         };
@@ -75,12 +80,12 @@ struct Read {
 }
 
 fn read(req: &PivotRequest, s: &Settings) -> Result<Read, FieldError> {
-    let axis = input::direction("axis", "The axis direction", &req.axis, s.unit)?;
+    let axis = input::direction("axis", "The axis direction", &req.axis, s.reader())?;
     let pf = input::vec3(
         "pivot",
         input::components(&"The pivot".into()),
         &req.pivot,
-        s.unit,
+        s.reader(),
     )?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
     Ok(Read {
@@ -119,7 +124,11 @@ impl Pivot {
     pub fn parse(req: &PivotRequest, s: &Settings) -> Result<Self, FieldError> {
         let r = read(req, s)?;
         let matrix = product(r.axis.unit, r.pf, r.theta);
-        Ok(Pivot { r, s: *s, matrix })
+        Ok(Pivot {
+            r,
+            s: s.clone(),
+            matrix,
+        })
     }
 }
 

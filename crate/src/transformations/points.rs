@@ -16,7 +16,6 @@
 use glam::{DMat4, DVec4};
 
 use crate::base::matrix::rows;
-use crate::base::units::AngleUnit;
 use crate::context::Built;
 use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
@@ -175,7 +174,7 @@ pub fn transform_directions(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldError
 ///
 /// # Errors
 /// More than [`MAX_POINTS`] points, or the first bad coordinate.
-pub fn read(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, FieldError> {
+pub fn read(texts: &[[String; 3]], read: input::Reader<'_>) -> Result<Vec<DVec4>, FieldError> {
     if texts.len() > MAX_POINTS {
         return Err(FieldError::new(
             "points",
@@ -195,7 +194,7 @@ pub fn read(texts: &[[String; 3]], unit: AngleUnit) -> Result<Vec<DVec4>, FieldE
                 &format!("points.{}", i),
                 input::components(&crate::say!("Point {0}", n)),
                 t,
-                unit,
+                read,
             )
             .map(|p| p.extend(1.0))
         })

@@ -60,7 +60,7 @@ fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
         "s",
         input::symbols(["sx", "sy", "sz"]),
         &req.s,
-        settings.unit,
+        settings.reader(),
     )?;
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         if s[i] == 0.0 {
@@ -82,7 +82,7 @@ fn read(req: &ScaleRequest, settings: &Settings) -> Result<Read, FieldError> {
             "fixed",
             input::components(&"The fixed point".into()),
             f,
-            settings.unit,
+            settings.reader(),
         )?),
         (None, _) => None,
     };

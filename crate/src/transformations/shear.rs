@@ -123,7 +123,7 @@ pub fn shear_rows(plane: ShearPlane, k: f64) -> Rows4 {
 fn read(req: &ShearRequest, s: &Settings) -> Result<(f64, f64, Option<f64>), FieldError> {
     match req.by {
         ShearBy::Factor => {
-            let k = input::number("value", "The shear factor k", &req.value, s.unit)?;
+            let k = input::number("value", "The shear factor k", &req.value, s.reader())?;
             Ok((k, 1.0_f64.atan2(k), None))
         }
         ShearBy::Angle => {
@@ -182,7 +182,7 @@ impl<'a> Shear<'a> {
         };
         Ok(Shear {
             req,
-            s: *s,
+            s: s.clone(),
             read,
             built,
         })

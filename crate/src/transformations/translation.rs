@@ -52,7 +52,7 @@ pub struct Translation {
 
 impl Translation {
     pub fn parse(req: &TranslateRequest, s: &Settings) -> Result<Self, FieldError> {
-        let d = input::vec3("d", input::symbols(["dx", "dy", "dz"]), &req.d, s.unit)?;
+        let d = input::vec3("d", input::symbols(["dx", "dy", "dz"]), &req.d, s.reader())?;
         Ok(Translation {
             d,
             label: crate::formula!("T(#)", s.list(&d.to_array())),

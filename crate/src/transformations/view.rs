@@ -128,19 +128,19 @@ impl LookAt {
             "eye",
             input::components(&"The eye".into()),
             &req.eye,
-            s.unit,
+            s.reader(),
         )?;
         let target = input::vec3(
             "target",
             input::components(&"The target".into()),
             &req.target,
-            s.unit,
+            s.reader(),
         )?;
         let up = input::vec3(
             "up",
             input::components(&"The up vector".into()),
             &req.up,
-            s.unit,
+            s.reader(),
         )?;
         let (frame, view) = look_at(eye, target, up)?;
         Ok(LookAt {
@@ -364,13 +364,13 @@ fn need_number(
     s: &Settings,
 ) -> Result<f64, FieldError> {
     let text = v.as_deref().unwrap_or("");
-    input::number(field, name, text, s.unit)
+    input::number(field, name, text, s.reader())
 }
 
 impl Projection {
     pub fn parse(req: &ProjectionRequest, s: &Settings) -> Result<Self, FieldError> {
-        let near = input::number("near", "near", &req.near, s.unit)?;
-        let far = input::number("far", "far", &req.far, s.unit)?;
+        let near = input::number("near", "near", &req.near, s.reader())?;
+        let far = input::number("far", "far", &req.far, s.reader())?;
         let perspective = req.kind != ProjectionKind::Orthographic;
         if perspective && near <= 0.0 {
             return Err(FieldError::new(
