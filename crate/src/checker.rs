@@ -14,8 +14,7 @@ use glam::DQuat;
 use crate::base::units::AngleUnit;
 use crate::context::Mistake;
 use crate::messages::errors::FieldError;
-use crate::operation::{self, Options, Request, RotationOperation, RotationRequest};
-use crate::rotations::conversions::{self, quat_to_rows_reduced};
+use crate::operation::{self, Options, Request, RotationRequest};
 use crate::rotations::quaternion;
 use crate::steps::{Derivation, Value};
 use crate::text::paste::{self, Detected};
@@ -340,45 +339,7 @@ fn rotation_mistakes(req: &RotationRequest, value: &Value) -> Vec<(Sentence, Vec
         }
         _ => {}
     }
-    // The factors of a product in the other order: quaternions do not commute.
-    if let (RotationOperation::Algebra(a), Value::Quaternion { order, .. }) =
-        (&req.operation, value)
-    {
-        let unit = req.options.angle_unit;
-        if let (Ok(q), Some(Ok(p))) = (
-            quaternion::read("q", "q", &a.q, unit.into()),
-            a.p.as_ref()
-                .map(|p| quaternion::read("p", "p", p, unit.into())),
-        ) {
-            match a.kind {
-                quaternion::AlgebraKind::Product => out.push((
-                    "The factors are in the other order: that is q·p, not p·q (the quaternion product does not commute)".into(),
-                    in_order(quaternion::hamilton(q, p), order),
-                )),
-                // The first field (p) is the lecture's q, the second (q) its q′.
-                quaternion::AlgebraKind::LectureProduct => out.push((
-                    "That is Hamilton's q·q′ in the order the slide writes it; the lecture's qq′ is Hamilton's q′·q".into(),
-                    in_order(quaternion::hamilton(p, q), order),
-                )),
-                _ => {}
-            }
-        }
-    }
-    if let RotationOperation::Convert(c) = &req.operation {
-        if let (conversions::From::Quaternion, Some(qt)) = (c.from, &c.q) {
-            if let Ok(raw) = quaternion::read("q", "q", qt, req.options.angle_unit.into()) {
-                if shape == (3, 3) {
-                    out.push(("The quaternion was not normalised before the reduced matrix form (which assumes |q| = 1)".into(), quat_to_rows_reduced(raw).iter().flatten().copied().collect()));
-                }
-                if let Value::Quaternion { order, .. } = value {
-                    out.push((
-                        "The quaternion was not normalised: a rotation needs |q| = 1".into(),
-                        in_order(raw, order),
-                    ));
-                }
-            }
-        }
-    }
+    out.extend(req.operation.mistakes(value, req.options.angle_unit));
     let (o, text) = flipped_unit(&req.options);
     if let Ok(d) = operation::compute_rotation(&RotationRequest {
         options: o,

@@ -139,6 +139,19 @@ pub trait Mistakes: Sized {
     fn mistakes(&self, unit: crate::base::units::AngleUnit) -> Vec<Mistake<Self>>;
 }
 
+/// The mistakes a rotation-half request invites beyond those of every result (the conjugate, the
+/// transpose, the full angle, degrees read as radians), stated in the operation's own module:
+/// each the numbers the mistake gives, in the order `answer` shows them.
+pub trait AnswerMistakes {
+    /// The mistakes of this operation only, for the result `answer`, its fields read with
+    /// angles in `unit` (none where a field does not read).
+    fn mistakes(
+        &self,
+        answer: &crate::steps::Value,
+        unit: crate::base::units::AngleUnit,
+    ) -> Vec<(crate::messages::sentence::Sentence, Vec<f64>)>;
+}
+
 /// `-(text)`: a typed value negated as typed.
 pub fn negated_text(text: &str) -> String {
     format!("-({text})")

@@ -8,13 +8,14 @@ use crate::base::format::DEFAULT_PRECISION;
 use crate::base::json::{at, unknown_variant, whole_number, FromJson, Json};
 use crate::base::matrix::rows;
 use crate::base::units::AngleUnit;
+use crate::context::{AnswerMistakes, Mistake, Mistakes};
 pub use crate::context::{Built, Settings, Transformation};
-use crate::context::{Mistake, Mistakes};
 use crate::messages::errors::FieldError;
+use crate::messages::sentence::Sentence;
 use crate::rotations::{
     arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
 };
-use crate::steps::{Builder, Derivation};
+use crate::steps::{Builder, Derivation, Value};
 use crate::transformations::{
     chain, decompose, inverse, pivot, points, scale, shear, translation, view,
 };
@@ -151,28 +152,85 @@ impl crate::context::Operand for Operation {
     }
 }
 
-/// `{ op: "convert" | "algebra" | …, ...fields }`, read as [`Operation`] is.
-impl FromJson for RotationOperation {
-    #[cfg_attr(not(feature = "rotation"), allow(unused_variables, unreachable_code))]
-    fn from_json(v: &Json) -> Result<Self, String> {
-        #[cfg(feature = "extra")]
-        const VARIANTS: &[&str] = &["convert", "algebra", "mean", "align"];
-        #[cfg(not(feature = "extra"))]
-        const VARIANTS: &[&str] = &["convert", "algebra"];
-        let op: String = v.object()?.get("op")?;
-        let m = |e: String| at(&op, e);
-        Ok(match op.as_str() {
-            #[cfg(feature = "convert")]
-            "convert" => RotationOperation::Convert(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "algebra")]
-            "algebra" => RotationOperation::Algebra(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "extra")]
-            "mean" => RotationOperation::Mean(FromJson::from_json(v).map_err(m)?),
-            #[cfg(feature = "extra")]
-            "align" => RotationOperation::Align(FromJson::from_json(v).map_err(m)?),
-            other => return Err(unknown_variant(other, VARIANTS)),
-        })
-    }
+/// The registry of the rotation-representation half: each operation once, as
+/// `Variant "name" (its feature) Request => derive;` (a variant whose module only the full build
+/// holds carries that `#[cfg]`). It makes the [`RotationOperation`] enum, its names
+/// ([`ROTATION_VARIANTS`], [`RotationOperation::name`]), its JSON reader and the one dispatch of
+/// [`compute_rotation`]. An operation a build does not hold answers [`FieldError::not_here`].
+macro_rules! rotation_operations {
+    ($($(#[$attr:meta])* $variant:ident $name:literal ($feature:literal) $request:ty => $derive:path;)+) => {
+        /// The operations of the rotation-representation half (quaternions), read from
+        /// `{ op, ...fields }`.
+        #[derive(Clone, Debug)]
+        pub enum RotationOperation {
+            $($(#[$attr])* $variant($request),)+
+            /// An operation of this name that a lean build does not hold (Cargo.toml).
+            NotHere(&'static str),
+        }
+
+        /// The names of the rotation half's operations, in the registry's order.
+        pub const ROTATION_VARIANTS: &[&str] = &[$($name),+];
+
+        impl RotationOperation {
+            pub fn name(&self) -> &'static str {
+                match self {
+                    $($(#[$attr])* RotationOperation::$variant(_) => $name,)+
+                    RotationOperation::NotHere(name) => name,
+                }
+            }
+
+            /// The operation's steps and results, written into `b` (the one dispatch).
+            #[cfg_attr(not(feature = "rotation"), allow(unused_variables))]
+            fn derive(&self, s: &Settings, b: &mut Builder) -> Result<(), FieldError> {
+                match self {
+                    $($(#[$attr])* #[cfg(feature = $feature)]
+                    RotationOperation::$variant(r) => $derive(r, s, b),)+
+                    // A lean build holds only its panel's operation (Cargo.toml).
+                    _ => Err(FieldError::not_here("op")),
+                }
+            }
+
+            /// The mistakes particular to the operation (each request's [`AnswerMistakes`]), for
+            /// the result `answer`, its angles read in `unit`.
+            pub fn mistakes(&self, answer: &Value, unit: AngleUnit) -> Vec<(Sentence, Vec<f64>)> {
+                match self {
+                    $($(#[$attr])* RotationOperation::$variant(r) => r.mistakes(answer, unit),)+
+                    RotationOperation::NotHere(_) => Vec::new(),
+                }
+            }
+        }
+
+        /// `{ op: "convert" | "algebra" | …, ...fields }`: the tag picks the variant and its
+        /// fields are read from the same object.
+        impl FromJson for RotationOperation {
+            #[cfg_attr(not(feature = "rotation"), allow(unused_variables))]
+            fn from_json(v: &Json) -> Result<Self, String> {
+                let op: String = v.object()?.get("op")?;
+                let m = |e: String| at(&op, e);
+                Ok(match op.as_str() {
+                    $($(#[$attr])* #[cfg(feature = $feature)]
+                    $name => RotationOperation::$variant(FromJson::from_json(v).map_err(m)?),)+
+                    other => match ROTATION_VARIANTS.iter().find(|&&name| name == other) {
+                        // Its fields are read in the second module.
+                        Some(name) => {
+                            v.pass();
+                            RotationOperation::NotHere(name)
+                        }
+                        None => return Err(unknown_variant(other, ROTATION_VARIANTS)),
+                    },
+                })
+            }
+        }
+    };
+}
+
+rotation_operations! {
+    Convert "convert" ("convert") conversions::ConvertRequest => conversions::derive;
+    Algebra "algebra" ("algebra") quaternion::AlgebraRequest => quaternion::derive;
+    #[cfg(feature = "extra")]
+    Mean "mean" ("extra") crate::rotations::mean::MeanRequest => crate::rotations::mean::derive;
+    #[cfg(feature = "extra")]
+    Align "align" ("extra") crate::rotations::align::AlignRequest => crate::rotations::align::derive;
 }
 
 /// The order quaternions are shown in.
@@ -246,18 +304,6 @@ impl Options {
     fn builder(&self, operation: &str) -> Builder {
         Builder::new(operation, self.display()).with_wxyz(self.quat_order == QuatOrder::Wxyz)
     }
-}
-
-/// The operations of the rotation-representation half (quaternions), read as [`Operation`] is.
-#[derive(Clone, Debug)]
-pub enum RotationOperation {
-    Convert(conversions::ConvertRequest),
-    Algebra(quaternion::AlgebraRequest),
-    /// In the second module only (`extra`): the page computes these panels there.
-    #[cfg(feature = "extra")]
-    Mean(crate::rotations::mean::MeanRequest),
-    #[cfg(feature = "extra")]
-    Align(crate::rotations::align::AlignRequest),
 }
 
 /// What the quaternion panels send on every edit.
@@ -352,33 +398,10 @@ fn rotation_conventions(b: &mut Builder, o: &Options) {
 ///
 /// # Errors
 /// The first bad field (`q.w`, `axis.x`, `rows`, `to_sequence`, …).
-#[cfg_attr(
-    not(feature = "rotation"),
-    allow(unused_variables, unused_mut, unreachable_code)
-)]
 pub fn compute_rotation(req: &RotationRequest) -> Result<Derivation, FieldError> {
     let s = req.options.settings();
-    let mut b = req.options.builder(match &req.operation {
-        RotationOperation::Convert(_) => "convert",
-        RotationOperation::Algebra(_) => "algebra",
-        #[cfg(feature = "extra")]
-        RotationOperation::Mean(_) => "mean",
-        #[cfg(feature = "extra")]
-        RotationOperation::Align(_) => "align",
-    });
-    match &req.operation {
-        #[cfg(feature = "convert")]
-        RotationOperation::Convert(r) => conversions::derive(r, &s, &mut b)?,
-        #[cfg(feature = "algebra")]
-        RotationOperation::Algebra(r) => quaternion::derive(r, &s, &mut b)?,
-        #[cfg(feature = "extra")]
-        RotationOperation::Mean(r) => crate::rotations::mean::derive(r, &s, &mut b)?,
-        #[cfg(feature = "extra")]
-        RotationOperation::Align(r) => crate::rotations::align::derive(r, &s, &mut b)?,
-        // A lean build holds only its panel's operation (Cargo.toml).
-        #[cfg(not(feature = "rotation"))]
-        _ => return Err(FieldError::not_here("op")),
-    }
+    let mut b = req.options.builder(req.operation.name());
+    req.operation.derive(&s, &mut b)?;
     rotation_conventions(&mut b, &req.options);
     finite(b.finish()).map(|d| with_readings(d, &s))
 }

@@ -996,7 +996,21 @@ pub const EXAMPLES: &[(&str, &[Example])] = &[
 pub struct Conventions {
     pub options: &'static [Field],
     pub ui: &'static [Field],
+    /// How the bar's choices rewrite a panel's request before it is sent.
+    pub rewrites: &'static [Rewrite],
     pub copy: Field,
+}
+
+/// With the bar's field `ui` at `is`, an operation `op` whose field `field` is `from` is sent
+/// with `to` instead (the algebra panel's product as the lecture's qq′).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Rewrite {
+    pub ui: &'static str,
+    pub is: &'static str,
+    pub op: &'static str,
+    pub field: &'static str,
+    pub from: &'static str,
+    pub to: &'static str,
 }
 
 pub const CONVENTIONS: Conventions = Conventions {
@@ -1045,6 +1059,14 @@ pub const CONVENTIONS: Conventions = Conventions {
             ..text("sequence", "Euler", "ZYX")
         },
     ],
+    rewrites: &[Rewrite {
+        ui: "product",
+        is: "lecture",
+        op: "algebra",
+        field: "kind",
+        from: "product",
+        to: "lecture_product",
+    }],
     copy: select(
         "format",
         "Copy as",

@@ -64,15 +64,16 @@ test_everywhere! {
             "Check against Rodrigues' formula",
         ]);
         // u = (1, 2, 2), |u| = 3, v = (1/3, 2/3, 2/3), d = √(8)/3.
-        assert_slice_close(&[scalar(step_value(&d, "Normalise", "\\lVert u \\rVert"))], &[3.0], 0.0, "|u|");
-        assert_slice_close(&[scalar(step_value(&d, "d, the", "d"))], &[8f64.sqrt() / 3.0], 2.0 * EPS, "d");
+        assert_slice_close(&[scalar(step_value(&d, "u_norm"))], &[3.0], 0.0, "|u|");
+        assert_slice_close(&[scalar(step_value(&d, "d"))], &[8f64.sqrt() / 3.0], 2.0 * EPS, "d");
         // θx = atan2(αy, αz) = 45°, θy = atan2(−αx, d) = −19.47°.
-        assert_slice_close(&[scalar(step_value(&d, "Rx(θx)", "\\theta_x")).to_degrees()], &[45.0], 1e-13, "θx");
-        assert_slice_close(&[scalar(step_value(&d, "Ry(θy)", "\\theta_y")).to_degrees()], &[-(1.0f64 / 8f64.sqrt()).atan().to_degrees()], 1e-13, "θy");
+        assert_slice_close(&[scalar(step_value(&d, "theta_x")).to_degrees()], &[45.0], 1e-13, "θx");
+        assert_slice_close(&[scalar(step_value(&d, "theta_y")).to_degrees()], &[-(1.0f64 / 8f64.sqrt()).atan().to_degrees()], 1e-13, "θy");
         assert!(d.steps[4].explanation.contains("sin θy = −αx"));
-        assert_eq!(d.steps[7].values.len(), 7, "seven partial products");
-        assert_eq!(d.steps[7].values[6].label, "T(P_0)R_x(-\\theta_x)R_y(-\\theta_y)R_z(\\theta)R_y(\\theta_y)R_x(\\theta_x)T(-P_0)");
-        assert!(scalar(step_value(&d, "Check against Rodrigues", "\\max|M - M_{\\text{Rodrigues}}|")) <= SEVEN_TOL);
+        let products = support::step_with(&d, "partial.7");
+        assert_eq!(products.values.iter().filter(|n| n.key.starts_with("partial.")).count(), 7, "seven partial products");
+        assert_eq!(products.values.iter().find(|n| n.key == "partial.7").unwrap().label, "T(P_0)R_x(-\\theta_x)R_y(-\\theta_y)R_z(\\theta)R_y(\\theta_y)R_x(\\theta_x)T(-P_0)");
+        assert!(scalar(step_value(&d, "rodrigues_gap")) <= SEVEN_TOL);
     }
 }
 
@@ -119,15 +120,15 @@ test_everywhere! {
         // The step shows d as it is (scientific notation, never "0") and says the x-turn is made.
         for (y, shown) in [("1e-160", "1 \\times 10^{-160}"), ("1e-13", "1 \\times 10^{-13}")] {
             let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["0", "0", "0"], "p2": ["1", y, "0"], "angle": "90" } })).unwrap();
-            let step = d.steps.iter().find(|s| s.title.starts_with("d, the length")).unwrap();
+            let step = support::step_with(&d, "d");
             assert!(step.numeric.latex().ends_with(&support::tex(&format!("= {shown}"))), "{y}: {}", step.numeric.latex());
-            let rx = d.steps.iter().find(|s| s.title.starts_with("Rx(θx)")).unwrap();
+            let rx = support::step_with(&d, "theta_x");
             assert!(rx.title.contains("turn v about x"), "{y}: {}", rx.title);
             assert!(rx.explanation.contains("tiny but not 0"), "{y}: {}", rx.explanation);
         }
         // d = 0 exactly takes the other branch and says so.
         let d = compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["0", "0", "0"], "p2": ["1", "0", "0"], "angle": "90" } })).unwrap();
-        assert!(d.steps.iter().any(|s| s.title.starts_with("Rx(θx): not needed")));
+        assert!(support::step_with(&d, "theta_x").title.starts_with("Rx(θx): not needed"));
     }
 }
 

@@ -36,10 +36,10 @@ test_everywhere! {
         let want = DMat4::from_scale(DVec3::splat(2.0)) * DMat4::from_rotation_z(90f64.to_radians()) * DMat4::from_translation(DVec3::X);
         assert_rows_close(&result_rows(&d, "matrix"), &rows(&want), 4.0 * EPS, "M");
         assert_eq!(d.steps[0].symbolic.latex(), support::tex("M = M_{3}\\,M_{2}\\,M_{1}"));
-        let partial_labels: Vec<&str> = d.steps[1].values.iter().map(|n| n.label.as_str()).collect();
+        let partial_labels: Vec<&str> = support::step_with(&d, "partial.1").values.iter().map(|n| n.label.as_str()).collect();
         assert_eq!(partial_labels, ["M_{1}", "M_{2}M_{1}", "M_{3}M_{2}M_{1}"]);
-        assert_eq!(d.steps[2].title, "The determinant");
-        assert_slice_close(&[scalar(&d.steps[2].values[0].value)], &[8.0], 16.0 * EPS, "det = 2³");
+        assert_eq!(support::step_with(&d, "det").title, "The determinant");
+        assert_slice_close(&[scalar(support::step_value(&d, "det"))], &[8.0], 16.0 * EPS, "det = 2³");
     }
 }
 

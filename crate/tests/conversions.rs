@@ -241,8 +241,9 @@ test_everywhere! {
         for seq in xform3d::rotations::euler::Sequence::all().into_iter().filter(|s| s.axes[0] != s.axes[2]) {
             for angles in [["30", "45", "60"], ["-120", "20", "170"], ["10", "-80", "-35"]] {
                 let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": seq.name(), "angles": angles, "to_sequence": seq.name() } })).unwrap();
-                let step = d.steps.iter().find(|s| s.title.starts_with("Read the angles off R")).unwrap_or_else(|| panic!("{}: no matrix route", seq.name()));
-                let xform3d::steps::Value::Vector { values: route, .. } = &step.values[0].value else { panic!() };
+                let step = support::step_with(&d, "angles_from_r");
+                assert!(step.title.starts_with("Read the angles off R"), "{}: {}", seq.name(), step.title);
+                let xform3d::steps::Value::Vector { values: route, .. } = support::step_value(&d, "angles_from_r") else { panic!() };
                 let typed: Vec<f64> = angles.iter().map(|a| a.parse().unwrap()).collect();
                 // Degrees through a quaternion and a matrix and back: a few ε of 180°.
                 assert_slice_close(route, &typed, 64.0 * EPS * 180.0, &seq.name());
@@ -251,8 +252,9 @@ test_everywhere! {
         }
         // Proper Euler sequences take the general method only (said so in its step).
         let d = compute_rotation(json!({ "operation": { "op": "convert", "from": "euler", "sequence": "ZXZ", "angles": ["30", "45", "60"], "to_sequence": "ZXZ" } })).unwrap();
-        assert!(!d.steps.iter().any(|s| s.title.starts_with("Read the angles off R")));
-        let general = d.steps.iter().find(|s| s.title.starts_with("Quaternion → Euler")).unwrap();
+        assert!(!d.steps.iter().any(|s| s.values.iter().any(|n| n.key == "angles_from_r")));
+        let general = support::step_with(&d, "angles_from_q");
+        assert!(general.title.starts_with("Quaternion → Euler"), "{}", general.title);
         assert!(general.explanation.contains("a = w = "), "{}", general.explanation);
     }
 }

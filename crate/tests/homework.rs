@@ -42,8 +42,8 @@ fn check(p: &Problem) -> Result<(), String> {
     }
     .map_err(|e| format!("refused: {e}"))?;
     let value = d
-        .result(&p.label)
-        .ok_or_else(|| format!("no result {}", p.label))?;
+        .by_key(&p.key)
+        .ok_or_else(|| format!("no result {}", p.key))?;
     let (rows, shown) = layout(value);
     let got: Vec<f64> = rows.iter().flatten().copied().collect();
     let want = flatten(&p.values);

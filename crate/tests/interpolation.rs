@@ -70,8 +70,8 @@ test_everywhere! {
             { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": "0" },
             { "kind": "axis_angle", "axis": ["0", "0", "1"], "angle": "120" }
         ], "t": "0.5" } })).unwrap();
-        let step = d.derivation.steps.iter().find(|s| s.title == "LERP").unwrap();
-        let n = scalar(&step.values[1].value);
+        assert_eq!(support::step_with(&d.derivation, "lerp_norm").title, "LERP");
+        let n = scalar(support::step_value(&d.derivation, "lerp_norm"));
         // |½(q₁ + q₂)| = cos(Ω/2) with Ω = 60°: 0.866.
         assert!((n - 30f64.to_radians().cos()).abs() <= 4.0 * EPS, "{n}");
         assert_slice_close(&result_quat(&d.derivation, "q.lerp"), &result_quat(&d.derivation, "q.slerp"), 4.0 * EPS, "symmetric case: same direction");

@@ -43,9 +43,9 @@ test_everywhere! {
             "The lecture's closed form (z axis)",
             "Check: the pivot stays fixed",
         ]);
-        assert!(scalar(step_value(&d, "The lecture's closed form", "\\max|M_{\\text{closed}} - M|")) <= PIVOT_TOL);
+        assert!(scalar(step_value(&d, "closed_gap")) <= PIVOT_TOL);
         assert!(d.steps[4].symbolic.latex().contains(&support::tex("x_f - x_f\\cos\\theta + y_f\\sin\\theta")));
-        let xform3d::steps::Value::Vector { values, .. } = step_value(&d, "Check", "M\\,p_f") else { panic!() };
+        let xform3d::steps::Value::Vector { values, .. } = step_value(&d, "fixed") else { panic!() };
         assert_slice_close(values, &[2.0, 3.0, 0.0], 8.0 * EPS * 3.0, "M·pf = pf");
     }
 }

@@ -181,7 +181,8 @@ test_everywhere! {
         assert_slice_close(&result_quat(&d, "power"), &[0.0, 0.0, s75, c75], 4.0 * EPS, "q^½");
         assert_slice_close(&result_quat(&d, "power_of_minus_q"), &[0.0, 0.0, -s15, c15], 4.0 * EPS, "(−q)^½");
         assert_eq!(d.results[0].label, "q^t", "the algebraic power stays the headline");
-        let step = d.steps.iter().find(|s| s.title.starts_with("The rotation power")).unwrap();
+        let step = support::step_with(&d, "power_of_minus_q");
+        assert!(step.title.starts_with("The rotation power"), "{}", step.title);
         assert!(step.explanation.contains("scipy"));
         // w ≥ 0: the two agree, and only q^t is shown.
         let d = compute_rotation(json!({ "operation": { "op": "algebra", "kind": "power", "q": ["0", "0", "sin(30°)", "cos(30°)"], "t": "0.5" } })).unwrap();

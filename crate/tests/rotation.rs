@@ -96,7 +96,7 @@ test_everywhere! {
         assert!(d.steps[1].symbolic.latex().contains("-\\sin \\theta  & 0 & \\cos \\theta"));
         assert!(d.steps[1].numeric.latex().contains("0.707107"));
         // The inverse check: Rᵀ and R(−θ) agree exactly (the same cos and ±sin).
-        assert_eq!(support::scalar(&d.steps[2].values[1].value), 0.0);
+        assert_eq!(support::scalar(support::step_value(&d, "inverse_gap")), 0.0);
         assert!(!d.conventions.is_empty());
     }
 }

@@ -12,7 +12,7 @@ test_everywhere! {
         let d = compute(json!({ "operation": { "op": "scale", "s": ["2", "0.5", "-1"] }, "points": [["1", "2", "3"]] })).unwrap();
         assert_eq!(result_rows(&d, "matrix"), [[2.0, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
         assert_eq!(result_vector(&d, "point.1"), [2.0, 1.0, -3.0, 1.0]);
-        let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "The inverse", "S^{-1}") else { panic!() };
+        let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "inverse") else { panic!() };
         assert_eq!([rows[0][0], rows[1][1], rows[2][2]], [0.5, 2.0, -1.0]);
     }
 }

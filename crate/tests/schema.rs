@@ -426,8 +426,9 @@ fn the_keys_the_page_reads_are_on_the_derivations() {
     }
 }
 
-/// The schema's forms of the transformation half are the registry's operations, name for name
-/// (operation.rs `transformations!`), and its practice panels the exercise registry's.
+/// The schema's forms of each half are its registry's operations, name for name (operation.rs
+/// `transformations!` and `rotation_operations!`), and its practice panels the exercise
+/// registry's.
 #[test]
 fn the_schema_names_the_registry_s_operations() {
     let mut forms: Vec<&str> = SCHEMA
@@ -440,5 +441,50 @@ fn the_schema_names_the_registry_s_operations() {
     forms.sort_unstable();
     registry.sort_unstable();
     assert_eq!(forms, registry);
+    let mut forms: Vec<&str> = SCHEMA.rotations.iter().map(|f| f.tag).collect();
+    let mut registry: Vec<&str> = xform3d::operation::ROTATION_VARIANTS.to_vec();
+    forms.sort_unstable();
+    registry.sort_unstable();
+    assert_eq!(forms, registry);
     assert_eq!(SCHEMA.practice, xform3d::exercises::PANELS);
+}
+
+/// Each of the bar's rewrites names a choice of the bar and two choices of a form's select, so
+/// the page never sends a value the core does not read.
+#[test]
+fn the_bar_s_rewrites_name_real_choices() {
+    assert!(!SCHEMA.conventions.rewrites.is_empty());
+    for r in SCHEMA.conventions.rewrites {
+        let ui = SCHEMA
+            .conventions
+            .ui
+            .iter()
+            .find(|f| f.id == r.ui)
+            .expect("the bar's field");
+        assert!(
+            ui.options.iter().any(|(v, _)| *v == r.is),
+            "{} = {}",
+            r.ui,
+            r.is
+        );
+        let form = SCHEMA
+            .transforms
+            .iter()
+            .chain(SCHEMA.rotations)
+            .find(|f| f.tag == r.op)
+            .expect("the form");
+        let field = form
+            .fields
+            .iter()
+            .find(|f| f.id == r.field)
+            .expect("the form's field");
+        for v in [r.from, r.to] {
+            assert!(
+                field.options.iter().any(|(o, _)| *o == v),
+                "{}.{} = {v}",
+                r.op,
+                r.field
+            );
+        }
+    }
 }

@@ -75,7 +75,7 @@ test_everywhere! {
     fn the_inverse_shears_back() {
         let d = compute(shear("xz", "angle", "30")).unwrap();
         let h = xform3d::base::matrix::from_rows(&result_rows(&d, "matrix"));
-        let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "The inverse", "H_{xz}^{-1}") else { panic!() };
+        let xform3d::steps::Value::Matrix { rows, .. } = step_value(&d, "inverse") else { panic!() };
         let mut r = [[0.0; 4]; 4];
         for i in 0..4 {
             r[i].copy_from_slice(&rows[i]);

@@ -19,7 +19,7 @@ test_everywhere! {
 test_everywhere! {
     fn inverse_is_minus_d_and_undoes_it_exactly() {
         let d = compute(json!({ "operation": { "op": "translate", "d": ["2", "-3", "0.5"] } })).unwrap();
-        let inv = step_value(&d, "The inverse", "T^{-1}");
+        let inv = step_value(&d, "inverse");
         let xform3d::steps::Value::Matrix { rows, .. } = inv else { panic!() };
         assert_eq!(rows[0][3], -2.0);
         assert_eq!(rows[1][3], 3.0);

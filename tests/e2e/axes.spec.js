@@ -19,7 +19,7 @@ test('rotation about the pivot (1, 1) by 90°', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('pivot');
   await calc.setPoint(0, '2', '1', '0');
-  await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '0', '1']);
+  await expect(calc.result('point.1')).toHaveText(['1', '2', '0', '1']);
   await expect(calc.stepTitles()).toContainText(["The lecture's closed form (z axis)"]);
 });
 
@@ -40,7 +40,7 @@ test('the 7-matrix method shows every factor and agrees with Rodrigues', async (
     'Point 1: each row times the column',
   ]);
   // P1 is on the axis, so it does not move.
-  await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '3', '1']);
+  await expect(calc.result('point.1')).toHaveText(['1', '2', '3', '1']);
   expect((await calc.matrixShown())[0]).toEqual(['0.555556', '-0.466239', '0.688461', '-0.688461']);
 });
 
@@ -55,7 +55,7 @@ test('Rodrigues: 120° about (1, 1, 1) permutes the axes', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rodrigues');
   // The points list (1, 2, 3) by the matrix, and by the vector-component form in the steps.
-  await expect(calc.result("p'_{1}")).toHaveText(['3', '1', '2', '1']);
+  await expect(calc.result('point.1')).toHaveText(['3', '1', '2', '1']);
   await expect(calc.stepTitles()).toContainText(['The vector-component form (point 1)']);
   expect(await calc.matrixShown()).toEqual([['0', '0', '1', '0'], ['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '0', '1']]);
 });

@@ -6,9 +6,9 @@ test('translation T(d) moves the point by d', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('translate');
   expect((await calc.matrixShown()).map((r) => r[3])).toEqual(['2', '-1', '3', '1']);
-  await expect(calc.result("p'_{1}")).toHaveText(['3', '1', '6', '1']);
+  await expect(calc.result('point.1')).toHaveText(['3', '1', '6', '1']);
   await calc.type('d.y', '0.5');
-  await expect(calc.result("p'_{1}")).toHaveText(['3', '2.5', '6', '1']);
+  await expect(calc.result('point.1')).toHaveText(['3', '2.5', '6', '1']);
 });
 
 test('scale about a fixed point keeps that point', async ({ page }) => {
@@ -16,7 +16,7 @@ test('scale about a fixed point keeps that point', async ({ page }) => {
   await calc.open('scale');
   await calc.select('about', 'fixed');
   await calc.setPoint(0, '1', '1', '0');
-  await expect(calc.result("p'_{1}")).toHaveText(['1', '1', '0', '1']);
+  await expect(calc.result('point.1')).toHaveText(['1', '1', '0', '1']);
   expect((await calc.matrixShown())[0]).toEqual(['2', '0', '0', '-1']);
 });
 

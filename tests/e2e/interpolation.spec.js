@@ -16,8 +16,8 @@ test('half way between yaw 0° and 90° is yaw 45° by SLERP', async ({ page }) 
   await calc.open('interpolate');
   for (let i = 0; i < 2; i++) await calc.panel.getByRole('button', { name: 'Remove keyframe 3' }).click();
   await calc.type('t', '0.5');
-  await expect(calc.result('\\theta_{\\text{slerp}}')).toHaveText(['45', '0', '0']);
-  await expect(calc.result('\\theta_{\\text{squad}}')).toHaveText(['45', '0', '0']);
+  await expect(calc.result('euler.slerp')).toHaveText(['45', '0', '0']);
+  await expect(calc.result('euler.squad')).toHaveText(['45', '0', '0']);
 });
 
 test('the slider scrubs t and moves the marker', async ({ page }) => {
@@ -61,7 +61,7 @@ test('the long way from z 0° to z 360° turns about z: 90° at t = ¼, LERP ref
   await calc.panel.getByTestId('preset').selectOption('3');
   await expect(calc.output).not.toHaveClass(/stale/);
   // q_slerp = (0, 0, sin 45°, cos 45°): 90° about z, a unit quaternion.
-  await expect(calc.result('q_{\\text{slerp}}')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await expect(calc.result('q.slerp')).toHaveText(['0', '0', '0.707107', '0.707107']);
   await expect(calc.panel.getByTestId('warnings')).toContainText('opposite quaternions');
   await expect(calc.panel).not.toContainText('NaN');
 });
@@ -72,13 +72,13 @@ test('key times (scipy Slerp): t is a time, the slider spans the key times, the 
   await calc.panel.getByTestId('preset').selectOption({ label: 'Key times 0, 1, 4 s (scipy Slerp): z 0° → 90° in 1 s, → 180° in 3 s' });
   await expect(calc.field('times')).toHaveValue('0, 1, 4');
   // t = 2.5 s: 90° + 90°·1.5/3 = 135° about z.
-  await expect(calc.result('\\theta_{\\text{slerp}}')).toHaveText(['135', '0', '0']);
+  await expect(calc.result('euler.slerp')).toHaveText(['135', '0', '0']);
   await expect(calc.stepTitles()).toContainText(['Key times: which segment, and how far into it']);
   const slider = calc.panel.getByLabel('t slider');
   await expect(slider).toHaveAttribute('max', '4');
   await slider.fill('1');
   await expect(calc.field('t')).toHaveValue('1');
-  await expect(calc.result('\\theta_{\\text{slerp}}')).toHaveText(['90', '0', '0']);
+  await expect(calc.result('euler.slerp')).toHaveText(['90', '0', '0']);
   // The chart's time axis ends at 4 s.
   await expect(calc.panel.getByTestId('chart-speed').locator('text.tick').last()).toHaveText('4');
   await calc.type('times', '0, 2, 1');

@@ -43,7 +43,7 @@ for (const screen of SCREENS) {
               .filter((b) => b.width > 0 && (b.right > vw + 0.5 || b.left < -0.5)).length;
             // The results whole in their boxes (a table too wide is set smaller, not scrolled).
             const cut = [...document.querySelectorAll('section.panel:not([hidden]) .result-item')]
-              .filter((f) => f.scrollWidth > f.clientWidth + 1).map((f) => `${f.dataset.label}: ${f.scrollWidth} > ${f.clientWidth}`);
+              .filter((f) => f.scrollWidth > f.clientWidth + 1).map((f) => `${f.dataset.key}: ${f.scrollWidth} > ${f.clientWidth}`);
             // A step's Copy button covers none of its sentence (the steps laid out so far).
             const meets = (a, b) => a.width && b.width && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
             const covered = [...document.querySelectorAll('section.panel:not([hidden]) .step')]

@@ -66,7 +66,7 @@ test('points can be pasted in any format', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('translate');
   await calc.panel.getByTestId('points-paste').fill('[[0, 0, 0], [1, 1, 1]]');
-  await expect(calc.result("p'_{2}")).toHaveText(['3', '0', '4', '1']);
+  await expect(calc.result('point.2')).toHaveText(['3', '0', '4', '1']);
   await expect(calc.panel.locator('.points .hint[role="status"]')).toContainText('Read 2 point(s)');
 });
 

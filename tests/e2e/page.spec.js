@@ -148,7 +148,7 @@ test('the pivot example computes the lecture\'s point', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('pivot');
   await calc.panel.getByTestId('preset').selectOption('0');
-  await expect(calc.result("p'_{1}")).toHaveText(['1', '2', '0', '1']);
+  await expect(calc.result('point.1')).toHaveText(['1', '2', '0', '1']);
 });
 
 test('the 3D view loads only when opened, and follows the result', async ({ page, baseURL }) => {

@@ -32,7 +32,7 @@ test('degree mode: cos(30) in a matrix cell is cos 30°', async ({ page }) => {
   await calc.type('rows.1.0', 'sin(30)');
   await calc.type('rows.1.1', 'cos(30)');
   // Rz(30°) is the quaternion (0, 0, sin 15°, cos 15°).
-  await expect(calc.result('q')).toHaveText(['0', '0', '0.258819', '0.965926']);
+  await expect(calc.result('quaternion')).toHaveText(['0', '0', '0.258819', '0.965926']);
   await expect(calc.panel.locator('[data-reading-for="rows.0.0"]')).toHaveText('row 1, column 1: cos(30) = 0.866025');
   // In radian mode the same cell is cos(30 rad).
   await (await conventionsBar(page)).locator('#opt-unit').selectOption('rad');
@@ -59,12 +59,12 @@ test('operands in reading order: p·q with p = (1, 2, 3, 4) typed first is (24, 
   const second = calc.panel.locator('fieldset.quat4').nth(1).locator('input');
   for (const [i, v] of ['1', '2', '3', '4'].entries()) await first.nth(i).fill(v);
   for (const [i, v] of ['5', '6', '7', '8'].entries()) await second.nth(i).fill(v);
-  await expect(calc.result('pq')).toHaveText(['24', '48', '48', '-6']);
+  await expect(calc.result('product')).toHaveText(['24', '48', '48', '-6']);
   // The bar's switch changes the computation: the lecture's qq′ of the same two typed factors is
   // Hamilton's q′·q = (5, 6, 7, 8)·(1, 2, 3, 4) = (32, 32, 56, −6).
   await (await conventionsBar(page)).locator('#opt-product').selectOption('lecture');
   await expect(legends).toHaveText(['q (first factor of qq′) (x, y, z, w)', 'q′ (second factor of qq′) (x, y, z, w)']);
-  await expect(calc.result("qq'")).toHaveText(['32', '32', '56', '-6']);
+  await expect(calc.result('lecture_product')).toHaveText(['32', '32', '56', '-6']);
 });
 
 test('copy that pastes back: an exact plain-text matrix pasted into another panel fills its grid', async ({ page, context }) => {
@@ -93,14 +93,14 @@ test('paste as people paste: NumPy print, scipy as_quat, sympy Matrix', async ({
   await calc.select('from', 'matrix');
   await calc.paste('paste', '[[ 0. -1.  0.]\n [ 1.  0.  0.]\n [ 0.  0.  1.]]');
   await expect(calc.panel.getByTestId('paste-note')).toHaveText('Read as a NumPy array (3×3) and filled in above.');
-  await expect(calc.result('q')).toHaveText(['0', '0', '0.707107', '0.707107']);
+  await expect(calc.result('quaternion')).toHaveText(['0', '0', '0.707107', '0.707107']);
   await calc.paste('paste', 'Matrix([\n[sqrt(3)/2, -1/2, 0],\n[1/2, sqrt(3)/2, 0],\n[0, 0, 1]])');
   await expect(calc.field('rows.0.0')).toHaveValue('sqrt(3)/2');
-  await expect(calc.result('q')).toHaveText(['0', '0', '0.258819', '0.965926']);
+  await expect(calc.result('quaternion')).toHaveText(['0', '0', '0.258819', '0.965926']);
   await calc.select('from', 'quaternion');
   await calc.paste('q_paste', 'array([0.        , 0.        , 0.38268343, 0.92387953])');
   await expect(calc.field('q.z')).toHaveValue('0.38268343');
-  await expect(calc.result('q')).toHaveText(['0', '0', '0.382683', '0.92388']);
+  await expect(calc.result('quaternion')).toHaveText(['0', '0', '0.382683', '0.92388']);
   // A paste that cannot be read names the format it tried and the place.
   await calc.select('from', 'matrix');
   await calc.paste('paste', 'tensor([[1, 0, 0], [0, 1, 0], [0, 0, x]])');
@@ -225,7 +225,7 @@ test('steps a student can follow: Euler angles read off R first, and the checker
   await calc.typeVector('axis', ['0', '0', '1']);
   await calc.type('angle', '90');
   await expect(calc.stepTitles()).toContainText(['Read the angles off R (ZYX)', 'Quaternion → Euler angles (ZYX)']);
-  await expect(calc.result('(\\theta_{z}, \\theta_{y}, \\theta_{x})_{\\text{ZYX}}')).toHaveText(['90', '0', '0']);
+  await expect(calc.result('euler')).toHaveText(['90', '0', '0']);
   const answer = calc.panel.getByTestId('answer');
   const verdict = calc.panel.getByTestId('verdict');
   await answer.fill('90 0 0');

@@ -83,11 +83,13 @@ export function conventionDefaults(fields) {
 /** The points a panel that transforms points starts with. */
 export const STARTING_POINTS = [['1', '2', '3']];
 
-/** The conventions bar's product switch applies to the algebra panel's product: with the
- * lecture's qq′ chosen (`ui.product`), the core is asked for that product. */
+/** The operation as the conventions bar's choices write it (the schema's `rewrites`: with the
+ * lecture's qq′ chosen, the algebra panel's product is sent as that product). */
 export function withProduct(operation, ui) {
-  if (operation.op === 'algebra' && operation.kind === 'product' && ui.product === 'lecture') {
-    return { ...operation, kind: 'lecture_product' };
+  for (const r of CONVENTIONS.rewrites) {
+    if (ui[r.ui] === r.is && operation.op === r.op && operation[r.field] === r.from) {
+      return { ...operation, [r.field]: r.to };
+    }
   }
   return operation;
 }

@@ -130,9 +130,8 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
   const view = { d };
   view.result = el('div', { class: 'result' });
   view.figures = d.results.map((r, i) => {
-    const fig = el('figure', { class: 'result-item', 'data-label': r.label });
+    const fig = el('figure', { class: 'result-item', 'data-key': r.key });
     if (i === 0) fig.dataset.testid = 'result-main';
-    if (r.key) fig.dataset.key = r.key;
     const label = math(r.mathml);
     label.markup = r.mathml;
     const table = valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`);
@@ -159,8 +158,7 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
 function patch(view, next) {
   next.results.forEach((r, i) => {
     const f = view.figures[i];
-    f.fig.dataset.label = r.label;
-    if (r.key) f.fig.dataset.key = r.key;
+    f.fig.dataset.key = r.key;
     setMath(f.label, r.mathml);
     const tds = f.table.querySelectorAll('td');
     let changed = false;

@@ -33,6 +33,17 @@ pub struct AlignRequest {
     pub weights: String,
 }
 
+/// None beyond those of every result: an alignment has no order or normalisation to slip on.
+impl crate::context::AnswerMistakes for AlignRequest {
+    fn mistakes(
+        &self,
+        _answer: &crate::steps::Value,
+        _unit: crate::base::units::AngleUnit,
+    ) -> Vec<(Sentence, Vec<f64>)> {
+        Vec::new()
+    }
+}
+
 impl crate::base::json::FromJson for AlignRequest {
     fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;

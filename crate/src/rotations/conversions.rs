@@ -330,6 +330,33 @@ pub struct ConvertRequest {
     pub seed: Option<String>,
 }
 
+/// A quaternion typed not normalised, used as if it were.
+impl crate::context::AnswerMistakes for ConvertRequest {
+    fn mistakes(
+        &self,
+        answer: &crate::steps::Value,
+        unit: crate::base::units::AngleUnit,
+    ) -> Vec<(Sentence, Vec<f64>)> {
+        let (From::Quaternion, Some(typed)) = (self.from, &self.q) else {
+            return Vec::new();
+        };
+        let Ok(raw) = quaternion::read("q", "q", typed, unit.into()) else {
+            return Vec::new();
+        };
+        match answer {
+            crate::steps::Value::Matrix { rows, .. } if rows.len() == 3 && rows.iter().all(|r| r.len() == 3) => vec![(
+                "The quaternion was not normalised before the reduced matrix form (which assumes |q| = 1)".into(),
+                quat_to_rows_reduced(raw).iter().flatten().copied().collect(),
+            )],
+            crate::steps::Value::Quaternion { order, .. } => vec![(
+                "The quaternion was not normalised: a rotation needs |q| = 1".into(),
+                crate::steps::in_order(raw, order == "wxyz").to_vec(),
+            )],
+            _ => Vec::new(),
+        }
+    }
+}
+
 impl crate::base::json::FromJson for ConvertRequest {
     fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
@@ -865,7 +892,7 @@ fn lecture_route(b: &mut Builder, s: &Settings, seq: Sequence, r: &Rows3) -> Opt
         crate::say!("The lecture's route: write R = {0} out; one entry is ±sin of the middle angle and the others come in pairs whose ratio is a tangent. atan2 keeps the quadrant, and the square root (the cos of the middle angle, ≥ 0) is better than an arcsin near ±90°.", product).and(twin),
         &symbolic,
         &numeric,
-        vec![b.vector("\\theta_{\\text{from } R}", &angles.map(|a| s.unit.from_radians(a)))],
+        vec![b.vector("\\theta_{\\text{from } R}", &angles.map(|a| s.unit.from_radians(a))).keyed("angles_from_r")],
     );
     Some(angles)
 }
@@ -914,7 +941,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
         names.and(agree).and(crate::say!("The general method, which scipy uses and this page reports: Bernardes and Viollet's direct method permutes the quaternion's components for the sequence — here {0} — then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock, and it covers the proper Euler sequences (ZXZ, …) too.", abcd)),
         "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
         crate::formula!("(\\theta_1, \\theta_2, \\theta_3) = (#),\\quad \\angle(q, q(\\theta)) = #\\ \\text{rad}", Node::join(shown, ",\\ "), b.num(err)),
-        vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles), b.scalar("\\angle(q, q(\\theta))", err)],
+        vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles).keyed("angles_from_q"), b.scalar("\\angle(q, q(\\theta))", err)],
     );
     if let Some(g) = ex.gimbal {
         let (which, middle) = match (g, seq.axes[0] == seq.axes[2]) {

@@ -1071,7 +1071,7 @@ pub fn interpolate(
                 crate::say!("A weighted average of the two keyframes ({0}). {1} So LERP is not shown here.", seg, refusal),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2,\\quad q_2 = -q_1 \\;\\Rightarrow\\; \\operatorname{Lerp}(q_1, q_2, \\tfrac12) = 0",
                 crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #", b.quat_vec(lerp_raw), b.num(lerp_n)),
-                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n)],
+                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n).keyed("lerp_norm")],
             );
             // An error message of the core's (a FieldError, in the errors' catalogue).
             b.warning(crate::say!("{0}", refusal));
@@ -1084,7 +1084,7 @@ pub fn interpolate(
                 crate::say!("A weighted average of the two keyframes ({0}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant.", seg),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
                 crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #,\\quad \\frac{q(t)}{|q(t)|} = #", b.quat_vec(lerp_raw), b.num(lerp_n), b.quat_vec(lerp_u)),
-                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
+                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n).keyed("lerp_norm"), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
             );
             Some(lerp_u)
         }

@@ -306,6 +306,38 @@ pub struct AlgebraRequest {
     pub v: Option<[String; 3]>,
 }
 
+/// A product's factors in the other order: quaternions do not commute.
+impl crate::context::AnswerMistakes for AlgebraRequest {
+    fn mistakes(
+        &self,
+        answer: &crate::steps::Value,
+        unit: crate::base::units::AngleUnit,
+    ) -> Vec<(Sentence, Vec<f64>)> {
+        let crate::steps::Value::Quaternion { order, .. } = answer else {
+            return Vec::new();
+        };
+        let in_order = |q: DQuat| crate::steps::in_order(q, order == "wxyz").to_vec();
+        let (Ok(q), Some(Ok(p))) = (
+            read("q", "q", &self.q, unit.into()),
+            self.p.as_ref().map(|p| read("p", "p", p, unit.into())),
+        ) else {
+            return Vec::new();
+        };
+        match self.kind {
+            AlgebraKind::Product => vec![(
+                "The factors are in the other order: that is q·p, not p·q (the quaternion product does not commute)".into(),
+                in_order(hamilton(q, p)),
+            )],
+            // The first field (p) is the lecture's q, the second (q) its q′.
+            AlgebraKind::LectureProduct => vec![(
+                "That is Hamilton's q·q′ in the order the slide writes it; the lecture's qq′ is Hamilton's q′·q".into(),
+                in_order(hamilton(p, q)),
+            )],
+            _ => Vec::new(),
+        }
+    }
+}
+
 impl crate::base::json::FromJson for AlgebraRequest {
     fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {
         let o = v.object()?;
@@ -580,7 +612,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                         crate::say!("q has w < 0, so its angle θ = {0}° is more than 180°. As a rotation q is the same as −q, a turn by 360° − θ = {1}° the other way round; scaling that angle by t, as scipy's Rotation ** t and most rotation libraries do, gives (−q)^t, which is a different rotation from the algebraic q^t unless t is a whole number. Both are shown: q^t is the quaternion algebra of the lecture, (−q)^t the rotation power.", b.display().text((2.0 * half).to_degrees()), b.display().text(360.0 - (2.0 * half).to_degrees())),
                         "(-q)^t = \\exp(t\\,\\log(-q)),\\quad \\theta' = 360^\\circ - \\theta",
                         crate::formula!("(-q)^t = #", b.quat_vec(c)),
-                        vec![b.quat("(-q)^t", c)],
+                        vec![b.quat("(-q)^t", c).keyed("power_of_minus_q")],
                     );
                     b.result("power_of_minus_q", b.quat("(-q)^t", c));
                 }

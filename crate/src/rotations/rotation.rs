@@ -209,7 +209,7 @@ impl Transformation for Rotation {
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
         crate::formula!("R_#^{-1}(\\theta) = R_#(-\\theta) = R_#^{T}(\\theta)", a, a, a),
         crate::formula!("R_#^{T}(\\theta) = #,\\quad \\max|R^T - R(-\\theta)| = #", a, b.mat(&t), b.num(gap)),
-        vec![b.matrix(&format!("R_{}^{{-1}}(\\theta)", a), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap)],
+        vec![b.matrix(&format!("R_{}^{{-1}}(\\theta)", a), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap).keyed("inverse_gap")],
     );
         Ok(())
     }

@@ -8,7 +8,8 @@
 //! labels, never from user text.
 
 /// The stable keys of the step values and results the page reads (the 3D view, the code
-/// snippets), exported in the schema: a key is never a label, which is for display only.
+/// snippets), exported in the schema: a key is never a label, which is for display only. Other
+/// step values carry keys of their own where the checker or the tests find them.
 pub mod keys {
     /// The axis of a rotation (a unit vector, or as typed).
     pub const AXIS: &str = "axis";
@@ -22,6 +23,8 @@ pub mod keys {
     pub const POINT: &str = "point.";
     /// The main result of the transformation half (the matrix M).
     pub const MATRIX: &str = "matrix";
+    /// The step values an answer carries: those the page reads.
+    pub const READ_BY_THE_PAGE: &[&str] = &[AXIS, P0, PIVOT, EULER_ANGLES];
 }
 
 pub mod math;
@@ -222,13 +225,16 @@ pub struct Step {
 }
 
 /// `{ title, explanation, values, mathml }`: the formula trees stay in the core (the page gets
-/// their MathML), and so do the values without a key: the page reads a step's values only by key
-/// (the 3D view's axis and pivot, the snippet's angles), and copies are made by the core from
-/// the request, so an answer is smaller and parsed sooner (the 7-matrix lecture answer carries
-/// 4 of its 27 step values).
+/// their MathML), and so do the values the page does not read: it reads a step's values only by
+/// the keys [`keys::READ_BY_THE_PAGE`] (the 3D view's axis and pivot, the snippet's angles), and
+/// copies are made by the core from the request, so an answer is smaller and parsed sooner.
 impl ToJson for Step {
     fn write_json(&self, out: &mut String) {
-        let keyed: Vec<&Named> = self.values.iter().filter(|v| !v.key.is_empty()).collect();
+        let keyed: Vec<&Named> = self
+            .values
+            .iter()
+            .filter(|v| keys::READ_BY_THE_PAGE.contains(&v.key.as_str()))
+            .collect();
         json::object(out)
             .field("title", &self.title)
             .field("explanation", &self.explanation)

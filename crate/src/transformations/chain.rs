@@ -225,7 +225,10 @@ impl Transformation for Chain {
                 Node::label(&label),
                 b.mat(&rows(&acc))
             ));
-            partials.push(b.matrix(&label, &rows(&acc)));
+            partials.push(
+                b.matrix(&label, &rows(&acc))
+                    .keyed(&format!("partial.{}", k + 1)),
+            );
         }
         b.step(
         "Multiply, one transformation at a time",

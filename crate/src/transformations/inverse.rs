@@ -99,7 +99,7 @@ pub fn determinant_step(b: &mut Builder, m: &DMat4) {
             meaning,
             "\\det M",
             crate::formula!("\\det M = #", b.num(x)),
-            vec![b.scalar("\\det M", x)],
+            vec![b.scalar("\\det M", x).keyed("det")],
         ),
         // Beyond f64: its factors, the lengths of M's rows and det N (N: each row of M divided
         // by its length), with no value to copy.

@@ -186,7 +186,7 @@ impl Transformation for Pivot {
             "Multiplying out T(pf)·Rz(θ)·T(−pf) by hand gives these entries; they agree with the product above.",
             "M = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & x_f - x_f\\cos\\theta + y_f\\sin\\theta \\\\ \\sin\\theta & \\cos\\theta & 0 & y_f - x_f\\sin\\theta - y_f\\cos\\theta \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("M = #,\\quad \\max|M_{\\text{closed}} - M| = #", b.mat(&closed), b.num(gap)),
-            vec![b.matrix("M_{\\text{closed}}", &closed), b.scalar("\\max|M_{\\text{closed}} - M|", gap)],
+            vec![b.matrix("M_{\\text{closed}}", &closed), b.scalar("\\max|M_{\\text{closed}} - M|", gap).keyed("closed_gap")],
         );
         }
         let fixed = built.matrix.transform_point3(r.pf);
@@ -195,7 +195,7 @@ impl Transformation for Pivot {
             "A rotation about a pivot must leave the pivot where it is.",
             "M\\,p_f = p_f",
             crate::formula!("M\\,p_f = #", b.column(&fixed.to_array())),
-            vec![b.vector("M\\,p_f", &fixed.to_array())],
+            vec![b.vector("M\\,p_f", &fixed.to_array()).keyed("fixed")],
         );
         Ok(())
     }

@@ -146,7 +146,7 @@ impl Transformation for Scale {
         "Undoing a scale divides by each factor again (none is 0).",
         "S^{-1} = \\begin{bmatrix} 1/s_x & 0 & 0 & 0 \\\\ 0 & 1/s_y & 0 & 0 \\\\ 0 & 0 & 1/s_z & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("S^{-1} = #", b.mat(&inv)),
-        vec![b.matrix("S^{-1}", &inv)],
+        vec![b.matrix("S^{-1}", &inv).keyed("inverse")],
     );
         if let Some(pf) = r.fixed {
             let t_back = translation_rows(pf);

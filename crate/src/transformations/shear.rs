@@ -250,7 +250,9 @@ impl Transformation for Shear<'_> {
                 symbolic(req.plane, "-\\cot\\theta")
             ),
             crate::formula!("#^{-1} = #", sym, b.mat(&inv)),
-            vec![b.matrix(&format!("{}^{{-1}}", built.symbol), &inv)],
+            vec![b
+                .matrix(&format!("{}^{{-1}}", built.symbol), &inv)
+                .keyed("inverse")],
         );
         Ok(())
     }

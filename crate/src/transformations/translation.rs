@@ -91,7 +91,7 @@ impl Transformation for Translation {
             "Undoing a translation moves back by −d; the check T·T⁻¹ = I holds exactly.",
             "T^{-1} = \\begin{bmatrix} 1 & 0 & 0 & -d_x \\\\ 0 & 1 & 0 & -d_y \\\\ 0 & 0 & 1 & -d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("T^{-1} = #,\\quad T\\,T^{-1} = #", b.mat(&inv), b.mat(&rows(&product))),
-            vec![b.matrix("T^{-1}", &inv)],
+            vec![b.matrix("T^{-1}", &inv).keyed("inverse")],
         );
         Ok(())
     }

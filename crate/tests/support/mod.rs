@@ -106,27 +106,32 @@ pub fn result_vector(d: &xform3d::steps::Derivation, key: &str) -> Vec<f64> {
     }
 }
 
-/// A step's values by label.
-pub fn step_value<'a>(
-    d: &'a xform3d::steps::Derivation,
-    title_starts: &str,
-    label: &str,
-) -> &'a xform3d::steps::Value {
-    let step = d
+/// The one step holding the value with this key.
+pub fn step_with<'a>(d: &'a xform3d::steps::Derivation, key: &str) -> &'a xform3d::steps::Step {
+    let mut holding = d
         .steps
         .iter()
-        .find(|s| s.title.starts_with(title_starts))
-        .unwrap_or_else(|| {
-            panic!(
-                "no step titled {title_starts}…: {:?}",
-                d.steps.iter().map(|s| &s.title).collect::<Vec<_>>()
-            )
-        });
-    &step
+        .filter(|s| s.values.iter().any(|n| n.key == key));
+    let step = holding.next().unwrap_or_else(|| {
+        panic!(
+            "no step value {key}: {:?}",
+            d.steps
+                .iter()
+                .flat_map(|s| s.values.iter().map(|n| &n.key))
+                .collect::<Vec<_>>()
+        )
+    });
+    assert!(holding.next().is_none(), "two steps hold the value {key}");
+    step
+}
+
+/// A step's value by its key.
+pub fn step_value<'a>(d: &'a xform3d::steps::Derivation, key: &str) -> &'a xform3d::steps::Value {
+    &step_with(d, key)
         .values
         .iter()
-        .find(|n| n.label == label)
-        .unwrap_or_else(|| panic!("step {title_starts}… has no value {label}"))
+        .find(|n| n.key == key)
+        .unwrap()
         .value
 }
 
@@ -230,7 +235,8 @@ pub struct Problem {
     /// "transform", "rotation" or "interpolation".
     pub half: String,
     pub request: serde_json::Value,
-    pub label: String,
+    /// The key of the result the answer is read from.
+    pub key: String,
     pub values: serde_json::Value,
 }
 

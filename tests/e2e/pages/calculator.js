@@ -78,10 +78,9 @@ export class Calculator {
     return out;
   }
 
-  /** The cells of the result labelled `label` (for example p'_{1}). */
-  result(label) {
-    const quoted = label.replace(/\\/g, '\\\\').replace(/"/g, '\\"');
-    return this.panel.locator(`figure[data-label="${quoted}"] td`);
+  /** The cells of the result with this key (for example point.1, quaternion). */
+  result(key) {
+    return this.panel.locator(`figure[data-key="${key}"] td`);
   }
 
   errorFor(field) {
