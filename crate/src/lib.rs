@@ -29,8 +29,8 @@
 //! 3. **input**: `text`, `text::expression`, `text::input`, `text::paste` (what a student types)
 //! 4. **step model**: `steps`, `steps::math`, `steps::numbers` (the formula tree, the steps, numbers as nodes)
 //! 5. **operation kit**: `context`, `practice` (what every operation is built with)
-//! 6. **operations**: `transformations`, `transformations::*`, `rotations`, `rotations::*` (the lecture's concepts, one module each)
-//! 7. **registries**: `operation`, `exercises`, `checker` (every operation, exercise and mistake by name)
+//! 6. **operations**: `transformations`, `transformations::*`, `rotations`, `rotations::*` (the lecture's concepts, one module each; each folder's mod.rs is its half's registry, one line per operation, beside the module it names)
+//! 7. **registries**: `operation`, `exercises`, `checker` (the requests and their one call, every exercise and mistake by name)
 //! 8. **output and API**: `document`, `export`, `schema`, `bindings` (what is copied out, the page's schema, the wasm boundary)
 //!
 //! ## Errors, never panics

@@ -426,8 +426,8 @@ fn the_keys_the_page_reads_are_on_the_derivations() {
     }
 }
 
-/// The schema's forms of each half are its registry's operations, name for name (operation.rs
-/// `transformations!` and `rotation_operations!`), and its practice panels the exercise
+/// The schema's forms of each half are its registry's operations, name for name
+/// (transformations/mod.rs and rotations/mod.rs), and its practice panels the exercise
 /// registry's.
 #[test]
 fn the_schema_names_the_registry_s_operations() {
