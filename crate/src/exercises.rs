@@ -5,11 +5,9 @@ use crate::base::units::AngleUnit;
 use crate::messages::errors::FieldError;
 use crate::messages::sentence::Sentence;
 use crate::practice::{clean, Dice, Practice, EXACT, LEVELS};
-use crate::rotations::{
-    arbitrary_axis, conversions, euler, interpolation, quaternion, rodrigues, rotation,
-};
+use crate::rotations::{self, interpolation};
 use crate::say;
-use crate::transformations::{chain, decompose, inverse, pivot, scale, shear, translation, view};
+use crate::transformations;
 
 /// One exercise, as the page gets it.
 #[derive(Clone, Debug)]
@@ -96,60 +94,49 @@ pub fn exercise(
     })
 }
 
-/// The registry of exercises: each panel that has them once, in the menu's order, with its
-/// generator (in its operation's module) called with the level, the dice, the angle unit and
-/// the quaternion order. It makes [`PANELS`] and the dispatch of an exercise by its panel.
-macro_rules! exercises {
-    ($($(#[$cfg:meta])? $panel:literal => |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr;)+) => {
-        /// The panels that have exercises, in the menu's order.
-        pub const PANELS: &[&str] = &[$($panel),+];
+/// The interpolation panel's: it is a half of its own, not an operation of a registry.
+const INTERPOLATE: &str = "interpolate";
 
-        #[allow(unused_variables)]
-        fn draw(
-            panel: &str,
-            level: u8,
-            d: &mut Dice,
-            unit: AngleUnit,
-            wxyz: bool,
-        ) -> Result<Practice, FieldError> {
-            Ok(match panel {
-                $($(#[$cfg])? $panel => {
-                    let ($level, $d, $unit, $wxyz) = (level, &mut *d, unit, wxyz);
-                    $draw
-                })+
-                _ => {
-                    return Err(FieldError::new(
-                        "panel",
-                        say!(
-                            "There are no exercises for this panel yet ({0})",
-                            panel.to_string()
-                        ),
-                    ))
-                }
-            })
-        }
-    };
-}
+const COUNT: usize = transformations::PRACTICE.len() + rotations::PRACTICE.len() + 1;
 
-exercises! {
-    "translate" => |level, d, unit, wxyz| translation::practice(level, d);
-    "scale" => |level, d, unit, wxyz| scale::practice(level, d);
-    "shear" => |level, d, unit, wxyz| shear::practice(level, d, unit);
-    "rotate" => |level, d, unit, wxyz| rotation::practice(level, d, unit);
-    "euler" => |level, d, unit, wxyz| euler::practice(level, d, unit);
-    "pivot" => |level, d, unit, wxyz| pivot::practice(level, d, unit);
-    "arbitrary_axis" => |level, d, unit, wxyz| arbitrary_axis::practice(level, d, unit);
-    "rodrigues" => |level, d, unit, wxyz| rodrigues::practice(level, d, unit);
-    "chain" => |level, d, unit, wxyz| chain::practice(level, d, unit);
-    "inverse" => |level, d, unit, wxyz| inverse::practice(level, d, unit);
-    "decompose" => |level, d, unit, wxyz| decompose::practice(level, d);
-    "convert" => |level, d, unit, wxyz| conversions::practice(level, d, unit);
-    "algebra" => |level, d, unit, wxyz| quaternion::practice(level, d);
-    #[cfg(feature = "extra")]
-    "mean" => |level, d, unit, wxyz| crate::rotations::mean::practice(level, d, wxyz);
-    #[cfg(feature = "extra")]
-    "align" => |level, d, unit, wxyz| crate::rotations::align::practice(level, d);
-    "interpolate" => |level, d, unit, wxyz| interpolation::practice(level, d, unit);
-    "look_at" => |level, d, unit, wxyz| view::practice_look_at(level, d);
-    "projection" => |level, d, unit, wxyz| view::practice_projection(level, d, unit);
+/// The panels that have exercises: the operations with a `practice` column in the two
+/// registries (transformations/mod.rs, rotations/mod.rs), and the interpolation panel.
+pub const PANELS: &[&str] = &{
+    let mut all = [""; COUNT];
+    let mut i = 0;
+    while i < transformations::PRACTICE.len() {
+        all[i] = transformations::PRACTICE[i];
+        i += 1;
+    }
+    let mut j = 0;
+    while j < rotations::PRACTICE.len() {
+        all[i + j] = rotations::PRACTICE[j];
+        j += 1;
+    }
+    all[COUNT - 1] = INTERPOLATE;
+    all
+};
+
+/// An exercise of `panel`, drawn by its operation's generator.
+fn draw(
+    panel: &str,
+    level: u8,
+    d: &mut Dice,
+    unit: AngleUnit,
+    wxyz: bool,
+) -> Result<Practice, FieldError> {
+    if panel == INTERPOLATE {
+        return Ok(interpolation::practice(level, d, unit));
+    }
+    transformations::practice(panel, level, d, unit, wxyz)
+        .or_else(|| rotations::practice(panel, level, d, unit, wxyz))
+        .ok_or_else(|| {
+            FieldError::new(
+                "panel",
+                say!(
+                    "There are no exercises for this panel yet ({0})",
+                    panel.to_string()
+                ),
+            )
+        })
 }

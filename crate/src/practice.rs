@@ -428,3 +428,32 @@ pub fn turn(u: [f64; 3], degrees: i64) -> [f64; 4] {
     let (c, s) = Angle(degrees / 2).cos_sin();
     [u[0] * s, u[1] * s, u[2] * s, c]
 }
+
+/// The exercises of a registry's operations (its lines' `practice` column): [`PRACTICE`] names
+/// them and `practice(name, …)` draws the one named with its generator, which lives in the
+/// operation's own module.
+#[macro_export]
+macro_rules! practice_column {
+    ($($(#[$attr:meta])* $name:literal |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr;)*) => {
+        /// The operations with exercises, in the registry's order.
+        pub const PRACTICE: &[&str] = &[$($name),*];
+
+        /// An exercise of the operation `name` at `level`, or none where it has no generator.
+        #[allow(unused_variables)]
+        pub fn practice(
+            name: &str,
+            level: u8,
+            d: &mut $crate::practice::Dice,
+            unit: $crate::base::units::AngleUnit,
+            wxyz: bool,
+        ) -> Option<$crate::practice::Practice> {
+            match name {
+                $($(#[$attr])* $name => {
+                    let ($level, $d, $unit, $wxyz) = (level, &mut *d, unit, wxyz);
+                    Some($draw)
+                })*
+                _ => None,
+            }
+        }
+    };
+}

@@ -162,7 +162,14 @@ fn every_panel_is_in_a_group_and_every_lecture_example_computes() {
         );
     }
     // Every example ran: each list belongs to a panel, and each panel ran its list.
-    assert_eq!(examples, SCHEMA.examples.iter().map(|(_, list)| list.len()).sum::<usize>());
+    assert_eq!(
+        examples,
+        SCHEMA
+            .examples
+            .iter()
+            .map(|(_, list)| list.len())
+            .sum::<usize>()
+    );
 }
 
 #[test]

@@ -23,13 +23,18 @@ use crate::messages::sentence::Sentence;
 use crate::steps::{Builder, Value};
 
 /// The registry of the rotation-representation half: each operation once, as
-/// `Variant "name" (its feature) Request => derive;` (a variant whose module only the full build
-/// holds carries that `#[cfg]`). It makes the [`RotationOperation`] enum, its names
-/// ([`ROTATION_VARIANTS`], [`RotationOperation::name`]), its JSON reader and the one dispatch of
-/// [`compute_rotation`](crate::operation::compute_rotation). An operation a build does not hold
+/// `Variant "name" (its feature) Request => derive`, then its exercises' generator (`practice
+/// |level, dice, unit, wxyz| …`); a variant whose module only the full build holds carries that
+/// `#[cfg]`. It makes the [`RotationOperation`] enum, its names ([`ROTATION_VARIANTS`],
+/// [`RotationOperation::name`]), its JSON reader, the one dispatch of
+/// [`compute_rotation`](crate::operation::compute_rotation), of the checker's mistakes (each
+/// request's [`AnswerMistakes`]) and of its exercises ([`practice`]). An operation a build does not hold
 /// answers [`FieldError::not_here`]. A new operation is its own module here and one line below.
 macro_rules! rotation_operations {
-    ($($(#[$attr:meta])* $variant:ident $name:literal ($feature:literal) $request:ty => $derive:path;)+) => {
+    ($($(#[$attr:meta])* $variant:ident $name:literal ($feature:literal) $request:ty => $derive:path,
+        practice |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr;)+) => {
+        $crate::practice_column! { $($(#[$attr])* $name |$level, $d, $unit, $wxyz| $draw;)+ }
+
         /// The operations of the rotation-representation half (quaternions), read from
         /// `{ op, ...fields }`.
         #[derive(Clone, Debug)]
@@ -96,10 +101,14 @@ macro_rules! rotation_operations {
 }
 
 rotation_operations! {
-    Convert "convert" ("convert") conversions::ConvertRequest => conversions::derive;
-    Algebra "algebra" ("algebra") quaternion::AlgebraRequest => quaternion::derive;
+    Convert "convert" ("convert") conversions::ConvertRequest => conversions::derive,
+        practice |level, d, unit, wxyz| conversions::practice(level, d, unit);
+    Algebra "algebra" ("algebra") quaternion::AlgebraRequest => quaternion::derive,
+        practice |level, d, unit, wxyz| quaternion::practice(level, d);
     #[cfg(feature = "extra")]
-    Mean "mean" ("extra") crate::rotations::mean::MeanRequest => crate::rotations::mean::derive;
+    Mean "mean" ("extra") mean::MeanRequest => mean::derive,
+        practice |level, d, unit, wxyz| mean::practice(level, d, wxyz);
     #[cfg(feature = "extra")]
-    Align "align" ("extra") crate::rotations::align::AlignRequest => crate::rotations::align::derive;
+    Align "align" ("extra") align::AlignRequest => align::derive,
+        practice |level, d, unit, wxyz| align::practice(level, d);
 }

@@ -333,7 +333,19 @@ impl crate::context::AnswerMistakes for AlgebraRequest {
                 "That is Hamilton's q·q′ in the order the slide writes it; the lecture's qq′ is Hamilton's q′·q".into(),
                 in_order(hamilton(p, q)),
             )],
-            _ => Vec::new(),
+            // One operand, or two that commute or are not multiplied: no order to slip on.
+            AlgebraKind::Dot
+            | AlgebraKind::Angle
+            | AlgebraKind::Add
+            | AlgebraKind::Negate
+            | AlgebraKind::Magnitude
+            | AlgebraKind::Conjugate
+            | AlgebraKind::Inverse
+            | AlgebraKind::Exp
+            | AlgebraKind::Log
+            | AlgebraKind::Power
+            | AlgebraKind::Rotate
+            | AlgebraKind::Normalise => Vec::new(),
         }
     }
 }

@@ -20,14 +20,18 @@ use crate::messages::errors::FieldError;
 use crate::rotations::{arbitrary_axis, euler, rodrigues, rotation};
 
 /// The registry of the transformation half: each operation once, as
-/// `Variant "name" (its feature with steps, its feature as an item) Request => Reader`. It makes
-/// the [`Operation`] enum, its names ([`VARIANTS`], [`Operation::name`]), its JSON reader, the
-/// one dispatch of [`Operation::parse`] (with steps) and [`Operation::build`] (the matrix only),
-/// and of the checker's mistakes (each Request's [`Mistakes`]). A lean build (Cargo.toml) holds
+/// `Variant "name" (its feature with steps, its feature as an item) Request => Reader`, then its
+/// exercises' generator where it has one (`practice |level, dice, unit, wxyz| …`). It makes the
+/// [`Operation`] enum, its names ([`VARIANTS`], [`Operation::name`]), its JSON reader, the one
+/// dispatch of [`Operation::parse`] (with steps) and [`Operation::build`] (the matrix only), of
+/// the checker's mistakes (each Request's [`Mistakes`]) and of its exercises ([`practice`]). A lean build (Cargo.toml) holds
 /// an operation's steps only with its first feature and its reading and matrix only with its
 /// second. A new operation is its own module here (or in rotations/) and one line below.
 macro_rules! transformations {
-    ($($variant:ident $name:literal ($steps:literal, $item:literal) $request:ty => $reader:ty;)+) => {
+    ($($variant:ident $name:literal ($steps:literal, $item:literal) $request:ty => $reader:ty
+        $(, practice |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr)?;)+) => {
+        $crate::practice_column! { $($($name |$level, $d, $unit, $wxyz| $draw;)?)+ }
+
         /// Every operation of the lecture's transformation half, read from `{ op, ...fields }`.
         #[derive(Clone, Debug)]
         pub enum Operation {
@@ -121,20 +125,33 @@ macro_rules! transformations {
 }
 
 transformations! {
-    Translate "translate" ("translate", "item-translate") translation::TranslateRequest => translation::Translation;
-    Scale "scale" ("scale", "item-scale") scale::ScaleRequest => scale::Scale;
-    Shear "shear" ("shear", "item-shear") shear::ShearRequest => shear::Shear;
-    Rotate "rotate" ("rotate", "item-rotate") rotation::RotateRequest => rotation::Rotation;
-    Euler "euler" ("euler", "item-euler") euler::EulerRequest => euler::EulerRotation;
-    Pivot "pivot" ("pivot", "item-pivot") pivot::PivotRequest => pivot::Pivot;
-    ArbitraryAxis "arbitrary_axis" ("arbitrary_axis", "item-arbitrary_axis") arbitrary_axis::ArbitraryAxisRequest => arbitrary_axis::ArbitraryAxis;
-    Rodrigues "rodrigues" ("rodrigues", "item-rodrigues") rodrigues::RodriguesRequest => rodrigues::Rodrigues;
+    Translate "translate" ("translate", "item-translate") translation::TranslateRequest => translation::Translation,
+        practice |level, d, unit, wxyz| translation::practice(level, d);
+    Scale "scale" ("scale", "item-scale") scale::ScaleRequest => scale::Scale,
+        practice |level, d, unit, wxyz| scale::practice(level, d);
+    Shear "shear" ("shear", "item-shear") shear::ShearRequest => shear::Shear,
+        practice |level, d, unit, wxyz| shear::practice(level, d, unit);
+    Rotate "rotate" ("rotate", "item-rotate") rotation::RotateRequest => rotation::Rotation,
+        practice |level, d, unit, wxyz| rotation::practice(level, d, unit);
+    Euler "euler" ("euler", "item-euler") euler::EulerRequest => euler::EulerRotation,
+        practice |level, d, unit, wxyz| euler::practice(level, d, unit);
+    Pivot "pivot" ("pivot", "item-pivot") pivot::PivotRequest => pivot::Pivot,
+        practice |level, d, unit, wxyz| pivot::practice(level, d, unit);
+    ArbitraryAxis "arbitrary_axis" ("arbitrary_axis", "item-arbitrary_axis") arbitrary_axis::ArbitraryAxisRequest => arbitrary_axis::ArbitraryAxis,
+        practice |level, d, unit, wxyz| arbitrary_axis::practice(level, d, unit);
+    Rodrigues "rodrigues" ("rodrigues", "item-rodrigues") rodrigues::RodriguesRequest => rodrigues::Rodrigues,
+        practice |level, d, unit, wxyz| rodrigues::practice(level, d, unit);
     Matrix "matrix" ("matrix", "item-matrix") chain::MatrixRequest => chain::Matrix;
-    Chain "chain" ("chain", "chain") chain::ChainRequest<Operation> => chain::Chain;
-    Inverse "inverse" ("inverse", "inverse") inverse::InverseRequest<Operation> => inverse::Inverse<'_>;
-    Decompose "decompose" ("decompose", "decompose") decompose::DecomposeRequest<Operation> => decompose::Decompose;
-    LookAt "look_at" ("look_at", "item-look_at") view::LookAtRequest => view::LookAt;
-    Projection "projection" ("projection", "item-projection") view::ProjectionRequest => view::Projection;
+    Chain "chain" ("chain", "chain") chain::ChainRequest<Operation> => chain::Chain,
+        practice |level, d, unit, wxyz| chain::practice(level, d, unit);
+    Inverse "inverse" ("inverse", "inverse") inverse::InverseRequest<Operation> => inverse::Inverse<'_>,
+        practice |level, d, unit, wxyz| inverse::practice(level, d, unit);
+    Decompose "decompose" ("decompose", "decompose") decompose::DecomposeRequest<Operation> => decompose::Decompose,
+        practice |level, d, unit, wxyz| decompose::practice(level, d);
+    LookAt "look_at" ("look_at", "item-look_at") view::LookAtRequest => view::LookAt,
+        practice |level, d, unit, wxyz| view::practice_look_at(level, d);
+    Projection "projection" ("projection", "item-projection") view::ProjectionRequest => view::Projection,
+        practice |level, d, unit, wxyz| view::practice_projection(level, d, unit);
 }
 
 impl crate::context::Operand for Operation {
