@@ -671,12 +671,11 @@ pub fn unknown_variant(name: &str, expected: &[&str]) -> String {
 }
 
 /// A value the core answers with, written as JSON text: the page gets one string per call and
-/// parses it with the engine's `JSON.parse`, instead of one JavaScript call per property (what
-/// serde-wasm-bindgen made). Smaller (serde-wasm-bindgen was 5.4 KB gzipped of the first-load
-/// module), not faster: writing and parsing the JSON make a 7-matrix call ~8 % slower in
-/// Chromium than the property calls did. Each answer type writes itself next to its definition, in a few lines, through
-/// [`Object`]; the shapes are the page's (web/src), and `crate/tests/json.rs` reads every
-/// panel's answers back with serde_json.
+/// parses it with the engine's `JSON.parse`, instead of one JavaScript call per property. It
+/// costs the first-load module fewer bytes than serde-wasm-bindgen does, at a slightly slower
+/// call (the README's performance section has the figures). Each answer type writes itself next
+/// to its definition, in a few lines, through [`Object`]; the shapes are the page's (web/src),
+/// and `crate/tests/json.rs` reads every panel's answers back with serde_json.
 pub trait ToJson {
     fn write_json(&self, out: &mut String);
 
