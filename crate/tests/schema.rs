@@ -496,3 +496,57 @@ fn the_bar_s_rewrites_name_real_choices() {
         }
     }
 }
+
+/// The values of `d` without a key, or sharing one within their step (or among the results).
+fn unkeyed(d: &xform3d::steps::Derivation, what: &str) -> Vec<String> {
+    d.steps
+        .iter()
+        .map(|s| (s.title.to_string(), &s.values))
+        .chain(std::iter::once(("results".to_owned(), &d.results)))
+        .filter_map(|(title, named)| {
+            let mut keys: Vec<&str> = named.iter().map(|n| n.key.as_str()).collect();
+            keys.sort_unstable();
+            let twice = keys.windows(2).any(|w| w[0] == w[1]);
+            (keys.iter().any(|k| k.is_empty()) || twice)
+                .then(|| format!("{what}: {title}: {keys:?}"))
+        })
+        .collect()
+}
+
+/// Every step value of every lecture example, and of every form under each of its choices, has
+/// a stable key, unique within its step, and so does every result within its derivation: the
+/// checker, practice, the page and the tests find values by key, never by label or position.
+#[test]
+fn every_value_has_a_key() {
+    let mut wrong = Vec::new();
+    for p in SCHEMA.panels {
+        let (_, list) = SCHEMA.examples.iter().find(|(id, _)| *id == p.id).unwrap();
+        for (name, state) in *list {
+            let state: Value = serde_json::from_str(state).expect(name);
+            let points = state.get("points").cloned().unwrap_or_else(one_point);
+            let op = example_operation(p, &state["editor"]);
+            let d = forms::derive(p.half, op, points, json!({ "exact": true }))
+                .unwrap_or_else(|e| panic!("{}: {name}: {e:?}", p.id));
+            wrong.extend(unkeyed(&d, &format!("{}: {name}", p.id)));
+        }
+    }
+    for form in SCHEMA.transforms.iter().chain(SCHEMA.rotations) {
+        for f in form.fields.iter().filter(|f| f.kind == Kind::Select) {
+            for (value, _) in f.options {
+                let over: Map<String, Value> =
+                    [(f.id.to_owned(), json!(value))].into_iter().collect();
+                let op = operation(form, &values(form, &over));
+                if let Ok(d) = forms::derive(form.half, op, one_point(), json!({})) {
+                    wrong.extend(unkeyed(&d, &format!("{} {} = {value}", form.tag, f.id)));
+                }
+            }
+        }
+    }
+    wrong.sort();
+    wrong.dedup();
+    assert!(
+        wrong.is_empty(),
+        "values without a key, or two with one:\n{}",
+        wrong.join("\n")
+    );
+}

@@ -219,7 +219,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
                 s.typed_angle(s.unit.from_radians(theta)),
                 b.quat_vec(q)
             ),
-            vec![b.quat("q", q)],
+            vec![b.quat("q", q).keyed("q")],
         );
         b.step(
             "How well it fits: the RSSD",
@@ -231,7 +231,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
                 b.num(lb),
                 b.num(rssd)
             ),
-            vec![b.scalar("\\text{RSSD}", rssd)],
+            vec![b.scalar("\\text{RSSD}", rssd).keyed("rssd")],
         );
         b.result("align", b.quat("q", q));
         b.result("rotation", b.matrix3("R", &quat_to_rows_general(q)));
@@ -254,7 +254,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
         "Expanding the loss, ½Σwᵢ(|aᵢ|² + |bᵢ|²) does not depend on R, so the best R makes Σ wᵢ aᵢ·(R bᵢ) = tr(Rᵀ B) largest: everything the pairs say about R is in B.",
         "B = \\sum_i w_i\\, a_i b_i^{T},\\quad \\tfrac{1}{2} \\sum_i w_i \\lVert a_i - R\\,b_i \\rVert^2 = \\tfrac{1}{2} \\sum_i w_i \\left(|a_i|^2 + |b_i|^2\\right) - \\operatorname{tr}(R^{T} B)",
         crate::formula!("B = #,\\quad \\det B = #", b.mat3(&al.b), b.num(det_b)),
-        vec![b.matrix3("B", &al.b)],
+        vec![b.matrix3("B", &al.b).keyed("b")],
     );
     let ix = crate::steps::quat_order(wxyz);
     let k_shown: Rows4 = ix.map(|i| ix.map(|j| al.k[i][j]));
@@ -270,7 +270,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             b.column(&z),
             b.mat(&k_shown)
         ),
-        vec![b.matrix("K", &k_shown)],
+        vec![b.matrix("K", &k_shown).keyed("k")],
     );
     let guard = if det_b < 0.0 {
         Sentence::from("Here det B < 0: the best orthogonal matrix would be a reflection, which is no rotation. The SVD route (Kabsch) must flip its last singular vector, diag(1, 1, det UVᵀ); the quaternion gives the best rotation directly, with s₃ counted negative.")
@@ -286,7 +286,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             b.list_sep(&al.values, ",\\ "),
             b.quat_vec(al.q)
         ),
-        vec![b.quat("q", al.q)],
+        vec![b.quat("q", al.q).keyed("q")],
     );
     let gap = al.values[0] - al.values[1];
     if gap <= REPEATED * al.values[0] {
@@ -312,7 +312,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
             b.num(al.ssd.sqrt()),
             b.num((al.ssd / total).sqrt())
         ),
-        vec![b.scalar("\\text{RSSD}", al.ssd.sqrt())],
+        vec![b.scalar("\\text{RSSD}", al.ssd.sqrt()).keyed("rssd")],
     );
     match al.sensitivity {
         Some(m) => b.step(
@@ -325,7 +325,7 @@ pub fn derive(req: &AlignRequest, s: &Settings, b: &mut Builder) -> Result<(), F
                 b.num(al.s[0] * al.s[1] + al.s[1] * al.s[2] + al.s[2] * al.s[0]),
                 b.mat3(&m)
             ),
-            vec![b.matrix3("\\text{sensitivity}", &m)],
+            vec![b.matrix3("\\text{sensitivity}", &m).keyed("sensitivity")],
         ),
         None => b.warning("ζ = 0, so the sensitivity is not defined: the pairs do not fix the rotation in every direction."),
     }
@@ -401,7 +401,7 @@ fn primary(
             s.typed_angle(s.unit.from_radians(theta1)),
             b.quat_vec(q1)
         ),
-        vec![b.quat("q_1", q1)],
+        vec![b.quat("q_1", q1).keyed("q_1")],
     );
     b.step(
         "The turn about âₚ that fits the other pairs",
@@ -414,7 +414,7 @@ fn primary(
             b.quat_vec(q),
             b.num(rssd)
         ),
-        vec![b.quat("q", q), b.scalar("\\text{RSSD}", rssd)],
+        vec![b.quat("q", q).keyed("q"), b.scalar("\\text{RSSD}", rssd).keyed("rssd")],
     );
     if sin_sum == 0.0 && cos_sum == 0.0 {
         b.warning("The other pairs lie along the primary vector (or weigh 0), so the turn about it is not fixed: φ = 0 is taken.");

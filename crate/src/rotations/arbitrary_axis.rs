@@ -216,7 +216,7 @@ impl Transformation for ArbitraryAxis {
         "Dividing by the length gives the unit vector v = (αx, αy, αz); each α is the cosine of the angle between the axis and a coordinate axis, and their squares add to 1.",
         "v = \\frac{u}{\\lVert u \\rVert} = (\\alpha_x, \\alpha_y, \\alpha_z),\\quad \\cos\\phi_x = \\alpha_x,\\ \\cos\\phi_y = \\alpha_y,\\ \\cos\\phi_z = \\alpha_z,\\quad \\alpha_x^2 + \\alpha_y^2 + \\alpha_z^2 = 1",
         crate::formula!("\\lVert u \\rVert = #,\\quad v = #,\\quad \\phi_x = #^\\circ,\\ \\phi_y = #^\\circ,\\ \\phi_z = #^\\circ,\\quad \\textstyle\\sum \\alpha^2 = #", b.num(sm.length), b.column(&v.to_array()), b.num(phi[0]), b.num(phi[1]), b.num(phi[2]), b.num(v.length_squared())),
-        vec![b.scalar("\\lVert u \\rVert", sm.length).keyed("u_norm"), b.vector("v", &v.to_array()), b.vector("\\phi\\ (^\\circ)", &phi)],
+        vec![b.scalar("\\lVert u \\rVert", sm.length).keyed("u_norm"), b.vector("v", &v.to_array()).keyed("v"), b.vector("\\phi\\ (^\\circ)", &phi).keyed("phi")],
     );
         b.step(
             "d, the length of v's projection on the yz-plane",
@@ -244,7 +244,7 @@ impl Transformation for ArbitraryAxis {
             .and(crate::say!("cos θx = αz/d and sin θx = αy/d, so θx = {0}°; afterwards v has no y component.", b.display().text(theta_x.to_degrees()))),
             "\\cos\\theta_x = \\frac{\\alpha_z}{d},\\quad \\sin\\theta_x = \\frac{\\alpha_y}{d},\\quad R_x(\\theta_x) = \\begin{bmatrix} 1 & 0 & 0 & 0 \\\\ 0 & \\frac{\\alpha_z}{d} & -\\frac{\\alpha_y}{d} & 0 \\\\ 0 & \\frac{\\alpha_y}{d} & \\frac{\\alpha_z}{d} & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("\\cos\\theta_x = #,\\ \\sin\\theta_x = #,\\ \\theta_x = #^\\circ,\\quad R_x(\\theta_x) = #,\\quad R_x(\\theta_x)\\,v = #", b.num(cx), b.num(sx), b.num(theta_x.to_degrees()), b.mat(&sm.factors[5]), b.column(&in_xz.to_array())),
-            vec![b.scalar("\\theta_x", theta_x).keyed("theta_x"), b.matrix("R_x(\\theta_x)", &sm.factors[5]), b.vector("R_x(\\theta_x)\\,v", &in_xz.to_array())],
+            vec![b.scalar("\\theta_x", theta_x).keyed("theta_x"), b.matrix("R_x(\\theta_x)", &sm.factors[5]).keyed("r_x_theta_x"), b.vector("R_x(\\theta_x)\\,v", &in_xz.to_array()).keyed("r_x_theta_x_v")],
         );
         } else {
             b.step(
@@ -252,7 +252,7 @@ impl Transformation for ArbitraryAxis {
             "d = 0 means αy = αz = 0: v already lies in the xz-plane (it is ±x), so αz/d is 0/0 and no x-turn is made: θx = 0 and Rx(θx) is the identity.",
             "d = 0 \\;\\Rightarrow\\; \\theta_x = 0,\\quad R_x(\\theta_x) = I",
             crate::formula!("R_x(\\theta_x) = #", b.mat(&sm.factors[5])),
-            vec![b.scalar("\\theta_x", 0.0).keyed("theta_x"), b.matrix("R_x(\\theta_x)", &sm.factors[5])],
+            vec![b.scalar("\\theta_x", 0.0).keyed("theta_x"), b.matrix("R_x(\\theta_x)", &sm.factors[5]).keyed("r_x_theta_x")],
         );
         }
         let (cy, sy) = sm.y_turn;
@@ -263,14 +263,14 @@ impl Transformation for ArbitraryAxis {
         crate::say!("The slide's Ry(θy) has d on the diagonal and −αx top right: cos θy = d and sin θy = −αx, so θy = atan2(−αx, d) = {0}° (negative when αx > 0). Afterwards v is the z axis.", b.display().text(theta_y.to_degrees())),
         "\\cos\\theta_y = d,\\quad \\sin\\theta_y = -\\alpha_x,\\quad R_y(\\theta_y) = \\begin{bmatrix} d & 0 & -\\alpha_x & 0 \\\\ 0 & 1 & 0 & 0 \\\\ \\alpha_x & 0 & d & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("\\theta_y = #^\\circ,\\quad R_y(\\theta_y) = #,\\quad R_y(\\theta_y)R_x(\\theta_x)\\,v = #", b.num(theta_y.to_degrees()), b.mat(&sm.factors[4]), b.column(&on_z.to_array())),
-        vec![b.scalar("\\theta_y", theta_y).keyed("theta_y"), b.matrix("R_y(\\theta_y)", &sm.factors[4]), b.vector("R_yR_x\\,v", &on_z.to_array())],
+        vec![b.scalar("\\theta_y", theta_y).keyed("theta_y"), b.matrix("R_y(\\theta_y)", &sm.factors[4]).keyed("r_y_theta_y"), b.vector("R_yR_x\\,v", &on_z.to_array()).keyed("r_yr_x_v")],
     );
         b.step(
         "Rz(θ): the rotation itself, about the aligned axis",
         "With the axis on z, the wanted rotation is the lecture's Rz(θ).",
         "R_z(\\theta) = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & 0 \\\\ \\sin\\theta & \\cos\\theta & 0 & 0 \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("\\theta = #,\\quad R_z(\\theta) = #", s.typed_angle(typed), b.mat(&sm.factors[3])),
-        vec![b.matrix("R_z(\\theta)", &sm.factors[3])],
+        vec![b.matrix("R_z(\\theta)", &sm.factors[3]).keyed("r_z_theta")],
     );
         b.step(
         "Undo the alignment and the translation",
@@ -278,10 +278,10 @@ impl Transformation for ArbitraryAxis {
         "R_x(-\\theta_x) = R_x(\\theta_x)^T,\\quad R_y(-\\theta_y) = R_y(\\theta_y)^T,\\quad T(P_0)",
         crate::formula!("R_x(-\\theta_x) = #,\\quad R_y(-\\theta_y) = #,\\quad T(P_0) = #", b.mat(&sm.factors[1]), b.mat(&sm.factors[2]), b.mat(&sm.factors[0])),
         vec![
-            b.matrix("R_x(-\\theta_x)", &sm.factors[1]),
-            b.matrix("R_y(-\\theta_y)", &sm.factors[2]),
-            b.matrix("T(P_0)", &sm.factors[0]),
-            b.matrix("T(-P_0)", &sm.factors[6]),
+            b.matrix("R_x(-\\theta_x)", &sm.factors[1]).keyed("r_x_minus_theta_x"),
+            b.matrix("R_y(-\\theta_y)", &sm.factors[2]).keyed("r_y_minus_theta_y"),
+            b.matrix("T(P_0)", &sm.factors[0]).keyed("t_p_0"),
+            b.matrix("T(-P_0)", &sm.factors[6]).keyed("t_minus_p_0"),
         ],
     );
         let partials = sm.partial_products();
@@ -318,7 +318,7 @@ impl Transformation for ArbitraryAxis {
         "The same rotation built directly from the axis v and θ (moved to P0 the same way) agrees with the seven-matrix product.",
         "M = T(P_0)\\left(I\\cos\\theta + \\operatorname{Sym}(v)(1-\\cos\\theta) + \\operatorname{Skew}(v)\\sin\\theta\\right)T(-P_0)",
         crate::formula!("M_{\\text{Rodrigues}} = #,\\quad \\max|M - M_{\\text{Rodrigues}}| = #", b.mat(&rodrigues), b.num(gap)),
-        vec![b.matrix("M_{\\text{Rodrigues}}", &rodrigues), b.scalar("\\max|M - M_{\\text{Rodrigues}}|", gap).keyed("rodrigues_gap")],
+        vec![b.matrix("M_{\\text{Rodrigues}}", &rodrigues).keyed("m_rodrigues"), b.scalar("\\max|M - M_{\\text{Rodrigues}}|", gap).keyed("rodrigues_gap")],
     );
         Ok(())
     }

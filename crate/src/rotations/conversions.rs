@@ -499,7 +499,7 @@ fn input_quaternion(
                         crate::say!("|q| = {0} is so large that |q|² is beyond the range of 64-bit numbers: the general form would give |q|² times the rotation, and the reduced form (which assumed |q| = 1) entries of the same size, so neither can be written down. Both are right once q is normalised, as above.", b.display().text(n)),
                         "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
                         crate::formula!("|q| = #", b.num(n)),
-                        vec![b.scalar("|q|", n)],
+                        vec![b.scalar("|q|", n).keyed("norm_q")],
                     );
                     return Ok(u);
                 }
@@ -508,7 +508,7 @@ fn input_quaternion(
                     "The general form gives |q|² times the rotation (a rotation and a uniform scale); the reduced form assumed |q| = 1 and gives a matrix that is no rotation at all. Both are right again once q is normalised.",
                     "R_{\\text{general}}(q) = |q|^2 R(\\hat q),\\quad R_{\\text{reduced}}(q)^T R_{\\text{reduced}}(q) \\ne I",
                     crate::formula!("R_{\\text{general}}(q) = #,\\quad R_{\\text{reduced}}(q) = #", b.mat3(&general), b.mat3(&reduced)),
-                    vec![b.matrix3("R_{\\text{general}}(q)", &general), b.matrix3("R_{\\text{reduced}}(q)", &reduced)],
+                    vec![b.matrix3("R_{\\text{general}}(q)", &general).keyed("r_general_q"), b.matrix3("R_{\\text{reduced}}(q)", &reduced).keyed("r_reduced_q")],
                 );
             }
             Ok(u)
@@ -533,7 +533,7 @@ fn input_quaternion(
                 "A rotation by θ about the unit axis a is the quaternion with vector part a·sin(θ/2) and scalar part cos(θ/2); it has unit length because a does.",
                 "q = \\left[a_x\\sin\\tfrac{\\theta}{2},\\ a_y\\sin\\tfrac{\\theta}{2},\\ a_z\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right]",
                 crate::formula!("\\theta = #,\\quad \\sin\\tfrac{\\theta}{2} = #,\\ \\cos\\tfrac{\\theta}{2} = #,\\quad q = #", s.typed_angle(typed), b.num((theta / 2.0).sin()), b.num((theta / 2.0).cos()), b.quat_vec(q)),
-                vec![b.quat("q", q)],
+                vec![b.quat("q", q).keyed("q")],
             );
             Ok(q)
         }
@@ -558,7 +558,7 @@ fn input_quaternion(
                 },
                 "\\theta = |\\mathbf{r}|,\\quad a = \\frac{\\mathbf{r}}{|\\mathbf{r}|},\\quad q = \\left[a\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right]",
                 crate::formula!("\\theta = #,\\quad q = #", s.typed_angle(len), b.quat_vec(q)),
-                vec![b.quat("q", q)],
+                vec![b.quat("q", q).keyed("q")],
             );
             Ok(q)
         }
@@ -589,7 +589,7 @@ fn input_quaternion(
                     "A rotation matrix is orthogonal (RᵀR = I) with det R = +1; this one is, to rounding.",
                     "R^T R = I,\\quad \\det R = 1",
                     crate::formula!("\\det R = #", b.num(m3.determinant())),
-                    vec![b.scalar("\\det R", m3.determinant())],
+                    vec![b.scalar("\\det R", m3.determinant()).keyed("det_r")],
                 ),
                 Accepted::Rounded { gap } => {
                     let text = crate::say!(
@@ -602,7 +602,7 @@ fn input_quaternion(
                         text,
                         "R = \\operatorname{polar}(M) = \\lim X_k,\\quad X_{k+1} = \\tfrac12\\left(X_k + X_k^{-T}\\right)",
                         crate::formula!("\\max|M^TM - I| = #,\\quad R = #", b.num(gap), b.mat3(&used)),
-                        vec![b.scalar("\\max|M^TM - I|", gap), b.matrix3("R", &used)],
+                        vec![b.scalar("\\max|M^TM - I|", gap).keyed("max_norm_m_t_m_minus_i"), b.matrix3("R", &used).keyed("r")],
                     )
                 }
             }
@@ -617,7 +617,7 @@ fn input_quaternion(
                 "Start from the largest of the trace and the three diagonal entries (here the one named below): it gives the component that is furthest from zero, and the other three follow from sums and differences of off-diagonal entries without dividing by anything small. Then normalise.",
                 "4w^2 = 1 + \\operatorname{tr} R,\\quad 4x^2 = 1 + r_{11} - r_{22} - r_{33},\\ \\ldots,\\quad 4wx = r_{32} - r_{23},\\ 4xy = r_{12} + r_{21},\\ \\ldots",
                 crate::formula!("\\text{largest: } #,\\quad q = #", largest, b.quat_vec(q)),
-                vec![b.quat("q", q)],
+                vec![b.quat("q", q).keyed("q")],
             );
             Ok(q)
         }
@@ -646,7 +646,7 @@ fn input_quaternion(
                     b.num(v.length),
                     b.column(&v.unit.to_array())
                 ),
-                vec![b.vector("\\hat u", &u.unit.to_array()), b.vector("\\hat v", &v.unit.to_array())],
+                vec![b.vector("\\hat u", &u.unit.to_array()).keyed("hat_u"), b.vector("\\hat v", &v.unit.to_array()).keyed("hat_v")],
             );
             let (u, v) = (u.unit, v.unit);
             let (q, axis, theta) = vector_onto_vector(u, v);
@@ -670,14 +670,14 @@ fn input_quaternion(
                     b.column(&axis.to_array()),
                     s.typed_angle(s.unit.from_radians(theta))
                 ),
-                vec![b.vector("\\mathbf{a}", &axis.to_array()), b.scalar("\\theta", theta)],
+                vec![b.vector("\\mathbf{a}", &axis.to_array()).keyed("a"), b.scalar("\\theta", theta).keyed("theta")],
             );
             b.step(
                 "Axis–angle → quaternion",
                 "As for any axis and angle: vector part a·sin(θ/2), scalar part cos(θ/2). Away from opposite vectors it is also [û × v̂, 1 + û·v̂] normalised (three.js's setFromUnitVectors), which needs no sine or cosine.",
                 "q = \\left[\\mathbf{a}\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right] = \\frac{[\\hat u \\times \\hat v,\\ 1 + \\hat u \\cdot \\hat v]}{|[\\hat u \\times \\hat v,\\ 1 + \\hat u \\cdot \\hat v]|}",
                 crate::formula!("q = #", b.quat_vec(q)),
-                vec![b.quat("q", q)],
+                vec![b.quat("q", q).keyed("q")],
             );
             let turned = quat_to_matrix(q).transform_vector3(u);
             b.step(
@@ -689,7 +689,9 @@ fn input_quaternion(
                     b.column(&turned.to_array()),
                     b.num((turned - v).abs().max_element())
                 ),
-                vec![b.vector("R(q)\\hat u", &turned.to_array())],
+                vec![b
+                    .vector("R(q)\\hat u", &turned.to_array())
+                    .keyed("r_q_hat_u")],
             );
             Ok(q)
         }
@@ -709,14 +711,14 @@ fn input_quaternion(
                 "SplitMix64, started at the seed, gives u₁, u₂, u₃, each uniform in [0, 1) (its top 53 bits). It is integer arithmetic only, so the same seed gives the same rotation on every machine: a teacher can hand out a seed instead of a rotation.",
                 "u_1, u_2, u_3 \\in [0, 1)",
                 crate::formula!("u = (#)", b.list_sep(&u, ",\\ ")),
-                vec![b.vector("u", &u)],
+                vec![b.vector("u", &u).keyed("u")],
             );
             b.step(
                 "Shoemake's uniform quaternion",
                 "A unit quaternion uniform on the 4D sphere is a rotation uniform over all rotations. Shoemake's method draws one from two circles: (x, y) with radius √(1 − u₁) and (z, w) with radius √u₁, each at a uniform angle. Drawing three Euler angles uniformly instead would crowd the rotations near gimbal lock.",
                 "q = \\left(\\sqrt{1 - u_1} \\sin 2\\pi u_2,\\ \\sqrt{1 - u_1} \\cos 2\\pi u_2,\\ \\sqrt{u_1} \\sin 2\\pi u_3,\\ \\sqrt{u_1} \\cos 2\\pi u_3\\right)",
                 crate::formula!("q = #", b.quat_vec(q)),
-                vec![b.quat("q", q)],
+                vec![b.quat("q", q).keyed("q")],
             );
             Ok(q)
         }
@@ -743,7 +745,7 @@ fn input_quaternion(
                 crate::say!("Each turn is the quaternion [e·sin(θ/2), cos(θ/2)] about its axis e; multiplied in the same order as the matrices ({0}, {1}).", seq.name(), crate::messages::sentence::Sentence::from(if seq.intrinsic { "intrinsic: q = q₁·q₂·q₃" } else { "extrinsic: q = q₃·q₂·q₁" })),
                 crate::formula!("q = #", seq.quat_product()),
                 crate::formula!("\\theta = (#),\\quad q = #", Node::join(typed.iter().map(|&t| s.typed_angle(t)), ",\\ "), b.quat_vec(q)),
-                vec![b.quat("q", q)],
+                vec![b.quat("q", q).keyed("q")],
             );
             Ok(q)
         }
@@ -762,7 +764,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         "Negating all four components flips the axis and turns the angle into 360° − θ: the same rotation. The canonical form has w ≥ 0 (angle at most 180°).",
         "q \\equiv -q,\\quad q_{\\text{canonical}}: w \\ge 0",
         crate::formula!("q = #,\\quad -q = #", b.quat_vec(q), b.quat_vec(-q)),
-        vec![b.quat("q", q), b.quat("-q", -q)],
+        vec![b.quat("q", q).keyed("q"), b.quat("-q", -q).keyed("minus_q")],
     );
     let general = quat_to_rows_general(q);
     let reduced = quat_to_rows_reduced(q);
@@ -774,7 +776,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         "The lecture gives the matrix twice: the general form, and the reduced form that uses x² + y² + z² + w² = 1 on the diagonal. For a unit quaternion they agree; the general form is the one kept, as it rounds less.",
         "R = \\begin{bmatrix} x^2-y^2-z^2+w^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & -x^2+y^2-z^2+w^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & -x^2-y^2+z^2+w^2 \\end{bmatrix} = \\begin{bmatrix} 1-2y^2-2z^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & 1-2x^2-2z^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & 1-2x^2-2y^2 \\end{bmatrix}",
         crate::formula!("R = #,\\quad \\max|R_{\\text{general}} - R_{\\text{reduced}}| = #", b.mat3(&general), b.num(gap)),
-        vec![b.matrix3("R", &general), b.scalar("\\max|R_{\\text{general}} - R_{\\text{reduced}}|", gap)],
+        vec![b.matrix3("R", &general).keyed("r"), b.scalar("\\max|R_{\\text{general}} - R_{\\text{reduced}}|", gap).keyed("max_norm_r_general_minus_r_reduced")],
     );
     let (axis, theta) = quat_to_axis_angle(q);
     let vlen = q.xyz().length();
@@ -784,14 +786,14 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
             "The slide's scale = √(x² + y² + z²) and θ = 2·acos(w) are right but lose accuracy near θ = 0 (acos is flat there) and fail if rounding makes |w| > 1; θ = 2·atan2(scale, w) gives the same angle stably.",
             "\\text{scale} = \\sqrt{x^2+y^2+z^2},\\quad a = \\frac{(x, y, z)}{\\text{scale}},\\quad \\theta = 2\\operatorname{acos}(w) = 2\\operatorname{atan2}(\\text{scale}, w)",
             crate::formula!("\\text{scale} = #,\\quad a = #,\\quad \\theta = #^\\circ", b.num(vlen), b.column(&a.to_array()), b.num(theta.to_degrees())),
-            vec![b.scalar("\\text{scale}", vlen), b.vector("a", &a.to_array()), b.scalar("\\theta", theta)],
+            vec![b.scalar("\\text{scale}", vlen).keyed("scale"), b.vector("a", &a.to_array()).keyed("a"), b.scalar("\\theta", theta).keyed("theta")],
         ),
         None => b.step(
             "Quaternion → axis and angle: the identity",
             "The vector part is zero, so scale = 0 and x/scale is 0/0: this is the identity rotation (θ = 0°, or 360° for −1), and every axis describes it.",
             "\\text{scale} = 0 \\;\\Rightarrow\\; \\theta = 2\\operatorname{atan2}(0, w),\\ a \\text{ arbitrary}",
             crate::formula!("\\theta = #^\\circ", b.num(theta.to_degrees())),
-            vec![b.scalar("\\theta", theta)],
+            vec![b.scalar("\\theta", theta).keyed("theta")],
         ),
     }
     let rv = rotation_vector(q);
@@ -800,7 +802,7 @@ pub fn derive(req: &ConvertRequest, s: &Settings, b: &mut Builder) -> Result<(),
         "The axis scaled by the angle, taken from the canonical quaternion so that the angle is at most 180°.",
         "\\mathbf{r} = \\theta\\,a",
         crate::formula!("\\mathbf{r} = #\\ \\text{rad} = #^\\circ", b.column(&rv.to_array()), b.column(&(rv * 180.0 / std::f64::consts::PI).to_array())),
-        vec![b.vector("\\mathbf{r}\\ (\\text{rad})", &rv.to_array())],
+        vec![b.vector("\\mathbf{r}\\ (\\text{rad})", &rv.to_array()).keyed("r_rad")],
     );
     let to = match (&req.to_sequence, &req.sequence) {
         (Some(t), _) if !t.trim().is_empty() => {
@@ -941,7 +943,7 @@ fn euler_step(b: &mut Builder, s: &Settings, seq: Sequence, ex: &Extraction, q: 
         names.and(agree).and(crate::say!("The general method, which scipy uses and this page reports: Bernardes and Viollet's direct method permutes the quaternion's components for the sequence — here {0} — then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) and θ₁, θ₃ from the half-sum atan2(b, a) and half-difference atan2(d, c). Every step is an atan2 of quaternion components, so it stays accurate right up to gimbal lock, and it covers the proper Euler sequences (ZXZ, …) too.", abcd)),
         "\\theta_2 = 2\\operatorname{atan2}\\!\\left(\\sqrt{c^2+d^2}, \\sqrt{a^2+b^2}\\right),\\quad \\theta_\\pm = \\operatorname{atan2}(b, a) \\pm \\operatorname{atan2}(d, c)",
         crate::formula!("(\\theta_1, \\theta_2, \\theta_3) = (#),\\quad \\angle(q, q(\\theta)) = #\\ \\text{rad}", Node::join(shown, ",\\ "), b.num(err)),
-        vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles).keyed("angles_from_q"), b.scalar("\\angle(q, q(\\theta))", err)],
+        vec![b.vector("\\theta\\ (\\text{rad})", &ex.angles).keyed("angles_from_q"), b.scalar("\\angle(q, q(\\theta))", err).keyed("angle_q_q_theta")],
     );
     if let Some(g) = ex.gimbal {
         let (which, middle) = match (g, seq.axes[0] == seq.axes[2]) {

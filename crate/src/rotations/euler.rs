@@ -724,7 +724,7 @@ impl Transformation for EulerRotation {
                 axis_symbolic(a, &format!("\\theta_{}", k + 1))
             ));
             numeric.push(crate::formula!("# = #", Node::label(&label), b.mat(&r)));
-            values.push(b.matrix(&label, &r));
+            values.push(b.matrix(&label, &r).keyed(&format!("factor.{}", k + 1)));
         }
         b.step(
             "The three elementary rotations",
@@ -756,8 +756,8 @@ impl Transformation for EulerRotation {
                 b.mat(&rows(&built.matrix))
             ),
             vec![
-                b.matrix(&right_label, &rows(&right)),
-                b.matrix("R", &rows(&built.matrix)),
+                b.matrix(&right_label, &rows(&right)).keyed("right"),
+                b.matrix("R", &rows(&built.matrix)).keyed("r"),
             ],
         );
         Ok(())

@@ -948,7 +948,10 @@ fn read_keys(
         };
         let u = quaternion::unit_kept(q);
         lines.push(crate::formula!("q_{#} = #", i + 1, b.quat_vec(u)));
-        values.push(b.quat(&format!("q_{{{}}}", i + 1), u));
+        values.push(
+            b.quat(&format!("q_{{{}}}", i + 1), u)
+                .keyed(&format!("key.{}", i + 1)),
+        );
         out.push(u);
     }
     b.step(
@@ -1050,7 +1053,7 @@ pub fn interpolate(
                 b.num(ts[i + 1]),
                 b.num(local)
             ),
-            vec![b.scalar("s", local)],
+            vec![b.scalar("s", local).keyed("s")],
         );
     }
     let (qa, qb) = (path.keys[i], path.keys[i + 1]);
@@ -1071,7 +1074,7 @@ pub fn interpolate(
                 crate::say!("A weighted average of the two keyframes ({0}). {1} So LERP is not shown here.", seg, refusal),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2,\\quad q_2 = -q_1 \\;\\Rightarrow\\; \\operatorname{Lerp}(q_1, q_2, \\tfrac12) = 0",
                 crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #", b.quat_vec(lerp_raw), b.num(lerp_n)),
-                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n).keyed("lerp_norm")],
+                vec![b.quat("\\operatorname{Lerp}", lerp_raw).keyed("lerp"), b.scalar("|q(t)|", lerp_n).keyed("lerp_norm")],
             );
             // An error message of the core's (a FieldError, in the errors' catalogue).
             b.warning(crate::say!("{0}", refusal));
@@ -1084,7 +1087,7 @@ pub fn interpolate(
                 crate::say!("A weighted average of the two keyframes ({0}). It cuts through the 4D sphere, so |q(t)| < 1 between the ends and must be normalised to be a rotation; its angular speed is not constant.", seg),
                 "\\operatorname{Lerp}(q_1, q_2, t) = (1-t)\\,q_1 + t\\,q_2 = q_1 + t(q_2 - q_1)",
                 crate::formula!("\\operatorname{Lerp} = #,\\quad |q(t)| = #,\\quad \\frac{q(t)}{|q(t)|} = #", b.quat_vec(lerp_raw), b.num(lerp_n), b.quat_vec(lerp_u)),
-                vec![b.quat("\\operatorname{Lerp}", lerp_raw), b.scalar("|q(t)|", lerp_n).keyed("lerp_norm"), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u)],
+                vec![b.quat("\\operatorname{Lerp}", lerp_raw).keyed("lerp"), b.scalar("|q(t)|", lerp_n).keyed("lerp_norm"), b.quat("\\operatorname{Lerp}/|\\cdot|", lerp_u).keyed("lerp_over_norm_cdot")],
             );
             Some(lerp_u)
         }
@@ -1105,7 +1108,7 @@ pub fn interpolate(
             crate::say!("Along the great arc of the 4D sphere at constant angular speed ({0}). Ω is the 4D angle between the keyframes, computed as 2·atan2(|q₂ − q₁|, |q₂ + q₁|), which stays accurate when they are nearly equal (where acos(q₁·q₂) loses half the digits){1}.", seg, crate::messages::sentence::Sentence::from(if om < SMALL_OMEGA { "; here Ω is below 1e-8, where the weights are (1 − t, t) to f64 precision" } else { "" })),
             "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega} + q_2\\frac{\\sin(t\\Omega)}{\\sin\\Omega},\\quad \\cos\\Omega = q_1\\cdot q_2",
             crate::formula!("\\Omega = #^\\circ,\\ \\sin\\Omega = #,\\ w_1 = #,\\ w_2 = #,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.num(om.sin()), b.num(wa), b.num(wb), b.quat_vec(sl)),
-            vec![b.scalar("\\Omega", om), b.scalar("w_1", wa), b.scalar("w_2", wb), b.quat("\\operatorname{Slerp}", sl)],
+            vec![b.scalar("\\Omega", om).keyed("omega"), b.scalar("w_1", wa).keyed("w_1"), b.scalar("w_2", wb).keyed("w_2"), b.quat("\\operatorname{Slerp}", sl).keyed("slerp")],
         ),
         (None, circle) => {
             let why = match circle {
@@ -1118,7 +1121,7 @@ pub fn interpolate(
                 crate::say!("Along a great arc of the 4D sphere at constant angular speed ({0}).", seg).and(why),
                 "\\operatorname{Slerp}(q_1, q_2, t) = q_1\\cos(t\\Omega) + e\\,\\sin(t\\Omega),\\quad e \\perp q_1,\\ |e| = 1",
                 crate::formula!("\\Omega = #^\\circ,\\quad \\operatorname{Slerp} = #", b.num(om.to_degrees()), b.quat_vec(sl)),
-                vec![b.scalar("\\Omega", om), b.quat("\\operatorname{Slerp}", sl)],
+                vec![b.scalar("\\Omega", om).keyed("omega"), b.quat("\\operatorname{Slerp}", sl).keyed("slerp")],
             )
         }
     }
@@ -1134,7 +1137,7 @@ pub fn interpolate(
         crate::say!("A cubic blend of SLERPs ({0}) whose inner points aᵢ make the curve's tangent continuous at the keyframes (C¹; the slide says C², which SQUAD is not). The slide's formula for aᵢ is garbled; Shoemake's is used. {1}", seg, ends),
         "\\operatorname{Squad} = \\operatorname{slerp}\\!\\big(\\operatorname{slerp}(q_i, q_{i+1}, t), \\operatorname{slerp}(a_i, a_{i+1}, t), 2t(1-t)\\big),\\quad a_i = q_i \\exp\\!\\left(-\\frac{\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1})}{4}\\right)",
         crate::formula!("a_i = #,\\quad a_{i+1} = #,\\quad 2t(1-t) = #,\\quad \\operatorname{Squad} = #", b.quat_vec(ai), b.quat_vec(ai1), b.num(2.0 * local * (1.0 - local)), b.quat_vec(sq)),
-        vec![b.quat("a_i", ai), b.quat("a_{i+1}", ai1), b.quat("\\operatorname{Squad}", sq)],
+        vec![b.quat("a_i", ai).keyed("a_i"), b.quat("a_{i+1}", ai1).keyed("a_i_plus_1"), b.quat("\\operatorname{Squad}", sq).keyed("squad")],
     );
     let mut euler_lines = Vec::new();
     let shown = [("Lerp", lerp_u), ("Slerp", Some(sl)), ("Squad", Some(sq))];

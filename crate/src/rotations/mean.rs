@@ -170,7 +170,7 @@ pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), Fi
         "K is symmetric and 4×4, and the same whichever sign each qᵢ has. For unit quaternions ‖R(p) − R(q)‖²_F = 8(1 − (p·q)²), so the rotation R(q̄) closest to all of them, with the smallest Σ wᵢ‖Rᵢ − R(q̄)‖²_F (the chordal L2 mean, scipy's Rotation.mean), is the unit q̄ that makes q̄ᵀ K q̄ largest.",
         "K = \\sum_i w_i\\, q_i q_i^{T},\\quad \\sum_i w_i \\lVert R_i - R(\\bar q)\\rVert_F^2 = 8\\left(\\sum_i w_i - \\bar q^{T} K \\bar q\\right)",
         crate::formula!("K = #", b.mat(&k_shown)),
-        vec![b.matrix("K", &k_shown)],
+        vec![b.matrix("K", &k_shown).keyed("k")],
     );
     b.step(
         "The mean: K's eigenvector of the largest eigenvalue",
@@ -182,7 +182,7 @@ pub fn derive(req: &MeanRequest, s: &Settings, b: &mut Builder) -> Result<(), Fi
             b.num(values[0] / total),
             b.quat_vec(q_bar)
         ),
-        vec![b.quat("\\bar q", q_bar)],
+        vec![b.quat("\\bar q", q_bar).keyed("bar_q")],
     );
     if values[0] - values[1] <= REPEATED * total {
         b.warning("K's two largest eigenvalues are equal: the rotations are spread so evenly that no single mean exists (any unit vector in their eigenplane is as close to all of them). The one shown is one of many.");

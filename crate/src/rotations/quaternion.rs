@@ -252,7 +252,10 @@ pub fn normalise_step(b: &mut Builder, label: &str, q: DQuat) -> DQuat {
         },
         crate::formula!("|#| = \\sqrt{x^2 + y^2 + z^2 + w^2},\\quad \\hat # = \\frac{#}{|#|}", &name, &name, &name, &name),
         crate::formula!("|#| = #,\\quad \\hat # = #", &name, b.num(n), &name, b.quat_vec(u)),
-        vec![b.scalar(&format!("|{label}|"), n), b.quat(&format!("\\hat {}", label), u)],
+        vec![
+            b.scalar(&format!("|{label}|"), n).keyed(&format!("norm_{label}")),
+            b.quat(&format!("\\hat {}", label), u).keyed(&format!("unit_{label}")),
+        ],
     );
     u
 }
@@ -387,7 +390,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Multiply term by term with i² = j² = k² = ijk = −1 (ij = k, jk = i, ki = j, and the reverse order negates); in scalar–vector form pq = ⟨s_p v_q + s_q v_p + v_p × v_q, s_p s_q − v_p·v_q⟩.",
                 "p\\,q = \\langle s_p\\mathbf{v}_q + s_q\\mathbf{v}_p + \\mathbf{v}_p \\times \\mathbf{v}_q,\\; s_p s_q - \\mathbf{v}_p\\cdot\\mathbf{v}_q \\rangle",
                 crate::formula!("p\\,q = #,\\quad q\\,p = #", b.quat_vec(pq), b.quat_vec(qp)),
-                vec![b.quat("pq", pq), b.quat("qp", qp)],
+                vec![b.quat("pq", pq).keyed("pq"), b.quat("qp", qp).keyed("qp")],
             );
             let commutator = glam::DVec4::from(pq) - glam::DVec4::from(qp);
             b.step(
@@ -411,14 +414,14 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The slide writes qq′ = ⟨sv′ + s′v + v′×v, ss′ − v·v′⟩ and reads it as “q rotated by q′”: q acts first, then q′. The factors are typed in that order: q first, q′ second.",
                 "q\\,q' = \\langle s\\mathbf{v}' + s'\\mathbf{v} + \\mathbf{v}' \\times \\mathbf{v},\\; s s' - \\mathbf{v}\\cdot\\mathbf{v}' \\rangle",
                 crate::formula!("q\\,q' = #", b.quat_vec(lec)),
-                vec![b.quat("qq'", lec)],
+                vec![b.quat("qq'", lec).keyed("qq_prime")],
             );
             b.step(
                 "It is Hamilton's q′·q",
                 "With v′×v (not v×v′) the slide's product is Hamilton's product in the other order: q′ is on the left, so it acts after q, as with matrices M′·M.",
                 "q\\,q'_{\\text{lecture}} = q' \\cdot q_{\\text{Hamilton}}",
                 crate::formula!("q' \\cdot q = #", b.quat_vec(ham)),
-                vec![b.quat("q' \\cdot q", ham)],
+                vec![b.quat("q' \\cdot q", ham).keyed("q_prime_cdot_q")],
             );
             b.result("lecture_product", b.quat("qq'", lec));
         }
@@ -437,7 +440,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "As for vectors: the sum of the products of the components, equal to |p||q| cos φ where φ is the angle between them in 4D.",
                 "p \\cdot q = x_p x_q + y_p y_q + z_p z_q + w_p w_q = |p||q|\\cos\\varphi",
                 crate::formula!("p\\cdot q = #,\\quad \\cos\\varphi = #", b.num(d), if cos_phi.is_nan() { "\\text{undefined (a zero quaternion)}".into() } else { b.num(cos_phi) }),
-                b.scalar("p \\cdot q", d),
+                b.scalar("p \\cdot q", d).keyed("p_cdot_q"),
             );
         }
         AlgebraKind::Angle => {
@@ -459,7 +462,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The angle between two unit quaternions in 4D is half the angle of the 3D rotation that takes one orientation to the other; q and −q are the same orientation, hence |p·q|. It is computed as 2·atan2(|v|, |w|) of p*q, which stays accurate for nearly equal orientations where acos loses half the digits.",
                 "\\theta = 2\\varphi,\\quad \\cos\\varphi = |\\hat p \\cdot \\hat q|",
                 crate::formula!("|\\hat p\\cdot\\hat q| = #,\\quad \\varphi = #^\\circ,\\quad \\theta = #^\\circ", b.num(dot.abs()), b.num(phi.to_degrees()), b.num(theta.to_degrees())),
-                vec![b.scalar("\\varphi", phi), b.scalar("\\theta", theta)],
+                vec![b.scalar("\\varphi", phi).keyed("varphi"), b.scalar("\\theta", theta).keyed("theta")],
             );
             b.result("angle", b.scalar("\\theta", s.unit.from_radians(theta)));
         }
@@ -472,7 +475,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Component by component; the sum of two unit quaternions is in general not a unit quaternion.",
                 "p + q = [\\mathbf{v}_p + \\mathbf{v}_q,\\ s_p + s_q]",
                 crate::formula!("p + q = #,\\quad |p + q| = #", b.quat_vec(sum), b.num(norm(sum))),
-                b.quat("p+q", sum),
+                b.quat("p+q", sum).keyed("p_plus_q"),
             );
         }
         AlgebraKind::Negate => {
@@ -483,7 +486,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Every component changes sign. As a rotation −q is the same as q: the axis flips and the angle becomes 360° − θ, which is the same turn.",
                 "-q = [-\\mathbf{v},\\ -s] = [-x, -y, -z, -w]",
                 crate::formula!("-q = #", b.quat_vec(n)),
-                b.quat("-q", n),
+                b.quat("-q", n).keyed("minus_q"),
             );
         }
         AlgebraKind::Magnitude => {
@@ -494,7 +497,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The length of q as a 4-vector; unit quaternions (|q| = 1) are the rotations.",
                 "|q| = \\sqrt{x^2 + y^2 + z^2 + w^2}",
                 crate::formula!("|q| = #", b.num(n)),
-                b.scalar("|q|", n),
+                b.scalar("|q|", n).keyed("norm_q"),
             );
         }
         AlgebraKind::Conjugate => {
@@ -505,7 +508,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The vector part changes sign; for a unit quaternion the conjugate is the inverse rotation.",
                 "q^* = [\\mathbf{v}\\ s]^* = [-\\mathbf{v}\\ s] = [-x, -y, -z, w]",
                 crate::formula!("q^* = #", b.quat_vec(c)),
-                b.quat("q^*", c),
+                b.quat("q^*", c).keyed("q_conj"),
             );
         }
         AlgebraKind::Inverse => {
@@ -522,7 +525,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "The slide writes q*/|q|; that is right only when |q| = 1. In general q·q* = |q|², so the conjugate must be divided by the squared length.",
                 "q^{-1} = \\frac{q^*}{|q|^2}\\quad\\left(\\text{not } \\tfrac{q^*}{|q|} \\text{ unless } |q| = 1\\right)",
                 crate::formula!("|q| = #,\\quad q^{-1} = #,\\quad q\\,q^{-1} = #", b.num(n), b.quat_vec(inv), b.quat_vec(check)),
-                vec![b.scalar("|q|", n), b.quat("q^{-1}", inv), b.quat("qq^{-1}", check)],
+                vec![b.scalar("|q|", n).keyed("norm_q"), b.quat("q^{-1}", inv).keyed("q_inv"), b.quat("qq^{-1}", check).keyed("qq_inv")],
             );
             if (n - 1.0).abs() > 4.0 * f64::EPSILON {
                 let slide = DQuat::from_vec4(glam::DVec4::from(conjugate(q)) / n);
@@ -535,7 +538,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                         b.quat_vec(slide),
                         b.quat_vec(hamilton(q, slide))
                     ),
-                    vec![b.quat("q^*/|q|", slide)],
+                    vec![b.quat("q^*/|q|", slide).keyed("q_conj_over_norm_q")],
                 );
             }
             b.result("inverse", b.quat("q^{-1}", inv));
@@ -548,7 +551,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "For a pure quaternion vθ (|v| = 1) the lecture's exp(vθ) = v sin θ + cos θ; a real part w multiplies the result by e^w (a factor that glm once dropped).",
                 "\\exp(q) = e^{w}\\left(\\cos|\\mathbf{v}| + \\hat{\\mathbf{v}}\\sin|\\mathbf{v}|\\right),\\quad \\exp(\\mathbf{v}\\theta) = \\mathbf{v}\\sin\\theta + \\cos\\theta",
                 crate::formula!("|\\mathbf{v}| = #,\\quad e^w = #,\\quad \\exp(q) = #", b.num(t), b.num(q.w.exp()), b.quat_vec(e)),
-                vec![b.scalar("|\\mathbf{v}|", t), b.quat("\\exp(q)", e)],
+                vec![b.scalar("|\\mathbf{v}|", t).keyed("norm_v"), b.quat("\\exp(q)", e).keyed("exp_q")],
             );
             if !e.is_finite() {
                 return Err(if q.w.exp().is_finite() {
@@ -581,7 +584,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 },
                 "\\log(q) = \\ln|q| + \\hat{\\mathbf{v}}\\,\\operatorname{atan2}(|\\mathbf{v}|, w),\\quad \\log(\\mathbf{v}\\sin\\theta + \\cos\\theta) = \\mathbf{v}\\theta",
                 crate::formula!("\\ln|q| = #,\\quad \\log(q) = #,\\quad \\exp(\\log q) = #", b.num(norm(q).ln()), b.quat_vec(l), b.quat_vec(exp(l))),
-                vec![b.quat("\\log(q)", l)],
+                vec![b.quat("\\log(q)", l).keyed("log_q")],
             );
             b.result("log", b.quat("\\log(q)", l));
         }
@@ -611,7 +614,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 crate::say!("Through the logarithm: q^t = exp(t·log q). With q = |q|(v̂ sin(θ/2) + cos(θ/2)) and θ = 2·atan2(|v|, w) = {0}° ∈ [0°, 360°], q^t = |q|^t (v̂ sin(tθ/2) + cos(tθ/2)): for a unit q it turns by t·θ about v̂.", b.display().text((2.0 * half).to_degrees())),
                 "q^t = \\exp(t\\,\\log q) = |q|^t\\left(\\hat{\\mathbf{v}}\\sin\\frac{t\\theta}{2} + \\cos\\frac{t\\theta}{2}\\right),\\quad \\theta = 2\\operatorname{atan2}(|\\mathbf{v}|, w)",
                 crate::formula!("t = #,\\quad \\theta = #^\\circ,\\quad q^t = #", b.num(t), b.num((2.0 * half).to_degrees()), b.quat_vec(r)),
-                vec![b.scalar("t", t), b.scalar("\\theta", 2.0 * half), b.quat("q^t", r)],
+                vec![b.scalar("t", t).keyed("t"), b.scalar("\\theta", 2.0 * half).keyed("theta"), b.quat("q^t", r).keyed("q_t")],
             );
             b.result("power", b.quat("q^t", r));
             if q.w < 0.0 && n.is_finite() {
@@ -643,7 +646,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "q = xi + yj + zk + w: three imaginary parts forming the vector v = (x, y, z) and the real scalar s = w. The multiplicative identity is ⟨0, 0, 0, 1⟩ (q·1 = q, the rotation by 0°); the additive identity ⟨0, 0, 0, 0⟩ (q + 0 = q) is no rotation.",
                 "q = xi + yj + zk + w = \\langle \\mathbf{v}, s \\rangle,\\quad \\mathbf{v} = (x, y, z),\\ s = w",
                 crate::formula!("\\mathbf{v} = #,\\quad s = #", b.column(&q.xyz().to_array()), b.num(q.w)),
-                vec![b.vector("\\mathbf{v}", &q.xyz().to_array()), b.scalar("s", q.w)],
+                vec![b.vector("\\mathbf{v}", &q.xyz().to_array()).keyed("v"), b.scalar("s", q.w).keyed("s")],
             );
             let u = normalise_step(b, "q", q);
             let c = canonical(u);
@@ -652,7 +655,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Unit quaternions lie on the 4D unit sphere; q and −q are opposite points on it but the same rotation. The canonical one has w ≥ 0.",
                 "q \\equiv -q,\\quad w \\ge 0",
                 crate::formula!("\\hat q_{\\text{canonical}} = #", b.quat_vec(c)),
-                vec![b.quat("\\hat q_{\\text{canonical}}", c)],
+                vec![b.quat("\\hat q_{\\text{canonical}}", c).keyed("hat_q_canonical")],
             );
             b.result("unit", b.quat("\\hat q", u));
         }
@@ -675,7 +678,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                 "Write v as the pure quaternion ⟨v, 0⟩, multiply by q on the left and by q* on the right; the vector part is the rotated vector.",
                 "v' = q\\,\\langle \\mathbf{v}, 0\\rangle\\,q^*",
                 crate::formula!("v' = #", b.column(&r.to_array())),
-                vec![b.vector("v'", &r.to_array())],
+                vec![b.vector("v'", &r.to_array()).keyed("v_prime")],
             );
             b.step(
                 "Check with the rotation matrix",
@@ -686,7 +689,7 @@ pub fn derive(req: &AlgebraRequest, s: &Settings, b: &mut Builder) -> Result<(),
                     b.column(&via_matrix.to_array()),
                     b.num((via_matrix - r).abs().max_element())
                 ),
-                vec![b.vector("R(q)v", &via_matrix.to_array())],
+                vec![b.vector("R(q)v", &via_matrix.to_array()).keyed("r_q_v")],
             );
             b.result("rotated", b.vector("v'", &r.to_array()));
         }

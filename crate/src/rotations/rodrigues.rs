@@ -146,8 +146,8 @@ pub fn normalise_step(b: &mut Builder, label: &str, d: &Direction) {
         crate::formula!("\\lVert u \\rVert = #,\\quad # = #", b.num(d.length), &name, b.column(&d.unit.to_array())),
         vec![
             b.vector("u", &d.typed.to_array()).keyed(crate::steps::keys::AXIS),
-            b.scalar("\\lVert u \\rVert", d.length),
-            b.vector(label, &d.unit.to_array()),
+            b.scalar("\\lVert u \\rVert", d.length).keyed("norm_u"),
+            b.vector(label, &d.unit.to_array()).keyed("unit_axis"),
         ],
     );
 }
@@ -171,7 +171,7 @@ impl Transformation for Rodrigues {
         "Sym(a) = a·aᵀ projects onto the axis (Sym(a)·x = a(a·x)); Skew(a) makes the cross product (Skew(a)·x = a × x).",
         "\\operatorname{Sym}(a) = \\begin{bmatrix} a_x^2 & a_xa_y & a_xa_z \\\\ a_xa_y & a_y^2 & a_ya_z \\\\ a_xa_z & a_ya_z & a_z^2 \\end{bmatrix},\\quad \\operatorname{Skew}(a) = \\begin{bmatrix} 0 & -a_z & a_y \\\\ a_z & 0 & -a_x \\\\ -a_y & a_x & 0 \\end{bmatrix}",
         crate::formula!("\\operatorname{Sym}(a) = #,\\quad \\operatorname{Skew}(a) = #", b.mat3(&sy), b.mat3(&sk)),
-        vec![b.matrix3("\\operatorname{Sym}(a)", &sy), b.matrix3("\\operatorname{Skew}(a)", &sk)],
+        vec![b.matrix3("\\operatorname{Sym}(a)", &sy).keyed("sym_a"), b.matrix3("\\operatorname{Skew}(a)", &sk).keyed("skew_a")],
     );
         let (t1, t2, t3) = (
             scaled(&IDENTITY3, cos),
@@ -183,7 +183,7 @@ impl Transformation for Rodrigues {
         "Each matrix is weighted by its factor: cos θ, 1 − cos θ and sin θ.",
         "I\\cos\\theta,\\quad \\operatorname{Sym}(a)(1-\\cos\\theta),\\quad \\operatorname{Skew}(a)\\sin\\theta",
         crate::formula!("\\theta = #,\\ \\cos\\theta = #,\\ 1-\\cos\\theta = #,\\ \\sin\\theta = #:\\quad #,\\quad #,\\quad #", s.typed_angle(r.typed), b.num(cos), b.num(1.0 - cos), b.num(sin), b.mat3(&t1), b.mat3(&t2), b.mat3(&t3)),
-        vec![b.matrix3("I\\cos\\theta", &t1), b.matrix3("\\operatorname{Sym}(a)(1-\\cos\\theta)", &t2), b.matrix3("\\operatorname{Skew}(a)\\sin\\theta", &t3)],
+        vec![b.matrix3("I\\cos\\theta", &t1).keyed("i_cos_theta"), b.matrix3("\\operatorname{Sym}(a)(1-\\cos\\theta)", &t2).keyed("sym_a_1_minus_cos_theta"), b.matrix3("\\operatorname{Skew}(a)\\sin\\theta", &t3).keyed("skew_a_sin_theta")],
     );
         let rm = rows3(&built.matrix);
         b.step(
@@ -191,7 +191,7 @@ impl Transformation for Rodrigues {
         "The sum is the lecture's written-out matrix; its diagonal entries are a² + cos θ(1 − a²).",
         "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta = \\begin{bmatrix} a_x^2+\\cos\\theta(1-a_x^2) & a_xa_y(1-\\cos\\theta)-a_z\\sin\\theta & a_xa_z(1-\\cos\\theta)+a_y\\sin\\theta \\\\ a_xa_y(1-\\cos\\theta)+a_z\\sin\\theta & a_y^2+\\cos\\theta(1-a_y^2) & a_ya_z(1-\\cos\\theta)-a_x\\sin\\theta \\\\ a_xa_z(1-\\cos\\theta)-a_y\\sin\\theta & a_ya_z(1-\\cos\\theta)+a_x\\sin\\theta & a_z^2+\\cos\\theta(1-a_z^2) \\end{bmatrix}",
         crate::formula!("R = #", b.mat3(&rm)),
-        vec![b.matrix3("R", &rm)],
+        vec![b.matrix3("R", &rm).keyed("r")],
     );
         Ok(())
     }
@@ -217,11 +217,11 @@ fn vector_forms(r: &Read, m: &DMat4, points: &[glam::DVec4], b: &mut Builder) {
             "x_\\parallel = (a\\cdot x)a,\\quad x_\\perp = x - x_\\parallel,\\quad w = a \\times x_\\perp = a \\times x,\\quad R(x) = x_\\parallel + \\cos\\theta\\,x_\\perp + \\sin\\theta\\,w = \\cos\\theta\\,x + (1-\\cos\\theta)(a\\cdot x)a + \\sin\\theta\\,(a\\times x)",
             crate::formula!("x = #,\\quad a\\cdot x = #,\\quad x_\\parallel = #,\\quad x_\\perp = #,\\quad w = #,\\quad R(x) = #", b.column(&x.to_array()), b.num(a.dot(x)), b.column(&par.to_array()), b.column(&perp.to_array()), b.column(&w.to_array()), b.column(&rx.to_array())),
             vec![
-                b.vector("x_\\parallel", &par.to_array()),
-                b.vector("x_\\perp", &perp.to_array()),
-                b.vector("w", &w.to_array()),
-                b.vector("R(x)", &rx.to_array()),
-                b.vector("R\\,x", &via_matrix.to_array()),
+                b.vector("x_\\parallel", &par.to_array()).keyed("x_parallel"),
+                b.vector("x_\\perp", &perp.to_array()).keyed("x_perp"),
+                b.vector("w", &w.to_array()).keyed("w"),
+                b.vector("R(x)", &rx.to_array()).keyed("r_of_x"),
+                b.vector("R\\,x", &via_matrix.to_array()).keyed("r_times_x"),
             ],
         );
     }

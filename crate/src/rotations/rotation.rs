@@ -188,9 +188,9 @@ impl Transformation for Rotation {
                 b.num(sin)
             ),
             vec![
-                b.scalar("\\theta", theta),
-                b.scalar("\\cos\\theta", cos),
-                b.scalar("\\sin\\theta", sin),
+                b.scalar("\\theta", theta).keyed("theta"),
+                b.scalar("\\cos\\theta", cos).keyed("cos_theta"),
+                b.scalar("\\sin\\theta", sin).keyed("sin_theta"),
             ],
         );
         let r = rows(&built.matrix);
@@ -199,7 +199,7 @@ impl Transformation for Rotation {
         crate::say!("A rotation about the {0} axis leaves {0} unchanged and turns the other two coordinates by θ, counter-clockwise seen from the tip of the axis: {1}.", a, axis_equations_plain(req.axis)),
         crate::formula!("# = # \\quad\\Longleftrightarrow\\quad #", Node::label(&built.symbol), axis_symbolic(req.axis, "\\theta"), axis_equations(req.axis)),
         crate::formula!("# = #", Node::label(&built.symbol), b.mat(&r)),
-        vec![b.matrix(&built.symbol, &r)],
+        vec![b.matrix(&built.symbol, &r).keyed("r")],
     );
         let t = rows(&built.matrix.transpose());
         let neg = axis_rows(req.axis, -theta);
@@ -209,7 +209,7 @@ impl Transformation for Rotation {
         "Turning back by −θ undoes the rotation, and for a rotation matrix that is the transpose: cos(−θ) = cos θ and sin(−θ) = −sin θ swap the off-diagonal signs.",
         crate::formula!("R_#^{-1}(\\theta) = R_#(-\\theta) = R_#^{T}(\\theta)", a, a, a),
         crate::formula!("R_#^{T}(\\theta) = #,\\quad \\max|R^T - R(-\\theta)| = #", a, b.mat(&t), b.num(gap)),
-        vec![b.matrix(&format!("R_{}^{{-1}}(\\theta)", a), &t), b.scalar("\\max|R^T - R(-\\theta)|", gap).keyed("inverse_gap")],
+        vec![b.matrix(&format!("R_{}^{{-1}}(\\theta)", a), &t).keyed("r_inv"), b.scalar("\\max|R^T - R(-\\theta)|", gap).keyed("inverse_gap")],
     );
         Ok(())
     }

@@ -93,7 +93,7 @@ impl Transformation for Matrix<'_> {
             },
             "M = [m_{ij}]",
             crate::formula!("M = #", b.mat(&r)),
-            vec![b.matrix("M", &r)],
+            vec![b.matrix("M", &r).keyed("m")],
         );
         Ok(())
     }
@@ -205,7 +205,10 @@ impl Transformation for Chain {
                 &it.label,
                 b.mat(&r)
             ));
-            values.push(b.matrix(&item_symbol(k), &r));
+            values.push(
+                b.matrix(&item_symbol(k), &r)
+                    .keyed(&format!("item.{}", k + 1)),
+            );
         }
         b.step(
         "The transformations, in the order they act",

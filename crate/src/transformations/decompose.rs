@@ -160,7 +160,7 @@ impl Transformation for Decompose {
         "An affine matrix has bottom row 0 0 0 1; its upper-left 3×3 block A carries rotation, scale and shear, its last column the translation.",
         "M = \\begin{bmatrix} A & t \\\\ 0 & 1 \\end{bmatrix}",
         crate::formula!("M = #", b.mat(&rows(&m))),
-        vec![b.matrix("M", &rows(&m))],
+        vec![b.matrix("M", &rows(&m)).keyed("m")],
     );
         let d = self.d;
         b.step(
@@ -168,7 +168,7 @@ impl Transformation for Decompose {
             "The last column is where the origin goes.",
             "t = (m_{14}, m_{24}, m_{34})",
             crate::formula!("t = #", b.column(&d.translation.to_array())),
-            vec![b.vector("t", &d.translation.to_array())],
+            vec![b.vector("t", &d.translation.to_array()).keyed("t")],
         );
         // R as an axis and a signed angle (in the page's unit): the axis is turned so that its
         // largest component is positive, and the angle carries the sign (−30° about z, not 30°
@@ -195,14 +195,14 @@ impl Transformation for Decompose {
         "Normalising the first column, removing its direction from the others and normalising again gives an orthonormal R with A = R·U, U upper triangular (a QR factorisation); a mirror is moved into the sign of sx so that det R = +1. R turns by θ about the unit axis a (θ = 2·atan2(|v|, w) of its quaternion; the axis is taken with its largest component positive, so θ carries the sign).",
         "A = R\\,U,\\quad R^T R = I,\\quad \\det R = 1,\\quad R = R_{\\mathbf{a}}(\\theta)",
         crate::formula!("R = #,\\quad \\mathbf{a} = #,\\quad \\theta = #", b.mat3(&r3(&d.rotation)), b.column(&axis.to_array()), s.typed_angle(shown_angle)),
-        vec![b.matrix3("R", &r3(&d.rotation)), b.vector("\\mathbf{a}", &axis.to_array()), b.scalar("\\theta", shown_angle)],
+        vec![b.matrix3("R", &r3(&d.rotation)).keyed("r"), b.vector("\\mathbf{a}", &axis.to_array()).keyed("a"), b.scalar("\\theta", shown_angle).keyed("theta")],
     );
         b.step(
         "Scale and shear: U = H·S",
         "The diagonal of U holds the scale factors; dividing each column of U by its factor leaves a unit upper-triangular shear H (x′ = x + h_xy·y + h_xz·z, y′ = y + h_yz·z).",
         "U = H\\,S,\\quad S = \\operatorname{diag}(s_x, s_y, s_z),\\quad H = \\begin{bmatrix} 1 & h_{xy} & h_{xz} \\\\ 0 & 1 & h_{yz} \\\\ 0 & 0 & 1 \\end{bmatrix}",
         crate::formula!("s = #,\\quad H = #", b.column(&d.scale.to_array()), b.mat3(&r3(&d.shear))),
-        vec![b.vector("s", &d.scale.to_array()), b.matrix3("H", &r3(&d.shear))],
+        vec![b.vector("s", &d.scale.to_array()).keyed("s"), b.matrix3("H", &r3(&d.shear)).keyed("h")],
     );
         let back = d.recompose();
         let gap = max_abs_difference(&rows(&back), &rows(&m));
@@ -211,7 +211,7 @@ impl Transformation for Decompose {
         "Multiplying the factors back (scale first, then shear, rotation, translation) gives the matrix again.",
         "M = T(t)\\,R\\,H\\,S",
         crate::formula!("T R H S = #,\\quad \\max|TRHS - M| = #", b.mat(&rows(&back)), b.num(gap)),
-        vec![b.matrix("TRHS", &rows(&back)), b.scalar("\\max|TRHS - M|", gap)],
+        vec![b.matrix("TRHS", &rows(&back)).keyed("trhs"), b.scalar("\\max|TRHS - M|", gap).keyed("max_norm_trhs_minus_m")],
     );
         // Each factor is an answer of its own (copied and checked like the main result).
         b.result("translation", b.vector("t", &d.translation.to_array()));

@@ -196,7 +196,7 @@ impl Transformation for Inverse<'_> {
             "The rotation part R is orthonormal (RᵀR = I), so its inverse is its transpose, and the translation t is undone by −Rᵀt.",
             "M = \\begin{bmatrix} R & t \\\\ 0 & 1 \\end{bmatrix} \\;\\Rightarrow\\; M^{-1} = \\begin{bmatrix} R^T & -R^T t \\\\ 0 & 1 \\end{bmatrix}",
             crate::formula!("R^T = #,\\quad -R^T t = #", b.mat3(&rows3(&rt)), b.column(&minus.to_array())),
-            vec![b.matrix3("R^T", &rows3(&rt)), b.vector("-R^T t", &minus.to_array())],
+            vec![b.matrix3("R^T", &rows3(&rt)).keyed("r_t"), b.vector("-R^T t", &minus.to_array()).keyed("minus_r_t_t")],
         );
         } else {
             b.step(
@@ -204,7 +204,7 @@ impl Transformation for Inverse<'_> {
             "The matrix is not a rigid motion, so it is inverted by the adjugate over the determinant.",
             "M^{-1} = \\frac{1}{\\det M}\\operatorname{adj} M",
             crate::formula!("M^{-1} = #", b.mat(&rows(&inv))),
-            vec![b.matrix("M^{-1}", &rows(&inv))],
+            vec![b.matrix("M^{-1}", &rows(&inv)).keyed("m_inv")],
         );
         }
         let gap = max_abs_difference(&rows(&(m * inv)), &rows(&DMat4::IDENTITY));
@@ -218,8 +218,9 @@ impl Transformation for Inverse<'_> {
                 b.num(gap)
             ),
             vec![
-                b.matrix("M^{-1}", &rows(&inv)),
-                b.scalar("\\max|MM^{-1} - I|", gap),
+                b.matrix("M^{-1}", &rows(&inv)).keyed("m_inv"),
+                b.scalar("\\max|MM^{-1} - I|", gap)
+                    .keyed("max_norm_mm_inv_minus_i"),
             ],
         );
         Ok(())

@@ -159,7 +159,7 @@ impl Transformation for Pivot {
         },
         if is_z { "R = R_z(\\theta)" } else { "R = I\\cos\\theta + \\operatorname{Sym}(a)(1-\\cos\\theta) + \\operatorname{Skew}(a)\\sin\\theta" },
         crate::formula!("\\theta = #,\\quad R = #", s.typed_angle(r.typed), b.mat(&rot)),
-        vec![b.matrix("R", &rot)],
+        vec![b.matrix("R", &rot).keyed("r")],
     );
         let (t_to, t_back) = (translation_rows(-r.pf), translation_rows(r.pf));
         b.step(
@@ -167,7 +167,7 @@ impl Transformation for Pivot {
         "T(−pf) takes the pivot to the origin, R turns about the axis there, and T(pf) takes the pivot back; the rightmost matrix acts first.",
         if is_z { "M = T(p_f)\\,R_z(\\theta)\\,T(-p_f)" } else { "M = T(p_f)\\,R\\,T(-p_f)" },
         crate::formula!("M = # # #", b.mat(&t_back), b.mat(&rot), b.mat(&t_to)),
-        vec![b.vector("p_f", &r.pf.to_array()).keyed(crate::steps::keys::PIVOT), b.matrix("T(-p_f)", &t_to), b.matrix("T(p_f)", &t_back)],
+        vec![b.vector("p_f", &r.pf.to_array()).keyed(crate::steps::keys::PIVOT), b.matrix("T(-p_f)", &t_to).keyed("t_minus_p_f"), b.matrix("T(p_f)", &t_back).keyed("t_p_f")],
     );
         let m = rows(&built.matrix);
         let t = r.pf - rodrigues::matrix(r.axis.unit, r.theta).transform_vector3(r.pf);
@@ -176,7 +176,7 @@ impl Transformation for Pivot {
         "The rotation part is R itself; the last column is pf − R·pf, the shift that keeps the pivot where it is.",
         "M = \\begin{bmatrix} R & p_f - R\\,p_f \\\\ 0 & 1 \\end{bmatrix}",
         crate::formula!("p_f - R\\,p_f = #,\\quad M = #", b.column(&t.to_array()), b.mat(&m)),
-        vec![b.vector("p_f - R\\,p_f", &t.to_array()), b.matrix("M", &m)],
+        vec![b.vector("p_f - R\\,p_f", &t.to_array()).keyed("p_f_minus_r_p_f"), b.matrix("M", &m).keyed("m")],
     );
         if is_z {
             let closed = closed_form_z(r.pf, r.theta);
@@ -186,7 +186,7 @@ impl Transformation for Pivot {
             "Multiplying out T(pf)·Rz(θ)·T(−pf) by hand gives these entries; they agree with the product above.",
             "M = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta & 0 & x_f - x_f\\cos\\theta + y_f\\sin\\theta \\\\ \\sin\\theta & \\cos\\theta & 0 & y_f - x_f\\sin\\theta - y_f\\cos\\theta \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("M = #,\\quad \\max|M_{\\text{closed}} - M| = #", b.mat(&closed), b.num(gap)),
-            vec![b.matrix("M_{\\text{closed}}", &closed), b.scalar("\\max|M_{\\text{closed}} - M|", gap).keyed("closed_gap")],
+            vec![b.matrix("M_{\\text{closed}}", &closed).keyed("m_closed"), b.scalar("\\max|M_{\\text{closed}} - M|", gap).keyed("closed_gap")],
         );
         }
         let fixed = built.matrix.transform_point3(r.pf);

@@ -229,7 +229,10 @@ fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {
             Node::label(&label),
             b.column(&d.to_array())
         ));
-        values.push(b.vector(&label, &d.to_array()));
+        values.push(
+            b.vector(&label, &d.to_array())
+                .keyed(&format!("divided.{}", i + 1)),
+        );
         b.result(
             &format!("divided.{}", i + 1),
             b.vector(&label, &d.to_array()),

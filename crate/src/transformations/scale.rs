@@ -138,7 +138,7 @@ impl Transformation for Scale {
         "Scaling multiplies each coordinate by its own factor: x′ = sx·x, y′ = sy·y, z′ = sz·z, about the origin.",
         S_SYMBOLIC,
         crate::formula!("S = #", b.mat(&s_rows)),
-        vec![b.vector("s", &r.s.to_array()), b.matrix("S", &s_rows)],
+        vec![b.vector("s", &r.s.to_array()).keyed("s"), b.matrix("S", &s_rows).keyed("s_matrix")],
     );
         let inv = rows(&DMat4::from_scale(r.s.recip()));
         b.step(
@@ -165,7 +165,7 @@ impl Transformation for Scale {
             "The fixed point stays where it is: the last column is (1 − s)·pf, component by component.",
             "M = \\begin{bmatrix} s_x & 0 & 0 & (1-s_x)x_f \\\\ 0 & s_y & 0 & (1-s_y)y_f \\\\ 0 & 0 & s_z & (1-s_z)z_f \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
             crate::formula!("M = #", b.mat(&rows(&m))),
-            vec![b.vector("(1-s)p_f", &closed.to_array()), b.matrix("M", &rows(&m))],
+            vec![b.vector("(1-s)p_f", &closed.to_array()).keyed("1_minus_s_p_f"), b.matrix("M", &rows(&m)).keyed("m")],
         );
         }
         Ok(())

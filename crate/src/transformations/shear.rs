@@ -216,14 +216,14 @@ impl Transformation for Shear<'_> {
             crate::say!("θ is the angle between the {0} axis and the sheared {1} axis; a point at height {1} moves by {1}·cot θ along {0}, so 90° is no shear.", a, c),
             crate::formula!("\\tan\\theta = \\frac{#}{#' - #} \\;\\Rightarrow\\; \\cot\\theta = \\frac{#' - #}{#}", c, a, a, a, a, c),
             crate::formula!("\\theta = #,\\quad \\cot\\theta = #", s.typed_angle(t), b.num(k)),
-            vec![b.scalar("\\theta", theta), b.scalar("\\cot\\theta", k)],
+            vec![b.scalar("\\theta", theta).keyed("theta"), b.scalar("\\cot\\theta", k).keyed("cot_theta")],
         ),
         None => b.step(
             "The shear factor",
             crate::say!("The factor k is given directly; it is cot θ for the angle θ = {0}° between the {1} axis and the sheared {2} axis.", b.display().text(deg), a, c),
             "k = \\cot\\theta \\;\\Leftrightarrow\\; \\theta = \\operatorname{arccot} k",
             crate::formula!("k = #,\\quad \\theta = #^\\circ", b.num(k), b.num(deg)),
-            vec![b.scalar("k", k), b.scalar("\\theta", theta)],
+            vec![b.scalar("k", k).keyed("k"), b.scalar("\\theta", theta).keyed("theta")],
         ),
     }
         let r = rows(&built.matrix);
@@ -233,7 +233,7 @@ impl Transformation for Shear<'_> {
         crate::say!("Only {0} changes: {0}′ = {0} + {1}·cot θ; the other coordinates stay, so cot θ sits in row {0}, column {1}.", a, c),
         crate::formula!("#(\\theta) = #,\\quad #' = # + #\\cot\\theta", sym, symbolic(req.plane, "\\cot\\theta"), a, a, c),
         crate::formula!("# = #", sym, b.mat(&r)),
-        vec![b.matrix(&built.symbol, &r)],
+        vec![b.matrix(&built.symbol, &r).keyed("h")],
     );
         let inv = shear_rows(req.plane, -k);
         b.step(

@@ -82,7 +82,7 @@ impl Transformation for Translation {
             "A translation adds d to every point: p′ = p + d, written as one matrix product p′ = T·p with the point's w = 1 (a direction, w = 0, is not moved).",
             crate::formula!("T = #", T_SYMBOLIC),
             crate::formula!("T = #", b.mat(&t)),
-            vec![b.vector("d", &d.to_array()), b.matrix("T", &t)],
+            vec![b.vector("d", &d.to_array()).keyed("d"), b.matrix("T", &t).keyed("t")],
         );
         let inv = translation_rows(-d);
         let product = DMat4::from_translation(d) * DMat4::from_translation(-d);

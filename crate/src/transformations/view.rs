@@ -179,7 +179,7 @@ impl Transformation for LookAt {
                 b.column(&d.to_array()),
                 b.column(&forward.to_array())
             ),
-            vec![b.vector("\\mathbf{f}", &forward.to_array())],
+            vec![b.vector("\\mathbf{f}", &forward.to_array()).keyed("f")],
         );
         b.step(
             "Right: f × up",
@@ -190,14 +190,14 @@ impl Transformation for LookAt {
                 b.column(&self.up.to_array()),
                 b.column(&right.to_array())
             ),
-            vec![b.vector("\\mathbf{s}", &right.to_array())],
+            vec![b.vector("\\mathbf{s}", &right.to_array()).keyed("s")],
         );
         b.step(
             "True up: s × f",
             "The up the camera really has is perpendicular to both: s, u and −f are an orthonormal, right-handed basis (the camera looks down its −z).",
             "\\mathbf{u} = \\mathbf{s} \\times \\mathbf{f}",
             crate::formula!("\\mathbf{u} = #", b.column(&up.to_array())),
-            vec![b.vector("\\mathbf{u}", &up.to_array())],
+            vec![b.vector("\\mathbf{u}", &up.to_array()).keyed("u")],
         );
         let view: Rows4 = rows(&self.view);
         b.step(
@@ -205,7 +205,7 @@ impl Transformation for LookAt {
             "V first moves the eye to the origin, T(−eye), then turns the basis onto the axes: its rows are s, u and −f. three.js's lookAt gives the camera's own orientation, the columns s, u, −f: the inverse of this rotation.",
             "V = \\begin{bmatrix} s_x & s_y & s_z & 0 \\\\ u_x & u_y & u_z & 0 \\\\ -f_x & -f_y & -f_z & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix} T(-\\mathbf{eye})",
             crate::formula!("V = #", b.mat(&view)),
-            vec![b.matrix("V", &view)],
+            vec![b.matrix("V", &view).keyed("v")],
         );
         let eye_seen = self.view.transform_point3(self.eye);
         let target_seen = self.view.transform_point3(self.target);
@@ -219,8 +219,8 @@ impl Transformation for LookAt {
                 b.column(&target_seen.to_array())
             ),
             vec![
-                b.vector("V\\mathbf{eye}", &eye_seen.to_array()),
-                b.vector("V\\mathbf{target}", &target_seen.to_array()),
+                b.vector("V\\mathbf{eye}", &eye_seen.to_array()).keyed("v_eye"),
+                b.vector("V\\mathbf{target}", &target_seen.to_array()).keyed("v_target"),
             ],
         );
         Ok(())
@@ -501,7 +501,7 @@ impl Transformation for Projection {
                     b.num(p.top),
                     b.num(p.right)
                 ),
-                vec![b.scalar("t", p.top), b.scalar("r", p.right)],
+                vec![b.scalar("t", p.top).keyed("t"), b.scalar("r", p.right).keyed("r")],
             );
         }
         let rows = rows(&self.matrix);
@@ -543,7 +543,7 @@ impl Transformation for Projection {
                 Node::label(&sym),
                 b.mat(&rows)
             ),
-            vec![b.matrix(&sym, &rows)],
+            vec![b.matrix(&sym, &rows).keyed("p")],
         );
         // The centres of the near and far planes, through the matrix and the divide by w.
         let clip = |z: f64| {
@@ -566,8 +566,8 @@ impl Transformation for Projection {
                 b.num(far_ndc.z)
             ),
             vec![
-                b.scalar("z_{\\text{near}}", near_ndc.z),
-                b.scalar("z_{\\text{far}}", far_ndc.z),
+                b.scalar("z_{\\text{near}}", near_ndc.z).keyed("z_near"),
+                b.scalar("z_{\\text{far}}", far_ndc.z).keyed("z_far"),
             ],
         );
         Ok(())
