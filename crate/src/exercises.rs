@@ -19,8 +19,8 @@ pub struct Exercise {
     pub state: String,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
-    /// The result the answer is checked against (the checker's `key`); none: the first.
-    pub key: Option<String>,
+    /// The key of the result the answer is checked against (the checker's `key`).
+    pub key: String,
     /// Its label, as shown (a library caller may check by it, as before keys were).
     pub label: Option<String>,
     /// The givens as a formula (lines of MathML pieces, as a step's), when the words alone
@@ -30,7 +30,7 @@ pub struct Exercise {
     pub shown: Vec<Vec<String>>,
 }
 
-/// `{ panel, level, seed, state, statement, answer, key?, label?, formula?, shown }`.
+/// `{ panel, level, seed, state, statement, answer, key, label?, formula?, shown }`.
 impl crate::base::json::ToJson for Exercise {
     fn write_json(&self, out: &mut String) {
         crate::base::json::object(out)
@@ -40,7 +40,7 @@ impl crate::base::json::ToJson for Exercise {
             .field("state", &self.state)
             .field("statement", &self.statement)
             .field("answer", &self.answer)
-            .some("key", &self.key)
+            .field("key", &self.key)
             .some("label", &self.label)
             .some("formula", &self.formula)
             .field("shown", &self.shown)
@@ -85,8 +85,8 @@ pub fn exercise(
             .map(|r| r.iter().map(|&x| EXACT.text(x)).collect())
             .collect(),
         answer: p.answer,
-        key: p.of.map(|(k, _)| k.to_string()),
-        label: p.of.map(|(_, l)| l.to_string()),
+        key: p.key.to_string(),
+        label: p.label.map(str::to_string),
         formula: p
             .given
             .map(|g| vec![vec![g.mathml(true)]])

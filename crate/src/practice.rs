@@ -312,33 +312,43 @@ impl crate::base::json::ToJson for State {
 }
 
 /// What an operation's generator makes: the state to load, what is asked, and the answer (the
-/// panel's first result, row by row; a quaternion as one row x, y, z, w).
+/// result with the key `key`, row by row; a quaternion as one row x, y, z, w).
 pub struct Practice {
     pub state: State,
     pub statement: Sentence,
     pub answer: Vec<Vec<f64>>,
-    /// The result the answer is checked against, when it is not the panel's first: its key and
-    /// its label (SLERP's q: `q.slerp`, `q_{\text{slerp}}`).
-    pub of: Option<(&'static str, &'static str)>,
+    /// The key of the result the answer is checked against (`matrix`, `q.slerp`, …).
+    pub key: &'static str,
+    /// That result's label where it is not the panel's first (SLERP's q: `q_{\text{slerp}}`),
+    /// for a library caller that checks by label.
+    pub label: Option<&'static str>,
     /// A formula of the givens, shown under the statement (a matrix to decompose).
     pub given: Option<crate::steps::math::Node>,
 }
 
 impl Practice {
-    /// An answer row by row (a quaternion as one row x, y, z, w; a vector as a column).
-    pub fn rows(state: State, statement: Sentence, answer: Vec<Vec<f64>>) -> Practice {
+    /// An answer row by row (a quaternion as one row x, y, z, w; a vector as a column), the
+    /// result with the key `key`.
+    pub fn rows(
+        key: &'static str,
+        state: State,
+        statement: Sentence,
+        answer: Vec<Vec<f64>>,
+    ) -> Practice {
         Practice {
             state,
             statement,
             answer,
-            of: None,
+            key,
+            label: None,
             given: None,
         }
     }
 
-    /// A 4×4 answer.
+    /// A 4×4 answer: the transformation half's main result M.
     pub fn matrix(state: State, statement: Sentence, m: DMat4) -> Practice {
         Practice::rows(
+            crate::steps::keys::MATRIX,
             state,
             statement,
             rows(&m).iter().map(|r| r.to_vec()).collect(),
@@ -351,9 +361,9 @@ impl Practice {
         self
     }
 
-    /// Checked against the result with this key (and label).
-    pub fn of(mut self, key: &'static str, label: &'static str) -> Practice {
-        self.of = Some((key, label));
+    /// With the label of the result it is checked against, where that is not the panel's first.
+    pub fn labelled(mut self, label: &'static str) -> Practice {
+        self.label = Some(label);
         self
     }
 }

@@ -25,12 +25,9 @@ fn first(d: &Derivation) -> Vec<Vec<f64>> {
     rows_of(&d.results[0].value)
 }
 
-/// The result an exercise is checked against: its key's, else the first.
-fn asked(d: &Derivation, key: &Option<String>) -> Vec<Vec<f64>> {
-    match key {
-        Some(k) => rows_of(d.by_key(k).unwrap_or_else(|| panic!("no result {k}"))),
-        None => first(d),
-    }
+/// The result an exercise is checked against, by its key.
+fn asked(d: &Derivation, key: &str) -> Vec<Vec<f64>> {
+    rows_of(d.by_key(key).unwrap_or_else(|| panic!("no result {key}")))
 }
 
 fn rows_of(v: &Shown) -> Vec<Vec<f64>> {
@@ -145,7 +142,7 @@ fn the_same_seed_gives_the_same_exercise_and_radians_give_the_same_answer() {
                 // In radians: pi/3 where degrees have 60; the same answer.
                 let r = exercise(panel, level, seed, AngleUnit::Rad, false).unwrap();
                 // The same answer, except angles asked for, which are in the unit.
-                if r.key.as_deref().is_some_and(|k| k.starts_with("euler.")) {
+                if r.key.starts_with("euler.") {
                     let deg: Vec<f64> = r.answer.iter().flatten().map(|x| x.to_degrees()).collect();
                     assert!(
                         deg.iter()

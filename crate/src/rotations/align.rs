@@ -469,7 +469,7 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
     if q[3] < 0.0 {
         q = q.map(|x| -x);
     }
-    Practice::rows(State::editor(vec![
+    Practice::rows("align", State::editor(vec![
             ("a", State::text(rows_text(&a))),
             ("b", State::text(rows_text(&bs))),
             ("weights", State::text("")),

@@ -1058,5 +1058,5 @@ pub fn practice(
             q,
         )
     };
-    Practice::rows(state, statement, vec![q.to_vec()])
+    Practice::rows("quaternion", state, statement, vec![q.to_vec()])
 }

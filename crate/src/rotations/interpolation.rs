@@ -1405,7 +1405,7 @@ pub fn practice(
                     crate::say!("Write the SLERP q(t) at t = {0} between q₁ = [0, 0, 0, 1] and q₂ = {1} (x, y, z, w).", t_text, quaternion_exact(q2, false)),
                 )
             };
-            Practice::rows(st, said, vec![q.to_vec()]).of("q.slerp", "q_{\\text{slerp}}")
+            Practice::rows("q.slerp", st, said, vec![q.to_vec()]).labelled("q_{\\text{slerp}}")
         }
         _ => {
             // ZYX: the first angle turns about z, the second about y, the third about x; a turn
@@ -1447,8 +1447,8 @@ pub fn practice(
                     crate::base::units::AngleUnit::Rad => vec![(d as f64).to_radians()],
                 })
                 .collect();
-            Practice::rows(state(keys(key([0, 0, 0]), key(end))), crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text), answer)
-            .of("euler.slerp", "\\theta_{\\text{slerp}}")
+            Practice::rows("euler.slerp", state(keys(key([0, 0, 0]), key(end))), crate::say!("The lecture's pipeline: Euler keyframes (ZYX) {0} and {1}, to quaternions, SLERP at t = {2}, back to Euler angles. Write the ZYX angles at t.", shown([0, 0, 0]), shown(end), t_text), answer)
+            .labelled("\\theta_{\\text{slerp}}")
         }
     }
 }

@@ -267,7 +267,7 @@ pub fn practice(
     }
     let list: Vec<String> = turns.iter().map(|&q| quaternion_exact(q, wxyz)).collect();
     let order = if wxyz { "w, x, y, z" } else { "x, y, z, w" };
-    Practice::rows(State::editor(vec![
+    Practice::rows("mean", State::editor(vec![
             ("quats", State::text(rows_text(&ordered))),
             ("weights", State::text("")),
         ]), crate::say!("Write the mean rotation q̄ (the chordal L2 mean, w ≥ 0) of the unit quaternions {0} ({1}).", list.join(", "), order), vec![mean.to_vec()])

@@ -769,5 +769,11 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
             hamilton(q, p),
         ),
     };
-    Practice::rows(state, statement, vec![answer.to_vec()])
+    // The result of each level's kind has the kind's name as its key.
+    let key = match level {
+        1 => "product",
+        2 => "inverse",
+        _ => "lecture_product",
+    };
+    Practice::rows(key, state, statement, vec![answer.to_vec()])
 }

@@ -292,7 +292,7 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
             three(&h),
         ),
     };
-    Practice::rows(state, statement, answer)
-        .of(key, label)
+    Practice::rows(key, state, statement, answer)
+        .labelled(label)
         .with_given(given)
 }
