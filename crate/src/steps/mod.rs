@@ -309,17 +309,9 @@ impl Derivation {
                 .all(|s| s.numeric.is_finite() && text_ok(&s.explanation))
     }
 
-    /// The result with this label, if any.
     /// The result with this stable key.
     pub fn by_key(&self, key: &str) -> Option<&Value> {
         self.results.iter().find(|n| n.key == key).map(|n| &n.value)
-    }
-
-    pub fn result(&self, label: &str) -> Option<&Value> {
-        self.results
-            .iter()
-            .find(|n| n.label == label)
-            .map(|n| &n.value)
     }
 }
 
