@@ -144,12 +144,14 @@ pub trait Mistakes: Sized {
 /// each the numbers the mistake gives, in the order `answer` shows them.
 pub trait AnswerMistakes {
     /// The mistakes of this operation only, for the result `answer`, its fields read with
-    /// angles in `unit` (none where a field does not read).
+    /// angles in `unit` (none where a field does not read; none by default).
     fn mistakes(
         &self,
-        answer: &crate::steps::Value,
-        unit: crate::base::units::AngleUnit,
-    ) -> Vec<(crate::messages::sentence::Sentence, Vec<f64>)>;
+        _answer: &crate::steps::Value,
+        _unit: crate::base::units::AngleUnit,
+    ) -> Vec<(crate::messages::sentence::Sentence, Vec<f64>)> {
+        Vec::new()
+    }
 }
 
 /// `-(text)`: a typed value negated as typed.

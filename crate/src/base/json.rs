@@ -661,6 +661,21 @@ macro_rules! json_names {
     };
 }
 
+/// The registry's name `op` (one of `variants`) of an operation this build does not read, its
+/// fields passed over (the page computes it in the second module); else serde's words for a
+/// name that is no variant.
+///
+/// # Errors
+/// A name that is none of `variants`.
+pub fn elsewhere(v: &Json, op: &str, variants: &[&'static str]) -> Result<&'static str, String> {
+    let name = variants
+        .iter()
+        .find(|&&name| name == op)
+        .ok_or_else(|| unknown_variant(op, variants))?;
+    v.pass();
+    Ok(name)
+}
+
 /// serde's words for a name that is no variant (the tests and the page's error line read them).
 pub fn unknown_variant(name: &str, expected: &[&str]) -> String {
     let list: Vec<String> = expected.iter().map(|e| format!("`{e}`")).collect();

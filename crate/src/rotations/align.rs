@@ -34,15 +34,7 @@ pub struct AlignRequest {
 }
 
 /// None beyond those of every result: an alignment has no order or normalisation to slip on.
-impl crate::context::AnswerMistakes for AlignRequest {
-    fn mistakes(
-        &self,
-        _answer: &crate::steps::Value,
-        _unit: crate::base::units::AngleUnit,
-    ) -> Vec<(Sentence, Vec<f64>)> {
-        Vec::new()
-    }
-}
+impl crate::context::AnswerMistakes for AlignRequest {}
 
 impl crate::base::json::FromJson for AlignRequest {
     fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {

@@ -30,15 +30,7 @@ pub struct MeanRequest {
 }
 
 /// None beyond those of every result: a mean has no order or normalisation to slip on.
-impl crate::context::AnswerMistakes for MeanRequest {
-    fn mistakes(
-        &self,
-        _answer: &crate::steps::Value,
-        _unit: crate::base::units::AngleUnit,
-    ) -> Vec<(Sentence, Vec<f64>)> {
-        Vec::new()
-    }
-}
+impl crate::context::AnswerMistakes for MeanRequest {}
 
 impl crate::base::json::FromJson for MeanRequest {
     fn from_json(v: &crate::base::json::Json) -> Result<Self, String> {

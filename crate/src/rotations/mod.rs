@@ -15,7 +15,7 @@ pub mod quaternion;
 pub mod rodrigues;
 pub mod rotation;
 
-use crate::base::json::{at, unknown_variant, FromJson, Json};
+use crate::base::json::{at, elsewhere, FromJson, Json};
 use crate::base::units::AngleUnit;
 use crate::context::{AnswerMistakes, Settings};
 use crate::messages::errors::FieldError;
@@ -86,14 +86,7 @@ macro_rules! rotation_operations {
                 Ok(match op.as_str() {
                     $($(#[$attr])* #[cfg(feature = $feature)]
                     $name => RotationOperation::$variant(FromJson::from_json(v).map_err(m)?),)+
-                    other => match ROTATION_VARIANTS.iter().find(|&&name| name == other) {
-                        // Its fields are read in the second module.
-                        Some(name) => {
-                            v.pass();
-                            RotationOperation::NotHere(name)
-                        }
-                        None => return Err(unknown_variant(other, ROTATION_VARIANTS)),
-                    },
+                    other => RotationOperation::NotHere(elsewhere(v, other, ROTATION_VARIANTS)?),
                 })
             }
         }

@@ -13,7 +13,7 @@ pub mod shear;
 pub mod translation;
 pub mod view;
 
-use crate::base::json::{at, unknown_variant, FromJson, Json};
+use crate::base::json::{at, elsewhere, FromJson, Json};
 use crate::base::units::AngleUnit;
 use crate::context::{Built, Mistake, Mistakes, Settings, Transformation};
 use crate::messages::errors::FieldError;
@@ -110,14 +110,7 @@ macro_rules! transformations {
                 Ok(match op.as_str() {
                     $(#[cfg(feature = $item)]
                     $name => Operation::$variant(FromJson::from_json(v).map_err(m)?),)+
-                    other => match VARIANTS.iter().find(|&&name| name == other) {
-                        // Its fields are read in the second module.
-                        Some(name) => {
-                            v.pass();
-                            Operation::NotHere(name)
-                        }
-                        None => return Err(unknown_variant(other, VARIANTS)),
-                    },
+                    other => Operation::NotHere(elsewhere(v, other, VARIANTS)?),
                 })
             }
         }
