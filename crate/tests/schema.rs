@@ -161,7 +161,9 @@ fn every_panel_is_in_a_group_and_every_lecture_example_computes() {
             "examples for no panel {id}"
         );
     }
-    // Every example ran: each list belongs to a panel, and each panel ran its list.
+    // None of the lecture's 58 examples is lost, and every example ran: each list belongs to a
+    // panel, and each panel ran its list.
+    assert!(examples >= 58, "{examples} lecture examples");
     assert_eq!(
         examples,
         SCHEMA
