@@ -31,7 +31,7 @@ let followed = null;
 
 /** The panel shown (for the warm-up: its last request). */
 core.warmUpWith(() => {
-  const shown = [...panels.values()].find((p) => !p.section.hidden);
+  const shown = [...panels.values()].find((p) => p.shown);
   return shown ? computed.get(shown) : null;
 });
 

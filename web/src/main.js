@@ -56,7 +56,7 @@ function bindPage() {
   });
   const forPaper = () => {
     drawPending();
-    for (const p of panels.values()) if (!p.section.hidden) p.writeStatement();
+    for (const p of panels.values()) if (p.shown) p.writeStatement();
   };
   window.addEventListener('beforeprint', forPaper);
   matchMedia('print').addEventListener('change', (e) => { if (e.matches) forPaper(); });

@@ -95,6 +95,16 @@ export class Panel {
     return this.practice;
   }
 
+  /** Whether the panel is the one shown. */
+  get shown() {
+    return !this.section.hidden;
+  }
+
+  /** Shows the panel, or hides it. */
+  setShown(on) {
+    this.section.hidden = !on;
+  }
+
   /** Practice begins: the inputs are kept aside until it ends (a second exercise keeps the
    * first one's). */
   enterPractice() {
@@ -120,8 +130,8 @@ export class Panel {
     this.setAnswer('');
   }
 
-  /** The key of the result an exercise asks to check against (SLERP's q), else undefined (the
-   * first result). */
+  /** The key of the result the exercise asks for (`matrix`, SLERP's `q.slerp`, …) while
+   * practising, else undefined. */
   exerciseKey() {
     return this.practising && this.practice.exercise ? this.practice.exercise.key : undefined;
   }

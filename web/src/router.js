@@ -30,7 +30,7 @@ export function show(id) {
   const target = SPECS.has(id) ? id : PANELS[0].id;
   const panel = panelFor(target);
   for (const [pid, tab] of tabs) tab.setAttribute('aria-current', pid === target ? 'page' : 'false');
-  for (const [pid, p] of panels) p.section.hidden = pid !== target;
+  for (const [pid, p] of panels) p.setShown(pid === target);
   computeIfStale(panel);
 }
 
