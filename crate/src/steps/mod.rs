@@ -200,7 +200,9 @@ impl Named {
         }
     }
 
-    /// The same value with a stable key.
+    /// The same value with a stable key. Never inlined: a derivation keys every value, and one
+    /// call each keeps those sites small in the wasm module.
+    #[inline(never)]
     pub fn keyed(mut self, key: &str) -> Self {
         self.key = key.into();
         self
