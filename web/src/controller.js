@@ -4,7 +4,7 @@
 import { exportRows } from './render.js';
 import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
-import { PANELS, withProduct } from './operations.js';
+import { PANELS, asTheBarWrites } from './operations.js';
 import { Panel } from './panel.js';
 import { leanBuild } from './first-load.js';
 import { loadLocal, saveLocal } from './state.js';
@@ -88,7 +88,7 @@ export function stale(panel) {
 export function update(panel) {
   try {
     // An exercise says which product it asks for; the bar's switch does not change it.
-    const operation = panel.practising ? panel.operation() : withProduct(panel.operation(), ui);
+    const operation = panel.practising ? panel.operation() : asTheBarWrites(panel.operation(), ui);
     const request = panel.points ? { operation, options, points: panel.points.points } : { operation, options };
     const m = core.coreFor(SPECS.get(panel.id));
     const answer = core.takeFirstAnswer(panel.id, request);

@@ -4,7 +4,7 @@
 // The HTML fetches the file of the panel in the address beside the core (vite.config.js), and the
 // page shows that answer once, for exactly that request (controller.js, update): saved inputs, a
 // permalink or other conventions make another request, which waits for the core as before.
-import { PANELS, CONVENTIONS, STARTING_POINTS, conventionDefaults, formOf, operationOf, startingValues, withProduct } from './operations.js';
+import { PANELS, CONVENTIONS, STARTING_POINTS, conventionDefaults, formOf, operationOf, startingValues, asTheBarWrites } from './operations.js';
 import { firstLoad } from './first-load.js';
 
 /** The request the page makes for panel `spec` as it starts (its form's defaults, the starting
@@ -15,7 +15,7 @@ export function startingRequest(spec) {
   if (firstLoad(spec) === 'full') return null;
   const form = formOf(spec.op);
   if (!form || form.fields.some((f) => f.kind === 'items' || f.kind === 'item')) return null;
-  const operation = withProduct(operationOf(form, startingValues(form)), conventionDefaults(CONVENTIONS.ui));
+  const operation = asTheBarWrites(operationOf(form, startingValues(form)), conventionDefaults(CONVENTIONS.ui));
   const options = conventionDefaults(CONVENTIONS.options);
   return spec.points ? { operation, options, points: STARTING_POINTS.map((p) => [...p]) } : { operation, options };
 }

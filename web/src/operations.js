@@ -85,7 +85,7 @@ export const STARTING_POINTS = [['1', '2', '3']];
 
 /** The operation as the conventions bar's choices write it (the schema's `rewrites`: with the
  * lecture's qq′ chosen, the algebra panel's product is sent as that product). */
-export function withProduct(operation, ui) {
+export function asTheBarWrites(operation, ui) {
   for (const r of CONVENTIONS.rewrites) {
     if (ui[r.ui] === r.is && operation.op === r.op && operation[r.field] === r.from) {
       return { ...operation, [r.field]: r.to };

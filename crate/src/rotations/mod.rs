@@ -28,8 +28,9 @@ use crate::steps::{Builder, Value};
 /// `#[cfg]`. It makes the [`RotationOperation`] enum, its names ([`ROTATION_VARIANTS`],
 /// [`RotationOperation::name`]), its JSON reader, the one dispatch of
 /// [`compute_rotation`](crate::operation::compute_rotation), of the checker's mistakes (each
-/// request's [`AnswerMistakes`]) and of its exercises ([`practice`]). An operation a build does not hold
-/// answers [`FieldError::not_here`]. A new operation is its own module here and one line below.
+/// request's [`AnswerMistakes`]) and of its exercises ([`practice`]). An operation a build does
+/// not hold answers [`FieldError::not_here`]. A new operation is its own module here and one
+/// line below.
 macro_rules! rotation_operations {
     ($($(#[$attr:meta])* $variant:ident $name:literal ($feature:literal) $request:ty => $derive:path,
         practice |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr;)+) => {

@@ -729,13 +729,11 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
             break (q, p);
         }
     };
-    let (state, statement, answer) = match level {
+    // Each level's kind is the editor's first field and the key of the result it asks for.
+    let (kind, operands, statement, answer) = match level {
         1 => (
-            State::editor(vec![
-                ("kind", State::text("product")),
-                ("q", list(q)),
-                ("p", list(p)),
-            ]),
+            "product",
+            vec![("q", list(q)), ("p", list(p))],
             crate::say!(
                 "Write Hamilton's product p·q of p = {0} and q = {1} (x, y, z, w).",
                 quaternion(p),
@@ -746,7 +744,8 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
         2 => {
             let n2: f64 = q.iter().map(|x| x * x).sum();
             (
-                State::editor(vec![("kind", State::text("inverse")), ("q", list(q))]),
+                "inverse",
+                vec![("q", list(q))],
                 crate::say!(
                     "Write the inverse q⁻¹ of q = {0} (x, y, z, w).",
                     quaternion(q)
@@ -756,11 +755,8 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
         }
         // The first field (p) is the lecture's q, the second (q) its q′.
         _ => (
-            State::editor(vec![
-                ("kind", State::text("lecture_product")),
-                ("q", list(q)),
-                ("p", list(p)),
-            ]),
+            "lecture_product",
+            vec![("q", list(q)), ("p", list(p))],
             crate::say!(
                 "Write the lecture's product qq′ of q = {0} and q′ = {1} (x, y, z, w).",
                 quaternion(p),
@@ -769,11 +765,12 @@ pub fn practice(level: u8, dice: &mut crate::practice::Dice) -> crate::practice:
             hamilton(q, p),
         ),
     };
-    // The result of each level's kind has the kind's name as its key.
-    let key = match level {
-        1 => "product",
-        2 => "inverse",
-        _ => "lecture_product",
-    };
-    Practice::rows(key, state, statement, vec![answer.to_vec()])
+    let mut fields = vec![("kind", State::text(kind))];
+    fields.extend(operands);
+    Practice::rows(
+        kind,
+        State::editor(fields),
+        statement,
+        vec![answer.to_vec()],
+    )
 }

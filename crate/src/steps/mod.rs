@@ -8,8 +8,8 @@
 //! labels, never from user text.
 
 /// The stable keys of the step values and results the page reads (the 3D view, the code
-/// snippets), exported in the schema: a key is never a label, which is for display only. Other
-/// step values carry keys of their own where the checker or the tests find them.
+/// snippets), exported in the schema: a key is never a label, which is for display only. Every
+/// other step value and result carries a key of its own too (crate/tests/schema.rs holds them).
 pub mod keys {
     /// The axis of a rotation (a unit vector, or as typed).
     pub const AXIS: &str = "axis";

@@ -24,9 +24,10 @@ use crate::rotations::{arbitrary_axis, euler, rodrigues, rotation};
 /// exercises' generator where it has one (`practice |level, dice, unit, wxyz| …`). It makes the
 /// [`Operation`] enum, its names ([`VARIANTS`], [`Operation::name`]), its JSON reader, the one
 /// dispatch of [`Operation::parse`] (with steps) and [`Operation::build`] (the matrix only), of
-/// the checker's mistakes (each Request's [`Mistakes`]) and of its exercises ([`practice`]). A lean build (Cargo.toml) holds
-/// an operation's steps only with its first feature and its reading and matrix only with its
-/// second. A new operation is its own module here (or in rotations/) and one line below.
+/// the checker's mistakes (each Request's [`Mistakes`]) and of its exercises ([`practice`]). A
+/// lean build (Cargo.toml) holds an operation's steps only with its first feature and its
+/// reading and matrix only with its second. A new operation is its own module here (or in
+/// rotations/) and one line below.
 macro_rules! transformations {
     ($($variant:ident $name:literal ($steps:literal, $item:literal) $request:ty => $reader:ty
         $(, practice |$level:ident, $d:ident, $unit:ident, $wxyz:ident| $draw:expr)?;)+) => {
