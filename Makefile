@@ -11,7 +11,8 @@ setup:
 setup-tests:
 	@bash .ci/setup --tests
 
-build: setup
+# web/build runs the set-up itself, beside the cargo builds (which need only cargo).
+build:
 	@bash web/build
 
 serve: build
@@ -30,7 +31,7 @@ test: setup-tests
 # then the page's speed in Chromium (tests/bench/page.spec.js: bytes and time to the first result,
 # keystroke until painted).
 bench: setup-tests
-	@bash web/build
+	@bash web/build --simd
 	@cargo bench --quiet -p xform3d --bench batch
 	@node tests/bench/bench.mjs
 	@cd tests && npx playwright test --config bench.config.js

@@ -11,6 +11,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::messages::errors::FieldError;
 use crate::operation;
+#[cfg(any(feature = "compute", feature = "compute-rotation"))]
 use crate::steps::Derivation;
 
 /// A request from the page's object: stringified by the engine (`JSON.stringify`, one call) and
@@ -94,7 +95,7 @@ pub fn compute_rotation(req: JsValue) -> Result<JsValue, JsValue> {
     )
 }
 
-#[cfg(feature = "extra")]
+#[cfg(feature = "interpolate")]
 /// Interpolates keyframes: `{ operation: { keys, t, shortest?, sequence?, samples? }, options? }`
 /// (see `interpolation::InterpolateRequest`). Returns `{ derivation, curves }`, or throws
 /// `{ field, message }`.

@@ -756,21 +756,14 @@ pub struct Panel {
     /// The operation's tag (`convert`, `chain`, `interpolate` …).
     pub op: &'static str,
     pub half: Half,
+    /// Its menu group, which is also the lean build of the core that a visit starting on this
+    /// panel loads first (crate/Cargo.toml's feature of the group's name): it computes the
+    /// group's panels as they open, and the second module computes what it leaves out.
     pub group: &'static str,
     /// Its name in the menu.
     pub short: &'static str,
     /// Whether points are transformed with its result (the transformation half).
     pub points: bool,
-    /// Computed by the second module (fetched on first use), not the first-load one.
-    pub extra: bool,
-    /// The build of the core that a visit starting on this panel loads first: the lean build
-    /// (crate/Cargo.toml) named after its operation, built with the feature of that name and
-    /// [`Panel::first_load_features`], or `full`, the second module, for a panel only it computes.
-    pub first_load: &'static str,
-    /// The other Cargo features of that build: for a composite, the operations of the example
-    /// it opens with (`item-<op>`: a chain's item, its matrix without its steps; `<op>` for the
-    /// operand of an inverse, whose steps it shows).
-    pub first_load_features: &'static [&'static str],
     /// What the "reproduce in code" box writes snippets for: `euler` (the Euler angles step, with
     /// the panel's sequence) or `quaternion` (a quaternion result); none where the result is not
     /// a rotation the snippets name.
@@ -786,13 +779,6 @@ const fn panel(id: &'static str, half: Half, group: &'static str, short: &'stati
         group,
         short,
         points: matches!(half, Half::Transform),
-        extra: matches!(half, Half::Interpolation),
-        first_load: if matches!(half, Half::Interpolation) {
-            "full"
-        } else {
-            id
-        },
-        first_load_features: &[],
         snippets: None,
     }
 }
@@ -802,35 +788,6 @@ const fn with_snippets(p: Panel, kind: &'static str) -> Panel {
     Panel {
         snippets: Some(kind),
         ..p
-    }
-}
-
-/// A panel whose editor holds other operations of the transformation half (a chain's items, the
-/// operation inverted or decomposed): its first load holds those of the example it opens with
-/// (`features`), and the second module computes any other.
-const fn composite_panel(
-    id: &'static str,
-    group: &'static str,
-    short: &'static str,
-    features: &'static [&'static str],
-) -> Panel {
-    Panel {
-        first_load_features: features,
-        ..panel(id, Half::Transform, group, short)
-    }
-}
-
-/// A panel computed by the second module: its code stays out of the first load.
-const fn extra_panel(
-    id: &'static str,
-    half: Half,
-    group: &'static str,
-    short: &'static str,
-) -> Panel {
-    Panel {
-        extra: true,
-        first_load: "full",
-        ..panel(id, half, group, short)
     }
 }
 
@@ -852,21 +809,16 @@ pub const PANELS: &[Panel] = &[
         "Axis P1P2 (7 matrices)",
     ),
     panel("rodrigues", Half::Transform, "rotations", "Rodrigues"),
-    composite_panel(
-        "chain",
-        "composing",
-        "Chain",
-        &["item-translate", "item-rotate", "item-scale"],
-    ),
-    composite_panel("inverse", "composing", "Inverse", &["pivot"]),
-    composite_panel("decompose", "composing", "Decompose", &["item-matrix"]),
+    panel("chain", Half::Transform, "composing", "Chain"),
+    panel("inverse", Half::Transform, "composing", "Inverse"),
+    panel("decompose", Half::Transform, "composing", "Decompose"),
     with_snippets(
         panel("convert", Half::Rotation, "quaternions", "Convert"),
         "quaternion",
     ),
     panel("algebra", Half::Rotation, "quaternions", "Algebra"),
-    extra_panel("mean", Half::Rotation, "quaternions", "Mean"),
-    extra_panel("align", Half::Rotation, "quaternions", "Align"),
+    panel("mean", Half::Rotation, "quaternions", "Mean"),
+    panel("align", Half::Rotation, "quaternions", "Align"),
     panel(
         "interpolate",
         Half::Interpolation,

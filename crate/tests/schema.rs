@@ -263,11 +263,10 @@ fn the_conventions_bar_offers_what_the_core_reads_and_starts_at_its_defaults() {
     );
 }
 
-/// Each panel's first load is a build web/build makes: the second module for a panel only it
-/// computes, else the lean build named after the panel's operation (a Cargo feature of that
-/// name, which turns on its half's export), with the features that hold every operation of the
-/// example a composite opens with. The halves hold every feature, so the second module
-/// computes whatever a lean build leaves to it.
+/// Each panel's first load is the lean build of its menu group, a Cargo feature of the group's
+/// name that holds the panel's operation (with its half's export), and for a composite every
+/// operation of the example it opens with. The full build (`extra`) holds every group, so the
+/// second module computes whatever a lean build leaves to it.
 #[test]
 fn every_panel_first_loads_a_build_that_computes_it() {
     let manifest = include_str!("../Cargo.toml");
@@ -291,50 +290,33 @@ fn every_panel_first_loads_a_build_that_computes_it() {
     let quoted = |name: &str| format!("\"{name}\"");
     let transform = feature("transform");
     let rotation = feature("rotation");
+    let interpolation = feature("interpolation");
+    let extra = feature("extra");
+    for half in ["transform", "rotation", "interpolation"] {
+        assert!(extra.contains(&quoted(half)), "extra lacks {half}");
+    }
     for p in SCHEMA.panels {
-        if p.first_load == "full" {
-            assert!(
-                p.extra,
-                "{}: only the second module's panels load it first",
-                p.id
-            );
-            assert!(p.first_load_features.is_empty(), "{}", p.id);
-            continue;
-        }
-        assert_eq!(
-            p.first_load, p.op,
-            "{}: a lean build is named after its operation",
-            p.id
-        );
-        assert!(!p.extra, "{}", p.id);
-        let (export, half) = match p.half {
-            Half::Transform => ("compute", transform),
-            Half::Rotation => ("compute-rotation", rotation),
-            Half::Interpolation => panic!("{}: the interpolation is in the second module", p.id),
+        let group = feature(p.group);
+        let (op, export, half) = match p.half {
+            Half::Transform => (p.op, "compute", transform),
+            Half::Rotation => (p.op, "compute-rotation", rotation),
+            Half::Interpolation => ("interpolate", "", interpolation),
         };
-        let own = feature(p.op);
         assert!(
-            own.contains(&quoted(export)),
-            "{}: feature {} = {own}",
+            group.contains(&quoted(op)),
+            "{}: feature {} = {group} lacks {op}",
             p.id,
-            p.op
+            p.group
         );
-        assert!(
-            half.contains(&quoted(p.op)),
-            "{}: its half's feature lacks {}",
-            p.id,
-            p.op
-        );
-        for f in p.first_load_features {
-            feature(f);
+        if !export.is_empty() {
+            let own = feature(op);
             assert!(
-                half.contains(&quoted(f))
-                    || f.strip_prefix("item-")
-                        .is_some_and(|op| half.contains(&quoted(op))),
-                "{}: {f} is not in its half",
+                own.contains(&quoted(export)),
+                "{}: feature {op} = {own}",
                 p.id
             );
         }
+        assert!(half.contains(&quoted(op)), "{}: its half lacks {op}", p.id);
         // A composite's first load holds every operation of the example it opens with: as an
         // item (its matrix), or with its steps.
         let Some((_, examples)) = SCHEMA.examples.iter().find(|(id, _)| *id == p.id) else {
@@ -358,10 +340,10 @@ fn every_panel_first_loads_a_build_that_computes_it() {
         for op in ops {
             let item = format!("item-{op}");
             assert!(
-                p.first_load_features.contains(&op.as_str())
-                    || p.first_load_features.contains(&item.as_str()),
-                "{}: its first load lacks {op}, which the example it opens with holds",
-                p.id
+                group.contains(&quoted(&op)) || group.contains(&quoted(&item)),
+                "{}: its group's build {} lacks {op}, which the example it opens with holds",
+                p.id,
+                p.group
             );
             // An operation's own feature holds it as an item too.
             assert!(feature(&op).contains(&quoted(&item)), "{op}");
@@ -374,12 +356,11 @@ fn every_panel_first_loads_a_build_that_computes_it() {
         }
     }
     assert!(rotation.contains(&quoted("convert-inputs")));
-    let lean = SCHEMA
-        .panels
-        .iter()
-        .filter(|p| p.first_load != "full")
-        .count();
-    assert_eq!(lean, 15);
+    // One lean build per menu group, and no more.
+    assert_eq!(SCHEMA.groups.len(), 6);
+    for (group, _) in SCHEMA.groups {
+        assert!(SCHEMA.panels.iter().any(|p| p.group == *group), "{group}");
+    }
 }
 
 /// The keys the page reads off a derivation (the schema's `keys`) are on the values it reads on

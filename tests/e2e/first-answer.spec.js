@@ -26,30 +26,26 @@ async function drawn(page, panel) {
   return shown(page).getByTestId('output').evaluate((o) => o.innerHTML);
 }
 
-test('the build answers every panel that starts with one form, in the lean core it loads first, for the request the page makes', async () => {
+test('the build answers every panel, in the lean core it loads first, for the request the page makes', async () => {
   // Each file is the core's answer to the page's starting request: computed here again by the
   // same lean build, it is the same object.
-  expect(ANSWERED).toEqual(expect.arrayContaining(['translate', 'rotate', 'arbitrary_axis', 'convert', 'algebra']));
+  expect(ANSWERED).toEqual(expect.arrayContaining(['translate', 'rotate', 'arbitrary_axis', 'convert', 'algebra', 'mean', 'align']));
   for (const spec of PANELS) {
+    // Every panel: the chain, the inverse and the decomposition start from their first example,
+    // the interpolation from its keyframes.
     const request = startingRequest(spec);
-    if (!request) {
-      // The chain, the inverse and the decomposition start from an example; the second module's
-      // panels wait for it anyway.
-      expect(['chain', 'inverse', 'decompose', 'mean', 'align', 'interpolate']).toContain(spec.id);
-      continue;
-    }
     const file = JSON.parse(readFileSync(new URL(`${spec.id}.json`, FIRST), 'utf8'));
     expect(file.request).toBe(JSON.stringify(request));
     const dir = new URL(`../../web/pkg-lean/${firstLoad(spec)}/`, import.meta.url);
     const lean = await import(new URL('xform3d.js', dir).href);
     lean.initSync({ module: readFileSync(new URL('xform3d_bg.wasm', dir)) });
-    const answer = spec.half === 'rotation' ? lean.computeRotation(request) : lean.compute(request);
+    const answer = { rotation: lean.computeRotation, interpolation: lean.interpolate, transform: lean.compute }[spec.half](request);
     expect(file.answer).toEqual(answer);
-    expect(file.answer.results.length).toBeGreaterThan(0);
+    expect((spec.half === 'interpolation' ? file.answer.derivation : file.answer).results.length).toBeGreaterThan(0);
   }
 });
 
-for (const panel of ['arbitrary_axis', 'rotate', 'convert']) {
+for (const panel of ['arbitrary_axis', 'rotate', 'convert', 'chain', 'inverse', 'interpolate']) {
   test(`#${panel}: the first result is the build's answer, drawn exactly as the core's own`, async ({ browser }) => {
     const withAnswer = await browser.newPage();
     const fetched = [];

@@ -1,15 +1,15 @@
-// The first load is the core of the first panel only (web/src/first-load.js): the lean build of
-// its operation (for a composite, with the operations of the example it opens with), fetched by
-// the HTML before any script runs, or the whole core for a panel only it computes. What a lean
-// build leaves out it answers with "Loading the rest of the calculator…", and the page
-// computes that in the second module. The other panels and everything
-// else come in the second module, fetched when the page is idle; if that fails, each panel with
-// a lean build loads its own, and the others say so inline.
+// The first load is the core of the first panel's menu group only (web/src/first-load.js): its
+// lean build, fetched by the HTML before any script runs where the build did not compute the
+// panel's first result, else once that result is shown. What a lean build leaves out it answers
+// with "Loading the rest of the calculator…", and the page computes that in the second module,
+// fetched only then (or when the page keeps itself for offline use, offline.js); if that fails,
+// each panel loads its own group's lean build.
 import { test, expect } from '@playwright/test';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import * as whole from '../../web/pkg/xform3d.js';
 import { PANELS, EXAMPLES, COMPOSITES } from '../../web/src/operations.js';
+import { ANSWERED } from '../../web/src/first-answer.js';
 import { firstLoad, leanBuilds } from '../../web/src/first-load.js';
 import { holdBack } from './pages/network.js';
 
@@ -25,9 +25,8 @@ const FULL = WASM.reduce((a, b) => (statSync(new URL(a, ASSETS)).size >= statSyn
 // (seen once, beside two CPU-heavy processes). Offline use is tested in layout.spec.js.
 test.use({ serviceWorkers: 'block' });
 
-/** Opens `#panel` and returns the wasm files requested until its first result, each with how
- * often it was requested, what fetched it and whether that was before the page's script was
- * requested (the HTML's inline script fetches and compiles it, vite.config.js). */
+/** Opens `#panel` and returns the wasm files requested until its first result, and every wasm
+ * requested until the core is there. */
 async function firstWasm(page, panel) {
   const asked = [];
   page.on('request', (r) => { if (r.url().endsWith('.wasm')) asked.push(r.url().replace(/.*\//, '')); });
@@ -36,41 +35,52 @@ async function firstWasm(page, panel) {
   await expect(page.locator('section.panel:not([hidden]) [data-testid="result-main"]')).toBeVisible();
   const before = await page.evaluate(() => {
     const first = performance.getEntriesByName('xform3d:first-result')[0].startTime;
-    return performance.getEntriesByType('resource')
-      .filter((e) => e.name.endsWith('.wasm') && e.startTime <= first)
-      .map((e) => {
-        const script = performance.getEntriesByType('resource').find((r) => /\/assets\/index-[^/]*\.js$/.test(r.name));
-        return { file: e.name.replace(/.*\//, ''), by: e.initiatorType, beforeScript: e.startTime <= script.startTime };
-      });
+    return performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.wasm') && e.startTime <= first).map((e) => e.name);
   });
+  await page.locator('body[data-ready="true"]').waitFor();
   return { before, asked };
 }
 
-test('the first load fetches one wasm, the one the first panel needs, once, from the HTML\'s inline script', async ({ page, context }) => {
+test('the first result is the build\'s answer, with no wasm before it; then the first load fetches one wasm, its menu group\'s lean build, once', async ({ context }) => {
   expect(WASM).toHaveLength(leanBuilds(PANELS).length + 1);
+  expect(ANSWERED).toEqual(PANELS.map((p) => p.id));
   const seen = {};
-  for (const panel of ['arbitrary_axis', 'translate', 'chain', 'inverse', 'convert', 'algebra', 'mean', 'interpolate']) {
+  for (const panel of ['arbitrary_axis', 'translate', 'chain', 'inverse', 'convert', 'algebra', 'mean', 'look_at', 'interpolate']) {
     const p = await context.newPage();
     const { before, asked } = await firstWasm(p, panel);
-    expect(before, panel).toHaveLength(1);
-    // By the head's script, before the page's own script was requested; and only once, so the
-    // page instantiated the module that script compiled (core.js, instantiate) and did not fetch
-    // the wasm again.
-    expect(before[0].by, `${panel}: fetched by the HTML's inline script`).toBe('fetch');
-    expect(before[0].beforeScript, `${panel}: fetched before the page's script was requested`).toBe(true);
-    expect(asked.filter((f) => f === before[0].file), `${panel}: requested once`).toHaveLength(1);
-    seen[panel] = before[0].file;
+    expect(before, panel).toHaveLength(0);
+    expect(await p.evaluate(() => performance.getEntriesByName('xform3d:first-answer').length), panel).toBe(1);
+    expect(asked, `${panel}: one wasm, once`).toHaveLength(1);
+    seen[panel] = asked[0];
     await p.close();
   }
-  // Each panel loads its own lean build, not the whole core, and each is smaller than it.
-  const own = ['arbitrary_axis', 'translate', 'chain', 'inverse', 'convert', 'algebra'].map((p) => seen[p]);
+  // Each group loads its own lean build, not the whole core, and each is smaller than it.
+  const own = ['arbitrary_axis', 'translate', 'chain', 'convert', 'look_at', 'interpolate'].map((p) => seen[p]);
   expect(new Set(own).size).toBe(own.length);
   expect(own).not.toContain(FULL);
   const size = (f) => statSync(new URL(f, ASSETS)).size;
   for (const f of own) expect(size(f)).toBeLessThan(size(FULL) / 2);
-  // The panels only the second module computes load it first.
-  expect(seen.mean).toBe(FULL);
-  expect(seen.interpolate).toBe(FULL);
+  // The panels of one group share its build.
+  expect(seen.inverse).toBe(seen.chain);
+  expect(seen.algebra).toBe(seen.convert);
+  expect(seen.mean).toBe(seen.convert);
+});
+
+test('a visit that only looks fetches no second module: it comes with the first edit that needs it', async ({ page }) => {
+  const asked = [];
+  page.on('request', (r) => asked.push(r.url().replace(/.*\//, '')));
+  await page.goto('./#arbitrary_axis');
+  await page.locator('body[data-ready="true"]').waitFor();
+  // Idle for a while (the page would have fetched it when idle before).
+  await page.waitForTimeout(3000);
+  expect(asked).not.toContain(FULL);
+  expect(await page.evaluate(() => document.body.dataset.extra)).toBeUndefined();
+  // Another group's panel needs it.
+  await page.goto('./#algebra');
+  const panel = page.locator('section.panel:not([hidden])');
+  await expect(panel.getByTestId('result-main')).toBeVisible();
+  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+  expect(asked).toContain(FULL);
 });
 
 test('after a first load of one panel\'s build, the other panels compute (from the second module)', async ({ page }) => {
@@ -87,19 +97,20 @@ test('after a first load of one panel\'s build, the other panels compute (from t
   await expect(page.locator('section.panel:not([hidden]) [data-testid="result-main"]')).toBeVisible();
 });
 
-test('when the second module cannot be loaded, the panels that need it say so inline; the others load their own lean build', async ({ page }) => {
+test('when the second module cannot be loaded, each panel loads its own group\'s lean build', async ({ page }) => {
   await page.route(`**/assets/${FULL}`, (route) => route.abort());
   await page.goto('./#convert');
   const panel = () => page.locator('section.panel:not([hidden])');
   await expect(panel().getByTestId('result-main')).toBeVisible();
-  await page.goto('./#interpolate');
+  for (const id of ['interpolate', 'algebra', 'translate']) {
+    await page.goto(`./#${id}`);
+    await expect(panel().getByTestId('result-main'), id).toBeVisible();
+    await expect(panel().getByTestId('output'), id).not.toHaveClass(/stale/);
+  }
+  // What no lean build holds (a conversion from an axis and angle) says so inline.
+  await page.goto('./#convert');
+  await panel().locator('[data-field="from"]').selectOption('axis_angle');
   await expect(panel()).toContainText('could not be loaded');
-  await expect(panel().getByTestId('pending')).toHaveCount(0);
-  await page.goto('./#algebra');
-  await expect(panel().getByTestId('result-main')).toBeVisible();
-  await page.goto('./#translate');
-  await expect(panel().getByTestId('result-main')).toBeVisible();
-  await expect(panel().getByTestId('output')).not.toHaveClass(/stale/);
 });
 
 test('a paste before the second module is here fetches its reader, says so, and is read when it comes', async ({ page }) => {
@@ -118,20 +129,21 @@ test('a paste before the second module is here fetches its reader, says so, and 
   await expect(panel.locator('[data-field="points.1.x"]')).toHaveValue('1');
 });
 
-test('a lean build answers a request with pasted text by waiting for the second module, which computes it', async ({ page }) => {
+test('the quaternions\' lean build computes a request with pasted text itself; the page reads the paste into the fields with the second module', async ({ page }) => {
   // The convert panel's request carries its paste box's text until the page has read it into q
-  // (editor.js); the lean build has no paste reader (crate/src/messages/errors.rs, NOT_HERE).
+  // (editor.js); the quaternion group's build holds the paste reader (crate/Cargo.toml, paste:
+  // the mean and the alignment read pastes), the page's paste export is in the second module,
+  // held back here until the paste has been made.
   const release = await holdBack(page, `**/assets/${FULL}`);
   await page.goto('./#convert');
   await page.locator('body[data-ready="true"]').waitFor();
   const panel = page.locator('section.panel:not([hidden])');
   await panel.locator('[data-field="q_paste"]').fill('[0, 0, 0.38268343, 0.92387953]');
   await expect(panel.getByTestId('paste-note')).toHaveText('Reading the paste…');
-  // The last result stays, dimmed; no error is shown for the paste.
-  await expect(panel.getByTestId('output')).toHaveClass(/stale/);
+  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
+  await expect(panel.getByTestId('result-main')).toContainText('0.382683');
   release();
   await expect(panel.locator('[data-field="q.z"]')).toHaveValue('0.38268343');
-  await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
   await expect(panel.getByTestId('result-main')).toContainText('0.382683');
 });
 
@@ -180,22 +192,18 @@ test('a paste when the second module cannot be loaded says so next to the paste'
   await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
 });
 
-test('a first visit to a panel of the second module, when it cannot be loaded, still starts the page', async ({ page }) => {
+test('a first visit when the second module cannot be loaded starts the page and computes with the lean build', async ({ page }) => {
   await page.route(`**/assets/${FULL}`, (route) => route.abort());
   await page.goto('./#mean');
   await page.locator('body[data-ready="true"]').waitFor();
   const panel = () => page.locator('section.panel:not([hidden])');
-  await expect(panel()).toContainText('could not be loaded');
+  await expect(panel().getByTestId('result-main')).toBeVisible();
   await expect(page.locator('#status')).toHaveCount(0);
-  // The mean panel has no lean build; the convert panel loads its own.
   await page.goto('./#convert');
   await expect(panel().getByTestId('result-main')).toBeVisible();
 });
 
-test('a server that sends the wasm under another type still starts the page: the glue fetches it itself', async ({ page }) => {
-  // compileStreaming refuses a response that is not application/wasm, so the module the HTML
-  // began to compile is not there; core.js (instantiate) falls back to the glue's own fetch, which
-  // reads the bytes whatever their type.
+test('a server that sends the wasm under another type still starts the page: the glue reads the bytes whatever their type', async ({ page }) => {
   const asked = [];
   await page.route('**/assets/*.wasm', async (route) => {
     asked.push(route.request().url().replace(/.*\//, ''));
@@ -204,16 +212,11 @@ test('a server that sends the wasm under another type still starts the page: the
   });
   await page.goto('./#arbitrary_axis');
   const panel = page.locator('section.panel:not([hidden])');
-  // The first result needs no core (the build's answer, first-answer.js): the core is there
-  // when the page says it is ready.
   await page.locator('body[data-ready="true"]').waitFor();
-  await expect(panel.getByTestId('result-main')).toBeVisible();
+  await panel.locator('[data-field="angle"]').fill('45');
   await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
-  await expect(panel.getByTestId('steps')).toContainText('13');
-  expect(await page.evaluate(async () => self.xform3dFirst.module.then(() => 'compiled', () => 'refused'))).toBe('refused');
-  // The first load's wasm twice: the HTML's fetch, then the glue's.
-  expect(asked.filter((f) => f === asked[0])).toHaveLength(2);
-  // The second module may still be on its way (fetched when idle).
+  await expect(panel.getByTestId('steps')).toContainText('45');
+  expect(asked).toHaveLength(1);
   await page.unrouteAll({ behavior: 'ignoreErrors' });
 });
 
@@ -226,11 +229,10 @@ test('the built page\'s CSP allows its one inline script by hash, and no other i
   const scriptSrc = csp.split(';').map((d) => d.trim()).find((d) => d.startsWith('script-src'));
   expect(scriptSrc).toBe(`script-src 'self' 'sha256-${hash}' 'wasm-unsafe-eval'`);
   expect(csp).not.toContain('unsafe-inline');
-  // And the browser runs it: the glue's preload is in the head, and the wasm was compiled from
-  // there, the build the address asks for.
+  // And the browser runs it: it fetched the first answer of the panel the address asks for.
   await page.goto('./#convert');
-  await expect(page.locator('head link[rel="modulepreload"]')).toHaveCount(1);
-  expect(await page.evaluate(async () => [self.xform3dFirst.build, (await self.xform3dFirst.module) instanceof WebAssembly.Module])).toEqual(['convert', true]);
+  await page.locator('body[data-ready="true"]').waitFor();
+  expect(await page.evaluate(async () => [self.xform3dFirst.panel, (await self.xform3dFirst.answer).ok])).toEqual(['convert', true]);
 });
 
 test('the lean builds and the second module give the same answer to every lecture example a lean build holds', async () => {
@@ -263,7 +265,7 @@ test('the lean builds and the second module give the same answer to every lectur
   };
   let compared = 0;
   const left = [];
-  for (const p of PANELS.filter((p) => !p.extra && p.half !== 'interpolation')) {
+  for (const p of PANELS.filter((p) => p.half !== 'interpolation')) {
     for (const [k, [name, state]] of (EXAMPLES[p.id] || []).entries()) {
       for (const exact of [true, false]) {
         const options = { angle_unit: 'deg', exact, precision: 6, quat_order: 'xyzw' };

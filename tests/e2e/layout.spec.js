@@ -82,25 +82,29 @@ test('paper: the P1–P2 derivation prints on at most two A4 pages, without cont
   await expect(calc.panel.getByTestId('steps')).toBeVisible();
 });
 
-test('offline: after one visit the page, both wasm modules and the 3D view work without a network', async ({ page, context }) => {
+test('offline: once the page has kept itself (the footer\'s button, or half a minute open), the page, the core and the 3D view work without a network', async ({ page, context }) => {
   const calc = new Calculator(page);
   await calc.open('rotate');
-  // The service worker (dist/sw.js) is registered once the page is idle, and takes control.
-  await page.waitForFunction(async () => (await navigator.serviceWorker.ready) && navigator.serviceWorker.controller);
+  // The service worker (dist/sw.js) is registered when the page keeps itself (web/src/offline.js),
+  // and takes control.
+  await page.getByRole('button', { name: 'Keep it for offline use now' }).click();
+  await page.locator('body[data-offline="kept"]').waitFor();
+  await page.waitForFunction(() => !!navigator.serviceWorker.controller);
+  await expect(page.locator('#offline-status')).toHaveText('Kept: the calculator now opens offline too.');
   await context.setOffline(true);
   await page.reload();
+  // A visit the worker serves starts with the second module, which it keeps and which computes
+  // every panel.
   await page.locator('body[data-ready="true"]').waitFor();
   await page.locator('body[data-extra="ready"]').waitFor();
   await calc.type('angle', '90');
   await expect(calc.matrix.locator('tr').first().locator('td').first()).toHaveText('0');
   await calc.panel.getByRole('button', { name: 'Show in 3D' }).click();
   await expect(calc.panel.getByTestId('view3d').locator('canvas')).toBeVisible();
-  // Another panel, whose lean build the worker does not cache: a visit the worker serves starts
-  // with the second module, which it does.
+  // Another panel, from the cache.
   await page.goto('./#arbitrary_axis');
   await page.reload();
   await page.locator('body[data-ready="true"]').waitFor();
-  expect(await page.evaluate(() => self.xform3dFirst.build)).toBe('full');
   await calc.type('angle', '90');
   await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
   await expect(calc.panel.getByTestId('steps')).toContainText('13');

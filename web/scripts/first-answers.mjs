@@ -31,6 +31,7 @@ async function answerText(which, spec, request) {
   JSON.parse = (s, ...rest) => { text = s; return parse(s, ...rest); };
   try {
     if (spec.half === 'transform') m.compute(request);
+    else if (spec.half === 'interpolation') m.interpolate(request);
     else m.computeRotation(request);
   } finally {
     JSON.parse = parse;

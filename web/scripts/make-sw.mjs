@@ -1,7 +1,6 @@
 // After `vite build`: writes dist/sw.js, the service worker that keeps the page usable offline
-// once it has been opened (issue "Layout", item 5). It caches every file of the build — the page,
-// the second module, the math font, the 3D chunk — under a name made from their hashed names, so
-// a new build replaces the old cache; requests are answered from the cache first.
+// (web/src/offline.js says when it fetches what): its cache is named from the kept files' hashed
+// names, so a new build replaces the old cache; requests are answered from the cache first.
 import { createHash } from 'node:crypto';
 import { readdirSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
@@ -16,18 +15,19 @@ const files = [];
     else files.push(relative(dist, path).split('\\').join('/'));
   }
 })(dist);
-// Not the first answers (dist/first/, first-answer.js): only a first visit needs one, and offline
-// the page computes its first result with the cached core. Not the lean builds' wasm either (every
-// wasm but the largest, the second module, which holds them all): a visit the worker serves
-// starts with the second module (vite.config.js), so caching the lean ones would only fetch
-// their ~1 MB gzipped in the background for nothing.
+// What offline use needs: every file of the build but the single file and the lean builds'
+// wasm (dist/assets/ holds one per menu group): a visit the worker serves starts with the second
+// module, the largest wasm, which computes every panel (core.js, loadFirst), and with the first
+// answers (dist/first/, a few KB each).
 const wasm = files.filter((f) => f.endsWith('.wasm'));
 const full = wasm.reduce((a, b) => (statSync(join(dist, a)).size >= statSync(join(dist, b)).size ? a : b));
-const cached = files.filter((f) => (f !== 'sw.js' && !f.endsWith('.html') && !f.startsWith('first/') && !(f.endsWith('.wasm') && f !== full)) || f === 'index.html').sort();
-const version = createHash('sha256').update(cached.join('\n')).digest('hex').slice(0, 12);
-const urls = ['./', ...cached.map((f) => `./${f}`)];
+const kept = files.filter((f) => f !== 'sw.js' && f !== 'xform3d-calculator.html' && !(f.endsWith('.wasm') && f !== full)).sort();
+const version = createHash('sha256').update(kept.join('\n')).digest('hex').slice(0, 12);
+const urls = ['./', ...kept.map((f) => `./${f}`)];
 writeFileSync(join(dist, 'sw.js'), `// Made by web/scripts/make-sw.mjs from the build's files: do not edit.
 const CACHE = 'xform3d-${version}';
+// Everything offline use needs, kept as the worker installs (the page registers it when it is
+// to keep itself: web/src/offline.js).
 const FILES = ${JSON.stringify(urls, null, 2)};
 
 self.addEventListener('install', (e) => {
@@ -42,15 +42,21 @@ self.addEventListener('activate', (e) => {
   );
 });
 
-// The page's own files from the cache (a permalink's #hash is not part of the request; a module
-// script's Origin header does not matter: the server answers Vary: Origin); anything
-// else, and anything not cached, from the network.
+// The page's own files from the cache, else from the network, kept as they come (a permalink's
+// #hash is not part of the request; a module script's Origin header does not matter: the server
+// answers Vary: Origin); anything else straight from the network.
 self.addEventListener('fetch', (e) => {
   const url = new URL(e.request.url);
   if (e.request.method !== 'GET' || url.origin !== self.location.origin) return;
   e.respondWith(
-    caches.match(e.request, { ignoreSearch: true, ignoreVary: true }).then((hit) => hit || fetch(e.request)),
+    caches.match(e.request, { ignoreSearch: true, ignoreVary: true }).then((hit) => hit || fetch(e.request).then((r) => {
+      if (r.ok && r.type === 'basic') {
+        const copy = r.clone();
+        caches.open(CACHE).then((c) => c.put(e.request, copy)).catch(() => {});
+      }
+      return r;
+    })),
   );
 });
 `);
-console.log(`size: service worker dist/sw.js caches ${urls.length} files (cache xform3d-${version})`);
+console.log(`size: service worker dist/sw.js keeps ${urls.length} files (cache xform3d-${version})`);

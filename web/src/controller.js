@@ -6,7 +6,7 @@ import { setPasteReader } from './editor.js';
 import { store } from './conventions.js';
 import { PANELS, asTheBarWrites } from './operations.js';
 import { Panel } from './panel.js';
-import { leanBuild } from './first-load.js';
+import { firstLoad } from './first-load.js';
 import { loadLocal, saveLocal } from './state.js';
 import { t, language, loadCatalogue } from './i18n.js';
 import { notice } from './notice.js';
@@ -99,7 +99,8 @@ export function update(panel) {
       performance.mark('xform3d:first-answer');
       computed.set(panel, { half: panel.half, request });
       remember(panel);
-      panel.render(answer, { operation });
+      if (panel.half === 'interpolation') panel.render(answer.derivation, { curves: answer.curves });
+      else panel.render(answer, { operation });
       layoutNow(panel);
       return;
     }
@@ -111,11 +112,10 @@ export function update(panel) {
       return;
     }
     if (!m) {
-      // The second module's panels (the interpolation, the mean, the alignment), and the other
-      // panels until it or their own lean build is here: computed as soon as one is. Where the
-      // second module cannot be loaded, the panel's own lean build, if it has one.
-      const lean = leanBuild(SPECS.get(panel.id) || {});
-      whenSecondModule(panel, lean && ((err) => core.loadLean(lean).then(() => update(panel), () => panel.renderError(core.extraFailed(err)))));
+      // A panel of another menu group than the first load's: computed once the second module is
+      // here, or where it cannot be loaded, the lean build of the panel's group.
+      const lean = firstLoad(SPECS.get(panel.id) || PANELS[0]);
+      whenSecondModule(panel, (err) => core.loadLean(lean).then(() => update(panel), () => panel.renderError(core.extraFailed(err))));
       return;
     }
     const t0 = performance.now();

@@ -1,17 +1,17 @@
-// The core, loaded and called: the first load (a lean build of the first panel's operation, or
-// the second module itself), the second module (the whole core, fetched when idle after the first
-// result or on first use), the build-time first answer, the warm-up, and what a lean build says
-// for what it leaves out. The lean builds' design is told once, in crate/Cargo.toml.
-import { firstLoad, leanBuild, computes } from './first-load.js';
+// The core, loaded and called: the first load (the lean build of the first panel's menu group),
+// the second module (the whole core, fetched on first use, or kept for offline use: main.js), the
+// build-time first answer, the warm-up, and what a lean build says for what it leaves out. The lean builds' design is told once, in crate/Cargo.toml.
+import { firstLoad, computes } from './first-load.js';
 import { t } from './i18n.js';
+import { wasm } from 'virtual:single-core';
 
 /** What a lean build answers a request it holds no code for with (crate/src/messages/errors.rs,
  * NOT_HERE), and what a panel waiting for the second module says. */
 export const NOT_HERE = 'Loading the rest of the calculator…';
 
-// The second module: the whole core (crate/src/bindings.rs, default features): interpolation, the
-// mean and align panels, the checker, copying and code snippets, and the half of the core the
-// first load did not bring.
+// The second module: the whole core (crate/src/bindings.rs, default features): the checker,
+// copying and code snippets, practice, pastes, the other menu groups' panels, and what the first
+// load's examples do not use.
 let extra = null;
 let extraLoading = null;
 
@@ -24,7 +24,7 @@ export function secondModule() {
 export function loadExtra() {
   if (!extraLoading) {
     extraLoading = import('../pkg/xform3d.js').then(async (m) => {
-      await instantiate(m, 'full');
+      await instantiate(m);
       extra = m;
       document.body.dataset.extra = 'ready';
       warmUp(m);
@@ -91,12 +91,11 @@ function warmUp(m) {
   idle(slice);
 }
 
-// The first load (first-load.js): the lean build of the first panel's operation
-// (web/pkg-lean/<op>), or the second module itself for a panel only it computes. The HTML fetches
-// the same one (vite.config.js), or the second module where the service worker serves the page
-// (its cache holds that one, not the lean builds). The single file carries the second module
+// The first load (first-load.js): the lean build of the first panel's menu group
+// (web/pkg-lean/<group>), fetched once the first result, the build's answer, is on the screen
+// (main.js), or at once where there is none to show. The single file carries the second module
 // only: its bytes are all on disk already.
-const LEAN = import.meta.glob('../pkg-lean/*/xform3d.js');
+const LEAN = import.meta.env.MODE === 'single' ? {} : import.meta.glob('../pkg-lean/*/xform3d.js');
 /** The lean builds started (which → promise of its glue, instantiated). */
 const leans = new Map();
 /** The lean builds here (which → glue). */
@@ -107,7 +106,7 @@ export function loadLean(which) {
   if (!leans.has(which)) {
     const load = LEAN[`../pkg-lean/${which}/xform3d.js`];
     const p = (load ? load() : Promise.reject(new Error(`no lean build ${which}`))).then(async (m) => {
-      await instantiate(m, which);
+      await instantiate(m);
       leanReady.set(which, m);
       return m;
     });
@@ -118,58 +117,59 @@ export function loadLean(which) {
   return leans.get(which);
 }
 
-/** What the start loaded: { build, core }, null while it is loading; { build: null, core: null }
- * where the second module was the first load and failed for a panel no lean build computes (the
- * page starts anyway, and that panel says inline that its part could not be loaded). */
+/** What the start loaded: { build, core }, null while it is loading. */
 let first = null;
-/** The core's start (loadFirst), for the edits made before it is there. */
+/** The core's start (startCore), for the edits made before it is there. */
 let starting = null;
+/** The panel the page opened on (expectCore), whose build an edit starts if nothing has. */
+let opening = null;
 
 async function loadFirst(spec) {
-  const early = self.xform3dFirst;
-  let which = import.meta.env.MODE === 'single' || (early && early.build === 'full') ? 'full' : firstLoad(spec);
-  if (which === 'full') {
-    try {
-      first = { build: 'full', core: await loadExtra() };
-      return;
-    } catch (err) {
-      // The page starts anyway, with the panel's lean build where it has one: other panels then
-      // load their own when the second module still fails (the controller's update).
-      if (import.meta.env.MODE === 'single') throw err;
-      which = leanBuild(spec);
-      if (!which) {
-        first = { build: null, core: null };
-        return;
-      }
-    }
+  if (import.meta.env.MODE === 'single') {
+    first = { build: 'full', core: await loadExtra() };
+    return;
   }
-  first = { build: which, core: await loadLean(which) };
+  // A visit the service worker serves: the second module, which it keeps (offline.js).
+  if (navigator.serviceWorker && navigator.serviceWorker.controller) {
+    first = { build: 'full', core: await loadExtra() };
+    return;
+  }
+  const which = firstLoad(spec);
+  try {
+    first = { build: which, core: await loadLean(which) };
+  } catch (err) {
+    // A failed fetch: the second module, which computes every panel, else the lean build's
+    // error.
+    first = { build: 'full', core: await loadExtra().catch(() => { throw err; }) };
+  }
 }
 
-/** Starts the core for the panel `spec` opens with; the promise settles when it is here. */
+/** The panel the page opens on: its core is started by startCore, or by the first edit that
+ * needs it (stillStarting). */
+export function expectCore(spec) {
+  opening = spec;
+}
+
+/** Starts the core for the panel `spec` opens with (once); the promise settles when it is here. */
 export function startCore(spec) {
-  starting = loadFirst(spec);
+  if (!starting) {
+    starting = loadFirst(spec);
+    starting.then(() => performance.mark('xform3d:core-ready'), () => {});
+  }
   return starting;
 }
 
-/** The promise of the core's start while it is still starting (nothing has computed yet), else
- * null. */
+/** The promise of the core's start while it is still starting (started now if it was waiting
+ * for the first result to be shown), else null once it is here. */
 export function stillStarting() {
-  return !first && starting ? starting : null;
+  if (first) return null;
+  return starting || (opening ? startCore(opening) : null);
 }
 
-/** Starts the glue `m` of build `which`: from the module the HTML began to compile, if it is that
- * build's (vite.config.js, preloadFirstLoad) and compiled, else from a fetch of its wasm. */
-async function instantiate(m, which) {
-  const early = self.xform3dFirst;
-  if (early && early.build === which && early.module) {
-    try {
-      return await m.default({ module_or_path: await early.module });
-    } catch {
-      // Not compiled (a server that does not send the wasm as application/wasm, a failed
-      // fetch): the glue's own fetch, with its fallbacks.
-    }
-  }
+/** Starts the glue `m` of build `which`: its wasm fetched by the glue (the single file: the
+ * one it carries). */
+async function instantiate(m) {
+  if (import.meta.env.MODE === 'single') return m.default({ module_or_path: await wasm() });
   return m.default();
 }
 
@@ -177,22 +177,26 @@ async function instantiate(m, which) {
 // fetched by the HTML beside the core, and shown once, for exactly the request it answers.
 let firstAnswer = null;
 
+/** Whether the HTML is fetching a first answer for panel `id` (the build computed one). */
+export function answerComing(id) {
+  const early = self.xform3dFirst;
+  return !!(early && early.answer && early.panel === id);
+}
+
 /** The first answer the HTML fetched for panel `id`: { panel, request, answer }, or null (none
  * for that panel, a failed fetch or a damaged file: the first result is then the core's); kept
  * for takeFirstAnswer. */
-export async function fetchFirstAnswer(id, ready) {
-  firstAnswer = await fetchedAnswer(id, ready);
+export async function fetchFirstAnswer(id) {
+  firstAnswer = answerComing(id) ? await fetchedAnswer(id) : null;
   return firstAnswer;
 }
 
-async function fetchedAnswer(id, ready) {
-  const early = self.xform3dFirst;
-  if (!early || !early.answer || early.panel !== id) return null;
+async function fetchedAnswer(id) {
   try {
-    // Not waited for past the core: where the core is here before the file has begun to come
-    // (a slow server), the core computes the first result. Once it has begun, its body (a few KB)
-    // is read.
-    const r = await Promise.race([early.answer, ready.then(() => null, () => null)]);
+    // A few KB: waited for up to a second, then the core is fetched too (a slow server), and
+    // whichever is here first draws the first result.
+    const late = new Promise((resolve) => { setTimeout(resolve, 1000); }).then(() => stillStarting()).then(() => null, () => null);
+    const r = await Promise.race([self.xform3dFirst.answer, late]);
     const file = r && r.ok ? await r.json() : null;
     return file && typeof file.request === 'string' && file.answer && typeof file.answer === 'object' ? { panel: id, ...file } : null;
   } catch {

@@ -11,6 +11,7 @@ import * as core from './core.js';
 import { loadMathFont } from './math-font.js';
 import { notice, offerUndo } from './notice.js';
 import { keysRow } from './keys-row.js';
+import { keepForOffline } from './offline.js';
 import { translateStatic, glossaryBox, languageSwitch } from './page-text.js';
 import { fillChoices, setOptions, setUi, summarise, bindBar } from './conventions-bar.js';
 import { SPECS, panels, panelFor, remember, followSequence, conventionsChanged, rebuildPanels, useSaved, readPastesWithCore } from './controller.js';
@@ -72,11 +73,12 @@ function bindPage() {
 
 async function start() {
   const status = document.getElementById('status');
-  // The core is fetched (preloaded by the HTML) and compiled while the menu and the bar are drawn.
-  const ready = core.startCore(SPECS.get(currentPanel()) || PANELS[0]);
-  ready.then(() => performance.mark('xform3d:core-ready'), () => {});
-  // The first result, where the build computed it: it does not wait for the core.
-  const answer = core.fetchFirstAnswer(shownPanel(), ready);
+  const opening = SPECS.get(currentPanel()) || PANELS[0];
+  core.expectCore(opening);
+  // The first result, where the build computed it (first-answer.js): the core is then fetched
+  // once that result is on the screen, else at once (the HTML has begun to fetch it).
+  const answer = core.fetchFirstAnswer(shownPanel());
+  if (!core.answerComing(shownPanel())) core.startCore(opening);
   // The page's math font, fetched while the core loads where the system has none; the first
   // result waits for it (bounded), so that its formulas are not drawn in the fallback font and
   // then redrawn when it arrives.
@@ -105,7 +107,7 @@ async function start() {
   glossaryBox();
   if (!(await answer)) {
     try {
-      await ready;
+      await core.startCore(opening);
     } catch (err) {
       status.textContent = core.startFailed(err).message;
       return;
@@ -120,23 +122,17 @@ async function start() {
   // most loads; a slow one is not waited for past 2 s (the stack's fallback draws until then).
   await Promise.race([mathFont, new Promise((resolve) => setTimeout(resolve, 2000))]);
   // When the first result was on the page (the first frame after it was drawn; asked for before
-  // it is drawn, so that this runs before the formulas of the steps below it are, mathml.js).
-  // Then, when the page is idle, the second module.
+  // it is drawn, so that this runs before the formulas of the steps below it are, mathml.js):
+  // the core, if the first result came without it; then, when the page is idle, the service
+  // worker, which keeps the rest for offline use later (offline.js).
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('xform3d:first-result');
-    (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(() => {
-      // Offline after this visit (dist/sw.js, made at build time; not from disk or the dev server).
-      if (import.meta.env.PROD && 'serviceWorker' in navigator && location.protocol.startsWith('http')) {
-        navigator.serviceWorker.register('./sw.js').catch(() => {});
-      }
-      core.loadExtra().catch(() => {});
-    });
+    core.startCore(opening).then(() => { document.body.dataset.ready = 'true'; }, (err) => notice(core.startFailed(err).message));
+    (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(keepForOffline);
   }, 0));
   show(currentPanel());
   performance.mark('xform3d:shown');
   started = true;
-  // Ready for the tests (and for anyone who waits for it): shown, and the core here.
-  ready.then(() => { document.body.dataset.ready = 'true'; }, (err) => notice(core.startFailed(err).message));
 }
 
 start();

@@ -3,13 +3,13 @@
 //! It also holds the registry of the rotation-representation half ([`RotationOperation`]), one
 //! line each.
 
-#[cfg(feature = "extra")]
+#[cfg(feature = "align")]
 pub mod align;
 pub mod arbitrary_axis;
 pub mod conversions;
 pub mod euler;
 pub mod interpolation;
-#[cfg(feature = "extra")]
+#[cfg(feature = "mean")]
 pub mod mean;
 pub mod quaternion;
 pub mod rodrigues;
@@ -99,10 +99,10 @@ rotation_operations! {
         practice |level, d, unit, wxyz| conversions::practice(level, d, unit);
     Algebra "algebra" ("algebra") quaternion::AlgebraRequest => quaternion::derive,
         practice |level, d, unit, wxyz| quaternion::practice(level, d);
-    #[cfg(feature = "extra")]
-    Mean "mean" ("extra") mean::MeanRequest => mean::derive,
+    #[cfg(feature = "mean")]
+    Mean "mean" ("mean") mean::MeanRequest => mean::derive,
         practice |level, d, unit, wxyz| mean::practice(level, d, wxyz);
-    #[cfg(feature = "extra")]
-    Align "align" ("extra") align::AlignRequest => align::derive,
+    #[cfg(feature = "align")]
+    Align "align" ("align") align::AlignRequest => align::derive,
         practice |level, d, unit, wxyz| align::practice(level, d);
 }

@@ -12,7 +12,7 @@
 //!
 //! The detected format is reported back. The work is bounded: at most [`MAX_BYTES`] of text and
 //! [`MAX_ENTRIES`] entries.
-#![cfg_attr(not(feature = "extra"), allow(dead_code))]
+#![cfg_attr(not(feature = "paste"), allow(dead_code))]
 
 use crate::base::json::{self, ToJson};
 use crate::messages::sentence::Sentence;
@@ -388,15 +388,15 @@ pub fn weights(
 ///
 /// # Errors
 /// Empty or over-long text, ragged rows, too many entries, or an entry that is not a number or
-/// expression (with its row, column and the position inside it); in a lean build (the reader is in
-/// the second module only: 8–14 KB gzip of a lean build), [`crate::messages::errors::NOT_HERE`].
+/// expression (with its row, column and the position inside it); in a lean build without the
+/// feature `paste` (Cargo.toml), [`crate::messages::errors::NOT_HERE`].
 pub fn parse(text: &str, unit: AngleUnit) -> Result<Pasted, PasteError> {
-    #[cfg(not(feature = "extra"))]
+    #[cfg(not(feature = "paste"))]
     {
         let _ = (text, unit);
         Err(err(crate::messages::errors::NOT_HERE))
     }
-    #[cfg(feature = "extra")]
+    #[cfg(feature = "paste")]
     read(text, unit)
 }
 
