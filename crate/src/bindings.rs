@@ -3,7 +3,7 @@
 //! `{ field, message }` object and never as a panic.
 //!
 //! With the default feature `extra` it exports everything (the batch API, tests, the page's
-//! second module); without it, it is a lean build, a panel's first load (crate/Cargo.toml's
+//! second module); without it, it is a lean build, a menu group's first load (crate/Cargo.toml's
 //! features tell the design once).
 
 use crate::base::json::{FromJson, ToJson};

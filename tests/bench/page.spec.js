@@ -169,10 +169,8 @@ for (const [panel, name, floor] of [['arbitrary_axis', '7-matrix', false], ['rot
     await page.goto(`./#${panel}`);
     await page.locator('body[data-ready="true"]').waitFor();
     await page.locator('section.panel:not([hidden]) [data-testid="result-main"]').waitFor();
-    // The steady state: the second module (which computes every panel once it is here, core.js
-    // coreFor) has arrived and been warmed up (core.js warmUp), as it is when the page has been
-    // idle for a moment after the first result.
-    await page.locator('body[data-extra="ready"][data-warm="true"]').waitFor();
+    // The panel's own lean build computes its edits (the second module comes only when something
+    // needs it, core.js).
     const paint = [];
     const frames = [];
     const compute = [];

@@ -2,7 +2,8 @@
 // beyond the page's own files, accessibility, a narrow screen, and a screenshot of every panel.
 import { test, expect } from '@playwright/test';
 import { artifact } from './pages/artifacts.js';
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
+import { gunzipSync } from 'node:zlib';
 import { createRequire } from 'node:module';
 import { Calculator, conventionsBar } from './pages/calculator.js';
 import { PANELS } from '../../web/src/operations.js';
@@ -219,4 +220,18 @@ test('the single self-contained HTML file works from disk with no network at all
   await expect(panel.getByTestId('output')).not.toHaveClass(/stale/);
   expect(requests.every((u) => u.startsWith('file:') || u.startsWith('data:'))).toBe(true);
   expect(problems).toEqual([]);
+});
+
+test('the single file carries one core, the full build, and weighs at most 1.5 MB with its font', async () => {
+  const path = new URL('../../web/dist-single/index.html', import.meta.url);
+  const html = readFileSync(path, 'utf8');
+  expect(statSync(path).size).toBeLessThanOrEqual(1.5 * 1024 * 1024);
+  // The core inlined once, gzipped (vite.config.js, singleCore), and no wasm besides: no lean
+  // build, no data: URL of a wasm.
+  const cores = [...html.matchAll(/["'`]([A-Za-z0-9+/]{100000,}={0,2})["'`]/g)].map((m) => m[1]);
+  expect(cores).toHaveLength(1);
+  expect(html).not.toContain('data:application/wasm');
+  expect(gunzipSync(Buffer.from(cores[0], 'base64')).equals(readFileSync(new URL('../../web/pkg/xform3d_bg.wasm', import.meta.url)))).toBe(true);
+  // Its math font, inlined.
+  expect(html).toMatch(/data:font\/woff2;base64,/);
 });

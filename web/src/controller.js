@@ -29,12 +29,6 @@ let saved = null;
 /** The bar's Euler sequence, once it has been pushed into the panels this visit. */
 let followed = null;
 
-/** The panel shown (for the warm-up: its last request). */
-core.warmUpWith(() => {
-  const shown = [...panels.values()].find((p) => p.shown);
-  return shown ? computed.get(shown) : null;
-});
-
 /** Every panel's saved inputs, applied to each as it is built. */
 export function useSaved(all) {
   saved = all;

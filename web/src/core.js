@@ -1,6 +1,7 @@
 // The core, loaded and called: the first load (the lean build of the first panel's menu group),
-// the second module (the whole core, fetched on first use, or kept for offline use: main.js), the
-// build-time first answer, the warm-up, and what a lean build says for what it leaves out. The lean builds' design is told once, in crate/Cargo.toml.
+// the second module (the whole core, fetched at the student's first key or pointer press, main.js,
+// or on first use; a visit the service worker serves starts with it, offline.js), the build-time first answer, and what a lean build says for what
+// it leaves out. The lean builds' design is told once, in crate/Cargo.toml.
 import { firstLoad, computes } from './first-load.js';
 import { t } from './i18n.js';
 import { wasm } from 'virtual:single-core';
@@ -27,68 +28,12 @@ export function loadExtra() {
       await instantiate(m);
       extra = m;
       document.body.dataset.extra = 'ready';
-      warmUp(m);
       return m;
     });
     // A failed fetch is tried again on the next use.
     extraLoading.catch(() => { extraLoading = null; });
   }
   return extraLoading;
-}
-
-/** A copy of `value` with each plain number in its texts moved by `k` thousandths (an edit's
- * new numbers: the core's caches do not answer them). */
-function nudged(value, k) {
-  if (typeof value === 'string') return /^-?\d+(\.\d+)?$/.test(value) ? String(Number(value) + k / 1000) : value;
-  if (Array.isArray(value)) return value.map((v) => nudged(v, k));
-  if (value && typeof value === 'object') return Object.fromEntries(Object.entries(value).map(([key, v]) => [key, nudged(v, k)]));
-  return value;
-}
-
-// Calls in the warm-up: V8 runs a wasm function in its baseline code until it has run for a while,
-// then in optimised code, nearly twice as fast: without the warm-up a student's first edits are
-// the slow ones.
-const WARM_UP_CALLS = 60;
-/** Whether the second module has computed an edit (the warm-up stops then). */
-let edited = false;
-/** The last request of the panel shown, { half, request }, for the warm-up (set by the
- * controller). */
-let lastShown = () => null;
-
-export function warmUpWith(source) {
-  lastShown = source;
-}
-
-/** The second module's first calls are its slowest (V8 compiles each of its functions on first
- * use and optimises them only once they have run for a while; the exact-value tables are built
- * on the first): made when it arrives, in idle time and a few at a time, with the last request of
- * the panel shown, its numbers nudged a little more each time (the answers dropped), so that the
- * student's next keystrokes, which it computes, meet optimised code. An edit ends it: the edits
- * warm it too. */
-function warmUp(m) {
-  const idle = window.requestIdleCallback || ((f) => setTimeout(() => {
-    const end = performance.now() + 8;
-    f({ timeRemaining: () => end - performance.now() });
-  }, 50));
-  let made = 0;
-  const slice = (deadline) => {
-    const last = lastShown();
-    if (!last || edited) return;
-    do {
-      try {
-        const request = nudged(last.request, made);
-        if (last.half === 'transform') m.compute(request);
-        else if (last.half === 'rotation') m.computeRotation(request);
-        else return;
-      } catch {
-        // An error is an answer too: the code it ran is as warm.
-      }
-      made++;
-    } while (made < WARM_UP_CALLS && deadline.timeRemaining() > 4);
-    if (made >= WARM_UP_CALLS) document.body.dataset.warm = 'true';
-    else if (!document.hidden) idle(slice);
-  };
-  idle(slice);
 }
 
 // The first load (first-load.js): the lean build of the first panel's menu group
@@ -229,11 +174,9 @@ export function coreFor(spec) {
   return null;
 }
 
-/** One edit's call: the panel's half of the core with `request` (the second module's first
- * edit ends its warm-up). */
+/** One edit's call: the panel's half of the core with `request`. */
 export function call(m, half, request) {
   if (half === 'interpolation') return m.interpolate(request);
-  if (m === extra) edited = true;
   return half === 'transform' ? m.compute(request) : m.computeRotation(request);
 }
 

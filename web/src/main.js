@@ -129,10 +129,24 @@ async function start() {
     performance.mark('xform3d:first-result');
     core.startCore(opening).then(() => { document.body.dataset.ready = 'true'; }, (err) => notice(core.startFailed(err).message));
     (window.requestIdleCallback || ((f) => setTimeout(f, 300)))(keepForOffline);
+    secondModuleOnFirstTouch();
   }, 0));
   show(currentPanel());
   performance.mark('xform3d:shown');
   started = true;
+}
+
+/** The second module once the student starts working (a first key or pointer press anywhere on
+ * the page), not before: a visit that only looks fetches none of it, and what copying, the
+ * checker, practice and pastes need is here by the time they are used (a copy has to write the
+ * clipboard within its click's user activation). */
+function secondModuleOnFirstTouch() {
+  const types = ['pointerdown', 'keydown'];
+  const fetchIt = () => {
+    for (const type of types) document.removeEventListener(type, fetchIt, true);
+    core.loadExtra().catch(() => {});
+  };
+  for (const type of types) document.addEventListener(type, fetchIt, true);
 }
 
 start();

@@ -31,9 +31,9 @@ impl ToJson for FieldError {
     }
 }
 
-/// What a lean build (Cargo.toml: a panel's first load, no feature `extra`) answers a request it
-/// holds no code for: another operation, a conversion's other input, a paste. The page computes
-/// such a request again in the second module, fetched then if it is not here yet
+/// What a lean build (Cargo.toml: a menu group's first load, no feature `extra`) answers a
+/// request it holds no code for: another operation, a conversion's other input, a paste. The
+/// page computes such a request again in the second module, fetched then if it is not here yet
 /// (web/src/core.js, `inSecondModule`), and shows this while it waits.
 pub const NOT_HERE: &str = "Loading the rest of the calculator…";
 

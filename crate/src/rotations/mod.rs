@@ -62,7 +62,7 @@ macro_rules! rotation_operations {
                 match self {
                     $($(#[$attr])* #[cfg(feature = $feature)]
                     RotationOperation::$variant(r) => $derive(r, s, b),)+
-                    // A lean build holds only its panel's operation (Cargo.toml).
+                    // A lean build holds only its group's operations (Cargo.toml).
                     _ => Err(FieldError::not_here("op")),
                 }
             }

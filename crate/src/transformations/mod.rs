@@ -61,7 +61,7 @@ macro_rules! transformations {
                 Ok(match self {
                     $(#[cfg(feature = $steps)]
                     Operation::$variant(r) => Box::new(<$reader>::parse(r, s)?),)+
-                    // A lean build holds only its panel's operations (Cargo.toml): the page
+                    // A lean build holds only its group's operations (Cargo.toml): the page
                     // computes another in the second module.
                     _ => return Err(FieldError::not_here("op")),
                 })

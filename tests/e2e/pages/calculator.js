@@ -18,7 +18,9 @@ export class Calculator {
     await this.page.locator('body[data-ready="true"]').waitFor();
     this.panel = this.page.locator('section.panel:not([hidden])');
     await this.panel.getByTestId('result-main').waitFor();
-    // The second module (checker, copying, interpolation) is fetched when the page is idle.
+    // A student at work: a first key press fetches the second module (checker, copying,
+    // practice; main.js), which the tests then find here.
+    await this.page.keyboard.press('Shift');
     await this.page.locator('body[data-extra="ready"]').waitFor();
     const box = this.page.locator('#opt-exact');
     if ((await box.isChecked()) !== exact) {
