@@ -123,8 +123,8 @@ async function start() {
   await Promise.race([mathFont, new Promise((resolve) => setTimeout(resolve, 2000))]);
   // When the first result was on the page (the first frame after it was drawn; asked for before
   // it is drawn, so that this runs before the formulas of the steps below it are, mathml.js):
-  // the core, if the first result came without it; then, when the page is idle, the service
-  // worker, which keeps the rest for offline use later (offline.js).
+  // the core, if the first result came without it; when the page is idle, the schedule of the
+  // offline keeping (offline.js); and the second module at the first key or pointer press.
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('xform3d:first-result');
     core.startCore(opening).then(() => { document.body.dataset.ready = 'true'; }, (err) => notice(core.startFailed(err).message));
