@@ -1,7 +1,8 @@
 // The core, loaded and called: the first load (the lean build of the first panel's menu group),
-// the second module (the whole core, fetched at the student's first key or pointer press, main.js,
-// or on first use; a visit the service worker serves starts with it, offline.js), the build-time first answer, and what a lean build says for what
-// it leaves out. The lean builds' design is told once, in crate/Cargo.toml.
+// the second module (the whole core, fetched at the student's first key or pointer press,
+// main.js, or on first use; a visit the service worker serves starts with it, offline.js), the
+// build-time first answer, and what a lean build says for what it leaves out. The lean builds'
+// design is told once, in crate/Cargo.toml.
 import { firstLoad, computes } from './first-load.js';
 import { t } from './i18n.js';
 import { wasm } from 'virtual:single-core';
@@ -62,31 +63,24 @@ export function loadLean(which) {
   return leans.get(which);
 }
 
-/** What the start loaded: { build, core }, null while it is loading. */
-let first = null;
+/** Whether the first load is here. */
+let loaded = false;
 /** The core's start (startCore), for the edits made before it is there. */
 let starting = null;
 /** The panel the page opened on (expectCore), whose build an edit starts if nothing has. */
 let opening = null;
 
 async function loadFirst(spec) {
-  if (import.meta.env.MODE === 'single') {
-    first = { build: 'full', core: await loadExtra() };
-    return;
+  // The single file, and a visit the service worker serves: the second module, which each holds
+  // (offline.js).
+  if (import.meta.env.MODE === 'single' || (navigator.serviceWorker && navigator.serviceWorker.controller)) {
+    await loadExtra();
+  } else {
+    // A failed fetch of the lean build: the second module, which computes every panel, else the
+    // lean build's error.
+    await loadLean(firstLoad(spec)).catch((err) => loadExtra().catch(() => { throw err; }));
   }
-  // A visit the service worker serves: the second module, which it keeps (offline.js).
-  if (navigator.serviceWorker && navigator.serviceWorker.controller) {
-    first = { build: 'full', core: await loadExtra() };
-    return;
-  }
-  const which = firstLoad(spec);
-  try {
-    first = { build: which, core: await loadLean(which) };
-  } catch (err) {
-    // A failed fetch: the second module, which computes every panel, else the lean build's
-    // error.
-    first = { build: 'full', core: await loadExtra().catch(() => { throw err; }) };
-  }
+  loaded = true;
 }
 
 /** The panel the page opens on: its core is started by startCore, or by the first edit that
@@ -107,7 +101,7 @@ export function startCore(spec) {
 /** The promise of the core's start while it is still starting (started now if it was waiting
  * for the first result to be shown), else null once it is here. */
 export function stillStarting() {
-  if (first) return null;
+  if (loaded) return null;
   return starting || (opening ? startCore(opening) : null);
 }
 
