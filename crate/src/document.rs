@@ -112,7 +112,7 @@ pub fn document(
     if kind == Kind::Latex {
         let korean = out.chars().any(is_hangul);
         out = format!(
-            "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage[T1]{{fontenc}}\n\\usepackage{{amsmath,amssymb}}\n{}\\allowdisplaybreaks\n\\begin{{document}}\n{out}\\end{{document}}\n",
+            "\\documentclass[a4paper]{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage[T1]{{fontenc}}\n\\usepackage{{amsmath,amssymb}}\n{}\\allowdisplaybreaks\n\\setlength{{\\emergencystretch}}{{3em}}\n\\begin{{document}}\n{out}\\end{{document}}\n",
             if korean { "\\usepackage{kotex}\n" } else { "" }
         );
     }
@@ -218,12 +218,11 @@ impl<'a> Writer<'a> {
         }
     }
 
-    /// A formula on its own line.
+    /// A formula on its own line, broken into lines that fit the page's width.
     fn display(&self, f: &math::Node) -> String {
-        let latex = f.latex();
         match self.kind {
-            Kind::Latex => format!("\\[ {latex} \\]\n"),
-            Kind::Markdown => format!("\n$$\n{latex}\n$$\n"),
+            Kind::Latex => format!("{}\n", crate::paper::display(f, false)),
+            Kind::Markdown => format!("\n$$\n{}\n$$\n", crate::paper::display(f, true)),
         }
     }
 
@@ -275,7 +274,9 @@ impl<'a> Writer<'a> {
 /// The Unicode characters of the core's sentences that pdflatex's utf8 input does not know, as
 /// LaTeX (text mode); Greek letters and the symbols of [`math`] come from its table.
 const TEXT_CHARS: &[(char, &str)] = &[
-    ('·', "$\\cdot$"),
+    ('·', "$\\cdot$\\allowbreak{}"),
+    ('Σ', "$\\Sigma$"),
+    ('½', "$\\frac{1}{2}$"),
     ('−', "$-$"),
     ('×', "$\\times$"),
     ('÷', "$\\div$"),
@@ -304,8 +305,26 @@ const TEXT_CHARS: &[(char, &str)] = &[
     ('ᵀ', "$^T$"),
 ];
 
+/// Letters with a circumflex or a macron written as one character (û, ā), beside the letter
+/// under the accent and the accent's command.
+const ACCENTED: &[(&str, &str, &str)] = &[
+    ("âĉêĝĥîĵôŝûŵŷẑ", "acegh\u{131}\u{237}osuwyz", "hat"),
+    ("āēīōū", "ae\u{131}ou", "bar"),
+];
+
 /// A character of the core's sentences as LaTeX (text mode); `None` for one it does not know.
 fn latex_char(c: char) -> Option<String> {
+    for (accented, letters, accent) in ACCENTED {
+        if let Some(k) = accented.chars().position(|l| l == c) {
+            let letter = letters.chars().nth(k)?;
+            let letter = match letter {
+                '\u{131}' => "\\imath".to_string(),
+                '\u{237}' => "\\jmath".to_string(),
+                l => l.to_string(),
+            };
+            return Some(format!("$\\{accent}{{{letter}}}$"));
+        }
+    }
     if let Some((_, s)) = TEXT_CHARS.iter().find(|(t, _)| *t == c) {
         return Some((*s).to_string());
     }
@@ -322,11 +341,15 @@ fn latex_text(t: &str) -> String {
     let mut out = String::with_capacity(t.len());
     let mut chars = t.chars().peekable();
     while let Some(c) = chars.next() {
-        // A letter with a combining circumflex (v̂) is \hat in math.
-        if chars.peek() == Some(&'\u{0302}') {
+        // A letter with a combining circumflex (v̂) or macron (q̄) is \hat or \bar in math.
+        if let Some(accent) = chars.peek().and_then(|a| match a {
+            '\u{0302}' => Some("hat"),
+            '\u{0304}' => Some("bar"),
+            _ => None,
+        }) {
             chars.next();
             let base = latex_char(c).unwrap_or_else(|| c.to_string());
-            out.push_str(&format!("$\\hat{{{}}}$", base.trim_matches('$')));
+            out.push_str(&format!("$\\{accent}{{{}}}$", base.trim_matches('$')));
             continue;
         }
         match c {
@@ -341,6 +364,10 @@ fn latex_text(t: &str) -> String {
             '>' => out.push_str("$>$"),
             '|' => out.push_str("$|$"),
             '\n' | '\r' | '\t' => out.push(' '),
+            // A name with a dot inside (qr.Quaternion2Euler) may break after the dot.
+            '.' if chars.peek().is_some_and(|n| n.is_ascii_alphabetic()) => {
+                out.push_str(".\\allowbreak{}")
+            }
             c if c.is_ascii() || is_hangul(c) => out.push(c),
             c => match latex_char(c) {
                 Some(s) => out.push_str(&s),

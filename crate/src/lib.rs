@@ -31,7 +31,7 @@
 //! 5. **operation kit**: `context`, `practice` (what every operation is built with)
 //! 6. **operations**: `transformations`, `transformations::*`, `rotations`, `rotations::*` (the lecture's concepts, one module each; each folder's mod.rs is its half's registry, one line per operation, beside the module it names)
 //! 7. **registries**: `operation`, `exercises`, `checker` (the requests and their one call, every exercise and mistake by name)
-//! 8. **output and API**: `document`, `export`, `schema`, `bindings` (what is copied out, the page's schema, the wasm boundary)
+//! 8. **output and API**: `paper`, `document`, `export`, `schema`, `bindings` (a formula's lines on paper, what is copied out, the page's schema, the wasm boundary)
 //!
 //! ## Errors, never panics
 //!
@@ -47,6 +47,7 @@ pub mod exercises;
 pub mod export;
 pub mod messages;
 pub mod operation;
+pub mod paper;
 pub mod practice;
 pub mod rotations;
 pub mod schema;

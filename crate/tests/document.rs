@@ -92,7 +92,7 @@ fn every_panel_copies_its_derivation_as_latex_and_markdown() {
             assert!(doc.contains("Steps") && doc.contains("Result"), "{}", p.id);
         }
         assert!(
-            latex.starts_with("\\documentclass{article}")
+            latex.starts_with("\\documentclass[a4paper]{article}")
                 && latex.trim_end().ends_with("\\end{document}")
         );
         assert!(latex.contains("\\usepackage{amsmath,amssymb}"));
@@ -103,10 +103,22 @@ fn every_panel_copies_its_derivation_as_latex_and_markdown() {
             markdown.contains("`` \\input{/etc/passwd} $x$ & # % _ ^ ~ {} ` ** <b> | θ ``"),
             "{markdown}"
         );
-        // Every display formula is one the strict reader accepts.
+        // Every display formula, and every line of one broken into lines, is one the strict
+        // reader accepts.
         for f in latex.split("\\[").skip(1) {
             let f = f.split("\\]").next().unwrap();
             xform3d::steps::math::parse(f).unwrap_or_else(|e| panic!("{}: {e} in {f}", p.id));
+        }
+        for block in latex.split("\\begin{align*}").skip(1) {
+            let block = block.split("\\end{align*}").next().unwrap();
+            for line in lines_of(block).iter().filter(|l| !l.contains("{matrix}")) {
+                let line = line
+                    .trim()
+                    .trim_start_matches('&')
+                    .trim_start_matches("\\qquad");
+                xform3d::steps::math::parse(line)
+                    .unwrap_or_else(|e| panic!("{}: {e} in a line {line}", p.id));
+            }
         }
         let steps = markdown.matches("$$\n").count() / 2;
         assert!(steps >= 2, "{}: {steps} formulas", p.id);
@@ -118,6 +130,28 @@ fn every_panel_copies_its_derivation_as_latex_and_markdown() {
         panels.insert(p.panel.clone());
     }
     assert_eq!(panels.len(), 14, "{panels:?}");
+}
+
+/// The lines of an `align*` block: cut at each ` \\ ` outside an environment.
+fn lines_of(block: &str) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    let mut depth = 0;
+    let mut rest = block;
+    while !rest.is_empty() {
+        if rest.starts_with("\\begin{") {
+            depth += 1;
+        } else if rest.starts_with("\\end{") {
+            depth -= 1;
+        } else if depth == 0 && rest.starts_with(" \\\\ ") {
+            lines.push(String::new());
+            rest = &rest[4..];
+            continue;
+        }
+        let c = rest.chars().next().unwrap();
+        lines.last_mut().unwrap().push(c);
+        rest = &rest[c.len_utf8()..];
+    }
+    lines
 }
 
 #[test]

@@ -15,7 +15,7 @@ test('the 7-matrix derivation copies as a LaTeX document with every step', async
   await calc.panel.getByTestId('copy-derivation').click();
   await expect(calc.panel.getByTestId('copy-derivation')).toHaveText('Copied');
   const tex = await page.evaluate(() => navigator.clipboard.readText());
-  expect(tex.startsWith('\\documentclass{article}')).toBe(true);
+  expect(tex.startsWith('\\documentclass[a4paper]{article}')).toBe(true);
   expect(tex.trim().endsWith('\\end{document}')).toBe(true);
   expect(tex).toContain('\\usepackage{amsmath,amssymb}');
   // What was given, each step (title, sentence, formulas), the result and the conventions.

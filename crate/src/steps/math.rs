@@ -209,6 +209,7 @@ const SYMBOLS: &[(&str, &str, bool)] = &[
     ("rangle", "⟩", false),
     ("lVert", "‖", false),
     ("rVert", "‖", false),
+    ("Vert", "‖", false),
     ("lvert", "|", false),
     ("rvert", "|", false),
     ("{", "{", false),
@@ -365,14 +366,21 @@ impl Node {
             Node::Hole(k) => take(*k, holes),
             Node::Row(items) => {
                 let mut out = Vec::with_capacity(items.len());
+                let mut filled = false;
                 for item in items {
                     match item {
-                        Node::Hole(k) => match take(*k, holes) {
-                            Node::Row(inner) => out.extend(inner),
-                            n => out.push(n),
-                        },
+                        Node::Hole(k) => {
+                            filled = true;
+                            match take(*k, holes) {
+                                Node::Row(inner) => out.extend(inner),
+                                n => out.push(n),
+                            }
+                        }
                         other => out.push(other.filled(holes)),
                     }
+                }
+                if filled {
+                    stretch_parentheses(&mut out);
                 }
                 Node::Row(out)
             }
@@ -1061,9 +1069,70 @@ impl<'a> Parser<'a> {
     }
 }
 
+/// Parentheses of a template around something taller than a line of text (a fraction, a
+/// matrix) stretch to it: `(#)` filled with ½ becomes `\left( … \right)`, also when the
+/// closing one carries a script (`(#)^2`).
+fn stretch_parentheses(items: &mut Vec<Node>) {
+    fn tall(n: &Node) -> bool {
+        match n {
+            Node::Fraction { small, .. } => !small,
+            Node::Matrix(_) | Node::Lines(_) => true,
+            Node::Row(items) => items.iter().any(tall),
+            Node::Sqrt(x) | Node::Accent { base: x, .. } | Node::Fenced { body: x, .. } => tall(x),
+            Node::Scripts { base, .. } => tall(base),
+            _ => false,
+        }
+    }
+    let is = |n: &Node, c: &str| matches!(n, Node::Operator(o) if o == c);
+    let closing = |n: &Node| match n {
+        Node::Scripts { base, .. } => is(base, ")"),
+        n => is(n, ")"),
+    };
+    let mut k = 0;
+    while k < items.len() {
+        if !is(&items[k], "(") {
+            k += 1;
+            continue;
+        }
+        // The matching closing parenthesis.
+        let mut depth = 0;
+        let mut end = None;
+        for (j, n) in items.iter().enumerate().skip(k + 1) {
+            if is(n, "(") {
+                depth += 1;
+            } else if closing(n) {
+                if depth == 0 {
+                    end = Some(j);
+                    break;
+                }
+                depth -= 1;
+            }
+        }
+        let Some(j) = end else { break };
+        if items[k + 1..j].iter().any(tall) {
+            let body: Vec<Node> = items.drain(k + 1..j).collect();
+            let fenced = Node::Fenced {
+                open: "(".into(),
+                close: ")".into(),
+                body: Box::new(Node::Row(body)),
+            };
+            let close = items.remove(k + 1);
+            items[k] = match close {
+                Node::Scripts { sub, sup, .. } => Node::Scripts {
+                    base: Box::new(fenced),
+                    sub,
+                    sup,
+                },
+                _ => fenced,
+            };
+        }
+        k += 1;
+    }
+}
+
 /// A sign at the start of a row or after another operator (not a closing fence), a space or a
 /// function name is unary: drawn without the spaces of a binary operator (`(−θ)`, `⟨−½`).
-fn is_unary(items: &[Node], k: usize) -> bool {
+pub(crate) fn is_unary(items: &[Node], k: usize) -> bool {
     let sign = matches!(&items[k], Node::Operator(o) if matches!(o.as_ref(), "−" | "+" | "±"));
     sign && (k == 0
         || match &items[k - 1] {
@@ -1370,6 +1439,9 @@ impl Node {
                 ("−", _) => out.push('-'),
                 ("′", _) => out.push('\''),
                 ("{", _) => out.push_str("\\{"),
+                // Bars as ordinary symbols, the same on both sides (|u| = 1 spaced as in print).
+                ("|", _) => out.push('|'),
+                ("‖", _) => word(out, "\\Vert"),
                 ("}", _) => out.push_str("\\}"),
                 (_, Some(cmd)) => word(out, &format!("\\{cmd}")),
                 (o, None) => out.push_str(o),
