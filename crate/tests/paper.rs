@@ -277,7 +277,7 @@ fn a_long_formula_is_set_in_lines_and_a_short_one_is_not() {
     let cell = "-0.123456789012345";
     let wide = read(&format!(
         "M = \\begin{{bmatrix}} {} \\end{{bmatrix}}",
-        vec![cell; 6].join(" & ")
+        [cell; 6].join(" & ")
     ));
     let latex = display(&wide, false);
     assert!(
