@@ -72,6 +72,13 @@ test_everywhere! {
         assert!(error("1e999").0.contains("too large"));
         assert!(error("asin(2)").0.contains("between −1 and 1"));
         assert!(error("atan2(1)").0.contains("“,”"));
+        // One unit per value: 30°° is refused at its second °, not read as 30°.
+        assert_eq!(
+            error("30°°"),
+            ("“°” follows another unit: an angle has one unit (30°, not 30°°)".into(), 4)
+        );
+        assert!(error("30° rad").0.contains("follows another unit"));
+        assert!(evaluate("30° + 15°", AngleUnit::Deg).is_ok());
     }
 }
 

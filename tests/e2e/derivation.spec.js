@@ -207,3 +207,26 @@ test('a formula holding anything but the core\'s MathML vocabulary is not drawn'
   // The rest of the answer is drawn as before.
   expect(await output.locator('.math.display math').count()).toBeGreaterThan(20);
 });
+
+// A result copied as code keeps every digit of the f64 (the shortest decimal that reads back
+// as the same number) unless "rounded" is ticked; LaTeX keeps the exact form.
+test('a result copied as JSON, NumPy, MATLAB or CSV has full precision unless the student chose rounded', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const calc = new Calculator(page);
+  await calc.open('rotate', { exact: true });
+  const copied = async () => {
+    await calc.panel.getByTestId('result-main').getByRole('button', { name: 'Copy this result' }).click();
+    return page.evaluate(() => navigator.clipboard.readText());
+  };
+  const bar = await conventionsBar(page);
+  for (const format of ['json', 'numpy', 'matlab', 'csv']) {
+    await bar.locator('#opt-copy').selectOption(format);
+    expect(await copied(), format).toMatch(/0\.866025403784438[67]/);
+  }
+  await bar.locator('#opt-copy-rounded').check();
+  const rounded = await copied();
+  expect(rounded).toContain('0.866025');
+  expect(rounded).not.toContain('0.8660254');
+  await bar.locator('#opt-copy').selectOption('latex_bmatrix');
+  expect(await copied()).toContain('\\frac{\\sqrt{3}}{2}');
+});

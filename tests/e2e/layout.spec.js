@@ -1,7 +1,8 @@
 // Layout for the desk, the phone and paper (issue "Layout"): on every panel, with its lecture
 // example, the headline result is on the first screen right after the panel opens, at
 // 1280×800 and at 375×812; on the phone no formula runs past the edge, every result is whole
-// in its box, and the page never scrolls sideways; the P1–P2 derivation prints on at most two A4 pages. Each panel's first
+// in its box, and the page never scrolls sideways; a homework P1–P2 derivation prints on at most two A4 pages, its
+// brackets inked. Each panel's first
 // screen is saved, light and dark, as an artifact (tests/artifacts/screenshots/).
 import { test, expect } from '@playwright/test';
 import { artifact } from './pages/artifacts.js';
@@ -65,21 +66,59 @@ for (const screen of SCREENS) {
   });
 }
 
-test('paper: the P1–P2 derivation prints on at most two A4 pages, without controls', async ({ page }) => {
+/** The share of dark pixels in `clip` of a screenshot (read back through a canvas). */
+async function ink(page, clip) {
+  const png = (await page.screenshot({ clip })).toString('base64');
+  return page.evaluate(async (data) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${data}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    [c.width, c.height] = [img.width, img.height];
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const px = g.getImageData(0, 0, c.width, c.height).data;
+    let dark = 0;
+    for (let k = 0; k < px.length; k += 4) if (px[k] + px[k + 1] + px[k + 2] < 300) dark++;
+    return dark / (px.length / 4);
+  }, png);
+}
+
+test('paper: a homework P1–P2 derivation prints on at most two A4 pages with its brackets, without controls', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('arbitrary_axis', { exact: true });
+  // Ordinary homework numbers: the axis through (1, 1, 1) and (2, 3, 4), 30°.
+  await calc.typeVector('p1', ['1', '1', '1']);
+  await calc.typeVector('p2', ['2', '3', '4']);
+  await calc.type('angle', '30');
+  await expect(calc.matrix).toContainText('(2 + 13√3)/28');
   // The statement is written when the page is about to be printed.
   await page.emulateMedia({ media: 'print' });
   await expect(calc.panel.getByTestId('print-statement')).toContainText('Given: x1 = 1');
-  const pdf = await page.pdf({ format: 'A4' });
+  // The browser's default print settings: no background graphics.
+  const pdf = await page.pdf({ format: 'A4', printBackground: false });
   const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) || []).length;
-  console.log(`layout paper: the P1–P2 derivation prints on ${pages} A4 pages`);
+  console.log(`layout paper: the homework P1–P2 derivation prints on ${pages} A4 pages`);
   expect(pages).toBeGreaterThan(0);
   expect(pages).toBeLessThanOrEqual(2);
-  for (const hidden of ['nav', '#conventions-bar', 'section.panel:not([hidden]) form.inputs', 'section.panel:not([hidden]) .checker']) {
+  for (const hidden of ['nav', '#conventions-bar', '#lang', '#glossary', 'section.panel:not([hidden]) form.inputs', 'section.panel:not([hidden]) .checker', 'section.panel:not([hidden]) button']) {
     await expect(page.locator(hidden).first()).toBeHidden();
   }
   await expect(calc.panel.getByTestId('steps')).toBeVisible();
+  // The result's brackets are glyphs (SVG paths), not backgrounds: printed, and in forced
+  // colours, their top and bottom ticks have ink.
+  await page.emulateMedia({ media: 'print', forcedColors: 'active' });
+  const box = await calc.panel.locator('[data-testid="result-main"] .bracketed').boundingBox();
+  const background = await calc.matrix.evaluate((t) => getComputedStyle(t).backgroundImage);
+  expect(background).toBe('none');
+  for (const [name, y] of [['top', box.y], ['bottom', box.y + box.height - 3]]) {
+    for (const [side, x] of [['left', box.x + 3], ['right', box.x + box.width - 7]]) {
+      const dark = await ink(page, { x, y, width: 4, height: 3 });
+      expect(dark, `${side} bracket's ${name} tick`).toBeGreaterThan(0.2);
+    }
+  }
+  // Between the ticks, beside the bar, the bracket leaves the paper white.
+  expect(await ink(page, { x: box.x + 4, y: box.y + box.height / 2, width: 3, height: 3 })).toBe(0);
 });
 
 test('offline: once the page has kept itself (the footer\'s button, or half a minute open), the page, the core and the 3D view work without a network', async ({ page, context }) => {

@@ -10,7 +10,7 @@ import { firstLoad } from './first-load.js';
 import { loadLocal, saveLocal } from './state.js';
 import { t, language, loadCatalogue } from './i18n.js';
 import { notice } from './notice.js';
-import { copyFormat } from './conventions-bar.js';
+import { copyFormat, copyNumbers } from './conventions-bar.js';
 import * as core from './core.js';
 
 const { options, ui } = store;
@@ -218,9 +218,7 @@ async function writeCopy(text, button) {
 }
 
 async function copyResult(r, button) {
-  // Exact forms where the exact-values box is ticked (LaTeX, plain, Markdown); every decimal at
-  // the Decimals setting, as shown.
-  const numbers = options.exact ? 'exact' : 'rounded';
+  const numbers = copyNumbers(copyFormat(), options.exact);
   let m;
   try {
     m = await core.loadExtra();

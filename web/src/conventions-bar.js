@@ -11,10 +11,22 @@ import { KEYS, read, remove, write, writeJson } from './storage.js';
 const { options, ui } = store;
 
 /** The "Copy as" format: the one chosen before, else the schema's default. */
-const copy = { format: conventionOk(CONVENTIONS.copy, read(KEYS.copyFormat)) ? read(KEYS.copyFormat) : CONVENTIONS.copy.value };
+const copy = {
+  format: conventionOk(CONVENTIONS.copy, read(KEYS.copyFormat)) ? read(KEYS.copyFormat) : CONVENTIONS.copy.value,
+  rounded: read(KEYS.copyRounded) === '1',
+};
 
 export function copyFormat() {
   return copy.format;
+}
+
+/** How a copy writes its numbers: code (NumPy, MATLAB, Mathematica, CSV, JSON) at full
+ * precision, the shortest digits that read back as the same f64, unless the student ticked
+ * "rounded"; LaTeX, plain text and Markdown as the page shows them (exact forms where the
+ * exact box is ticked, else the Decimals setting). */
+export function copyNumbers(format, exact) {
+  if (['numpy', 'matlab', 'mathematica', 'csv', 'json'].includes(format)) return copy.rounded ? 'rounded' : 'full';
+  return exact ? 'exact' : 'rounded';
 }
 
 /** The bar's labels and choices, as the schema states them (the HTML has the controls only). */
@@ -82,6 +94,12 @@ export function bindBar(actions) {
   format.addEventListener('change', () => {
     copy.format = format.value;
     write(KEYS.copyFormat, format.value);
+  });
+  const rounded = document.getElementById('opt-copy-rounded');
+  rounded.checked = copy.rounded;
+  rounded.addEventListener('change', () => {
+    copy.rounded = rounded.checked;
+    write(KEYS.copyRounded, rounded.checked ? '1' : '0');
   });
   const linkButton = document.getElementById('permalink');
   linkButton.addEventListener('click', async () => {

@@ -115,7 +115,9 @@ function fitPieces() {
   const pieces = [...new Set(drawn)].filter((p) => p.isConnected);
   drawn = [];
   for (const p of pieces) p.classList.remove(...SHRUNK);
-  const widths = pieces.map((p) => [p, p.getBoundingClientRect().width, p.parentElement ? p.parentElement.clientWidth : 0]);
+  // A table between brackets is measured with its brackets.
+  const boxes = pieces.map((p) => p.closest('.bracketed') || p);
+  const widths = pieces.map((p, k) => [p, boxes[k].getBoundingClientRect().width, boxes[k].parentElement ? boxes[k].parentElement.clientWidth : 0]);
   for (const [p, w, room] of widths) {
     if (!w || !room || w <= room) continue;
     const steps = p.localName === 'table' ? TABLE_SHRINK : SHRINK;

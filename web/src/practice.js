@@ -4,6 +4,7 @@
 // ten with the answers on a separate page, and progress kept in this browser only.
 import { el } from './dom.js';
 import { formula } from './mathml.js';
+import { bracketed } from './render.js';
 import { t, say, sayError } from './i18n.js';
 import { shareLink } from './state.js';
 import { KEYS, readJson, writeJson } from './storage.js';
@@ -204,7 +205,7 @@ export class PracticeView {
         for (const x of row) tr.append(el('td', {}, x));
         table.append(tr);
       }
-      a.append(table);
+      a.append(bracketed(table));
       answers.append(a);
     }
     const answerPage = el('section', { class: 'sheet-answer-page' });

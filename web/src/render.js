@@ -40,6 +40,31 @@ export function valueTable(value, testid) {
   return table;
 }
 
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** One bracket of a value as an inline SVG path (a glyph, not a background: it prints with the
+ * browser's default settings and takes the text colour in forced colours). */
+function bracket(side) {
+  const svg = document.createElementNS(SVG, 'svg');
+  svg.setAttribute('class', `bracket ${side}`);
+  svg.setAttribute('viewBox', '0 0 8 100');
+  svg.setAttribute('preserveAspectRatio', 'none');
+  svg.setAttribute('aria-hidden', 'true');
+  const path = document.createElementNS(SVG, 'path');
+  path.setAttribute('d', side === 'left' ? 'M8 1H1V99H8' : 'M0 1H7V99H0');
+  path.setAttribute('vector-effect', 'non-scaling-stroke');
+  svg.append(path);
+  return svg;
+}
+
+/** `table` between brackets, as the lecture writes matrices and vectors (bare bars would read
+ * as a determinant); a scalar is a number and has none. */
+export function bracketed(table) {
+  const box = el('span', { class: 'bracketed' });
+  box.append(bracket('left'), table, bracket('right'));
+  return box;
+}
+
 /** A small Copy button that runs `action(button)`. */
 function copyButton(label, action, { text = t('Copy'), ...attrs } = {}) {
   const button = el('button', { type: 'button', class: 'copy', 'aria-label': label, ...attrs }, text);
@@ -135,7 +160,7 @@ function build(d, { onCopy, onCopyStep, onCopyDerivation }) {
     const label = math(r.mathml);
     label.markup = r.mathml;
     const table = valueTable(r.value, i === 0 && r.value.kind === 'matrix' ? 'result-matrix' : `result-${i}`);
-    fig.append(label, table);
+    fig.append(label, r.value.kind === 'scalar' ? table : bracketed(table));
     fit(table);
     if (onCopy) fig.append(copyButton(t('Copy this result'), (b) => onCopy(view.d.results[i], b)));
     view.result.append(fig);

@@ -9,6 +9,7 @@ export const KEYS = {
   beforeReset: 'xform3d.beforeReset',
   /** The "Copy as" format. */
   copyFormat: 'xform3d.copyFormat',
+  copyRounded: 'xform3d.copyRounded',
   /** The language chosen (i18n.js). */
   language: 'xform3d.lang',
   /** Practice progress per panel: { tried, right, hints } (practice.js). */

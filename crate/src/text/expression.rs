@@ -251,8 +251,8 @@ impl<'a> Parser<'a> {
         let mut v = self.unary()?;
         loop {
             match self.peek() {
-                Tok::Op('°') => v = self.units(v),
-                _ if self.is_unit() => v = self.units(v),
+                Tok::Op('°') => v = self.units(v)?,
+                _ if self.is_unit() => v = self.units(v)?,
                 Tok::Op('*') | Tok::Op('×') | Tok::Op('·') | Tok::Op('⋅') => {
                     self.pos += 1;
                     v *= self.unary()?;
@@ -319,10 +319,23 @@ impl<'a> Parser<'a> {
         Ok(base)
     }
 
-    /// `v` followed by its units (`°`, `deg`, `rad`), in the mode's unit.
-    fn units(&mut self, mut v: f64) -> f64 {
+    /// `v` followed by its unit (`°`, `deg`, `rad`), in the mode's unit. A value has one unit:
+    /// a second one right after it (`30°°`, `30° rad`) is refused, not applied twice.
+    fn units(&mut self, mut v: f64) -> Result<f64, ExprError> {
+        let mut read = 0;
         loop {
-            if matches!(self.peek(), Tok::Op('°')) || self.is_unit() {
+            let unit = matches!(self.peek(), Tok::Op('°')) || self.is_unit();
+            if unit {
+                if read > 0 {
+                    return Err(ExprError {
+                        message: crate::say!(
+                            "{0} follows another unit: an angle has one unit (30°, not 30°°)",
+                            self.describe(self.peek())
+                        ),
+                        column: self.col(),
+                    });
+                }
+                read += 1;
                 self.units += 1;
             }
             match self.peek() {
@@ -338,7 +351,7 @@ impl<'a> Parser<'a> {
                     self.pos += 1;
                     v = self.unit.from_radians(v);
                 }
-                _ => return v,
+                _ => return Ok(v),
             }
         }
     }
@@ -408,7 +421,7 @@ impl<'a> Parser<'a> {
                     // sin 30°, cos x: a function applied to what follows, as written on paper.
                     self.enter()?;
                     let a = self.power()?;
-                    let a = self.units(a);
+                    let a = self.units(a)?;
                     self.depth -= 1;
                     self.unambiguous(&name, mark, col)?;
                     return apply(&name, a, None, col, self.unit);
