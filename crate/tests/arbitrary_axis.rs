@@ -92,7 +92,7 @@ test_everywhere! {
     fn coincident_points_are_refused_in_the_students_words() {
         assert_field_error(
             json!({ "operation": { "op": "arbitrary_axis", "p1": ["1", "2", "3"], "p2": ["1", "2", "3"], "angle": "30" } }),
-            "p2.x",
+            "p2",
             "P1 and P2 are the same point, so they define no axis",
         );
         assert_field_error(

@@ -383,7 +383,8 @@ fn every_panel_s_answer_reads_back_in_the_page_s_shape() {
     // An error: { field, message, say } with the sentence to translate.
     let e = support::compute(json!({ "operation": { "op": "arbitrary_axis", "p1": ["1", "2", "3"], "p2": ["1", "2", "3"], "angle": "5" } })).unwrap_err();
     let v: Value = serde_json::from_str(&e.to_json()).unwrap();
-    assert_eq!(v["field"], "p2.x");
+    assert_eq!(v["field"], "p2");
+    assert_eq!(v["beside"], "p1", "the error is shown at both points");
     assert!(v["message"].as_str().unwrap().contains("same point"), "{v}");
     assert!(v["say"]["id"].is_string(), "{v}");
 }

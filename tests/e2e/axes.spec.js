@@ -44,11 +44,26 @@ test('the 7-matrix method shows every factor and agrees with Rodrigues', async (
   expect((await calc.matrixShown())[0]).toEqual(['0.555556', '-0.466239', '0.688461', '-0.688461']);
 });
 
-test('P1 = P2 is explained next to P2', async ({ page }) => {
+test('P1 = P2 is explained under both points, moving no field', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('arbitrary_axis');
   await calc.typeVector('p2', ['1', '2', '3']);
-  await expect(calc.errorFor('p2.x')).toHaveText('P1 and P2 are the same point, so they define no axis');
+  // Under both points (the message is about the two of them), and every coordinate marked.
+  for (const p of ['p1', 'p2']) {
+    await expect(calc.errorFor(p)).toHaveText('P1 and P2 are the same point, so they define no axis');
+    await expect(calc.field(`${p}.y`)).toHaveAttribute('aria-invalid', 'true');
+  }
+  // The fields stay where they were: the message widens none of them.
+  const row = async () => Promise.all(['p2.x', 'p2.y', 'p2.z'].map(async (f) => calc.field(f).boundingBox()));
+  const one = (boxes) => Math.max(...boxes.map((b) => Math.abs(b.y - boxes[0].y))) < 1;
+  const before = await row();
+  expect(one(before), 'the three fields in one row').toBe(true);
+  // A long error under one field leaves its neighbours in their row, where they were.
+  await calc.type('p2.x', '2*/');
+  await expect(calc.errorFor('p2.x')).not.toBeEmpty();
+  const after = await row();
+  expect(one(after), 'still one row').toBe(true);
+  expect(after.map((b) => b.x)).toEqual(before.map((b) => b.x));
 });
 
 test('Rodrigues: 120° about (1, 1, 1) permutes the axes', async ({ page }) => {

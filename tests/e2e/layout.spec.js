@@ -130,6 +130,10 @@ test('offline: once the page has kept itself (the footer\'s button, or half a mi
   await page.locator('body[data-offline="kept"]').waitFor();
   await page.waitForFunction(() => !!navigator.serviceWorker.controller);
   await expect(page.locator('#offline-status')).toHaveText('Kept: the calculator now opens offline too.');
+  // Offline, nothing the page asks for fails (the console stays clean).
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('requestfailed', (r) => errors.push(`failed: ${r.url()}`));
   await context.setOffline(true);
   await page.reload();
   // A visit the worker serves starts with the second module, which it keeps and which computes
@@ -147,6 +151,7 @@ test('offline: once the page has kept itself (the footer\'s button, or half a mi
   await calc.type('angle', '90');
   await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
   await expect(calc.panel.getByTestId('steps')).toContainText('13');
+  expect(errors, 'errors and failed requests offline').toEqual([]);
   await context.setOffline(false);
 });
 

@@ -170,11 +170,39 @@ test('the 3D view loads only when opened, and follows the result', async ({ page
   expect(requests.some((u) => u.includes('view3d'))).toBe(true);
   expect(requests.every((u) => u.startsWith(baseURL) || u.startsWith('data:'))).toBe(true);
   await expect(view.locator('canvas')).toBeVisible();
+  // The keyboard follows the view: focus is on it (its arrow keys turn it), not on the page.
+  await expect(view.locator('canvas')).toBeFocused();
   await calc.type('angle', '120'); // the view follows without an error
   await expect(calc.panel.getByTestId('output')).not.toHaveClass(/stale/);
   await view.getByRole('button', { name: 'Hide the 3D view' }).click();
   await expect(view.locator('.view3d-canvas')).toBeHidden();
   expect(await page.evaluate(() => window.__csp)).toEqual([]);
+});
+
+// The menu is a WAI-ARIA tab list: one tab in the Tab order, the arrow keys, Home and End move
+// along the tabs and open their panels.
+test('the arrow keys move along the tabs and open their panels', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('rotate');
+  const tab = (id) => page.locator(`nav .tab[data-panel="${id}"]`);
+  await expect(page.locator('nav[role="tablist"] [role="tab"][aria-selected="true"]')).toHaveCount(1);
+  await expect(tab('rotate')).toHaveAttribute('aria-selected', 'true');
+  await expect(tab('rotate')).toHaveAttribute('tabindex', '0');
+  await expect(tab('euler')).toHaveAttribute('tabindex', '-1');
+  await tab('rotate').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(tab('euler')).toBeFocused();
+  await expect(page.locator('#panel-euler')).toBeVisible();
+  await expect(tab('euler')).toHaveAttribute('aria-selected', 'true');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  await expect(tab('shear')).toBeFocused();
+  await expect(page.locator('#panel-shear')).toBeVisible();
+  await page.keyboard.press('End');
+  await expect(page.locator('#panel-projection')).toBeVisible();
+  await page.keyboard.press('Home');
+  await expect(page.locator('#panel-translate')).toBeVisible();
+  await expect(page.locator('#panel-translate')).toHaveAttribute('role', 'tabpanel');
 });
 
 test('the conventions bar switches the product and the Euler sequence everywhere', async ({ page }) => {

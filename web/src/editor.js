@@ -152,6 +152,8 @@ function triple(ed, f, field, v) {
     input.addEventListener('input', () => { v[f.id][i] = input.value; ed.changed(f); });
     set.append(node);
   });
+  // An error about the vector as a whole (P1 = P2) under its three fields.
+  set.append(errorSpan(field));
   return set;
 }
 

@@ -187,10 +187,21 @@ export class InterpolationEditor {
     this.rebuild();
   }
 
+  /** t as the core read it (`1/3`, `sqrt(2)/2`: the reading beside the field; a plain number
+   * as typed): the slider follows it. */
+  followReadings(readings) {
+    const r = (readings || []).find((x) => x.field === 't');
+    const v = r ? Number(r.shown.replace(/^=\s*/, '').replace(/\u2212/g, '-')) : Number(this.t.value);
+    this.read = Number.isFinite(v) ? v : undefined;
+    const [a, b] = this.range();
+    if (this.read !== undefined && this.read >= a && this.read <= b) this.slider.value = String(this.read);
+  }
+
   /** Where t is in its range, from 0 to 1 (the charts' marker and the 3D view's dots). */
   tValue() {
     const [a, b] = this.range();
-    const v = Number(this.t.value);
+    const typed = Number(this.t.value);
+    const v = Number.isFinite(typed) ? typed : this.read;
     return v >= a && v <= b ? (v - a) / (b - a) : 0;
   }
 }

@@ -117,7 +117,8 @@ function fitPieces() {
   for (const p of pieces) p.classList.remove(...SHRUNK);
   // A table between brackets is measured with its brackets.
   const boxes = pieces.map((p) => p.closest('.bracketed') || p);
-  const widths = pieces.map((p, k) => [p, boxes[k].getBoundingClientRect().width, boxes[k].parentElement ? boxes[k].parentElement.clientWidth : 0]);
+  // A <math> laid out as a block is as wide as its line: what it draws is its scroll width.
+  const widths = pieces.map((p, k) => [p, Math.max(boxes[k].getBoundingClientRect().width, boxes[k].scrollWidth), boxes[k].parentElement ? boxes[k].parentElement.clientWidth : 0]);
   for (const [p, w, room] of widths) {
     if (!w || !room || w <= room) continue;
     const steps = p.localName === 'table' ? TABLE_SHRINK : SHRINK;

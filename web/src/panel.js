@@ -51,7 +51,7 @@ export class Panel {
     this.half = spec.half;
     this.title = t(panelTitle(spec));
     this.handlers = NO_HANDLERS;
-    this.section = el('section', { class: 'panel', id: `panel-${spec.id}`, 'aria-labelledby': `title-${spec.id}`, hidden: '' });
+    this.section = el('section', { class: 'panel', id: `panel-${spec.id}`, role: 'tabpanel', 'aria-labelledby': `title-${spec.id}`, hidden: '' });
     this.section.append(el('h2', { id: `title-${spec.id}` }, this.title));
     // Practice (practice.js): built on first use, so that it is not in the first load.
     this.practice = null;
@@ -264,6 +264,7 @@ export class Panel {
   draw(d, { operation, curves } = {}) {
     this.clearErrors();
     this.showReadings(d.readings);
+    if (this.editor.followReadings) this.editor.followReadings(d.readings);
     this.lastDerivation = d;
     if (curves) {
       const now = this.tValue();
@@ -292,13 +293,19 @@ export class Panel {
     const message = sayError(err);
     const root = this.section;
     this.clearErrors();
-    let target = null;
-    for (let f = field; f && !target; f = f.includes('.') ? f.slice(0, f.lastIndexOf('.')) : '') {
-      target = root.querySelector(`[data-error-for="${CSS.escape(f)}"]`);
-    }
-    (target || this.panelError).textContent = message;
-    const input = root.querySelector(`[data-field="${CSS.escape(field)}"]`);
-    if (input) input.setAttribute('aria-invalid', 'true');
+    // The message at the field it names (or the nearest box holding it), and at the other field
+    // it is about (`beside`: P1 for P1 = P2).
+    const fields = [field, ...(err && err.beside ? [String(err.beside)] : [])];
+    fields.forEach((name, k) => {
+      let target = null;
+      for (let f = name; f && !target; f = f.includes('.') ? f.slice(0, f.lastIndexOf('.')) : '') {
+        target = root.querySelector(`[data-error-for="${CSS.escape(f)}"]`);
+      }
+      if (target) target.textContent = message;
+      else if (k === 0) this.panelError.textContent = message;
+      const inputs = root.querySelectorAll(`[data-field="${CSS.escape(name)}"], [data-field^="${CSS.escape(name)}."]`);
+      for (const input of inputs) input.setAttribute('aria-invalid', 'true');
+    });
     this.output.classList.add('stale');
     this.showReadings([]);
   }
@@ -432,13 +439,19 @@ export class Panel {
     const status = el('p', { class: 'hint', role: 'status' });
     const holder = el('div', { class: 'view3d-canvas' });
     const paths = this.half === 'interpolation';
+    // Focus goes to the view when it opens (a disabled button would drop it to the page).
+    const focusView = () => { const c = holder.querySelector('canvas'); if (c) c.focus(); };
+    let loading = false;
     button.addEventListener('click', async () => {
+      if (loading) return;
       if (this.view) {
         holder.hidden = !holder.hidden;
         button.textContent = holder.hidden ? t('Show in 3D') : t('Hide the 3D view');
+        if (!holder.hidden) focusView();
         return;
       }
-      button.disabled = true;
+      loading = true;
+      button.setAttribute('aria-disabled', 'true');
       status.textContent = t('Loading the 3D view…');
       try {
         const { View3D } = await import('./view3d.js');
@@ -449,10 +462,12 @@ export class Panel {
           ? t('The paths of the z axis tip under LERP (red), SLERP (blue) and SQUAD (green); the F turns with SLERP as t moves. Drag to orbit.')
           : t('Grey: before; blue: after. Drag to orbit, scroll to zoom.');
         button.textContent = t('Hide the 3D view');
+        focusView();
       } catch (err) {
         status.textContent = t('The 3D view could not start here (it needs WebGL): {0}', err && err.message ? err.message : String(err));
       } finally {
-        button.disabled = false;
+        loading = false;
+        button.removeAttribute('aria-disabled');
       }
     });
     box.append(button, status, holder);

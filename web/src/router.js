@@ -29,29 +29,65 @@ export function shownPanel() {
 export function show(id) {
   const target = SPECS.has(id) ? id : PANELS[0].id;
   const panel = panelFor(target);
-  for (const [pid, tab] of tabs) tab.setAttribute('aria-current', pid === target ? 'page' : 'false');
+  for (const [pid, tab] of tabs) select(tab, pid === target);
   for (const [pid, p] of panels) p.setShown(pid === target);
+  // The open panel's tab in view in a menu that scrolls sideways (a phone's).
+  const tab = tabs.get(target);
+  if (tab && tab.parentElement) {
+    const menu = document.getElementById('panels-nav');
+    const [m, b] = [menu.getBoundingClientRect(), tab.getBoundingClientRect()];
+    if (b.left < m.left || b.right > m.right) menu.scrollLeft += b.left - m.left - (m.width - b.width) / 2;
+  }
   computeIfStale(panel);
+}
+
+/** A tab selected or not (the WAI-ARIA tabs pattern: only the selected tab is in the Tab
+ * order; the arrow keys move between the tabs). */
+function select(tab, on) {
+  tab.setAttribute('aria-selected', on ? 'true' : 'false');
+  tab.tabIndex = on ? 0 : -1;
+}
+
+/** Left and Right (Up and Down too), Home and End move to a tab and open its panel. */
+function onTabKey(e) {
+  const list = [...tabs.values()];
+  const k = list.indexOf(e.target);
+  if (k < 0) return;
+  const to = { ArrowRight: k + 1, ArrowDown: k + 1, ArrowLeft: k - 1, ArrowUp: k - 1, Home: 0, End: list.length - 1 }[e.key];
+  if (to === undefined) return;
+  e.preventDefault();
+  const next = list[(to + list.length) % list.length];
+  next.focus();
+  next.click();
 }
 
 /** The menu, grouped as the lecture groups its topics (each group named for screen readers);
  * each link's full name on hover. Drawn again in a new language. */
 export function buildNav() {
   const nav = document.getElementById('panels-nav');
+  nav.setAttribute('role', 'tablist');
+  // Each group's name describes its tabs (the tab list holds only tabs).
   const groups = new Map(GROUPS.map(([id, name]) => {
-    const g = el('div', { class: 'group', role: 'group', 'aria-label': t(name) });
-    g.append(el('span', { class: 'group-name', 'aria-hidden': 'true' }, t(name)));
+    const g = el('div', { class: 'group', role: 'none' });
+    g.append(el('span', { class: 'group-name', id: `group-${id}`, 'aria-hidden': 'true' }, t(name)));
     return [id, g];
   }));
-  const current = tabs.size ? currentPanel() : null;
+  const current = shownPanel();
   tabs.clear();
   for (const p of PANELS) {
-    const tab = el('a', { href: `#${p.id}`, class: 'tab', 'data-panel': p.id, title: t(panelTitle(p)) }, t(p.short));
-    if (current !== null) tab.setAttribute('aria-current', p.id === current ? 'page' : 'false');
+    const tab = el('a', {
+      href: `#${p.id}`, class: 'tab', id: `tab-${p.id}`, role: 'tab', 'data-panel': p.id, title: t(panelTitle(p)),
+      'aria-controls': `panel-${p.id}`, 'aria-describedby': `group-${p.group}`,
+    }, t(p.short));
+    select(tab, p.id === current);
     tabs.set(p.id, tab);
     groups.get(p.group).append(tab);
   }
   nav.replaceChildren(...groups.values());
+  if (!nav.tabKeys) {
+    nav.addEventListener('keydown', onTabKey);
+    nav.tabKeys = true;
+  }
 }
 
 /** A permalink in the address bar, if there is one: validated, else the defaults and a notice. */

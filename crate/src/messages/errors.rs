@@ -14,6 +14,9 @@ pub struct FieldError {
     /// One sentence for the student; it names the field. A [`Sentence`], so that the page says
     /// it in the student's language.
     pub message: Sentence,
+    /// Another field the error is as much about (P1 beside P2 when they are the same point):
+    /// the page shows the message at both.
+    pub beside: Option<String>,
 }
 
 impl ToJson for FieldError {
@@ -26,6 +29,7 @@ impl ToJson for FieldError {
             .field("field", &self.field)
             .field("message", self.message.text())
             .field("say", &self.message)
+            .some("beside", &self.beside)
             .some("code", &code)
             .end();
     }
@@ -42,6 +46,15 @@ impl FieldError {
         FieldError {
             field: field.to_string(),
             message: message.into(),
+            beside: None,
+        }
+    }
+
+    /// The same error, shown at `other` too.
+    pub fn beside(self, other: &str) -> Self {
+        FieldError {
+            beside: Some(other.to_string()),
+            ..self
         }
     }
 
@@ -61,6 +74,7 @@ impl FieldError {
                 Some(c) => say!("{0}: {1}", c, self.message),
                 None => self.message,
             },
+            beside: self.beside.map(|b| format!("{prefix}.{b}")),
         }
     }
 }

@@ -79,9 +79,10 @@ impl SevenMatrices {
         let m = u.abs().max_element();
         if m == 0.0 {
             return Err(FieldError::new(
-                "p2.x",
+                "p2",
                 "P1 and P2 are the same point, so they define no axis",
-            ));
+            )
+            .beside("p1"));
         }
         let scaled = u / m;
         let v = scaled / scaled.length();
