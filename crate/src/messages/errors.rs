@@ -15,8 +15,9 @@ pub struct FieldError {
     /// it in the student's language.
     pub message: Sentence,
     /// Another field the error is as much about (P1 beside P2 when they are the same point):
-    /// the page shows the message at both.
-    pub beside: Option<String>,
+    /// the page shows the message at both. Boxed: a pointer, so that every `Result` carrying a
+    /// `FieldError` stays small.
+    pub beside: Option<Box<String>>,
 }
 
 impl ToJson for FieldError {
@@ -29,7 +30,7 @@ impl ToJson for FieldError {
             .field("field", &self.field)
             .field("message", self.message.text())
             .field("say", &self.message)
-            .some("beside", &self.beside)
+            .some("beside", &self.beside.as_deref().map(String::as_str))
             .some("code", &code)
             .end();
     }
@@ -53,7 +54,7 @@ impl FieldError {
     /// The same error, shown at `other` too.
     pub fn beside(self, other: &str) -> Self {
         FieldError {
-            beside: Some(other.to_string()),
+            beside: Some(Box::new(other.to_string())),
             ..self
         }
     }
@@ -74,7 +75,7 @@ impl FieldError {
                 Some(c) => say!("{0}: {1}", c, self.message),
                 None => self.message,
             },
-            beside: self.beside.map(|b| format!("{prefix}.{b}")),
+            beside: self.beside.map(|b| Box::new(format!("{prefix}.{b}"))),
         }
     }
 }
