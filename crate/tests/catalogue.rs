@@ -534,27 +534,21 @@ fn every_message_has_both_languages_and_every_entry_is_used() {
 }
 
 /// Korean particles after a slot follow how the word before them is read: a final consonant
-/// takes 을, 이, 은, 과, 으로 (ㄹ takes 로); numbers and letters as Korean reads them.
+/// takes 을, 이, 은, 과, 으로 (ㄹ takes 로); numbers and letters as Korean reads them, a gloss
+/// in parentheses passed over, a fraction read denominator first, a power ending in 승. The
+/// cases are tests/reference/particles.json, which the page's particles are held to as well
+/// (tests/e2e/korean.spec.js).
 #[test]
 fn korean_particles_follow_the_word_before_them() {
     use xform3d::messages::sentence::particles;
-    for (written, said) in [
-        ("z을(를) 그대로", "z를 그대로"),
-        ("P1과(와) P2", "P1과 P2"),
-        ("θ₂이(가) 90°", "θ₂가 90°"),
-        ("ZYX은(는)", "ZYX는"),
-        ("3×3(으)로", "3×3으로"),
-        ("7(으)로", "7로"),
-        ("2(으)로", "2로"),
-        ("“sqrt”은(는)", "“sqrt”는"),
-        ("각이(가) 비어", "각이 비어"),
-        ("사원수을(를)", "사원수를"),
-        ("x′은(는)", "x′은"),
-        ("행렬(으)로", "행렬로"),
-        ("NumPy 배열(3×3)(으)로", "NumPy 배열(3×3)으로"),
-        ("no particle (here)", "no particle (here)"),
-    ] {
-        assert_eq!(particles(written), said, "{written}");
+    #[derive(serde::Deserialize)]
+    struct Cases {
+        cases: Vec<(String, String)>,
+    }
+    let set: Cases = serde_json::from_str(&read("tests/reference/particles.json")).unwrap();
+    assert!(set.cases.len() >= 25, "{} cases", set.cases.len());
+    for (written, said) in &set.cases {
+        assert_eq!(&particles(written), said, "{written}");
     }
 }
 

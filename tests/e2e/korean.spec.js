@@ -6,6 +6,8 @@
 import { test, expect } from '@playwright/test';
 import { artifact } from './pages/artifacts.js';
 import schema from '../../web/src/schema.json' with { type: 'json' };
+import { readFileSync } from 'node:fs';
+import { particles } from '../../web/src/i18n.js';
 
 const examples = Object.fromEntries(schema.examples);
 
@@ -84,12 +86,12 @@ test.describe('in Korean', () => {
     await panel.getByTestId('result-main').waitFor();
     // θ₁ is read 세타 일: a final consonant, so 이 (not 가).
     await panel.locator('[data-field="keys.0.angles.0"]').fill('');
-    await expect(panel.locator('[data-error-for="keys.0.angles.0"]')).toHaveText('키프레임 1의 θ₁이 비어 있습니다: 수를 입력하세요');
+    await expect(panel.locator('[data-error-for="keys.0.angles.0"]')).toHaveText('키프레임 1의 θ₁이 비어 있습니다. 수를 입력하세요');
     await page.goto('./#euler');
     const euler = page.locator('#panel-euler:not([hidden])');
     await euler.getByTestId('result-main').waitFor();
     // ZYX ends in X, read 엑스: a vowel, so 는 (not 은).
-    await expect(euler.getByTestId('output')).toContainText('ZYX는 움직이는 축에 대한 내재적 (intrinsic) 회전입니다');
+    await expect(euler.getByTestId('output')).toContainText('ZYX는 움직이는 축에 대한 내재적(intrinsic) 회전입니다');
     await euler.locator('[data-field="angles.1"]').fill('2*/');
     await expect(euler.locator('[data-error-for="angles.1"]')).toContainText('수가 아닙니다');
     await expect(euler.locator('[data-error-for="angles.1"]')).not.toContainText('(는)');
@@ -122,7 +124,7 @@ test.describe('in Korean', () => {
     const panel = page.locator('#panel-algebra:not([hidden])');
     await panel.getByTestId('result-main').waitFor();
     await panel.locator('[data-field="kind"]').selectOption('conjugate');
-    await expect(panel.getByTestId('steps')).toContainText('켤레 사원수 (conjugate)');
+    await expect(panel.getByTestId('steps')).toContainText('켤레 사원수(conjugate)');
     // Once per panel: the second use is Korean only. (textContent, not innerText: innerText
     // leaves out a step that content-visibility skips while it is off screen, which made this
     // count 0 once, when the step was out of view.)
@@ -149,7 +151,7 @@ test('switching the language changes every text in place and keeps the inputs; a
   await page.locator('#lang').selectOption('ko');
   await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
   const korean = page.locator('section.panel:not([hidden])');
-  await expect(korean.locator('h2')).toHaveText('회전 Rx, Ry, Rz');
+  await expect(korean.locator('h2')).toHaveText('회전(rotation) Rx, Ry, Rz');
   await expect(korean.locator('[data-field="angle"]')).toHaveValue('37');
   await expect(korean.getByTestId('result-main')).toContainText('0.798636');
   await expect(korean.getByTestId('steps')).toContainText('축');
@@ -178,7 +180,7 @@ test('switching the language changes every text in place and keeps the inputs; a
   await page.locator('#lang').selectOption('ko');
   await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
   await expect(page.locator('section.panel:not([hidden]) [data-field="angle"]')).toHaveValue('37');
-  await expect(page.locator('section.panel:not([hidden]) h2')).toHaveText('회전 Rx, Ry, Rz');
+  await expect(page.locator('section.panel:not([hidden]) h2')).toHaveText('회전(rotation) Rx, Ry, Rz');
   const inKorean = await words(page.locator('body'));
   expect(inKorean.hangul / inKorean.units, JSON.stringify(inKorean.english)).toBeGreaterThanOrEqual(0.9);
   expect(await page.evaluate(() => window.notReloaded)).toBe(true);
@@ -189,7 +191,7 @@ test('switching the language changes every text in place and keeps the inputs; a
   await expect(fresh.locator('html')).toHaveAttribute('lang', 'ko');
   const linked = fresh.locator('section.panel:not([hidden])');
   await expect(linked.locator('[data-field="angle"]')).toHaveValue('37');
-  await expect(linked.locator('h2')).toHaveText('회전 Rx, Ry, Rz');
+  await expect(linked.locator('h2')).toHaveText('회전(rotation) Rx, Ry, Rz');
   await other.close();
 });
 
@@ -200,5 +202,14 @@ test('the choice of language is kept for the next visit', async ({ page }) => {
   await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
   await page.reload();
   await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
-  await expect(page.locator('section.panel:not([hidden]) h2')).toHaveText('이동 변환 T(d)');
+  await expect(page.locator('section.panel:not([hidden]) h2')).toHaveText('이동 변환(translation) T(d)');
+});
+
+// The page chooses Korean particles as the core does: the same cases, in Node, through the
+// page's own function (crate/tests/catalogue.rs holds the core to them).
+test('the page chooses Korean particles as the core does (tests/reference/particles.json)', () => {
+  const { cases } = JSON.parse(readFileSync(new URL('../reference/particles.json', import.meta.url), 'utf8'));
+  expect(cases.length).toBeGreaterThanOrEqual(25);
+  const wrong = cases.filter(([written, said]) => particles(written) !== said).map(([w, s]) => `${w} → ${particles(w)}, not ${s}`);
+  expect(wrong).toEqual([]);
 });

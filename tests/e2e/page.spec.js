@@ -185,7 +185,7 @@ test('the arrow keys move along the tabs and open their panels', async ({ page }
   const calc = new Calculator(page);
   await calc.open('rotate');
   const tab = (id) => page.locator(`nav .tab[data-panel="${id}"]`);
-  await expect(page.locator('nav[role="tablist"] [role="tab"][aria-selected="true"]')).toHaveCount(1);
+  await expect(page.locator('nav [role="tablist"] [role="tab"][aria-selected="true"]')).toHaveCount(1);
   await expect(tab('rotate')).toHaveAttribute('aria-selected', 'true');
   await expect(tab('rotate')).toHaveAttribute('tabindex', '0');
   await expect(tab('euler')).toHaveAttribute('tabindex', '-1');

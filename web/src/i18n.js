@@ -83,7 +83,8 @@ function terms(text) {
   return text.replace(TERM, (m, local, english) => {
     if (seen && !seen.has(english)) {
       seen.add(english);
-      return `${local} (${english})`;
+      // Korean writes the gloss against the word: 켤레 사원수(conjugate).
+      return `${local}(${english})`;
     }
     return local;
   });
@@ -92,18 +93,45 @@ function terms(text) {
 // Korean particles after a slot are written with both forms, 을(를), 이(가), 은(는), 과(와),
 // (으)로, and chosen by how the word before them ends when read aloud: a final consonant (받침)
 // takes the first form. A number or letter is read as Korean reads it (3 삼, 7 칠, x 엑스, l 엘);
-// closing quotes and brackets are passed over.
+// closing quotes are passed over; a gloss in parentheses right after a word (행렬(3×3)) is
+// passed over to the word, a value in parentheses ((0, 1, 0)) read to its last entry; a fraction
+// is read denominator first, so its numerator ends it (1/2 이분의 일); a power ends in 승 or
+// 제곱, a consonant (the core's messages::sentence does the same).
 const JOSA = /(을\(를\)|이\(가\)|은\(는\)|과\(와\)|\(으\)로)/g;
-const SKIP = new Set([...'”’"\')]}>»】 ']);
+const SKIP = new Set([...'”’"\']}>»】 ']);
+const IN_WORD = /[\p{L}\p{N}′]/u;
+const POWERS = '⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺ⁿ';
 const CONSONANT_DIGITS = { 0: 'ㅇ', 1: 'ㄹ', 3: 'ㅁ', 6: 'ㄱ', 7: 'ㄹ', 8: 'ㄹ' };
 const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
 
 /** How the text before `end` ends when read aloud: null (a vowel), 'ㄹ', or another consonant. */
 function finalSound(text, end) {
-  let i = end - 1;
-  while (i >= 0 && SKIP.has(text[i])) i--;
-  if (i < 0) return null;
-  const c = text[i];
+  // A course term, [[켤레 사원수|conjugate]]: read as its Korean.
+  if (text.startsWith(']]', end - 2)) {
+    const open = text.lastIndexOf('[[', end - 2);
+    if (open >= 0) {
+      const inner = text.slice(open + 2, end - 2);
+      const local = inner.split('|')[0];
+      return finalSound(local, local.length);
+    }
+  }
+  let i = end;
+  while (i > 0 && SKIP.has(text[i - 1])) i--;
+  if (i <= 0) return null;
+  const c = text[i - 1];
+  if (c === ')') {
+    let depth = 0;
+    let open = -1;
+    for (let j = i - 1; j >= 0; j--) {
+      if (text[j] === ')') depth++;
+      else if (text[j] === '(' && --depth === 0) { open = j; break; }
+    }
+    return open > 0 && IN_WORD.test(text[open - 1]) ? finalSound(text, open) : finalSound(text, i - 1);
+  }
+  if (POWERS.includes(c)) return 'C';
+  let k = i;
+  while (k > 0 && (IN_WORD.test(text[k - 1]) || '.√π'.includes(text[k - 1]))) k--;
+  if (k < i && k > 0 && text[k - 1] === '/') return finalSound(text, k - 1);
   const code = c.charCodeAt(0);
   if (code >= 0xac00 && code <= 0xd7a3) {
     const jong = (code - 0xac00) % 28;
@@ -117,7 +145,7 @@ function finalSound(text, end) {
   return null;
 }
 
-function particles(text) {
+export function particles(text) {
   if (!text.includes('(')) return text;
   return text.replace(JOSA, (m, josa, at, all) => {
     const end = finalSound(all, at);

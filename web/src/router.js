@@ -34,7 +34,7 @@ export function show(id) {
   // The open panel's tab in view in a menu that scrolls sideways (a phone's).
   const tab = tabs.get(target);
   if (tab && tab.parentElement) {
-    const menu = document.getElementById('panels-nav');
+    const menu = document.getElementById('panel-tabs');
     const [m, b] = [menu.getBoundingClientRect(), tab.getBoundingClientRect()];
     if (b.left < m.left || b.right > m.right) menu.scrollLeft += b.left - m.left - (m.width - b.width) / 2;
   }
@@ -64,8 +64,7 @@ function onTabKey(e) {
 /** The menu, grouped as the lecture groups its topics (each group named for screen readers);
  * each link's full name on hover. Drawn again in a new language. */
 export function buildNav() {
-  const nav = document.getElementById('panels-nav');
-  nav.setAttribute('role', 'tablist');
+  const nav = document.getElementById('panel-tabs');
   // Each group's name describes its tabs (the tab list holds only tabs).
   const groups = new Map(GROUPS.map(([id, name]) => {
     const g = el('div', { class: 'group', role: 'none' });

@@ -265,8 +265,9 @@ impl<'a> Speaker<'a> {
             let inner = cut(rest, open + 2..close);
             let (local, english) = inner.split_once('|').unwrap_or((inner, ""));
             out.push_str(local);
+            // Korean writes the gloss against the word: 켤레 사원수(conjugate).
             if !english.is_empty() && self.glossed.borrow_mut().insert(english.to_owned()) {
-                out.push_str(" (");
+                out.push('(');
                 out.push_str(english);
                 out.push(')');
             }
@@ -278,8 +279,11 @@ impl<'a> Speaker<'a> {
 }
 
 /// How a text ends when read aloud in Korean: a vowel (`None`), ㄹ, or another consonant (받침).
-/// A number or letter is read as Korean reads it (3 삼, 7 칠, x 엑스, l 엘); closing quotes
-/// and brackets are passed over.
+/// A number or letter is read as Korean reads it (3 삼, 7 칠, x 엑스, l 엘); closing quotes are
+/// passed over; a gloss in parentheses right after a word (`행렬(3×3)`, `θ₁(Z축에 대해)`) is
+/// passed over to the word, a value in parentheses (`(0, 1, 0)`) is read to its last entry; a
+/// fraction is read denominator first, so its numerator ends it (`1/2` 이분의 일, `π/6` 육분의
+/// 파이); a power ends in 승 or 제곱 (`10⁻¹²`, `x²`), a consonant.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Final {
     Rieul,
@@ -287,12 +291,62 @@ enum Final {
 }
 
 fn final_sound(before: &str) -> Option<Final> {
-    let c = before.chars().rev().find(|c| {
-        !matches!(
-            c,
-            '”' | '’' | '"' | '\'' | ')' | ']' | '}' | '>' | '»' | '】' | ' '
-        )
-    })?;
+    let chars: Vec<char> = before.chars().collect();
+    ends(&chars)
+}
+
+/// A character of a word or a number (what a gloss in parentheses follows directly).
+fn in_word(c: char) -> bool {
+    c.is_alphanumeric() || "₀₁₂₃₄₅₆₇₈₉′⁰¹²³⁴⁵⁶⁷⁸⁹".contains(c)
+}
+
+fn ends(chars: &[char]) -> Option<Final> {
+    // A course term, [[켤레 사원수|conjugate]]: read as its Korean.
+    if chars.ends_with(&[']', ']']) {
+        if let Some(open) = (1..chars.len()).rev().find(|&j| chars[j - 1] == '[' && chars[j] == '[') {
+            let inner = &chars[open + 1..chars.len() - 2];
+            let local = inner.split(|&c| c == '|').next().unwrap_or(inner);
+            return ends(local);
+        }
+    }
+    let mut i = chars.len();
+    while i > 0 && matches!(chars[i - 1], '”' | '’' | '"' | '\'' | ']' | '}' | '>' | '»' | '】' | ' ') {
+        i -= 1;
+    }
+    let c = *chars.get(i.checked_sub(1)?)?;
+    if c == ')' {
+        // The parenthesis that opens it.
+        let mut depth = 0;
+        let mut open = None;
+        for j in (0..i).rev() {
+            match chars[j] {
+                ')' => depth += 1,
+                '(' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        open = Some(j);
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        return match open {
+            Some(j) if j > 0 && in_word(chars[j - 1]) => ends(&chars[..j]),
+            _ => ends(&chars[..i - 1]),
+        };
+    }
+    if "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺ⁿ".contains(c) {
+        return Some(Final::Consonant);
+    }
+    // The last operand (a number, a name, √3), and a fraction bar before it.
+    let mut k = i;
+    while k > 0 && (in_word(chars[k - 1]) || matches!(chars[k - 1], '.' | '√' | 'π')) {
+        k -= 1;
+    }
+    if k < i && k > 0 && chars[k - 1] == '/' {
+        return ends(&chars[..k - 1]);
+    }
     if ('\u{AC00}'..='\u{D7A3}').contains(&c) {
         return match (c as u32 - 0xAC00) % 28 {
             0 => None,
