@@ -303,14 +303,22 @@ fn in_word(c: char) -> bool {
 fn ends(chars: &[char]) -> Option<Final> {
     // A course term, [[켤레 사원수|conjugate]]: read as its Korean.
     if chars.ends_with(&[']', ']']) {
-        if let Some(open) = (1..chars.len()).rev().find(|&j| chars[j - 1] == '[' && chars[j] == '[') {
+        if let Some(open) = (1..chars.len())
+            .rev()
+            .find(|&j| chars[j - 1] == '[' && chars[j] == '[')
+        {
             let inner = &chars[open + 1..chars.len() - 2];
             let local = inner.split(|&c| c == '|').next().unwrap_or(inner);
             return ends(local);
         }
     }
     let mut i = chars.len();
-    while i > 0 && matches!(chars[i - 1], '”' | '’' | '"' | '\'' | ']' | '}' | '>' | '»' | '】' | ' ') {
+    while i > 0
+        && matches!(
+            chars[i - 1],
+            '”' | '’' | '"' | '\'' | ']' | '}' | '>' | '»' | '】' | ' '
+        )
+    {
         i -= 1;
     }
     let c = *chars.get(i.checked_sub(1)?)?;
