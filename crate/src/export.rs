@@ -74,7 +74,7 @@ fn num(x: f64, numbers: Numbers, precision: u32, code: bool, latex: bool) -> Str
             return if latex {
                 e.latex
             } else {
-                e.text.replace(' ', "")
+                e.text.replace(' ', "").replace('−', "-")
             };
         }
     }

@@ -62,10 +62,11 @@ test_everywhere! {
 test_everywhere! {
     fn exact_display_on_request() {
         let d = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" }, "options": { "exact": true } })).unwrap();
-        assert_eq!(result_shown(&d, "matrix")[0], ["√3/2", "-1/2", "0", "0"]);
+        // Shown with the typographic minus (U+2212), as the page draws it.
+        assert_eq!(result_shown(&d, "matrix")[0], ["√3/2", "−1/2", "0", "0"]);
         assert!(d.steps[1].numeric.latex().contains("\\frac{\\sqrt{3}}{2}"), "{}", d.steps[1].numeric.latex());
         let off = compute(json!({ "operation": { "op": "rotate", "axis": "z", "angle": "30" } })).unwrap();
-        assert_eq!(result_shown(&off, "matrix")[0], ["0.866025", "-0.5", "0", "0"]);
+        assert_eq!(result_shown(&off, "matrix")[0], ["0.866025", "−0.5", "0", "0"]);
     }
 }
 

@@ -120,9 +120,10 @@ test_everywhere! {
         // A scalar is a number, not a 1×1 matrix.
         assert_eq!(grid(&[vec![0.25]], Format::LatexBmatrix, Numbers::Exact, 6), "\\frac{1}{4}");
         assert_eq!(grid(&[vec![-2.0]], Format::Json, Numbers::Full, 6), "-2");
-        // An exact form with a sum is written without spaces in plain text, so it pastes back.
+        // An exact form with a sum is written without spaces in plain text, so it pastes back,
+        // and with ASCII minus signs, as every plain copy.
         let sum = vec![vec![(3.0 * 2f64.sqrt() - 2.0) / 8.0, 1.0], vec![0.0, 2.0]];
-        assert_eq!(grid(&sum, Format::Plain, Numbers::Exact, 6), "(3√2−2)/8          1\n        0          2");
+        assert_eq!(grid(&sum, Format::Plain, Numbers::Exact, 6), "(3√2-2)/8          1\n        0          2");
         let exact_back = parse(&grid(&r, Format::Plain, Numbers::Exact, 6), AngleUnit::Deg).unwrap();
         assert_slice_close(&exact_back.rows[1], &r[1], 2.0 * EPS, "exact text reads back");
     }

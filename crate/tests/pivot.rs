@@ -26,7 +26,7 @@ test_everywhere! {
         let d = compute(json!({ "operation": { "op": "pivot", "pivot": ["1", "1", "0"], "angle": "90" }, "points": [["2", "1", "0"]] })).unwrap();
         // (2, 1) is one unit right of the pivot (1, 1); a quarter turn puts it one unit above.
         assert_slice_close(&result_vector(&d, "point.1"), &[1.0, 2.0, 0.0, 1.0], 4.0 * EPS, "p'");
-        assert_eq!(result_shown(&d, "matrix")[0], ["0", "-1", "0", "2"]);
+        assert_eq!(result_shown(&d, "matrix")[0], ["0", "−1", "0", "2"]);
         assert_eq!(result_shown(&d, "matrix")[1], ["1", "0", "0", "0"]);
     }
 }

@@ -67,7 +67,7 @@ test_everywhere! {
         assert_slice_close(&result_vector(&d, "point.1"), &[0.0, 1.0, 0.0, 1.0], 2.0 * EPS, "Rz(90°)·x");
         assert_eq!(result_shown(&d, "point.1"), [["0", "1", "0", "1"]]);
         let shown = result_shown(&d, "matrix");
-        assert_eq!(shown[0], ["0", "-1", "0", "0"]);
+        assert_eq!(shown[0], ["0", "−1", "0", "0"]);
         assert_eq!(shown[1], ["1", "0", "0", "0"]);
     }
 }

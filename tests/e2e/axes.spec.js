@@ -41,7 +41,7 @@ test('the 7-matrix method shows every factor and agrees with Rodrigues', async (
   ]);
   // P1 is on the axis, so it does not move.
   await expect(calc.result('point.1')).toHaveText(['1', '2', '3', '1']);
-  expect((await calc.matrixShown())[0]).toEqual(['0.555556', '-0.466239', '0.688461', '-0.688461']);
+  expect((await calc.matrixShown())[0]).toEqual(['0.555556', '−0.466239', '0.688461', '−0.688461']);
 });
 
 test('P1 = P2 is explained under both points, moving no field', async ({ page }) => {

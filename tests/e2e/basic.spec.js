@@ -5,7 +5,7 @@ import { Calculator } from './pages/calculator.js';
 test('translation T(d) moves the point by d', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('translate');
-  expect((await calc.matrixShown()).map((r) => r[3])).toEqual(['2', '-1', '3', '1']);
+  expect((await calc.matrixShown()).map((r) => r[3])).toEqual(['2', '−1', '3', '1']);
   await expect(calc.result('point.1')).toHaveText(['3', '1', '6', '1']);
   await calc.type('d.y', '0.5');
   await expect(calc.result('point.1')).toHaveText(['3', '2.5', '6', '1']);
@@ -17,7 +17,7 @@ test('scale about a fixed point keeps that point', async ({ page }) => {
   await calc.select('about', 'fixed');
   await calc.setPoint(0, '1', '1', '0');
   await expect(calc.result('point.1')).toHaveText(['1', '1', '0', '1']);
-  expect((await calc.matrixShown())[0]).toEqual(['2', '0', '0', '-1']);
+  expect((await calc.matrixShown())[0]).toEqual(['2', '0', '0', '−1']);
 });
 
 test('a zero scale factor is refused by name', async ({ page }) => {

@@ -6,13 +6,13 @@ test('a chain multiplies right to left and shows each partial product', async ({
   const calc = new Calculator(page);
   await calc.open('chain');
   // T(2, −1, 3), then Rz(30°), then S(2, 0.5, 1).
-  expect((await calc.matrixShown())[0]).toEqual(['1.732051', '-1', '0', '4.464102']);
+  expect((await calc.matrixShown())[0]).toEqual(['1.732051', '−1', '0', '4.464102']);
   await expect(calc.panel.locator('.steps summary').nth(1)).toHaveText('Multiply, one transformation at a time');
   await calc.panel.getByRole('button', { name: 'Remove item 3' }).click();
-  expect((await calc.matrixShown())[0]).toEqual(['0.866025', '-0.5', '0', '2.232051']);
+  expect((await calc.matrixShown())[0]).toEqual(['0.866025', '−0.5', '0', '2.232051']);
   await calc.panel.getByRole('button', { name: 'Move item 2 up' }).click();
   // Now Rz first, then T: the translation is no longer turned.
-  expect((await calc.matrixShown())[0]).toEqual(['0.866025', '-0.5', '0', '2']);
+  expect((await calc.matrixShown())[0]).toEqual(['0.866025', '−0.5', '0', '2']);
 });
 
 test('an error inside a chain is shown at that item\'s field', async ({ page }) => {

@@ -6,14 +6,14 @@ import schema from '../../web/src/schema.json' with { type: 'json' };
 test('exact values are shown by default', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate', { exact: true });
-  expect((await calc.matrixShown())[0]).toEqual(['√3/2', '-1/2', '0', '0']);
+  expect((await calc.matrixShown())[0]).toEqual(['√3/2', '−1/2', '0', '0']);
 });
 
 test('an angle typed as an expression, with its own unit', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate');
   await calc.paste('angle', 'pi/2 rad');
-  expect((await calc.matrixShown())[0]).toEqual(['0', '-1', '0', '0']);
+  expect((await calc.matrixShown())[0]).toEqual(['0', '−1', '0', '0']);
   await calc.paste('angle', '2 * (3 + 4');
   await expect(calc.errorFor('angle')).toContainText('at column 11');
 });
@@ -27,10 +27,10 @@ test('a pasted MATLAB matrix is read and its format named', async ({ page }) => 
   await expect(calc.panel.getByTestId('paste-note')).toHaveText('Read as a MATLAB matrix (4×4) and filled in above.');
   await expect(calc.field('of.rows.0.3')).toHaveValue('1');
   await expect(calc.field('of.paste')).toHaveValue('');
-  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0.5', '0', '0', '-0.5']);
+  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0.5', '0', '0', '−0.5']);
   // Later edits of the grid count.
   await calc.type('of.rows.0.0', '4');
-  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0.25', '0', '0', '-0.25']);
+  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0.25', '0', '0', '−0.25']);
 });
 
 test('copy puts the result on the clipboard in the chosen format, and remembers it', async ({ page, context }) => {

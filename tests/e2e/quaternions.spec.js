@@ -8,7 +8,7 @@ test('axis (0, 0, 1) and 90° give q = [0, 0, sin 45°, cos 45°] and Rz(90°)',
   await calc.select('from', 'axis_angle');
   await calc.typeVector('axis', ['0', '0', '1']);
   await expect(calc.result('quaternion')).toHaveText(['0', '0', '0.707107', '0.707107']);
-  await expect(calc.result('rotation')).toHaveText(['0', '-1', '0', '1', '0', '0', '0', '0', '1']);
+  await expect(calc.result('rotation')).toHaveText(['0', '−1', '0', '1', '0', '0', '0', '0', '1']);
   await expect(calc.result('euler')).toHaveText(['90', '0', '0']);
 });
 
@@ -80,7 +80,7 @@ test('the inverse divides by |q|², and says the slide is wrong for non-unit q',
   await calc.open('algebra');
   await calc.select('kind', 'inverse');
   await calc.typeVector('q', ['1', '2', '0', '2']);
-  await expect(calc.result('inverse')).toHaveText(['-0.111111', '-0.222222', '0', '0.222222']);
+  await expect(calc.result('inverse')).toHaveText(['−0.111111', '−0.222222', '0', '0.222222']);
   await expect(calc.stepTitles()).toContainText(["What the slide's formula would give"]);
   await calc.type('q.x', '0');
   await calc.type('q.y', '0');
@@ -105,7 +105,7 @@ test('vector onto vector: x onto (1, 1, 0) is 45° about z; opposite vectors are
   await calc.typeVector('u', ['1', '0', '0']);
   await calc.typeVector('v', ['1', '1', '0']);
   await expect(calc.result('quaternion')).toHaveText(['0', '0', '0.382683', '0.92388']);
-  await expect(calc.result('rotation')).toHaveText(['0.707107', '-0.707107', '0', '0.707107', '0.707107', '0', '0', '0', '1']);
+  await expect(calc.result('rotation')).toHaveText(['0.707107', '−0.707107', '0', '0.707107', '0.707107', '0', '0', '0', '1']);
   await expect(calc.stepTitles()).toContainText(['Normalise u and v', 'The axis and the angle between u and v', 'Axis–angle → quaternion', 'Check: R·û = v̂']);
   await calc.typeVector('v', ['-3', '0', '0']);
   await expect(calc.output).toContainText('point in opposite directions');
@@ -153,7 +153,7 @@ test('align two sets of vectors: Rz(90°) recovered exactly, a mirror image gets
   await expect(calc.output).toHaveClass(/stale/);
   await calc.paste('b', '1 0 0');
   await expect(calc.stepTitles()).toContainText(['One pair: the shortest rotation']);
-  await expect(calc.result('align')).toHaveText(['0', '-0.707107', '0', '0.707107']);
+  await expect(calc.result('align')).toHaveText(['0', '−0.707107', '0', '0.707107']);
 });
 
 test('a random rotation from a seed: the same seed gives the same rotation, a bad seed is refused by name', async ({ page }) => {
@@ -162,10 +162,10 @@ test('a random rotation from a seed: the same seed gives the same rotation, a ba
   await calc.select('from', 'random');
   await calc.type('seed', '2026');
   await expect(calc.stepTitles()).toContainText(['Three uniform numbers from the seed', "Shoemake's uniform quaternion"]);
-  await expect(calc.result('quaternion')).toHaveText(['-0.066856', '0.371047', '0.804083', '0.459679']);
+  await expect(calc.result('quaternion')).toHaveText(['−0.066856', '0.371047', '0.804083', '0.459679']);
   await calc.type('seed', '1.5');
   await expect(calc.errorFor('seed')).toContainText('whole number from 0 to 2⁵³');
   await expect(calc.output).toHaveClass(/stale/);
   await calc.type('seed', '2026');
-  await expect(calc.result('quaternion')).toHaveText(['-0.066856', '0.371047', '0.804083', '0.459679']);
+  await expect(calc.result('quaternion')).toHaveText(['−0.066856', '0.371047', '0.804083', '0.459679']);
 });

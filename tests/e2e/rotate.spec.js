@@ -5,13 +5,13 @@ test('shows Rz(30°) and the rotated point on load', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('rotate');
   expect(await calc.matrixShown()).toEqual([
-    ['0.866025', '-0.5', '0', '0'],
+    ['0.866025', '−0.5', '0', '0'],
     ['0.5', '0.866025', '0', '0'],
     ['0', '0', '1', '0'],
     ['0', '0', '0', '1'],
   ]);
   // (1, 2, 3): x' = cos30 − 2 sin30 = −0.133975, y' = sin30 + 2 cos30 = 2.232051
-  await expect(calc.result('point.1')).toHaveText(['-0.133975', '2.232051', '3', '1']);
+  await expect(calc.result('point.1')).toHaveText(['−0.133975', '2.232051', '3', '1']);
 });
 
 test('updates as the user types an angle and a point', async ({ page }) => {
@@ -20,9 +20,9 @@ test('updates as the user types an angle and a point', async ({ page }) => {
   await calc.type('angle', '90');
   await calc.setPoint(0, '1', '0', '0');
   await expect(calc.result('point.1')).toHaveText(['0', '1', '0', '1']);
-  expect((await calc.matrixShown())[0]).toEqual(['0', '-1', '0', '0']);
+  expect((await calc.matrixShown())[0]).toEqual(['0', '−1', '0', '0']);
   await calc.type('angle', '-45');
-  await expect(calc.result('point.1')).toHaveText(['0.707107', '-0.707107', '0', '1']);
+  await expect(calc.result('point.1')).toHaveText(['0.707107', '−0.707107', '0', '1']);
 });
 
 test('rotates about x and y as the lecture writes them', async ({ page }) => {
@@ -64,7 +64,7 @@ test('a bad point coordinate is reported next to that coordinate', async ({ page
   await calc.type('points.0.y', 'two');
   await expect(calc.errorFor('points.0.y')).toContainText('not a number');
   await expect(calc.errorFor('angle')).toBeEmpty();
-  await expect(calc.result('point.1')).toHaveText(['-0.133975', '2.232051', '3', '1']);
+  await expect(calc.result('point.1')).toHaveText(['−0.133975', '2.232051', '3', '1']);
 });
 
 test('shows the derivation steps with typeset mathematics', async ({ page }) => {
@@ -82,7 +82,7 @@ test('radians when the conventions bar says so', async ({ page }) => {
   await calc.open('rotate');
   await (await conventionsBar(page)).locator('#opt-unit').selectOption('rad');
   await calc.type('angle', '3.141592653589793');
-  await expect(calc.result('point.1')).toHaveText(['-1', '-2', '3', '1']);
+  await expect(calc.result('point.1')).toHaveText(['−1', '−2', '3', '1']);
   await expect(calc.panel.locator('.unit').first()).toHaveText('(radians)');
 });
 

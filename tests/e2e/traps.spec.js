@@ -59,12 +59,12 @@ test('operands in reading order: p·q with p = (1, 2, 3, 4) typed first is (24, 
   const second = calc.panel.locator('fieldset.quat4').nth(1).locator('input');
   for (const [i, v] of ['1', '2', '3', '4'].entries()) await first.nth(i).fill(v);
   for (const [i, v] of ['5', '6', '7', '8'].entries()) await second.nth(i).fill(v);
-  await expect(calc.result('product')).toHaveText(['24', '48', '48', '-6']);
+  await expect(calc.result('product')).toHaveText(['24', '48', '48', '−6']);
   // The bar's switch changes the computation: the lecture's qq′ of the same two typed factors is
   // Hamilton's q′·q = (5, 6, 7, 8)·(1, 2, 3, 4) = (32, 32, 56, −6).
   await (await conventionsBar(page)).locator('#opt-product').selectOption('lecture');
   await expect(legends).toHaveText(['q (first factor of qq′) (x, y, z, w)', 'q′ (second factor of qq′) (x, y, z, w)']);
-  await expect(calc.result('lecture_product')).toHaveText(['32', '32', '56', '-6']);
+  await expect(calc.result('lecture_product')).toHaveText(['32', '32', '56', '−6']);
 });
 
 test('copy that pastes back: an exact plain-text matrix pasted into another panel fills its grid', async ({ page, context }) => {
@@ -212,8 +212,8 @@ test('invert takes a chain directly, with errors next to the chain item that cau
   await calc.type('of.items.1.angle', '90');
   await calc.panel.locator('[data-op-select="of.items.2"]').selectOption('scale');
   await calc.typeVector('of.items.2.s', ['1', '1', '1']);
-  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0', '1', '0', '-1']);
-  await expect.poll(async () => (await calc.matrixShown())[1]).toEqual(['-1', '0', '0', '0']);
+  await expect.poll(async () => (await calc.matrixShown())[0]).toEqual(['0', '1', '0', '−1']);
+  await expect.poll(async () => (await calc.matrixShown())[1]).toEqual(['−1', '0', '0', '0']);
   await calc.type('of.items.1.angle', 'x');
   await expect(calc.errorFor('of.items.1.angle')).toContainText('Transformation 2');
 });

@@ -101,16 +101,29 @@ export function math(markup) {
   return holder;
 }
 
-// On a narrow screen a piece wider than its line (one big matrix), or a result's table wider
-// than its box (a 4×4 matrix of exact forms on a phone), is set smaller, in steps, before it
-// would scroll: what was drawn since the last frame is measured once, together, at its full size.
+// A piece wider than its line (one big matrix), or a result's table wider than its box (a 4×4
+// matrix of exact forms on a phone or in a small laptop's column), is set smaller, in steps,
+// before it would scroll: what was drawn since the last frame is measured once, together, at its
+// full size.
 const narrow = typeof matchMedia === 'function' ? matchMedia('(max-width: 600px)') : { matches: false };
-const SHRINK = [['', 1], ['shrink-1', 0.85], ['shrink-2', 0.72], ['shrink-3', 0.6]];
+const SHRINK = [['', 1], ['shrink-1', 0.85], ['shrink-2', 0.72], ['shrink-3', 0.6], ['shrink-4', 0.5]];
 // A table's numbers are the answer itself: they are set no smaller than 0.7 of their size
 // (style.css), and scroll beyond that.
 const TABLE_SHRINK = [['', 1], ['shrink-1', 0.9], ['shrink-2', 0.8], ['shrink-3', 0.7]];
 const SHRUNK = SHRINK.slice(1).map(([c]) => c);
 let drawn = [];
+
+/** The width `box` may take: its parent's, less what stands beside it there (a result's label
+ * and its Copy button, each with the gap after it). */
+function room(box) {
+  const parent = box.parentElement;
+  if (!parent) return 0;
+  if (!parent.classList.contains('result-item')) return parent.clientWidth;
+  const gap = parseFloat(getComputedStyle(parent).columnGap) || 0;
+  const beside = [...parent.children].filter((c) => c !== box).reduce((w, c) => w + c.getBoundingClientRect().width + gap, 0);
+  return parent.clientWidth - beside;
+}
+
 function fitPieces() {
   const pieces = [...new Set(drawn)].filter((p) => p.isConnected);
   drawn = [];
@@ -118,18 +131,31 @@ function fitPieces() {
   // A table between brackets is measured with its brackets.
   const boxes = pieces.map((p) => p.closest('.bracketed') || p);
   // A <math> laid out as a block is as wide as its line: what it draws is its scroll width.
-  const widths = pieces.map((p, k) => [p, Math.max(boxes[k].getBoundingClientRect().width, boxes[k].scrollWidth), boxes[k].parentElement ? boxes[k].parentElement.clientWidth : 0]);
+  const widths = pieces.map((p, k) => [p, Math.max(boxes[k].getBoundingClientRect().width, boxes[k].scrollWidth), room(boxes[k])]);
+  const over = [];
   for (const [p, w, room] of widths) {
     if (!w || !room || w <= room) continue;
     const steps = p.localName === 'table' ? TABLE_SHRINK : SHRINK;
-    const fit = steps.find(([, f]) => w * f <= room) || steps[steps.length - 1];
-    p.classList.add(fit[0]);
+    const found = steps.findIndex(([, f]) => w * f <= room);
+    p.classList.add(steps[found < 0 ? steps.length - 1 : found][0]);
+    over.push([p, steps, room]);
+  }
+  // What does not scale with the font (a bracket's ends, padding) can leave a piece a few
+  // pixels over: one step smaller, measured again.
+  for (const [p, steps, room] of over) {
+    const box = p.closest('.bracketed') || p;
+    let k = steps.findIndex(([c]) => c && p.classList.contains(c));
+    while (k > 0 && k < steps.length - 1 && Math.max(box.getBoundingClientRect().width, box.scrollWidth) > room + 0.5) {
+      p.classList.remove(steps[k][0]);
+      k += 1;
+      p.classList.add(steps[k][0]);
+    }
   }
 }
 
-/** Fits `node` to its box on a narrow screen, at the next frame. */
+/** Fits `node` to its box, at the next frame. */
 export function fit(node) {
-  if (!narrow.matches) return;
+  if (typeof requestAnimationFrame !== 'function') return;
   if (!drawn.length) requestAnimationFrame(fitPieces);
   drawn.push(node);
 }

@@ -53,6 +53,11 @@ function onTabKey(e) {
   const list = [...tabs.values()];
   const k = list.indexOf(e.target);
   if (k < 0) return;
+  if (e.key === 'Enter' || e.key === ' ') {
+    e.preventDefault();
+    e.target.click();
+    return;
+  }
   const to = { ArrowRight: k + 1, ArrowDown: k + 1, ArrowLeft: k - 1, ArrowUp: k - 1, Home: 0, End: list.length - 1 }[e.key];
   if (to === undefined) return;
   e.preventDefault();
@@ -74,10 +79,13 @@ export function buildNav() {
   const current = shownPanel();
   tabs.clear();
   for (const p of PANELS) {
+    // A tab opens its panel through the address (#id), as a link would; it has no href, so that
+    // it is a tab and not a link to a place on the page.
     const tab = el('a', {
-      href: `#${p.id}`, class: 'tab', id: `tab-${p.id}`, role: 'tab', 'data-panel': p.id, title: t(panelTitle(p)),
+      class: 'tab', id: `tab-${p.id}`, role: 'tab', 'data-panel': p.id, title: t(panelTitle(p)),
       'aria-controls': `panel-${p.id}`, 'aria-describedby': `group-${p.group}`,
     }, t(p.short));
+    tab.addEventListener('click', () => { if (location.hash !== `#${p.id}`) location.hash = p.id; });
     select(tab, p.id === current);
     tabs.set(p.id, tab);
     groups.get(p.group).append(tab);

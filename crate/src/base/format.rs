@@ -407,6 +407,12 @@ impl Display {
         }
     }
 
+    /// As [`Display::text`], with every minus sign the typographic one (U+2212), as a value is
+    /// shown on the page (`−0.5`, `−(3√3 − 1)/9`); copies keep ASCII `-`.
+    pub fn shown(&self, x: f64) -> String {
+        self.text(x).replace('-', "−")
+    }
+
     /// As [`Display::text`], except that a non-zero value is never shown as `0` (a value a
     /// message is about: 1e-200 times a rotation, det R = −1e-20).
     pub fn text_nonzero(&self, x: f64) -> String {

@@ -216,7 +216,7 @@ impl Transformation for ArbitraryAxis {
         "Normalise: v and its direction cosines",
         "Dividing by the length gives the unit vector v = (αx, αy, αz); each α is the cosine of the angle between the axis and a coordinate axis, and their squares add to 1.",
         "v = \\frac{u}{\\lVert u \\rVert} = (\\alpha_x, \\alpha_y, \\alpha_z),\\quad \\cos\\phi_x = \\alpha_x,\\ \\cos\\phi_y = \\alpha_y,\\ \\cos\\phi_z = \\alpha_z,\\quad \\alpha_x^2 + \\alpha_y^2 + \\alpha_z^2 = 1",
-        crate::formula!("\\lVert u \\rVert = #,\\quad v = #,\\quad \\phi_x = #^\\circ,\\ \\phi_y = #^\\circ,\\ \\phi_z = #^\\circ,\\quad \\textstyle\\sum \\alpha^2 = #", b.num(sm.length), b.column(&v.to_array()), b.num(phi[0]), b.num(phi[1]), b.num(phi[2]), b.num(v.length_squared())),
+        crate::formula!("\\lVert u \\rVert = #,\\quad v = #,\\quad \\phi_x = #^\\circ,\\ \\phi_y = #^\\circ,\\ \\phi_z = #^\\circ,\\quad {\\textstyle\\sum \\alpha^2} = #", b.num(sm.length), b.column(&v.to_array()), b.num(phi[0]), b.num(phi[1]), b.num(phi[2]), b.num(v.length_squared())),
         vec![b.scalar("\\lVert u \\rVert", sm.length).keyed("u_norm"), b.vector("v", &v.to_array()).keyed("v"), b.vector("\\phi\\ (^\\circ)", &phi).keyed("phi")],
     );
         b.step(

@@ -91,14 +91,14 @@ impl Value {
     pub fn scalar(value: f64, d: Display) -> Self {
         Value::Scalar {
             value,
-            shown: d.text(value),
+            shown: d.shown(value),
         }
     }
 
     pub fn vector(values: &[f64], d: Display) -> Self {
         Value::Vector {
             values: values.to_vec(),
-            shown: values.iter().map(|&v| d.text(v)).collect(),
+            shown: values.iter().map(|&v| d.shown(v)).collect(),
         }
     }
 
@@ -108,7 +108,7 @@ impl Value {
         Value::Quaternion {
             xyzw,
             order: if wxyz { "wxyz".into() } else { "xyzw".into() },
-            shown: values.iter().map(|&v| d.text(v)).collect(),
+            shown: values.iter().map(|&v| d.shown(v)).collect(),
             values,
         }
     }
@@ -125,7 +125,7 @@ impl Value {
         let rows: Vec<Vec<f64>> = rows.map(|r| r.to_vec()).collect();
         let shown = rows
             .iter()
-            .map(|r| r.iter().map(|&v| d.text(v)).collect())
+            .map(|r| r.iter().map(|&v| d.shown(v)).collect())
             .collect();
         Value::Matrix { rows, shown }
     }

@@ -68,7 +68,7 @@ impl Readings {
                     field,
                     shown: format!(
                         "= {}{}",
-                        crate::base::format::number(value, precision),
+                        crate::base::format::number(value, precision).replace('-', "−"),
                         unit.map_or("", |u| u.text())
                     ),
                     say: None,
