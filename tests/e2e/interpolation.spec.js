@@ -30,6 +30,40 @@ test('the slider scrubs t and moves the marker', async ({ page }) => {
   await expect(marker).not.toHaveAttribute('x1', before);
 });
 
+test('the slider follows a typed t, a fraction as much as a decimal', async ({ page }) => {
+  const calc = new Calculator(page);
+  await calc.open('interpolate');
+  const slider = calc.panel.getByLabel('t slider');
+  const marker = calc.panel.getByTestId('chart-angle').locator('line.marker');
+  for (const [typed, at] of [['1/3', 1 / 3], ['2/3', 2 / 3], ['0.25', 0.25]]) {
+    await calc.type('t', typed);
+    await expect.poll(async () => Math.abs(Number(await slider.inputValue()) - at), typed).toBeLessThan(0.006);
+  }
+  // The charts' marker is where t is, not at 0.
+  const x = Number(await marker.getAttribute('x1'));
+  await calc.type('t', '2/3');
+  await expect.poll(async () => Number(await marker.getAttribute('x1'))).toBeGreaterThan(x);
+});
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 375, height: 812 }, isMobile: true, hasTouch: true });
+  test('while t is typed, the row of keys covers neither the field nor the result', async ({ page }) => {
+    const calc = new Calculator(page);
+    await calc.open('interpolate');
+    await calc.field('t').focus();
+    const keys = page.locator('#keys-row');
+    await expect(keys).toBeVisible();
+    await calc.type('t', '1/3');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const top = (await keys.boundingBox()).y;
+    const field = await calc.field('t').boundingBox();
+    const result = await calc.panel.getByTestId('result-main').boundingBox();
+    expect(field.y + field.height).toBeLessThanOrEqual(top);
+    expect(result.y).toBeGreaterThanOrEqual(0);
+    expect(result.y + Math.min(result.height, 40), 'the result\'s first rows above the keys').toBeLessThanOrEqual(top);
+  });
+});
+
 test('t outside [0, 1] is refused with the rule, and the last result stays', async ({ page }) => {
   const calc = new Calculator(page);
   await calc.open('interpolate');

@@ -76,13 +76,10 @@ for (const screen of SCREENS) {
           await settled(page);
           const seen = await hidden(page);
           const where = k < 0 ? 'opening' : `example ${k + 1}`;
-          // An example known to be too wide: align's mirror image, whose sensitivity entries are
-          // ~3.8e14 written out in full (its table scrolls inside its box on a phone).
-          const known = id === 'align' && k === 3 && screen.name === 'phone';
-          if (!known) expect(seen.scroll, `${id} ${where}: hidden behind a sideways scroll`).toEqual([]);
+          expect(seen.scroll, `${id} ${where}: hidden behind a sideways scroll`).toEqual([]);
           expect(seen.broken, `${id} ${where}: entries broken over two lines`).toEqual([]);
           expect(seen.tab, `${id}: the open tab in view`).toBe(true);
-          if (!known) expect(seen.wide, `${id} ${where}: the page wider than the screen`).toBe(false);
+          expect(seen.wide, `${id} ${where}: the page wider than the screen`).toBe(false);
         }
         if (screen.name === 'phone') {
           const { past, cut, covered } = await page.evaluate(() => {
@@ -102,7 +99,7 @@ for (const screen of SCREENS) {
             return { past, cut, covered };
           });
           expect(past, 'formulas past the edge').toBe(0);
-          if (id !== 'align') expect(cut, 'results that scroll sideways').toEqual([]);
+          expect(cut, 'results that scroll sideways').toEqual([]);
           expect(covered, 'steps whose Copy button covers their sentence').toEqual([]);
           // axe-core on the phone too (a sideways scroll would be scrollable-region-focusable).
           await expect(calc.output).not.toHaveClass(/stale/);

@@ -39,8 +39,10 @@ test('copy puts the result on the clipboard in the chosen format, and remembers 
   await calc.open('rotate', { exact: true });
   await (await conventionsBar(page)).locator('#opt-copy').selectOption('matlab');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
-  await expect(page.getByTestId('copied')).toContainText('[0.866025 -0.5 0 0; 0.5 0.866025 0 0;');
-  expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('[0.866025 -0.5 0 0; 0.5 0.866025 0 0;');
+  // Code gets every digit of the f64 (the Decimals setting rounds only what is shown).
+  const full = /\[0\.866025403784438[67] -0\.5 0 0; 0\.5 0\.866025403784438[67] 0 0;/;
+  await expect(page.getByTestId('copied')).toContainText(full);
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toMatch(full);
   await (await conventionsBar(page)).locator('#opt-copy').selectOption('latex_bmatrix');
   await calc.panel.locator('figure[data-testid="result-main"] button.copy').click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toContain('\\frac{\\sqrt{3}}{2} & -\\frac{1}{2}');

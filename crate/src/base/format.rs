@@ -12,7 +12,9 @@
 //!    size about 1, whose rounding leaves an absolute error of a few ε in each, so a small value
 //!    made by cancellation (1 − cos θ, a difference of products) carries no digit below that
 //!    (4.1271625e-9 is shown 4.12716e-9, not 4.127163e-9 from a computed 4.12716296e-9).
-//! 4. Very large values (|x| ≥ 1e15) are shown in scientific notation.
+//! 4. Very large values (|x| ≥ 1e15), and large ones that are not integers (|x| ≥ 1e12: their
+//!    digits after the point are below what an f64 of that size carries), are shown in
+//!    scientific notation (`3.752999e14`, never `375299968947541.4375`).
 
 use std::cmp::Ordering;
 
@@ -50,7 +52,7 @@ pub fn number(x: f64, precision: u32) -> String {
         // turns −0 into +0.
         return ((nearest + 0.0) as i64).to_string();
     }
-    if x.abs() >= 1e15 {
+    if x.abs() >= 1e12 {
         return scientific(x, precision);
     }
     let trimmed = fixed(x, precision);
