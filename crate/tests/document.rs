@@ -5,8 +5,6 @@
 //! document compiles with no error, the 7-matrix and SQUAD derivations among them.
 mod support;
 
-use std::process::Command;
-
 use support::{homework, Problem};
 
 use xform3d::document::{self, Computation, Given, Kind};
@@ -210,28 +208,9 @@ fn every_panel_copies_its_derivation_in_korean() {
     assert_eq!(doc.matches("(direction cosines)").count(), 1, "{doc}");
 }
 
-/// Writes `latex` to `dir/name.tex` and compiles it with pdflatex: no error, and a PDF.
+/// `latex` compiled by pdflatex in `dir`: no error, and a PDF.
 fn pdflatex(dir: &std::path::Path, name: &str, latex: &str) {
-    let file = format!("{name}.tex");
-    std::fs::write(dir.join(&file), latex).unwrap();
-    let out = Command::new("pdflatex")
-        .args([
-            "-interaction=nonstopmode",
-            "-halt-on-error",
-            "-no-shell-escape",
-            &file,
-        ])
-        .current_dir(dir)
-        .output()
-        .expect("pdflatex runs (the variable that asked for it says it is installed)");
-    let log = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{name}: pdflatex failed:\n{}",
-        &log[log.len().saturating_sub(3000)..]
-    );
-    assert!(!log.contains("! "), "{name}: a LaTeX error:\n{log}");
-    assert!(dir.join(format!("{name}.pdf")).exists());
+    support::pdflatex(dir, name, latex);
 }
 
 /// Compiles the 7-matrix and SQUAD derivations copied in Korean with pdflatex and ko.TeX (when

@@ -8,7 +8,6 @@ mod forms;
 mod support;
 
 use std::path::Path;
-use std::process::Command;
 
 use serde_json::{json, Value};
 use xform3d::document::{self, Computation, Given, Kind};
@@ -115,24 +114,7 @@ fn latex(c: &Copy, catalogue: Option<&Catalogue>) -> String {
 
 /// The lines pdflatex set wider than the text: how much wider (pt), and the log's excerpt.
 fn overfull(dir: &Path, name: &str, tex: &str) -> Vec<(f64, String)> {
-    let file = format!("{name}.tex");
-    std::fs::write(dir.join(&file), tex).unwrap();
-    let out = Command::new("pdflatex")
-        .args([
-            "-interaction=nonstopmode",
-            "-halt-on-error",
-            "-no-shell-escape",
-            &file,
-        ])
-        .current_dir(dir)
-        .output()
-        .expect("pdflatex runs (the variable that asked for it says it is installed)");
-    let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap_or_default();
-    assert!(
-        out.status.success(),
-        "{name}: pdflatex failed:\n{}",
-        &log[log.len().saturating_sub(3000)..]
-    );
+    let log = support::pdflatex(dir, name, tex);
     let mut found = Vec::new();
     let lines: Vec<&str> = log.lines().collect();
     for (k, line) in lines.iter().enumerate() {

@@ -8,8 +8,7 @@ import { test, expect } from '@playwright/test';
 import { artifact } from './pages/artifacts.js';
 import { Calculator } from './pages/calculator.js';
 import { PANELS } from '../../web/src/operations.js';
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
+import { axeViolations } from './pages/axe.js';
 
 /** After two frames: the page has drawn, and fitted the pieces of wide formulas. */
 async function settled(page) {
@@ -43,8 +42,6 @@ async function hidden(page) {
     return { scroll, broken, tab: tab.left >= 0 && tab.right <= vw + 0.5, wide: document.documentElement.scrollWidth > vw };
   });
 }
-
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 for (const screen of SCREENS) {
   test.describe(`${screen.name} ${screen.viewport.width}×${screen.viewport.height}`, () => {
@@ -103,12 +100,7 @@ for (const screen of SCREENS) {
           expect(covered, 'steps whose Copy button covers their sentence').toEqual([]);
           // axe-core on the phone too (a sideways scroll would be scrollable-region-focusable).
           await expect(calc.output).not.toHaveClass(/stale/);
-          const found = await page.evaluate(async (src) => {
-            (0, eval)(src);
-            const r = await window.axe.run(document, { resultTypes: ['violations'] });
-            return r.violations.map((v) => `${v.id}: ${v.nodes.length} (${v.nodes[0].target.join(' ')})`);
-          }, AXE);
-          expect(found, 'axe-core on the phone').toEqual([]);
+          expect(await axeViolations(page), 'axe-core on the phone').toEqual([]);
         }
         if (screen.name !== 'laptop') {
           for (const scheme of ['light', 'dark']) {

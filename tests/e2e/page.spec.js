@@ -4,13 +4,10 @@ import { test, expect } from '@playwright/test';
 import { artifact } from './pages/artifacts.js';
 import { readFileSync, statSync } from 'node:fs';
 import { gunzipSync } from 'node:zlib';
-import { createRequire } from 'node:module';
 import { Calculator, conventionsBar } from './pages/calculator.js';
+import { axeViolations } from './pages/axe.js';
 import { PANELS } from '../../web/src/operations.js';
 import { EXAMPLES as PRESETS } from '../../web/src/operations.js';
-
-const require = createRequire(import.meta.url);
-const AXE = readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
 
 test('a permalink restores the panel, its inputs and the conventions', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
@@ -96,13 +93,7 @@ for (const { id } of PANELS) {
     await calc.open(id, { exact: true });
     // Settled: not dimmed while a computation is pending (a dimmed result has less contrast).
     await expect(calc.output).not.toHaveClass(/stale/);
-    // axe-core is injected through the test harness, not the page, so the CSP stays strict.
-    const found = await page.evaluate(async (src) => {
-      (0, eval)(src);
-      const r = await window.axe.run(document, { resultTypes: ['violations'] });
-      return r.violations.map((v) => `${v.id}: ${v.nodes.length} (${v.nodes[0].target.join(' ')})`);
-    }, AXE);
-    expect(found).toEqual([]);
+    expect(await axeViolations(page)).toEqual([]);
   });
 
   for (const scheme of ['light', 'dark']) {

@@ -258,3 +258,31 @@ pub fn tex(latex: &str) -> String {
         .expect("an expected formula parses")
         .latex()
 }
+
+/// Writes `latex` to `dir/name.tex` and compiles it with pdflatex (no shell escape, stopping at
+/// the first error): its log, once it compiled with no error into a PDF.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn pdflatex(dir: &std::path::Path, name: &str, latex: &str) -> String {
+    let file = format!("{name}.tex");
+    std::fs::write(dir.join(&file), latex).unwrap();
+    let out = std::process::Command::new("pdflatex")
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            &file,
+        ])
+        .current_dir(dir)
+        .output()
+        .expect("pdflatex runs (the variable that asked for it says it is installed)");
+    let log = std::fs::read_to_string(dir.join(format!("{name}.log")))
+        .unwrap_or_else(|_| String::from_utf8_lossy(&out.stdout).into_owned());
+    assert!(
+        out.status.success(),
+        "{name}: pdflatex failed:\n{}",
+        &log[log.len().saturating_sub(3000)..]
+    );
+    assert!(!log.contains("\n! "), "{name}: a LaTeX error:\n{log}");
+    assert!(dir.join(format!("{name}.pdf")).exists());
+    log
+}
