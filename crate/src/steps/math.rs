@@ -448,8 +448,8 @@ impl Node {
     /// list of pieces that the page lays out side by side and wraps. A top-level row is cut
     /// after a separator (`,\quad`: the comma stays, the space goes), before every relation
     /// after the first of a clause (`x' = a = b` is cut before `= b`, so a left side stays with
-    /// its first right side) and before a first one whose right side is a matrix (a long left
-    /// side such as `R_y(θ_y)R_x(θ_x)T(−P_0)` may then sit above `= [matrix]`), and between two
+    /// its first right side) and before a first one whose right side is a matrix when the left
+    /// side is long (`R_y(θ_y)R_x(θ_x)T(−P_0)` may then sit above `= [matrix]`), and between two
     /// matrices multiplied side by side (one factor per piece); nothing inside a matrix, a
     /// fraction or a script is ever cut. Each piece is a run
     /// of the formula's own nodes (nothing is copied).
@@ -467,7 +467,10 @@ impl Node {
                     let factor = matches!(item, Node::Matrix(_))
                         && k > start
                         && matches!(items[k - 1], Node::Matrix(_) | Node::Fenced { .. });
-                    let before_matrix = matches!(items.get(k + 1), Some(Node::Matrix(_)));
+                    // A long left side (a product of three factors, `R_y(θ_y)R_x(θ_x)T(−P_0)`)
+                    // may sit above `= [matrix]`; a short one (`R_x(−θ_x)`) stays with it.
+                    let before_matrix =
+                        matches!(items.get(k + 1), Some(Node::Matrix(_))) && k - start >= 10;
                     match item {
                         Node::Space(n) if *n >= 18 => {
                             if k > start {
