@@ -260,8 +260,8 @@ pub fn tex(latex: &str) -> String {
 }
 
 /// Writes `latex` to `dir/name.tex` and compiles it with pdflatex (no shell escape, stopping at
-/// the first error): its log, once it compiled with no error into a PDF.
-#[cfg(not(target_arch = "wasm32"))]
+/// the first error): its log, once it compiled with no error into a PDF. (Native tests call it;
+/// under wasm it compiles and is never called.)
 pub fn pdflatex(dir: &std::path::Path, name: &str, latex: &str) -> String {
     let file = format!("{name}.tex");
     std::fs::write(dir.join(&file), latex).unwrap();
