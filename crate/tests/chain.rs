@@ -197,7 +197,7 @@ test_everywhere! {
         assert_field_error(
             json!({ "operation": { "op": "inverse", "of": m([["1", "0", "0", "0"], ["0", "1", "0", "0"], ["1", "1", "1e-20", "0"], ["0", "0", "0", "1"]]) } }),
             "of",
-            "singular (det M = 1e-20)",
+            "singular (det M = 1e−20)",
         );
         assert_field_error(
             json!({ "operation": { "op": "inverse", "of": m([["1e-200", "2e-200", "3e-200", "0"], ["2e-200", "4e-200", "6e-200", "0"], ["0", "0", "1e-200", "0"], ["0", "0", "0", "1"]]) } }),

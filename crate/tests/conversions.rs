@@ -227,7 +227,7 @@ test_everywhere! {
         assert_rotation_error(m([["-1e200", "0", "0"], ["0", "1e200", "0"], ["0", "0", "1e200"]]), "rows", "det R < 0 but a rotation has det = +1: this matrix mirrors space");
         assert_rotation_error(m([["1e-200", "0", "0"], ["0", "1e-200", "0"], ["0", "0", "1e-200"]]), "rows", "times a rotation");
         // …and said as the number it is, never as 0 ("0 times a rotation … Divide it by 0").
-        assert_rotation_error(m([["1e-200", "0", "0"], ["0", "1e-200", "0"], ["0", "0", "1e-200"]]), "rows", "This matrix is 1e-200 times a rotation");
+        assert_rotation_error(m([["1e-200", "0", "0"], ["0", "1e-200", "0"], ["0", "0", "1e-200"]]), "rows", "This matrix is 1e−200 times a rotation");
         // A short row mirrors (its determinant said as it is, not as 0); a row that nearly lies
         // in the others' plane flattens space, whatever the size of the determinant.
         assert_rotation_error(m([["1", "0", "0"], ["0", "1", "0"], ["0", "0", "-1e-20"]]), "rows", "det R = -1e-20 but a rotation has det = +1: this matrix mirrors space");

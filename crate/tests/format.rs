@@ -202,3 +202,15 @@ test_everywhere! {
         assert!(checked > 160_000, "{checked}");
     }
 }
+
+test_everywhere! {
+    fn numbers_in_sentences_carry_the_minus_sign_and_words_keep_their_hyphens() {
+        let d = Display { precision: 6, exact: true };
+        let s = xform3d::say!("so θx = {0}° and u = {1} within {2}", d.text(-0.5), "(1, -2, 3)", "1e-12");
+        assert_eq!(s.text(), "so θx = −1/2° and u = (1, −2, 3) within 1e−12");
+        let e = xform3d::say!("{0} is {1}", d.text(-(27f64.sqrt() - 1.0) / 9.0), "x-axis");
+        assert_eq!(e.text(), "−(3√3 − 1)/9 is x-axis");
+        let w = xform3d::say!("the {0} field and the {1} method", "p-2", "7-matrix");
+        assert_eq!(w.text(), "the p-2 field and the 7-matrix method");
+    }
+}

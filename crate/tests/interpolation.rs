@@ -488,6 +488,6 @@ test_everywhere! {
             { "kind": "quaternion", "q": ["0", "0", "0", "1"] }, { "kind": "quaternion", "q": ["0", "0", "1", "1"] }
         ], "t": "-1e-20" } })).unwrap_err();
         assert_eq!(e.field, "t");
-        assert!(e.to_string().contains("t = -1e-20 is outside [0, 1]"), "{e}");
+        assert!(e.to_string().contains("t = −1e−20 is outside [0, 1]"), "{e}");
     }
 }

@@ -1,9 +1,11 @@
-// Layout for the desk, the phone and paper (issue "Layout"): on every panel, with its lecture
-// example, the headline result is on the first screen right after the panel opens, at
-// 1280×800 and at 375×812; on the phone no formula runs past the edge, every result is whole
-// in its box, and the page never scrolls sideways; a homework P1–P2 derivation prints on at most two A4 pages, its
-// brackets inked. Each panel's first
-// screen is saved, light and dark, as an artifact (tests/artifacts/screenshots/).
+// Layout for the desk, the laptop, the phone and paper (issue "Layout"): on every panel, with
+// its lecture example, the headline result is on the first screen right after the panel opens,
+// at 1280×800 and at 375×812; at 1024×768 and on the phones (375×812 and 320×640) nothing inside
+// the panel scrolls sideways and no entry breaks over two lines; on the phones, in every lecture
+// example, no formula runs past the edge, every result is whole in its box, and the page never
+// scrolls sideways; a homework P1–P2 derivation prints on at most two A4 pages, its brackets
+// inked. Each panel's first screen is saved, light and dark, as an artifact
+// (tests/artifacts/screenshots/).
 import { test, expect } from '@playwright/test';
 import { artifact } from './pages/artifacts.js';
 import { Calculator } from './pages/calculator.js';
@@ -19,6 +21,8 @@ const SCREENS = [
   { name: 'desk', viewport: { width: 1280, height: 800 }, isMobile: false, hasTouch: false },
   { name: 'laptop', viewport: { width: 1024, height: 768 }, isMobile: false, hasTouch: false },
   { name: 'phone', viewport: { width: 375, height: 812 }, isMobile: true, hasTouch: true },
+  // The narrowest phone in use (an iPhone SE of the first generation, small Androids).
+  { name: 'narrow', viewport: { width: 320, height: 640 }, isMobile: true, hasTouch: true },
 ];
 
 /** What a student could not read on the panel shown: elements that scroll sideways (or cut what
@@ -48,7 +52,8 @@ for (const screen of SCREENS) {
     test.use({ viewport: screen.viewport, isMobile: screen.isMobile, hasTouch: screen.hasTouch });
 
     for (const { id } of PANELS) {
-      test(`${id}: the headline result is on the first screen, and nothing is hidden${screen.name === 'phone' ? ' or past the edge, in every lecture example' : ''}`, async ({ page }) => {
+      const every = screen.name === 'phone' || screen.name === 'narrow';
+      test(`${id}: ${screen.name === 'narrow' ? '' : 'the headline result is on the first screen, and '}nothing is hidden${every ? ' or past the edge, in every lecture example' : ''}`, async ({ page }) => {
         const calc = new Calculator(page);
         await calc.open(id, { exact: true });
         await page.evaluate(() => window.scrollTo(0, 0));
@@ -56,14 +61,14 @@ for (const screen of SCREENS) {
         const box = await calc.panel.getByTestId('result-main').boundingBox();
         const vh = screen.viewport.height;
         console.log(`layout ${screen.name}: ${id} result at y ${Math.round(box.y)}–${Math.round(box.y + box.height)} of ${vh}`);
-        if (screen.name !== 'laptop') {
+        if (screen.name === 'desk' || screen.name === 'phone') {
           // Its top on screen, and at least its first rows (or all of it, if shorter).
           expect(box.y).toBeGreaterThanOrEqual(0);
           expect(box.y + Math.min(box.height, 60)).toBeLessThanOrEqual(vh);
         }
-        // Every lecture example on the phone; the opening one elsewhere.
+        // Every lecture example on the phones; the opening one elsewhere.
         const select = calc.panel.getByTestId('preset');
-        const examples = screen.name === 'phone' && (await select.count()) ? await select.locator('option').count() - 1 : 0;
+        const examples = every && (await select.count()) ? await select.locator('option').count() - 1 : 0;
         for (let k = -1; k < examples; k++) {
           if (k >= 0) {
             await select.selectOption(String(k));
@@ -78,7 +83,7 @@ for (const screen of SCREENS) {
           expect(seen.tab, `${id}: the open tab in view`).toBe(true);
           expect(seen.wide, `${id} ${where}: the page wider than the screen`).toBe(false);
         }
-        if (screen.name === 'phone') {
+        if (every) {
           const { past, cut, covered } = await page.evaluate(() => {
             const vw = document.documentElement.clientWidth;
             const maths = [...document.querySelectorAll('section.panel:not([hidden]) math')];
@@ -102,7 +107,7 @@ for (const screen of SCREENS) {
           await expect(calc.output).not.toHaveClass(/stale/);
           expect(await axeViolations(page), 'axe-core on the phone').toEqual([]);
         }
-        if (screen.name !== 'laptop') {
+        if (screen.name === 'desk' || screen.name === 'phone') {
           for (const scheme of ['light', 'dark']) {
             await page.emulateMedia({ colorScheme: scheme });
             await page.screenshot({ path: artifact(`screenshots/${screen.name}-${scheme}-${id}.png`) });

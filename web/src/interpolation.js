@@ -10,6 +10,9 @@ import { INTERPOLATION, KEYFRAMES } from './operations.js';
 const SVG = 'http://www.w3.org/2000/svg';
 const COLORS = { lerp: '#c0392b', slerp: '#1f5fbf', squad: '#2e8b57' };
 
+/** A tick's number with the minus sign (U+2212) the core's values carry. */
+const minus = (text) => text.replace('-', '\u2212');
+
 function svg(tag, attrs = {}, text) {
   const node = document.createElementNS(SVG, tag);
   for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, String(v));
@@ -33,8 +36,8 @@ export function chart(curves, key, title, unit, now) {
   root.append(svg('text', { x: L, y: 14, class: 'chart-title' }, `${title} (${unit})`));
   root.append(svg('line', { x1: L, y1: y(lo), x2: W - R, y2: y(lo), class: 'axis' }));
   root.append(svg('line', { x1: L, y1: T, x2: L, y2: H - B, class: 'axis' }));
-  for (const v of [lo + pad, hi - pad]) root.append(svg('text', { x: L - 4, y: y(v) + 4, class: 'tick', 'text-anchor': 'end' }, v.toFixed(0)));
-  for (const v of [t0, (t0 + t1) / 2, t1]) root.append(svg('text', { x: x(v), y: H - 8, class: 'tick', 'text-anchor': 'middle' }, String(Number(v.toPrecision(3)))));
+  for (const v of [lo + pad, hi - pad]) root.append(svg('text', { x: L - 4, y: y(v) + 4, class: 'tick', 'text-anchor': 'end' }, minus(v.toFixed(0))));
+  for (const v of [t0, (t0 + t1) / 2, t1]) root.append(svg('text', { x: x(v), y: H - 8, class: 'tick', 'text-anchor': 'middle' }, minus(String(Number(v.toPrecision(3))))));
   for (const c of curves) {
     const d = c.t.map((tv, i) => `${i ? 'L' : 'M'}${x(tv).toFixed(2)},${y(c[key][i]).toFixed(2)}`).join('');
     root.append(svg('path', { d, class: `curve ${c.method}`, stroke: COLORS[c.method], fill: 'none', 'data-method': c.method }));

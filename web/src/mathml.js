@@ -129,23 +129,26 @@ function fitPieces() {
   drawn = [];
   for (const p of pieces) p.classList.remove(...SHRUNK);
   // A table between brackets is measured with its brackets.
-  const boxes = pieces.map((p) => p.closest('.bracketed') || p);
+  const measured = pieces.map((p) => {
+    const box = p.closest('.bracketed') || p;
+    return { p, box, room: room(box) };
+  });
   // A <math> laid out as a block is as wide as its line: what it draws is its scroll width.
-  const widths = pieces.map((p, k) => [p, Math.max(boxes[k].getBoundingClientRect().width, boxes[k].scrollWidth), room(boxes[k])]);
+  const width = (box) => Math.max(box.getBoundingClientRect().width, box.scrollWidth);
   const over = [];
-  for (const [p, w, room] of widths) {
-    if (!w || !room || w <= room) continue;
-    const steps = p.localName === 'table' ? TABLE_SHRINK : SHRINK;
-    const found = steps.findIndex(([, f]) => w * f <= room);
-    p.classList.add(steps[found < 0 ? steps.length - 1 : found][0]);
-    over.push([p, steps, room]);
+  for (const m of measured) {
+    const w = width(m.box);
+    if (!w || !m.room || w <= m.room) continue;
+    m.steps = m.p.localName === 'table' ? TABLE_SHRINK : SHRINK;
+    const found = m.steps.findIndex(([, f]) => w * f <= m.room);
+    m.p.classList.add(m.steps[found < 0 ? m.steps.length - 1 : found][0]);
+    over.push(m);
   }
   // What does not scale with the font (a bracket's ends, padding) can leave a piece a few
   // pixels over: one step smaller, measured again.
-  for (const [p, steps, room] of over) {
-    const box = p.closest('.bracketed') || p;
+  for (const { p, box, room: space, steps } of over) {
     let k = steps.findIndex(([c]) => c && p.classList.contains(c));
-    while (k > 0 && k < steps.length - 1 && Math.max(box.getBoundingClientRect().width, box.scrollWidth) > room + 0.5) {
+    while (k > 0 && k < steps.length - 1 && width(box) > space + 0.5) {
       p.classList.remove(steps[k][0]);
       k += 1;
       p.classList.add(steps[k][0]);

@@ -10,6 +10,8 @@ import { SPECS, panels, panelFor, computeIfStale, stale, remember, openPractice 
 
 /** The menu's links, by panel id. */
 const tabs = new Map();
+/** Whether the menu listens for the arrow keys (it is built again when the language changes). */
+let keysOn = false;
 
 /** The id in the address (a panel's, or not: show() falls back to the first panel). */
 export function currentPanel() {
@@ -91,9 +93,9 @@ export function buildNav() {
     groups.get(p.group).append(tab);
   }
   nav.replaceChildren(...groups.values());
-  if (!nav.tabKeys) {
+  if (!keysOn) {
     nav.addEventListener('keydown', onTabKey);
-    nav.tabKeys = true;
+    keysOn = true;
   }
 }
 

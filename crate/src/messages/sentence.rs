@@ -144,13 +144,27 @@ pub trait Arg {
 
 impl Arg for &str {
     fn arg(self) -> Part {
-        Part::Text(self.to_string())
+        Part::Text(minus_signs(self.to_string()))
     }
 }
 
 impl Arg for String {
     fn arg(self) -> Part {
-        Part::Text(self)
+        Part::Text(minus_signs(self))
+    }
+}
+
+/// A number, vector or list of numbers (`-0.5`, `(1, -2, 3)`, `1e-12`, `-(3√3 - 1)/9`) with its
+/// minus signs the typographic one (U+2212), as values are shown on the page; text with a letter
+/// in it (a label, a name, a typed word) is left as it is, hyphens and all.
+fn minus_signs(text: String) -> String {
+    let numeric = |c: char| {
+        c.is_ascii_digit() || " .,;+-/()[]√π°×·∞−".contains(c) || c == 'e'
+    };
+    if text.contains('-') && text.chars().any(|c| c.is_ascii_digit()) && text.chars().all(numeric) {
+        text.replace('-', "−")
+    } else {
+        text
     }
 }
 

@@ -30,10 +30,10 @@ pub fn is_affine(m: &DMat4) -> bool {
     m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
 }
 
-fn projective_refusal(what: &'static str) -> FieldError {
+fn projective_refusal(what: crate::messages::sentence::Sentence) -> FieldError {
     FieldError::new(
         "m",
-        crate::say!("M is projective (its bottom row is not 0 0 0 1), so {0}: use transform, which divides by w", crate::messages::sentence::Sentence::from(what)),
+        crate::say!("M is projective (its bottom row is not 0 0 0 1), so {0}: use transform, which divides by w", what),
     )
 }
 
@@ -140,7 +140,7 @@ mod simd {
 /// A projective M (bottom row not 0 0 0 1).
 pub fn transform_points_affine(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldError> {
     if !is_affine(m) {
-        return Err(projective_refusal("its points need the divide by w"));
+        return Err(projective_refusal(crate::say!("its points need the divide by w")));
     }
     let (c0, c1, c2, c3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
     for p in xyz.chunks_exact_mut(3) {
@@ -158,7 +158,7 @@ pub fn transform_points_affine(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldEr
 /// A projective M: it would give a direction a w′ ≠ 0, making it a point.
 pub fn transform_directions(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldError> {
     if !is_affine(m) {
-        return Err(projective_refusal("directions (w = 0) would become points"));
+        return Err(projective_refusal(crate::say!("directions (w = 0) would become points")));
     }
     let (c0, c1, c2) = (m.x_axis, m.y_axis, m.z_axis);
     for p in xyz.chunks_exact_mut(3) {
