@@ -24,7 +24,7 @@
 //! each other in a circle (crate/tests/layers.rs reads every path and holds both), lowest first
 //! (`folder::*` is every module in that folder):
 //!
-//! 1. **base**: `base`, `base::json`, `base::format`, `base::exact`, `base::matrix`, `base::units`, `base::random` (JSON in and out, number digits and exact forms, the matrix layout, angle units, seeded random numbers)
+//! 1. **base**: `base`, `base::json`, `base::format`, `base::exact`, `base::surd`, `base::matrix`, `base::units`, `base::random` (JSON in and out, number digits and exact forms, exact numbers, the matrix layout, angle units, seeded random numbers)
 //! 2. **messages**: `messages`, `messages::sentence`, `messages::errors` (what the core says, and the error naming a field)
 //! 3. **input**: `text`, `text::expression`, `text::input`, `text::paste` (what a student types)
 //! 4. **step model**: `steps`, `steps::math`, `steps::numbers` (the formula tree, the steps, numbers as nodes)

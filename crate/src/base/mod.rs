@@ -1,12 +1,13 @@
 //! The base every layer stands on: the JSON reader and writer, number digits and their exact
-//! forms, the 4×4 matrix layout, angle units and the seeded random numbers; with the core's
-//! string cut and its caches.
+//! forms, exact numbers (sums of rational multiples of square roots), the 4×4 matrix layout,
+//! angle units and the seeded random numbers; with the core's string cut and its caches.
 
 pub mod exact;
 pub mod format;
 pub mod json;
 pub mod matrix;
 pub mod random;
+pub mod surd;
 pub mod units;
 
 /// `s[range]`, or `""` where `range` does not fall on character boundaries of `s` (every

@@ -158,9 +158,7 @@ impl Arg for String {
 /// minus signs the typographic one (U+2212), as values are shown on the page; text with a letter
 /// in it (a label, a name, a typed word) is left as it is, hyphens and all.
 fn minus_signs(text: String) -> String {
-    let numeric = |c: char| {
-        c.is_ascii_digit() || " .,;+-/()[]√π°×·∞−".contains(c) || c == 'e'
-    };
+    let numeric = |c: char| c.is_ascii_digit() || " .,;+-/()[]√π°×·∞−".contains(c) || c == 'e';
     if text.contains('-') && text.chars().any(|c| c.is_ascii_digit()) && text.chars().all(numeric) {
         text.replace('-', "−")
     } else {

@@ -140,7 +140,9 @@ mod simd {
 /// A projective M (bottom row not 0 0 0 1).
 pub fn transform_points_affine(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldError> {
     if !is_affine(m) {
-        return Err(projective_refusal(crate::say!("its points need the divide by w")));
+        return Err(projective_refusal(crate::say!(
+            "its points need the divide by w"
+        )));
     }
     let (c0, c1, c2, c3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
     for p in xyz.chunks_exact_mut(3) {
@@ -158,7 +160,9 @@ pub fn transform_points_affine(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldEr
 /// A projective M: it would give a direction a w′ ≠ 0, making it a point.
 pub fn transform_directions(m: &DMat4, xyz: &mut [f64]) -> Result<(), FieldError> {
     if !is_affine(m) {
-        return Err(projective_refusal(crate::say!("directions (w = 0) would become points")));
+        return Err(projective_refusal(crate::say!(
+            "directions (w = 0) would become points"
+        )));
     }
     let (c0, c1, c2) = (m.x_axis, m.y_axis, m.z_axis);
     for p in xyz.chunks_exact_mut(3) {
