@@ -263,3 +263,60 @@ test_everywhere! {
         }
     }
 }
+
+/// The exact reading of `s` in `unit`, written out (`√3/2`, `π·1/6` for a multiple of π), or
+/// "inexact".
+fn exactly(s: &str, unit: AngleUnit) -> String {
+    use xform3d::text::expression::Exactly;
+    match evaluate(s, unit)
+        .unwrap_or_else(|e| panic!("{s}: {e:?}"))
+        .exact
+    {
+        Some(Exactly::Number(n)) => n.form().text,
+        Some(Exactly::Pi(r)) => format!("π·{}/{}", r.numer(), r.denom()),
+        None => "inexact".into(),
+    }
+}
+
+test_everywhere! {
+    fn typed_values_are_read_exactly_where_they_are_exact() {
+        let deg = [
+            ("3", "3"), ("-1.5", "-3/2"), ("0.3", "3/10"), ("0.0625", "1/16"), ("1.5e-3", "3/2000"),
+            ("2/3", "2/3"), ("√12", "2√3"), ("sqrt(3)/2", "√3/2"), ("2^(1/2)", "√2"), ("8^(3/2)", "16√2"),
+            ("2^-2", "1/4"), ("cos(30)", "√3/2"), ("sin 30°", "1/2"), ("cos(15)", "(√2 + √6)/4"),
+            ("tan(60)", "√3"), ("cot(30)", "√3"), ("sec(45)", "√2"), ("cos(36)", "(1 + √5)/4"),
+            ("asin(0.5)", "30"), ("acos(-sqrt(2)/2)", "135"), ("atan(1)", "45"), ("atan2(-1, -sqrt(3))", "-150"),
+            ("pi/6 rad", "30"), ("abs(1 - sqrt(2))", "-1 + √2"), ("1/sqrt(14)", "√14/14"),
+            ("(1 + sqrt(3))/(1 - sqrt(3))", "-(2 + √3)"), ("2cos(45)sin(45)", "1"), ("−(1/2)", "-1/2"),
+            // No exact reading: rounded decimals, e, ln, exp, angles that are not standard.
+            ("0.8660254", "inexact"), ("0.707107", "inexact"), ("1e-12", "inexact"), ("e", "inexact"),
+            ("ln(2)", "inexact"), ("exp(1)", "inexact"), ("cos(20)", "inexact"), ("sin(18)", "(-1 + √5)/4"), ("sin(36)", "inexact"),
+            ("sqrt(2 + sqrt(2))", "inexact"), ("2^(1/3)", "inexact"), ("cos(0.8660254)", "inexact"),
+        ];
+        for (s, want) in deg {
+            assert_eq!(exactly(s, AngleUnit::Deg), want, "“{s}” in degree mode");
+        }
+        let rad = [
+            ("pi/6", "π·1/6"), ("2pi/3", "π·2/3"), ("π - pi/4", "π·3/4"), ("30°", "π·1/6"), ("45 deg", "π·1/4"),
+            ("cos(pi/6)", "√3/2"), ("sin(5pi/4)", "-√2/2"), ("asin(1/2)", "π·1/6"), ("atan2(1, 1)", "π·1/4"),
+            ("pi/pi", "1"), ("0", "0"), ("sin(1)", "inexact"), ("pi^2", "inexact"), ("1 + pi", "inexact"),
+        ];
+        for (s, want) in rad {
+            assert_eq!(exactly(s, AngleUnit::Rad), want, "“{s}” in radian mode");
+        }
+    }
+}
+
+test_everywhere! {
+    fn an_exact_reading_is_the_value_read() {
+        // Every reading above and the lecture's forms: the exact value within a few ε of the f64.
+        for unit in [AngleUnit::Deg, AngleUnit::Rad] {
+            for s in ["sqrt(3)/2", "(1 + sqrt(3))/(1 - sqrt(3))", "cos(15)+sin(75)", "1/3 + 1/7", "12345.678", "2^(5/2)/7", "atan2(3, 4)", "pi/5"] {
+                let e = evaluate(s, unit).unwrap();
+                if let Some(x) = &e.exact {
+                    assert!((x.to_f64() - e.value).abs() <= 4.0 * EPS * e.value.abs().max(1.0), "{s}: {x:?} against {}", e.value);
+                }
+            }
+        }
+    }
+}

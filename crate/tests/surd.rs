@@ -155,7 +155,7 @@ test_everywhere! {
         // |u| of the axis (1, 2, 3): √14, and d = √(αy² + αz²) = √(13/14).
         let u2 = surd(&[(1, 14, 1)]);
         assert_eq!(u2.sqrt().unwrap().form().text, "√14");
-        // A radicand with a prime factor past trial division that is no prime below 2⁴⁰ is not
+        // A radicand with a prime factor past trial division that is no prime below 2²⁸ is not
         // taken apart: not exact rather than slow.
         let big = (1i128 << 61) - 1; // a Mersenne prime: 2⁶¹ − 1
         assert_eq!(Surd::sqrt_rational(Rational::new(big * big * 3, 1).unwrap()).map(|s| s.form().text), Some(format!("{big}√3")));
@@ -224,8 +224,8 @@ test_everywhere! {
         assert_eq!(Rational::new(1, 0), None);
         assert_eq!(Surd::zero().recip(), None, "1/0");
         // Radicands: √p·√q past the bound.
-        let a = Surd::sqrt_rational(Rational::int(999_999_937)).unwrap(); // a prime
-        let b = Surd::sqrt_rational(Rational::int(999_999_929)).unwrap();
+        let a = Surd::sqrt_rational(Rational::int(99_991)).unwrap(); // a prime
+        let b = Surd::sqrt_rational(Rational::int(99_989)).unwrap(); // another
         assert_eq!(a.checked_mul(&b), None, "√(p·q) past the largest radicand");
         // Terms: (1 + √2)(1 + √3)(1 + √5)(1 + √7)(1 + √11)(1 + √13) has 64.
         let mut x = Surd::int(1);

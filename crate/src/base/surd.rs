@@ -195,7 +195,7 @@ impl Surd {
     }
 
     /// √r for a rational r ≥ 0 (√(13/14) = √182/14); None for r < 0, or for a numerator and
-    /// denominator whose product cannot be factored by trial division up to 2²⁰.
+    /// denominator whose product has a factor past trial division ([`square_part`]).
     pub fn sqrt_rational(r: Rational) -> Option<Surd> {
         if r.n < 0 {
             return None;
@@ -523,9 +523,10 @@ fn smallest_factor(k: u64) -> u64 {
 }
 
 /// m ≥ 1 as s²·k with k squarefree (k ≤ [`MAX_RADICAND`]); None where m has a factor past
-/// trial division that is neither a prime below 2⁴⁰ nor a square.
+/// trial division (up to 2¹⁴, a fraction of a millisecond) that is neither a prime below 2²⁸
+/// nor a square.
 fn square_part(m: i128) -> Option<(i128, u64)> {
-    const TRIAL: u64 = 1 << 20;
+    const TRIAL: u64 = 1 << 14;
     let mut rest = u128::try_from(m).ok()?;
     let (mut s, mut k): (u128, u128) = (1, 1);
     let mut p: u64 = 2;

@@ -27,6 +27,7 @@
 //! input can make it hang or overflow the stack. Errors give the column (from 1).
 
 use crate::base::cut;
+use crate::base::surd::{Rational, Surd};
 use crate::base::units::AngleUnit;
 
 /// Longer input is refused before it is read.
@@ -35,13 +36,170 @@ pub const MAX_LEN: usize = 1000;
 pub const MAX_DEPTH: usize = 64;
 
 /// What an expression evaluated to.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Evaluated {
     /// The value; where it is an angle, in the mode's unit.
     pub value: f64,
     /// The text was a plain number (`-1.5`, `2e-3`), not an expression: nothing to show of how
     /// it was read.
     pub plain: bool,
+    /// The value exactly, where every number in the text has an exact reading and every
+    /// operation on them an exact result (see [`Exactly`]).
+    pub exact: Option<Exactly>,
+}
+
+/// An exact reading of a typed value: a number of Q(√2, √3, …), or a rational multiple of π
+/// (an angle in radians). Integers and fractions are exact, and so are decimals of at most four
+/// places once reduced (0.3 is 3/10, 0.0625 is 1/16); a longer decimal (0.8660254, 0.707107) is
+/// taken as a rounded value, and so are e, ln, exp and the trigonometric functions of angles
+/// that are not standard (sin 1 in radians, cos 20°).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Exactly {
+    Number(Surd),
+    Pi(Rational),
+}
+
+impl Exactly {
+    /// The number, if it is one (π/6 is not, in this sense: it is an angle in radians).
+    pub fn number(&self) -> Option<&Surd> {
+        match self {
+            Exactly::Number(n) => Some(n),
+            Exactly::Pi(_) => None,
+        }
+    }
+
+    /// The value in f64.
+    pub fn to_f64(&self) -> f64 {
+        match self {
+            Exactly::Number(n) => n.to_f64(),
+            Exactly::Pi(r) => r.to_f64() * std::f64::consts::PI,
+        }
+    }
+
+    /// This value read as an angle in `unit`, in degrees: 30 in degree mode, π/6 in radians.
+    pub fn degrees(&self, unit: AngleUnit) -> Option<Rational> {
+        match (self, unit) {
+            (Exactly::Number(n), AngleUnit::Deg) => n.as_rational(),
+            (Exactly::Number(n), AngleUnit::Rad) if n.is_zero() => Some(Rational::ZERO),
+            (Exactly::Pi(r), AngleUnit::Rad) => r.checked_mul(Rational::int(180)),
+            _ => None,
+        }
+    }
+
+    /// An angle of `degrees` as a value in `unit`.
+    fn angle(degrees: Rational, unit: AngleUnit) -> Option<Exactly> {
+        Some(match unit {
+            AngleUnit::Deg => Exactly::Number(Surd::from(degrees)),
+            AngleUnit::Rad => Exactly::Pi(degrees.checked_div(Rational::int(180))?),
+        })
+    }
+
+    fn rational(&self) -> Option<Rational> {
+        self.number()?.as_rational()
+    }
+
+    fn neg(&self) -> Option<Exactly> {
+        Some(match self {
+            Exactly::Number(n) => Exactly::Number(n.checked_neg()?),
+            Exactly::Pi(r) => Exactly::Pi(r.checked_neg()?),
+        })
+    }
+
+    fn add(&self, o: &Exactly) -> Option<Exactly> {
+        Some(match (self, o) {
+            (Exactly::Number(a), Exactly::Number(b)) => Exactly::Number(a.checked_add(b)?),
+            (Exactly::Pi(a), Exactly::Pi(b)) => Exactly::Pi(a.checked_add(*b)?),
+            (Exactly::Number(z), other) | (other, Exactly::Number(z)) if z.is_zero() => {
+                other.clone()
+            }
+            _ => return None,
+        })
+    }
+
+    fn mul(&self, o: &Exactly) -> Option<Exactly> {
+        Some(match (self, o) {
+            (Exactly::Number(a), Exactly::Number(b)) => Exactly::Number(a.checked_mul(b)?),
+            (Exactly::Pi(p), n @ Exactly::Number(_)) | (n @ Exactly::Number(_), Exactly::Pi(p)) => {
+                Exactly::Pi(p.checked_mul(n.rational()?)?)
+            }
+            _ => return None,
+        })
+    }
+
+    fn div(&self, o: &Exactly) -> Option<Exactly> {
+        Some(match (self, o) {
+            (Exactly::Number(a), Exactly::Number(b)) => Exactly::Number(a.checked_div(b)?),
+            (Exactly::Pi(p), n @ Exactly::Number(_)) => Exactly::Pi(p.checked_div(n.rational()?)?),
+            (Exactly::Pi(a), Exactly::Pi(b)) => Exactly::Number(Surd::from(a.checked_div(*b)?)),
+            _ => return None,
+        })
+    }
+
+    /// x^e for a rational e = n/2 or n (|n| ≤ 64): √x to the n-th, or x to the n-th.
+    fn pow(&self, e: &Exactly) -> Option<Exactly> {
+        let (x, e) = (self.number()?, e.rational()?);
+        let (base, n) = match e.denom() {
+            1 => (x.clone(), e.numer()),
+            2 => (x.sqrt()?, e.numer()),
+            _ => return None,
+        };
+        if n.unsigned_abs() > 64 {
+            return None;
+        }
+        let mut out = Surd::int(1);
+        for _ in 0..n.unsigned_abs() {
+            out = out.checked_mul(&base)?;
+        }
+        Some(Exactly::Number(if n < 0 { out.recip()? } else { out }))
+    }
+}
+
+/// A decimal literal (`0.3`, `1.5e-3`, `12`) as a fraction, where it reduces to one whose
+/// denominator is at most 10⁴ (see [`Exactly`]).
+fn exact_decimal(text: &str) -> Option<Rational> {
+    let (mantissa, exponent) = match text.find(['e', 'E']) {
+        Some(k) => (cut(text, ..k), cut(text, k + 1..).parse::<i32>().ok()?),
+        None => (text, 0),
+    };
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = format!("{whole}{fraction}");
+    let digits = digits.trim_start_matches('0');
+    if digits.len() > 30 {
+        return None;
+    }
+    let n: i128 = if digits.is_empty() {
+        0
+    } else {
+        digits.parse().ok()?
+    };
+    let shift = exponent - fraction.len() as i32;
+    if shift.unsigned_abs() > 30 {
+        return None;
+    }
+    let ten = 10i128.checked_pow(shift.unsigned_abs())?;
+    let r = if shift >= 0 {
+        Rational::new(n.checked_mul(ten)?, 1)?
+    } else {
+        Rational::new(n, ten)?
+    };
+    (r.denom() <= 10_000).then_some(r)
+}
+
+/// A value as it is read: the f64 of record, and its exact reading where it has one.
+#[derive(Clone, Debug)]
+struct V {
+    f: f64,
+    x: Option<Exactly>,
+}
+
+impl V {
+    fn inexact(f: f64) -> V {
+        V { f, x: None }
+    }
+
+    fn with(f: f64, x: Option<Exactly>) -> V {
+        V { f, x }
+    }
 }
 
 /// Why an expression could not be read: the message and the column (from 1) where it went wrong.
@@ -220,18 +378,21 @@ impl<'a> Parser<'a> {
         Ok(())
     }
 
-    fn sum(&mut self) -> Result<f64, ExprError> {
+    fn sum(&mut self) -> Result<V, ExprError> {
         self.enter()?;
         let mut v = self.product()?;
         loop {
             match self.peek() {
                 Tok::Op('+') => {
                     self.pos += 1;
-                    v += self.product()?;
+                    let b = self.product()?;
+                    v = V::with(v.f + b.f, both(&v, &b, Exactly::add));
                 }
                 Tok::Op('-') | Tok::Op('−') => {
                     self.pos += 1;
-                    v -= self.product()?;
+                    let b = self.product()?;
+                    let x = both(&v, &b, |a, b| a.add(&b.neg()?));
+                    v = V::with(v.f - b.f, x);
                 }
                 _ => break,
             }
@@ -247,7 +408,7 @@ impl<'a> Parser<'a> {
         )
     }
 
-    fn product(&mut self) -> Result<f64, ExprError> {
+    fn product(&mut self) -> Result<V, ExprError> {
         let mut v = self.unary()?;
         loop {
             match self.peek() {
@@ -255,19 +416,20 @@ impl<'a> Parser<'a> {
                 _ if self.is_unit() => v = self.units(v)?,
                 Tok::Op('*') | Tok::Op('×') | Tok::Op('·') | Tok::Op('⋅') => {
                     self.pos += 1;
-                    v *= self.unary()?;
+                    let b = self.unary()?;
+                    v = V::with(v.f * b.f, both(&v, &b, Exactly::mul));
                 }
                 Tok::Op('/') | Tok::Op('÷') => {
                     self.pos += 1;
                     let col = self.col();
                     let d = self.unary()?;
-                    if d == 0.0 {
+                    if d.f == 0.0 {
                         return Err(ExprError {
                             message: "division by zero".into(),
                             column: col,
                         });
                     }
-                    v /= d;
+                    v = V::with(v.f / d.f, both(&v, &d, Exactly::div));
                 }
                 // Implicit multiplication: 2pi, 3sqrt(2), 2(1 + 1). Units are not factors, and two
                 // numbers side by side ("1 2") are a typo rather than a product.
@@ -275,7 +437,8 @@ impl<'a> Parser<'a> {
                     && !self.is_unit()
                     && !matches!(self.peek(), Tok::Num(..)) =>
                 {
-                    v *= self.power()?;
+                    let b = self.power()?;
+                    v = V::with(v.f * b.f, both(&v, &b, Exactly::mul));
                 }
                 _ => break,
             }
@@ -287,14 +450,14 @@ impl<'a> Parser<'a> {
         matches!(self.ident(self.peek()), "deg" | "rad")
     }
 
-    fn unary(&mut self) -> Result<f64, ExprError> {
+    fn unary(&mut self) -> Result<V, ExprError> {
         match self.peek() {
             Tok::Op('-') | Tok::Op('−') => {
                 self.pos += 1;
                 self.enter()?;
-                let v = -self.unary()?;
+                let v = self.unary()?;
                 self.depth -= 1;
-                Ok(v)
+                Ok(V::with(-v.f, v.x.and_then(|x| x.neg())))
             }
             Tok::Op('+') => {
                 self.pos += 1;
@@ -307,21 +470,21 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn power(&mut self) -> Result<f64, ExprError> {
+    fn power(&mut self) -> Result<V, ExprError> {
         let base = self.atom()?;
         if self.peek() == Tok::Op('^') {
             self.pos += 1;
             self.enter()?;
             let e = self.unary()?;
             self.depth -= 1;
-            return Ok(base.powf(e));
+            return Ok(V::with(base.f.powf(e.f), both(&base, &e, Exactly::pow)));
         }
         Ok(base)
     }
 
     /// `v` followed by its unit (`°`, `deg`, `rad`), in the mode's unit. A value has one unit:
     /// a second one right after it (`30°°`, `30° rad`) is refused, not applied twice.
-    fn units(&mut self, mut v: f64) -> Result<f64, ExprError> {
+    fn units(&mut self, mut v: V) -> Result<V, ExprError> {
         let mut read = 0;
         loop {
             let unit = matches!(self.peek(), Tok::Op('°')) || self.is_unit();
@@ -339,17 +502,19 @@ impl<'a> Parser<'a> {
                 self.units += 1;
             }
             match self.peek() {
-                Tok::Op('°') => {
+                t if t == Tok::Op('°') || self.ident(t) == "deg" => {
                     self.pos += 1;
-                    v = self.unit.from_degrees(v);
-                }
-                t if self.ident(t) == "deg" => {
-                    self.pos += 1;
-                    v = self.unit.from_degrees(v);
+                    let x =
+                        v.x.as_ref()
+                            .and_then(|x| Exactly::angle(x.degrees(AngleUnit::Deg)?, self.unit));
+                    v = V::with(self.unit.from_degrees(v.f), x);
                 }
                 t if self.ident(t) == "rad" => {
                     self.pos += 1;
-                    v = self.unit.from_radians(v);
+                    let x =
+                        v.x.as_ref()
+                            .and_then(|x| Exactly::angle(x.degrees(AngleUnit::Rad)?, self.unit));
+                    v = V::with(self.unit.from_radians(v.f), x);
                 }
                 _ => return Ok(v),
             }
@@ -373,18 +538,22 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn atom(&mut self) -> Result<f64, ExprError> {
+    fn atom(&mut self) -> Result<V, ExprError> {
         let t = self.peek();
         let col = self.col();
         match t {
-            Tok::Num(v, ..) => {
+            Tok::Num(v, a, b) => {
                 self.pos += 1;
-                Ok(v)
+                let text = cut(self.lex.src, a..b).replace('−', "-");
+                Ok(V::with(
+                    v,
+                    exact_decimal(&text).map(|r| Exactly::Number(Surd::from(r))),
+                ))
             }
             Tok::Op('π') => {
                 self.pos += 1;
                 self.pis += 1;
-                Ok(std::f64::consts::PI)
+                Ok(pi())
             }
             Tok::Op('√') => {
                 self.pos += 1;
@@ -405,9 +574,9 @@ impl<'a> Parser<'a> {
                 match name.as_str() {
                     "pi" => {
                         self.pis += 1;
-                        return Ok(std::f64::consts::PI);
+                        return Ok(pi());
                     }
-                    "e" => return Ok(std::f64::consts::E),
+                    "e" => return Ok(V::inexact(std::f64::consts::E)),
                     _ => {}
                 }
                 if !FUNCTIONS.contains(&name.as_str()) {
@@ -469,14 +638,86 @@ impl Parser<'_> {
     }
 }
 
-fn checked_sqrt(v: f64, column: usize) -> Result<f64, ExprError> {
-    if v < 0.0 {
+fn pi() -> V {
+    V::with(std::f64::consts::PI, Some(Exactly::Pi(Rational::ONE)))
+}
+
+/// `f` of both exact readings, where both have one.
+fn both(a: &V, b: &V, f: impl FnOnce(&Exactly, &Exactly) -> Option<Exactly>) -> Option<Exactly> {
+    f(a.x.as_ref()?, b.x.as_ref()?)
+}
+
+fn checked_sqrt(v: V, column: usize) -> Result<V, ExprError> {
+    if v.f < 0.0 {
         Err(ExprError {
             message: "the square root of a negative number is not real".into(),
             column,
         })
     } else {
-        Ok(v.sqrt())
+        let x =
+            v.x.as_ref()
+                .and_then(|x| Some(Exactly::Number(x.number()?.sqrt()?)));
+        Ok(V::with(v.f.sqrt(), x))
+    }
+}
+
+/// The standard angle (a multiple of 15° or 18°) nearest `degrees` whose exact (cos, sin) pass
+/// `is`, as a value in `unit`.
+fn standard(
+    degrees: f64,
+    unit: AngleUnit,
+    is: impl Fn(&Surd, &Surd) -> Option<bool>,
+) -> Option<Exactly> {
+    [15.0, 18.0].into_iter().find_map(|step: f64| {
+        let a = Rational::int(((degrees / step).round() * step) as i64);
+        let (c, s) = (Surd::cos_deg(a)?, Surd::sin_deg(a)?);
+        is(&c, &s)?.then_some(())?;
+        Exactly::angle(a, unit)
+    })
+}
+
+/// The exact value of `name` at exact arguments, where it has one.
+fn apply_exactly(
+    name: &str,
+    a: &Exactly,
+    b: Option<&Exactly>,
+    f: f64,
+    unit: AngleUnit,
+) -> Option<Exactly> {
+    let cos = |a: &Exactly| Surd::cos_deg(a.degrees(unit)?);
+    let sin = |a: &Exactly| Surd::sin_deg(a.degrees(unit)?);
+    let n = |s: Surd| Some(Exactly::Number(s));
+    let degrees = unit.to_radians(f).to_degrees();
+    match name {
+        "sqrt" => n(a.number()?.sqrt()?),
+        "sin" => n(sin(a)?),
+        "cos" => n(cos(a)?),
+        "tan" => n(sin(a)?.checked_div(&cos(a)?)?),
+        "cot" => n(cos(a)?.checked_div(&sin(a)?)?),
+        "sec" => n(cos(a)?.recip()?),
+        "csc" => n(sin(a)?.recip()?),
+        "asin" => standard(degrees, unit, |_, s| Some(s == a.number()?)),
+        "acos" => standard(degrees, unit, |c, _| Some(c == a.number()?)),
+        "atan" => standard(degrees, unit, |c, s| {
+            Some(s.checked_div(c)? == *a.number()?)
+        }),
+        // atan2(y, x): the angle of (x, y), the same direction as (cos, sin).
+        "atan2" => {
+            let (y, x) = (a.number()?, b?.number()?);
+            standard(degrees, unit, |c, s| {
+                Some(
+                    y.checked_mul(c)? == x.checked_mul(s)?
+                        && y.signum()? == s.signum()?
+                        && x.signum()? == c.signum()?,
+                )
+            })
+        }
+        "abs" => match a {
+            Exactly::Number(x) if x.signum()? < 0 => n(x.checked_neg()?),
+            Exactly::Pi(r) if r.signum() < 0 => Some(Exactly::Pi(r.checked_neg()?)),
+            _ => Some(a.clone()),
+        },
+        _ => None, // ln and exp of exact numbers are not in the field
     }
 }
 
@@ -505,7 +746,16 @@ fn sin_cos(a: f64, unit: AngleUnit) -> (f64, f64) {
     }
 }
 
-fn apply(
+fn apply(name: &str, a: V, b: Option<V>, column: usize, unit: AngleUnit) -> Result<V, ExprError> {
+    let f = apply_f64(name, a.f, b.as_ref().map(|b| b.f), column, unit)?;
+    let x = a.x.as_ref().and_then(|x| match &b {
+        Some(b) => apply_exactly(name, x, Some(b.x.as_ref()?), f, unit),
+        None => apply_exactly(name, x, None, f, unit),
+    });
+    Ok(V::with(f, x))
+}
+
+fn apply_f64(
     name: &str,
     a: f64,
     b: Option<f64>,
@@ -523,7 +773,7 @@ fn apply(
         }
     };
     Ok(match name {
-        "sqrt" => return checked_sqrt(a, column),
+        "sqrt" => return checked_sqrt(V::inexact(a), column).map(|v| v.f),
         "sin" => sin_cos(a, unit).0,
         "cos" => sin_cos(a, unit).1,
         "tan" => {
@@ -599,17 +849,28 @@ pub fn evaluate(text: &str, unit: AngleUnit) -> Result<Evaluated, ExprError> {
         pis: 0,
         units: 0,
     };
-    let value = p.sum()?;
+    let v = p.sum()?;
     if p.peek() != Tok::End {
         return Err(p.unexpected());
     }
-    if !value.is_finite() {
+    if !v.f.is_finite() {
         return Err(ExprError {
             message: "the result is too large for a 64-bit number (or not a number)".into(),
             column: 1,
         });
     }
-    Ok(Evaluated { value, plain })
+    // The exact reading is kept only where it is the value read in f64 (a few ε of the larger
+    // of the two): never an exact form of another number. They differ only where the f64 sum
+    // lost digits (1e15 + 0.3 − 1e15 is 0.25 in f64), and then the f64 value is the one shown.
+    let exact = v.x.filter(|x| {
+        let e = x.to_f64();
+        (e - v.f).abs() <= 64.0 * f64::EPSILON * e.abs().max(v.f.abs()).max(1.0)
+    });
+    Ok(Evaluated {
+        value: v.f,
+        plain,
+        exact,
+    })
 }
 
 /// A number with at most a sign before it.
