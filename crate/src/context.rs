@@ -59,6 +59,30 @@ impl Settings {
     }
 
     /// Reads an angle field in this request's unit; returns (radians, as typed).
+    /// The exact values of vector fields and an angle field just read, where every one has an
+    /// exact reading that is the f64 value read (a re-read of another text leaves none): the
+    /// vectors, and the angle in degrees. `vectors` are (prefix, value read); `angle` is
+    /// (field, value read in the field's unit).
+    pub fn exact_inputs(
+        &self,
+        vectors: &[(&str, glam::DVec3)],
+        angle: (&str, f64),
+    ) -> Option<ExactInputs> {
+        let same = |x: f64, read: f64| (x - read).abs() <= 4.0 * f64::EPSILON * read.abs().max(1.0);
+        let mut points = Vec::with_capacity(vectors.len());
+        for (prefix, read) in vectors {
+            let v = self.readings.exact_vec3(prefix)?;
+            let agree = v
+                .iter()
+                .zip(read.to_array())
+                .all(|(x, r)| same(x.to_f64(), r));
+            points.push(agree.then_some(v)?);
+        }
+        let exact = self.readings.exact(angle.0)?;
+        let degrees = same(exact.to_f64(), angle.1).then(|| exact.degrees(self.unit))??;
+        Some((points, degrees))
+    }
+
     pub fn angle(
         &self,
         field: &str,
@@ -68,6 +92,12 @@ impl Settings {
         input::angle(field, name, text, self.reader())
     }
 }
+
+/// Exact vectors, and an angle in degrees, as [`Settings::exact_inputs`] reads them.
+pub type ExactInputs = (
+    Vec<[crate::base::surd::Surd; 3]>,
+    crate::base::surd::Rational,
+);
 
 /// The matrix an operation produced, with its symbol (`T`, `R_z(\theta)`, `M`) and a label with
 /// its values for a chain (`T(2, 0, 1)`).

@@ -5,7 +5,6 @@
 //! Decimal exports carry 17 significant digits (every f64 reads back exactly) unless the caller
 //! asks for the display precision; exact exports use the forms of [`crate::base::exact`].
 
-use crate::base::exact::exact;
 use crate::base::format;
 use crate::rotations::euler::Sequence;
 
@@ -68,7 +67,12 @@ crate::json_names!(Numbers { "full" => Numbers::Full, "rounded" => Numbers::Roun
 /// 6.1e-17 never ends up in homework.
 fn num(x: f64, numbers: Numbers, precision: u32, code: bool, latex: bool) -> String {
     if numbers == Numbers::Exact && !code {
-        if let Some(e) = exact(x) {
+        // The exact value computed in the request just answered, else one recognised.
+        let shown = format::Display {
+            precision,
+            exact: true,
+        };
+        if let Some(e) = shown.exact_form(x) {
             // Plain text separates entries by spaces: a form such as (3√2 − 2)/8 is written
             // without them, so that it pastes back as one entry.
             return if latex {

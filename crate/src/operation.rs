@@ -67,8 +67,10 @@ impl Options {
             .transpose()
     }
 
-    /// The request's settings, with fresh readings (one per request).
+    /// The request's settings, with fresh readings (one per request), and no exact values yet
+    /// (those of the request before are forgotten).
     fn settings(&self) -> Settings {
+        crate::base::surd::forget();
         Settings {
             unit: self.angle_unit,
             display: self.display(),

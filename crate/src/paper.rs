@@ -386,7 +386,17 @@ fn char_width(c: char) -> f64 {
 /// The node's width in points at 10 pt times `scale` (1 at text size, 0.7 in scripts, 0.5 in
 /// second-level scripts); `display` while fractions keep the size of their surroundings.
 fn width(n: &Node, scale: f64, display: bool) -> f64 {
-    let inner = (scale * 0.7).max(0.5 * scale.min(1.0)).max(0.4);
+    // Scripts: 7 pt under 10 pt text, and under \footnotesize 6 pt, in fonts drawn wider than
+    // cmr10 (the digits of cmr7 are 0.57 em and of cmr6 0.61 em, against 0.5): 0.75 and 0.66
+    // of 10 pt, measured on fractions such as (52√13 + 2√39 + 3√182)/364 (the operators'
+    // spacing, which scripts do not have, is counted). Second-level scripts: 5 pt.
+    let inner = if scale >= 1.0 {
+        0.75 * scale
+    } else if scale >= FOOTNOTE {
+        0.66
+    } else {
+        0.5
+    };
     let text = |s: &str| s.chars().map(char_width).sum::<f64>() * scale;
     match n {
         Node::Number(s) | Node::Text(s) => text(s),
@@ -416,7 +426,8 @@ fn width(n: &Node, scale: f64, display: bool) -> f64 {
             width(base, scale, display) + script(sub).max(script(sup)) + 0.6 * scale
         }
         Node::Accent { base, .. } => width(base, scale, display),
-        Node::Fenced { body, .. } => width(body, scale, display) + 10.0 * scale,
+        // Parentheses that stretch around a fraction are wider than the text's (3.9 pt each).
+        Node::Fenced { body, .. } => width(body, scale, display) + 14.0 * scale,
         Node::Big(_) => 4.6 * scale,
         Node::Matrix(rows) => {
             let columns = rows.iter().map(Vec::len).max().unwrap_or(0);

@@ -625,3 +625,39 @@ proptest! {
         }
     }
 }
+
+/// Σ (p/q)·√k as an exact number.
+fn exact_sum(terms: &[(u64, i64, i64)]) -> xform3d::base::surd::Surd {
+    use xform3d::base::surd::{Rational, Surd};
+    terms.iter().fold(Surd::zero(), |sum, &(k, p, q)| {
+        let r = Rational::new(p as i128, q as i128).unwrap();
+        let term = Surd::sqrt_rational(Rational::int(k as i64))
+            .unwrap()
+            .mul_rational(r)
+            .unwrap();
+        sum.checked_add(&term).unwrap()
+    })
+}
+
+fn exact_input() -> impl Strategy<Value = xform3d::base::surd::Surd> {
+    let radicand = prop::sample::select(vec![1u64, 2, 3, 5, 6, 7, 13, 14, 21, 29, 42]);
+    prop::collection::vec((radicand, -60i64..=60, 1i64..=36), 1..4).prop_map(|t| exact_sum(&t))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    #[test]
+    fn the_algebra_holds_exactly(x in exact_input(), y in exact_input()) {
+        prop_assert_eq!(x.checked_add(&y).unwrap().checked_sub(&y).unwrap(), x.clone());
+        prop_assert_eq!(x.checked_mul(&y).unwrap(), y.checked_mul(&x).unwrap());
+        if !x.is_zero() {
+            prop_assert_eq!(x.checked_mul(&x.recip().unwrap()).unwrap(), xform3d::base::surd::Surd::int(1));
+        }
+        // The sign is the value's, where the value is clearly away from 0.
+        let v = x.to_f64();
+        if v.abs() > 1e-9 {
+            prop_assert_eq!(x.signum(), Some(if v > 0.0 { 1 } else { -1 }));
+        }
+        prop_assert_eq!(x.checked_sub(&x).unwrap().signum(), Some(0));
+    }
+}

@@ -3,7 +3,6 @@
 //! (x + y) − y = x, the sign against the value), and in their written form.
 mod support;
 
-use proptest::prelude::*;
 use serde::Deserialize;
 use xform3d::base::surd::{Rational, Surd};
 
@@ -244,25 +243,22 @@ test_everywhere! {
     }
 }
 
-fn exact_input() -> impl Strategy<Value = Surd> {
-    let radicand = prop::sample::select(vec![1u64, 2, 3, 5, 6, 7, 13, 14, 21, 29, 42]);
-    prop::collection::vec((radicand, -60i64..=60, 1i64..=36), 1..4).prop_map(|t| surd(&t))
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
-    #[test]
-    fn the_algebra_holds_exactly(x in exact_input(), y in exact_input()) {
-        prop_assert_eq!(x.checked_add(&y).unwrap().checked_sub(&y).unwrap(), x.clone());
-        prop_assert_eq!(x.checked_mul(&y).unwrap(), y.checked_mul(&x).unwrap());
-        if !x.is_zero() {
-            prop_assert_eq!(x.checked_mul(&x.recip().unwrap()).unwrap(), Surd::int(1));
+test_everywhere! {
+    fn the_algebra_holds_exactly_on_the_reference_numbers() {
+        // The same identities as the property test of tests/properties.rs, on fixed numbers.
+        let v: Vectors = serde_json::from_str(VECTORS).unwrap();
+        let mut inverted = 0;
+        for c in &v.cases {
+            let (x, y) = (surd(&c.x), surd(&c.y));
+            assert_eq!(x.checked_add(&y).unwrap().checked_sub(&y).unwrap(), x);
+            assert_eq!(x.checked_mul(&y).unwrap(), y.checked_mul(&x).unwrap());
+            // (1/x has the coefficients of x's norm: x·(1/x) may pass i128, and is then refused.)
+            if let Some(one) = x.recip().and_then(|r| x.checked_mul(&r)) {
+                assert_eq!(one, Surd::int(1), "{} · 1/it", x.form().text);
+                inverted += 1;
+            }
+            assert_eq!(x.checked_sub(&x).unwrap().signum(), Some(0));
         }
-        // The sign is the value's, where the value is clearly away from 0.
-        let v = x.to_f64();
-        if v.abs() > 1e-9 {
-            prop_assert_eq!(x.signum(), Some(if v > 0.0 { 1 } else { -1 }));
-        }
-        prop_assert_eq!(x.checked_sub(&x).unwrap().signum(), Some(0));
+        assert!(inverted >= 200, "x·(1/x) = 1 checked on {inverted} of 240");
     }
 }

@@ -425,12 +425,17 @@ impl Display {
         }
     }
 
-    /// The exact form `x` is shown in, if the display asks for exact forms and it has one.
+    /// The exact form `x` is shown in, if the display asks for exact forms and it has one: the
+    /// exact value computed for it in this request ([`crate::base::surd::known`]), else one
+    /// recognised from its digits ([`crate::base::exact`]). Integers are left to the formatter.
     pub fn exact_form(&self, x: f64) -> Option<crate::base::exact::Exact> {
-        if self.exact {
-            crate::base::exact::exact(x)
-        } else {
-            None
+        if !self.exact {
+            return None;
+        }
+        match crate::base::surd::known(x) {
+            Some(s) if s.as_rational().and_then(|r| r.as_int()).is_none() => Some(s.form()),
+            Some(_) => None,
+            None => crate::base::exact::exact(x),
         }
     }
 }

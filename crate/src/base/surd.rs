@@ -648,3 +648,97 @@ fn dd_sqrt(k: u64) -> Dd {
     let (hi, lo) = two_sum(s, ((x - p) - e) / (2.0 * s));
     Dd { hi, lo }
 }
+
+/// A 4×4 matrix of exact numbers, row by row (as [`crate::base::matrix::Rows4`]).
+pub type ExactRows = [[Surd; 4]; 4];
+
+/// The product a·b of exact 4×4 matrices; None past the bounds.
+pub fn product(a: &ExactRows, b: &ExactRows) -> Option<ExactRows> {
+    let mut out: ExactRows = Default::default();
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, entry) in row.iter_mut().enumerate() {
+            let mut sum = Surd::zero();
+            for (k, b_row) in b.iter().enumerate() {
+                sum = sum.checked_add(&a[i][k].checked_mul(&b_row[j])?)?;
+            }
+            *entry = sum;
+        }
+    }
+    Some(out)
+}
+
+impl Default for Surd {
+    fn default() -> Surd {
+        Surd::zero()
+    }
+}
+
+/// The exact values of the request being answered, by the f64 each stands for, in increasing
+/// order: an operation whose inputs are exact computes its values exactly beside glam's
+/// ([`know`]), and [`crate::base::format::Display`] shows a number as the exact value found
+/// for it ([`known`]) before it tries to recognise one.
+#[derive(Default)]
+struct Known(Vec<(f64, Surd)>);
+
+thread_local! {
+    static KNOWN: std::cell::RefCell<Known> = std::cell::RefCell::new(Known::default());
+}
+
+/// The most exact values one request keeps (a 7-matrix edit has about 150).
+const MAX_KNOWN: usize = 4096;
+
+/// Forgets the exact values of the request before (each request starts with none).
+pub fn forget() {
+    KNOWN.with(|k| k.borrow_mut().0.clear());
+}
+
+/// Records that `value`, computed in f64, is exactly `x`, where the two agree: within 16 ε of
+/// `scale` (the size of what `value` was computed from: 1 for a rotation's entries, the
+/// largest coordinate for a translation's). Returns whether it was recorded; a disagreement is
+/// a bug in the exact path (a debug assertion fires), and the decimal is shown instead.
+pub fn know(value: f64, x: &Surd, scale: f64) -> bool {
+    let exact = x.to_f64();
+    let agree = value.is_finite() && (exact - value).abs() <= 16.0 * f64::EPSILON * scale.max(1.0);
+    debug_assert!(
+        agree,
+        "the exact {} ({exact:e}) is not the computed {value:e}",
+        x.form().text
+    );
+    if agree {
+        KNOWN.with(|k| {
+            let mut k = k.borrow_mut();
+            let at = k.0.partition_point(|e| e.0 < value);
+            let here = k.0.get(at).is_some_and(|e| e.0 == value);
+            if !here && k.0.len() < MAX_KNOWN {
+                k.0.insert(at, (value, x.clone()));
+            }
+        });
+    }
+    agree
+}
+
+/// [`know`] for every entry of a matrix.
+pub fn know_rows(values: &crate::base::matrix::Rows4, xs: &ExactRows, scale: f64) {
+    for (vr, xr) in values.iter().zip(xs) {
+        for (v, x) in vr.iter().zip(xr) {
+            know(*v, x, scale);
+        }
+    }
+}
+
+/// The exact value recorded for `value` in this request: the one recorded for this very f64,
+/// else the nearest within 4 ε of it (the same number computed in another order).
+pub fn known(value: f64) -> Option<Surd> {
+    KNOWN.with(|k| {
+        let k = k.borrow();
+        let at = k.0.partition_point(|e| e.0 < value);
+        let tol = 4.0 * f64::EPSILON * value.abs().max(1.0);
+        [at.checked_sub(1), Some(at)]
+            .into_iter()
+            .flatten()
+            .filter_map(|i| k.0.get(i))
+            .filter(|e| (e.0 - value).abs() <= tol)
+            .min_by(|a, b| (a.0 - value).abs().total_cmp(&(b.0 - value).abs()))
+            .map(|e| e.1.clone())
+    })
+}

@@ -151,7 +151,97 @@ fn read(req: &ArbitraryAxisRequest, s: &Settings) -> Result<(SevenMatrices, f64)
         s.reader(),
     )?;
     let (theta, typed) = s.angle("angle", "The angle θ", &req.angle)?;
-    Ok((SevenMatrices::new(p1, p2, theta)?, typed))
+    let sm = SevenMatrices::new(p1, p2, theta)?;
+    if s.display.exact {
+        if let Some(inputs) = s.exact_inputs(&[("p1", p1), ("p2", p2)], ("angle", typed)) {
+            sm.know_exactly(inputs);
+        }
+    }
+    Ok((sm, typed))
+}
+
+impl SevenMatrices {
+    /// Computes every value of the method exactly from exact P1, P2 and θ in degrees, beside the
+    /// f64 ones, and records each that agrees ([`crate::base::surd::know`]): u, |u|, v, d, the
+    /// turns' cosines and sines, the seven factors and the partial products. Stops where a value
+    /// has no exact form here (|u| = √2 + … typed as radicals, θ not a standard angle).
+    fn know_exactly(&self, (points, degrees): crate::context::ExactInputs) -> Option<()> {
+        use crate::base::surd::{know, know_rows, product, Surd};
+        use crate::rotations::rotation::exact_axis_rows;
+        use crate::transformations::translation::exact_translation_rows;
+        let [p1, p2] = [&points[0], &points[1]];
+        let scale = p1
+            .iter()
+            .chain(p2)
+            .map(|x| x.to_f64().abs())
+            .fold(1.0, f64::max);
+        let u: Vec<Surd> = p2
+            .iter()
+            .zip(p1)
+            .map(|(b, a)| b.checked_sub(a))
+            .collect::<Option<_>>()?;
+        let square = |x: &Surd| x.checked_mul(x);
+        let length = u
+            .iter()
+            .try_fold(Surd::zero(), |n, c| n.checked_add(&square(c)?))?
+            .sqrt()?;
+        let v: Vec<Surd> = u
+            .iter()
+            .map(|c| c.checked_div(&length))
+            .collect::<Option<_>>()?;
+        let d = square(&v[1])?.checked_add(&square(&v[2])?)?.sqrt()?;
+        let (cx, sx) = if d.is_zero() {
+            (Surd::int(1), Surd::zero())
+        } else {
+            (v[2].checked_div(&d)?, v[1].checked_div(&d)?)
+        };
+        let (cy, sy) = (d.clone(), v[0].checked_neg()?);
+        for (value, x) in self
+            .u
+            .to_array()
+            .iter()
+            .zip(&u)
+            .chain(self.v.to_array().iter().zip(&v))
+        {
+            know(*value, x, scale);
+        }
+        know(self.length, &length, scale);
+        know(self.d, &d, 1.0);
+        for (value, x) in [
+            (self.x_turn.0, &cx),
+            (self.x_turn.1, &sx),
+            (self.y_turn.0, &cy),
+            (self.y_turn.1, &sy),
+        ] {
+            know(value, x, 1.0);
+            know(-value, &x.checked_neg()?, 1.0);
+        }
+        let (c, s) = (Surd::cos_deg(degrees)?, Surd::sin_deg(degrees)?);
+        let minus = |p: &[Surd; 3]| -> Option<[Surd; 3]> {
+            let [x, y, z] = p.each_ref().map(|c| c.checked_neg());
+            Some([x?, y?, z?])
+        };
+        let factors = [
+            exact_translation_rows(p1),
+            exact_axis_rows(Axis::X, &cx, &sx.checked_neg()?)?,
+            exact_axis_rows(Axis::Y, &cy, &sy.checked_neg()?)?,
+            exact_axis_rows(Axis::Z, &c, &s)?,
+            exact_axis_rows(Axis::Y, &cy, &sy)?,
+            exact_axis_rows(Axis::X, &cx, &sx)?,
+            exact_translation_rows(&minus(p1)?),
+        ];
+        for (f, x) in self.factors.iter().zip(&factors) {
+            know_rows(f, x, scale);
+        }
+        let mut acc = factors[6].clone();
+        for (k, p) in self.partial_products().iter().enumerate() {
+            if k > 0 {
+                acc = product(&factors[6 - k], &acc)?;
+            }
+            know_rows(&rows(p), &acc, scale);
+        }
+        Some(())
+    }
 }
 
 /// The rotation about the axis through P1 and P2 (the 7-matrix method), read from its request.

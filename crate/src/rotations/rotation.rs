@@ -70,6 +70,42 @@ pub fn axis_rows_cs(axis: Axis, c: f64, s: f64) -> Rows4 {
     }
 }
 
+/// [`axis_rows_cs`] with exact entries.
+pub fn exact_axis_rows(
+    axis: Axis,
+    c: &crate::base::surd::Surd,
+    s: &crate::base::surd::Surd,
+) -> Option<crate::base::surd::ExactRows> {
+    use crate::base::surd::Surd;
+    let (o, i, c, s, m) = (
+        Surd::zero(),
+        Surd::int(1),
+        c.clone(),
+        s.clone(),
+        s.checked_neg()?,
+    );
+    Some(match axis {
+        Axis::X => [
+            [i.clone(), o.clone(), o.clone(), o.clone()],
+            [o.clone(), c.clone(), m, o.clone()],
+            [o.clone(), s, c, o.clone()],
+            [o.clone(), o.clone(), o, i],
+        ],
+        Axis::Y => [
+            [c.clone(), o.clone(), s, o.clone()],
+            [o.clone(), i.clone(), o.clone(), o.clone()],
+            [m, o.clone(), c, o.clone()],
+            [o.clone(), o.clone(), o, i],
+        ],
+        Axis::Z => [
+            [c.clone(), m, o.clone(), o.clone()],
+            [s, c, o.clone(), o.clone()],
+            [o.clone(), o.clone(), i.clone(), o.clone()],
+            [o.clone(), o.clone(), o, i],
+        ],
+    })
+}
+
 /// The rotation by `theta` (radians) about `axis` as a glam matrix.
 pub fn axis_matrix(axis: Axis, theta: f64) -> DMat4 {
     matrix::from_rows(&axis_rows(axis, theta))

@@ -387,6 +387,10 @@ impl Builder {
     /// A number that is never shown as 0 unless it is 0 (tiny values in scientific notation),
     /// for values whose being zero decides a branch.
     pub fn num_nonzero(&self, x: f64) -> Node {
+        // A value computed exactly is shown as it is (a true 0 as 0).
+        if self.display.exact && crate::base::surd::known(x).is_some() {
+            return self.display.node(x);
+        }
         Node::number(&crate::base::format::number_nonzero(
             x,
             self.display.precision,

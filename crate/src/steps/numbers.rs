@@ -15,6 +15,22 @@ impl Display {
             static NODES: std::cell::RefCell<crate::base::BitsMap<(u64, u32, bool), Node>> =
                 std::cell::RefCell::new(Default::default());
         }
+        // An exact value computed in this request comes first; its node is remembered by its
+        // LaTeX, which depends on nothing else.
+        if self.exact {
+            if let Some(e) = crate::base::surd::known(x).and_then(|_| self.exact_form(x)) {
+                thread_local! {
+                    static FORMS: std::cell::RefCell<crate::base::BitsMap<String, Node>> =
+                        std::cell::RefCell::new(Default::default());
+                }
+                if let Some(hit) = FORMS.with(|c| c.borrow().get(&e.latex).cloned()) {
+                    return hit;
+                }
+                let made = math::parse(&e.latex).unwrap_or_else(|_| Node::number(&e.text));
+                FORMS.with(|c| crate::base::remember(&mut c.borrow_mut(), e.latex, made.clone()));
+                return made;
+            }
+        }
         let key = (x.to_bits(), self.precision, self.exact);
         if let Some(hit) = NODES.with(|c| c.borrow().get(&key).cloned()) {
             return hit;

@@ -21,8 +21,10 @@ fn quote(text: &str) -> String {
     q
 }
 
+use crate::base::surd::{Rational, Surd};
 use crate::base::units::AngleUnit;
 use crate::messages::errors::FieldError;
+use crate::text::expression::Exactly;
 
 /// How a field holding an expression was read (`asin(0.5)` → 30°), for the page to show beside
 /// the field; plain numbers are not recorded.
@@ -50,12 +52,19 @@ impl ToJson for Reading {
 
 /// The most readings one request records (a pasted 1000-point list need not echo every one).
 const MAX_READINGS: usize = 64;
+/// The most exact readings one request keeps (a chain of 20 items has about 100 fields).
+const MAX_EXACT: usize = 256;
 
 /// The readings of one request, recorded as its fields are read and returned with its
 /// derivation: each entry point makes one ([`Readings::default`]), the request's settings lend it
 /// to every reader ([`Reader`]), and [`Readings::take`] ends it.
 #[derive(Debug, Default)]
-pub struct Readings(std::cell::RefCell<Vec<(String, Read)>>);
+pub struct Readings(
+    std::cell::RefCell<Vec<(String, Read)>>,
+    /// The exact reading of every field that has one (plain numbers too), for the operations
+    /// that compute exactly beside f64 ([`Readings::exact`]).
+    std::cell::RefCell<Vec<(String, Exactly)>>,
+);
 
 impl Readings {
     /// The readings recorded, formatted to `precision` decimals.
@@ -85,12 +94,46 @@ impl Readings {
     /// Runs `read` and puts `prefix.` before the fields of the readings it recorded (as
     /// [`FieldError::within`] does for its errors): the items of a chain are `items.2.angle`.
     pub fn within<T>(&self, prefix: &str, read: impl FnOnce() -> T) -> T {
-        let mark = self.0.borrow().len();
+        let (mark, exact_mark) = (self.0.borrow().len(), self.1.borrow().len());
         let out = read();
         for entry in self.0.borrow_mut().iter_mut().skip(mark) {
             entry.0 = format!("{prefix}.{}", entry.0);
         }
+        for entry in self.1.borrow_mut().iter_mut().skip(exact_mark) {
+            entry.0 = format!("{prefix}.{}", entry.0);
+        }
         out
+    }
+
+    /// The exact reading of the field `field`, if it was read and has one.
+    pub fn exact(&self, field: &str) -> Option<Exactly> {
+        let r = self.1.borrow();
+        r.iter().rev().find(|e| e.0 == field).map(|e| e.1.clone())
+    }
+
+    /// The exact number in `field` (not a multiple of π).
+    pub fn exact_number(&self, field: &str) -> Option<Surd> {
+        self.exact(field)?.number().cloned()
+    }
+
+    /// The exact vector in `{prefix}.x`, `.y`, `.z`.
+    pub fn exact_vec3(&self, prefix: &str) -> Option<[Surd; 3]> {
+        let [x, y, z] = ["x", "y", "z"].map(|c| self.exact_number(&format!("{prefix}.{c}")));
+        Some([x?, y?, z?])
+    }
+
+    /// The angle in `field`, typed in `unit`, exactly in degrees.
+    pub fn exact_degrees(&self, field: &str, unit: AngleUnit) -> Option<Rational> {
+        self.exact(field)?.degrees(unit)
+    }
+
+    fn store_exact(&self, field: &str, x: Exactly) {
+        let mut r = self.1.borrow_mut();
+        if let Some(old) = r.iter_mut().find(|e| e.0 == field) {
+            old.1 = x;
+        } else if r.len() < MAX_EXACT {
+            r.push((field.to_string(), x));
+        }
     }
 
     fn store(&self, field: &str, read: Read) {
@@ -132,6 +175,12 @@ impl<'r> Reader<'r> {
             r.store(field, Read::Number(value, unit));
         }
     }
+
+    fn record_exact(&self, field: &str, x: Option<Exactly>) {
+        if let (Some(r), Some(x)) = (self.readings, x) {
+            r.store_exact(field, x);
+        }
+    }
 }
 
 /// Fields read in `unit`, recorded nowhere.
@@ -164,6 +213,7 @@ pub fn number(
     if !e.plain {
         read.record(field, e.value, None);
     }
+    read.record_exact(field, e.exact);
     Ok(e.value)
 }
 
@@ -212,6 +262,7 @@ pub fn angle(
     if !e.plain {
         read.record(field, e.value, Some(read.unit));
     }
+    read.record_exact(field, e.exact);
     Ok((read.unit.to_radians(e.value), e.value))
 }
 

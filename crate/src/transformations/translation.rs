@@ -42,6 +42,18 @@ pub fn translation_rows(d: DVec3) -> Rows4 {
     ]
 }
 
+/// [`translation_rows`] with exact entries.
+pub fn exact_translation_rows(d: &[crate::base::surd::Surd; 3]) -> crate::base::surd::ExactRows {
+    use crate::base::surd::Surd;
+    let (o, i) = (Surd::zero(), Surd::int(1));
+    [
+        [i.clone(), o.clone(), o.clone(), d[0].clone()],
+        [o.clone(), i.clone(), o.clone(), d[1].clone()],
+        [o.clone(), o.clone(), i.clone(), d[2].clone()],
+        [o.clone(), o.clone(), o, i],
+    ]
+}
+
 pub const T_SYMBOLIC: &str = "\\begin{bmatrix} 1 & 0 & 0 & d_x \\\\ 0 & 1 & 0 & d_y \\\\ 0 & 0 & 1 & d_z \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}";
 
 /// T(d), read from its request.
