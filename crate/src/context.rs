@@ -59,28 +59,47 @@ impl Settings {
     }
 
     /// Reads an angle field in this request's unit; returns (radians, as typed).
-    /// The exact values of vector fields and an angle field just read, where every one has an
-    /// exact reading that is the f64 value read (a re-read of another text leaves none): the
-    /// vectors, and the angle in degrees. `vectors` are (prefix, value read); `angle` is
-    /// (field, value read in the field's unit).
+    /// The exact values of vector fields just read, where every component has an exact reading
+    /// that is the f64 value read (a re-read of another text leaves none); `vectors` are
+    /// (prefix, value read).
+    pub fn exact_vectors(
+        &self,
+        vectors: &[(&str, glam::DVec3)],
+    ) -> Option<Vec<[crate::base::surd::Surd; 3]>> {
+        vectors
+            .iter()
+            .map(|(prefix, read)| {
+                let v = self.readings.exact_vec3(prefix)?;
+                let agree = v
+                    .iter()
+                    .zip(read.to_array())
+                    .all(|(x, r)| same(x.to_f64(), r));
+                agree.then_some(v)
+            })
+            .collect()
+    }
+
+    /// The exact angle in degrees of the angle field `field` just read as `read` (in the
+    /// field's unit), as [`Settings::exact_vectors`] checks them; none beyond two turns, where
+    /// sin and cos of the angle in radians are no longer within a few ε in f64 (the exact 1 of
+    /// cos 3.6e17° against f64's 0.93), so that the exact values would not be glam's.
+    pub fn exact_angle(&self, field: &str, read: f64) -> Option<crate::base::surd::Rational> {
+        let exact = self.readings.exact(field)?;
+        let degrees = same(exact.to_f64(), read).then(|| exact.degrees(self.unit))??;
+        let turns = degrees.checked_div(crate::base::surd::Rational::int(360))?;
+        (turns.numer().unsigned_abs() <= 2 * turns.denom().unsigned_abs()).then_some(degrees)
+    }
+
+    /// [`Settings::exact_vectors`] and [`Settings::exact_angle`] together.
     pub fn exact_inputs(
         &self,
         vectors: &[(&str, glam::DVec3)],
         angle: (&str, f64),
     ) -> Option<ExactInputs> {
-        let same = |x: f64, read: f64| (x - read).abs() <= 4.0 * f64::EPSILON * read.abs().max(1.0);
-        let mut points = Vec::with_capacity(vectors.len());
-        for (prefix, read) in vectors {
-            let v = self.readings.exact_vec3(prefix)?;
-            let agree = v
-                .iter()
-                .zip(read.to_array())
-                .all(|(x, r)| same(x.to_f64(), r));
-            points.push(agree.then_some(v)?);
-        }
-        let exact = self.readings.exact(angle.0)?;
-        let degrees = same(exact.to_f64(), angle.1).then(|| exact.degrees(self.unit))??;
-        Some((points, degrees))
+        Some((
+            self.exact_vectors(vectors)?,
+            self.exact_angle(angle.0, angle.1)?,
+        ))
     }
 
     pub fn angle(
@@ -91,6 +110,11 @@ impl Settings {
     ) -> Result<(f64, f64), FieldError> {
         input::angle(field, name, text, self.reader())
     }
+}
+
+/// An exact reading is the value read where the two are within 4 ε.
+fn same(exact: f64, read: f64) -> bool {
+    (exact - read).abs() <= 4.0 * f64::EPSILON * read.abs().max(1.0)
 }
 
 /// Exact vectors, and an angle in degrees, as [`Settings::exact_inputs`] reads them.

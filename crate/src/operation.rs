@@ -232,6 +232,7 @@ pub fn compute(req: &Request) -> Result<Derivation, FieldError> {
     let m_rows = rows(&built.matrix);
     b.main_result(b.matrix(&built.symbol, &m_rows));
     if !points.is_empty() {
+        points::know_exactly(&built.matrix, &points, &s);
         points::explain(&built, &points, &mut b);
         t.explain_points(&points, &mut b);
     }

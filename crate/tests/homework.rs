@@ -133,3 +133,85 @@ test_everywhere! {
         assert!(failures.is_empty(), "{}", failures.join("\n"));
     }
 }
+
+/// The decimals in a derivation's formulas (its steps with their numbers, and its results),
+/// except angles in degrees that are no standard angle (θx = atan2(2, 3) = 33.690068°), which
+/// have no form in radicals. A decimal is a digit, a point and a digit.
+fn decimals_in_steps(p: &Problem) -> Vec<String> {
+    let d = match p.half.as_str() {
+        "transform" => compute(p.request.clone()),
+        "rotation" => compute_rotation(p.request.clone()),
+        _ => compute_interpolation(p.request.clone()).map(|i| i.derivation),
+    }
+    .expect("computed above");
+    let mut found = Vec::new();
+    for s in &d.steps {
+        let latex = s.numeric.latex();
+        let chars: Vec<char> = latex.chars().collect();
+        let mut k = 0;
+        while k < chars.len() {
+            if chars[k].is_ascii_digit() {
+                let start = k;
+                while k < chars.len() && (chars[k].is_ascii_digit() || chars[k] == '.') {
+                    k += 1;
+                }
+                let number: String = chars[start..k].iter().collect();
+                let after: String = chars[k..chars.len().min(k + 10)].iter().collect();
+                let degrees = after.trim_start_matches('}').starts_with("^{\\circ")
+                    || after.starts_with("^\\circ");
+                if number.contains('.') && !degrees {
+                    found.push(format!("{}: {number}", s.title.text()));
+                }
+            } else {
+                k += 1;
+            }
+        }
+    }
+    found
+}
+
+/// The problems of the second set whose derivation is not yet exact in every step: the
+/// conversions and SLERP, which are not yet computed exactly beside f64 (issue "Exact by
+/// construction", item 3); their results are recognised where the recogniser knows the form.
+const NOT_YET_EXACT: &[&str] = &[
+    "convert-euler-zyx-quat",
+    "convert-euler-zxz-quat",
+    "convert-123-60",
+    "convert-110-90",
+    "convert-212-120",
+    "slerp-123-third",
+];
+
+test_everywhere! {
+    fn a_students_own_numbers_are_answered_right_and_exactly() {
+        let problems = homework_own_numbers();
+        assert!(problems.len() >= 30, "{} problems", problems.len());
+        let mut wrong = Vec::new();
+        let mut inexact = Vec::new();
+        let mut exact_results = 0;
+        for p in &problems {
+            match check(p) {
+                Ok(()) => exact_results += 1,
+                Err(e) if e.starts_with("shown as the decimal") || e.contains("exact copy mixes in decimals") => {
+                    inexact.push(format!("{}: result {e}", p.id))
+                }
+                Err(e) => wrong.push(format!("{} ({}): {e}", p.id, p.panel)),
+            }
+        }
+        assert!(wrong.is_empty(), "wrong or refused:\n{}", wrong.join("\n"));
+        let steps: Vec<(String, Vec<String>)> = problems.iter().map(|p| (p.id.clone(), decimals_in_steps(p))).collect();
+        let exact_steps = steps.iter().filter(|(_, d)| d.is_empty()).count();
+        println!(
+            "homework, own numbers: {}/{} answers right; {exact_results} exact in the result, {exact_steps} exact in every step",
+            problems.len(),
+            problems.len()
+        );
+        let mut unexcused: Vec<String> = inexact.iter().filter(|e| !NOT_YET_EXACT.iter().any(|id| e.starts_with(&format!("{id}:")))).cloned().collect();
+        for (id, d) in &steps {
+            if !d.is_empty() && !NOT_YET_EXACT.contains(&id.as_str()) {
+                unexcused.push(format!("{id}: {} decimals in its steps, first {}", d.len(), d[0]));
+            }
+        }
+        assert!(unexcused.is_empty(), "not exact:\n{}", unexcused.join("\n"));
+    }
+}

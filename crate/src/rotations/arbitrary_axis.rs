@@ -180,6 +180,16 @@ impl SevenMatrices {
             .zip(p1)
             .map(|(b, a)| b.checked_sub(a))
             .collect::<Option<_>>()?;
+        // The f64 axis must be the exact one to within a few ε of its length: P2 − P1 of two
+        // large points that do not round exactly (1e15 + 0.3) would leave glam's values far from
+        // the exact ones, and the decimals are then what is shown.
+        let size = self.u.abs().max_element();
+        if u.iter()
+            .zip(self.u.to_array())
+            .any(|(x, f)| (x.to_f64() - f).abs() > 4.0 * f64::EPSILON * size)
+        {
+            return None;
+        }
         let square = |x: &Surd| x.checked_mul(x);
         let length = u
             .iter()

@@ -5,6 +5,7 @@
 use glam::{DMat4, DVec3};
 
 use crate::base::matrix::{from_rows3, rows3, Rows3};
+use crate::base::surd::{Rational, Surd};
 use crate::context::{Built, Settings, Transformation};
 use crate::messages::errors::FieldError;
 use crate::steps::math::Node;
@@ -51,6 +52,111 @@ pub fn matrix(a: DVec3, theta: f64) -> DMat4 {
         scaled(&sym(a), 1.0 - c),
         scaled(&skew(a), s),
     ]))
+}
+
+/// A 3×3 matrix of exact numbers, row by row.
+pub type ExactRows3 = [[Surd; 3]; 3];
+
+/// Rodrigues' formula computed exactly from an exact axis and an angle in degrees: the unit
+/// axis and the axis' length, cos θ, sin θ, Sym(u), Skew(u), the three weighted terms and R.
+pub struct ExactRodrigues {
+    pub length: Surd,
+    pub unit: [Surd; 3],
+    pub cos: Surd,
+    pub sin: Surd,
+    pub sym: ExactRows3,
+    pub skew: ExactRows3,
+    pub terms: [ExactRows3; 3],
+    pub r: ExactRows3,
+}
+
+impl ExactRodrigues {
+    /// None where the axis' length is no square root of a rational, θ is no standard angle, or
+    /// a value passes the bounds of [`Surd`].
+    pub fn new(axis: &[Surd; 3], degrees: Rational) -> Option<ExactRodrigues> {
+        let length = axis
+            .iter()
+            .try_fold(Surd::zero(), |n, c| n.checked_add(&c.checked_mul(c)?))?
+            .sqrt()?;
+        let [x, y, z] = axis.each_ref().map(|c| c.checked_div(&length));
+        let unit = [x?, y?, z?];
+        let (cos, sin) = (Surd::cos_deg(degrees)?, Surd::sin_deg(degrees)?);
+        let [ux, uy, uz] = &unit;
+        let m = |a: &Surd, b: &Surd| a.checked_mul(b);
+        let o = Surd::zero();
+        let sym = [
+            [m(ux, ux)?, m(ux, uy)?, m(ux, uz)?],
+            [m(ux, uy)?, m(uy, uy)?, m(uy, uz)?],
+            [m(ux, uz)?, m(uy, uz)?, m(uz, uz)?],
+        ];
+        let skew = [
+            [o.clone(), uz.checked_neg()?, uy.clone()],
+            [uz.clone(), o.clone(), ux.checked_neg()?],
+            [uy.checked_neg()?, ux.clone(), o.clone()],
+        ];
+        let identity: ExactRows3 =
+            std::array::from_fn(|i| std::array::from_fn(|j| Surd::int((i == j) as i64)));
+        let weigh = |rows: &ExactRows3, k: &Surd| -> Option<ExactRows3> {
+            let mut out: ExactRows3 = Default::default();
+            for (o, r) in out.iter_mut().zip(rows) {
+                for (e, x) in o.iter_mut().zip(r) {
+                    *e = x.checked_mul(k)?;
+                }
+            }
+            Some(out)
+        };
+        let terms = [
+            weigh(&identity, &cos)?,
+            weigh(&sym, &Surd::int(1).checked_sub(&cos)?)?,
+            weigh(&skew, &sin)?,
+        ];
+        let mut r: ExactRows3 = Default::default();
+        for (i, row) in r.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                *e = terms[0][i][j]
+                    .checked_add(&terms[1][i][j])?
+                    .checked_add(&terms[2][i][j])?;
+            }
+        }
+        Some(ExactRodrigues {
+            length,
+            unit,
+            cos,
+            sin,
+            sym,
+            skew,
+            terms,
+            r,
+        })
+    }
+
+    /// R as a 4×4 matrix (no translation).
+    pub fn r4(&self) -> crate::base::surd::ExactRows {
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| match (self.r.get(i).and_then(|r| r.get(j)), i == j) {
+                (Some(e), _) => e.clone(),
+                (None, true) => Surd::int(1),
+                (None, false) => Surd::zero(),
+            })
+        })
+    }
+}
+
+/// [`crate::base::surd::know`] for every entry of a 3×3 matrix.
+pub fn know_rows3(values: &Rows3, xs: &ExactRows3, scale: f64) {
+    for (vr, xr) in values.iter().zip(xs) {
+        for (v, x) in vr.iter().zip(xr) {
+            crate::base::surd::know(*v, x, scale);
+        }
+    }
+}
+
+/// The exact values of a normalised axis: |u| and each component of u/|u|.
+pub fn know_axis(d: &Direction, e: &ExactRodrigues) {
+    crate::base::surd::know(d.length, &e.length, d.length);
+    for (v, x) in d.unit.to_array().iter().zip(&e.unit) {
+        crate::base::surd::know(*v, x, 1.0);
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -123,12 +229,47 @@ impl Rodrigues {
             symbol: "R".into(),
             label: crate::formula!("R_{a}(#)", s.typed_angle(r.typed)),
         };
+        if let Some(e) = exactly(s, &r.axis, r.typed) {
+            know_axis(&r.axis, &e);
+            let (sin, cos) = r.theta.sin_cos();
+            let one = Surd::int(1);
+            crate::base::surd::know(cos, &e.cos, 1.0);
+            crate::base::surd::know(sin, &e.sin, 1.0);
+            if let Some(x) = one.checked_sub(&e.cos) {
+                crate::base::surd::know(1.0 - cos, &x, 1.0);
+            }
+            let a = r.axis.unit;
+            know_rows3(&sym(a), &e.sym, 1.0);
+            know_rows3(&skew(a), &e.skew, 1.0);
+            for (t, x) in [
+                scaled(&IDENTITY3, cos),
+                scaled(&sym(a), 1.0 - cos),
+                scaled(&skew(a), sin),
+            ]
+            .iter()
+            .zip(&e.terms)
+            {
+                know_rows3(t, x, 1.0);
+            }
+            know_rows3(&rows3(&built.matrix), &e.r, 1.0);
+        }
         Ok(Rodrigues {
             s: s.clone(),
             read,
             built,
         })
     }
+}
+
+/// Rodrigues' formula exactly for the axis field `axis` and the angle field `angle` just read
+/// (`typed`: the angle in the field's unit), where the display shows exact forms and both
+/// were typed exactly.
+pub fn exactly(s: &Settings, axis: &Direction, typed: f64) -> Option<ExactRodrigues> {
+    if !s.display.exact {
+        return None;
+    }
+    let [a] = s.exact_vectors(&[("axis", axis.typed)])?.try_into().ok()?;
+    ExactRodrigues::new(&a, s.exact_angle("angle", typed)?)
 }
 
 /// Writes the normalisation step shared by every construction that takes an axis.

@@ -113,6 +113,31 @@ pub fn closed_form_z(pf: DVec3, theta: f64) -> Rows4 {
     ]
 }
 
+/// The pivot's values computed exactly beside f64, where its fields were typed exactly: the
+/// axis, R, T(±pf), pf − R·pf, M and M·pf ([`crate::base::surd::know`]).
+fn know_exactly(r: &Read, m: &DMat4, s: &Settings) -> Option<()> {
+    use crate::base::surd::{know, know_rows, product as times};
+    use crate::transformations::translation::exact_translation_rows;
+    let e = rodrigues::exactly(s, &r.axis, r.typed)?;
+    let [pf] = s.exact_vectors(&[("pivot", r.pf)])?.try_into().ok()?;
+    let scale = r.pf.abs().max_element().max(1.0);
+    rodrigues::know_axis(&r.axis, &e);
+    let rot = rodrigues::matrix(r.axis.unit, r.theta);
+    know_rows(&rows(&rot), &e.r4(), 1.0);
+    let minus = {
+        let [x, y, z] = pf.each_ref().map(|c| c.checked_neg());
+        [x?, y?, z?]
+    };
+    let (to, back) = (exact_translation_rows(&minus), exact_translation_rows(&pf));
+    know_rows(&translation_rows(-r.pf), &to, scale);
+    let exact_m = times(&times(&back, &e.r4())?, &to)?;
+    know_rows(&rows(m), &exact_m, scale);
+    for (v, x) in pf.iter().zip(r.pf.to_array()) {
+        know(x, v, scale);
+    }
+    Some(())
+}
+
 /// R about the pivot pf, read from its request.
 pub struct Pivot {
     r: Read,
@@ -124,6 +149,7 @@ impl Pivot {
     pub fn parse(req: &PivotRequest, s: &Settings) -> Result<Self, FieldError> {
         let r = read(req, s)?;
         let matrix = product(r.axis.unit, r.pf, r.theta);
+        know_exactly(&r, &matrix, s);
         Ok(Pivot {
             r,
             s: s.clone(),

@@ -205,6 +205,39 @@ pub fn read(texts: &[[String; 3]], read: input::Reader<'_>) -> Result<Vec<DVec4>
         .collect()
 }
 
+/// The transformed points computed exactly, where the matrix was (every entry of M has an
+/// exact value in this request) and the points were typed exactly: p′ = M·p recorded beside
+/// glam's ([`crate::base::surd::know`]).
+pub fn know_exactly(m: &DMat4, points: &[DVec4], s: &crate::context::Settings) -> Option<()> {
+    use crate::base::surd::{know, known, Surd};
+    if !s.display.exact || points.is_empty() {
+        return None;
+    }
+    let rows = crate::base::matrix::rows(m);
+    let exact: Vec<Vec<Surd>> = rows
+        .iter()
+        .map(|r| r.iter().map(|&x| known(x)).collect())
+        .collect::<Option<_>>()?;
+    for (i, p) in points.iter().enumerate() {
+        let [x] = s
+            .exact_vectors(&[(&format!("points.{i}"), p.truncate())])?
+            .try_into()
+            .ok()?;
+        let column = [x[0].clone(), x[1].clone(), x[2].clone(), Surd::int(1)];
+        let q = *m * *p;
+        let scale =
+            p.abs().max_element() * rows.iter().flatten().fold(1.0, |a: f64, b| a.max(b.abs()));
+        for (k, row) in exact.iter().enumerate() {
+            let mut sum = Surd::zero();
+            for (e, c) in row.iter().zip(&column) {
+                sum = sum.checked_add(&e.checked_mul(c)?)?;
+            }
+            know(q[k], &sum, scale);
+        }
+    }
+    Some(())
+}
+
 /// A projective matrix's points back in space: each p′ divided by its w′ (the perspective
 /// divide), said for a point behind the camera (w′ < 0) and refused for one at infinity (w′ = 0).
 fn divide_by_w(built: &Built, points: &[DVec4], b: &mut Builder) {

@@ -241,12 +241,25 @@ pub struct Problem {
 }
 
 pub fn homework() -> Vec<Problem> {
+    problems(include_str!("../../../tests/reference/homework.json"))
+}
+
+/// The second set, a student's own numbers (tests/reference/make_homework_own_numbers.py →
+/// homework_own_numbers.json): axes through integer points of irrational length, pivots and
+/// Rodrigues about them, chains and inverses, Euler angles, quaternions and SLERP.
+pub fn homework_own_numbers() -> Vec<Problem> {
+    problems(include_str!(
+        "../../../tests/reference/homework_own_numbers.json"
+    ))
+}
+
+fn problems(json: &str) -> Vec<Problem> {
     #[derive(serde::Deserialize)]
     struct Set {
         problems: Vec<Problem>,
     }
-    serde_json::from_str::<Set>(include_str!("../../../tests/reference/homework.json"))
-        .expect("homework.json has the set's shape")
+    serde_json::from_str::<Set>(json)
+        .expect("a homework set has the set's shape")
         .problems
 }
 
