@@ -2,7 +2,8 @@
 //   node tests/bench/core-call.mjs [web/pkg-lean/arbitrary_axis|web/pkg] [calls]
 // The 7-matrix lecture request (P1 = (1, 2, 3), P2 = (2, 4, 5), one point, exact forms on) with a
 // new angle on every call, so the exact-value cache never answers: what `compute` costs from the
-// page's object in to the page's object out. Printed: the first call after instantiation (cold:
+// page's object in to the page's object out. Then the same with every value computed exactly:
+// integer points P2 and standard angles (multiples of 15°), a new pair on every call. Printed: the first call after instantiation (cold:
 // V8 compiles wasm functions lazily), then the median and p95 of `calls` calls after 200 warm-up
 // calls. The page's own figure, in Chromium, is the core call tests/bench/page.spec.js prints (make bench).
 import { readFileSync } from 'node:fs';
@@ -30,6 +31,17 @@ for (let i = 0; i < calls; i++) {
   m.compute(request(11.5 + (i % 300)));
   times.push(performance.now() - t0);
 }
-times.sort((a, b) => a - b);
-const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))].toFixed(3);
-console.log(`core call (${path.relative(root, dir)}, 7-matrix, ${calls} calls): first ${cold.toFixed(1)} ms, median ${q(0.5)} ms, p95 ${q(0.95)} ms`);
+const q = (ts, p) => [...ts].sort((a, b) => a - b)[Math.min(ts.length - 1, Math.floor(p * ts.length))].toFixed(3);
+console.log(`core call (${path.relative(root, dir)}, 7-matrix, ${calls} calls): first ${cold.toFixed(1)} ms, median ${q(times, 0.5)} ms, p95 ${q(times, 0.95)} ms`);
+const exactly = (i) => ({
+  ...request(15 * (1 + (i % 23))),
+  operation: { op: 'arbitrary_axis', p1: ['1', '2', '3'], p2: [String(2 + (i % 5)), String(4 + (Math.floor(i / 5) % 5)), String(6 + (Math.floor(i / 25) % 4))], angle: String(15 * (1 + (i % 23))) },
+});
+const exact = [];
+for (let i = 0; i < calls; i++) {
+  t0 = performance.now();
+  const d = m.compute(exactly(i + 7));
+  exact.push(performance.now() - t0);
+  if (i === 0 && JSON.stringify(d.results).includes('.')) console.log('(not every entry exact:', JSON.stringify(d.results[0]).slice(0, 200), ')');
+}
+console.log(`core call (${path.relative(root, dir)}, 7-matrix computed exactly, ${calls} calls): median ${q(exact, 0.5)} ms, p95 ${q(exact, 0.95)} ms`);

@@ -432,9 +432,8 @@ impl Display {
         if !self.exact {
             return None;
         }
-        match crate::base::surd::known(x) {
-            Some(s) if s.as_rational().and_then(|r| r.as_int()).is_none() => Some(s.form()),
-            Some(_) => None,
+        match crate::base::surd::known_form(x) {
+            Some(form) => form,
             None => crate::base::exact::exact(x),
         }
     }

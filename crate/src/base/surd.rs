@@ -170,12 +170,14 @@ impl Surd {
         if den == 0 {
             return None;
         }
-        terms.sort_unstable_by_key(|t| t.0);
+        // Merged into order by binary search (a general sort would add its code to every
+        // build for lists of a few dozen terms).
         let mut merged: Vec<(u64, i128)> = Vec::with_capacity(terms.len());
-        for (k, c) in terms {
-            match merged.last_mut() {
-                Some(last) if last.0 == k => last.1 = last.1.checked_add(c)?,
-                _ => merged.push((k, c)),
+        for (k, c) in terms.drain(..) {
+            let at = merged.partition_point(|t| t.0 < k);
+            match merged.get_mut(at) {
+                Some(t) if t.0 == k => t.1 = t.1.checked_add(c)?,
+                _ => merged.insert(at, (k, c)),
             }
         }
         merged.retain(|t| t.1 != 0);
@@ -418,18 +420,19 @@ impl Surd {
                 text.push_str(op);
                 latex.push_str(op);
             }
+            let digits = decimal(coef);
             match (coef, k) {
-                (n, 1) => {
-                    text.push_str(&n.to_string());
-                    latex.push_str(&n.to_string());
+                (_, 1) => {
+                    text.push_str(&digits);
+                    latex.push_str(&digits);
                 }
                 (1, k) => {
                     text.push_str(&format!("√{k}"));
                     latex.push_str(&format!("\\sqrt{{{k}}}"));
                 }
-                (n, k) => {
-                    text.push_str(&format!("{n}√{k}"));
-                    latex.push_str(&format!("{n}\\sqrt{{{k}}}"));
+                (_, k) => {
+                    text.push_str(&format!("{digits}√{k}"));
+                    latex.push_str(&format!("{digits}\\sqrt{{{k}}}"));
                 }
             }
         }
@@ -445,14 +448,20 @@ impl Surd {
                 latex: format!("-({latex})"),
             },
             (1, true) => Exact { text, latex },
-            (q, false) => Exact {
-                text: format!("{sign}{text}/{q}"),
-                latex: format!("{sign}\\frac{{{latex}}}{{{q}}}"),
-            },
-            (q, true) => Exact {
-                text: format!("{sign}({text})/{q}"),
-                latex: format!("{sign}\\frac{{{latex}}}{{{q}}}"),
-            },
+            (q, false) => {
+                let q = decimal(q.unsigned_abs());
+                Exact {
+                    text: format!("{sign}{text}/{q}"),
+                    latex: format!("{sign}\\frac{{{latex}}}{{{q}}}"),
+                }
+            }
+            (q, true) => {
+                let q = decimal(q.unsigned_abs());
+                Exact {
+                    text: format!("{sign}({text})/{q}"),
+                    latex: format!("{sign}\\frac{{{latex}}}{{{q}}}"),
+                }
+            }
         }
     }
 
@@ -508,6 +517,19 @@ impl Surd {
                     && Surd::sin_deg(a).is_some_and(|s| s == *sin)
             })
     }
+}
+
+/// n in decimal digits (u128's own formatting adds its code to every build).
+fn decimal(mut n: u128) -> String {
+    let mut digits = Vec::new();
+    loop {
+        digits.push(b'0' + (n % 10) as u8);
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    digits.iter().rev().map(|&d| d as char).collect()
 }
 
 /// The smallest prime factor of k ≥ 2.
@@ -674,11 +696,16 @@ impl Default for Surd {
 }
 
 /// The exact values of the request being answered, by the f64 each stands for, in increasing
-/// order: an operation whose inputs are exact computes its values exactly beside glam's
-/// ([`know`]), and [`crate::base::format::Display`] shows a number as the exact value found
-/// for it ([`known`]) before it tries to recognise one.
+/// order, each with its written form (made once: a derivation shows a number many times): an
+/// operation whose inputs are exact computes its values exactly beside glam's ([`know`]), and
+/// [`crate::base::format::Display`] shows a number as the exact value found for it
+/// ([`known`]) before it tries to recognise one.
 #[derive(Default)]
-struct Known(Vec<(f64, Surd)>);
+struct Known {
+    values: Vec<(f64, Surd, Exact)>,
+    /// Counts the requests, so that what is remembered of one is not taken for the next's.
+    generation: u64,
+}
 
 thread_local! {
     static KNOWN: std::cell::RefCell<Known> = std::cell::RefCell::new(Known::default());
@@ -689,7 +716,16 @@ const MAX_KNOWN: usize = 4096;
 
 /// Forgets the exact values of the request before (each request starts with none).
 pub fn forget() {
-    KNOWN.with(|k| k.borrow_mut().0.clear());
+    KNOWN.with(|k| {
+        let mut k = k.borrow_mut();
+        k.values.clear();
+        k.generation = k.generation.wrapping_add(1);
+    });
+}
+
+/// Which request the exact values are of: changes with every [`forget`].
+pub fn generation() -> u64 {
+    KNOWN.with(|k| k.borrow().generation)
 }
 
 /// Records that `value`, computed in f64, is exactly `x`, where the two agree: within 16 ε of
@@ -706,11 +742,11 @@ pub fn know(value: f64, x: &Surd, scale: f64) -> bool {
     );
     if agree {
         KNOWN.with(|k| {
-            let mut k = k.borrow_mut();
-            let at = k.0.partition_point(|e| e.0 < value);
-            let here = k.0.get(at).is_some_and(|e| e.0 == value);
-            if !here && k.0.len() < MAX_KNOWN {
-                k.0.insert(at, (value, x.clone()));
+            let values = &mut k.borrow_mut().values;
+            let at = values.partition_point(|e| e.0 < value);
+            let here = values.get(at).is_some_and(|e| e.0 == value);
+            if !here && values.len() < MAX_KNOWN {
+                values.insert(at, (value, x.clone(), x.form()));
             }
         });
     }
@@ -726,19 +762,32 @@ pub fn know_rows(values: &crate::base::matrix::Rows4, xs: &ExactRows, scale: f64
     }
 }
 
-/// The exact value recorded for `value` in this request: the one recorded for this very f64,
-/// else the nearest within 4 ε of it (the same number computed in another order).
-pub fn known(value: f64) -> Option<Surd> {
+/// The entry recorded for `value` in this request: the one recorded for this very f64, else
+/// the nearest within 4 ε of it (the same number computed in another order).
+fn nearest<T>(value: f64, take: impl FnOnce(&(f64, Surd, Exact)) -> T) -> Option<T> {
     KNOWN.with(|k| {
         let k = k.borrow();
-        let at = k.0.partition_point(|e| e.0 < value);
+        let at = k.values.partition_point(|e| e.0 < value);
         let tol = 4.0 * f64::EPSILON * value.abs().max(1.0);
         [at.checked_sub(1), Some(at)]
             .into_iter()
             .flatten()
-            .filter_map(|i| k.0.get(i))
+            .filter_map(|i| k.values.get(i))
             .filter(|e| (e.0 - value).abs() <= tol)
             .min_by(|a, b| (a.0 - value).abs().total_cmp(&(b.0 - value).abs()))
-            .map(|e| e.1.clone())
+            .map(take)
+    })
+}
+
+/// The exact value recorded for `value` in this request ([`nearest`]).
+pub fn known(value: f64) -> Option<Surd> {
+    nearest(value, |e| e.1.clone())
+}
+
+/// The written form of the exact value recorded for `value`, where it is no integer (the
+/// formatter writes those).
+pub fn known_form(value: f64) -> Option<Option<Exact>> {
+    nearest(value, |e| {
+        (e.1.as_rational().and_then(|r| r.as_int()).is_none()).then(|| e.2.clone())
     })
 }

@@ -158,8 +158,25 @@ impl Arg for String {
 /// minus signs the typographic one (U+2212), as values are shown on the page; text with a letter
 /// in it (a label, a name, a typed word) is left as it is, hyphens and all.
 fn minus_signs(text: String) -> String {
-    let numeric = |c: char| c.is_ascii_digit() || " .,;+-/()[]√π°×·∞−".contains(c) || c == 'e';
-    if text.contains('-') && text.chars().any(|c| c.is_ascii_digit()) && text.chars().all(numeric) {
+    // `matches!` rather than `str::contains`, whose substring searcher a lean build need not
+    // carry (see `crate::base::cut`).
+    let numeric = |c: char| {
+        c.is_ascii_digit()
+            || matches!(
+                c,
+                ' ' | '.' | ',' | ';' | '+' | '-' | '/' | '(' | ')' | '[' | ']' | 'e'
+            )
+            || matches!(c, '√' | 'π' | '°' | '×' | '·' | '∞' | '−')
+    };
+    let (mut minus, mut digit) = (false, false);
+    for c in text.chars() {
+        if !numeric(c) {
+            return text;
+        }
+        minus |= c == '-';
+        digit |= c.is_ascii_digit();
+    }
+    if minus && digit {
         text.replace('-', "−")
     } else {
         text

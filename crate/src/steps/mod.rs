@@ -388,7 +388,7 @@ impl Builder {
     /// for values whose being zero decides a branch.
     pub fn num_nonzero(&self, x: f64) -> Node {
         // A value computed exactly is shown as it is (a true 0 as 0).
-        if self.display.exact && crate::base::surd::known(x).is_some() {
+        if self.display.exact && crate::base::surd::known_form(x).is_some() {
             return self.display.node(x);
         }
         Node::number(&crate::base::format::number_nonzero(

@@ -15,19 +15,35 @@ impl Display {
             static NODES: std::cell::RefCell<crate::base::BitsMap<(u64, u32, bool), Node>> =
                 std::cell::RefCell::new(Default::default());
         }
-        // An exact value computed in this request comes first; its node is remembered by its
-        // LaTeX, which depends on nothing else.
+        // An exact value computed in this request comes first, remembered by the number's bits
+        // and the request ([`crate::base::surd::generation`]).
         if self.exact {
-            if let Some(e) = crate::base::surd::known(x).and_then(|_| self.exact_form(x)) {
+            thread_local! {
+                static KNOWN_NODES: std::cell::RefCell<crate::base::BitsMap<(u64, u64), Node>> =
+                    std::cell::RefCell::new(Default::default());
+            }
+            let key = (x.to_bits(), crate::base::surd::generation());
+            if let Some(hit) = KNOWN_NODES.with(|c| c.borrow().get(&key).cloned()) {
+                return hit;
+            }
+            if let Some(Some(e)) = crate::base::surd::known_form(x) {
                 thread_local! {
+                    /// The nodes of written forms, by their LaTeX: the next edit shows most of
+                    /// the same forms again.
                     static FORMS: std::cell::RefCell<crate::base::BitsMap<String, Node>> =
                         std::cell::RefCell::new(Default::default());
                 }
-                if let Some(hit) = FORMS.with(|c| c.borrow().get(&e.latex).cloned()) {
-                    return hit;
-                }
-                let made = math::parse(&e.latex).unwrap_or_else(|_| Node::number(&e.text));
-                FORMS.with(|c| crate::base::remember(&mut c.borrow_mut(), e.latex, made.clone()));
+                let made = match FORMS.with(|c| c.borrow().get(&e.latex).cloned()) {
+                    Some(hit) => hit,
+                    None => {
+                        let made = math::parse(&e.latex).unwrap_or_else(|_| Node::number(&e.text));
+                        FORMS.with(|c| {
+                            crate::base::remember(&mut c.borrow_mut(), e.latex, made.clone())
+                        });
+                        made
+                    }
+                };
+                KNOWN_NODES.with(|c| crate::base::remember(&mut c.borrow_mut(), key, made.clone()));
                 return made;
             }
         }

@@ -167,11 +167,11 @@ fn exact_decimal(text: &str) -> Option<Rational> {
     if digits.len() > 30 {
         return None;
     }
-    let n: i128 = if digits.is_empty() {
-        0
-    } else {
-        digits.parse().ok()?
-    };
+    // Digit by digit: i128's own reader adds its code to every build.
+    let n = digits.bytes().try_fold(0i128, |n, d| {
+        n.checked_mul(10)?
+            .checked_add(i128::from(d.checked_sub(b'0').filter(|d| *d < 10)?))
+    })?;
     let shift = exponent - fraction.len() as i32;
     if shift.unsigned_abs() > 30 {
         return None;
