@@ -1,5 +1,5 @@
 // The page's one call into the core per edit, in Node (a measurement, not a test):
-//   node tests/bench/core-call.mjs [web/pkg-lean/arbitrary_axis|web/pkg] [calls]
+//   node tests/bench/core-call.mjs [web/pkg-lean/rotations|web/pkg] [calls]
 // The 7-matrix lecture request (P1 = (1, 2, 3), P2 = (2, 4, 5), one point, exact forms on) with a
 // new angle on every call, so the exact-value cache never answers: what `compute` costs from the
 // page's object in to the page's object out. Then the same with every value computed exactly:
@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const dir = path.resolve(root, process.argv[2] || 'web/pkg-lean/arbitrary_axis');
+const dir = path.resolve(root, process.argv[2] || 'web/pkg-lean/rotations');
 const calls = Number(process.argv[3] || 400);
 const m = await import(path.join(dir, 'xform3d.js'));
 await m.default({ module_or_path: readFileSync(path.join(dir, 'xform3d_bg.wasm')) });

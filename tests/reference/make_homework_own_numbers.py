@@ -100,16 +100,18 @@ add("inverse-scale-rotation", "inverse", "Invert S(2, 3, 1/2) (then check it aga
     "matrix", rows(S(2, 3, R(1, 2)).inv()))
 
 # Euler angles as matrices and as quaternions
-add("euler-zyx-15-30-45", "euler", "R = Rz(15°)·Ry(30°)·Rx(45°) (ZYX).", "transform",
-    {"operation": {"op": "euler", "sequence": "ZYX", "angles": ["15", "30", "45"]}, "options": E},
-    "matrix", rows(Rz(15 * deg) * Ry(30 * deg) * Rx(45 * deg)))
-add("euler-xyz-45-30-60", "euler", "R = Rx(45°)·Ry(30°)·Rz(60°) (intrinsic XYZ).", "transform",
-    {"operation": {"op": "euler", "sequence": "XYZ", "angles": ["45", "30", "60"]}, "options": E},
-    "matrix", rows(Rx(45 * deg) * Ry(30 * deg) * Rz(60 * deg)))
-add("euler-zxz-30-60-45", "euler", "Proper Euler ZXZ with (30°, 60°, 45°).", "transform",
-    {"operation": {"op": "euler", "sequence": "Z-X-Z", "angles": ["30", "60", "45"]}, "options": E},
-    "matrix", rows(Rz(30 * deg) * Rx(60 * deg) * Rz(45 * deg)))
-
+ROT = {"X": Rx, "Y": Ry, "Z": Rz}
+for pid, sequence, angles, text in [
+    ("euler-zyx-15-30-45", "ZYX", (15, 30, 45), "R = Rz(15°)·Ry(30°)·Rx(45°) (ZYX)."),
+    ("euler-xyz-45-30-60", "XYZ", (45, 30, 60), "R = Rx(45°)·Ry(30°)·Rz(60°) (intrinsic XYZ)."),
+    ("euler-zxz-30-60-45", "Z-X-Z", (30, 60, 45), "Proper Euler ZXZ with (30°, 60°, 45°)."),
+]:
+    m = sp.eye(4)
+    for axis, angle in zip(sequence.replace("-", ""), angles):
+        m = m * ROT[axis](angle * deg)
+    add(pid, "euler", text, "transform",
+        {"operation": {"op": "euler", "sequence": sequence, "angles": [str(a) for a in angles]}, "options": E},
+        "matrix", rows(m))
 
 def quat_of_euler(factors):
     q = [0, 0, 0, 1]
