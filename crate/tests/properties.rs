@@ -661,3 +661,42 @@ proptest! {
         prop_assert_eq!(x.checked_sub(&x).unwrap().signum(), Some(0));
     }
 }
+
+/// A request of the lecture's families with exact inputs: the 7-matrix method, Rodrigues and
+/// the pivot, integer points and axes and a multiple of 15°, with one point to move.
+fn exact_request() -> impl Strategy<Value = serde_json::Value> {
+    let int3 = || proptest::array::uniform3(-4i32..=4).prop_map(|v| v.map(|c| c.to_string()));
+    (0usize..3, int3(), int3(), int3(), -24i32..=24).prop_filter_map("an axis", |(op, a, b, p, k)| {
+        let angle = (15 * k).to_string();
+        let operation = match op {
+            0 if a != b => serde_json::json!({"op": "arbitrary_axis", "p1": a, "p2": b, "angle": angle}),
+            1 if b.iter().any(|c| c != "0") => serde_json::json!({"op": "rodrigues", "axis": b, "angle": angle}),
+            2 if b.iter().any(|c| c != "0") => serde_json::json!({"op": "pivot", "pivot": a, "axis": b, "angle": angle}),
+            _ => return None,
+        };
+        Some(serde_json::json!({"operation": operation, "options": {"exact": true}, "points": [p]}))
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+    /// With exact inputs of these families every entry of the result is shown exactly, and each
+    /// form, read back through the expression reader, is the f64 result: within 16 ε of the
+    /// entry or of 4, the largest coordinate (a translation and a moved point are built from them).
+    #[test]
+    fn the_exact_forms_shown_are_the_f64_results(req in exact_request()) {
+        let d = support::compute(req.clone()).unwrap();
+        for named in &d.results {
+            let (values, shown): (Vec<f64>, Vec<String>) = match &named.value {
+                xform3d::steps::Value::Matrix { rows, shown } => (rows.iter().flatten().copied().collect(), shown.iter().flatten().cloned().collect()),
+                xform3d::steps::Value::Vector { values, shown } => (values.clone(), shown.clone()),
+                _ => continue,
+            };
+            for (v, s) in values.iter().zip(&shown) {
+                prop_assert!(!s.contains('.') && !s.contains('e'), "{req}: {s} is no exact form");
+                let back = xform3d::text::expression::evaluate(s, xform3d::base::units::AngleUnit::Deg).unwrap().value;
+                prop_assert!((back - v).abs() <= 16.0 * EPS * v.abs().max(4.0), "{req}: {s} = {back} shown for {v}");
+            }
+        }
+    }
+}

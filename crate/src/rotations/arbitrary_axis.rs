@@ -130,6 +130,13 @@ impl SevenMatrices {
         out
     }
 
+    /// The same rotation by Rodrigues' formula, moved to P0: T(P0)·R(v, θ)·T(−P0).
+    pub fn rodrigues_check(&self) -> DMat4 {
+        DMat4::from_translation(self.p0)
+            * rodrigues::matrix(self.v, self.theta)
+            * DMat4::from_translation(-self.p0)
+    }
+
     pub fn matrix(&self) -> DMat4 {
         self.factors
             .iter()
@@ -250,6 +257,10 @@ impl SevenMatrices {
             }
             know_rows(&rows(p), &acc, scale);
         }
+        // M as glam multiplies it (left to right, rounded otherwise than the partial products),
+        // and the Rodrigues check's M: the same exact matrix.
+        know_rows(&rows(&self.matrix()), &acc, scale);
+        know_rows(&rows(&self.rodrigues_check()), &acc, scale);
         Some(())
     }
 }
@@ -407,11 +418,7 @@ impl Transformation for ArbitraryAxis {
         crate::steps::math::Node::lines(numeric),
         values,
     );
-        let rodrigues = rows(
-            &(DMat4::from_translation(sm.p0)
-                * rodrigues::matrix(v, sm.theta)
-                * DMat4::from_translation(-sm.p0)),
-        );
+        let rodrigues = rows(&sm.rodrigues_check());
         let m = rows(&built.matrix);
         let gap = max_abs_difference(&m, &rodrigues);
         b.step(

@@ -251,7 +251,7 @@ impl Rodrigues {
             {
                 know_rows3(t, x, 1.0);
             }
-            know_rows3(&rows3(&built.matrix), &e.r, 1.0);
+            crate::base::surd::know_rows(&crate::base::matrix::rows(&built.matrix), &e.r4(), 1.0);
         }
         Ok(Rodrigues {
             s: s.clone(),
