@@ -650,8 +650,10 @@ proptest! {
     fn the_algebra_holds_exactly(x in exact_input(), y in exact_input()) {
         prop_assert_eq!(x.checked_add(&y).unwrap().checked_sub(&y).unwrap(), x.clone());
         prop_assert_eq!(x.checked_mul(&y).unwrap(), y.checked_mul(&x).unwrap());
-        if !x.is_zero() {
-            prop_assert_eq!(x.checked_mul(&x.recip().unwrap()).unwrap(), xform3d::base::surd::Surd::int(1));
+        // 1/x has the coefficients of x's norm: x·(1/x) may pass i128, and is then refused
+        // (not exact); where it is made, it is 1 (tests/surd.rs holds how often it is made).
+        if let Some(one) = x.recip().and_then(|r| x.checked_mul(&r)) {
+            prop_assert_eq!(one, xform3d::base::surd::Surd::int(1));
         }
         // The sign is the value's, where the value is clearly away from 0.
         let v = x.to_f64();
