@@ -58,7 +58,6 @@ impl Settings {
         }
     }
 
-    /// Reads an angle field in this request's unit; returns (radians, as typed).
     /// The exact values of vector fields just read, where every component has an exact reading
     /// that is the f64 value read (a re-read of another text leaves none); `vectors` are
     /// (prefix, value read).
@@ -102,6 +101,7 @@ impl Settings {
         ))
     }
 
+    /// Reads an angle field in this request's unit; returns (radians, as typed).
     pub fn angle(
         &self,
         field: &str,
